@@ -1,0 +1,203 @@
+"""Command line: ``kinopt ik`` and ``kinopt demo``. The only module that prints.
+
+Exit codes: 0 success, 1 a solve that ran but did not succeed, 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from kinopt.errors import KinoptError
+from kinopt.ik import IKResult, solve_ik
+from kinopt.models.planar import PlanarArm
+
+_NUMBER = re.compile(
+    r"^\s*(?P<sign>[+-])?\s*(?P<coef>\d+(?:\.\d*)?(?:[eE][+-]?\d+)?|\.\d+)?\s*\*?\s*"
+    r"(?P<pi>pi)?\s*(?:/\s*(?P<den>\d+(?:\.\d*)?))?\s*$"
+)
+
+
+def parse_number(text: str) -> float:
+    """Parse '0.5', '-2', 'pi', 'pi/2', '-3pi/4', '3*pi/4', '1e-3' into a float.
+
+    Raises KinoptError for anything else (no eval is ever done).
+    """
+    m = _NUMBER.match(text)
+    if m is None or (m["coef"] is None and m["pi"] is None):
+        raise KinoptError(f"not a number or pi expression: {text!r} (try 1.5, pi/2, -3pi/4)")
+    value = float(m["coef"]) if m["coef"] is not None else 1.0
+    if m["pi"]:
+        value *= math.pi
+    if m["den"] is not None:
+        den = float(m["den"])
+        if den == 0.0:
+            raise KinoptError(f"division by zero in {text!r}")
+        value /= den
+    return -value if m["sign"] == "-" else value
+
+
+def parse_list(text: str, name: str, size: int | None = None) -> list[float]:
+    """Parse a comma-separated list of numbers / pi expressions, naming the option on error."""
+    try:
+        values = [parse_number(part) for part in text.split(",")]
+    except KinoptError as exc:
+        raise KinoptError(f"{name}: {exc}") from None
+    if size is not None and len(values) != size:
+        raise KinoptError(f"{name} needs {size} comma-separated values, got {len(values)}: {text!r}")
+    return values
+
+
+def result_to_dict(res: IKResult) -> dict[str, Any]:
+    """JSON-ready view of an IK result (history included)."""
+    h = res.history
+    return {
+        "success": res.success,
+        "status": res.status.name.lower(),
+        "message": res.message,
+        "q": res.q.tolist(),
+        "position_error": res.position_error,
+        "f": res.f,
+        "grad_norm": res.grad_norm,
+        "nit": res.nit,
+        "nfev": res.nfev,
+        "attempts": res.attempts,
+        "method": res.method,
+        "history": {
+            "f": h.f.tolist(),
+            "grad_norm": h.grad_norm.tolist(),
+            "step": h.step.tolist(),
+        },
+    }
+
+
+def _cmd_ik(args: argparse.Namespace) -> int:
+    lengths = parse_list(args.lengths, "--lengths")
+    lower = parse_list(args.lower, "--lower") if args.lower else None
+    upper = parse_list(args.upper, "--upper") if args.upper else None
+    if lower is not None and len(lower) == 1:
+        lower = lower[0]  # type: ignore[assignment]
+    if upper is not None and len(upper) == 1:
+        upper = upper[0]  # type: ignore[assignment]
+    arm = PlanarArm(lengths, lower=lower, upper=upper)
+    target = parse_list(args.target, "--target", 2)
+    q0 = parse_list(args.q0, "--q0", arm.n) if args.q0 else None
+    res = solve_ik(arm, target, q0=q0, method=args.method, tol=args.tol,
+                   restarts=args.restarts, seed=args.seed)
+    if args.json:
+        print(json.dumps(result_to_dict(res), indent=2))
+    else:
+        print(f"status          {res.status.name.lower()}: {res.message}")
+        print(f"q [rad]         {np.array2string(res.q, precision=6, separator=', ')}")
+        print(f"position error  {res.position_error:.3e} m")
+        print(f"gradient norm   {res.grad_norm:.3e}")
+        print(f"iterations      {res.nit} ({res.nfev} evaluations, {res.attempts} attempt(s))")
+    if args.plot:
+        from kinopt.viz.planar import plot_arm, save_figure
+
+        save_figure(plot_arm(arm, res.q, target=target, q0=q0), args.plot)
+    return 0 if res.success else 1
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from kinopt import demo
+    from kinopt.viz.planar import (
+        plot_arm,
+        plot_census,
+        plot_convergence,
+        plot_convexity,
+        save_figure,
+    )
+
+    out = Path(args.out)
+    arm = demo.seed_arm()
+    print("kinopt demo: the seed's story, recomputed\n")
+    print(f"1. IK for lengths {list(demo.SEED_LENGTHS)}, target {list(demo.SEED_TARGET)}, "
+          f"start q0 = {list(demo.DEMO_Q0)}")
+    results = {m: demo.seed_ik(m) for m in ("bfgs", "lm")}
+    print(f"   {'method':<6} {'solution q [rad]':<44} {'iter':>4} {'nfev':>4} "
+          f"{'grad norm':>10} {'pos. error':>10}")
+    for m, r in results.items():
+        qs = np.array2string(r.q, precision=4, separator=", ")
+        print(f"   {m:<6} {qs:<44} {r.nit:>4} {r.nfev:>4} {r.grad_norm:>10.2e} "
+              f"{r.position_error:>10.2e}")
+    chk = demo.check_seed_theta()
+    print(f"\n2. The seed's printed theta = {list(demo.SEED_THETA)}:")
+    print(f"   F(theta) = ({chk.tip[0]:.3e}, {chk.tip[1]:.3e}), error {chk.error:.2e} m, "
+          f"grad norm {chk.grad_norm:.2e}")
+    print(f"   -> not a solution to 1e-10, but within rounding of one: the nearest true "
+          f"solution is {chk.distance:.1e} rad away")
+    seed_gap, fixed_gap = demo.seed_convexity_gaps()
+    print("\n3. Non-convexity, one link l = 1, x = 2 pi, y = 0, alpha = 1/2:")
+    print(f"   the seed's p = (0, 1): gap {seed_gap:+.3g} (no violation: the seed's d swaps sin "
+          "and cos)")
+    print(f"   p = (1, 0):            gap {fixed_gap:+.3g} > 0 (the violation the seed meant)")
+    cen = demo.census(args.starts)
+    print(f"\n4. Local-minima census: lengths {list(demo.CENSUS_LENGTHS)}, limits +-3pi/4, "
+          f"target {list(demo.CENSUS_TARGET)}, {cen.starts} starts")
+    for i in range(len(cen)):
+        kind = "global" if cen.is_global[i] else "local"
+        print(f"   #{i}: q = {np.array2string(cen.q[i], precision=4, separator=', '):<22} "
+              f"error {cen.position_error[i]:.4f} m  {cen.count[i]:>4} starts  {kind}")
+    files = [
+        save_figure(plot_arm(arm, results["bfgs"].q, target=demo.SEED_TARGET, q0=demo.DEMO_Q0,
+                             title="Seed's arm at the BFGS solution"), out / "ik_solution.png"),
+        save_figure(plot_convergence({m: r.history for m, r in results.items()},
+                                     title="Seed's IK case: convergence"), out / "convergence.png"),
+        save_figure(plot_convexity(), out / "convexity.png"),
+        save_figure(plot_census(demo.census_arm(), demo.CENSUS_TARGET, cen), out / "census.png"),
+    ]
+    print("\nfigures:")
+    for f in files:
+        print(f"   {f}")
+    return 0 if all(r.success for r in results.values()) else 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``kinopt`` command."""
+    parser = argparse.ArgumentParser(prog="kinopt", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    ik = sub.add_parser("ik", help="solve inverse kinematics for a planar arm")
+    ik.add_argument("--lengths", required=True, help="link lengths [m], e.g. 3,2,1,1")
+    ik.add_argument("--target", required=True, help="target position x,y [m]")
+    ik.add_argument("--q0", help="start angles [rad], e.g. 0.3,0.3,pi/4,0")
+    ik.add_argument("--lower", help="lower joint limits [rad] (one value or one per joint)")
+    ik.add_argument("--upper", help="upper joint limits [rad] (one value or one per joint)")
+    ik.add_argument("--method", choices=("bfgs", "lm"), default="bfgs")
+    ik.add_argument("--tol", type=float, default=1e-9, help="position tolerance [m]")
+    ik.add_argument("--restarts", type=int, default=8, help="random restarts on failure")
+    ik.add_argument("--seed", type=int, default=0, help="seed of the restarts")
+    ik.add_argument("--json", action="store_true", help="print the result as JSON")
+    ik.add_argument("--plot", metavar="FILE", help="save a drawing (.png/.svg/.pdf)")
+    ik.set_defaults(func=_cmd_ik)
+
+    dm = sub.add_parser("demo", help="replay the seed's story and write its figures")
+    dm.add_argument("--out", default="kinopt-demo", help="folder for the figures")
+    dm.add_argument("--starts", type=int, default=200, help="starts of the minima census")
+    dm.set_defaults(func=_cmd_demo)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``kinopt`` command; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        code: int = args.func(args)
+    except KinoptError as exc:
+        print(f"kinopt: error: {exc}", file=sys.stderr)
+        return 2
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())

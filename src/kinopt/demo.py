@@ -1,0 +1,90 @@
+"""The seed's story, replayed: each step computes its numbers; ``kinopt demo`` prints and draws them.
+
+Kept apart from the CLI so tests can check the very numbers the demo reports.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinopt._validate import FloatArray
+from kinopt.convexity import MinimaCensus, convexity_gap, local_minima
+from kinopt.ik import IKResult, solve_ik
+from kinopt.models.planar import PlanarArm
+
+#: The seed's 4-link arm and target, and the start the demo documents.
+SEED_LENGTHS = (3.0, 2.0, 1.0, 1.0)
+SEED_TARGET = (0.0, 0.0)
+DEMO_Q0 = (0.3, 0.3, 0.3, 0.3)
+#: The solution the seed prints (to 4 decimals).
+SEED_THETA = (1.5342, 3.7950, 4.5470, 0.7437)
+
+#: Census case: a 2-link arm with the seed's +-3 pi/4 limits and a target behind it.
+CENSUS_LENGTHS = (1.0, 1.0)
+CENSUS_LIMIT = 3.0 * np.pi / 4.0
+CENSUS_TARGET = (-1.5, 0.2)
+
+
+@dataclass(frozen=True)
+class SeedThetaCheck:
+    """What the seed's printed theta really gives.
+
+    Attributes:
+        theta: the seed's (4,) angles [rad]; tip: F(theta) [m]; error: ||F(theta) - p|| [m].
+        grad_norm: ||grad d(theta)|| [m^2/rad] (the seed reports ~1e-10 at its solution).
+        nearest: a true solution reached by LM from theta; distance: ||nearest - theta|| [rad].
+    """
+
+    theta: FloatArray
+    tip: FloatArray
+    error: float
+    grad_norm: float
+    nearest: FloatArray
+    distance: float
+
+
+def seed_arm() -> PlanarArm:
+    """The seed's arm, lengths (3, 2, 1, 1)."""
+    return PlanarArm(SEED_LENGTHS)
+
+
+def seed_ik(method: str = "bfgs") -> IKResult:
+    """The seed's IK case from the documented start, restarts off."""
+    return solve_ik(seed_arm(), SEED_TARGET, q0=DEMO_Q0, method=method, restarts=0)  # type: ignore[arg-type]
+
+
+def check_seed_theta() -> SeedThetaCheck:
+    """Evaluate F at the seed's printed theta and find the nearest true solution."""
+    arm = seed_arm()
+    theta = np.array(SEED_THETA)
+    tip = arm.fk(theta)
+    jac = arm.jacobian(theta)
+    grad = jac.T @ (tip - np.asarray(SEED_TARGET))
+    near = solve_ik(arm, SEED_TARGET, q0=theta, method="lm", restarts=0)
+    return SeedThetaCheck(
+        theta, tip, float(np.linalg.norm(tip)), float(np.linalg.norm(grad)), near.q,
+        float(np.linalg.norm(near.q - theta)),
+    )
+
+
+def seed_convexity_gaps(length: float = 1.0) -> tuple[float, float]:
+    """Convexity gap at the seed's points (x = 2 pi, y = 0, alpha = 1/2) for the true d.
+
+    Returns (gap with the seed's p = (0, 1), gap with p = (1, 0)): 0 and 2 l.
+    """
+    arm = PlanarArm([length])
+    seed_gap = float(convexity_gap(arm, (0.0, 1.0), [2.0 * np.pi], [0.0], 0.5))
+    fixed_gap = float(convexity_gap(arm, (1.0, 0.0), [2.0 * np.pi], [0.0], 0.5))
+    return seed_gap, fixed_gap
+
+
+def census_arm() -> PlanarArm:
+    """Two unit links limited to +-3 pi/4, the census example."""
+    return PlanarArm(CENSUS_LENGTHS, lower=-CENSUS_LIMIT, upper=CENSUS_LIMIT)
+
+
+def census(starts: int = 200) -> MinimaCensus:
+    """Distinct minima of d for the census example (LM keeps the starts inside the limits)."""
+    return local_minima(census_arm(), CENSUS_TARGET, starts=starts, method="lm")

@@ -1,0 +1,55 @@
+"""Small dense linear algebra for the compiled kernels (no LAPACK call, no allocation)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray
+
+
+@njit(cache=True)
+def cholesky_solve(a: FloatArray, b: FloatArray, out: FloatArray) -> bool:
+    """Solve A x = b for symmetric positive definite A (k, k); x goes into ``out`` (k,).
+
+    Factorizes A = L L' in place in the lower triangle of ``a`` (the upper triangle is left
+    alone). Returns False, leaving ``out`` undefined, if A is not numerically positive definite.
+    """
+    k = a.shape[0]
+    for j in range(k):
+        s = a[j, j]
+        for m in range(j):
+            s -= a[j, m] * a[j, m]
+        if not (s > 0.0):
+            return False
+        d = np.sqrt(s)
+        a[j, j] = d
+        for i in range(j + 1, k):
+            t = a[i, j]
+            for m in range(j):
+                t -= a[i, m] * a[j, m]
+            a[i, j] = t / d
+    for i in range(k):
+        t = b[i]
+        for m in range(i):
+            t -= a[i, m] * out[m]
+        out[i] = t / a[i, i]
+    for i in range(k - 1, -1, -1):
+        t = out[i]
+        for m in range(i + 1, k):
+            t -= a[m, i] * out[m]
+        out[i] = t / a[i, i]
+    return True
+
+
+@njit(cache=True)
+def dot(a: FloatArray, b: FloatArray) -> float:
+    """a' b for two (k,) vectors, as a plain loop.
+
+    ``np.dot`` would call BLAS through a function pointer, which Numba cannot write to its
+    on-disk cache; a kernel that uses it recompiles in every new process.
+    """
+    t = 0.0
+    for i in range(a.shape[0]):
+        t += a[i] * b[i]
+    return t
