@@ -49,9 +49,7 @@ def as_vector(value: Any, name: str, size: int | None = None) -> FloatArray:
     return arr
 
 
-def as_bounds(
-    value: Any, name: str, size: int, fill: float
-) -> FloatArray:
+def as_bounds(value: Any, name: str, size: int, fill: float) -> FloatArray:
     """Return joint-limit bounds: ``None`` means ``fill`` (+-inf), a scalar is broadcast.
 
     Infinite entries are allowed (an unlimited joint); NaN is not.

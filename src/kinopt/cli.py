@@ -52,7 +52,9 @@ def parse_list(text: str, name: str, size: int | None = None) -> list[float]:
     except KinoptError as exc:
         raise KinoptError(f"{name}: {exc}") from None
     if size is not None and len(values) != size:
-        raise KinoptError(f"{name} needs {size} comma-separated values, got {len(values)}: {text!r}")
+        raise KinoptError(
+            f"{name} needs {size} comma-separated values, got {len(values)}: {text!r}"
+        )
     return values
 
 
@@ -90,8 +92,9 @@ def _cmd_ik(args: argparse.Namespace) -> int:
     arm = PlanarArm(lengths, lower=lower, upper=upper)
     target = parse_list(args.target, "--target", 2)
     q0 = parse_list(args.q0, "--q0", arm.n) if args.q0 else None
-    res = solve_ik(arm, target, q0=q0, method=args.method, tol=args.tol,
-                   restarts=args.restarts, seed=args.seed)
+    res = solve_ik(
+        arm, target, q0=q0, method=args.method, tol=args.tol, restarts=args.restarts, seed=args.seed
+    )
     if args.json:
         print(json.dumps(result_to_dict(res), indent=2))
     else:
@@ -120,38 +123,66 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     out = Path(args.out)
     arm = demo.seed_arm()
     print("kinopt demo: the seed's story, recomputed\n")
-    print(f"1. IK for lengths {list(demo.SEED_LENGTHS)}, target {list(demo.SEED_TARGET)}, "
-          f"start q0 = {list(demo.DEMO_Q0)}")
+    print(
+        f"1. IK for lengths {list(demo.SEED_LENGTHS)}, target {list(demo.SEED_TARGET)}, "
+        f"start q0 = {list(demo.DEMO_Q0)}"
+    )
     results = {m: demo.seed_ik(m) for m in ("bfgs", "lm")}
-    print(f"   {'method':<6} {'solution q [rad]':<44} {'iter':>4} {'nfev':>4} "
-          f"{'grad norm':>10} {'pos. error':>10}")
+    print(
+        f"   {'method':<6} {'solution q [rad]':<44} {'iter':>4} {'nfev':>4} "
+        f"{'grad norm':>10} {'pos. error':>10}"
+    )
     for m, r in results.items():
         qs = np.array2string(r.q, precision=4, separator=", ")
-        print(f"   {m:<6} {qs:<44} {r.nit:>4} {r.nfev:>4} {r.grad_norm:>10.2e} "
-              f"{r.position_error:>10.2e}")
+        print(
+            f"   {m:<6} {qs:<44} {r.nit:>4} {r.nfev:>4} {r.grad_norm:>10.2e} "
+            f"{r.position_error:>10.2e}"
+        )
     chk = demo.check_seed_theta()
     print(f"\n2. The seed's printed theta = {list(demo.SEED_THETA)}:")
-    print(f"   F(theta) = ({chk.tip[0]:.3e}, {chk.tip[1]:.3e}), error {chk.error:.2e} m, "
-          f"grad norm {chk.grad_norm:.2e}")
-    print(f"   -> not a solution to 1e-10, but within rounding of one: the nearest true "
-          f"solution is {chk.distance:.1e} rad away")
+    print(
+        f"   F(theta) = ({chk.tip[0]:.3e}, {chk.tip[1]:.3e}), error {chk.error:.2e} m, "
+        f"grad norm {chk.grad_norm:.2e}"
+    )
+    print(
+        f"   -> not a solution to 1e-10, but within rounding of one: the nearest true "
+        f"solution is {chk.distance:.1e} rad away"
+    )
     seed_gap, fixed_gap = demo.seed_convexity_gaps()
     print("\n3. Non-convexity, one link l = 1, x = 2 pi, y = 0, alpha = 1/2:")
-    print(f"   the seed's p = (0, 1): gap {seed_gap:+.3g} (no violation: the seed's d swaps sin "
-          "and cos)")
+    print(
+        f"   the seed's p = (0, 1): gap {seed_gap:+.3g} (no violation: the seed's d swaps sin "
+        "and cos)"
+    )
     print(f"   p = (1, 0):            gap {fixed_gap:+.3g} > 0 (the violation the seed meant)")
     cen = demo.census(args.starts)
-    print(f"\n4. Local-minima census: lengths {list(demo.CENSUS_LENGTHS)}, limits +-3pi/4, "
-          f"target {list(demo.CENSUS_TARGET)}, {cen.starts} starts")
+    print(
+        f"\n4. Local-minima census: lengths {list(demo.CENSUS_LENGTHS)}, limits +-3pi/4, "
+        f"target {list(demo.CENSUS_TARGET)}, {cen.starts} starts"
+    )
     for i in range(len(cen)):
         kind = "global" if cen.is_global[i] else "local"
-        print(f"   #{i}: q = {np.array2string(cen.q[i], precision=4, separator=', '):<22} "
-              f"error {cen.position_error[i]:.4f} m  {cen.count[i]:>4} starts  {kind}")
+        print(
+            f"   #{i}: q = {np.array2string(cen.q[i], precision=4, separator=', '):<22} "
+            f"error {cen.position_error[i]:.4f} m  {cen.count[i]:>4} starts  {kind}"
+        )
     files = [
-        save_figure(plot_arm(arm, results["bfgs"].q, target=demo.SEED_TARGET, q0=demo.DEMO_Q0,
-                             title="Seed's arm at the BFGS solution"), out / "ik_solution.png"),
-        save_figure(plot_convergence({m: r.history for m, r in results.items()},
-                                     title="Seed's IK case: convergence"), out / "convergence.png"),
+        save_figure(
+            plot_arm(
+                arm,
+                results["bfgs"].q,
+                target=demo.SEED_TARGET,
+                q0=demo.DEMO_Q0,
+                title="Seed's arm at the BFGS solution",
+            ),
+            out / "ik_solution.png",
+        ),
+        save_figure(
+            plot_convergence(
+                {m: r.history for m, r in results.items()}, title="Seed's IK case: convergence"
+            ),
+            out / "convergence.png",
+        ),
         save_figure(plot_convexity(), out / "convexity.png"),
         save_figure(plot_census(demo.census_arm(), demo.CENSUS_TARGET, cen), out / "census.png"),
     ]

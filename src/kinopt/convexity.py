@@ -38,9 +38,7 @@ def wrap_angles(q: Any) -> FloatArray:
     return np.mod(np.asarray(q, dtype=np.float64) + np.pi, 2.0 * np.pi) - np.pi
 
 
-def convexity_gap(
-    arm: PlanarArm, target: Any, x: Any, y: Any, alpha: Any = 0.5
-) -> FloatArray:
+def convexity_gap(arm: PlanarArm, target: Any, x: Any, y: Any, alpha: Any = 0.5) -> FloatArray:
     """d(a x + (1 - a) y) - (a d(x) + (1 - a) d(y)) for each a in ``alpha`` [m^2].
 
     Args:
@@ -68,7 +66,9 @@ def convexity_gap(
     dx = problem.value(xv)
     dy = problem.value(yv)
     flat = a.reshape(-1)
-    gap = np.array([problem.value(w * xv + (1.0 - w) * yv) - (w * dx + (1.0 - w) * dy) for w in flat])
+    gap = np.array(
+        [problem.value(w * xv + (1.0 - w) * yv) - (w * dx + (1.0 - w) * dy) for w in flat]
+    )
     return gap.reshape(a.shape)
 
 
@@ -134,7 +134,9 @@ def local_minima(
     problem = build_ik(arm, target)
     for _ in range(starts):
         res = solve_ik(arm, target, q0=rng.uniform(lo, hi), method=method, restarts=0)
-        if _projected_grad_norm(problem.gradient(res.q), res.q, arm) > grad_tol or not np.isfinite(res.f):
+        if _projected_grad_norm(problem.gradient(res.q), res.q, arm) > grad_tol or not np.isfinite(
+            res.f
+        ):
             discarded += 1
             continue
         qw = wrap_angles(res.q)

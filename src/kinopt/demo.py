@@ -1,4 +1,4 @@
-"""The seed's story, replayed: each step computes its numbers; ``kinopt demo`` prints and draws them.
+"""The seed's story, replayed: each step computes its numbers; ``kinopt demo`` shows them.
 
 Kept apart from the CLI so tests can check the very numbers the demo reports.
 """
@@ -64,7 +64,11 @@ def check_seed_theta() -> SeedThetaCheck:
     grad = jac.T @ (tip - np.asarray(SEED_TARGET))
     near = solve_ik(arm, SEED_TARGET, q0=theta, method="lm", restarts=0)
     return SeedThetaCheck(
-        theta, tip, float(np.linalg.norm(tip)), float(np.linalg.norm(grad)), near.q,
+        theta,
+        tip,
+        float(np.linalg.norm(tip)),
+        float(np.linalg.norm(grad)),
+        near.q,
         float(np.linalg.norm(near.q - theta)),
     )
 

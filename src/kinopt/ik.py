@@ -20,12 +20,12 @@ from typing import Any, Literal
 import numpy as np
 from numba import njit
 
+from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector, first_outside
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.optimize.bfgs import BFGSOptions, bfgs_kernel
 from kinopt.optimize.lm import LMOptions, lm_kernel
-from kinopt._random import uniform_fill
 from kinopt.optimize.result import History, history_buffer
 from kinopt.status import CODE_NON_FINITE, Status
 
@@ -173,33 +173,46 @@ def wrap_into_limits(q: FloatArray, lower: FloatArray, upper: FloatArray) -> Non
                 q[i] = shifted
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"reassoc", "contract", "nsz", "arcp"})
 def planar_ik_kernel(
-    lengths: FloatArray, target: FloatArray, q0: FloatArray, lower: FloatArray,
-    upper: FloatArray, method: int, accept_error: float, stop_error: float, gtol: float,
-    max_iter: int, restarts: int, seed: int, c1: float, c2: float, ls_max_eval: int,
-    curvature_eps: float, initial_scaling: bool, tau: float, xtol: float,
+    lengths: FloatArray,
+    target: FloatArray,
+    q0: FloatArray,
+    lower: FloatArray,
+    upper: FloatArray,
+    method: int,
+    accept_error: float,
+    stop_error: float,
+    gtol: float,
+    max_iter: int,
+    restarts: int,
+    seed: int,
+    c1: float,
+    c2: float,
+    ls_max_eval: int,
+    curvature_eps: float,
+    initial_scaling: bool,
+    tau: float,
+    xtol: float,
     history: FloatArray,
-) -> tuple[FloatArray, float, float, int, int, int, int]:
+) -> tuple[FloatArray, float, float, bool, int, int, int, int]:
     """Compiled IK with restarts: attempt 0 from q0, then seeded uniform starts in the limits.
 
     Stops as soon as an attempt inside the limits has error <= accept_error. The best attempt
     (inside the limits first, then lowest error) is returned with its history in ``history``.
-    Returns (q, d(q), ||grad d(q)||, nit, nfev, optimizer status code, attempts), with d and
-    its gradient evaluated afresh at the returned q.
+    Returns (q, d(q), ||grad d(q)||, q within the limits, nit, nfev, optimizer status code,
+    attempts), with d and its gradient evaluated afresh at the returned q.
     """
     n = q0.shape[0]
     args = (lengths, target)
-    start_lo = np.empty(n)
-    start_hi = np.empty(n)
-    for i in range(n):
-        start_lo[i] = max(lower[i], -np.pi)
-        start_hi[i] = min(upper[i], np.pi)
-        if start_lo[i] > start_hi[i]:
-            start_lo[i] = lower[i]
-            start_hi[i] = upper[i]
     x0 = q0.copy()
-    work = np.empty_like(history)
+    start_lo = lower
+    start_hi = upper
+    # Attempts write their history into ``history`` or into ``spare`` (made on the first
+    # restart), never over the best attempt so far.
+    spare = history
+    best_in_history = True
+    cur_is_history = True
     best_q = q0.copy()
     best_inside = False
     best_error = np.inf
@@ -209,17 +222,47 @@ def planar_ik_kernel(
     state = np.uint64(seed)
     attempts = 0
     for attempt in range(restarts + 1):
+        if attempt == 1:
+            spare = np.empty_like(history)
+            start_lo = np.maximum(lower, -np.pi)
+            start_hi = np.minimum(upper, np.pi)
+            for i in range(n):
+                if start_lo[i] > start_hi[i]:  # a joint limited to outside [-pi, pi]
+                    start_lo[i] = lower[i]
+                    start_hi[i] = upper[i]
         if attempt > 0:
             state = uniform_fill(state, start_lo, start_hi, x0)
+            cur_is_history = not best_in_history
+        work = history if cur_is_history else spare
         if method == METHOD_BFGS:
             q, f, gnorm, nit, nfev, code = bfgs_kernel(
-                planar_ik_objective, args, x0, gtol, 0.5 * stop_error * stop_error, max_iter,
-                curvature_eps, initial_scaling, c1, c2, ls_max_eval, work,
+                planar_ik_objective,
+                args,
+                x0,
+                gtol,
+                0.5 * stop_error * stop_error,
+                max_iter,
+                curvature_eps,
+                initial_scaling,
+                c1,
+                c2,
+                ls_max_eval,
+                work,
             )
         else:
             q, f, gnorm, nit, nfev, code = lm_kernel(
-                planar_ik_residual, args, x0, 2, lower, upper, gtol, stop_error, xtol,
-                max_iter, tau, work,
+                planar_ik_residual,
+                args,
+                x0,
+                2,
+                lower,
+                upper,
+                gtol,
+                stop_error,
+                xtol,
+                max_iter,
+                tau,
+                work,
             )
         attempts += 1
         wrap_into_limits(q, lower, upper)
@@ -228,9 +271,7 @@ def planar_ik_kernel(
             if not (lower[i] <= q[i] <= upper[i]):
                 inside = False
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
-        better = (inside and not best_inside) or (
-            inside == best_inside and error < best_error
-        )
+        better = (inside and not best_inside) or (inside == best_inside and error < best_error)
         if better or attempt == 0:
             best_q[:] = q
             best_inside = inside
@@ -238,16 +279,18 @@ def planar_ik_kernel(
             best_nit = nit
             best_nfev = nfev
             best_code = code
-            history[: nit + 1] = work[: nit + 1]
+            best_in_history = cur_is_history
         if best_inside and best_error <= accept_error:
             break
+    if not best_in_history:
+        history[: best_nit + 1] = spare[: best_nit + 1]
     # Re-evaluate at the returned q, independently of the optimizer's bookkeeping.
     g = np.empty(n)
     f = planar_ik_objective(best_q, args, g)
     gnorm = 0.0
     for i in range(n):
         gnorm += g[i] * g[i]
-    return best_q, f, np.sqrt(gnorm), best_nit, best_nfev, best_code, attempts
+    return best_q, f, np.sqrt(gnorm), best_inside, best_nit, best_nfev, best_code, attempts
 
 
 @dataclass(frozen=True)
@@ -383,13 +426,30 @@ def solve_ik(
     ls = bopts.line_search
     history = history_buffer(max_iter, model.n)
     accept = max(tol, min_error + tol)
-    q, f, gnorm, nit, nfev, opt_code, attempts = planar_ik_kernel(
-        model.lengths, p, start, lower, upper, code, accept, _POLISH * tol,
-        _DEFAULT_GTOL, max_iter, restarts, seed, ls.c1, ls.c2, ls.max_eval,
-        bopts.curvature_eps, bopts.initial_scaling, lopts.tau, lopts.xtol, history,
+    q, f, gnorm, inside, nit, nfev, opt_code, attempts = planar_ik_kernel(
+        model.lengths,
+        p,
+        start,
+        lower,
+        upper,
+        code,
+        accept,
+        _POLISH * tol,
+        _DEFAULT_GTOL,
+        max_iter,
+        restarts,
+        seed,
+        ls.c1,
+        ls.c2,
+        ls.max_eval,
+        bopts.curvature_eps,
+        bopts.initial_scaling,
+        lopts.tau,
+        lopts.xtol,
+        history,
     )
     error = math.sqrt(2.0 * f) if f >= 0.0 else math.inf
-    if first_outside(q, lower, upper) >= 0:
+    if not inside:
         status = Status.LIMITS_VIOLATED
     elif error <= tol:
         status = Status.CONVERGED
@@ -400,8 +460,20 @@ def solve_ik(
     else:
         status = Status.LOCAL_MINIMUM
     return IKResult(
-        q, status is Status.CONVERGED, status, error, f, gnorm, nit, nfev, attempts, method,
-        tol, min_error, Status.from_code(opt_code), history[: nit + 1],
+        q,
+        status is Status.CONVERGED,
+        status,
+        error,
+        f,
+        gnorm,
+        nit,
+        nfev,
+        attempts,
+        method,
+        tol,
+        min_error,
+        Status.from_code(opt_code),
+        history[: nit + 1],
     )
 
 

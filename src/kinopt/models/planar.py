@@ -80,7 +80,8 @@ class PlanarArm:
         if bad.size:
             i = int(bad[0])
             raise KinoptError(
-                f"lower must be <= upper for every joint; joint {i} has lower={lo[i]} > upper={hi[i]}"
+                f"lower must be <= upper for every joint; joint {i} has "
+                f"lower={lo[i]} > upper={hi[i]}"
             )
         for arr in (ell, lo, hi):
             arr.setflags(write=False)

@@ -68,7 +68,11 @@ class BFGSOptions:
             raise KinoptError(f"gtol must be a finite number >= 0, got {self.gtol!r}")
         if np.isnan(self.f_target):
             raise KinoptError("f_target must be a number or -inf, got NaN")
-        if isinstance(self.max_iter, bool) or not isinstance(self.max_iter, int) or self.max_iter < 0:
+        if (
+            isinstance(self.max_iter, bool)
+            or not isinstance(self.max_iter, int)
+            or self.max_iter < 0
+        ):
             raise KinoptError(f"max_iter must be an integer >= 0, got {self.max_iter!r}")
         if not (0.0 <= self.curvature_eps < 1.0):
             raise KinoptError(f"curvature_eps must be in [0, 1), got {self.curvature_eps!r}")
@@ -76,8 +80,17 @@ class BFGSOptions:
 
 @njit(cache=True, inline="always")
 def bfgs_kernel(
-    fun: Any, args: Any, x0: FloatArray, gtol: float, f_target: float, max_iter: int,
-    curvature_eps: float, initial_scaling: bool, c1: float, c2: float, ls_max_eval: int,
+    fun: Any,
+    args: Any,
+    x0: FloatArray,
+    gtol: float,
+    f_target: float,
+    max_iter: int,
+    curvature_eps: float,
+    initial_scaling: bool,
+    c1: float,
+    c2: float,
+    ls_max_eval: int,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, int, int, int]:
     """Compiled BFGS. ``history`` is a :func:`history_buffer` (see :class:`History`).
@@ -206,11 +219,27 @@ def bfgs(
     history = history_buffer(opts.max_iter, x.shape[0])
     ls = opts.line_search
     xk, f, gnorm, nit, nfev, code = bfgs_kernel(
-        fun, args, x, opts.gtol, opts.f_target, opts.max_iter, opts.curvature_eps,
-        opts.initial_scaling, ls.c1, ls.c2, ls.max_eval, history,
+        fun,
+        args,
+        x,
+        opts.gtol,
+        opts.f_target,
+        opts.max_iter,
+        opts.curvature_eps,
+        opts.initial_scaling,
+        ls.c1,
+        ls.c2,
+        ls.max_eval,
+        history,
     )
     status = Status.from_code(code)
     return OptimizeResult(
-        xk, float(f), float(gnorm), status, _MESSAGES[status], int(nit), int(nfev),
+        xk,
+        float(f),
+        float(gnorm),
+        status,
+        _MESSAGES[status],
+        int(nit),
+        int(nfev),
         History.from_buffer(history, int(nit)),
     )

@@ -35,15 +35,15 @@ from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 
 __all__ = [
-    "WolfeOptions",
+    "LS_MAX_EVAL",
+    "LS_NON_FINITE",
+    "LS_NOT_DESCENT",
+    "LS_OK",
+    "LS_ROUNDING",
     "LineSearchResult",
+    "WolfeOptions",
     "line_search",
     "wolfe_search",
-    "LS_OK",
-    "LS_MAX_EVAL",
-    "LS_NOT_DESCENT",
-    "LS_NON_FINITE",
-    "LS_ROUNDING",
 ]
 
 LS_OK = 0
@@ -81,16 +81,26 @@ class WolfeOptions:
     def __post_init__(self) -> None:
         if not (0.0 < self.c1 < self.c2 < 1.0):
             raise KinoptError(
-                f"line search constants must satisfy 0 < c1 < c2 < 1, got c1={self.c1}, c2={self.c2}"
+                "line search constants must satisfy 0 < c1 < c2 < 1, "
+                f"got c1={self.c1}, c2={self.c2}"
             )
-        if isinstance(self.max_eval, bool) or not isinstance(self.max_eval, int) or self.max_eval < 2:
+        if (
+            isinstance(self.max_eval, bool)
+            or not isinstance(self.max_eval, int)
+            or self.max_eval < 2
+        ):
             raise KinoptError(f"max_eval must be an integer >= 2, got {self.max_eval!r}")
 
 
 @njit(cache=True, inline="always")
 def _phi(
-    fun: Any, args: Any, x: FloatArray, p: FloatArray, alpha: float,
-    x_new: FloatArray, g_new: FloatArray,
+    fun: Any,
+    args: Any,
+    x: FloatArray,
+    p: FloatArray,
+    alpha: float,
+    x_new: FloatArray,
+    g_new: FloatArray,
 ) -> tuple[float, float]:
     """phi(alpha) and phi'(alpha); leaves x + alpha p in x_new and its gradient in g_new."""
     for i in range(x.shape[0]):
@@ -120,9 +130,19 @@ def _cubic_min(a: float, fa: float, da: float, b: float, fb: float, db: float) -
 
 @njit(cache=True, inline="always")
 def wolfe_search(
-    fun: Any, args: Any, x: FloatArray, p: FloatArray, f0: float, dphi0: float,
-    alpha_init: float, alpha_max: float, c1: float, c2: float, max_eval: int,
-    x_new: FloatArray, g_new: FloatArray,
+    fun: Any,
+    args: Any,
+    x: FloatArray,
+    p: FloatArray,
+    f0: float,
+    dphi0: float,
+    alpha_init: float,
+    alpha_max: float,
+    c1: float,
+    c2: float,
+    max_eval: int,
+    x_new: FloatArray,
+    g_new: FloatArray,
 ) -> tuple[float, float, int, int]:
     """Compiled strong-Wolfe search (N&W Alg. 3.5/3.6).
 
@@ -267,9 +287,22 @@ def line_search(
     x_new = np.empty_like(xv)
     g_new = np.empty_like(xv)
     alpha, f, code, nfev = wolfe_search(
-        fun, args, xv, pv, f0, float(g0 @ pv), float(alpha_init), float(alpha_max),
-        opts.c1, opts.c2, opts.max_eval, x_new, g_new,
+        fun,
+        args,
+        xv,
+        pv,
+        f0,
+        float(g0 @ pv),
+        float(alpha_init),
+        float(alpha_max),
+        opts.c1,
+        opts.c2,
+        opts.max_eval,
+        x_new,
+        g_new,
     )
     if code != LS_OK:
         x_new, g_new, f = xv.copy(), g0, f0
-    return LineSearchResult(alpha, x_new, float(f), g_new, nfev + 1, code == LS_OK, _LS_MESSAGES[code])
+    return LineSearchResult(
+        alpha, x_new, float(f), g_new, nfev + 1, code == LS_OK, _LS_MESSAGES[code]
+    )

@@ -76,7 +76,11 @@ class LMOptions:
                 raise KinoptError(f"{name} must be a finite number >= 0, got {v!r}")
         if not (0.0 <= self.xtol < 1.0):
             raise KinoptError(f"xtol must be in [0, 1), got {self.xtol!r}")
-        if isinstance(self.max_iter, bool) or not isinstance(self.max_iter, int) or self.max_iter < 0:
+        if (
+            isinstance(self.max_iter, bool)
+            or not isinstance(self.max_iter, int)
+            or self.max_iter < 0
+        ):
             raise KinoptError(f"max_iter must be an integer >= 0, got {self.max_iter!r}")
         if not (self.tau > 0.0 and np.isfinite(self.tau)):
             raise KinoptError(f"tau must be a finite number > 0, got {self.tau!r}")
@@ -89,8 +93,13 @@ def _norm(v: FloatArray) -> float:
 
 @njit(cache=True)
 def _gradient_and_free_set(
-    jac: FloatArray, r: FloatArray, x: FloatArray, lower: FloatArray, upper: FloatArray,
-    g: FloatArray, free: np.ndarray,
+    jac: FloatArray,
+    r: FloatArray,
+    x: FloatArray,
+    lower: FloatArray,
+    upper: FloatArray,
+    g: FloatArray,
+    free: np.ndarray,
 ) -> float:
     """g = J' r; free[j] = False where x_j sits at a bound that -g_j pushes against.
 
@@ -111,8 +120,17 @@ def _gradient_and_free_set(
 
 @njit(cache=True, inline="always")
 def lm_kernel(
-    res: Any, args: Any, x0: FloatArray, m: int, lower: FloatArray, upper: FloatArray,
-    gtol: float, r_target: float, xtol: float, max_iter: int, tau: float,
+    res: Any,
+    args: Any,
+    x0: FloatArray,
+    m: int,
+    lower: FloatArray,
+    upper: FloatArray,
+    gtol: float,
+    r_target: float,
+    xtol: float,
+    max_iter: int,
+    tau: float,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, int, int, int]:
     """Compiled Levenberg-Marquardt; ``res(x, args, r_out (m,), jac_out (m, n))``.
@@ -281,12 +299,27 @@ def levenberg_marquardt(
         raise KinoptError("x0 must lie within [lower, upper]")
     history = history_buffer(opts.max_iter, n)
     xk, f, gnorm, nit, nfev, code = lm_kernel(
-        res, args, x, m, lo, hi, opts.gtol, opts.r_target, opts.xtol, opts.max_iter,
-        opts.tau, history,
+        res,
+        args,
+        x,
+        m,
+        lo,
+        hi,
+        opts.gtol,
+        opts.r_target,
+        opts.xtol,
+        opts.max_iter,
+        opts.tau,
+        history,
     )
     status = Status.from_code(code)
     return OptimizeResult(
-        xk, float(f), float(gnorm), status, _MESSAGES[status], int(nit), int(nfev),
+        xk,
+        float(f),
+        float(gnorm),
+        status,
+        _MESSAGES[status],
+        int(nit),
+        int(nfev),
         History.from_buffer(history, int(nit)),
     )
-

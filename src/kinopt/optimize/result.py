@@ -23,8 +23,14 @@ def history_buffer(max_iter: int, n: int) -> FloatArray:
 
 @njit(cache=True)
 def record(
-    history: FloatArray, k: int, f: float, grad_norm: float, step: float, parameter: float,
-    flag: bool, x: FloatArray,
+    history: FloatArray,
+    k: int,
+    f: float,
+    grad_norm: float,
+    step: float,
+    parameter: float,
+    flag: bool,
+    x: FloatArray,
 ) -> None:
     """Write row k of a history buffer: the scalars, then the iterate x."""
     history[k, 0] = f

@@ -9,12 +9,11 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
 
-__all__ = ["rosenbrock", "quadratic", "booth", "rosenbrock_residual"]
+__all__ = ["booth", "quadratic", "rosenbrock", "rosenbrock_residual"]
 
 
 @njit(cache=True)

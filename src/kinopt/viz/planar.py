@@ -44,8 +44,15 @@ def save_figure(fig: Figure, path: str | Path) -> Path:
     return out
 
 
-def draw_arm(ax: Axes, arm: PlanarArm, q: Any, *, color: str = "C0", label: str | None = None,
-             alpha: float = 1.0) -> None:
+def draw_arm(
+    ax: Axes,
+    arm: PlanarArm,
+    q: Any,
+    *,
+    color: str = "C0",
+    label: str | None = None,
+    alpha: float = 1.0,
+) -> None:
     """Draw the links and joints of ``arm`` at ``q`` on ``ax``."""
     pts = arm.joint_positions(q)
     ax.plot(pts[:, 0], pts[:, 1], "-", color=color, lw=3, alpha=alpha, label=label)
@@ -53,8 +60,9 @@ def draw_arm(ax: Axes, arm: PlanarArm, q: Any, *, color: str = "C0", label: str 
     ax.plot(pts[-1, 0], pts[-1, 1], "s", color=color, ms=6, alpha=alpha)
 
 
-def plot_arm(arm: PlanarArm, q: Any, *, target: Any = None, q0: Any = None,
-             title: str | None = None) -> Figure:
+def plot_arm(
+    arm: PlanarArm, q: Any, *, target: Any = None, q0: Any = None, title: str | None = None
+) -> Figure:
     """The arm at ``q`` (and, faded, at the start ``q0``), the target and the reach circles."""
     fig, ax = _figure()
     theta = np.linspace(0.0, 2.0 * np.pi, 241)
@@ -130,8 +138,14 @@ def plot_census(arm: PlanarArm, target: Any, census: MinimaCensus) -> Figure:
     fig, (ax_arm, ax_bar) = _figure(2, (5.0, 4.6))
     k = len(census)
     for i in range(min(k, 8)):
-        draw_arm(ax_arm, arm, census.q[i], color=f"C{i}",
-                 label=f"#{i}: error {census.position_error[i]:.3g} m", alpha=0.85)
+        draw_arm(
+            ax_arm,
+            arm,
+            census.q[i],
+            color=f"C{i}",
+            label=f"#{i}: error {census.position_error[i]:.3g} m",
+            alpha=0.85,
+        )
     p = np.asarray(target, dtype=float)
     ax_arm.plot(p[0], p[1], "x", color="k", ms=12, mew=3)
     ax_arm.set_aspect("equal")

@@ -1,0 +1,96 @@
+"""The kinopt command: output, exit codes, files."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from kinopt.cli import main, parse_number
+from kinopt.errors import KinoptError
+
+
+@pytest.mark.parametrize(
+    ("text", "value"),
+    [
+        ("1.5", 1.5),
+        ("-2", -2.0),
+        ("pi", math.pi),
+        ("pi/2", math.pi / 2),
+        ("-3pi/4", -0.75 * math.pi),
+        ("3*pi/4", 0.75 * math.pi),
+        ("1e-3", 1e-3),
+        (".5", 0.5),
+        ("2/4", 0.5),
+    ],
+)
+def test_parse_number(text: str, value: float) -> None:
+    assert parse_number(text) == pytest.approx(value)
+
+
+@pytest.mark.parametrize("text", ["", "abc", "nan", "inf", "pi/0", "__import__('os')", "2pipi"])
+def test_parse_number_refuses_garbage(text: str) -> None:
+    with pytest.raises(KinoptError):
+        parse_number(text)
+
+
+def test_ik_success_prints_json_and_exits_0(capsys) -> None:
+    code = main(
+        ["ik", "--lengths", "3,2,1,1", "--target", "0,0", "--q0", "0.3,0.3,0.3,0.3", "--json"]
+    )
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0 and out["success"] and out["status"] == "converged"
+    assert out["nit"] == len(out["history"]["f"]) - 1
+    assert out["position_error"] < 1e-9
+
+
+def test_ik_unreachable_exits_1(capsys) -> None:
+    code = main(["ik", "--lengths", "1,1", "--target", "3,0"])
+    assert code == 1
+    assert "unreachable" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("argv", "match"),
+    [
+        (["ik", "--lengths", "1,-1", "--target", "1,0"], "lengths must all be > 0"),
+        (["ik", "--lengths", "1,1", "--target", "1"], "--target needs 2"),
+        (["ik", "--lengths", "1,1", "--target", "1,x"], "--target: not a number"),
+        (["ik", "--lengths", "1,1", "--target", "1,0", "--q0", "0,0,0"], "--q0 needs 2"),
+        (
+            ["ik", "--lengths", "1,1", "--target", "1,0", "--lower", "1", "--upper", "0"],
+            "lower must be <= upper",
+        ),
+        (
+            ["ik", "--lengths", "1,1", "--target", "1,0", "--plot", "out.gif"],
+            "plot file must end in",
+        ),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(argv, match, capsys, tmp_path, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert match in err and err.count("\n") == 1
+
+
+def test_argparse_errors_exit_2() -> None:
+    with pytest.raises(SystemExit) as info:
+        main(["ik", "--lengths", "1,1"])
+    assert info.value.code == 2
+
+
+def test_ik_plot_writes_a_png(tmp_path: Path) -> None:
+    out = tmp_path / "arm.png"
+    assert main(["ik", "--lengths", "2,1", "--target", "1,1", "--plot", str(out)]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_demo_writes_its_figures(tmp_path: Path, capsys) -> None:
+    assert main(["demo", "--out", str(tmp_path), "--starts", "60"]) == 0
+    text = capsys.readouterr().out
+    for name in ("ik_solution.png", "convergence.png", "convexity.png", "census.png"):
+        assert (tmp_path / name).stat().st_size > 10_000
+    assert "bfgs" in text and "nearest true solution" in text and "census" in text

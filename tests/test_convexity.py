@@ -1,0 +1,60 @@
+"""Non-convexity helpers and the seed's counterexample."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kinopt import KinoptError, PlanarArm, convexity_gap, local_minima, wrap_angles
+from kinopt.demo import census, seed_convexity_gaps
+
+
+@pytest.mark.parametrize("length", [0.5, 1.0, 3.0])
+def test_seed_counterexample_fails_for_the_true_d_and_the_fixed_one_holds(length: float) -> None:
+    seed_gap, fixed_gap = seed_convexity_gaps(length)
+    # The seed's points with its target p = (0, 1) all have d = (l^2 + 1) / 2: no violation.
+    assert seed_gap == pytest.approx(0.0, abs=1e-12)
+    # With p = (1, 0) the midpoint t = pi is the far side: gap = 2 l > 0.
+    assert fixed_gap == pytest.approx(2.0 * length)
+
+
+def test_seed_formula_is_the_true_d_with_sine_and_cosine_swapped() -> None:
+    arm, p = PlanarArm([1.3]), np.array([0.4, -0.7])
+    t = np.linspace(0, 2 * np.pi, 50)
+    true_d = 0.5 * np.array([np.sum((arm.fk([ti]) - p) ** 2) for ti in t])
+    seed_d = 0.5 * (1.3**2 - 2 * p[0] * 1.3 * np.sin(t) - 2 * p[1] * 1.3 * np.cos(t) + p @ p)
+    fixed = 0.5 * (1.3**2 - 2 * p[0] * 1.3 * np.cos(t) - 2 * p[1] * 1.3 * np.sin(t) + p @ p)
+    np.testing.assert_allclose(true_d, fixed, atol=1e-12)
+    assert np.abs(true_d - seed_d).max() > 0.1
+
+
+def test_gap_is_never_positive_on_a_convex_stretch() -> None:
+    # Near a minimum d is locally convex: small segments give gap <= 0.
+    arm = PlanarArm([1.0])
+    gaps = convexity_gap(arm, [1.0, 0.0], [0.1], [-0.1], np.linspace(0, 1, 11))
+    assert (gaps <= 1e-15).all()
+
+
+def test_gap_rejects_bad_alpha() -> None:
+    with pytest.raises(KinoptError, match="alpha must lie in"):
+        convexity_gap(PlanarArm([1.0]), [1, 0], [0.0], [1.0], 1.5)
+
+
+def test_two_link_census_finds_elbow_up_and_down() -> None:
+    c = local_minima(PlanarArm([2, 1]), [1.5, 1.0], starts=60)
+    assert len(c) == 2 and c.is_global.all() and c.count.sum() + c.discarded == 60
+    assert np.allclose(np.abs(c.q[:, 1]), np.abs(c.q[0, 1]))  # mirror elbows
+
+
+def test_census_with_limits_finds_local_minima_that_are_not_global() -> None:
+    c = census(120)
+    assert len(c) >= 3
+    assert c.is_global[0] and not c.is_global[1:].any()
+    assert c.position_error[0] < 1e-9 and (c.position_error[1:] > 0.1).all()
+    assert (np.diff(c.value) >= 0).all()
+
+
+def test_wrap_angles() -> None:
+    np.testing.assert_allclose(
+        wrap_angles([np.pi, -np.pi, 3 * np.pi, 0.5]), [-np.pi, -np.pi, -np.pi, 0.5]
+    )
