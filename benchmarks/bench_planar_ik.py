@@ -60,7 +60,8 @@ def rtb_solver(lengths: np.ndarray) -> Callable[[np.ndarray, np.ndarray], np.nda
 
     def solve(target: np.ndarray, q0: np.ndarray) -> np.ndarray:
         pose = sm.SE3(float(target[0]), float(target[1]), 0.0)
-        sol = ets.ik_LM(pose, q0=q0, ilimit=200, slimit=1, tol=1e-20, mask=mask, joint_limits=False)
+        # E = 1/2 e'e < 5e-19 is exactly position error < 1e-9 m, the success test used here.
+        sol = ets.ik_LM(pose, q0=q0, ilimit=200, slimit=1, tol=5e-19, mask=mask, joint_limits=False)
         return np.asarray(sol.q, dtype=float)
 
     return solve

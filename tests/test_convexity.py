@@ -16,6 +16,10 @@ def test_seed_counterexample_fails_for_the_true_d_and_the_fixed_one_holds(length
     assert seed_gap == pytest.approx(0.0, abs=1e-12)
     # With p = (1, 0) the midpoint t = pi is the far side: gap = 2 l > 0.
     assert fixed_gap == pytest.approx(2.0 * length)
+    # The seed's own segment is still a counterexample at another weight: alpha = 3/4.
+    arm = PlanarArm([length])
+    gap = convexity_gap(arm, [0.0, 1.0], [2 * np.pi], [0.0], 0.75)
+    assert float(gap) == pytest.approx(length)
 
 
 def test_seed_formula_is_the_true_d_with_sine_and_cosine_swapped() -> None:

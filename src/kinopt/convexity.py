@@ -13,6 +13,7 @@ The seed writes :math:`p_1 \sin t + p_2 \cos t` instead (sine and cosine swapped
 own F) and so its counterexample, p = (0, 1), x = 2 pi, y = 0, alpha = 1/2, is not one for the
 real d: all three points give d = (l^2 + 1)/2 and the gap is 0. The same points with p = (1, 0)
 (or the seed's p with the points turned by pi/2) give the gap 2 l > 0 that the seed intended.
+The seed's segment does violate convexity at other weights: at alpha = 3/4 the gap is l.
 
 :func:`local_minima` runs many seeded starts without restarts and groups the stationary points
 they reach, modulo 2 pi per joint.

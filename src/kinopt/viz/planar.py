@@ -125,11 +125,11 @@ def plot_convexity(length: float = 1.0) -> Figure:
     ax_d.legend(fontsize=8)
     ax_gap.axhline(0.0, color="k", lw=0.8)
     ax_gap.set_xlabel("alpha (segment from y = 0 to x = 2 pi)")
-    ax_gap.set_ylabel("d(alpha x + (1-alpha) y) - [alpha d(x) + (1-alpha) d(y)]")
+    ax_gap.set_ylabel("gap d(a x + (1-a) y) - a d(x) - (1-a) d(y) [m^2]")
     ax_gap.legend()
     for ax in (ax_d, ax_gap):
         ax.grid(True, alpha=0.3)
-    fig.suptitle(f"Non-convexity of d for one link, l = {length:g}: gap > 0 is a violation")
+    fig.suptitle(f"One link, l = {length:g}: a convexity gap > 0 proves d is not convex")
     return fig
 
 
