@@ -84,7 +84,9 @@ def run_case(lengths: np.ndarray, targets: np.ndarray, starts: np.ndarray) -> di
 
     def scipy_bfgs(p: np.ndarray, q0: np.ndarray) -> np.ndarray:
         fun, jac = scipy_problem(lengths, p)
-        return minimize(fun, q0, jac=jac, method="BFGS", options={"gtol": 1e-10, "maxiter": 200 * n}).x
+        return minimize(
+            fun, q0, jac=jac, method="BFGS", options={"gtol": 1e-10, "maxiter": 200 * n}
+        ).x
 
     solvers["scipy BFGS"] = scipy_bfgs
     if rtb is not None:
@@ -94,7 +96,7 @@ def run_case(lengths: np.ndarray, targets: np.ndarray, starts: np.ndarray) -> di
         solve(targets[0], starts[0])  # warm up (compilation, caches)
         times, ok = [], 0
         for p, q0 in zip(targets, starts, strict=True):
-            dt, q = timed(lambda p=p, q0=q0: solve(p, q0))
+            dt, q = timed(lambda p=p, q0=q0, solve=solve: solve(p, q0))
             times.append(dt)
             ok += bool(np.linalg.norm(arm.fk(q) - p) <= TOL)
         out[name] = {"median_us": 1e6 * statistics.median(times), "success": ok / len(targets)}
@@ -110,25 +112,40 @@ def main() -> None:
     rng = np.random.default_rng(args.seed)
     cases = []
     seed_l = np.array(SEED_LENGTHS)
-    cases.append(("seed arm, p = 0", seed_l, np.tile(SEED_TARGET, (args.targets, 1)),
-                  np.tile(DEMO_Q0, (args.targets, 1))))
+    cases.append(
+        (
+            "seed arm, p = 0",
+            seed_l,
+            np.tile(SEED_TARGET, (args.targets, 1)),
+            np.tile(DEMO_Q0, (args.targets, 1)),
+        )
+    )
     for n in (int(s) for s in args.sizes.split(",")):
         lengths = rng.uniform(0.2, 1.0, n)
         arm = kinopt.PlanarArm(lengths)
         targets = np.array([arm.fk(rng.uniform(-np.pi, np.pi, n)) for _ in range(args.targets)])
         starts = rng.uniform(-np.pi, np.pi, (args.targets, n))
         cases.append((f"n = {n}, random", lengths, targets, starts))
-    versions = [f"kinopt {kinopt.__version__}", f"numpy {np.__version__}", f"scipy {scipy.__version__}"]
+    versions = [
+        f"kinopt {kinopt.__version__}",
+        f"numpy {np.__version__}",
+        f"scipy {scipy.__version__}",
+    ]
     try:
         import numba
         import roboticstoolbox
 
-        versions += [f"numba {numba.__version__}", f"roboticstoolbox-python {roboticstoolbox.__version__}"]
+        versions += [
+            f"numba {numba.__version__}",
+            f"roboticstoolbox-python {roboticstoolbox.__version__}",
+        ]
     except ImportError:
         pass
     print(f"# Planar IK benchmark ({args.targets} targets per case, one attempt each)\n")
-    print(f"- machine: {platform.machine()}, {platform.processor() or 'cpu'}, "
-          f"Python {platform.python_version()}; " + ", ".join(versions))
+    print(
+        f"- machine: {platform.machine()}, {platform.processor() or 'cpu'}, "
+        f"Python {platform.python_version()}; " + ", ".join(versions)
+    )
     print(f"- success: position error <= {TOL:g} m on the returned q\n")
     header = None
     for label, lengths, targets, starts in cases:
@@ -139,10 +156,15 @@ def main() -> None:
             cols = " | ".join(f"{n} median µs (success)" for n in names)
             print(f"| case | {cols} | SciPy / kinopt bfgs | RTB / kinopt lm |")
             print("|---" * (len(names) + 3) + "|")
-        cells = " | ".join(f"{res[n]['median_us']:.1f} ({100 * res[n]['success']:.0f}%)" for n in names)
+        cells = " | ".join(
+            f"{res[n]['median_us']:.1f} ({100 * res[n]['success']:.0f}%)" for n in names
+        )
         sci = res["scipy BFGS"]["median_us"] / res["kinopt bfgs"]["median_us"]
-        rtb = (res["rtb ik_LM (C++)"]["median_us"] / res["kinopt lm"]["median_us"]
-               if "rtb ik_LM (C++)" in res else float("nan"))
+        rtb = (
+            res["rtb ik_LM (C++)"]["median_us"] / res["kinopt lm"]["median_us"]
+            if "rtb ik_LM (C++)" in res
+            else float("nan")
+        )
         print(f"| {label} | {cells} | {sci:.0f}x | {rtb:.1f}x |")
 
 

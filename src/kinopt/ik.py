@@ -24,7 +24,7 @@ from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector, first_outside
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
-from kinopt.optimize.bfgs import BFGSOptions, bfgs_kernel
+from kinopt.optimize.bfgs import BFGSOptions, bfgs_kernel, unbounded_step
 from kinopt.optimize.lm import LMOptions, lm_kernel
 from kinopt.optimize.result import History, history_buffer
 from kinopt.status import CODE_NON_FINITE, Status
@@ -237,6 +237,7 @@ def planar_ik_kernel(
         if method == METHOD_BFGS:
             q, f, gnorm, nit, nfev, code = bfgs_kernel(
                 planar_ik_objective,
+                unbounded_step,
                 args,
                 x0,
                 gtol,
@@ -247,6 +248,7 @@ def planar_ik_kernel(
                 c1,
                 c2,
                 ls_max_eval,
+                1.0,  # no domain boundary: unbounded_step is +inf
                 work,
             )
         else:

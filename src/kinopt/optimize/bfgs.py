@@ -53,6 +53,8 @@ class BFGSOptions:
         max_iter: most iterations (>= 0).
         curvature_eps: skip the update unless s'y > curvature_eps * |s| |y| (in [0, 1)).
         initial_scaling: scale H_0 by s'y / y'y before the first update (N&W 6.20).
+        boundary_fraction: with a step limit (a barrier's domain), each line search stops at
+            this fraction of the distance to the boundary, in (0, 1).
         line_search: the strong-Wolfe search's c1, c2 and evaluation limit.
     """
 
@@ -61,6 +63,7 @@ class BFGSOptions:
     max_iter: int = 200
     curvature_eps: float = 1e-12
     initial_scaling: bool = False
+    boundary_fraction: float = 0.995
     line_search: WolfeOptions = field(default_factory=WolfeOptions)
 
     def __post_init__(self) -> None:
@@ -74,6 +77,10 @@ class BFGSOptions:
             or self.max_iter < 0
         ):
             raise KinoptError(f"max_iter must be an integer >= 0, got {self.max_iter!r}")
+        if not (0.0 < self.boundary_fraction < 1.0):
+            raise KinoptError(
+                f"boundary_fraction must be in (0, 1), got {self.boundary_fraction!r}"
+            )
         if not (0.0 <= self.curvature_eps < 1.0):
             raise KinoptError(f"curvature_eps must be in [0, 1), got {self.curvature_eps!r}")
 
@@ -81,6 +88,7 @@ class BFGSOptions:
 @njit(cache=True, inline="always")
 def bfgs_kernel(
     fun: Any,
+    step_limit: Any,
     args: Any,
     x0: FloatArray,
     gtol: float,
@@ -91,9 +99,13 @@ def bfgs_kernel(
     c1: float,
     c2: float,
     ls_max_eval: int,
+    boundary_fraction: float,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, int, int, int]:
     """Compiled BFGS. ``history`` is a :func:`history_buffer` (see :class:`History`).
+
+    ``step_limit(x, p, args) -> alpha`` gives the largest step along p that stays in f's
+    domain (inf if unbounded); each line search is capped at boundary_fraction times it.
 
     Returns (x, f, grad_norm, nit, nfev, status code).
     """
@@ -136,8 +148,9 @@ def bfgs_kernel(
                 h[i, i] = 1.0
                 p[i] = -g[i]
                 dphi0 -= g[i] * g[i]
+        alpha_max = boundary_fraction * step_limit(x, p, args)
         alpha, f_new, ls, ne = wolfe_search(
-            fun, args, x, p, f, dphi0, 1.0, np.inf, c1, c2, ls_max_eval, x_new, g_new
+            fun, args, x, p, f, dphi0, 1.0, alpha_max, c1, c2, ls_max_eval, x_new, g_new
         )
         nfev += ne
         if ls != LS_OK:
@@ -184,6 +197,12 @@ def bfgs_kernel(
     return x, f, gnorm, nit, nfev, status
 
 
+@njit(cache=True)
+def unbounded_step(x: FloatArray, p: FloatArray, args: Any) -> float:
+    """The step limit of an objective defined everywhere: +inf."""
+    return np.inf
+
+
 _MESSAGES = {
     Status.CONVERGED: "converged: gradient norm <= gtol or f <= f_target",
     Status.MAX_ITER: "stopped: max_iter iterations without convergence",
@@ -198,14 +217,17 @@ def bfgs(
     x0: Any,
     *,
     args: tuple[Any, ...] = (),
+    step_limit: Callable[..., float] | None = None,
     options: BFGSOptions | None = None,
 ) -> OptimizeResult:
     """Minimize a compiled objective by BFGS.
 
     Args:
         fun: Numba-compiled ``fun(x, args, g_out) -> f`` that writes the gradient into g_out.
-        x0: (n,) start.
+        x0: (n,) start, inside f's domain.
         args: extra arguments passed to ``fun`` (a tuple of arrays and numbers).
+        step_limit: Numba-compiled ``step_limit(x, p, args) -> alpha``, the largest step from x
+            along p that stays in f's domain (for a barrier); None: f is defined everywhere.
         options: tolerances, limits and the line search's constants.
 
     Example:
@@ -220,6 +242,7 @@ def bfgs(
     ls = opts.line_search
     xk, f, gnorm, nit, nfev, code = bfgs_kernel(
         fun,
+        step_limit or unbounded_step,
         args,
         x,
         opts.gtol,
@@ -230,6 +253,7 @@ def bfgs(
         ls.c1,
         ls.c2,
         ls.max_eval,
+        opts.boundary_fraction,
         history,
     )
     status = Status.from_code(code)
