@@ -89,8 +89,55 @@ def test_ik_plot_writes_a_png(tmp_path: Path) -> None:
 
 
 def test_demo_writes_its_figures(tmp_path: Path, capsys) -> None:
-    assert main(["demo", "--out", str(tmp_path), "--starts", "60"]) == 0
+    assert main(["demo", "--out", str(tmp_path), "--starts", "60", "--plan-starts", "10"]) == 0
     text = capsys.readouterr().out
-    for name in ("ik_solution.png", "convergence.png", "convexity.png", "census.png"):
+    for name in (
+        "ik_solution.png",
+        "convergence.png",
+        "convexity.png",
+        "census.png",
+        "plan_joints.png",
+        "plan_outer_loop.png",
+        "plan_motion.gif",
+    ):
         assert (tmp_path / name).stat().st_size > 10_000
     assert "bfgs" in text and "nearest true solution" in text and "census" in text
+    assert "equivalence theorem" in text and "misses the target" in text
+
+
+def test_plan_json_plot_and_animation(tmp_path: Path, capsys) -> None:
+    png, gif = tmp_path / "joints.png", tmp_path / "motion.gif"
+    argv = [
+        "plan",
+        "--lengths",
+        "3,2,2",
+        "--start",
+        "pi/2,pi/2,pi/2",
+        "--target",
+        "2,1",
+        "--stages",
+        "5",
+        "--limits",
+        "-3pi/4,3pi/4",
+        "--starts",
+        "4",
+        "--json",
+        "--plot",
+        str(png),
+        "--animate",
+        str(gif),
+    ]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] and len(out["velocities"]) == 5 and len(out["path"]) == 6
+    assert out["constraint_violation"] <= 1e-10
+    assert png.read_bytes()[:4] == b"\x89PNG" and gif.read_bytes()[:3] == b"GIF"
+
+
+def test_plan_unreachable_exits_1_and_bad_start_exits_2(capsys) -> None:
+    assert main(["plan", "--lengths", "1,1", "--start", "0,0.5", "--target", "3,0"]) == 1
+    code = main(
+        ["plan", "--lengths", "1,1", "--start", "3,0", "--target", "1,1", "--limits", "-1,1"]
+    )
+    assert code == 2
+    assert "strictly inside the limits" in capsys.readouterr().err

@@ -4,6 +4,7 @@ from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_ang
 from kinopt.errors import KinoptError
 from kinopt.ik import IKProblem, IKResult, build_ik, solve_ik
 from kinopt.models import PlanarArm
+from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.status import Status
 
 __all__ = [
@@ -11,11 +12,15 @@ __all__ = [
     "IKResult",
     "KinoptError",
     "MinimaCensus",
+    "MotionPlan",
+    "MotionProblem",
     "PlanarArm",
     "Status",
     "build_ik",
+    "build_motion",
     "convexity_gap",
     "local_minima",
+    "plan_motion",
     "solve_ik",
     "wrap_angles",
 ]

@@ -1,4 +1,4 @@
-"""Command line: ``kinopt ik`` and ``kinopt demo``. The only module that prints.
+"""Command line: ``kinopt ik``, ``kinopt plan`` and ``kinopt demo``. The only module that prints.
 
 Exit codes: 0 success, 1 a solve that ran but did not succeed, 2 bad input.
 """
@@ -19,6 +19,7 @@ import numpy as np
 from kinopt.errors import KinoptError
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
+from kinopt.motion import MotionPlan, plan_motion
 
 _NUMBER = re.compile(
     r"^\s*(?P<sign>[+-])?\s*(?P<coef>\d+(?:\.\d*)?(?:[eE][+-]?\d+)?|\.\d+)?\s*\*?\s*"
@@ -112,6 +113,7 @@ def _cmd_ik(args: argparse.Namespace) -> int:
 
 def _cmd_demo(args: argparse.Namespace) -> int:
     from kinopt import demo
+    from kinopt.viz.motion import animate_motion, plot_joint_paths, plot_outer_history
     from kinopt.viz.planar import (
         plot_arm,
         plot_census,
@@ -166,6 +168,44 @@ def _cmd_demo(args: argparse.Namespace) -> int:
             f"   #{i}: q = {np.array2string(cen.q[i], precision=4, separator=', '):<22} "
             f"error {cen.position_error[i]:.4f} m  {cen.count[i]:>4} starts  {kind}"
         )
+    print(
+        f"\n5. Motion planning: lengths {list(demo.PLAN_LENGTHS)}, start (pi/2, pi/2, pi/2), "
+        f"target {list(demo.PLAN_TARGET)}, s = {demo.PLAN_STAGES} stages"
+    )
+    plans = {m: demo.seed_plan(m) for m in ("auglag", "penalty")}
+    single = demo.plan_motion(demo.plan_arm(), demo.PLAN_START, demo.PLAN_TARGET, stages=1)
+    for m, p in plans.items():
+        v = p.velocities
+        spread = float(np.abs(v - v.mean(axis=0)).max() / np.abs(v).max())
+        print(
+            f"   {m:<8} phi = {np.array2string(v[0], precision=4, separator=', ')}  energy "
+            f"{p.energy:.6f}  violation {p.constraint_violation:.1e}  outer {p.nit:>3}  "
+            f"inner {p.inner_nit:>4}  stage spread {spread:.1e}"
+        )
+    diff = float(np.abs(plans["auglag"].velocities - single.velocities[0]).max())
+    print(
+        f"   all {demo.PLAN_STAGES} stage velocities equal the single-stage solution to "
+        f"{diff:.1e} (the seed's equivalence theorem)"
+    )
+    phi = demo.check_seed_phi(args.plan_starts)
+    near = np.array2string(phi.nearest, precision=4, separator=", ")
+    print(f"   the seed's phi = {list(demo.SEED_PHI)} misses the target by {phi.violation:.4f} m;")
+    print(
+        f"   the nearest true local minimum is {near} (energy {phi.nearest_energy:.4f}, "
+        f"{phi.nearest_distance:.3f} away, reduced curvature {phi.reduced_curvature:.2f} > 0),"
+    )
+    print(
+        f"   but the lowest energy found is {phi.best_energy:.4f}, at "
+        f"{np.array2string(phi.best, precision=4, separator=', ')}: "
+        f"{phi.nearest_energy / phi.best_energy:.1f}x lower "
+        f"({len(phi.distinct_energies)} distinct local minima from {args.plan_starts} starts)"
+    )
+    limited = demo.seed_plan("auglag", limits=True, starts=args.plan_starts)
+    print(
+        f"   with limits +-3pi/4: {limited.status.name.lower()}, energy {limited.energy:.4f}, "
+        f"closest approach to a limit {limited.limit_margin:.1e} rad;\n   {limited.message}"
+    )
+    lims = (-demo.PLAN_LIMIT, demo.PLAN_LIMIT)
     files = [
         save_figure(
             plot_arm(
@@ -185,11 +225,83 @@ def _cmd_demo(args: argparse.Namespace) -> int:
         ),
         save_figure(plot_convexity(), out / "convexity.png"),
         save_figure(plot_census(demo.census_arm(), demo.CENSUS_TARGET, cen), out / "census.png"),
+        save_figure(
+            plot_joint_paths(limited, lims, title="Seed's plan with limits +-3pi/4"),
+            out / "plan_joints.png",
+        ),
+        save_figure(plot_outer_history(plans), out / "plan_outer_loop.png"),
+        animate_motion(demo.plan_arm(), limited, demo.PLAN_TARGET, out / "plan_motion.gif"),
     ]
     print("\nfigures:")
     for f in files:
         print(f"   {f}")
-    return 0 if all(r.success for r in results.values()) else 1
+    ok = all(r.success for r in results.values()) and all(p.success for p in plans.values())
+    return 0 if ok and limited.success else 1
+
+
+def plan_to_dict(plan: MotionPlan) -> dict[str, Any]:
+    """JSON-ready view of a motion plan (outer history included)."""
+    h = plan.history
+    return {
+        "success": plan.success,
+        "status": plan.status.name.lower(),
+        "message": plan.message,
+        "velocities": plan.velocities.tolist(),
+        "path": plan.path.tolist(),
+        "energy": plan.energy,
+        "constraint_violation": plan.constraint_violation,
+        "limit_margin": plan.limit_margin if np.isfinite(plan.limit_margin) else None,
+        "outer_iterations": plan.nit,
+        "inner_iterations": plan.inner_nit,
+        "method": plan.method,
+        "start_energies": [e if np.isfinite(e) else None for e in plan.start_energies],
+        "chosen_start": plan.chosen_start,
+        "history": {
+            "mu": h.mu.tolist(),
+            "beta": h.beta.tolist(),
+            "violation": h.violation.tolist(),
+            "inner_nit": h.inner_nit.tolist(),
+        },
+    }
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    arm = PlanarArm(parse_list(args.lengths, "--lengths"))
+    start = parse_list(args.start, "--start", arm.n)
+    target = parse_list(args.target, "--target", 2)
+    limits = None
+    if args.limits:
+        lo, hi = parse_list(args.limits, "--limits", 2)
+        limits = (lo, hi)
+    plan = plan_motion(
+        arm,
+        start,
+        target,
+        stages=args.stages,
+        limits=limits,
+        method=args.method,
+        starts=args.starts,
+        seed=args.seed,
+    )
+    if args.json:
+        print(json.dumps(plan_to_dict(plan), indent=2))
+    else:
+        print(f"status          {plan.status.name.lower()}: {plan.message}")
+        print(f"velocity (1st)  {np.array2string(plan.velocities[0], precision=6, separator=', ')}")
+        print(f"final q [rad]   {np.array2string(plan.path[-1], precision=6, separator=', ')}")
+        print(f"energy          {plan.energy:.6g}")
+        print(f"violation       {plan.constraint_violation:.3e} m")
+        print(f"iterations      {plan.nit} outer, {plan.inner_nit} inner")
+    if args.plot:
+        from kinopt.viz.motion import plot_joint_paths
+        from kinopt.viz.planar import save_figure
+
+        save_figure(plot_joint_paths(plan, limits), args.plot)
+    if args.animate:
+        from kinopt.viz.motion import animate_motion
+
+        animate_motion(arm, plan, target, args.animate)
+    return 0 if plan.success else 1
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -211,17 +323,54 @@ def build_parser() -> argparse.ArgumentParser:
     ik.add_argument("--plot", metavar="FILE", help="save a drawing (.png/.svg/.pdf)")
     ik.set_defaults(func=_cmd_ik)
 
+    pl = sub.add_parser("plan", help="plan a minimum-energy motion for a planar arm")
+    pl.add_argument("--lengths", required=True, help="link lengths [m], e.g. 3,2,2")
+    pl.add_argument("--start", required=True, help="start angles [rad], e.g. pi/2,pi/2,pi/2")
+    pl.add_argument("--target", required=True, help="tip target x,y [m]")
+    pl.add_argument("--stages", type=int, default=1, help="piecewise-constant velocity stages")
+    pl.add_argument("--limits", help="joint limits lower,upper [rad], e.g. -3pi/4,3pi/4")
+    pl.add_argument("--method", choices=("auglag", "penalty"), default="auglag")
+    pl.add_argument("--starts", type=int, default=1, help="starts (more: seeded random ones)")
+    pl.add_argument("--seed", type=int, default=0, help="seed of the random starts")
+    pl.add_argument("--json", action="store_true", help="print the plan as JSON")
+    pl.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
+    pl.add_argument("--animate", metavar="FILE.gif", help="save an animation of the motion")
+    pl.set_defaults(func=_cmd_plan)
+
     dm = sub.add_parser("demo", help="replay the seed's story and write its figures")
     dm.add_argument("--out", default="kinopt-demo", help="folder for the figures")
     dm.add_argument("--starts", type=int, default=200, help="starts of the minima census")
+    dm.add_argument("--plan-starts", type=int, default=20, help="starts of the planning search")
     dm.set_defaults(func=_cmd_demo)
     return parser
+
+
+# Options whose values may start with '-' (negative numbers, '-3pi/4,3pi/4').
+_NUMERIC_OPTIONS = ("--target", "--q0", "--start", "--lower", "--upper", "--limits")
+
+
+def _join_negative_values(argv: Sequence[str]) -> list[str]:
+    """Turn ``--limits -3pi/4,3pi/4`` into ``--limits=-3pi/4,3pi/4`` so argparse accepts it."""
+    out: list[str] = []
+    it = iter(argv)
+    for tok in it:
+        if tok in _NUMERIC_OPTIONS:
+            nxt = next(it, None)
+            if nxt is None:
+                out.append(tok)
+            elif nxt.startswith("-") and not nxt.startswith("--"):
+                out.append(f"{tok}={nxt}")
+            else:
+                out.extend((tok, nxt))
+        else:
+            out.append(tok)
+    return out
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``kinopt`` command; returns the exit code."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
         code: int = args.func(args)
     except KinoptError as exc:

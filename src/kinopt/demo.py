@@ -13,6 +13,7 @@ from kinopt._validate import FloatArray
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
+from kinopt.motion import MotionPlan, build_motion, plan_motion, solve_plan_from
 
 #: The seed's 4-link arm and target, and the start the demo documents.
 SEED_LENGTHS = (3.0, 2.0, 1.0, 1.0)
@@ -92,3 +93,97 @@ def census_arm() -> PlanarArm:
 def census(starts: int = 200) -> MinimaCensus:
     """Distinct minima of d for the census example (LM keeps the starts inside the limits)."""
     return local_minima(census_arm(), CENSUS_TARGET, starts=starts, method="lm")
+
+
+#: The seed's motion-planning case and its reported stage velocity.
+PLAN_LENGTHS = (3.0, 2.0, 2.0)
+PLAN_START = (np.pi / 2, np.pi / 2, np.pi / 2)
+PLAN_TARGET = (2.0, 1.0)
+PLAN_STAGES = 20
+SEED_PHI = (4.0550, 1.5588, 3.1778)
+PLAN_LIMIT = 3.0 * np.pi / 4.0
+
+
+@dataclass(frozen=True)
+class SeedPhiCheck:
+    """What the seed's reported velocity really is.
+
+    Attributes:
+        violation: ||F(theta + phi_seed) - q|| [m] (the seed claims the constraint holds).
+        energy: 1/2 ||phi_seed||^2.
+        nearest: the constrained stationary point the planner reaches from phi_seed;
+            nearest_energy, nearest_distance: its energy and ||nearest - phi_seed||.
+        reduced_curvature: smallest eigenvalue of the Lagrangian's Hessian on the constraint's
+            tangent space at ``nearest`` (> 0: a strict local minimum).
+        best: the lowest-energy velocity found by multi-start; best_energy: its energy.
+        distinct_energies: the distinct local-minimum energies the starts found.
+    """
+
+    violation: float
+    energy: float
+    nearest: FloatArray
+    nearest_energy: float
+    nearest_distance: float
+    reduced_curvature: float
+    best: FloatArray
+    best_energy: float
+    distinct_energies: FloatArray
+
+
+def plan_arm() -> PlanarArm:
+    """The seed's 3-link planning arm, lengths (3, 2, 2)."""
+    return PlanarArm(PLAN_LENGTHS)
+
+
+def seed_plan(method: str = "auglag", limits: bool = False, starts: int = 1) -> MotionPlan:
+    """The seed's planning case: s = 20 stages, optionally with the +-3 pi/4 limits."""
+    return plan_motion(
+        plan_arm(),
+        PLAN_START,
+        PLAN_TARGET,
+        stages=PLAN_STAGES,
+        method=method,  # type: ignore[arg-type]
+        limits=(-PLAN_LIMIT, PLAN_LIMIT) if limits else None,
+        starts=starts,
+    )
+
+
+def _reduced_curvature(arm: PlanarArm, theta: FloatArray, phi: FloatArray) -> float:
+    """Smallest curvature of L = 1/2|phi|^2 + lam'(F(theta+phi) - q) along null(J)."""
+    jac = arm.jacobian(theta + phi)
+    lam = np.linalg.lstsq(-jac.T, phi, rcond=None)[0]
+
+    def grad_l(x: FloatArray) -> FloatArray:
+        return x + arm.jacobian(theta + x).T @ lam
+
+    h = 1e-6
+    hess = np.column_stack(
+        [(grad_l(phi + h * e) - grad_l(phi - h * e)) / (2 * h) for e in np.eye(arm.n)]
+    )
+    null = np.linalg.svd(jac)[2][jac.shape[0] :].T
+    return float(np.linalg.eigvalsh(null.T @ (0.5 * (hess + hess.T)) @ null).min())
+
+
+def check_seed_phi(starts: int = 50) -> SeedPhiCheck:
+    """Check the seed's phi: constraint, stationarity, local minimality, global optimality."""
+    arm = plan_arm()
+    theta = np.array(PLAN_START)
+    phi = np.array(SEED_PHI)
+    violation = float(np.linalg.norm(arm.fk(theta + phi) - np.asarray(PLAN_TARGET)))
+    # Polish from the seed's phi: a single-stage plan started there.
+    problem = build_motion(arm, theta, PLAN_TARGET)
+    near = solve_plan_from(problem, phi)
+    best = plan_motion(arm, theta, PLAN_TARGET, starts=starts)
+    found = best.start_energies[np.isfinite(best.start_energies)]
+    distinct = np.unique(np.round(found, 6))
+    return SeedPhiCheck(
+        violation,
+        float(0.5 * phi @ phi),
+        near,
+        float(0.5 * near @ near),
+        float(np.linalg.norm(near - phi)),
+        _reduced_curvature(arm, theta, near),
+        best.velocities[0],
+        best.energy,
+        distinct,
+    )

@@ -29,6 +29,7 @@ class Status(Enum):
     UNREACHABLE = "target is outside the workspace; returned the closest reachable configuration"
     LOCAL_MINIMUM = "stopped at a stationary point that does not reach the target"
     LIMITS_VIOLATED = "solution violates the joint limits"
+    INFEASIBLE = "the constraints could not be met: target unreachable within the limits?"
 
     @classmethod
     def from_code(cls, code: int) -> Status:
