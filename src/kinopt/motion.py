@@ -41,10 +41,10 @@ from kinopt.ik import planar_ik_residual, solve_ik
 from kinopt.models.planar import PlanarArm
 from kinopt.optimize.auglag import AugLagOptions, AugLagRule
 from kinopt.optimize.barrier import BarrierOptions, BarrierRule, box_barrier, box_step_limit
-from kinopt.optimize.bfgs import BFGSOptions, bfgs_kernel
+from kinopt.optimize.bfgs import BFGSOptions, bfgs
 from kinopt.optimize.outer import ConstrainedResult, OuterHistory, outer_loop
 from kinopt.optimize.penalty import PenaltyOptions, PenaltyRule
-from kinopt.optimize.result import History, OptimizeResult, history_buffer
+from kinopt.optimize.result import OptimizeResult
 from kinopt.status import Status
 
 __all__ = ["MotionPlan", "MotionProblem", "build_motion", "plan_motion", "solve_plan_from"]
@@ -266,37 +266,11 @@ class MotionPlan:
 
 
 def _inner_solver(problem: MotionProblem, opts: BFGSOptions) -> Any:
-    ls = opts.line_search
+    """inner(x0, mu, lambda, beta): BFGS on the merit, its line search capped at the limits."""
 
     def inner(x0: FloatArray, mu: float, lam: FloatArray, beta: float) -> OptimizeResult:
-        history = history_buffer(opts.max_iter, x0.shape[0])
-        x, f, gnorm, nit, nfev, code = bfgs_kernel(
-            motion_merit,
-            motion_step_limit,
-            problem.args(mu, lam, beta),
-            x0,
-            opts.gtol,
-            opts.f_target,
-            opts.max_iter,
-            opts.curvature_eps,
-            opts.initial_scaling,
-            ls.c1,
-            ls.c2,
-            ls.max_eval,
-            opts.boundary_fraction,
-            history,
-        )
-        status = Status.from_code(code)
-        return OptimizeResult(
-            x,
-            float(f),
-            float(gnorm),
-            status,
-            status.value,
-            int(nit),
-            int(nfev),
-            History.from_buffer(history, int(nit)),
-        )
+        args = problem.args(mu, lam, beta)
+        return bfgs(motion_merit, x0, args=args, step_limit=motion_step_limit, options=opts)
 
     return inner
 
