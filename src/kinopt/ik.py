@@ -13,6 +13,7 @@ of the target, and re-checks the outcome on the returned q.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any, Literal
@@ -20,13 +21,15 @@ from typing import Any, Literal
 import numpy as np
 from numba import njit
 
-from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector, first_outside
 from kinopt.errors import KinoptError
+from kinopt.ik_kernel import METHOD_BFGS, METHOD_LM, restart_kernel
 from kinopt.models.planar import PlanarArm
-from kinopt.optimize.bfgs import BFGSOptions, bfgs_kernel, unbounded_step
-from kinopt.optimize.lm import LMOptions, lm_kernel
+from kinopt.models.serial import SerialChain, serial_fk_jacobian
+from kinopt.optimize.bfgs import BFGSOptions
+from kinopt.optimize.lm import LMOptions
 from kinopt.optimize.result import History, history_buffer
+from kinopt.pose import left_jacobian_inverse, rotation_angle, so3_log
 from kinopt.status import CODE_NON_FINITE, Status
 
 __all__ = [
@@ -143,8 +146,6 @@ def build_ik(model: PlanarArm, target: Any) -> IKProblem:
     return IKProblem(model, p, (model.lengths, p), 2, min_error)
 
 
-METHOD_BFGS = 0
-METHOD_LM = 1
 _METHOD_CODES = {"bfgs": METHOD_BFGS, "lm": METHOD_LM}
 
 # Stationarity test of the IK solves: tiny, so that a degenerate minimum (a target on the
@@ -156,23 +157,6 @@ _DEFAULT_GTOL = 1e-15
 _POLISH = 1e-3
 
 
-@njit(cache=True)
-def wrap_into_limits(q: FloatArray, lower: FloatArray, upper: FloatArray) -> None:
-    """Shift each angle, in place, by a multiple of 2 pi into [lower, upper] where possible.
-
-    The pose is unchanged (revolute joints are 2 pi periodic). A joint with no finite limit,
-    or whose interval holds no shifted copy, keeps its value.
-    """
-    for i in range(q.shape[0]):
-        lo = lower[i]
-        hi = upper[i]
-        if (np.isfinite(lo) or np.isfinite(hi)) and not (lo <= q[i] <= hi):
-            anchor = lo if np.isfinite(lo) else hi - TWO_PI
-            shifted = anchor + np.mod(q[i] - anchor, TWO_PI)
-            if shifted <= hi:
-                q[i] = shifted
-
-
 @njit(cache=True, fastmath={"reassoc", "contract", "nsz", "arcp"})
 def planar_ik_kernel(
     lengths: FloatArray,
@@ -180,6 +164,7 @@ def planar_ik_kernel(
     q0: FloatArray,
     lower: FloatArray,
     upper: FloatArray,
+    wrap: np.ndarray,
     method: int,
     accept_error: float,
     stop_error: float,
@@ -196,103 +181,187 @@ def planar_ik_kernel(
     xtol: float,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, bool, int, int, int, int]:
-    """Compiled IK with restarts: attempt 0 from q0, then seeded uniform starts in the limits.
+    """:func:`~kinopt.ik_kernel.restart_kernel` for a planar arm (args = (lengths, target))."""
+    return restart_kernel(
+        planar_ik_objective,
+        planar_ik_residual,
+        (lengths, target),
+        2,
+        q0,
+        lower,
+        upper,
+        wrap,
+        method,
+        accept_error,
+        stop_error,
+        gtol,
+        max_iter,
+        restarts,
+        seed,
+        c1,
+        c2,
+        ls_max_eval,
+        curvature_eps,
+        initial_scaling,
+        tau,
+        xtol,
+        history,
+    )
 
-    Stops as soon as an attempt inside the limits has error <= accept_error. The best attempt
-    (inside the limits first, then lowest error) is returned with its history in ``history``.
-    Returns (q, d(q), ||grad d(q)||, q within the limits, nit, nfev, optimizer status code,
-    attempts), with d and its gradient evaluated afresh at the returned q.
+
+@njit(cache=True)
+def spatial_ik_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
+    """Pose residual of a serial chain: r = (p - p_t [m], w log(R R_t')^v [m]) and its Jacobian.
+
+    args = (origins, axes, types, tip, target (4, 4), weight [m/rad]); with m = 3 residual rows
+    only the position is used. The rotation rows are w J_l^{-1}(rho) J_omega (exact).
     """
-    n = q0.shape[0]
-    args = (lengths, target)
-    x0 = q0.copy()
-    start_lo = lower
-    start_hi = upper
-    # Attempts write their history into ``history`` or into ``spare`` (made on the first
-    # restart), never over the best attempt so far.
-    spare = history
-    best_in_history = True
-    cur_is_history = True
-    best_q = q0.copy()
-    best_inside = False
-    best_error = np.inf
-    best_nit = 0
-    best_nfev = 0
-    best_code = CODE_NON_FINITE
-    state = np.uint64(seed)
-    attempts = 0
-    for attempt in range(restarts + 1):
-        if attempt == 1:
-            spare = np.empty_like(history)
-            start_lo = np.maximum(lower, -np.pi)
-            start_hi = np.minimum(upper, np.pi)
-            for i in range(n):
-                if start_lo[i] > start_hi[i]:  # a joint limited to outside [-pi, pi]
-                    start_lo[i] = lower[i]
-                    start_hi[i] = upper[i]
-        if attempt > 0:
-            state = uniform_fill(state, start_lo, start_hi, x0)
-            cur_is_history = not best_in_history
-        work = history if cur_is_history else spare
-        if method == METHOD_BFGS:
-            q, f, gnorm, nit, nfev, code = bfgs_kernel(
-                planar_ik_objective,
-                unbounded_step,
-                args,
-                x0,
-                gtol,
-                0.5 * stop_error * stop_error,
-                max_iter,
-                curvature_eps,
-                initial_scaling,
-                c1,
-                c2,
-                ls_max_eval,
-                1.0,  # no domain boundary: unbounded_step is +inf
-                work,
+    origins, axes, types, tip, target, weight = args
+    n = q.shape[0]
+    m = r.shape[0]
+    pose = np.empty((4, 4))
+    full = jac if m == 6 else np.empty((6, n))
+    serial_fk_jacobian(origins, axes, types, tip, q, pose, full, True)
+    for i in range(3):
+        r[i] = pose[i, 3] - target[i, 3]
+    if m == 3:
+        for i in range(3):
+            for k in range(n):
+                jac[i, k] = full[i, k]
+        return
+    e = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            e[i, j] = (
+                pose[i, 0] * target[j, 0] + pose[i, 1] * target[j, 1] + pose[i, 2] * target[j, 2]
             )
-        else:
-            q, f, gnorm, nit, nfev, code = lm_kernel(
-                planar_ik_residual,
-                args,
-                x0,
-                2,
-                lower,
-                upper,
-                gtol,
-                stop_error,
-                xtol,
-                max_iter,
-                tau,
-                work,
+    rho = np.empty(3)
+    theta = so3_log(e, rho)
+    jl = np.empty((3, 3))
+    left_jacobian_inverse(rho, theta, jl)
+    w = np.empty((3, n))
+    for i in range(3):
+        r[3 + i] = weight * rho[i]
+        for k in range(n):
+            w[i, k] = weight * (
+                jl[i, 0] * full[3, k] + jl[i, 1] * full[4, k] + jl[i, 2] * full[5, k]
             )
-        attempts += 1
-        wrap_into_limits(q, lower, upper)
-        inside = True
-        for i in range(n):
-            if not (lower[i] <= q[i] <= upper[i]):
-                inside = False
-        error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
-        better = (inside and not best_inside) or (inside == best_inside and error < best_error)
-        if better or attempt == 0:
-            best_q[:] = q
-            best_inside = inside
-            best_error = error
-            best_nit = nit
-            best_nfev = nfev
-            best_code = code
-            best_in_history = cur_is_history
-        if best_inside and best_error <= accept_error:
-            break
-    if not best_in_history:
-        history[: best_nit + 1] = spare[: best_nit + 1]
-    # Re-evaluate at the returned q, independently of the optimizer's bookkeeping.
-    g = np.empty(n)
-    f = planar_ik_objective(best_q, args, g)
-    gnorm = 0.0
-    for i in range(n):
-        gnorm += g[i] * g[i]
-    return best_q, f, np.sqrt(gnorm), best_inside, best_nit, best_nfev, best_code, attempts
+    for i in range(3):
+        for k in range(n):
+            jac[3 + i, k] = w[i, k]
+
+
+@njit(cache=True)
+def spatial_ik_objective6(q: FloatArray, args: Any, g: FloatArray) -> float:
+    """1/2 ||r||^2 of the 6-row pose residual, gradient J' r into g."""
+    return _objective_from_residual(q, args, g, 6)
+
+
+@njit(cache=True)
+def spatial_ik_objective3(q: FloatArray, args: Any, g: FloatArray) -> float:
+    """1/2 ||r||^2 of the 3-row position residual, gradient J' r into g."""
+    return _objective_from_residual(q, args, g, 3)
+
+
+@njit(cache=True)
+def _objective_from_residual(q: FloatArray, args: Any, g: FloatArray, m: int) -> float:
+    n = q.shape[0]
+    r = np.empty(m)
+    jac = np.empty((m, n))
+    spatial_ik_residual(q, args, r, jac)
+    f = 0.0
+    for i in range(m):
+        f += r[i] * r[i]
+    for k in range(n):
+        t = 0.0
+        for i in range(m):
+            t += jac[i, k] * r[i]
+        g[k] = t
+    return 0.5 * f
+
+
+@njit(cache=True, fastmath={"reassoc", "contract", "nsz", "arcp"})
+def spatial_ik_kernel(
+    origins: FloatArray,
+    axes: FloatArray,
+    types: np.ndarray,
+    tip: FloatArray,
+    target: FloatArray,
+    weight: float,
+    m: int,
+    q0: FloatArray,
+    lower: FloatArray,
+    upper: FloatArray,
+    wrap: np.ndarray,
+    method: int,
+    accept_error: float,
+    stop_error: float,
+    gtol: float,
+    max_iter: int,
+    restarts: int,
+    seed: int,
+    c1: float,
+    c2: float,
+    ls_max_eval: int,
+    curvature_eps: float,
+    initial_scaling: bool,
+    tau: float,
+    xtol: float,
+    history: FloatArray,
+) -> tuple[FloatArray, float, float, bool, int, int, int, int]:
+    """:func:`~kinopt.ik_kernel.restart_kernel` for a serial chain (m = 6 pose, 3 position)."""
+    args = (origins, axes, types, tip, target, weight)
+    if m == 6:
+        return restart_kernel(
+            spatial_ik_objective6,
+            spatial_ik_residual,
+            args,
+            6,
+            q0,
+            lower,
+            upper,
+            wrap,
+            method,
+            accept_error,
+            stop_error,
+            gtol,
+            max_iter,
+            restarts,
+            seed,
+            c1,
+            c2,
+            ls_max_eval,
+            curvature_eps,
+            initial_scaling,
+            tau,
+            xtol,
+            history,
+        )
+    return restart_kernel(
+        spatial_ik_objective3,
+        spatial_ik_residual,
+        args,
+        3,
+        q0,
+        lower,
+        upper,
+        wrap,
+        method,
+        accept_error,
+        stop_error,
+        gtol,
+        max_iter,
+        restarts,
+        seed,
+        c1,
+        c2,
+        ls_max_eval,
+        curvature_eps,
+        initial_scaling,
+        tau,
+        xtol,
+        history,
+    )
 
 
 @dataclass(frozen=True)
@@ -300,16 +369,21 @@ class IKResult:
     """Outcome of :func:`solve_ik`; ``success`` is re-checked on the returned ``q``.
 
     Attributes:
-        q: (n,) joint angles [rad] of the best attempt.
-        success: position_error <= tol and q within the joint limits.
+        q: (n,) joint values [rad or m] of the best attempt.
+        success: position_error <= tol, rotation_error <= rotation_tol and q within the limits.
         status: why it ended (:class:`~kinopt.Status`); ``message`` says it in words.
-        position_error: ||F(q) - target|| [m], recomputed on q.
-        f: d(q) = 1/2 position_error^2 [m^2]; grad_norm: ||grad d(q)|| [m^2/rad].
+        position_error: ||p(q) - p_target|| [m], recomputed on q.
+        rotation_error: geodesic angle between R(q) and the target rotation [rad], recomputed
+            on q; 0 for planar arms and position-only targets (no orientation asked for).
+        f: 1/2 ||r(q)||^2 of the solved residual; grad_norm: ||grad f(q)||.
         nit, nfev: iterations and evaluations of the returned attempt.
         attempts: solves run (1 + restarts used).
         method: "bfgs" or "lm".
-        tol: the success threshold [m]; min_error: lower bound on any reachable error [m].
+        tol, rotation_tol: the success thresholds [m], [rad]; min_error: lower bound on any
+            reachable position error [m] (planar arms; 0 where unknown).
         optimizer_status: how the optimizer itself stopped on the returned attempt.
+        solutions: (k, n) distinct successful solutions sorted by distance to q0 (with
+            ``all_solutions=True``; otherwise empty).
         history_rows: (nit+1, 5 + n) raw history rows; ``history`` is its typed view.
     """
 
@@ -317,6 +391,7 @@ class IKResult:
     success: bool
     status: Status
     position_error: float
+    rotation_error: float
     f: float
     grad_norm: float
     nit: int
@@ -324,8 +399,10 @@ class IKResult:
     attempts: int
     method: str
     tol: float
+    rotation_tol: float
     min_error: float
     optimizer_status: Status
+    solutions: FloatArray = field(repr=False, compare=False)
     history_rows: FloatArray = field(repr=False, compare=False)
 
     @cached_property
@@ -338,7 +415,9 @@ class IKResult:
         """What happened, in words a user can act on."""
         err = self.position_error
         if self.status is Status.CONVERGED:
-            return f"reached the target: position error {err:.3g} m <= tol {self.tol:g} m"
+            return f"reached the target: position error {err:.3g} m <= tol {self.tol:g} m" + (
+                f", rotation error {self.rotation_error:.3g} rad" if self.rotation_error else ""
+            )
         if self.status is Status.LIMITS_VIOLATED:
             return (
                 f"best of {self.attempts} attempt(s) ends outside the joint limits (error "
@@ -352,46 +431,76 @@ class IKResult:
                 + f" (error {err:.6g} m)"
             )
         return (
-            f"no attempt of {self.attempts} reached the target: best position error {err:.3g} m "
-            f"> tol {self.tol:g} m (optimizer: {self.optimizer_status.value}); the target may be "
-            "unreachable within the joint limits, or more restarts may find it"
+            f"no attempt of {self.attempts} reached the target: best position error {err:.3g} m, "
+            f"rotation error {self.rotation_error:.3g} rad (tol {self.tol:g} m, "
+            f"{self.rotation_tol:g} rad; optimizer: {self.optimizer_status.value}); the target "
+            "may be unreachable within the joint limits, or more restarts may find it"
         )
 
 
+def _start(model: PlanarArm | SerialChain, q0: Any) -> FloatArray:
+    lower, upper = model.lower, model.upper
+    if q0 is None:
+        mid = np.where(np.isfinite(lower) & np.isfinite(upper), 0.5 * (lower + upper), 0.0)
+        return np.clip(mid if isinstance(model, SerialChain) else np.zeros(model.n), lower, upper)
+    start = model.check_q(q0, "q0")
+    i = first_outside(start, lower, upper)
+    if i >= 0:
+        raise KinoptError(
+            f"q0 must lie within the joint limits; joint {i} has q0={start[i]} outside "
+            f"[{lower[i]}, {upper[i]}]"
+        )
+    return start
+
+
 def solve_ik(
-    model: PlanarArm,
+    model: PlanarArm | SerialChain,
     target: Any,
     *,
     q0: Any = None,
     method: Method = "bfgs",
+    orientation: Literal["full"] | None = "full",
+    orientation_weight: float = 0.5,
     tol: float = 1e-9,
+    rotation_tol: float = 1e-9,
     max_iter: int = 200,
     restarts: int = 8,
     seed: int = 0,
+    timeout: float | None = None,
+    all_solutions: bool = False,
     bfgs_options: BFGSOptions | None = None,
     lm_options: LMOptions | None = None,
 ) -> IKResult:
-    """Solve F(q) = target for the joint angles q by minimizing d(q) = 1/2 ||F(q) - target||^2.
+    """Solve inverse kinematics by minimizing 1/2 ||r(q)||^2 of the target residual r.
 
     Args:
-        model: the arm (:class:`~kinopt.PlanarArm`).
-        target: (2,) target position [m].
-        q0: (n,) start [rad], inside the joint limits; default zeros (clipped into the limits).
-        method: "bfgs" (the seed's BFGS with a strong-Wolfe line search) or "lm"
-            (Levenberg-Marquardt on the residual, which keeps every iterate in the limits).
-        tol: success threshold on the position error [m], > 0. Iterations go on until the
-            error is 1000 times smaller (or no progress is possible), so a success is accurate
-            to near machine precision, not just to tol.
+        model: a :class:`~kinopt.PlanarArm` or a :class:`~kinopt.SerialChain`.
+        target: planar arm: (2,) position [m]. Serial chain: a 4x4 homogeneous pose in the
+            base frame (build one with :func:`kinopt.pose`), or a (3,) position with
+            ``orientation=None``.
+        q0: (n,) start, inside the joint limits; default: zeros for a planar arm, the middle
+            of the limits (0 where unlimited) for a chain.
+        method: "bfgs" (BFGS with a strong-Wolfe line search on 1/2 ||r||^2) or "lm"
+            (Levenberg-Marquardt on r, which keeps every iterate inside the limits).
+        orientation: "full" solves the 6-D pose; None only the position (chains only).
+        orientation_weight: w [m/rad] in r = (p - p_t, w log(R R_t')); > 0.
+        tol, rotation_tol: success thresholds on the position [m] and rotation [rad] errors.
+            Iterations go on until the residual is 1000 times smaller, so a success is
+            accurate to near machine precision.
         max_iter: most iterations per attempt (ignored when *_options is given).
         restarts: extra attempts from seeded random starts inside the limits, made only while
-            no attempt has succeeded (0 disables them).
+            no attempt has succeeded (with all_solutions, all are made).
         seed: seed (integer >= 0) of the restarts' random stream.
-        bfgs_options, lm_options: the optimizer's own options (line search constants, damping,
-            iteration limit); their stopping thresholds are replaced by the IK ones.
+        timeout: wall-clock budget [s] for the restarts (checked between batches of
+            attempts; the first attempt always runs); None: no budget.
+        all_solutions: run every attempt and return the distinct solutions found in
+            ``solutions``, sorted by distance to q0 (q is the nearest one).
+        bfgs_options, lm_options: the optimizer's own options (line search constants,
+            damping, iteration limit); their stopping thresholds are replaced by the IK ones.
 
     Returns:
-        IKResult. An unreachable target gives ``status=UNREACHABLE`` with the closest
-        configuration found, never a false success.
+        IKResult. An unreachable target gives ``UNREACHABLE`` (planar arms, with the closest
+        configuration) or ``LOCAL_MINIMUM``, never a false success.
 
     Example:
         >>> import kinopt
@@ -402,25 +511,37 @@ def solve_ik(
         >>> kinopt.solve_ik(arm, target=[8, 0]).status.name
         'UNREACHABLE'
     """
-    p, min_error = _checked_target(model, target)
     code = _METHOD_CODES.get(method, -1)
     if code < 0:
         raise KinoptError(f"method must be one of {_METHODS}, got {method!r}")
     tol = as_positive_float(tol, "tol")
+    rotation_tol = as_positive_float(rotation_tol, "rotation_tol")
     max_iter = as_int(max_iter, "max_iter", minimum=0)
     restarts = as_int(restarts, "restarts", minimum=0)
     seed = as_int(seed, "seed", minimum=0)
-    lower, upper = model.lower, model.upper
-    if q0 is None:
-        start = np.clip(np.zeros(model.n), lower, upper)
-    else:
-        start = model.check_q(q0, "q0")
-        i = first_outside(start, lower, upper)
-        if i >= 0:
-            raise KinoptError(
-                f"q0 must lie within the joint limits; joint {i} has q0={start[i]} outside "
-                f"[{lower[i]}, {upper[i]}]"
-            )
+    if timeout is not None:
+        timeout = as_positive_float(timeout, "timeout")
+    if isinstance(model, SerialChain):
+        return _solve_spatial(
+            model,
+            target,
+            q0,
+            code,
+            method,
+            orientation,
+            orientation_weight,
+            tol,
+            rotation_tol,
+            max_iter,
+            restarts,
+            seed,
+            timeout,
+            all_solutions,
+            bfgs_options,
+            lm_options,
+        )
+    p, min_error = _checked_target(model, target)
+    start = _start(model, q0)
     bopts = bfgs_options or _DEFAULT_BFGS
     lopts = lm_options or _DEFAULT_LM
     if bfgs_options is not None or lm_options is not None:
@@ -432,8 +553,9 @@ def solve_ik(
         model.lengths,
         p,
         start,
-        lower,
-        upper,
+        model.lower,
+        model.upper,
+        _NO_WRAP.get(model.n),
         code,
         accept,
         _POLISH * tol,
@@ -466,6 +588,7 @@ def solve_ik(
         status is Status.CONVERGED,
         status,
         error,
+        0.0,
         f,
         gnorm,
         nit,
@@ -473,10 +596,200 @@ def solve_ik(
         attempts,
         method,
         tol,
+        rotation_tol,
         min_error,
         Status.from_code(opt_code),
+        _EMPTY.get(model.n),
         history[: nit + 1],
     )
+
+
+class _ZerosCache:
+    """Read-only per-size constant arrays (no allocation per call)."""
+
+    def __init__(self, make: Any) -> None:
+        self._make = make
+        self._cache: dict[int, np.ndarray] = {}
+
+    def get(self, n: int) -> np.ndarray:
+        arr = self._cache.get(n)
+        if arr is None:
+            arr = self._make(n)
+            arr.setflags(write=False)
+            self._cache[n] = arr
+        return arr
+
+
+_NO_WRAP = _ZerosCache(lambda n: np.zeros(n, dtype=np.bool_))
+_EMPTY = _ZerosCache(lambda n: np.empty((0, n)))
+
+
+def _spatial_target(
+    chain: SerialChain, target: Any, orientation: str | None
+) -> tuple[FloatArray, int]:
+    if orientation is None:
+        arr = np.asarray(target, dtype=np.float64)
+        if arr.shape == (4, 4):
+            arr = arr[:3, 3]
+        p = as_vector(arr, "target", 3)
+        t = np.eye(4)
+        t[:3, 3] = p
+        return t, 3
+    if orientation != "full":
+        raise KinoptError(f"orientation must be 'full' or None, got {orientation!r}")
+    try:
+        arr = np.asarray(target, dtype=np.float64)
+    except (TypeError, ValueError):
+        arr = np.empty(0)
+    if arr.shape != (4, 4):
+        raise KinoptError(
+            "target must be a 4x4 homogeneous pose (use kinopt.pose(position, wxyz=...)), or "
+            f"pass orientation=None for a (3,) position; got {np.shape(arr)}"
+        )
+    from kinopt.models.serial import _checked_transform
+
+    return _checked_transform(arr, "target"), 6
+
+
+def _solve_spatial(
+    chain: SerialChain,
+    target: Any,
+    q0: Any,
+    code: int,
+    method: str,
+    orientation: str | None,
+    weight: float,
+    tol: float,
+    rotation_tol: float,
+    max_iter: int,
+    restarts: int,
+    seed: int,
+    timeout: float | None,
+    all_solutions: bool,
+    bfgs_options: BFGSOptions | None,
+    lm_options: LMOptions | None,
+) -> IKResult:
+    weight = as_positive_float(weight, "orientation_weight")
+    t_target, m = _spatial_target(chain, target, orientation)
+    start = _start(chain, q0)
+    bopts = bfgs_options or _DEFAULT_BFGS
+    lopts = lm_options or _DEFAULT_LM
+    if bfgs_options is not None or lm_options is not None:
+        max_iter = bopts.max_iter if code == METHOD_BFGS else lopts.max_iter
+    ls = bopts.line_search
+    origins, axes, types, tip = chain.kernel_data
+    wrap = chain.continuous
+    accept = min(tol, weight * rotation_tol) if m == 6 else tol
+    deadline = None if timeout is None else time.perf_counter() + timeout
+
+    def attempt(x0: FloatArray, n_restarts: int, attempt_seed: int) -> tuple[Any, FloatArray]:
+        history = history_buffer(max_iter, chain.n)
+        out = spatial_ik_kernel(
+            origins,
+            axes,
+            types,
+            tip,
+            t_target,
+            weight,
+            m,
+            x0,
+            chain.lower,
+            chain.upper,
+            wrap,
+            code,
+            accept,
+            _POLISH * accept,
+            _DEFAULT_GTOL,
+            max_iter,
+            n_restarts,
+            attempt_seed,
+            ls.c1,
+            ls.c2,
+            ls.max_eval,
+            bopts.curvature_eps,
+            bopts.initial_scaling,
+            lopts.tau,
+            lopts.xtol,
+            history,
+        )
+        return out, history
+
+    def errors(q: FloatArray) -> tuple[float, float]:
+        pose = chain.fk(q)
+        pos = float(np.linalg.norm(pose[:3, 3] - t_target[:3, 3]))
+        rot = 0.0 if m == 3 else rotation_angle(pose, t_target)
+        return pos, rot
+
+    def ok(out: Any, q: FloatArray) -> bool:
+        pos, rot = errors(q)
+        return bool(out[3]) and pos <= tol and (m == 3 or rot <= rotation_tol)
+
+    found: list[tuple[Any, FloatArray]] = []  # (kernel output, history) per distinct solution
+    if all_solutions or deadline is not None:
+        # Attempts one at a time (Python between them), for the budget and the solution set.
+        rng = np.random.default_rng(seed)
+        best: tuple[Any, FloatArray] | None = None
+        attempts = 0
+        for k in range(restarts + 1):
+            if k > 0 and deadline is not None and time.perf_counter() > deadline:
+                break
+            x0 = start if k == 0 else chain.random_configuration(rng)
+            out, history = attempt(x0, 0, seed)
+            attempts += 1
+            if ok(out, out[0]):
+                if not any(np.abs(_angle_diff(out[0], o[0], wrap)).max() < 1e-6 for o, _ in found):
+                    found.append((out, history))
+                if not all_solutions:
+                    break
+            elif best is None or out[1] < best[0][1]:
+                best = (out, history)
+        if found:
+            found.sort(key=lambda oh: float(np.linalg.norm(_angle_diff(oh[0][0], start, wrap))))
+            best = found[0]
+        assert best is not None
+        out, history = best
+        out = (*out[:7], attempts)
+    else:
+        out, history = attempt(start, restarts, seed)
+    q, f, gnorm, inside, nit, nfev, opt_code, attempts = out
+    pos, rot = errors(q)
+    if not inside:
+        status = Status.LIMITS_VIOLATED
+    elif pos <= tol and (m == 3 or rot <= rotation_tol):
+        status = Status.CONVERGED
+    elif opt_code == CODE_NON_FINITE or not math.isfinite(f):
+        status = Status.NON_FINITE
+    else:
+        status = Status.LOCAL_MINIMUM
+    sols = (
+        np.array([o[0] for o, _ in found]).reshape(-1, chain.n)
+        if all_solutions
+        else _EMPTY.get(chain.n)
+    )
+    return IKResult(
+        q,
+        status is Status.CONVERGED,
+        status,
+        pos,
+        rot,
+        float(f),
+        float(gnorm),
+        int(nit),
+        int(nfev),
+        int(attempts),
+        method,
+        tol,
+        rotation_tol,
+        0.0,
+        Status.from_code(opt_code),
+        sols,
+        history[: nit + 1],
+    )
+
+
+def _angle_diff(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
+    d = a - b
+    return np.where(wrap, np.mod(d + np.pi, TWO_PI) - np.pi, d)
 
 
 _DEFAULT_BFGS = BFGSOptions()

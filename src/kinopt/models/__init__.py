@@ -1,5 +1,6 @@
 """What moves: kinematic models. A model does geometry and never optimizes."""
 
 from kinopt.models.planar import PlanarArm
+from kinopt.models.serial import SerialChain
 
-__all__ = ["PlanarArm"]
+__all__ = ["PlanarArm", "SerialChain"]

@@ -1,0 +1,109 @@
+"""URDF loading through yourdfpy: pick the joint path between two links of the tree."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from kinopt.errors import KinoptError
+
+if TYPE_CHECKING:
+    from kinopt.models.serial import SerialChain
+
+__all__ = ["chain_from_urdf"]
+
+
+def _load(source: str | Path) -> Any:
+    import yourdfpy
+
+    text = str(source)
+    is_xml = isinstance(source, str) and text.lstrip().startswith("<")
+    if not is_xml and not Path(text).is_file():
+        raise KinoptError(
+            f"URDF source must be an existing file or URDF XML text, got {text[:80]!r}"
+        )
+    handle: Any = io.BytesIO(text.encode()) if is_xml else text
+    try:
+        return yourdfpy.URDF.load(
+            handle,
+            build_scene_graph=False,
+            load_meshes=False,
+            build_collision_scene_graph=False,
+            load_collision_meshes=False,
+        )
+    except Exception as exc:  # yourdfpy/lxml raise many types for malformed input
+        raise KinoptError(f"could not parse the URDF: {type(exc).__name__}: {exc}") from exc
+
+
+def chain_from_urdf(
+    cls: type[SerialChain], source: str | Path, *, base_link: str, tip_link: str
+) -> SerialChain:
+    """Build ``cls`` from the joints on the path base_link -> tip_link (see SerialChain)."""
+    robot = _load(source).robot
+    links = [link.name for link in robot.links]
+    for name, value in (("base_link", base_link), ("tip_link", tip_link)):
+        if value not in links:
+            raise KinoptError(
+                f"{name} {value!r} is not a link of this URDF; links: {', '.join(links)}"
+            )
+    parent_joint = {j.child: j for j in robot.joints}
+    path = []
+    link = tip_link
+    while link != base_link:
+        joint = parent_joint.get(link)
+        if joint is None:
+            raise KinoptError(
+                f"base_link {base_link!r} is not an ancestor of tip_link {tip_link!r}: the path "
+                f"from the tip reaches the root {link!r}; choose links on one branch"
+            )
+        path.append(joint)
+        link = joint.parent
+    path.reverse()
+    origins, axes, kinds, lower, upper, names = [], [], [], [], [], []
+    pending = np.eye(4)
+    for joint in path:
+        origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=float)
+        if joint.type == "fixed":
+            pending = pending @ origin
+            continue
+        if joint.type not in ("revolute", "continuous", "prismatic"):
+            raise KinoptError(
+                f"joint {joint.name!r} has type {joint.type!r}; only revolute, continuous, "
+                "prismatic and fixed joints can form a serial chain"
+            )
+        if joint.mimic is not None:
+            raise KinoptError(
+                f"joint {joint.name!r} mimics {joint.mimic.joint!r}; mimic joints are not "
+                "supported in a chain (choose a tip_link before it)"
+            )
+        axis = np.array([1.0, 0.0, 0.0]) if joint.axis is None else np.asarray(joint.axis, float)
+        origins.append(pending @ origin)
+        pending = np.eye(4)
+        axes.append(axis)
+        kinds.append(joint.type)
+        names.append(joint.name)
+        limit = joint.limit
+        if joint.type == "continuous" or limit is None or limit.lower is None:
+            lo, hi = -np.inf, np.inf
+            if joint.type != "continuous" and limit is not None and limit.upper is not None:
+                hi = float(limit.upper)
+        else:
+            lo, hi = float(limit.lower), float(limit.upper if limit.upper is not None else np.inf)
+        lower.append(lo)
+        upper.append(hi)
+    if not kinds:
+        raise KinoptError(f"no moving joint between {base_link!r} and {tip_link!r}")
+    return cls(
+        np.array(origins),
+        np.array(axes),
+        kinds,
+        lower=lower,
+        upper=upper,
+        tip=pending,
+        joint_names=names,
+        base_link=base_link,
+        tip_link=tip_link,
+    )

@@ -1,0 +1,160 @@
+"""SerialChain: FK and Jacobian against Pinocchio on real robots, finite differences, DH, URDF."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from conftest import central_difference
+from robots import CHAINS, urdf_path
+
+from kinopt import KinoptError, PlanarArm, SerialChain
+from kinopt.pose import rotation_angle
+
+
+def _pinocchio(name: str):
+    model = pin.buildModelFromUrdf(str(urdf_path(name)))
+    return model, model.createData()
+
+
+def _chain(name: str) -> SerialChain:
+    _, base, tip = CHAINS[name]
+    return SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
+
+
+@pytest.mark.parametrize("name", sorted(CHAINS))
+def test_fk_and_jacobian_match_pinocchio(name: str, rng) -> None:
+    chain = _chain(name)
+    model, data = _pinocchio(name)
+    _, base, tip = CHAINS[name]
+    base_id, tip_id = model.getFrameId(base), model.getFrameId(tip)
+    idx = [model.joints[model.getJointId(j)].idx_q for j in chain.joint_names]
+    vidx = [model.joints[model.getJointId(j)].idx_v for j in chain.joint_names]
+    for _ in range(20):
+        q = chain.random_configuration(rng)
+        qp = pin.neutral(model)
+        for k, i in enumerate(idx):
+            if model.joints[model.getJointId(chain.joint_names[k])].nq == 2:  # continuous
+                qp[i], qp[i + 1] = np.cos(q[k]), np.sin(q[k])
+            else:
+                qp[i] = q[k]
+        pin.forwardKinematics(model, data, qp)
+        pin.updateFramePlacements(model, data)
+        t_base = data.oMf[base_id].homogeneous
+        t_tip = data.oMf[tip_id].homogeneous
+        expected = np.linalg.inv(t_base) @ t_tip
+        np.testing.assert_allclose(chain.fk(q), expected, rtol=0, atol=1e-12)
+        jac_world = pin.computeFrameJacobian(model, data, qp, tip_id, pin.LOCAL_WORLD_ALIGNED)
+        rot = t_base[:3, :3].T  # express in the chain's base frame
+        j_base = np.vstack([rot @ jac_world[:3], rot @ jac_world[3:]])[:, vidx]
+        np.testing.assert_allclose(chain.jacobian(q), j_base, rtol=0, atol=1e-12)
+
+
+def _fk_vector(chain: SerialChain):
+    def position(q):
+        return chain.fk(q)[:3, 3]
+
+    return position
+
+
+@pytest.mark.parametrize("name", ["panda", "tiago_torso_arm", "kinova"])
+def test_jacobian_matches_finite_differences(name: str, rng) -> None:
+    chain = _chain(name)
+    for _ in range(5):
+        q = chain.random_configuration(rng)
+        jac = chain.jacobian(q)
+        np.testing.assert_allclose(jac[:3], central_difference(_fk_vector(chain), q), atol=1e-8)
+        # Angular rows: d/dt R = [w]x R  =>  w_k from the finite-difference of R along q_k.
+        r0 = chain.fk(q)[:3, :3]
+        for k in range(chain.n):
+            e = np.zeros(chain.n)
+            e[k] = 1e-6
+            dr = (chain.fk(q + e)[:3, :3] - chain.fk(q - e)[:3, :3]) / 2e-6
+            w = dr @ r0.T
+            np.testing.assert_allclose([w[2, 1], w[0, 2], w[1, 0]], jac[3:, k], atol=1e-8)
+
+
+def test_urdf_metadata() -> None:
+    chain = _chain("panda")
+    assert chain.n == 7 and chain.joint_names[0] == "panda_joint1"
+    np.testing.assert_allclose(chain.lower[3], -3.0718)
+    kinova = _chain("kinova")
+    assert kinova.kinds.count("continuous") == 3
+    assert np.isinf(kinova.lower[kinova.continuous]).all()
+    tiago = _chain("tiago_torso_arm")
+    assert tiago.kinds[0] == "prismatic" and tiago.joint_names[0] == "torso_lift_joint"
+
+
+def test_standard_dh_reproduces_a_planar_arm(rng) -> None:
+    lengths = [3.0, 2.0, 1.0, 1.0]
+    chain = SerialChain.from_dh([[a, 0.0, 0.0, 0.0] for a in lengths])
+    arm = PlanarArm(lengths)
+    for _ in range(5):
+        q = rng.uniform(-np.pi, np.pi, 4)
+        np.testing.assert_allclose(chain.fk(q)[:2, 3], arm.fk(q), atol=1e-14)
+        np.testing.assert_allclose(chain.jacobian(q)[:2], arm.jacobian(q), atol=1e-14)
+
+
+def test_modified_dh_of_panda_matches_its_urdf(rng) -> None:
+    """Franka's published (Craig) DH table gives the URDF's panda_link7 frame."""
+    a = [0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088]
+    d = [0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0]
+    alpha = [0.0, -np.pi / 2, np.pi / 2, np.pi / 2, -np.pi / 2, np.pi / 2, np.pi / 2]
+    dh = SerialChain.from_dh(np.column_stack([a, alpha, d, np.zeros(7)]), convention="modified")
+    urdf = SerialChain.from_urdf(
+        urdf_path("panda"), base_link="panda_link0", tip_link="panda_link7"
+    )
+    for _ in range(10):
+        q = urdf.random_configuration(rng)
+        np.testing.assert_allclose(dh.fk(q), urdf.fk(q), atol=1e-12)
+
+
+def test_prismatic_dh_joint() -> None:
+    chain = SerialChain.from_dh([[0.0, 0.0, 0.5, 0.0]], joint_types="P")
+    np.testing.assert_allclose(chain.fk([0.25])[:3, 3], [0, 0, 0.75])
+    np.testing.assert_allclose(chain.jacobian([0.0])[:, 0], [0, 0, 1, 0, 0, 0])
+
+
+MIMIC_URDF = """<robot name="m">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="j1"/></joint>
+</robot>"""
+
+
+def test_urdf_errors_are_clear() -> None:
+    path = urdf_path("panda")
+    with pytest.raises(KinoptError, match=r"tip_link 'hand' is not a link .*panda_link0"):
+        SerialChain.from_urdf(path, base_link="panda_link0", tip_link="hand")
+    with pytest.raises(KinoptError, match="is not an ancestor"):
+        SerialChain.from_urdf(path, base_link="panda_leftfinger", tip_link="panda_rightfinger")
+    with pytest.raises(KinoptError, match="mimic joints are not supported"):
+        SerialChain.from_urdf(MIMIC_URDF, base_link="a", tip_link="c")
+    assert SerialChain.from_urdf(MIMIC_URDF, base_link="a", tip_link="b").n == 1
+    with pytest.raises(KinoptError, match="could not parse the URDF"):
+        SerialChain.from_urdf("<robot><link name='a'></robot>", base_link="a", tip_link="a")
+    with pytest.raises(KinoptError, match="existing file or URDF XML"):
+        SerialChain.from_urdf("/no/such/file.urdf", base_link="a", tip_link="b")
+
+
+def test_bad_chain_input() -> None:
+    with pytest.raises(KinoptError, match="DH table"):
+        SerialChain.from_dh([[0.0, 1.0, 0.0]])
+    with pytest.raises(KinoptError, match="joint_types"):
+        SerialChain.from_dh([[0.0, 0.0, 0.0, 0.0]], joint_types="X")
+    with pytest.raises(KinoptError, match="lower must be <= upper"):
+        SerialChain.from_dh([[1.0, 0.0, 0.0, 0.0]], lower=[1.0], upper=[0.0])
+    with pytest.raises(KinoptError, match="axes must be non-zero"):
+        SerialChain(np.eye(4)[None], [[0.0, 0.0, 0.0]], ["revolute"])
+    chain = SerialChain.from_dh([[1.0, 0.0, 0.0, 0.0]])
+    with pytest.raises(KinoptError, match="q must be finite"):
+        chain.fk([np.nan])
+
+
+def test_rotation_angle_is_geodesic() -> None:
+    from scipy.spatial.transform import Rotation
+
+    r = Rotation.from_rotvec([0.3, -0.2, 0.9]).as_matrix()
+    assert rotation_angle(r, np.eye(3)) == pytest.approx(np.linalg.norm([0.3, -0.2, 0.9]))
