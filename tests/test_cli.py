@@ -141,3 +141,50 @@ def test_plan_unreachable_exits_1_and_bad_start_exits_2(capsys) -> None:
     )
     assert code == 2
     assert "strictly inside the limits" in capsys.readouterr().err
+
+
+def test_ik_urdf_pose_json_and_plot(tmp_path: Path, capsys) -> None:
+    from robots import urdf_path
+
+    png = tmp_path / "panda.png"
+    argv = [
+        "ik",
+        "--urdf",
+        str(urdf_path("panda")),
+        "--base",
+        "panda_link0",
+        "--tip",
+        "panda_hand_tcp",
+        "--position",
+        "0.4,0.1,0.5",
+        "--wxyz",
+        "0,1,0,0",
+        "--method",
+        "lm",
+        "--json",
+        "--plot",
+        str(png),
+    ]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] and out["rotation_error"] < 1e-9 and len(out["joint_names"]) == 7
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_ik_urdf_bad_link_exits_2(capsys) -> None:
+    from robots import urdf_path
+
+    argv = [
+        "ik",
+        "--urdf",
+        str(urdf_path("ur5")),
+        "--base",
+        "base_link",
+        "--tip",
+        "nope",
+        "--position",
+        "0.4,0,0.3",
+    ]
+    assert main(argv) == 2
+    assert "links: base_link" in capsys.readouterr().err
+    assert main(["ik", "--target", "1,1"]) == 2

@@ -19,7 +19,9 @@ import numpy as np
 from kinopt.errors import KinoptError
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
+from kinopt.models.serial import SerialChain
 from kinopt.motion import MotionPlan, plan_motion
+from kinopt.pose import pose
 
 _NUMBER = re.compile(
     r"^\s*(?P<sign>[+-])?\s*(?P<coef>\d+(?:\.\d*)?(?:[eE][+-]?\d+)?|\.\d+)?\s*\*?\s*"
@@ -68,6 +70,7 @@ def result_to_dict(res: IKResult) -> dict[str, Any]:
         "message": res.message,
         "q": res.q.tolist(),
         "position_error": res.position_error,
+        "rotation_error": res.rotation_error,
         "f": res.f,
         "grad_norm": res.grad_norm,
         "nit": res.nit,
@@ -83,32 +86,77 @@ def result_to_dict(res: IKResult) -> dict[str, Any]:
 
 
 def _cmd_ik(args: argparse.Namespace) -> int:
+    if args.urdf:
+        return _cmd_ik_urdf(args)
+    if not (args.lengths and args.target):
+        raise KinoptError(
+            "kinopt ik needs --lengths and --target (planar) or --urdf, --base, "
+            "--tip and --position (URDF)"
+        )
     lengths = parse_list(args.lengths, "--lengths")
     lower = parse_list(args.lower, "--lower") if args.lower else None
     upper = parse_list(args.upper, "--upper") if args.upper else None
-    if lower is not None and len(lower) == 1:
-        lower = lower[0]  # type: ignore[assignment]
-    if upper is not None and len(upper) == 1:
-        upper = upper[0]  # type: ignore[assignment]
-    arm = PlanarArm(lengths, lower=lower, upper=upper)
+    arm = PlanarArm(
+        lengths,
+        lower=lower[0] if lower is not None and len(lower) == 1 else lower,
+        upper=upper[0] if upper is not None and len(upper) == 1 else upper,
+    )
     target = parse_list(args.target, "--target", 2)
     q0 = parse_list(args.q0, "--q0", arm.n) if args.q0 else None
     res = solve_ik(
         arm, target, q0=q0, method=args.method, tol=args.tol, restarts=args.restarts, seed=args.seed
     )
-    if args.json:
-        print(json.dumps(result_to_dict(res), indent=2))
-    else:
-        print(f"status          {res.status.name.lower()}: {res.message}")
-        print(f"q [rad]         {np.array2string(res.q, precision=6, separator=', ')}")
-        print(f"position error  {res.position_error:.3e} m")
-        print(f"gradient norm   {res.grad_norm:.3e}")
-        print(f"iterations      {res.nit} ({res.nfev} evaluations, {res.attempts} attempt(s))")
+    _print_ik(res, args.json)
     if args.plot:
         from kinopt.viz.planar import plot_arm, save_figure
 
         save_figure(plot_arm(arm, res.q, target=target, q0=q0), args.plot)
     return 0 if res.success else 1
+
+
+def _cmd_ik_urdf(args: argparse.Namespace) -> int:
+    if not (args.base and args.tip and args.position):
+        raise KinoptError("--urdf needs --base LINK, --tip LINK and --position x,y,z")
+    chain = SerialChain.from_urdf(args.urdf, base_link=args.base, tip_link=args.tip)
+    position = parse_list(args.position, "--position", 3)
+    if args.wxyz:
+        target: Any = pose(position, wxyz=parse_list(args.wxyz, "--wxyz", 4))
+        orientation: str | None = "full"
+    else:
+        target, orientation = position, None
+    q0 = parse_list(args.q0, "--q0", chain.n) if args.q0 else None
+    res = solve_ik(
+        chain,
+        target,
+        q0=q0,
+        method=args.method,
+        orientation=orientation,  # type: ignore[arg-type]
+        tol=args.tol,
+        restarts=args.restarts,
+        seed=args.seed,
+    )
+    _print_ik(res, args.json, chain.joint_names)
+    if args.plot:
+        from kinopt.viz.planar import save_figure
+        from kinopt.viz.spatial import plot_chain
+
+        save_figure(plot_chain(chain, res.q, target=target), args.plot)
+    return 0 if res.success else 1
+
+
+def _print_ik(res: IKResult, as_json: bool, names: tuple[str, ...] | None = None) -> None:
+    if as_json:
+        out = result_to_dict(res)
+        if names is not None:
+            out["joint_names"] = list(names)
+        print(json.dumps(out, indent=2))
+        return
+    print(f"status          {res.status.name.lower()}: {res.message}")
+    print(f"q               {np.array2string(res.q, precision=6, separator=', ')}")
+    print(f"position error  {res.position_error:.3e} m")
+    print(f"rotation error  {res.rotation_error:.3e} rad")
+    print(f"gradient norm   {res.grad_norm:.3e}")
+    print(f"iterations      {res.nit} ({res.nfev} evaluations, {res.attempts} attempt(s))")
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
@@ -309,9 +357,16 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="kinopt", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
 
-    ik = sub.add_parser("ik", help="solve inverse kinematics for a planar arm")
-    ik.add_argument("--lengths", required=True, help="link lengths [m], e.g. 3,2,1,1")
-    ik.add_argument("--target", required=True, help="target position x,y [m]")
+    ik = sub.add_parser("ik", help="solve inverse kinematics (planar arm or URDF chain)")
+    ik.add_argument("--lengths", help="planar: link lengths [m], e.g. 3,2,1,1")
+    ik.add_argument("--target", help="planar: target position x,y [m]")
+    ik.add_argument("--urdf", help="URDF file of a spatial robot")
+    ik.add_argument("--base", help="URDF: base link of the chain")
+    ik.add_argument("--tip", help="URDF: tip link of the chain")
+    ik.add_argument("--position", help="URDF: target position x,y,z [m] in the base frame")
+    ik.add_argument(
+        "--wxyz", help="URDF: target orientation quaternion w,x,y,z (else position only)"
+    )
     ik.add_argument("--q0", help="start angles [rad], e.g. 0.3,0.3,pi/4,0")
     ik.add_argument("--lower", help="lower joint limits [rad] (one value or one per joint)")
     ik.add_argument("--upper", help="upper joint limits [rad] (one value or one per joint)")
@@ -346,7 +401,16 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 # Options whose values may start with '-' (negative numbers, '-3pi/4,3pi/4').
-_NUMERIC_OPTIONS = ("--target", "--q0", "--start", "--lower", "--upper", "--limits")
+_NUMERIC_OPTIONS = (
+    "--target",
+    "--q0",
+    "--start",
+    "--lower",
+    "--upper",
+    "--limits",
+    "--position",
+    "--wxyz",
+)
 
 
 def _join_negative_values(argv: Sequence[str]) -> list[str]:

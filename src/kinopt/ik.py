@@ -441,8 +441,11 @@ class IKResult:
 def _start(model: PlanarArm | SerialChain, q0: Any) -> FloatArray:
     lower, upper = model.lower, model.upper
     if q0 is None:
-        mid = np.where(np.isfinite(lower) & np.isfinite(upper), 0.5 * (lower + upper), 0.0)
-        return np.clip(mid if isinstance(model, SerialChain) else np.zeros(model.n), lower, upper)
+        if isinstance(model, PlanarArm):
+            return np.clip(np.zeros(model.n), lower, upper)
+        both = np.isfinite(lower) & np.isfinite(upper)
+        mid = 0.5 * (np.where(both, lower, 0.0) + np.where(both, upper, 0.0))
+        return np.clip(mid, lower, upper)
     start = model.check_q(q0, "q0")
     i = first_outside(start, lower, upper)
     if i >= 0:

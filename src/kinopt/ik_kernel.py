@@ -70,7 +70,9 @@ def restart_kernel(
     """IK with restarts: attempt 0 from q0, then seeded uniform starts in the limits.
 
     ``objective(q, args, g) -> f`` is 1/2 ||r||^2 with its gradient and ``residual(q, args,
-    r, jac)`` the m residuals; BFGS uses the first, LM the second. After each attempt the
+    r, jac)`` the m residuals; BFGS uses the first, LM the second. BFGS is unconstrained: an
+    attempt that ends outside the limits is continued from its clipped end by LM, which
+    keeps every iterate inside (the history then shows that LM continuation). After each attempt the
     angles are shifted by 2 pi into their limits where possible and joints flagged in
     ``wrap`` (continuous ones) are wrapped into [-pi, pi).
 
@@ -150,6 +152,19 @@ def restart_kernel(
         for i in range(n):
             if not (lower[i] <= q[i] <= upper[i]):
                 inside = False
+        if not inside and method == METHOD_BFGS:
+            # Limit repair: BFGS is unconstrained; continue from its end clipped into the
+            # limits with the bound-respecting LM (same attempt, same history buffer).
+            for i in range(n):
+                x0[i] = min(max(q[i], lower[i]), upper[i])
+            q, f, gnorm, nit, nfev2, code = lm_kernel(
+                residual, args, x0, m, lower, upper, gtol, stop_error, xtol, max_iter, tau, work
+            )
+            nfev += nfev2
+            inside = True
+            for i in range(n):
+                if wrap[i]:
+                    q[i] = np.mod(q[i] + np.pi, TWO_PI) - np.pi
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
         better = (inside and not best_inside) or (inside == best_inside and error < best_error)
         if better or attempt == 0:

@@ -1,0 +1,125 @@
+"""Pose IK on real robots: success, limits, wrapping, restarts, all solutions, bad input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from robots import CHAINS, urdf_path
+
+import kinopt
+from kinopt import KinoptError, SerialChain, Status, pose, quaternion_wxyz, rotation_angle
+
+
+def _chain(name: str) -> SerialChain:
+    _, base, tip = CHAINS[name]
+    return SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
+
+
+@pytest.fixture(scope="module")
+def panda() -> SerialChain:
+    return _chain("panda")
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5", "kinova", "tiago_torso_arm"])
+@pytest.mark.parametrize("method", ["lm", "bfgs"])
+def test_random_reachable_poses_are_reached(name: str, method: str, rng) -> None:
+    chain = _chain(name)
+    for _ in range(15):
+        target = chain.fk(chain.random_configuration(rng))
+        res = kinopt.solve_ik(
+            chain, target, q0=chain.random_configuration(rng), method=method, restarts=30
+        )
+        assert res.success, res.message
+        # Re-check independently of the result's own numbers.
+        got = chain.fk(res.q)
+        assert np.linalg.norm(got[:3, 3] - target[:3, 3]) <= 1e-9
+        assert rotation_angle(got, target) <= 1e-9
+        assert ((res.q >= chain.lower) & (res.q <= chain.upper)).all()
+
+
+def test_lm_iterates_respect_the_limits(panda: SerialChain, rng) -> None:
+    for _ in range(10):
+        target = panda.fk(panda.random_configuration(rng))
+        res = kinopt.solve_ik(panda, target, q0=panda.random_configuration(rng), method="lm")
+        x = res.history.x
+        assert ((x >= panda.lower) & (x <= panda.upper)).all()
+
+
+def test_position_only(panda: SerialChain, rng) -> None:
+    p = panda.fk(panda.random_configuration(rng))[:3, 3]
+    res = kinopt.solve_ik(panda, p, orientation=None, method="lm")
+    assert res.success and res.rotation_error == 0.0
+    assert np.linalg.norm(panda.fk(res.q)[:3, 3] - p) <= 1e-9
+
+
+def test_continuous_joints_wrap(rng) -> None:
+    kinova = _chain("kinova")
+    wrap = kinova.continuous
+    for _ in range(5):
+        target = kinova.fk(kinova.random_configuration(rng))
+        q0 = kinova.random_configuration(rng)
+        res = kinopt.solve_ik(kinova, target, q0=q0, method="lm", restarts=30)
+        assert res.success
+        assert (np.abs(res.q[wrap]) <= np.pi).all()
+
+
+def test_all_solutions_are_distinct_and_sorted_by_distance(panda: SerialChain, rng) -> None:
+    q_true = panda.random_configuration(rng)
+    q0 = panda.random_configuration(rng)
+    res = kinopt.solve_ik(
+        panda, panda.fk(q_true), q0=q0, method="lm", restarts=15, all_solutions=True
+    )
+    assert res.success and res.solutions.shape[0] >= 2
+    dist = np.linalg.norm(res.solutions - q0, axis=1)
+    assert (np.diff(dist) >= 0).all()
+    np.testing.assert_array_equal(res.q, res.solutions[0])
+    for q in res.solutions:
+        assert rotation_angle(panda.fk(q), panda.fk(q_true)) <= 1e-9
+
+
+def test_timeout_bounds_the_restarts(panda: SerialChain) -> None:
+    far = pose([5.0, 0.0, 0.0])  # outside the reach: never solved
+    res = kinopt.solve_ik(panda, far, restarts=10_000, timeout=0.05, method="lm")
+    assert not res.success and res.status is Status.LOCAL_MINIMUM
+    assert res.attempts < 10_000
+
+
+def test_pose_helpers_round_trip(rng) -> None:
+    from scipy.spatial.transform import Rotation
+
+    for _ in range(10):
+        r = Rotation.random(random_state=int(rng.integers(1 << 31)))
+        xyzw = r.as_quat()
+        t = pose([0.1, 0.2, 0.3], wxyz=[xyzw[3], *xyzw[:3]])
+        np.testing.assert_allclose(t[:3, :3], r.as_matrix(), atol=1e-12)
+        np.testing.assert_allclose(
+            pose([0, 0, 0], wxyz=quaternion_wxyz(t))[:3, :3], t[:3, :3], atol=1e-12
+        )
+
+
+@pytest.mark.parametrize(
+    ("target", "kwargs", "match"),
+    [
+        (np.eye(3), {}, "4x4 homogeneous pose"),
+        ("abc", {}, "4x4 homogeneous pose"),
+        (np.diag([2.0, 1.0, 1.0, 1.0]), {}, "rigid transform"),
+        (np.full((4, 4), np.nan), {}, "finite 4x4"),
+        ([0.1, 0.2], {"orientation": None}, r"target must have shape \(3,\)"),
+        (np.eye(4), {"orientation": "yaw"}, "orientation must be"),
+        (np.eye(4), {"orientation_weight": 0.0}, "orientation_weight"),
+        (np.eye(4), {"timeout": -1.0}, "timeout"),
+        (np.eye(4), {"q0": np.full(7, 5.0)}, "q0 must lie within the joint limits"),
+    ],
+)
+def test_bad_input(panda: SerialChain, target, kwargs, match) -> None:
+    with pytest.raises(KinoptError, match=match):
+        kinopt.solve_ik(panda, target, **kwargs)
+
+
+def test_bad_pose_arguments() -> None:
+    with pytest.raises(KinoptError, match="non-zero quaternion"):
+        pose([0, 0, 0], wxyz=[0, 0, 0, 0])
+    with pytest.raises(KinoptError, match="not both"):
+        pose([0, 0, 0], wxyz=[1, 0, 0, 0], rotation=np.eye(3))
+    with pytest.raises(KinoptError, match="position must be finite"):
+        pose([0, np.inf, 0])
