@@ -76,10 +76,12 @@ def test_bad_input_exits_2_with_one_line(argv, match, capsys, tmp_path, monkeypa
     assert match in err and err.count("\n") == 1
 
 
-def test_argparse_errors_exit_2() -> None:
+def test_argparse_errors_exit_2(capsys) -> None:
     with pytest.raises(SystemExit) as info:
-        main(["ik", "--lengths", "1,1"])
+        main(["ik", "--method", "newton"])
     assert info.value.code == 2
+    assert main(["ik", "--lengths", "1,1"]) == 2  # planar needs --target too
+    assert "needs --lengths and --target" in capsys.readouterr().err
 
 
 def test_ik_plot_writes_a_png(tmp_path: Path) -> None:

@@ -179,7 +179,7 @@ class SerialChain:
 
     Example:
         >>> import numpy as np
-        >>> chain = SerialChain.from_dh([[1.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]])  # 2 planar links
+        >>> chain = SerialChain.from_dh([[1.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]])
         >>> np.round(chain.fk([0.0, np.pi / 2])[:3, 3], 12)
         array([1., 1., 0.])
     """
