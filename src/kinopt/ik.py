@@ -21,6 +21,7 @@ from typing import Any, Literal
 import numpy as np
 from numba import njit
 
+from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector, first_outside
 from kinopt.errors import KinoptError
 from kinopt.ik_kernel import METHOD_BFGS, METHOD_LM, restart_kernel
@@ -29,7 +30,7 @@ from kinopt.models.serial import SerialChain, serial_fk_jacobian
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions
 from kinopt.optimize.result import History, history_buffer
-from kinopt.pose import left_jacobian_inverse, rotation_angle, so3_log
+from kinopt.pose import left_jacobian_inverse_coefficient, so3_log_scalars
 from kinopt.status import CODE_NON_FINITE, Status
 
 __all__ = [
@@ -213,42 +214,55 @@ def planar_ik_kernel(
 def spatial_ik_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
     """Pose residual of a serial chain: r = (p - p_t [m], w log(R R_t')^v [m]) and its Jacobian.
 
-    args = (origins, axes, types, tip, target (4, 4), weight [m/rad]); with m = 3 residual rows
-    only the position is used. The rotation rows are w J_l^{-1}(rho) J_omega (exact).
+    args = (origins, axes, types, tip, target (4, 4), weight [m/rad], scratch (6, n)); with
+    m = 3 residual rows only the position is used. The rotation rows are w J_l^{-1}(rho) J_w,
+    exact, so BFGS gets the true gradient and LM the true Jacobian.
     """
-    origins, axes, types, tip, target, weight = args
+    origins, axes, types, tip, target, weight, scratch = args
     n = q.shape[0]
     m = r.shape[0]
-    pose = np.empty((4, 4))
-    full = jac if m == 6 else np.empty((6, n))
+    full = jac if m == 6 else scratch
+    pose = scratch[:4, n : n + 4]
     serial_fk_jacobian(origins, axes, types, tip, q, pose, full, True)
-    for i in range(3):
-        r[i] = pose[i, 3] - target[i, 3]
+    r[0] = pose[0, 3] - target[0, 3]
+    r[1] = pose[1, 3] - target[1, 3]
+    r[2] = pose[2, 3] - target[2, 3]
     if m == 3:
         for i in range(3):
             for k in range(n):
                 jac[i, k] = full[i, k]
         return
-    e = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            e[i, j] = (
-                pose[i, 0] * target[j, 0] + pose[i, 1] * target[j, 1] + pose[i, 2] * target[j, 2]
-            )
-    rho = np.empty(3)
-    theta = so3_log(e, rho)
-    jl = np.empty((3, 3))
-    left_jacobian_inverse(rho, theta, jl)
-    w = np.empty((3, n))
-    for i in range(3):
-        r[3 + i] = weight * rho[i]
-        for k in range(n):
-            w[i, k] = weight * (
-                jl[i, 0] * full[3, k] + jl[i, 1] * full[4, k] + jl[i, 2] * full[5, k]
-            )
-    for i in range(3):
-        for k in range(n):
-            jac[3 + i, k] = w[i, k]
+    # E = R R_t'
+    e00 = pose[0, 0] * target[0, 0] + pose[0, 1] * target[0, 1] + pose[0, 2] * target[0, 2]
+    e01 = pose[0, 0] * target[1, 0] + pose[0, 1] * target[1, 1] + pose[0, 2] * target[1, 2]
+    e02 = pose[0, 0] * target[2, 0] + pose[0, 1] * target[2, 1] + pose[0, 2] * target[2, 2]
+    e10 = pose[1, 0] * target[0, 0] + pose[1, 1] * target[0, 1] + pose[1, 2] * target[0, 2]
+    e11 = pose[1, 0] * target[1, 0] + pose[1, 1] * target[1, 1] + pose[1, 2] * target[1, 2]
+    e12 = pose[1, 0] * target[2, 0] + pose[1, 1] * target[2, 1] + pose[1, 2] * target[2, 2]
+    e20 = pose[2, 0] * target[0, 0] + pose[2, 1] * target[0, 1] + pose[2, 2] * target[0, 2]
+    e21 = pose[2, 0] * target[1, 0] + pose[2, 1] * target[1, 1] + pose[2, 2] * target[1, 2]
+    e22 = pose[2, 0] * target[2, 0] + pose[2, 1] * target[2, 1] + pose[2, 2] * target[2, 2]
+    theta, x, y, z = so3_log_scalars(e00, e01, e02, e10, e11, e12, e20, e21, e22)
+    c = left_jacobian_inverse_coefficient(theta)
+    t2 = theta * theta
+    # J_l^{-1} = I - 1/2 [rho]x + c (rho rho' - theta^2 I)
+    j00 = 1.0 + c * (x * x - t2)
+    j01 = 0.5 * z + c * x * y
+    j02 = -0.5 * y + c * x * z
+    j10 = -0.5 * z + c * y * x
+    j11 = 1.0 + c * (y * y - t2)
+    j12 = 0.5 * x + c * y * z
+    j20 = 0.5 * y + c * z * x
+    j21 = -0.5 * x + c * z * y
+    j22 = 1.0 + c * (z * z - t2)
+    r[3] = weight * x
+    r[4] = weight * y
+    r[5] = weight * z
+    for k in range(n):
+        wx, wy, wz = full[3, k], full[4, k], full[5, k]
+        jac[3, k] = weight * (j00 * wx + j01 * wy + j02 * wz)
+        jac[4, k] = weight * (j10 * wx + j11 * wy + j12 * wz)
+        jac[5, k] = weight * (j20 * wx + j21 * wy + j22 * wz)
 
 
 @njit(cache=True)
@@ -280,6 +294,31 @@ def _objective_from_residual(q: FloatArray, args: Any, g: FloatArray, m: int) ->
     return 0.5 * f
 
 
+@njit(cache=True)
+def pose_errors(
+    origins: FloatArray,
+    axes: FloatArray,
+    types: np.ndarray,
+    tip: FloatArray,
+    q: FloatArray,
+    target: FloatArray,
+) -> tuple[float, float]:
+    """(position error [m], geodesic rotation error [rad]) of the chain at q against target."""
+    pose = np.empty((4, 4))
+    serial_fk_jacobian(origins, axes, types, tip, q, pose, np.empty((6, 0)), False)
+    dx = pose[0, 3] - target[0, 3]
+    dy = pose[1, 3] - target[1, 3]
+    dz = pose[2, 3] - target[2, 3]
+    e = np.empty(9)
+    for i in range(3):
+        for j in range(3):
+            e[3 * i + j] = (
+                pose[i, 0] * target[j, 0] + pose[i, 1] * target[j, 1] + pose[i, 2] * target[j, 2]
+            )
+    theta = so3_log_scalars(e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], e[8])[0]
+    return np.sqrt(dx * dx + dy * dy + dz * dz), theta
+
+
 @njit(cache=True, fastmath={"reassoc", "contract", "nsz", "arcp"})
 def spatial_ik_kernel(
     origins: FloatArray,
@@ -308,11 +347,14 @@ def spatial_ik_kernel(
     tau: float,
     xtol: float,
     history: FloatArray,
-) -> tuple[FloatArray, float, float, bool, int, int, int, int]:
-    """:func:`~kinopt.ik_kernel.restart_kernel` for a serial chain (m = 6 pose, 3 position)."""
-    args = (origins, axes, types, tip, target, weight)
+) -> tuple[FloatArray, float, float, bool, int, int, int, int, float, float]:
+    """:func:`~kinopt.ik_kernel.restart_kernel` for a serial chain (m = 6 pose, 3 position).
+
+    Also returns the position and rotation errors of the returned q, recomputed from FK.
+    """
+    args = (origins, axes, types, tip, target, weight, np.empty((6, q0.shape[0] + 4)))
     if m == 6:
-        return restart_kernel(
+        q, f, g, inside, nit, nfev, code, attempts = restart_kernel(
             spatial_ik_objective6,
             spatial_ik_residual,
             args,
@@ -337,31 +379,34 @@ def spatial_ik_kernel(
             xtol,
             history,
         )
-    return restart_kernel(
-        spatial_ik_objective3,
-        spatial_ik_residual,
-        args,
-        3,
-        q0,
-        lower,
-        upper,
-        wrap,
-        method,
-        accept_error,
-        stop_error,
-        gtol,
-        max_iter,
-        restarts,
-        seed,
-        c1,
-        c2,
-        ls_max_eval,
-        curvature_eps,
-        initial_scaling,
-        tau,
-        xtol,
-        history,
-    )
+    else:
+        q, f, g, inside, nit, nfev, code, attempts = restart_kernel(
+            spatial_ik_objective3,
+            spatial_ik_residual,
+            args,
+            3,
+            q0,
+            lower,
+            upper,
+            wrap,
+            method,
+            accept_error,
+            stop_error,
+            gtol,
+            max_iter,
+            restarts,
+            seed,
+            c1,
+            c2,
+            ls_max_eval,
+            curvature_eps,
+            initial_scaling,
+            tau,
+            xtol,
+            history,
+        )
+    pos, rot = pose_errors(origins, axes, types, tip, q, target)
+    return q, f, g, inside, nit, nfev, code, attempts, pos, rot
 
 
 @dataclass(frozen=True)
@@ -466,7 +511,7 @@ def solve_ik(
     orientation_weight: float = 0.5,
     tol: float = 1e-9,
     rotation_tol: float = 1e-9,
-    max_iter: int = 200,
+    max_iter: int | None = None,
     restarts: int = 8,
     seed: int = 0,
     timeout: float | None = None,
@@ -490,12 +535,14 @@ def solve_ik(
         tol, rotation_tol: success thresholds on the position [m] and rotation [rad] errors.
             Iterations go on until the residual is 1000 times smaller, so a success is
             accurate to near machine precision.
-        max_iter: most iterations per attempt (ignored when *_options is given).
+        max_iter: most iterations per attempt (ignored when *_options is given); default 200
+            for a planar arm, 30 for a chain, where a restart beats iterating on (measured in
+            benchmarks/RESULTS.md).
         restarts: extra attempts from seeded random starts inside the limits, made only while
             no attempt has succeeded (with all_solutions, all are made).
         seed: seed (integer >= 0) of the restarts' random stream.
-        timeout: wall-clock budget [s] for the restarts (checked between batches of
-            attempts; the first attempt always runs); None: no budget.
+        timeout: wall-clock budget [s] for the restarts, read between compiled batches of 8
+            attempts (the first batch always runs); None: no budget.
         all_solutions: run every attempt and return the distinct solutions found in
             ``solutions``, sorted by distance to q0 (q is the nearest one).
         bfgs_options, lm_options: the optimizer's own options (line search constants,
@@ -519,6 +566,8 @@ def solve_ik(
         raise KinoptError(f"method must be one of {_METHODS}, got {method!r}")
     tol = as_positive_float(tol, "tol")
     rotation_tol = as_positive_float(rotation_tol, "rotation_tol")
+    if max_iter is None:
+        max_iter = 30 if isinstance(model, SerialChain) else 200
     max_iter = as_int(max_iter, "max_iter", minimum=0)
     restarts = as_int(restarts, "restarts", minimum=0)
     seed = as_int(seed, "seed", minimum=0)
@@ -717,19 +766,29 @@ def _solve_spatial(
         )
         return out, history
 
-    def errors(q: FloatArray) -> tuple[float, float]:
-        pose = chain.fk(q)
-        pos = float(np.linalg.norm(pose[:3, 3] - t_target[:3, 3]))
-        rot = 0.0 if m == 3 else rotation_angle(pose, t_target)
-        return pos, rot
-
     def ok(out: Any, q: FloatArray) -> bool:
-        pos, rot = errors(q)
-        return bool(out[3]) and pos <= tol and (m == 3 or rot <= rotation_tol)
+        return bool(out[3]) and out[8] <= tol and (m == 3 or out[9] <= rotation_tol)
 
     found: list[tuple[Any, FloatArray]] = []  # (kernel output, history) per distinct solution
-    if all_solutions or deadline is not None:
-        # Attempts one at a time (Python between them), for the budget and the solution set.
+    if deadline is not None and not all_solutions:
+        # Compiled batches of attempts (the first from q0), until success or the budget ends.
+        out, history = attempt(start, min(restarts, _TIMEOUT_BATCH - 1), seed)
+        attempts = out[7]
+        best_pair = (out, history)
+        while not ok(out, out[0]) and attempts <= restarts and time.perf_counter() < deadline:
+            batch = min(_TIMEOUT_BATCH, restarts + 1 - attempts)
+            if batch <= 0:
+                break
+            x0 = np.empty(chain.n)
+            uniform_fill(np.uint64(seed + 7919 * attempts), *_start_box(chain), x0)
+            out, history = attempt(x0, batch - 1, seed + attempts)
+            attempts += out[7]
+            if ok(out, out[0]) or out[1] < best_pair[0][1]:
+                best_pair = (out, history)
+        out, history = best_pair
+        out = (*out[:7], attempts, *out[8:])
+    elif all_solutions:
+        # Attempts one at a time (Python between them), to collect the solution set.
         rng = np.random.default_rng(seed)
         best: tuple[Any, FloatArray] | None = None
         attempts = 0
@@ -751,11 +810,12 @@ def _solve_spatial(
             best = found[0]
         assert best is not None
         out, history = best
-        out = (*out[:7], attempts)
+        out = (*out[:7], attempts, *out[8:])
     else:
         out, history = attempt(start, restarts, seed)
-    q, f, gnorm, inside, nit, nfev, opt_code, attempts = out
-    pos, rot = errors(q)
+    q, f, gnorm, inside, nit, nfev, opt_code, attempts, pos, rot = out
+    if m == 3:
+        rot = 0.0
     if not inside:
         status = Status.LIMITS_VIOLATED
     elif pos <= tol and (m == 3 or rot <= rotation_tol):
@@ -790,6 +850,13 @@ def _solve_spatial(
     )
 
 
+def _start_box(chain: SerialChain) -> tuple[FloatArray, FloatArray]:
+    """Where random starts are drawn: the limits, [-pi, pi] where a joint is unlimited."""
+    lo = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
+    hi = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
+    return lo, hi
+
+
 def _angle_diff(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
     d = a - b
     return np.where(wrap, np.mod(d + np.pi, TWO_PI) - np.pi, d)
@@ -797,3 +864,5 @@ def _angle_diff(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
 
 _DEFAULT_BFGS = BFGSOptions()
 _DEFAULT_LM = LMOptions()
+# Attempts per compiled call when a timeout is set (the clock is read between calls).
+_TIMEOUT_BATCH = 8

@@ -61,6 +61,52 @@ def so3_log(e: FloatArray, out: FloatArray) -> float:
 
 
 @njit(cache=True)
+def so3_log_scalars(
+    e00: float,
+    e01: float,
+    e02: float,
+    e10: float,
+    e11: float,
+    e12: float,
+    e20: float,
+    e21: float,
+    e22: float,
+) -> tuple[float, float, float, float]:
+    """(theta, rho_x, rho_y, rho_z) of a rotation given by its 9 entries (no allocation)."""
+    c = min(1.0, max(-1.0, 0.5 * (e00 + e11 + e22 - 1.0)))
+    vx = e21 - e12
+    vy = e02 - e20
+    vz = e10 - e01
+    s = 0.5 * np.sqrt(vx * vx + vy * vy + vz * vz)
+    theta = np.arctan2(s, c)
+    if theta < 1e-5:
+        k = 0.5 * (1.0 + theta * theta / 6.0)
+        return theta, k * vx, k * vy, k * vz
+    if theta < np.pi - 0.1:
+        k = theta / (2.0 * np.sin(theta))
+        return theta, k * vx, k * vy, k * vz
+    # Near pi: the largest column of sym(e) - cos(theta) I is parallel to the axis.
+    if e00 >= e11 and e00 >= e22:
+        ux, uy, uz = e00 - c, 0.5 * (e01 + e10), 0.5 * (e02 + e20)
+    elif e11 >= e22:
+        ux, uy, uz = 0.5 * (e01 + e10), e11 - c, 0.5 * (e12 + e21)
+    else:
+        ux, uy, uz = 0.5 * (e02 + e20), 0.5 * (e12 + e21), e22 - c
+    norm = np.sqrt(ux * ux + uy * uy + uz * uz)
+    k = theta / norm if (ux * vx + uy * vy + uz * vz) >= 0.0 else -theta / norm
+    return theta, k * ux, k * uy, k * uz
+
+
+@njit(cache=True)
+def left_jacobian_inverse_coefficient(theta: float) -> float:
+    """c(theta) in J_l^{-1} = I - 1/2 [rho]x + c [rho]x^2."""
+    if theta < 1e-5:
+        return 1.0 / 12.0 + theta * theta / 720.0
+    sn = max(np.sin(theta), 1e-12)
+    return 1.0 / (theta * theta) - (1.0 + np.cos(theta)) / (2.0 * theta * sn)
+
+
+@njit(cache=True)
 def left_jacobian_inverse(rho: FloatArray, theta: float, out: FloatArray) -> None:
     """J_l^{-1}(rho) (3, 3) into ``out``; theta = ||rho||."""
     if theta < 1e-5:

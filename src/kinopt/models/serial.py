@@ -56,17 +56,6 @@ def _rotate_about(r: FloatArray, axis: FloatArray, angle: float, out: FloatArray
 
 
 @njit(cache=True)
-def _apply_fixed(r: FloatArray, p: FloatArray, t: FloatArray, tmp: FloatArray) -> None:
-    """(r, p) <- (r, p) * T for a fixed 4x4 transform T, in place."""
-    for i in range(3):
-        p[i] += r[i, 0] * t[0, 3] + r[i, 1] * t[1, 3] + r[i, 2] * t[2, 3]
-    for i in range(3):
-        for j in range(3):
-            tmp[i, j] = r[i, 0] * t[0, j] + r[i, 1] * t[1, j] + r[i, 2] * t[2, j]
-    r[:, :] = tmp
-
-
-@njit(cache=True)
 def serial_fk_jacobian(
     origins: FloatArray,
     axes: FloatArray,
@@ -80,47 +69,90 @@ def serial_fk_jacobian(
     """Tip pose (4, 4) into ``pose`` and, if with_jacobian, the 6 x n Jacobian into ``jac``.
 
     origins: (n, 4, 4); axes: (n, 3) unit; types: (n,) JOINT_*; tip: (4, 4); q: (n,).
+    The rotation and position are kept in scalars and no array is allocated: while walking
+    the chain, column k of ``jac`` holds joint k's origin (rows 0-2) and axis (rows 3-5) in
+    the base frame; the linear rows are completed once the tip position is known.
     """
     n = q.shape[0]
-    r = np.eye(3)
-    p = np.zeros(3)
-    tmp = np.empty((3, 3))
-    z = np.empty((n, 3))
-    origin = np.empty((n, 3))
-    for k in range(n):
-        _apply_fixed(r, p, origins[k], tmp)
-        a = axes[k]
-        for i in range(3):
-            z[k, i] = r[i, 0] * a[0] + r[i, 1] * a[1] + r[i, 2] * a[2]
-            origin[k, i] = p[i]
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    px, py, pz = 0.0, 0.0, 0.0
+    for k in range(n + 1):
+        t = origins[k] if k < n else tip
+        # (R, p) <- (R, p) * T
+        px += r00 * t[0, 3] + r01 * t[1, 3] + r02 * t[2, 3]
+        py += r10 * t[0, 3] + r11 * t[1, 3] + r12 * t[2, 3]
+        pz += r20 * t[0, 3] + r21 * t[1, 3] + r22 * t[2, 3]
+        a00 = r00 * t[0, 0] + r01 * t[1, 0] + r02 * t[2, 0]
+        a01 = r00 * t[0, 1] + r01 * t[1, 1] + r02 * t[2, 1]
+        a02 = r00 * t[0, 2] + r01 * t[1, 2] + r02 * t[2, 2]
+        a10 = r10 * t[0, 0] + r11 * t[1, 0] + r12 * t[2, 0]
+        a11 = r10 * t[0, 1] + r11 * t[1, 1] + r12 * t[2, 1]
+        a12 = r10 * t[0, 2] + r11 * t[1, 2] + r12 * t[2, 2]
+        a20 = r20 * t[0, 0] + r21 * t[1, 0] + r22 * t[2, 0]
+        a21 = r20 * t[0, 1] + r21 * t[1, 1] + r22 * t[2, 1]
+        a22 = r20 * t[0, 2] + r21 * t[1, 2] + r22 * t[2, 2]
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = a00, a01, a02, a10, a11, a12, a20, a21, a22
+        if k == n:
+            break
+        x, y, z = axes[k, 0], axes[k, 1], axes[k, 2]
+        zx = r00 * x + r01 * y + r02 * z
+        zy = r10 * x + r11 * y + r12 * z
+        zz = r20 * x + r21 * y + r22 * z
+        if with_jacobian:
+            jac[0, k] = px
+            jac[1, k] = py
+            jac[2, k] = pz
+            jac[3, k] = zx
+            jac[4, k] = zy
+            jac[5, k] = zz
         if types[k] == JOINT_PRISMATIC:
-            for i in range(3):
-                p[i] += z[k, i] * q[k]
-        else:
-            _rotate_about(r, a, q[k], tmp)
-            r[:, :] = tmp
-    _apply_fixed(r, p, tip, tmp)
-    for i in range(3):
-        for j in range(3):
-            pose[i, j] = r[i, j]
-        pose[i, 3] = p[i]
-        pose[3, i] = 0.0
-    pose[3, 3] = 1.0
+            px += zx * q[k]
+            py += zy * q[k]
+            pz += zz * q[k]
+            continue
+        # R <- R * Rot(axis, q_k) (Rodrigues)
+        c = np.cos(q[k])
+        s = np.sin(q[k])
+        v = 1.0 - c
+        m00 = c + x * x * v
+        m01 = x * y * v - z * s
+        m02 = x * z * v + y * s
+        m10 = y * x * v + z * s
+        m11 = c + y * y * v
+        m12 = y * z * v - x * s
+        m20 = z * x * v - y * s
+        m21 = z * y * v + x * s
+        m22 = c + z * z * v
+        a00 = r00 * m00 + r01 * m10 + r02 * m20
+        a01 = r00 * m01 + r01 * m11 + r02 * m21
+        a02 = r00 * m02 + r01 * m12 + r02 * m22
+        a10 = r10 * m00 + r11 * m10 + r12 * m20
+        a11 = r10 * m01 + r11 * m11 + r12 * m21
+        a12 = r10 * m02 + r11 * m12 + r12 * m22
+        a20 = r20 * m00 + r21 * m10 + r22 * m20
+        a21 = r20 * m01 + r21 * m11 + r22 * m21
+        a22 = r20 * m02 + r21 * m12 + r22 * m22
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = a00, a01, a02, a10, a11, a12, a20, a21, a22
+    pose[0, 0], pose[0, 1], pose[0, 2], pose[0, 3] = r00, r01, r02, px
+    pose[1, 0], pose[1, 1], pose[1, 2], pose[1, 3] = r10, r11, r12, py
+    pose[2, 0], pose[2, 1], pose[2, 2], pose[2, 3] = r20, r21, r22, pz
+    pose[3, 0], pose[3, 1], pose[3, 2], pose[3, 3] = 0.0, 0.0, 0.0, 1.0
     if with_jacobian:
         for k in range(n):
             if types[k] == JOINT_PRISMATIC:
-                for i in range(3):
-                    jac[i, k] = z[k, i]
-                    jac[3 + i, k] = 0.0
+                jac[0, k] = jac[3, k]
+                jac[1, k] = jac[4, k]
+                jac[2, k] = jac[5, k]
+                jac[3, k] = 0.0
+                jac[4, k] = 0.0
+                jac[5, k] = 0.0
             else:
-                dx = p[0] - origin[k, 0]
-                dy = p[1] - origin[k, 1]
-                dz = p[2] - origin[k, 2]
-                jac[0, k] = z[k, 1] * dz - z[k, 2] * dy
-                jac[1, k] = z[k, 2] * dx - z[k, 0] * dz
-                jac[2, k] = z[k, 0] * dy - z[k, 1] * dx
-                for i in range(3):
-                    jac[3 + i, k] = z[k, i]
+                dx = px - jac[0, k]
+                dy = py - jac[1, k]
+                dz = pz - jac[2, k]
+                jac[0, k] = jac[4, k] * dz - jac[5, k] * dy
+                jac[1, k] = jac[5, k] * dx - jac[3, k] * dz
+                jac[2, k] = jac[3, k] * dy - jac[4, k] * dx
 
 
 @njit(cache=True)
@@ -136,21 +168,37 @@ def serial_fk(
     serial_fk_jacobian(origins, axes, types, tip, q, pose, np.empty((6, 0)), False)
 
 
+@njit(cache=True)
+def _rigid_defect(t: FloatArray) -> float:
+    """max |R R' - I|, |last row - (0 0 0 1)| of a 4x4 matrix; inf if non-finite or det <= 0."""
+    for i in range(4):
+        for j in range(4):
+            if not np.isfinite(t[i, j]):
+                return np.inf
+    worst = abs(t[3, 3] - 1.0)
+    for i in range(3):
+        worst = max(worst, abs(t[3, i]))
+        for j in range(3):
+            d = t[i, 0] * t[j, 0] + t[i, 1] * t[j, 1] + t[i, 2] * t[j, 2]
+            worst = max(worst, abs(d - (1.0 if i == j else 0.0)))
+    det = (
+        t[0, 0] * (t[1, 1] * t[2, 2] - t[1, 2] * t[2, 1])
+        - t[0, 1] * (t[1, 0] * t[2, 2] - t[1, 2] * t[2, 0])
+        + t[0, 2] * (t[1, 0] * t[2, 1] - t[1, 1] * t[2, 0])
+    )
+    return worst if det > 0.0 else np.inf
+
+
 def _checked_transform(t: Any, name: str) -> FloatArray:
-    arr = np.asarray(t, dtype=np.float64)
-    if arr.shape != (4, 4) or not np.isfinite(arr).all():
+    arr = np.ascontiguousarray(t, dtype=np.float64)
+    if arr.shape != (4, 4):
+        raise KinoptError(f"{name} must be a finite 4x4 homogeneous transform, got {arr.shape}")
+    if _rigid_defect(arr) > 1e-9:
+        what = "rigid transform" if np.isfinite(arr).all() else "finite 4x4 homogeneous transform"
         raise KinoptError(
-            f"{name} must be a finite 4x4 homogeneous transform, got shape {arr.shape}"
+            f"{name} must be a {what}: orthonormal rotation (det +1), last row 0 0 0 1"
         )
-    if (
-        not np.allclose(arr[3], [0, 0, 0, 1])
-        or not np.allclose(arr[:3, :3] @ arr[:3, :3].T, np.eye(3), atol=1e-9)
-        or np.linalg.det(arr[:3, :3]) < 0
-    ):
-        raise KinoptError(
-            f"{name} must be a rigid transform: orthonormal rotation (det +1) and last row 0 0 0 1"
-        )
-    return np.ascontiguousarray(arr)
+    return arr
 
 
 @dataclass(frozen=True)
@@ -240,7 +288,22 @@ class SerialChain:
             raise KinoptError(f"joint_names must have {n} entries, got {len(self._names)}")
         self.base_link = base_link
         self.tip_link = tip_link
-        for arr in (self._origins, self._axes, self._types, self._tip, self._lower, self._upper):
+        self._continuous = np.array(
+            [
+                k != "prismatic" and not (np.isfinite(lo) or np.isfinite(hi))
+                for k, lo, hi in zip(self._kinds, self._lower, self._upper, strict=True)
+            ],
+            dtype=np.bool_,
+        )
+        for arr in (
+            self._continuous,
+            self._origins,
+            self._axes,
+            self._types,
+            self._tip,
+            self._lower,
+            self._upper,
+        ):
             arr.setflags(write=False)
 
     # --- construction -------------------------------------------------------------------
@@ -334,13 +397,8 @@ class SerialChain:
 
     @property
     def continuous(self) -> np.ndarray:
-        """(n,) bool: True for revolute joints without limits (they wrap)."""
-        return np.array(
-            [
-                k != "prismatic" and not (np.isfinite(lo) or np.isfinite(hi))
-                for k, lo, hi in zip(self._kinds, self._lower, self._upper, strict=True)
-            ]
-        )
+        """(n,) bool: True for revolute joints without limits (they wrap); read-only."""
+        return self._continuous
 
     @property
     def kernel_data(self) -> tuple[FloatArray, FloatArray, np.ndarray, FloatArray]:
