@@ -190,3 +190,67 @@ def test_ik_urdf_bad_link_exits_2(capsys) -> None:
     assert main(argv) == 2
     assert "links: base_link" in capsys.readouterr().err
     assert main(["ik", "--target", "1,1"]) == 2
+
+
+def test_reach_writes_map_and_heatmap(tmp_path: Path, capsys) -> None:
+    import numpy as np
+
+    out, png = tmp_path / "map.npz", tmp_path / "map.png"
+    argv = [
+        "reach",
+        "--lengths",
+        "1,1",
+        "--x",
+        "-2.2,2.2,21",
+        "--y",
+        "-2.2,2.2,21",
+        "--quantity",
+        "iterations",
+        "--out",
+        str(out),
+        "--plot",
+        str(png),
+    ]
+    assert main(argv) == 0
+    data = np.load(out)
+    assert data["success"].shape == (1, 21, 21) and data["success"][0, 10, 10]
+    assert not data["success"][0, 0, 0]  # the corner (-2.2, -2.2) is beyond the reach 2
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert "cells reached" in capsys.readouterr().out
+
+
+def test_batch_from_files(tmp_path: Path, capsys) -> None:
+    import numpy as np
+
+    targets = tmp_path / "t.npy"
+    np.save(targets, np.array([[1.0, 1.0], [0.2, 0.3], [5.0, 0.0]]))
+    out = tmp_path / "r.csv"
+    assert main(["batch", "--lengths", "1,1", "--targets", str(targets), "--out", str(out)]) == 1
+    rows = np.loadtxt(out, delimiter=",", skiprows=1)
+    assert rows.shape == (3, 7) and rows[:, 2].tolist() == [1.0, 1.0, 0.0]
+    bad = tmp_path / "bad.npy"
+    np.save(bad, np.zeros((3, 5)))
+    assert main(["batch", "--lengths", "1,1", "--targets", str(bad)]) == 2
+    assert main(["batch", "--lengths", "1,1", "--targets", str(tmp_path / "none.npy")]) == 2
+    assert "targets" in capsys.readouterr().err
+
+
+def test_track_circle(tmp_path: Path, capsys) -> None:
+    png = tmp_path / "track.png"
+    assert (
+        main(
+            [
+                "track",
+                "--lengths",
+                "3,2,1,1",
+                "--radius",
+                "0.5",
+                "--steps",
+                "100",
+                "--plot",
+                str(png),
+            ]
+        )
+        == 0
+    )
+    assert "0 lost" in capsys.readouterr().out and png.stat().st_size > 10_000

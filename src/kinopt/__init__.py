@@ -1,14 +1,18 @@
 """kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization."""
 
+from kinopt.batch import BatchResult, solve_ik_batch
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError
 from kinopt.ik import IKProblem, IKResult, build_ik, solve_ik
 from kinopt.models import PlanarArm, SerialChain
 from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
+from kinopt.reach import ReachMap, reachability_map
 from kinopt.status import Status
+from kinopt.tracking import Tracker, cartesian_path
 
 __all__ = [
+    "BatchResult",
     "IKProblem",
     "IKResult",
     "KinoptError",
@@ -16,17 +20,22 @@ __all__ = [
     "MotionPlan",
     "MotionProblem",
     "PlanarArm",
+    "ReachMap",
     "SerialChain",
     "Status",
+    "Tracker",
     "build_ik",
     "build_motion",
+    "cartesian_path",
     "convexity_gap",
     "local_minima",
     "plan_motion",
     "pose",
     "quaternion_wxyz",
+    "reachability_map",
     "rotation_angle",
     "solve_ik",
+    "solve_ik_batch",
     "wrap_angles",
 ]
 __version__ = "0.1.0"

@@ -352,6 +352,162 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     return 0 if plan.success else 1
 
 
+def _model_from_args(args: argparse.Namespace) -> PlanarArm | SerialChain:
+    if args.urdf:
+        if not (args.base and args.tip):
+            raise KinoptError("--urdf needs --base LINK and --tip LINK")
+        return SerialChain.from_urdf(args.urdf, base_link=args.base, tip_link=args.tip)
+    if not args.lengths:
+        raise KinoptError("give --lengths (planar arm) or --urdf, --base, --tip (spatial chain)")
+    return PlanarArm(parse_list(args.lengths, "--lengths"))
+
+
+def _axis_arg(text: str, name: str) -> tuple[float, float, int]:
+    lo, hi, count = parse_list(text, name, 3)
+    if count != int(count) or count < 1:
+        raise KinoptError(f"{name}: the third value is a count >= 1, got {count}")
+    return lo, hi, int(count)
+
+
+def _cmd_reach(args: argparse.Namespace) -> int:
+    from kinopt.reach import reachability_map
+
+    model = _model_from_args(args)
+    r = model.reach if isinstance(model, PlanarArm) else 1.0
+    x = _axis_arg(args.x, "--x") if args.x else (-1.1 * r, 1.1 * r, args.grid)
+    y = _axis_arg(args.y, "--y") if args.y else (-1.1 * r, 1.1 * r, args.grid)
+    z: Any = None
+    if isinstance(model, SerialChain):
+        z = _axis_arg(args.z, "--z") if args.z and "," in args.z else parse_number(args.z or "0.3")
+    m = reachability_map(model, x=x, y=y, z=z, restarts=args.restarts)
+    print(f"{100 * m.reachable_fraction:.2f}% of {m.success.size} cells reached")
+    if args.out:
+        m.save(args.out)
+        print(f"map written to {args.out}")
+    if args.plot:
+        from kinopt.viz.maps import plot_reach_map
+        from kinopt.viz.planar import save_figure
+
+        save_figure(plot_reach_map(m, args.quantity), args.plot)
+    return 0
+
+
+def _load_targets(path: str) -> np.ndarray:
+    p = Path(path)
+    if not p.is_file():
+        raise KinoptError(f"--targets file not found: {path}")
+    try:
+        if p.suffix == ".npy":
+            return np.asarray(np.load(p, allow_pickle=False), dtype=float)
+        if p.suffix == ".npz":
+            with np.load(p, allow_pickle=False) as data:
+                return np.asarray(data["targets"], dtype=float)
+        if p.suffix == ".csv":
+            return np.loadtxt(p, delimiter=",", ndmin=2)
+    except (ValueError, KeyError, OSError) as exc:
+        raise KinoptError(f"could not read --targets {path}: {exc}") from exc
+    raise KinoptError(f"--targets must be .npy, .npz (array 'targets') or .csv, got {path}")
+
+
+def _cmd_batch(args: argparse.Namespace) -> int:
+    from kinopt.batch import solve_ik_batch
+
+    model = _model_from_args(args)
+    targets = _load_targets(args.targets)
+    orientation = None
+    if isinstance(model, SerialChain) and targets.ndim == 2 and targets.shape[1] == 16:
+        targets = targets.reshape(-1, 4, 4)  # CSV rows of row-major 4x4 poses
+    if isinstance(model, SerialChain) and targets.ndim == 3:
+        orientation = "full"
+    options: dict[str, Any] = {"method": args.method, "restarts": args.restarts, "seed": args.seed}
+    if isinstance(model, SerialChain):
+        options["orientation"] = orientation
+    if args.scheduler:
+        from kinopt.distributed import solve_ik_distributed
+
+        sched = None if args.scheduler == "local" else args.scheduler
+        out = solve_ik_distributed(model, targets, scheduler=sched, **options)
+    else:
+        out = solve_ik_batch(model, targets, **options)
+    print(f"{100 * out.success_rate:.2f}% of {len(out)} targets solved")
+    if args.out:
+        if args.out.endswith(".npz"):
+            np.savez_compressed(args.out, **out.as_dict())  # type: ignore[arg-type]
+        elif args.out.endswith(".csv"):
+            cols = [
+                out.q,
+                out.success[:, None],
+                out.position_error[:, None],
+                out.rotation_error[:, None],
+                out.nit[:, None],
+                out.attempts[:, None],
+            ]
+            header = ",".join(
+                [f"q{j}" for j in range(out.q.shape[1])]
+                + ["success", "position_error", "rotation_error", "nit", "attempts"]
+            )
+            np.savetxt(args.out, np.column_stack(cols), delimiter=",", header=header, comments="")
+        else:
+            raise KinoptError(f"--out must end in .npz or .csv, got {args.out}")
+        print(f"results written to {args.out}")
+    return 0 if out.success.all() else 1
+
+
+def _cmd_track(args: argparse.Namespace) -> int:
+    import time
+
+    from kinopt.tracking import Tracker, cartesian_path
+
+    model = _model_from_args(args)
+    if isinstance(model, PlanarArm):
+        q0 = np.array(parse_list(args.q0, "--q0", model.n)) if args.q0 else np.full(model.n, 0.6)
+        start = model.fk(q0)
+        center = start - np.array([args.radius, 0.0]) if args.path == "circle" else start
+        targets: list[Any] = list(cartesian_path(args.path, center, args.radius, args.steps))
+    else:
+        q0 = (
+            np.array(parse_list(args.q0, "--q0", model.n))
+            if args.q0
+            else np.clip(np.zeros(model.n), model.lower, model.upper)
+        )
+        pose0 = model.fk(q0)
+        center = pose0[:3, 3] - (np.array([args.radius, 0, 0]) if args.path == "circle" else 0)
+        targets = []
+        for p in cartesian_path(args.path, center, args.radius, args.steps):
+            t = pose0.copy()
+            t[:3, 3] = p
+            targets.append(t)
+    Tracker(model, q0).step(targets[0])  # load the compiled kernels before timing
+    tracker = Tracker(model, q0, max_step=args.max_step)
+    errors, qs, times = [], [], []
+    for target in targets:
+        t0 = time.perf_counter()
+        res = tracker.step(target)
+        times.append(time.perf_counter() - t0)
+        errors.append(res.position_error)
+        qs.append(tracker.q.copy())
+    us = 1e6 * np.array(times)
+    print(
+        f"{len(targets)} steps, {tracker.lost} lost; latency median {np.median(us):.1f} us, "
+        f"p99 {np.percentile(us, 99):.1f} us ({1e6 / us.mean():.0f} Hz); max error "
+        f"{max(errors):.2e} m"
+    )
+    if args.plot:
+        from kinopt.viz.maps import plot_tracking
+        from kinopt.viz.planar import save_figure
+
+        save_figure(
+            plot_tracking(
+                np.arange(len(errors)),
+                errors,
+                qs,
+                title=f"Tracking a {args.path}, {tracker.lost} steps lost",
+            ),
+            args.plot,
+        )
+    return 0 if tracker.lost == 0 else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``kinopt`` command."""
     parser = argparse.ArgumentParser(prog="kinopt", description=__doc__.splitlines()[0])
@@ -392,6 +548,45 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("--animate", metavar="FILE.gif", help="save an animation of the motion")
     pl.set_defaults(func=_cmd_plan)
 
+    def model_options(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--lengths", help="planar: link lengths [m]")
+        p.add_argument("--urdf", help="URDF file of a spatial robot")
+        p.add_argument("--base", help="URDF: base link")
+        p.add_argument("--tip", help="URDF: tip link")
+        p.add_argument("--restarts", type=int, default=8, help="random restarts per target")
+
+    rc = sub.add_parser("reach", help="reachability map on a grid of targets")
+    model_options(rc)
+    rc.add_argument("--x", help="x axis low,high,count [m]")
+    rc.add_argument("--y", help="y axis low,high,count [m]")
+    rc.add_argument("--z", help="chain: z of the slice [m], or low,high,count for voxels")
+    rc.add_argument("--grid", type=int, default=101, help="cells per axis without --x/--y")
+    rc.add_argument(
+        "--quantity", choices=("success", "iterations", "manipulability"), default="success"
+    )
+    rc.add_argument("--out", help="write the map arrays (.npz)")
+    rc.add_argument("--plot", metavar="FILE", help="save the heatmap (.png/.svg/.pdf)")
+    rc.set_defaults(func=_cmd_reach)
+
+    bt = sub.add_parser("batch", help="solve a file of targets in parallel (or on Dask)")
+    model_options(bt)
+    bt.add_argument("--targets", required=True, help=".npy/.npz/.csv: (N,2), (N,3) or (N,4,4)")
+    bt.add_argument("--method", choices=("bfgs", "lm"), default="lm")
+    bt.add_argument("--seed", type=int, default=0)
+    bt.add_argument("--scheduler", help="Dask scheduler address, or 'local' for a local cluster")
+    bt.add_argument("--out", help="results (.npz or .csv)")
+    bt.set_defaults(func=_cmd_batch)
+
+    tk = sub.add_parser("track", help="follow a Cartesian circle or figure eight, warm-started")
+    model_options(tk)
+    tk.add_argument("--path", choices=("circle", "eight"), default="circle")
+    tk.add_argument("--radius", type=float, default=0.1, help="path size [m]")
+    tk.add_argument("--steps", type=int, default=500)
+    tk.add_argument("--q0", help="start configuration (default 0.6 rad each / 0 clipped)")
+    tk.add_argument("--max-step", type=float, default=None, help="bound on a joint's change")
+    tk.add_argument("--plot", metavar="FILE", help="save the error and joint paths")
+    tk.set_defaults(func=_cmd_track)
+
     dm = sub.add_parser("demo", help="replay the seed's story and write its figures")
     dm.add_argument("--out", default="kinopt-demo", help="folder for the figures")
     dm.add_argument("--starts", type=int, default=200, help="starts of the minima census")
@@ -402,6 +597,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 # Options whose values may start with '-' (negative numbers, '-3pi/4,3pi/4').
 _NUMERIC_OPTIONS = (
+    "--x",
+    "--y",
+    "--z",
     "--target",
     "--q0",
     "--start",

@@ -463,6 +463,11 @@ class IKResult:
             return f"reached the target: position error {err:.3g} m <= tol {self.tol:g} m" + (
                 f", rotation error {self.rotation_error:.3g} rad" if self.rotation_error else ""
             )
+        if self.status is Status.TARGET_LOST:
+            return (
+                f"solved (error {err:.3g} m) but only by a jump larger than the tracker's "
+                "max_step: the target is lost; the tracker keeps its configuration"
+            )
         if self.status is Status.LIMITS_VIOLATED:
             return (
                 f"best of {self.attempts} attempt(s) ends outside the joint limits (error "

@@ -30,6 +30,7 @@ class Status(Enum):
     LOCAL_MINIMUM = "stopped at a stationary point that does not reach the target"
     LIMITS_VIOLATED = "solution violates the joint limits"
     INFEASIBLE = "the constraints could not be met: target unreachable within the limits?"
+    TARGET_LOST = "tracking lost the target: no solution within max_step of the last one"
 
     @classmethod
     def from_code(cls, code: int) -> Status:

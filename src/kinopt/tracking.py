@@ -1,0 +1,126 @@
+"""Warm-started tracking: follow a stream of targets, each solve starting at the last answer.
+
+Every :meth:`Tracker.step` iterates to tolerance from the previous configuration (not one
+differential step), with no random restarts, so the motion stays on one branch of solutions.
+With ``max_step`` a solution that would move some joint by more than max_step [rad or m] is
+refused: the tracker reports the target as lost and keeps its configuration, rather than
+jumping to another branch.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+import numpy as np
+
+from kinopt._validate import FloatArray, as_positive_float
+from kinopt.errors import KinoptError
+from kinopt.ik import IKResult, solve_ik
+from kinopt.models.planar import PlanarArm
+from kinopt.models.serial import SerialChain
+from kinopt.status import Status
+
+__all__ = ["Tracker", "cartesian_path"]
+
+
+def cartesian_path(kind: str, center: Any, radius: float, steps: int) -> FloatArray:
+    """(steps, d) points of a closed path around ``center`` (d = 2 or 3) in its x-y plane.
+
+    kind: "circle" (starting at center + (radius, 0)) or "eight" (a lemniscate of Gerono
+    through the center).
+    """
+    c = np.asarray(center, dtype=np.float64)
+    t = np.linspace(0.0, 2.0 * np.pi, steps)
+    if kind == "circle":
+        dx, dy = radius * np.cos(t), radius * np.sin(t)
+    elif kind == "eight":
+        dx, dy = radius * np.sin(t), radius * np.sin(t) * np.cos(t)
+    else:
+        raise KinoptError(f"path must be 'circle' or 'eight', got {kind!r}")
+    out = np.tile(c, (steps, 1))
+    out[:, 0] += dx
+    out[:, 1] += dy
+    return out
+
+
+class Tracker:
+    """Follow targets one at a time, warm-started from the last solution.
+
+    Args:
+        model: a PlanarArm or a SerialChain.
+        q0: (n,) starting configuration, inside the limits.
+        method, orientation, orientation_weight, tol, rotation_tol, max_iter: as
+            :func:`kinopt.solve_ik` (restarts are never used).
+        max_step: largest allowed change of any joint per step [rad or m]; None: no bound.
+
+    Attributes:
+        q: the current configuration; lost: steps whose target was not tracked so far.
+
+    Example:
+        >>> import numpy as np, kinopt
+        >>> arm = kinopt.PlanarArm([1.0, 1.0])
+        >>> tr = kinopt.Tracker(arm, q0=[0.3, 0.6], max_step=0.2)
+        >>> ok = [tr.step([1.2 + 0.1 * np.cos(t), 0.8 + 0.1 * np.sin(t)]).success
+        ...       for t in np.linspace(0, 2 * np.pi, 50)]
+        >>> all(ok), tr.lost
+        (True, 0)
+    """
+
+    def __init__(
+        self,
+        model: PlanarArm | SerialChain,
+        q0: Any,
+        *,
+        method: Literal["bfgs", "lm"] = "lm",
+        orientation: Literal["full"] | None = "full",
+        orientation_weight: float = 0.5,
+        tol: float = 1e-9,
+        rotation_tol: float = 1e-9,
+        max_iter: int | None = None,
+        max_step: float | None = None,
+    ) -> None:
+        if not isinstance(model, (PlanarArm, SerialChain)):
+            raise KinoptError(
+                f"model must be a PlanarArm or a SerialChain, got {type(model).__name__}"
+            )
+        q = model.check_q(q0, "q0")
+        if ((q < model.lower) | (q > model.upper)).any():
+            raise KinoptError("q0 must lie within the joint limits")
+        self.model = model
+        self.q: FloatArray = q.copy()
+        self.max_step = None if max_step is None else as_positive_float(max_step, "max_step")
+        self._options: dict[str, Any] = {
+            "method": method,
+            "tol": tol,
+            "rotation_tol": rotation_tol,
+            "max_iter": max_iter,
+            "restarts": 0,
+        }
+        if isinstance(model, SerialChain):
+            self._options.update(orientation=orientation, orientation_weight=orientation_weight)
+        self.lost = 0
+        self._wrap = model.continuous if isinstance(model, SerialChain) else np.zeros(model.n, bool)
+
+    def step(self, target: Any) -> IKResult:
+        """Solve for ``target`` from the current q; on success move there, else stay.
+
+        A success that would move a joint by more than max_step is returned with status
+        TARGET_LOST (and success False); q is then left unchanged.
+        """
+        res = solve_ik(self.model, target, q0=self.q, **self._options)
+        if res.success and self.max_step is not None:
+            d = res.q - self.q
+            d = np.where(self._wrap, np.mod(d + np.pi, 2 * np.pi) - np.pi, d)
+            if np.abs(d).max() > self.max_step:
+                res = _lost(res)
+        if res.success:
+            self.q = res.q.copy()
+        else:
+            self.lost += 1
+        return res
+
+
+def _lost(res: IKResult) -> IKResult:
+    from dataclasses import replace
+
+    return replace(res, success=False, status=Status.TARGET_LOST)
