@@ -85,7 +85,7 @@ def reachability_map(
     Example:
         >>> import kinopt
         >>> m = reachability_map(kinopt.PlanarArm([1.0, 1.0]), x=(-2.5, 2.5, 11), y=(-2.5, 2.5, 11))
-        >>> m.success.shape, bool(m.success[5, 5]), bool(m.success[0, 0])
+        >>> m.success.shape, bool(m.success[0, 5, 5]), bool(m.success[0, 0, 0])
         ((1, 11, 11), True, False)
     """
     xs, ys = _axis(x, "x"), _axis(y, "y")

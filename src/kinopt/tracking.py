@@ -59,7 +59,8 @@ class Tracker:
     Example:
         >>> import numpy as np, kinopt
         >>> arm = kinopt.PlanarArm([1.0, 1.0])
-        >>> tr = kinopt.Tracker(arm, q0=[0.3, 0.6], max_step=0.2)
+        >>> start = kinopt.solve_ik(arm, [1.3, 0.8], q0=[0.3, 0.6]).q  # on the circle
+        >>> tr = kinopt.Tracker(arm, q0=start, max_step=0.2)
         >>> ok = [tr.step([1.2 + 0.1 * np.cos(t), 0.8 + 0.1 * np.sin(t)]).success
         ...       for t in np.linspace(0, 2 * np.pi, 50)]
         >>> all(ok), tr.lost
