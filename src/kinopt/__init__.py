@@ -1,5 +1,6 @@
 """kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization."""
 
+import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kernels load)
 from kinopt.batch import BatchResult, solve_ik_batch
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError

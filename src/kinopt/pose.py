@@ -106,23 +106,6 @@ def left_jacobian_inverse_coefficient(theta: float) -> float:
     return 1.0 / (theta * theta) - (1.0 + np.cos(theta)) / (2.0 * theta * sn)
 
 
-@njit(cache=True)
-def left_jacobian_inverse(rho: FloatArray, theta: float, out: FloatArray) -> None:
-    """J_l^{-1}(rho) (3, 3) into ``out``; theta = ||rho||."""
-    if theta < 1e-5:
-        c = 1.0 / 12.0 + theta * theta / 720.0
-    else:
-        sn = max(np.sin(theta), 1e-12)
-        c = 1.0 / (theta * theta) - (1.0 + np.cos(theta)) / (2.0 * theta * sn)
-    x, y, z = rho[0], rho[1], rho[2]
-    # [rho]x and [rho]x^2 = rho rho' - theta^2 I
-    sk = ((0.0, -z, y), (z, 0.0, -x), (-y, x, 0.0))
-    for i in range(3):
-        for j in range(3):
-            sq = rho[i] * rho[j] - (theta * theta if i == j else 0.0)
-            out[i, j] = (1.0 if i == j else 0.0) - 0.5 * sk[i][j] + c * sq
-
-
 def rotation_angle(r_a: Any, r_b: Any) -> float:
     """Geodesic angle between two rotations (3x3, or the rotation parts of 4x4 poses) [rad]."""
     a = np.asarray(r_a, dtype=np.float64)[:3, :3]
