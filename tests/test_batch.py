@@ -35,8 +35,8 @@ def test_batch_equals_sequential(panda: SerialChain) -> None:
         one = solve_ik(panda, targets[i], q0=starts[i], method="lm", restarts=20, seed=i)
         assert one.success == batch.success[i] and one.attempts == batch.attempts[i]
         assert one.nit == batch.nit[i]
-        # Same algorithm, same random stream; only compiler rounding differs (fastmath).
-        np.testing.assert_allclose(batch.q[i], one.q, rtol=0, atol=1e-12)
+        # Same kernel, same random stream, IEEE arithmetic: bit-for-bit the same answer.
+        np.testing.assert_array_equal(batch.q[i], one.q)
 
 
 def test_results_do_not_depend_on_chunking(panda: SerialChain) -> None:
@@ -50,7 +50,7 @@ def test_results_do_not_depend_on_chunking(panda: SerialChain) -> None:
 def test_failures_do_not_spoil_the_batch(panda: SerialChain) -> None:
     targets, starts = _problem(panda, 5, seed=2)
     targets[2, :3, 3] = [3.0, 0.0, 0.0]  # far outside the reach
-    out = solve_ik_batch(panda, targets, q0=starts, restarts=2)
+    out = solve_ik_batch(panda, targets, q0=starts, restarts=20)
     assert out.success.tolist() == [True, True, False, True, True]
     assert out.status[2] == "local_minimum" and out.position_error[2] > 1.0
 

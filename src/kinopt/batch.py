@@ -117,6 +117,8 @@ def _spatial_batch(
     initial_scaling: bool,
     tau: float,
     xtol: float,
+    stall_window: int,
+    stall_ratio: float,
     tol: float,
     rotation_tol: float,
     out_q: FloatArray,
@@ -155,6 +157,8 @@ def _spatial_batch(
             initial_scaling,
             tau,
             xtol,
+            stall_window,
+            stall_ratio,
             history,
         )
         if m == 3:
@@ -197,6 +201,8 @@ def _planar_batch(
     initial_scaling: bool,
     tau: float,
     xtol: float,
+    stall_window: int,
+    stall_ratio: float,
     reach: float,
     min_reach: float,
     out_q: FloatArray,
@@ -231,6 +237,8 @@ def _planar_batch(
             initial_scaling,
             tau,
             xtol,
+            stall_window,
+            stall_ratio,
             history,
         )
         err = np.sqrt(2.0 * f) if f >= 0.0 else np.inf
@@ -382,7 +390,8 @@ def solve_ik_batch(
     out_att = np.empty(count, dtype=np.int64)
     out_code = np.empty(count, dtype=np.int64)
     ls = BFGSOptions().line_search
-    bopts, lopts = BFGSOptions(), LMOptions()
+    bopts = BFGSOptions()
+    lopts = LMOptions(stall_window=6) if isinstance(model, SerialChain) else LMOptions()
     for lo in chunks:
         hi = min(lo + chunk_size, count)
         if isinstance(model, PlanarArm):
@@ -408,6 +417,8 @@ def solve_ik_batch(
                 bopts.initial_scaling,
                 lopts.tau,
                 lopts.xtol,
+                lopts.stall_window,
+                lopts.stall_ratio,
                 model.reach,
                 model.min_reach,
                 out_q[lo:hi],
@@ -447,6 +458,8 @@ def solve_ik_batch(
                 bopts.initial_scaling,
                 lopts.tau,
                 lopts.xtol,
+                lopts.stall_window,
+                lopts.stall_ratio,
                 tol,
                 rotation_tol if m == 6 else np.inf,
                 out_q[lo:hi],

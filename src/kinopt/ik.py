@@ -158,7 +158,7 @@ _DEFAULT_GTOL = 1e-15
 _POLISH = 1e-3
 
 
-@njit(cache=True, fastmath={"reassoc", "contract", "nsz", "arcp"})
+@njit(cache=True)
 def planar_ik_kernel(
     lengths: FloatArray,
     target: FloatArray,
@@ -180,6 +180,8 @@ def planar_ik_kernel(
     initial_scaling: bool,
     tau: float,
     xtol: float,
+    stall_window: int,
+    stall_ratio: float,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, bool, int, int, int, int]:
     """:func:`~kinopt.ik_kernel.restart_kernel` for a planar arm (args = (lengths, target))."""
@@ -206,6 +208,8 @@ def planar_ik_kernel(
         initial_scaling,
         tau,
         xtol,
+        stall_window,
+        stall_ratio,
         history,
     )
 
@@ -319,7 +323,7 @@ def pose_errors(
     return np.sqrt(dx * dx + dy * dy + dz * dz), theta
 
 
-@njit(cache=True, fastmath={"reassoc", "contract", "nsz", "arcp"})
+@njit(cache=True)
 def spatial_ik_kernel(
     origins: FloatArray,
     axes: FloatArray,
@@ -346,6 +350,8 @@ def spatial_ik_kernel(
     initial_scaling: bool,
     tau: float,
     xtol: float,
+    stall_window: int,
+    stall_ratio: float,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, bool, int, int, int, int, float, float]:
     """:func:`~kinopt.ik_kernel.restart_kernel` for a serial chain (m = 6 pose, 3 position).
@@ -377,6 +383,8 @@ def spatial_ik_kernel(
             initial_scaling,
             tau,
             xtol,
+            stall_window,
+            stall_ratio,
             history,
         )
     else:
@@ -403,6 +411,8 @@ def spatial_ik_kernel(
             initial_scaling,
             tau,
             xtol,
+            stall_window,
+            stall_ratio,
             history,
         )
     pos, rot = pose_errors(origins, axes, types, tip, q, target)
@@ -627,6 +637,8 @@ def solve_ik(
         bopts.initial_scaling,
         lopts.tau,
         lopts.xtol,
+        lopts.stall_window,
+        lopts.stall_ratio,
         history,
     )
     error = math.sqrt(2.0 * f) if f >= 0.0 else math.inf
@@ -730,7 +742,7 @@ def _solve_spatial(
     t_target, m = _spatial_target(chain, target, orientation)
     start = _start(chain, q0)
     bopts = bfgs_options or _DEFAULT_BFGS
-    lopts = lm_options or _DEFAULT_LM
+    lopts = lm_options or _DEFAULT_LM_CHAIN
     if bfgs_options is not None or lm_options is not None:
         max_iter = bopts.max_iter if code == METHOD_BFGS else lopts.max_iter
     ls = bopts.line_search
@@ -767,6 +779,8 @@ def _solve_spatial(
             bopts.initial_scaling,
             lopts.tau,
             lopts.xtol,
+            lopts.stall_window,
+            lopts.stall_ratio,
             history,
         )
         return out, history
@@ -869,5 +883,8 @@ def _angle_diff(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
 
 _DEFAULT_BFGS = BFGSOptions()
 _DEFAULT_LM = LMOptions()
+# For chains an LM attempt that stops making progress is cut short: a restart is cheaper
+# (6 iterations without halving f; measured in benchmarks/RESULTS.md).
+_DEFAULT_LM_CHAIN = LMOptions(stall_window=6)
 # Attempts per compiled call when a timeout is set (the clock is read between calls).
 _TIMEOUT_BATCH = 8

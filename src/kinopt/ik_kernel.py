@@ -65,6 +65,8 @@ def restart_kernel(
     initial_scaling: bool,
     tau: float,
     xtol: float,
+    stall_window: int,
+    stall_ratio: float,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, bool, int, int, int, int]:
     """IK with restarts: attempt 0 from q0, then seeded uniform starts in the limits.
@@ -141,6 +143,8 @@ def restart_kernel(
                 xtol,
                 max_iter,
                 tau,
+                stall_window,
+                stall_ratio,
                 work,
             )
         attempts += 1
@@ -158,7 +162,20 @@ def restart_kernel(
             for i in range(n):
                 x0[i] = min(max(q[i], lower[i]), upper[i])
             q, f, gnorm, nit, nfev2, code = lm_kernel(
-                residual, args, x0, m, lower, upper, gtol, stop_error, xtol, max_iter, tau, work
+                residual,
+                args,
+                x0,
+                m,
+                lower,
+                upper,
+                gtol,
+                stop_error,
+                xtol,
+                max_iter,
+                tau,
+                stall_window,
+                stall_ratio,
+                work,
             )
             nfev += nfev2
             inside = True

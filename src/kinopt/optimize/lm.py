@@ -61,6 +61,10 @@ class LMOptions:
         xtol: stop (stalled) when ||delta|| <= xtol (||x|| + xtol), in [0, 1).
         max_iter: most iterations, accepted or rejected (>= 0).
         tau: initial damping relative to max diag(J'J), > 0.
+        stall_window: stop (STALLED) when f has not fallen below stall_ratio times its value
+            stall_window iterations earlier; 0 disables the test. A restart beats iterating
+            on a run that is stuck (see kinopt.solve_ik, which sets 6 for chains).
+        stall_ratio: the required decrease over the window, in (0, 1).
     """
 
     gtol: float = 1e-12
@@ -68,6 +72,8 @@ class LMOptions:
     xtol: float = 1e-15
     max_iter: int = 200
     tau: float = 1e-3
+    stall_window: int = 0
+    stall_ratio: float = 0.5
 
     def __post_init__(self) -> None:
         for name in ("gtol", "r_target"):
@@ -82,6 +88,14 @@ class LMOptions:
             or self.max_iter < 0
         ):
             raise KinoptError(f"max_iter must be an integer >= 0, got {self.max_iter!r}")
+        if (
+            isinstance(self.stall_window, bool)
+            or not isinstance(self.stall_window, int)
+            or self.stall_window < 0
+        ):
+            raise KinoptError(f"stall_window must be an integer >= 0, got {self.stall_window!r}")
+        if not (0.0 < self.stall_ratio < 1.0):
+            raise KinoptError(f"stall_ratio must be in (0, 1), got {self.stall_ratio!r}")
         if not (self.tau > 0.0 and np.isfinite(self.tau)):
             raise KinoptError(f"tau must be a finite number > 0, got {self.tau!r}")
 
@@ -131,11 +145,15 @@ def lm_kernel(
     xtol: float,
     max_iter: int,
     tau: float,
+    stall_window: int,
+    stall_ratio: float,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, int, int, int]:
     """Compiled Levenberg-Marquardt; ``res(x, args, r_out (m,), jac_out (m, n))``.
 
-    x0 must lie in [lower, upper]. ``history`` is a :func:`history_buffer`.
+    x0 must lie in [lower, upper]. ``history`` is a :func:`history_buffer`. With
+    stall_window > 0 the run stops (STALLED) once f has not fallen below stall_ratio times
+    its value stall_window iterations earlier.
     Returns (x, f = 1/2 ||r||^2, ||projected J' r||, nit, nfev, status code).
     """
     n = x0.shape[0]
@@ -174,6 +192,13 @@ def lm_kernel(
             status = CODE_CONVERGED
             break
         if nit >= max_iter:
+            break
+        if (
+            stall_window > 0
+            and nit >= stall_window
+            and f > stall_ratio * history[nit - stall_window, 0]
+        ):
+            status = CODE_STALLED
             break
         # Damped Gauss-Newton step, in the smaller of the two equivalent forms.
         ok = True
@@ -310,6 +335,8 @@ def levenberg_marquardt(
         opts.xtol,
         opts.max_iter,
         opts.tau,
+        opts.stall_window,
+        opts.stall_ratio,
         history,
     )
     status = Status.from_code(code)
