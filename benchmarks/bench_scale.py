@@ -87,7 +87,7 @@ def tracking(chain: kinopt.SerialChain, steps: int = 2000) -> None:
         t[:3, 3] = p
         targets.append(t)
     rows = []
-    kinopt.Tracker(chain, q0).step(targets[1])  # load kernels
+    kinopt.Tracker(chain, q0, max_step=0.1).step(targets[1])  # load kernels
     tracker = kinopt.Tracker(chain, q0, max_step=0.1)
     lat, err = [], []
     for t in targets:

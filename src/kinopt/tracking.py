@@ -12,6 +12,7 @@ from __future__ import annotations
 from typing import Any, Literal
 
 import numpy as np
+from numba import njit
 
 from kinopt._validate import FloatArray, as_positive_float
 from kinopt.errors import KinoptError
@@ -110,15 +111,25 @@ class Tracker:
         """
         res = solve_ik(self.model, target, q0=self.q, **self._options)
         if res.success and self.max_step is not None:
-            d = res.q - self.q
-            d = np.where(self._wrap, np.mod(d + np.pi, 2 * np.pi) - np.pi, d)
-            if np.abs(d).max() > self.max_step:
+            if max_joint_change(res.q, self.q, self._wrap) > self.max_step:
                 res = _lost(res)
         if res.success:
-            self.q = res.q.copy()
+            self.q = res.q
         else:
             self.lost += 1
         return res
+
+
+@njit(cache=True)
+def max_joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> float:
+    """max_i |a_i - b_i|, the difference taken modulo 2 pi where wrap_i (continuous joints)."""
+    worst = 0.0
+    for i in range(a.shape[0]):
+        d = a[i] - b[i]
+        if wrap[i]:
+            d = np.mod(d + np.pi, 2.0 * np.pi) - np.pi
+        worst = max(worst, abs(d))
+    return worst
 
 
 def _lost(res: IKResult) -> IKResult:
