@@ -20,7 +20,7 @@ import kinopt
 from kinopt.optimize import LMOptions
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
-from robots import CHAINS, urdf_path  # noqa: E402
+from robots import CHAINS, urdf_path
 
 SETTINGS = [
     (0, 0.5, 20),
