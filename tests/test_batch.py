@@ -159,3 +159,54 @@ def test_dask_cluster_equals_local_and_survives_a_killed_worker(panda: SerialCha
         client.close()
         if client.cluster is not None:
             client.cluster.close()
+
+
+def test_spatial_reach_slice_and_voxels(panda: SerialChain) -> None:
+    from kinopt import reachability_map
+
+    slice_map = reachability_map(panda, x=(-0.9, 0.9, 7), y=(-0.9, 0.9, 7), z=0.4, restarts=8)
+    assert slice_map.success.shape == (1, 7, 7)
+    assert slice_map.success[0, 3, 3] or slice_map.success[0, 3, 4]  # near the base: reachable
+    assert not slice_map.success[0, 0, 0]  # (-0.9, -0.9, 0.4): 1.3 m away, beyond the reach
+    ok = slice_map.success
+    assert np.isfinite(slice_map.manipulability[ok]).all()
+    assert np.isnan(slice_map.manipulability[~ok]).all()
+    voxels = reachability_map(
+        panda,
+        x=(-0.6, 0.6, 3),
+        y=(-0.6, 0.6, 3),
+        z=(0.2, 0.6, 2),
+        rotation=np.diag([1.0, -1.0, -1.0]),
+        restarts=8,
+    )
+    assert voxels.success.shape == (2, 3, 3) and voxels.z.tolist() == [0.2, 0.6]
+
+
+def test_cli_batch_on_a_local_dask_cluster(panda: SerialChain, tmp_path) -> None:
+    from kinopt.cli import main
+
+    targets, _ = _problem(panda, 40, seed=7)
+    path = tmp_path / "poses.npy"
+    np.save(path, targets)
+    out = tmp_path / "out.npz"
+    argv = [
+        "batch",
+        "--urdf",
+        str(urdf_path("panda")),
+        "--base",
+        "panda_link0",
+        "--tip",
+        "panda_hand_tcp",
+        "--targets",
+        str(path),
+        "--scheduler",
+        "local",
+        "--out",
+        str(out),
+        "--restarts",
+        "30",
+    ]
+    assert main(argv) == 0
+    data = np.load(out)
+    local = solve_ik_batch(panda, targets, restarts=30)
+    np.testing.assert_array_equal(data["q"], local.q)
