@@ -140,16 +140,16 @@ def test_dask_cluster_equals_local_and_survives_a_killed_worker(panda: SerialCha
         for name in ("q", "success", "status", "nit", "attempts"):
             np.testing.assert_array_equal(getattr(remote, name), getattr(local, name))
         # Kill one worker process while its tasks run: the scheduler recomputes them.
-        many, many_starts = _problem(panda, 3000, seed=5)
+        many, many_starts = _problem(panda, 5000, seed=5)
         expected = solve_ik_batch(panda, many, q0=many_starts)
         victim = next(iter(client.run(os.getpid).values()))
-        timer = threading.Timer(0.3, os.kill, args=(victim, signal.SIGKILL))
+        timer = threading.Timer(0.2, os.kill, args=(victim, signal.SIGKILL))
         t0 = time.perf_counter()
         timer.start()
         again = solve_ik_distributed(panda, many, q0=many_starts, client=client, chunk_size=10)
         elapsed = time.perf_counter() - t0
         timer.join()
-        assert elapsed > 0.3, "the run ended before the worker was killed: make it longer"
+        assert elapsed > 0.2, "the run ended before the worker was killed: make it longer"
         with pytest.raises(ProcessLookupError):
             os.kill(victim, 0)  # the worker really died during the run
         np.testing.assert_array_equal(again.q, expected.q)
