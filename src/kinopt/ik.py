@@ -25,7 +25,7 @@ from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector, first_outside
 from kinopt.errors import KinoptError
 from kinopt.ik_kernel import METHOD_BFGS, METHOD_LM, restart_kernel
-from kinopt.models.planar import PlanarArm
+from kinopt.models.planar import PlanarArm, planar_jacobian
 from kinopt.models.serial import SerialChain, serial_fk_jacobian
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions
@@ -80,15 +80,7 @@ def planar_ik_residual(
 ) -> None:
     """r = F(q) - p (2,) [m] and its Jacobian (2, n) [m/rad]; args = (lengths, target)."""
     lengths, target = args
-    n = q.shape[0]
-    phi = 0.0
-    for i in range(n):
-        phi += q[i]
-        jac[0, i] = -lengths[i] * np.sin(phi)
-        jac[1, i] = lengths[i] * np.cos(phi)
-    for i in range(n - 2, -1, -1):
-        jac[0, i] += jac[0, i + 1]
-        jac[1, i] += jac[1, i + 1]
+    planar_jacobian(lengths, q, jac)
     # The first column is the whole tip turned by +90 degrees: F = (J[1, 0], -J[0, 0]).
     r[0] = jac[1, 0] - target[0]
     r[1] = -jac[0, 0] - target[1]

@@ -33,26 +33,24 @@ JOINT_PRISMATIC = 1
 
 
 @njit(cache=True)
-def _rotate_about(r: FloatArray, axis: FloatArray, angle: float, out: FloatArray) -> None:
-    """out = r @ Rot(axis, angle) (Rodrigues), for 3x3 r and a unit axis."""
-    x, y, z = axis[0], axis[1], axis[2]
+def rodrigues(
+    x: float, y: float, z: float, angle: float
+) -> tuple[float, float, float, float, float, float, float, float, float]:
+    """Entries (row-major) of the rotation by ``angle`` about the unit axis (x, y, z)."""
     c = np.cos(angle)
     s = np.sin(angle)
     v = 1.0 - c
-    m00 = c + x * x * v
-    m01 = x * y * v - z * s
-    m02 = x * z * v + y * s
-    m10 = y * x * v + z * s
-    m11 = c + y * y * v
-    m12 = y * z * v - x * s
-    m20 = z * x * v - y * s
-    m21 = z * y * v + x * s
-    m22 = c + z * z * v
-    for i in range(3):
-        a0, a1, a2 = r[i, 0], r[i, 1], r[i, 2]
-        out[i, 0] = a0 * m00 + a1 * m10 + a2 * m20
-        out[i, 1] = a0 * m01 + a1 * m11 + a2 * m21
-        out[i, 2] = a0 * m02 + a1 * m12 + a2 * m22
+    return (
+        c + x * x * v,
+        x * y * v - z * s,
+        x * z * v + y * s,
+        y * x * v + z * s,
+        c + y * y * v,
+        y * z * v - x * s,
+        z * x * v - y * s,
+        z * y * v + x * s,
+        c + z * z * v,
+    )
 
 
 @njit(cache=True)
@@ -110,19 +108,8 @@ def serial_fk_jacobian(
             py += zy * q[k]
             pz += zz * q[k]
             continue
-        # R <- R * Rot(axis, q_k) (Rodrigues)
-        c = np.cos(q[k])
-        s = np.sin(q[k])
-        v = 1.0 - c
-        m00 = c + x * x * v
-        m01 = x * y * v - z * s
-        m02 = x * z * v + y * s
-        m10 = y * x * v + z * s
-        m11 = c + y * y * v
-        m12 = y * z * v - x * s
-        m20 = z * x * v - y * s
-        m21 = z * y * v + x * s
-        m22 = c + z * z * v
+        # R <- R * Rot(axis, q_k)
+        m00, m01, m02, m10, m11, m12, m20, m21, m22 = rodrigues(x, y, z, q[k])
         a00 = r00 * m00 + r01 * m10 + r02 * m20
         a01 = r00 * m01 + r01 * m11 + r02 * m21
         a02 = r00 * m02 + r01 * m12 + r02 * m22
@@ -452,9 +439,7 @@ def _motion(kind: str, axis: FloatArray, q: float) -> FloatArray:
     if kind == "prismatic":
         t[:3, 3] = axis * q
     else:
-        r = np.empty((3, 3))
-        _rotate_about(np.eye(3), axis, q, r)
-        t[:3, :3] = r
+        t[:3, :3] = np.array(rodrigues(axis[0], axis[1], axis[2], q)).reshape(3, 3)
     return t
 
 
