@@ -1,8 +1,9 @@
 """Planar IK, side by side: kinopt (BFGS, LM) vs SciPy BFGS vs Robotics Toolbox's C++ ik_LM.
 
 Every solver gets the same targets (FK of seeded random configurations, so all reachable), the
-same starts, and one attempt each (no restarts: kinopt's restarts=0, RTB's slimit=1). Success
-means position error <= 1e-9 m, checked here on the returned q with kinopt's own FK.
+same starts, and one attempt each (no restarts: kinopt's IKSolver with restarts=0, RTB's
+slimit=1). Success means position error <= 1e-9 m, checked here on the returned q with
+kinopt's own FK.
 Times are per solve, each call timed alone, Python call included; we report the median.
 
     python benchmarks/bench_planar_ik.py [--targets 200] [--sizes 2,4,8,16,32,64]
@@ -75,11 +76,14 @@ def timed(fn: Callable[[], Any]) -> tuple[float, Any]:
 
 def run_case(lengths: np.ndarray, targets: np.ndarray, starts: np.ndarray) -> dict[str, dict]:
     arm = kinopt.PlanarArm(lengths)
+    # One attempt each (no restarts, no time budget), through the reusable solver.
+    bfgs = kinopt.IKSolver(arm, method="bfgs", restarts=0, timeout=None)
+    lm = kinopt.IKSolver(arm, method="lm", restarts=0, timeout=None)
     n = lengths.shape[0]
     rtb = rtb_solver(lengths)
     solvers: dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {
-        "kinopt bfgs": lambda p, q0: kinopt.solve_ik(arm, p, q0=q0, restarts=0).q,
-        "kinopt lm": lambda p, q0: kinopt.solve_ik(arm, p, q0=q0, method="lm", restarts=0).q,
+        "kinopt bfgs": lambda p, q0: bfgs.solve(p, q0).q,
+        "kinopt lm": lambda p, q0: lm.solve(p, q0).q,
     }
 
     def scipy_bfgs(p: np.ndarray, q0: np.ndarray) -> np.ndarray:

@@ -35,21 +35,18 @@ def throughput(chain: kinopt.SerialChain, count: int) -> None:
     rng = np.random.default_rng(0)
     targets = np.array([chain.fk(chain.random_configuration(rng)) for _ in range(count)])
     seeds = np.array([chain.random_configuration(rng) for _ in range(count)])
-    opts = {"tol": POS_TOL, "rotation_tol": ROT_TOL, "restarts": 100}
-    kinopt.solve_ik_batch(chain, targets[:64], q0=seeds[:64], **opts)  # load kernels
+    solver = kinopt.IKSolver(chain)  # the defaults: LM, 5 ms per target, tol 1e-9
+    solver.solve_batch(targets[:64], seeds[:64])  # load kernels
     runs = []
     for _ in range(5):  # a short run on 2 shared cores is noisy: report the median of 5
         t0 = time.perf_counter()
-        batch = kinopt.solve_ik_batch(chain, targets, q0=seeds, **opts)
+        batch = solver.solve_batch(targets, seeds)
         runs.append(time.perf_counter() - t0)
     t_batch = float(np.median(runs))
     ok_batch = np.mean([check(chain, q, t) for q, t in zip(batch.q, targets, strict=True)])
     one = min(count, 4000)
     t0 = time.perf_counter()
-    qs = [
-        kinopt.solve_ik(chain, t, q0=s, method="lm", **opts).q
-        for t, s in zip(targets[:one], seeds[:one], strict=True)
-    ]
+    qs = [solver.solve(t, s).q for t, s in zip(targets[:one], seeds[:one], strict=True)]
     t_one = time.perf_counter() - t0
     ok_one = np.mean([check(chain, q, t) for q, t in zip(qs, targets[:one], strict=True)])
     rtb = rtb_solver(chain)
@@ -57,12 +54,12 @@ def throughput(chain: kinopt.SerialChain, count: int) -> None:
     print("|---|---|---|---|---|")
     rate_batch = count / t_batch
     print(
-        f"| kinopt solve_ik_batch ({os.cpu_count()} cores; median of 5 runs, range "
+        f"| kinopt IKSolver.solve_batch, defaults ({os.cpu_count()} cores; median of 5 runs, range "
         f"{count / max(runs):,.0f}-{count / min(runs):,.0f}) | {count} | {100 * ok_batch:.2f} | "
         f"{rate_batch:,.0f} | 1.0x |"
     )
     print(
-        f"| kinopt solve_ik, one by one | {one} | {100 * ok_one:.2f} | {one / t_one:,.0f} | "
+        f"| kinopt IKSolver.solve, one by one | {one} | {100 * ok_one:.2f} | {one / t_one:,.0f} | "
         f"{(one / t_one) / rate_batch:.2f}x |"
     )
     if rtb is not None:
@@ -111,14 +108,16 @@ def tracking(chain: kinopt.SerialChain, steps: int = 2000) -> None:
         err.append(float(np.linalg.norm(chain.fk(q)[:3, 3] - t[:3, 3])))
     rows.append(("differential IK (1 DLS step per target)", lat, err, 0))
     mid = 0.5 * (chain.lower + chain.upper)
+    cold = kinopt.IKSolver(chain)
+    cold.solve(targets[0], mid)  # load kernels
     lat, err, lost = [], [], 0
     for t in targets[::10]:
         t0 = time.perf_counter()
-        res = kinopt.solve_ik(chain, t, q0=mid, method="lm", restarts=100)
+        res = cold.solve(t, mid)
         lat.append(time.perf_counter() - t0)
         err.append(res.position_error)
         lost += not res.success
-    rows.append(("cold start (solve_ik from mid-limits, every 10th)", lat, err, lost))
+    rows.append(("cold start (IKSolver from mid-limits, every 10th)", lat, err, lost))
     print("| method | steps | median µs | p99 µs | rate (1/mean) | max position error [m] | lost |")
     print("|---|---|---|---|---|---|---|")
     for name, lat_s, err_s, lost_n in rows:

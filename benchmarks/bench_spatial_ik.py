@@ -9,6 +9,9 @@ pose with --seed-mode mid), gets a 5 ms budget, and succeeds when its answer is 
     python benchmarks/bench_spatial_ik.py --robot panda --targets 10000
     python benchmarks/bench_spatial_ik.py --robot ur5 --targets 10000
 
+kinopt runs with its defaults (IKSolver(chain): LM, 5 ms, tol 1e-9 m and 1e-9 rad, stricter
+than the check); --overhead prints only the breakdown of the Python cost of a solve.
+
 Peers ([bench] extra): TRAC-IK (pytracik, C++), Robotics Toolbox's C++ ik_LM, Pinocchio
 (a damped-least-squares loop written in Python over its C++ kinematics, as in its docs), ikpy.
 The slow Python peers run on the first --slow-targets targets only.
@@ -47,19 +50,72 @@ def check(chain: kinopt.SerialChain, q: np.ndarray | None, target: np.ndarray) -
 
 
 def kinopt_solver(chain: kinopt.SerialChain, method: str) -> Callable:
+    """IKSolver with its defaults (5 ms budget, tol 1e-9 m / 1e-9 rad, stricter than the
+    protocol's check), only the method chosen."""
+    solver = kinopt.IKSolver(chain, method=method)  # type: ignore[arg-type]
+
     def solve(target: np.ndarray, seed: np.ndarray) -> np.ndarray:
-        return kinopt.solve_ik(
-            chain,
-            target,
-            q0=seed,
-            method=method,
-            tol=POS_TOL,  # type: ignore[arg-type]
-            rotation_tol=ROT_TOL,
-            restarts=100_000,
-            timeout=BUDGET,
-        ).q
+        return solver.solve(target, seed).q
 
     return solve
+
+
+def kinopt_one_call(chain: kinopt.SerialChain) -> Callable:
+    """The one-call convenience solve_ik with its defaults (builds a solver per call)."""
+
+    def solve(target: np.ndarray, seed: np.ndarray) -> np.ndarray:
+        return kinopt.solve_ik(chain, target, q0=seed).q
+
+    return solve
+
+
+def overhead(chain: kinopt.SerialChain, count: int = 2000) -> None:
+    """Python cost of IKSolver.solve above its kernel, at a start that is already a solution
+    (no iteration), broken down by step. Medians of ``count`` calls each, in microseconds."""
+    from kinopt.ik.driver import Outcome
+    from kinopt.ik.result import IKResult
+
+    rng = np.random.default_rng(1)
+    qs = [chain.random_configuration(rng) for _ in range(count)]
+    targets = [chain.fk(q) for q in qs]
+    solver = kinopt.IKSolver(chain)
+    solver.solve(targets[0], qs[0])
+    s = solver
+    hist = np.empty((s._rows, 5 + chain.n))
+    raw = s._entry(s._data, targets[0], qs[0], s._bounds, s._thresholds, s._params, s._table, hist)
+    outcome = tuple.__new__(Outcome, raw)
+
+    def median_us(fn: Callable[[int], object]) -> float:
+        times = []
+        for i in range(count):
+            t0 = time.perf_counter()
+            fn(i)
+            times.append(time.perf_counter() - t0)
+        return 1e6 * float(np.median(times))
+
+    steps = {
+        "whole solver.solve (0 iterations)": lambda i: s.solve(targets[i], qs[i]),
+        "compiled kernel alone (entry point)": lambda i: s._entry(
+            s._data, targets[i], qs[i], s._bounds, s._thresholds, s._params, s._table, hist
+        ),
+        "target check and conversion": lambda i: s._target(targets[i]),
+        "q0 check and conversion": lambda i: s._q0(qs[i]),
+        "history buffer": lambda i: np.empty((s._rows, 5 + chain.n)),
+        "result wrapping (Outcome + IKResult)": lambda i: IKResult(
+            tuple.__new__(Outcome, raw), hist, s._spec
+        ),
+    }
+    print("| step | median µs |")
+    print("|---|---|")
+    measured = {name: median_us(fn) for name, fn in steps.items()}
+    for name, us in measured.items():
+        print(f"| {name} | {us:.2f} |")
+    above = (
+        measured["whole solver.solve (0 iterations)"]
+        - measured["compiled kernel alone (entry point)"]
+    )
+    print(f"| **Python above the kernel** | **{above:.2f}** |")
+    assert outcome.status_code == 0
 
 
 def tracik_solver(name: str, chain: kinopt.SerialChain) -> Callable | None:
@@ -193,9 +249,14 @@ def main() -> None:
     parser.add_argument("--slow-targets", type=int, default=300)
     parser.add_argument("--seed-mode", default="random", choices=("random", "mid"))
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--overhead", action="store_true", help="only the overhead breakdown")
     args = parser.parse_args()
     _, base, tip = CHAINS[args.robot]
     chain = kinopt.SerialChain.from_urdf(urdf_path(args.robot), base_link=base, tip_link=tip)
+    if args.overhead:
+        print(f"# {args.robot}: Python cost of IKSolver.solve above its kernel\n")
+        overhead(chain)
+        return
     rng = np.random.default_rng(args.seed)
     targets = [chain.fk(chain.random_configuration(rng)) for _ in range(args.targets)]
     mid = 0.5 * (
@@ -207,8 +268,9 @@ def main() -> None:
         for _ in range(args.targets)
     ]
     solvers = {
-        "kinopt lm": (kinopt_solver(chain, "lm"), args.targets),
-        "kinopt bfgs": (kinopt_solver(chain, "bfgs"), args.targets),
+        "kinopt IKSolver lm (defaults)": (kinopt_solver(chain, "lm"), args.targets),
+        "kinopt IKSolver bfgs": (kinopt_solver(chain, "bfgs"), args.targets),
+        "kinopt solve_ik (one call, defaults)": (kinopt_one_call(chain), args.targets),
         "TRAC-IK (C++)": (tracik_solver(args.robot, chain), args.targets),
         "RTB ik_LM (C++)": (rtb_solver(chain), args.targets),
         "Pinocchio DLS loop": (pinocchio_solver(args.robot, chain), args.slow_targets),
@@ -222,6 +284,8 @@ def main() -> None:
         if solve is None:
             print(f"| {name} | - | not available | | | | |")
             continue
+        if name.startswith("kinopt solve_ik"):
+            count = min(count, 2000)
         for target, seed in zip(targets[-20:], seeds[-20:], strict=True):
             solve(target, seed)  # warm up: compile/cache-load every path before timing
         times, ok = [], 0
@@ -235,6 +299,8 @@ def main() -> None:
             f"| {name} | {count} | {100 * ok / count:.2f} | {np.median(us):.1f} | "
             f"{us.mean():.1f} | {np.percentile(us, 95):.1f} | {np.percentile(us, 99):.1f} |"
         )
+    print("\nPython cost of IKSolver.solve above its kernel:\n")
+    overhead(chain)
 
 
 if __name__ == "__main__":

@@ -24,3 +24,22 @@ def central_difference(
         e[i] = h
         cols.append((np.asarray(fun(x + e)) - np.asarray(fun(x - e))) / (2.0 * h))
     return np.stack(cols, axis=-1)
+
+
+@pytest.fixture(scope="session")
+def panda():
+    """Franka Panda, panda_link0 -> panda_hand_tcp, from example-robot-data."""
+    from robots import CHAINS, urdf_path
+
+    from kinopt import SerialChain
+
+    _, base, tip = CHAINS["panda"]
+    return SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
+
+
+def tracik_problem(chain, count: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """The TRAC-IK protocol: FK poses of random in-limit configurations, random starts."""
+    rng = np.random.default_rng(seed)
+    targets = np.array([chain.fk(chain.random_configuration(rng)) for _ in range(count)])
+    starts = np.array([chain.random_configuration(rng) for _ in range(count)])
+    return targets, starts

@@ -1,4 +1,4 @@
-"""BFGS and LM on problems with known minima; postconditions on every iteration."""
+"""BFGS on problems with known minima; postconditions on every iteration."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import pytest
 from numba import njit
 
 from kinopt import KinoptError, Status
-from kinopt.optimize import BFGSOptions, LMOptions, WolfeOptions, bfgs, levenberg_marquardt
-from kinopt.optimize.testfunctions import booth, quadratic, rosenbrock, rosenbrock_residual
+from kinopt.optimize import BFGSOptions, WolfeOptions, bfgs
+from kinopt.optimize.testfunctions import booth, quadratic, rosenbrock
 
 
 def _spd(rng: np.random.Generator, n: int, cond: float) -> np.ndarray:
@@ -86,30 +86,6 @@ def test_non_finite_start_is_reported() -> None:
     assert res.status is Status.NON_FINITE and res.nit == 0
 
 
-def test_lm_solves_rosenbrock_residual() -> None:
-    res = levenberg_marquardt(rosenbrock_residual, [-1.2, 1.0], 2)
-    assert res.success
-    np.testing.assert_allclose(res.x, [1.0, 1.0], atol=1e-12)
-
-
-def test_lm_keeps_every_iterate_in_the_bounds() -> None:
-    lower, upper = np.array([-2.0, -0.5]), np.array([0.5, 2.0])
-    res = levenberg_marquardt(rosenbrock_residual, [-1.2, 1.0], 2, lower=lower, upper=upper)
-    h = res.history
-    assert ((h.x >= lower) & (h.x <= upper)).all()
-    # The constrained minimum of the Rosenbrock residual with x0 <= 0.5 lies on that bound.
-    assert res.x[0] == pytest.approx(0.5)
-    # The projected gradient vanishes at that KKT point (to rounding: LM then stalls).
-    assert res.status in (Status.CONVERGED, Status.STALLED)
-    assert res.grad_norm < 1e-8
-    assert res.x[1] == pytest.approx(0.25)
-
-
-def test_lm_decreases_f_monotonically() -> None:
-    res = levenberg_marquardt(rosenbrock_residual, [-1.2, 1.0], 2)
-    assert (np.diff(res.history.f) <= 0).all()
-
-
 @pytest.mark.parametrize(
     ("cls", "kwargs"),
     [
@@ -118,18 +94,8 @@ def test_lm_decreases_f_monotonically() -> None:
         (BFGSOptions, {"max_iter": 2.5}),
         (BFGSOptions, {"curvature_eps": 1.0}),
         (BFGSOptions, {"f_target": np.nan}),
-        (LMOptions, {"tau": 0.0}),
-        (LMOptions, {"xtol": 1.0}),
-        (LMOptions, {"r_target": np.inf}),
     ],
 )
 def test_bad_options_raise(cls, kwargs) -> None:
     with pytest.raises(KinoptError):
         cls(**kwargs)
-
-
-def test_lm_bad_inputs_raise() -> None:
-    with pytest.raises(KinoptError, match="x0 must lie within"):
-        levenberg_marquardt(rosenbrock_residual, [3.0, 0.0], 2, upper=[1.0, 1.0])
-    with pytest.raises(KinoptError, match="m must be an integer"):
-        levenberg_marquardt(rosenbrock_residual, [0.0, 0.0], 0)

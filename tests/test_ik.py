@@ -151,7 +151,7 @@ def test_restarts_are_reproducible_with_a_seed() -> None:
 def test_caller_options_are_used() -> None:
     arm = PlanarArm([3, 2, 1, 1])
     opts = BFGSOptions(max_iter=2, line_search=WolfeOptions(c1=1e-4, c2=0.9))
-    res = solve_ik(arm, [1.0, 1.0], q0=[0.3] * 4, bfgs_options=opts, restarts=0)
+    res = solve_ik(arm, [1.0, 1.0], q0=[0.3] * 4, method="bfgs", bfgs_options=opts, restarts=0)
     assert res.nit <= 2 and not res.success and res.optimizer_status is Status.MAX_ITER
 
 
@@ -175,8 +175,8 @@ def test_random_reachable_targets_are_reached(n: int, seed: int, method: str) ->
     [
         ({"target": [0.0, np.nan]}, "target must be finite"),
         ({"target": [0.0, np.inf]}, "target must be finite"),
-        ({"target": [0.0, 0.0, 0.0]}, r"target must have shape \(2,\)"),
-        ({"target": "here"}, "target must be a sequence of numbers"),
+        ({"target": [0.0, 0.0, 0.0]}, r"target must be a \(2,\) position"),
+        ({"target": "here"}, r"target must be a \(2,\) position"),
         ({"q0": [0.0, 0.0]}, r"q0 must have shape \(4,\)"),
         ({"q0": [0.0, np.nan, 0, 0]}, "q0 must be finite"),
         ({"method": "newton"}, "method must be one of"),
@@ -185,6 +185,8 @@ def test_random_reachable_targets_are_reached(n: int, seed: int, method: str) ->
         ({"max_iter": -1}, "max_iter must be an integer >= 0"),
         ({"restarts": 1.5}, "restarts must be an integer >= 0"),
         ({"seed": -3}, "seed must be an integer >= 0"),
+        ({"timeout": None}, "give a budget"),
+        ({"timeout": 0.0}, "timeout must be a finite number > 0"),
     ],
 )
 def test_bad_input_raises_a_clear_error(kwargs: dict, match: str) -> None:
@@ -200,7 +202,7 @@ def test_start_outside_the_limits_is_refused() -> None:
 
 
 def test_model_must_be_an_arm() -> None:
-    with pytest.raises(KinoptError, match=r"model must be a kinopt\.PlanarArm"):
+    with pytest.raises(KinoptError, match=r"model must be a kinopt model"):
         solve_ik([3, 2, 1], [1.0, 1.0])  # type: ignore[arg-type]
 
 

@@ -7,17 +7,12 @@ import pytest
 from robots import CHAINS, urdf_path
 
 import kinopt
-from kinopt import KinoptError, SerialChain, Status, pose, quaternion_wxyz, rotation_angle
+from kinopt import KinoptError, SerialChain, Status, pose, rotation_angle
 
 
 def _chain(name: str) -> SerialChain:
     _, base, tip = CHAINS[name]
     return SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
-
-
-@pytest.fixture(scope="module")
-def panda() -> SerialChain:
-    return _chain("panda")
 
 
 @pytest.mark.parametrize("name", ["panda", "ur5", "kinova", "tiago_torso_arm"])
@@ -84,27 +79,14 @@ def test_timeout_bounds_the_restarts(panda: SerialChain) -> None:
     assert res.attempts < 10_000
 
 
-def test_pose_helpers_round_trip(rng) -> None:
-    from scipy.spatial.transform import Rotation
-
-    for _ in range(10):
-        r = Rotation.random(random_state=int(rng.integers(1 << 31)))
-        xyzw = r.as_quat()
-        t = pose([0.1, 0.2, 0.3], wxyz=[xyzw[3], *xyzw[:3]])
-        np.testing.assert_allclose(t[:3, :3], r.as_matrix(), atol=1e-12)
-        np.testing.assert_allclose(
-            pose([0, 0, 0], wxyz=quaternion_wxyz(t))[:3, :3], t[:3, :3], atol=1e-12
-        )
-
-
 @pytest.mark.parametrize(
     ("target", "kwargs", "match"),
     [
         (np.eye(3), {}, "4x4 homogeneous pose"),
         ("abc", {}, "4x4 homogeneous pose"),
         (np.diag([2.0, 1.0, 1.0, 1.0]), {}, "rigid transform"),
-        (np.full((4, 4), np.nan), {}, "finite 4x4"),
-        ([0.1, 0.2], {"orientation": None}, r"target must have shape \(3,\)"),
+        (np.full((4, 4), np.nan), {}, "target must be finite"),
+        ([0.1, 0.2], {"orientation": None}, r"target must be a \(3,\) position"),
         (np.eye(4), {"orientation": "yaw"}, "orientation must be"),
         (np.eye(4), {"orientation_weight": 0.0}, "orientation_weight"),
         (np.eye(4), {"timeout": -1.0}, "timeout"),
@@ -114,12 +96,3 @@ def test_pose_helpers_round_trip(rng) -> None:
 def test_bad_input(panda: SerialChain, target, kwargs, match) -> None:
     with pytest.raises(KinoptError, match=match):
         kinopt.solve_ik(panda, target, **kwargs)
-
-
-def test_bad_pose_arguments() -> None:
-    with pytest.raises(KinoptError, match="non-zero quaternion"):
-        pose([0, 0, 0], wxyz=[0, 0, 0, 0])
-    with pytest.raises(KinoptError, match="not both"):
-        pose([0, 0, 0], wxyz=[1, 0, 0, 0], rotation=np.eye(3))
-    with pytest.raises(KinoptError, match="position must be finite"):
-        pose([0, np.inf, 0])

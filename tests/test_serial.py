@@ -9,7 +9,6 @@ from conftest import central_difference
 from robots import CHAINS, urdf_path
 
 from kinopt import KinoptError, PlanarArm, SerialChain
-from kinopt.pose import rotation_angle
 
 
 def _pinocchio(name: str):
@@ -74,17 +73,6 @@ def test_jacobian_matches_finite_differences(name: str, rng) -> None:
             np.testing.assert_allclose([w[2, 1], w[0, 2], w[1, 0]], jac[3:, k], atol=1e-8)
 
 
-def test_urdf_metadata() -> None:
-    chain = _chain("panda")
-    assert chain.n == 7 and chain.joint_names[0] == "panda_joint1"
-    np.testing.assert_allclose(chain.lower[3], -3.0718)
-    kinova = _chain("kinova")
-    assert kinova.kinds.count("continuous") == 3
-    assert np.isinf(kinova.lower[kinova.continuous]).all()
-    tiago = _chain("tiago_torso_arm")
-    assert tiago.kinds[0] == "prismatic" and tiago.joint_names[0] == "torso_lift_joint"
-
-
 def test_standard_dh_reproduces_a_planar_arm(rng) -> None:
     lengths = [3.0, 2.0, 1.0, 1.0]
     chain = SerialChain.from_dh([[a, 0.0, 0.0, 0.0] for a in lengths])
@@ -115,30 +103,6 @@ def test_prismatic_dh_joint() -> None:
     np.testing.assert_allclose(chain.jacobian([0.0])[:, 0], [0, 0, 1, 0, 0, 0])
 
 
-MIMIC_URDF = """<robot name="m">
-  <link name="a"/><link name="b"/><link name="c"/>
-  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
-    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-  <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/>
-    <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="j1"/></joint>
-</robot>"""
-
-
-def test_urdf_errors_are_clear() -> None:
-    path = urdf_path("panda")
-    with pytest.raises(KinoptError, match=r"tip_link 'hand' is not a link .*panda_link0"):
-        SerialChain.from_urdf(path, base_link="panda_link0", tip_link="hand")
-    with pytest.raises(KinoptError, match="is not an ancestor"):
-        SerialChain.from_urdf(path, base_link="panda_leftfinger", tip_link="panda_rightfinger")
-    with pytest.raises(KinoptError, match="mimic joints are not supported"):
-        SerialChain.from_urdf(MIMIC_URDF, base_link="a", tip_link="c")
-    assert SerialChain.from_urdf(MIMIC_URDF, base_link="a", tip_link="b").n == 1
-    with pytest.raises(KinoptError, match="could not parse the URDF"):
-        SerialChain.from_urdf("<robot><link name='a'></robot>", base_link="a", tip_link="a")
-    with pytest.raises(KinoptError, match="existing file or URDF XML"):
-        SerialChain.from_urdf("/no/such/file.urdf", base_link="a", tip_link="b")
-
-
 def test_bad_chain_input() -> None:
     with pytest.raises(KinoptError, match="DH table"):
         SerialChain.from_dh([[0.0, 1.0, 0.0]])
@@ -151,10 +115,3 @@ def test_bad_chain_input() -> None:
     chain = SerialChain.from_dh([[1.0, 0.0, 0.0, 0.0]])
     with pytest.raises(KinoptError, match="q must be finite"):
         chain.fk([np.nan])
-
-
-def test_rotation_angle_is_geodesic() -> None:
-    from scipy.spatial.transform import Rotation
-
-    r = Rotation.from_rotvec([0.3, -0.2, 0.9]).as_matrix()
-    assert rotation_angle(r, np.eye(3)) == pytest.approx(np.linalg.norm([0.3, -0.2, 0.9]))

@@ -1,11 +1,10 @@
 """kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization."""
 
 import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kernels load)
-from kinopt.batch import BatchResult, solve_ik_batch
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError
-from kinopt.ik import IKProblem, IKResult, build_ik, solve_ik
-from kinopt.models import PlanarArm, SerialChain
+from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solve_ik, solve_ik_batch
+from kinopt.models import KinematicModel, PlanarArm, SerialChain
 from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
 from kinopt.reach import ReachMap, reachability_map
@@ -16,6 +15,8 @@ __all__ = [
     "BatchResult",
     "IKProblem",
     "IKResult",
+    "IKSolver",
+    "KinematicModel",
     "KinoptError",
     "MinimaCensus",
     "MotionPlan",

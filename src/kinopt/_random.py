@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, uint64
 
+from kinopt._intrinsics import float_bits
 from kinopt._validate import FloatArray
 
 _GOLDEN = uint64(0x9E3779B97F4A7C15)
@@ -34,4 +35,18 @@ def uniform_fill(state: np.uint64, lo: FloatArray, hi: FloatArray, out: FloatArr
         state, bits = splitmix64(state)
         u = float(bits >> uint64(11)) * (1.0 / 9007199254740992.0)  # 53 bits -> [0, 1)
         out[i] = lo[i] + u * (hi[i] - lo[i])
+    return state
+
+
+@njit(cache=True)
+def mix_values(state: np.uint64, values: FloatArray) -> np.uint64:
+    """Fold the exact bits of every entry of the 1-D ``values`` into a SplitMix64 state.
+
+    Used to derive a call's restart stream from its seed *and* its own data (target, start),
+    so results stay reproducible while a retry from another start explores other restarts.
+    """
+    state = uint64(state)
+    for i in range(values.shape[0]):
+        state, bits = splitmix64(uint64(state ^ float_bits(values[i])))
+        state = bits
     return state

@@ -89,3 +89,16 @@ def as_positive_float(value: Any, name: str) -> float:
     if not (math.isfinite(out) and out > 0.0):
         raise KinoptError(f"{name} must be a finite number > 0, got {value!r}")
     return out
+
+
+def as_target_array(targets: Any, shape: tuple[int, ...], want: str) -> FloatArray:
+    """``targets`` as a C-contiguous float64 array of shape (N, *shape), or a KinoptError."""
+    try:
+        arr = np.ascontiguousarray(targets, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise KinoptError(
+            f"targets must be an array of numbers, got {type(targets).__name__}"
+        ) from exc
+    if arr.ndim != 1 + len(shape) or arr.shape[1:] != shape:
+        raise KinoptError(f"targets must have shape {want}, got {arr.shape}")
+    return arr

@@ -28,7 +28,7 @@ import numpy as np
 
 from kinopt._validate import FloatArray, as_int, as_vector
 from kinopt.errors import KinoptError
-from kinopt.ik import Method, build_ik, solve_ik
+from kinopt.ik import Method, build_ik
 from kinopt.models.planar import PlanarArm
 
 __all__ = ["MinimaCensus", "convexity_gap", "local_minima", "wrap_angles"]
@@ -132,9 +132,9 @@ def local_minima(
     errors: list[float] = []
     counts: list[int] = []
     discarded = 0
-    problem = build_ik(arm, target)
+    problem = build_ik(arm, target, method=method, restarts=0, timeout=None)
     for _ in range(starts):
-        res = solve_ik(arm, target, q0=rng.uniform(lo, hi), method=method, restarts=0)
+        res = problem.solve(rng.uniform(lo, hi))
         if _projected_grad_norm(problem.gradient(res.q), res.q, arm) > grad_tol or not np.isfinite(
             res.f
         ):

@@ -53,7 +53,7 @@ def seed_arm() -> PlanarArm:
 
 def seed_ik(method: str = "bfgs") -> IKResult:
     """The seed's IK case from the documented start, restarts off."""
-    return solve_ik(seed_arm(), SEED_TARGET, q0=DEMO_Q0, method=method, restarts=0)  # type: ignore[arg-type]
+    return solve_ik(seed_arm(), SEED_TARGET, q0=DEMO_Q0, method=method, restarts=0, timeout=None)
 
 
 def check_seed_theta() -> SeedThetaCheck:
@@ -63,7 +63,7 @@ def check_seed_theta() -> SeedThetaCheck:
     tip = arm.fk(theta)
     jac = arm.jacobian(theta)
     grad = jac.T @ (tip - np.asarray(SEED_TARGET))
-    near = solve_ik(arm, SEED_TARGET, q0=theta, method="lm", restarts=0)
+    near = solve_ik(arm, SEED_TARGET, q0=theta, method="lm", restarts=0, timeout=None)
     return SeedThetaCheck(
         theta,
         tip,

@@ -13,16 +13,16 @@ from typing import Any
 import numpy as np
 
 from kinopt._validate import as_int
-from kinopt.batch import BatchResult, _starts, _targets_array, solve_ik_batch
 from kinopt.errors import KinoptError
-from kinopt.models.planar import PlanarArm
-from kinopt.models.serial import SerialChain
+from kinopt.ik import BatchResult, IKSolver
+from kinopt.ik.solver import batch_starts
+from kinopt.models.protocol import KinematicModel
 
 __all__ = ["local_client", "solve_ik_distributed"]
 
 
-def _chunk(model: Any, targets: np.ndarray, q0: Any, first: int, options: dict) -> BatchResult:
-    return solve_ik_batch(model, targets, q0=q0, first_index=first, progress=False, **options)
+def _chunk(model: Any, targets: np.ndarray, q0: Any, options: dict) -> BatchResult:
+    return IKSolver(model, **options).solve_batch(targets, q0, progress=False)
 
 
 def local_client(n_workers: int = 2, threads_per_worker: int = 1) -> Any:
@@ -39,7 +39,7 @@ def local_client(n_workers: int = 2, threads_per_worker: int = 1) -> Any:
 
 
 def solve_ik_distributed(
-    model: PlanarArm | SerialChain,
+    model: KinematicModel,
     targets: Any,
     *,
     client: Any = None,
@@ -58,12 +58,12 @@ def solve_ik_distributed(
         chunk_size: targets per task.
     """
     chunk_size = as_int(chunk_size, "chunk_size", minimum=1)
-    if not isinstance(model, (PlanarArm, SerialChain)):
-        raise KinoptError(f"model must be a PlanarArm or a SerialChain, got {type(model).__name__}")
     # Validate everything here, before any task is sent (errors name the argument).
-    arr = np.asarray(targets, dtype=np.float64) if np.ndim(targets) else np.empty(0)
-    _targets_array(model, targets, options.get("orientation", "full"))
-    starts = None if q0 is None else _starts(model, q0, arr.shape[0])
+    solver = IKSolver(model, **options)
+    if not np.isfinite(model.as_kernel_targets(targets, solver.kind)).all():
+        raise KinoptError("targets must be finite (no NaN or inf)")
+    arr = np.asarray(targets, dtype=np.float64)
+    starts = None if q0 is None else batch_starts(model, q0, arr.shape[0])
     own = None
     if client is None:
         from distributed import Client
@@ -71,13 +71,15 @@ def solve_ik_distributed(
         own = Client(scheduler) if scheduler else local_client()
         client = own
     try:
-        model_f = client.scatter(model, broadcast=True)
+        # The model travels inside every task (a few kB), not as scattered data: a scattered
+        # replica can be dropped by Dask's memory manager, and a worker that died holding the
+        # last one would take it (and the recovery of its tasks) with it.
         futures = []
         for lo in range(0, arr.shape[0], chunk_size):
             hi = min(lo + chunk_size, arr.shape[0])
             start = None if starts is None else starts[lo:hi]
             futures.append(
-                client.submit(_chunk, model_f, arr[lo:hi], start, lo, options, pure=True, retries=3)
+                client.submit(_chunk, model, arr[lo:hi], start, options, pure=True, retries=3)
             )
         parts = client.gather(futures)
     finally:

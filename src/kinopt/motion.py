@@ -29,6 +29,8 @@ problem) is checked numerically, not assumed.
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -37,8 +39,8 @@ from numba import njit
 
 from kinopt._validate import FloatArray, as_bounds, as_int, as_positive_float, as_vector
 from kinopt.errors import KinoptError
-from kinopt.ik import planar_ik_residual, solve_ik
-from kinopt.models.planar import PlanarArm
+from kinopt.ik import IKSolver
+from kinopt.models.planar import PlanarArm, planar_residual
 from kinopt.optimize.auglag import AugLagOptions, AugLagRule
 from kinopt.optimize.barrier import BarrierOptions, BarrierRule, box_barrier, box_step_limit
 from kinopt.optimize.bfgs import BFGSOptions, bfgs
@@ -82,7 +84,7 @@ def motion_merit(phi: FloatArray, args: Any, g: FloatArray) -> float:
     energy *= 0.5 / s
     r = np.empty(2)
     jac = np.empty((2, n))
-    planar_ik_residual(psi[s], (lengths, target), r, jac)
+    planar_residual(psi[s], (lengths, target), r, jac)
     w0 = weights[_LAM] + mu * r[0]
     w1 = weights[_LAM + 1] + mu * r[1]
     merit = energy + weights[_LAM] * r[0] + weights[_LAM + 1] * r[1]
@@ -239,10 +241,9 @@ class MotionPlan:
         nit, inner_nit, nfev: outer iterations, inner BFGS iterations and evaluations.
         history: outer iterations of the returned start (mu, beta, violation, ...).
         multipliers: (2,) estimate of the constraint's Lagrange multipliers.
-        start_energies: energy reached from each start tried (nan where it failed): the
-            standard start phi = 0, then (only if it failed) a straight line to an IK solution
-            inside the limits, then the random starts; chosen_start: the returned one's index.
-        start_labels: what each start was.
+        start_energies: energy reached from each start tried (nan where it failed), in the
+            order of the search (see :func:`plan_motion`); chosen_start: the returned one's
+            index. start_labels: what each start was.
         method: "auglag" or "penalty".
     """
 
@@ -263,6 +264,46 @@ class MotionPlan:
     chosen_start: int
     start_labels: tuple[str, ...]
     method: str
+
+    @property
+    def starts_run(self) -> int:
+        """How many starts were solved."""
+        return int(self.start_energies.shape[0])
+
+    @property
+    def energy_range(self) -> tuple[float, float]:
+        """(lowest, highest) energy of the starts that met the constraint (nan, nan if none)."""
+        ok = self.start_energies[np.isfinite(self.start_energies)]
+        return (float(ok.min()), float(ok.max())) if ok.size else (math.nan, math.nan)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready view (outer history included)."""
+        h = self.history
+        lo, hi = self.energy_range
+        return {
+            "success": self.success,
+            "status": str(self.status),
+            "message": self.message,
+            "velocities": self.velocities.tolist(),
+            "path": self.path.tolist(),
+            "energy": self.energy,
+            "constraint_violation": self.constraint_violation,
+            "limit_margin": self.limit_margin if np.isfinite(self.limit_margin) else None,
+            "outer_iterations": self.nit,
+            "inner_iterations": self.inner_nit,
+            "method": self.method,
+            "starts_run": self.starts_run,
+            "start_energies": [e if np.isfinite(e) else None for e in self.start_energies],
+            "energy_range": [lo, hi] if np.isfinite(lo) else None,
+            "chosen_start": self.chosen_start,
+            "start_labels": list(self.start_labels),
+            "history": {
+                "mu": h.mu.tolist(),
+                "beta": h.beta.tolist(),
+                "violation": h.violation.tolist(),
+                "inner_nit": h.inner_nit.tolist(),
+            },
+        }
 
 
 def _inner_solver(problem: MotionProblem, opts: BFGSOptions) -> Any:
@@ -300,6 +341,11 @@ def _solve_from(
     )
 
 
+# The default search: at most this many starts, within this wall-clock budget [s].
+SEARCH_STARTS = 8
+SEARCH_BUDGET = 1.0
+
+
 def plan_motion(
     arm: PlanarArm,
     q_start: Any,
@@ -309,7 +355,8 @@ def plan_motion(
     limits: Any = None,
     method: PlanMethod = "auglag",
     tol: float = 1e-10,
-    starts: int = 1,
+    starts: int | None = None,
+    budget: float | None = SEARCH_BUDGET,
     seed: int = 0,
     phi0: Any = None,
     max_outer: int = 100,
@@ -320,6 +367,13 @@ def plan_motion(
 ) -> MotionPlan:
     """Plan the minimum-energy motion from ``q_start`` that puts the tip at ``target``.
 
+    The problem is non-convex: several local minima of different energy meet the
+    constraint. By default the planner searches: it solves from the standard start phi = 0
+    (or ``phi0``), then from straight-line motions to each distinct IK solution inside the
+    limits (nearest first), then from straight lines to seeded random configurations, and
+    returns the lowest-energy plan that meets the constraint. ``starts=1`` is the pure local
+    solve from the first start.
+
     Args:
         arm: the planar arm; q_start: (n,) start [rad]; target: (2,) tip target [m].
         stages: number s of piecewise-constant velocity stages (>= 1).
@@ -328,15 +382,20 @@ def plan_motion(
         method: "auglag" (augmented Lagrangian, default) or "penalty" (the seed's quadratic
             penalty, mu <- 2 mu).
         tol: success threshold on the constraint violation ||F(psi_s) - target|| [m].
-        starts: 1 solves from phi = 0 (and, if that fails, from the straight line to an IK
-            solution inside the limits); more adds starts - 1 seeded random starts (straight
-            lines to random configurations inside the limits). The lowest-energy plan that
-            succeeded is returned, and the message says when it is not the standard start's.
-        seed: seed of those starts (>= 0).
+        starts: how many starts to solve from, in the order above; None (default): up to
+            SEARCH_STARTS (8) within ``budget``.
+        budget: wall-clock budget of the search [s] (read between starts; the first always
+            runs); None: no limit.
+        seed: seed of the IK and random starts (>= 0).
         phi0: (stages, n) first start instead of phi = 0 (a warm start); its path must lie
             strictly inside the limits.
         max_outer: most outer iterations per start.
         inner_options, penalty_options, auglag_options, barrier_options: the parts' options.
+
+    Returns:
+        MotionPlan; ``starts_run``, ``start_energies`` and ``energy_range`` report the search,
+        and ``message`` says when a start other than the first won, or, after a single
+        start, that another start may find a lower energy.
 
     Example:
         >>> import numpy as np, kinopt
@@ -349,33 +408,13 @@ def plan_motion(
     if method not in _METHODS:
         raise KinoptError(f"method must be one of {_METHODS}, got {method!r}")
     tol = as_positive_float(tol, "tol")
-    starts = as_int(starts, "starts", minimum=1)
+    count = SEARCH_STARTS if starts is None else as_int(starts, "starts", minimum=1)
+    if budget is not None:
+        budget = as_positive_float(budget, "budget")
     seed = as_int(seed, "seed", minimum=0)
     max_outer = as_int(max_outer, "max_outer", minimum=1)
     inner_opts = inner_options or BFGSOptions(gtol=1e-12, max_iter=2000)
     s, n = problem.stages, arm.n
-    rng = np.random.default_rng(seed)
-    lo = np.where(np.isfinite(problem.lower), problem.lower, problem.q_start - np.pi)
-    hi = np.where(np.isfinite(problem.upper), problem.upper, problem.q_start + np.pi)
-    outcomes: list[ConstrainedResult] = []
-    labels: list[str] = []
-
-    def run(x0: FloatArray, label: str) -> bool:
-        out = _solve_from(
-            problem,
-            x0,
-            method,
-            tol,
-            max_outer,
-            inner_opts,
-            penalty_options or PenaltyOptions(),
-            auglag_options or AugLagOptions(),
-            barrier_options or BarrierOptions(),
-        )
-        outcomes.append(out)
-        labels.append(label)
-        return out.status is Status.CONVERGED
-
     if phi0 is None:
         first, first_label = np.zeros(s * n), "standard (phi = 0)"
     else:
@@ -383,15 +422,51 @@ def plan_motion(
         if problem.has_limits and _margin(problem, problem.path(first)) <= 0.0:
             raise KinoptError("phi0 must give a path strictly inside the limits")
         first, first_label = first.copy(), "given phi0"
-    if not run(first, first_label):
-        ik_goal = _ik_goal(problem)
-        if ik_goal is not None:
-            run(np.tile(ik_goal - problem.q_start, s), "straight line to an IK solution")
-    for _ in range(starts - 1):
+    deadline = None if budget is None else time.perf_counter() + budget
+    outcomes: list[ConstrainedResult] = []
+    labels: list[str] = []
+    for x0, label in _search_starts(problem, first, first_label, count, seed):
+        if outcomes and deadline is not None and time.perf_counter() > deadline:
+            break
+        outcomes.append(
+            _solve_from(
+                problem,
+                x0,
+                method,
+                tol,
+                max_outer,
+                inner_opts,
+                penalty_options or PenaltyOptions(),
+                auglag_options or AugLagOptions(),
+                barrier_options or BarrierOptions(),
+            )
+        )
+        labels.append(label)
+    return _best_plan(problem, outcomes, labels, method, tol, searched=count > 1)
+
+
+def _search_starts(
+    problem: MotionProblem, first: FloatArray, first_label: str, count: int, seed: int
+) -> Iterator[tuple[FloatArray, str]]:
+    """The starts of the search, lazily: first, lines to IK solutions, random lines."""
+    s = problem.stages
+    yield first, first_label
+    made = 1
+    if made >= count:
+        return
+    for goal in _ik_goals(problem, seed):
+        yield np.tile(goal - problem.q_start, s), "straight line to an IK solution"
+        made += 1
+        if made >= count:
+            return
+    rng = np.random.default_rng(seed)
+    lo = np.where(np.isfinite(problem.lower), problem.lower, problem.q_start - np.pi)
+    hi = np.where(np.isfinite(problem.upper), problem.upper, problem.q_start + np.pi)
+    while made < count:
         # A straight-line motion to a random configuration strictly inside the limits.
         goal = rng.uniform(lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo))
-        run(np.tile(goal - problem.q_start, s), "random straight line")
-    return _best_plan(problem, outcomes, labels, method, tol)
+        yield np.tile(goal - problem.q_start, s), "random straight line"
+        made += 1
 
 
 def solve_plan_from(problem: MotionProblem, phi0: Any, method: PlanMethod = "auglag") -> FloatArray:
@@ -411,11 +486,12 @@ def solve_plan_from(problem: MotionProblem, phi0: Any, method: PlanMethod = "aug
     return out.x
 
 
-def _ik_goal(problem: MotionProblem) -> FloatArray | None:
-    """A configuration strictly inside the limits that reaches the target (LM from q_start).
+def _ik_goals(problem: MotionProblem, seed: int) -> list[FloatArray]:
+    """Distinct configurations strictly inside the limits that reach the target, nearest to
+    q_start first (LM from q_start, then seeded random starts).
 
-    A fallback start when phi = 0 fails: the straight line to it is feasible (the limits are a
-    box, so convex) and meets the constraint, so the outer loop starts from a feasible plan.
+    The straight line to one is feasible (the limits are a box, so convex) and meets the
+    constraint, so the outer loop starts from a feasible plan.
     """
     width = np.where(np.isfinite(problem.upper - problem.lower), problem.upper - problem.lower, 1.0)
     margin = 1e-6 * width
@@ -423,8 +499,14 @@ def _ik_goal(problem: MotionProblem) -> FloatArray | None:
         problem.arm.lengths, lower=problem.lower + margin, upper=problem.upper - margin
     )
     start = np.clip(problem.q_start, inner.lower, inner.upper)
-    res = solve_ik(inner, problem.target, q0=start, method="lm", restarts=16)
-    return res.q if res.success else None
+    found = IKSolver(inner, seed=seed, restarts=0, timeout=None).all_solutions(
+        problem.target, start, attempts=_IK_GOAL_ATTEMPTS
+    )
+    return list(found.solutions)
+
+
+# IK attempts made to find the distinct IK solutions of the planner's search.
+_IK_GOAL_ATTEMPTS = 24
 
 
 def _workspace_gap(problem: MotionProblem) -> float:
@@ -445,6 +527,8 @@ def _best_plan(
     labels: list[str],
     method: str,
     tol: float,
+    *,
+    searched: bool,
 ) -> MotionPlan:
     """Re-check each start's plan; return the lowest-energy success (else the least violation)."""
     checked = []
@@ -465,9 +549,20 @@ def _best_plan(
     if ok:
         status = Status.CONVERGED
         message = f"constraint met: violation {violation:.2e} m <= tol {tol:g} m"
+        found = energies[np.isfinite(energies)]
+        if searched:
+            message += (
+                f"; lowest energy of {len(checked)} starts ({found.size} met the constraint, "
+                f"energies {found.min():.6g} to {found.max():.6g})"
+            )
+        else:
+            message += (
+                "; a single local solve: the problem is non-convex and other starts may find "
+                "a lower energy (the default search tries several)"
+            )
         if best != 0:
             message += (
-                f"; from start {best} ({labels[best]}), energy {energy:.6g}; the standard "
+                f"; from start {best} ({labels[best]}), energy {energy:.6g}; the first "
                 "start "
                 + (
                     f"gave the higher energy {energies[0]:.6g}"

@@ -28,40 +28,17 @@ __all__ = ["pose", "quaternion_wxyz", "rotation_angle", "so3_log"]
 @njit(cache=True)
 def so3_log(e: FloatArray, out: FloatArray) -> float:
     """Rotation vector of the 3x3 rotation e into ``out`` (3,); returns its angle in [0, pi]."""
-    c = 0.5 * (e[0, 0] + e[1, 1] + e[2, 2] - 1.0)
-    c = min(1.0, max(-1.0, c))
-    vx = e[2, 1] - e[1, 2]
-    vy = e[0, 2] - e[2, 0]
-    vz = e[1, 0] - e[0, 1]
-    s = 0.5 * np.sqrt(vx * vx + vy * vy + vz * vz)
-    theta = np.arctan2(s, c)
-    if theta < 1e-5:
-        k = 0.5 * (1.0 + theta * theta / 6.0)
-    elif theta < np.pi - 0.1:
-        k = theta / (2.0 * np.sin(theta))
-    else:
-        # Near pi: sym(e) = cos(theta) I + (1 - cos(theta)) u u', so u is the largest column of
-        # sym(e) - cos(theta) I, normalized; its sign comes from the skew part 2 sin(theta) u.
-        best = 0
-        for i in range(1, 3):
-            if e[i, i] > e[best, best]:
-                best = i
-        u = np.empty(3)
-        for i in range(3):
-            u[i] = 0.5 * (e[i, best] + e[best, i]) - (c if i == best else 0.0)
-        norm = np.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2])
-        sign = 1.0 if (u[0] * vx + u[1] * vy + u[2] * vz) >= 0.0 else -1.0
-        for i in range(3):
-            out[i] = sign * theta * u[i] / norm
-        return theta
-    out[0] = k * vx
-    out[1] = k * vy
-    out[2] = k * vz
+    theta, x, y, z, _s, _c = so3_log_sin_cos(
+        e[0, 0], e[0, 1], e[0, 2], e[1, 0], e[1, 1], e[1, 2], e[2, 0], e[2, 1], e[2, 2]
+    )
+    out[0] = x
+    out[1] = y
+    out[2] = z
     return theta
 
 
 @njit(cache=True)
-def so3_log_scalars(
+def so3_log_sin_cos(
     e00: float,
     e01: float,
     e02: float,
@@ -71,8 +48,12 @@ def so3_log_scalars(
     e20: float,
     e21: float,
     e22: float,
-) -> tuple[float, float, float, float]:
-    """(theta, rho_x, rho_y, rho_z) of a rotation given by its 9 entries (no allocation)."""
+) -> tuple[float, float, float, float, float, float]:
+    """(theta, rho_x, rho_y, rho_z, sin theta, cos theta) of a rotation's 9 entries.
+
+    sin and cos come from the matrix itself (|skew part| / 2 and (trace - 1) / 2), so the
+    callers need no further trigonometric call.
+    """
     c = min(1.0, max(-1.0, 0.5 * (e00 + e11 + e22 - 1.0)))
     vx = e21 - e12
     vy = e02 - e20
@@ -81,10 +62,10 @@ def so3_log_scalars(
     theta = np.arctan2(s, c)
     if theta < 1e-5:
         k = 0.5 * (1.0 + theta * theta / 6.0)
-        return theta, k * vx, k * vy, k * vz
+        return theta, k * vx, k * vy, k * vz, s, c
     if theta < np.pi - 0.1:
-        k = theta / (2.0 * np.sin(theta))
-        return theta, k * vx, k * vy, k * vz
+        k = theta / (2.0 * s)
+        return theta, k * vx, k * vy, k * vz, s, c
     # Near pi: the largest column of sym(e) - cos(theta) I is parallel to the axis.
     if e00 >= e11 and e00 >= e22:
         ux, uy, uz = e00 - c, 0.5 * (e01 + e10), 0.5 * (e02 + e20)
@@ -94,16 +75,17 @@ def so3_log_scalars(
         ux, uy, uz = 0.5 * (e02 + e20), 0.5 * (e12 + e21), e22 - c
     norm = np.sqrt(ux * ux + uy * uy + uz * uz)
     k = theta / norm if (ux * vx + uy * vy + uz * vz) >= 0.0 else -theta / norm
-    return theta, k * ux, k * uy, k * uz
+    return theta, k * ux, k * uy, k * uz, s, c
 
 
 @njit(cache=True)
-def left_jacobian_inverse_coefficient(theta: float) -> float:
-    """c(theta) in J_l^{-1} = I - 1/2 [rho]x + c [rho]x^2."""
+def left_jacobian_inverse_coefficient(theta: float, sin_theta: float, cos_theta: float) -> float:
+    """c(theta) = 1/theta^2 - (1 + cos theta) / (2 theta sin theta) in
+    J_l^{-1} = I - 1/2 [rho]x + c [rho]x^2 (series below 1e-5 rad)."""
     if theta < 1e-5:
         return 1.0 / 12.0 + theta * theta / 720.0
-    sn = max(np.sin(theta), 1e-12)
-    return 1.0 / (theta * theta) - (1.0 + np.cos(theta)) / (2.0 * theta * sn)
+    sn = max(sin_theta, 1e-12)
+    return 1.0 / (theta * theta) - (1.0 + cos_theta) / (2.0 * theta * sn)
 
 
 def rotation_angle(r_a: Any, r_b: Any) -> float:
@@ -169,3 +151,82 @@ def quaternion_wxyz(t: Any) -> FloatArray:
     y = np.copysign(y, r[0, 2] - r[2, 0])
     z = np.copysign(z, r[1, 0] - r[0, 1])
     return np.array([w, x, y, z])
+
+
+@njit(cache=True)
+def pose_error_rows(
+    pose: FloatArray,
+    target: FloatArray,
+    weight: float,
+    frame_jacobian: FloatArray,
+    r: FloatArray,
+    jac: FloatArray,
+) -> None:
+    r"""Pose residual of a frame and its Jacobian, from the frame's pose and geometric Jacobian.
+
+    r = (p - p_t [m], w log(R R_t^T)^\vee [m]) with m = r.shape[0] rows (6: pose, 3: position
+    only), and its Jacobian :math:`(J_v;\ w J_l^{-1}(\rho) J_\omega)` into ``jac`` (m, n):
+    exact, so BFGS gets the true gradient and LM the true Jacobian.
+
+    pose: (4, 4) frame pose; target: (4, 4); weight w [m/rad] > 0; frame_jacobian: (6, n)
+    geometric Jacobian, linear rows first (it may be ``jac`` itself when m = 6: the angular
+    rows are then transformed in place).
+    """
+    n = frame_jacobian.shape[1]
+    m = r.shape[0]
+    r[0] = pose[0, 3] - target[0, 3]
+    r[1] = pose[1, 3] - target[1, 3]
+    r[2] = pose[2, 3] - target[2, 3]
+    for i in range(3):
+        for k in range(n):
+            jac[i, k] = frame_jacobian[i, k]
+    if m == 3:
+        return
+    # E = R R_t'
+    e00 = pose[0, 0] * target[0, 0] + pose[0, 1] * target[0, 1] + pose[0, 2] * target[0, 2]
+    e01 = pose[0, 0] * target[1, 0] + pose[0, 1] * target[1, 1] + pose[0, 2] * target[1, 2]
+    e02 = pose[0, 0] * target[2, 0] + pose[0, 1] * target[2, 1] + pose[0, 2] * target[2, 2]
+    e10 = pose[1, 0] * target[0, 0] + pose[1, 1] * target[0, 1] + pose[1, 2] * target[0, 2]
+    e11 = pose[1, 0] * target[1, 0] + pose[1, 1] * target[1, 1] + pose[1, 2] * target[1, 2]
+    e12 = pose[1, 0] * target[2, 0] + pose[1, 1] * target[2, 1] + pose[1, 2] * target[2, 2]
+    e20 = pose[2, 0] * target[0, 0] + pose[2, 1] * target[0, 1] + pose[2, 2] * target[0, 2]
+    e21 = pose[2, 0] * target[1, 0] + pose[2, 1] * target[1, 1] + pose[2, 2] * target[1, 2]
+    e22 = pose[2, 0] * target[2, 0] + pose[2, 1] * target[2, 1] + pose[2, 2] * target[2, 2]
+    theta, x, y, z, sin_t, cos_t = so3_log_sin_cos(e00, e01, e02, e10, e11, e12, e20, e21, e22)
+    c = left_jacobian_inverse_coefficient(theta, sin_t, cos_t)
+    t2 = theta * theta
+    # J_l^{-1} = I - 1/2 [rho]x + c (rho rho' - theta^2 I)
+    j00 = 1.0 + c * (x * x - t2)
+    j01 = 0.5 * z + c * x * y
+    j02 = -0.5 * y + c * x * z
+    j10 = -0.5 * z + c * y * x
+    j11 = 1.0 + c * (y * y - t2)
+    j12 = 0.5 * x + c * y * z
+    j20 = 0.5 * y + c * z * x
+    j21 = -0.5 * x + c * z * y
+    j22 = 1.0 + c * (z * z - t2)
+    r[3] = weight * x
+    r[4] = weight * y
+    r[5] = weight * z
+    for k in range(n):
+        wx, wy, wz = frame_jacobian[3, k], frame_jacobian[4, k], frame_jacobian[5, k]
+        jac[3, k] = weight * (j00 * wx + j01 * wy + j02 * wz)
+        jac[4, k] = weight * (j10 * wx + j11 * wy + j12 * wz)
+        jac[5, k] = weight * (j20 * wx + j21 * wy + j22 * wz)
+
+
+@njit(cache=True)
+def pose_features(pose: FloatArray, weight: float, m: int, out: FloatArray) -> None:
+    """A point in R^12 (m = 6) or R^3 (m = 3) whose distances approximate pose distances.
+
+    out = (p, w R[:, 0], w R[:, 1], w R[:, 2]): ||R_a - R_b||_F = 2 sqrt(2) sin(theta / 2),
+    so the Euclidean distance of two features tracks position error plus w times the
+    rotation angle. Used to find stored configurations whose pose lies near a target.
+    """
+    out[0] = pose[0, 3]
+    out[1] = pose[1, 3]
+    out[2] = pose[2, 3]
+    if m == 6:
+        for j in range(3):
+            for i in range(3):
+                out[3 + 3 * j + i] = weight * pose[i, j]

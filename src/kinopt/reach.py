@@ -13,10 +13,9 @@ from typing import Any
 import numpy as np
 
 from kinopt._validate import FloatArray, as_int
-from kinopt.batch import solve_ik_batch
 from kinopt.errors import KinoptError
-from kinopt.models.planar import PlanarArm
-from kinopt.models.serial import SerialChain
+from kinopt.ik import solve_ik_batch
+from kinopt.models.protocol import KinematicModel
 
 __all__ = ["ReachMap", "reachability_map"]
 
@@ -62,7 +61,7 @@ def _axis(spec: Any, name: str) -> FloatArray:
 
 
 def reachability_map(
-    model: PlanarArm | SerialChain,
+    model: KinematicModel,
     *,
     x: Any,
     y: Any,
@@ -80,6 +79,8 @@ def reachability_map(
         x, y: (low, high, count) of each axis [m].
         rotation: for a chain, a 3x3 tip orientation every cell must reach; None: position
             only.
+        restarts: attempts after the first per cell (a count, not a time budget, so the map
+            does not depend on the machine's speed).
         options: passed to :func:`kinopt.solve_ik_batch` (method, tol, ...).
 
     Example:
@@ -89,7 +90,8 @@ def reachability_map(
         ((1, 11, 11), True, False)
     """
     xs, ys = _axis(x, "x"), _axis(y, "y")
-    if isinstance(model, PlanarArm):
+    dims = model.target_kind(None).shape[0]  # 2: a planar arm, 3: a spatial chain
+    if dims == 2:
         zs = np.zeros(1)
         gx, gy = np.meshgrid(xs, ys)
         targets = np.column_stack([gx.ravel(), gy.ravel()])
@@ -106,15 +108,15 @@ def reachability_map(
             targets[:, :3, :3] = rot
             targets[:, :3, 3] = points
             orientation = "full"
-    kw = dict(options)
-    if isinstance(model, SerialChain):
+    kw = {"timeout": None, **options}
+    if dims == 3:
         kw["orientation"] = orientation
     out = solve_ik_batch(model, targets, restarts=restarts, seed=seed, **kw)
     shape = (zs.shape[0], ys.shape[0], xs.shape[0])
     manip = np.full(out.success.shape[0], np.nan)
     for i in np.flatnonzero(out.success):
         jac = model.jacobian(out.q[i])
-        jp = jac[:2] if isinstance(model, PlanarArm) else jac[:3]
+        jp = jac[:dims]
         manip[i] = np.sqrt(max(np.linalg.det(jp @ jp.T), 0.0))
     return ReachMap(
         xs, ys, zs, out.success.reshape(shape), out.nit.reshape(shape), manip.reshape(shape)

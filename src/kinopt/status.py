@@ -1,47 +1,69 @@
 """Why a solve ended: one :class:`Status` member per cause, shared by every layer.
 
-The compiled kernels return small integer codes (the ``CODE_*`` constants below, which Numba
-freezes into the machine code); :meth:`Status.from_code` turns them into the Enum.
+A member is an ``IntEnum``: its integer value is the code the compiled kernels return (Numba
+freezes the ``CODE_*`` constants below into the machine code), so a batch's ``status`` array
+holds the same codes as a single result's ``status``, and ``batch.status == Status.CONVERGED``
+works. ``Status(code)`` turns a code back into its member; ``description`` says the cause in
+words.
 """
 
 from __future__ import annotations
 
-from enum import Enum
+from enum import IntEnum
 
 __all__ = ["Status"]
 
-# Integer codes returned by the Numba kernels. Keep them in step with ``_BY_CODE``.
+# Integer codes returned by the Numba kernels; they are the values of the members below.
 CODE_CONVERGED = 0
 CODE_MAX_ITER = 1
 CODE_LINE_SEARCH_FAILED = 2
 CODE_NON_FINITE = 3
 CODE_STALLED = 4
+CODE_UNREACHABLE = 5
+CODE_LOCAL_MINIMUM = 6
+CODE_LIMITS_VIOLATED = 7
+CODE_INFEASIBLE = 8
+CODE_TARGET_LOST = 9
 
 
-class Status(Enum):
-    """Outcome of a solve; each value reads as a message."""
+class Status(IntEnum):
+    """Outcome of a solve; ``description`` reads as a message."""
 
-    CONVERGED = "converged"
-    MAX_ITER = "iteration limit reached"
-    LINE_SEARCH_FAILED = "line search found no acceptable step"
-    NON_FINITE = "objective or gradient became non-finite"
-    STALLED = "no further decrease possible in floating point"
-    UNREACHABLE = "target is outside the workspace; returned the closest reachable configuration"
-    LOCAL_MINIMUM = "stopped at a stationary point that does not reach the target"
-    LIMITS_VIOLATED = "solution violates the joint limits"
-    INFEASIBLE = "the constraints could not be met: target unreachable within the limits?"
-    TARGET_LOST = "tracking lost the target: no solution within max_step of the last one"
+    CONVERGED = CODE_CONVERGED
+    MAX_ITER = CODE_MAX_ITER
+    LINE_SEARCH_FAILED = CODE_LINE_SEARCH_FAILED
+    NON_FINITE = CODE_NON_FINITE
+    STALLED = CODE_STALLED
+    UNREACHABLE = CODE_UNREACHABLE
+    LOCAL_MINIMUM = CODE_LOCAL_MINIMUM
+    LIMITS_VIOLATED = CODE_LIMITS_VIOLATED
+    INFEASIBLE = CODE_INFEASIBLE
+    TARGET_LOST = CODE_TARGET_LOST
+
+    @property
+    def description(self) -> str:
+        """The cause, in words."""
+        return _DESCRIPTIONS[self]
 
     @classmethod
     def from_code(cls, code: int) -> Status:
-        """Map a kernel's integer code to its member."""
-        return _BY_CODE[int(code)]
+        """Map a kernel's integer code to its member (the same as ``Status(code)``)."""
+        return cls(int(code))
+
+    def __str__(self) -> str:
+        return self.name.lower()
 
 
-_BY_CODE = {
-    CODE_CONVERGED: Status.CONVERGED,
-    CODE_MAX_ITER: Status.MAX_ITER,
-    CODE_LINE_SEARCH_FAILED: Status.LINE_SEARCH_FAILED,
-    CODE_NON_FINITE: Status.NON_FINITE,
-    CODE_STALLED: Status.STALLED,
+_DESCRIPTIONS = {
+    Status.CONVERGED: "converged",
+    Status.MAX_ITER: "iteration limit reached",
+    Status.LINE_SEARCH_FAILED: "line search found no acceptable step",
+    Status.NON_FINITE: "objective or gradient became non-finite",
+    Status.STALLED: "no further decrease possible in floating point",
+    Status.UNREACHABLE: "target is outside the workspace; returned the closest reachable "
+    "configuration",
+    Status.LOCAL_MINIMUM: "stopped at a stationary point that does not reach the target",
+    Status.LIMITS_VIOLATED: "solution violates the joint limits",
+    Status.INFEASIBLE: "the constraints could not be met: target unreachable within the limits?",
+    Status.TARGET_LOST: "tracking lost the target: no solution within max_step of the last one",
 }

@@ -16,9 +16,8 @@ from numba import njit
 
 from kinopt._validate import FloatArray, as_positive_float
 from kinopt.errors import KinoptError
-from kinopt.ik import IKResult, solve_ik
-from kinopt.models.planar import PlanarArm
-from kinopt.models.serial import SerialChain
+from kinopt.ik import IKResult, IKSolver
+from kinopt.models.protocol import KinematicModel
 from kinopt.status import Status
 
 __all__ = ["Tracker", "cartesian_path"]
@@ -48,10 +47,10 @@ class Tracker:
     """Follow targets one at a time, warm-started from the last solution.
 
     Args:
-        model: a PlanarArm or a SerialChain.
+        model: a kinopt model (PlanarArm, SerialChain).
         q0: (n,) starting configuration, inside the limits.
         method, orientation, orientation_weight, tol, rotation_tol, max_iter: as
-            :func:`kinopt.solve_ik` (restarts are never used).
+            :class:`kinopt.IKSolver` (no restarts, no time limit).
         max_step: largest allowed change of any joint per step [rad or m]; None: no bound.
 
     Attributes:
@@ -70,7 +69,7 @@ class Tracker:
 
     def __init__(
         self,
-        model: PlanarArm | SerialChain,
+        model: KinematicModel,
         q0: Any,
         *,
         method: Literal["bfgs", "lm"] = "lm",
@@ -81,27 +80,25 @@ class Tracker:
         max_iter: int | None = None,
         max_step: float | None = None,
     ) -> None:
-        if not isinstance(model, (PlanarArm, SerialChain)):
-            raise KinoptError(
-                f"model must be a PlanarArm or a SerialChain, got {type(model).__name__}"
-            )
+        self.solver = IKSolver(
+            model,
+            method=method,
+            orientation=orientation,
+            orientation_weight=orientation_weight,
+            tol=tol,
+            rotation_tol=rotation_tol,
+            max_iter=max_iter,
+            restarts=0,
+            timeout=None,
+            table_seeds=0,
+        )
         q = model.check_q(q0, "q0")
         if ((q < model.lower) | (q > model.upper)).any():
             raise KinoptError("q0 must lie within the joint limits")
         self.model = model
         self.q: FloatArray = q.copy()
         self.max_step = None if max_step is None else as_positive_float(max_step, "max_step")
-        self._options: dict[str, Any] = {
-            "method": method,
-            "tol": tol,
-            "rotation_tol": rotation_tol,
-            "max_iter": max_iter,
-            "restarts": 0,
-        }
-        if isinstance(model, SerialChain):
-            self._options.update(orientation=orientation, orientation_weight=orientation_weight)
         self.lost = 0
-        self._wrap = model.continuous if isinstance(model, SerialChain) else np.zeros(model.n, bool)
 
     def step(self, target: Any) -> IKResult:
         """Solve for ``target`` from the current q; on success move there, else stay.
@@ -109,10 +106,10 @@ class Tracker:
         A success that would move a joint by more than max_step is returned with status
         TARGET_LOST (and success False); q is then left unchanged.
         """
-        res = solve_ik(self.model, target, q0=self.q, **self._options)
+        res = self.solver.solve(target, self.q)
         if res.success and self.max_step is not None:
-            if max_joint_change(res.q, self.q, self._wrap) > self.max_step:
-                res = _lost(res)
+            if max_joint_change(res.q, self.q, self.model.wrap) > self.max_step:
+                res = res.with_status(Status.TARGET_LOST)
         if res.success:
             self.q = res.q
         else:
@@ -130,9 +127,3 @@ def max_joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> float:
             d = np.mod(d + np.pi, 2.0 * np.pi) - np.pi
         worst = max(worst, abs(d))
     return worst
-
-
-def _lost(res: IKResult) -> IKResult:
-    from dataclasses import replace
-
-    return replace(res, success=False, status=Status.TARGET_LOST)

@@ -17,10 +17,20 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray, as_bounds, as_vector, first_outside
+from kinopt._validate import FloatArray, as_bounds, as_target_array, as_vector, first_outside
 from kinopt.errors import KinoptError
+from kinopt.models.protocol import TargetKind, start_box
 
-__all__ = ["PlanarArm", "planar_fk", "planar_jacobian"]
+__all__ = [
+    "PlanarArm",
+    "planar_errors",
+    "planar_fk",
+    "planar_jacobian",
+    "planar_objective",
+    "planar_residual",
+]
+
+POSITION = TargetKind("position", "planar", 2, (2,), (2,), max_iter=200, stall_window=0)
 
 
 @njit(cache=True)
@@ -49,6 +59,66 @@ def planar_jacobian(lengths: FloatArray, q: FloatArray, jac: FloatArray) -> None
     for i in range(n - 2, -1, -1):
         jac[0, i] += jac[0, i + 1]
         jac[1, i] += jac[1, i + 1]
+
+
+@njit(cache=True)
+def planar_objective(q: FloatArray, args: tuple[FloatArray, FloatArray], g: FloatArray) -> float:
+    """d(q) = 1/2 ||F(q) - p||^2 [m^2], gradient J' (F - p) [m^2/rad] into g; O(n), n sin/cos.
+
+    args = (lengths (n,), target p (2,)). With P_i the position of joint i and r = F - p,
+    column i of J is (F - P_i) turned by +90 degrees, so g_i = (F - P_i) x r (2-D cross).
+    """
+    lengths, target = args
+    n = q.shape[0]
+    prefix_y = np.empty(n)
+    phi = 0.0
+    x = 0.0
+    y = 0.0
+    for i in range(n):
+        g[i] = x
+        prefix_y[i] = y
+        phi += q[i]
+        x += lengths[i] * np.cos(phi)
+        y += lengths[i] * np.sin(phi)
+    rx = x - target[0]
+    ry = y - target[1]
+    tip_cross_r = x * ry - y * rx
+    for i in range(n):
+        g[i] = tip_cross_r - (g[i] * ry - prefix_y[i] * rx)
+    return 0.5 * (rx * rx + ry * ry)
+
+
+@njit(cache=True)
+def planar_residual(
+    q: FloatArray, args: tuple[FloatArray, FloatArray], r: FloatArray, jac: FloatArray
+) -> None:
+    """r = F(q) - p (2,) [m] and its Jacobian (2, n) [m/rad]; args = (lengths, target)."""
+    lengths, target = args
+    planar_jacobian(lengths, q, jac)
+    # The first column is the whole tip turned by +90 degrees: F = (J[1, 0], -J[0, 0]).
+    r[0] = jac[1, 0] - target[0]
+    r[1] = -jac[0, 0] - target[1]
+
+
+@njit(cache=True)
+def planar_errors(r: FloatArray, args: tuple[FloatArray, FloatArray]) -> tuple[float, float]:
+    """(||r|| = ||F(q) - p|| [m], 0) from the residual: a planar target has no orientation."""
+    return np.sqrt(r[0] * r[0] + r[1] * r[1]), 0.0
+
+
+@njit(cache=True)
+def planar_min_error(lengths: FloatArray, target: FloatArray) -> float:
+    """Distance [m] from the target to the limit-free workspace annulus [min_reach, reach].
+
+    A lower bound on any reachable position error (0 inside); joint limits can only raise it.
+    """
+    reach = 0.0
+    longest = 0.0
+    for i in range(lengths.shape[0]):
+        reach += lengths[i]
+        longest = max(longest, lengths[i])
+    dist = np.sqrt(target[0] * target[0] + target[1] * target[1])
+    return max(0.0, dist - reach, (2.0 * longest - reach) - dist)
 
 
 class PlanarArm:
@@ -91,6 +161,11 @@ class PlanarArm:
         self._reach = float(ell.sum())
         self._min_reach = max(0.0, float(2.0 * ell.max()) - self._reach)
         self._has_limits = bool(np.isfinite(lo).any() or np.isfinite(hi).any())
+        self._no_wrap = np.zeros(n, dtype=np.bool_)
+        self._box = start_box(lo, hi)
+        frozen: tuple[np.ndarray, ...] = (self._no_wrap, *self._box)
+        for arr in frozen:
+            arr.setflags(write=False)
 
     @property
     def lengths(self) -> FloatArray:
@@ -130,6 +205,36 @@ class PlanarArm:
     def check_q(self, q: Any, name: str = "q") -> FloatArray:
         """Return ``q`` as a finite (n,) float array, or raise KinoptError naming ``name``."""
         return as_vector(q, name, self.n)
+
+    # --- the solver protocol (kinopt.models.protocol.KinematicModel) ----------------------
+    @property
+    def wrap(self) -> np.ndarray:
+        """(n,) bool, all False: relative angles are returned as the solver leaves them."""
+        return self._no_wrap
+
+    def default_start(self) -> FloatArray:
+        """(n,) zeros, clipped into the limits."""
+        return np.clip(np.zeros(self.n), self._lower, self._upper)
+
+    def sample_box(self) -> tuple[FloatArray, FloatArray]:
+        """(lo, hi): the limits intersected with [-pi, pi] (the limits where that is empty)."""
+        return self._box
+
+    def random_configuration(self, rng: np.random.Generator) -> FloatArray:
+        """(n,) uniform in :meth:`sample_box`."""
+        return rng.uniform(*self._box)
+
+    def target_kind(self, orientation: str | None = None) -> TargetKind:
+        """A planar arm has one target kind: a (2,) tip position (orientation is ignored)."""
+        return POSITION
+
+    def ik_data(self, kind: TargetKind, orientation_weight: float) -> tuple[FloatArray]:
+        """(lengths,): what the planar kernels take."""
+        return (self._lengths,)
+
+    def as_kernel_targets(self, targets: Any, kind: TargetKind) -> FloatArray:
+        """(N, 2) float64 positions from (N, 2) targets (shape checked here)."""
+        return as_target_array(targets, (2,), "(N, 2) positions")
 
     def within_limits(self, q: Any, *, tol: float = 0.0) -> bool:
         """True if lower - tol <= q <= upper + tol for every joint."""

@@ -23,10 +23,24 @@ from typing import Any, Literal
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray, as_vector
+from kinopt._validate import FloatArray, as_target_array, as_vector
 from kinopt.errors import KinoptError
+from kinopt.models.protocol import TargetKind, start_box
+from kinopt.pose import pose_error_rows
 
-__all__ = ["JOINT_PRISMATIC", "JOINT_REVOLUTE", "SerialChain", "serial_fk", "serial_fk_jacobian"]
+__all__ = [
+    "JOINT_PRISMATIC",
+    "JOINT_REVOLUTE",
+    "SerialChain",
+    "chain_errors",
+    "chain_objective",
+    "chain_residual",
+    "serial_fk",
+    "serial_fk_jacobian",
+]
+
+POSE = TargetKind("pose", "chain", 6, (4, 4), (4, 4), max_iter=30, stall_window=6)
+POSITION = TargetKind("position", "chain", 3, (3,), (4, 4), max_iter=30, stall_window=6)
 
 JOINT_REVOLUTE = 0
 JOINT_PRISMATIC = 1
@@ -55,8 +69,7 @@ def rodrigues(
 
 @njit(cache=True)
 def serial_fk_jacobian(
-    origins: FloatArray,
-    axes: FloatArray,
+    frames: FloatArray,
     types: np.ndarray,
     tip: FloatArray,
     q: FloatArray,
@@ -66,16 +79,19 @@ def serial_fk_jacobian(
 ) -> None:
     """Tip pose (4, 4) into ``pose`` and, if with_jacobian, the 6 x n Jacobian into ``jac``.
 
-    origins: (n, 4, 4); axes: (n, 3) unit; types: (n,) JOINT_*; tip: (4, 4); q: (n,).
-    The rotation and position are kept in scalars and no array is allocated: while walking
-    the chain, column k of ``jac`` holds joint k's origin (rows 0-2) and axis (rows 3-5) in
-    the base frame; the linear rows are completed once the tip position is known.
+    frames: (n, 4, 4) the chain's z-aligned joint frames (:attr:`SerialChain.fk_data`): joint
+    k turns about (or slides along) the z axis of frame k, so T(q) = F_1 M_z(q_1) ... F_n
+    M_z(q_n) T_tip. types: (n,) JOINT_*; tip: (4, 4); q: (n,).
+    The rotation and position are kept in scalars and no array is allocated; a turn about z
+    changes two columns of R (12 flops), and the joint axis in the base frame is R's third
+    column. While walking the chain, column k of ``jac`` holds joint k's origin (rows 0-2)
+    and axis (rows 3-5); the linear rows are completed once the tip position is known.
     """
     n = q.shape[0]
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
     px, py, pz = 0.0, 0.0, 0.0
     for k in range(n + 1):
-        t = origins[k] if k < n else tip
+        t = frames[k] if k < n else tip
         # (R, p) <- (R, p) * T
         px += r00 * t[0, 3] + r01 * t[1, 3] + r02 * t[2, 3]
         py += r10 * t[0, 3] + r11 * t[1, 3] + r12 * t[2, 3]
@@ -92,34 +108,24 @@ def serial_fk_jacobian(
         r00, r01, r02, r10, r11, r12, r20, r21, r22 = a00, a01, a02, a10, a11, a12, a20, a21, a22
         if k == n:
             break
-        x, y, z = axes[k, 0], axes[k, 1], axes[k, 2]
-        zx = r00 * x + r01 * y + r02 * z
-        zy = r10 * x + r11 * y + r12 * z
-        zz = r20 * x + r21 * y + r22 * z
         if with_jacobian:
             jac[0, k] = px
             jac[1, k] = py
             jac[2, k] = pz
-            jac[3, k] = zx
-            jac[4, k] = zy
-            jac[5, k] = zz
+            jac[3, k] = r02
+            jac[4, k] = r12
+            jac[5, k] = r22
         if types[k] == JOINT_PRISMATIC:
-            px += zx * q[k]
-            py += zy * q[k]
-            pz += zz * q[k]
+            px += r02 * q[k]
+            py += r12 * q[k]
+            pz += r22 * q[k]
             continue
-        # R <- R * Rot(axis, q_k)
-        m00, m01, m02, m10, m11, m12, m20, m21, m22 = rodrigues(x, y, z, q[k])
-        a00 = r00 * m00 + r01 * m10 + r02 * m20
-        a01 = r00 * m01 + r01 * m11 + r02 * m21
-        a02 = r00 * m02 + r01 * m12 + r02 * m22
-        a10 = r10 * m00 + r11 * m10 + r12 * m20
-        a11 = r10 * m01 + r11 * m11 + r12 * m21
-        a12 = r10 * m02 + r11 * m12 + r12 * m22
-        a20 = r20 * m00 + r21 * m10 + r22 * m20
-        a21 = r20 * m01 + r21 * m11 + r22 * m21
-        a22 = r20 * m02 + r21 * m12 + r22 * m22
-        r00, r01, r02, r10, r11, r12, r20, r21, r22 = a00, a01, a02, a10, a11, a12, a20, a21, a22
+        # R <- R * Rz(q_k): only the first two columns change.
+        c = np.cos(q[k])
+        s = np.sin(q[k])
+        r00, r01 = c * r00 + s * r01, c * r01 - s * r00
+        r10, r11 = c * r10 + s * r11, c * r11 - s * r10
+        r20, r21 = c * r20 + s * r21, c * r21 - s * r20
     pose[0, 0], pose[0, 1], pose[0, 2], pose[0, 3] = r00, r01, r02, px
     pose[1, 0], pose[1, 1], pose[1, 2], pose[1, 3] = r10, r11, r12, py
     pose[2, 0], pose[2, 1], pose[2, 2], pose[2, 3] = r20, r21, r22, pz
@@ -144,15 +150,99 @@ def serial_fk_jacobian(
 
 @njit(cache=True)
 def serial_fk(
-    origins: FloatArray,
-    axes: FloatArray,
-    types: np.ndarray,
-    tip: FloatArray,
-    q: FloatArray,
-    pose: FloatArray,
+    frames: FloatArray, types: np.ndarray, tip: FloatArray, q: FloatArray, pose: FloatArray
 ) -> None:
     """Tip pose (4, 4) into ``pose`` (see :func:`serial_fk_jacobian`)."""
-    serial_fk_jacobian(origins, axes, types, tip, q, pose, np.empty((6, 0)), False)
+    serial_fk_jacobian(frames, types, tip, q, pose, np.empty((6, 0)), False)
+
+
+def z_aligned_frames(
+    origins: FloatArray, axes: FloatArray, tip: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """Re-express a chain so that every joint moves about / along its frame's z axis.
+
+    With A_k a rotation taking e_z to axis a_k, Rot(a_k, q) = A_k Rz(q) A_k^T, so
+    O_1 M_1 O_2 M_2 ... O_n M_n T_tip = F_1 Rz(q_1) F_2 ... F_n Rz(q_n) F_tip with
+    F_k = A_{k-1}^T O_k A_k (A_0 = I) and F_tip = A_n^T T_tip. For the common axes (+-x,
+    +-y, +-z) A_k is a signed permutation, so F_k is exact. Returns (frames, tip).
+    """
+    n = axes.shape[0]
+    frames = np.empty((n, 4, 4))
+    prev = np.eye(4)
+    for k in range(n):
+        a = np.eye(4)
+        a[:3, :3] = _z_to(axes[k])
+        frames[k] = prev.T @ origins[k] @ a
+        prev = a
+    return frames, prev.T @ tip
+
+
+def _z_to(axis: FloatArray) -> FloatArray:
+    """A rotation matrix whose third column is the unit ``axis`` (exact for +-e_i)."""
+    exact = {
+        (0, 0, 1): ((1, 0, 0), (0, 1, 0)),
+        (0, 0, -1): ((1, 0, 0), (0, -1, 0)),
+        (1, 0, 0): ((0, 1, 0), (0, 0, 1)),
+        (-1, 0, 0): ((0, 0, 1), (0, 1, 0)),
+        (0, 1, 0): ((0, 0, 1), (1, 0, 0)),
+        (0, -1, 0): ((1, 0, 0), (0, 0, 1)),
+    }
+    key = tuple(int(v) for v in np.round(axis))
+    if key in exact and np.abs(axis - np.array(key)).max() == 0.0:
+        u, v = (np.array(c, dtype=np.float64) for c in exact[key])
+    else:
+        helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
+        u = np.cross(helper, axis)
+        u /= np.linalg.norm(u)
+        v = np.cross(axis, u)
+    return np.column_stack([u, v, axis])
+
+
+@njit(cache=True)
+def chain_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
+    """Tip pose residual r (m,) and its Jacobian (m, n) (see :func:`kinopt.pose.pose_error_rows`).
+
+    args = (frames, types, tip (the chain's fk_data), target (4, 4), weight [m/rad], m,
+    pose (4, 4) and frame Jacobian (6, n) work buffers); m = 6 for a pose target, 3 for a
+    position.
+    """
+    frames, types, tip, target, weight, _m, pose, frame = args
+    full = jac if r.shape[0] == 6 else frame
+    serial_fk_jacobian(frames, types, tip, q, pose, full, True)
+    pose_error_rows(pose, target, weight, full, r, jac)
+
+
+@njit(cache=True)
+def chain_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
+    """1/2 ||r(q)||^2 of :func:`chain_residual` (m rows from args), its gradient J' r into g."""
+    m = args[5]
+    n = q.shape[0]
+    r = np.empty(m)
+    jac = np.empty((m, n))
+    chain_residual(q, args, r, jac)
+    f = 0.0
+    for i in range(m):
+        f += r[i] * r[i]
+    for k in range(n):
+        t = 0.0
+        for i in range(m):
+            t += jac[i, k] * r[i]
+        g[k] = t
+    return 0.5 * f
+
+
+@njit(cache=True)
+def chain_errors(r: FloatArray, args: Any) -> tuple[float, float]:
+    """(position error [m], rotation error [rad]) from the residual r of :func:`chain_residual`.
+
+    ||r[:3]|| is the position error; r[3:] = w rho with ||rho|| the geodesic angle (0 for a
+    position target).
+    """
+    weight = args[4]
+    pos = np.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
+    if r.shape[0] == 3:
+        return pos, 0.0
+    return pos, np.sqrt(r[3] * r[3] + r[4] * r[4] + r[5] * r[5]) / weight
 
 
 @njit(cache=True)
@@ -267,6 +357,7 @@ class SerialChain:
             [JOINT_PRISMATIC if k == "prismatic" else JOINT_REVOLUTE for k in kinds], dtype=np.int64
         )
         self._tip = np.eye(4) if tip is None else _checked_transform(tip, "tip")
+        self._frames, self._frames_tip = z_aligned_frames(self._origins, self._axes, self._tip)
         self._lower, self._upper = lo, hi
         self._names = (
             tuple(joint_names) if joint_names is not None else tuple(f"joint{i}" for i in range(n))
@@ -282,12 +373,16 @@ class SerialChain:
             ],
             dtype=np.bool_,
         )
+        self._box = start_box(lo, hi)
         for arr in (
+            *self._box,
             self._continuous,
             self._origins,
             self._axes,
             self._types,
             self._tip,
+            self._frames,
+            self._frames_tip,
             self._lower,
             self._upper,
         ):
@@ -389,8 +484,15 @@ class SerialChain:
 
     @property
     def kernel_data(self) -> tuple[FloatArray, FloatArray, np.ndarray, FloatArray]:
-        """(origins, axes, types, tip): the arrays the compiled kernels take."""
+        """(origins, axes, types, tip): the chain as loaded (joint origins, axes in their
+        frames); the compiled kernels take :attr:`fk_data`."""
         return self._origins, self._axes, self._types, self._tip
+
+    @property
+    def fk_data(self) -> tuple[FloatArray, np.ndarray, FloatArray]:
+        """(frames, types, tip): the z-aligned form the compiled FK takes (see
+        :func:`z_aligned_frames`)."""
+        return self._frames, self._types, self._frames_tip
 
     # --- kinematics ---------------------------------------------------------------------
     def check_q(self, q: Any, name: str = "q") -> FloatArray:
@@ -400,16 +502,14 @@ class SerialChain:
     def fk(self, q: Any) -> FloatArray:
         """(4, 4) pose of the tip in the base frame for q: (n,) [rad or m]."""
         pose = np.empty((4, 4))
-        serial_fk(self._origins, self._axes, self._types, self._tip, self.check_q(q), pose)
+        serial_fk(*self.fk_data, self.check_q(q), pose)
         return pose
 
     def jacobian(self, q: Any) -> FloatArray:
         """(6, n) geometric Jacobian in the base frame; rows 0-2 linear [m/rad], 3-5 angular."""
         pose = np.empty((4, 4))
         jac = np.empty((6, self.n))
-        serial_fk_jacobian(
-            self._origins, self._axes, self._types, self._tip, self.check_q(q), pose, jac, True
-        )
+        serial_fk_jacobian(*self.fk_data, self.check_q(q), pose, jac, True)
         return jac
 
     def joint_positions(self, q: Any) -> FloatArray:
@@ -424,11 +524,47 @@ class SerialChain:
         pts.append((t @ self._tip)[:3, 3])
         return np.array(pts)
 
+    # --- the solver protocol (kinopt.models.protocol.KinematicModel) ----------------------
+    @property
+    def wrap(self) -> np.ndarray:
+        """(n,) bool: the continuous joints, whose solutions are wrapped into [-pi, pi)."""
+        return self._continuous
+
+    def default_start(self) -> FloatArray:
+        """(n,) the middle of the limits (0 for a joint without both limits)."""
+        both = np.isfinite(self._lower) & np.isfinite(self._upper)
+        mid = 0.5 * (np.where(both, self._lower, 0.0) + np.where(both, self._upper, 0.0))
+        return np.clip(mid, self._lower, self._upper)
+
+    def sample_box(self) -> tuple[FloatArray, FloatArray]:
+        """(lo, hi): the limits intersected with [-pi, pi] (the limits where that is empty)."""
+        return self._box
+
     def random_configuration(self, rng: np.random.Generator) -> FloatArray:
-        """Uniform q within the limits ([-pi, pi] for continuous joints)."""
-        lo = np.where(np.isfinite(self._lower), self._lower, -np.pi)
-        hi = np.where(np.isfinite(self._upper), self._upper, np.pi)
-        return rng.uniform(lo, hi)
+        """(n,) uniform in :meth:`sample_box` (the limits; [-pi, pi] for continuous joints)."""
+        return rng.uniform(*self._box)
+
+    def target_kind(self, orientation: str | None = "full") -> TargetKind:
+        """ "full": a 4x4 pose (6 residual rows); None: a (3,) position (3 rows)."""
+        if orientation == "full":
+            return POSE
+        if orientation is None:
+            return POSITION
+        raise KinoptError(f"orientation must be 'full' or None, got {orientation!r}")
+
+    def ik_data(self, kind: TargetKind, orientation_weight: float) -> tuple[Any, ...]:
+        """(frames, types, tip, orientation weight [m/rad], residual rows m)."""
+        return (*self.fk_data, float(orientation_weight), kind.m)
+
+    def as_kernel_targets(self, targets: Any, kind: TargetKind) -> FloatArray:
+        """(N, 4, 4) poses from (N, 4, 4) poses or, for a position target, (N, 3) points."""
+        if kind.m == 6:
+            return as_target_array(targets, (4, 4), "(N, 4, 4) poses")
+        points = as_target_array(targets, (3,), "(N, 3) positions")
+        poses = np.zeros((points.shape[0], 4, 4))
+        poses[:, 0, 0] = poses[:, 1, 1] = poses[:, 2, 2] = poses[:, 3, 3] = 1.0
+        poses[:, :3, 3] = points
+        return poses
 
     def __repr__(self) -> str:
         return f"SerialChain({self.n} joints, {self.base_link!r} -> {self.tip_link!r})"

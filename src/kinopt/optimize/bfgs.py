@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -30,7 +30,13 @@ from numba import njit
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 from kinopt.optimize._dense import dot
-from kinopt.optimize.linesearch import LS_NON_FINITE, LS_OK, WolfeOptions, wolfe_search
+from kinopt.optimize.linesearch import (
+    LS_NON_FINITE,
+    LS_OK,
+    WolfeOptions,
+    WolfeParams,
+    wolfe_search,
+)
 from kinopt.optimize.result import History, OptimizeResult, history_buffer, record
 from kinopt.status import (
     CODE_CONVERGED,
@@ -40,7 +46,19 @@ from kinopt.status import (
     Status,
 )
 
-__all__ = ["BFGSOptions", "bfgs", "bfgs_kernel"]
+__all__ = ["BFGSOptions", "BFGSParams", "bfgs", "bfgs_kernel"]
+
+
+class BFGSParams(NamedTuple):
+    """The kernel record of :class:`BFGSOptions` (same fields and meaning)."""
+
+    gtol: float
+    f_target: float
+    max_iter: int
+    curvature_eps: float
+    initial_scaling: bool
+    boundary_fraction: float
+    wolfe: WolfeParams
 
 
 @dataclass(frozen=True)
@@ -84,6 +102,19 @@ class BFGSOptions:
         if not (0.0 <= self.curvature_eps < 1.0):
             raise KinoptError(f"curvature_eps must be in [0, 1), got {self.curvature_eps!r}")
 
+    @property
+    def params(self) -> BFGSParams:
+        """The record the compiled kernels take."""
+        return BFGSParams(
+            float(self.gtol),
+            float(self.f_target),
+            int(self.max_iter),
+            float(self.curvature_eps),
+            bool(self.initial_scaling),
+            float(self.boundary_fraction),
+            self.line_search.params,
+        )
+
 
 @njit(cache=True, inline="always")
 def bfgs_kernel(
@@ -91,24 +122,17 @@ def bfgs_kernel(
     step_limit: Any,
     args: Any,
     x0: FloatArray,
-    gtol: float,
-    f_target: float,
-    max_iter: int,
-    curvature_eps: float,
-    initial_scaling: bool,
-    c1: float,
-    c2: float,
-    ls_max_eval: int,
-    boundary_fraction: float,
+    params: BFGSParams,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, int, int, int]:
-    """Compiled BFGS. ``history`` is a :func:`history_buffer` (see :class:`History`).
+    """Compiled BFGS with the options record ``params``; ``history`` is a :func:`history_buffer`.
 
     ``step_limit(x, p, args) -> alpha`` gives the largest step along p that stays in f's
     domain (inf if unbounded); each line search is capped at boundary_fraction times it.
 
     Returns (x, f, grad_norm, nit, nfev, status code).
     """
+    gtol, f_target, max_iter = params.gtol, params.f_target, params.max_iter
     n = x0.shape[0]
     x = x0.copy()
     g = np.empty(n)
@@ -148,9 +172,9 @@ def bfgs_kernel(
                 h[i, i] = 1.0
                 p[i] = -g[i]
                 dphi0 -= g[i] * g[i]
-        alpha_max = boundary_fraction * step_limit(x, p, args)
+        alpha_max = params.boundary_fraction * step_limit(x, p, args)
         alpha, f_new, ls, ne = wolfe_search(
-            fun, args, x, p, f, dphi0, 1.0, alpha_max, c1, c2, ls_max_eval, x_new, g_new
+            fun, args, x, p, f, dphi0, 1.0, alpha_max, params.wolfe, x_new, g_new
         )
         nfev += ne
         if ls != LS_OK:
@@ -168,9 +192,9 @@ def bfgs_kernel(
             sy += s_i * y_i
             ss += s_i * s_i
             yy += y_i * y_i
-        skipped = not (sy > curvature_eps * np.sqrt(ss * yy))
+        skipped = not (sy > params.curvature_eps * np.sqrt(ss * yy))
         if not skipped:
-            if first and initial_scaling:
+            if first and params.initial_scaling:
                 scale = sy / yy
                 for i in range(n):
                     for j in range(n):
@@ -239,22 +263,8 @@ def bfgs(
     opts = options or BFGSOptions()
     x = as_vector(x0, "x0")
     history = history_buffer(opts.max_iter, x.shape[0])
-    ls = opts.line_search
     xk, f, gnorm, nit, nfev, code = bfgs_kernel(
-        fun,
-        step_limit or unbounded_step,
-        args,
-        x,
-        opts.gtol,
-        opts.f_target,
-        opts.max_iter,
-        opts.curvature_eps,
-        opts.initial_scaling,
-        ls.c1,
-        ls.c2,
-        ls.max_eval,
-        opts.boundary_fraction,
-        history,
+        fun, step_limit or unbounded_step, args, x, opts.params, history
     )
     status = Status.from_code(code)
     return OptimizeResult(

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -42,6 +42,7 @@ __all__ = [
     "LS_ROUNDING",
     "LineSearchResult",
     "WolfeOptions",
+    "WolfeParams",
     "line_search",
     "wolfe_search",
 ]
@@ -62,6 +63,14 @@ _LS_MESSAGES = {
 
 # Safeguard: an interpolated trial must lie in the middle (1 - 2*_SAFE) of the bracket.
 _SAFE = 0.1
+
+
+class WolfeParams(NamedTuple):
+    """The kernel record of :class:`WolfeOptions` (same fields and meaning)."""
+
+    c1: float
+    c2: float
+    max_eval: int
 
 
 @dataclass(frozen=True)
@@ -90,6 +99,11 @@ class WolfeOptions:
             or self.max_eval < 2
         ):
             raise KinoptError(f"max_eval must be an integer >= 2, got {self.max_eval!r}")
+
+    @property
+    def params(self) -> WolfeParams:
+        """The record the compiled kernels take."""
+        return WolfeParams(float(self.c1), float(self.c2), int(self.max_eval))
 
 
 @njit(cache=True, inline="always")
@@ -138,9 +152,7 @@ def wolfe_search(
     dphi0: float,
     alpha_init: float,
     alpha_max: float,
-    c1: float,
-    c2: float,
-    max_eval: int,
+    params: WolfeParams,
     x_new: FloatArray,
     g_new: FloatArray,
 ) -> tuple[float, float, int, int]:
@@ -150,12 +162,13 @@ def wolfe_search(
         fun, args: objective ``fun(x, args, g_out) -> f``.
         x: (n,) start; p: (n,) direction; f0 = f(x); dphi0 = grad f(x)' p (< 0).
         alpha_init: first trial step (> 0); alpha_max: cap on every trial (may be inf).
-        c1, c2, max_eval: see :class:`WolfeOptions`.
+        params: c1, c2 and max_eval (:class:`WolfeParams`).
         x_new, g_new: (n,) work arrays; on success they hold x + alpha p and its gradient.
 
     Returns:
         (alpha, f(x + alpha p), status code LS_*, number of evaluations).
     """
+    c1, c2, max_eval = params.c1, params.c2, params.max_eval
     if not (dphi0 < 0.0):
         return 0.0, f0, LS_NOT_DESCENT, 0
     if not np.isfinite(f0):
@@ -295,9 +308,7 @@ def line_search(
         float(g0 @ pv),
         float(alpha_init),
         float(alpha_max),
-        opts.c1,
-        opts.c2,
-        opts.max_eval,
+        opts.params,
         x_new,
         g_new,
     )

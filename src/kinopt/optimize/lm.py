@@ -31,7 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -48,7 +48,19 @@ from kinopt.status import (
     Status,
 )
 
-__all__ = ["LMOptions", "levenberg_marquardt", "lm_kernel"]
+__all__ = ["LMOptions", "LMParams", "levenberg_marquardt", "lm_kernel"]
+
+
+class LMParams(NamedTuple):
+    """The kernel record of :class:`LMOptions` (same fields and meaning)."""
+
+    gtol: float
+    r_target: float
+    xtol: float
+    max_iter: int
+    tau: float
+    stall_window: int
+    stall_ratio: float
 
 
 @dataclass(frozen=True)
@@ -99,6 +111,19 @@ class LMOptions:
         if not (self.tau > 0.0 and np.isfinite(self.tau)):
             raise KinoptError(f"tau must be a finite number > 0, got {self.tau!r}")
 
+    @property
+    def params(self) -> LMParams:
+        """The record the compiled kernels take."""
+        return LMParams(
+            float(self.gtol),
+            float(self.r_target),
+            float(self.xtol),
+            int(self.max_iter),
+            float(self.tau),
+            int(self.stall_window),
+            float(self.stall_ratio),
+        )
+
 
 @njit(cache=True)
 def _norm(v: FloatArray) -> float:
@@ -140,22 +165,18 @@ def lm_kernel(
     m: int,
     lower: FloatArray,
     upper: FloatArray,
-    gtol: float,
-    r_target: float,
-    xtol: float,
-    max_iter: int,
-    tau: float,
-    stall_window: int,
-    stall_ratio: float,
+    params: LMParams,
     history: FloatArray,
 ) -> tuple[FloatArray, float, float, int, int, int]:
     """Compiled Levenberg-Marquardt; ``res(x, args, r_out (m,), jac_out (m, n))``.
 
-    x0 must lie in [lower, upper]. ``history`` is a :func:`history_buffer`. With
-    stall_window > 0 the run stops (STALLED) once f has not fallen below stall_ratio times
-    its value stall_window iterations earlier.
+    x0 must lie in [lower, upper]; ``params`` is the options record; ``history`` a
+    :func:`history_buffer`. With params.stall_window > 0 the run stops (STALLED) once f has
+    not fallen below stall_ratio times its value stall_window iterations earlier.
     Returns (x, f = 1/2 ||r||^2, ||projected J' r||, nit, nfev, status code).
     """
+    gtol, r_target, xtol, max_iter = params.gtol, params.r_target, params.xtol, params.max_iter
+    stall_window, stall_ratio = params.stall_window, params.stall_ratio
     n = x0.shape[0]
     x = x0.copy()
     r = np.empty(m)
@@ -180,7 +201,7 @@ def lm_kernel(
         for i in range(m):
             t += jac[i, j] * jac[i, j]
         dmax = max(dmax, t)
-    lam = tau * max(dmax, 1e-300)
+    lam = params.tau * max(dmax, 1e-300)
     record(history, 0, f, gnorm, 0.0, lam, False, x)
     if not (np.isfinite(f) and np.isfinite(gnorm)):
         return x, f, gnorm, 0, nfev, CODE_NON_FINITE
@@ -203,13 +224,20 @@ def lm_kernel(
         # Damped Gauss-Newton step, in the smaller of the two equivalent forms.
         ok = True
         # Fixed (active) variables enter with a zero column, so their step is 0.
+        all_free = True
+        for j in range(n):
+            all_free = all_free and free[j]
         if m <= n:
             for i in range(m):
                 for l in range(i + 1):
                     t = 0.0
-                    for j in range(n):
-                        if free[j]:
+                    if all_free:
+                        for j in range(n):
                             t += jac[i, j] * jac[l, j]
+                    else:
+                        for j in range(n):
+                            if free[j]:
+                                t += jac[i, j] * jac[l, j]
                     a[i, l] = t
                 a[i, i] += lam
                 rhs[i] = r[i]
@@ -266,9 +294,10 @@ def lm_kernel(
         if np.isfinite(f_t) and pred > 0.0 and f_t < f:
             rho = (f - f_t) / pred
             rejected = False
-            x[:] = x_t
-            r[:] = r_t
-            jac[:, :] = jac_t
+            # Accept: the trial buffers become the current ones (no copy).
+            x, x_t = x_t, x
+            r, r_t = r_t, r
+            jac, jac_t = jac_t, jac
             f = f_t
             gnorm = _gradient_and_free_set(jac, r, x, lower, upper, g, free)
             c = 2.0 * rho - 1.0
@@ -323,22 +352,7 @@ def levenberg_marquardt(
     if ((x < lo) | (x > hi)).any():
         raise KinoptError("x0 must lie within [lower, upper]")
     history = history_buffer(opts.max_iter, n)
-    xk, f, gnorm, nit, nfev, code = lm_kernel(
-        res,
-        args,
-        x,
-        m,
-        lo,
-        hi,
-        opts.gtol,
-        opts.r_target,
-        opts.xtol,
-        opts.max_iter,
-        opts.tau,
-        opts.stall_window,
-        opts.stall_ratio,
-        history,
-    )
+    xk, f, gnorm, nit, nfev, code = lm_kernel(res, args, x, m, lo, hi, opts.params, history)
     status = Status.from_code(code)
     return OptimizeResult(
         xk,

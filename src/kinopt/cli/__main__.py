@@ -1,0 +1,7 @@
+"""``python -m kinopt.cli``."""
+
+import sys
+
+from kinopt.cli import main
+
+sys.exit(main())

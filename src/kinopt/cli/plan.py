@@ -1,0 +1,87 @@
+"""``kinopt plan``: a minimum-energy motion of a planar arm to a tip target."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+import numpy as np
+
+from kinopt.cli._args import parse_list
+from kinopt.models.planar import PlanarArm
+from kinopt.motion import plan_motion
+
+HELP = "plan a minimum-energy motion for a planar arm"
+DESCRIPTION = """\
+Plan the joint motion of least energy 1/(2s) sum |phi_i|^2 from --start that puts the tip
+at --target, in --stages piecewise-constant velocity stages, keeping every intermediate
+configuration inside --limits. By default several starts are searched and the lowest-energy
+plan is returned; --starts 1 is the pure local solve from phi = 0.
+
+  kinopt plan --lengths 3,2,2 --start pi/2,pi/2,pi/2 --target 2,1 --stages 20 \\
+      --limits -3pi/4,3pi/4 --json --plot joints.png --animate motion.gif"""
+
+
+def add_parser(sub: Any) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser(
+        "plan", help=HELP, description=DESCRIPTION, formatter_class=argparse.RawTextHelpFormatter
+    )
+    p.add_argument("--lengths", required=True, help="link lengths [m], e.g. 3,2,2")
+    p.add_argument("--start", required=True, help="start angles [rad], e.g. pi/2,pi/2,pi/2")
+    p.add_argument("--target", required=True, help="tip target x,y [m]")
+    p.add_argument("--stages", type=int, default=1, help="piecewise-constant velocity stages")
+    p.add_argument("--limits", help="joint limits lower,upper [rad], e.g. -3pi/4,3pi/4")
+    p.add_argument("--method", choices=("auglag", "penalty"), default="auglag")
+    p.add_argument(
+        "--starts",
+        type=int,
+        default=None,
+        help="starts to search (default: the planner's search; 1: local solve only)",
+    )
+    p.add_argument("--seed", type=int, default=0, help="seed of the random starts")
+    p.add_argument("--json", action="store_true", help="print the plan as JSON")
+    p.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
+    p.add_argument("--animate", metavar="FILE.gif", help="save an animation of the motion")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``kinopt plan``; returns the exit code."""
+    arm = PlanarArm(parse_list(args.lengths, "--lengths"))
+    start = parse_list(args.start, "--start", arm.n)
+    target = parse_list(args.target, "--target", 2)
+    limits = None
+    if args.limits:
+        lo, hi = parse_list(args.limits, "--limits", 2)
+        limits = (lo, hi)
+    plan = plan_motion(
+        arm,
+        start,
+        target,
+        stages=args.stages,
+        limits=limits,
+        method=args.method,
+        starts=args.starts,
+        seed=args.seed,
+    )
+    if args.json:
+        print(json.dumps(plan.to_dict(), indent=2))
+    else:
+        print(f"status          {plan.status}: {plan.message}")
+        print(f"velocity (1st)  {np.array2string(plan.velocities[0], precision=6, separator=', ')}")
+        print(f"final q [rad]   {np.array2string(plan.path[-1], precision=6, separator=', ')}")
+        print(f"energy          {plan.energy:.6g}")
+        print(f"violation       {plan.constraint_violation:.3e} m")
+        print(f"iterations      {plan.nit} outer, {plan.inner_nit} inner")
+    if args.plot:
+        from kinopt.viz.motion import plot_joint_paths
+        from kinopt.viz.planar import save_figure
+
+        save_figure(plot_joint_paths(plan, limits), args.plot)
+    if args.animate:
+        from kinopt.viz.motion import animate_motion
+
+        animate_motion(arm, plan, target, args.animate)
+    return 0 if plan.success else 1

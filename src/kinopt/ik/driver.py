@@ -1,0 +1,359 @@
+r"""The one compiled IK driver: attempts from the caller's start, then from seeds near the
+target, then from random starts, within an attempt and a time budget; the best attempt is
+polished, re-checked on its own q and classified into a :class:`~kinopt.Status` code.
+
+Every IK entry point (:class:`~kinopt.IKSolver`, :func:`~kinopt.solve_ik`, batches,
+:class:`~kinopt.Tracker`, reachability maps, Dask) runs this driver, specialized for a model's
+compiled residual in :mod:`kinopt.ik.kernels`. It is ``inline="always"`` so that those
+specializations stay cacheable by Numba (a kernel that receives a function cannot be cached).
+
+The starts of a solve, in order:
+
+1. the caller's ``q0`` (always first);
+2. up to ``table_seeds`` stored configurations whose pose lies nearest the target (a table of
+   forward-kinematics samples, searched by :func:`nearest_rows`);
+3. uniform random configurations in the model's start box, from a SplitMix64 stream seeded by
+   ``seed`` mixed with the exact bits of the target and of ``q0``: reproducible for the same
+   call, different for a retry from another start.
+"""
+
+from __future__ import annotations
+
+from typing import Any, NamedTuple
+
+import numpy as np
+from numba import njit
+
+from kinopt._intrinsics import monotonic_ns
+from kinopt._random import mix_values, uniform_fill
+from kinopt._validate import FloatArray
+from kinopt.optimize.bfgs import BFGSParams, bfgs_kernel, unbounded_step
+from kinopt.optimize.lm import LMParams, lm_kernel
+from kinopt.status import (
+    CODE_CONVERGED,
+    CODE_LIMITS_VIOLATED,
+    CODE_LOCAL_MINIMUM,
+    CODE_NON_FINITE,
+    CODE_UNREACHABLE,
+)
+
+__all__ = [
+    "BAD_START",
+    "BAD_TARGET",
+    "METHOD_BFGS",
+    "METHOD_LM",
+    "Bounds",
+    "Outcome",
+    "RestartParams",
+    "SolveParams",
+    "Thresholds",
+    "classify",
+    "drive",
+    "nearest_rows",
+    "wrap_into_limits",
+]
+
+METHOD_BFGS = 0
+METHOD_LM = 1
+# Codes the driver returns instead of a Status when the input itself is bad (the Python
+# layer then raises a KinoptError naming it).
+BAD_TARGET = -1
+BAD_START = -2
+TWO_PI = 2.0 * np.pi
+
+
+class Bounds(NamedTuple):
+    """Joint limits and start box of a model (all (n,))."""
+
+    lower: FloatArray
+    upper: FloatArray
+    wrap: np.ndarray  # bool: wrap the solution into [-pi, pi)
+    sample_lo: FloatArray
+    sample_hi: FloatArray
+
+
+class Thresholds(NamedTuple):
+    """When a solve succeeds and how far it is polished.
+
+    tol [m], rotation_tol [rad]: success thresholds on the re-checked errors. accept: an
+    attempt whose residual norm is <= accept ends the search (min(tol, w rotation_tol) for a
+    pose; raised to min_error + tol for a target outside the workspace). polish: the residual
+    norm iterations continue to after success (near machine precision). min_error [m]: lower
+    bound on any reachable position error (0 where unknown).
+    """
+
+    tol: float
+    rotation_tol: float
+    accept: float
+    polish: float
+    min_error: float
+
+
+class RestartParams(NamedTuple):
+    """The restart budget: most attempts, a wall-clock limit [ns] (0: none), the stream seed,
+    and how many table seeds come before the random starts."""
+
+    max_attempts: int
+    timeout_ns: int
+    seed: int
+    table_seeds: int
+
+
+class SolveParams(NamedTuple):
+    """Everything the driver is told besides the problem: method and the optimizers' records.
+
+    polish: the LM record of the polishing continuation (no stall test, r_target = polish).
+    """
+
+    method: int
+    lm: LMParams
+    polish: LMParams
+    bfgs: BFGSParams
+    restart: RestartParams
+
+
+class Outcome(NamedTuple):
+    """What a solve returns: the best q and the evidence, re-checked on q itself."""
+
+    q: FloatArray
+    f: float
+    grad_norm: float
+    position_error: float
+    rotation_error: float
+    nit: int
+    nfev: int
+    attempts: int
+    optimizer_code: int
+    status_code: int
+    min_error: float
+
+
+@njit(cache=True)
+def wrap_into_limits(q: FloatArray, lower: FloatArray, upper: FloatArray) -> None:
+    """Shift each angle, in place, by a multiple of 2 pi into [lower, upper] where possible.
+
+    The pose is unchanged (revolute joints are 2 pi periodic). A joint with no finite limit,
+    or whose interval holds no shifted copy, keeps its value.
+    """
+    for i in range(q.shape[0]):
+        lo = lower[i]
+        hi = upper[i]
+        if (np.isfinite(lo) or np.isfinite(hi)) and not (lo <= q[i] <= hi):
+            anchor = lo if np.isfinite(lo) else hi - TWO_PI
+            shifted = anchor + np.mod(q[i] - anchor, TWO_PI)
+            if shifted <= hi:
+                q[i] = shifted
+
+
+@njit(cache=True)
+def classify(
+    inside: bool, pos: float, rot: float, f: float, optimizer_code: int, thresholds: Thresholds
+) -> int:
+    """The Status code of an outcome: the one classification every IK entry point uses."""
+    if not inside:
+        return CODE_LIMITS_VIOLATED
+    if pos <= thresholds.tol and rot <= thresholds.rotation_tol:
+        return CODE_CONVERGED
+    if thresholds.min_error > thresholds.tol:
+        return CODE_UNREACHABLE
+    if optimizer_code == CODE_NON_FINITE or not np.isfinite(f):
+        return CODE_NON_FINITE
+    return CODE_LOCAL_MINIMUM
+
+
+@njit(cache=True)
+def nearest_rows(features: FloatArray, point: FloatArray, k: int, out: np.ndarray) -> int:
+    """Indices of the k rows of ``features`` (M, d) nearest ``point`` (d,), nearest first.
+
+    One pass with a sorted list of the k best (insertion), O(M d). Returns how many were
+    written into ``out`` (min(k, M)).
+    """
+    count = min(k, features.shape[0], out.shape[0])
+    best = np.full(count, np.inf)
+    d = point.shape[0]
+    for row in range(features.shape[0]):
+        dist = 0.0
+        for j in range(d):
+            t = features[row, j] - point[j]
+            dist += t * t
+        if count == 0 or dist >= best[count - 1]:
+            continue
+        slot = count - 1
+        while slot > 0 and best[slot - 1] > dist:
+            best[slot] = best[slot - 1]
+            out[slot] = out[slot - 1]
+            slot -= 1
+        best[slot] = dist
+        out[slot] = row
+    return count
+
+
+@njit(cache=True, inline="always")
+def _attempt(
+    residual: Any,
+    objective: Any,
+    args: Any,
+    m: int,
+    x0: FloatArray,
+    bounds: Bounds,
+    params: SolveParams,
+    work: FloatArray,
+) -> tuple[FloatArray, float, int, int, int, bool]:
+    """One local solve from x0; returns (q, f, nit, nfev, optimizer code, q inside limits).
+
+    BFGS is unconstrained: an attempt that ends outside the limits is continued from its
+    clipped end by the bound-respecting LM (same history buffer). The result is shifted by
+    2 pi into the limits where possible and wrapped where ``bounds.wrap``.
+    """
+    n = x0.shape[0]
+    lower, upper = bounds.lower, bounds.upper
+    if params.method == METHOD_BFGS:
+        q, f, _g, nit, nfev, code = bfgs_kernel(
+            objective, unbounded_step, args, x0, params.bfgs, work
+        )
+    else:
+        q, f, _g, nit, nfev, code = lm_kernel(residual, args, x0, m, lower, upper, params.lm, work)
+    wrap_into_limits(q, lower, upper)
+    inside = True
+    for i in range(n):
+        if not (lower[i] <= q[i] <= upper[i]):
+            inside = False
+    if not inside and params.method == METHOD_BFGS:
+        clipped = np.empty(n)
+        for i in range(n):
+            clipped[i] = min(max(q[i], lower[i]), upper[i])
+        q, f, _g, nit, nfev2, code = lm_kernel(
+            residual, args, clipped, m, lower, upper, params.lm, work
+        )
+        nfev += nfev2
+        inside = True
+    for i in range(n):
+        if bounds.wrap[i]:
+            q[i] = np.mod(q[i] + np.pi, TWO_PI) - np.pi
+    return q, f, nit, nfev, code, inside
+
+
+@njit(cache=True, inline="always")
+def drive(
+    residual: Any,
+    objective: Any,
+    errors: Any,
+    args: Any,
+    m: int,
+    q0: FloatArray,
+    features: FloatArray,
+    bounds: Bounds,
+    thresholds: Thresholds,
+    params: SolveParams,
+    table: tuple[FloatArray, FloatArray],
+    history: FloatArray,
+) -> Outcome:
+    """Solve one IK problem: ``residual(q, args, r, jac)``, ``objective(q, args, g) -> f``
+    (1/2 ||r||^2 for BFGS) and ``errors(r, args) -> (position [m], rotation [rad])`` from a
+    residual.
+
+    q0 must be finite and inside the limits (else status BAD_START). ``features`` locates
+    the target among ``table`` = (features (M, d), configurations (M, n)); M may be 0.
+    ``history`` (rows >= lm/bfgs max_iter + polish max_iter + 1) receives the returned
+    attempt's iterations, then the polish's.
+    """
+    n = q0.shape[0]
+    for i in range(n):
+        if not (np.isfinite(q0[i]) and bounds.lower[i] <= q0[i] <= bounds.upper[i]):
+            return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_START, 0.0)
+    restart = params.restart
+    start_ns: int = monotonic_ns()
+    state = mix_values(mix_values(np.uint64(restart.seed), features), q0)
+    table_features, table_q = table
+    nearest = np.empty(0, dtype=np.int64)
+    n_nearest = -1  # searched lazily, on the first restart
+    spare = np.empty((0, history.shape[1]))  # a second history buffer, made on first need
+    x0 = q0.copy()
+    best_q = q0.copy()
+    best_inside = False
+    best_error = np.inf
+    best_nit = 0
+    best_nfev = 0
+    best_code = CODE_NON_FINITE
+    attempts = 0
+    while attempts < restart.max_attempts:
+        if attempts > 0:
+            if restart.timeout_ns > 0 and monotonic_ns() - start_ns > restart.timeout_ns:
+                break
+            if n_nearest < 0:
+                spare = np.empty_like(history)
+                nearest = np.empty(restart.table_seeds, dtype=np.int64)
+                n_nearest = nearest_rows(table_features, features, restart.table_seeds, nearest)
+            if attempts <= n_nearest:
+                x0[:] = table_q[nearest[attempts - 1]]
+            else:
+                state = uniform_fill(state, bounds.sample_lo, bounds.sample_hi, x0)
+        work = history if attempts == 0 else spare
+        q, f, nit, nfev, code, inside = _attempt(
+            residual, objective, args, m, x0, bounds, params, work
+        )
+        attempts += 1
+        error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
+        if (
+            attempts == 1
+            or (inside and not best_inside)
+            or (inside == best_inside and error < best_error)
+        ):
+            best_q[:] = q
+            best_inside = inside
+            best_error = error
+            best_nit = nit
+            best_nfev = nfev
+            best_code = code
+            if attempts > 1:
+                history[: nit + 1] = spare[: nit + 1]
+        if best_inside and best_error <= thresholds.accept:
+            break
+    if best_inside and best_error <= thresholds.accept and best_error > thresholds.polish:
+        # Polish a success towards machine precision (the attempt may have stopped early on
+        # its stall test); keep the continuation only if it improves.
+        if spare.shape[0] < history.shape[0]:
+            spare = np.empty_like(history)
+        q, f, _g, nit, nfev, code = lm_kernel(
+            residual, args, best_q, m, bounds.lower, bounds.upper, params.polish, spare
+        )
+        error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
+        best_nfev += nfev
+        if error < best_error and best_nit + nit + 1 <= history.shape[0]:
+            history[best_nit + 1 : best_nit + nit + 1] = spare[1 : nit + 1]
+            best_nit += nit
+            best_q[:] = q
+            best_error = error
+            wrap_into_limits(best_q, bounds.lower, bounds.upper)
+            for i in range(n):
+                if bounds.wrap[i]:
+                    best_q[i] = np.mod(best_q[i] + np.pi, TWO_PI) - np.pi
+    # Re-evaluate at the returned q, independently of the optimizer's bookkeeping.
+    r = np.empty(m)
+    jac = np.empty((m, n))
+    residual(best_q, args, r, jac)
+    f = 0.0
+    for i in range(m):
+        f += r[i] * r[i]
+    f *= 0.5
+    gnorm = 0.0
+    for k in range(n):
+        t = 0.0
+        for i in range(m):
+            t += jac[i, k] * r[i]
+        gnorm += t * t
+    pos, rot = errors(r, args)
+    status = classify(best_inside, pos, rot, f, best_code, thresholds)
+    return Outcome(
+        best_q,
+        f,
+        np.sqrt(gnorm),
+        pos,
+        rot,
+        best_nit,
+        best_nfev,
+        attempts,
+        best_code,
+        status,
+        thresholds.min_error,
+    )

@@ -1,0 +1,562 @@
+r"""The IK pipeline: :class:`IKSolver`, built once per model and option set, and the one-call
+conveniences :func:`solve_ik` and :func:`solve_ik_batch` on top of it.
+
+Every solve minimizes :math:`\tfrac12\|r(q)\|^2` of the model's target residual r (planar:
+:math:`F(q) - p`; spatial: :math:`(p - p_t,\ w \log(R R_t^T)^\vee)`) by Levenberg-Marquardt
+(default) or BFGS with the seed's strong-Wolfe line search, in the compiled driver of
+:mod:`kinopt.ik.driver`: the caller's start first, then configurations of a stored table of
+forward-kinematics samples whose pose lies nearest the target, then random starts, until an
+attempt succeeds or the budget (``timeout``, ``restarts``) is spent.
+
+Why LM by default: on the TRAC-IK protocol (benchmarks/RESULTS.md) it succeeds more often and
+about twice as fast as BFGS on the same residual (it uses the residual's Jacobian, BFGS only
+the gradient of its square), and it keeps every iterate inside the joint limits, where BFGS
+must be repaired afterwards. ``method="bfgs"`` (the seed's method, Wolfe constants
+(0.1, 0.4)) stays one keyword away.
+"""
+
+from __future__ import annotations
+
+import sys
+import weakref
+from concurrent.futures import ThreadPoolExecutor
+from typing import TYPE_CHECKING, Any, Literal
+
+import numba
+import numpy as np
+
+from kinopt._validate import FloatArray, as_int, as_positive_float
+from kinopt.errors import KinoptError
+from kinopt.ik.driver import (
+    BAD_START,
+    BAD_TARGET,
+    METHOD_BFGS,
+    METHOD_LM,
+    Bounds,
+    Outcome,
+    RestartParams,
+    SolveParams,
+    Thresholds,
+)
+from kinopt.ik.kernels import FAMILIES, BatchOut, KernelFamily
+
+if TYPE_CHECKING:
+    from kinopt.ik.problem import IKProblem
+from kinopt.ik.result import BatchResult, IKResult
+from kinopt.models.protocol import KinematicModel, TargetKind
+from kinopt.optimize.bfgs import BFGSOptions
+from kinopt.optimize.lm import LMOptions, LMParams
+
+__all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
+
+Method = Literal["lm", "bfgs"]
+_METHODS = {"lm": METHOD_LM, "bfgs": METHOD_BFGS}
+
+# Stationarity test of the IK solves: tiny, so that a degenerate minimum (a target on the
+# workspace boundary, where the gradient vanishes like error^(3/2)) is iterated down to the
+# error threshold instead of being declared stationary early.
+_GTOL = 1e-15
+# After success, iterations continue until the residual norm is below
+# min(POLISH_FACTOR * accept, POLISH_FLOOR) [m] (or no further progress is possible).
+POLISH_FACTOR = 1e-3
+POLISH_FLOOR = 1e-12
+_POLISH_ITER = 10
+# Seed table: configurations sampled once per (model, target kind, weight) and their pose
+# features; restarts after q0 start from the nearest TABLE_SEEDS of them.
+TABLE_SIZE = 1024
+TABLE_SEEDS = 4
+_NO_LIMIT = 2**62
+
+_tables: weakref.WeakKeyDictionary[Any, dict[Any, tuple[FloatArray, FloatArray]]]
+_tables = weakref.WeakKeyDictionary()
+
+
+def _seed_table(
+    model: KinematicModel,
+    family: KernelFamily,
+    data: tuple[Any, ...],
+    kind: TargetKind,
+    weight: float,
+    size: int,
+) -> tuple[FloatArray, FloatArray]:
+    """(features (M, d), configurations (M, n)), made once per model and kept while it lives."""
+    per_model = _tables.setdefault(model, {})
+    key = (kind, weight, size)
+    table = per_model.get(key)
+    if table is None:
+        rng = np.random.default_rng(0)
+        lo, hi = model.sample_box()
+        configs = np.ascontiguousarray(rng.uniform(lo, hi, size=(size, model.n)))
+        features = family.table(data, configs, kind.m)
+        for arr in (features, configs):
+            arr.setflags(write=False)
+        table = per_model[key] = (features, configs)
+    return table
+
+
+def _fast_entry(kernel: Any, args: tuple[Any, ...]) -> Any:
+    """The compiled entry point of ``kernel`` for these argument types, without dispatch.
+
+    Numba's dispatcher computes the type of every argument on every call (about 3 us for
+    records); the overload's entry point takes the same arguments without that. The caller
+    must keep passing arguments of the same types (IKSolver does: it converts them itself).
+    Falls back to the dispatcher if this Numba does not expose the entry point.
+    """
+    try:
+        kernel(*args)  # compiles, or loads from the cache
+        sig = tuple(kernel.typeof_pyval(a) for a in args)
+        return kernel.overloads[sig].entry_point
+    except (AttributeError, KeyError):  # pragma: no cover - other Numba versions
+        return kernel
+
+
+class IKSolver:
+    """Inverse kinematics for one model and one set of options, built once, solved many times.
+
+    Args:
+        model: any model of :class:`~kinopt.models.protocol.KinematicModel`: a
+            :class:`~kinopt.PlanarArm` (targets: (2,) positions) or a
+            :class:`~kinopt.SerialChain` (4x4 poses, or (3,) positions with
+            ``orientation=None``).
+        method: "lm" (Levenberg-Marquardt, keeps every iterate inside the limits; default)
+            or "bfgs" (BFGS with a strong-Wolfe line search; an end outside the limits is
+            continued by LM).
+        orientation: "full" solves the 6-D pose; None only the position (chains).
+        orientation_weight: w [m/rad] in r = (p - p_t, w log(R R_t')); > 0.
+        tol, rotation_tol: success thresholds on the position [m] and rotation [rad] errors,
+            re-checked on the returned q. After success the solve goes on until the residual
+            is below min(1e-3 tol, 1e-12) or no further progress is possible, so a success is
+            accurate to near machine precision, not just below tol.
+        timeout: wall-clock budget of one solve [s] (default 0.005, TRAC-IK's), read between
+            attempts inside the compiled solve; None: no time limit. At least one attempt
+            always runs.
+        restarts: most attempts after the first; None (default): as many as the timeout
+            allows. With timeout=None it must be given.
+        seed: seed (>= 0) of the random starts; mixed with the exact target and q0 of each
+            call, so a call is reproducible and a retry from another q0 explores other starts.
+        max_iter: most iterations per attempt (default: 30 for chains, 200 for planar arms,
+            measured in benchmarks/RESULTS.md); ignored when lm_options/bfgs_options is given.
+        table_seeds: restarts drawn from the nearest stored samples before random ones (0:
+            random restarts only).
+        table_size: configurations in the seed table (sampled once per model and kept).
+        bfgs_options, lm_options: the optimizers' own options (line search constants,
+            damping, stall test); their stopping thresholds are replaced by the IK ones.
+
+    Example:
+        >>> import kinopt
+        >>> solver = kinopt.IKSolver(kinopt.PlanarArm([3, 2, 1, 1]))
+        >>> res = solver.solve([0.0, 0.0], q0=[0.3, 0.3, 0.3, 0.3])
+        >>> res.success, res.nit, bool(res.position_error < 1e-12)
+        (True, 9, True)
+        >>> solver.solve([8.0, 0.0]).status.name
+        'UNREACHABLE'
+    """
+
+    def __init__(
+        self,
+        model: KinematicModel,
+        *,
+        method: Method = "lm",
+        orientation: Literal["full"] | None = "full",
+        orientation_weight: float = 0.5,
+        tol: float = 1e-9,
+        rotation_tol: float = 1e-9,
+        timeout: float | None = 0.005,
+        restarts: int | None = None,
+        seed: int = 0,
+        max_iter: int | None = None,
+        table_seeds: int = TABLE_SEEDS,
+        table_size: int = TABLE_SIZE,
+        bfgs_options: BFGSOptions | None = None,
+        lm_options: LMOptions | None = None,
+    ) -> None:
+        if not isinstance(model, KinematicModel):
+            raise KinoptError(
+                f"model must be a kinopt model (PlanarArm, SerialChain), got {type(model).__name__}"
+            )
+        code = _METHODS.get(method, -1)
+        if code < 0:
+            raise KinoptError(f"method must be one of {tuple(_METHODS)}, got {method!r}")
+        kind = model.target_kind(orientation)
+        weight = as_positive_float(orientation_weight, "orientation_weight")
+        tol = as_positive_float(tol, "tol")
+        rotation_tol = as_positive_float(rotation_tol, "rotation_tol")
+        if timeout is not None:
+            timeout = as_positive_float(timeout, "timeout")
+        if restarts is not None:
+            restarts = as_int(restarts, "restarts", minimum=0)
+        if timeout is None and restarts is None:
+            raise KinoptError("give a budget: timeout (seconds) or restarts (a count), or both")
+        seed = as_int(seed, "seed", minimum=0)
+        table_seeds = as_int(table_seeds, "table_seeds", minimum=0)
+        table_size = as_int(table_size, "table_size", minimum=1)
+        if max_iter is not None:
+            max_iter = as_int(max_iter, "max_iter", minimum=0)
+        self.model = model
+        self.kind = kind
+        self.method = method
+        self.orientation_weight = weight
+        self.tol = tol
+        self.rotation_tol = rotation_tol
+        self.timeout = timeout
+        self.restarts = restarts
+        self.seed = seed
+        family = FAMILIES[kind.kernel]
+        self._family = family
+        self._data = model.ik_data(kind, weight)
+        accept = min(tol, weight * rotation_tol) if kind.m == 6 else tol
+        polish = min(POLISH_FACTOR * accept, POLISH_FLOOR)
+        self._thresholds = Thresholds(
+            tol, rotation_tol if kind.m == 6 else np.inf, accept, polish, 0.0
+        )
+        self._params = self._solve_params(
+            code, kind, polish, max_iter, lm_options, bfgs_options, restarts, timeout, seed,
+            table_seeds,
+        )  # fmt: skip
+        lo, hi = model.sample_box()
+        self._bounds = Bounds(model.lower, model.upper, model.wrap, lo, hi)
+        self._table = (
+            _seed_table(model, family, self._data, kind, weight, table_size)
+            if table_seeds > 0
+            else (np.empty((0, 12 if kind.m == 6 else kind.m)), np.empty((0, model.n)))
+        )
+        p = self._params
+        self._rows = max(p.lm.max_iter, p.bfgs.max_iter) + p.polish.max_iter + 1
+        self._spec = (method, tol, rotation_tol)
+        self._start = model.default_start()
+        self._start.setflags(write=False)
+        self._entry: Any = None
+
+    @staticmethod
+    def _solve_params(
+        code: int,
+        kind: TargetKind,
+        polish: float,
+        max_iter: int | None,
+        lm_options: LMOptions | None,
+        bfgs_options: BFGSOptions | None,
+        restarts: int | None,
+        timeout: float | None,
+        seed: int,
+        table_seeds: int,
+    ) -> SolveParams:
+        """The records the driver takes (IK thresholds replace the optimizers' own)."""
+        if lm_options is None:
+            lm_options = LMOptions(
+                max_iter=kind.max_iter if max_iter is None else max_iter,
+                stall_window=kind.stall_window,
+            )
+        if bfgs_options is None:
+            bfgs_options = BFGSOptions(max_iter=200 if max_iter is None else max_iter)
+        lm = lm_options.params._replace(gtol=_GTOL, r_target=polish)
+        polish_lm = LMParams(_GTOL, polish, lm.xtol, _POLISH_ITER, lm.tau, 0, lm.stall_ratio)
+        bfgs = bfgs_options.params._replace(gtol=_GTOL, f_target=0.5 * polish * polish)
+        restart = RestartParams(
+            _NO_LIMIT if restarts is None else restarts + 1,
+            0 if timeout is None else max(1, round(timeout * 1e9)),
+            seed,
+            table_seeds,
+        )
+        return SolveParams(code, lm, polish_lm, bfgs, restart)
+
+    # --- one target ------------------------------------------------------------------------
+    def _target(self, target: Any) -> FloatArray:
+        kind = self.kind
+        try:
+            arr = np.asarray(target, dtype=np.float64)
+        except (TypeError, ValueError):
+            arr = np.empty(0)
+        if arr.shape == kind.kernel_shape and arr.flags.c_contiguous:
+            return arr
+        if arr.shape == (4, 4) and kind.m == 3:  # a pose given for a position target
+            arr = arr[:3, 3]
+        if arr.shape != kind.shape:
+            hint = (
+                "a 4x4 homogeneous pose (use kinopt.pose(position, wxyz=...)), or pass "
+                "orientation=None for a (3,) position"
+                if kind.m == 6
+                else f"a {kind.shape} position [m]"
+            )
+            raise KinoptError(f"target must be {hint}; got shape {np.shape(arr)}")
+        return self.model.as_kernel_targets(arr[None], kind)[0]
+
+    def _q0(self, q0: Any) -> FloatArray:
+        if q0 is None:
+            return self._start
+        q = np.asarray(q0, dtype=np.float64)
+        if q.shape != (self.model.n,) or not q.flags.c_contiguous:
+            q = self.model.check_q(q0, "q0")
+        return q
+
+    def solve(self, target: Any, q0: Any = None) -> IKResult:
+        """Solve for ``target`` from ``q0`` ((n,), inside the limits; default: the model's
+        default start); returns an :class:`~kinopt.IKResult` (never raises for a target it
+        cannot reach; raises KinoptError for bad input)."""
+        t = self._target(target)
+        q = self._q0(q0)
+        history = np.empty((self._rows, 5 + q.shape[0]))
+        args = (
+            self._data,
+            t,
+            q,
+            self._bounds,
+            self._thresholds,
+            self._params,
+            self._table,
+            history,
+        )
+        if self._entry is None:
+            self._entry = _fast_entry(self._family.solve, args)
+        outcome = tuple.__new__(Outcome, self._entry(*args))
+        if outcome.status_code < 0:
+            self._raise_bad_input(outcome.status_code, t, q, "target", "q0")
+        return IKResult(outcome, history, self._spec)
+
+    def build(self, target: Any) -> IKProblem:
+        """The inspectable :class:`~kinopt.IKProblem` of one target (value, gradient, ...)."""
+        from kinopt.ik.problem import IKProblem
+
+        t = self._target(target)
+        if not np.isfinite(t).all():
+            raise KinoptError("target must be finite (no NaN or inf)")
+        args = self._family.args(self._data, t, self.model.n)
+        min_error = self._family.min_error(self._data, t)
+        return IKProblem(self, t, args, float(min_error))
+
+    def _raise_bad_input(
+        self, code: int, target: FloatArray, q: FloatArray, tname: str, qname: str
+    ) -> None:
+        if code == BAD_TARGET:
+            if not np.isfinite(target).all():
+                raise KinoptError(f"{tname} must be finite (no NaN or inf)")
+            raise KinoptError(
+                f"{tname} must be a rigid transform: orthonormal rotation (det +1), last row "
+                "0 0 0 1"
+            )
+        if code == BAD_START:
+            self.model.check_q(q, qname)  # NaN / inf
+            lower, upper = self.model.lower, self.model.upper
+            i = int(np.flatnonzero((q < lower) | (q > upper))[0])
+            raise KinoptError(
+                f"{qname} must lie within the joint limits; joint {i} has {qname}={q[i]} "
+                f"outside [{lower[i]}, {upper[i]}]"
+            )
+
+    def all_solutions(self, target: Any, q0: Any = None, *, attempts: int = 30) -> IKResult:
+        """Run ``attempts`` single local solves (q0, then seeded random starts) and collect the
+        distinct solutions (joint values equal to 1e-6, modulo 2 pi for wrapping joints),
+        sorted by distance to q0, in ``result.solutions``; ``result.q`` is the nearest one.
+        """
+        attempts = as_int(attempts, "attempts", minimum=1)
+        single = self._params._replace(restart=self._params.restart._replace(max_attempts=1))
+        t = self._target(target)
+        start = self._q0(q0)
+        rng = np.random.default_rng(self.seed)
+        found: list[tuple[Outcome, FloatArray]] = []
+        best: tuple[Outcome, FloatArray] | None = None
+        wrap = self.model.wrap
+        for k in range(attempts):
+            x0 = start if k == 0 else self.model.random_configuration(rng)
+            history = np.empty((self._rows, 5 + self.model.n))
+            raw = self._family.solve(
+                self._data, t, x0, self._bounds, self._thresholds, single, self._table, history
+            )
+            out = tuple.__new__(Outcome, raw)
+            if out.status_code < 0:
+                self._raise_bad_input(out.status_code, t, x0, "target", "q0")
+            if out.status_code == 0:
+                if not any(np.abs(_angle_diff(out.q, o.q, wrap)).max() < 1e-6 for o, _ in found):
+                    found.append((out, history))
+            elif best is None or out.f < best[0].f:
+                best = (out, history)
+        if found:
+            found.sort(key=lambda oh: float(np.linalg.norm(_angle_diff(oh[0].q, start, wrap))))
+            best = found[0]
+        assert best is not None
+        outcome, history = best
+        outcome = outcome._replace(attempts=attempts)
+        sols = np.array([o.q for o, _ in found]).reshape(-1, self.model.n)
+        return IKResult(outcome, history, self._spec, sols)
+
+    # --- many targets ----------------------------------------------------------------------
+    def solve_batch(
+        self,
+        targets: Any,
+        q0: Any = None,
+        *,
+        chunk_size: int = 8192,
+        progress: bool | None = None,
+    ) -> BatchResult:
+        """Solve N targets at once on all cores (threads running the compiled batch loop with
+        the GIL released; ``NUMBA_NUM_THREADS`` of them), each exactly as :meth:`solve`.
+
+        Args:
+            targets: (N, 2) positions (planar), (N, 4, 4) poses, or (N, 3) positions with
+                orientation=None.
+            q0: (n,) start for every target, or (N, n) one per target; default as solve.
+            chunk_size: targets per compiled call (the progress bar advances per chunk).
+            progress: show a progress bar (tqdm); None: only when stderr is a terminal and
+                there is more than one chunk.
+
+        Each target's random stream depends only on the seed, its target and its start, so a
+        batch gives the same answers as a loop of :meth:`solve` (with a restart budget rather
+        than a time budget), whatever the chunking, the threads or the Dask workers.
+        """
+        chunk_size = as_int(chunk_size, "chunk_size", minimum=1)
+        arr = self.model.as_kernel_targets(targets, self.kind)
+        count = arr.shape[0]
+        starts = batch_starts(self.model, q0, count)
+        n = self.model.n
+        out = BatchOut(
+            np.empty((count, n)),
+            np.empty(count),
+            np.empty(count),
+            np.empty(count),
+            np.empty(count, dtype=np.int64),
+            np.empty(count, dtype=np.int64),
+            np.empty(count, dtype=np.int64),
+        )
+        chunks = range(0, count, chunk_size)
+        show = progress if progress is not None else (sys.stderr.isatty() and len(chunks) > 1)
+        bar = None
+        if show:
+            from tqdm import tqdm
+
+            bar = tqdm(total=count, unit="IK", desc="solve_batch")
+
+        def solve_slice(lo: int, hi: int) -> None:
+            part = BatchOut(*(a[lo:hi] for a in out))
+            self._family.batch(
+                self._data, arr[lo:hi], starts[lo:hi], self._bounds, self._thresholds,
+                self._params, self._table, self._rows, part,
+            )  # fmt: skip
+
+        pool = _thread_pool()
+        for lo in chunks:
+            hi = min(lo + chunk_size, count)
+            tasks = [(a, min(a + _TASK, hi)) for a in range(lo, hi, _TASK)]
+            for future in [pool.submit(solve_slice, a, b) for a, b in tasks]:
+                future.result()
+            if bar is not None:
+                bar.update(hi - lo)
+        if bar is not None:
+            bar.close()
+        bad = np.flatnonzero(out.status < 0)
+        if bad.size:
+            i = int(bad[0])
+            self._raise_bad_input(
+                int(out.status[i]), arr[i], starts[i], f"targets[{i}]", f"q0[{i}]"
+            )
+        return BatchResult(
+            out.q,
+            out.status == 0,
+            out.status.astype(np.int8),
+            out.position_error,
+            out.rotation_error,
+            out.nit,
+            out.attempts,
+        )
+
+    def __repr__(self) -> str:
+        budget = f"timeout={self.timeout}" if self.timeout is not None else ""
+        if self.restarts is not None:
+            budget += ("," if budget else "") + f" restarts={self.restarts}"
+        return f"IKSolver({self.model!r}, {self.kind.name}, method={self.method!r}, {budget})"
+
+
+# Targets per task of a batch: small enough to balance the threads' load (a target may take
+# up to its timeout), large enough that a task's Python cost (~20 us) is amortized.
+_TASK = 32
+_pool: ThreadPoolExecutor | None = None
+
+
+def _thread_pool() -> ThreadPoolExecutor:
+    """One pool of numba.get_num_threads() threads (NUMBA_NUM_THREADS), made on first use."""
+    global _pool
+    if _pool is None:
+        _pool = ThreadPoolExecutor(max_workers=numba.get_num_threads(), thread_name_prefix="kinopt")
+    return _pool
+
+
+def batch_starts(model: KinematicModel, q0: Any, count: int) -> FloatArray:
+    """(count, n) starts: the default start, one (n,) start for all, or (count, n) given."""
+    n = model.n
+    if q0 is None:
+        return np.ascontiguousarray(np.tile(model.default_start(), (count, 1)))
+    arr = np.asarray(q0, dtype=np.float64)
+    if arr.shape == (n,):
+        arr = np.tile(arr, (count, 1))
+    if arr.shape != (count, n):
+        raise KinoptError(f"q0 must have shape ({n},) or ({count}, {n}), got {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise KinoptError("q0 must be finite (no NaN or inf)")
+    return np.ascontiguousarray(arr)
+
+
+def _angle_diff(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
+    d = a - b
+    return np.where(wrap, np.mod(d + np.pi, 2.0 * np.pi) - np.pi, d)
+
+
+def solve_ik(
+    model: KinematicModel,
+    target: Any,
+    *,
+    q0: Any = None,
+    all_solutions: bool = False,
+    **options: Any,
+) -> IKResult:
+    """Solve inverse kinematics once: ``IKSolver(model, **options).solve(target, q0)``.
+
+    Args:
+        model: a :class:`~kinopt.PlanarArm` or a :class:`~kinopt.SerialChain`.
+        target: planar arm: (2,) position [m]. Serial chain: a 4x4 homogeneous pose in the
+            base frame (build one with :func:`kinopt.pose`), or a (3,) position with
+            ``orientation=None``.
+        q0: (n,) start inside the joint limits; default: zeros for a planar arm, the middle
+            of the limits for a chain.
+        all_solutions: run ``restarts + 1`` (default 30) single attempts and return the
+            distinct solutions found in ``solutions``, nearest to q0 first.
+        options: those of :class:`IKSolver` (method, orientation, orientation_weight, tol,
+            rotation_tol, timeout, restarts, seed, max_iter, ...).
+
+    For many solves of one model build an :class:`IKSolver` once: this function builds one
+    per call (tens of microseconds).
+
+    Example:
+        >>> import kinopt
+        >>> arm = kinopt.PlanarArm([3, 2, 1, 1])
+        >>> res = kinopt.solve_ik(arm, target=[0, 0], q0=[0.3, 0.3, 0.3, 0.3], method="bfgs")
+        >>> res.success, res.nit, bool(res.position_error < 1e-9)
+        (True, 9, True)
+        >>> kinopt.solve_ik(arm, target=[8, 0]).status.name
+        'UNREACHABLE'
+    """
+    solver = IKSolver(model, **options)
+    if all_solutions:
+        restarts = options.get("restarts")
+        return solver.all_solutions(target, q0, attempts=30 if restarts is None else restarts + 1)
+    return solver.solve(target, q0)
+
+
+def solve_ik_batch(
+    model: KinematicModel,
+    targets: Any,
+    *,
+    q0: Any = None,
+    chunk_size: int = 8192,
+    progress: bool | None = None,
+    **options: Any,
+) -> BatchResult:
+    """Solve IK for N targets at once, in parallel over all cores:
+    ``IKSolver(model, **options).solve_batch(targets, q0)`` (same defaults as solve_ik).
+
+    Example:
+        >>> import numpy as np, kinopt
+        >>> arm = kinopt.PlanarArm([1.0, 1.0])
+        >>> out = kinopt.solve_ik_batch(arm, [[1.0, 1.0], [0.5, -0.5], [3.0, 0.0]])
+        >>> out.success.tolist(), out.statuses[2].name
+        ([True, True, False], 'UNREACHABLE')
+    """
+    solver = IKSolver(model, **options)
+    return solver.solve_batch(targets, q0, chunk_size=chunk_size, progress=progress)

@@ -1,0 +1,41 @@
+"""The compiled driver's parts (kinopt.ik.driver): seed search, classification, wrapping."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from kinopt.ik.driver import Thresholds, classify, nearest_rows, wrap_into_limits
+from kinopt.status import Status
+
+
+def test_nearest_rows_equals_a_full_sort(rng) -> None:
+    features = rng.normal(size=(500, 12))
+    for k in (1, 4, 9):
+        point = rng.normal(size=12)
+        out = np.empty(k, dtype=np.int64)
+        assert nearest_rows(features, point, k, out) == k
+        want = np.argsort(((features - point) ** 2).sum(axis=1))[:k]
+        np.testing.assert_array_equal(out, want)
+    out = np.empty(3, dtype=np.int64)
+    assert nearest_rows(features[:2], features[0], 3, out) == 2  # fewer rows than asked
+    assert out[0] == 0
+
+
+def test_one_classifier_for_every_outcome() -> None:
+    th = Thresholds(1e-9, 1e-9, 1e-9, 1e-12, 0.0)
+    assert classify(True, 1e-10, 1e-10, 1e-20, 0, th) == Status.CONVERGED
+    assert classify(False, 1e-10, 1e-10, 1e-20, 0, th) == Status.LIMITS_VIOLATED
+    assert classify(True, 1e-3, 0.0, 1e-6, 0, th) == Status.LOCAL_MINIMUM
+    assert classify(True, 1e-3, 0.0, np.inf, Status.NON_FINITE, th) == Status.NON_FINITE
+    gap = Thresholds(1e-9, 1e-9, 0.5, 1e-12, 0.5)
+    assert classify(True, 0.5, 0.0, 0.125, 0, gap) == Status.UNREACHABLE
+
+
+def test_angles_are_shifted_into_their_limits_where_a_copy_fits() -> None:
+    q = np.array([4.0, -4.0, 10.0, 0.5])
+    lower = np.array([-np.pi, -np.pi, 0.0, -np.inf])
+    upper = np.array([np.pi, np.pi, 1.0, np.inf])
+    wrap_into_limits(q, lower, upper)
+    np.testing.assert_allclose(q[:2], [4.0 - 2 * np.pi, -4.0 + 2 * np.pi])
+    assert q[2] == 10.0  # no copy of 10 rad fits in [0, 1]
+    assert q[3] == 0.5
