@@ -3,12 +3,12 @@
     python benchmarks/bench_scale.py [--targets 20000]
 
 1. Throughput (IK/s) on Panda 6-D pose targets (the TRAC-IK protocol's targets and random
-   seeds, success < 1e-5 m / 1e-4 rad): kinopt.solve_ik_batch on all cores, kinopt.solve_ik
-   one by one, and Robotics Toolbox's C++ ik_LM one by one (the fastest peer of the spatial
-   benchmark).
+   seeds, success < 1e-5 m / 1e-4 rad): kinopt's IKSolver with its defaults, solve_batch on
+   all cores and solve one by one, and Robotics Toolbox's C++ ik_LM one by one (the fastest
+   peer of the spatial benchmark).
 2. Tracking a 10 cm circle with Panda, 2000 steps: kinopt.Tracker (warm-started, iterated to
    1e-9), a differential-IK loop (one damped least-squares step per target, NumPy), and cold
-   starts (solve_ik from the mid-limit pose with restarts). Latency median and p99.
+   starts (IKSolver.solve from the mid-limit pose, defaults). Latency median and p99.
 3. Dask: the batch on a local cluster of 1 and of 2 worker processes, against in-process.
 """
 
@@ -27,7 +27,7 @@ import kinopt
 
 sys.path.insert(0, str(Path(__file__).parent))
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
-from bench_spatial_ik import POS_TOL, ROT_TOL, check, rtb_solver
+from bench_spatial_ik import check, rtb_solver
 from robots import CHAINS, urdf_path
 
 
@@ -37,6 +37,7 @@ def throughput(chain: kinopt.SerialChain, count: int) -> None:
     seeds = np.array([chain.random_configuration(rng) for _ in range(count)])
     solver = kinopt.IKSolver(chain)  # the defaults: LM, 5 ms per target, tol 1e-9
     solver.solve_batch(targets[:64], seeds[:64])  # load kernels
+    solver.solve(targets[0], seeds[0])
     runs = []
     for _ in range(5):  # a short run on 2 shared cores is noisy: report the median of 5
         t0 = time.perf_counter()
@@ -143,7 +144,8 @@ def dask_scaling(chain: kinopt.SerialChain, count: int) -> None:
     rng = np.random.default_rng(1)
     targets = np.array([chain.fk(chain.random_configuration(rng)) for _ in range(count)])
     seeds = np.array([chain.random_configuration(rng) for _ in range(count)])
-    opts = {"tol": POS_TOL, "rotation_tol": ROT_TOL, "restarts": 100}
+    # A count budget, not a time budget: the answers then cannot depend on the machine.
+    opts = {"restarts": 100, "timeout": None}
     t0 = time.perf_counter()
     local = kinopt.solve_ik_batch(chain, targets, q0=seeds, **opts)
     t_local = time.perf_counter() - t0

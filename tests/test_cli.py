@@ -254,3 +254,32 @@ def test_track_circle(tmp_path: Path, capsys) -> None:
         == 0
     )
     assert "0 lost" in capsys.readouterr().out and png.stat().st_size > 10_000
+
+
+def test_version_and_help_speak_to_users(capsys) -> None:
+    import kinopt
+
+    with pytest.raises(SystemExit) as done:
+        main(["--version"])
+    assert done.value.code == 0
+    assert capsys.readouterr().out.strip() == f"kinopt {kinopt.__version__}"
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    text = capsys.readouterr().out
+    assert text.startswith("usage: kinopt")
+    assert "inverse kinematics" in text and "exit codes" in text
+    for command in ("ik", "plan", "batch", "track", "reach", "demo"):
+        assert command in text
+    with pytest.raises(SystemExit):
+        main(["ik", "--help"])
+    assert "Find joint angles" in capsys.readouterr().out
+
+
+def test_plan_json_reports_the_search(capsys) -> None:
+    argv = ["plan", "--lengths", "3,2,2", "--start", "pi/2,pi/2,pi/2", "--target", "2,1"]
+    assert main([*argv, "--stages", "4", "--limits", "-3pi/4,3pi/4", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["starts_run"] >= 2 and out["energy_range"][0] == pytest.approx(out["energy"])
+    assert main([*argv, "--starts", "1", "--json"]) == 0
+    single = json.loads(capsys.readouterr().out)
+    assert single["starts_run"] == 1 and "other starts may find" in single["message"]

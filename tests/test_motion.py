@@ -157,3 +157,27 @@ def test_bad_input_raises(kwargs: dict, match: str) -> None:
 def test_bad_outer_options_raise(cls, kwargs) -> None:
     with pytest.raises(KinoptError):
         cls(**kwargs)
+
+
+def test_default_search_finds_the_low_energy_plan_a_local_solve_misses() -> None:
+    """Seed arm, +-3pi/4 limits, 20 stages: phi = 0 alone fails; the default search finds the
+    plan of energy 1.715 through a straight line to an IK solution, and reports the search."""
+    arm = plan_arm()
+    lim = (-LIM, LIM)
+    local = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim, starts=1)
+    assert not local.success and local.starts_run == 1
+    plan = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim)
+    assert plan.success and plan.starts_run >= 4
+    assert plan.energy == pytest.approx(1.7153, abs=1e-3)
+    lo, hi = plan.energy_range
+    assert lo == pytest.approx(plan.energy) and hi >= lo
+    assert "lowest energy of" in plan.message and plan.chosen_start > 0
+    assert plan.start_labels[1] == "straight line to an IK solution"
+    assert plan.to_dict()["starts_run"] == plan.starts_run
+
+
+def test_a_single_local_solve_warns_that_a_better_plan_may_exist() -> None:
+    plan = plan_motion(plan_arm(), PLAN_START, PLAN_TARGET, stages=20, starts=1)
+    assert plan.success and "other starts may find a lower energy" in plan.message
+    searched = plan_motion(plan_arm(), PLAN_START, PLAN_TARGET, stages=20)
+    assert searched.energy <= plan.energy + 1e-9  # the search keeps the best it saw

@@ -40,4 +40,4 @@ __all__ = [
     "solve_ik_batch",
     "wrap_angles",
 ]
-__version__ = "0.1.0"
+__version__ = "0.2.0"

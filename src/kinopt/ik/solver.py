@@ -94,8 +94,8 @@ def _seed_table(
     return table
 
 
-def _fast_entry(kernel: Any, args: tuple[Any, ...]) -> Any:
-    """The compiled entry point of ``kernel`` for these argument types, without dispatch.
+def _entry_point(kernel: Any, args: tuple[Any, ...]) -> Any:
+    """The compiled entry point of ``kernel`` for these (already compiled) argument types.
 
     Numba's dispatcher computes the type of every argument on every call (about 3 us for
     records); the overload's entry point takes the same arguments without that. The caller
@@ -103,7 +103,6 @@ def _fast_entry(kernel: Any, args: tuple[Any, ...]) -> Any:
     Falls back to the dispatcher if this Numba does not expose the entry point.
     """
     try:
-        kernel(*args)  # compiles, or loads from the cache
         sig = tuple(kernel.typeof_pyval(a) for a in args)
         return kernel.overloads[sig].entry_point
     except (AttributeError, KeyError):  # pragma: no cover - other Numba versions
@@ -305,9 +304,12 @@ class IKSolver:
             self._table,
             history,
         )
-        if self._entry is None:
-            self._entry = _fast_entry(self._family.solve, args)
-        outcome = tuple.__new__(Outcome, self._entry(*args))
+        if self._entry is None:  # the first solve: dispatch (compile or load), then go direct
+            raw = self._family.solve(*args)
+            self._entry = _entry_point(self._family.solve, args)
+        else:
+            raw = self._entry(*args)
+        outcome = tuple.__new__(Outcome, raw)
         if outcome.status_code < 0:
             self._raise_bad_input(outcome.status_code, t, q, "target", "q0")
         return IKResult(outcome, history, self._spec)
@@ -498,6 +500,32 @@ def _angle_diff(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
     return np.where(wrap, np.mod(d + np.pi, 2.0 * np.pi) - np.pi, d)
 
 
+_solvers: weakref.WeakKeyDictionary[Any, dict[Any, IKSolver]]
+_solvers = weakref.WeakKeyDictionary()
+_SOLVERS_PER_MODEL = 16
+
+
+def cached_solver(model: KinematicModel, options: dict[str, Any]) -> IKSolver:
+    """The IKSolver of (model, options), built on first use and kept while the model lives
+    (the last 16 option sets per model), so the one-call conveniences cost one solve."""
+    try:
+        key = tuple(sorted(options.items()))
+        hash(key)
+    except TypeError:  # an unhashable option value: build afresh
+        return IKSolver(model, **options)
+    try:
+        per_model = _solvers.setdefault(model, {})
+    except TypeError:  # a model that cannot be weakly referenced
+        return IKSolver(model, **options)
+    solver = per_model.get(key)
+    if solver is None:
+        solver = IKSolver(model, **options)
+        if len(per_model) >= _SOLVERS_PER_MODEL:
+            per_model.pop(next(iter(per_model)))
+        per_model[key] = solver
+    return solver
+
+
 def solve_ik(
     model: KinematicModel,
     target: Any,
@@ -520,8 +548,8 @@ def solve_ik(
         options: those of :class:`IKSolver` (method, orientation, orientation_weight, tol,
             rotation_tol, timeout, restarts, seed, max_iter, ...).
 
-    For many solves of one model build an :class:`IKSolver` once: this function builds one
-    per call (tens of microseconds).
+    The solver of (model, options) is built on the first call and reused (see
+    :func:`cached_solver`); holding an :class:`IKSolver` yourself skips that lookup.
 
     Example:
         >>> import kinopt
@@ -532,7 +560,7 @@ def solve_ik(
         >>> kinopt.solve_ik(arm, target=[8, 0]).status.name
         'UNREACHABLE'
     """
-    solver = IKSolver(model, **options)
+    solver = cached_solver(model, options)
     if all_solutions:
         restarts = options.get("restarts")
         return solver.all_solutions(target, q0, attempts=30 if restarts is None else restarts + 1)
@@ -558,5 +586,5 @@ def solve_ik_batch(
         >>> out.success.tolist(), out.statuses[2].name
         ([True, True, False], 'UNREACHABLE')
     """
-    solver = IKSolver(model, **options)
+    solver = cached_solver(model, options)
     return solver.solve_batch(targets, q0, chunk_size=chunk_size, progress=progress)
