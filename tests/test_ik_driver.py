@@ -4,21 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from kinopt.ik.driver import Thresholds, classify, nearest_rows, wrap_into_limits
+from kinopt.ik.driver import Thresholds, classify, wrap_into_limits
 from kinopt.status import Status
-
-
-def test_nearest_rows_equals_a_full_sort(rng) -> None:
-    features = rng.normal(size=(500, 12))
-    for k in (1, 4, 9):
-        point = rng.normal(size=12)
-        out = np.empty(k, dtype=np.int64)
-        assert nearest_rows(features, point, k, out) == k
-        want = np.argsort(((features - point) ** 2).sum(axis=1))[:k]
-        np.testing.assert_array_equal(out, want)
-    out = np.empty(3, dtype=np.int64)
-    assert nearest_rows(features[:2], features[0], 3, out) == 2  # fewer rows than asked
-    assert out[0] == 0
 
 
 def test_one_classifier_for_every_outcome() -> None:

@@ -60,6 +60,8 @@ def test_stall_test_cuts_a_run_that_stopped_improving() -> None:
         {"max_iter": -1},
         {"stall_window": -1},
         {"stall_ratio": 1.0},
+        {"probe_iter": -1},
+        {"probe_ratio": 0.0},
     ],
 )
 def test_bad_options_raise(kwargs) -> None:
@@ -70,3 +72,14 @@ def test_bad_options_raise(kwargs) -> None:
 def test_options_become_the_kernel_record() -> None:
     p = LMOptions(tau=1e-4, stall_window=6).params
     assert p.tau == 1e-4 and p.stall_window == 6 and p._fields[0] == "gtol"
+
+
+def test_probe_abandons_a_run_that_has_not_closed_the_gap() -> None:
+    start = [-1.2, 1.0]
+    first = levenberg_marquardt(rosenbrock_residual, start, 2, options=LMOptions(max_iter=2))
+    closed = np.sqrt(first.history.f[2] / first.history.f[0])  # ||r_2|| / ||r_0||
+    keep = LMOptions(probe_iter=2, probe_ratio=min(0.99, closed * 1.01))
+    cut = LMOptions(probe_iter=2, probe_ratio=max(1e-3, closed * 0.99))
+    assert levenberg_marquardt(rosenbrock_residual, start, 2, options=keep).success
+    out = levenberg_marquardt(rosenbrock_residual, start, 2, options=cut)
+    assert out.status is Status.STALLED and out.nit == 2

@@ -11,7 +11,7 @@ The starts of a solve, in order:
 
 1. the caller's ``q0`` (always first);
 2. up to ``table_seeds`` stored configurations whose pose lies nearest the target (a table of
-   forward-kinematics samples, searched by :func:`nearest_rows`);
+   forward-kinematics samples, :mod:`kinopt.ik.seeds`);
 3. uniform random configurations in the model's start box, from a SplitMix64 stream seeded by
    ``seed`` mixed with the exact bits of the target and of ``q0``: reproducible for the same
    call, different for a retry from another start.
@@ -27,8 +27,9 @@ from numba import njit
 from kinopt._intrinsics import monotonic_ns
 from kinopt._random import mix_values, uniform_fill
 from kinopt._validate import FloatArray
+from kinopt.ik.seeds import SeedTable, nearest_seeds
 from kinopt.optimize.bfgs import BFGSParams, bfgs_kernel, unbounded_step
-from kinopt.optimize.lm import LMParams, lm_kernel
+from kinopt.optimize.lm import LMParams, LMWork, lm_kernel, lm_workspace
 from kinopt.status import (
     CODE_CONVERGED,
     CODE_LIMITS_VIOLATED,
@@ -49,7 +50,6 @@ __all__ = [
     "Thresholds",
     "classify",
     "drive",
-    "nearest_rows",
     "wrap_into_limits",
 ]
 
@@ -102,10 +102,13 @@ class RestartParams(NamedTuple):
 class SolveParams(NamedTuple):
     """Everything the driver is told besides the problem: method and the optimizers' records.
 
-    polish: the LM record of the polishing continuation (no stall test, r_target = polish).
+    first: the LM record of the first attempt (from q0; it may carry an early probe);
+    lm: that of every other attempt; polish: that of the polishing continuation (no stall
+    test, r_target = polish).
     """
 
     method: int
+    first: LMParams
     lm: LMParams
     polish: LMParams
     bfgs: BFGSParams
@@ -161,33 +164,6 @@ def classify(
     return CODE_LOCAL_MINIMUM
 
 
-@njit(cache=True)
-def nearest_rows(features: FloatArray, point: FloatArray, k: int, out: np.ndarray) -> int:
-    """Indices of the k rows of ``features`` (M, d) nearest ``point`` (d,), nearest first.
-
-    One pass with a sorted list of the k best (insertion), O(M d). Returns how many were
-    written into ``out`` (min(k, M)).
-    """
-    count = min(k, features.shape[0], out.shape[0])
-    best = np.full(count, np.inf)
-    d = point.shape[0]
-    for row in range(features.shape[0]):
-        dist = 0.0
-        for j in range(d):
-            t = features[row, j] - point[j]
-            dist += t * t
-        if count == 0 or dist >= best[count - 1]:
-            continue
-        slot = count - 1
-        while slot > 0 and best[slot - 1] > dist:
-            best[slot] = best[slot - 1]
-            out[slot] = out[slot - 1]
-            slot -= 1
-        best[slot] = dist
-        out[slot] = row
-    return count
-
-
 @njit(cache=True, inline="always")
 def _attempt(
     residual: Any,
@@ -197,9 +173,14 @@ def _attempt(
     x0: FloatArray,
     bounds: Bounds,
     params: SolveParams,
-    work: FloatArray,
+    lm: LMParams,
+    history: FloatArray,
+    work: LMWork,
 ) -> tuple[FloatArray, float, int, int, int, bool]:
     """One local solve from x0; returns (q, f, nit, nfev, optimizer code, q inside limits).
+
+    ``lm`` is the LM record of this attempt; ``history`` receives the iterations; ``work``
+    is the LM workspace (q may be one of its arrays).
 
     BFGS is unconstrained: an attempt that ends outside the limits is continued from its
     clipped end by the bound-respecting LM (same history buffer). The result is shifted by
@@ -209,10 +190,12 @@ def _attempt(
     lower, upper = bounds.lower, bounds.upper
     if params.method == METHOD_BFGS:
         q, f, _g, nit, nfev, code = bfgs_kernel(
-            objective, unbounded_step, args, x0, params.bfgs, work
+            objective, unbounded_step, args, x0, params.bfgs, history
         )
     else:
-        q, f, _g, nit, nfev, code = lm_kernel(residual, args, x0, m, lower, upper, params.lm, work)
+        q, f, _g, nit, nfev, code = lm_kernel(
+            residual, args, x0, m, lower, upper, lm, history, work
+        )
     wrap_into_limits(q, lower, upper)
     inside = True
     for i in range(n):
@@ -223,7 +206,7 @@ def _attempt(
         for i in range(n):
             clipped[i] = min(max(q[i], lower[i]), upper[i])
         q, f, _g, nit, nfev2, code = lm_kernel(
-            residual, args, clipped, m, lower, upper, params.lm, work
+            residual, args, clipped, m, lower, upper, params.lm, history, work
         )
         nfev += nfev2
         inside = True
@@ -245,7 +228,7 @@ def drive(
     bounds: Bounds,
     thresholds: Thresholds,
     params: SolveParams,
-    table: tuple[FloatArray, FloatArray],
+    table: SeedTable,
     history: FloatArray,
 ) -> Outcome:
     """Solve one IK problem: ``residual(q, args, r, jac)``, ``objective(q, args, g) -> f``
@@ -253,7 +236,7 @@ def drive(
     residual.
 
     q0 must be finite and inside the limits (else status BAD_START). ``features`` locates
-    the target among ``table`` = (features (M, d), configurations (M, n)); M may be 0.
+    the target in the seed ``table`` (which may be empty).
     ``history`` (rows >= lm/bfgs max_iter + polish max_iter + 1) receives the returned
     attempt's iterations, then the polish's.
     """
@@ -264,10 +247,10 @@ def drive(
     restart = params.restart
     start_ns: int = monotonic_ns()
     state = mix_values(mix_values(np.uint64(restart.seed), features), q0)
-    table_features, table_q = table
     nearest = np.empty(0, dtype=np.int64)
     n_nearest = -1  # searched lazily, on the first restart
     spare = np.empty((0, history.shape[1]))  # a second history buffer, made on first need
+    work = lm_workspace(m, n)
     x0 = q0.copy()
     best_q = q0.copy()
     best_inside = False
@@ -283,14 +266,15 @@ def drive(
             if n_nearest < 0:
                 spare = np.empty_like(history)
                 nearest = np.empty(restart.table_seeds, dtype=np.int64)
-                n_nearest = nearest_rows(table_features, features, restart.table_seeds, nearest)
+                n_nearest = nearest_seeds(table, features, restart.table_seeds, nearest)
             if attempts <= n_nearest:
-                x0[:] = table_q[nearest[attempts - 1]]
+                x0[:] = table.configs[nearest[attempts - 1]]
             else:
                 state = uniform_fill(state, bounds.sample_lo, bounds.sample_hi, x0)
-        work = history if attempts == 0 else spare
+        rows = history if attempts == 0 else spare
+        lm = params.first if attempts == 0 else params.lm
         q, f, nit, nfev, code, inside = _attempt(
-            residual, objective, args, m, x0, bounds, params, work
+            residual, objective, args, m, x0, bounds, params, lm, rows, work
         )
         attempts += 1
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
@@ -315,7 +299,7 @@ def drive(
         if spare.shape[0] < history.shape[0]:
             spare = np.empty_like(history)
         q, f, _g, nit, nfev, code = lm_kernel(
-            residual, args, best_q, m, bounds.lower, bounds.upper, params.polish, spare
+            residual, args, best_q, m, bounds.lower, bounds.upper, params.polish, spare, work
         )
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
         best_nfev += nfev

@@ -27,6 +27,7 @@ from kinopt.ik.driver import (
     Thresholds,
     drive,
 )
+from kinopt.ik.seeds import SeedTable
 from kinopt.models.planar import (
     planar_errors,
     planar_fk,
@@ -44,8 +45,6 @@ from kinopt.models.serial import (
 from kinopt.pose import pose_features
 
 __all__ = ["FAMILIES", "BatchOut", "KernelFamily"]
-
-Table = tuple[FloatArray, FloatArray]
 
 
 class BatchOut(NamedTuple):
@@ -104,7 +103,7 @@ def _planar(
     bounds: Bounds,
     thresholds: Thresholds,
     params: SolveParams,
-    table: Table,
+    table: SeedTable,
     history: FloatArray,
 ) -> Outcome:
     lengths = data[0]
@@ -133,7 +132,7 @@ def planar_solve(
     bounds: Bounds,
     thresholds: Thresholds,
     params: SolveParams,
-    table: Table,
+    table: SeedTable,
     history: FloatArray,
 ) -> Any:
     """Solve one planar position target; returns the :class:`Outcome` fields as a tuple."""
@@ -148,7 +147,7 @@ def planar_batch(
     bounds: Bounds,
     thresholds: Thresholds,
     params: SolveParams,
-    table: Table,
+    table: SeedTable,
     rows: int,
     out: BatchOut,
 ) -> None:
@@ -178,7 +177,7 @@ def planar_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
     return (data[0], target)
 
 
-# --- serial chains: data = (frames, types, tip, weight, m), target (4, 4) -------------------
+# --- serial chains: data = (frames, types, weight, m), target (4, 4) ------------------------
 
 
 @njit(cache=True)
@@ -189,14 +188,14 @@ def _chain(
     bounds: Bounds,
     thresholds: Thresholds,
     params: SolveParams,
-    table: Table,
+    table: SeedTable,
     history: FloatArray,
 ) -> Outcome:
-    frames, types, tip, weight, m = data
+    frames, types, weight, m = data
     if _rigid_defect(target) > 1e-9:
         return _bad_target(q0)
     n = q0.shape[0]
-    args = (frames, types, tip, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
+    args = (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
     features = np.empty(12 if m == 6 else 3)
     pose_features(target, weight, m, features)
     return drive(
@@ -213,7 +212,7 @@ def chain_solve(
     bounds: Bounds,
     thresholds: Thresholds,
     params: SolveParams,
-    table: Table,
+    table: SeedTable,
     history: FloatArray,
 ) -> Any:
     """Solve one (4, 4) pose (or position) target; returns the :class:`Outcome` fields."""
@@ -228,7 +227,7 @@ def chain_batch(
     bounds: Bounds,
     thresholds: Thresholds,
     params: SolveParams,
-    table: Table,
+    table: SeedTable,
     rows: int,
     out: BatchOut,
 ) -> None:
@@ -245,19 +244,19 @@ def chain_batch(
 @njit(cache=True)
 def chain_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
     """(M, 12) or (M, 3) pose features (:func:`kinopt.pose.pose_features`) of configurations."""
-    frames, types, tip, weight, _m = data
+    frames, types, weight, _m = data
     out = np.empty((configs.shape[0], 12 if m == 6 else 3))
     pose = np.empty((4, 4))
     for i in range(configs.shape[0]):
-        serial_fk(frames, types, tip, configs[i], pose)
+        serial_fk(frames, types, configs[i], pose)
         pose_features(pose, weight, m, out[i])
     return out
 
 
 def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
     """The residual's args for one (4, 4) target (for inspection from Python)."""
-    frames, types, tip, weight, m = data
-    return (frames, types, tip, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
+    frames, types, weight, m = data
+    return (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
 
 
 class KernelFamily(NamedTuple):

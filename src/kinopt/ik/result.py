@@ -20,6 +20,9 @@ from kinopt.status import Status
 
 __all__ = ["BatchResult", "IKResult"]
 
+# Status members by code: a tuple lookup costs far less than the Enum's own call.
+_STATUS = tuple(sorted(Status, key=int))
+
 
 class IKResult:
     """Outcome of one IK solve; ``success`` is re-checked on the returned ``q``.
@@ -57,7 +60,7 @@ class IKResult:
         self._history = history
         self._spec = spec  # (method, tol, rotation_tol)
         self._solutions = solutions
-        self._status = Status(outcome.status_code) if status is None else status
+        self._status = _STATUS[outcome.status_code] if status is None else status
 
     # --- the fields ------------------------------------------------------------------------
     @property
@@ -133,7 +136,7 @@ class IKResult:
     @property
     def optimizer_status(self) -> Status:
         """How the optimizer stopped on the returned attempt."""
-        return Status(self._outcome.optimizer_code)
+        return _STATUS[self._outcome.optimizer_code]
 
     @property
     def solutions(self) -> FloatArray:

@@ -43,6 +43,7 @@ from kinopt.ik.kernels import FAMILIES, BatchOut, KernelFamily
 if TYPE_CHECKING:
     from kinopt.ik.problem import IKProblem
 from kinopt.ik.result import BatchResult, IKResult
+from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
@@ -67,7 +68,7 @@ TABLE_SIZE = 1024
 TABLE_SEEDS = 4
 _NO_LIMIT = 2**62
 
-_tables: weakref.WeakKeyDictionary[Any, dict[Any, tuple[FloatArray, FloatArray]]]
+_tables: weakref.WeakKeyDictionary[Any, dict[Any, SeedTable]]
 _tables = weakref.WeakKeyDictionary()
 
 
@@ -78,8 +79,8 @@ def _seed_table(
     kind: TargetKind,
     weight: float,
     size: int,
-) -> tuple[FloatArray, FloatArray]:
-    """(features (M, d), configurations (M, n)), made once per model and kept while it lives."""
+) -> SeedTable:
+    """The seed table of (model, kind, weight, size), made once and kept while the model lives."""
     per_model = _tables.setdefault(model, {})
     key = (kind, weight, size)
     table = per_model.get(key)
@@ -87,10 +88,7 @@ def _seed_table(
         rng = np.random.default_rng(0)
         lo, hi = model.sample_box()
         configs = np.ascontiguousarray(rng.uniform(lo, hi, size=(size, model.n)))
-        features = family.table(data, configs, kind.m)
-        for arr in (features, configs):
-            arr.setflags(write=False)
-        table = per_model[key] = (features, configs)
+        table = per_model[key] = build_seed_table(family.table(data, configs, kind.m), configs)
     return table
 
 
@@ -217,7 +215,7 @@ class IKSolver:
         self._table = (
             _seed_table(model, family, self._data, kind, weight, table_size)
             if table_seeds > 0
-            else (np.empty((0, 12 if kind.m == 6 else kind.m)), np.empty((0, model.n)))
+            else empty_seed_table(12 if kind.m == 6 else kind.m, model.n)
         )
         p = self._params
         self._rows = max(p.lm.max_iter, p.bfgs.max_iter) + p.polish.max_iter + 1
@@ -240,15 +238,21 @@ class IKSolver:
         table_seeds: int,
     ) -> SolveParams:
         """The records the driver takes (IK thresholds replace the optimizers' own)."""
+        probe = 0
         if lm_options is None:
             lm_options = LMOptions(
                 max_iter=kind.max_iter if max_iter is None else max_iter,
                 stall_window=kind.stall_window,
             )
+            # The first attempt gives up early when stored seeds near the target come next.
+            probe = kind.probe_iter if table_seeds > 0 else 0
         if bfgs_options is None:
             bfgs_options = BFGSOptions(max_iter=200 if max_iter is None else max_iter)
         lm = lm_options.params._replace(gtol=_GTOL, r_target=polish)
-        polish_lm = LMParams(_GTOL, polish, lm.xtol, _POLISH_ITER, lm.tau, 0, lm.stall_ratio)
+        first = lm._replace(probe_iter=probe) if probe else lm
+        polish_lm = LMParams(
+            _GTOL, polish, lm.xtol, _POLISH_ITER, lm.tau, 0, lm.stall_ratio, 0, lm.probe_ratio
+        )
         bfgs = bfgs_options.params._replace(gtol=_GTOL, f_target=0.5 * polish * polish)
         restart = RestartParams(
             _NO_LIMIT if restarts is None else restarts + 1,
@@ -256,7 +260,7 @@ class IKSolver:
             seed,
             table_seeds,
         )
-        return SolveParams(code, lm, polish_lm, bfgs, restart)
+        return SolveParams(code, first, lm, polish_lm, bfgs, restart)
 
     # --- one target ------------------------------------------------------------------------
     def _target(self, target: Any) -> FloatArray:
@@ -350,7 +354,8 @@ class IKSolver:
         sorted by distance to q0, in ``result.solutions``; ``result.q`` is the nearest one.
         """
         attempts = as_int(attempts, "attempts", minimum=1)
-        single = self._params._replace(restart=self._params.restart._replace(max_attempts=1))
+        p = self._params  # single full attempts: no restarts, no early probe
+        single = p._replace(first=p.lm, restart=p.restart._replace(max_attempts=1))
         t = self._target(target)
         start = self._q0(q0)
         rng = np.random.default_rng(self.seed)

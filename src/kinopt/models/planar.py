@@ -30,7 +30,9 @@ __all__ = [
     "planar_residual",
 ]
 
-POSITION = TargetKind("position", "planar", 2, (2,), (2,), max_iter=200, stall_window=0)
+POSITION = TargetKind(
+    "position", "planar", 2, (2,), (2,), max_iter=200, stall_window=0, probe_iter=0
+)
 
 
 @njit(cache=True)

@@ -31,6 +31,9 @@ class TargetKind(NamedTuple):
             iterations per attempt, and the stall test's window (0: none). For chains an
             attempt that has not halved f in 6 iterations is cut (a restart is cheaper;
             benchmarks/RESULTS.md); for planar arms attempts run to convergence.
+        probe_iter: the first attempt (from the caller's q0) is abandoned after this many
+            iterations if its residual is still above a fifth of its start (0: never), when
+            stored seeds near the target can be tried next (see LMOptions.probe_iter).
     """
 
     name: str
@@ -40,6 +43,7 @@ class TargetKind(NamedTuple):
     kernel_shape: tuple[int, ...]
     max_iter: int
     stall_window: int
+    probe_iter: int
 
 
 @runtime_checkable

@@ -39,8 +39,10 @@ __all__ = [
     "serial_fk_jacobian",
 ]
 
-POSE = TargetKind("pose", "chain", 6, (4, 4), (4, 4), max_iter=30, stall_window=6)
-POSITION = TargetKind("position", "chain", 3, (3,), (4, 4), max_iter=30, stall_window=6)
+POSE = TargetKind("pose", "chain", 6, (4, 4), (4, 4), max_iter=30, stall_window=6, probe_iter=3)
+POSITION = TargetKind(
+    "position", "chain", 3, (3,), (4, 4), max_iter=30, stall_window=6, probe_iter=3
+)
 
 JOINT_REVOLUTE = 0
 JOINT_PRISMATIC = 1
@@ -71,7 +73,6 @@ def rodrigues(
 def serial_fk_jacobian(
     frames: FloatArray,
     types: np.ndarray,
-    tip: FloatArray,
     q: FloatArray,
     pose: FloatArray,
     jac: FloatArray,
@@ -79,9 +80,10 @@ def serial_fk_jacobian(
 ) -> None:
     """Tip pose (4, 4) into ``pose`` and, if with_jacobian, the 6 x n Jacobian into ``jac``.
 
-    frames: (n, 4, 4) the chain's z-aligned joint frames (:attr:`SerialChain.fk_data`): joint
-    k turns about (or slides along) the z axis of frame k, so T(q) = F_1 M_z(q_1) ... F_n
-    M_z(q_n) T_tip. types: (n,) JOINT_*; tip: (4, 4); q: (n,).
+    frames: (n + 1, 12) the chain's z-aligned fixed transforms (:attr:`SerialChain.fk_data`),
+    row k = (R_k row-major (9), p_k (3)), the last row the tip: joint k turns about (or slides
+    along) the z axis of frame k, so T(q) = F_1 M_z(q_1) ... F_n M_z(q_n) F_tip.
+    types: (n,) JOINT_*; q: (n,).
     The rotation and position are kept in scalars and no array is allocated; a turn about z
     changes two columns of R (12 flops), and the joint axis in the base frame is R's third
     column. While walking the chain, column k of ``jac`` holds joint k's origin (rows 0-2)
@@ -91,20 +93,20 @@ def serial_fk_jacobian(
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
     px, py, pz = 0.0, 0.0, 0.0
     for k in range(n + 1):
-        t = frames[k] if k < n else tip
-        # (R, p) <- (R, p) * T
-        px += r00 * t[0, 3] + r01 * t[1, 3] + r02 * t[2, 3]
-        py += r10 * t[0, 3] + r11 * t[1, 3] + r12 * t[2, 3]
-        pz += r20 * t[0, 3] + r21 * t[1, 3] + r22 * t[2, 3]
-        a00 = r00 * t[0, 0] + r01 * t[1, 0] + r02 * t[2, 0]
-        a01 = r00 * t[0, 1] + r01 * t[1, 1] + r02 * t[2, 1]
-        a02 = r00 * t[0, 2] + r01 * t[1, 2] + r02 * t[2, 2]
-        a10 = r10 * t[0, 0] + r11 * t[1, 0] + r12 * t[2, 0]
-        a11 = r10 * t[0, 1] + r11 * t[1, 1] + r12 * t[2, 1]
-        a12 = r10 * t[0, 2] + r11 * t[1, 2] + r12 * t[2, 2]
-        a20 = r20 * t[0, 0] + r21 * t[1, 0] + r22 * t[2, 0]
-        a21 = r20 * t[0, 1] + r21 * t[1, 1] + r22 * t[2, 1]
-        a22 = r20 * t[0, 2] + r21 * t[1, 2] + r22 * t[2, 2]
+        t = frames[k]
+        # (R, p) <- (R, p) * F_k
+        px += r00 * t[9] + r01 * t[10] + r02 * t[11]
+        py += r10 * t[9] + r11 * t[10] + r12 * t[11]
+        pz += r20 * t[9] + r21 * t[10] + r22 * t[11]
+        a00 = r00 * t[0] + r01 * t[3] + r02 * t[6]
+        a01 = r00 * t[1] + r01 * t[4] + r02 * t[7]
+        a02 = r00 * t[2] + r01 * t[5] + r02 * t[8]
+        a10 = r10 * t[0] + r11 * t[3] + r12 * t[6]
+        a11 = r10 * t[1] + r11 * t[4] + r12 * t[7]
+        a12 = r10 * t[2] + r11 * t[5] + r12 * t[8]
+        a20 = r20 * t[0] + r21 * t[3] + r22 * t[6]
+        a21 = r20 * t[1] + r21 * t[4] + r22 * t[7]
+        a22 = r20 * t[2] + r21 * t[5] + r22 * t[8]
         r00, r01, r02, r10, r11, r12, r20, r21, r22 = a00, a01, a02, a10, a11, a12, a20, a21, a22
         if k == n:
             break
@@ -149,32 +151,30 @@ def serial_fk_jacobian(
 
 
 @njit(cache=True)
-def serial_fk(
-    frames: FloatArray, types: np.ndarray, tip: FloatArray, q: FloatArray, pose: FloatArray
-) -> None:
+def serial_fk(frames: FloatArray, types: np.ndarray, q: FloatArray, pose: FloatArray) -> None:
     """Tip pose (4, 4) into ``pose`` (see :func:`serial_fk_jacobian`)."""
-    serial_fk_jacobian(frames, types, tip, q, pose, np.empty((6, 0)), False)
+    serial_fk_jacobian(frames, types, q, pose, np.empty((6, 0)), False)
 
 
-def z_aligned_frames(
-    origins: FloatArray, axes: FloatArray, tip: FloatArray
-) -> tuple[FloatArray, FloatArray]:
+def z_aligned_frames(origins: FloatArray, axes: FloatArray, tip: FloatArray) -> FloatArray:
     """Re-express a chain so that every joint moves about / along its frame's z axis.
 
     With A_k a rotation taking e_z to axis a_k, Rot(a_k, q) = A_k Rz(q) A_k^T, so
     O_1 M_1 O_2 M_2 ... O_n M_n T_tip = F_1 Rz(q_1) F_2 ... F_n Rz(q_n) F_tip with
     F_k = A_{k-1}^T O_k A_k (A_0 = I) and F_tip = A_n^T T_tip. For the common axes (+-x,
-    +-y, +-z) A_k is a signed permutation, so F_k is exact. Returns (frames, tip).
+    +-y, +-z) A_k is a signed permutation, so F_k is exact. Returns the (n + 1, 12) rows
+    (R row-major, p) of F_1 .. F_n, F_tip.
     """
     n = axes.shape[0]
-    frames = np.empty((n, 4, 4))
+    frames = []
     prev = np.eye(4)
     for k in range(n):
         a = np.eye(4)
         a[:3, :3] = _z_to(axes[k])
-        frames[k] = prev.T @ origins[k] @ a
+        frames.append(prev.T @ origins[k] @ a)
         prev = a
-    return frames, prev.T @ tip
+    frames.append(prev.T @ tip)
+    return np.ascontiguousarray([np.concatenate([f[:3, :3].ravel(), f[:3, 3]]) for f in frames])
 
 
 def _z_to(axis: FloatArray) -> FloatArray:
@@ -202,20 +202,20 @@ def _z_to(axis: FloatArray) -> FloatArray:
 def chain_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
     """Tip pose residual r (m,) and its Jacobian (m, n) (see :func:`kinopt.pose.pose_error_rows`).
 
-    args = (frames, types, tip (the chain's fk_data), target (4, 4), weight [m/rad], m,
+    args = (frames, types (the chain's fk_data), target (4, 4), weight [m/rad], m,
     pose (4, 4) and frame Jacobian (6, n) work buffers); m = 6 for a pose target, 3 for a
     position.
     """
-    frames, types, tip, target, weight, _m, pose, frame = args
+    frames, types, target, weight, _m, pose, frame = args
     full = jac if r.shape[0] == 6 else frame
-    serial_fk_jacobian(frames, types, tip, q, pose, full, True)
+    serial_fk_jacobian(frames, types, q, pose, full, True)
     pose_error_rows(pose, target, weight, full, r, jac)
 
 
 @njit(cache=True)
 def chain_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     """1/2 ||r(q)||^2 of :func:`chain_residual` (m rows from args), its gradient J' r into g."""
-    m = args[5]
+    m = args[4]
     n = q.shape[0]
     r = np.empty(m)
     jac = np.empty((m, n))
@@ -238,7 +238,7 @@ def chain_errors(r: FloatArray, args: Any) -> tuple[float, float]:
     ||r[:3]|| is the position error; r[3:] = w rho with ||rho|| the geodesic angle (0 for a
     position target).
     """
-    weight = args[4]
+    weight = args[3]
     pos = np.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
     if r.shape[0] == 3:
         return pos, 0.0
@@ -357,7 +357,7 @@ class SerialChain:
             [JOINT_PRISMATIC if k == "prismatic" else JOINT_REVOLUTE for k in kinds], dtype=np.int64
         )
         self._tip = np.eye(4) if tip is None else _checked_transform(tip, "tip")
-        self._frames, self._frames_tip = z_aligned_frames(self._origins, self._axes, self._tip)
+        self._frames = z_aligned_frames(self._origins, self._axes, self._tip)
         self._lower, self._upper = lo, hi
         self._names = (
             tuple(joint_names) if joint_names is not None else tuple(f"joint{i}" for i in range(n))
@@ -382,7 +382,6 @@ class SerialChain:
             self._types,
             self._tip,
             self._frames,
-            self._frames_tip,
             self._lower,
             self._upper,
         ):
@@ -489,10 +488,10 @@ class SerialChain:
         return self._origins, self._axes, self._types, self._tip
 
     @property
-    def fk_data(self) -> tuple[FloatArray, np.ndarray, FloatArray]:
-        """(frames, types, tip): the z-aligned form the compiled FK takes (see
+    def fk_data(self) -> tuple[FloatArray, np.ndarray]:
+        """(frames (n + 1, 12), types): the z-aligned form the compiled FK takes (see
         :func:`z_aligned_frames`)."""
-        return self._frames, self._types, self._frames_tip
+        return self._frames, self._types
 
     # --- kinematics ---------------------------------------------------------------------
     def check_q(self, q: Any, name: str = "q") -> FloatArray:
@@ -553,7 +552,7 @@ class SerialChain:
         raise KinoptError(f"orientation must be 'full' or None, got {orientation!r}")
 
     def ik_data(self, kind: TargetKind, orientation_weight: float) -> tuple[Any, ...]:
-        """(frames, types, tip, orientation weight [m/rad], residual rows m)."""
+        """(frames, types, orientation weight [m/rad], residual rows m)."""
         return (*self.fk_data, float(orientation_weight), kind.m)
 
     def as_kernel_targets(self, targets: Any, kind: TargetKind) -> FloatArray:

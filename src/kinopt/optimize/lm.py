@@ -48,7 +48,7 @@ from kinopt.status import (
     Status,
 )
 
-__all__ = ["LMOptions", "LMParams", "levenberg_marquardt", "lm_kernel"]
+__all__ = ["LMOptions", "LMParams", "LMWork", "levenberg_marquardt", "lm_kernel", "lm_workspace"]
 
 
 class LMParams(NamedTuple):
@@ -61,6 +61,8 @@ class LMParams(NamedTuple):
     tau: float
     stall_window: int
     stall_ratio: float
+    probe_iter: int
+    probe_ratio: float
 
 
 @dataclass(frozen=True)
@@ -77,6 +79,11 @@ class LMOptions:
             stall_window iterations earlier; 0 disables the test. A restart beats iterating
             on a run that is stuck (see kinopt.solve_ik, which sets 6 for chains).
         stall_ratio: the required decrease over the window, in (0, 1).
+        probe_iter: stop (STALLED) after probe_iter iterations if ||r|| is still above
+            probe_ratio times its starting value (0 disables the probe): a run that has not
+            closed most of the gap by then is abandoned early, which pays when a better
+            start is at hand (kinopt's IK tries its table seeds next).
+        probe_ratio: the required fraction, in (0, 1).
     """
 
     gtol: float = 1e-12
@@ -86,6 +93,8 @@ class LMOptions:
     tau: float = 1e-3
     stall_window: int = 0
     stall_ratio: float = 0.5
+    probe_iter: int = 0
+    probe_ratio: float = 0.2
 
     def __post_init__(self) -> None:
         for name in ("gtol", "r_target"):
@@ -106,6 +115,14 @@ class LMOptions:
             or self.stall_window < 0
         ):
             raise KinoptError(f"stall_window must be an integer >= 0, got {self.stall_window!r}")
+        if (
+            isinstance(self.probe_iter, bool)
+            or not isinstance(self.probe_iter, int)
+            or self.probe_iter < 0
+        ):
+            raise KinoptError(f"probe_iter must be an integer >= 0, got {self.probe_iter!r}")
+        if not (0.0 < self.probe_ratio < 1.0):
+            raise KinoptError(f"probe_ratio must be in (0, 1), got {self.probe_ratio!r}")
         if not (0.0 < self.stall_ratio < 1.0):
             raise KinoptError(f"stall_ratio must be in (0, 1), got {self.stall_ratio!r}")
         if not (self.tau > 0.0 and np.isfinite(self.tau)):
@@ -122,7 +139,47 @@ class LMOptions:
             float(self.tau),
             int(self.stall_window),
             float(self.stall_ratio),
+            int(self.probe_iter),
+            float(self.probe_ratio),
         )
+
+
+class LMWork(NamedTuple):
+    """Work buffers of :func:`lm_kernel` for m residuals and n variables (see
+    :func:`lm_workspace`), so that repeated runs allocate nothing."""
+
+    x: FloatArray  # (n,) current and trial points (swapped on acceptance)
+    x_t: FloatArray
+    r: FloatArray  # (m,) residuals at x and at x_t
+    r_t: FloatArray
+    jac: FloatArray  # (m, n) Jacobians at x and at x_t
+    jac_t: FloatArray
+    g: FloatArray  # (n,) J' r
+    delta: FloatArray  # (n,) the step
+    a: FloatArray  # (k, k), k = min(m, n): the damped system
+    rhs: FloatArray  # (k,)
+    w: FloatArray  # (k,)
+    free: np.ndarray  # (n,) bool: variables not held at a bound
+
+
+@njit(cache=True)
+def lm_workspace(m: int, n: int) -> LMWork:
+    """Fresh :class:`LMWork` for m residuals and n variables."""
+    k = min(m, n)
+    return LMWork(
+        np.empty(n),
+        np.empty(n),
+        np.empty(m),
+        np.empty(m),
+        np.empty((m, n)),
+        np.empty((m, n)),
+        np.empty(n),
+        np.empty(n),
+        np.empty((k, k)),
+        np.empty(k),
+        np.empty(k),
+        np.ones(n, dtype=np.bool_),
+    )
 
 
 @njit(cache=True)
@@ -167,30 +224,23 @@ def lm_kernel(
     upper: FloatArray,
     params: LMParams,
     history: FloatArray,
+    work: LMWork,
 ) -> tuple[FloatArray, float, float, int, int, int]:
     """Compiled Levenberg-Marquardt; ``res(x, args, r_out (m,), jac_out (m, n))``.
 
-    x0 must lie in [lower, upper]; ``params`` is the options record; ``history`` a
-    :func:`history_buffer`. With params.stall_window > 0 the run stops (STALLED) once f has
-    not fallen below stall_ratio times its value stall_window iterations earlier.
+    x0 must lie in [lower, upper] (and not be one of ``work``'s arrays); ``params`` is the
+    options record; ``history`` a :func:`history_buffer`; ``work`` an :func:`lm_workspace`
+    (the returned x is one of its arrays: copy it before reusing ``work``). With
+    params.stall_window > 0 the run stops (STALLED) once f has not fallen below stall_ratio
+    times its value stall_window iterations earlier.
     Returns (x, f = 1/2 ||r||^2, ||projected J' r||, nit, nfev, status code).
     """
     gtol, r_target, xtol, max_iter = params.gtol, params.r_target, params.xtol, params.max_iter
     stall_window, stall_ratio = params.stall_window, params.stall_ratio
     n = x0.shape[0]
-    x = x0.copy()
-    r = np.empty(m)
-    jac = np.empty((m, n))
-    r_t = np.empty(m)
-    jac_t = np.empty((m, n))
-    g = np.empty(n)
-    delta = np.empty(n)
-    x_t = np.empty(n)
-    k = min(m, n)
-    a = np.empty((k, k))
-    rhs = np.empty(k)
-    w = np.empty(k)
-    free = np.ones(n, dtype=np.bool_)
+    x, x_t, r, r_t, jac, jac_t = work.x, work.x_t, work.r, work.r_t, work.jac, work.jac_t
+    g, delta, a, rhs, w, free = work.g, work.delta, work.a, work.rhs, work.w, work.free
+    x[:] = x0
     res(x, args, r, jac)
     nfev = 1
     f = 0.5 * dot(r, r)
@@ -218,6 +268,13 @@ def lm_kernel(
             stall_window > 0
             and nit >= stall_window
             and f > stall_ratio * history[nit - stall_window, 0]
+        ):
+            status = CODE_STALLED
+            break
+        if (
+            nit == params.probe_iter
+            and nit > 0
+            and f > params.probe_ratio * params.probe_ratio * history[0, 0]
         ):
             status = CODE_STALLED
             break
@@ -352,7 +409,8 @@ def levenberg_marquardt(
     if ((x < lo) | (x > hi)).any():
         raise KinoptError("x0 must lie within [lower, upper]")
     history = history_buffer(opts.max_iter, n)
-    xk, f, gnorm, nit, nfev, code = lm_kernel(res, args, x, m, lo, hi, opts.params, history)
+    work = lm_workspace(m, n)
+    xk, f, gnorm, nit, nfev, code = lm_kernel(res, args, x, m, lo, hi, opts.params, history, work)
     status = Status.from_code(code)
     return OptimizeResult(
         xk,
