@@ -1,5 +1,7 @@
 """Motion planning, side by side: kinopt (augmented Lagrangian, quadratic penalty) vs SciPy
 SLSQP and trust-constr on the same problems, the same starts (phi = 0) and the same tolerance.
+kinopt also runs with its default search (phi = 0, then straight lines to IK solutions and
+random ones, the lowest-energy plan returned).
 
     python benchmarks/bench_motion.py [--instances 30]
 
@@ -147,7 +149,13 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|")
     for label, group in cases(rng, args.instances):
         rows = {}
-        for solver in ("kinopt auglag", "kinopt penalty", "scipy SLSQP", "scipy trust-constr"):
+        for solver in (
+            "kinopt auglag",
+            "kinopt penalty",
+            "kinopt auglag, default search",
+            "scipy SLSQP",
+            "scipy trust-constr",
+        ):
             times, ok, viols, its, conds = [], 0, [], [], []
             for lengths, start, target, s, limited in group:
                 arm = kinopt.PlanarArm(lengths)
@@ -155,9 +163,16 @@ def main() -> None:
                 problem = build_motion(arm, start, target, stages=s, limits=limits)
                 t0 = time.perf_counter()
                 if solver.startswith("kinopt"):
+                    # From phi = 0 like the peers (starts=1), and with the default search.
                     plan = kinopt.plan_motion(
-                        arm, start, target, stages=s, limits=limits, method=solver.split()[1]
-                    )  # type: ignore[arg-type]
+                        arm,
+                        start,
+                        target,
+                        stages=s,
+                        limits=limits,
+                        method=solver.split()[1].rstrip(","),  # type: ignore[arg-type]
+                        starts=None if "search" in solver else 1,
+                    )
                     x = plan.velocities.reshape(-1)
                     its.append(f"{plan.nit} / {plan.inner_nit}")
                     if s == 1:

@@ -267,6 +267,30 @@ def main() -> None:
         chain.random_configuration(rng) if args.seed_mode == "random" else mid.copy()
         for _ in range(args.targets)
     ]
+    # Each solver is built just before its own row: building Pinocchio's model in the process
+    # was seen to slow every later kinopt solve by ~15% (RESULTS.md), so kinopt goes first.
+    solvers: dict[str, tuple[Callable[[], Callable | None], int]] = {
+        "kinopt IKSolver lm (defaults)": (lambda: kinopt_solver(chain, "lm"), args.targets),
+        "kinopt IKSolver bfgs": (lambda: kinopt_solver(chain, "bfgs"), args.targets),
+        "kinopt solve_ik (one call, defaults)": (lambda: kinopt_one_call(chain), 2000),
+        "TRAC-IK (C++)": (lambda: tracik_solver(args.robot, chain), args.targets),
+        "RTB ik_LM (C++)": (lambda: rtb_solver(chain), args.targets),
+        "Pinocchio DLS loop": (lambda: pinocchio_solver(args.robot, chain), args.slow_targets),
+        "ikpy": (lambda: ikpy_solver(chain), args.slow_targets),
+    }
+    print(f"# {args.robot}: Python cost of IKSolver.solve above its kernel\n")
+        overhead(chain)
+        return
+    rng = np.random.default_rng(args.seed)
+    targets = [chain.fk(chain.random_configuration(rng)) for _ in range(args.targets)]
+    mid = 0.5 * (
+        np.where(np.isfinite(chain.lower), chain.lower, 0.0)
+        + np.where(np.isfinite(chain.upper), chain.upper, 0.0)
+    )
+    seeds = [
+        chain.random_configuration(rng) if args.seed_mode == "random" else mid.copy()
+        for _ in range(args.targets)
+    ]
     solvers = {
         "kinopt IKSolver lm (defaults)": (kinopt_solver(chain, "lm"), args.targets),
         "kinopt IKSolver bfgs": (kinopt_solver(chain, "bfgs"), args.targets),
@@ -276,16 +300,18 @@ def main() -> None:
         "Pinocchio DLS loop": (pinocchio_solver(args.robot, chain), args.slow_targets),
         "ikpy": (ikpy_solver(chain), args.slow_targets),
     }
-    print(f"# {args.robot} ({base} -> {tip}), {args.seed_mode} seeds, budget {1e3 * BUDGET:g} ms\n")
+    print(f"# {args.robot}: Python cost of IKSolver.solve above its kernel\n")
+    overhead(chain)
+    print(f"\n# {args.robot} ({base} -> {tip}), {args.seed_mode} seeds, budget {1e3 * BUDGET:g} ms\n")
     print(f"- {platform.machine()}, Python {platform.python_version()}, one thread\n")
     print("| solver | targets | success % | median µs | mean µs | p95 µs | p99 µs |")
     print("|---|---|---|---|---|---|---|")
-    for name, (solve, count) in solvers.items():
+    for name, (make, count) in solvers.items():
+        solve = make()
         if solve is None:
             print(f"| {name} | - | not available | | | | |")
             continue
-        if name.startswith("kinopt solve_ik"):
-            count = min(count, 2000)
+        count = min(count, args.targets)
         for target, seed in zip(targets[-20:], seeds[-20:], strict=True):
             solve(target, seed)  # warm up: compile/cache-load every path before timing
         times, ok = [], 0
@@ -299,8 +325,6 @@ def main() -> None:
             f"| {name} | {count} | {100 * ok / count:.2f} | {np.median(us):.1f} | "
             f"{us.mean():.1f} | {np.percentile(us, 95):.1f} | {np.percentile(us, 99):.1f} |"
         )
-    print("\nPython cost of IKSolver.solve above its kernel:\n")
-    overhead(chain)
 
 
 if __name__ == "__main__":

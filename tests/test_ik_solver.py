@@ -133,3 +133,12 @@ def test_bad_options_raise_a_clear_error(panda, kwargs, match) -> None:
 def test_model_must_implement_the_protocol() -> None:
     with pytest.raises(KinoptError, match="model must be a kinopt model"):
         IKSolver(object())  # type: ignore[arg-type]
+
+
+def test_without_a_compiled_clock_the_time_budget_becomes_a_count(monkeypatch) -> None:
+    import kinopt.ik.solver as solver_module
+
+    monkeypatch.setattr(solver_module, "HAS_CLOCK", False)
+    solver = IKSolver(PlanarArm([1.0, 1.0]))
+    assert solver._params.restart.max_attempts == solver_module.NO_CLOCK_RESTARTS + 1
+    assert IKSolver(PlanarArm([1.0]), restarts=3)._params.restart.max_attempts == 4

@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numba
 import numpy as np
 
+from kinopt._intrinsics import HAS_CLOCK
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik.driver import (
@@ -67,6 +68,9 @@ _POLISH_ITER = 10
 TABLE_SIZE = 1024
 TABLE_SEEDS = 4
 _NO_LIMIT = 2**62
+# Where the compiled code has no monotonic clock (see kinopt._intrinsics), a time budget
+# without a restart count becomes this many restarts.
+NO_CLOCK_RESTARTS = 200
 
 _tables: weakref.WeakKeyDictionary[Any, dict[Any, SeedTable]]
 _tables = weakref.WeakKeyDictionary()
@@ -126,7 +130,8 @@ class IKSolver:
             accurate to near machine precision, not just below tol.
         timeout: wall-clock budget of one solve [s] (default 0.005, TRAC-IK's), read between
             attempts inside the compiled solve; None: no time limit. At least one attempt
-            always runs.
+            always runs. (On a platform without clock_gettime, Linux and macOS have it, the
+            budget is 200 restarts instead.)
         restarts: most attempts after the first; None (default): as many as the timeout
             allows. With timeout=None it must be given.
         seed: seed (>= 0) of the random starts; mixed with the exact target and q0 of each
@@ -254,6 +259,8 @@ class IKSolver:
             _GTOL, polish, lm.xtol, _POLISH_ITER, lm.tau, 0, lm.stall_ratio, 0, lm.probe_ratio
         )
         bfgs = bfgs_options.params._replace(gtol=_GTOL, f_target=0.5 * polish * polish)
+        if restarts is None and not HAS_CLOCK:
+            restarts = NO_CLOCK_RESTARTS  # no clock in compiled code here: a count instead
         restart = RestartParams(
             _NO_LIMIT if restarts is None else restarts + 1,
             0 if timeout is None else max(1, round(timeout * 1e9)),
