@@ -279,30 +279,9 @@ def main() -> None:
         "ikpy": (lambda: ikpy_solver(chain), args.slow_targets),
     }
     print(f"# {args.robot}: Python cost of IKSolver.solve above its kernel\n")
-        overhead(chain)
-        return
-    rng = np.random.default_rng(args.seed)
-    targets = [chain.fk(chain.random_configuration(rng)) for _ in range(args.targets)]
-    mid = 0.5 * (
-        np.where(np.isfinite(chain.lower), chain.lower, 0.0)
-        + np.where(np.isfinite(chain.upper), chain.upper, 0.0)
-    )
-    seeds = [
-        chain.random_configuration(rng) if args.seed_mode == "random" else mid.copy()
-        for _ in range(args.targets)
-    ]
-    solvers = {
-        "kinopt IKSolver lm (defaults)": (kinopt_solver(chain, "lm"), args.targets),
-        "kinopt IKSolver bfgs": (kinopt_solver(chain, "bfgs"), args.targets),
-        "kinopt solve_ik (one call, defaults)": (kinopt_one_call(chain), args.targets),
-        "TRAC-IK (C++)": (tracik_solver(args.robot, chain), args.targets),
-        "RTB ik_LM (C++)": (rtb_solver(chain), args.targets),
-        "Pinocchio DLS loop": (pinocchio_solver(args.robot, chain), args.slow_targets),
-        "ikpy": (ikpy_solver(chain), args.slow_targets),
-    }
-    print(f"# {args.robot}: Python cost of IKSolver.solve above its kernel\n")
     overhead(chain)
-    print(f"\n# {args.robot} ({base} -> {tip}), {args.seed_mode} seeds, budget {1e3 * BUDGET:g} ms\n")
+    print()
+    print(f"# {args.robot} ({base} -> {tip}), {args.seed_mode} seeds, budget {1e3 * BUDGET:g} ms\n")
     print(f"- {platform.machine()}, Python {platform.python_version()}, one thread\n")
     print("| solver | targets | success % | median µs | mean µs | p95 µs | p99 µs |")
     print("|---|---|---|---|---|---|---|")
