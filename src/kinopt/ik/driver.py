@@ -28,6 +28,7 @@ from kinopt._intrinsics import monotonic_ns
 from kinopt._random import mix_values, uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.ik.seeds import SeedTable, nearest_seeds
+from kinopt.optimize._dense import half_sq_norm_and_gradient
 from kinopt.optimize.bfgs import BFGSParams, bfgs_kernel, unbounded_step
 from kinopt.optimize.lm import LMParams, LMWork, lm_kernel, lm_workspace
 from kinopt.status import (
@@ -149,6 +150,17 @@ def wrap_into_limits(q: FloatArray, lower: FloatArray, upper: FloatArray) -> Non
 
 
 @njit(cache=True)
+def settle_angles(q: FloatArray, bounds: Bounds) -> None:
+    """In place: shift angles by 2 pi into the limits where a copy fits
+    (:func:`wrap_into_limits`), and wrap the joints flagged in ``bounds.wrap`` into
+    [-pi, pi). The pose is unchanged."""
+    wrap_into_limits(q, bounds.lower, bounds.upper)
+    for i in range(q.shape[0]):
+        if bounds.wrap[i]:
+            q[i] = np.mod(q[i] + np.pi, TWO_PI) - np.pi
+
+
+@njit(cache=True)
 def classify(
     inside: bool, pos: float, rot: float, f: float, optimizer_code: int, thresholds: Thresholds
 ) -> int:
@@ -210,9 +222,7 @@ def _attempt(
         )
         nfev += nfev2
         inside = True
-    for i in range(n):
-        if bounds.wrap[i]:
-            q[i] = np.mod(q[i] + np.pi, TWO_PI) - np.pi
+    settle_angles(q, bounds)
     return q, f, nit, nfev, code, inside
 
 
@@ -308,24 +318,16 @@ def drive(
             best_nit += nit
             best_q[:] = q
             best_error = error
-            wrap_into_limits(best_q, bounds.lower, bounds.upper)
-            for i in range(n):
-                if bounds.wrap[i]:
-                    best_q[i] = np.mod(best_q[i] + np.pi, TWO_PI) - np.pi
+            settle_angles(best_q, bounds)
     # Re-evaluate at the returned q, independently of the optimizer's bookkeeping.
     r = np.empty(m)
     jac = np.empty((m, n))
     residual(best_q, args, r, jac)
-    f = 0.0
-    for i in range(m):
-        f += r[i] * r[i]
-    f *= 0.5
+    g = np.empty(n)
+    f = half_sq_norm_and_gradient(r, jac, g)
     gnorm = 0.0
     for k in range(n):
-        t = 0.0
-        for i in range(m):
-            t += jac[i, k] * r[i]
-        gnorm += t * t
+        gnorm += g[k] * g[k]
     pos, rot = errors(r, args)
     status = classify(best_inside, pos, rot, f, best_code, thresholds)
     return Outcome(

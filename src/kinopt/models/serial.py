@@ -26,6 +26,7 @@ from numba import njit
 from kinopt._validate import FloatArray, as_target_array, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.protocol import TargetKind, start_box
+from kinopt.optimize._dense import half_sq_norm_and_gradient
 from kinopt.pose import pose_error_rows
 
 __all__ = [
@@ -216,19 +217,10 @@ def chain_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> 
 def chain_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     """1/2 ||r(q)||^2 of :func:`chain_residual` (m rows from args), its gradient J' r into g."""
     m = args[4]
-    n = q.shape[0]
     r = np.empty(m)
-    jac = np.empty((m, n))
+    jac = np.empty((m, q.shape[0]))
     chain_residual(q, args, r, jac)
-    f = 0.0
-    for i in range(m):
-        f += r[i] * r[i]
-    for k in range(n):
-        t = 0.0
-        for i in range(m):
-            t += jac[i, k] * r[i]
-        g[k] = t
-    return 0.5 * f
+    return half_sq_norm_and_gradient(r, jac, g)
 
 
 @njit(cache=True)

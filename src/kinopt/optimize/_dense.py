@@ -53,3 +53,18 @@ def dot(a: FloatArray, b: FloatArray) -> float:
     for i in range(a.shape[0]):
         t += a[i] * b[i]
     return t
+
+
+@njit(cache=True)
+def half_sq_norm_and_gradient(r: FloatArray, jac: FloatArray, g: FloatArray) -> float:
+    """f = 1/2 ||r||^2 of residuals r (m,), and its gradient J' r (n,) into g; J: (m, n)."""
+    m, n = jac.shape
+    f = 0.0
+    for i in range(m):
+        f += r[i] * r[i]
+    for k in range(n):
+        t = 0.0
+        for i in range(m):
+            t += jac[i, k] * r[i]
+        g[k] = t
+    return 0.5 * f
