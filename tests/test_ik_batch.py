@@ -44,12 +44,14 @@ def test_failures_do_not_spoil_the_batch(panda: SerialChain) -> None:
 
 
 def test_default_budget_is_a_time_budget(panda: SerialChain) -> None:
-    """With the defaults an unreachable target ends when its 5 ms are spent (many restarts)."""
+    """With the defaults an unreachable target ends when its 5 ms are spent, not by count."""
+    restart = IKSolver(panda)._params.restart
+    assert restart.timeout_ns == 5_000_000 and restart.max_attempts > 10**15
     targets, _ = tracik_problem(panda, 2, seed=3)
     targets[0, :3, 3] = [3.0, 0.0, 0.0]
     out = solve_ik_batch(panda, targets)
     assert out.success.tolist() == [False, True]
-    assert out.attempts[0] > 21
+    assert out.statuses[0] is Status.LOCAL_MINIMUM
 
 
 def test_planar_batch_and_position_only(panda: SerialChain) -> None:

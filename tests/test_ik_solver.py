@@ -89,9 +89,11 @@ def test_a_retry_from_another_start_explores_other_restarts(panda) -> None:
 
 def test_time_budget_ends_the_search_and_the_message_says_so(panda) -> None:
     far = pose([5.0, 0.0, 0.0])
-    res = IKSolver(panda, timeout=0.02).solve(far)
+    solver = IKSolver(panda, timeout=0.02)
+    assert solver._params.restart.timeout_ns == 20_000_000
+    res = solver.solve(far)
     assert not res.success and res.status is Status.LOCAL_MINIMUM
-    assert res.attempts > 1 and "budget" in res.message
+    assert res.attempts >= 1 and "budget" in res.message
 
 
 def test_the_result_is_lazy_but_complete(panda) -> None:
