@@ -145,6 +145,7 @@ def seed_plan(method: str = "auglag", limits: bool = False, starts: int = 1) -> 
         method=method,  # type: ignore[arg-type]
         limits=(-PLAN_LIMIT, PLAN_LIMIT) if limits else None,
         starts=starts,
+        budget=None,  # the demo's story must not depend on the machine's speed
     )
 
 
@@ -173,7 +174,7 @@ def check_seed_phi(starts: int = 50) -> SeedPhiCheck:
     # Polish from the seed's phi: a single-stage plan started there.
     problem = build_motion(arm, theta, PLAN_TARGET)
     near = solve_plan_from(problem, phi)
-    best = plan_motion(arm, theta, PLAN_TARGET, starts=starts)
+    best = plan_motion(arm, theta, PLAN_TARGET, starts=starts, budget=None)
     found = best.start_energies[np.isfinite(best.start_energies)]
     distinct = np.unique(np.round(found, 6))
     return SeedPhiCheck(
