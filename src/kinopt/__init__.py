@@ -4,7 +4,7 @@ import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kern
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError
 from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solve_ik, solve_ik_batch
-from kinopt.models import KinematicModel, PlanarArm, SerialChain
+from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
 from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
 from kinopt.reach import ReachMap, reachability_map
@@ -23,6 +23,7 @@ __all__ = [
     "MotionProblem",
     "PlanarArm",
     "ReachMap",
+    "Robot",
     "SerialChain",
     "Status",
     "Tracker",

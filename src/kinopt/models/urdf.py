@@ -13,10 +13,11 @@ from kinopt.errors import KinoptError
 if TYPE_CHECKING:
     from kinopt.models.serial import SerialChain
 
-__all__ = ["chain_from_urdf"]
+__all__ = ["chain_from_urdf", "load_urdf"]
 
 
-def _load(source: str | Path) -> Any:
+def load_urdf(source: str | Path) -> Any:
+    """Parse a URDF (file path or XML text) with yourdfpy, without meshes; KinoptError if bad."""
     import yourdfpy
 
     text = str(source)
@@ -42,7 +43,7 @@ def chain_from_urdf(
     cls: type[SerialChain], source: str | Path, *, base_link: str, tip_link: str
 ) -> SerialChain:
     """Build ``cls`` from the joints on the path base_link -> tip_link (see SerialChain)."""
-    robot = _load(source).robot
+    robot = load_urdf(source).robot
     links = [link.name for link in robot.links]
     for name, value in (("base_link", base_link), ("tip_link", tip_link)):
         if value not in links:

@@ -1,0 +1,528 @@
+r"""A whole robot: every joint and link frame of a URDF tree, an optional floating base, masses.
+
+Links are kept in topological order (each after its parent). Link k hangs from its parent by
+a joint with fixed origin :math:`O_k` and motion :math:`M_k(\theta_k)` (identity for a fixed
+joint, a turn about the unit axis :math:`a_k` for a revolute or continuous joint, a slide along
+it for a prismatic one), so its world pose is
+
+.. math:: T_k = T_{parent(k)}\, O_k\, M_k(\theta_k), \qquad
+    \theta_k = \mu_k\, q_{j(k)} + \beta_k ,
+
+where a mimic joint follows joint :math:`j(k)` with multiplier :math:`\mu_k` and offset
+:math:`\beta_k` (1 and 0 otherwise). With a **floating base** the configuration is
+:math:`q = (p_b, \text{quaternion } (x, y, z, w), q_{joints})` (n_q = 7 + n) and the tangent
+space :math:`v = (v_b, \omega_b, \dot q_{joints})` (n_v = 6 + n), the base's linear and
+angular velocity expressed in the base frame (Pinocchio's free-flyer convention): the unit
+quaternion has no singularity, and Jacobians are taken with respect to v, not q.
+
+Frame Jacobians are geometric, in world-aligned axes at the frame's origin, linear rows first:
+a revolute joint's column is :math:`(z \times (p_f - p_k);\ z)` with :math:`z = R_k a_k`, a
+prismatic one's :math:`(z; 0)`, a mimic joint adds :math:`\mu_k` times its column to the
+joint it follows, and the base contributes :math:`(R_b,\ -[p_f - p_b]_\times R_b;\ 0,\ R_b)`.
+The centre of mass is :math:`c = \sum_i m_i (p_i + R_i c_i) / \sum_i m_i` and its Jacobian
+the mass-weighted sum of the link centres' point Jacobians. All of it is compiled; FK of all
+frames is one pass.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray, as_vector
+from kinopt.errors import KinoptError
+
+__all__ = ["Robot", "robot_com", "robot_fk", "robot_point_jacobian"]
+
+FIXED = 0
+REVOLUTE = 1
+PRISMATIC = 2
+
+
+@njit(cache=True)
+def _quat_matrix(x: float, y: float, z: float, w: float, out: FloatArray) -> None:
+    """Row-major rotation of the unit quaternion (x, y, z, w) into out[0:9]."""
+    out[0] = 1.0 - 2.0 * (y * y + z * z)
+    out[1] = 2.0 * (x * y - z * w)
+    out[2] = 2.0 * (x * z + y * w)
+    out[3] = 2.0 * (x * y + z * w)
+    out[4] = 1.0 - 2.0 * (x * x + z * z)
+    out[5] = 2.0 * (y * z - x * w)
+    out[6] = 2.0 * (x * z - y * w)
+    out[7] = 2.0 * (y * z + x * w)
+    out[8] = 1.0 - 2.0 * (x * x + y * y)
+
+
+@njit(cache=True)
+def robot_fk(
+    parents: np.ndarray,
+    origins: FloatArray,
+    axes: FloatArray,
+    kinds: np.ndarray,
+    q_index: np.ndarray,
+    mimic: FloatArray,
+    floating: bool,
+    q: FloatArray,
+    poses: FloatArray,
+) -> None:
+    """World poses of all links into ``poses`` (L, 12): rows (R row-major (9), p (3)).
+
+    parents: (L,) parent link (-1 for the root); origins: (L, 12) joint origins; axes: (L, 3);
+    kinds: (L,) FIXED / REVOLUTE / PRISMATIC; q_index: (L,) index of the joint value in the
+    joint part of q (-1 if fixed); mimic: (L, 2) multiplier and offset; floating: q starts
+    with the base position and quaternion (x, y, z, w).
+    """
+    base = 7 if floating else 0
+    for k in range(parents.shape[0]):
+        pk = poses[k]
+        par = parents[k]
+        if par < 0:
+            if floating:
+                norm = np.sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6])
+                _quat_matrix(q[3] / norm, q[4] / norm, q[5] / norm, q[6] / norm, pk)
+                pk[9], pk[10], pk[11] = q[0], q[1], q[2]
+            else:
+                for i in range(12):
+                    pk[i] = 0.0
+                pk[0] = pk[4] = pk[8] = 1.0
+            continue
+        tp = poses[par]
+        o = origins[k]
+        # T = T_parent * O
+        for i in range(3):
+            a0, a1, a2 = tp[3 * i], tp[3 * i + 1], tp[3 * i + 2]
+            pk[3 * i] = a0 * o[0] + a1 * o[3] + a2 * o[6]
+            pk[3 * i + 1] = a0 * o[1] + a1 * o[4] + a2 * o[7]
+            pk[3 * i + 2] = a0 * o[2] + a1 * o[5] + a2 * o[8]
+            pk[9 + i] = tp[9 + i] + a0 * o[9] + a1 * o[10] + a2 * o[11]
+        kind = kinds[k]
+        if kind == FIXED:
+            continue
+        theta = mimic[k, 0] * q[base + q_index[k]] + mimic[k, 1]
+        ax, ay, az = axes[k, 0], axes[k, 1], axes[k, 2]
+        if kind == PRISMATIC:
+            for i in range(3):
+                pk[9 + i] += theta * (pk[3 * i] * ax + pk[3 * i + 1] * ay + pk[3 * i + 2] * az)
+            continue
+        # R <- R * Rot(a, theta) (Rodrigues)
+        c = np.cos(theta)
+        s = np.sin(theta)
+        v = 1.0 - c
+        m00, m01, m02 = c + ax * ax * v, ax * ay * v - az * s, ax * az * v + ay * s
+        m10, m11, m12 = ay * ax * v + az * s, c + ay * ay * v, ay * az * v - ax * s
+        m20, m21, m22 = az * ax * v - ay * s, az * ay * v + ax * s, c + az * az * v
+        for i in range(3):
+            a0, a1, a2 = pk[3 * i], pk[3 * i + 1], pk[3 * i + 2]
+            pk[3 * i] = a0 * m00 + a1 * m10 + a2 * m20
+            pk[3 * i + 1] = a0 * m01 + a1 * m11 + a2 * m21
+            pk[3 * i + 2] = a0 * m02 + a1 * m12 + a2 * m22
+
+
+@njit(cache=True)
+def robot_point_jacobian(
+    parents: np.ndarray,
+    axes: FloatArray,
+    kinds: np.ndarray,
+    q_index: np.ndarray,
+    mimic: FloatArray,
+    floating: bool,
+    poses: FloatArray,
+    link: int,
+    px: float,
+    py: float,
+    pz: float,
+    weight: float,
+    jac: FloatArray,
+) -> None:
+    """Add ``weight`` times the Jacobian (6, n_v) of the world point (px, py, pz) fixed to
+    ``link`` into ``jac`` (world-aligned axes, linear rows first), from the link ``poses`` of
+    :func:`robot_fk`."""
+    base = 6 if floating else 0
+    k = link
+    while k >= 0:
+        pk = poses[k]
+        if parents[k] < 0:
+            if floating:
+                dx, dy, dz = px - pk[9], py - pk[10], pz - pk[11]
+                for c in range(3):
+                    r0, r1, r2 = pk[c], pk[3 + c], pk[6 + c]  # column c of R_b
+                    jac[0, c] += weight * r0
+                    jac[1, c] += weight * r1
+                    jac[2, c] += weight * r2
+                    # -[d]x R_b e_c = R_b e_c x d
+                    jac[0, 3 + c] += weight * (r1 * dz - r2 * dy)
+                    jac[1, 3 + c] += weight * (r2 * dx - r0 * dz)
+                    jac[2, 3 + c] += weight * (r0 * dy - r1 * dx)
+                    jac[3, 3 + c] += weight * r0
+                    jac[4, 3 + c] += weight * r1
+                    jac[5, 3 + c] += weight * r2
+            break
+        kind = kinds[k]
+        if kind != FIXED:
+            ax, ay, az = axes[k, 0], axes[k, 1], axes[k, 2]
+            zx = pk[0] * ax + pk[1] * ay + pk[2] * az
+            zy = pk[3] * ax + pk[4] * ay + pk[5] * az
+            zz = pk[6] * ax + pk[7] * ay + pk[8] * az
+            col = base + q_index[k]
+            w = weight * mimic[k, 0]
+            if kind == PRISMATIC:
+                jac[0, col] += w * zx
+                jac[1, col] += w * zy
+                jac[2, col] += w * zz
+            else:
+                dx, dy, dz = px - pk[9], py - pk[10], pz - pk[11]
+                jac[0, col] += w * (zy * dz - zz * dy)
+                jac[1, col] += w * (zz * dx - zx * dz)
+                jac[2, col] += w * (zx * dy - zy * dx)
+                jac[3, col] += w * zx
+                jac[4, col] += w * zy
+                jac[5, col] += w * zz
+        k = parents[k]
+
+
+@njit(cache=True)
+def robot_com(
+    parents: np.ndarray,
+    axes: FloatArray,
+    kinds: np.ndarray,
+    q_index: np.ndarray,
+    mimic: FloatArray,
+    floating: bool,
+    poses: FloatArray,
+    masses: FloatArray,
+    centers: FloatArray,
+    com: FloatArray,
+    jac: FloatArray,
+    with_jacobian: bool,
+) -> None:
+    """Centre of mass (3,) into ``com`` and, if with_jacobian, its Jacobian into the first
+    three rows of ``jac`` (6, n_v; rows 3-5 are scratch). masses: (L,); centers: (L, 3) link
+    centres of mass in their link frames."""
+    total = 0.0
+    for i in range(3):
+        com[i] = 0.0
+    if with_jacobian:
+        jac[:, :] = 0.0
+    for k in range(parents.shape[0]):
+        m = masses[k]
+        if m <= 0.0:
+            continue
+        pk = poses[k]
+        c0, c1, c2 = centers[k, 0], centers[k, 1], centers[k, 2]
+        x = pk[9] + pk[0] * c0 + pk[1] * c1 + pk[2] * c2
+        y = pk[10] + pk[3] * c0 + pk[4] * c1 + pk[5] * c2
+        z = pk[11] + pk[6] * c0 + pk[7] * c1 + pk[8] * c2
+        com[0] += m * x
+        com[1] += m * y
+        com[2] += m * z
+        total += m
+        if with_jacobian:
+            robot_point_jacobian(
+                parents, axes, kinds, q_index, mimic, floating, poses, k, x, y, z, m, jac
+            )
+    for i in range(3):
+        com[i] /= total
+    if with_jacobian:
+        for r in range(3):
+            for c in range(jac.shape[1]):
+                jac[r, c] /= total
+
+
+def _flat(t: FloatArray) -> FloatArray:
+    return np.concatenate([t[:3, :3].ravel(), t[:3, 3]])
+
+
+class Robot:
+    """A whole kinematic tree from a URDF: all link frames, an optional floating base, masses.
+
+    Build one with :meth:`from_urdf`. ``q`` has ``nq`` entries and velocities / Jacobian
+    columns ``nv`` (with a floating base: q = (position, quaternion x y z w, joints), v =
+    (base linear and angular velocity in the base frame, joint velocities)).
+
+    Attributes:
+        joint_names: the actuated joints (revolute, continuous, prismatic; mimic joints
+            follow others and have no entry), in URDF order; q's joint part follows them.
+        frame_names: every link, in topological order.
+        lower, upper: (nq,) limits (+-inf for continuous joints and the base).
+        masses: (L,) link masses [kg]; mass: their sum. The centre of mass counts every
+            link, those fixed to a fixed base included (Pinocchio leaves bodies fixed to the
+            world out of its centre of mass).
+    """
+
+    def __init__(
+        self,
+        *,
+        frame_names: list[str],
+        parents: Any,
+        origins: Any,
+        axes: Any,
+        kinds: Any,
+        q_index: Any,
+        mimic: Any,
+        joint_names: list[str],
+        lower: Any,
+        upper: Any,
+        masses: Any,
+        centers: Any,
+        floating_base: bool,
+    ) -> None:
+        self.frame_names = tuple(frame_names)
+        self.joint_names = tuple(joint_names)
+        self.floating_base = bool(floating_base)
+        self._parents = np.asarray(parents, dtype=np.int64)
+        self._origins = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 12)
+        self._axes = np.ascontiguousarray(axes, dtype=np.float64).reshape(-1, 3)
+        self._kinds = np.asarray(kinds, dtype=np.int64)
+        self._q_index = np.asarray(q_index, dtype=np.int64)
+        self._mimic = np.ascontiguousarray(mimic, dtype=np.float64).reshape(-1, 2)
+        self.masses = np.asarray(masses, dtype=np.float64)
+        self._centers = np.ascontiguousarray(centers, dtype=np.float64).reshape(-1, 3)
+        n = len(joint_names)
+        base_lo = np.full(7 if floating_base else 0, -np.inf)
+        self.lower = np.concatenate([base_lo, np.asarray(lower, dtype=np.float64)])
+        self.upper = np.concatenate([-base_lo, np.asarray(upper, dtype=np.float64)])
+        self.nq = n + (7 if floating_base else 0)
+        self.nv = n + (6 if floating_base else 0)
+        self._frame_index = {name: i for i, name in enumerate(self.frame_names)}
+        for arr in (self._parents, self._origins, self._axes, self._kinds, self._q_index,
+                    self._mimic, self.masses, self._centers, self.lower, self.upper):  # fmt: skip
+            arr.setflags(write=False)
+
+    # --- construction -------------------------------------------------------------------
+    @classmethod
+    def from_urdf(cls, source: str | Path, *, floating_base: bool = False) -> Robot:
+        """Load every joint and link of a URDF (a file path or XML text).
+
+        Joints: revolute, continuous, prismatic, fixed, and mimic joints of those kinds
+        (following their joint with its multiplier and offset). Planar and floating URDF
+        joints are refused (use ``floating_base=True`` for a free root).
+        """
+        from kinopt.models.urdf import load_urdf
+
+        robot = load_urdf(source).robot
+        children: dict[str, list[Any]] = {}
+        has_parent = set()
+        for j in robot.joints:
+            children.setdefault(j.parent, []).append(j)
+            has_parent.add(j.child)
+        roots = [link.name for link in robot.links if link.name not in has_parent]
+        if len(roots) != 1:
+            raise KinoptError(f"the URDF must have one root link, found {roots}")
+        actuated = [
+            j for j in robot.joints if j.type in ("revolute", "continuous", "prismatic") and
+            j.mimic is None
+        ]  # fmt: skip
+        for j in robot.joints:
+            if j.type not in ("revolute", "continuous", "prismatic", "fixed"):
+                raise KinoptError(
+                    f"joint {j.name!r} has type {j.type!r}; supported: revolute, continuous, "
+                    "prismatic, fixed (and floating_base=True for a free root)"
+                )
+        index = {j.name: i for i, j in enumerate(actuated)}
+        inertial = {link.name: link.inertial for link in robot.links}
+        names: list[str] = []
+        parents: list[int] = []
+        origins: list[FloatArray] = []
+        axes: list[FloatArray] = []
+        kinds: list[int] = []
+        q_index: list[int] = []
+        mimic: list[tuple[float, float]] = []
+        masses: list[float] = []
+        centers: list[FloatArray] = []
+        stack: list[tuple[str, Any, int]] = [(roots[0], None, -1)]
+        while stack:
+            link, joint, parent = stack.pop(0)
+            k = len(names)
+            names.append(link)
+            parents.append(parent)
+            ine = inertial.get(link)
+            masses.append(float(ine.mass) if ine is not None and ine.mass else 0.0)
+            centers.append(
+                np.zeros(3) if ine is None or ine.origin is None else np.asarray(ine.origin)[:3, 3]
+            )
+            if joint is None:
+                origins.append(_flat(np.eye(4)))
+                axes.append(np.zeros(3))
+                kinds.append(FIXED)
+                q_index.append(-1)
+                mimic.append((1.0, 0.0))
+            else:
+                origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, float)
+                origins.append(_flat(origin))
+                axis = np.array([1.0, 0.0, 0.0]) if joint.axis is None else np.asarray(joint.axis)
+                norm = float(np.linalg.norm(axis))
+                if joint.type != "fixed" and not norm > 1e-12:
+                    raise KinoptError(f"joint {joint.name!r} has a zero axis")
+                axes.append(axis / norm if joint.type != "fixed" else np.zeros(3))
+                kinds.append(
+                    FIXED
+                    if joint.type == "fixed"
+                    else PRISMATIC
+                    if joint.type == "prismatic"
+                    else REVOLUTE
+                )
+                if joint.type == "fixed":
+                    q_index.append(-1)
+                    mimic.append((1.0, 0.0))
+                elif joint.mimic is not None:
+                    if joint.mimic.joint not in index:
+                        raise KinoptError(
+                            f"joint {joint.name!r} mimics {joint.mimic.joint!r}, which is not an "
+                            "actuated joint of this URDF"
+                        )
+                    q_index.append(index[joint.mimic.joint])
+                    mimic.append(
+                        (
+                            1.0
+                            if joint.mimic.multiplier is None
+                            else float(joint.mimic.multiplier),
+                            0.0 if joint.mimic.offset is None else float(joint.mimic.offset),
+                        )
+                    )
+                else:
+                    q_index.append(index[joint.name])
+                    mimic.append((1.0, 0.0))
+            for child in children.get(link, []):
+                stack.append((child.child, child, k))
+        lower, upper = [], []
+        for j in actuated:
+            lim = j.limit
+            if j.type == "continuous" or lim is None:
+                lower.append(-np.inf)
+                upper.append(np.inf)
+            else:
+                lower.append(-np.inf if lim.lower is None else float(lim.lower))
+                upper.append(np.inf if lim.upper is None else float(lim.upper))
+        return cls(
+            frame_names=names,
+            parents=parents,
+            origins=np.array(origins),
+            axes=np.array(axes),
+            kinds=kinds,
+            q_index=q_index,
+            mimic=np.array(mimic),
+            joint_names=[j.name for j in actuated],
+            lower=lower,
+            upper=upper,
+            masses=masses,
+            centers=np.array(centers),
+            floating_base=floating_base,
+        )
+
+    # --- configuration ------------------------------------------------------------------
+    @property
+    def mass(self) -> float:
+        """Total mass [kg]."""
+        return float(self.masses.sum())
+
+    def neutral(self) -> FloatArray:
+        """(nq,) zero joints (clipped into the limits) and, with a floating base, the base at
+        the origin with the identity quaternion (0, 0, 0, 1)."""
+        q = np.clip(np.zeros(self.nq), self.lower, self.upper)
+        if self.floating_base:
+            q[:7] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+        return q
+
+    def check_q(self, q: Any, name: str = "q") -> FloatArray:
+        """q as a finite (nq,) array (a floating base's quaternion must be non-zero)."""
+        arr = as_vector(q, name, self.nq)
+        if self.floating_base and not np.linalg.norm(arr[3:7]) > 1e-9:
+            raise KinoptError(f"{name}[3:7] must be a non-zero quaternion (x, y, z, w)")
+        return arr
+
+    def frame_index(self, name: str) -> int:
+        """Index of a link frame; a wrong name lists the frames that exist."""
+        try:
+            return self._frame_index[name]
+        except KeyError:
+            raise KinoptError(
+                f"frame {name!r} is not a link of this robot; frames: {', '.join(self.frame_names)}"
+            ) from None
+
+    # --- kinematics ---------------------------------------------------------------------
+    def _poses(self, q: FloatArray) -> FloatArray:
+        poses = np.empty((len(self.frame_names), 12))
+        robot_fk(
+            self._parents, self._origins, self._axes, self._kinds, self._q_index, self._mimic,
+            self.floating_base, q, poses,
+        )  # fmt: skip
+        return poses
+
+    def frame_poses(self, q: Any) -> FloatArray:
+        """(L, 4, 4) world poses of every link frame, in ``frame_names`` order."""
+        flat = self._poses(self.check_q(q))
+        out = np.zeros((flat.shape[0], 4, 4))
+        out[:, :3, :3] = flat[:, :9].reshape(-1, 3, 3)
+        out[:, :3, 3] = flat[:, 9:]
+        out[:, 3, 3] = 1.0
+        return out
+
+    def frame_pose(self, q: Any, frame: str) -> FloatArray:
+        """(4, 4) world pose of one link frame."""
+        return self.frame_poses(q)[self.frame_index(frame)]
+
+    def frame_jacobian(self, q: Any, frame: str) -> FloatArray:
+        """(6, nv) geometric Jacobian of a frame at its origin, world-aligned, linear rows
+        first (v = J dq/dt with dq/dt in the tangent space)."""
+        k = self.frame_index(frame)
+        poses = self._poses(self.check_q(q))
+        jac = np.zeros((6, self.nv))
+        p = poses[k, 9:]
+        robot_point_jacobian(
+            self._parents, self._axes, self._kinds, self._q_index, self._mimic,
+            self.floating_base, poses, k, p[0], p[1], p[2], 1.0, jac,
+        )  # fmt: skip
+        return jac
+
+    def _com(self, poses: FloatArray, out: FloatArray, jac: FloatArray, with_jac: bool) -> None:
+        robot_com(
+            self._parents, self._axes, self._kinds, self._q_index, self._mimic,
+            self.floating_base, poses, self.masses, self._centers, out, jac, with_jac,
+        )  # fmt: skip
+
+    def com(self, q: Any) -> FloatArray:
+        """(3,) centre of mass in the world frame [m]."""
+        poses = self._poses(self.check_q(q))
+        out = np.empty(3)
+        self._com(poses, out, np.empty((6, 0)), False)
+        return out
+
+    def com_jacobian(self, q: Any) -> FloatArray:
+        """(3, nv) Jacobian of the centre of mass (world frame)."""
+        poses = self._poses(self.check_q(q))
+        out = np.empty(3)
+        jac = np.empty((6, self.nv))
+        self._com(poses, out, jac, True)
+        return jac[:3].copy()
+
+    def integrate(self, q: Any, v: Any) -> FloatArray:
+        """q (+) v: joints add; a floating base moves by the body twist v[:6] (first order in
+        the position, exact on the quaternion: q_b <- q_b * exp(omega / 2))."""
+        qv = self.check_q(q)
+        vv = as_vector(v, "v", self.nv)
+        if not self.floating_base:
+            return qv + vv
+        out = qv.copy()
+        out[7:] += vv[6:]
+        r = self._poses(qv)[0, :9].reshape(3, 3)
+        out[:3] += r @ vv[:3]
+        w = vv[3:6]
+        angle = float(np.linalg.norm(w))
+        half = np.concatenate([np.sin(angle / 2) / angle * w, [np.cos(angle / 2)]]) if angle > 0 \
+            else np.array([0.0, 0.0, 0.0, 1.0])  # fmt: skip
+        x, y, z, s = qv[3:7] / np.linalg.norm(qv[3:7])
+        a, b, c, d = half
+        out[3:7] = [
+            s * a + x * d + y * c - z * b,
+            s * b - x * c + y * d + z * a,
+            s * c + x * b - y * a + z * d,
+            s * d - x * a - y * b - z * c,
+        ]
+        return out
+
+    def __repr__(self) -> str:
+        base = ", floating base" if self.floating_base else ""
+        return f"Robot({len(self.joint_names)} joints, {len(self.frame_names)} frames{base})"
