@@ -156,6 +156,24 @@ def test_a_serial_chain_is_a_path_of_the_robot(rng) -> None:
     np.testing.assert_allclose(robot.frame_pose(q, "panda_hand_tcp"), chain.fk(qc), atol=1e-12)
 
 
+def test_the_robots_chain_is_the_fast_path_for_one_chain(rng) -> None:
+    robot = Robot.from_urdf(ROBOTS_DIR / ROBOTS["talos"][0], floating_base=True)
+    arm = robot.chain("torso_2_link", "gripper_left_base_link")
+    assert arm.n == 7 and arm.joint_names[0] == "arm_left_1_joint"
+    q = _random_q(robot, rng)
+    qc = np.array([q[7 + robot.joint_names.index(n)] for n in arm.joint_names])
+    base = robot.frame_pose(q, "torso_2_link")
+    np.testing.assert_allclose(
+        base @ arm.fk(qc), robot.frame_pose(q, "gripper_left_base_link"), atol=1e-12
+    )
+    with pytest.raises(KinoptError, match="is not an ancestor"):
+        robot.chain("arm_left_7_link", "arm_right_7_link")
+    panda = Robot.from_urdf(urdf_path("panda"))
+    with pytest.raises(KinoptError, match="mimic joint"):
+        panda.chain("panda_link0", "panda_rightfinger")
+    assert panda.chain("panda_link0", "panda_leftfinger").n == 8
+
+
 def test_robot_bad_input() -> None:
     robot = Robot.from_urdf(ROBOTS_DIR / ROBOTS["g1"][0], floating_base=True)
     assert robot.nq == robot.nv + 1 == 7 + 29

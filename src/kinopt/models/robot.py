@@ -268,6 +268,7 @@ class Robot:
         masses: Any,
         centers: Any,
         floating_base: bool,
+        mimic_links: tuple[int, ...] = (),
     ) -> None:
         self.frame_names = tuple(frame_names)
         self.joint_names = tuple(joint_names)
@@ -287,6 +288,7 @@ class Robot:
         self.nq = n + (7 if floating_base else 0)
         self.nv = n + (6 if floating_base else 0)
         self._frame_index = {name: i for i, name in enumerate(self.frame_names)}
+        self._mimic_links = frozenset(mimic_links)  # links hung by a mimic joint
         for arr in (self._parents, self._origins, self._axes, self._kinds, self._q_index,
                     self._mimic, self.masses, self._centers, self.lower, self.upper):  # fmt: skip
             arr.setflags(write=False)
@@ -332,6 +334,7 @@ class Robot:
         mimic: list[tuple[float, float]] = []
         masses: list[float] = []
         centers: list[FloatArray] = []
+        mimic_links: list[int] = []
         stack: list[tuple[str, Any, int]] = [(roots[0], None, -1)]
         while stack:
             link, joint, parent = stack.pop(0)
@@ -368,6 +371,7 @@ class Robot:
                     q_index.append(-1)
                     mimic.append((1.0, 0.0))
                 elif joint.mimic is not None:
+                    mimic_links.append(k)
                     if joint.mimic.joint not in index:
                         raise KinoptError(
                             f"joint {joint.name!r} mimics {joint.mimic.joint!r}, which is not an "
@@ -410,6 +414,7 @@ class Robot:
             masses=masses,
             centers=np.array(centers),
             floating_base=floating_base,
+            mimic_links=tuple(mimic_links),
         )
 
     # --- configuration ------------------------------------------------------------------
@@ -497,6 +502,62 @@ class Robot:
         jac = np.empty((6, self.nv))
         self._com(poses, out, jac, True)
         return jac[:3].copy()
+
+    def chain(self, base_link: str, tip_link: str) -> Any:
+        """The :class:`~kinopt.SerialChain` from ``base_link`` to ``tip_link`` (its fast path
+        for single-chain IK), built from the same joint data; its joint values are this
+        robot's q entries of ``chain.joint_names``. Mimic joints on the path are refused."""
+        from kinopt.models.serial import SerialChain
+
+        base, tip = self.frame_index(base_link), self.frame_index(tip_link)
+        path = []
+        k = tip
+        while k != base:
+            if k < 0:
+                raise KinoptError(
+                    f"base_link {base_link!r} is not an ancestor of tip_link {tip_link!r}; "
+                    "choose links on one branch"
+                )
+            path.append(k)
+            k = int(self._parents[k])
+        path.reverse()
+        origins, axes, kinds, lower, upper, names = [], [], [], [], [], []
+        pending = np.eye(4)
+        offset = 7 if self.floating_base else 0
+        for k in path:
+            o = np.eye(4)
+            o[:3, :3] = self._origins[k, :9].reshape(3, 3)
+            o[:3, 3] = self._origins[k, 9:]
+            if self._kinds[k] == FIXED:
+                pending = pending @ o
+                continue
+            j = int(self._q_index[k])
+            name = self.joint_names[j]
+            if k in self._mimic_links:
+                raise KinoptError(
+                    f"the path {base_link!r} -> {tip_link!r} holds a mimic joint; mimic joints "
+                    "are not supported in a chain (choose a tip_link before it)"
+                )
+            origins.append(pending @ o)
+            pending = np.eye(4)
+            axes.append(self._axes[k])
+            lo, hi = self.lower[offset + j], self.upper[offset + j]
+            kinds.append(
+                "prismatic"
+                if self._kinds[k] == PRISMATIC
+                else "continuous"
+                if not (np.isfinite(lo) or np.isfinite(hi))
+                else "revolute"
+            )
+            lower.append(lo)
+            upper.append(hi)
+            names.append(name)
+        if not kinds:
+            raise KinoptError(f"no moving joint between {base_link!r} and {tip_link!r}")
+        return SerialChain(
+            np.array(origins), np.array(axes), kinds, lower=lower, upper=upper, tip=pending,
+            joint_names=names, base_link=base_link, tip_link=tip_link,
+        )  # fmt: skip
 
     def integrate(self, q: Any, v: Any) -> FloatArray:
         """q (+) v: joints add; a floating base moves by the body twist v[:6] (first order in
