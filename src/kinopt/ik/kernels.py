@@ -51,7 +51,6 @@ class BatchOut(NamedTuple):
     """Per-target output arrays of a batch kernel (row i: target i)."""
 
     q: FloatArray
-    f: FloatArray
     position_error: FloatArray
     rotation_error: FloatArray
     nit: np.ndarray
@@ -84,7 +83,6 @@ def _bad_target(q0: FloatArray) -> Outcome:
 @njit(cache=True)
 def _store(out: BatchOut, i: int, o: Outcome) -> None:
     out.q[i] = o.q
-    out.f[i] = o.f
     out.position_error[i] = o.position_error
     out.rotation_error[i] = o.rotation_error
     out.nit[i] = o.nit

@@ -425,7 +425,6 @@ class IKSolver:
             np.empty((count, n)),
             np.empty(count),
             np.empty(count),
-            np.empty(count),
             np.empty(count, dtype=np.int64),
             np.empty(count, dtype=np.int64),
             np.empty(count, dtype=np.int64),

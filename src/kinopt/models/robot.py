@@ -34,6 +34,7 @@ from numba import njit
 
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
+from kinopt.models.serial import SerialChain, rodrigues
 
 __all__ = ["Robot", "robot_com", "robot_fk", "robot_point_jacobian"]
 
@@ -107,13 +108,8 @@ def robot_fk(
             for i in range(3):
                 pk[9 + i] += theta * (pk[3 * i] * ax + pk[3 * i + 1] * ay + pk[3 * i + 2] * az)
             continue
-        # R <- R * Rot(a, theta) (Rodrigues)
-        c = np.cos(theta)
-        s = np.sin(theta)
-        v = 1.0 - c
-        m00, m01, m02 = c + ax * ax * v, ax * ay * v - az * s, ax * az * v + ay * s
-        m10, m11, m12 = ay * ax * v + az * s, c + ay * ay * v, ay * az * v - ax * s
-        m20, m21, m22 = az * ax * v - ay * s, az * ay * v + ax * s, c + az * az * v
+        # R <- R * Rot(a, theta)
+        m00, m01, m02, m10, m11, m12, m20, m21, m22 = rodrigues(ax, ay, az, theta)
         for i in range(3):
             a0, a1, a2 = pk[3 * i], pk[3 * i + 1], pk[3 * i + 2]
             pk[3 * i] = a0 * m00 + a1 * m10 + a2 * m20
@@ -503,12 +499,10 @@ class Robot:
         self._com(poses, out, jac, True)
         return jac[:3].copy()
 
-    def chain(self, base_link: str, tip_link: str) -> Any:
+    def chain(self, base_link: str, tip_link: str) -> SerialChain:
         """The :class:`~kinopt.SerialChain` from ``base_link`` to ``tip_link`` (its fast path
         for single-chain IK), built from the same joint data; its joint values are this
         robot's q entries of ``chain.joint_names``. Mimic joints on the path are refused."""
-        from kinopt.models.serial import SerialChain
-
         base, tip = self.frame_index(base_link), self.frame_index(tip_link)
         path = []
         k = tip
