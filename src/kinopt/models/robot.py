@@ -27,7 +27,7 @@ frames is one pass.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -36,11 +36,33 @@ from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.serial import SerialChain, rodrigues
 
-__all__ = ["Robot", "robot_com", "robot_fk", "robot_point_jacobian"]
+__all__ = [
+    "Robot",
+    "RobotData",
+    "robot_com",
+    "robot_fk",
+    "robot_integrate",
+    "robot_point_jacobian",
+]
 
 FIXED = 0
 REVOLUTE = 1
 PRISMATIC = 2
+
+
+class RobotData(NamedTuple):
+    """The compiled kernels' record of a :class:`Robot` (arguments of :func:`robot_fk`,
+    :func:`robot_point_jacobian` and :func:`robot_com`)."""
+
+    parents: np.ndarray
+    origins: FloatArray
+    axes: FloatArray
+    kinds: np.ndarray
+    q_index: np.ndarray
+    mimic: FloatArray
+    floating: bool
+    masses: FloatArray
+    centers: FloatArray
 
 
 @njit(cache=True)
@@ -225,6 +247,37 @@ def robot_com(
         for r in range(3):
             for c in range(jac.shape[1]):
                 jac[r, c] /= total
+
+
+@njit(cache=True)
+def robot_integrate(floating: bool, q: FloatArray, v: FloatArray, out: FloatArray) -> None:
+    r"""out = q (+) v: joints add; a floating base moves by the body twist v[:6], first order
+    in the position (:math:`p \leftarrow p + R_b v_{lin}`) and exactly on the quaternion
+    (:math:`q_b \leftarrow q_b \otimes \exp(\omega / 2)`, renormalized)."""
+    if not floating:
+        for i in range(q.shape[0]):
+            out[i] = q[i] + v[i]
+        return
+    for i in range(6, v.shape[0]):
+        out[i + 1] = q[i + 1] + v[i]
+    rot = np.empty(9)
+    norm = np.sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6])
+    x, y, z, s = q[3] / norm, q[4] / norm, q[5] / norm, q[6] / norm
+    _quat_matrix(x, y, z, s, rot)
+    for i in range(3):
+        out[i] = q[i] + rot[3 * i] * v[0] + rot[3 * i + 1] * v[1] + rot[3 * i + 2] * v[2]
+    angle = np.sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5])
+    if angle > 0.0:
+        k = np.sin(0.5 * angle) / angle
+        a, b, c, d = k * v[3], k * v[4], k * v[5], np.cos(0.5 * angle)
+    else:
+        a, b, c, d = 0.0, 0.0, 0.0, 1.0
+    qx = s * a + x * d + y * c - z * b
+    qy = s * b - x * c + y * d + z * a
+    qz = s * c + x * b - y * a + z * d
+    qw = s * d - x * a - y * b - z * c
+    norm = np.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+    out[3], out[4], out[5], out[6] = qx / norm, qy / norm, qz / norm, qw / norm
 
 
 def _flat(t: FloatArray) -> FloatArray:
@@ -427,6 +480,33 @@ class Robot:
             q[:7] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
         return q
 
+    def srdf_configuration(self, srdf: str | Path, state: str) -> FloatArray:
+        """(nq,) configuration of an SRDF ``group_state`` (e.g. Talos's "half_sitting"):
+        joints it names take its values, the others stay neutral; a ``root_joint`` entry of
+        7 values (x y z qx qy qz qw) sets a floating base."""
+        import xml.etree.ElementTree as ET
+
+        try:
+            root = ET.parse(srdf).getroot()
+        except (OSError, ET.ParseError) as exc:
+            raise KinoptError(f"srdf {str(srdf)!r} cannot be read: {exc}") from exc
+        states = {g.get("name"): g for g in root.iter("group_state")}
+        if state not in states:
+            raise KinoptError(
+                f"state {state!r} is not in {srdf}; states: {', '.join(map(str, states))}"
+            )
+        q = self.neutral()
+        index = {name: i for i, name in enumerate(self.joint_names)}
+        offset = 7 if self.floating_base else 0
+        for joint in states[state].iter("joint"):
+            values = [float(v) for v in (joint.get("value") or "").split()]
+            name = joint.get("name")
+            if name in index and len(values) == 1:
+                q[offset + index[name]] = values[0]
+            elif self.floating_base and len(values) == 7:
+                q[:7] = values
+        return self.check_q(q)
+
     def check_q(self, q: Any, name: str = "q") -> FloatArray:
         """q as a finite (nq,) array (a floating base's quaternion must be non-zero)."""
         arr = as_vector(q, name, self.nq)
@@ -554,29 +634,58 @@ class Robot:
         )  # fmt: skip
 
     def integrate(self, q: Any, v: Any) -> FloatArray:
-        """q (+) v: joints add; a floating base moves by the body twist v[:6] (first order in
-        the position, exact on the quaternion: q_b <- q_b * exp(omega / 2))."""
+        """q (+) v (:func:`robot_integrate`): joints add; a floating base moves by the body
+        twist v[:6] (first order in the position, exact on the quaternion)."""
         qv = self.check_q(q)
-        vv = as_vector(v, "v", self.nv)
-        if not self.floating_base:
-            return qv + vv
-        out = qv.copy()
-        out[7:] += vv[6:]
-        r = self._poses(qv)[0, :9].reshape(3, 3)
-        out[:3] += r @ vv[:3]
-        w = vv[3:6]
-        angle = float(np.linalg.norm(w))
-        half = np.concatenate([np.sin(angle / 2) / angle * w, [np.cos(angle / 2)]]) if angle > 0 \
-            else np.array([0.0, 0.0, 0.0, 1.0])  # fmt: skip
-        x, y, z, s = qv[3:7] / np.linalg.norm(qv[3:7])
-        a, b, c, d = half
-        out[3:7] = [
-            s * a + x * d + y * c - z * b,
-            s * b - x * c + y * d + z * a,
-            s * c + x * b - y * a + z * d,
-            s * d - x * a - y * b - z * c,
-        ]
+        out = np.empty(self.nq)
+        robot_integrate(self.floating_base, qv, as_vector(v, "v", self.nv), out)
         return out
+
+    def difference(self, q0: Any, q1: Any) -> FloatArray:
+        """(nv,) tangent-space difference q1 (-) q0: joints subtract; for a floating base the
+        base position difference in the base frame of q0 and the rotation vector of
+        R0^T R1 (so integrate(q0, difference(q0, q1)) = q1 in rotation, and in position to
+        first order)."""
+        a, b = self.check_q(q0, "q0"), self.check_q(q1, "q1")
+        if not self.floating_base:
+            return b - a
+        from kinopt.pose import so3_log
+
+        out = np.empty(self.nv)
+        out[6:] = b[7:] - a[7:]
+        r0 = self._poses(a)[0, :9].reshape(3, 3)
+        r1 = self._poses(b)[0, :9].reshape(3, 3)
+        out[:3] = r0.T @ (b[:3] - a[:3])
+        rho = np.empty(3)
+        so3_log(np.ascontiguousarray(r0.T @ r1), rho)
+        out[3:6] = rho
+        return out
+
+    @property
+    def data(self) -> RobotData:
+        """The record the compiled kernels take."""
+        return RobotData(
+            self._parents, self._origins, self._axes, self._kinds, self._q_index, self._mimic,
+            self.floating_base, self.masses, self._centers,
+        )  # fmt: skip
+
+    def path_joints(self, frame: str) -> list[int]:
+        """Links on the path from the root to ``frame`` that a joint moves (root first)."""
+        k = self.frame_index(frame)
+        path = []
+        while k >= 0:
+            if self._kinds[k] != FIXED:
+                path.append(k)
+            k = int(self._parents[k])
+        return path[::-1]
+
+    def is_mimic(self, link: int) -> bool:
+        """True if the joint above ``link`` follows another joint."""
+        return link in self._mimic_links
+
+    def column(self, link: int) -> int:
+        """The tangent-space column (in v) of the joint above a moving ``link``."""
+        return int(self._q_index[link]) + (6 if self.floating_base else 0)
 
     def __repr__(self) -> str:
         base = ", floating base" if self.floating_base else ""

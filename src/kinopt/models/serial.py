@@ -258,7 +258,7 @@ def _rigid_defect(t: FloatArray) -> float:
     return worst if det > 0.0 else np.inf
 
 
-def _checked_transform(t: Any, name: str) -> FloatArray:
+def checked_transform(t: Any, name: str) -> FloatArray:
     arr = np.ascontiguousarray(t, dtype=np.float64)
     if arr.shape != (4, 4):
         raise KinoptError(f"{name} must be a finite 4x4 homogeneous transform, got {arr.shape}")
@@ -319,7 +319,7 @@ class SerialChain:
         if o.shape != (n, 4, 4):
             raise KinoptError(f"origins must have shape ({n}, 4, 4), got {o.shape}")
         for i in range(n):
-            _checked_transform(o[i], f"origins[{i}]")
+            checked_transform(o[i], f"origins[{i}]")
         ax = np.asarray(axes, dtype=np.float64)
         if ax.shape != (n, 3) or not np.isfinite(ax).all():
             raise KinoptError(f"axes must be finite with shape ({n}, 3), got {ax.shape}")
@@ -348,7 +348,7 @@ class SerialChain:
         self._types = np.array(
             [JOINT_PRISMATIC if k == "prismatic" else JOINT_REVOLUTE for k in kinds], dtype=np.int64
         )
-        self._tip = np.eye(4) if tip is None else _checked_transform(tip, "tip")
+        self._tip = np.eye(4) if tip is None else checked_transform(tip, "tip")
         self._frames = z_aligned_frames(self._origins, self._axes, self._tip)
         self._lower, self._upper = lo, hi
         self._names = (
