@@ -1,9 +1,11 @@
 """kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization."""
 
 import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kernels load)
+from kinopt import tasks
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError
 from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solve_ik, solve_ik_batch
+from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
 from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
@@ -26,6 +28,8 @@ __all__ = [
     "Robot",
     "SerialChain",
     "Status",
+    "TaskResult",
+    "TaskSolver",
     "Tracker",
     "build_ik",
     "build_motion",
@@ -39,6 +43,8 @@ __all__ = [
     "rotation_angle",
     "solve_ik",
     "solve_ik_batch",
+    "solve_tasks",
+    "tasks",
     "wrap_angles",
 ]
 __version__ = "0.2.0"

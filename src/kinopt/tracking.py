@@ -17,7 +17,9 @@ from numba import njit
 from kinopt._validate import FloatArray, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik import IKResult, IKSolver
+from kinopt.ik.task_solver import TaskResult, TaskSolver, start_q
 from kinopt.models.protocol import KinematicModel
+from kinopt.models.robot import Robot
 from kinopt.status import Status
 
 __all__ = ["Tracker", "cartesian_path"]
@@ -47,8 +49,12 @@ class Tracker:
     """Follow targets one at a time, warm-started from the last solution.
 
     Args:
-        model: a kinopt model (PlanarArm, SerialChain).
-        q0: (n,) starting configuration, inside the limits.
+        model: a kinopt model (PlanarArm, SerialChain), or a :class:`~kinopt.Robot` with
+            ``tasks`` (a stack; ``step`` then takes a dict task name -> target) or ``frame``
+            (one link; ``step`` takes its target). Each step solves the whole stack from the
+            last q, so a posture task below a redundant arm's frame task keeps it on one
+            configuration lap after lap.
+        q0: (n,) (nq for a Robot) starting configuration, inside the limits.
         method, orientation, orientation_weight, tol, rotation_tol, max_iter: as
             :class:`kinopt.IKSolver` (no restarts, no time limit).
         max_step: largest allowed change of any joint per step [rad or m]; None: no bound.
@@ -69,9 +75,11 @@ class Tracker:
 
     def __init__(
         self,
-        model: KinematicModel,
+        model: KinematicModel | Robot,
         q0: Any,
         *,
+        tasks: Any = None,
+        frame: str | None = None,
         method: Literal["bfgs", "lm"] = "lm",
         orientation: Literal["full"] | None = "full",
         orientation_weight: float = 0.5,
@@ -80,6 +88,20 @@ class Tracker:
         max_iter: int | None = None,
         max_step: float | None = None,
     ) -> None:
+        self.max_step = None if max_step is None else as_positive_float(max_step, "max_step")
+        self.lost = 0
+        self.model: KinematicModel | Robot = model
+        self.task_solver: TaskSolver | None = None
+        if isinstance(model, Robot):
+            self.task_solver = TaskSolver(
+                model, tasks, frame=frame, orientation=orientation, tol=tol,
+                rotation_tol=rotation_tol, restarts=0, timeout=None,
+                **({} if max_iter is None else {"max_iter": max_iter}),
+            )  # fmt: skip
+            self.q: FloatArray = start_q(model, q0)
+            return
+        if tasks is not None or frame is not None:
+            raise KinoptError("tasks and frame are for a kinopt.Robot")
         self.solver = IKSolver(
             model,
             method=method,
@@ -95,19 +117,28 @@ class Tracker:
         q = model.check_q(q0, "q0")
         if ((q < model.lower) | (q > model.upper)).any():
             raise KinoptError("q0 must lie within the joint limits")
-        self.model = model
-        self.q: FloatArray = q.copy()
-        self.max_step = None if max_step is None else as_positive_float(max_step, "max_step")
-        self.lost = 0
+        self.q = q.copy()
 
-    def step(self, target: Any) -> IKResult:
+    def step(self, target: Any) -> IKResult | TaskResult:
         """Solve for ``target`` from the current q; on success move there, else stay.
 
         A success that would move a joint by more than max_step is returned with status
         TARGET_LOST (and success False); q is then left unchanged.
         """
+        if self.task_solver is not None:
+            robot = self.task_solver.robot
+            out = self.task_solver.solve(target, self.q)
+            if out.success and self.max_step is not None:
+                if np.abs(robot.difference(self.q, out.q)).max() > self.max_step:
+                    out.success, out.status = False, Status.TARGET_LOST
+            if out.success:
+                self.q = out.q
+            else:
+                self.lost += 1
+            return out
         res = self.solver.solve(target, self.q)
         if res.success and self.max_step is not None:
+            assert not isinstance(self.model, Robot)
             if max_joint_change(res.q, self.q, self.model.wrap) > self.max_step:
                 res = res.with_status(Status.TARGET_LOST)
         if res.success:

@@ -6,6 +6,8 @@
 - :mod:`~kinopt.ik.kernels`: the driver specialized per model kind (solve, batch, seed table).
 - :mod:`~kinopt.ik.solver`: :class:`IKSolver`, :func:`solve_ik`, :func:`solve_ik_batch`.
 - :mod:`~kinopt.ik.result`: :class:`IKResult`, :class:`BatchResult`.
+- :mod:`~kinopt.ik.stack`: task stacks with strict priorities on a whole robot (compiled).
+- :mod:`~kinopt.ik.task_solver`: :class:`TaskSolver`, :func:`solve_tasks`, :class:`TaskResult`.
 """
 
 from kinopt.ik.problem import IKProblem, build_ik

@@ -118,7 +118,10 @@ class IKSolver:
         model: any model of :class:`~kinopt.models.protocol.KinematicModel`: a
             :class:`~kinopt.PlanarArm` (targets: (2,) positions) or a
             :class:`~kinopt.SerialChain` (4x4 poses, or (3,) positions with
-            ``orientation=None``).
+            ``orientation=None``). A :class:`~kinopt.Robot` gives a
+            :class:`~kinopt.TaskSolver` instead: ``IKSolver(robot, tasks)`` for a task stack,
+            ``IKSolver(robot, frame=link)`` for one frame (its options: those of
+            :func:`kinopt.solve_tasks`).
         method: "lm" (Levenberg-Marquardt, keeps every iterate inside the limits; default)
             or "bfgs" (BFGS with a strong-Wolfe line search; an end outside the limits is
             continued by LM).
@@ -153,6 +156,17 @@ class IKSolver:
         >>> solver.solve([8.0, 0.0]).status.name
         'UNREACHABLE'
     """
+
+    def __new__(cls, model: Any = None, *args: Any, **options: Any) -> Any:
+        """A :class:`~kinopt.Robot` gets a :class:`~kinopt.ik.task_solver.TaskSolver`
+        (``IKSolver(robot, tasks=...)`` or ``IKSolver(robot, frame=...)``)."""
+        from kinopt.models.robot import Robot
+
+        if cls is IKSolver and isinstance(model, Robot):
+            from kinopt.ik.task_solver import TaskSolver
+
+            return TaskSolver(model, *args, **options)
+        return super().__new__(cls)
 
     def __init__(
         self,
@@ -548,7 +562,9 @@ def solve_ik(
     """Solve inverse kinematics once: ``IKSolver(model, **options).solve(target, q0)``.
 
     Args:
-        model: a :class:`~kinopt.PlanarArm` or a :class:`~kinopt.SerialChain`.
+        model: a :class:`~kinopt.PlanarArm` or a :class:`~kinopt.SerialChain`; or a
+            :class:`~kinopt.Robot` with ``frame=<link>`` (a one-frame task stack: returns a
+            :class:`~kinopt.ik.task_solver.TaskResult`, options as :func:`kinopt.solve_tasks`).
         target: planar arm: (2,) position [m]. Serial chain: a 4x4 homogeneous pose in the
             base frame (build one with :func:`kinopt.pose`), or a (3,) position with
             ``orientation=None``.
@@ -571,6 +587,20 @@ def solve_ik(
         >>> kinopt.solve_ik(arm, target=[8, 0]).status.name
         'UNREACHABLE'
     """
+    from kinopt.models.robot import Robot
+
+    if isinstance(model, Robot):
+        if all_solutions:
+            raise KinoptError("all_solutions is for chains; use robot.chain(base, tip)")
+        from kinopt.ik.task_solver import TaskSolver
+
+        frame = options.pop("frame", None)
+        if frame is None:
+            raise KinoptError(
+                "solve_ik on a Robot needs frame=<link name>; its frames: "
+                + ", ".join(model.frame_names)
+            )
+        return TaskSolver(model, frame=frame, **options).solve(target, q0)  # type: ignore[return-value]
     solver = cached_solver(model, options)
     if all_solutions:
         restarts = options.get("restarts")

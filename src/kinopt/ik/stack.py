@@ -24,25 +24,17 @@ or after ``max_iter`` iterations.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray, all_finite, as_int, as_positive_float
+from kinopt._validate import FloatArray, all_finite
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot, RobotData, robot_fk, robot_integrate
 from kinopt.optimize.hls import hls_solve
-from kinopt.status import (
-    CODE_CONVERGED,
-    CODE_INFEASIBLE,
-    CODE_MAX_ITER,
-    CODE_NON_FINITE,
-    Status,
-)
+from kinopt.status import CODE_CONVERGED, CODE_INFEASIBLE, CODE_MAX_ITER, CODE_NON_FINITE
 from kinopt.tasks.base import (
     KIND_COM,
     KIND_COM_POLYGON,
@@ -51,7 +43,6 @@ from kinopt.tasks.base import (
     KIND_MANIPULABILITY,
     KIND_POSTURE,
     POSITION,
-    ROTATION,
     UNBOUNDED,
     Task,
 )
@@ -61,15 +52,7 @@ from kinopt.tasks.limits import limit_rows
 from kinopt.tasks.manipulability import manipulability_rows
 from kinopt.tasks.posture import posture_rows
 
-__all__ = [
-    "StackData",
-    "StackParams",
-    "TaskResult",
-    "TaskStack",
-    "evaluate_stack",
-    "solve_stack",
-    "solve_tasks",
-]
+__all__ = ["StackData", "StackParams", "TaskStack", "evaluate_stack", "solve_stack"]
 
 
 # Damping above which no step improves the judged level: a stationary point.
@@ -187,8 +170,13 @@ def _level_merit(stack: StackData, e: FloatArray, k: int, objectives: bool) -> f
 
 @njit(cache=True)
 def _fill(
-    stack: StackData, e: FloatArray, jac: FloatArray, objectives: bool, last: int,
-    a: FloatArray, b: FloatArray
+    stack: StackData,
+    e: FloatArray,
+    jac: FloatArray,
+    objectives: bool,
+    last: int,
+    a: FloatArray,
+    b: FloatArray,
 ) -> None:
     """Weighted rows a = W J, b = -W e of the levels up to ``last`` (the rows below it, and
     objective rows without ``objectives``, are zero)."""
@@ -232,8 +220,14 @@ def _max_abs(x: FloatArray) -> float:
 
 @njit(cache=True)
 def _restore(
-    data: RobotData, stack: StackData, params: StackParams, levels: int, q: FloatArray,
-    e: FloatArray, jac: FloatArray, work: tuple[Any, ...],
+    data: RobotData,
+    stack: StackData,
+    params: StackParams,
+    levels: int,
+    q: FloatArray,
+    e: FloatArray,
+    jac: FloatArray,
+    work: tuple[Any, ...],
 ) -> bool:
     """Up to RESTORE Gauss-Newton steps on the targets of the first ``levels`` levels, in
     place on (q, e, jac); True if they are met."""
@@ -420,9 +414,7 @@ class TaskStack:
         try:
             return self.tasks[self._index[name]]
         except KeyError:
-            raise KinoptError(
-                f"no task named {name!r}; tasks: {', '.join(self._index)}"
-            ) from None
+            raise KinoptError(f"no task named {name!r}; tasks: {', '.join(self._index)}") from None
 
     def set_target(self, name: str, target: Any) -> None:
         """Move the target of task ``name`` (a frame pose, a CoM point, a posture reference)."""
@@ -452,208 +444,3 @@ class TaskStack:
         """The rows of task ``name`` in :meth:`evaluate`'s output."""
         i = self._index[self.task(name).name]
         return slice(int(self.data.row_start[i]), int(self.data.row_start[i + 1]))
-
-
-@dataclass
-class TaskResult:
-    """Outcome of a stack solve; every figure is re-checked on the returned q.
-
-    Attributes:
-        q: (nq,) the configuration; success: every target task met (errors within tol /
-            rotation_tol) and q inside the limits.
-        status: CONVERGED, INFEASIBLE (a stationary point where some level's targets are
-            unmet: ``infeasible_levels`` says which), MAX_ITER or NON_FINITE.
-        errors: task name -> its achieved errors (:meth:`Task.errors`: position [m],
-            rotation [rad], violation [m], min_margin, manipulability, norm).
-        infeasible_levels: 0-based indices of the levels with an unmet target task.
-        iterations: Gauss-Newton iterations of the returned attempt; attempts: starts run.
-        time: wall-clock seconds of the whole call.
-    """
-
-    q: FloatArray
-    success: bool
-    status: Status
-    errors: dict[str, dict[str, float]]
-    infeasible_levels: list[int]
-    iterations: int
-    attempts: int
-    time: float
-    tol: float
-    rotation_tol: float
-    levels: list[list[str]] = field(default_factory=list)
-
-    @property
-    def message(self) -> str:
-        if self.success:
-            return f"all targets met in {self.iterations} iterations"
-        if self.infeasible_levels:
-            return (
-                f"{self.status.description}; unmet levels: "
-                + ", ".join(str(k) for k in self.infeasible_levels)
-            )
-        return self.status.description
-
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "success": self.success,
-            "status": str(self.status),
-            "message": self.message,
-            "q": self.q.tolist(),
-            "errors": self.errors,
-            "levels": self.levels,
-            "infeasible_levels": self.infeasible_levels,
-            "iterations": self.iterations,
-            "attempts": self.attempts,
-            "time": self.time,
-            "tol": self.tol,
-            "rotation_tol": self.rotation_tol,
-        }
-
-
-def recheck(
-    stack: TaskStack, q: FloatArray, tol: float, rotation_tol: float
-) -> tuple[dict[str, dict[str, float]], list[int], bool]:
-    """(errors by task, unmet levels, within limits) at q, with NumPy (independent of the
-    compiled rows)."""
-    robot = stack.robot
-    errors = {t.name: t.errors(robot, q) for t in stack.tasks}
-    unmet = sorted(
-        {
-            lv
-            for t, lv in zip(stack.tasks, stack.level_of, strict=True)
-            if not t.met(errors[t.name], tol, rotation_tol)
-        }
-    )
-    inside = bool(np.all(q >= robot.lower) and np.all(q <= robot.upper))
-    return errors, unmet, inside
-
-
-@dataclass(frozen=True)
-class StackOptions:
-    """Validated options of :func:`solve_tasks` (see there)."""
-
-    tol: float = 1e-9
-    rotation_tol: float = 1e-9
-    max_iter: int = 100
-    max_step: float = 0.5
-    step_tol: float = 1e-12
-    damping: float = 1e-6
-    rank_tol: float = 1e-8
-    objective_rtol: float = 1e-6
-    restarts: int = 0
-    timeout: float | None = None
-    seed: int = 0
-
-    def __post_init__(self) -> None:
-        for name in ("tol", "rotation_tol", "max_step", "step_tol", "damping", "rank_tol",
-                     "objective_rtol"):  # fmt: skip
-            as_positive_float(getattr(self, name), name)
-        as_int(self.max_iter, "max_iter", minimum=1)
-        as_int(self.restarts, "restarts", minimum=0)
-        as_int(self.seed, "seed", minimum=0)
-        if self.timeout is not None:
-            as_positive_float(self.timeout, "timeout")
-
-    @property
-    def params(self) -> StackParams:
-        return StackParams(
-            self.tol, self.rotation_tol, self.max_iter, self.max_step, self.step_tol,
-            self.damping, self.rank_tol, self.objective_rtol,
-        )  # fmt: skip
-
-
-def random_start(robot: Robot, q0: FloatArray, rng: np.random.Generator) -> FloatArray:
-    """q0 with every joint of finite limits drawn uniformly inside them (the base and
-    unlimited joints kept)."""
-    q = q0.copy()
-    finite = np.isfinite(robot.lower) & np.isfinite(robot.upper)
-    q[finite] = rng.uniform(robot.lower[finite], robot.upper[finite])
-    return q
-
-
-def run_stack(
-    stack: TaskStack, options: StackOptions, q0: FloatArray, params: StackParams | None = None
-) -> TaskResult:
-    """Solve from q0 (inside the limits); while a target is unmet, again from random joints
-    (``restarts`` times at most, within ``timeout``). The best attempt (fewest unmet
-    levels, then the highest unmet level lowest) is re-checked and returned."""
-    start = time.perf_counter()
-    robot = stack.robot
-    p = options.params if params is None else params
-    q = np.empty(robot.nq)
-    rng: np.random.Generator | None = None
-    attempts = 0
-    best: tuple[FloatArray, int, int] | None = None
-    q_start = q0
-    while True:
-        code, nit = solve_stack(robot.data, stack.data, p, q_start, q)
-        attempts += 1
-        if best is None or code == CODE_CONVERGED:
-            best = (q.copy(), code, nit)
-        out_of_time = options.timeout is not None and (
-            time.perf_counter() - start >= options.timeout
-        )
-        if code == CODE_CONVERGED or attempts > options.restarts or out_of_time:
-            break
-        if rng is None:
-            rng = np.random.default_rng(options.seed)
-        q_start = random_start(robot, q0, rng)
-    qb, code, nit = best
-    errors, unmet, inside = recheck(stack, qb, options.tol, options.rotation_tol)
-    success = not unmet and inside
-    status = Status(code)
-    if success:
-        status = Status.CONVERGED
-    elif status == Status.CONVERGED:
-        status = Status.INFEASIBLE if unmet else Status.LIMITS_VIOLATED
-    return TaskResult(
-        q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
-        iterations=nit, attempts=attempts, time=time.perf_counter() - start, tol=options.tol,
-        rotation_tol=options.rotation_tol,
-        levels=[[t.name for t in level] for level in stack.levels],
-    )  # fmt: skip
-
-
-def start_q(robot: Robot, q0: Any) -> FloatArray:
-    """q0 checked (inside the limits) or the robot's neutral configuration."""
-    if q0 is None:
-        return robot.neutral()
-    q = robot.check_q(q0, "q0").copy()
-    bad = np.flatnonzero((q < robot.lower) | (q > robot.upper))
-    if bad.size:
-        i = int(bad[0])
-        off = 7 if robot.floating_base else 0
-        name = robot.joint_names[i - off] if i >= off else f"base[{i}]"
-        raise KinoptError(
-            f"q0[{i}] ({name}) = {q[i]:.6g} is outside its limits "
-            f"[{robot.lower[i]:.6g}, {robot.upper[i]:.6g}]"
-        )
-    if robot.floating_base:
-        q[3:7] /= np.linalg.norm(q[3:7])
-    return q
-
-
-def solve_tasks(robot: Robot, tasks: Any, q0: Any = None, **options: Any) -> TaskResult:
-    """Solve a stack of tasks with strict priorities on a whole robot.
-
-    Args:
-        robot: a :class:`~kinopt.Robot`.
-        tasks: levels, highest priority first: ``[[feet, com], [hands], [posture]]`` (a level
-            may be a single task; a single task is a one-level stack).
-        q0: (nq,) start inside the limits (default ``robot.neutral()``).
-        tol, rotation_tol: a target task is met within these [m], [rad] (default 1e-9).
-        max_iter: Gauss-Newton iterations per attempt (default 100); max_step: largest
-            change of any tangent coordinate per iteration [rad or m] (0.5); step_tol: a
-            smaller step is a stationary point (1e-12); damping: lambda of each level's
-            damped least squares (1e-6); rank_tol: relative singular-value cut-off (1e-8);
-            objective_rtol: stop once targets are met and the objective rows change by less
-            than this, relative (1e-6).
-        restarts: attempts from random joints after the first when a target is unmet (0);
-            timeout: wall-clock budget for them [s] (None); seed: of the random starts.
-
-    Returns:
-        :class:`TaskResult`, re-checked on its q.
-    """
-    stack = TaskStack(robot, tasks)
-    opts = StackOptions(**options)
-    return run_stack(stack, opts, start_q(robot, q0))

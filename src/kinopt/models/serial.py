@@ -193,9 +193,9 @@ def _z_to(axis: FloatArray) -> FloatArray:
         u, v = (np.array(c, dtype=np.float64) for c in exact[key])
     else:
         helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
-        u = np.cross(helper, axis)
-        u /= np.linalg.norm(u)
-        v = np.cross(axis, u)
+        cross = np.cross(helper, axis)
+        u = np.asarray(cross / np.linalg.norm(cross), dtype=np.float64)
+        v = np.asarray(np.cross(axis, u), dtype=np.float64)
     return np.column_stack([u, v, axis])
 
 

@@ -283,16 +283,16 @@ def hls_solve(
         for c in range(n):
             big = max(big, abs(xt[c]))
         if big > max_step:  # largest t in [0, 1] with |x + t (xt - x)| <= max_step
-            t = 1.0
+            frac = 1.0
             for c in range(n):
                 d = xt[c] - x[c]
                 if d > 0.0:
-                    t = min(t, (max_step - x[c]) / d)
+                    frac = min(frac, (max_step - x[c]) / d)
                 elif d < 0.0:
-                    t = min(t, (-max_step - x[c]) / d)
-            t = max(t, 0.0)
+                    frac = min(frac, (-max_step - x[c]) / d)
+            frac = max(frac, 0.0)
             for c in range(n):
-                x[c] += t * (xt[c] - x[c])
+                x[c] += frac * (xt[c] - x[c])
             break
         for c in range(n):
             x[c] = xt[c]

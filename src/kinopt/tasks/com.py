@@ -111,8 +111,9 @@ class ComTask(Task):
         return errors["position"] <= tol
 
 
-def _halfspaces(vertices: Any) -> FloatArray:
-    """(k, 3) rows (nx, ny, d) of the convex hull of 2-D points: inside iff n.x + d <= 0."""
+def _halfspaces(vertices: Any) -> tuple[FloatArray, FloatArray]:
+    """The convex hull of 2-D points: its (k, 3) edge rows (nx, ny, d), inside iff
+    n.x + d <= 0, and its (k, 2) vertices, counter-clockwise."""
     from scipy.spatial import ConvexHull, QhullError
 
     pts = np.asarray(vertices, dtype=np.float64)
@@ -124,7 +125,7 @@ def _halfspaces(vertices: Any) -> FloatArray:
         hull = ConvexHull(pts)
     except QhullError as exc:
         raise KinoptError("polygon's points are collinear: no area to stand on") from exc
-    return np.ascontiguousarray(hull.equations)
+    return np.ascontiguousarray(hull.equations), np.ascontiguousarray(pts[hull.vertices])
 
 
 class ComPolygonTask(Task):
@@ -140,7 +141,7 @@ class ComPolygonTask(Task):
         self.margin = float(margin)
         if not (np.isfinite(self.margin) and self.margin >= 0.0):
             raise KinoptError(f"margin must be a finite number >= 0, got {margin!r}")
-        self.halfspaces = _halfspaces(polygon)
+        self.halfspaces, self.vertices = _halfspaces(polygon)
         self.weight = weight
 
     def pack(self, robot: Robot) -> PackedTask:
@@ -173,8 +174,6 @@ def support_polygon(robot: Robot, q: Any, soles: Mapping[str, Any]) -> FloatArra
     soles: frame name -> (p, 3) points in that frame (e.g. the four corners of a foot's
     sole). Returns the hull's vertices in counter-clockwise order.
     """
-    from scipy.spatial import ConvexHull
-
     pts = []
     for frame, local in soles.items():
         arr = np.asarray(local, dtype=np.float64)
@@ -182,7 +181,4 @@ def support_polygon(robot: Robot, q: Any, soles: Mapping[str, Any]) -> FloatArra
             raise KinoptError(f"soles[{frame!r}] must be (p, 3) finite points, got {arr.shape}")
         t = robot.frame_pose(q, frame)
         pts.append(arr @ t[:3, :3].T + t[:3, 3])
-    xy = np.concatenate(pts)[:, :2]
-    _halfspaces(xy)  # validates: at least three points, not collinear
-    hull = ConvexHull(xy)
-    return np.ascontiguousarray(xy[hull.vertices])
+    return _halfspaces(np.concatenate(pts)[:, :2])[1]

@@ -141,7 +141,7 @@ class ManipulabilityTask(Task):
                 raise KinoptError(
                     f"task {self.name!r}: base {self.base!r} is not on the path to {self.frame!r}"
                 )
-            path = path[len(before):]
+            path = path[len(before) :]
         r = 6 if self.rows == "pose" else 3
         if len(path) < r:
             raise KinoptError(

@@ -11,10 +11,11 @@ from kinopt.models.serial import SerialChain
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["plot_chain"]
+__all__ = ["draw_frame", "plot_chain"]
 
 
-def _frame(ax: Any, t: np.ndarray, length: float, alpha: float = 1.0) -> None:
+def draw_frame(ax: Any, t: np.ndarray, length: float, alpha: float = 1.0) -> None:
+    """Draw the frame t (4x4) as its x, y, z axes (red, green, blue) of ``length``."""
     for k, color in enumerate(("C3", "C2", "C0")):
         end = t[:3, 3] + length * t[:3, k]
         ax.plot(*np.column_stack([t[:3, 3], end]), color=color, lw=2, alpha=alpha)
@@ -34,11 +35,11 @@ def plot_chain(
     pts = chain.joint_positions(q)
     ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], "-o", color="0.3", lw=3, ms=5)
     span = float(np.ptp(pts, axis=0).max()) or 1.0
-    _frame(ax, chain.fk(q), 0.15 * span)
+    draw_frame(ax, chain.fk(q), 0.15 * span)
     if target is not None:
         t = np.asarray(target, dtype=float)
         if t.shape == (4, 4):
-            _frame(ax, t, 0.2 * span, alpha=0.5)
+            draw_frame(ax, t, 0.2 * span, alpha=0.5)
         else:
             ax.scatter(*t[:3], color="C3", marker="x", s=80)
     center = pts.mean(axis=0)

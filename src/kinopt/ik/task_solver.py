@@ -1,0 +1,310 @@
+"""Solving task stacks: :class:`TaskSolver` (built once, solved many times), :func:`solve_tasks`
+and :class:`TaskResult`, on the compiled solve of :mod:`kinopt.ik.stack`.
+
+A solve starts at q0 (default ``robot.neutral()``); while a target is unmet it may start again
+from random joints (``restarts``, ``timeout``); the best attempt is re-checked with NumPy on
+its q (each task's :meth:`~kinopt.tasks.base.Task.errors`), independently of the compiled rows.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from kinopt._validate import FloatArray, as_int, as_positive_float
+from kinopt.errors import KinoptError
+from kinopt.ik.stack import StackParams, TaskStack, solve_stack
+from kinopt.models.robot import Robot
+from kinopt.status import CODE_CONVERGED, Status
+from kinopt.tasks.base import Task
+from kinopt.tasks.frame import FrameTask
+
+__all__ = ["StackOptions", "TaskResult", "TaskSolver", "solve_tasks"]
+
+
+@dataclass
+class TaskResult:
+    """Outcome of a stack solve; every figure is re-checked on the returned q.
+
+    Attributes:
+        q: (nq,) the configuration; success: every target task met (errors within tol /
+            rotation_tol) and q inside the limits.
+        status: CONVERGED, INFEASIBLE (a stationary point where some level's targets are
+            unmet: ``infeasible_levels`` says which), MAX_ITER or NON_FINITE.
+        errors: task name -> its achieved errors (:meth:`Task.errors`: position [m],
+            rotation [rad], violation [m], min_margin, manipulability, norm).
+        infeasible_levels: 0-based indices of the levels with an unmet target task.
+        iterations: Gauss-Newton iterations of the returned attempt; attempts: starts run.
+        time: wall-clock seconds of the whole call.
+    """
+
+    q: FloatArray
+    success: bool
+    status: Status
+    errors: dict[str, dict[str, float]]
+    infeasible_levels: list[int]
+    iterations: int
+    attempts: int
+    time: float
+    tol: float
+    rotation_tol: float
+    levels: list[list[str]] = field(default_factory=list)
+
+    @property
+    def position_error(self) -> float:
+        """The largest position error [m] of the target tasks (0 if none)."""
+        return max((e.get("position", 0.0) for e in self.errors.values()), default=0.0)
+
+    @property
+    def rotation_error(self) -> float:
+        """The largest rotation error [rad] of the target tasks (0 if none)."""
+        return max((e.get("rotation", 0.0) for e in self.errors.values()), default=0.0)
+
+    @property
+    def message(self) -> str:
+        if self.success:
+            return f"all targets met in {self.iterations} iterations"
+        if self.infeasible_levels:
+            return f"{self.status.description}; unmet levels: " + ", ".join(
+                str(k) for k in self.infeasible_levels
+            )
+        return self.status.description
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "success": self.success,
+            "status": str(self.status),
+            "message": self.message,
+            "q": self.q.tolist(),
+            "errors": self.errors,
+            "levels": self.levels,
+            "infeasible_levels": self.infeasible_levels,
+            "iterations": self.iterations,
+            "attempts": self.attempts,
+            "time": self.time,
+            "tol": self.tol,
+            "rotation_tol": self.rotation_tol,
+        }
+
+
+def recheck(
+    stack: TaskStack, q: FloatArray, tol: float, rotation_tol: float
+) -> tuple[dict[str, dict[str, float]], list[int], bool]:
+    """(errors by task, unmet levels, within limits) at q, with NumPy (independent of the
+    compiled rows)."""
+    robot = stack.robot
+    errors = {t.name: t.errors(robot, q) for t in stack.tasks}
+    unmet = sorted(
+        {
+            lv
+            for t, lv in zip(stack.tasks, stack.level_of, strict=True)
+            if not t.met(errors[t.name], tol, rotation_tol)
+        }
+    )
+    inside = bool(np.all(q >= robot.lower) and np.all(q <= robot.upper))
+    return errors, unmet, inside
+
+
+@dataclass(frozen=True)
+class StackOptions:
+    """Validated options of :func:`solve_tasks` (see there)."""
+
+    tol: float = 1e-9
+    rotation_tol: float = 1e-9
+    max_iter: int = 100
+    max_step: float = 0.5
+    step_tol: float = 1e-12
+    damping: float = 1e-6
+    rank_tol: float = 1e-8
+    objective_rtol: float = 1e-6
+    restarts: int = 50
+    timeout: float | None = 0.01
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        for name in ("tol", "rotation_tol", "max_step", "step_tol", "damping", "rank_tol",
+                     "objective_rtol"):  # fmt: skip
+            as_positive_float(getattr(self, name), name)
+        as_int(self.max_iter, "max_iter", minimum=1)
+        as_int(self.restarts, "restarts", minimum=0)
+        as_int(self.seed, "seed", minimum=0)
+        if self.timeout is not None:
+            as_positive_float(self.timeout, "timeout")
+
+    @property
+    def params(self) -> StackParams:
+        return StackParams(
+            self.tol, self.rotation_tol, self.max_iter, self.max_step, self.step_tol,
+            self.damping, self.rank_tol, self.objective_rtol,
+        )  # fmt: skip
+
+
+def random_start(robot: Robot, q0: FloatArray, rng: np.random.Generator) -> FloatArray:
+    """q0 with every joint of finite limits drawn uniformly inside them (the base and
+    unlimited joints kept)."""
+    q = q0.copy()
+    finite = np.isfinite(robot.lower) & np.isfinite(robot.upper)
+    q[finite] = rng.uniform(robot.lower[finite], robot.upper[finite])
+    return q
+
+
+def run_stack(
+    stack: TaskStack, options: StackOptions, q0: FloatArray, params: StackParams | None = None
+) -> TaskResult:
+    """Solve from q0 (inside the limits); while a target is unmet, again from random joints
+    (``restarts`` times at most, within ``timeout``). The best attempt (fewest unmet
+    levels, then the highest unmet level lowest) is re-checked and returned."""
+    start = time.perf_counter()
+    robot = stack.robot
+    p = options.params if params is None else params
+    q = np.empty(robot.nq)
+    rng: np.random.Generator | None = None
+    attempts = 0
+    best: tuple[FloatArray, int, int] | None = None
+    q_start = q0
+    while True:
+        code, nit = solve_stack(robot.data, stack.data, p, q_start, q)
+        attempts += 1
+        if best is None or code == CODE_CONVERGED:
+            best = (q.copy(), code, nit)
+        out_of_time = options.timeout is not None and (
+            time.perf_counter() - start >= options.timeout
+        )
+        if code == CODE_CONVERGED or attempts > options.restarts or out_of_time:
+            break
+        if rng is None:
+            rng = np.random.default_rng(options.seed)
+        q_start = random_start(robot, q0, rng)
+    qb, code, nit = best
+    errors, unmet, inside = recheck(stack, qb, options.tol, options.rotation_tol)
+    success = not unmet and inside
+    status = Status(code)
+    if success:
+        status = Status.CONVERGED
+    elif status == Status.CONVERGED:
+        status = Status.INFEASIBLE if unmet else Status.LIMITS_VIOLATED
+    return TaskResult(
+        q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
+        iterations=nit, attempts=attempts, time=time.perf_counter() - start, tol=options.tol,
+        rotation_tol=options.rotation_tol,
+        levels=[[t.name for t in level] for level in stack.levels],
+    )  # fmt: skip
+
+
+def start_q(robot: Robot, q0: Any) -> FloatArray:
+    """q0 checked (inside the limits) or the robot's neutral configuration."""
+    if q0 is None:
+        return robot.neutral()
+    q = robot.check_q(q0, "q0").copy()
+    bad = np.flatnonzero((q < robot.lower) | (q > robot.upper))
+    if bad.size:
+        i = int(bad[0])
+        off = 7 if robot.floating_base else 0
+        name = robot.joint_names[i - off] if i >= off else f"base[{i}]"
+        raise KinoptError(
+            f"q0[{i}] ({name}) = {q[i]:.6g} is outside its limits "
+            f"[{robot.lower[i]:.6g}, {robot.upper[i]:.6g}]"
+        )
+    if robot.floating_base:
+        q[3:7] /= np.linalg.norm(q[3:7])
+    return q
+
+
+class TaskSolver:
+    """A task stack on a robot, built once and solved many times (warm starts, moving
+    targets). ``kinopt.IKSolver(robot, ...)`` builds one too.
+
+    Args:
+        robot: a :class:`~kinopt.Robot`.
+        tasks: levels, highest priority first (see :func:`solve_tasks`); or None with
+            ``frame``: the one-frame case, a pose task on that link (``orientation=None``
+            for its position only) whose target each :meth:`solve` call gives.
+        options: those of :func:`solve_tasks` (tol, rotation_tol, max_iter, max_step,
+            step_tol, damping, rank_tol, objective_rtol, restarts, timeout, seed).
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        tasks: Any = None,
+        *,
+        frame: str | None = None,
+        orientation: str | None = "full",
+        **options: Any,
+    ) -> None:
+        if not isinstance(robot, Robot):
+            raise KinoptError(f"robot must be a kinopt.Robot, got {type(robot).__name__}")
+        if (tasks is None) == (frame is None):
+            raise KinoptError("give tasks (a stack) or frame (a one-frame solver), not both")
+        if orientation not in ("full", None):
+            raise KinoptError(f"orientation must be 'full' or None, got {orientation!r}")
+        self._single: str | None = None
+        if frame is not None:
+            robot.frame_index(frame)
+            neutral = robot.frame_pose(robot.neutral(), frame)
+            task = FrameTask(frame, neutral, mode="pose" if orientation == "full" else "position")
+            tasks = [[task]]
+            self._single = task.name
+        self.robot = robot
+        self.stack = TaskStack(robot, tasks)
+        self.options = StackOptions(**options)
+        self._params = self.options.params
+
+    @property
+    def tasks(self) -> list[Task]:
+        return self.stack.tasks
+
+    def set_target(self, name: str, target: Any) -> None:
+        """Move the target of task ``name`` (kept for later solves)."""
+        self.stack.set_target(name, target)
+
+    def solve(self, target: Any = None, q0: Any = None) -> TaskResult:
+        """Solve from q0 (default ``robot.neutral()``).
+
+        target: None (the tasks' own targets), a dict task name -> new target, or, for a
+        one-frame solver, that frame's target (a 4x4 pose, or (3,) with orientation=None).
+        """
+        if target is not None:
+            if isinstance(target, dict):
+                for name, value in target.items():
+                    self.stack.set_target(name, value)
+            elif self._single is not None:
+                self.stack.set_target(self._single, target)
+            else:
+                raise KinoptError(
+                    "target must be a dict task name -> target for a stack of several tasks"
+                )
+        return run_stack(self.stack, self.options, start_q(self.robot, q0), self._params)
+
+    def __repr__(self) -> str:
+        levels = [len(level) for level in self.stack.levels]
+        return f"TaskSolver({self.robot!r}, tasks per level {levels})"
+
+
+def solve_tasks(robot: Robot, tasks: Any, q0: Any = None, **options: Any) -> TaskResult:
+    """Solve a stack of tasks with strict priorities on a whole robot.
+
+    Args:
+        robot: a :class:`~kinopt.Robot`.
+        tasks: levels, highest priority first: ``[[feet, com], [hands], [posture]]`` (a level
+            may be a single task; a single task is a one-level stack). Within a level the
+            tasks' weights trade off; across levels the priority is strict.
+        q0: (nq,) start inside the limits (default ``robot.neutral()``).
+        tol, rotation_tol: a target task is met within these [m], [rad] (default 1e-9).
+        max_iter: iterations per attempt (default 100); max_step: trust region on the
+            tangent step, spent by priority [rad or m] (0.5); step_tol: a smaller step is a
+            stationary point (1e-12); damping: the least damping of each level's damped
+            least squares (1e-6); rank_tol: relative singular-value cut-off (1e-8);
+            objective_rtol: stop once the targets are met and the first objective level
+            improves by less than this, relative (1e-6).
+        restarts: most attempts from random joints after the first while a target is unmet
+            (default 50); timeout: wall-clock budget of the attempts [s] (default 0.01; None:
+            no limit; the first attempt always runs to its end); seed: of the random starts.
+
+    Returns:
+        :class:`TaskResult`, re-checked on its q.
+    """
+    return TaskSolver(robot, tasks, **options).solve(q0=q0)
