@@ -43,3 +43,24 @@ def tracik_problem(chain, count: int, seed: int = 0) -> tuple[np.ndarray, np.nda
     targets = np.array([chain.fk(chain.random_configuration(rng)) for _ in range(count)])
     starts = np.array([chain.random_configuration(rng) for _ in range(count)])
     return targets, starts
+
+
+@pytest.fixture(scope="session")
+def panda_robot():
+    """The whole Panda (arm and both fingers, the second a mimic joint) as a Robot."""
+    from robots import ROBOTS_DIR
+
+    from kinopt import Robot
+
+    return Robot.from_urdf(ROBOTS_DIR / "panda_description/urdf/panda.urdf")
+
+
+@pytest.fixture(scope="session")
+def talos():
+    """Talos on a floating base, and its half-sitting configuration from its SRDF."""
+    from robots import ROBOTS_DIR
+
+    from kinopt import Robot
+
+    robot = Robot.from_urdf(ROBOTS_DIR / "talos_data/robots/talos_reduced.urdf", floating_base=True)
+    return robot, robot.srdf_configuration(ROBOTS_DIR / "talos_data/srdf/talos.srdf", "half_sitting")

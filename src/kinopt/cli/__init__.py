@@ -10,7 +10,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from kinopt.cli import batch, demo, ik, plan, reach, track
+from kinopt.cli import batch, demo, ik, plan, reach, solve, track
 from kinopt.cli._args import join_negative_values, parse_list, parse_number
 from kinopt.errors import KinoptError
 
@@ -19,8 +19,8 @@ __all__ = ["build_parser", "main", "parse_list", "parse_number"]
 DESCRIPTION = """\
 kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization.
 
-Solve IK for planar arms and URDF chains (ik, batch, track, reach) and plan minimum-energy
-motions (plan); `kinopt demo` replays the seed write-up and writes its figures. Each
+Solve IK for planar arms and URDF chains (ik, batch, track, reach), task stacks with strict
+priorities on whole robots (solve) and plan minimum-energy motions (plan); `kinopt demo` replays the seed write-up and writes its figures. Each
 command has --help; --json prints machine-readable results."""
 
 EPILOG = """\
@@ -29,6 +29,7 @@ examples:
   kinopt ik --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp \
       --position 0.4,0.1,0.5 --wxyz 0,1,0,0
   kinopt plan --lengths 3,2,2 --start pi/2,pi/2,pi/2 --target 2,1 --stages 20 --limits -3pi/4,3pi/4
+  kinopt solve humanoid.toml --plot humanoid.png
   kinopt demo --out kinopt-demo
 
 exit codes: 0 success, 1 the solve ran but did not succeed, 2 bad input."""
@@ -46,7 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"kinopt {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (ik, plan, batch, track, reach, demo):
+    for module in (ik, plan, batch, track, reach, solve, demo):
         module.add_parser(sub)
     return parser
 

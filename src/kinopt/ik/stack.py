@@ -17,9 +17,9 @@ fixed point each level is at a constrained stationary point of its weighted leas
 within the set the levels above leave: the lexicographic optimum, locally.
 
 The solve stops when every target row is met and the objective rows (posture, margins,
-manipulability) change by less than ``objective_rtol`` relative; or when the step is below
-``step_tol`` (a stationary point: if a target is then unmet, its level is infeasible);
-or after ``max_iter`` iterations.
+manipulability) improve by less than ``objective_rtol`` relative; when a level with an unmet
+target cannot be improved (no step helps, or one improves it by less than ``objective_rtol``
+relative: it is infeasible, at its least-squares point); or after ``max_iter`` iterations.
 """
 
 from __future__ import annotations
@@ -124,7 +124,7 @@ def evaluate_stack(
         elif kind == KIND_POSTURE:
             posture_rows(base, pool, fl, q, et, jt)
         elif kind == KIND_LIMITS:
-            limit_rows(base, pool, fl, q, et, jt)
+            limit_rows(base, ints[0], pool, fl, q, et, jt)
         elif kind == KIND_MANIPULABILITY:
             manipulability_rows(data, poses, ints, pool, et, jt)
         elif kind == KIND_COM or kind == KIND_COM_POLYGON:
@@ -340,8 +340,12 @@ def solve_stack(
         e[:] = e_try
         jac[:, :] = jac_try
         it += 1
-        if objectives and merit - merit_try <= params.objective_rtol * merit_try:
-            return CODE_CONVERGED, it
+        if merit - merit_try <= params.objective_rtol * merit:
+            # no real progress: optimal objectives, or a target level at its least squares
+            if objectives:
+                return CODE_CONVERGED, it
+            if not _targets_met(stack, params, e, judged + 1):
+                return CODE_INFEASIBLE, it
 
 
 def _levels(tasks: Any) -> list[list[Task]]:

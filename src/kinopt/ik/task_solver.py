@@ -250,6 +250,11 @@ class TaskSolver:
             self._single = task.name
         self.robot = robot
         self.stack = TaskStack(robot, tasks)
+        unknown = sorted(set(options) - set(StackOptions.__dataclass_fields__))
+        if unknown:
+            raise KinoptError(
+                f"unknown options {unknown}; options: {', '.join(StackOptions.__dataclass_fields__)}"
+            )
         self.options = StackOptions(**options)
         self._params = self.options.params
 

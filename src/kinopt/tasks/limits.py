@@ -1,13 +1,17 @@
-r"""Joint-limit margin task: joints towards the middle of their ranges (Liégeois, *Automatic
-supervisory control of the configuration and behavior of multibody mechanisms*, IEEE SMC 1977).
+r"""Joint-limit margin task: joints away from their limits.
 
-.. math:: e_j = \frac{q_j - m_j}{h_j}, \qquad m_j = \tfrac12 (l_j + u_j),\quad
-    h_j = \tfrac12 (u_j - l_j),
+With the normalized deviation from the middle of the range
 
-one row per joint with finite limits (dimensionless; 0 in the middle, +-1 at a limit), so the
-weighted least squares of the rows maximizes the margin to the limits in the sense of
-Liégeois' criterion. An objective; the limits themselves are hard constraints of every solve.
-The reported error is the smallest normalized margin :math:`\min_j (1 - |e_j|)`.
+.. math:: x_j = \frac{q_j - m_j}{h_j}, \qquad m_j = \tfrac12 (l_j + u_j),\quad
+    h_j = \tfrac12 (u_j - l_j) \qquad (0 \text{ in the middle}, \pm 1 \text{ at a limit}),
+
+each joint with finite limits gets the row :math:`e_j = x_j^p` (p = ``power``, odd), Jacobian
+:math:`p\, x_j^{p-1} / h_j`. Least squares then minimizes :math:`\sum_j x_j^{2p}`: with p = 1
+Liégeois' criterion (*Automatic supervisory control of the configuration and behavior of
+multibody mechanisms*, IEEE SMC 1977), which centres every joint alike; the default p = 3
+(the l6 norm of x) is nearly flat in the middle and steep near a limit, a smooth stand-in for
+maximizing the smallest margin :math:`\min_j (1 - |x_j|)`, which is the reported error. An
+objective; the limits themselves are hard constraints of every solve.
 """
 
 from __future__ import annotations
@@ -29,17 +33,25 @@ __all__ = ["JointLimitTask", "limit_rows"]
 
 @njit(cache=True)
 def limit_rows(
-    base: int, pool: np.ndarray, floats: FloatArray, q: FloatArray, e: FloatArray, jac: FloatArray
+    base: int,
+    power: int,
+    pool: np.ndarray,
+    floats: FloatArray,
+    q: FloatArray,
+    e: FloatArray,
+    jac: FloatArray,
 ) -> None:
-    """e_r = (q_j - mid_r) / half_r with floats = (mid (m), half (m)); jac[r, base + j]."""
+    """e_r = x_r^p with x_r = (q_j - mid_r) / half_r, floats = (mid (m), half (m));
+    jac[r, base + j] = p x_r^(p-1) / half_r."""
     m = e.shape[0]
     for r in range(m):
         j = pool[r]
         qi = j + (base + 1 if base > 0 else 0)
-        e[r] = (q[qi] - floats[r]) / floats[m + r]
+        x = (q[qi] - floats[r]) / floats[m + r]
+        e[r] = x**power
         for c in range(jac.shape[1]):
             jac[r, c] = 0.0
-        jac[r, base + j] = 1.0 / floats[m + r]
+        jac[r, base + j] = power * x ** (power - 1) / floats[m + r]
 
 
 def normalized_margins(robot: Robot, q: FloatArray, cols: np.ndarray) -> FloatArray:
@@ -55,14 +67,23 @@ class JointLimitTask(Task):
 
     Args:
         joints: names (default: every joint with finite limits).
+        power: p, an odd integer >= 1 (default 3; 1 is Liégeois' criterion).
         weight: positive scalar or one per joint.
     """
 
     objective: ClassVar[bool] = True
 
     def __init__(
-        self, *, joints: Sequence[str] | None = None, weight: Any = 1.0, name: str = "limits"
+        self,
+        *,
+        joints: Sequence[str] | None = None,
+        power: int = 3,
+        weight: Any = 1.0,
+        name: str = "limits",
     ) -> None:
+        if not (isinstance(power, int) and power >= 1 and power % 2 == 1):
+            raise KinoptError(f"power must be an odd integer >= 1, got {power!r}")
+        self.power = power
         self.joints = None if joints is None else list(joints)
         self.weight = weight
         self.name = name
@@ -85,7 +106,7 @@ class JointLimitTask(Task):
         rows = cols.shape[0]
         return PackedTask(
             kind=KIND_LIMITS,
-            ints=(0, 0, 0, 0),
+            ints=(self.power, 0, 0, 0),
             floats=np.concatenate([0.5 * (lo + hi), 0.5 * (hi - lo)]),
             weights=as_weights(self.weight, rows, f"weight of {self.name}"),
             tol_class=np.full(rows, UNBOUNDED, dtype=np.int64),
