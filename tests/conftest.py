@@ -63,4 +63,5 @@ def talos():
     from kinopt import Robot
 
     robot = Robot.from_urdf(ROBOTS_DIR / "talos_data/robots/talos_reduced.urdf", floating_base=True)
-    return robot, robot.srdf_configuration(ROBOTS_DIR / "talos_data/srdf/talos.srdf", "half_sitting")
+    srdf = ROBOTS_DIR / "talos_data/srdf/talos.srdf"
+    return robot, robot.srdf_configuration(srdf, "half_sitting")

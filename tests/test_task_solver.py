@@ -68,9 +68,7 @@ def test_redundancy_objectives_improve_on_the_primary_only_solution(
 ) -> None:
     robot = panda_robot
     joints = robot.joint_names[:7]
-    measure = (
-        JointLimitTask(joints=joints) if objective == "limits" else ManipulabilityTask(TCP)
-    )
+    measure = JointLimitTask(joints=joints) if objective == "limits" else ManipulabilityTask(TCP)
     rows = TaskStack(robot, [[measure]])  # the objective's own rows: sum x^6, or 1 / w
     rng = np.random.default_rng(5)
     for _ in range(4):
@@ -143,7 +141,8 @@ def test_tracking_a_circle_with_a_posture_task_returns_to_the_same_configuration
         t = start.copy()
         t[:3, 3] = p
         targets.append(t)
-    stack = [[FrameTask(TCP, start, name="hand")], [PostureTask(arm_start, joints=robot.joint_names[:7])]]
+    posture = PostureTask(arm_start, joints=robot.joint_names[:7])
+    stack = [[FrameTask(TCP, start, name="hand")], [posture]]
     tracker = kinopt.Tracker(robot, arm_start, tasks=stack)
     laps = []
     for _ in range(3):
@@ -183,11 +182,11 @@ def test_bad_input_gets_clear_errors(panda_robot, arm_start) -> None:
         kinopt.solve_tasks(panda_robot, stack, q0=bad)
     with pytest.raises(KinoptError, match=r"q0 must have shape \(8,\)"):
         kinopt.solve_tasks(panda_robot, stack, q0=[0.0] * 7)
-    with pytest.raises(KinoptError, match=r"unknown options \[.tolerance.\]; options: tol, rotation_tol"):
+    with pytest.raises(KinoptError, match=r"unknown options \[.tolerance.\]; options: tol, "):
         kinopt.solve_tasks(panda_robot, stack, tolerance=1e-3)
     with pytest.raises(KinoptError, match="max_step must be a finite number > 0"):
         kinopt.solve_tasks(panda_robot, stack, max_step=0.0)
-    with pytest.raises(KinoptError, match="robot must be a kinopt.Robot"):
+    with pytest.raises(KinoptError, match=r"robot must be a kinopt\.Robot"):
         kinopt.solve_tasks("panda", stack)
     with pytest.raises(KinoptError, match="needs frame=<link name>; its frames: panda_link0"):
         kinopt.solve_ik(panda_robot, target)

@@ -101,7 +101,9 @@ def test_manipulability_is_yoshikawas_measure_with_its_exact_gradient(panda_robo
     stack = TaskStack(robot, [[task]])
     _, jac = stack.evaluate(q)
     w = task.value(robot, q)
-    grad_w = central_difference(lambda v: task.value(robot, robot.integrate(q, v)), np.zeros(robot.nv))
+    grad_w = central_difference(
+        lambda v: task.value(robot, robot.integrate(q, v)), np.zeros(robot.nv)
+    )
     np.testing.assert_allclose(-jac[0] * w * w, grad_w, atol=1e-7)  # d(1/w) = -dw / w^2
 
 

@@ -20,8 +20,9 @@ DESCRIPTION = """\
 kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization.
 
 Solve IK for planar arms and URDF chains (ik, batch, track, reach), task stacks with strict
-priorities on whole robots (solve) and plan minimum-energy motions (plan); `kinopt demo` replays the seed write-up and writes its figures. Each
-command has --help; --json prints machine-readable results."""
+priorities on whole robots (solve) and plan minimum-energy motions (plan); `kinopt demo`
+replays the seed write-up and writes its figures. Each command has --help; --json prints
+machine-readable results."""
 
 EPILOG = """\
 examples:

@@ -250,11 +250,10 @@ class TaskSolver:
             self._single = task.name
         self.robot = robot
         self.stack = TaskStack(robot, tasks)
-        unknown = sorted(set(options) - set(StackOptions.__dataclass_fields__))
+        known = StackOptions.__dataclass_fields__
+        unknown = sorted(set(options) - set(known))
         if unknown:
-            raise KinoptError(
-                f"unknown options {unknown}; options: {', '.join(StackOptions.__dataclass_fields__)}"
-            )
+            raise KinoptError(f"unknown options {unknown}; options: {', '.join(known)}")
         self.options = StackOptions(**options)
         self._params = self.options.params
 
