@@ -32,7 +32,9 @@ def _solve(a, b, level_start, inequality=None, lower=None, upper=None, max_step=
     ineq = np.zeros(a.shape[0], dtype=bool) if inequality is None else inequality
     lo = np.full(n, -INF) if lower is None else lower
     hi = np.full(n, INF) if upper is None else upper
-    hls_solve(a, b, np.array(level_start), ineq, lo, hi, 0.0, 1e-10, max_step, x)
+    hls_solve(
+        a, b, np.array(level_start), ineq, lo, hi, 0.0, 1e-10, max_step, len(level_start) - 1, x
+    )
     return x
 
 

@@ -239,7 +239,7 @@ def _restore(
         _step_box(stack, q, base_q, base_v, lo, hi)
         hls_solve(
             a, b, stack.level_start, stack.inequality, lo, hi, params.damping,
-            params.rank_tol, params.max_step, dv,
+            params.rank_tol, params.max_step, levels, dv,
         )  # fmt: skip
         _move(data, stack, q, dv, q_tmp)
         q[:] = q_tmp
@@ -318,7 +318,7 @@ def solve_stack(
             _step_box(stack, q, base_q, base_v, lo, hi)
             hls_solve(
                 a, b, stack.level_start, stack.inequality, lo, hi, lam, params.rank_tol,
-                params.max_step, dv,
+                params.max_step, levels if objectives else judged + 1, dv,
             )  # fmt: skip
             big = _max_abs(dv)
             if not np.isfinite(big):
@@ -327,7 +327,10 @@ def solve_stack(
                 break
             _move(data, stack, q, dv, q_try)
             evaluate_stack(data, stack, q_try, poses, e_try, jac_try, ja, jb)
-            if restore == 0 or _restore(data, stack, params, restore, q_try, e_try, jac_try, work):
+            # the judged level must improve before (cheap test) and after the restoration
+            if _level_merit(stack, e_try, judged, objectives) < merit and (
+                restore == 0 or _restore(data, stack, params, restore, q_try, e_try, jac_try, work)
+            ):
                 merit_try = _level_merit(stack, e_try, judged, objectives)
                 if merit_try < merit:
                     accepted = True

@@ -1,14 +1,17 @@
 """Solving task stacks: :class:`TaskSolver` (built once, solved many times), :func:`solve_tasks`
 and :class:`TaskResult`, on the compiled solve of :mod:`kinopt.ik.stack`.
 
-A solve starts at q0 (default ``robot.neutral()``); while a target is unmet it may start again
-from random joints (``restarts``, ``timeout``); the best attempt is re-checked with NumPy on
-its q (each task's :meth:`~kinopt.tasks.base.Task.errors`), independently of the compiled rows.
+A solve starts at q0 (default ``robot.neutral()``); on a fixed-base robot whose first level is
+one frame task, it first meets that task with the single-chain IK from q0 (:func:`chain_seeder`)
+and starts there; while a target is unmet it may start again from random joints
+(``restarts``, ``timeout``). The returned attempt is re-checked with NumPy on its q (each
+task's :meth:`~kinopt.tasks.base.Task.errors`), independently of the compiled rows.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -151,12 +154,56 @@ def random_start(robot: Robot, q0: FloatArray, rng: np.random.Generator) -> Floa
     return q
 
 
+def chain_seeder(
+    stack: TaskStack, options: StackOptions
+) -> Callable[[FloatArray], FloatArray | None] | None:
+    """For a fixed-base robot whose first level is one frame task in world coordinates:
+    q0 -> a configuration meeting that task, from the single-chain IK (the compiled LM with
+    its seed table and restarts, :class:`~kinopt.IKSolver` on ``robot.chain``), or None
+    where it finds none. Any exact solution of level 1 alone is a minimizer of it, so the
+    stack then starts on its first level and spends its iterations on the levels below."""
+    robot = stack.robot
+    first = stack.levels[0]
+    if robot.floating_base or len(first) != 1 or not isinstance(first[0], FrameTask):
+        return None
+    task = first[0]
+    path = robot.path_joints(task.frame)
+    if task.relative_to is not None or task.mode == "orientation" or not path:
+        return None
+    if any(robot.is_mimic(k) for k in path):
+        return None
+    from kinopt.ik.solver import IKSolver
+
+    chain = robot.chain(robot.frame_names[0], task.frame)
+    cols = np.array([robot.joint_names.index(n) for n in chain.joint_names])
+    ik = IKSolver(
+        chain, orientation="full" if task.mode == "pose" else None, tol=options.tol,
+        rotation_tol=options.rotation_tol, timeout=options.timeout or 0.005, seed=options.seed,
+    )  # fmt: skip
+
+    def seed(q0: FloatArray) -> FloatArray | None:
+        target = task.target if task.mode == "pose" else task.target[:3, 3]
+        res = ik.solve(target, q0[cols])
+        if not res.success:
+            return None
+        q = q0.copy()
+        q[cols] = res.q
+        return q
+
+    return seed
+
+
 def run_stack(
-    stack: TaskStack, options: StackOptions, q0: FloatArray, params: StackParams | None = None
+    stack: TaskStack,
+    options: StackOptions,
+    q0: FloatArray,
+    params: StackParams | None = None,
+    seed: Callable[[FloatArray], FloatArray | None] | None = None,
 ) -> TaskResult:
-    """Solve from q0 (inside the limits); while a target is unmet, again from random joints
-    (``restarts`` times at most, within ``timeout``). The best attempt (fewest unmet
-    levels, then the highest unmet level lowest) is re-checked and returned."""
+    """Solve from q0 (inside the limits), or from ``seed(q0)`` where a seeder is given and
+    finds a start; while a target is unmet, again from random joints (``restarts`` times at
+    most, within ``timeout``). The first converged attempt, else the first, is re-checked
+    and returned."""
     start = time.perf_counter()
     robot = stack.robot
     p = options.params if params is None else params
@@ -164,7 +211,8 @@ def run_stack(
     rng: np.random.Generator | None = None
     attempts = 0
     best: tuple[FloatArray, int, int] | None = None
-    q_start = q0
+    seeded = None if seed is None else seed(q0)
+    q_start = q0 if seeded is None else seeded
     while True:
         code, nit = solve_stack(robot.data, stack.data, p, q_start, q)
         attempts += 1
@@ -256,6 +304,7 @@ class TaskSolver:
             raise KinoptError(f"unknown options {unknown}; options: {', '.join(known)}")
         self.options = StackOptions(**options)
         self._params = self.options.params
+        self._seed = chain_seeder(self.stack, self.options) if self.options.restarts else None
 
     @property
     def tasks(self) -> list[Task]:
@@ -281,7 +330,9 @@ class TaskSolver:
                 raise KinoptError(
                     "target must be a dict task name -> target for a stack of several tasks"
                 )
-        return run_stack(self.stack, self.options, start_q(self.robot, q0), self._params)
+        return run_stack(
+            self.stack, self.options, start_q(self.robot, q0), self._params, self._seed
+        )
 
     def __repr__(self) -> str:
         levels = [len(level) for level in self.stack.levels]

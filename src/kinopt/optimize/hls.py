@@ -106,6 +106,62 @@ def _damped_solve(m_mat: FloatArray, rhs: FloatArray, damping: float, y: FloatAr
 
 
 @njit(cache=True)
+def _null_space_qr(m_mat: FloatArray, rank_tol: float) -> tuple[FloatArray, int]:
+    """(Q^T (r, r), rank) of a Householder QR with column pivoting of M^T (r x mk): the rows
+    of Q^T from ``rank`` on span the null space of M. The rank counts the diagonal entries
+    of R above ``rank_tol`` times the first (which approximate the singular values)."""
+    mk, r = m_mat.shape
+    a = np.empty((r, mk))
+    for i in range(mk):
+        for j in range(r):
+            a[j, i] = m_mat[i, j]
+    qt = np.eye(r)
+    v = np.empty(r)
+    rank = 0
+    first = 0.0
+    for k in range(min(r, mk)):
+        best, piv = -1.0, k
+        for j in range(k, mk):
+            acc = 0.0
+            for i in range(k, r):
+                acc += a[i, j] * a[i, j]
+            if acc > best:
+                best, piv = acc, j
+        norm = np.sqrt(best)
+        if k == 0:
+            first = norm
+        if not norm > rank_tol * first or norm == 0.0:
+            break
+        if piv != k:
+            for i in range(r):
+                a[i, k], a[i, piv] = a[i, piv], a[i, k]
+        alpha = -norm if a[k, k] >= 0.0 else norm
+        vv = 0.0
+        for i in range(k, r):
+            v[i] = a[i, k]
+        v[k] -= alpha
+        for i in range(k, r):
+            vv += v[i] * v[i]
+        if vv > 0.0:
+            for j in range(k, mk):
+                acc = 0.0
+                for i in range(k, r):
+                    acc += v[i] * a[i, j]
+                f = 2.0 * acc / vv
+                for i in range(k, r):
+                    a[i, j] -= f * v[i]
+            for j in range(r):
+                acc = 0.0
+                for i in range(k, r):
+                    acc += v[i] * qt[i, j]
+                f = 2.0 * acc / vv
+                for i in range(k, r):
+                    qt[i, j] -= f * v[i]
+        rank += 1
+    return qt, rank
+
+
+@njit(cache=True)
 def _restrict(z: FloatArray, vt: FloatArray, rank: int) -> FloatArray:
     """Z V[:, rank:]: the columns of Z that a level with right singular vectors V leaves."""
     n, r = z.shape
@@ -164,9 +220,11 @@ def hls_solve(
     damping: float,
     rank_tol: float,
     max_step: float,
+    levels: int,
     x: FloatArray,
 ) -> int:
-    """Solve the hierarchy into ``x`` (n,); returns the number of active-set rounds.
+    """Solve the first ``levels`` levels of the hierarchy into ``x`` (n,); returns the
+    number of active-set rounds.
 
     a: (m, n) rows, grouped by level: level k owns rows level_start[k]:level_start[k+1];
     b: (m,); inequality: (m,) bool (a_i x <= b_i, else a_i x ~= b_i); lower, upper: (n,)
@@ -188,7 +246,6 @@ def hls_solve(
     xt = np.empty(n)
     w = np.empty(n)
     rounds = 0
-    levels = level_start.shape[0] - 1
     for k in range(levels):
         if r == 0:
             break
@@ -298,7 +355,7 @@ def hls_solve(
             x[c] = xt[c]
         if mk > 0 and k < levels - 1:  # the null space, once per level
             if not exact:
-                _y, vt, rank = _null_space_step(z, r, m_mat, rhs, damping, rank_tol)
+                vt, rank = _null_space_qr(m_mat, rank_tol)
             if rank > 0:
                 z = _restrict(z, vt, rank)
                 r -= rank
