@@ -21,8 +21,8 @@ core (the compiled solve is single-threaded), checked on the returned q with Num
 - Peers: placo 0.10 and pink 4.4, both on Pinocchio, one QP step per iteration iterated to
   convergence (100 steps at most), with weighted tasks: neither has strict levels below a
   hard constraint (placo's "hard" hand task made its QP infeasible at the joint limits on the
-  first target, so the hand is its heaviest "soft" task). Robotics Toolbox's Python IK (ik_NR, ik_GN) has no null-space options in
-  the installed version, so it has no row.
+  first target, so the hand is its heaviest "soft" task). Robotics Toolbox's Python IK
+  (ik_NR, ik_GN) has no null-space options in the installed version, so it has no row.
 """
 
 from __future__ import annotations
@@ -253,8 +253,9 @@ def weight_sweep(robot: kinopt.Robot, count: int) -> None:
             row.append(np.linalg.norm(robot.frame_pose(q, TCP)[:3, 3] - target[:3, 3]))
         errors.append(row)
     e = np.array(errors)
+    change = np.ptp(e, axis=0).max()
     print(f"{count} targets, secondary weights x 1e-6, 1e-3, 1, 1e3, 1e6: largest primary "
-          f"error {e.max():.1e} m, largest change between weights {np.ptp(e, axis=0).max():.1e} m")  # fmt: skip
+          f"error {e.max():.1e} m, largest change between weights {change:.1e} m")  # fmt: skip
 
 
 def laps(robot: kinopt.Robot) -> None:
