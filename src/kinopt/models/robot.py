@@ -216,37 +216,80 @@ def robot_com(
     jac: FloatArray,
     with_jacobian: bool,
 ) -> None:
-    """Centre of mass (3,) into ``com`` and, if with_jacobian, its Jacobian into the first
-    three rows of ``jac`` (6, n_v; rows 3-5 are scratch). masses: (L,); centers: (L, 3) link
-    centres of mass in their link frames."""
+    r"""Centre of mass (3,) into ``com`` and, if with_jacobian, its Jacobian into the first
+    three rows of ``jac`` (rows 3-5 are left alone). masses: (L,); centers: (L, 3) link
+    centres of mass in their link frames.
+
+    One backward pass sums each link's subtree mass :math:`M_k` and first moment
+    :math:`S_k = \sum_{i \in sub(k)} m_i c_i`; a revolute joint's column is then
+    :math:`z_k \times (S_k - M_k p_k) / M`, a prismatic one's :math:`z_k M_k / M` (times a
+    mimic multiplier), and a floating base's :math:`(R_b,\ -[c - p_b]_\times R_b)`: O(L)."""
+    n_links = parents.shape[0]
+    sub_m = np.zeros(n_links)
+    sub_s = np.zeros((n_links, 3))
     total = 0.0
-    for i in range(3):
-        com[i] = 0.0
-    if with_jacobian:
-        jac[:, :] = 0.0
-    for k in range(parents.shape[0]):
+    for k in range(n_links):
         m = masses[k]
-        if m <= 0.0:
-            continue
-        pk = poses[k]
-        c0, c1, c2 = centers[k, 0], centers[k, 1], centers[k, 2]
-        x = pk[9] + pk[0] * c0 + pk[1] * c1 + pk[2] * c2
-        y = pk[10] + pk[3] * c0 + pk[4] * c1 + pk[5] * c2
-        z = pk[11] + pk[6] * c0 + pk[7] * c1 + pk[8] * c2
-        com[0] += m * x
-        com[1] += m * y
-        com[2] += m * z
-        total += m
-        if with_jacobian:
-            robot_point_jacobian(
-                parents, axes, kinds, q_index, mimic, floating, poses, k, x, y, z, m, jac
-            )
+        if m > 0.0:
+            pk = poses[k]
+            c0, c1, c2 = centers[k, 0], centers[k, 1], centers[k, 2]
+            sub_m[k] = m
+            sub_s[k, 0] = m * (pk[9] + pk[0] * c0 + pk[1] * c1 + pk[2] * c2)
+            sub_s[k, 1] = m * (pk[10] + pk[3] * c0 + pk[4] * c1 + pk[5] * c2)
+            sub_s[k, 2] = m * (pk[11] + pk[6] * c0 + pk[7] * c1 + pk[8] * c2)
+            total += m
+    for k in range(n_links - 1, 0, -1):  # children come after their parents
+        par = parents[k]
+        if par >= 0:
+            sub_m[par] += sub_m[k]
+            for i in range(3):
+                sub_s[par, i] += sub_s[k, i]
     for i in range(3):
-        com[i] /= total
-    if with_jacobian:
-        for r in range(3):
-            for c in range(jac.shape[1]):
-                jac[r, c] /= total
+        acc = 0.0
+        for k in range(n_links):
+            if parents[k] < 0:
+                acc += sub_s[k, i]
+        com[i] = acc / total
+    if not with_jacobian:
+        return
+    nv = jac.shape[1]
+    for r in range(3):
+        for c in range(nv):
+            jac[r, c] = 0.0
+    base = 6 if floating else 0
+    for k in range(n_links):
+        pk = poses[k]
+        if parents[k] < 0:
+            if floating:
+                dx, dy, dz = com[0] - pk[9], com[1] - pk[10], com[2] - pk[11]
+                for c in range(3):
+                    r0, r1, r2 = pk[c], pk[3 + c], pk[6 + c]
+                    jac[0, c] += r0
+                    jac[1, c] += r1
+                    jac[2, c] += r2
+                    jac[0, 3 + c] += r1 * dz - r2 * dy
+                    jac[1, 3 + c] += r2 * dx - r0 * dz
+                    jac[2, 3 + c] += r0 * dy - r1 * dx
+            continue
+        if kinds[k] == FIXED or sub_m[k] == 0.0:
+            continue
+        ax, ay, az = axes[k, 0], axes[k, 1], axes[k, 2]
+        zx = pk[0] * ax + pk[1] * ay + pk[2] * az
+        zy = pk[3] * ax + pk[4] * ay + pk[5] * az
+        zz = pk[6] * ax + pk[7] * ay + pk[8] * az
+        col = base + q_index[k]
+        w = mimic[k, 0] / total
+        if kinds[k] == PRISMATIC:
+            jac[0, col] += w * sub_m[k] * zx
+            jac[1, col] += w * sub_m[k] * zy
+            jac[2, col] += w * sub_m[k] * zz
+        else:
+            dx = sub_s[k, 0] - sub_m[k] * pk[9]
+            dy = sub_s[k, 1] - sub_m[k] * pk[10]
+            dz = sub_s[k, 2] - sub_m[k] * pk[11]
+            jac[0, col] += w * (zy * dz - zz * dy)
+            jac[1, col] += w * (zz * dx - zx * dz)
+            jac[2, col] += w * (zx * dy - zy * dx)
 
 
 @njit(cache=True)

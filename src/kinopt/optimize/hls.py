@@ -241,6 +241,7 @@ def hls_solve(
     for j in range(n):
         x[j] = 0.0
     z = np.eye(n)
+    ident = True  # z is still the identity: its products are copies
     r = n
     rows = np.empty(m, dtype=np.int64)
     xt = np.empty(n)
@@ -249,14 +250,28 @@ def hls_solve(
     for k in range(levels):
         if r == 0:
             break
+        dirty = True  # the level's rows changed: M = A Z is formed afresh
+        m_mat = np.empty((0, r))
+        mk = 0
         for _ in range(n + m + 1):
             rounds += 1
-            mk = 0
-            for i in range(level_start[k], level_start[k + 1]):
-                if not inequality[i] or active[i]:
-                    rows[mk] = i
-                    mk += 1
-            m_mat = np.empty((mk, r))
+            if dirty:
+                mk = 0
+                for i in range(level_start[k], level_start[k + 1]):
+                    if not inequality[i] or active[i]:
+                        rows[mk] = i
+                        mk += 1
+                m_mat = np.empty((mk, r))
+                for t in range(mk):
+                    i = rows[t]
+                    if ident:
+                        for s in range(r):
+                            m_mat[t, s] = a[i, s]
+                    else:
+                        _row_times(a, i, z, w)
+                        for s in range(r):
+                            m_mat[t, s] = w[s]
+                dirty = False
             rhs = np.empty(mk)
             for t in range(mk):
                 i = rows[t]
@@ -264,20 +279,21 @@ def hls_solve(
                 for j in range(n):
                     acc -= a[i, j] * x[j]
                 rhs[t] = acc
-                _row_times(a, i, z, w)
-                for s in range(r):
-                    m_mat[t, s] = w[s]
             exact = False  # y from the SVD (else from the damped Gram system)
             if mk > 0:
                 y = np.empty(r)
                 if not _damped_solve(m_mat, rhs, damping, y):
                     y, vt, rank = _null_space_step(z, r, m_mat, rhs, damping, rank_tol)
                     exact = True
-                for c in range(n):
-                    acc = x[c]
-                    for s in range(r):
-                        acc += z[c, s] * y[s]
-                    xt[c] = acc
+                if ident:
+                    for c in range(n):
+                        xt[c] = x[c] + y[c]
+                else:
+                    for c in range(n):
+                        acc = x[c]
+                        for s in range(r):
+                            acc += z[c, s] * y[s]
+                        xt[c] = acc
             else:
                 for c in range(n):
                     xt[c] = x[c]
@@ -303,6 +319,7 @@ def hls_solve(
                 break
             if row >= level_start[k]:  # this level's own inequality: one of its equalities
                 active[row] = True
+                dirty = True
                 continue
             # a bound or a higher level's inequality: an equality just above this level
             if var >= 0:
@@ -310,7 +327,11 @@ def hls_solve(
                     w[s] = z[var, s]
                 beta = (upper[var] if xt[var] > upper[var] else lower[var]) - x[var]
             else:
-                _row_times(a, row, z, w)
+                if ident:
+                    for s in range(r):
+                        w[s] = a[row, s]
+                else:
+                    _row_times(a, row, z, w)
                 beta = b[row]
                 for j in range(n):
                     beta -= a[row, j] * x[j]
@@ -329,6 +350,9 @@ def hls_solve(
                     acc += z[c, s] * w[s]
                 x[c] += acc * beta / norm2
             z = _drop_direction(z, w[:r])
+            if mk > 0:  # M Z' = (A Z) H[:, 1:]: the same reflection on M's rows
+                m_mat = _drop_direction(m_mat, w[:r])
+            ident = False
             r -= 1
             if r == 0:
                 break
@@ -357,7 +381,11 @@ def hls_solve(
             if not exact:
                 vt, rank = _null_space_qr(m_mat, rank_tol)
             if rank > 0:
-                z = _restrict(z, vt, rank)
+                if ident:
+                    z = np.ascontiguousarray(vt[rank:].T)
+                    ident = False
+                else:
+                    z = _restrict(z, vt, rank)
                 r -= rank
     for j in range(n):
         x[j] = min(max(x[j], lower[j]), upper[j])
