@@ -127,9 +127,9 @@ def redundancy(robot: kinopt.Robot, count: int, peer_count: int) -> None:
     primary = kinopt.TaskSolver(robot, [[FrameTask(TCP, np.eye(4), name="hand")]])
     full = kinopt.TaskSolver(robot, [[FrameTask(TCP, np.eye(4), name="hand")], secondary(robot)])
     runs["kinopt, primary only"] = lambda t, q0: primary.solve({"hand": t}, q0).q
-    runs["kinopt, + limits, manipulability, posture (level 2)"] = lambda t, q0: full.solve(
-        {"hand": t}, q0
-    ).q
+    runs["kinopt, + limits, manipulability, posture (level 2)"] = lambda t, q0: (
+        full.solve({"hand": t}, q0).q
+    )
     runs.update(peer_solvers(robot))
     print("| solver | targets | success | median / p99 time [µs] | median min margin | "
           "median manipulability |")  # fmt: skip
@@ -197,9 +197,10 @@ def peer_solvers(robot: kinopt.Robot) -> dict[str, Callable[[np.ndarray, np.ndar
                     return q0
                 pw.update_kinematics()
                 t = pw.get_T_world_frame(TCP)
-                if np.linalg.norm(t[:3, 3] - target[:3, 3]) < 1e-7 and kinopt.rotation_angle(
-                    t, target
-                ) < 1e-6:
+                if (
+                    np.linalg.norm(t[:3, 3] - target[:3, 3]) < 1e-7
+                    and kinopt.rotation_angle(t, target) < 1e-6
+                ):
                     break
             return np.array([pw.get_joint(n) for n in names])
 

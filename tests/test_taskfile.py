@@ -1,0 +1,117 @@
+"""Task files (kinopt.taskfile) and ``kinopt solve``: output, exit codes, errors."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+from robots import ROBOTS_DIR
+
+from kinopt import KinoptError
+from kinopt.cli import main
+from kinopt.taskfile import load_task_file
+
+SOLE = "[[0.1, 0.05, 0], [0.1, -0.05, 0], [-0.1, 0.05, 0], [-0.1, -0.05, 0]]"
+
+
+def _talos_file(tmp_path: Path, hand: str = "[0.45, 0.35, 0.9]", extra: str = "") -> Path:
+    text = f"""
+urdf = "{ROBOTS_DIR / "talos_data/robots/talos_reduced.urdf"}"
+floating_base = true
+srdf = "{ROBOTS_DIR / "talos_data/srdf/talos.srdf"}"
+q0 = "half_sitting"
+{extra}
+[options]
+tol = 1e-6
+rotation_tol = 1e-5
+
+[[levels]]
+[[levels.tasks]]
+type = "frame"
+frame = "left_sole_link"
+hold = true
+[[levels.tasks]]
+type = "frame"
+frame = "right_sole_link"
+hold = true
+[[levels.tasks]]
+type = "com_polygon"
+margin = 0.02
+soles = {{ left_sole_link = {SOLE}, right_sole_link = {SOLE} }}
+
+[[levels]]
+[[levels.tasks]]
+type = "frame"
+frame = "gripper_left_base_link"
+position = {hand}
+mode = "position"
+name = "left hand"
+
+[[levels]]
+[[levels.tasks]]
+type = "posture"
+"""
+    path = tmp_path / "talos.toml"
+    path.write_text(text)
+    return path
+
+
+def test_a_task_file_loads_its_robot_start_and_levels(tmp_path) -> None:
+    spec = load_task_file(_talos_file(tmp_path))
+    assert spec.robot.floating_base and spec.q0[2] == pytest.approx(1.01927)
+    assert [[t.name for t in level] for level in spec.levels] == [
+        ["pose:left_sole_link", "pose:right_sole_link", "com_polygon"],
+        ["left hand"],
+        ["posture"],
+    ]
+    assert spec.options == {"tol": 1e-6, "rotation_tol": 1e-5}
+
+
+def test_solve_prints_each_task_and_plots(tmp_path, capsys) -> None:
+    plot = tmp_path / "talos.png"
+    assert main(["solve", str(_talos_file(tmp_path)), "--plot", str(plot)]) == 0
+    out = capsys.readouterr().out
+    assert "all targets met" in out and "level 1  left hand" in out
+    assert plot.stat().st_size > 10_000
+
+
+def test_solve_json_and_an_unreachable_hand_exits_1(tmp_path, capsys) -> None:
+    path = _talos_file(tmp_path, hand="[2.5, 0.35, 0.9]")
+    assert main(["solve", str(path), "--json"]) == 1
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] is False and out["infeasible_levels"] == [1]
+    assert out["errors"]["pose:left_sole_link"]["position"] < 1e-6  # the feet stay
+
+
+@pytest.mark.parametrize(
+    ("extra", "replace", "match"),
+    [
+        ("colour = 1", None, "unknown keys \\['colour'\\]"),
+        ("", ('type = "posture"', 'type = "dance"'), "type must be frame, posture"),
+        ("", ('frame = "left_sole_link"', 'frame = "left_foot"'), "frames: "),
+        ("", ("hold = true", "hold = true\nspeed = 3"), "levels\\[0\\].tasks\\[0\\]: .*speed"),
+        ("", ('q0 = "half_sitting"', 'q0 = "dancing"'), "states: "),
+        ("", ("margin = 0.02", "margin = -1"), "margin must be"),
+        ("", ("tol = 1e-6", "tol = 0"), "tol must be a finite number > 0"),
+        ("", ("urdf = ", "# urdf = "), "missing key 'urdf'"),
+    ],
+)
+def test_bad_task_files_exit_2_naming_the_key(tmp_path, capsys, extra, replace, match) -> None:
+    path = _talos_file(tmp_path, extra=extra)
+    if replace is not None:
+        path.write_text(path.read_text().replace(*replace, 1))
+    assert main(["solve", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1
+    assert re.search(match, err), err
+
+
+def test_unreadable_and_malformed_files(tmp_path) -> None:
+    with pytest.raises(KinoptError, match="cannot be read"):
+        load_task_file(tmp_path / "missing.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("urdf = [")
+    with pytest.raises(KinoptError, match="not valid TOML"):
+        load_task_file(bad)
