@@ -59,6 +59,8 @@ __all__ = ["StackData", "StackParams", "TaskStack", "evaluate_stack", "solve_sta
 MAX_DAMPING = 1e8
 # Target-only steps after an objective step, to get back onto the targets.
 RESTORE = 3
+# A converged solve polishes its targets to this fraction of tol and rotation_tol.
+POLISH = 1e-3
 
 
 class StackData(NamedTuple):
@@ -292,6 +294,7 @@ def solve_stack(
     lam = params.damping
     prev_judged = -1
     it = 0
+    code = CODE_MAX_ITER
     while True:
         if not all_finite(e):
             return CODE_NON_FINITE, it
@@ -303,13 +306,15 @@ def solve_stack(
         objectives = judged < 0
         if objectives:
             if objective_level < 0:
-                return CODE_CONVERGED, it
+                code = CODE_CONVERGED
+                break
             judged = objective_level
         if judged != prev_judged:
             lam = params.damping
             prev_judged = judged
         if it >= params.max_iter:
-            return (CODE_CONVERGED if objectives else CODE_MAX_ITER), it
+            code = CODE_CONVERGED if objectives else CODE_MAX_ITER
+            break
         merit = _level_merit(stack, e, judged, objectives)
         restore = levels if objectives else judged
         accepted = False
@@ -337,7 +342,8 @@ def solve_stack(
                     break
             lam = max(10.0 * lam, 1e-3)
         if not accepted:  # no damping helps: a stationary point of the judged level
-            return (CODE_CONVERGED if objectives else CODE_INFEASIBLE), it
+            code = CODE_CONVERGED if objectives else CODE_INFEASIBLE
+            break
         lam = max(lam / 3.0, params.damping)
         q[:] = q_try
         e[:] = e_try
@@ -346,9 +352,18 @@ def solve_stack(
         if merit - merit_try <= params.objective_rtol * merit:
             # no real progress: optimal objectives, or a target level at its least squares
             if objectives:
-                return CODE_CONVERGED, it
+                code = CODE_CONVERGED
+                break
             if not _targets_met(stack, params, e, judged + 1):
-                return CODE_INFEASIBLE, it
+                code = CODE_INFEASIBLE
+                break
+    if code == CODE_CONVERGED:  # polish the targets far below their tolerances
+        tight = StackParams(
+            POLISH * params.tol, POLISH * params.rotation_tol, params.max_iter, params.max_step,
+            params.step_tol, params.damping, params.rank_tol, params.objective_rtol,
+        )  # fmt: skip
+        _restore(data, stack, tight, levels, q, e, jac, work)
+    return code, it
 
 
 def _levels(tasks: Any) -> list[list[Task]]:

@@ -122,7 +122,7 @@ class StackOptions:
     step_tol: float = 1e-12
     damping: float = 1e-6
     rank_tol: float = 1e-8
-    objective_rtol: float = 1e-6
+    objective_rtol: float = 1e-3
     restarts: int = 50
     timeout: float | None = 0.01
     seed: int = 0
@@ -354,7 +354,8 @@ def solve_tasks(robot: Robot, tasks: Any, q0: Any = None, **options: Any) -> Tas
             stationary point (1e-12); damping: the least damping of each level's damped
             least squares (1e-6); rank_tol: relative singular-value cut-off (1e-8);
             objective_rtol: stop once the targets are met and the first objective level
-            improves by less than this, relative (1e-6).
+            improves by less than this, relative (1e-3); a converged solve then polishes its
+            targets to 1e-3 of tol and rotation_tol.
         restarts: most attempts from random joints after the first while a target is unmet
             (default 50); timeout: wall-clock budget of the attempts [s] (default 0.01; None:
             no limit; the first attempt always runs to its end); seed: of the random starts.
