@@ -102,8 +102,8 @@ def secondary(robot: kinopt.Robot, scale: float = 1.0) -> list:
     middle = 0.5 * (robot.lower + robot.upper)
     return [
         JointLimitTask(joints=joints, weight=scale),
-        ManipulabilityTask(TCP, weight=0.03 * scale),
-        PostureTask(middle, joints=joints, weight=0.1 * scale),
+        ManipulabilityTask(TCP, weight=0.02 * scale),
+        PostureTask(middle, joints=joints, weight=0.2 * scale),
     ]
 
 
@@ -334,7 +334,7 @@ def all_met(res: kinopt.TaskResult) -> bool:
 
 def humanoids(count: int) -> None:
     print("| robot | targets | sets (accepted) | success | median / p99 time [µs] | "
-          "feet error, hands out of reach |")  # fmt: skip
+          "feet, a hand out of reach |")  # fmt: skip
     print("|---|---|---|---|---|---|")
     tracking = []
     for name, (path, feet, hands) in HUMANOIDS.items():
@@ -349,16 +349,24 @@ def humanoids(count: int) -> None:
                 res = solver.solve(q0=start)
                 times.append(res.time)
                 ok += all_met(res)
-            # hands 1.5 m in front of where they were: the feet must not move
+            # the left hand 1.5 m in front of its target: the feet must not move
+            kept = met = unmet = 0
             for q_t in sets[: max(1, count // 2)]:
                 stack = humanoid_stack(robot, q_t, feet, hands, start)
                 far = stack[1][0].target.copy()
                 far[:3, 3] += [1.5, 0.0, 0.0]
                 stack[1][0] = FrameTask(hands[0], far)
                 res = kinopt.TaskSolver(robot, stack).solve(q0=start)
-                feet_err = max([feet_err] + [res.errors[f"pose:{f}"]["position"] for f in feet])
+                if 0 in res.infeasible_levels:  # level 1 itself not reached from the start
+                    unmet += 1
+                    continue
+                err = max(res.errors[f"pose:{f}"]["position"] for f in feet)
+                feet_err = max(feet_err, err)
+                met += 1
+                kept += err <= 1e-6
             print(f"| {name} | {label} | {count} ({100 * rate:.0f} %) | {100 * ok / count:.1f}% | "
-                  f"{stats(times)} | {feet_err:.1e} m |")  # fmt: skip
+                  f"{stats(times)} | {kept} of {met} within 1e-6 m (max "
+                  f"{feet_err:.1e} m); level 1 unmet in {unmet} |")  # fmt: skip
         tracking.append((name, robot, start, feet, hands))
     print("\nWarm-started tracking: the left hand on a 10 cm circle (200 steps a lap, 2 laps), "
           "feet and centre of mass held, posture below:\n")  # fmt: skip
