@@ -148,7 +148,8 @@ def redundancy(robot: kinopt.Robot, count: int, peer_count: int) -> None:
             if good:
                 margins.append(limits.errors(robot, q)["min_margin"])
                 manips.append(manip.value(robot, q))
-        m1, m2 = float(np.median(margins)), float(np.median(manips))
+        m1 = float(np.median(margins)) if margins else float("nan")
+        m2 = float(np.median(manips)) if manips else float("nan")
         if name == "kinopt, primary only":
             base_margin, base_manip = m1, m2
         print(f"| {name} | {n} | {100 * ok / n:.2f}% | {stats(times)} | {m1:.3f} "
@@ -163,82 +164,98 @@ def redundancy(robot: kinopt.Robot, count: int, peer_count: int) -> None:
 
 
 def peer_solvers(robot: kinopt.Robot) -> dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]]:
-    """placo (hard hand task + soft secondaries) and pink (weighted), iterated to
-    convergence (100 steps at most), on the same URDF; they return our q layout."""
-    import pinocchio as pin
+    """placo and pink, the hand task alone and with weighted secondaries, each a QP step per
+    iteration iterated to convergence (100 steps at most) from the seed (no restarts), on
+    the same URDF; they return our q layout."""
+    out: dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {}
+    for weight in (0.0, 1e-4):
+        try:
+            out.update(placo_solver(robot, weight))
+        except ImportError:
+            pass
+    for weight in (0.0, 1e-3):
+        try:
+            out.update(pink_solver(robot, weight))
+        except ImportError:
+            pass
+    return out
+
+
+def placo_solver(robot: kinopt.Robot, weight: float) -> dict[str, Callable]:
+    import placo
 
     urdf = bare_urdf(ROBOTS_DIR / "panda_description/urdf/panda.urdf")
-    out: dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {}
     middle = 0.5 * (robot.lower + robot.upper)
-    try:
-        import placo
-
-        pw = placo.RobotWrapper(urdf)
-        solver = placo.KinematicsSolver(pw)
-        solver.mask_fbase(True)
-        hand = solver.add_frame_task(TCP, np.eye(4))
-        hand.configure("hand", "soft", 1.0, 1.0)
+    pw = placo.RobotWrapper(urdf)
+    solver = placo.KinematicsSolver(pw)
+    solver.mask_fbase(True)
+    hand = solver.add_frame_task(TCP, np.eye(4))
+    hand.configure("hand", "soft", 1.0, 1.0)
+    if weight > 0.0:
         joints = solver.add_joints_task()
         joints.set_joints({n: float(middle[i]) for i, n in enumerate(robot.joint_names[:7])})
-        joints.configure("posture", "soft", 1e-3)
+        joints.configure("posture", "soft", weight)
         man = solver.add_manipulability_task(TCP, "both", 1.0)
-        man.configure("manipulability", "soft", 1e-4)
-        names = list(robot.joint_names)
+        man.configure("manipulability", "soft", 0.1 * weight)
+    names = list(robot.joint_names)
 
-        def placo_solve(target: np.ndarray, q0: np.ndarray) -> np.ndarray:
-            for i, n in enumerate(names):
-                pw.set_joint(n, float(q0[i]))
+    def solve(target: np.ndarray, q0: np.ndarray) -> np.ndarray:
+        for i, n in enumerate(names):
+            pw.set_joint(n, float(q0[i]))
+        pw.update_kinematics()
+        hand.T_world_frame = target
+        for _ in range(100):
+            try:
+                solver.solve(True)
+            except RuntimeError:  # an infeasible QP: report the start
+                return q0
             pw.update_kinematics()
-            hand.T_world_frame = target
-            for _ in range(100):
-                try:
-                    solver.solve(True)
-                except RuntimeError:  # an infeasible QP: report the start
-                    return q0
-                pw.update_kinematics()
-                t = pw.get_T_world_frame(TCP)
-                if (
-                    np.linalg.norm(t[:3, 3] - target[:3, 3]) < 1e-7
-                    and kinopt.rotation_angle(t, target) < 1e-6
-                ):
-                    break
-            return np.array([pw.get_joint(n) for n in names])
+            t = pw.get_T_world_frame(TCP)
+            if (
+                np.linalg.norm(t[:3, 3] - target[:3, 3]) < 1e-7
+                and kinopt.rotation_angle(t, target) < 1e-6
+            ):
+                break
+        return np.array([pw.get_joint(n) for n in names])
 
-        out[f"placo {metadata.version('placo')} (weighted: hand 1, posture 1e-3, manip. 1e-4)"] = (
-            placo_solve
-        )
-    except ImportError:
-        pass
-    try:
-        import pink
-        from pink.tasks import FrameTask as PinkFrame
-        from pink.tasks import PostureTask as PinkPosture
+    what = "hand only" if weight == 0 else f"hand 1, posture {weight:g}, manip. {weight / 10:g}"
+    return {f"placo {metadata.version('placo')} ({what})": solve}
 
-        model = pin.buildModelFromUrdf(urdf)
-        data = model.createData()
-        ptask = PinkFrame(TCP, position_cost=1.0, orientation_cost=1.0)
-        posture = PinkPosture(cost=1e-3)
-        idx = [model.getJointId(n) - 1 for n in robot.joint_names]  # q index (revolute: 1 each)
+
+def pink_solver(robot: kinopt.Robot, weight: float) -> dict[str, Callable]:
+    import pink
+    import pinocchio as pin
+    from pink.tasks import FrameTask as PinkFrame
+    from pink.tasks import PostureTask as PinkPosture
+
+    urdf = bare_urdf(ROBOTS_DIR / "panda_description/urdf/panda.urdf")
+    middle = 0.5 * (robot.lower + robot.upper)
+    model = pin.buildModelFromUrdf(urdf)
+    data = model.createData()
+    ptask = PinkFrame(TCP, position_cost=1.0, orientation_cost=1.0)
+    tasks: list = [ptask]
+    idx = [model.getJointId(n) - 1 for n in robot.joint_names]  # q index (revolute: 1 each)
+    if weight > 0.0:
+        posture = PinkPosture(cost=weight)
         q_mid = pin.neutral(model)
         q_mid[idx] = middle[: len(idx)]
         posture.set_target(q_mid)
+        tasks.append(posture)
 
-        def pink_solve(target: np.ndarray, q0: np.ndarray) -> np.ndarray:
-            qp = pin.neutral(model)
-            qp[idx] = q0
-            conf = pink.Configuration(model, data, qp)
-            ptask.set_target(pin.SE3(target[:3, :3], target[:3, 3]))
-            for _ in range(100):
-                v = pink.solve_ik(conf, [ptask, posture], 1.0, solver="quadprog", damping=1e-8)
-                conf.integrate_inplace(v, 1.0)
-                if np.linalg.norm(ptask.compute_error(conf)) < 1e-7:
-                    break
-            return np.asarray(conf.q)[idx]
+    def solve(target: np.ndarray, q0: np.ndarray) -> np.ndarray:
+        qp = pin.neutral(model)
+        qp[idx] = q0
+        conf = pink.Configuration(model, data, qp)
+        ptask.set_target(pin.SE3(target[:3, :3], target[:3, 3]))
+        for _ in range(100):
+            v = pink.solve_ik(conf, tasks, 1.0, solver="quadprog", damping=1e-8)
+            conf.integrate_inplace(v, 1.0)
+            if np.linalg.norm(ptask.compute_error(conf)) < 1e-7:
+                break
+        return np.asarray(conf.q)[idx]
 
-        out[f"pink {metadata.version('pin-pink')} (weighted: hand 1, posture 1e-3)"] = pink_solve
-    except ImportError:
-        pass
-    return out
+    what = "hand only" if weight == 0 else f"hand 1, posture {weight:g}"
+    return {f"pink {metadata.version('pin-pink')} ({what})": solve}
 
 
 def weight_sweep(robot: kinopt.Robot, count: int) -> None:
