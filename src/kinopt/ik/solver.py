@@ -96,7 +96,7 @@ def _seed_table(
     return table
 
 
-def _entry_point(kernel: Any, args: tuple[Any, ...]) -> Any:
+def entry_point(kernel: Any, args: tuple[Any, ...]) -> Any:
     """The compiled entry point of ``kernel`` for these (already compiled) argument types.
 
     Numba's dispatcher computes the type of every argument on every call (about 3 us for
@@ -331,7 +331,7 @@ class IKSolver:
         )
         if self._entry is None:  # the first solve: dispatch (compile or load), then go direct
             raw = self._family.solve(*args)
-            self._entry = _entry_point(self._family.solve, args)
+            self._entry = entry_point(self._family.solve, args)
         else:
             raw = self._entry(*args)
         outcome = tuple.__new__(Outcome, raw)

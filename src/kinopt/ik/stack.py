@@ -405,6 +405,7 @@ class TaskStack:
         self._index = {t.name: i for i, t in enumerate(self.tasks)}
         packed = [t.pack(robot) for t in self.tasks]
         self.level_of = [k for k, level in enumerate(self.levels) for _ in level]
+        self.level_names = tuple(tuple(t.name for t in level) for level in self.levels)
         rows = np.cumsum([0] + [p.rows for p in packed])
         pools = np.cumsum([0] + [p.pool.shape[0] for p in packed])
         floats = np.cumsum([0] + [p.floats.shape[0] for p in packed])

@@ -19,6 +19,7 @@ import numpy as np
 
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
+from kinopt.ik.solver import entry_point
 from kinopt.ik.stack import StackParams, TaskStack, solve_stack
 from kinopt.models.robot import Robot
 from kinopt.status import CODE_CONVERGED, Status
@@ -199,6 +200,7 @@ def run_stack(
     q0: FloatArray,
     params: StackParams | None = None,
     seed: Callable[[FloatArray], FloatArray | None] | None = None,
+    kernel: Callable[..., tuple[int, int]] = solve_stack,
 ) -> TaskResult:
     """Solve from q0 (inside the limits), or from ``seed(q0)`` where a seeder is given and
     finds a start; while a target is unmet, again from random joints (``restarts`` times at
@@ -214,7 +216,7 @@ def run_stack(
     seeded = None if seed is None else seed(q0)
     q_start = q0 if seeded is None else seeded
     while True:
-        code, nit = solve_stack(robot.data, stack.data, p, q_start, q)
+        code, nit = kernel(robot.data, stack.data, p, q_start, q)
         attempts += 1
         if best is None or code == CODE_CONVERGED:
             best = (q.copy(), code, nit)
@@ -238,7 +240,7 @@ def run_stack(
         q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
         iterations=nit, attempts=attempts, time=time.perf_counter() - start, tol=options.tol,
         rotation_tol=options.rotation_tol,
-        levels=[[t.name for t in level] for level in stack.levels],
+        levels=[list(names) for names in stack.level_names],
     )  # fmt: skip
 
 
@@ -305,6 +307,8 @@ class TaskSolver:
         self.options = StackOptions(**options)
         self._params = self.options.params
         self._seed = chain_seeder(self.stack, self.options) if self.options.restarts else None
+        self._kernel: Callable[..., tuple[int, int]] = solve_stack
+        self._data = robot.data
 
     @property
     def tasks(self) -> list[Task]:
@@ -330,8 +334,13 @@ class TaskSolver:
                 raise KinoptError(
                     "target must be a dict task name -> target for a stack of several tasks"
                 )
+        q_start = start_q(self.robot, q0)
+        if self._kernel is solve_stack:  # the compiled entry point, once its types are known
+            self._kernel = entry_point(
+                solve_stack, (self._data, self.stack.data, self._params, q_start, q_start)
+            )
         return run_stack(
-            self.stack, self.options, start_q(self.robot, q0), self._params, self._seed
+            self.stack, self.options, q_start, self._params, self._seed, self._kernel
         )
 
     def __repr__(self) -> str:

@@ -586,7 +586,12 @@ class Robot:
 
     def frame_pose(self, q: Any, frame: str) -> FloatArray:
         """(4, 4) world pose of one link frame."""
-        return self.frame_poses(q)[self.frame_index(frame)]
+        k = self.frame_index(frame)
+        flat = self._poses(self.check_q(q))[k]
+        out = np.eye(4)
+        out[:3, :3] = flat[:9].reshape(3, 3)
+        out[:3, 3] = flat[9:]
+        return out
 
     def frame_jacobian(self, q: Any, frame: str) -> FloatArray:
         """(6, nv) geometric Jacobian of a frame at its origin, world-aligned, linear rows
