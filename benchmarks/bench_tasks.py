@@ -97,14 +97,35 @@ def panda_cases(robot: kinopt.Robot, count: int) -> list[tuple[np.ndarray, np.nd
     return [(robot.frame_pose(random_q(), TCP), random_q()) for _ in range(count)]
 
 
-def secondary(robot: kinopt.Robot, scale: float = 1.0) -> list:
+def secondary(robot: kinopt.Robot, scale: float = 1.0, manip: float = 0.02, power: int = 3) -> list:
     joints = list(robot.joint_names[:7])
     middle = 0.5 * (robot.lower + robot.upper)
     return [
-        JointLimitTask(joints=joints, weight=scale),
-        ManipulabilityTask(TCP, weight=0.02 * scale),
+        JointLimitTask(joints=joints, weight=scale, power=power),
+        ManipulabilityTask(TCP, weight=manip * scale),
         PostureTask(middle, joints=joints, weight=0.2 * scale),
     ]
+
+
+def trade_off(robot: kinopt.Robot, count: int) -> None:
+    """Margin against manipulability: the one spare joint serves both."""
+    cases = panda_cases(robot, count)
+    limits = JointLimitTask(joints=list(robot.joint_names[:7]))
+    manip = ManipulabilityTask(TCP)
+    primary = kinopt.TaskSolver(robot, [[FrameTask(TCP, np.eye(4), name="hand")]])
+    base = [primary.solve({"hand": t}, q0).q for t, q0 in cases]
+    m0 = np.median([limits.errors(robot, q)["min_margin"] for q in base])
+    w0 = np.median([manip.value(robot, q) for q in base])
+    print("| manipulability weight | limit task | median min margin | median manipulability |")
+    print("|---|---|---|---|")
+    for weight, power in ((0.01, 3), (0.02, 3), (0.03, 3), (0.05, 3), (0.03, 5)):
+        solver = kinopt.TaskSolver(
+            robot, [[FrameTask(TCP, np.eye(4), name="hand")], secondary(robot, 1.0, weight, power)]
+        )
+        qs = [solver.solve({"hand": t}, q0).q for t, q0 in cases]
+        m = np.median([limits.errors(robot, q)["min_margin"] for q in qs])
+        w = np.median([manip.value(robot, q) for q in qs])
+        print(f"| {weight} | l{2 * power} | {m / m0:.2f}x | {w / w0:.2f}x |")
 
 
 def hand_ok(robot: kinopt.Robot, q: np.ndarray, target: np.ndarray) -> bool:
@@ -422,6 +443,8 @@ def main() -> None:
     panda = kinopt.Robot.from_urdf(ROBOTS_DIR / "panda_description/urdf/panda.urdf")
     print("### Redundancy: Panda, TRAC-IK protocol\n")
     redundancy(panda, args.targets, args.peer_targets)
+    print("\n### Margin against manipulability (level 2 weights)\n")
+    trade_off(panda, min(args.targets, 1000))
     print("\n### Strict priority\n")
     weight_sweep(panda, args.sweep_targets)
     print("\n### A closed circle, 10 laps (Tracker, warm-started)\n")
