@@ -1,11 +1,12 @@
 """Solving task stacks: :class:`TaskSolver` (built once, solved many times), :func:`solve_tasks`
 and :class:`TaskResult`, on the compiled solve of :mod:`kinopt.ik.stack`.
 
-A solve starts at q0 (default ``robot.neutral()``); on a fixed-base robot whose first level is
-one frame task, it first meets that task with the single-chain IK from q0 (:func:`chain_seeder`)
-and starts there; while a target is unmet it may start again from random joints
-(``restarts``, ``timeout``). The returned attempt is re-checked with NumPy on its q (each
-task's :meth:`~kinopt.tasks.base.Task.errors`), independently of the compiled rows.
+A solve starts at q0 (default ``robot.neutral()``) and at a start that meets its frame tasks
+limb by limb with the single-chain IK (:func:`limb_seeder`), the seed first on a fixed base and
+second on a floating one; while a target is unmet it starts again from random joints
+(``restarts``, ``timeout``). The returned attempt is
+re-checked with NumPy on its q (each task's :meth:`~kinopt.tasks.base.Task.errors`),
+independently of the compiled rows.
 """
 
 from __future__ import annotations
@@ -155,41 +156,61 @@ def random_start(robot: Robot, q0: FloatArray, rng: np.random.Generator) -> Floa
     return q
 
 
-def chain_seeder(
+def limb_seeder(
     stack: TaskStack, options: StackOptions
 ) -> Callable[[FloatArray], FloatArray | None] | None:
-    """For a fixed-base robot whose first level is one frame task in world coordinates:
-    q0 -> a configuration meeting that task, from the single-chain IK (the compiled LM with
-    its seed table and restarts, :class:`~kinopt.IKSolver` on ``robot.chain``), or None
-    where it finds none. Any exact solution of level 1 alone is a minimizer of it, so the
-    stack then starts on its first level and spends its iterations on the levels below."""
-    robot = stack.robot
-    first = stack.levels[0]
-    if robot.floating_base or len(first) != 1 or not isinstance(first[0], FrameTask):
-        return None
-    task = first[0]
-    path = robot.path_joints(task.frame)
-    if task.relative_to is not None or task.mode == "orientation" or not path:
-        return None
-    if any(robot.is_mimic(k) for k in path):
-        return None
+    """q0 -> a start that meets the stack's frame tasks limb by limb, or None.
+
+    Frame tasks in world coordinates (pose or position), taken in priority order, each claim
+    the joints on their path from the root that no earlier task claimed: a leg from the
+    pelvis, the first arm from the pelvis through the torso, the second arm from the torso.
+    Each such sub-chain is solved with the single-chain IK (the compiled LM with its seed
+    table and restarts, :class:`~kinopt.IKSolver` on ``robot.chain``) for its target in the
+    frame of the link it hangs from, at the joints set so far. A fixed-base arm whose first
+    level is one frame task thus starts on an exact solution of that level (any one is a
+    minimizer of it), and a humanoid with both feet and hands on targets near one. Sub-chains
+    with mimic joints, and tasks whose joints are all claimed, are left to the stack.
+    """
     from kinopt.ik.solver import IKSolver
 
-    chain = robot.chain(robot.frame_names[0], task.frame)
-    cols = np.array([robot.joint_names.index(n) for n in chain.joint_names])
-    ik = IKSolver(
-        chain, orientation="full" if task.mode == "pose" else None, tol=options.tol,
-        rotation_tol=options.rotation_tol, timeout=options.timeout or 0.005, seed=options.seed,
-    )  # fmt: skip
+    robot = stack.robot
+    offset = 7 if robot.floating_base else 0
+    parents = robot.data.parents
+    claimed: set[int] = set()
+    limbs = []
+    for task in stack.tasks:
+        if not isinstance(task, FrameTask) or task.relative_to is not None:
+            continue
+        if task.mode == "orientation":
+            continue
+        path = robot.path_joints(task.frame)
+        done = [i for i, k in enumerate(path) if k in claimed]
+        sub = path[done[-1] + 1 :] if done else path
+        if not sub or any(robot.is_mimic(k) for k in sub):
+            continue
+        claimed.update(sub)
+        base = robot.frame_names[int(parents[sub[0]])]
+        chain = robot.chain(base, task.frame)
+        cols = offset + np.array([robot.joint_names.index(n) for n in chain.joint_names])
+        ik = IKSolver(
+            chain, orientation="full" if task.mode == "pose" else None, tol=options.tol,
+            rotation_tol=options.rotation_tol, timeout=min(options.timeout or 0.005, 0.005),
+            seed=options.seed,
+        )  # fmt: skip
+        limbs.append((task, base, cols, ik))
+    if not limbs:
+        return None
 
     def seed(q0: FloatArray) -> FloatArray | None:
-        target = task.target if task.mode == "pose" else task.target[:3, 3]
-        res = ik.solve(target, q0[cols])
-        if not res.success:
-            return None
         q = q0.copy()
-        q[cols] = res.q
-        return q
+        found = False
+        for task, base, cols, ik in limbs:
+            local = np.linalg.inv(robot.frame_pose(q, base)) @ task.target
+            res = ik.solve(local if task.mode == "pose" else local[:3, 3], q[cols])
+            if res.success:
+                q[cols] = res.q
+                found = True
+        return q if found else None
 
     return seed
 
@@ -202,8 +223,8 @@ def run_stack(
     seed: Callable[[FloatArray], FloatArray | None] | None = None,
     kernel: Callable[..., tuple[int, int]] = solve_stack,
 ) -> TaskResult:
-    """Solve from q0 (inside the limits), or from ``seed(q0)`` where a seeder is given and
-    finds a start; while a target is unmet, again from random joints (``restarts`` times at
+    """Solve from q0 and from ``seed(q0)`` where a seeder is given (the seed first on a
+    fixed base), then, while a target is unmet, from random joints (``restarts`` times at
     most, within ``timeout``). The first converged attempt, else the first, is re-checked
     and returned."""
     start = time.perf_counter()
@@ -213,8 +234,16 @@ def run_stack(
     rng: np.random.Generator | None = None
     attempts = 0
     best: tuple[FloatArray, int, int] | None = None
-    seeded = None if seed is None else seed(q0)
+    # A fixed-base arm starts from its limb seeds (its q0 is often any configuration); a
+    # floating-base robot from q0 (a posture it stands in), the limb seeds next.
+    seed_first = seed is not None and not robot.floating_base
+    seeded = seed(q0) if seed_first and seed is not None else None
     q_start = q0 if seeded is None else seeded
+    pending: list[Callable[[], FloatArray | None]] = []
+    if seeded is not None:
+        pending.append(lambda: q0)
+    elif seed is not None and not seed_first:
+        pending.append(lambda: seed(q0))
     while True:
         code, nit = kernel(robot.data, stack.data, p, q_start, q)
         attempts += 1
@@ -225,6 +254,11 @@ def run_stack(
         )
         if code == CODE_CONVERGED or attempts > options.restarts or out_of_time:
             break
+        if pending:
+            nxt = pending.pop(0)()
+            if nxt is not None:
+                q_start = nxt
+                continue
         if rng is None:
             rng = np.random.default_rng(options.seed)
         q_start = random_start(robot, q0, rng)
@@ -306,7 +340,7 @@ class TaskSolver:
             raise KinoptError(f"unknown options {unknown}; options: {', '.join(known)}")
         self.options = StackOptions(**options)
         self._params = self.options.params
-        self._seed = chain_seeder(self.stack, self.options) if self.options.restarts else None
+        self._seed = limb_seeder(self.stack, self.options) if self.options.restarts else None
         self._kernel: Callable[..., tuple[int, int]] = solve_stack
         self._data = robot.data
 
@@ -339,9 +373,7 @@ class TaskSolver:
             self._kernel = entry_point(
                 solve_stack, (self._data, self.stack.data, self._params, q_start, q_start)
             )
-        return run_stack(
-            self.stack, self.options, q_start, self._params, self._seed, self._kernel
-        )
+        return run_stack(self.stack, self.options, q_start, self._params, self._seed, self._kernel)
 
     def __repr__(self) -> str:
         levels = [len(level) for level in self.stack.levels]
