@@ -194,3 +194,27 @@ def test_bad_input_gets_clear_errors(panda_robot, arm_start) -> None:
         kinopt.TaskSolver(panda_robot, frame=TCP).solve(np.full((4, 4), np.nan))
     with pytest.raises(KinoptError, match="dict task name"):
         kinopt.TaskSolver(panda_robot, [[FrameTask(TCP, target)], [PostureTask()]]).solve(target)
+
+
+def test_pictures_of_a_solve_and_of_a_tracking_run(talos, tmp_path) -> None:
+    from kinopt.viz.robot import plot_robot, plot_task_errors
+
+    robot, q_hs = talos
+    hands = [robot.frame_pose(q_hs, h) for h in HANDS]
+    stack = _humanoid_stack(robot, q_hs, hands, q_hs)
+    res = kinopt.solve_tasks(robot, stack, q0=q_hs)
+    tasks = [t for level in stack for t in level]
+    fig = plot_robot(robot, res.q, tasks=tasks, errors=res.errors)
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert len(labels) == len(tasks) and labels[0].startswith("pose:left_sole_link: position")
+    fig.savefig(tmp_path / "robot.png")
+    stack[1][0] = FrameTask(HANDS[0], hands[0], name="hand")
+    tracker = kinopt.Tracker(robot, q_hs, tasks=stack)
+    runs = []
+    for dz in np.linspace(0.0, 0.05, 5):
+        t = hands[0].copy()
+        t[2, 3] += dz
+        runs.append(tracker.step({"hand": t}))
+    fig = plot_task_errors(runs, dt=0.002)
+    assert len(fig.axes[0].get_lines()) == 9  # position and rotation of 4 frames + polygon
+    fig.savefig(tmp_path / "errors.png")
