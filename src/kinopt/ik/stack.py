@@ -61,6 +61,8 @@ MAX_DAMPING = 1e8
 RESTORE = 3
 # A converged solve polishes its targets to this fraction of tol and rotation_tol.
 POLISH = 1e-3
+# While objectives are optimized, targets are held within this [m, rad] (or tol if looser).
+LOOSE = 1e-6
 
 
 class StackData(NamedTuple):
@@ -291,6 +293,14 @@ def solve_stack(
             if stack.tol_class[i] == UNBOUNDED:
                 objective_level = k
     evaluate_stack(data, stack, q, poses, e, jac, ja, jb)
+    # While the objectives are optimized the targets are held to a looser tolerance (one
+    # restoration step usually reaches it); the final polish makes them exact again.
+    loose = StackParams(
+        max(params.tol, LOOSE), max(params.rotation_tol, LOOSE), params.max_iter,
+        params.max_step, params.step_tol, params.damping, params.rank_tol,
+        params.objective_rtol,
+    )  # fmt: skip
+    held = params  # the tolerances the targets are judged by: params, then loose
     lam = params.damping
     prev_judged = -1
     it = 0
@@ -300,10 +310,12 @@ def solve_stack(
             return CODE_NON_FINITE, it
         judged = -1
         for k in range(levels):
-            if not _targets_met(stack, params, e, k + 1):
+            if not _targets_met(stack, held, e, k + 1):
                 judged = k
                 break
         objectives = judged < 0
+        if objectives:
+            held = loose
         if objectives:
             if objective_level < 0:
                 code = CODE_CONVERGED
@@ -334,7 +346,7 @@ def solve_stack(
             evaluate_stack(data, stack, q_try, poses, e_try, jac_try, ja, jb)
             # the judged level must improve before (cheap test) and after the restoration
             if _level_merit(stack, e_try, judged, objectives) < merit and (
-                restore == 0 or _restore(data, stack, params, restore, q_try, e_try, jac_try, work)
+                restore == 0 or _restore(data, stack, held, restore, q_try, e_try, jac_try, work)
             ):
                 merit_try = _level_merit(stack, e_try, judged, objectives)
                 if merit_try < merit:
@@ -354,7 +366,7 @@ def solve_stack(
             if objectives:
                 code = CODE_CONVERGED
                 break
-            if not _targets_met(stack, params, e, judged + 1):
+            if not _targets_met(stack, held, e, judged + 1):
                 code = CODE_INFEASIBLE
                 break
     if code == CODE_CONVERGED:  # polish the targets far below their tolerances
