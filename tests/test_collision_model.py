@@ -1,0 +1,167 @@
+"""Robot collision models (kinopt.collision.model): spheres that enclose each link's URDF
+collision geometry, their protrusion, self-collision pairs, files."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+from robots import ROBOTS_DIR
+
+from kinopt import KinoptError, Robot
+from kinopt.collision import CollisionModel, resolve_mesh_path, robot_collision_model
+from kinopt.collision.model import _box_spheres, _cylinder_spheres
+
+PANDA = ROBOTS_DIR / "panda_description/urdf/panda.urdf"
+SRDF = ROBOTS_DIR / "panda_description/srdf/panda.srdf"
+
+
+def _inside(points, centers, radii, slack=1e-12):
+    d = np.linalg.norm(points[:, None, :] - centers[None], axis=2) - radii[None]
+    return (d <= slack).any(axis=1)
+
+
+@pytest.fixture(scope="module")
+def panda_model():
+    return robot_collision_model(PANDA, srdf=SRDF)
+
+
+def test_a_box_is_enclosed_within_its_stated_protrusion(rng) -> None:
+    size = np.array([0.3, 0.1, 0.05])
+    centers, radii, protrusion = _box_spheres(size)
+    inside_box = (rng.random((20_000, 3)) - 0.5) * size
+    assert _inside(inside_box, centers, radii).all()
+    # every point of the spheres lies within the protrusion of the box
+    dirs = rng.normal(size=(20_000, 3))
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    k = rng.integers(0, len(radii), 20_000)
+    shell = centers[k] + radii[k, None] * dirs
+    outside = np.linalg.norm(np.maximum(np.abs(shell) - size / 2, 0.0), axis=1)
+    assert outside.max() <= protrusion + 1e-12
+    assert outside.max() > 0.5 * protrusion  # the bound is not loose
+
+
+def test_a_cylinder_is_enclosed_within_its_stated_protrusion(rng) -> None:
+    radius, length = 0.05, 0.3
+    centers, radii, protrusion = _cylinder_spheres(radius, length)
+    r = radius * np.sqrt(rng.random(20_000))
+    phi = 2 * np.pi * rng.random(20_000)
+    pts = np.column_stack([r * np.cos(phi), r * np.sin(phi), (rng.random(20_000) - 0.5) * length])
+    assert _inside(pts, centers, radii).all()
+    dirs = rng.normal(size=(20_000, 3))
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    k = rng.integers(0, len(radii), 20_000)
+    shell = centers[k] + radii[k, None] * dirs
+    radial = np.maximum(np.linalg.norm(shell[:, :2], axis=1) - radius, 0.0)
+    axial = np.maximum(np.abs(shell[:, 2]) - length / 2, 0.0)
+    assert np.hypot(radial, axial).max() <= protrusion + 1e-12
+
+
+def test_panda_meshes_are_inside_their_spheres(panda_model) -> None:
+    import yourdfpy
+
+    urdf = yourdfpy.URDF.load(str(PANDA), build_scene_graph=False, load_meshes=False)
+    for link in urdf.robot.links:
+        for col in link.collisions:
+            if col.geometry.mesh is None:
+                continue
+            mesh = trimesh.load(
+                resolve_mesh_path(col.geometry.mesh.filename, PANDA.parent), force="mesh"
+            )
+            origin = np.eye(4) if col.origin is None else col.origin
+            samples, _ = trimesh.sample.sample_surface(mesh, 5000, seed=7)
+            pts = np.vstack([mesh.vertices, samples]) @ origin[:3, :3].T + origin[:3, 3]
+            centers, radii = panda_model.spheres_of(link.name)
+            assert _inside(pts, centers, radii).all(), link.name
+    assert 0.0 < panda_model.max_protrusion < 0.1  # documented, and bounded
+
+
+def test_self_collision_pairs_leave_out_adjacent_and_srdf_disabled_links(panda_model) -> None:
+    pairs = {frozenset(p) for p in panda_model.pairs}
+    assert frozenset(("panda_link3", "panda_link4")) not in pairs  # adjacent
+    assert frozenset(("panda_link0", "panda_link2")) not in pairs  # SRDF: never collide
+    assert frozenset(("panda_link1", "panda_link7")) in pairs
+    bare = robot_collision_model(PANDA)
+    assert len(bare.pairs) > len(panda_model.pairs)
+
+
+def test_world_spheres_follow_the_links(panda_model) -> None:
+    robot = Robot.from_urdf(PANDA)
+    q = robot.neutral()
+    q[0] = 0.7
+    spheres = panda_model.world_spheres(robot, q)
+    i = panda_model.links.index("panda_link4")
+    t = robot.frame_pose(q, "panda_link4")
+    np.testing.assert_allclose(spheres[i, :3], t[:3, :3] @ panda_model.centers[i] + t[:3, 3])
+    assert spheres[i, 3] == panda_model.radii[i]
+
+
+def test_a_model_saves_loads_and_can_be_edited(panda_model, tmp_path) -> None:
+    path = tmp_path / "panda_spheres.json"
+    panda_model.save(path)
+    back = CollisionModel.load(path)
+    np.testing.assert_array_equal(back.centers, panda_model.centers)
+    assert back.pairs == panda_model.pairs and back.protrusion == panda_model.protrusion
+    data = back.to_dict()
+    data["spheres"][0]["radius"] = -1.0
+    with pytest.raises(KinoptError, match="radii must be > 0"):
+        CollisionModel.from_dict(data)
+    with pytest.raises(KinoptError, match="is not JSON"):
+        (tmp_path / "bad.json").write_text("{")
+        CollisionModel.load(tmp_path / "bad.json")
+    with pytest.raises(KinoptError, match="spheres"):
+        CollisionModel.from_dict({"balls": []})
+    with pytest.raises(KinoptError, match="must join two different links"):
+        CollisionModel(["a"], [[0, 0, 0]], [0.1], pairs=[("a", "b")])
+
+
+def test_mesh_paths_resolve_or_say_where_they_looked(tmp_path) -> None:
+    found = resolve_mesh_path(
+        "package://example-robot-data/robots/panda_description/meshes/collision/link0.stl",
+        PANDA.parent,
+    )
+    assert found.is_file()
+    with pytest.raises(KinoptError, match="not found in"):
+        resolve_mesh_path("package://nowhere/mesh.stl", tmp_path)
+    with pytest.raises(KinoptError, match="not found"):
+        resolve_mesh_path("missing.stl", tmp_path)
+
+
+def test_sphere_distances_never_exceed_coals_mesh_distances(panda_model, rng) -> None:
+    """The spheres enclose the meshes, so their distance is a lower bound of the exact one
+    (coal on the URDF's collision meshes): a positive sphere distance proves no contact."""
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(str(PANDA))
+    geom = pin.buildGeomFromUrdf(
+        model, str(PANDA), pin.GeometryType.COLLISION, package_dirs=[str(ROBOTS_DIR.parents[1])]
+    )
+    link_of = [model.frames[g.parentFrame].name for g in geom.geometryObjects]
+    wanted = {frozenset(p) for p in panda_model.pairs}
+    for i in range(len(link_of)):
+        for j in range(i + 1, len(link_of)):
+            if frozenset((link_of[i], link_of[j])) in wanted:
+                geom.addCollisionPair(pin.CollisionPair(i, j))
+    data, gdata = model.createData(), pin.GeometryData(geom)
+    robot = Robot.from_urdf(PANDA)
+    checked = 0
+    for _ in range(20):
+        q = robot.neutral()
+        q[:7] = rng.uniform(robot.lower[:7], robot.upper[:7])
+        qp = pin.neutral(model)
+        qp[:7], qp[7], qp[8] = q[:7], q[7], q[7]
+        pin.computeDistances(model, data, geom, gdata, qp)
+        spheres = panda_model.world_spheres(robot, q)
+        for k, pair in enumerate(geom.collisionPairs):
+            a, b = link_of[pair.first], link_of[pair.second]
+            sa = spheres[[n == a for n in panda_model.links]]
+            sb = spheres[[n == b for n in panda_model.links]]
+            d = (
+                np.linalg.norm(sa[:, None, :3] - sb[None, :, :3], axis=2)
+                - sa[:, None, 3]
+                - sb[None, :, 3]
+            )
+            exact = gdata.distanceResults[k].min_distance
+            assert d.min() <= exact + 1e-9, (a, b, d.min(), exact)
+            checked += 1
+    assert checked > 100
