@@ -1,6 +1,10 @@
-"""Collision models of robots: spheres enclosing each link's URDF collision geometry
-(:mod:`~kinopt.collision.model`)."""
+"""Collision models of robots and scenes of obstacles.
+
+- :mod:`~kinopt.collision.model`: spheres enclosing each link's URDF collision geometry.
+- :mod:`~kinopt.collision.scene`: obstacles and the signed distances of spheres to them.
+"""
 
 from kinopt.collision.model import CollisionModel, resolve_mesh_path, robot_collision_model
+from kinopt.collision.scene import Scene
 
-__all__ = ["CollisionModel", "resolve_mesh_path", "robot_collision_model"]
+__all__ = ["CollisionModel", "Scene", "resolve_mesh_path", "robot_collision_model"]

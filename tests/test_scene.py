@@ -1,0 +1,121 @@
+"""Scenes of obstacles (kinopt.collision.scene): signed distances against coal and their
+gradients against finite differences; scene files."""
+
+from __future__ import annotations
+
+import json
+
+import coal
+import numpy as np
+import pytest
+from conftest import central_difference
+
+from kinopt import KinoptError
+from kinopt.collision import Scene
+
+ROT = np.array([[0.0, -1.0, 0.0], [0.6, 0.0, -0.8], [0.8, 0.0, 0.6]])
+OBSTACLES = [
+    {"type": "sphere", "center": [0.3, 0.1, 0.4], "radius": 0.1},
+    {"type": "box", "center": [-0.2, 0.3, 0.2], "size": [0.3, 0.2, 0.1], "rotation": ROT.tolist()},
+    {"type": "capsule", "a": [0.0, -0.3, 0.1], "b": [0.2, -0.3, 0.5], "radius": 0.05},
+    {"type": "halfspace", "normal": [0.0, 0.0, 2.0], "offset": 0.0},
+]
+
+
+def _coal_shape(ob):
+    t = coal.Transform3s()
+    if ob["type"] == "sphere":
+        t.setTranslation(np.array(ob["center"]))
+        return coal.Sphere(ob["radius"]), t
+    if ob["type"] == "box":
+        t.setTranslation(np.array(ob["center"]))
+        t.setRotation(np.array(ob["rotation"]))
+        return coal.Box(*ob["size"]), t
+    a, b = np.array(ob["a"]), np.array(ob["b"])
+    axis = (b - a) / np.linalg.norm(b - a)
+    z = np.array([0.0, 0.0, 1.0])
+    v = np.cross(z, axis)
+    c = float(z @ axis)
+    vx = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+    rot = np.eye(3) + vx + vx @ vx / (1 + c)  # z -> axis
+    t.setTranslation((a + b) / 2)
+    t.setRotation(rot)
+    return coal.Capsule(ob["radius"], float(np.linalg.norm(b - a))), t
+
+
+def test_distances_match_coal_outside_the_obstacles(rng) -> None:
+    scene = Scene(OBSTACLES)
+    points = rng.uniform(-0.6, 0.8, size=(300, 3))
+    radius = 0.03
+    d, _ = scene.distances(points, radius)
+    checked = 0
+    for k, ob in enumerate(OBSTACLES[:3]):
+        shape, tf = _coal_shape(ob)
+        for i, p in enumerate(points):
+            if d[i, k] <= 1e-3:
+                continue  # coal reports penetration differently; inside is tested below
+            ts = coal.Transform3s()
+            ts.setTranslation(p)
+            req, res = coal.DistanceRequest(), coal.DistanceResult()
+            exact = coal.distance(coal.Sphere(radius), ts, shape, tf, req, res)
+            assert d[i, k] == pytest.approx(exact, abs=1e-9), (ob["type"], p)
+            checked += 1
+    assert checked > 500
+    np.testing.assert_allclose(d[:, 3], points[:, 2] - radius)  # the floor z = 0
+
+
+def test_inside_distances_are_negative_depths() -> None:
+    scene = Scene(OBSTACLES[:2])
+    d, _ = scene.distances([[0.3, 0.1, 0.4], [-0.2, 0.3, 0.2]])
+    assert d[0, 0] == pytest.approx(-0.1) and d[1, 1] == pytest.approx(-0.05)
+
+
+def test_gradients_match_finite_differences(rng) -> None:
+    scene = Scene(OBSTACLES)
+    for p in rng.uniform(-0.6, 0.8, size=(40, 3)):
+        _, g = scene.distances(p)
+        fd = central_difference(lambda x: scene.distances(x)[0][0], p, h=1e-7)
+        np.testing.assert_allclose(g[0], fd, atol=1e-5)
+
+
+def test_point_clouds_become_spheres_and_scenes_round_trip(tmp_path) -> None:
+    cloud = {"type": "points", "points": [[1, 0, 0], [0, 1, 0]], "radius": 0.02}
+    scene = Scene([*OBSTACLES, cloud])
+    assert len(scene) == 6
+    path = tmp_path / "scene.json"
+    scene.save(path)
+    back = Scene.load(path)
+    np.testing.assert_array_equal(back.rows, scene.rows)
+
+
+@pytest.mark.parametrize(
+    ("obstacle", "match"),
+    [
+        ({"type": "cone"}, "type must be one of"),
+        ({"type": "sphere", "center": [0, 0, 0]}, "missing 'radius'"),
+        ({"type": "sphere", "center": [0, 0], "radius": 1}, r"center must have shape \(3,\)"),
+        ({"type": "sphere", "center": [0, 0, 0], "radius": -1}, "radius must be"),
+        ({"type": "box", "center": [0, 0, 0], "size": [1, 0, 1]}, "size must be > 0"),
+        (
+            {"type": "box", "center": [0, 0, 0], "size": [1, 1, 1], "rotation": [[2, 0, 0]] * 3},
+            "rotation",
+        ),
+        ({"type": "halfspace", "normal": [0, 0, 0]}, "normal must be non-zero"),
+        ({"type": "points", "points": [[0, 0]], "radius": 0.1}, r"\(n, 3\)"),
+        ("sphere", "must be a dict"),
+    ],
+)
+def test_bad_obstacles_are_named(obstacle, match) -> None:
+    with pytest.raises(KinoptError, match=match):
+        Scene([{"type": "sphere", "center": [0, 0, 0], "radius": 1}, obstacle])
+
+
+def test_bad_scene_files(tmp_path) -> None:
+    with pytest.raises(KinoptError, match="cannot be read"):
+        Scene.load(tmp_path / "none.json")
+    (tmp_path / "a.json").write_text("[1, 2]")
+    with pytest.raises(KinoptError, match="must be"):
+        Scene.load(tmp_path / "a.json")
+    (tmp_path / "b.json").write_text(json.dumps({"obstacles": [{"type": "cube"}]}))
+    with pytest.raises(KinoptError, match=r"obstacles\[0\].type"):
+        Scene.load(tmp_path / "b.json")
