@@ -36,6 +36,7 @@ from kinopt.models.robot import Robot, RobotData, robot_fk, robot_integrate
 from kinopt.optimize.hls import hls_solve
 from kinopt.status import CODE_CONVERGED, CODE_INFEASIBLE, CODE_MAX_ITER, CODE_NON_FINITE
 from kinopt.tasks.base import (
+    KIND_COLLISION,
     KIND_COM,
     KIND_COM_POLYGON,
     KIND_FRAME,
@@ -46,6 +47,7 @@ from kinopt.tasks.base import (
     UNBOUNDED,
     Task,
 )
+from kinopt.tasks.collision import collision_rows
 from kinopt.tasks.com import com_rows
 from kinopt.tasks.frame import frame_rows
 from kinopt.tasks.limits import limit_rows
@@ -133,6 +135,8 @@ def evaluate_stack(
             manipulability_rows(data, poses, ints, pool, et, jt)
         elif kind == KIND_COM or kind == KIND_COM_POLYGON:
             com_rows(data, poses, kind - KIND_COM, pool, fl, et, jt, ja)
+        elif kind == KIND_COLLISION:
+            collision_rows(data, poses, ints, pool, fl, et, jt, ja)
         else:  # regularization: e = 0, J = I
             for i in range(r1 - r0):
                 et[i] = 0.0

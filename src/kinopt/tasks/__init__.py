@@ -7,10 +7,13 @@
 - :class:`ManipulabilityTask` (:mod:`~kinopt.tasks.manipulability`): Yoshikawa's measure;
 - :class:`ComTask`, :class:`ComPolygonTask` (:mod:`~kinopt.tasks.com`): centre of mass at a
   point, or over a support polygon (inequalities);
-- :class:`RegularizationTask` (:mod:`~kinopt.tasks.regularization`): the least-norm step.
+- :class:`RegularizationTask` (:mod:`~kinopt.tasks.regularization`): the least-norm step;
+- :class:`CollisionTask` (:mod:`~kinopt.tasks.collision`): clearance from obstacles and
+  between links (inequalities).
 """
 
 from kinopt.tasks.base import Task
+from kinopt.tasks.collision import CollisionTask
 from kinopt.tasks.com import ComPolygonTask, ComTask, support_polygon
 from kinopt.tasks.frame import FrameTask
 from kinopt.tasks.limits import JointLimitTask
@@ -19,6 +22,7 @@ from kinopt.tasks.posture import PostureTask
 from kinopt.tasks.regularization import RegularizationTask
 
 __all__ = [
+    "CollisionTask",
     "ComPolygonTask",
     "ComTask",
     "FrameTask",

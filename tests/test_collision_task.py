@@ -1,0 +1,98 @@
+"""Collision avoidance in task stacks (kinopt.tasks.collision): rows against finite
+differences, and every collision-free IK solution checked by coal on the real meshes."""
+
+from __future__ import annotations
+
+import coal
+import numpy as np
+import pinocchio as pin
+import pytest
+from conftest import central_difference
+from robots import ROBOTS_DIR
+
+import kinopt
+from kinopt import KinoptError
+from kinopt.collision import Scene, robot_collision_model
+from kinopt.ik.stack import TaskStack
+from kinopt.tasks import CollisionTask, FrameTask
+
+PANDA = ROBOTS_DIR / "panda_description/urdf/panda.urdf"
+OBSTACLE = {"type": "sphere", "center": [0.45, 0.0, 0.45], "radius": 0.08}
+SCENE = [OBSTACLE, {"type": "halfspace", "normal": [0, 0, 1], "offset": -0.01}]
+
+
+@pytest.fixture(scope="module")
+def setup(panda_robot):
+    model = robot_collision_model(
+        PANDA, panda_robot, srdf=ROBOTS_DIR / "panda_description/srdf/panda.srdf"
+    )
+    return panda_robot, CollisionTask(model, Scene(SCENE), margin=0.01)
+
+
+def test_collision_rows_match_finite_differences(setup, rng) -> None:
+    robot, task = setup
+    stack = TaskStack(robot, [[task]])
+    assert stack.rows == 10 + len(task.model.pairs)  # moving links + self pairs
+    for _ in range(3):
+        q = robot.neutral()
+        q[:7] = rng.uniform(robot.lower[:7], robot.upper[:7])
+        e, jac = stack.evaluate(q)
+        fd = central_difference(
+            lambda v, q=q: stack.evaluate(robot.integrate(q, v))[0], np.zeros(robot.nv), h=1e-7
+        )
+        np.testing.assert_allclose(jac, fd, atol=1e-5)
+        violation = task.errors(robot, q)["violation"]  # NumPy, from the spheres
+        assert max(0.0, e.max()) == pytest.approx(violation, abs=1e-12)
+
+
+def _coal_clearance(robot, q) -> float:
+    """The exact distance from the Panda's collision meshes to the obstacle sphere."""
+    model = pin.buildModelFromUrdf(str(PANDA))
+    geom = pin.buildGeomFromUrdf(
+        model, str(PANDA), pin.GeometryType.COLLISION, package_dirs=[str(ROBOTS_DIR.parents[1])]
+    )
+    data, gdata = model.createData(), pin.GeometryData(geom)
+    qp = pin.neutral(model)
+    qp[:7], qp[7], qp[8] = q[:7], q[7], q[7]
+    pin.updateGeometryPlacements(model, data, geom, gdata, qp)
+    ball = coal.Sphere(OBSTACLE["radius"])
+    at = coal.Transform3s()
+    at.setTranslation(np.array(OBSTACLE["center"]))
+    best = np.inf
+    for i, g in enumerate(geom.geometryObjects):
+        place = gdata.oMg[i]
+        tf = coal.Transform3s(place.rotation, place.translation)
+        res = coal.DistanceResult()
+        best = min(best, coal.distance(g.geometry, tf, ball, at, coal.DistanceRequest(), res))
+    return best
+
+
+def test_collision_free_ik_is_collision_free_for_coal_too(setup) -> None:
+    robot, task = setup
+    q0 = robot.neutral()
+    q0[:7] = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8]
+    rng = np.random.default_rng(11)
+    solved = 0
+    while solved < 4:
+        q_t = robot.neutral()
+        q_t[:7] = rng.uniform(robot.lower[:7], robot.upper[:7])
+        if task.errors(robot, q_t)["violation"] > 0.0:
+            continue  # only targets some collision-free configuration reaches
+        target = robot.frame_pose(q_t, "panda_hand_tcp")
+        res = kinopt.solve_tasks(robot, [[task], [FrameTask("panda_hand_tcp", target)]], q0=q0)
+        assert res.success, res.message
+        assert res.errors["collision"]["distance"] >= 0.01 - 1e-9
+        assert _coal_clearance(robot, res.q) >= 0.01 - 1e-9  # spheres enclose the meshes
+        solved += 1
+
+
+def test_collision_task_input_checks(setup) -> None:
+    robot, task = setup
+    with pytest.raises(KinoptError, match="CollisionModel"):
+        CollisionTask("panda")
+    with pytest.raises(KinoptError, match="margin must be"):
+        CollisionTask(task.model, margin=-0.1)
+    with pytest.raises(KinoptError, match=r"kinopt\.collision\.Scene"):
+        CollisionTask(task.model, [OBSTACLE])
+    name, distance = task.closest(robot, robot.neutral())
+    assert isinstance(name, str) and np.isfinite(distance)
