@@ -11,7 +11,7 @@ from conftest import central_difference
 from robots import ROBOTS_DIR
 
 import kinopt
-from kinopt import KinoptError
+from kinopt import KinoptError, Status
 from kinopt.collision import Scene, robot_collision_model
 from kinopt.ik.stack import TaskStack
 from kinopt.tasks import CollisionTask, FrameTask
@@ -67,11 +67,19 @@ def _coal_clearance(robot, q) -> float:
     return best
 
 
+def _free_start(robot, task, rng):
+    """A configuration at least the margin from everything (by sampling)."""
+    while True:
+        q = robot.neutral()
+        q[:7] = rng.uniform(robot.lower[:7], robot.upper[:7])
+        if task.errors(robot, q)["violation"] == 0.0:
+            return q
+
+
 def test_collision_free_ik_is_collision_free_for_coal_too(setup) -> None:
     robot, task = setup
-    q0 = robot.neutral()
-    q0[:7] = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8]
     rng = np.random.default_rng(11)
+    q0 = _free_start(robot, task, rng)
     solved = 0
     while solved < 4:
         q_t = robot.neutral()
@@ -96,3 +104,26 @@ def test_collision_task_input_checks(setup) -> None:
         CollisionTask(task.model, [OBSTACLE])
     name, distance = task.closest(robot, robot.neutral())
     assert isinstance(name, str) and np.isfinite(distance)
+
+
+def test_a_start_in_collision_is_refused_and_a_blocked_target_says_in_collision(setup) -> None:
+    robot, task = setup
+    q_in = robot.neutral()
+    q_in[:7] = [0.0, 0.6, 0.0, -1.2, 0.0, 1.6, 0.8]
+    name, distance = task.closest(robot, q_in)
+    if distance >= 0.0:  # find a configuration whose spheres overlap the obstacle
+        rng = np.random.default_rng(2)
+        while distance >= 0.0:
+            q_in[:7] = rng.uniform(robot.lower[:7], robot.upper[:7])
+            name, distance = task.closest(robot, q_in)
+    target = kinopt.pose([0.45, 0.0, 0.45])  # the hand inside the obstacle
+    solver = kinopt.TaskSolver(robot, [[task], [FrameTask("panda_hand_tcp", target)]])
+    with pytest.raises(KinoptError, match=rf"q0 is in collision: {name} overlap by"):
+        solver.solve(q0=q_in)
+    blocked = kinopt.TaskSolver(robot, [[FrameTask("panda_hand_tcp", target)], [task]])
+    res = blocked.solve(
+        q0=_free_start(robot, task, np.random.default_rng(3))
+    )  # the hand first: it must enter the obstacle
+    assert not res.success and res.status == Status.IN_COLLISION
+    assert res.closest is not None and res.closest[1] < 0.01
+    assert "closest" in res.message

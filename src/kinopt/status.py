@@ -24,6 +24,7 @@ CODE_LOCAL_MINIMUM = 6
 CODE_LIMITS_VIOLATED = 7
 CODE_INFEASIBLE = 8
 CODE_TARGET_LOST = 9
+CODE_IN_COLLISION = 10
 
 
 class Status(IntEnum):
@@ -39,6 +40,7 @@ class Status(IntEnum):
     LIMITS_VIOLATED = CODE_LIMITS_VIOLATED
     INFEASIBLE = CODE_INFEASIBLE
     TARGET_LOST = CODE_TARGET_LOST
+    IN_COLLISION = CODE_IN_COLLISION
 
     @property
     def description(self) -> str:
@@ -66,4 +68,5 @@ _DESCRIPTIONS = {
     Status.LIMITS_VIOLATED: "solution violates the joint limits",
     Status.INFEASIBLE: "the constraints could not be met: target unreachable within the limits?",
     Status.TARGET_LOST: "tracking lost the target: no solution within max_step of the last one",
+    Status.IN_COLLISION: "no collision-free solution found at the requested margin",
 }

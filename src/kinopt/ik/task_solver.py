@@ -25,6 +25,7 @@ from kinopt.ik.stack import StackParams, TaskStack, solve_stack
 from kinopt.models.robot import Robot
 from kinopt.status import CODE_CONVERGED, Status
 from kinopt.tasks.base import Task
+from kinopt.tasks.collision import CollisionTask
 from kinopt.tasks.frame import FrameTask
 
 __all__ = ["StackOptions", "TaskResult", "TaskSolver", "solve_tasks"]
@@ -38,7 +39,10 @@ class TaskResult:
         q: (nq,) the configuration; success: every target task met (errors within tol /
             rotation_tol) and q inside the limits.
         status: CONVERGED, INFEASIBLE (a stationary point where some level's targets are
-            unmet: ``infeasible_levels`` says which), MAX_ITER or NON_FINITE.
+            unmet: ``infeasible_levels`` says which), IN_COLLISION (a collision task's level
+            is unmet), MAX_ITER or NON_FINITE.
+        closest: with a collision task, the closest link (or pair "a|b") and its sphere
+            distance [m] at q.
         errors: task name -> its achieved errors (:meth:`Task.errors`: position [m],
             rotation [rad], violation [m], min_margin, manipulability, norm).
         infeasible_levels: 0-based indices of the levels with an unmet target task.
@@ -57,6 +61,7 @@ class TaskResult:
     tol: float
     rotation_tol: float
     levels: list[list[str]] = field(default_factory=list)
+    closest: tuple[str, float] | None = None
 
     @property
     def position_error(self) -> float:
@@ -72,6 +77,9 @@ class TaskResult:
     def message(self) -> str:
         if self.success:
             return f"all targets met in {self.iterations} iterations"
+        if self.status == Status.IN_COLLISION and self.closest is not None:
+            name, d = self.closest
+            return f"{self.status.description}: closest {name} at {d:.4g} m"
         if self.infeasible_levels:
             return f"{self.status.description}; unmet levels: " + ", ".join(
                 str(k) for k in self.infeasible_levels
@@ -92,6 +100,7 @@ class TaskResult:
             "time": self.time,
             "tol": self.tol,
             "rotation_tol": self.rotation_tol,
+            "closest": None if self.closest is None else list(self.closest),
         }
 
 
@@ -270,11 +279,17 @@ def run_stack(
         status = Status.CONVERGED
     elif status == Status.CONVERGED:
         status = Status.INFEASIBLE if unmet else Status.LIMITS_VIOLATED
+    closest = None
+    for task, level in zip(stack.tasks, stack.level_of, strict=True):
+        if isinstance(task, CollisionTask):
+            closest = task.closest(robot, qb)
+            if not success and level in unmet:
+                status = Status.IN_COLLISION
     return TaskResult(
         q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
         iterations=nit, attempts=attempts, time=time.perf_counter() - start, tol=options.tol,
         rotation_tol=options.rotation_tol,
-        levels=[list(names) for names in stack.level_names],
+        levels=[list(names) for names in stack.level_names], closest=closest,
     )  # fmt: skip
 
 
@@ -369,6 +384,14 @@ class TaskSolver:
                     "target must be a dict task name -> target for a stack of several tasks"
                 )
         q_start = start_q(self.robot, q0)
+        for task in self.stack.tasks:
+            if isinstance(task, CollisionTask):
+                name, d = task.closest(self.robot, q_start)
+                if d < 0.0:
+                    raise KinoptError(
+                        f"q0 is in collision: {name} overlap by {-d:.4g} m (collision "
+                        "spheres); start from a collision-free configuration"
+                    )
         if self._kernel is solve_stack:  # the compiled entry point, once its types are known
             self._kernel = entry_point(
                 solve_stack, (self._data, self.stack.data, self._params, q_start, q_start)
