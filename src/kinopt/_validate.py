@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -102,3 +104,13 @@ def as_target_array(targets: Any, shape: tuple[int, ...], want: str) -> FloatArr
     if arr.ndim != 1 + len(shape) or arr.shape[1:] != shape:
         raise KinoptError(f"targets must have shape {want}, got {arr.shape}")
     return arr
+
+
+def read_json(path: str | Path, what: str) -> Any:
+    """The JSON content of a file, or a KinoptError naming ``what`` and the file."""
+    try:
+        return json.loads(Path(path).read_text())
+    except OSError as exc:
+        raise KinoptError(f"{what} {str(path)!r} cannot be read: {exc}") from None
+    except json.JSONDecodeError as exc:
+        raise KinoptError(f"{what} {str(path)!r} is not JSON: {exc}") from None

@@ -40,7 +40,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt._validate import FloatArray
+from kinopt._validate import FloatArray, read_json
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot
 
@@ -143,13 +143,7 @@ class CollisionModel:
     @classmethod
     def load(cls, path: str | Path) -> CollisionModel:
         """Read a model written by :meth:`save`; KinoptError if unreadable or malformed."""
-        try:
-            data = json.loads(Path(path).read_text())
-        except OSError as exc:
-            raise KinoptError(f"collision model {str(path)!r} cannot be read: {exc}") from None
-        except json.JSONDecodeError as exc:
-            raise KinoptError(f"collision model {str(path)!r} is not JSON: {exc}") from None
-        return cls.from_dict(data)
+        return cls.from_dict(read_json(path, "collision model"))
 
 
 # --- building ----------------------------------------------------------------------------------

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray, as_positive_float, as_vector
+from kinopt._validate import FloatArray, as_positive_float, as_vector, read_json
 from kinopt.errors import KinoptError
 
 __all__ = ["Scene", "sphere_obstacle_distance"]
@@ -145,12 +145,7 @@ class Scene:
     @classmethod
     def load(cls, path: str | Path) -> Scene:
         """Read a scene file (JSON: ``{"obstacles": [...]}``); errors name the obstacle."""
-        try:
-            data = json.loads(Path(path).read_text())
-        except OSError as exc:
-            raise KinoptError(f"scene {str(path)!r} cannot be read: {exc}") from None
-        except json.JSONDecodeError as exc:
-            raise KinoptError(f"scene {str(path)!r} is not JSON: {exc}") from None
+        data = read_json(path, "scene")
         if not isinstance(data, dict) or not isinstance(data.get("obstacles"), list):
             raise KinoptError(f"scene {str(path)!r} must be {{'obstacles': [...]}}")
         return cls(list(data["obstacles"]))
