@@ -460,13 +460,8 @@ class TaskStack:
         task = self.task(name)
         i = self._index[name]
         lo, hi = self._packed[i].target
-        values = task.pack_target(self.robot, target)
         start = int(self.data.float_start[i])
-        self.data.floats[start + lo : start + hi] = values
-        if hasattr(task, "target"):
-            task.target = np.asarray(values, dtype=np.float64).reshape(np.shape(task.target))
-        if hasattr(task, "reference"):
-            task.reference = self.robot.check_q(target, f"reference of {name}")
+        self.data.floats[start + lo : start + hi] = task.retarget(self.robot, target)
 
     def evaluate(self, q: Any) -> tuple[FloatArray, FloatArray]:
         """(raw rows e (m,), Jacobian (m, nv)) at q (unweighted)."""

@@ -12,7 +12,7 @@ independently of the compiled rows.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -224,6 +224,29 @@ def limb_seeder(
     return seed
 
 
+def _starts(
+    robot: Robot,
+    q0: FloatArray,
+    seed: Callable[[FloatArray], FloatArray | None] | None,
+    random_seed: int,
+) -> Iterator[FloatArray]:
+    """The starts in order: a fixed-base arm's limb seed (its q0 is often any
+    configuration), q0, a floating-base robot's limb seed (its q0 a posture it stands in),
+    then random joints without end (seeds that find nothing are skipped)."""
+    if seed is not None and not robot.floating_base:
+        seeded = seed(q0)
+        if seeded is not None:
+            yield seeded
+    yield q0
+    if seed is not None and robot.floating_base:
+        seeded = seed(q0)
+        if seeded is not None:
+            yield seeded
+    rng = np.random.default_rng(random_seed)
+    while True:
+        yield random_start(robot, q0, rng)
+
+
 def run_stack(
     stack: TaskStack,
     options: StackOptions,
@@ -240,20 +263,9 @@ def run_stack(
     robot = stack.robot
     p = options.params if params is None else params
     q = np.empty(robot.nq)
-    rng: np.random.Generator | None = None
     attempts = 0
     best: tuple[FloatArray, int, int] | None = None
-    # A fixed-base arm starts from its limb seeds (its q0 is often any configuration); a
-    # floating-base robot from q0 (a posture it stands in), the limb seeds next.
-    seed_first = seed is not None and not robot.floating_base
-    seeded = seed(q0) if seed_first and seed is not None else None
-    q_start = q0 if seeded is None else seeded
-    pending: list[Callable[[], FloatArray | None]] = []
-    if seeded is not None:
-        pending.append(lambda: q0)
-    elif seed is not None and not seed_first:
-        pending.append(lambda: seed(q0))
-    while True:
+    for q_start in _starts(robot, q0, seed, options.seed):
         code, nit = kernel(robot.data, stack.data, p, q_start, q)
         attempts += 1
         if best is None or code == CODE_CONVERGED:
@@ -263,14 +275,7 @@ def run_stack(
         )
         if code == CODE_CONVERGED or attempts > options.restarts or out_of_time:
             break
-        if pending:
-            nxt = pending.pop(0)()
-            if nxt is not None:
-                q_start = nxt
-                continue
-        if rng is None:
-            rng = np.random.default_rng(options.seed)
-        q_start = random_start(robot, q0, rng)
+    assert best is not None
     qb, code, nit = best
     errors, unmet, inside = recheck(stack, qb, options.tol, options.rotation_tol)
     success = not unmet and inside

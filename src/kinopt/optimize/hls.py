@@ -43,7 +43,7 @@ __all__ = ["hls_solve"]
 
 @njit(cache=True)
 def _null_space_step(
-    z: FloatArray, r: int, m_mat: FloatArray, rhs: FloatArray, damping: float, rank_tol: float
+    r: int, m_mat: FloatArray, rhs: FloatArray, damping: float, rank_tol: float
 ) -> tuple[FloatArray, FloatArray, int]:
     """Damped least squares y of (M y ~ rhs) with M = A Z (mk x r), and Z's columns that
     M leaves free: (y (r,), Vt (r, r) of M's SVD, rank)."""
@@ -283,7 +283,7 @@ def hls_solve(
             if mk > 0:
                 y = np.empty(r)
                 if not _damped_solve(m_mat, rhs, damping, y):
-                    y, vt, rank = _null_space_step(z, r, m_mat, rhs, damping, rank_tol)
+                    y, vt, rank = _null_space_step(r, m_mat, rhs, damping, rank_tol)
                     exact = True
                 if ident:
                     for c in range(n):

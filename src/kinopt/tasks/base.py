@@ -49,7 +49,7 @@ class PackedTask:
 
     ints: 4 integer parameters; pool: further integers (joint columns, path links); floats:
     float parameters (targets, references); weights, tol_class, inequality: one entry per
-    row; target: (start, stop) of the target inside ``floats`` (for :meth:`Task.pack_target`).
+    row; target: (start, stop) of the target inside ``floats`` (for :meth:`Task.retarget`).
     """
 
     kind: int
@@ -94,8 +94,9 @@ class Task(ABC):
         """True if ``errors`` meet the tolerances (objectives are always met)."""
         return True
 
-    def pack_target(self, robot: Robot, target: Any) -> FloatArray:
-        """The floats of a new target (for tracking); tasks without a target refuse."""
+    def retarget(self, robot: Robot, target: Any) -> FloatArray:
+        """Take a new target (for tracking) and return its packed floats; tasks without a
+        target refuse."""
         raise KinoptError(f"task {self.name!r} has no target to set")
 
     def __repr__(self) -> str:

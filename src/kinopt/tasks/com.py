@@ -100,8 +100,9 @@ class ComTask(Task):
             target=(0, 3),
         )
 
-    def pack_target(self, robot: Robot, target: Any) -> FloatArray:
-        return as_vector(target, f"target of {self.name}", 3)
+    def retarget(self, robot: Robot, target: Any) -> FloatArray:
+        self.target = as_vector(target, f"target of {self.name}", 3).copy()
+        return self.target
 
     def errors(self, robot: Robot, q: FloatArray) -> dict[str, float]:
         cols = [_AXES[a] for a in self.axes]

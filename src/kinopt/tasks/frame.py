@@ -181,8 +181,9 @@ class FrameTask(Task):
             target=(0, 16),
         )
 
-    def pack_target(self, robot: Robot, target: Any) -> FloatArray:
-        return self._as_target(target).ravel()
+    def retarget(self, robot: Robot, target: Any) -> FloatArray:
+        self.target = self._as_target(target)
+        return self.target.ravel()
 
     def pose_at(self, robot: Robot, q: FloatArray) -> FloatArray:
         """(4, 4) pose of the frame at q, in the reference frame."""

@@ -101,10 +101,10 @@ class PostureTask(Task):
             target=(0, rows),
         )
 
-    def pack_target(self, robot: Robot, target: Any) -> FloatArray:
+    def retarget(self, robot: Robot, target: Any) -> FloatArray:
         cols = joint_columns(robot, self.joints, f"task {self.name!r}")
-        ref = robot.check_q(target, f"reference of {self.name}")
-        return np.ascontiguousarray(ref[(7 if robot.floating_base else 0) + cols])
+        self.reference = robot.check_q(target, f"reference of {self.name}").copy()
+        return self._reference(robot, cols)
 
     def errors(self, robot: Robot, q: FloatArray) -> dict[str, float]:
         cols = joint_columns(robot, self.joints, f"task {self.name!r}")
