@@ -3,10 +3,9 @@ differences, and every collision-free IK solution checked by coal on the real me
 
 from __future__ import annotations
 
-import coal
 import numpy as np
-import pinocchio as pin
 import pytest
+from coal_oracle import panda_clearance
 from conftest import central_difference
 from robots import ROBOTS_DIR
 
@@ -45,28 +44,6 @@ def test_collision_rows_match_finite_differences(setup, rng) -> None:
         assert max(0.0, e.max()) == pytest.approx(violation, abs=1e-12)
 
 
-def _coal_clearance(robot, q) -> float:
-    """The exact distance from the Panda's collision meshes to the obstacle sphere."""
-    model = pin.buildModelFromUrdf(str(PANDA))
-    geom = pin.buildGeomFromUrdf(
-        model, str(PANDA), pin.GeometryType.COLLISION, package_dirs=[str(ROBOTS_DIR.parents[1])]
-    )
-    data, gdata = model.createData(), pin.GeometryData(geom)
-    qp = pin.neutral(model)
-    qp[:7], qp[7], qp[8] = q[:7], q[7], q[7]
-    pin.updateGeometryPlacements(model, data, geom, gdata, qp)
-    ball = coal.Sphere(OBSTACLE["radius"])
-    at = coal.Transform3s()
-    at.setTranslation(np.array(OBSTACLE["center"]))
-    best = np.inf
-    for i, g in enumerate(geom.geometryObjects):
-        place = gdata.oMg[i]
-        tf = coal.Transform3s(place.rotation, place.translation)
-        res = coal.DistanceResult()
-        best = min(best, coal.distance(g.geometry, tf, ball, at, coal.DistanceRequest(), res))
-    return best
-
-
 def _free_start(robot, task, rng):
     """A configuration at least the margin from everything (by sampling)."""
     while True:
@@ -90,7 +67,7 @@ def test_collision_free_ik_is_collision_free_for_coal_too(setup) -> None:
         res = kinopt.solve_tasks(robot, [[task], [FrameTask("panda_hand_tcp", target)]], q0=q0)
         assert res.success, res.message
         assert res.errors["collision"]["distance"] >= 0.01 - 1e-9
-        assert _coal_clearance(robot, res.q) >= 0.01 - 1e-9  # spheres enclose the meshes
+        assert panda_clearance(res.q, [OBSTACLE]) >= 0.01 - 1e-9  # spheres enclose the meshes
         solved += 1
 
 

@@ -2,6 +2,7 @@
 
 import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kernels load)
 from kinopt import tasks
+from kinopt.collision import ChainBodies, CollisionModel, PlanarBodies, Scene
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError
 from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solve_ik, solve_ik_batch
@@ -15,6 +16,8 @@ from kinopt.tracking import Tracker, cartesian_path
 
 __all__ = [
     "BatchResult",
+    "ChainBodies",
+    "CollisionModel",
     "IKProblem",
     "IKResult",
     "IKSolver",
@@ -24,8 +27,10 @@ __all__ = [
     "MotionPlan",
     "MotionProblem",
     "PlanarArm",
+    "PlanarBodies",
     "ReachMap",
     "Robot",
+    "Scene",
     "SerialChain",
     "Status",
     "TaskResult",

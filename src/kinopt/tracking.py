@@ -58,6 +58,9 @@ class Tracker:
         method, orientation, orientation_weight, tol, rotation_tol, max_iter: as
             :class:`kinopt.IKSolver` (no restarts, no time limit).
         max_step: largest allowed change of any joint per step [rad or m]; None: no bound.
+        scene, collision, margin, self_collision: collision avoidance on every step, as
+            :class:`kinopt.IKSolver` (models; a Robot takes a CollisionTask in its stack).
+            q0 in collision raises KinoptError.
 
     Attributes:
         q: the current configuration; lost: steps whose target was not tracked so far.
@@ -87,6 +90,10 @@ class Tracker:
         rotation_tol: float = 1e-9,
         max_iter: int | None = None,
         max_step: float | None = None,
+        scene: Any = None,
+        collision: Any = None,
+        margin: float = 0.01,
+        self_collision: bool = True,
     ) -> None:
         self.max_step = None if max_step is None else as_positive_float(max_step, "max_step")
         self.lost = 0
@@ -113,10 +120,19 @@ class Tracker:
             restarts=0,
             timeout=None,
             table_seeds=0,
+            scene=scene,
+            collision=collision,
+            margin=margin,
+            self_collision=self_collision,
         )
         q = model.check_q(q0, "q0")
         if ((q < model.lower) | (q > model.upper)).any():
             raise KinoptError("q0 must lie within the joint limits")
+        if self.solver.bodies is not None:
+            from kinopt.collision.bodies import check_q_clear
+
+            assert self.solver.scene is not None
+            check_q_clear(self.solver.bodies, q, self.solver.scene, "q0", self_collision)
         self.q = q.copy()
 
     def step(self, target: Any) -> IKResult | TaskResult:

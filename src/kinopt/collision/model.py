@@ -23,7 +23,9 @@ reach beyond the geometry) that each link reports:
   bound.
 
 Self-collision pairs: all pairs of links with spheres, less those joined by a joint (adjacent),
-less the SRDF's ``disable_collisions`` pairs when an SRDF is given.
+less the SRDF's ``disable_collisions`` pairs when an SRDF is given; without one, less the
+pairs in collision at the neutral configuration or in 95 % of 500 seeded random ones (their
+spheres overlap by design).
 
 The model is plain data (:meth:`to_dict`, :meth:`save`, :meth:`load` as JSON) that users can
 inspect and edit; :func:`robot_collision_model` caches it per URDF file and options.
@@ -44,7 +46,7 @@ from kinopt._validate import FloatArray, read_json
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot
 
-__all__ = ["CollisionModel", "resolve_mesh_path", "robot_collision_model"]
+__all__ = ["CollisionModel", "find_srdf", "resolve_mesh_path", "robot_collision_model"]
 
 
 @dataclass
@@ -327,7 +329,47 @@ def build_collision_model(
     ]
     out = CollisionModel(names, np.vstack(centers), np.concatenate(radii), pairs, protrusion)
     out.check_robot(robot)
+    if srdf is None:
+        out.pairs = _sampled_pairs(out, robot)
     return out
+
+
+# Pair filtering without an SRDF: samples, and the fraction of them in collision above
+# which a pair counts as always touching (its geometry overlaps by design).
+PAIR_SAMPLES = 500
+ALWAYS_COLLIDING = 0.95
+
+
+def _sampled_pairs(model: CollisionModel, robot: Robot) -> list[tuple[str, str]]:
+    """The model's pairs less those in collision at the robot's neutral configuration or in
+    at least 95 % of 500 seeded random configurations (as MoveIt's setup assistant does)."""
+    rng = np.random.default_rng(0)
+    lo = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
+    hi = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
+    configs = [robot.neutral()] + [robot.neutral() for _ in range(PAIR_SAMPLES)]
+    offset = 7 if robot.floating_base else 0
+    for q in configs[1:]:
+        q[offset:] = rng.uniform(lo[offset:], hi[offset:])
+    names = np.array(model.links)
+    hits = np.zeros((len(model.pairs), len(configs)), dtype=bool)
+    for k, q in enumerate(configs):
+        spheres = model.world_spheres(robot, q)
+        for p, (a, b) in enumerate(model.pairs):
+            sa, sb = spheres[names == a], spheres[names == b]
+            gap = np.linalg.norm(sa[:, None, :3] - sb[None, :, :3], axis=2)
+            hits[p, k] = bool((gap - sa[:, None, 3] - sb[None, :, 3]).min() < 0.0)
+    return [
+        pair for p, pair in enumerate(model.pairs)
+        if not hits[p, 0] and hits[p, 1:].mean() < ALWAYS_COLLIDING
+    ]  # fmt: skip
+
+
+def find_srdf(urdf: str | Path) -> Path | None:
+    """The SRDF beside a URDF in the ROS package layout (``<pkg>/urdf/<name>.urdf`` ->
+    ``<pkg>/srdf/<name>.srdf``, as example-robot-data ships them), or None."""
+    path = Path(urdf)
+    candidate = path.parent.parent / "srdf" / f"{path.stem}.srdf"
+    return candidate if candidate.is_file() else None
 
 
 _CACHE: dict[tuple[Any, ...], CollisionModel] = {}

@@ -30,7 +30,7 @@ from numba import njit
 from kinopt._validate import FloatArray, as_positive_float, as_vector, read_json
 from kinopt.errors import KinoptError
 
-__all__ = ["Scene", "sphere_obstacle_distance"]
+__all__ = ["Scene", "obstacle_distance", "sphere_obstacle_distance"]
 
 SPHERE = 0
 BOX = 1
@@ -42,64 +42,79 @@ ROW = 16
 
 
 @njit(cache=True)
+def obstacle_distance(
+    rows: FloatArray, o: int, x0: float, x1: float, x2: float
+) -> tuple[float, float, float, float]:
+    """(signed distance, its gradient (3)) from the point x to the obstacle ``rows[o]`` (see
+    :class:`Scene`), all in scalars: the compiled loops' form (writing the gradient into
+    an array costs the loops ten times more)."""
+    kind = int(rows[o, 0])
+    if kind == SPHERE or kind == CAPSULE:
+        c0, c1, c2 = rows[o, 1], rows[o, 2], rows[o, 3]
+        radius = rows[o, 4]
+        if kind == CAPSULE:
+            b0, b1, b2 = rows[o, 4] - c0, rows[o, 5] - c1, rows[o, 6] - c2
+            bb = b0 * b0 + b1 * b1 + b2 * b2
+            t = (x0 - c0) * b0 + (x1 - c1) * b1 + (x2 - c2) * b2
+            t = min(1.0, max(0.0, t / bb)) if bb > 0.0 else 0.0
+            c0, c1, c2 = c0 + t * b0, c1 + t * b1, c2 + t * b2
+            radius = rows[o, 7]
+        d0, d1, d2 = x0 - c0, x1 - c1, x2 - c2
+        n = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+        if n > 0.0:
+            return n - radius, d0 / n, d1 / n, d2 / n
+        return n - radius, 0.0, 0.0, 1.0
+    if kind == HALFSPACE:
+        g0, g1, g2 = rows[o, 1], rows[o, 2], rows[o, 3]
+        return g0 * x0 + g1 * x1 + g2 * x2 - rows[o, 4], g0, g1, g2
+    return _box_distance(rows, o, x0, x1, x2)
+
+
+@njit(cache=True)
 def sphere_obstacle_distance(row: FloatArray, x: FloatArray, grad: FloatArray) -> float:
     """Signed distance from the point x (3,) to the obstacle ``row`` (see :class:`Scene`),
     its gradient with respect to x into ``grad`` (3,)."""
-    kind = int(row[0])
-    if kind == SPHERE:
-        d0, d1, d2 = x[0] - row[1], x[1] - row[2], x[2] - row[3]
-        n = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-        if n > 0.0:
-            grad[0], grad[1], grad[2] = d0 / n, d1 / n, d2 / n
-        else:
-            grad[0], grad[1], grad[2] = 0.0, 0.0, 1.0
-        return n - row[4]
-    if kind == HALFSPACE:
-        grad[0], grad[1], grad[2] = row[1], row[2], row[3]
-        return row[1] * x[0] + row[2] * x[1] + row[3] * x[2] - row[4]
-    if kind == CAPSULE:
-        a0, a1, a2 = row[1], row[2], row[3]
-        b0, b1, b2 = row[4] - a0, row[5] - a1, row[6] - a2
-        t = (x[0] - a0) * b0 + (x[1] - a1) * b1 + (x[2] - a2) * b2
-        bb = b0 * b0 + b1 * b1 + b2 * b2
-        t = min(1.0, max(0.0, t / bb)) if bb > 0.0 else 0.0
-        d0, d1, d2 = x[0] - a0 - t * b0, x[1] - a1 - t * b1, x[2] - a2 - t * b2
-        n = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-        if n > 0.0:
-            grad[0], grad[1], grad[2] = d0 / n, d1 / n, d2 / n
-        else:
-            grad[0], grad[1], grad[2] = 0.0, 0.0, 1.0
-        return n - row[7]
-    # box: row = (kind, center (3), rotation row-major (9), half-sides (3))
-    d0, d1, d2 = x[0] - row[1], x[1] - row[2], x[2] - row[3]
-    p = np.empty(3)
-    for i in range(3):  # p = R^T (x - o)
-        p[i] = row[4 + i] * d0 + row[7 + i] * d1 + row[10 + i] * d2
-    u = np.empty(3)
-    g = np.zeros(3)
-    outside = 0.0
-    for i in range(3):
-        u[i] = abs(p[i]) - row[13 + i]
-        if u[i] > 0.0:
-            outside += u[i] * u[i]
+    d, grad[0], grad[1], grad[2] = obstacle_distance(row.reshape(1, ROW), 0, x[0], x[1], x[2])
+    return d
+
+
+@njit(cache=True)
+def _box_distance(
+    rows: FloatArray, o: int, x0: float, x1: float, x2: float
+) -> tuple[float, float, float, float]:
+    """The box case of :func:`obstacle_distance`: a row (kind, center (3), rotation
+    row-major (9), half-sides (3))."""
+    row = rows[o]
+    d0, d1, d2 = x0 - row[1], x1 - row[2], x2 - row[3]
+    # p = R^T (x - o), u = |p| - h
+    p0 = row[4] * d0 + row[7] * d1 + row[10] * d2
+    p1 = row[5] * d0 + row[8] * d1 + row[11] * d2
+    p2 = row[6] * d0 + row[9] * d1 + row[12] * d2
+    u0, u1, u2 = abs(p0) - row[13], abs(p1) - row[14], abs(p2) - row[15]
+    s0 = 1.0 if p0 >= 0.0 else -1.0
+    s1 = 1.0 if p1 >= 0.0 else -1.0
+    s2 = 1.0 if p2 >= 0.0 else -1.0
+    v0, v1, v2 = max(u0, 0.0), max(u1, 0.0), max(u2, 0.0)
+    outside = v0 * v0 + v1 * v1 + v2 * v2
     if outside > 0.0:
         dist = np.sqrt(outside)
-        for i in range(3):
-            if u[i] > 0.0:
-                g[i] = (1.0 if p[i] >= 0.0 else -1.0) * u[i] / dist
-    else:
-        k = 0
-        for i in range(1, 3):
-            if u[i] > u[k]:
-                k = i
-        dist = u[k]
-        g[k] = 1.0 if p[k] >= 0.0 else -1.0
-    for i in range(3):  # back to the world: R g
-        grad[i] = row[4 + 3 * i] * g[0] + row[5 + 3 * i] * g[1] + row[6 + 3 * i] * g[2]
-    return dist
+        g0, g1, g2 = s0 * v0 / dist, s1 * v1 / dist, s2 * v2 / dist
+    else:  # inside: the nearest face
+        g0 = g1 = g2 = 0.0
+        if u0 >= u1 and u0 >= u2:
+            dist, g0 = u0, s0
+        elif u1 >= u2:
+            dist, g1 = u1, s1
+        else:
+            dist, g2 = u2, s2
+    # back to the world: R g
+    w0 = row[4] * g0 + row[5] * g1 + row[6] * g2
+    w1 = row[7] * g0 + row[8] * g1 + row[9] * g2
+    w2 = row[10] * g0 + row[11] * g1 + row[12] * g2
+    return dist, w0, w1, w2
 
 
-@dataclass
+@dataclass(eq=False)
 class Scene:
     """Obstacles: a list of dicts, each with ``type`` and its parameters:
 

@@ -61,6 +61,9 @@ METHOD_LM = 1
 BAD_TARGET = -1
 BAD_START = -2
 TWO_PI = 2.0 * np.pi
+# An attempt whose residual norm ends at most this far above success is handed to the
+# family's repair (see drive).
+REPAIR_BELOW = 0.05
 
 
 class Bounds(NamedTuple):
@@ -231,6 +234,7 @@ def drive(
     residual: Any,
     objective: Any,
     errors: Any,
+    repair: Any,
     args: Any,
     m: int,
     q0: FloatArray,
@@ -243,7 +247,9 @@ def drive(
 ) -> Outcome:
     """Solve one IK problem: ``residual(q, args, r, jac)``, ``objective(q, args, g) -> f``
     (1/2 ||r||^2 for BFGS) and ``errors(r, args) -> (position [m], rotation [rad])`` from a
-    residual.
+    residual. ``repair(q, args, lower, upper, accept) -> bool`` may turn an attempt that
+    ended within REPAIR_BELOW of success into one (in place; :mod:`kinopt.ik.repair`;
+    ``no_repair`` for residuals without constraints).
 
     q0 must be finite and inside the limits (else status BAD_START). ``features`` locates
     the target in the seed ``table`` (which may be empty).
@@ -288,6 +294,14 @@ def drive(
         )
         attempts += 1
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
+        if inside and thresholds.accept < error <= REPAIR_BELOW:
+            if repair(q, args, bounds.lower, bounds.upper, thresholds.accept):
+                settle_angles(q, bounds)
+                r = np.empty(m)
+                jac = np.empty((m, n))
+                residual(q, args, r, jac)
+                f = half_sq_norm_and_gradient(r, jac, np.empty(n))
+                error = np.sqrt(2.0 * f)
         if (
             attempts == 1
             or (inside and not best_inside)

@@ -19,6 +19,12 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.collision.bodies import (
+    chain_clearance_constraints,
+    chain_clearance_rows,
+    planar_clearance_constraints,
+    planar_clearance_rows,
+)
 from kinopt.ik.driver import (
     BAD_TARGET,
     Bounds,
@@ -27,6 +33,7 @@ from kinopt.ik.driver import (
     Thresholds,
     drive,
 )
+from kinopt.ik.repair import clearance_repair, no_repair
 from kinopt.ik.seeds import SeedTable
 from kinopt.models.planar import (
     planar_errors,
@@ -42,9 +49,11 @@ from kinopt.models.serial import (
     chain_residual,
     serial_fk,
 )
+from kinopt.optimize._dense import half_sq_norm_and_gradient
 from kinopt.pose import pose_features
+from kinopt.status import CODE_CONVERGED, CODE_IN_COLLISION, CODE_LOCAL_MINIMUM
 
-__all__ = ["FAMILIES", "BatchOut", "KernelFamily"]
+__all__ = ["BAD_START_COLLISION", "FAMILIES", "BatchOut", "KernelFamily"]
 
 
 class BatchOut(NamedTuple):
@@ -117,8 +126,8 @@ def _planar(
     )
     args = (lengths, target)
     return drive(
-        planar_residual, planar_objective, planar_errors, args, 2, q0, target, bounds, th,
-        params, table, history,
+        planar_residual, planar_objective, planar_errors, no_repair, args, 2, q0, target,
+        bounds, th, params, table, history,
     )  # fmt: skip
 
 
@@ -197,8 +206,8 @@ def _chain(
     features = np.empty(12 if m == 6 else 3)
     pose_features(target, weight, m, features)
     return drive(
-        chain_residual, chain_objective, chain_errors, args, m, q0, features, bounds,
-        thresholds, params, table, history,
+        chain_residual, chain_objective, chain_errors, no_repair, args, m, q0, features,
+        bounds, thresholds, params, table, history,
     )  # fmt: skip
 
 
@@ -257,6 +266,238 @@ def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
     return (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
 
 
+# --- with collision avoidance: the target rows, then the clearance rows ---------------------
+# (kinopt.collision.bodies). data = (the model's data..., coll, rows); a solve whose target
+# is met but whose returned q is closer than the margin is IN_COLLISION.
+
+
+# Returned instead of a Status when q0 itself is in collision (a distance < 0).
+BAD_START_COLLISION = -3
+
+
+@njit(cache=True)
+def _start_in_collision(q0: FloatArray) -> Outcome:
+    return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_START_COLLISION, 0.0)
+
+
+@njit(cache=True)
+def _collision_status(o: Outcome, nearest: float, margin: float) -> Outcome:
+    code = o.status_code
+    if (code == CODE_CONVERGED or code == CODE_LOCAL_MINIMUM) and nearest < margin:
+        code = CODE_IN_COLLISION
+    return Outcome(
+        o.q, o.f, o.grad_norm, o.position_error, o.rotation_error, o.nit, o.nfev, o.attempts,
+        o.optimizer_code, code, o.min_error,
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def planar_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
+    """Tip rows F(q) - p (2) then the clearance rows; args = ((lengths, target), coll)."""
+    base, coll = args[0], args[1]
+    planar_residual(q, base, r[:2], jac[:2])
+    planar_clearance_rows(base[0], q, coll, r[2:], jac[2:])
+
+
+@njit(cache=True)
+def planar_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
+    """1/2 ||r||^2 of :func:`planar_collision_residual` and its gradient into g."""
+    rows = 2 + args[2]
+    r = np.empty(rows)
+    jac = np.empty((rows, q.shape[0]))
+    planar_collision_residual(q, args, r, jac)
+    return half_sq_norm_and_gradient(r, jac, g)
+
+
+@njit(cache=True)
+def planar_collision_errors(r: FloatArray, args: Any) -> tuple[float, float]:
+    """The target's errors, from the first two rows."""
+    return planar_errors(r[:2], args[0])
+
+
+@njit(cache=True)
+def _planar_constraints(
+    q: FloatArray, cargs: Any, band: float, a: FloatArray, b: FloatArray
+) -> tuple[int, float]:
+    return planar_clearance_constraints(cargs[0], q, cargs[1], band, a, b)
+
+
+@njit(cache=True)
+def planar_repair(
+    q: FloatArray, args: Any, lower: FloatArray, upper: FloatArray, accept: float
+) -> bool:
+    """:func:`kinopt.ik.repair.clearance_repair` of a planar collision solve."""
+    base, coll, _rows = args
+    cap = q.shape[0] * coll[1].shape[0] + coll[0].shape[0]
+    return clearance_repair(
+        planar_residual, _planar_constraints, base, (base[0], coll), 2, cap, q, lower, upper,
+        accept, coll[2][1],
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def _planar_collision(
+    data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
+    params: SolveParams, table: SeedTable, history: FloatArray,
+) -> Outcome:  # fmt: skip
+    lengths, coll, rows = data
+    if not (np.isfinite(target[0]) and np.isfinite(target[1])):
+        return _bad_target(q0)
+    gap = planar_min_error(lengths, target)
+    th = Thresholds(
+        thresholds.tol, thresholds.rotation_tol, max(thresholds.accept, gap + thresholds.tol),
+        thresholds.polish, gap,
+    )  # fmt: skip
+    args = ((lengths, target), coll, rows)
+    r = np.empty(rows)
+    jac = np.empty((rows, q0.shape[0]))
+    if planar_clearance_rows(lengths, q0, coll, r, jac) < 0.0:
+        return _start_in_collision(q0)
+    o = drive(
+        planar_collision_residual, planar_collision_objective, planar_collision_errors,
+        planar_repair, args, 2 + rows, q0, target, bounds, th, params, table, history,
+    )  # fmt: skip
+    return _collision_status(o, planar_clearance_rows(lengths, o.q, coll, r, jac), coll[2][0])
+
+
+@njit(cache=True)
+def planar_collision_solve(
+    data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
+    params: SolveParams, table: SeedTable, history: FloatArray,
+) -> Any:  # fmt: skip
+    """Solve one planar target clear of the scene; the :class:`Outcome` fields as a tuple."""
+    return _flat(_planar_collision(data, target, q0, bounds, thresholds, params, table, history))
+
+
+@njit(cache=True, nogil=True)
+def planar_collision_batch(
+    data: Any, targets: FloatArray, q0s: FloatArray, bounds: Bounds, thresholds: Thresholds,
+    params: SolveParams, table: SeedTable, rows: int, out: BatchOut,
+) -> None:  # fmt: skip
+    """As :func:`planar_batch`, clear of the scene."""
+    n = q0s.shape[1]
+    for i in range(targets.shape[0]):
+        history = np.empty((rows, 5 + n))
+        _store(out, i, _planar_collision(
+            data, targets[i], q0s[i], bounds, thresholds, params, table, history
+        ))  # fmt: skip
+
+
+@njit(cache=True)
+def planar_collision_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
+    """The planar seed-table features (the bodies do not change them)."""
+    return planar_table((data[0],), configs, m)
+
+
+def planar_collision_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
+    """The residual's args for one target (for inspection from Python)."""
+    return ((data[0], target), data[1], data[2])
+
+
+@njit(cache=True)
+def chain_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
+    """Pose rows (m) then the clearance rows; args = (chain args, coll, rows)."""
+    base, coll = args[0], args[1]
+    m = base[4]
+    chain_residual(q, base, r[:m], jac[:m])
+    chain_clearance_rows(base[0], base[1], q, coll, r[m:], jac[m:])
+
+
+@njit(cache=True)
+def chain_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
+    """1/2 ||r||^2 of :func:`chain_collision_residual` and its gradient into g."""
+    rows = args[0][4] + args[2]
+    r = np.empty(rows)
+    jac = np.empty((rows, q.shape[0]))
+    chain_collision_residual(q, args, r, jac)
+    return half_sq_norm_and_gradient(r, jac, g)
+
+
+@njit(cache=True)
+def chain_collision_errors(r: FloatArray, args: Any) -> tuple[float, float]:
+    """The target's errors, from the first m rows."""
+    return chain_errors(r[: args[0][4]], args[0])
+
+
+@njit(cache=True)
+def _chain_constraints(
+    q: FloatArray, cargs: Any, band: float, a: FloatArray, b: FloatArray
+) -> tuple[int, float]:
+    return chain_clearance_constraints(cargs[0], cargs[1], q, cargs[2], band, a, b)
+
+
+@njit(cache=True)
+def chain_repair(
+    q: FloatArray, args: Any, lower: FloatArray, upper: FloatArray, accept: float
+) -> bool:
+    """:func:`kinopt.ik.repair.clearance_repair` of a chain collision solve."""
+    base, coll, _rows = args
+    cap = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
+    return clearance_repair(
+        chain_residual, _chain_constraints, base, (base[0], base[1], coll), base[4], cap, q,
+        lower, upper, accept, coll[9][1],
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def _chain_collision(
+    data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
+    params: SolveParams, table: SeedTable, history: FloatArray,
+) -> Outcome:  # fmt: skip
+    frames, types, weight, m, coll, rows = data
+    if _rigid_defect(target) > 1e-9:
+        return _bad_target(q0)
+    n = q0.shape[0]
+    base = (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
+    args = (base, coll, rows)
+    r = np.empty(rows)
+    jac = np.empty((rows, n))
+    if chain_clearance_rows(frames, types, q0, coll, r, jac) < 0.0:
+        return _start_in_collision(q0)
+    features = np.empty(12 if m == 6 else 3)
+    pose_features(target, weight, m, features)
+    o = drive(
+        chain_collision_residual, chain_collision_objective, chain_collision_errors,
+        chain_repair, args, m + rows, q0, features, bounds, thresholds, params, table, history,
+    )  # fmt: skip
+    nearest = chain_clearance_rows(frames, types, o.q, coll, r, jac)
+    return _collision_status(o, nearest, coll[9][0])
+
+
+@njit(cache=True)
+def chain_collision_solve(
+    data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
+    params: SolveParams, table: SeedTable, history: FloatArray,
+) -> Any:  # fmt: skip
+    """Solve one pose (or position) target clear of the scene; the :class:`Outcome` fields."""
+    return _flat(_chain_collision(data, target, q0, bounds, thresholds, params, table, history))
+
+
+@njit(cache=True, nogil=True)
+def chain_collision_batch(
+    data: Any, targets: FloatArray, q0s: FloatArray, bounds: Bounds, thresholds: Thresholds,
+    params: SolveParams, table: SeedTable, rows: int, out: BatchOut,
+) -> None:  # fmt: skip
+    """As :func:`chain_batch`, clear of the scene."""
+    n = q0s.shape[1]
+    for i in range(targets.shape[0]):
+        history = np.empty((rows, 5 + n))
+        _store(out, i, _chain_collision(
+            data, targets[i], q0s[i], bounds, thresholds, params, table, history
+        ))  # fmt: skip
+
+
+@njit(cache=True)
+def chain_collision_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
+    """The chain seed-table features (the bodies do not change them)."""
+    return chain_table(data[:4], configs, m)
+
+
+def chain_collision_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
+    """The residual's args for one target (for inspection from Python)."""
+    return (chain_args(data[:4], target, n), data[4], data[5])
+
+
 class KernelFamily(NamedTuple):
     """The compiled entry points of one model kind's residual."""
 
@@ -278,5 +519,15 @@ FAMILIES = {
     "chain": KernelFamily(
         chain_solve, chain_batch, chain_table, chain_residual, chain_objective, chain_errors,
         chain_args, lambda data, target: 0.0,
+    ),
+    "planar+collision": KernelFamily(
+        planar_collision_solve, planar_collision_batch, planar_collision_table,
+        planar_collision_residual, planar_collision_objective, planar_collision_errors,
+        planar_collision_args, lambda data, target: planar_min_error(data[0], target),
+    ),
+    "chain+collision": KernelFamily(
+        chain_collision_solve, chain_collision_batch, chain_collision_table,
+        chain_collision_residual, chain_collision_objective, chain_collision_errors,
+        chain_collision_args, lambda data, target: 0.0,
     ),
 }  # fmt: skip

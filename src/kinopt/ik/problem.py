@@ -51,8 +51,8 @@ class IKProblem:
 
     @property
     def m(self) -> int:
-        """Number of residual rows."""
-        return self.solver.kind.m
+        """Number of residual rows (the target's, then any clearance rows)."""
+        return self.solver.residual_rows
 
     @property
     def wrap(self) -> np.ndarray:

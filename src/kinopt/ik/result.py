@@ -8,6 +8,7 @@ parts (history, message, dictionary) only when asked.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -43,10 +44,12 @@ class IKResult:
         optimizer_status: how the optimizer itself stopped on the returned attempt.
         solutions: (k, n) distinct successful solutions sorted by distance to q0 (with
             ``all_solutions=True``; otherwise empty).
+        closest: with collision avoidance, the closest link (to the scene) or link pair
+            ``a|b`` and its distance [m] at q, re-checked with NumPy; None otherwise.
         history_rows: (nit+1, 5 + n) raw history rows; ``history`` is its typed view.
     """
 
-    __slots__ = ("_history", "_outcome", "_solutions", "_spec", "_status")
+    __slots__ = ("_clearance", "_history", "_outcome", "_solutions", "_spec", "_status")
 
     def __init__(
         self,
@@ -55,7 +58,9 @@ class IKResult:
         spec: tuple[str, float, float],
         solutions: FloatArray | None = None,
         status: Status | None = None,
+        clearance: Callable[[FloatArray], dict[str, float]] | None = None,
     ) -> None:
+        self._clearance = clearance  # q -> {link or "a|b": distance}, with a scene
         self._outcome = outcome
         self._history = history
         self._spec = spec  # (method, tol, rotation_tol)
@@ -155,9 +160,20 @@ class IKResult:
         """Per-iteration record of the returned attempt (see :class:`~kinopt.optimize.History`)."""
         return History.from_buffer(self._history, self.nit)
 
+    @property
+    def closest(self) -> tuple[str, float] | None:
+        """(closest link or pair "a|b", its distance [m]) at q, with collision avoidance."""
+        if self._clearance is None:
+            return None
+        d = self._clearance(self.q)
+        name = min(d, key=d.__getitem__)
+        return name, d[name]
+
     def with_status(self, status: Status) -> IKResult:
         """The same result with another status (e.g. TARGET_LOST from a tracker)."""
-        return IKResult(self._outcome, self._history, self._spec, self._solutions, status)
+        return IKResult(
+            self._outcome, self._history, self._spec, self._solutions, status, self._clearance
+        )
 
     # --- how it shows itself ---------------------------------------------------------------
     @property
@@ -168,6 +184,13 @@ class IKResult:
         if status is Status.CONVERGED:
             return f"reached the target: position error {err:.3g} m <= tol {self.tol:g} m" + (
                 f", rotation error {self.rotation_error:.3g} rad" if self.rotation_error else ""
+            )
+        if status is Status.IN_COLLISION:
+            name, dist = self.closest or ("?", float("nan"))
+            return (
+                f"no collision-free solution found in {self.attempts} attempt(s): the best "
+                f"(position error {err:.3g} m) has {name} at {dist:.4g} m, closer than the "
+                "margin; move the target or the obstacles, or allow more restarts"
             )
         if status is Status.TARGET_LOST:
             return (
@@ -210,6 +233,9 @@ class IKResult:
             "nfev": self.nfev,
             "attempts": self.attempts,
             "method": self.method,
+            **(
+                {} if (c := self.closest) is None else {"closest": {"name": c[0], "distance": c[1]}}
+            ),
             "history": {
                 "f": h.f.tolist(),
                 "grad_norm": h.grad_norm.tolist(),

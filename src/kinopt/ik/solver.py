@@ -39,9 +39,11 @@ from kinopt.ik.driver import (
     SolveParams,
     Thresholds,
 )
-from kinopt.ik.kernels import FAMILIES, BatchOut, KernelFamily
+from kinopt.ik.kernels import BAD_START_COLLISION, FAMILIES, BatchOut, KernelFamily
 
 if TYPE_CHECKING:
+    from kinopt.collision import Scene
+    from kinopt.collision.bodies import ChainBodies, PlanarBodies
     from kinopt.ik.problem import IKProblem
 from kinopt.ik.result import BatchResult, IKResult
 from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
@@ -68,6 +70,8 @@ _POLISH_ITER = 10
 TABLE_SIZE = 1024
 TABLE_SEEDS = 4
 _NO_LIMIT = 2**62
+# The LM stall window of a solve with collision rows (see IKSolver.__init__).
+COLLISION_STALL_WINDOW = 8
 # Where the compiled code has no monotonic clock (see kinopt._intrinsics), a time budget
 # without a restart count becomes this many restarts.
 NO_CLOCK_RESTARTS = 200
@@ -146,6 +150,17 @@ class IKSolver:
         table_size: configurations in the seed table (sampled once per model and kept).
         bfgs_options, lm_options: the optimizers' own options (line search constants,
             damping, stall test); their stopping thresholds are replaced by the IK ones.
+        scene: a :class:`~kinopt.Scene` of obstacles to stay ``margin`` away from (chains:
+            in the base frame; planar arms: in the plane z = 0).
+        collision: the model's collision bodies (:class:`~kinopt.collision.ChainBodies`,
+            :class:`~kinopt.collision.PlanarBodies`); default with a scene: a chain's URDF
+            collision spheres, a planar arm's links as segments. Given without a scene: self-
+            collision only.
+        margin: the clearance asked for [m] (>= 0, default 0.01); a success is at least this
+            far from every obstacle (and, with ``self_collision``, between checked links) on
+            the collision bodies, re-checked on the returned q; a target met only closer
+            gives IN_COLLISION. A q0 in collision (distance < 0) raises KinoptError.
+        self_collision: with collision avoidance, also keep the bodies' link pairs apart.
 
     Example:
         >>> import kinopt
@@ -185,6 +200,10 @@ class IKSolver:
         table_size: int = TABLE_SIZE,
         bfgs_options: BFGSOptions | None = None,
         lm_options: LMOptions | None = None,
+        scene: Scene | None = None,
+        collision: ChainBodies | PlanarBodies | None = None,
+        margin: float = 0.01,
+        self_collision: bool = True,
     ) -> None:
         if not isinstance(model, KinematicModel):
             raise KinoptError(
@@ -218,30 +237,111 @@ class IKSolver:
         self.restarts = restarts
         self.seed = seed
         family = FAMILIES[kind.kernel]
-        self._family = family
         self._data = model.ik_data(kind, weight)
+        self.scene = scene
+        self._self_collision = bool(self_collision)
+        self.bodies: ChainBodies | PlanarBodies | None = None
+        # Rows of the solved residual: the target's, then the clearance rows if any.
+        self.residual_rows = kind.m
+        self.margin = margin
+        if scene is not None or collision is not None:
+            family, self._data = self._with_collision(scene, collision, margin, self_collision)
+        self._family = family
         accept = min(tol, weight * rotation_tol) if kind.m == 6 else tol
         polish = min(POLISH_FACTOR * accept, POLISH_FLOOR)
         self._thresholds = Thresholds(
             tol, rotation_tol if kind.m == 6 else np.inf, accept, polish, 0.0
         )
+        # With collision rows an attempt can stall against an obstacle (the penalty's
+        # compromise); a stall test hands it to the next start.
+        stall_kind = (
+            kind
+            if self.bodies is None
+            else kind._replace(stall_window=max(kind.stall_window, COLLISION_STALL_WINDOW))
+        )
         self._params = self._solve_params(
-            code, kind, polish, max_iter, lm_options, bfgs_options, restarts, timeout, seed,
+            code, stall_kind, polish, max_iter, lm_options, bfgs_options, restarts, timeout, seed,
             table_seeds,
         )  # fmt: skip
         lo, hi = model.sample_box()
         self._bounds = Bounds(model.lower, model.upper, model.wrap, lo, hi)
-        self._table = (
-            _seed_table(model, family, self._data, kind, weight, table_size)
-            if table_seeds > 0
-            else empty_seed_table(12 if kind.m == 6 else kind.m, model.n)
-        )
+        if table_seeds == 0:
+            self._table = empty_seed_table(12 if kind.m == 6 else kind.m, model.n)
+        elif self.bodies is None:
+            self._table = _seed_table(model, family, self._data, kind, weight, table_size)
+        else:
+            self._table = self._clear_table(table_size)
         p = self._params
         self._rows = max(p.lm.max_iter, p.bfgs.max_iter) + p.polish.max_iter + 1
         self._spec = (method, tol, rotation_tol)
-        self._start = model.default_start()
+        self._start = model.default_start() if self.bodies is None else self._clear_start()
         self._start.setflags(write=False)
         self._entry: Any = None
+        self._clearance: Any = None
+        if self.bodies is not None:
+            bodies, sc, own = self.bodies, self.scene, self_collision
+            self._clearance = lambda q: bodies.clearances(q, sc, own)
+
+    def _with_collision(
+        self, scene: Any, collision: Any, margin: Any, self_collision: bool
+    ) -> tuple[KernelFamily, tuple[Any, ...]]:
+        """The collision family and its data (the model's, the bodies', the row count)."""
+        from kinopt.collision import Scene
+        from kinopt.collision.bodies import as_bodies
+
+        if scene is not None and not isinstance(scene, Scene):
+            raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
+        self.scene = Scene() if scene is None else scene
+        self.margin = float(margin)
+        if not (np.isfinite(self.margin) and self.margin >= 0.0):
+            raise KinoptError(f"margin must be a finite number >= 0 [m], got {margin!r}")
+        self.bodies = as_bodies(self.model, collision)
+        rows = self.bodies.rows(self.scene, bool(self_collision))
+        if rows == 0:
+            raise KinoptError(
+                "nothing to avoid: the scene is empty and the bodies have no self-collision "
+                "pairs (or self_collision=False)"
+            )
+        coll = self.bodies.kernel_data(self.scene, self.margin, bool(self_collision))
+        self.residual_rows = self.kind.m + rows
+        return FAMILIES[self.kind.kernel + "+collision"], (*self._data, coll, rows)
+
+    def _clear_table(self, size: int) -> SeedTable:
+        """A seed table of configurations at least the margin clear: uniform samples of the
+        start box, the collision-free ones kept (up to ``size``; at most 8 size drawn)."""
+        assert self.bodies is not None
+        rng = np.random.default_rng(0)
+        lo, hi = self.model.sample_box()
+        coll, rows = self._data[-2], self._data[-1]
+        kept: list[FloatArray] = []
+        count = 0
+        for _ in range(8):
+            configs = rng.uniform(lo, hi, size=(size, self.model.n))
+            good = configs[self.bodies.clear_mask(configs, coll, rows)]
+            kept.append(good)
+            count += good.shape[0]
+            if count >= size:
+                break
+        clear = np.ascontiguousarray(np.vstack(kept)[:size])
+        if clear.shape[0] == 0:
+            return empty_seed_table(12 if self.kind.m == 6 else self.kind.m, self.model.n)
+        return build_seed_table(self._family.table(self._data, clear, self.kind.m), clear)
+
+    def _clear_start(self) -> FloatArray:
+        """The default start: the model's, or (if that collides) the first seed-table or
+        seeded random configuration at least the margin clear."""
+        assert self.bodies is not None and self.scene is not None
+        candidates = [self.model.default_start(), *self._table.configs]
+        rng = np.random.default_rng(self.seed)
+        candidates += [self.model.random_configuration(rng) for _ in range(1000)]
+        for q in candidates:
+            d = self.bodies.clearances(q, self.scene, self._self_collision)
+            if not d or min(d.values()) >= self.margin:
+                return np.ascontiguousarray(q, dtype=np.float64)
+        raise KinoptError(
+            "no collision-free configuration found among 2000 samples: is the robot inside an "
+            "obstacle at every configuration? Check the scene (and give q0)"
+        )
 
     @staticmethod
     def _solve_params(
@@ -337,7 +437,7 @@ class IKSolver:
         outcome = tuple.__new__(Outcome, raw)
         if outcome.status_code < 0:
             self._raise_bad_input(outcome.status_code, t, q, "target", "q0")
-        return IKResult(outcome, history, self._spec)
+        return IKResult(outcome, history, self._spec, clearance=self._clearance)
 
     def build(self, target: Any) -> IKProblem:
         """The inspectable :class:`~kinopt.IKProblem` of one target (value, gradient, ...)."""
@@ -360,7 +460,14 @@ class IKSolver:
                 f"{tname} must be a rigid transform: orthonormal rotation (det +1), last row "
                 "0 0 0 1"
             )
-        if code == BAD_START:
+        inside = bool(np.all((q >= self.model.lower) & (q <= self.model.upper)))
+        if code == BAD_START_COLLISION and inside:
+            from kinopt.collision.bodies import check_q_clear
+
+            assert self.bodies is not None and self.scene is not None
+            check_q_clear(self.bodies, q, self.scene, qname, self._self_collision)
+            raise KinoptError(f"{qname} is in collision (a collision distance < 0)")
+        if code in (BAD_START, BAD_START_COLLISION):
             self.model.check_q(q, qname)  # NaN / inf
             lower, upper = self.model.lower, self.model.upper
             i = int(np.flatnonzero((q < lower) | (q > upper))[0])

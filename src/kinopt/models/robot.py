@@ -727,6 +727,11 @@ class Robot:
             k = int(self._parents[k])
         return path[::-1]
 
+    def joint_of(self, link: int) -> str:
+        """The name of the actuated joint above a moving ``link`` (the followed joint for a
+        mimic link)."""
+        return self.joint_names[int(self._q_index[link])]
+
     def is_mimic(self, link: int) -> bool:
         """True if the joint above ``link`` follows another joint."""
         return link in self._mimic_links

@@ -38,6 +38,7 @@ __all__ = [
     "chain_residual",
     "serial_fk",
     "serial_fk_jacobian",
+    "serial_frames",
 ]
 
 POSE = TargetKind("pose", "chain", 6, (4, 4), (4, 4), max_iter=30, stall_window=6, probe_iter=3)
@@ -70,6 +71,39 @@ def rodrigues(
     )
 
 
+@njit(cache=True, inline="always")
+def _compose(
+    r00: float,
+    r01: float,
+    r02: float,
+    r10: float,
+    r11: float,
+    r12: float,
+    r20: float,
+    r21: float,
+    r22: float,
+    px: float,
+    py: float,
+    pz: float,
+    t: FloatArray,
+) -> tuple[float, float, float, float, float, float, float, float, float, float, float, float]:
+    """(R, p) * F for F a frame row (R_F row-major, p_F), in scalars."""
+    return (
+        r00 * t[0] + r01 * t[3] + r02 * t[6],
+        r00 * t[1] + r01 * t[4] + r02 * t[7],
+        r00 * t[2] + r01 * t[5] + r02 * t[8],
+        r10 * t[0] + r11 * t[3] + r12 * t[6],
+        r10 * t[1] + r11 * t[4] + r12 * t[7],
+        r10 * t[2] + r11 * t[5] + r12 * t[8],
+        r20 * t[0] + r21 * t[3] + r22 * t[6],
+        r20 * t[1] + r21 * t[4] + r22 * t[7],
+        r20 * t[2] + r21 * t[5] + r22 * t[8],
+        px + r00 * t[9] + r01 * t[10] + r02 * t[11],
+        py + r10 * t[9] + r11 * t[10] + r12 * t[11],
+        pz + r20 * t[9] + r21 * t[10] + r22 * t[11],
+    )
+
+
 @njit(cache=True)
 def serial_fk_jacobian(
     frames: FloatArray,
@@ -94,21 +128,9 @@ def serial_fk_jacobian(
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
     px, py, pz = 0.0, 0.0, 0.0
     for k in range(n + 1):
-        t = frames[k]
-        # (R, p) <- (R, p) * F_k
-        px += r00 * t[9] + r01 * t[10] + r02 * t[11]
-        py += r10 * t[9] + r11 * t[10] + r12 * t[11]
-        pz += r20 * t[9] + r21 * t[10] + r22 * t[11]
-        a00 = r00 * t[0] + r01 * t[3] + r02 * t[6]
-        a01 = r00 * t[1] + r01 * t[4] + r02 * t[7]
-        a02 = r00 * t[2] + r01 * t[5] + r02 * t[8]
-        a10 = r10 * t[0] + r11 * t[3] + r12 * t[6]
-        a11 = r10 * t[1] + r11 * t[4] + r12 * t[7]
-        a12 = r10 * t[2] + r11 * t[5] + r12 * t[8]
-        a20 = r20 * t[0] + r21 * t[3] + r22 * t[6]
-        a21 = r20 * t[1] + r21 * t[4] + r22 * t[7]
-        a22 = r20 * t[2] + r21 * t[5] + r22 * t[8]
-        r00, r01, r02, r10, r11, r12, r20, r21, r22 = a00, a01, a02, a10, a11, a12, a20, a21, a22
+        r00, r01, r02, r10, r11, r12, r20, r21, r22, px, py, pz = _compose(
+            r00, r01, r02, r10, r11, r12, r20, r21, r22, px, py, pz, frames[k]
+        )
         if k == n:
             break
         if with_jacobian:
@@ -149,6 +171,43 @@ def serial_fk_jacobian(
                 jac[0, k] = jac[4, k] * dz - jac[5, k] * dy
                 jac[1, k] = jac[5, k] * dx - jac[3, k] * dz
                 jac[2, k] = jac[3, k] * dy - jac[4, k] * dx
+
+
+@njit(cache=True)
+def serial_frames(frames: FloatArray, types: np.ndarray, q: FloatArray, out: FloatArray) -> None:
+    """Every joint frame after its motion, into ``out`` (n, 12) (R row-major, p): row k is
+    F_1 M_z(q_1) ... F_k M_z(q_k) in the z-aligned form of :func:`serial_fk_jacobian` (its z
+    axis is joint k's axis, its origin on that axis)."""
+    n = q.shape[0]
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    px, py, pz = 0.0, 0.0, 0.0
+    for k in range(n):
+        r00, r01, r02, r10, r11, r12, r20, r21, r22, px, py, pz = _compose(
+            r00, r01, r02, r10, r11, r12, r20, r21, r22, px, py, pz, frames[k]
+        )
+        if types[k] == JOINT_PRISMATIC:
+            px += r02 * q[k]
+            py += r12 * q[k]
+            pz += r22 * q[k]
+        else:
+            c = np.cos(q[k])
+            s = np.sin(q[k])
+            r00, r01 = c * r00 + s * r01, c * r01 - s * r00
+            r10, r11 = c * r10 + s * r11, c * r11 - s * r10
+            r20, r21 = c * r20 + s * r21, c * r21 - s * r20
+        o = out[k]
+        o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7], o[8] = (
+            r00,
+            r01,
+            r02,
+            r10,
+            r11,
+            r12,
+            r20,
+            r21,
+            r22,
+        )
+        o[9], o[10], o[11] = px, py, pz
 
 
 @njit(cache=True)
@@ -358,6 +417,9 @@ class SerialChain:
             raise KinoptError(f"joint_names must have {n} entries, got {len(self._names)}")
         self.base_link = base_link
         self.tip_link = tip_link
+        # The URDF file the chain was read from (None otherwise): its collision geometry
+        # is what kinopt.collision.ChainBodies.for_chain uses.
+        self.urdf: Path | None = None
         self._continuous = np.array(
             [
                 k != "prismatic" and not (np.isfinite(lo) or np.isfinite(hi))
@@ -502,6 +564,17 @@ class SerialChain:
         jac = np.empty((6, self.n))
         serial_fk_jacobian(*self.fk_data, self.check_q(q), pose, jac, True)
         return jac
+
+    def joint_frames(self, q: Any) -> FloatArray:
+        """(n, 4, 4) each joint's frame after its motion, in the base frame (URDF
+        convention: O_1 M_1(q_1) ... O_k M_k(q_k)), with NumPy."""
+        qv = self.check_q(q)
+        out = np.empty((self.n, 4, 4))
+        t = np.eye(4)
+        for k in range(self.n):
+            t = t @ self._origins[k] @ _motion(self._kinds[k], self._axes[k], qv[k])
+            out[k] = t
+        return out
 
     def joint_positions(self, q: Any) -> FloatArray:
         """(n+2, 3) base origin, each joint's origin, and the tip position [m]."""

@@ -97,7 +97,7 @@ def chain_from_urdf(
         upper.append(hi)
     if not kinds:
         raise KinoptError(f"no moving joint between {base_link!r} and {tip_link!r}")
-    return cls(
+    chain = cls(
         np.array(origins),
         np.array(axes),
         kinds,
@@ -108,3 +108,6 @@ def chain_from_urdf(
         base_link=base_link,
         tip_link=tip_link,
     )
+    if not (isinstance(source, str) and source.lstrip().startswith("<")):
+        chain.urdf = Path(source)
+    return chain

@@ -1,0 +1,841 @@
+r"""Collision bodies fixed to the frames of an IK model, and the clearance rows that the IK
+driver appends to the target residual.
+
+Two kinds of body set:
+
+- :class:`ChainBodies`: spheres fixed to the joint frames of a :class:`~kinopt.SerialChain`
+  (from a robot's :class:`~kinopt.collision.CollisionModel`: each link's spheres go to the
+  last chain joint above it; links no chain joint moves are static), grouped by link, with
+  the model's self-collision link pairs;
+- :class:`PlanarBodies`: each link of a :class:`~kinopt.PlanarArm` a capsule of one radius
+  (the segment from its joint to the next, in the plane z = 0), pairs of links two or more
+  apart checked against each other.
+
+**Clearance rows.** With the margin m and :math:`m' = m + b` (a buffer b = 1e-4 m, so that a
+solve accepted with rows below its tolerance is at least m clear), the hinge of a body
+element e (a sphere, or a link's closest point) against an obstacle o (or another body) is
+:math:`h = \max(0,\, m' - d_{eo}(q))`, and each moving link g (and each checked pair) gives
+one row
+
+.. math:: \rho_g = \Big(\sum_{e \in g,\, o} h_{eo}^2\Big)^{1/2}, \qquad
+    \nabla \rho_g = -\frac{1}{\rho_g} \sum h_{eo}\, \nabla_x d_{eo}^T J_e(q),
+
+(0 and a zero row where nothing is within m'), so that :math:`\sum_g \rho_g^2 = \sum h^2` is
+the squared-hinge penalty of every element. The rows are zero exactly on the configurations
+at least m' clear, so an IK solution with every row at zero is an exact solution that is
+collision-free; LM drives target rows and clearance rows to zero together, and the driver's
+restarts try other starts when they cannot both be. J_e is the Jacobian of the element's
+point (a sphere center; for a planar capsule its point closest to the obstacle, whose motion
+along the link does not change d to first order).
+
+**Broad phase**: each link's spheres lie in one bounding sphere; an obstacle farther than m'
+from it is skipped without visiting the link's spheres, so the cost grows with the number
+of obstacles near the arm, not with the scene.
+
+Chain scenes are in the chain's base frame; planar scenes use x, y (obstacles in z = 0:
+spheres are circles, capsules are planar segments, half-spaces have n_z = 0; boxes are
+refused for planar arms).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray, as_vector
+from kinopt.collision.model import CollisionModel, find_srdf, robot_collision_model
+from kinopt.collision.scene import BOX, CAPSULE, HALFSPACE, ROW, SPHERE, Scene, obstacle_distance
+from kinopt.errors import KinoptError
+from kinopt.models.planar import PlanarArm
+from kinopt.models.serial import SerialChain, _z_to, serial_frames
+
+if TYPE_CHECKING:
+    from kinopt.models.robot import Robot
+
+__all__ = [
+    "BUFFER",
+    "ChainBodies",
+    "PlanarBodies",
+    "chain_clearance_constraints",
+    "chain_clearance_rows",
+    "planar_clearance_constraints",
+    "planar_clearance_rows",
+]
+
+# Extra clearance [m] the rows ask for beyond the margin (see the module text).
+BUFFER = 1e-4
+# How far past m' [m] the linearized constraints aim, so that a converged step is >= m'.
+AIM = 1e-6
+_EMPTY_ROWS = np.zeros((0, ROW))
+
+
+# --- chains: spheres on joint frames -------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def _to_world(frames: FloatArray, k: int, local: FloatArray) -> tuple[float, float, float]:
+    if k < 0:
+        return local[0], local[1], local[2]
+    f = frames[k]
+    return (
+        f[9] + f[0] * local[0] + f[1] * local[1] + f[2] * local[2],
+        f[10] + f[3] * local[0] + f[4] * local[1] + f[5] * local[2],
+        f[11] + f[6] * local[0] + f[7] * local[1] + f[8] * local[2],
+    )
+
+
+@njit(cache=True, inline="always")
+def _chain_point_row(
+    frames: FloatArray, types: np.ndarray, k: int, c0: float, c1: float, c2: float,
+    w0: float, w1: float, w2: float, scale: float, row: FloatArray,
+) -> None:  # fmt: skip
+    """row += scale * w^T J_c, J_c the Jacobian of the point c fixed to joint frame k."""
+    for j in range(k + 1):
+        f = frames[j]
+        z0, z1, z2 = f[2], f[5], f[8]
+        if types[j] == 1:  # prismatic: the point slides along z_j
+            row[j] += scale * (w0 * z0 + w1 * z1 + w2 * z2)
+        else:  # revolute: w . (z_j x (c - o_j))
+            d0, d1, d2 = c0 - f[9], c1 - f[10], c2 - f[11]
+            row[j] += scale * (
+                w0 * (z1 * d2 - z2 * d1) + w1 * (z2 * d0 - z0 * d2) + w2 * (z0 * d1 - z1 * d0)
+            )
+
+
+@njit(cache=True)
+def chain_clearance_rows(
+    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, r: FloatArray,
+    jac: FloatArray,
+) -> float:  # fmt: skip
+    """The clearance rows (module text) into r (rows,) and jac (rows, n): one per moving
+    group, holding its obstacle hinges and those of the pairs it owns (a pair's second
+    group, or its first when the second is static). Returns the smallest distance met
+    (>= m' where every element was skipped or clear) [m].
+
+    coll = (row_of (G,) each group's row (-1: static), group_frame (G,), group_span (G, 2),
+    moving (M,) groups checked against the scene, pairs (P, 2), centers (S, 3) local,
+    radii (S,), bounds (G, 4) local center and radius, obstacles (K, 16), floats (margin,
+    m')).
+    """
+    row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats = coll
+    need = floats[1]
+    n = q.shape[0]
+    frames = np.empty((n, 12))
+    serial_frames(fk_frames, types, q, frames)
+    acc = np.zeros(r.shape[0])
+    jac[:, :] = 0.0
+    nearest = np.inf
+    for i in range(moving.shape[0]):
+        grp = moving[i]
+        row_i = row_of[grp]
+        k = gframe[grp]
+        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        for o in range(obstacles.shape[0]):
+            if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > need:
+                continue
+            for s in range(gspan[grp, 0], gspan[grp, 1]):
+                c0, c1, c2 = _to_world(frames, k, centers[s])
+                d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
+                d -= radii[s]
+                nearest = min(nearest, d)
+                h = need - d
+                if h > 0.0:
+                    acc[row_i] += h * h
+                    _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, -h, jac[row_i])
+    for t in range(pairs.shape[0]):
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        row_i = row_of[gb] if row_of[gb] >= 0 else row_of[ga]
+        ka, kb = gframe[ga], gframe[gb]
+        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
+        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        gap = np.sqrt((a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2)
+        if gap - bounds[ga, 3] - bounds[gb, 3] > need:
+            continue
+        for s in range(gspan[ga, 0], gspan[ga, 1]):
+            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            gap = np.sqrt((c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2)
+            if gap - radii[s] - bounds[gb, 3] > need:  # far from all of group b
+                continue
+            for u in range(gspan[gb, 0], gspan[gb, 1]):
+                e0, e1, e2 = _to_world(frames, kb, centers[u])
+                w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
+                norm = np.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+                d = norm - radii[s] - radii[u]
+                nearest = min(nearest, d)
+                h = need - d
+                if h > 0.0:
+                    acc[row_i] += h * h
+                    if norm > 0.0:
+                        w0, w1, w2 = w0 / norm, w1 / norm, w2 / norm
+                    else:
+                        w0, w1, w2 = 0.0, 0.0, 1.0
+                    _chain_point_row(frames, types, ka, c0, c1, c2, w0, w1, w2, -h, jac[row_i])
+                    _chain_point_row(frames, types, kb, e0, e1, e2, w0, w1, w2, h, jac[row_i])
+    for row_i in range(r.shape[0]):
+        _finish_row(acc[row_i], r, jac, row_i)
+    return nearest
+
+
+@njit(cache=True)
+def chain_clearance_constraints(
+    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, band: float,
+    a: FloatArray, b: FloatArray,
+) -> tuple[int, float]:  # fmt: skip
+    """Linearized clearance constraints a_i dq <= b_i (i.e. d_i + grad d_i dq >= m'), one per
+    (moving group, obstacle) and per pair whose closest element lies within m' + band:
+    a_i = -grad d_i^T J, b_i = d_i - m' - AIM. Returns (rows written, smallest distance met [m]);
+    a needs (G K + P, n) rows (coll as :func:`chain_clearance_rows`)."""
+    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats = coll
+    need = floats[1]
+    n = q.shape[0]
+    frames = np.empty((n, 12))
+    serial_frames(fk_frames, types, q, frames)
+    count = 0
+    nearest = np.inf
+    for i in range(moving.shape[0]):
+        grp = moving[i]
+        k = gframe[grp]
+        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        for o in range(obstacles.shape[0]):
+            if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > need + band:
+                continue
+            best = np.inf
+            bc0 = bc1 = bc2 = bg0 = bg1 = bg2 = 0.0
+            for s in range(gspan[grp, 0], gspan[grp, 1]):
+                c0, c1, c2 = _to_world(frames, k, centers[s])
+                d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
+                d -= radii[s]
+                if d < best:
+                    best, bc0, bc1, bc2, bg0, bg1, bg2 = d, c0, c1, c2, g0, g1, g2
+            nearest = min(nearest, best)
+            if best <= need + band:
+                a[count, :] = 0.0
+                _chain_point_row(frames, types, k, bc0, bc1, bc2, bg0, bg1, bg2, -1.0, a[count])
+                b[count] = best - need - AIM
+                count += 1
+    for t in range(pairs.shape[0]):
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        ka, kb = gframe[ga], gframe[gb]
+        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
+        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        gap = np.sqrt((a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2)
+        if gap - bounds[ga, 3] - bounds[gb, 3] > need + band:
+            continue
+        best = np.inf
+        bc0 = bc1 = bc2 = be0 = be1 = be2 = 0.0
+        for s in range(gspan[ga, 0], gspan[ga, 1]):
+            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            for u in range(gspan[gb, 0], gspan[gb, 1]):
+                e0, e1, e2 = _to_world(frames, kb, centers[u])
+                d = np.sqrt((c0 - e0) ** 2 + (c1 - e1) ** 2 + (c2 - e2) ** 2)
+                d -= radii[s] + radii[u]
+                if d < best:
+                    best, bc0, bc1, bc2, be0, be1, be2 = d, c0, c1, c2, e0, e1, e2
+        nearest = min(nearest, best)
+        if best <= need + band:
+            w0, w1, w2 = bc0 - be0, bc1 - be1, bc2 - be2
+            norm = np.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+            if norm > 0.0:
+                w0, w1, w2 = w0 / norm, w1 / norm, w2 / norm
+            else:
+                w0, w1, w2 = 0.0, 0.0, 1.0
+            a[count, :] = 0.0
+            _chain_point_row(frames, types, ka, bc0, bc1, bc2, w0, w1, w2, -1.0, a[count])
+            _chain_point_row(frames, types, kb, be0, be1, be2, w0, w1, w2, 1.0, a[count])
+            b[count] = best - need - AIM
+            count += 1
+    return count, nearest
+
+
+@njit(cache=True, inline="always")
+def _finish_row(acc: float, r: FloatArray, jac: FloatArray, row_i: int) -> None:
+    """r = sqrt(acc); the accumulated sum_e h_e grad h_e divided by it (the row's gradient)."""
+    if acc > 0.0:
+        rho = np.sqrt(acc)
+        r[row_i] = rho
+        for j in range(jac.shape[1]):
+            jac[row_i, j] /= rho
+    else:
+        r[row_i] = 0.0
+
+
+@njit(cache=True)
+def chain_clear_mask(
+    fk_frames: FloatArray, types: np.ndarray, configs: FloatArray, coll: Any, rows: int
+) -> np.ndarray:
+    """(M,) True where the configuration is at least the margin clear (compiled rows)."""
+    out = np.empty(configs.shape[0], dtype=np.bool_)
+    r = np.empty(rows)
+    jac = np.empty((rows, configs.shape[1]))
+    for i in range(configs.shape[0]):
+        out[i] = chain_clearance_rows(fk_frames, types, configs[i], coll, r, jac) >= coll[9][0]
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class ChainBodies:
+    """Spheres fixed to a chain's joint frames, grouped by link (see the module text).
+
+    Attributes:
+        chain: the chain. links: group names (robot link names). frame: (G,) the joint frame
+        each group is fixed to (-1: the base, static). centers: (S, 3) in the URDF joint frame
+        of its group (the frame after the joint's motion; the base frame for static groups)
+        [m]; radii: (S,); group: (S,) group index of each sphere, in group order. pairs: (P, 2)
+        group indices checked for self-collision (pairs of two static groups left out).
+        protrusion: worst-case reach of the spheres beyond the geometry [m].
+    """
+
+    chain: SerialChain
+    links: tuple[str, ...]
+    frame: np.ndarray
+    centers: FloatArray
+    radii: FloatArray
+    group: np.ndarray
+    pairs: np.ndarray
+    protrusion: float
+
+    @classmethod
+    def from_model(
+        cls, model: CollisionModel, robot: Robot, chain: SerialChain, q: Any = None
+    ) -> ChainBodies:
+        """Attach a robot's collision model to one of its chains.
+
+        Each link's spheres go to the deepest chain joint on its path to the root; the
+        robot's other joints are held at ``q`` (robot configuration; default: its neutral
+        configuration), so e.g. a gripper's fingers ride on the last joint, as at q.
+        """
+        model.check_robot(robot)
+        index = {name: k for k, name in enumerate(chain.joint_names)}
+        for name in chain.joint_names:
+            if name not in robot.joint_names:
+                raise KinoptError(f"chain joint {name!r} is not a joint of the robot")
+        qr = robot.neutral() if q is None else robot.check_q(q)
+        offset = 7 if robot.floating_base else 0
+        qc = np.array([qr[offset + robot.joint_names.index(n)] for n in chain.joint_names])
+        poses = robot.frame_poses(qr)
+        base = poses[robot.frame_index(chain.base_link)]
+        joint_frames = chain.joint_frames(qc)
+        links = list(dict.fromkeys(model.links))
+        frame = np.empty(len(links), dtype=np.int64)
+        centers, radii, group = [], [], []
+        for g, link in enumerate(links):
+            k = -1
+            for f in reversed(robot.path_joints(link)):  # the deepest chain joint above it
+                if not robot.is_mimic(f) and robot.joint_of(f) in index:
+                    k = index[robot.joint_of(f)]
+                    break
+            frame[g] = k
+            owner = base if k < 0 else base @ joint_frames[k]
+            c_link, r_link = model.spheres_of(link)
+            world = c_link @ poses[robot.frame_index(link), :3, :3].T
+            world += poses[robot.frame_index(link), :3, 3]
+            centers.append((world - owner[:3, 3]) @ owner[:3, :3])
+            radii.append(r_link)
+            group += [g] * len(r_link)
+        pos = {link: g for g, link in enumerate(links)}
+        pairs = [
+            (pos[a], pos[b]) for a, b in model.pairs if frame[pos[a]] >= 0 or frame[pos[b]] >= 0
+        ]
+        return cls(
+            chain, tuple(links), frame, np.vstack(centers), np.concatenate(radii),
+            np.array(group, dtype=np.int64), np.array(pairs, dtype=np.int64).reshape(-1, 2),
+            model.max_protrusion,
+        )  # fmt: skip
+
+    @classmethod
+    def for_chain(cls, chain: SerialChain, *, srdf: Any = None) -> ChainBodies:
+        """The bodies of a chain read from a URDF file (:attr:`SerialChain.urdf`), from its
+        cached collision model (:func:`~kinopt.collision.robot_collision_model`); the SRDF
+        defaults to the one beside the URDF (:func:`~kinopt.collision.model.find_srdf`)."""
+        from kinopt.models.robot import Robot
+
+        if chain.urdf is None:
+            raise KinoptError(
+                "this chain was not read from a URDF file, so it has no collision geometry; "
+                "give collision=ChainBodies.from_model(model, robot, chain)"
+            )
+        robot = Robot.from_urdf(chain.urdf)
+        srdf = find_srdf(chain.urdf) if srdf is None else srdf
+        return cls.from_model(robot_collision_model(chain.urdf, robot, srdf=srdf), robot, chain)
+
+    @property
+    def moving(self) -> np.ndarray:
+        """Indices of the groups some chain joint moves (the ones checked against a scene)."""
+        return np.flatnonzero(self.frame >= 0)
+
+    def rows(self, scene: Scene, self_collision: bool) -> int:
+        """How many clearance rows a solve appends: one per moving link (0 if there is
+        nothing to check)."""
+        if not len(scene) and not (self_collision and len(self.pairs)):
+            return 0
+        return len(self.moving)
+
+    def kernel_data(self, scene: Scene, margin: float, self_collision: bool) -> tuple[Any, ...]:
+        """The ``coll`` tuple of :func:`chain_clearance_rows`: centers re-expressed in the
+        chain's z-aligned joint frames, bounding spheres per group."""
+        z_to = [_z_to(a) for a in self.chain.kernel_data[1]]
+        local = np.array([
+            c if self.frame[g] < 0 else z_to[self.frame[g]].T @ c
+            for c, g in zip(self.centers, self.group, strict=True)
+        ])  # fmt: skip
+        spans = np.zeros((len(self.links), 2), dtype=np.int64)
+        bounds = np.zeros((len(self.links), 4))
+        for g in range(len(self.links)):
+            idx = np.flatnonzero(self.group == g)
+            spans[g] = idx[0], idx[-1] + 1
+            mid = 0.5 * (local[idx].min(axis=0) + local[idx].max(axis=0))
+            bounds[g, :3] = mid
+            bounds[g, 3] = float((np.linalg.norm(local[idx] - mid, axis=1) + self.radii[idx]).max())
+        row_of = np.full(len(self.links), -1, dtype=np.int64)
+        row_of[self.moving] = np.arange(len(self.moving))
+        moving = self.moving if len(scene) else np.zeros(0, dtype=np.int64)
+        pairs = self.pairs if self_collision else np.zeros((0, 2), dtype=np.int64)
+        return (
+            row_of, self.frame, spans, moving.astype(np.int64), np.ascontiguousarray(pairs),
+            np.ascontiguousarray(local), self.radii, bounds,
+            np.ascontiguousarray(scene.rows) if len(scene) else _EMPTY_ROWS,
+            np.array([margin, margin + BUFFER]),
+        )  # fmt: skip
+
+    def clear_mask(self, configs: FloatArray, coll: tuple[Any, ...], rows: int) -> np.ndarray:
+        """(M,) True where a configuration (M, n) is at least the margin clear."""
+        frames, types = self.chain.fk_data
+        return chain_clear_mask(frames, types, np.ascontiguousarray(configs), coll, rows)
+
+    def world_spheres(self, q: Any) -> FloatArray:
+        """(S, 4) sphere centers in the base frame [m] and radii at chain configuration q,
+        with NumPy (the independent re-check of the compiled rows)."""
+        frames = self.chain.joint_frames(q)
+        out = np.empty((self.radii.shape[0], 4))
+        for s, g in enumerate(self.group):
+            k = self.frame[g]
+            t = np.eye(4) if k < 0 else frames[k]
+            out[s, :3] = t[:3, :3] @ self.centers[s] + t[:3, 3]
+        out[:, 3] = self.radii
+        return out
+
+    def clearances(self, q: Any, scene: Scene, self_collision: bool = True) -> dict[str, float]:
+        """Smallest sphere distance [m] of each moving link to the scene (key: the link) and
+        of each checked pair (key ``a|b``) at q, with NumPy."""
+        spheres = self.world_spheres(q)
+        out: dict[str, float] = {}
+        if len(scene):
+            d, _ = scene.distances(spheres[:, :3], spheres[:, 3])
+            for g in self.moving:
+                out[self.links[g]] = float(d[self.group == g].min())
+        if self_collision:
+            for a, b in self.pairs:
+                sa, sb = spheres[self.group == a], spheres[self.group == b]
+                gap = np.linalg.norm(sa[:, None, :3] - sb[None, :, :3], axis=2)
+                gap -= sa[:, None, 3] + sb[None, :, 3]
+                out[f"{self.links[a]}|{self.links[b]}"] = float(gap.min())
+        return out
+
+
+# --- planar arms: capsules on the links ----------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def _segment_params(
+    p10: float, p11: float, p12: float, d10: float, d11: float, d12: float,
+    p20: float, p21: float, p22: float, d20: float, d21: float, d22: float,
+) -> tuple[float, float]:  # fmt: skip
+    """(s, t) in [0, 1]^2 of the closest points p1 + s d1, p2 + t d2 of two segments
+    (Ericson, Real-Time Collision Detection, 5.1.9), in scalars."""
+    r0, r1, r2 = p10 - p20, p11 - p21, p12 - p22
+    a = d10 * d10 + d11 * d11 + d12 * d12
+    e = d20 * d20 + d21 * d21 + d22 * d22
+    f = d20 * r0 + d21 * r1 + d22 * r2
+    if a <= 1e-300 and e <= 1e-300:
+        return 0.0, 0.0
+    if a <= 1e-300:
+        return 0.0, min(1.0, max(0.0, f / e))
+    c = d10 * r0 + d11 * r1 + d12 * r2
+    if e <= 1e-300:
+        return min(1.0, max(0.0, -c / a)), 0.0
+    bb = d10 * d20 + d11 * d21 + d12 * d22
+    denom = a * e - bb * bb
+    s = min(1.0, max(0.0, (bb * f - c * e) / denom)) if denom > 0.0 else 0.0
+    t = (bb * s + f) / e
+    if t < 0.0:
+        t = 0.0
+        s = min(1.0, max(0.0, -c / a))
+    elif t > 1.0:
+        t = 1.0
+        s = min(1.0, max(0.0, (bb - c) / a))
+    return s, t
+
+
+@njit(cache=True, inline="always")
+def _closest_on_link(
+    rows: FloatArray, o: int, joints: FloatArray, i: int
+) -> tuple[float, float, float]:
+    """The point of link i (joints[i] to joints[i + 1]) nearest the obstacle ``rows[o]``
+    (sphere, capsule, half-space)."""
+    a0, a1, a2 = joints[i, 0], joints[i, 1], joints[i, 2]
+    u0, u1, u2 = joints[i + 1, 0] - a0, joints[i + 1, 1] - a1, joints[i + 1, 2] - a2
+    kind = int(rows[o, 0])
+    if kind == HALFSPACE:
+        # the end lower along the normal: a, or a + u
+        s = 0.0 if rows[o, 1] * u0 + rows[o, 2] * u1 + rows[o, 3] * u2 >= 0.0 else 1.0
+    elif kind == SPHERE:
+        s, _t = _segment_params(
+            a0, a1, a2, u0, u1, u2, rows[o, 1], rows[o, 2], rows[o, 3], 0.0, 0.0, 0.0
+        )
+    else:  # capsule
+        s, _t = _segment_params(
+            a0, a1, a2, u0, u1, u2, rows[o, 1], rows[o, 2], rows[o, 3],
+            rows[o, 4] - rows[o, 1], rows[o, 5] - rows[o, 2], rows[o, 6] - rows[o, 3],
+        )  # fmt: skip
+    return a0 + s * u0, a1 + s * u1, a2 + s * u2
+
+
+@njit(cache=True, inline="always")
+def _planar_joints(lengths: FloatArray, q: FloatArray) -> FloatArray:
+    """(n + 1, 3) the base, every joint and the tip (z = 0) [m]."""
+    n = q.shape[0]
+    joints = np.zeros((n + 1, 3))
+    phi = 0.0
+    for i in range(n):
+        phi += q[i]
+        joints[i + 1, 0] = joints[i, 0] + lengths[i] * np.cos(phi)
+        joints[i + 1, 1] = joints[i, 1] + lengths[i] * np.sin(phi)
+    return joints
+
+
+@njit(cache=True, inline="always")
+def _planar_point_row(
+    joints: FloatArray, link: int, c0: float, c1: float, w0: float, w1: float, scale: float,
+    row: FloatArray,
+) -> None:  # fmt: skip
+    """row += scale * w^T J_c for a point c on ``link`` (joints j <= link turn it)."""
+    for j in range(link + 1):
+        row[j] += scale * (-w0 * (c1 - joints[j, 1]) + w1 * (c0 - joints[j, 0]))
+
+
+@njit(cache=True, inline="always")
+def _side(p0: float, p1: float, u0: float, u1: float, x0: float, x1: float) -> float:
+    """Which side of the line p + t u the point x lies (the sign)."""
+    return u0 * (x1 - p1) - u1 * (x0 - p0)
+
+
+@njit(cache=True, inline="always")
+def _signed_segments(
+    pa0: float, pa1: float, ua0: float, ua1: float, pb0: float, pb1: float, ub0: float,
+    ub1: float,
+) -> tuple[float, float, float, float, float]:  # fmt: skip
+    """(sign, c (2), c' (2)) of the planar segments pa + s ua and pb + t ub: their closest
+    points (sign +1), or, where they cross, the endpoint of one nearest the other and its
+    nearest point there (sign -1: the distance that undoes the crossing, with a sign)."""
+    crossing = (
+        _side(pa0, pa1, ua0, ua1, pb0, pb1) * _side(pa0, pa1, ua0, ua1, pb0 + ub0, pb1 + ub1) < 0.0
+        and _side(pb0, pb1, ub0, ub1, pa0, pa1) * _side(pb0, pb1, ub0, ub1, pa0 + ua0, pa1 + ua1)
+        < 0.0
+    )
+    if not crossing:
+        s, u = _segment_params(pa0, pa1, 0.0, ua0, ua1, 0.0, pb0, pb1, 0.0, ub0, ub1, 0.0)
+        return 1.0, pa0 + s * ua0, pa1 + s * ua1, pb0 + u * ub0, pb1 + u * ub1
+    best = np.inf
+    out = (-1.0, 0.0, 0.0, 0.0, 0.0)
+    for which in range(4):
+        if which < 2:  # an end of a against segment b
+            e0, e1 = pa0 + which * ua0, pa1 + which * ua1
+            s, _t = _segment_params(pb0, pb1, 0.0, ub0, ub1, 0.0, e0, e1, 0.0, 0.0, 0.0, 0.0)
+            x0, x1 = pb0 + s * ub0, pb1 + s * ub1
+        else:
+            e0, e1 = pb0 + (which - 2) * ub0, pb1 + (which - 2) * ub1
+            s, _t = _segment_params(pa0, pa1, 0.0, ua0, ua1, 0.0, e0, e1, 0.0, 0.0, 0.0, 0.0)
+            x0, x1 = pa0 + s * ua0, pa1 + s * ua1
+        dist = np.sqrt((e0 - x0) ** 2 + (e1 - x1) ** 2)
+        if dist < best:
+            best = dist
+            out = (-1.0, e0, e1, x0, x1) if which < 2 else (-1.0, x0, x1, e0, e1)
+    return out
+
+
+@njit(cache=True, inline="always")
+def _link_obstacle(
+    joints: FloatArray, i: int, rows: FloatArray, o: int
+) -> tuple[float, float, float, float, float]:
+    """(signed distance, the link's point (2), the gradient of the distance in it (2)) of
+    link i's segment to obstacle o (a capsule crossing the link: signed as in
+    :func:`_signed_segments`)."""
+    if int(rows[o, 0]) == CAPSULE:
+        p0, p1 = joints[i, 0], joints[i, 1]
+        u0, u1 = joints[i + 1, 0] - p0, joints[i + 1, 1] - p1
+        sign, c0, c1, e0, e1 = _signed_segments(
+            p0, p1, u0, u1, rows[o, 1], rows[o, 2], rows[o, 4] - rows[o, 1], rows[o, 5] - rows[o, 2]
+        )
+        w0, w1 = c0 - e0, c1 - e1
+        norm = np.sqrt(w0 * w0 + w1 * w1)
+        if norm > 0.0:
+            return sign * norm - rows[o, 7], c0, c1, sign * w0 / norm, sign * w1 / norm
+        return -rows[o, 7], c0, c1, 1.0, 0.0
+    c0, c1, c2 = _closest_on_link(rows, o, joints, i)
+    d, g0, g1, _g2 = obstacle_distance(rows, o, c0, c1, c2)
+    return d, c0, c1, g0, g1
+
+
+@njit(cache=True, inline="always")
+def _pair_points(joints: FloatArray, a: int, b: int) -> tuple[float, float, float, float, float]:
+    """:func:`_signed_segments` of links a and b."""
+    pa0, pa1, pb0, pb1 = joints[a, 0], joints[a, 1], joints[b, 0], joints[b, 1]
+    return _signed_segments(
+        pa0, pa1, joints[a + 1, 0] - pa0, joints[a + 1, 1] - pa1,
+        pb0, pb1, joints[b + 1, 0] - pb0, joints[b + 1, 1] - pb1,
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def planar_clearance_rows(
+    lengths: FloatArray, q: FloatArray, coll: Any, r: FloatArray, jac: FloatArray
+) -> float:
+    """Clearance rows of the capsule links (module text) into r, jac; returns the smallest
+    distance met [m]: one row per link, holding its obstacle hinges and those of its pairs
+    with the links before it. coll = (pairs (P, 2), obstacles (K, 16), floats (margin, m',
+    radius, scene rows on)). Self pairs use a signed segment distance: the segments' distance, or,
+    where they cross, minus the shortest endpoint-to-segment distance that undoes it."""
+    pairs, obstacles, floats = coll
+    need = floats[1]
+    radius = floats[2]
+    n = q.shape[0]
+    joints = _planar_joints(lengths, q)
+    nearest = np.inf
+    acc = np.zeros(n)
+    jac[:, :] = 0.0
+    for i in range(n if floats[3] > 0.0 else 0):
+        for o in range(obstacles.shape[0]):
+            d, c0, c1, g0, g1 = _link_obstacle(joints, i, obstacles, o)
+            d -= radius
+            nearest = min(nearest, d)
+            h = need - d
+            if h > 0.0:
+                acc[i] += h * h
+                _planar_point_row(joints, i, c0, c1, g0, g1, -h, jac[i])
+    for t in range(pairs.shape[0]):
+        a, b = pairs[t, 0], pairs[t, 1]  # a < b: the row of link b holds it
+        sign, c0, c1, e0, e1 = _pair_points(joints, a, b)
+        w0, w1 = c0 - e0, c1 - e1
+        norm = np.sqrt(w0 * w0 + w1 * w1)
+        d = sign * norm - 2.0 * radius
+        nearest = min(nearest, d)
+        h = need - d
+        if h > 0.0:
+            if norm > 0.0:
+                w0, w1 = sign * w0 / norm, sign * w1 / norm
+            else:
+                w0, w1 = 1.0, 0.0
+            acc[b] += h * h
+            _planar_point_row(joints, a, c0, c1, w0, w1, -h, jac[b])
+            _planar_point_row(joints, b, e0, e1, w0, w1, h, jac[b])
+    for i in range(n):
+        _finish_row(acc[i], r, jac, i)
+    return nearest
+
+
+@njit(cache=True)
+def planar_clearance_constraints(
+    lengths: FloatArray, q: FloatArray, coll: Any, band: float, a: FloatArray, b: FloatArray
+) -> tuple[int, float]:
+    """As :func:`chain_clearance_constraints` for capsule links: one row per (link,
+    obstacle) and per pair within m' + band; a needs (n K + P, n) rows."""
+    pairs, obstacles, floats = coll
+    need = floats[1]
+    radius = floats[2]
+    n = q.shape[0]
+    joints = _planar_joints(lengths, q)
+    count = 0
+    nearest = np.inf
+    for i in range(n if floats[3] > 0.0 else 0):
+        for o in range(obstacles.shape[0]):
+            d, c0, c1, g0, g1 = _link_obstacle(joints, i, obstacles, o)
+            d -= radius
+            nearest = min(nearest, d)
+            if d <= need + band:
+                a[count, :] = 0.0
+                _planar_point_row(joints, i, c0, c1, g0, g1, -1.0, a[count])
+                b[count] = d - need - AIM
+                count += 1
+    for t in range(pairs.shape[0]):
+        i, j = pairs[t, 0], pairs[t, 1]
+        sign, c0, c1, e0, e1 = _pair_points(joints, i, j)
+        w0, w1 = c0 - e0, c1 - e1
+        norm = np.sqrt(w0 * w0 + w1 * w1)
+        d = sign * norm - 2.0 * radius
+        nearest = min(nearest, d)
+        if d <= need + band:
+            if norm > 0.0:
+                w0, w1 = sign * w0 / norm, sign * w1 / norm
+            else:
+                w0, w1 = 1.0, 0.0
+            a[count, :] = 0.0
+            _planar_point_row(joints, i, c0, c1, w0, w1, -1.0, a[count])
+            _planar_point_row(joints, j, e0, e1, w0, w1, 1.0, a[count])
+            b[count] = d - need - AIM
+            count += 1
+    return count, nearest
+
+
+@njit(cache=True)
+def planar_clear_mask(lengths: FloatArray, configs: FloatArray, coll: Any, rows: int) -> np.ndarray:
+    """(M,) True where the configuration is at least the margin clear (compiled rows)."""
+    out = np.empty(configs.shape[0], dtype=np.bool_)
+    r = np.empty(rows)
+    jac = np.empty((rows, configs.shape[1]))
+    for i in range(configs.shape[0]):
+        out[i] = planar_clearance_rows(lengths, configs[i], coll, r, jac) >= coll[2][0]
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class PlanarBodies:
+    """A planar arm's links as capsules of one ``radius`` [m] (>= 0; 0: segments), and the
+    link pairs two or more apart checked for self-collision."""
+
+    arm: PlanarArm
+    radius: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.arm, PlanarArm):
+            raise KinoptError(f"arm must be a kinopt.PlanarArm, got {type(self.arm).__name__}")
+        r = float(self.radius)
+        if not (np.isfinite(r) and r >= 0.0):
+            raise KinoptError(f"radius must be a finite number >= 0 [m], got {self.radius!r}")
+
+    @property
+    def links(self) -> tuple[str, ...]:
+        """Link names: "link0" .. "link{n-1}"."""
+        return tuple(f"link{i}" for i in range(self.arm.n))
+
+    @property
+    def pairs(self) -> np.ndarray:
+        """(P, 2) link pairs i < j - 1."""
+        n = self.arm.n
+        return np.array(
+            [(i, j) for i in range(n) for j in range(i + 2, n)], dtype=np.int64
+        ).reshape(-1, 2)
+
+    def check_scene(self, scene: Scene) -> None:
+        """KinoptError for an obstacle a planar arm cannot be checked against."""
+        for i, row in enumerate(scene.rows):
+            if int(row[0]) == BOX:
+                raise KinoptError(
+                    f"obstacle {i} is a box; planar arms avoid spheres (circles), capsules and "
+                    "half-spaces (use capsules or half-spaces for walls)"
+                )
+            if int(row[0]) == HALFSPACE and abs(row[3]) > 1e-12:
+                raise KinoptError(
+                    f"obstacle {i}: a planar arm's half-space needs a normal in the plane (n_z = 0)"
+                )
+            if int(row[0]) in (SPHERE, CAPSULE):
+                zs = [row[3]] if int(row[0]) == SPHERE else [row[3], row[6]]
+                if max(abs(z) for z in zs) > 1e-12:
+                    raise KinoptError(
+                        f"obstacle {i} lies off the arm's plane; planar obstacles need z = 0"
+                    )
+
+    def rows(self, scene: Scene, self_collision: bool) -> int:
+        """How many clearance rows a solve appends: one per link (0 if there is nothing to
+        check)."""
+        if not len(scene) and not (self_collision and len(self.pairs)):
+            return 0
+        return self.arm.n
+
+    def kernel_data(self, scene: Scene, margin: float, self_collision: bool) -> tuple[Any, ...]:
+        """The ``coll`` tuple of :func:`planar_clearance_rows`."""
+        self.check_scene(scene)
+        pairs = self.pairs if self_collision else np.zeros((0, 2), dtype=np.int64)
+        return (
+            np.ascontiguousarray(pairs),
+            np.ascontiguousarray(scene.rows) if len(scene) else _EMPTY_ROWS,
+            np.array([margin, margin + BUFFER, float(self.radius), 1.0 if len(scene) else 0.0]),
+        )
+
+    def clear_mask(self, configs: FloatArray, coll: tuple[Any, ...], rows: int) -> np.ndarray:
+        """(M,) True where a configuration (M, n) is at least the margin clear."""
+        return planar_clear_mask(self.arm.lengths, np.ascontiguousarray(configs), coll, rows)
+
+    def clearances(self, q: Any, scene: Scene, self_collision: bool = True) -> dict[str, float]:
+        """Smallest distance [m] of each link's capsule to the scene (key ``link<i>``) and of
+        each checked pair (``link<i>|link<j>``; negative where the segments cross), with
+        NumPy."""
+        pts = np.zeros((self.arm.n + 1, 3))
+        pts[:, :2] = self.arm.joint_positions(q)
+        out: dict[str, float] = {}
+        for i in range(self.arm.n if len(scene) else 0):
+            a, b = pts[i], pts[i + 1]
+            best = min(_np_link_obstacle(row, a, b) for row in scene.rows)
+            out[f"link{i}"] = best - self.radius
+        if self_collision:
+            for i, j in self.pairs:
+                d = _np_segment_distance(pts[i, :2], pts[i + 1, :2], pts[j, :2], pts[j + 1, :2])
+                out[f"link{i}|link{j}"] = d - 2.0 * self.radius
+        return out
+
+
+def _np_point_segment(p: FloatArray, x: FloatArray, y: FloatArray) -> float:
+    t = np.clip((p - x) @ (y - x) / max(float((y - x) @ (y - x)), 1e-300), 0.0, 1.0)
+    return float(np.linalg.norm(p - (x + t * (y - x))))
+
+
+def _np_link_obstacle(row: FloatArray, a: FloatArray, b: FloatArray) -> float:
+    """Signed distance from the planar segment a-b (3-vectors, z = 0) to one obstacle row,
+    in closed form with NumPy (the independent re-check of the compiled rows)."""
+    kind = int(row[0])
+    if kind == HALFSPACE:
+        return float(min(row[1:4] @ a, row[1:4] @ b) - row[4])
+    if kind == SPHERE:
+        return _np_point_segment(row[1:4], a, b) - float(row[4])
+    c, d = row[1:4], row[4:7]  # a capsule in the plane, signed where the segments cross
+    return _np_segment_distance(a[:2], b[:2], c[:2], d[:2]) - float(row[7])
+
+
+def _np_segment_distance(a: FloatArray, b: FloatArray, c: FloatArray, d: FloatArray) -> float:
+    """Signed distance of two planar segments (negative where they cross), with NumPy."""
+    ends = min(_np_point_segment(a, c, d), _np_point_segment(b, c, d),
+               _np_point_segment(c, a, b), _np_point_segment(d, a, b))  # fmt: skip
+
+    def cross(o: FloatArray, p: FloatArray, x: FloatArray) -> float:
+        return float((p[0] - o[0]) * (x[1] - o[1]) - (p[1] - o[1]) * (x[0] - o[0]))
+
+    crossing = cross(a, b, c) * cross(a, b, d) < 0 and cross(c, d, a) * cross(c, d, b) < 0
+    return -ends if crossing else ends
+
+
+def as_bodies(model: Any, collision: Any) -> ChainBodies | PlanarBodies:
+    """The body set of an IK model: ``collision`` itself, or the model's default (a chain's
+    URDF collision model; a planar arm's links as segments)."""
+    if collision is not None:
+        if not isinstance(collision, ChainBodies | PlanarBodies):
+            raise KinoptError(
+                "collision must be a kinopt.collision.ChainBodies or PlanarBodies, got "
+                f"{type(collision).__name__}"
+            )
+        if (
+            collision.chain is not model
+            if isinstance(collision, ChainBodies)
+            else (collision.arm is not model)
+        ):
+            raise KinoptError("collision was built for another model")
+        return collision
+    if isinstance(model, PlanarArm):
+        return PlanarBodies(model)
+    if isinstance(model, SerialChain):
+        return ChainBodies.for_chain(model)
+    raise KinoptError(f"collision avoidance is for PlanarArm and SerialChain, got {model!r}")
+
+
+def check_q_clear(bodies: ChainBodies | PlanarBodies, q: Any, scene: Scene, name: str,
+                  self_collision: bool) -> None:  # fmt: skip
+    """KinoptError if the configuration q is in collision (a distance < 0)."""
+    d = bodies.clearances(as_vector(q, name), scene, self_collision)
+    if d:
+        worst = min(d, key=d.__getitem__)
+        if d[worst] < 0.0:
+            raise KinoptError(
+                f"{name} is in collision: {worst} overlap by {-d[worst]:.4g} m (collision "
+                "bodies); start from a collision-free configuration"
+            )

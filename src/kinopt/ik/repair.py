@@ -1,0 +1,95 @@
+r"""Active-set Gauss-Newton repair of a collision-free IK attempt.
+
+The collision solves (:mod:`kinopt.ik.kernels`) minimize the target rows and the clearance
+hinges together; where a link must slide along an obstacle to reach the target, that
+penalty can stop at a compromise (a little of each). From there the repair iterates
+
+.. math:: \min_{\delta} \|J_t \delta + r_t\|^2 \quad\text{s.t.}\quad
+    d_i + \nabla d_i^T J_i \delta \ge m' \;(\text{elements within } m' + \text{band}),
+    \quad l - q \le \delta \le u - q, \quad \|\delta\|_\infty \le \Delta,
+
+with the clearances a strict priority above the target (:func:`kinopt.optimize.hls.hls_solve`:
+an active set of the violated linearized constraints, the target solved in what they leave
+free), q <- q + delta, until the target is met and every distance is at least m' (an
+exact, collision-free solution) or the iteration budget ends. It only ever replaces an
+attempt with a success.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray
+from kinopt.optimize.hls import hls_solve
+
+__all__ = ["REPAIR_BAND", "REPAIR_ITER", "clearance_repair", "no_repair"]
+
+# Elements within m' + REPAIR_BAND [m] become linearized constraints.
+REPAIR_BAND = 0.02
+REPAIR_ITER = 15
+# Trust region of one repair step [rad or m], and the least damping of its levels.
+_MAX_STEP = 0.2
+_DAMPING = 1e-6
+_RANK_TOL = 1e-8
+
+
+@njit(cache=True)
+def no_repair(
+    q: FloatArray, args: Any, lower: FloatArray, upper: FloatArray, accept: float
+) -> bool:
+    """The repair of a family without constraints: none."""
+    return False
+
+
+@njit(cache=True, inline="always")
+def clearance_repair(
+    target_rows: Any, constraints: Any, targs: Any, cargs: Any, m: int, cap: int,
+    q: FloatArray, lower: FloatArray, upper: FloatArray, accept: float, need: float,
+) -> bool:  # fmt: skip
+    """Repair q in place (see the module text); True if it now meets the target (residual
+    norm <= accept) with every distance >= need. ``target_rows(q, targs, r, jac)`` writes
+    the m target rows; ``constraints(q, cargs, band, a, b) -> (count, nearest)`` at most cap
+    linearized constraints a dq <= b."""
+    n = q.shape[0]
+    x = q.copy()
+    rt = np.empty(m)
+    jt = np.empty((m, n))
+    ac = np.empty((cap, n))
+    bc = np.empty(cap)
+    dq = np.empty(n)
+    lo = np.empty(n)
+    hi = np.empty(n)
+    for _ in range(REPAIR_ITER + 1):
+        target_rows(x, targs, rt, jt)
+        count, nearest = constraints(x, cargs, REPAIR_BAND, ac, bc)
+        err = 0.0
+        for i in range(m):
+            err += rt[i] * rt[i]
+        if np.sqrt(err) <= accept and nearest >= need:
+            q[:] = x
+            return True
+        rows = count + m
+        a = np.empty((rows, n))
+        b = np.empty(rows)
+        a[:count] = ac[:count]
+        b[:count] = bc[:count]
+        a[count:] = jt
+        for i in range(m):
+            b[count + i] = -rt[i]
+        level_start = np.array([0, count, rows], dtype=np.int64)
+        inequality = np.zeros(rows, dtype=np.bool_)
+        inequality[:count] = True
+        for j in range(n):
+            lo[j] = lower[j] - x[j]
+            hi[j] = upper[j] - x[j]
+        hls_solve(a, b, level_start, inequality, lo, hi, _DAMPING, _RANK_TOL, _MAX_STEP, 2, dq)
+        big = 0.0
+        for j in range(n):
+            x[j] = min(max(x[j] + dq[j], lower[j]), upper[j])
+            big = max(big, abs(dq[j]))
+        if not np.isfinite(big) or big < 1e-14:
+            break
+    return False
