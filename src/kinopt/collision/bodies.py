@@ -47,7 +47,16 @@ from numba import njit
 
 from kinopt._validate import FloatArray, as_vector
 from kinopt.collision.model import CollisionModel, find_srdf, robot_collision_model
-from kinopt.collision.scene import BOX, CAPSULE, HALFSPACE, ROW, SPHERE, Scene, obstacle_distance
+from kinopt.collision.scene import (
+    BOX,
+    CAPSULE,
+    HALFSPACE,
+    ROW,
+    SPHERE,
+    Scene,
+    obstacle_bounds,
+    obstacle_distance,
+)
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain, _z_to, serial_frames
@@ -88,6 +97,15 @@ def _to_world(frames: FloatArray, k: int, local: FloatArray) -> tuple[float, flo
 
 
 @njit(cache=True, inline="always")
+def _far(obounds: FloatArray, o: int, x0: float, x1: float, x2: float, reach: float) -> bool:
+    """True if a sphere of radius ``reach`` about x misses obstacle o's bounding sphere (no
+    square root: the broad phase's first test)."""
+    d0, d1, d2 = x0 - obounds[o, 0], x1 - obounds[o, 1], x2 - obounds[o, 2]
+    lim = reach + obounds[o, 3]
+    return d0 * d0 + d1 * d1 + d2 * d2 > lim * lim
+
+
+@njit(cache=True, inline="always")
 def _chain_point_row(
     frames: FloatArray, types: np.ndarray, k: int, c0: float, c1: float, c2: float,
     w0: float, w1: float, w2: float, scale: float, row: FloatArray,
@@ -120,7 +138,7 @@ def chain_clearance_rows(
     radii (S,), bounds (G, 4) local center and radius, obstacles (K, 16), floats (margin,
     m')).
     """
-    row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats = coll
+    row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats, obounds = coll
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -134,6 +152,8 @@ def chain_clearance_rows(
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
+            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + need):
+                continue
             if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > need:
                 continue
             for s in range(gspan[grp, 0], gspan[grp, 1]):
@@ -151,18 +171,22 @@ def chain_clearance_rows(
         ka, kb = gframe[ga], gframe[gb]
         a0, a1, a2 = _to_world(frames, ka, bounds[ga])
         b0, b1, b2 = _to_world(frames, kb, bounds[gb])
-        gap = np.sqrt((a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2)
-        if gap - bounds[ga, 3] - bounds[gb, 3] > need:
+        lim = bounds[ga, 3] + bounds[gb, 3] + need
+        if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
         for s in range(gspan[ga, 0], gspan[ga, 1]):
             c0, c1, c2 = _to_world(frames, ka, centers[s])
-            gap = np.sqrt((c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2)
-            if gap - radii[s] - bounds[gb, 3] > need:  # far from all of group b
-                continue
+            lim = radii[s] + bounds[gb, 3] + need
+            if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
+                continue  # far from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
                 e0, e1, e2 = _to_world(frames, kb, centers[u])
                 w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
-                norm = np.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+                sq = w0 * w0 + w1 * w1 + w2 * w2
+                lim = radii[s] + radii[u] + need
+                if sq > lim * lim:
+                    continue
+                norm = np.sqrt(sq)
                 d = norm - radii[s] - radii[u]
                 nearest = min(nearest, d)
                 h = need - d
@@ -188,7 +212,7 @@ def chain_clearance_constraints(
     (moving group, obstacle) and per pair whose closest element lies within m' + band:
     a_i = -grad d_i^T J, b_i = d_i - m' - AIM. Returns (rows written, smallest distance met [m]);
     a needs (G K + P, n) rows (coll as :func:`chain_clearance_rows`)."""
-    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats = coll
+    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats, obounds = coll
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -200,6 +224,8 @@ def chain_clearance_constraints(
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
+            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + need + band):
+                continue
             if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > need + band:
                 continue
             best = np.inf
@@ -221,8 +247,8 @@ def chain_clearance_constraints(
         ka, kb = gframe[ga], gframe[gb]
         a0, a1, a2 = _to_world(frames, ka, bounds[ga])
         b0, b1, b2 = _to_world(frames, kb, bounds[gb])
-        gap = np.sqrt((a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2)
-        if gap - bounds[ga, 3] - bounds[gb, 3] > need + band:
+        lim = bounds[ga, 3] + bounds[gb, 3] + need + band
+        if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
         best = np.inf
         bc0 = bc1 = bc2 = be0 = be1 = be2 = 0.0
@@ -398,6 +424,7 @@ class ChainBodies:
             np.ascontiguousarray(local), self.radii, bounds,
             np.ascontiguousarray(scene.rows) if len(scene) else _EMPTY_ROWS,
             np.array([margin, margin + BUFFER]),
+            obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
         )  # fmt: skip
 
     def clear_mask(self, configs: FloatArray, coll: tuple[Any, ...], rows: int) -> np.ndarray:
@@ -580,6 +607,15 @@ def _link_obstacle(
 
 
 @njit(cache=True, inline="always")
+def _pair_far(joints: FloatArray, lengths: FloatArray, a: int, b: int, reach: float) -> bool:
+    """True if links a and b are farther apart than ``reach`` (their midpoints' circles)."""
+    d0 = 0.5 * (joints[a, 0] + joints[a + 1, 0] - joints[b, 0] - joints[b + 1, 0])
+    d1 = 0.5 * (joints[a, 1] + joints[a + 1, 1] - joints[b, 1] - joints[b + 1, 1])
+    lim = 0.5 * (lengths[a] + lengths[b]) + reach
+    return d0 * d0 + d1 * d1 > lim * lim
+
+
+@njit(cache=True, inline="always")
 def _pair_points(joints: FloatArray, a: int, b: int) -> tuple[float, float, float, float, float]:
     """:func:`_signed_segments` of links a and b."""
     pa0, pa1, pb0, pb1 = joints[a, 0], joints[a, 1], joints[b, 0], joints[b, 1]
@@ -598,7 +634,8 @@ def planar_clearance_rows(
     with the links before it. coll = (pairs (P, 2), obstacles (K, 16), floats (margin, m',
     radius, scene rows on)). Self pairs use a signed segment distance: the segments' distance, or,
     where they cross, minus the shortest endpoint-to-segment distance that undoes it."""
-    pairs, obstacles, floats = coll
+    pairs, obstacles, floats, obounds = coll
+    band = 0.0  # (the constraints below look band farther)
     need = floats[1]
     radius = floats[2]
     n = q.shape[0]
@@ -607,7 +644,10 @@ def planar_clearance_rows(
     acc = np.zeros(n)
     jac[:, :] = 0.0
     for i in range(n if floats[3] > 0.0 else 0):
+        m0, m1 = 0.5 * (joints[i, 0] + joints[i + 1, 0]), 0.5 * (joints[i, 1] + joints[i + 1, 1])
         for o in range(obstacles.shape[0]):
+            if _far(obounds, o, m0, m1, 0.0, 0.5 * lengths[i] + radius + need + band):
+                continue
             d, c0, c1, g0, g1 = _link_obstacle(joints, i, obstacles, o)
             d -= radius
             nearest = min(nearest, d)
@@ -617,6 +657,8 @@ def planar_clearance_rows(
                 _planar_point_row(joints, i, c0, c1, g0, g1, -h, jac[i])
     for t in range(pairs.shape[0]):
         a, b = pairs[t, 0], pairs[t, 1]  # a < b: the row of link b holds it
+        if _pair_far(joints, lengths, a, b, 2.0 * radius + need):
+            continue
         sign, c0, c1, e0, e1 = _pair_points(joints, a, b)
         w0, w1 = c0 - e0, c1 - e1
         norm = np.sqrt(w0 * w0 + w1 * w1)
@@ -642,7 +684,7 @@ def planar_clearance_constraints(
 ) -> tuple[int, float]:
     """As :func:`chain_clearance_constraints` for capsule links: one row per (link,
     obstacle) and per pair within m' + band; a needs (n K + P, n) rows."""
-    pairs, obstacles, floats = coll
+    pairs, obstacles, floats, obounds = coll
     need = floats[1]
     radius = floats[2]
     n = q.shape[0]
@@ -650,7 +692,10 @@ def planar_clearance_constraints(
     count = 0
     nearest = np.inf
     for i in range(n if floats[3] > 0.0 else 0):
+        m0, m1 = 0.5 * (joints[i, 0] + joints[i + 1, 0]), 0.5 * (joints[i, 1] + joints[i + 1, 1])
         for o in range(obstacles.shape[0]):
+            if _far(obounds, o, m0, m1, 0.0, 0.5 * lengths[i] + radius + need + band):
+                continue
             d, c0, c1, g0, g1 = _link_obstacle(joints, i, obstacles, o)
             d -= radius
             nearest = min(nearest, d)
@@ -661,6 +706,8 @@ def planar_clearance_constraints(
                 count += 1
     for t in range(pairs.shape[0]):
         i, j = pairs[t, 0], pairs[t, 1]
+        if _pair_far(joints, lengths, i, j, 2.0 * radius + need + band):
+            continue
         sign, c0, c1, e0, e1 = _pair_points(joints, i, j)
         w0, w1 = c0 - e0, c1 - e1
         norm = np.sqrt(w0 * w0 + w1 * w1)
@@ -752,6 +799,7 @@ class PlanarBodies:
             np.ascontiguousarray(pairs),
             np.ascontiguousarray(scene.rows) if len(scene) else _EMPTY_ROWS,
             np.array([margin, margin + BUFFER, float(self.radius), 1.0 if len(scene) else 0.0]),
+            obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
         )
 
     def clear_mask(self, configs: FloatArray, coll: tuple[Any, ...], rows: int) -> np.ndarray:

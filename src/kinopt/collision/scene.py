@@ -30,7 +30,7 @@ from numba import njit
 from kinopt._validate import FloatArray, as_positive_float, as_vector, read_json
 from kinopt.errors import KinoptError
 
-__all__ = ["Scene", "obstacle_distance", "sphere_obstacle_distance"]
+__all__ = ["Scene", "obstacle_bounds", "obstacle_distance", "sphere_obstacle_distance"]
 
 SPHERE = 0
 BOX = 1
@@ -68,6 +68,24 @@ def obstacle_distance(
         g0, g1, g2 = rows[o, 1], rows[o, 2], rows[o, 3]
         return g0 * x0 + g1 * x1 + g2 * x2 - rows[o, 4], g0, g1, g2
     return _box_distance(rows, o, x0, x1, x2)
+
+
+def obstacle_bounds(rows: FloatArray) -> FloatArray:
+    """(K, 4) a bounding sphere (center, radius [m]) of each obstacle row, for the broad
+    phase of the compiled loops (a half-space: radius inf, never skipped)."""
+    out = np.zeros((rows.shape[0], 4))
+    for o, row in enumerate(rows):
+        kind = int(row[0])
+        if kind == SPHERE:
+            out[o] = (*row[1:4], row[4])
+        elif kind == CAPSULE:
+            out[o, :3] = 0.5 * (row[1:4] + row[4:7])
+            out[o, 3] = 0.5 * np.linalg.norm(row[4:7] - row[1:4]) + row[7]
+        elif kind == BOX:
+            out[o] = (*row[1:4], np.linalg.norm(row[13:16]))
+        else:
+            out[o, 3] = np.inf
+    return out
 
 
 @njit(cache=True)
