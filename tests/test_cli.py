@@ -283,3 +283,31 @@ def test_plan_json_reports_the_search(capsys) -> None:
     assert main([*argv, "--starts", "1", "--json"]) == 0
     single = json.loads(capsys.readouterr().out)
     assert single["starts_run"] == 1 and "other starts may find" in single["message"]
+
+
+SCENE = {"obstacles": [{"type": "sphere", "center": [2.5, 1.5, 0.0], "radius": 0.6}]}
+
+
+def test_ik_and_plan_with_a_scene(tmp_path: Path, capsys) -> None:
+    scene = tmp_path / "scene.json"
+    scene.write_text(json.dumps(SCENE))
+    common = ["--lengths", "1,1,1,1,1", "--target", "1,3", "--scene", str(scene),
+              "--margin", "0.05", "--link-radius", "0.05"]  # fmt: skip
+    assert main(["ik", *common, "--json", "--plot", str(tmp_path / "ik.png")]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] and out["closest"]["distance"] >= 0.05
+    assert (tmp_path / "ik.png").stat().st_size > 0
+    gif = tmp_path / "plan.gif"
+    code = main(["plan", "--start", "0,0,0,0,0", "--stages", "16", "--starts", "1", *common[2:],
+                 "--lengths", "1,1,1,1,1", "--animate", str(gif)])  # fmt: skip
+    assert code == 0
+    assert "closest" in capsys.readouterr().out and gif.stat().st_size > 0
+
+
+def test_bad_scene_file_exits_2(tmp_path: Path, capsys) -> None:
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"obstacles": [{"type": "sphere", "center": [1, 2]}]}')
+    code = main(["ik", "--lengths", "1,1", "--target", "1,1", "--scene", str(bad)])
+    assert code == 2
+    assert "obstacle" in capsys.readouterr().err
+    assert main(["ik", "--lengths", "1,1", "--target", "1,1", "--scene", str(tmp_path / "no")]) == 2

@@ -12,7 +12,12 @@ and the problem is
 
 It is solved in all :math:`s n` variables at once (no shortcut), by a quadratic penalty or an
 augmented Lagrangian for c = 0 (:mod:`kinopt.optimize.penalty`, :mod:`~kinopt.optimize.auglag`)
-and, with limits, a log barrier on every :math:`\psi_k` (:mod:`kinopt.optimize.barrier`). The
+and, with limits, a log barrier on every :math:`\psi_k` (:mod:`kinopt.optimize.barrier`).
+Among obstacles (``scene=``), the clearance rows :math:`\rho` (:mod:`kinopt.collision.bodies`:
+zero exactly where the arm is the margin clear) of every configuration :math:`\psi_k` and of
+every stage's middle :math:`(\psi_{k-1} + \psi_k)/2` (so that a stage cannot jump across an
+obstacle between its ends) join c, so the same multipliers and penalty drive them to zero;
+a plan also passes a swept check of every stage (:mod:`kinopt.collision.swept`). The
 merit function and its gradient (all O(sn)) are
 
 .. math::
@@ -28,16 +33,20 @@ problem) is checked numerically, not assumed.
 
 from __future__ import annotations
 
+import dataclasses
+import itertools
 import math
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray, as_bounds, as_int, as_positive_float, as_vector
+from kinopt.collision.bodies import BUFFER, PlanarBodies, planar_clearance_rows
+from kinopt.collision.scene import Scene
 from kinopt.errors import KinoptError
 from kinopt.ik import IKSolver
 from kinopt.models.planar import PlanarArm, planar_residual
@@ -69,9 +78,32 @@ def _path(theta: FloatArray, phi: FloatArray, s: int, psi: FloatArray) -> None:
 
 
 @njit(cache=True)
+def _clearance_term(
+    lengths: FloatArray, q: FloatArray, coll: Any, weights: FloatArray, base: int, mu: float,
+    rk: FloatArray, jk: FloatArray, grad: FloatArray,
+) -> float:  # fmt: skip
+    """sum_i (lambda_i + mu/2 rho_i) rho_i over the clearance rows rho of q (multipliers at
+    weights[base:]); its gradient with respect to q added into grad."""
+    planar_clearance_rows(lengths, q, coll, rk, jk)
+    out = 0.0
+    for i in range(rk.shape[0]):
+        lam = weights[base + i]
+        if rk[i] != 0.0 or lam != 0.0:
+            out += (lam + 0.5 * mu * rk[i]) * rk[i]
+            w = lam + mu * rk[i]
+            for j in range(q.shape[0]):
+                grad[j] += w * jk[i, j]
+    return out
+
+
+@njit(cache=True)
 def motion_merit(phi: FloatArray, args: Any, g: FloatArray) -> float:
-    """Merit M(phi) [rad^2] and its gradient into g; args see :func:`build_motion`."""
-    lengths, target, theta, lower, upper, s, weights = args
+    """Merit M(phi) [rad^2] and its gradient into g; args see :func:`build_motion`.
+
+    weights = (mu, beta, lambda (2 + M rows)): the tip constraint's multipliers, then those
+    of the clearance rows at each sample psi_{k-1} + t (psi_k - psi_k-1) of the path
+    (sample_t (M,), stage k's samples at stage_start[k-1]:stage_start[k])."""
+    lengths, target, theta, lower, upper, s, weights, coll, rows, sample_t, stage_start = args
     n = theta.shape[0]
     mu = weights[_MU]
     beta = weights[_BETA]
@@ -92,24 +124,43 @@ def motion_merit(phi: FloatArray, args: Any, g: FloatArray) -> float:
     for i in range(s):
         for j in range(n):
             g[i * n + j] += (jac[0, j] * w0 + jac[1, j] * w1) / s
-    if beta > 0.0:
-        db = np.empty(n)
+    if beta > 0.0 or rows > 0:
+        db = np.zeros(n)
         acc = np.zeros(n)
-        for k in range(s, 0, -1):  # suffix sums of dB/dpsi_k, k = s .. 1
-            b = box_barrier(psi[k], lower, upper, db)
-            if not np.isfinite(b):
-                return np.inf
-            merit += beta * b
+        rk = np.empty(rows)
+        jk = np.empty((rows, n))
+        wk = np.empty(n)
+        x = np.empty(n)
+        for k in range(s, 0, -1):  # suffix sums of the terms' d/dpsi_k, k = s .. 1
+            if beta > 0.0:
+                b = box_barrier(psi[k], lower, upper, db)
+                if not np.isfinite(b):
+                    return np.inf
+                merit += beta * b
+                for j in range(n):
+                    acc[j] += beta * db[j]
             for j in range(n):
-                acc[j] += db[j]
-                g[(k - 1) * n + j] += beta * acc[j] / s
+                wk[j] = 0.0
+            for i in range(stage_start[k - 1], stage_start[k]):  # samples of stage k
+                t = sample_t[i]
+                for j in range(n):
+                    x[j] = psi[k - 1, j] + t * (psi[k, j] - psi[k - 1, j])
+                db[:] = 0.0
+                base = _LAM + 2 + i * rows
+                merit += _clearance_term(lengths, x, coll, weights, base, mu, rk, jk, db)
+                for j in range(n):  # x moves by t phi_k / s and all of phi_1 .. phi_{k-1}
+                    g[(k - 1) * n + j] += t * db[j] / s
+                    wk[j] += db[j]
+            for j in range(n):
+                g[(k - 1) * n + j] += acc[j] / s
+                acc[j] += wk[j]
     return merit
 
 
 @njit(cache=True)
 def motion_step_limit(phi: FloatArray, p: FloatArray, args: Any) -> float:
     """Largest alpha keeping every psi_k (k >= 1) of phi + alpha p within the limits."""
-    _lengths, _target, theta, lower, upper, s, weights = args
+    _lengths, _target, theta, lower, upper, s, weights = args[:7]
     if weights[_BETA] <= 0.0:
         return np.inf
     n = theta.shape[0]
@@ -126,7 +177,8 @@ def motion_step_limit(phi: FloatArray, p: FloatArray, args: Any) -> float:
 
 @dataclass(frozen=True)
 class MotionProblem:
-    """An inspectable planning problem (see :func:`build_motion`)."""
+    """An inspectable planning problem (see :func:`build_motion`); with a scene, ``bodies``
+    and ``coll`` (the compiled clearance data, ``rows`` per configuration)."""
 
     arm: PlanarArm
     q_start: FloatArray
@@ -134,6 +186,42 @@ class MotionProblem:
     stages: int
     lower: FloatArray
     upper: FloatArray
+    scene: Scene | None = None
+    bodies: PlanarBodies | None = None
+    margin: float = 0.0
+    self_collision: bool = True
+    coll: tuple[Any, ...] = ()
+    rows: int = 0
+    samples: FloatArray = field(default_factory=lambda: np.zeros((0, 2)))
+
+    @property
+    def constraints(self) -> int:
+        """Entries of c: the tip's 2, then the clearance rows at every sample."""
+        return 2 + self.samples.shape[0] * self.rows
+
+    def _samples(self) -> tuple[FloatArray, np.ndarray]:
+        """(t (M,), stage_start (s + 1,)): the samples (stage k, fraction t) of the path
+        where the clearance rows are imposed, sorted by stage."""
+        order = np.lexsort((self.samples[:, 1], self.samples[:, 0]))
+        smp = self.samples[order]
+        counts = np.bincount(smp[:, 0].astype(np.int64), minlength=self.stages + 1)[1:]
+        return np.ascontiguousarray(smp[:, 1]), np.concatenate([[0], np.cumsum(counts)])
+
+    def sample_points(self, phi: Any) -> FloatArray:
+        """(M, n) the configurations at the samples, in constraint order."""
+        path = self.path(phi)
+        t, start = self._samples()
+        out = np.empty((t.shape[0], self.arm.n))
+        for k in range(1, self.stages + 1):
+            for i in range(start[k - 1], start[k]):
+                out[i] = path[k - 1] + t[i] * (path[k] - path[k - 1])
+        return out
+
+    def with_samples(self, extra: FloatArray) -> MotionProblem:
+        """The same problem with more samples (rows (stage, t)), sorted."""
+        smp = np.vstack([self.samples, np.asarray(extra, dtype=np.float64).reshape(-1, 2)])
+        order = np.lexsort((smp[:, 1], smp[:, 0]))
+        return dataclasses.replace(self, samples=np.ascontiguousarray(smp[order]))
 
     @property
     def has_limits(self) -> bool:
@@ -142,7 +230,9 @@ class MotionProblem:
 
     def args(self, mu: float, lam: FloatArray, beta: float) -> tuple[Any, ...]:
         """The tuple the compiled merit takes, for weights (mu, lambda, beta)."""
-        weights = np.array([mu, beta, lam[0], lam[1]])
+        weights = np.concatenate([[mu, beta], self._lam(lam)])
+        coll = self.coll or PlanarBodies(self.arm).kernel_data(Scene(), 0.0, False)
+        sample_t, stage_start = self._samples()
         return (
             self.arm.lengths,
             self.target,
@@ -151,19 +241,28 @@ class MotionProblem:
             self.upper,
             self.stages,
             weights,
+            coll,
+            self.rows,
+            sample_t,
+            stage_start.astype(np.int64),
         )
 
-    def merit(self, phi: Any, mu: float, lam: Any = (0.0, 0.0), beta: float = 0.0) -> float:
+    def _lam(self, lam: Any) -> FloatArray:
+        """lambda as (constraints,): (2,) for the tip alone is padded with zeros."""
+        arr = np.zeros(self.constraints) if lam is None else np.asarray(lam, dtype=np.float64)
+        if arr.shape == (2,) and self.constraints > 2:
+            arr = np.concatenate([arr, np.zeros(self.constraints - 2)])
+        return arr
+
+    def merit(self, phi: Any, mu: float, lam: Any = None, beta: float = 0.0) -> float:
         """M(phi) for the given weights."""
         g = np.empty(self.stages * self.arm.n)
-        return float(motion_merit(self._flat(phi), self.args(mu, np.asarray(lam), beta), g))
+        return float(motion_merit(self._flat(phi), self.args(mu, lam, beta), g))
 
-    def merit_gradient(
-        self, phi: Any, mu: float, lam: Any = (0.0, 0.0), beta: float = 0.0
-    ) -> FloatArray:
+    def merit_gradient(self, phi: Any, mu: float, lam: Any = None, beta: float = 0.0) -> FloatArray:
         """(s n,) gradient of M."""
         g = np.empty(self.stages * self.arm.n)
-        motion_merit(self._flat(phi), self.args(mu, np.asarray(lam), beta), g)
+        motion_merit(self._flat(phi), self.args(mu, lam, beta), g)
         return g
 
     def energy(self, phi: Any) -> float:
@@ -172,8 +271,29 @@ class MotionProblem:
         return float(0.5 / self.stages * (x @ x))
 
     def constraint(self, phi: Any) -> FloatArray:
-        """(2,) c = F(psi_s) - q [m]."""
-        return self.arm.fk(self.path(phi)[-1]) - self.target
+        """c: (2,) F(psi_s) - q [m], then the clearance rows at each sample [m]."""
+        tip = self.arm.fk(self.path(phi)[-1]) - self.target
+        if self.rows == 0:
+            return tip
+        out = [tip]
+        r = np.empty(self.rows)
+        jac = np.empty((self.rows, self.arm.n))
+        for q in self.sample_points(phi):
+            planar_clearance_rows(self.arm.lengths, q, self.coll, r, jac)
+            out.append(r.copy())
+        return np.concatenate(out)
+
+    def met_constraint(self, phi: Any) -> FloatArray:
+        """c as the outer loop measures it: the tip rows, and each clearance row less half
+        the rows' buffer (0 once the configuration is margin + buffer / 2 clear), so the
+        hinges count as met strictly inside their buffer, where the margin already holds."""
+        c = self.constraint(phi)
+        c[2:] = np.maximum(c[2:] - 0.5 * BUFFER, 0.0)
+        return c
+
+    def tip_error(self, phi: Any) -> float:
+        """||F(psi_s) - q|| [m]."""
+        return float(np.linalg.norm(self.arm.fk(self.path(phi)[-1]) - self.target))
 
     def path(self, phi: Any) -> FloatArray:
         """(s+1, n) configurations psi_0 .. psi_s [rad]."""
@@ -191,12 +311,24 @@ class MotionProblem:
 
 
 def build_motion(
-    arm: PlanarArm, q_start: Any, target: Any, *, stages: int = 1, limits: Any = None
+    arm: PlanarArm,
+    q_start: Any,
+    target: Any,
+    *,
+    stages: int = 1,
+    limits: Any = None,
+    scene: Scene | None = None,
+    collision: PlanarBodies | None = None,
+    margin: float = 0.01,
+    self_collision: bool = True,
 ) -> MotionProblem:
     """Validate and build a planning problem.
 
     ``limits`` is (lower, upper), scalars or (n,) arrays [rad]; None uses the arm's own
-    limits. The start must lie strictly inside the limits (the barrier needs it).
+    limits. The start must lie strictly inside the limits (the barrier needs it). With a
+    ``scene`` (or ``collision`` bodies alone, for self-collision), every configuration keeps
+    ``margin`` [m] clear (see :class:`kinopt.IKSolver` for the three); the start must not be
+    in collision.
     """
     if not isinstance(arm, PlanarArm):
         raise KinoptError(f"arm must be a kinopt.PlanarArm, got {type(arm).__name__}")
@@ -223,7 +355,28 @@ def build_motion(
             f"q_start must lie strictly inside the limits; joint {i} has q_start={theta[i]} "
             f"and limits [{lo[i]}, {hi[i]}]"
         )
-    return MotionProblem(arm, theta, p, s, lo, hi)
+    if scene is None and collision is None:
+        return MotionProblem(arm, theta, p, s, lo, hi)
+    from kinopt.collision.bodies import as_bodies, check_q_clear
+
+    if scene is not None and not isinstance(scene, Scene):
+        raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
+    scene = Scene() if scene is None else scene
+    bodies = as_bodies(arm, collision)
+    assert isinstance(bodies, PlanarBodies)
+    m = float(margin)
+    if not (np.isfinite(m) and m >= 0.0):
+        raise KinoptError(f"margin must be a finite number >= 0 [m], got {margin!r}")
+    rows = bodies.rows(scene, self_collision)
+    if rows == 0:
+        raise KinoptError("nothing to avoid: the scene is empty and no self-collision pairs")
+    check_q_clear(bodies, theta, scene, "q_start", self_collision)
+    coll = bodies.kernel_data(scene, m, self_collision)
+    # every configuration psi_k (t = 1) and every stage's middle (t = 1/2)
+    samples = np.array([(k, t) for k in range(1, s + 1) for t in (0.5, 1.0)])
+    return MotionProblem(
+        arm, theta, p, s, lo, hi, scene, bodies, m, self_collision, coll, rows, samples
+    )
 
 
 @dataclass(frozen=True)
@@ -245,6 +398,8 @@ class MotionPlan:
             order of the search (see :func:`plan_motion`); chosen_start: the returned one's
             index. start_labels: what each start was.
         method: "auglag" or "penalty".
+        closest: with a scene, the closest link (or pair "a|b") over the configurations
+            and its distance [m]; None otherwise.
     """
 
     velocities: FloatArray
@@ -264,6 +419,7 @@ class MotionPlan:
     chosen_start: int
     start_labels: tuple[str, ...]
     method: str
+    closest: tuple[str, float] | None = None
 
     @property
     def starts_run(self) -> int:
@@ -292,6 +448,9 @@ class MotionPlan:
             "outer_iterations": self.nit,
             "inner_iterations": self.inner_nit,
             "method": self.method,
+            "closest": None
+            if self.closest is None
+            else dict(zip(("name", "distance"), self.closest, strict=True)),
             "starts_run": self.starts_run,
             "start_energies": [e if np.isfinite(e) else None for e in self.start_energies],
             "energy_range": [lo, hi] if np.isfinite(lo) else None,
@@ -328,10 +487,11 @@ def _solve_from(
     barrier: BarrierOptions,
 ) -> ConstrainedResult:
     rule: PenaltyRule | AugLagRule
-    rule = PenaltyRule(penalty, 2) if method == "penalty" else AugLagRule(auglag, 2)
+    m = problem.constraints
+    rule = PenaltyRule(penalty, m) if method == "penalty" else AugLagRule(auglag, m)
     return outer_loop(
         _inner_solver(problem, inner_opts),
-        problem.constraint,
+        problem.met_constraint,
         problem.energy,
         x0,
         rule=rule,
@@ -339,6 +499,40 @@ def _solve_from(
         tol=tol,
         max_outer=max_outer,
     )
+
+
+# Rounds of adding samples where a plan's stage is not proven collision-free.
+DENSIFY_ROUNDS = 4
+
+
+def _solve_clear(problem: MotionProblem, x0: FloatArray, *args: Any) -> ConstrainedResult:
+    """:func:`_solve_from`; among obstacles, while the plan meets the target but some stage
+    is not proven collision-free (it crossed an obstacle between samples), add samples in
+    those stages (its closest point on a 64-point scan, and the quarter points) and solve
+    again from the plan, at most DENSIFY_ROUNDS times."""
+    from kinopt.collision.swept import segment_clear
+
+    out = _solve_from(problem, x0, *args)
+    if problem.bodies is None:
+        return out
+    assert problem.scene is not None
+    bodies, scene, own = problem.bodies, problem.scene, problem.self_collision
+    scan = np.linspace(0.0, 1.0, 65)[1:-1]
+    for _ in range(DENSIFY_ROUNDS):
+        path = problem.path(out.x)
+        if problem.tip_error(out.x) > POLISH_BELOW:
+            break
+        extra = []
+        for k, (a, b) in enumerate(itertools.pairwise(path), start=1):
+            if segment_clear(bodies, scene, a, b, self_collision=own):
+                continue
+            d = [min(bodies.clearances(a + t * (b - a), scene, own).values()) for t in scan]
+            extra += [(k, float(scan[int(np.argmin(d))])), (k, 0.25), (k, 0.75)]
+        if not extra:
+            break
+        problem = problem.with_samples(np.array(extra))
+        out = _solve_from(problem, out.x.copy(), *args)
+    return out
 
 
 # The default search: at most this many starts, within this wall-clock budget [s].
@@ -364,6 +558,10 @@ def plan_motion(
     penalty_options: PenaltyOptions | None = None,
     auglag_options: AugLagOptions | None = None,
     barrier_options: BarrierOptions | None = None,
+    scene: Scene | None = None,
+    collision: PlanarBodies | None = None,
+    margin: float = 0.01,
+    self_collision: bool = True,
 ) -> MotionPlan:
     """Plan the minimum-energy motion from ``q_start`` that puts the tip at ``target``.
 
@@ -391,6 +589,12 @@ def plan_motion(
             strictly inside the limits.
         max_outer: most outer iterations per start.
         inner_options, penalty_options, auglag_options, barrier_options: the parts' options.
+        scene, collision, margin, self_collision: obstacles to keep ``margin`` [m] from at
+            every configuration psi_1..psi_s, and the arm's bodies (default: its links as
+            segments; see :class:`kinopt.IKSolver`). A success is then also collision-free
+            between configurations, proven by the swept check of
+            :mod:`kinopt.collision.swept`; a plan that meets the target only in collision
+            is IN_COLLISION. The IK goals of the search are collision-free ones.
 
     Returns:
         MotionPlan; ``starts_run``, ``start_energies`` and ``energy_range`` report the search,
@@ -404,7 +608,10 @@ def plan_motion(
         >>> plan.success, plan.velocities.shape, bool(plan.constraint_violation <= 1e-10)
         (True, (20, 3), True)
     """
-    problem = build_motion(arm, q_start, target, stages=stages, limits=limits)
+    problem = build_motion(
+        arm, q_start, target, stages=stages, limits=limits, scene=scene, collision=collision,
+        margin=margin, self_collision=self_collision,
+    )  # fmt: skip
     if method not in _METHODS:
         raise KinoptError(f"method must be one of {_METHODS}, got {method!r}")
     tol = as_positive_float(tol, "tol")
@@ -429,7 +636,7 @@ def plan_motion(
         if outcomes and deadline is not None and time.perf_counter() > deadline:
             break
         outcomes.append(
-            _solve_from(
+            _solve_clear(
                 problem,
                 x0,
                 method,
@@ -499,7 +706,13 @@ def _ik_goals(problem: MotionProblem, seed: int) -> list[FloatArray]:
         problem.arm.lengths, lower=problem.lower + margin, upper=problem.upper - margin
     )
     start = np.clip(problem.q_start, inner.lower, inner.upper)
-    found = IKSolver(inner, seed=seed, restarts=0, timeout=None).all_solutions(
+    avoid: dict[str, Any] = {}
+    if problem.bodies is not None:
+        avoid = {
+            "scene": problem.scene, "collision": PlanarBodies(inner, problem.bodies.radius),
+            "margin": problem.margin, "self_collision": problem.self_collision,
+        }  # fmt: skip
+    found = IKSolver(inner, seed=seed, restarts=0, timeout=None, **avoid).all_solutions(
         problem.target, start, attempts=_IK_GOAL_ATTEMPTS
     )
     return list(found.solutions)
@@ -507,6 +720,56 @@ def _ik_goals(problem: MotionProblem, seed: int) -> list[FloatArray]:
 
 # IK attempts made to find the distinct IK solutions of the planner's search.
 _IK_GOAL_ATTEMPTS = 24
+
+
+# A plan whose tip misses by at most this [m] is polished (see _polish_tip).
+POLISH_BELOW = 1e-6
+
+
+def _polish_tip(problem: MotionProblem, x: FloatArray) -> FloatArray:
+    """Meet the tip constraint exactly by the least change of the plan: psi_s moves by the
+    Gauss-Newton step D = J^+ (q - F(psi_s)) (twice), every stage velocity by the same D
+    (the least-norm change with that sum), so psi_k moves by (k/s) D. Used after the outer
+    loop among obstacles, whose hinge terms stall the tip's last digits; D is at most 1e-6
+    here, far inside the clearance rows' buffer. Returns x unchanged if it does not help."""
+    s = problem.stages
+    best = x.copy()
+    err = problem.tip_error(best)
+    if not (err <= POLISH_BELOW):
+        return x
+    cand = best.copy()
+    for _ in range(2):
+        end = problem.path(cand)[-1]
+        step = np.linalg.pinv(problem.arm.jacobian(end)) @ (problem.target - problem.arm.fk(end))
+        cand += np.tile(step, s)
+    if problem.tip_error(cand) < err and _margin(problem, problem.path(cand)) >= 0.0:
+        return cand
+    return x
+
+
+def _clearance(problem: MotionProblem, path: FloatArray) -> tuple[str, float]:
+    """The closest link (or pair) over psi_1 .. psi_s and its distance [m], with NumPy."""
+    assert problem.bodies is not None and problem.scene is not None
+    best = ("", math.inf)
+    for q in path[1:]:
+        d = problem.bodies.clearances(q, problem.scene, problem.self_collision)
+        name = min(d, key=d.__getitem__)
+        if d[name] < best[1]:
+            best = (name, d[name])
+    return best
+
+
+def _clear_path(problem: MotionProblem, path: FloatArray) -> bool:
+    """Every configuration the margin clear and every segment proven collision-free."""
+    from kinopt.collision.swept import segment_clear
+
+    assert problem.bodies is not None and problem.scene is not None
+    if _clearance(problem, path)[1] < problem.margin:
+        return False
+    return all(
+        segment_clear(problem.bodies, problem.scene, a, b, self_collision=problem.self_collision)
+        for a, b in itertools.pairwise(path)
+    )
 
 
 def _workspace_gap(problem: MotionProblem) -> float:
@@ -533,10 +796,14 @@ def _best_plan(
     """Re-check each start's plan; return the lowest-energy success (else the least violation)."""
     checked = []
     for out in outcomes:
+        if problem.bodies is not None:
+            out.x[:] = _polish_tip(problem, out.x)
         path = problem.path(out.x)
-        violation = float(np.linalg.norm(problem.constraint(out.x)))
+        violation = problem.tip_error(out.x)
         margin = _margin(problem, path)
         ok = bool(violation <= tol and margin >= 0.0 and np.isfinite(violation))
+        if ok and problem.bodies is not None:
+            ok = _clear_path(problem, path)
         checked.append((ok, violation, margin, problem.energy(out.x), path))
     energies = np.array([c[3] if c[0] else np.nan for c in checked])
     successes = [k for k, c in enumerate(checked) if c[0]]
@@ -549,6 +816,9 @@ def _best_plan(
     if ok:
         status = Status.CONVERGED
         message = f"constraint met: violation {violation:.2e} m <= tol {tol:g} m"
+        if problem.bodies is not None:
+            name, dist = _clearance(problem, path)
+            message += f", collision-free (closest: {name} at {dist:.4g} m, every segment proven)"
         found = energies[np.isfinite(energies)]
         if searched:
             message += (
@@ -573,6 +843,15 @@ def _best_plan(
     elif margin < 0.0:
         status = Status.LIMITS_VIOLATED
         message = f"the plan leaves the limits by {-margin:.3g} rad"
+    elif problem.bodies is not None and violation <= tol:
+        status = Status.IN_COLLISION
+        name, dist = _clearance(problem, path)
+        message = (
+            f"the target is met but not collision-free: {name} comes {dist:.4g} m close "
+            f"(margin {problem.margin:g} m)"
+            + ("" if dist < problem.margin else ", or a segment is not proven free")
+            + "; more stages or starts may find a way around"
+        )
     elif (gap := _workspace_gap(problem)) > tol:
         status = Status.UNREACHABLE
         message = (
@@ -605,4 +884,5 @@ def _best_plan(
         best,
         tuple(labels),
         method,
+        None if problem.bodies is None else _clearance(problem, path),
     )

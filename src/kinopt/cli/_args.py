@@ -7,6 +7,7 @@ import math
 import re
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -133,4 +134,25 @@ def join_negative_values(argv: Sequence[str]) -> list[str]:
                 out.extend((tok, nxt))
         else:
             out.append(tok)
+    return out
+
+
+def add_scene_options(p: argparse.ArgumentParser) -> None:
+    """--scene, --margin and --link-radius (collision avoidance)."""
+    p.add_argument("--scene", metavar="FILE", help="JSON scene of obstacles to keep clear of")
+    p.add_argument("--margin", type=float, default=0.01,
+                   help="clearance from the obstacles [m] (default 0.01)")  # fmt: skip
+    p.add_argument("--link-radius", type=float, default=0.0,
+                   help="planar arm: the links' capsule radius [m] (default 0)")  # fmt: skip
+
+
+def scene_options(args: argparse.Namespace, model: Any) -> dict[str, Any]:
+    """The solver options of --scene (empty without it)."""
+    if not args.scene:
+        return {}
+    from kinopt.collision import PlanarBodies, Scene
+
+    out: dict[str, Any] = {"scene": Scene.load(args.scene), "margin": args.margin}
+    if isinstance(model, PlanarArm):
+        out["collision"] = PlanarBodies(model, args.link_radius)
     return out

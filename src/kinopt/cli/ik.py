@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt.cli._args import parse_list
+from kinopt.cli._args import add_scene_options, parse_list, scene_options
 from kinopt.errors import KinoptError
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
@@ -61,6 +61,7 @@ def add_parser(sub: Any) -> None:
         help="most random restarts (default: as many as --timeout allows)",
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random restarts")
+    add_scene_options(p)
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--plot", metavar="FILE", help="save a drawing (.png/.svg/.pdf)")
     p.set_defaults(func=run)
@@ -92,12 +93,14 @@ def run(args: argparse.Namespace) -> int:
     )
     target = parse_list(args.target, "--target", 2)
     q0 = parse_list(args.q0, "--q0", arm.n) if args.q0 else None
-    res = solve_ik(arm, target, q0=q0, **options)
+    avoid = scene_options(args, arm)
+    res = solve_ik(arm, target, q0=q0, **options, **avoid)
     show(res, args.json)
     if args.plot:
         from kinopt.viz.planar import plot_arm, save_figure
 
-        save_figure(plot_arm(arm, res.q, target=target, q0=q0), args.plot)
+        fig = plot_arm(arm, res.q, target=target, q0=q0, scene=avoid.get("scene"))
+        save_figure(fig, args.plot)
     return 0 if res.success else 1
 
 
@@ -113,7 +116,7 @@ def _urdf(args: argparse.Namespace, options: dict[str, Any]) -> int:
         target = position
         options["orientation"] = None
     q0 = parse_list(args.q0, "--q0", chain.n) if args.q0 else None
-    res = solve_ik(chain, target, q0=q0, **options)
+    res = solve_ik(chain, target, q0=q0, **options, **scene_options(args, chain))
     show(res, args.json, chain.joint_names)
     if args.plot:
         from kinopt.viz.planar import save_figure
@@ -137,3 +140,5 @@ def show(res: IKResult, as_json: bool, names: tuple[str, ...] | None = None) -> 
     print(f"rotation error  {res.rotation_error:.3e} rad")
     print(f"gradient norm   {res.grad_norm:.3e}")
     print(f"iterations      {res.nit} ({res.nfev} evaluations, {res.attempts} attempt(s))")
+    if res.closest is not None:
+        print(f"closest         {res.closest[0]} at {res.closest[1]:.4g} m")

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt.cli._args import parse_list
+from kinopt.cli._args import add_scene_options, parse_list, scene_options
 from kinopt.models.planar import PlanarArm
 from kinopt.motion import plan_motion
 
@@ -41,6 +41,7 @@ def add_parser(sub: Any) -> None:
         help="starts to search (default: the planner's search; 1: local solve only)",
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random starts")
+    add_scene_options(p)
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
     p.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
     p.add_argument("--animate", metavar="FILE.gif", help="save an animation of the motion")
@@ -65,6 +66,7 @@ def run(args: argparse.Namespace) -> int:
         method=args.method,
         starts=args.starts,
         seed=args.seed,
+        **(avoid := scene_options(args, arm)),
     )
     if args.json:
         print(json.dumps(plan.to_dict(), indent=2))
@@ -75,6 +77,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"energy          {plan.energy:.6g}")
         print(f"violation       {plan.constraint_violation:.3e} m")
         print(f"iterations      {plan.nit} outer, {plan.inner_nit} inner")
+        if plan.closest is not None:
+            print(f"closest         {plan.closest[0]} at {plan.closest[1]:.4g} m")
     if args.plot:
         from kinopt.viz.motion import plot_joint_paths
         from kinopt.viz.planar import save_figure
@@ -83,5 +87,5 @@ def run(args: argparse.Namespace) -> int:
     if args.animate:
         from kinopt.viz.motion import animate_motion
 
-        animate_motion(arm, plan, target, args.animate)
+        animate_motion(arm, plan, target, args.animate, scene=avoid.get("scene"))
     return 0 if plan.success else 1

@@ -497,6 +497,8 @@ class IKSolver:
                 self._data, t, x0, self._bounds, self._thresholds, single, self._table, history
             )
             out = tuple.__new__(Outcome, raw)
+            if out.status_code == BAD_START_COLLISION and k > 0:
+                continue  # a random start in collision: not a start
             if out.status_code < 0:
                 self._raise_bad_input(out.status_code, t, x0, "target", "q0")
             if out.status_code == 0:

@@ -10,7 +10,7 @@ import numpy as np
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.motion import MotionPlan
-from kinopt.viz.planar import _figure, draw_arm
+from kinopt.viz.planar import _figure, draw_arm, draw_scene_2d
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -59,9 +59,16 @@ def plot_outer_history(plans: dict[str, MotionPlan]) -> Figure:
 
 
 def animate_motion(
-    arm: PlanarArm, plan: MotionPlan, target: Any, path: str | Path, *, fps: int = 10
+    arm: PlanarArm,
+    plan: MotionPlan,
+    target: Any,
+    path: str | Path,
+    *,
+    fps: int = 10,
+    scene: Any = None,
 ) -> Path:
-    """Write the arm's motion along plan.path as a GIF (one frame per configuration)."""
+    """Write the arm's motion along plan.path as a GIF (one frame per configuration), among
+    the obstacles of ``scene`` if given."""
     out = Path(path)
     if out.suffix.lower() != ".gif":
         raise KinoptError(f"animation file must end in .gif, got {str(path)!r}")
@@ -77,6 +84,8 @@ def animate_motion(
         ax.set_ylim(-reach, reach)
         ax.set_aspect("equal")
         ax.grid(True, alpha=0.3)
+        if scene is not None:
+            draw_scene_2d(ax, scene)
         tip = np.array([arm.fk(q) for q in plan.path[: k + 1]])
         ax.plot(tip[:, 0], tip[:, 1], "-", color="C1", lw=1, label="tip path")
         draw_arm(ax, arm, plan.path[k])

@@ -60,11 +60,48 @@ def draw_arm(
     ax.plot(pts[-1, 0], pts[-1, 1], "s", color=color, ms=6, alpha=alpha)
 
 
+def draw_scene_2d(ax: Any, scene: Any, *, closest: Any = None) -> None:
+    """Draw a scene's obstacles in the plane z = 0 (circles, capsules, half-planes shaded),
+    and, given ``closest`` ((2, 2) two points), the closest pair as a red segment."""
+    from matplotlib.patches import Circle
+
+    for ob in scene.obstacles:
+        kind = ob["type"]
+        if kind == "sphere":
+            c = ob["center"]
+            ax.add_patch(Circle((c[0], c[1]), ob["radius"], color="0.45", alpha=0.6))
+        elif kind == "capsule":
+            a, b = np.asarray(ob["a"], float), np.asarray(ob["b"], float)
+            ax.plot([a[0], b[0]], [a[1], b[1]], "-", color="0.45", alpha=0.6,
+                    lw=2.0 * 72.0 * ob["radius"] / 1.0, solid_capstyle="round")  # fmt: skip
+        elif kind == "halfspace":
+            n = np.asarray(ob["normal"], float)[:2]
+            n = n / np.linalg.norm(n)
+            base = n * float(ob["offset"])
+            along = np.array([-n[1], n[0]])
+            span = 100.0
+            corners = [base - span * along, base + span * along,
+                       base + span * along - span * n, base - span * along - span * n]  # fmt: skip
+            ax.fill(*np.array(corners).T, color="0.45", alpha=0.35, lw=0)
+    if closest is not None:
+        pts = np.asarray(closest, dtype=float)
+        ax.plot(pts[:, 0], pts[:, 1], "-", color="C3", lw=2, label="closest pair")
+
+
 def plot_arm(
-    arm: PlanarArm, q: Any, *, target: Any = None, q0: Any = None, title: str | None = None
+    arm: PlanarArm,
+    q: Any,
+    *,
+    target: Any = None,
+    q0: Any = None,
+    title: str | None = None,
+    scene: Any = None,
 ) -> Figure:
-    """The arm at ``q`` (and, faded, at the start ``q0``), the target and the reach circles."""
+    """The arm at ``q`` (and, faded, at the start ``q0``), the target and the reach circles;
+    with a ``scene``, its obstacles too."""
     fig, ax = _figure()
+    if scene is not None:
+        draw_scene_2d(ax, scene)
     theta = np.linspace(0.0, 2.0 * np.pi, 241)
     for radius, style in ((arm.reach, "--"), (arm.min_reach, ":")):
         if radius > 0.0:
@@ -77,6 +114,9 @@ def plot_arm(
         ax.plot(p[0], p[1], "x", color="C3", ms=12, mew=3, label="target")
     ax.plot(0.0, 0.0, "^", color="k", ms=9)
     ax.set_aspect("equal")
+    if scene is not None:
+        ax.set_xlim(-1.05 * arm.reach, 1.05 * arm.reach)
+        ax.set_ylim(-1.05 * arm.reach, 1.05 * arm.reach)
     ax.grid(True, alpha=0.3)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
