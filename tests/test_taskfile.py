@@ -115,3 +115,29 @@ def test_unreadable_and_malformed_files(tmp_path) -> None:
     bad.write_text("urdf = [")
     with pytest.raises(KinoptError, match="not valid TOML"):
         load_task_file(bad)
+
+
+def test_solve_with_a_scene_adds_a_collision_level(tmp_path, capsys) -> None:
+    panda = tmp_path / "panda.toml"
+    panda.write_text(f"""
+urdf = "{ROBOTS_DIR / "panda_description/urdf/panda.urdf"}"
+q0 = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8, 0.02]
+
+[[levels]]
+[[levels.tasks]]
+type = "frame"
+frame = "panda_hand_tcp"
+position = [0.45, 0.0, 0.3]
+mode = "position"
+name = "hand"
+""")
+    scene = tmp_path / "scene.json"
+    scene.write_text(json.dumps({"obstacles": [
+        {"type": "sphere", "center": [0.45, 0.0, 0.12], "radius": 0.1},
+        {"type": "halfspace", "normal": [0, 0, 1], "offset": -0.01},
+    ]}))  # fmt: skip
+    assert main(["solve", str(panda), "--scene", str(scene), "--margin", "0.01", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] and out["errors"]["collision"]["distance"] >= 0.01
+    assert out["errors"]["hand"]["position"] < 1e-9
+    assert main(["solve", str(panda), "--scene", str(tmp_path / "missing.json")]) == 2

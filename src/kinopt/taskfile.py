@@ -63,12 +63,15 @@ _TOP_KEYS = {"urdf", "floating_base", "srdf", "q0", "options", "levels"}
 
 @dataclass
 class TaskFile:
-    """A loaded task file: the robot, the start, the stack and the solve options."""
+    """A loaded task file: the robot, the start, the stack and the solve options (and where
+    the robot's URDF and SRDF files are)."""
 
     robot: Robot
     q0: FloatArray
     levels: list[list[Task]]
     options: dict[str, Any]
+    urdf: Path | None = None
+    srdf: Path | None = None
 
 
 def _take(table: dict[str, Any], key: str, where: str) -> Any:
@@ -166,4 +169,5 @@ def load_task_file(path: str | Path) -> TaskFile:
     options = data.get("options", {})
     if not isinstance(options, dict):
         raise KinoptError("task file: [options] must be a table")
-    return TaskFile(robot=robot, q0=q0, levels=levels, options=dict(options))
+    srdf = path.parent / str(data["srdf"]) if "srdf" in data else None
+    return TaskFile(robot, q0, levels, dict(options), urdf, srdf)

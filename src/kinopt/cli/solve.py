@@ -22,6 +22,13 @@ def add_parser(sub: Any) -> None:
     p.add_argument("task_file", metavar="TASKS_FILE", help="TOML task file")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--plot", metavar="FILE", help="save the robot at its solution with targets")
+    p.add_argument(
+        "--scene", metavar="FILE",
+        help="JSON scene of obstacles: a collision task (the robot's URDF spheres, its SRDF "
+        "pairs) becomes the first level",
+    )  # fmt: skip
+    p.add_argument("--margin", type=float, default=0.01,
+                   help="clearance of the collision task [m] (default 0.01)")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -31,6 +38,16 @@ def run(args: argparse.Namespace) -> int:
     from kinopt.taskfile import load_task_file
 
     spec = load_task_file(args.task_file)
+    if args.scene:
+        from kinopt.collision import Scene, robot_collision_model
+        from kinopt.collision.model import find_srdf
+        from kinopt.tasks import CollisionTask
+
+        assert spec.urdf is not None
+        srdf = spec.srdf if spec.srdf is not None else find_srdf(spec.urdf)
+        model = robot_collision_model(spec.urdf, spec.robot, srdf=srdf)
+        avoid = CollisionTask(model, Scene.load(args.scene), margin=args.margin)
+        spec.levels.insert(0, [avoid])
     res = solve_tasks(spec.robot, spec.levels, q0=spec.q0, **spec.options)
     if args.json:
         print(json.dumps(res.to_dict(), indent=2))
