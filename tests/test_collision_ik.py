@@ -218,3 +218,16 @@ def test_bad_collision_input(panda) -> None:
     chain = kinopt.SerialChain.from_dh([[1.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]])
     with pytest.raises(KinoptError, match="not read from a URDF"):
         kinopt.IKSolver(chain, scene=Scene(OBSTACLES))
+
+
+def test_closest_points_and_the_drawing(panda, solver, bodies, tmp_path) -> None:
+    from kinopt.viz.collision import plot_collision
+
+    res = solver.solve(kinopt.pose([0.45, -0.1, 0.35], wxyz=[0, 1, 0, 0]))
+    name, dist, a, b = bodies.closest_points(res.q, solver.scene)
+    assert (name, dist) == pytest.approx(res.closest)
+    assert np.linalg.norm(a - b) == pytest.approx(abs(dist), abs=1e-9)  # surface to surface
+    fig = plot_collision(bodies, res.q, solver.scene, target=panda.fk(res.q))
+    fig.savefig(tmp_path / "panda.png")
+    assert (tmp_path / "panda.png").stat().st_size > 10_000
+    assert name in fig.axes[0].get_title() or "closest" in fig.axes[0].get_title()

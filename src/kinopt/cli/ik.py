@@ -116,13 +116,22 @@ def _urdf(args: argparse.Namespace, options: dict[str, Any]) -> int:
         target = position
         options["orientation"] = None
     q0 = parse_list(args.q0, "--q0", chain.n) if args.q0 else None
-    res = solve_ik(chain, target, q0=q0, **options, **scene_options(args, chain))
+    avoid = scene_options(args, chain)
+    res = solve_ik(chain, target, q0=q0, **options, **avoid)
     show(res, args.json, chain.joint_names)
     if args.plot:
         from kinopt.viz.planar import save_figure
         from kinopt.viz.spatial import plot_chain
 
-        save_figure(plot_chain(chain, res.q, target=target), args.plot)
+        if avoid:
+            from kinopt.collision import ChainBodies
+            from kinopt.viz.collision import plot_collision
+
+            fig = plot_collision(ChainBodies.for_chain(chain), res.q, avoid["scene"],
+                                 target=target)  # fmt: skip
+        else:
+            fig = plot_chain(chain, res.q, target=target)
+        save_figure(fig, args.plot)
     return 0 if res.success else 1
 
 

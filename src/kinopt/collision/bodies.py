@@ -444,6 +444,38 @@ class ChainBodies:
         out[:, 3] = self.radii
         return out
 
+    def closest_points(
+        self, q: Any, scene: Scene, self_collision: bool = True
+    ) -> tuple[str, float, FloatArray, FloatArray]:
+        """(name, distance [m], point on the robot, point on the obstacle or other link) of
+        the closest pair at q (the points on the spheres' and obstacle's surfaces)."""
+        spheres = self.world_spheres(q)
+        best: tuple[str, float, FloatArray, FloatArray] = ("", np.inf, np.zeros(3), np.zeros(3))
+        if len(scene):
+            d, grad = scene.distances(spheres[:, :3], spheres[:, 3])
+            for g in self.moving:
+                idx = np.flatnonzero(self.group == g)
+                s, o = np.unravel_index(np.argmin(d[idx]), d[idx].shape)
+                s = idx[s]
+                if d[s, o] < best[1]:
+                    c, r, n = spheres[s, :3], spheres[s, 3], grad[s, o]
+                    best = (self.links[g], float(d[s, o]), c - r * n, c - (r + d[s, o]) * n)
+        if self_collision:
+            for a, b in self.pairs:
+                sa = np.flatnonzero(self.group == a)
+                sb = np.flatnonzero(self.group == b)
+                ca, cb = spheres[sa, :3], spheres[sb, :3]
+                gap = np.linalg.norm(ca[:, None] - cb[None], axis=2)
+                gap -= spheres[sa, 3][:, None] + spheres[sb, 3][None]
+                i, j = np.unravel_index(np.argmin(gap), gap.shape)
+                if gap[i, j] < best[1]:
+                    u = ca[i] - cb[j]
+                    u = u / max(float(np.linalg.norm(u)), 1e-300)
+                    pa = ca[i] - spheres[sa[i], 3] * u
+                    pb = cb[j] + spheres[sb[j], 3] * u
+                    best = (f"{self.links[a]}|{self.links[b]}", float(gap[i, j]), pa, pb)
+        return best
+
     def clearances(self, q: Any, scene: Scene, self_collision: bool = True) -> dict[str, float]:
         """Smallest sphere distance [m] of each moving link to the scene (key: the link) and
         of each checked pair (key ``a|b``) at q, with NumPy."""

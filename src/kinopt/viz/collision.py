@@ -1,0 +1,84 @@
+"""3-D drawing of a chain's collision spheres among the obstacles of a scene, with the
+closest pair."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from kinopt.collision.bodies import ChainBodies
+from kinopt.collision.scene import Scene
+from kinopt.viz.spatial import draw_frame
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["plot_collision"]
+
+
+def _sphere(ax: Any, c: np.ndarray, r: float, color: str, alpha: float) -> None:
+    u, v = np.meshgrid(np.linspace(0.0, 2.0 * np.pi, 10), np.linspace(0.0, np.pi, 7))
+    ax.plot_surface(c[0] + r * np.cos(u) * np.sin(v), c[1] + r * np.sin(u) * np.sin(v),
+                    c[2] + r * np.cos(v), color=color, alpha=alpha, linewidth=0)  # fmt: skip
+
+
+def _box(ax: Any, ob: dict[str, Any]) -> None:
+    half = 0.5 * np.asarray(ob["size"], dtype=float)
+    rot = np.asarray(ob.get("rotation", np.eye(3)), dtype=float)
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    pts = (corners * half) @ rot.T + np.asarray(ob["center"], dtype=float)
+    for i in range(8):
+        for j in range(i + 1, 8):
+            if np.count_nonzero(corners[i] != corners[j]) == 1:  # an edge
+                ax.plot(*pts[[i, j]].T, color="0.35", lw=1.5)
+
+
+def plot_collision(
+    bodies: ChainBodies,
+    q: Any,
+    scene: Scene,
+    *,
+    target: Any = None,
+    self_collision: bool = True,
+    title: str | None = None,
+) -> Figure:
+    """The chain's collision spheres at q (blue), the scene's spheres and boxes (grey; a
+    half-space as a patch under the arm), the closest pair as a red segment with its
+    distance in the title, and the target frame."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.5, 6.5), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    spheres = bodies.world_spheres(q)
+    for c in spheres:
+        _sphere(ax, c[:3], c[3], "C0", 0.25)
+    lo, hi = spheres[:, :3].min(axis=0) - 0.3, spheres[:, :3].max(axis=0) + 0.3
+    for ob in scene.obstacles:
+        if ob["type"] == "sphere":
+            _sphere(ax, np.asarray(ob["center"], float), float(ob["radius"]), "0.5", 0.45)
+        elif ob["type"] == "box":
+            _box(ax, ob)
+        elif ob["type"] == "capsule":
+            ax.plot(*np.array([ob["a"], ob["b"]], dtype=float).T, color="0.5", lw=6)
+        elif ob["type"] == "halfspace" and abs(ob["normal"][2]) > 0.5:
+            n = np.asarray(ob["normal"], float)
+            x, y = np.meshgrid([lo[0], hi[0]], [lo[1], hi[1]])
+            ax.plot_surface(x, y, (ob["offset"] - n[0] * x - n[1] * y) / n[2], color="0.7",
+                            alpha=0.3)  # fmt: skip
+    name, dist, a, b = bodies.closest_points(q, scene, self_collision)
+    if name:
+        ax.plot(*np.array([a, b]).T, color="C3", lw=3)
+    if target is not None and np.shape(target) == (4, 4):
+        draw_frame(ax, np.asarray(target, float), 0.1, alpha=0.6)
+    center, span = 0.5 * (lo + hi), float((hi - lo).max())
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), center, strict=True):
+        setter(c - 0.5 * span, c + 0.5 * span)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.set_title(title or f"closest: {name} at {1000 * dist:.1f} mm")
+    return fig
