@@ -667,7 +667,6 @@ def planar_clearance_rows(
     radius, scene rows on)). Self pairs use a signed segment distance: the segments' distance, or,
     where they cross, minus the shortest endpoint-to-segment distance that undoes it."""
     pairs, obstacles, floats, obounds = coll
-    band = 0.0  # (the constraints below look band farther)
     need = floats[1]
     radius = floats[2]
     n = q.shape[0]
@@ -678,7 +677,7 @@ def planar_clearance_rows(
     for i in range(n if floats[3] > 0.0 else 0):
         m0, m1 = 0.5 * (joints[i, 0] + joints[i + 1, 0]), 0.5 * (joints[i, 1] + joints[i + 1, 1])
         for o in range(obstacles.shape[0]):
-            if _far(obounds, o, m0, m1, 0.0, 0.5 * lengths[i] + radius + need + band):
+            if _far(obounds, o, m0, m1, 0.0, 0.5 * lengths[i] + radius + need):
                 continue
             d, c0, c1, g0, g1 = _link_obstacle(joints, i, obstacles, o)
             d -= radius
@@ -894,11 +893,8 @@ def as_bodies(model: Any, collision: Any) -> ChainBodies | PlanarBodies:
                 "collision must be a kinopt.collision.ChainBodies or PlanarBodies, got "
                 f"{type(collision).__name__}"
             )
-        if (
-            collision.chain is not model
-            if isinstance(collision, ChainBodies)
-            else (collision.arm is not model)
-        ):
+        owner = collision.chain if isinstance(collision, ChainBodies) else collision.arm
+        if owner is not model:
             raise KinoptError("collision was built for another model")
         return collision
     if isinstance(model, PlanarArm):

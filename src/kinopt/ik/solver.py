@@ -334,10 +334,10 @@ class IKSolver:
         candidates = [self.model.default_start(), *self._table.configs]
         rng = np.random.default_rng(self.seed)
         candidates += [self.model.random_configuration(rng) for _ in range(1000)]
-        for q in candidates:
-            d = self.bodies.clearances(q, self.scene, self._self_collision)
-            if not d or min(d.values()) >= self.margin:
-                return np.ascontiguousarray(q, dtype=np.float64)
+        configs = np.ascontiguousarray(candidates, dtype=np.float64)
+        clear = np.flatnonzero(self.bodies.clear_mask(configs, self._data[-2], self._data[-1]))
+        if clear.size:
+            return configs[clear[0]].copy()
         raise KinoptError(
             "no collision-free configuration found among 2000 samples: is the robot inside an "
             "obstacle at every configuration? Check the scene (and give q0)"
