@@ -24,14 +24,19 @@ from __future__ import annotations
 import argparse
 import itertools
 import platform
+import sys
 import time
 from importlib import metadata
+from pathlib import Path
 
 import numpy as np
 
 import kinopt
 from kinopt.collision import PlanarBodies, Scene
 from kinopt.collision.swept import segment_clear
+
+sys.path.insert(0, str(Path(__file__).parent))
+from ompl_peer import rrtconnect
 
 MARGIN = 0.05
 
@@ -54,38 +59,14 @@ def problem(rng: np.random.Generator, arm: kinopt.PlanarArm, bodies: PlanarBodie
 
 
 def ompl_plan(bodies: PlanarBodies, scene: Scene, start, goal, budget: float):
-    from ompl import base as ob
-    from ompl import geometric as og
+    # the joints are unlimited: a box 2 pi wider than the two ends
+    lower = np.minimum(start, goal) - np.pi
+    upper = np.maximum(start, goal) + np.pi
 
-    n = start.shape[0]
-    space = ob.RealVectorStateSpace(n)
-    bounds = ob.RealVectorBounds(n)
-    for i in range(n):  # the joints are unlimited: a box 2 pi wider than the two ends
-        bounds.setLow(i, float(min(start[i], goal[i]) - np.pi))
-        bounds.setHigh(i, float(max(start[i], goal[i]) + np.pi))
-    space.setBounds(bounds)
-    setup = og.SimpleSetup(space)
-
-    def valid(state) -> bool:
-        q = np.array([state[i] for i in range(n)])
+    def valid(q: np.ndarray) -> bool:
         return min(bodies.clearances(q, scene).values()) >= MARGIN
 
-    setup.setStateValidityChecker(valid)
-    a, b = space.allocState(), space.allocState()
-    for i in range(n):
-        a[i], b[i] = float(start[i]), float(goal[i])
-    setup.setStartAndGoalStates(a, b)
-    setup.setPlanner(og.RRTConnect(setup.getSpaceInformation()))
-    t0 = time.perf_counter()
-    solved = setup.solve(budget)
-    found = time.perf_counter() - t0
-    if not solved or not setup.haveExactSolutionPath():
-        return None
-    setup.simplifySolution(1.0)
-    total = time.perf_counter() - t0
-    path = setup.getSolutionPath()
-    pts = np.array([[path.getState(k)[i] for i in range(n)] for k in range(path.getStateCount())])
-    return found, total, pts
+    return rrtconnect(valid, lower, upper, start, goal, budget)
 
 
 def length(path: np.ndarray) -> float:

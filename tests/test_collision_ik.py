@@ -231,3 +231,19 @@ def test_closest_points_and_the_drawing(panda, solver, bodies, tmp_path) -> None
     fig.savefig(tmp_path / "panda.png")
     assert (tmp_path / "panda.png").stat().st_size > 10_000
     assert name in fig.axes[0].get_title() or "closest" in fig.axes[0].get_title()
+
+
+def test_tracker_refuses_a_step_whose_motion_collides() -> None:
+    """The solution for a target across the arm is clear, but the straight joint motion to
+    it swings the arm through a circle: MOTION_IN_COLLISION, and the tracker stays."""
+    arm = kinopt.PlanarArm([1.0, 1.0], lower=[-3.0, -3.0], upper=[3.0, 3.0])
+    scene = Scene([{"type": "sphere", "center": [0.0, 1.5, 0.0], "radius": 0.2}])
+    tracker = kinopt.Tracker(arm, [0.2, 0.4], scene=scene, margin=0.01)
+    res = tracker.step([-1.9, 0.3])
+    assert res.status is Status.MOTION_IN_COLLISION and not res.success
+    assert min(PlanarBodies(arm).clearances(res.q, scene).values()) >= 0.01  # the end is clear
+    assert "not proven collision-free" in res.message
+    assert min(PlanarBodies(arm).clearances(0.5 * (res.q + [0.2, 0.4]), scene).values()) < 0.0
+    np.testing.assert_array_equal(tracker.q, [0.2, 0.4])
+    assert tracker.lost == 1
+    assert tracker.step(arm.fk([0.25, 0.45])).success  # a small clear move is taken

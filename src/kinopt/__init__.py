@@ -9,6 +9,7 @@ from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solv
 from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
 from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
+from kinopt.pathplan import plan_path
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
 from kinopt.reach import ReachMap, reachability_map
 from kinopt.status import Status
@@ -42,6 +43,7 @@ __all__ = [
     "convexity_gap",
     "local_minima",
     "plan_motion",
+    "plan_path",
     "pose",
     "quaternion_wxyz",
     "reachability_map",

@@ -71,6 +71,29 @@ def as_bounds(value: Any, name: str, size: int, fill: float) -> FloatArray:
     return arr
 
 
+def as_limit_pair(limits: Any, lower: FloatArray, upper: FloatArray, *,
+                  strict: bool) -> tuple[FloatArray, FloatArray]:  # fmt: skip
+    """``limits`` = (lower, upper), scalars or (n,) arrays (None: the model's ``lower``,
+    ``upper``), checked lower < upper (``strict``) or lower <= upper."""
+    n = lower.shape[0]
+    if limits is None:
+        lo, hi = lower.copy(), upper.copy()
+    else:
+        try:
+            lo_in, hi_in = limits
+        except (TypeError, ValueError):
+            raise KinoptError(f"limits must be a pair (lower, upper), got {limits!r}") from None
+        lo = as_bounds(lo_in, "limits lower", n, -np.inf)
+        hi = as_bounds(hi_in, "limits upper", n, np.inf)
+    bad = np.flatnonzero(lo >= hi if strict else lo > hi)
+    if bad.size:
+        i = int(bad[0])
+        raise KinoptError(
+            f"limits need lower {'<' if strict else '<='} upper; joint {i} has [{lo[i]}, {hi[i]}]"
+        )
+    return lo, hi
+
+
 def as_int(value: Any, name: str, *, minimum: int) -> int:
     """Return ``value`` as an int >= ``minimum`` (bools are refused)."""
     if type(value) is int and value >= minimum:

@@ -44,7 +44,7 @@ from typing import Any, Literal
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray, as_bounds, as_int, as_positive_float, as_vector
+from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float, as_vector
 from kinopt.collision.bodies import BUFFER, PlanarBodies, planar_clearance_rows
 from kinopt.collision.scene import Scene
 from kinopt.errors import KinoptError
@@ -335,19 +335,7 @@ def build_motion(
     theta = arm.check_q(q_start, "q_start")
     p = as_vector(target, "target", 2)
     s = as_int(stages, "stages", minimum=1)
-    if limits is None:
-        lo, hi = arm.lower.copy(), arm.upper.copy()
-    else:
-        try:
-            lo_in, hi_in = limits
-        except (TypeError, ValueError):
-            raise KinoptError(f"limits must be a pair (lower, upper), got {limits!r}") from None
-        lo = as_bounds(lo_in, "limits lower", arm.n, -np.inf)
-        hi = as_bounds(hi_in, "limits upper", arm.n, np.inf)
-    bad = np.flatnonzero(lo >= hi)
-    if bad.size:
-        i = int(bad[0])
-        raise KinoptError(f"limits need lower < upper; joint {i} has [{lo[i]}, {hi[i]}]")
+    lo, hi = as_limit_pair(limits, arm.lower, arm.upper, strict=True)
     outside = np.flatnonzero(~((theta > lo) & (theta < hi)))
     if outside.size:
         i = int(outside[0])

@@ -25,6 +25,7 @@ CODE_LIMITS_VIOLATED = 7
 CODE_INFEASIBLE = 8
 CODE_TARGET_LOST = 9
 CODE_IN_COLLISION = 10
+CODE_MOTION_IN_COLLISION = 11
 
 
 class Status(IntEnum):
@@ -41,6 +42,7 @@ class Status(IntEnum):
     INFEASIBLE = CODE_INFEASIBLE
     TARGET_LOST = CODE_TARGET_LOST
     IN_COLLISION = CODE_IN_COLLISION
+    MOTION_IN_COLLISION = CODE_MOTION_IN_COLLISION
 
     @property
     def description(self) -> str:
@@ -69,4 +71,6 @@ _DESCRIPTIONS = {
     Status.INFEASIBLE: "the constraints could not be met: target unreachable within the limits?",
     Status.TARGET_LOST: "tracking lost the target: no solution within max_step of the last one",
     Status.IN_COLLISION: "no collision-free solution found at the requested margin",
+    Status.MOTION_IN_COLLISION: "the solution is collision-free, but the straight joint "
+    "motion to it is not proven collision-free (the swept check)",
 }

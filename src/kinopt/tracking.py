@@ -4,12 +4,14 @@ Every :meth:`Tracker.step` iterates to tolerance from the previous configuration
 differential step), with no random restarts, so the motion stays on one branch of solutions.
 With ``max_step`` a solution that would move some joint by more than max_step [rad or m] is
 refused: the tracker reports the target as lost and keeps its configuration, rather than
-jumping to another branch.
+jumping to another branch. Among obstacles, a step is taken only if the straight joint
+motion to it is proven collision-free by the swept check (else MOTION_IN_COLLISION, and the
+tracker stays).
 """
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numba import njit
@@ -21,6 +23,9 @@ from kinopt.ik.task_solver import TaskResult, TaskSolver, start_q
 from kinopt.models.protocol import KinematicModel
 from kinopt.models.robot import Robot
 from kinopt.status import Status
+
+if TYPE_CHECKING:
+    from kinopt.collision.swept import SweptCheck
 
 __all__ = ["Tracker", "cartesian_path"]
 
@@ -98,6 +103,7 @@ class Tracker:
         self.max_step = None if max_step is None else as_positive_float(max_step, "max_step")
         self.lost = 0
         self.model: KinematicModel | Robot = model
+        self.swept: SweptCheck | None = None
         self.task_solver: TaskSolver | None = None
         if isinstance(model, Robot):
             self.task_solver = TaskSolver(
@@ -133,6 +139,9 @@ class Tracker:
 
             assert self.solver.scene is not None
             check_q_clear(self.solver.bodies, q, self.solver.scene, "q0", self_collision)
+            from kinopt.collision.swept import SweptCheck
+
+            self.swept = SweptCheck(self.solver.bodies, self.solver.scene, margin, self_collision)
         self.q = q.copy()
 
     def step(self, target: Any) -> IKResult | TaskResult:
@@ -157,6 +166,11 @@ class Tracker:
             assert not isinstance(self.model, Robot)
             if max_joint_change(res.q, self.q, self.model.wrap) > self.max_step:
                 res = res.with_status(Status.TARGET_LOST)
+        if res.success and self.swept is not None:  # the motion to it, not only its end
+            assert not isinstance(self.model, Robot)
+            end = self.q + joint_change(res.q, self.q, self.model.wrap)
+            if not self.swept.clear(self.q, end):
+                res = res.with_status(Status.MOTION_IN_COLLISION)
         if res.success:
             self.q = res.q
         else:
@@ -165,12 +179,18 @@ class Tracker:
 
 
 @njit(cache=True)
-def max_joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> float:
-    """max_i |a_i - b_i|, the difference taken modulo 2 pi where wrap_i (continuous joints)."""
-    worst = 0.0
+def joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
+    """a - b, taken modulo 2 pi into [-pi, pi) where wrap_i (continuous joints)."""
+    out = np.empty(a.shape[0])
     for i in range(a.shape[0]):
         d = a[i] - b[i]
         if wrap[i]:
             d = np.mod(d + np.pi, 2.0 * np.pi) - np.pi
-        worst = max(worst, abs(d))
-    return worst
+        out[i] = d
+    return out
+
+
+@njit(cache=True)
+def max_joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> float:
+    """max_i |a_i - b_i|, the difference taken modulo 2 pi where wrap_i (continuous joints)."""
+    return float(np.abs(joint_change(a, b, wrap)).max()) if a.shape[0] else 0.0

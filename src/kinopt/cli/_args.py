@@ -111,6 +111,7 @@ NUMERIC_OPTIONS = (
     "--target",
     "--q0",
     "--start",
+    "--goal",
     "--lower",
     "--upper",
     "--limits",

@@ -1,4 +1,5 @@
-"""``kinopt plan``: a minimum-energy motion of a planar arm to a tip target."""
+"""``kinopt plan``: a minimum-energy motion of a planar arm to a tip target, or of a URDF
+chain between two configurations among obstacles."""
 
 from __future__ import annotations
 
@@ -9,10 +10,13 @@ from typing import Any
 import numpy as np
 
 from kinopt.cli._args import add_scene_options, parse_list, scene_options
+from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
-from kinopt.motion import plan_motion
+from kinopt.models.serial import SerialChain
+from kinopt.motion import MotionPlan, plan_motion
+from kinopt.pathplan import plan_path
 
-HELP = "plan a minimum-energy motion for a planar arm"
+HELP = "plan a minimum-energy motion (planar arm to a target, URDF chain to a goal)"
 DESCRIPTION = """\
 Plan the joint motion of least energy 1/(2s) sum |phi_i|^2 from --start that puts the tip
 at --target, in --stages piecewise-constant velocity stages, keeping every intermediate
@@ -20,7 +24,15 @@ configuration inside --limits. By default several starts are searched and the lo
 plan is returned; --starts 1 is the pure local solve from phi = 0.
 
   kinopt plan --lengths 3,2,2 --start pi/2,pi/2,pi/2 --target 2,1 --stages 20 \\
-      --limits -3pi/4,3pi/4 --json --plot joints.png --animate motion.gif"""
+      --limits -3pi/4,3pi/4 --json --plot joints.png --animate motion.gif
+
+A URDF chain (--urdf, --base, --tip) moves from --start to the configuration --goal
+(kinopt.plan_path: 32 stages by default, every stage proven collision-free among the
+--scene's obstacles, the URDF's collision spheres and SRDF pairs):
+
+  kinopt plan --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp \\
+      --start 0,-0.8,0,-2.4,0,1.6,0.8 --goal 1.2,0.4,0,-1.6,0,2.0,0.8 \\
+      --scene scene.json --animate panda.gif"""
 
 
 def add_parser(sub: Any) -> None:
@@ -28,10 +40,19 @@ def add_parser(sub: Any) -> None:
     p = sub.add_parser(
         "plan", help=HELP, description=DESCRIPTION, formatter_class=argparse.RawTextHelpFormatter
     )
-    p.add_argument("--lengths", required=True, help="link lengths [m], e.g. 3,2,2")
+    p.add_argument("--lengths", help="planar arm: link lengths [m], e.g. 3,2,2")
+    p.add_argument("--urdf", help="URDF file of a spatial robot (with --base, --tip, --goal)")
+    p.add_argument("--base", help="URDF: base link of the chain")
+    p.add_argument("--tip", help="URDF: tip link of the chain")
     p.add_argument("--start", required=True, help="start angles [rad], e.g. pi/2,pi/2,pi/2")
-    p.add_argument("--target", required=True, help="tip target x,y [m]")
-    p.add_argument("--stages", type=int, default=1, help="piecewise-constant velocity stages")
+    p.add_argument("--target", help="planar arm: tip target x,y [m]")
+    p.add_argument("--goal", help="URDF chain: goal configuration [rad]")
+    p.add_argument(
+        "--stages",
+        type=int,
+        default=None,
+        help="piecewise-constant velocity stages (default 1; 32 for a chain)",
+    )
     p.add_argument("--limits", help="joint limits lower,upper [rad], e.g. -3pi/4,3pi/4")
     p.add_argument("--method", choices=("auglag", "penalty"), default="auglag")
     p.add_argument(
@@ -50,6 +71,11 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``kinopt plan``; returns the exit code."""
+    if args.urdf:
+        return _run_chain(args)
+    if not (args.lengths and args.target):
+        raise KinoptError("give --lengths and --target (planar arm) or --urdf, --base, --tip "
+                          "and --goal (URDF chain)")  # fmt: skip
     arm = PlanarArm(parse_list(args.lengths, "--lengths"))
     start = parse_list(args.start, "--start", arm.n)
     target = parse_list(args.target, "--target", 2)
@@ -61,24 +87,14 @@ def run(args: argparse.Namespace) -> int:
         arm,
         start,
         target,
-        stages=args.stages,
+        stages=args.stages or 1,
         limits=limits,
         method=args.method,
         starts=args.starts,
         seed=args.seed,
         **(avoid := scene_options(args, arm)),
     )
-    if args.json:
-        print(json.dumps(plan.to_dict(), indent=2))
-    else:
-        print(f"status          {plan.status}: {plan.message}")
-        print(f"velocity (1st)  {np.array2string(plan.velocities[0], precision=6, separator=', ')}")
-        print(f"final q [rad]   {np.array2string(plan.path[-1], precision=6, separator=', ')}")
-        print(f"energy          {plan.energy:.6g}")
-        print(f"violation       {plan.constraint_violation:.3e} m")
-        print(f"iterations      {plan.nit} outer, {plan.inner_nit} inner")
-        if plan.closest is not None:
-            print(f"closest         {plan.closest[0]} at {plan.closest[1]:.4g} m")
+    _report(args, plan)
     if args.plot:
         from kinopt.viz.motion import plot_joint_paths
         from kinopt.viz.planar import save_figure
@@ -88,4 +104,50 @@ def run(args: argparse.Namespace) -> int:
         from kinopt.viz.motion import animate_motion
 
         animate_motion(arm, plan, target, args.animate, scene=avoid.get("scene"))
+    return 0 if plan.success else 1
+
+
+def _report(args: argparse.Namespace, plan: MotionPlan) -> None:
+    if args.json:
+        print(json.dumps(plan.to_dict(), indent=2))
+        return
+    print(f"status          {plan.status}: {plan.message}")
+    print(f"velocity (1st)  {np.array2string(plan.velocities[0], precision=6, separator=', ')}")
+    print(f"final q [rad]   {np.array2string(plan.path[-1], precision=6, separator=', ')}")
+    print(f"energy          {plan.energy:.6g}")
+    print(f"violation       {plan.constraint_violation:.3e}")
+    print(f"iterations      {plan.nit} outer, {plan.inner_nit} inner")
+    if plan.closest is not None:
+        print(f"closest         {plan.closest[0]} at {plan.closest[1]:.4g} m")
+
+
+def _run_chain(args: argparse.Namespace) -> int:
+    """A URDF chain from --start to --goal (kinopt.plan_path)."""
+    if not (args.base and args.tip and args.goal):
+        raise KinoptError("--urdf needs --base LINK, --tip LINK and --goal q1,...,qn")
+    if args.target or args.lengths or args.limits:
+        raise KinoptError("--target, --lengths and --limits are for planar arms, not --urdf")
+    chain = SerialChain.from_urdf(args.urdf, base_link=args.base, tip_link=args.tip)
+    avoid = scene_options(args, chain)
+    plan = plan_path(
+        chain,
+        parse_list(args.start, "--start", chain.n),
+        parse_list(args.goal, "--goal", chain.n),
+        stages=args.stages or 32,
+        seed=args.seed,
+        **({"starts": args.starts} if args.starts else {}),
+        **avoid,
+    )
+    _report(args, plan)
+    if args.plot:
+        from kinopt.viz.motion import plot_joint_paths
+        from kinopt.viz.planar import save_figure
+
+        save_figure(plot_joint_paths(plan, (chain.lower, chain.upper)), args.plot)
+    if args.animate:
+        from kinopt.collision import ChainBodies, Scene
+        from kinopt.viz.collision import animate_path
+
+        animate_path(ChainBodies.for_chain(chain), plan.path, avoid.get("scene", Scene()),
+                     args.animate)  # fmt: skip
     return 0 if plan.success else 1

@@ -97,6 +97,20 @@ def sphere_obstacle_distance(row: FloatArray, x: FloatArray, grad: FloatArray) -
 
 
 @njit(cache=True)
+def _all_distances(
+    rows: FloatArray, pts: FloatArray, radii: FloatArray, out: FloatArray, grad: FloatArray
+) -> None:
+    """out[i, k] = distance of sphere i (pts[i], radii[i]) to row k, grad[i, k] its
+    gradient with respect to the center (:meth:`Scene.distances`)."""
+    for i in range(pts.shape[0]):
+        for k in range(rows.shape[0]):
+            d, grad[i, k, 0], grad[i, k, 1], grad[i, k, 2] = obstacle_distance(
+                rows, k, pts[i, 0], pts[i, 1], pts[i, 2]
+            )
+            out[i, k] = d - radii[i]
+
+
+@njit(cache=True)
 def _box_distance(
     rows: FloatArray, o: int, x0: float, x1: float, x2: float
 ) -> tuple[float, float, float, float]:
@@ -166,9 +180,7 @@ class Scene:
         r = np.broadcast_to(np.asarray(radii, dtype=np.float64), (pts.shape[0],))
         out = np.empty((pts.shape[0], len(self)))
         grad = np.empty((pts.shape[0], len(self), 3))
-        for i in range(pts.shape[0]):
-            for k in range(len(self)):
-                out[i, k] = sphere_obstacle_distance(self.rows[k], pts[i], grad[i, k]) - r[i]
+        _all_distances(self.rows, np.ascontiguousarray(pts), np.ascontiguousarray(r), out, grad)
         return out, grad
 
     def save(self, path: str | Path) -> None:

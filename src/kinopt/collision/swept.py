@@ -16,17 +16,33 @@ A segment whose every link and pair has :math:`d(0) + d(1) \ge \delta` is proven
 computed (a colliding middle disproves it), down to ``depth`` halvings; a segment still not
 proven then is reported unproven (treated as colliding), never guessed free. This is the
 bound behind conservative advancement (Mirtich 1996; Schwarzer, Saha and Latombe 2005).
+
+For a chain's spheres (:class:`~kinopt.collision.ChainBodies`), the same bound holds per
+sphere with :math:`\delta_s = \sum_j |\Delta q_j| R_{sj}` (:func:`chain_reach`), and
+:func:`chain_segment_clear` (compiled) advances along the segment instead of recursing:
+a piece is proven or halved, and a proven piece doubles the next one.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import PlanarBodies
-from kinopt.collision.scene import Scene
+from kinopt.collision.bodies import ChainBodies, PlanarBodies, _far, _to_world
+from kinopt.collision.scene import Scene, obstacle_distance
+from kinopt.models.serial import serial_frames
 
-__all__ = ["planar_displacement", "segment_clear"]
+__all__ = [
+    "SweptCheck",
+    "chain_reach",
+    "chain_segment_clear",
+    "chain_sphere_distances",
+    "planar_displacement",
+    "segment_clear",
+]
 
 
 def planar_displacement(bodies: PlanarBodies, dq: FloatArray) -> FloatArray:
@@ -85,3 +101,202 @@ def _prove(
     return _prove(bodies, scene, qa, mid, da, dm, names, self_collision, depth - 1) and _prove(
         bodies, scene, mid, qb, dm, db, names, self_collision, depth - 1
     )
+
+
+# --- chains: spheres on joint frames, compiled ---------------------------------------------
+
+
+def chain_reach(bodies: ChainBodies) -> FloatArray:
+    r"""(S, n) R: sphere s's center moves at most :math:`\sum_j |\dot q_j| R_{sj}` [m/s].
+
+    For a revolute joint j, the speed it gives the center c is at most the distance from c
+    to j's axis, at most :math:`\|c - o_j\|`, at most the sum of the fixed offsets between
+    joint frames j .. k (k the sphere's frame; a prismatic joint between adds its largest
+    extension) and the center's offset in frame k, whatever q is. A prismatic joint moves
+    it at speed :math:`|\dot q_j|` (R = 1); joints past k and static spheres: R = 0.
+    """
+    frames, types = bodies.chain.fk_data
+    n = bodies.chain.n
+    ext = np.maximum(np.abs(bodies.chain.lower), np.abs(bodies.chain.upper))
+    hop = np.linalg.norm(frames[:n, 9:12], axis=1) + np.where(types == 1, ext, 0.0)
+    out = np.zeros((bodies.radii.shape[0], n))
+    for s, g in enumerate(bodies.group):
+        k = int(bodies.frame[g])
+        if k < 0:
+            continue
+        lever = float(np.linalg.norm(bodies.centers[s]))
+        for j in range(k, -1, -1):
+            out[s, j] = 1.0 if types[j] == 1 else lever
+            lever += hop[j]
+    return out
+
+
+@njit(cache=True)
+def chain_sphere_distances(
+    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, cap: float,
+    ds: FloatArray, dp: FloatArray,
+) -> float:  # fmt: skip
+    """min(cap, distance) of each sphere to the scene into ds (S,) (cap for static ones)
+    and of each checked pair of groups (its closest spheres) into dp (P,); returns the
+    smallest [m] (negative: in collision). coll as :func:`chain_clearance_rows`."""
+    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl, obounds = coll
+    n = q.shape[0]
+    frames = np.empty((n, 12))
+    serial_frames(fk_frames, types, q, frames)
+    ds[:] = cap
+    nearest = cap
+    for i in range(moving.shape[0]):
+        grp = moving[i]
+        k = gframe[grp]
+        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        for o in range(obstacles.shape[0]):
+            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + cap):
+                continue
+            if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > cap:
+                continue
+            for s in range(gspan[grp, 0], gspan[grp, 1]):
+                c0, c1, c2 = _to_world(frames, k, centers[s])
+                d = obstacle_distance(obstacles, o, c0, c1, c2)[0] - radii[s]
+                if d < ds[s]:
+                    ds[s] = d
+                    nearest = min(nearest, d)
+    for t in range(pairs.shape[0]):
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        ka, kb = gframe[ga], gframe[gb]
+        dp[t] = cap
+        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
+        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        lim = bounds[ga, 3] + bounds[gb, 3] + cap
+        if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
+            continue
+        for s in range(gspan[ga, 0], gspan[ga, 1]):
+            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            lim = radii[s] + bounds[gb, 3] + cap
+            if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
+                continue  # farther than cap from all of group b
+            for u in range(gspan[gb, 0], gspan[gb, 1]):
+                e0, e1, e2 = _to_world(frames, kb, centers[u])
+                d = np.sqrt((c0 - e0) ** 2 + (c1 - e1) ** 2 + (c2 - e2) ** 2)
+                dp[t] = min(dp[t], d - radii[s] - radii[u])
+        nearest = min(nearest, dp[t])
+    return nearest
+
+
+# Distances above this [m] are not computed exactly by the compiled swept check.
+SWEPT_CAP = 1.0
+
+
+@njit(cache=True, inline="always")
+def _cap(h: float, largest: float) -> float:
+    """Distances to compute exactly for a piece of length h: beyond four times its largest
+    delta they cannot decide its proof, nor the next (twice as long) one's."""
+    return min(4.0 * h * largest + 1e-9, SWEPT_CAP)
+
+
+@njit(cache=True)
+def chain_segment_clear(
+    fk_frames: FloatArray, types: np.ndarray, qa: FloatArray, qb: FloatArray, coll: Any,
+    reach: FloatArray, depth: int,
+) -> bool:  # fmt: skip
+    """True if the segment qa -> qb is proven collision-free (the module's bound with each
+    sphere's delta_s = sum_j |dq_j| R_sj of :func:`chain_reach`; a pair of groups closes in
+    at most the deeper group's largest delta from the joints below the other's frame).
+    Distances are lower bounds min(cap, d), cap shrinking with the piece (:func:`_cap`).
+    It advances along t from 0: a piece [t_a, t_b] is
+    proven when every sphere and pair has d(t_a) + d(t_b) >= delta (two-sided), or when
+    t_b - t_a <= d(t_a) / delta for all of them (conservative advancement: nothing can
+    reach an obstacle so soon); a piece that is neither is halved, down to 2^-depth of the
+    segment (then unproven: False); a proven one doubles the next. A colliding point is
+    False."""
+    gspan, pairs = coll[2], coll[4]
+    n = qa.shape[0]
+    sph = reach.shape[0]
+    npair = pairs.shape[0]
+    da, db = np.empty(sph), np.empty(sph)
+    pa, pb = np.empty(npair), np.empty(npair)
+    dq = np.empty(n)
+    for j in range(n):
+        dq[j] = qb[j] - qa[j]
+    unit = np.empty(sph)  # delta_s of the whole segment
+    cap = 0.0
+    for s in range(sph):
+        acc = 0.0
+        for j in range(n):
+            acc += abs(dq[j]) * reach[s, j]
+        unit[s] = acc
+        cap = max(cap, acc)
+    gframe = coll[1]
+    punit = np.empty(npair)  # joints above both groups move them together: only those
+    for t in range(npair):  # between the two frames close a pair in
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        if gframe[ga] > gframe[gb]:
+            ga, gb = gb, ga
+        most = 0.0
+        for s in range(gspan[gb, 0], gspan[gb, 1]):
+            acc = 0.0
+            for j in range(gframe[ga] + 1, n):
+                acc += abs(dq[j]) * reach[s, j]
+            most = max(most, acc)
+        punit[t] = most
+    if chain_sphere_distances(fk_frames, types, qa, coll, _cap(1.0, cap), da, pa) < 0.0:
+        return False
+    q = np.empty(n)
+    ta, h, hmin = 0.0, 1.0, 0.5**depth
+    while ta < 1.0:
+        hca = np.inf  # conservative advancement from t_a
+        for s in range(sph):
+            if unit[s] > 0.0:
+                hca = min(hca, da[s] / unit[s])
+        for t in range(npair):
+            if punit[t] > 0.0:
+                hca = min(hca, pa[t] / punit[t])
+        if hca >= 1.0 - ta:
+            return True
+        h = min(max(h, hca), 1.0 - ta)
+        tb = ta + h
+        for j in range(n):
+            q[j] = qa[j] + tb * dq[j]
+        hit = chain_sphere_distances(fk_frames, types, q, coll, _cap(h, cap), db, pb) < 0.0
+        proven = not hit
+        if proven and h > hca:
+            for s in range(sph):
+                if da[s] + db[s] < h * unit[s]:
+                    proven = False
+                    break
+            for t in range(npair):
+                if pa[t] + pb[t] < h * punit[t]:
+                    proven = False
+                    break
+        if proven:
+            ta = tb
+            da[:] = db
+            pa[:] = pb
+            h = 2.0 * h
+        elif h <= hca:
+            return False  # a colliding point the bound did not exclude: rounding
+        else:
+            h = max(0.5 * h, hca)
+            if h < hmin:
+                return False
+    return True
+
+
+class SweptCheck:
+    """The swept check of one body set among one scene: ``clear(qa, qb)`` proves the
+    straight joint motion qa -> qb collision-free (chains: :func:`chain_segment_clear`,
+    compiled; planar arms: :func:`segment_clear`)."""
+
+    def __init__(self, bodies: ChainBodies | PlanarBodies, scene: Scene, margin: float,
+                 self_collision: bool) -> None:  # fmt: skip
+        self.bodies, self.scene, self.self_collision = bodies, scene, self_collision
+        if isinstance(bodies, ChainBodies):
+            self.fk = bodies.chain.fk_data
+            self.coll = bodies.kernel_data(scene, margin, self_collision)
+            self.reach = chain_reach(bodies)
+
+    def clear(self, qa: FloatArray, qb: FloatArray) -> bool:
+        """True if qa -> qb is proven collision-free."""
+        a, b = np.ascontiguousarray(qa, dtype=np.float64), np.ascontiguousarray(qb, np.float64)
+        if isinstance(self.bodies, ChainBodies):
+            return bool(chain_segment_clear(*self.fk, a, b, self.coll, self.reach, 12))
+        return segment_clear(self.bodies, self.scene, a, b, self_collision=self.self_collision)

@@ -192,6 +192,12 @@ class IKResult:
                 f"(position error {err:.3g} m) has {name} at {dist:.4g} m, closer than the "
                 "margin; move the target or the obstacles, or allow more restarts"
             )
+        if status is Status.MOTION_IN_COLLISION:
+            return (
+                f"solved (error {err:.3g} m, collision-free), but the straight joint motion "
+                "from the tracker's configuration to it is not proven collision-free: the "
+                "tracker keeps its configuration"
+            )
         if status is Status.TARGET_LOST:
             return (
                 f"solved (error {err:.3g} m) but only by a jump larger than the tracker's "

@@ -9,12 +9,10 @@ from kinopt._validate import FloatArray
 
 
 @njit(cache=True)
-def cholesky_solve(a: FloatArray, b: FloatArray, out: FloatArray) -> bool:
-    """Solve A x = b for symmetric positive definite A (k, k); x goes into ``out`` (k,).
-
-    Factorizes A = L L' in place in the lower triangle of ``a`` (the upper triangle is left
-    alone). Returns False, leaving ``out`` undefined, if A is not numerically positive definite.
-    """
+def cholesky_factor(a: FloatArray) -> bool:
+    """Factorize symmetric positive definite A (k, k) = L L' in place in the lower triangle
+    of ``a`` (the upper triangle is left alone). False if A is not numerically positive
+    definite (``a`` is then partly overwritten)."""
     k = a.shape[0]
     for j in range(k):
         s = a[j, j]
@@ -29,16 +27,35 @@ def cholesky_solve(a: FloatArray, b: FloatArray, out: FloatArray) -> bool:
             for m in range(j):
                 t -= a[i, m] * a[j, m]
             a[i, j] = t / d
+    return True
+
+
+@njit(cache=True)
+def cholesky_apply(lower: FloatArray, b: FloatArray, out: FloatArray) -> None:
+    """Solve L L' x = b into ``out`` (k,) with the factor of :func:`cholesky_factor`."""
+    k = lower.shape[0]
     for i in range(k):
         t = b[i]
         for m in range(i):
-            t -= a[i, m] * out[m]
-        out[i] = t / a[i, i]
+            t -= lower[i, m] * out[m]
+        out[i] = t / lower[i, i]
     for i in range(k - 1, -1, -1):
         t = out[i]
         for m in range(i + 1, k):
-            t -= a[m, i] * out[m]
-        out[i] = t / a[i, i]
+            t -= lower[m, i] * out[m]
+        out[i] = t / lower[i, i]
+
+
+@njit(cache=True)
+def cholesky_solve(a: FloatArray, b: FloatArray, out: FloatArray) -> bool:
+    """Solve A x = b for symmetric positive definite A (k, k); x goes into ``out`` (k,).
+
+    Factorizes A in place (:func:`cholesky_factor`). Returns False, leaving ``out``
+    undefined, if A is not numerically positive definite.
+    """
+    if not cholesky_factor(a):
+        return False
+    cholesky_apply(a, b, out)
     return True
 
 

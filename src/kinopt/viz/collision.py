@@ -3,6 +3,7 @@ closest pair."""
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -14,7 +15,7 @@ from kinopt.viz.spatial import draw_frame
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["plot_collision"]
+__all__ = ["animate_path", "plot_collision"]
 
 
 def _sphere(ax: Any, c: np.ndarray, r: float, color: str, alpha: float) -> None:
@@ -32,6 +33,35 @@ def _box(ax: Any, ob: dict[str, Any]) -> None:
         for j in range(i + 1, 8):
             if np.count_nonzero(corners[i] != corners[j]) == 1:  # an edge
                 ax.plot(*pts[[i, j]].T, color="0.35", lw=1.5)
+
+
+def _draw(ax: Any, bodies: ChainBodies, q: Any, scene: Scene, lo: np.ndarray,
+          hi: np.ndarray, self_collision: bool) -> tuple[str, float]:  # fmt: skip
+    """The spheres at q, the obstacles and the closest pair into ax; returns the pair."""
+    for c in bodies.world_spheres(q):
+        _sphere(ax, c[:3], c[3], "C0", 0.25)
+    for ob in scene.obstacles:
+        if ob["type"] == "sphere":
+            _sphere(ax, np.asarray(ob["center"], float), float(ob["radius"]), "0.5", 0.45)
+        elif ob["type"] == "box":
+            _box(ax, ob)
+        elif ob["type"] == "capsule":
+            ax.plot(*np.array([ob["a"], ob["b"]], dtype=float).T, color="0.5", lw=6)
+        elif ob["type"] == "halfspace" and abs(ob["normal"][2]) > 0.5:
+            n = np.asarray(ob["normal"], float)
+            x, y = np.meshgrid([lo[0], hi[0]], [lo[1], hi[1]])
+            ax.plot_surface(x, y, (ob["offset"] - n[0] * x - n[1] * y) / n[2], color="0.7",
+                            alpha=0.3)  # fmt: skip
+    name, dist, a, b = bodies.closest_points(q, scene, self_collision)
+    if name:
+        ax.plot(*np.array([a, b]).T, color="C3", lw=3)
+    center, span = 0.5 * (lo + hi), float((hi - lo).max())
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), center, strict=True):
+        setter(c - 0.5 * span, c + 0.5 * span)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    return name, dist
 
 
 def plot_collision(
@@ -54,31 +84,44 @@ def plot_collision(
     fig = Figure(figsize=(6.5, 6.5), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     spheres = bodies.world_spheres(q)
-    for c in spheres:
-        _sphere(ax, c[:3], c[3], "C0", 0.25)
     lo, hi = spheres[:, :3].min(axis=0) - 0.3, spheres[:, :3].max(axis=0) + 0.3
-    for ob in scene.obstacles:
-        if ob["type"] == "sphere":
-            _sphere(ax, np.asarray(ob["center"], float), float(ob["radius"]), "0.5", 0.45)
-        elif ob["type"] == "box":
-            _box(ax, ob)
-        elif ob["type"] == "capsule":
-            ax.plot(*np.array([ob["a"], ob["b"]], dtype=float).T, color="0.5", lw=6)
-        elif ob["type"] == "halfspace" and abs(ob["normal"][2]) > 0.5:
-            n = np.asarray(ob["normal"], float)
-            x, y = np.meshgrid([lo[0], hi[0]], [lo[1], hi[1]])
-            ax.plot_surface(x, y, (ob["offset"] - n[0] * x - n[1] * y) / n[2], color="0.7",
-                            alpha=0.3)  # fmt: skip
-    name, dist, a, b = bodies.closest_points(q, scene, self_collision)
-    if name:
-        ax.plot(*np.array([a, b]).T, color="C3", lw=3)
+    name, dist = _draw(ax, bodies, q, scene, lo, hi, self_collision)
     if target is not None and np.shape(target) == (4, 4):
         draw_frame(ax, np.asarray(target, float), 0.1, alpha=0.6)
-    center, span = 0.5 * (lo + hi), float((hi - lo).max())
-    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), center, strict=True):
-        setter(c - 0.5 * span, c + 0.5 * span)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_zlabel("z [m]")
     ax.set_title(title or f"closest: {name} at {1000 * dist:.1f} mm")
     return fig
+
+
+def animate_path(
+    bodies: ChainBodies,
+    path: Any,
+    scene: Scene,
+    out: str | Path,
+    *,
+    self_collision: bool = True,
+    fps: int = 8,
+) -> Path:
+    """Write a GIF of the chain moving along ``path`` ((k, n) configurations, e.g. a
+    :class:`~kinopt.MotionPlan`'s) among the obstacles, the closest pair of each frame in
+    red and in the title; returns the file's path."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.figure import Figure
+
+    configs = np.asarray(path, dtype=np.float64)
+    every = np.vstack([bodies.world_spheres(q)[:, :3] for q in configs])
+    lo, hi = every.min(axis=0) - 0.3, every.max(axis=0) + 0.3
+    fig = Figure(figsize=(6.0, 6.0), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+
+    def frame(k: int) -> list[Any]:
+        ax.cla()
+        name, dist = _draw(ax, bodies, configs[k], scene, lo, hi, self_collision)
+        ax.set_title(f"waypoint {k}/{len(configs) - 1}: closest {name} at {1000 * dist:.1f} mm")
+        return []
+
+    target = Path(out)
+    FuncAnimation(fig, frame, frames=len(configs)).save(str(target), writer=PillowWriter(fps=fps))
+    return target

@@ -1,0 +1,54 @@
+"""OMPL as the benchmarks' peer planner: RRTConnect then OMPL's path simplifier, in a real
+vector space with a box, a Python state-validity callback and OMPL's discrete motion check."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+
+def rrtconnect(valid: Callable[[np.ndarray], bool], lower, upper, start, goal, budget: float,
+               resolution: float | None = None):  # fmt: skip
+    """(seconds to a path, seconds with simplification (1 s), (k, n) path) or None if none
+    is found within ``budget`` [s]. ``resolution``: OMPL's motion-check resolution as a
+    fraction of the space's extent (None: OMPL's default, 1 %)."""
+    from ompl import base as ob
+    from ompl import geometric as og
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LOG_WARN)
+    n = len(start)
+    space = ob.RealVectorStateSpace(n)
+    bounds = ob.RealVectorBounds(n)
+    for i in range(n):
+        bounds.setLow(i, float(lower[i]))
+        bounds.setHigh(i, float(upper[i]))
+    space.setBounds(bounds)
+    setup = og.SimpleSetup(space)
+    buf = np.empty(n)
+
+    def check(state) -> bool:
+        for i in range(n):
+            buf[i] = state[i]
+        return bool(valid(buf))
+
+    setup.setStateValidityChecker(check)
+    if resolution is not None:
+        setup.getSpaceInformation().setStateValidityCheckingResolution(resolution)
+    a, b = space.allocState(), space.allocState()
+    for i in range(n):
+        a[i], b[i] = float(start[i]), float(goal[i])
+    setup.setStartAndGoalStates(a, b)
+    setup.setPlanner(og.RRTConnect(setup.getSpaceInformation()))
+    t0 = time.perf_counter()
+    solved = setup.solve(budget)
+    found = time.perf_counter() - t0
+    if not solved or not setup.haveExactSolutionPath():
+        return None
+    setup.simplifySolution(1.0)
+    total = time.perf_counter() - t0
+    path = setup.getSolutionPath()
+    pts = np.array([[path.getState(k)[i] for i in range(n)] for k in range(path.getStateCount())])
+    return found, total, pts

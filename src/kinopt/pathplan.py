@@ -1,0 +1,712 @@
+r"""Minimum-energy joint-space motion of a serial chain among obstacles, between two
+configurations (the seed's motion problem with a fixed end, for URDF robots).
+
+The path is :math:`s` stages of constant joint velocity through :math:`\psi_0 = q_a,
+\psi_1, \dots, \psi_{s-1}, \psi_s = q_b`; the variables are the free waypoints
+:math:`x = (\psi_1, \dots, \psi_{s-1})` and the problem is
+
+.. math:: \min_x E = \frac{s}{2} \sum_{k=1}^{s} \|\psi_k - \psi_{k-1}\|^2
+    \quad\text{s.t.}\quad d_e(\psi(k, t)) \ge m' \;\; \forall (k, t) \in \mathcal S,\ e,
+    \qquad l \le \psi_k \le u,
+
+the seed's energy :math:`\frac{1}{2s}\sum \|\varphi_k\|^2` with :math:`\varphi_k = s(\psi_k -
+\psi_{k-1})`, d_e the distance of each collision sphere to each obstacle (and of each
+self-collision sphere pair), at the samples :math:`\psi(k, t) = \psi_{k-1} + t(\psi_k -
+\psi_{k-1})` of :math:`\mathcal S` (every waypoint and every stage's middle, more where the
+swept check asks), and m' = margin + 0.1 mm. Without obstacles the straight line is the
+global minimum; it is tried first and returned when it is proven free.
+
+**Solver** (compiled): a quadratic penalty on the hinges, with the clearance asked for
+inflated by ``INFLATE`` so that the penalty's compromise still lands at least m' clear,
+
+.. math:: M(x) = E(x) + \frac{\mu}{2} \sum_{(k,t) \in \mathcal S} \sum_e
+    \max(0,\, m' + \iota - d_e)^2,
+
+minimized by Gauss-Newton: the energy's Hessian and the hinges' :math:`2 a_e a_e^T`
+(:math:`a_e = J_e^T \nabla d_e`) make a block-tridiagonal system (a sample couples only the
+two waypoints of its stage), solved by block :math:`L D L^T` in :math:`O(s n^3)`; a
+backtracking Armijo line search on M, each trial projected onto the limits. :math:`\mu`
+grows tenfold (from ``MU_START``) until every sample is m' clear. Every stage is then put
+through the swept check (:func:`kinopt.collision.swept.chain_segment_clear`); a stage not
+proven free gets twice the samples and is solved again. A start that still fails is
+followed by others: collision-free paths found by RRT-Connect (:mod:`kinopt.rrt`),
+shortened and resampled to s equal stages, optimized the same way (with the stiff weight
+``MU_CLEAR_START`` from the first step, since they start clear), as Tesseract seeds TrajOpt
+with OMPL; the lowest energy of the successes is returned.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from typing import Any
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float
+from kinopt.collision.bodies import (
+    BUFFER,
+    ChainBodies,
+    _chain_point_row,
+    _far,
+    _to_world,
+    as_bodies,
+    check_q_clear,
+)
+from kinopt.collision.scene import Scene, obstacle_distance
+from kinopt.collision.swept import chain_reach, chain_segment_clear, chain_sphere_distances
+from kinopt.errors import KinoptError
+from kinopt.models.serial import SerialChain, serial_frames
+from kinopt.motion import MotionPlan
+from kinopt.optimize._dense import cholesky_apply, cholesky_factor
+from kinopt.optimize.outer import OuterHistory
+from kinopt.rrt import resample, rrt_connect, shortcut
+from kinopt.status import Status
+
+__all__ = ["plan_path"]
+
+# Clearance [m] the penalty asks for beyond m' (see the module text).
+INFLATE = 2e-3
+# First penalty weight [rad^2 / m^2], and the last one tried.
+MU_START = 1e3
+MU_LAST = 1e6
+# First penalty weight from a start that is already clear at every sample.
+MU_CLEAR_START = 1e5
+# Gauss-Newton iterations per penalty weight, and the relative decrease that ends them.
+GN_ITER = 60
+GN_RTOL = 1e-8
+# Rounds of extra samples for stages the swept check cannot prove.
+DENSIFY_ROUNDS = 3
+# Halvings of a stage the swept check may make.
+SWEPT_DEPTH = 12
+# The default search: at most this many starts within this budget [s].
+PATH_STARTS = 12
+PATH_BUDGET = 1.0
+# The share of the budget the first start (the straight line) may use.
+FIRST_SHARE = 0.3
+# Random change [rad] of the waypoints when a penalty weight leaves the path stuck.
+SHAKE = 0.02
+# Restart k puts its via configuration min(1, k / VIA_SPREAD) of the way to a random one.
+VIA_SPREAD = 6
+
+
+@njit(cache=True)
+def config_penalty(
+    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, need: float,
+    grad: FloatArray, hess: FloatArray,
+) -> tuple[float, float]:  # fmt: skip
+    """v = sum_e max(0, need - d_e)^2 over sphere-obstacle and sphere-pair elements at q;
+    adds dv/dq into grad (n,) and the Gauss-Newton 2 sum a_e a_e^T into hess (n, n).
+    Returns (v, smallest distance met [m]; >= need where every element was skipped)."""
+    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl, obounds = coll
+    n = q.shape[0]
+    frames = np.empty((n, 12))
+    serial_frames(fk_frames, types, q, frames)
+    row = np.empty(n)
+    v = 0.0
+    nearest = np.inf
+    for i in range(moving.shape[0]):
+        grp = moving[i]
+        k = gframe[grp]
+        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        for o in range(obstacles.shape[0]):
+            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + need):
+                continue
+            for s in range(gspan[grp, 0], gspan[grp, 1]):
+                c0, c1, c2 = _to_world(frames, k, centers[s])
+                d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
+                d -= radii[s]
+                nearest = min(nearest, d)
+                h = need - d
+                if h > 0.0:
+                    row[:] = 0.0
+                    _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, 1.0, row)
+                    _add_hinge(h, row, grad, hess)
+                    v += h * h
+    for t in range(pairs.shape[0]):
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        ka, kb = gframe[ga], gframe[gb]
+        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
+        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        lim = bounds[ga, 3] + bounds[gb, 3] + need
+        if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
+            continue
+        for s in range(gspan[ga, 0], gspan[ga, 1]):
+            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            for u in range(gspan[gb, 0], gspan[gb, 1]):
+                e0, e1, e2 = _to_world(frames, kb, centers[u])
+                w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
+                norm = np.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+                d = norm - radii[s] - radii[u]
+                nearest = min(nearest, d)
+                h = need - d
+                if h > 0.0:
+                    if norm > 0.0:
+                        w0, w1, w2 = w0 / norm, w1 / norm, w2 / norm
+                    else:
+                        w0, w1, w2 = 0.0, 0.0, 1.0
+                    row[:] = 0.0
+                    _chain_point_row(frames, types, ka, c0, c1, c2, w0, w1, w2, 1.0, row)
+                    _chain_point_row(frames, types, kb, e0, e1, e2, w0, w1, w2, -1.0, row)
+                    _add_hinge(h, row, grad, hess)
+                    v += h * h
+    return v, nearest
+
+
+@njit(cache=True, inline="always")
+def _add_hinge(h: float, a: FloatArray, grad: FloatArray, hess: FloatArray) -> None:
+    """The hinge h = need - d (grad d = a) into the gradient (-2 h a) and GN Hessian (2 a a')."""
+    n = a.shape[0]
+    for i in range(n):
+        grad[i] -= 2.0 * h * a[i]
+        for j in range(n):
+            hess[i, j] += 2.0 * a[i] * a[j]
+
+
+@njit(cache=True)
+def path_merit(
+    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, fk_frames: FloatArray,
+    types: np.ndarray, coll: Any, need: float, mu: float, sample_k: np.ndarray,
+    sample_t: FloatArray, diag: FloatArray, off: FloatArray, g: FloatArray,
+) -> tuple[float, float]:  # fmt: skip
+    """M(x) (module text) with its gradient into g ((s-1) n,) and the blocks of its GN
+    Hessian: diag (s-1, n, n), off (s-2, n, n) (block i, i+1). Returns (M, the smallest
+    distance met at the samples [m])."""
+    n = qa.shape[0]
+    free = s - 1
+    diag[:] = 0.0
+    off[:] = 0.0
+    g[:] = 0.0
+    energy = 0.0
+    prev = np.empty(n)
+    cur = np.empty(n)
+    for k in range(1, s + 1):
+        _waypoint(x, qa, qb, s, k - 1, prev)
+        _waypoint(x, qa, qb, s, k, cur)
+        for j in range(n):
+            dj = cur[j] - prev[j]
+            energy += dj * dj
+            if k <= free:  # d/dpsi_k of (s/2) ||psi_k - psi_{k-1}||^2
+                g[(k - 1) * n + j] += s * dj
+            if k >= 2:
+                g[(k - 2) * n + j] -= s * dj
+    energy *= 0.5 * s
+    for i in range(free):
+        for j in range(n):
+            diag[i, j, j] += 2.0 * s
+            if i + 1 < free:
+                off[i, j, j] -= s
+    gc = np.empty(n)
+    hc = np.empty((n, n))
+    c = np.empty(n)
+    pen = 0.0
+    nearest = np.inf
+    half = 0.5 * mu
+    for i in range(sample_k.shape[0]):
+        k, t = sample_k[i], sample_t[i]
+        _waypoint(x, qa, qb, s, k - 1, prev)
+        _waypoint(x, qa, qb, s, k, cur)
+        for j in range(n):
+            c[j] = prev[j] + t * (cur[j] - prev[j])
+        gc[:] = 0.0
+        hc[:] = 0.0
+        v, near = config_penalty(fk_frames, types, c, coll, need, gc, hc)
+        nearest = min(nearest, near)
+        if v == 0.0:
+            continue
+        pen += v
+        a, b = k - 2, k - 1  # block indices of psi_{k-1}, psi_k (free if 0 <= . < free)
+        wa, wb = 1.0 - t, t
+        for p in range(n):
+            if a >= 0:
+                g[a * n + p] += half * wa * gc[p]
+            if b < free:
+                g[b * n + p] += half * wb * gc[p]
+            for r in range(n):
+                if a >= 0:
+                    diag[a, p, r] += half * wa * wa * hc[p, r]
+                if b < free:
+                    diag[b, p, r] += half * wb * wb * hc[p, r]
+                if a >= 0 and b < free:
+                    off[a, p, r] += half * wa * wb * hc[p, r]
+    return energy + half * pen, nearest
+
+
+@njit(cache=True, inline="always")
+def _waypoint(x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, k: int,
+              out: FloatArray) -> None:  # fmt: skip
+    """psi_k into out: q_a, the free waypoints of x, q_b."""
+    n = qa.shape[0]
+    for j in range(n):
+        if k == 0:
+            out[j] = qa[j]
+        elif k == s:
+            out[j] = qb[j]
+        else:
+            out[j] = x[(k - 1) * n + j]
+
+
+@njit(cache=True)
+def block_tridiagonal_solve(
+    diag: FloatArray, off: FloatArray, damping: float, rhs: FloatArray, out: FloatArray
+) -> bool:
+    """Solve A y = rhs for the symmetric block-tridiagonal A (blocks diag (N, n, n) plus
+    ``damping`` I, off (N-1, n, n) above the diagonal) by block L D L': S_0 = D_0,
+    W_i = S_i^-1 O_i, S_{i+1} = D_{i+1} - O_i' W_i; z_i = b_i - W_{i-1}' z_{i-1};
+    y_i = S_i^-1 z_i - W_i y_{i+1}. False if a pivot block is not positive definite."""
+    nb, n = diag.shape[0], diag.shape[1]
+    fac = np.empty((nb, n, n))
+    w = np.empty((max(nb - 1, 0), n, n))
+    col = np.empty(n)
+    sol = np.empty(n)
+    z = np.empty(nb * n)
+    for i in range(nb):
+        for p in range(n):
+            for r in range(n):
+                fac[i, p, r] = diag[i, p, r]
+            fac[i, p, p] += damping
+        if i > 0:  # S_i = D_i - O_{i-1}' W_{i-1}
+            for p in range(n):
+                for r in range(n):
+                    acc = 0.0
+                    for m in range(n):
+                        acc += off[i - 1, m, p] * w[i - 1, m, r]
+                    fac[i, p, r] -= acc
+        if not cholesky_factor(fac[i]):
+            return False
+        if i + 1 < nb:
+            for r in range(n):
+                for p in range(n):
+                    col[p] = off[i, p, r]
+                cholesky_apply(fac[i], col, sol)
+                for p in range(n):
+                    w[i, p, r] = sol[p]
+    for i in range(nb):
+        for p in range(n):
+            acc = rhs[i * n + p]
+            if i > 0:
+                for m in range(n):
+                    acc -= w[i - 1, m, p] * z[(i - 1) * n + m]
+            z[i * n + p] = acc
+    for i in range(nb - 1, -1, -1):
+        cholesky_apply(fac[i], z[i * n : (i + 1) * n], sol)
+        for p in range(n):
+            acc = sol[p]
+            if i + 1 < nb:
+                for m in range(n):
+                    acc -= w[i, p, m] * out[(i + 1) * n + m]
+            out[i * n + p] = acc
+    return True
+
+
+@njit(cache=True)
+def _fix_bound_variables(
+    x: FloatArray, g: FloatArray, lower: FloatArray, upper: FloatArray, diag: FloatArray,
+    off: FloatArray, rhs: FloatArray,
+) -> None:  # fmt: skip
+    """Projected Newton (Bertsekas 1982): a variable on a limit that the gradient pushes
+    outward is held (its row and column of the system become the identity's, its step 0),
+    so the step of the others is the Newton step of the problem with it fixed."""
+    n = lower.shape[0]
+    for i in range(x.shape[0]):
+        j = i % n
+        if not ((x[i] <= lower[j] and g[i] > 0.0) or (x[i] >= upper[j] and g[i] < 0.0)):
+            continue
+        b = i // n
+        for r in range(n):
+            diag[b, j, r] = 0.0
+            diag[b, r, j] = 0.0
+            if b < off.shape[0]:
+                off[b, j, r] = 0.0
+            if b > 0:
+                off[b - 1, r, j] = 0.0
+        diag[b, j, j] = 1.0
+        rhs[i] = 0.0
+
+
+@njit(cache=True)
+def gauss_newton_path(
+    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, fk_frames: FloatArray,
+    types: np.ndarray, coll: Any, need: float, mu: float, sample_k: np.ndarray,
+    sample_t: FloatArray, lower: FloatArray, upper: FloatArray, max_iter: int, rtol: float,
+) -> tuple[int, int, float, float]:  # fmt: skip
+    """Minimize M(x) for one mu in place (module text), until a step lowers M by at most
+    rtol (1 + M). Returns (iterations, merit evaluations, M, smallest sample distance [m])."""
+    n = qa.shape[0]
+    free = s - 1
+    size = free * n
+    diag = np.empty((free, n, n))
+    off = np.empty((max(free - 1, 0), n, n))
+    g = np.empty(size)
+    td = np.empty((free, n, n))
+    to = np.empty((max(free - 1, 0), n, n))
+    tg = np.empty(size)
+    step = np.empty(size)
+    trial = np.empty(size)
+    rhs = np.empty(size)
+    f, near = path_merit(x, qa, qb, s, fk_frames, types, coll, need, mu, sample_k, sample_t,
+                         diag, off, g)  # fmt: skip
+    evals = 1
+    ft, nt = f, near
+    it = 0
+    while it < max_iter:
+        it += 1
+        for i in range(size):
+            rhs[i] = -g[i]
+        _fix_bound_variables(x, g, lower, upper, diag, off, rhs)
+        damping = 1e-9 * s
+        while not block_tridiagonal_solve(diag, off, damping, rhs, step):
+            damping *= 100.0
+        alpha = 1.0
+        accepted = False
+        for _ in range(30):
+            slope = 0.0
+            moved = 0.0
+            for i in range(size):
+                j = i % n
+                trial[i] = min(max(x[i] + alpha * step[i], lower[j]), upper[j])
+                slope += g[i] * (trial[i] - x[i])
+                moved = max(moved, abs(trial[i] - x[i]))
+            if moved == 0.0:
+                break
+            if slope >= 0.0:  # the projection turned the step uphill: shorter
+                alpha *= 0.5
+                continue
+            ft, nt = path_merit(trial, qa, qb, s, fk_frames, types, coll, need, mu, sample_k,
+                                sample_t, td, to, tg)  # fmt: skip
+            evals += 1
+            if ft <= f + 1e-4 * slope:
+                accepted = True
+                break
+            alpha *= 0.5
+        if not accepted:
+            break
+        decrease = f - ft
+        x[:] = trial
+        diag[:] = td
+        off[:] = to
+        g[:] = tg
+        f, near = ft, nt
+        if decrease <= rtol * (1.0 + f) or moved <= 1e-10:
+            break
+    return it, evals, f, near
+
+
+def plan_path(
+    chain: SerialChain,
+    q_start: Any,
+    q_goal: Any,
+    *,
+    stages: int = 32,
+    scene: Scene | None = None,
+    collision: ChainBodies | None = None,
+    margin: float = 0.01,
+    self_collision: bool = True,
+    limits: Any = None,
+    starts: int = PATH_STARTS,
+    best_of: int = 1,
+    budget: float | None = PATH_BUDGET,
+    seed: int = 0,
+) -> MotionPlan:
+    """Plan the minimum-energy motion of a chain from ``q_start`` to ``q_goal`` that keeps
+    ``margin`` [m] from the scene's obstacles (and, with ``self_collision``, between the
+    chain's own links), see the module text.
+
+    Args:
+        chain: the serial chain; q_start, q_goal: (n,) configurations [rad or m], inside
+            the limits and not in collision.
+        stages: s >= 1 stages of constant velocity (s + 1 waypoints).
+        scene, collision, margin, self_collision: as for :class:`kinopt.IKSolver` (the
+            bodies default to the chain's URDF collision spheres).
+        limits: (lower, upper) on every waypoint, scalars or (n,); None: the chain's.
+        starts: the most starts the search solves: the straight line first, then paths
+            from RRT-Connect (:mod:`kinopt.rrt`, seeded by ``seed``), or where it finds none
+            in time lines through a random collision-free configuration; it stops at the
+            first ``best_of`` successes and returns the lowest-energy one.
+        budget: wall-clock budget [s] of the search (the straight line's solve may use
+            FIRST_SHARE of it, the seeded starts the rest; read between penalty weights);
+            None: no limit.
+        seed: seed of the random starts.
+
+    Returns:
+        A :class:`~kinopt.MotionPlan` (``velocities`` phi_k = s (psi_k - psi_{k-1})), a
+        success only if every waypoint and stage middle is ``margin`` clear and every stage
+        is proven collision-free by the swept check; IN_COLLISION otherwise, with the
+        closest link or pair.
+    """
+    if not isinstance(chain, SerialChain):
+        raise KinoptError(
+            f"chain must be a kinopt.SerialChain, got {type(chain).__name__} (planar arms: "
+            "kinopt.plan_motion)"
+        )
+    qa = chain.check_q(q_start, "q_start")
+    qb = chain.check_q(q_goal, "q_goal")
+    s = as_int(stages, "stages", minimum=1)
+    lo, hi = as_limit_pair(limits, chain.lower, chain.upper, strict=False)
+    for name, q in (("q_start", qa), ("q_goal", qb)):
+        bad = np.flatnonzero(~((q >= lo) & (q <= hi)))
+        if bad.size:
+            i = int(bad[0])
+            raise KinoptError(
+                f"{name} must lie inside the limits; joint {i} has {name}={q[i]} and limits "
+                f"[{lo[i]}, {hi[i]}]"
+            )
+    if scene is not None and not isinstance(scene, Scene):
+        raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
+    scene = Scene() if scene is None else scene
+    m = float(margin)
+    if not (np.isfinite(m) and m >= 0.0):
+        raise KinoptError(f"margin must be a finite number >= 0 [m], got {margin!r}")
+    count = as_int(starts, "starts", minimum=1)
+    best_of = as_int(best_of, "best_of", minimum=1)
+    if budget is not None:
+        budget = as_positive_float(budget, "budget")
+    seed = as_int(seed, "seed", minimum=0)
+    bodies = as_bodies(chain, collision)
+    assert isinstance(bodies, ChainBodies)
+    check_q_clear(bodies, qa, scene, "q_start", self_collision)
+    check_q_clear(bodies, qb, scene, "q_goal", self_collision)
+    search = _PathSearch(chain, bodies, scene, m, self_collision, qa, qb, s, lo, hi)
+    deadline = None if budget is None else time.perf_counter() + budget
+    rng = np.random.default_rng(seed)
+    tried: list[_Attempt] = []
+    labels: list[str] = []
+    for index in range(count):
+        if index and deadline is not None and time.perf_counter() > deadline:
+            break
+        seeded = None if index == 0 else search.sampled(rng, deadline)
+        if index == 0:
+            label, x0 = "straight line", search.line()
+        elif seeded is not None:
+            label, x0 = "RRT-Connect path", seeded
+        else:
+            label, x0 = "lines through a random clear configuration", search.via(rng, index)
+        # the straight line may use FIRST_SHARE of the budget, the rest is the seeds'
+        stop = deadline
+        if index == 0 and budget is not None:
+            stop = time.perf_counter() + FIRST_SHARE * budget
+        tried.append(search.solve(x0, straight=index == 0, rng=rng, deadline=stop))
+        labels.append(label)
+        if sum(a.ok for a in tried) >= best_of:
+            break
+    return search.plan(tried, labels)
+
+
+class _Attempt:
+    """One start's outcome: free waypoints x, whether it is a proven success, the rounds."""
+
+    def __init__(self, x: FloatArray, ok: bool, rounds: list[tuple[float, float, int, float]],
+                 nit: int, nfev: int) -> None:  # fmt: skip
+        self.x, self.ok, self.rounds, self.nit, self.nfev = x, ok, rounds, nit, nfev
+
+
+class _PathSearch:
+    """The problem's compiled data, and the solve of one start (module text)."""
+
+    def __init__(self, chain: SerialChain, bodies: ChainBodies, scene: Scene, margin: float,
+                 self_collision: bool, qa: FloatArray, qb: FloatArray, s: int,
+                 lo: FloatArray, hi: FloatArray) -> None:  # fmt: skip
+        self.chain, self.bodies, self.scene, self.margin = chain, bodies, scene, margin
+        self.self_collision = self_collision
+        self.qa, self.qb, self.s, self.lo, self.hi = qa, qb, s, lo, hi
+        self.fk, self.types = chain.fk_data
+        self.rows = bodies.rows(scene, self_collision)
+        self.coll = bodies.kernel_data(scene, margin, self_collision)
+        self.reach = chain_reach(bodies)
+        self.need = margin + BUFFER
+
+    def line(self) -> FloatArray:
+        t = np.arange(1, self.s)[:, None] / self.s
+        return np.ascontiguousarray((self.qa + t * (self.qb - self.qa)).ravel())
+
+    def via(self, rng: np.random.Generator, index: int) -> FloatArray:
+        """Lines q_a -> v -> q_b (v at the middle stage), v collision-free: the middle of
+        q_a, q_b moved a fraction min(1, index / VIA_SPREAD) of the way to a uniform
+        random configuration (near detours first, anywhere later)."""
+        lo = np.where(np.isfinite(self.lo), self.lo, -np.pi)
+        hi = np.where(np.isfinite(self.hi), self.hi, np.pi)
+        mid = 0.5 * (self.qa + self.qb)
+        frac = min(1.0, index / VIA_SPREAD)
+        for _ in range(200):
+            v = mid + frac * (rng.uniform(lo, hi) - mid)
+            if self.rows == 0 or self.bodies.clear_mask(v[None], self.coll, self.rows)[0]:
+                break
+        half = max(self.s // 2, 1)
+        out = np.empty((self.s + 1, self.chain.n))
+        for k in range(self.s + 1):
+            if k <= half:
+                out[k] = self.qa + (k / half) * (v - self.qa)
+            else:
+                out[k] = v + ((k - half) / (self.s - half)) * (self.qb - v)
+        return np.ascontiguousarray(out[1:-1].ravel())
+
+    def sampled(self, rng: np.random.Generator, deadline: float | None) -> FloatArray | None:
+        """The free waypoints of an RRT-Connect path (shortcut, resampled to s stages of
+        equal length), or None if it finds none in time (:mod:`kinopt.rrt`)."""
+        if self.rows == 0:
+            return None
+        lo = np.where(np.isfinite(self.lo), self.lo, self.qa - np.pi)
+        hi = np.where(np.isfinite(self.hi), self.hi, self.qa + np.pi)
+
+        def valid(configs: FloatArray) -> np.ndarray:
+            return self.bodies.clear_mask(configs, self.coll, self.rows)
+
+        found = rrt_connect(valid, self.qa, self.qb, lo, hi, rng, deadline=deadline)
+        if found is None:
+            return None
+        path = resample(shortcut(valid, found, rng), self.s)
+        return np.ascontiguousarray(path[1:-1].ravel())
+
+    def path(self, x: FloatArray) -> FloatArray:
+        return np.vstack([self.qa, x.reshape(-1, self.chain.n), self.qb])
+
+    def unproven(self, x: FloatArray) -> list[int]:
+        """Stages (1-based) the swept check cannot prove free."""
+        if self.rows == 0:
+            return []
+        path = self.path(x)
+        fk, types, coll, reach = self.fk, self.types, self.coll, self.reach
+        return [
+            k + 1
+            for k in range(self.s)
+            if not chain_segment_clear(fk, types, path[k], path[k + 1], coll, reach, SWEPT_DEPTH)
+        ]
+
+    def clear_at_samples(self, x: FloatArray, samples: FloatArray) -> bool:
+        if self.rows == 0:
+            return True
+        configs = _sample_configs(self.path(x), samples)
+        return bool(self.bodies.clear_mask(configs, self.coll, self.rows).all())
+
+    def solve(self, x0: FloatArray, *, straight: bool, rng: np.random.Generator,
+              deadline: float | None) -> _Attempt:  # fmt: skip
+        """The penalty continuation from x0, then the swept check and densification (module
+        text); a weight that leaves the closest sample where it was (a stationary point of
+        the penalty, e.g. an obstacle straight out along a link's only axis) shakes the
+        waypoints by ``SHAKE`` [rad] before the next."""
+        x = x0.copy()
+        samples = np.array([(k, t) for k in range(1, self.s + 1) for t in (0.5, 1.0)
+                            if not (k == self.s and t == 1.0)])  # fmt: skip
+        rounds: list[tuple[float, float, int, float]] = []
+        nit = nfev = 0
+        if straight and self.clear_at_samples(x, samples) and not self.unproven(x):
+            return _Attempt(x, True, rounds, 0, 0)
+        if self.s == 1:
+            return _Attempt(x, False, rounds, 0, 0)
+        # a start already clear at the samples keeps a stiff penalty from the first step
+        mu = MU_CLEAR_START if self.clear_at_samples(x, samples) else MU_START
+        for _ in range(DENSIFY_ROUNDS + 1):
+            sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
+            st = np.ascontiguousarray(samples[:, 1])
+            before = -np.inf
+            while True:
+                if deadline is not None and time.perf_counter() > deadline:
+                    return _Attempt(x, False, rounds, nit, nfev)
+                it, ev, f, near = gauss_newton_path(
+                    x, self.qa, self.qb, self.s, self.fk, self.types, self.coll,
+                    self.need + INFLATE, mu, sk, st, self.lo, self.hi, GN_ITER, GN_RTOL,
+                )  # fmt: skip
+                nit += it
+                nfev += ev
+                rounds.append((mu, f, it, near))
+                if near >= self.need or mu >= MU_LAST:
+                    break
+                if near <= before + 1e-6:
+                    x += rng.normal(scale=SHAKE, size=x.shape)
+                    np.clip(x.reshape(-1, self.chain.n), self.lo, self.hi,
+                            out=x.reshape(-1, self.chain.n))  # fmt: skip
+                before = near
+                mu *= 10.0
+            if not self.clear_at_samples(x, samples):
+                return _Attempt(x, False, rounds, nit, nfev)
+            bad = self.unproven(x)
+            if not bad:
+                return _Attempt(x, True, rounds, nit, nfev)
+            samples = _densify(samples, bad)
+            mu = max(MU_START, mu / 100.0)  # room to move for the new samples
+        return _Attempt(x, False, rounds, nit, nfev)
+
+    def plan(self, tried: list[_Attempt], labels: list[str]) -> MotionPlan:
+        s = self.s
+        energies = np.array([self.energy(a.x) if a.ok else np.nan for a in tried])
+        ok_idx = [i for i, a in enumerate(tried) if a.ok]
+        if ok_idx:
+            best = min(ok_idx, key=lambda i: energies[i])
+            closest = self.closest(self.path(tried[best].x))
+        else:  # the failure that came closest to clearing
+            near = [self.closest(self.path(a.x)) for a in tried]
+            best = max(range(len(tried)), key=lambda i: near[i][1])
+            closest = near[best]
+        att = tried[best]
+        path = self.path(att.x)
+        velocities = s * np.diff(path, axis=0)
+        gaps = np.concatenate([(path - self.lo).ravel(), (self.hi - path).ravel()])
+        limit_margin = float(gaps.min())
+        if att.ok:
+            status = Status.CONVERGED
+            message = (
+                f"collision-free: every waypoint and stage middle at least {self.margin:g} m "
+                f"clear (closest: {closest[0]} at {closest[1]:.4g} m), every stage proven by "
+                f"the swept check; energy {energies[best]:.6g}"
+                + (f", from start {best} ({labels[best]})" if best else ", the straight line")
+                + (" (the global minimum)" if not att.rounds else "")
+            )
+        else:
+            status = Status.IN_COLLISION
+            message = (
+                f"no collision-free plan found in {len(tried)} starts: the best comes "
+                f"{closest[1]:.4g} m close ({closest[0]}; margin {self.margin:g} m) or has a "
+                "stage the swept check cannot prove; more stages or starts may find a way"
+            )
+        rounds = att.rounds or [(0.0, self.energy(att.x), 0, closest[1])]
+        history = OuterHistory(
+            np.array([r[0] for r in rounds]), np.zeros(len(rounds)),
+            np.array([max(0.0, self.need - r[3]) for r in rounds]),
+            np.array([r[1] for r in rounds]), np.array([r[2] for r in rounds], dtype=np.int64),
+            tuple(Status.CONVERGED for _ in rounds), np.tile(att.x, (len(rounds), 1)),
+        )  # fmt: skip
+        return MotionPlan(
+            velocities, path, self.energy(att.x), float(np.linalg.norm(path[-1] - self.qb)),
+            limit_margin, att.ok, status, message, len(rounds), att.nit, att.nfev, history,
+            np.zeros(0), energies, best, tuple(labels), "penalty-gauss-newton", closest,
+        )  # fmt: skip
+
+    def energy(self, x: FloatArray) -> float:
+        """E = (s/2) sum ||psi_k - psi_{k-1}||^2 [rad^2]."""
+        return float(0.5 * self.s * (np.diff(self.path(x), axis=0) ** 2).sum())
+
+    def closest(self, path: FloatArray) -> tuple[str, float]:
+        """The closest link (or pair "a|b") over the waypoints and its distance [m]."""
+        b = self.bodies
+        ds = np.empty(b.radii.shape[0])
+        dp = np.empty(self.coll[4].shape[0])
+        best = ("", math.inf)
+        for q in path:  # exact within 0.2 m (a lower bound beyond), exact everywhere if needed
+            for cap in (0.2, np.inf):
+                chain_sphere_distances(self.fk, self.types, q, self.coll, cap, ds, dp)
+                if min(ds.min(initial=np.inf), dp.min(initial=np.inf)) < min(cap, best[1]):
+                    break
+            if self.coll[3].size and ds.min() < best[1]:
+                best = (b.links[b.group[int(ds.argmin())]], float(ds.min()))
+            if dp.size and dp.min() < best[1]:
+                ga, gb = self.coll[4][int(dp.argmin())]
+                best = (f"{b.links[ga]}|{b.links[gb]}", float(dp.min()))
+        return best
+
+
+def _sample_configs(path: FloatArray, samples: FloatArray) -> FloatArray:
+    k = samples[:, 0].astype(np.int64)
+    t = samples[:, 1][:, None]
+    return np.ascontiguousarray(path[k - 1] + t * (path[k] - path[k - 1]))
+
+
+def _densify(samples: FloatArray, stages: list[int]) -> FloatArray:
+    """Twice the samples on each of ``stages``: a new one between each two of its own."""
+    extra = []
+    for k in stages:
+        ts = np.unique(np.concatenate([[0.0], samples[samples[:, 0] == k, 1], [1.0]]))
+        extra += [(k, 0.5 * (a + b)) for a, b in itertools.pairwise(ts)]
+    out = np.vstack([samples, np.array(extra)])
+    return out[np.lexsort((out[:, 1], out[:, 0]))]

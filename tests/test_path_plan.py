@@ -1,0 +1,269 @@
+"""Minimum-energy chain motions among obstacles (kinopt.plan_path): the compiled merit,
+its gradient and block solve against NumPy and finite differences, the swept bound and
+check against dense sampling, every claimed success re-checked with coal, bad input."""
+
+from __future__ import annotations
+
+import itertools
+import json
+
+import numpy as np
+import pytest
+from coal_oracle import panda_clearance
+from conftest import central_difference
+
+import kinopt
+from kinopt import KinoptError, Status
+from kinopt.collision import ChainBodies, Scene
+from kinopt.collision.swept import chain_reach, chain_segment_clear
+from kinopt.pathplan import block_tridiagonal_solve, config_penalty, path_merit
+
+MARGIN = 0.01
+
+
+@pytest.fixture(scope="module")
+def bodies(panda) -> ChainBodies:
+    return ChainBodies.for_chain(panda)
+
+
+def _clear(bodies: ChainBodies, scene: Scene, q: np.ndarray, margin: float = MARGIN) -> bool:
+    return min(bodies.clearances(q, scene).values()) >= margin
+
+
+@pytest.fixture(scope="module")
+def blocked(panda, bodies) -> tuple[Scene, np.ndarray, np.ndarray]:
+    """A start and goal 5 cm clear whose straight line drives the hand through a sphere."""
+    rng = np.random.default_rng(5)
+    while True:
+        qa, qb = panda.random_configuration(rng), panda.random_configuration(rng)
+        centre = panda.fk(0.5 * (qa + qb))[:3, 3]
+        if centre[2] < 0.3 or np.linalg.norm(centre[:2]) < 0.3:
+            continue
+        scene = Scene([{"type": "sphere", "center": centre.tolist(), "radius": 0.08}])
+        if _clear(bodies, scene, qa, 0.05) and _clear(bodies, scene, qb, 0.05):
+            return scene, qa, qb
+
+
+def _problem_args(panda, bodies, scene, qa, qb, s, mu, samples):
+    coll = bodies.kernel_data(scene, MARGIN, True)
+    sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
+    st = np.ascontiguousarray(samples[:, 1])
+    return qa, qb, s, *panda.fk_data, coll, MARGIN + 0.003, mu, sk, st
+
+
+def _merit(x, args, n, s):
+    diag, off = np.empty((s - 1, n, n)), np.empty((s - 2, n, n))
+    g = np.empty(x.shape[0])
+    f, _ = path_merit(x, *args, diag, off, g)
+    return f, g, diag, off
+
+
+def test_path_merit_gradient_and_energy_hessian(panda, bodies, blocked) -> None:
+    """The merit's gradient matches central differences with hinges active; without the
+    penalty its block Hessian is the energy's exact one (FD of the gradient)."""
+    scene, qa, qb = blocked
+    s, n = 6, panda.n
+    samples = np.array([(k, t) for k in range(1, s + 1) for t in (0.5, 1.0) if (k, t) != (s, 1.0)])
+    x = (qa + np.arange(1, s)[:, None] / s * (qb - qa)).ravel()
+    args = _problem_args(panda, bodies, scene, qa, qb, s, 1e3, samples)
+    f, g, _, _ = _merit(x, args, n, s)
+    energy = 0.5 * s * (np.diff(np.vstack([qa, x.reshape(-1, n), qb]), axis=0) ** 2).sum()
+    assert f > energy + 1e-3  # the straight line is in collision: hinges active
+    fd = central_difference(lambda v: np.array([_merit(v, args, n, s)[0]]), x, h=1e-7)[0]
+    np.testing.assert_allclose(g, fd, rtol=1e-5, atol=1e-5)
+    args0 = _problem_args(panda, bodies, scene, qa, qb, s, 0.0, samples)
+    _, _, diag, off = _merit(x, args0, n, s)
+    dense = np.zeros((x.size, x.size))
+    for i in range(s - 1):
+        dense[i * n : (i + 1) * n, i * n : (i + 1) * n] = diag[i]
+        if i < s - 2:
+            dense[i * n : (i + 1) * n, (i + 1) * n : (i + 2) * n] = off[i]
+            dense[(i + 1) * n : (i + 2) * n, i * n : (i + 1) * n] = off[i].T
+    hess = central_difference(lambda v: _merit(v, args0, n, s)[1], x, h=1e-5)
+    np.testing.assert_allclose(dense, hess, atol=1e-6)
+
+
+def test_config_penalty_gradient_and_gauss_newton(panda, bodies, blocked) -> None:
+    """v = sum max(0, need - d)^2: gradient by central differences; the Gauss-Newton
+    matrix 2 sum a a' is symmetric positive semidefinite and predicts v's gradient."""
+    scene, qa, qb = blocked
+    coll = bodies.kernel_data(scene, MARGIN, True)
+    q = 0.5 * (qa + qb)
+
+    def value(v: np.ndarray) -> np.ndarray:
+        return np.array([config_penalty(*panda.fk_data, v, coll, 0.05, np.zeros(7),
+                                        np.zeros((7, 7)))[0]])  # fmt: skip
+
+    grad, hess = np.zeros(7), np.zeros((7, 7))
+    v, nearest = config_penalty(*panda.fk_data, q, coll, 0.05, grad, hess)
+    assert v > 0.0 and nearest < 0.0
+    assert nearest == pytest.approx(min(bodies.clearances(q, scene).values()), abs=1e-12)
+    np.testing.assert_allclose(grad, central_difference(value, q, h=1e-7)[0], rtol=1e-5,
+                               atol=1e-7)  # fmt: skip
+    np.testing.assert_allclose(hess, hess.T, atol=1e-12)
+    assert np.linalg.eigvalsh(hess).min() > -1e-9
+
+
+def test_block_tridiagonal_solve_matches_numpy(rng) -> None:
+    nb, n = 9, 7
+    blocks = rng.normal(size=(nb * n, nb * n))
+    dense = np.zeros((nb * n, nb * n))
+    for i in range(nb):  # random blocks on the three block diagonals
+        for j in (i - 1, i, i + 1):
+            if 0 <= j < nb:
+                rows, cols = slice(i * n, (i + 1) * n), slice(j * n, (j + 1) * n)
+                dense[rows, cols] = blocks[rows, cols]
+    dense = dense @ dense.T  # pentadiagonal in blocks: keep the tridiagonal part, shift it SPD
+    mask = np.abs(np.subtract.outer(np.arange(nb * n) // n, np.arange(nb * n) // n)) <= 1
+    dense = np.where(mask, dense, 0.0)
+    dense += (np.abs(dense).sum(axis=1).max()) * np.eye(nb * n)
+    diag = np.array([dense[i * n : (i + 1) * n, i * n : (i + 1) * n] for i in range(nb)])
+    off = np.array([dense[i * n : (i + 1) * n, (i + 1) * n : (i + 2) * n] for i in range(nb - 1)])
+    rhs = rng.normal(size=nb * n)
+    out = np.empty(nb * n)
+    assert block_tridiagonal_solve(diag, off, 0.0, rhs, out)
+    np.testing.assert_allclose(out, np.linalg.solve(dense, rhs), rtol=1e-10, atol=1e-12)
+    assert block_tridiagonal_solve(diag, off, 0.5, rhs, out)
+    np.testing.assert_allclose(out, np.linalg.solve(dense + 0.5 * np.eye(nb * n), rhs),
+                               rtol=1e-10, atol=1e-12)  # fmt: skip
+    assert not block_tridiagonal_solve(-diag, -off, 0.0, rhs, out)
+
+
+def test_reach_bounds_every_sphere_motion(panda, bodies, rng) -> None:
+    """No sphere centre moves farther along a joint segment than sum |dq_j| R_sj."""
+    reach = chain_reach(bodies)
+    for _ in range(20):
+        qa = panda.random_configuration(rng)
+        dq = rng.normal(scale=0.3, size=7)
+        bound = reach @ np.abs(dq)
+        start = bodies.world_spheres(qa)[:, :3]
+        for t in np.linspace(0.1, 1.0, 10):  # the chord is at most the path travelled
+            moved = np.linalg.norm(bodies.world_spheres(qa + t * dq)[:, :3] - start, axis=1)
+            assert (moved <= t * bound + 1e-12).all()
+
+
+def test_swept_check_is_sound_and_refutes_a_crossing(panda, bodies, blocked, rng) -> None:
+    """A proven segment is clear at 60 points (NumPy); the blocked straight line is not
+    proven; a stationary clear segment is."""
+    scene, qa, qb = blocked
+    coll = bodies.kernel_data(scene, MARGIN, True)
+    reach = chain_reach(bodies)
+    fk = panda.fk_data
+    assert not chain_segment_clear(*fk, qa, qb, coll, reach, 12)
+    assert chain_segment_clear(*fk, qa, qa, coll, reach, 12)
+    proven = 0
+    for _ in range(30):
+        a = qa + rng.normal(scale=0.05, size=7)
+        b = a + rng.normal(scale=0.2, size=7)
+        if chain_segment_clear(*fk, a, b, coll, reach, 12):
+            proven += 1
+            for t in np.linspace(0.0, 1.0, 60):
+                assert min(bodies.clearances(a + t * (b - a), scene).values()) >= 0.0
+    assert proven >= 10
+
+
+def test_plan_around_a_sphere_is_collision_free_for_coal(panda, bodies, blocked) -> None:
+    """The straight line collides (coal agrees); the plan goes around: every waypoint the
+    margin clear (NumPy), coal >= 0 along every stage, ends exactly at the goal, and costs
+    more energy than the blocked line."""
+    scene, qa, qb = blocked
+    line = [qa + t * (qb - qa) for t in np.linspace(0, 1, 9)]
+    assert min(panda_clearance(q, scene.obstacles) for q in line) < 0.0  # would catch it
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies)
+    assert plan.success and plan.status is Status.CONVERGED, plan.message
+    assert plan.path.shape == (33, 7) and plan.velocities.shape == (32, 7)
+    np.testing.assert_array_equal(plan.path[0], qa)
+    np.testing.assert_array_equal(plan.path[-1], qb)
+    np.testing.assert_allclose(plan.velocities, 32 * np.diff(plan.path, axis=0))
+    for q in plan.path:
+        assert _clear(bodies, scene, q)
+    for a, b in itertools.pairwise(plan.path):
+        for t in (0.0, 0.5):
+            assert panda_clearance(a + t * (b - a), scene.obstacles) >= 0.0
+    assert plan.energy > 0.5 * float((qb - qa) @ (qb - qa))
+    assert plan.limit_margin >= 0.0
+    name, dist = plan.closest
+    assert dist >= MARGIN and name in plan.message
+
+
+def test_a_free_straight_line_is_the_global_minimum(panda, bodies, blocked) -> None:
+    scene, qa, _ = blocked
+    qb = qa + 0.05
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, stages=8)
+    assert plan.success and "global minimum" in plan.message
+    np.testing.assert_allclose(plan.path, qa + np.linspace(0, 1, 9)[:, None] * (qb - qa))
+    assert plan.energy == pytest.approx(0.5 * float((qb - qa) @ (qb - qa)))
+
+
+def test_no_way_round_is_in_collision(panda, bodies, blocked) -> None:
+    """One stage has no waypoint to move: the blocked line is reported, with its closest
+    link, not claimed."""
+    scene, qa, qb = blocked
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, stages=1, starts=1)
+    assert not plan.success and plan.status is Status.IN_COLLISION
+    assert plan.closest is not None and plan.closest[0] in plan.message
+    assert plan.to_dict()["status"] == "in_collision"
+
+
+def test_bad_path_input(panda, bodies, blocked) -> None:
+    scene, qa, qb = blocked
+    inside = np.array(scene.obstacles[0]["center"])
+    hit = None
+    rng = np.random.default_rng(0)
+    for _ in range(5000):  # a configuration whose hand is inside the sphere
+        q = panda.random_configuration(rng)
+        if np.linalg.norm(panda.fk(q)[:3, 3] - inside) < 0.05:
+            hit = q
+            break
+    assert hit is not None
+    with pytest.raises(KinoptError, match="q_start is in collision"):
+        kinopt.plan_path(panda, hit, qb, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="q_goal is in collision"):
+        kinopt.plan_path(panda, qa, hit, scene=scene, collision=bodies)
+    far = qb.copy()
+    far[3] = 5.0
+    with pytest.raises(KinoptError, match="q_goal must lie inside the limits; joint 3"):
+        kinopt.plan_path(panda, qa, far, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="q_start"):
+        kinopt.plan_path(panda, [np.nan] * 7, qb, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="q_goal"):
+        kinopt.plan_path(panda, qa, qb[:6], scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="stages"):
+        kinopt.plan_path(panda, qa, qb, stages=0, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="margin"):
+        kinopt.plan_path(panda, qa, qb, margin=-1.0, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match=r"scene must be a kinopt\.Scene"):
+        kinopt.plan_path(panda, qa, qb, scene=[{"type": "sphere"}], collision=bodies)
+    with pytest.raises(KinoptError, match=r"chain must be a kinopt\.SerialChain"):
+        kinopt.plan_path(kinopt.PlanarArm([1, 1]), [0, 0], [1, 1])
+    with pytest.raises(KinoptError, match="limits need lower <= upper"):
+        kinopt.plan_path(panda, qa, qb, limits=(1.0, -1.0), scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="budget"):
+        kinopt.plan_path(panda, qa, qb, budget=0.0, scene=scene, collision=bodies)
+
+
+def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> None:
+    """kinopt plan --urdf ... --goal: JSON, the GIF, exit 0; exit 1 where no plan is found
+    (one stage, blocked); exit 2 for bad input."""
+    from robots import CHAINS, urdf_path
+
+    from kinopt.cli import main
+
+    scene, qa, qb = blocked
+    scene_file = tmp_path / "scene.json"
+    scene.save(scene_file)
+    _, base, tip = CHAINS["panda"]
+    chain = ["--urdf", str(urdf_path("panda")), "--base", base, "--tip", tip,
+             "--start", ",".join(map(repr, qa.tolist())), "--scene", str(scene_file)]  # fmt: skip
+    goal = ["--goal", ",".join(map(repr, qb.tolist()))]
+    gif = tmp_path / "panda.gif"
+    assert main(["plan", *chain, *goal, "--stages", "8", "--json", "--animate", str(gif)]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] and out["closest"]["distance"] >= MARGIN
+    assert len(out["path"]) == 9 and gif.stat().st_size > 0
+    assert main(["plan", *chain, *goal, "--stages", "1", "--starts", "1"]) == 1
+    assert "in_collision" in capsys.readouterr().out
+    assert main(["plan", *chain]) == 2
+    assert "--goal" in capsys.readouterr().err
+    assert main(["plan", *chain, *goal, "--target", "1,1"]) == 2
+    assert main(["plan", *chain, "--goal", "0,0,0"]) == 2
