@@ -243,7 +243,8 @@ def test_tracker_refuses_a_step_whose_motion_collides() -> None:
     assert res.status is Status.MOTION_IN_COLLISION and not res.success
     assert min(PlanarBodies(arm).clearances(res.q, scene).values()) >= 0.01  # the end is clear
     assert "not proven collision-free" in res.message
-    assert min(PlanarBodies(arm).clearances(0.5 * (res.q + [0.2, 0.4]), scene).values()) < 0.0
+    middle = 0.5 * (res.q + np.array([0.2, 0.4]))
+    assert min(PlanarBodies(arm).clearances(middle, scene).values()) < 0.0
     np.testing.assert_array_equal(tracker.q, [0.2, 0.4])
     assert tracker.lost == 1
     assert tracker.step(arm.fk([0.25, 0.45])).success  # a small clear move is taken

@@ -16,7 +16,7 @@ import kinopt
 from kinopt import KinoptError, Status
 from kinopt.collision import ChainBodies, Scene
 from kinopt.collision.swept import chain_reach, chain_segment_clear
-from kinopt.pathplan import block_tridiagonal_solve, config_penalty, path_merit
+from kinopt.pathplan import block_tridiagonal_solve, chain_penalty, path_merit, planar_penalty
 
 MARGIN = 0.01
 
@@ -48,7 +48,7 @@ def _problem_args(panda, bodies, scene, qa, qb, s, mu, samples):
     coll = bodies.kernel_data(scene, MARGIN, True)
     sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
     st = np.ascontiguousarray(samples[:, 1])
-    return qa, qb, s, *panda.fk_data, coll, MARGIN + 0.003, mu, sk, st
+    return qa, qb, s, chain_penalty, (*panda.fk_data, coll, MARGIN + 0.003), mu, sk, st
 
 
 def _merit(x, args, n, s):
@@ -83,25 +83,42 @@ def test_path_merit_gradient_and_energy_hessian(panda, bodies, blocked) -> None:
     np.testing.assert_allclose(dense, hess, atol=1e-6)
 
 
-def test_config_penalty_gradient_and_gauss_newton(panda, bodies, blocked) -> None:
-    """v = sum max(0, need - d)^2: gradient by central differences; the Gauss-Newton
-    matrix 2 sum a a' is symmetric positive semidefinite and predicts v's gradient."""
-    scene, qa, qb = blocked
-    coll = bodies.kernel_data(scene, MARGIN, True)
-    q = 0.5 * (qa + qb)
+def _check_penalty(penalty, pargs, q: np.ndarray) -> tuple[float, float]:
+    """The penalty's gradient against central differences; its GN matrix symmetric PSD."""
+    n = q.shape[0]
 
     def value(v: np.ndarray) -> np.ndarray:
-        return np.array([config_penalty(*panda.fk_data, v, coll, 0.05, np.zeros(7),
-                                        np.zeros((7, 7)))[0]])  # fmt: skip
+        return np.array([penalty(v, pargs, np.zeros(n), np.zeros((n, n)))[0]])
 
-    grad, hess = np.zeros(7), np.zeros((7, 7))
-    v, nearest = config_penalty(*panda.fk_data, q, coll, 0.05, grad, hess)
-    assert v > 0.0 and nearest < 0.0
-    assert nearest == pytest.approx(min(bodies.clearances(q, scene).values()), abs=1e-12)
+    grad, hess = np.zeros(n), np.zeros((n, n))
+    v, nearest = penalty(q, pargs, grad, hess)
     np.testing.assert_allclose(grad, central_difference(value, q, h=1e-7)[0], rtol=1e-5,
                                atol=1e-7)  # fmt: skip
     np.testing.assert_allclose(hess, hess.T, atol=1e-12)
     assert np.linalg.eigvalsh(hess).min() > -1e-9
+    return v, nearest
+
+
+def test_chain_penalty_gradient_and_gauss_newton(panda, bodies, blocked) -> None:
+    """v = sum max(0, need - d)^2 over spheres: gradient by central differences; the
+    Gauss-Newton matrix 2 sum a a' is symmetric positive semidefinite."""
+    scene, qa, qb = blocked
+    coll = bodies.kernel_data(scene, MARGIN, True)
+    q = 0.5 * (qa + qb)
+    v, nearest = _check_penalty(chain_penalty, (*panda.fk_data, coll, 0.05), q)
+    assert v > 0.0 and nearest < 0.0
+    assert nearest == pytest.approx(min(bodies.clearances(q, scene).values()), abs=1e-12)
+
+
+def test_planar_penalty_gradient() -> None:
+    """The planar penalty (squared clearance rows) against central differences."""
+    arm = kinopt.PlanarArm([1.0, 1.0, 1.0])
+    links = kinopt.PlanarBodies(arm, 0.05)
+    scene = Scene([{"type": "sphere", "center": [1.2, 0.9, 0.0], "radius": 0.3}])
+    coll = links.kernel_data(scene, 0.05, True)
+    v, _ = _check_penalty(planar_penalty, (arm.lengths, coll, links.rows(scene, True)),
+                          np.array([0.4, 0.5, 0.3]))  # fmt: skip
+    assert v > 0.0
 
 
 def test_block_tridiagonal_solve_matches_numpy(rng) -> None:
@@ -169,7 +186,7 @@ def test_plan_around_a_sphere_is_collision_free_for_coal(panda, bodies, blocked)
     scene, qa, qb = blocked
     line = [qa + t * (qb - qa) for t in np.linspace(0, 1, 9)]
     assert min(panda_clearance(q, scene.obstacles) for q in line) < 0.0  # would catch it
-    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies)
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, budget=None)
     assert plan.success and plan.status is Status.CONVERGED, plan.message
     assert plan.path.shape == (33, 7) and plan.velocities.shape == (32, 7)
     np.testing.assert_array_equal(plan.path[0], qa)
@@ -234,8 +251,8 @@ def test_bad_path_input(panda, bodies, blocked) -> None:
         kinopt.plan_path(panda, qa, qb, margin=-1.0, scene=scene, collision=bodies)
     with pytest.raises(KinoptError, match=r"scene must be a kinopt\.Scene"):
         kinopt.plan_path(panda, qa, qb, scene=[{"type": "sphere"}], collision=bodies)
-    with pytest.raises(KinoptError, match=r"chain must be a kinopt\.SerialChain"):
-        kinopt.plan_path(kinopt.PlanarArm([1, 1]), [0, 0], [1, 1])
+    with pytest.raises(KinoptError, match=r"model must be a kinopt\.SerialChain or PlanarArm"):
+        kinopt.plan_path(kinopt.Robot, qa, qb)
     with pytest.raises(KinoptError, match="limits need lower <= upper"):
         kinopt.plan_path(panda, qa, qb, limits=(1.0, -1.0), scene=scene, collision=bodies)
     with pytest.raises(KinoptError, match="budget"):
@@ -257,7 +274,8 @@ def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> 
              "--start", ",".join(map(repr, qa.tolist())), "--scene", str(scene_file)]  # fmt: skip
     goal = ["--goal", ",".join(map(repr, qb.tolist()))]
     gif = tmp_path / "panda.gif"
-    assert main(["plan", *chain, *goal, "--stages", "8", "--json", "--animate", str(gif)]) == 0
+    plan = [*chain, *goal, "--stages", "8", "--budget", "none"]
+    assert main(["plan", *plan, "--json", "--animate", str(gif)]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["success"] and out["closest"]["distance"] >= MARGIN
     assert len(out["path"]) == 9 and gif.stat().st_size > 0
@@ -267,3 +285,19 @@ def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> 
     assert "--goal" in capsys.readouterr().err
     assert main(["plan", *chain, *goal, "--target", "1,1"]) == 2
     assert main(["plan", *chain, "--goal", "0,0,0"]) == 2
+
+
+def test_planar_arm_goes_around_a_circle() -> None:
+    """plan_path on a planar arm (links as segments): the straight joint motion swings the
+    arm through a circle, the plan does not (NumPy at 100 points per stage)."""
+    arm = kinopt.PlanarArm([1.0, 1.0], lower=[-3.0, -3.0], upper=[3.0, 3.0])
+    scene = Scene([{"type": "sphere", "center": [0.0, 1.5, 0.0], "radius": 0.2}])
+    qa, qb = np.array([0.2, 0.4]), np.array([2.5, 0.6])
+    links = kinopt.PlanarBodies(arm)
+    assert min(links.clearances(0.5 * (qa + qb), scene).values()) < 0.0
+    plan = kinopt.plan_path(arm, qa, qb, stages=16, scene=scene, budget=None)
+    assert plan.success, plan.message
+    for a, b in itertools.pairwise(plan.path):
+        for t in np.linspace(0.0, 1.0, 100):
+            assert min(links.clearances(a + t * (b - a), scene).values()) >= 0.0
+    np.testing.assert_array_equal(plan.path[-1], qb)

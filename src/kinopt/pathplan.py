@@ -1,5 +1,5 @@
-r"""Minimum-energy joint-space motion of a serial chain among obstacles, between two
-configurations (the seed's motion problem with a fixed end, for URDF robots).
+r"""Minimum-energy joint-space motion of a serial chain (or a planar arm) among obstacles,
+between two configurations (the seed's motion problem with a fixed end, for URDF robots).
 
 The path is :math:`s` stages of constant joint velocity through :math:`\psi_0 = q_a,
 \psi_1, \dots, \psi_{s-1}, \psi_s = q_b`; the variables are the free waypoints
@@ -11,10 +11,11 @@ The path is :math:`s` stages of constant joint velocity through :math:`\psi_0 = 
 
 the seed's energy :math:`\frac{1}{2s}\sum \|\varphi_k\|^2` with :math:`\varphi_k = s(\psi_k -
 \psi_{k-1})`, d_e the distance of each collision sphere to each obstacle (and of each
-self-collision sphere pair), at the samples :math:`\psi(k, t) = \psi_{k-1} + t(\psi_k -
-\psi_{k-1})` of :math:`\mathcal S` (every waypoint and every stage's middle, more where the
-swept check asks), and m' = margin + 0.1 mm. Without obstacles the straight line is the
-global minimum; it is tried first and returned when it is proven free.
+self-collision sphere pair; for a planar arm, of each link capsule), at the samples
+:math:`\psi(k, t) = \psi_{k-1} + t(\psi_k - \psi_{k-1})` of :math:`\mathcal S` (every
+waypoint and every stage's middle, more where the swept check asks), and m' = margin +
+0.1 mm. Without obstacles the straight line is the global minimum; it is tried first and
+returned when it is proven free.
 
 **Solver** (compiled): a quadratic penalty on the hinges, with the clearance asked for
 inflated by ``INFLATE`` so that the penalty's compromise still lands at least m' clear,
@@ -49,15 +50,18 @@ from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_floa
 from kinopt.collision.bodies import (
     BUFFER,
     ChainBodies,
+    PlanarBodies,
     _chain_point_row,
     _far,
     _to_world,
     as_bodies,
     check_q_clear,
+    planar_clearance_rows,
 )
 from kinopt.collision.scene import Scene, obstacle_distance
-from kinopt.collision.swept import chain_reach, chain_segment_clear, chain_sphere_distances
+from kinopt.collision.swept import SweptCheck, chain_sphere_distances
 from kinopt.errors import KinoptError
+from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain, serial_frames
 from kinopt.motion import MotionPlan
 from kinopt.optimize._dense import cholesky_apply, cholesky_factor
@@ -79,8 +83,6 @@ GN_ITER = 60
 GN_RTOL = 1e-8
 # Rounds of extra samples for stages the swept check cannot prove.
 DENSIFY_ROUNDS = 3
-# Halvings of a stage the swept check may make.
-SWEPT_DEPTH = 12
 # The default search: at most this many starts within this budget [s].
 PATH_STARTS = 12
 PATH_BUDGET = 1.0
@@ -93,13 +95,14 @@ VIA_SPREAD = 6
 
 
 @njit(cache=True)
-def config_penalty(
-    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, need: float,
-    grad: FloatArray, hess: FloatArray,
-) -> tuple[float, float]:  # fmt: skip
-    """v = sum_e max(0, need - d_e)^2 over sphere-obstacle and sphere-pair elements at q;
-    adds dv/dq into grad (n,) and the Gauss-Newton 2 sum a_e a_e^T into hess (n, n).
-    Returns (v, smallest distance met [m]; >= need where every element was skipped)."""
+def chain_penalty(
+    q: FloatArray, pargs: Any, grad: FloatArray, hess: FloatArray
+) -> tuple[float, float]:
+    """v = sum_e max(0, need - d_e)^2 over a chain's sphere-obstacle and sphere-pair
+    elements at q, pargs = (fk_frames, types, coll, need); adds dv/dq into grad (n,) and the
+    Gauss-Newton 2 sum a_e a_e^T (a_e = J_e^T grad d_e) into hess (n, n). Returns (v, the
+    smallest distance met [m]; >= need where every element was skipped)."""
+    fk_frames, types, coll, need = pargs
     _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl, obounds = coll
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -155,6 +158,31 @@ def config_penalty(
     return v, nearest
 
 
+@njit(cache=True)
+def planar_penalty(
+    q: FloatArray, pargs: Any, grad: FloatArray, hess: FloatArray
+) -> tuple[float, float]:
+    """The same for a planar arm from its clearance rows rho (one per link and pair,
+    :func:`~kinopt.collision.bodies.planar_clearance_rows`, their coll built for the
+    penalty's clearance): v = sum rho^2 = sum of the squared hinges, grad += 2 J' rho,
+    hess += 2 J' J; pargs = (lengths, coll, rows)."""
+    lengths, coll, rows = pargs
+    n = q.shape[0]
+    r = np.empty(rows)
+    jac = np.empty((rows, n))
+    nearest = planar_clearance_rows(lengths, q, coll, r, jac)
+    v = 0.0
+    for i in range(rows):
+        if r[i] == 0.0:
+            continue
+        v += r[i] * r[i]
+        for a in range(n):
+            grad[a] += 2.0 * r[i] * jac[i, a]
+            for b in range(n):
+                hess[a, b] += 2.0 * jac[i, a] * jac[i, b]
+    return v, nearest
+
+
 @njit(cache=True, inline="always")
 def _add_hinge(h: float, a: FloatArray, grad: FloatArray, hess: FloatArray) -> None:
     """The hinge h = need - d (grad d = a) into the gradient (-2 h a) and GN Hessian (2 a a')."""
@@ -167,12 +195,13 @@ def _add_hinge(h: float, a: FloatArray, grad: FloatArray, hess: FloatArray) -> N
 
 @njit(cache=True)
 def path_merit(
-    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, fk_frames: FloatArray,
-    types: np.ndarray, coll: Any, need: float, mu: float, sample_k: np.ndarray,
-    sample_t: FloatArray, diag: FloatArray, off: FloatArray, g: FloatArray,
+    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, penalty: Any, pargs: Any,
+    mu: float, sample_k: np.ndarray, sample_t: FloatArray, diag: FloatArray, off: FloatArray,
+    g: FloatArray,
 ) -> tuple[float, float]:  # fmt: skip
     """M(x) (module text) with its gradient into g ((s-1) n,) and the blocks of its GN
-    Hessian: diag (s-1, n, n), off (s-2, n, n) (block i, i+1). Returns (M, the smallest
+    Hessian: diag (s-1, n, n), off (s-2, n, n) (block i, i+1); ``penalty(q, pargs, grad,
+    hess)`` is :func:`chain_penalty` or :func:`planar_penalty`. Returns (M, the smallest
     distance met at the samples [m])."""
     n = qa.shape[0]
     free = s - 1
@@ -212,7 +241,7 @@ def path_merit(
             c[j] = prev[j] + t * (cur[j] - prev[j])
         gc[:] = 0.0
         hc[:] = 0.0
-        v, near = config_penalty(fk_frames, types, c, coll, need, gc, hc)
+        v, near = penalty(c, pargs, gc, hc)
         nearest = min(nearest, near)
         if v == 0.0:
             continue
@@ -328,9 +357,9 @@ def _fix_bound_variables(
 
 @njit(cache=True)
 def gauss_newton_path(
-    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, fk_frames: FloatArray,
-    types: np.ndarray, coll: Any, need: float, mu: float, sample_k: np.ndarray,
-    sample_t: FloatArray, lower: FloatArray, upper: FloatArray, max_iter: int, rtol: float,
+    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, penalty: Any, pargs: Any,
+    mu: float, sample_k: np.ndarray, sample_t: FloatArray, lower: FloatArray,
+    upper: FloatArray, max_iter: int, rtol: float,
 ) -> tuple[int, int, float, float]:  # fmt: skip
     """Minimize M(x) for one mu in place (module text), until a step lowers M by at most
     rtol (1 + M). Returns (iterations, merit evaluations, M, smallest sample distance [m])."""
@@ -346,8 +375,7 @@ def gauss_newton_path(
     step = np.empty(size)
     trial = np.empty(size)
     rhs = np.empty(size)
-    f, near = path_merit(x, qa, qb, s, fk_frames, types, coll, need, mu, sample_k, sample_t,
-                         diag, off, g)  # fmt: skip
+    f, near = path_merit(x, qa, qb, s, penalty, pargs, mu, sample_k, sample_t, diag, off, g)
     evals = 1
     ft, nt = f, near
     it = 0
@@ -374,8 +402,8 @@ def gauss_newton_path(
             if slope >= 0.0:  # the projection turned the step uphill: shorter
                 alpha *= 0.5
                 continue
-            ft, nt = path_merit(trial, qa, qb, s, fk_frames, types, coll, need, mu, sample_k,
-                                sample_t, td, to, tg)  # fmt: skip
+            ft, nt = path_merit(trial, qa, qb, s, penalty, pargs, mu, sample_k, sample_t,
+                                td, to, tg)  # fmt: skip
             evals += 1
             if ft <= f + 1e-4 * slope:
                 accepted = True
@@ -395,13 +423,13 @@ def gauss_newton_path(
 
 
 def plan_path(
-    chain: SerialChain,
+    model: SerialChain | PlanarArm,
     q_start: Any,
     q_goal: Any,
     *,
     stages: int = 32,
     scene: Scene | None = None,
-    collision: ChainBodies | None = None,
+    collision: ChainBodies | PlanarBodies | None = None,
     margin: float = 0.01,
     self_collision: bool = True,
     limits: Any = None,
@@ -410,17 +438,17 @@ def plan_path(
     budget: float | None = PATH_BUDGET,
     seed: int = 0,
 ) -> MotionPlan:
-    """Plan the minimum-energy motion of a chain from ``q_start`` to ``q_goal`` that keeps
-    ``margin`` [m] from the scene's obstacles (and, with ``self_collision``, between the
-    chain's own links), see the module text.
+    """Plan the minimum-energy motion of a chain (or a planar arm) from ``q_start`` to
+    ``q_goal`` that keeps ``margin`` [m] from the scene's obstacles (and, with
+    ``self_collision``, between the model's own links), see the module text.
 
     Args:
-        chain: the serial chain; q_start, q_goal: (n,) configurations [rad or m], inside
-            the limits and not in collision.
+        model: a serial chain, or a planar arm; q_start, q_goal: (n,) configurations [rad
+            or m], inside the limits and not in collision.
         stages: s >= 1 stages of constant velocity (s + 1 waypoints).
         scene, collision, margin, self_collision: as for :class:`kinopt.IKSolver` (the
-            bodies default to the chain's URDF collision spheres).
-        limits: (lower, upper) on every waypoint, scalars or (n,); None: the chain's.
+            bodies default to the chain's URDF collision spheres, a planar arm's segments).
+        limits: (lower, upper) on every waypoint, scalars or (n,); None: the model's.
         starts: the most starts the search solves: the straight line first, then paths
             from RRT-Connect (:mod:`kinopt.rrt`, seeded by ``seed``), or where it finds none
             in time lines through a random collision-free configuration; it stops at the
@@ -436,15 +464,14 @@ def plan_path(
         is proven collision-free by the swept check; IN_COLLISION otherwise, with the
         closest link or pair.
     """
-    if not isinstance(chain, SerialChain):
+    if not isinstance(model, SerialChain | PlanarArm):
         raise KinoptError(
-            f"chain must be a kinopt.SerialChain, got {type(chain).__name__} (planar arms: "
-            "kinopt.plan_motion)"
+            f"model must be a kinopt.SerialChain or PlanarArm, got {type(model).__name__}"
         )
-    qa = chain.check_q(q_start, "q_start")
-    qb = chain.check_q(q_goal, "q_goal")
+    qa = model.check_q(q_start, "q_start")
+    qb = model.check_q(q_goal, "q_goal")
     s = as_int(stages, "stages", minimum=1)
-    lo, hi = as_limit_pair(limits, chain.lower, chain.upper, strict=False)
+    lo, hi = as_limit_pair(limits, model.lower, model.upper, strict=False)
     for name, q in (("q_start", qa), ("q_goal", qb)):
         bad = np.flatnonzero(~((q >= lo) & (q <= hi)))
         if bad.size:
@@ -464,11 +491,13 @@ def plan_path(
     if budget is not None:
         budget = as_positive_float(budget, "budget")
     seed = as_int(seed, "seed", minimum=0)
-    bodies = as_bodies(chain, collision)
-    assert isinstance(bodies, ChainBodies)
+    bodies = as_bodies(model, collision)
+    if isinstance(bodies, PlanarBodies):
+        bodies.check_scene(scene)
     check_q_clear(bodies, qa, scene, "q_start", self_collision)
     check_q_clear(bodies, qb, scene, "q_goal", self_collision)
-    search = _PathSearch(chain, bodies, scene, m, self_collision, qa, qb, s, lo, hi)
+    search = _PathSearch(bodies, scene, m, self_collision, qa, qb, s, lo, hi)
+    search.compile()  # before the clock starts: a first call compiles for seconds
     deadline = None if budget is None else time.perf_counter() + budget
     rng = np.random.default_rng(seed)
     tried: list[_Attempt] = []
@@ -505,17 +534,35 @@ class _Attempt:
 class _PathSearch:
     """The problem's compiled data, and the solve of one start (module text)."""
 
-    def __init__(self, chain: SerialChain, bodies: ChainBodies, scene: Scene, margin: float,
+    def __init__(self, bodies: ChainBodies | PlanarBodies, scene: Scene, margin: float,
                  self_collision: bool, qa: FloatArray, qb: FloatArray, s: int,
                  lo: FloatArray, hi: FloatArray) -> None:  # fmt: skip
-        self.chain, self.bodies, self.scene, self.margin = chain, bodies, scene, margin
+        self.bodies, self.scene, self.margin = bodies, scene, margin
         self.self_collision = self_collision
         self.qa, self.qb, self.s, self.lo, self.hi = qa, qb, s, lo, hi
-        self.fk, self.types = chain.fk_data
+        self.n = qa.shape[0]
         self.rows = bodies.rows(scene, self_collision)
         self.coll = bodies.kernel_data(scene, margin, self_collision)
-        self.reach = chain_reach(bodies)
+        self.swept = SweptCheck(bodies, scene, margin, self_collision)
         self.need = margin + BUFFER
+        self.penalty: Any
+        if isinstance(bodies, ChainBodies):
+            self.penalty = chain_penalty
+            self.pargs: tuple[Any, ...] = (*bodies.chain.fk_data, self.coll, self.need + INFLATE)
+        else:  # rows asking for the penalty's clearance
+            inflated = bodies.kernel_data(scene, margin + INFLATE, self_collision)
+            self.penalty = planar_penalty
+            self.pargs = (bodies.arm.lengths, inflated, max(self.rows, 1))
+
+    def compile(self) -> None:
+        """Compile the solver's kernels for this problem's types (a no-op once cached)."""
+        x = self.line()
+        if self.s > 1:
+            one = np.ones(1, dtype=np.int64)
+            gauss_newton_path(x, self.qa, self.qb, self.s, self.penalty, self.pargs, 1.0, one,
+                              np.ones(1), self.lo, self.hi, 0, 1.0)  # fmt: skip
+        self.clear_at_samples(x, np.array([[1.0, 1.0]]))
+        self.swept.clear(self.qa, self.qa)
 
     def line(self) -> FloatArray:
         t = np.arange(1, self.s)[:, None] / self.s
@@ -534,7 +581,7 @@ class _PathSearch:
             if self.rows == 0 or self.bodies.clear_mask(v[None], self.coll, self.rows)[0]:
                 break
         half = max(self.s // 2, 1)
-        out = np.empty((self.s + 1, self.chain.n))
+        out = np.empty((self.s + 1, self.n))
         for k in range(self.s + 1):
             if k <= half:
                 out[k] = self.qa + (k / half) * (v - self.qa)
@@ -560,19 +607,14 @@ class _PathSearch:
         return np.ascontiguousarray(path[1:-1].ravel())
 
     def path(self, x: FloatArray) -> FloatArray:
-        return np.vstack([self.qa, x.reshape(-1, self.chain.n), self.qb])
+        return np.vstack([self.qa, x.reshape(-1, self.n), self.qb])
 
     def unproven(self, x: FloatArray) -> list[int]:
         """Stages (1-based) the swept check cannot prove free."""
         if self.rows == 0:
             return []
         path = self.path(x)
-        fk, types, coll, reach = self.fk, self.types, self.coll, self.reach
-        return [
-            k + 1
-            for k in range(self.s)
-            if not chain_segment_clear(fk, types, path[k], path[k + 1], coll, reach, SWEPT_DEPTH)
-        ]
+        return [k + 1 for k in range(self.s) if not self.swept.clear(path[k], path[k + 1])]
 
     def clear_at_samples(self, x: FloatArray, samples: FloatArray) -> bool:
         if self.rows == 0:
@@ -605,8 +647,8 @@ class _PathSearch:
                 if deadline is not None and time.perf_counter() > deadline:
                     return _Attempt(x, False, rounds, nit, nfev)
                 it, ev, f, near = gauss_newton_path(
-                    x, self.qa, self.qb, self.s, self.fk, self.types, self.coll,
-                    self.need + INFLATE, mu, sk, st, self.lo, self.hi, GN_ITER, GN_RTOL,
+                    x, self.qa, self.qb, self.s, self.penalty, self.pargs, mu, sk, st,
+                    self.lo, self.hi, GN_ITER, GN_RTOL,
                 )  # fmt: skip
                 nit += it
                 nfev += ev
@@ -615,8 +657,7 @@ class _PathSearch:
                     break
                 if near <= before + 1e-6:
                     x += rng.normal(scale=SHAKE, size=x.shape)
-                    np.clip(x.reshape(-1, self.chain.n), self.lo, self.hi,
-                            out=x.reshape(-1, self.chain.n))  # fmt: skip
+                    np.clip(x.reshape(-1, self.n), self.lo, self.hi, out=x.reshape(-1, self.n))
                 before = near
                 mu *= 10.0
             if not self.clear_at_samples(x, samples):
@@ -680,12 +721,19 @@ class _PathSearch:
     def closest(self, path: FloatArray) -> tuple[str, float]:
         """The closest link (or pair "a|b") over the waypoints and its distance [m]."""
         b = self.bodies
+        best = ("", math.inf)
+        if isinstance(b, PlanarBodies):
+            for q in path:
+                d = b.clearances(q, self.scene, self.self_collision)
+                if d and min(d.values()) < best[1]:
+                    best = min(d.items(), key=lambda item: item[1])
+            return best
+        fk = b.chain.fk_data
         ds = np.empty(b.radii.shape[0])
         dp = np.empty(self.coll[4].shape[0])
-        best = ("", math.inf)
         for q in path:  # exact within 0.2 m (a lower bound beyond), exact everywhere if needed
             for cap in (0.2, np.inf):
-                chain_sphere_distances(self.fk, self.types, q, self.coll, cap, ds, dp)
+                chain_sphere_distances(*fk, q, self.coll, cap, ds, dp)
                 if min(ds.min(initial=np.inf), dp.min(initial=np.inf)) < min(cap, best[1]):
                     break
             if self.coll[3].size and ds.min() < best[1]:

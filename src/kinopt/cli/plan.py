@@ -62,6 +62,11 @@ def add_parser(sub: Any) -> None:
         help="starts to search (default: the planner's search; 1: local solve only)",
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random starts")
+    p.add_argument(
+        "--budget",
+        default=None,
+        help="wall-clock budget of the search [s], or 'none' (default: 1 s)",
+    )
     add_scene_options(p)
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
     p.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
@@ -92,6 +97,7 @@ def run(args: argparse.Namespace) -> int:
         method=args.method,
         starts=args.starts,
         seed=args.seed,
+        **_budget(args),
         **(avoid := scene_options(args, arm)),
     )
     _report(args, plan)
@@ -105,6 +111,15 @@ def run(args: argparse.Namespace) -> int:
 
         animate_motion(arm, plan, target, args.animate, scene=avoid.get("scene"))
     return 0 if plan.success else 1
+
+
+def _budget(args: argparse.Namespace) -> dict[str, Any]:
+    """{"budget": ...} of --budget (empty without it)."""
+    if args.budget is None:
+        return {}
+    if args.budget.strip().lower() == "none":
+        return {"budget": None}
+    return {"budget": parse_list(args.budget, "--budget", 1)[0]}
 
 
 def _report(args: argparse.Namespace, plan: MotionPlan) -> None:
@@ -135,6 +150,7 @@ def _run_chain(args: argparse.Namespace) -> int:
         parse_list(args.goal, "--goal", chain.n),
         stages=args.stages or 32,
         seed=args.seed,
+        **_budget(args),
         **({"starts": args.starts} if args.starts else {}),
         **avoid,
     )

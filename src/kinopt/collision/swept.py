@@ -184,6 +184,8 @@ def chain_sphere_distances(
 
 # Distances above this [m] are not computed exactly by the compiled swept check.
 SWEPT_CAP = 1.0
+# Halvings of a segment the swept checks may make.
+SWEPT_DEPTH = 12
 
 
 @njit(cache=True, inline="always")
@@ -298,5 +300,6 @@ class SweptCheck:
         """True if qa -> qb is proven collision-free."""
         a, b = np.ascontiguousarray(qa, dtype=np.float64), np.ascontiguousarray(qb, np.float64)
         if isinstance(self.bodies, ChainBodies):
-            return bool(chain_segment_clear(*self.fk, a, b, self.coll, self.reach, 12))
-        return segment_clear(self.bodies, self.scene, a, b, self_collision=self.self_collision)
+            return bool(chain_segment_clear(*self.fk, a, b, self.coll, self.reach, SWEPT_DEPTH))
+        return segment_clear(self.bodies, self.scene, a, b, self_collision=self.self_collision,
+                             depth=SWEPT_DEPTH)  # fmt: skip

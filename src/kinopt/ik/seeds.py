@@ -40,8 +40,12 @@ class SeedTable(NamedTuple):
 
 
 def empty_seed_table(d: int, n: int) -> SeedTable:
-    """A table with no rows (restarts are then all random)."""
-    return SeedTable(np.empty((0, d)), np.empty((0, n)), np.empty((0, d)), np.zeros(1, np.int64))
+    """A table with no rows (restarts are then all random), read-only like a full one (the
+    kernels then compile once for both)."""
+    table = SeedTable(np.empty((0, d)), np.empty((0, n)), np.empty((0, d)), np.zeros(1, np.int64))
+    for arr in table:
+        arr.setflags(write=False)
+    return table
 
 
 def build_seed_table(features: FloatArray, configs: FloatArray) -> SeedTable:

@@ -405,11 +405,16 @@ class IKSolver:
         return self.model.as_kernel_targets(arr[None], kind)[0]
 
     def _q0(self, q0: Any) -> FloatArray:
+        """q0 as a read-only (n,) array: the kernels take one array type (a writable and a
+        read-only q0 would each compile the whole driver)."""
         if q0 is None:
             return self._start
         q = np.asarray(q0, dtype=np.float64)
         if q.shape != (self.model.n,) or not q.flags.c_contiguous:
             q = self.model.check_q(q0, "q0")
+        if q.flags.writeable:
+            q = q.view()
+            q.setflags(write=False)
         return q
 
     def solve(self, target: Any, q0: Any = None) -> IKResult:
