@@ -23,9 +23,13 @@ partial one drops the blocking constraint and tries again; :math:`z = 0` with
 :math:`t_1 = \infty` proves the constraints infeasible. Each step strictly increases the
 dual objective, so the active set never repeats and the method ends in finitely many steps.
 
-This first version forms :math:`G^{-1}` once and :math:`M^{-1}` afresh each step (a Cholesky
-factor of the q x q matrix), O(n^2 q + q^3) per step: enough for the small dense problems of
-IK (tens of variables) and a few hundred variables of a motion plan.
+As in Goldfarb and Idnani's paper (and quadprog), :math:`M` is never formed: with
+:math:`G = L L^T` the method keeps :math:`J = L^{-T} Q` and an upper-triangular R with
+:math:`J^T N = [R; 0]` (a QR factorization of :math:`L^{-1} N`). For
+:math:`d = J^T n_p = [d_1; d_2]`: :math:`z = J_2 d_2`, :math:`r = R^{-1} d_1`; adding p
+rotates :math:`d_2` onto its first entry (Givens rotations of J's columns) and appends
+:math:`[d_1; \|d_2\|]` to R; dropping a constraint deletes its column of R and restores the
+triangle by rotations applied to R's rows and J's columns. Each step costs O(n^2).
 """
 
 from __future__ import annotations
@@ -36,7 +40,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.optimize._dense import cholesky_apply, cholesky_factor
+from kinopt.optimize._dense import cholesky_factor
 
 __all__ = [
     "QP_INFEASIBLE",
@@ -66,21 +70,29 @@ class QPResult(NamedTuple):
 
 
 @njit(cache=True)
-def _inverse_spd(g: FloatArray) -> tuple[FloatArray, bool]:
-    """G^-1 of a symmetric positive definite G (False if it is not)."""
+def _inverse_factor(g: FloatArray) -> tuple[FloatArray, bool]:
+    """L^-1 for G = L L' (False if G is not positive definite): the initial J' = Q' L^-1."""
     n = g.shape[0]
-    fac = g.copy()
-    if not cholesky_factor(fac):
-        return fac, False
-    out = np.empty((n, n))
-    e = np.zeros(n)
-    col = np.empty(n)
-    for j in range(n):
-        e[j] = 1.0
-        cholesky_apply(fac, e, col)
-        out[:, j] = col
-        e[j] = 0.0
-    return out, True
+    low = g.copy()
+    if not cholesky_factor(low):
+        return low, False
+    inv = np.zeros((n, n))  # forward substitution, column by column
+    for col in range(n):
+        for i in range(col, n):
+            acc = 1.0 if i == col else 0.0
+            for k in range(col, i):
+                acc -= low[i, k] * inv[k, col]
+            inv[i, col] = acc / low[i, i]
+    return inv, True
+
+
+@njit(cache=True, inline="always")
+def _rotate_rows(mat: FloatArray, a: int, b: int, c: float, s: float) -> None:
+    """(row a, row b) <- (c a + s b, -s a + c b)."""
+    for col in range(mat.shape[1]):
+        x, y = mat[a, col], mat[b, col]
+        mat[a, col] = c * x + s * y
+        mat[b, col] = -s * x + c * y
 
 
 @njit(cache=True)
@@ -96,24 +108,29 @@ def solve_qp(
     """
     n = g.shape[0]
     m = c.shape[0]
-    ginv, ok = _inverse_spd(g)
+    jt, ok = _inverse_factor(g)  # J' (rows: J's columns, so rotations touch rows)
     x = np.zeros(n)
     u_all = np.zeros(m)
     active = np.zeros(m, dtype=np.bool_)
     if not ok:
         return x, u_all, QP_NOT_CONVEX, 0, active
+    # x = -G^-1 a = -J J' a
+    t = np.empty(n)
     for i in range(n):
         acc = 0.0
         for j in range(n):
-            acc -= ginv[i, j] * a[j]
-        x[i] = acc
+            acc += jt[i, j] * a[j]
+        t[i] = acc
+    for i in range(n):
+        for j in range(n):
+            x[j] -= jt[i, j] * t[i]
     act = np.empty(n, dtype=np.int64)  # active constraint indices, in order
     sign = np.empty(n)  # +1, or -1 for an equality entered from above
     u = np.empty(n + 1)  # their multipliers
+    rr = np.zeros((n, n))  # R: J' N = [R; 0], upper triangular q x q
     q = 0
-    hn = np.empty((n, n))  # G^-1 N, column k for the k-th active constraint
     np_ = np.empty(n)
-    gn = np.empty(n)
+    d = np.empty(n)
     z = np.empty(n)
     r = np.empty(n)
     steps = 0
@@ -156,47 +173,30 @@ def solve_qp(
         s_p = -sp_sign * b[p]
         for j in range(n):
             s_p += np_[j] * x[j]
-        # gn = G^-1 n_p; w = N^T G^-1 n_p; r = M^-1 w; z = gn - (G^-1 N) r
+        # d = J' n_p; z = J2 d2 (primal direction); r = R^-1 d1 (dual direction)
         for i in range(n):
             acc = 0.0
             for j in range(n):
-                acc += ginv[i, j] * np_[j]
-            gn[i] = acc
-        if q > 0:
-            mm = np.empty((q, q))
-            w = np.empty(q)
-            for k in range(q):
-                ck = act[k]
-                acc = 0.0
-                for j in range(n):
-                    acc += sign[k] * c[ck, j] * gn[j]
-                w[k] = acc
-                for l in range(k + 1):
-                    acc = 0.0
-                    for j in range(n):
-                        acc += sign[k] * c[ck, j] * hn[j, l]
-                    mm[k, l] = acc
-                    mm[l, k] = acc
-            if not cholesky_factor(mm):
-                status = QP_INFEASIBLE  # dependent active normals: cannot happen in theory
-                break
-            rq = np.empty(q)
-            cholesky_apply(mm, w, rq)
-            for k in range(q):
-                r[k] = rq[k]
-        for i in range(n):
-            acc = gn[i]
-            for k in range(q):
-                acc -= hn[i, k] * r[k]
-            z[i] = acc
+                acc += jt[i, j] * np_[j]
+            d[i] = acc
+        z[:] = 0.0
+        for i in range(q, n):
+            di = d[i]
+            for j in range(n):
+                z[j] += jt[i, j] * di
+        for k in range(q - 1, -1, -1):
+            acc = d[k]
+            for l in range(k + 1, q):
+                acc -= rr[k, l] * r[l]
+            r[k] = acc / rr[k, k]
         # step lengths
         t1 = np.inf
         block = -1
         for k in range(q):
             if act[k] >= meq and r[k] > 0.0:
-                t = u[k] / r[k]
-                if t < t1:
-                    t1, block = t, k
+                tk = u[k] / r[k]
+                if tk < t1:
+                    t1, block = tk, k
         zn = 0.0
         znorm = 0.0
         for j in range(n):
@@ -208,30 +208,49 @@ def solve_qp(
         if not np.isfinite(t1) and not np.isfinite(t2):
             status = QP_INFEASIBLE
             break
-        t = min(t1, t2)
+        step = min(t1, t2)
         if np.isfinite(t2):
             for j in range(n):
-                x[j] += t * z[j]
+                x[j] += step * z[j]
         for k in range(q):
-            u[k] -= t * r[k]
-        u_p += t
-        if t2 <= t1:  # full step: p joins the active set
+            u[k] -= step * r[k]
+        u_p += step
+        if t2 <= t1:  # full step: p joins; rotate d2 onto its first entry
+            for i in range(n - 1, q, -1):
+                h = np.hypot(d[i - 1], d[i])
+                if h == 0.0:
+                    continue
+                cs, sn = d[i - 1] / h, d[i] / h
+                _rotate_rows(jt, i - 1, i, cs, sn)
+                d[i - 1], d[i] = h, 0.0
+            for k in range(q + 1):
+                rr[k, q] = d[k]
             act[q] = p
             sign[q] = sp_sign
             u[q] = u_p
-            for i in range(n):
-                hn[i, q] = gn[i]
             q += 1
             active[p] = True
             p = -1
-        else:  # partial step: drop the blocking constraint, p again
+        else:  # partial step: drop the blocking constraint, restore R's triangle, p again
             active[act[block]] = False
             for k in range(block, q - 1):
                 act[k] = act[k + 1]
                 sign[k] = sign[k + 1]
                 u[k] = u[k + 1]
-                for i in range(n):
-                    hn[i, k] = hn[i, k + 1]
+                for row in range(q):
+                    rr[row, k] = rr[row, k + 1]
+            for row in range(q):
+                rr[row, q - 1] = 0.0
+            for k in range(block, q - 1):
+                h = np.hypot(rr[k, k], rr[k + 1, k])
+                if h == 0.0:
+                    continue
+                cs, sn = rr[k, k] / h, rr[k + 1, k] / h
+                for col in range(k, q - 1):
+                    y0, y1 = rr[k, col], rr[k + 1, col]
+                    rr[k, col] = cs * y0 + sn * y1
+                    rr[k + 1, col] = -sn * y0 + cs * y1
+                _rotate_rows(jt, k, k + 1, cs, sn)
             q -= 1
     for k in range(q):
         u_all[act[k]] = sign[k] * u[k]
