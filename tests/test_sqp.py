@@ -1,0 +1,129 @@
+"""Line-search SQP (kinopt.optimize.sqp) on Hock-Schittkowski problems with known solutions,
+against SciPy's SLSQP on a constrained Rosenbrock, the elastic QP, and honest failure."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize
+
+from kinopt.optimize.sqp import ConstrainedProblem, _qp_step, sqp
+from kinopt.status import Status
+
+INF = np.inf
+
+
+def hs071() -> ConstrainedProblem:
+    return ConstrainedProblem(
+        f=lambda x: x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2],
+        grad=lambda x: np.array(
+            [
+                x[3] * (2 * x[0] + x[1] + x[2]),
+                x[0] * x[3],
+                x[0] * x[3] + 1,
+                x[0] * (x[0] + x[1] + x[2]),
+            ]
+        ),
+        lower=np.ones(4),
+        upper=5 * np.ones(4),
+        eq=lambda x: np.array([x @ x - 40.0]),
+        eq_jac=lambda x: 2 * x[None],
+        ineq=lambda x: np.array([np.prod(x) - 25.0]),
+        ineq_jac=lambda x: np.array(
+            [[x[1] * x[2] * x[3], x[0] * x[2] * x[3], x[0] * x[1] * x[3], x[0] * x[1] * x[2]]]
+        ),
+    )
+
+
+def hs035() -> ConstrainedProblem:
+    h = np.array([[4.0, 2.0, 2.0], [2.0, 4.0, 0.0], [2.0, 0.0, 2.0]])
+    c = np.array([-8.0, -6.0, -4.0])
+    return ConstrainedProblem(
+        f=lambda x: 9.0 + c @ x + 0.5 * x @ h @ x,
+        grad=lambda x: c + h @ x,
+        lower=np.zeros(3),
+        upper=np.full(3, INF),
+        ineq=lambda x: np.array([3.0 - x[0] - x[1] - 2 * x[2]]),
+        ineq_jac=lambda x: np.array([[-1.0, -1.0, -2.0]]),
+    )
+
+
+def hs006() -> ConstrainedProblem:
+    return ConstrainedProblem(
+        f=lambda x: (1 - x[0]) ** 2,
+        grad=lambda x: np.array([-2 * (1 - x[0]), 0.0]),
+        lower=np.full(2, -INF),
+        upper=np.full(2, INF),
+        eq=lambda x: np.array([10 * (x[1] - x[0] ** 2)]),
+        eq_jac=lambda x: np.array([[-20 * x[0], 10.0]]),
+    )
+
+
+@pytest.mark.parametrize(
+    ("make", "x0", "f_star", "x_star"),
+    [
+        (hs071, [1.0, 5.0, 5.0, 1.0], 17.0140172891564, [1.0, 4.74299963, 3.82114998, 1.37940829]),
+        (hs035, [0.5, 0.5, 0.5], 1.0 / 9.0, [4.0 / 3.0, 7.0 / 9.0, 4.0 / 9.0]),
+        (hs006, [-1.2, 1.0], 0.0, [1.0, 1.0]),
+    ],
+)
+def test_hock_schittkowski(make, x0, f_star, x_star) -> None:
+    problem = make()
+    res = sqp(problem, np.array(x0))
+    assert res.success, res.status
+    assert problem.f(res.x) == pytest.approx(f_star, rel=1e-8, abs=1e-10)
+    np.testing.assert_allclose(res.x, x_star, atol=1e-6)
+    assert max(res.kkt) <= 1e-9
+    assert (res.x >= problem.lower).all() and (res.x <= problem.upper).all()
+    assert res.lam_ineq.min(initial=0.0) >= 0.0 and res.lam_lower.min() >= 0.0
+
+
+def test_matches_slsqp_on_a_constrained_rosenbrock() -> None:
+    problem = ConstrainedProblem(
+        f=lambda x: (1 - x[0]) ** 2 + 100 * (x[1] - x[0] ** 2) ** 2,
+        grad=lambda x: np.array(
+            [-2 * (1 - x[0]) - 400 * x[0] * (x[1] - x[0] ** 2), 200 * (x[1] - x[0] ** 2)]
+        ),
+        lower=np.array([-2.0, -2.0]),
+        upper=np.array([2.0, 2.0]),
+        ineq=lambda x: np.array([1.5 - x @ x]),
+        ineq_jac=lambda x: -2 * x[None],
+    )
+    res = sqp(problem, np.array([-1.0, 1.0]))
+    ref = minimize(
+        problem.f,
+        [-1.0, 1.0],
+        jac=problem.grad,
+        method="SLSQP",
+        bounds=[(-2, 2)] * 2,
+        options={"ftol": 1e-14, "maxiter": 500},
+        constraints=[{"type": "ineq", "fun": problem.ineq, "jac": problem.ineq_jac}],
+    )
+    assert res.success and ref.success
+    assert problem.f(res.x) == pytest.approx(ref.fun, rel=1e-7)
+    assert res.x @ res.x == pytest.approx(1.5, abs=1e-9)  # the disk is active
+    assert res.lam_ineq[0] > 0.0
+
+
+def test_elastic_qp_and_honest_failure() -> None:
+    """At x2 = 0 the linearized equalities x1 = 1 and x1 = 3 - x2^2 contradict each other:
+    the elastic QP still returns a step; from there x2 can never move (its derivative is
+    0 everywhere on x2 = 0), so the run must end without claiming success."""
+    problem = ConstrainedProblem(
+        f=lambda x: x @ x,
+        grad=lambda x: 2 * x,
+        lower=np.full(2, -INF),
+        upper=np.full(2, INF),
+        eq=lambda x: np.array([x[0] - 1.0, x[0] + x[1] ** 2 - 3.0]),
+        eq_jac=lambda x: np.array([[1.0, 0.0], [1.0, 2 * x[1]]]),
+    )
+    x = np.zeros(2)
+    ce, ae, ci, ai = problem.constraints(x)
+    step = _qp_step(np.eye(2), problem.grad(x), ce, ae, ci, ai, np.full(2, -INF),
+                    np.full(2, INF), 10.0)  # fmt: skip
+    assert step is not None and step[2]  # the elastic form was used
+    res = sqp(problem, x)
+    assert not res.success and res.status is not Status.CONVERGED
+    good = sqp(problem, np.array([0.0, 0.5]))
+    assert good.success
+    np.testing.assert_allclose(np.abs(good.x), [1.0, np.sqrt(2.0)], atol=1e-8)
