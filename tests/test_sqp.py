@@ -127,3 +127,24 @@ def test_elastic_qp_and_honest_failure() -> None:
     good = sqp(problem, np.array([0.0, 0.5]))
     assert good.success
     np.testing.assert_allclose(np.abs(good.x), [1.0, np.sqrt(2.0)], atol=1e-8)
+
+
+@pytest.mark.parametrize(
+    ("make", "x0", "f_star"),
+    [
+        (hs071, [1.0, 5.0, 5.0, 1.0], 17.0140172891564),
+        (hs035, [0.5, 0.5, 0.5], 1.0 / 9.0),
+        (hs006, [-1.2, 1.0], 0.0),
+    ],
+)
+def test_interior_point_matches_sqp(make, x0, f_star) -> None:
+    """kinopt.optimize.ipm on the same problems: the same optimum, every iterate strictly
+    inside the bounds, multipliers of the right sign."""
+    from kinopt.optimize.ipm import ipm
+
+    problem = make()
+    res = ipm(problem, np.array(x0))
+    assert res.success, (res.status, res.kkt)
+    assert problem.f(res.x) == pytest.approx(f_star, rel=1e-7, abs=1e-9)
+    assert ((res.x > problem.lower) & (res.x < problem.upper)).all()
+    assert res.lam_ineq.min(initial=0.0) >= 0.0 and res.lam_lower.min() >= 0.0
