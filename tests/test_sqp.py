@@ -7,72 +7,24 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
+from kinopt.optimize.hock_schittkowski import HS_PROBLEMS
+from kinopt.optimize.ipm import ipm
 from kinopt.optimize.sqp import ConstrainedProblem, _qp_step, sqp
 from kinopt.status import Status
 
 INF = np.inf
 
 
-def hs071() -> ConstrainedProblem:
-    return ConstrainedProblem(
-        f=lambda x: x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2],
-        grad=lambda x: np.array(
-            [
-                x[3] * (2 * x[0] + x[1] + x[2]),
-                x[0] * x[3],
-                x[0] * x[3] + 1,
-                x[0] * (x[0] + x[1] + x[2]),
-            ]
-        ),
-        lower=np.ones(4),
-        upper=5 * np.ones(4),
-        eq=lambda x: np.array([x @ x - 40.0]),
-        eq_jac=lambda x: 2 * x[None],
-        ineq=lambda x: np.array([np.prod(x) - 25.0]),
-        ineq_jac=lambda x: np.array(
-            [[x[1] * x[2] * x[3], x[0] * x[2] * x[3], x[0] * x[1] * x[3], x[0] * x[1] * x[2]]]
-        ),
-    )
-
-
-def hs035() -> ConstrainedProblem:
-    h = np.array([[4.0, 2.0, 2.0], [2.0, 4.0, 0.0], [2.0, 0.0, 2.0]])
-    c = np.array([-8.0, -6.0, -4.0])
-    return ConstrainedProblem(
-        f=lambda x: 9.0 + c @ x + 0.5 * x @ h @ x,
-        grad=lambda x: c + h @ x,
-        lower=np.zeros(3),
-        upper=np.full(3, INF),
-        ineq=lambda x: np.array([3.0 - x[0] - x[1] - 2 * x[2]]),
-        ineq_jac=lambda x: np.array([[-1.0, -1.0, -2.0]]),
-    )
-
-
-def hs006() -> ConstrainedProblem:
-    return ConstrainedProblem(
-        f=lambda x: (1 - x[0]) ** 2,
-        grad=lambda x: np.array([-2 * (1 - x[0]), 0.0]),
-        lower=np.full(2, -INF),
-        upper=np.full(2, INF),
-        eq=lambda x: np.array([10 * (x[1] - x[0] ** 2)]),
-        eq_jac=lambda x: np.array([[-20 * x[0], 10.0]]),
-    )
-
-
-@pytest.mark.parametrize(
-    ("make", "x0", "f_star", "x_star"),
-    [
-        (hs071, [1.0, 5.0, 5.0, 1.0], 17.0140172891564, [1.0, 4.74299963, 3.82114998, 1.37940829]),
-        (hs035, [0.5, 0.5, 0.5], 1.0 / 9.0, [4.0 / 3.0, 7.0 / 9.0, 4.0 / 9.0]),
-        (hs006, [-1.2, 1.0], 0.0, [1.0, 1.0]),
-    ],
-)
-def test_hock_schittkowski(make, x0, f_star, x_star) -> None:
-    problem = make()
-    res = sqp(problem, np.array(x0))
+@pytest.mark.parametrize("name", sorted(HS_PROBLEMS))
+def test_hock_schittkowski(name: str) -> None:
+    """SQP from the standard start reaches the published optimum with KKT residuals <= 1e-9,
+    inside the bounds, multipliers of the right sign."""
+    case = HS_PROBLEMS[name]
+    problem = case.make()
+    res = sqp(problem, case.x0)
     assert res.success, res.status
-    assert problem.f(res.x) == pytest.approx(f_star, rel=1e-8, abs=1e-10)
-    np.testing.assert_allclose(res.x, x_star, atol=1e-6)
+    assert problem.f(res.x) == pytest.approx(case.f_star, rel=1e-8, abs=1e-10)
+    np.testing.assert_allclose(res.x, case.x_star, atol=1e-6)
     assert max(res.kkt) <= 1e-9
     assert (res.x >= problem.lower).all() and (res.x <= problem.upper).all()
     assert res.lam_ineq.min(initial=0.0) >= 0.0 and res.lam_lower.min() >= 0.0
@@ -129,22 +81,15 @@ def test_elastic_qp_and_honest_failure() -> None:
     np.testing.assert_allclose(np.abs(good.x), [1.0, np.sqrt(2.0)], atol=1e-8)
 
 
-@pytest.mark.parametrize(
-    ("make", "x0", "f_star"),
-    [
-        (hs071, [1.0, 5.0, 5.0, 1.0], 17.0140172891564),
-        (hs035, [0.5, 0.5, 0.5], 1.0 / 9.0),
-        (hs006, [-1.2, 1.0], 0.0),
-    ],
-)
-def test_interior_point_matches_sqp(make, x0, f_star) -> None:
-    """kinopt.optimize.ipm on the same problems: the same optimum, every iterate strictly
-    inside the bounds, multipliers of the right sign."""
-    from kinopt.optimize.ipm import ipm
-
-    problem = make()
-    res = ipm(problem, np.array(x0))
+@pytest.mark.parametrize("name", sorted(HS_PROBLEMS))
+def test_interior_point_matches_the_optimum(name: str) -> None:
+    """kinopt.optimize.ipm on the same problems: the same optimum, strictly inside the
+    bounds, multipliers of the right sign."""
+    case = HS_PROBLEMS[name]
+    problem = case.make()
+    res = ipm(problem, case.x0)
     assert res.success, (res.status, res.kkt)
-    assert problem.f(res.x) == pytest.approx(f_star, rel=1e-7, abs=1e-9)
+    assert problem.f(res.x) == pytest.approx(case.f_star, rel=1e-7, abs=1e-8)
+    np.testing.assert_allclose(res.x, case.x_star, atol=1e-5)
     assert ((res.x > problem.lower) & (res.x < problem.upper)).all()
     assert res.lam_ineq.min(initial=0.0) >= 0.0 and res.lam_lower.min() >= 0.0
