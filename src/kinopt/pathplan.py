@@ -633,12 +633,13 @@ class _PathSearch:
                             if not (k == self.s and t == 1.0)])  # fmt: skip
         rounds: list[tuple[float, float, int, float]] = []
         nit = nfev = 0
-        if straight and self.clear_at_samples(x, samples) and not self.unproven(x):
+        clear = self.clear_at_samples(x, samples)
+        if straight and clear and not self.unproven(x):
             return _Attempt(x, True, rounds, 0, 0)
         if self.s == 1:
             return _Attempt(x, False, rounds, 0, 0)
         # a start already clear at the samples keeps a stiff penalty from the first step
-        mu = MU_CLEAR_START if self.clear_at_samples(x, samples) else MU_START
+        mu = MU_CLEAR_START if clear else MU_START
         for _ in range(DENSIFY_ROUNDS + 1):
             sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
             st = np.ascontiguousarray(samples[:, 1])

@@ -106,6 +106,19 @@ def _far(obounds: FloatArray, o: int, x0: float, x1: float, x2: float, reach: fl
 
 
 @njit(cache=True, inline="always")
+def _group_far(
+    obstacles: FloatArray, obounds: FloatArray, o: int, b0: float, b1: float, b2: float,
+    radius: float, reach: float,
+) -> bool:  # fmt: skip
+    """True if every point of a group's bounding sphere (center b, ``radius``) is farther
+    than ``reach`` from obstacle o: the bounding spheres first (no square root), then the
+    obstacle's own distance to the center."""
+    if _far(obounds, o, b0, b1, b2, radius + reach):
+        return True
+    return obstacle_distance(obstacles, o, b0, b1, b2)[0] - radius > reach
+
+
+@njit(cache=True, inline="always")
 def _chain_point_row(
     frames: FloatArray, types: np.ndarray, k: int, c0: float, c1: float, c2: float,
     w0: float, w1: float, w2: float, scale: float, row: FloatArray,
@@ -152,9 +165,7 @@ def chain_clearance_rows(
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
-            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + need):
-                continue
-            if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > need:
+            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
                 continue
             for s in range(gspan[grp, 0], gspan[grp, 1]):
                 c0, c1, c2 = _to_world(frames, k, centers[s])
@@ -224,9 +235,7 @@ def chain_clearance_constraints(
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
-            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + need + band):
-                continue
-            if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > need + band:
+            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need + band):
                 continue
             best = np.inf
             bc0 = bc1 = bc2 = bg0 = bg1 = bg2 = 0.0

@@ -31,7 +31,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import ChainBodies, PlanarBodies, _far, _to_world
+from kinopt.collision.bodies import ChainBodies, PlanarBodies, _group_far, _to_world
 from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.models.serial import serial_frames
 
@@ -150,9 +150,7 @@ def chain_sphere_distances(
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
-            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + cap):
-                continue
-            if obstacle_distance(obstacles, o, b0, b1, b2)[0] - bounds[grp, 3] > cap:
+            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], cap):
                 continue
             for s in range(gspan[grp, 0], gspan[grp, 1]):
                 c0, c1, c2 = _to_world(frames, k, centers[s])

@@ -31,14 +31,21 @@ def cholesky_factor(a: FloatArray) -> bool:
 
 
 @njit(cache=True)
-def cholesky_apply(lower: FloatArray, b: FloatArray, out: FloatArray) -> None:
-    """Solve L L' x = b into ``out`` (k,) with the factor of :func:`cholesky_factor`."""
+def forward_substitute(lower: FloatArray, b: FloatArray, out: FloatArray) -> None:
+    """Solve L y = b into ``out`` (k,) for the lower triangle L of ``lower``."""
     k = lower.shape[0]
     for i in range(k):
         t = b[i]
         for m in range(i):
             t -= lower[i, m] * out[m]
         out[i] = t / lower[i, i]
+
+
+@njit(cache=True)
+def cholesky_apply(lower: FloatArray, b: FloatArray, out: FloatArray) -> None:
+    """Solve L L' x = b into ``out`` (k,) with the factor of :func:`cholesky_factor`."""
+    k = lower.shape[0]
+    forward_substitute(lower, b, out)
     for i in range(k - 1, -1, -1):
         t = out[i]
         for m in range(i + 1, k):

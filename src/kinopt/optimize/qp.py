@@ -40,7 +40,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.optimize._dense import cholesky_factor
+from kinopt.optimize._dense import cholesky_factor, forward_substitute
 
 __all__ = [
     "QP_INFEASIBLE",
@@ -76,13 +76,14 @@ def _inverse_factor(g: FloatArray) -> tuple[FloatArray, bool]:
     low = g.copy()
     if not cholesky_factor(low):
         return low, False
-    inv = np.zeros((n, n))  # forward substitution, column by column
-    for col in range(n):
-        for i in range(col, n):
-            acc = 1.0 if i == col else 0.0
-            for k in range(col, i):
-                acc -= low[i, k] * inv[k, col]
-            inv[i, col] = acc / low[i, i]
+    inv = np.empty((n, n))  # L^-1 e_c, column by column
+    e = np.zeros(n)
+    col = np.empty(n)
+    for c in range(n):
+        e[c] = 1.0
+        forward_substitute(low, e, col)
+        inv[:, c] = col
+        e[c] = 0.0
     return inv, True
 
 

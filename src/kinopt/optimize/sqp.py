@@ -184,6 +184,13 @@ def _spread(u: FloatArray, me: int, mi: int, n: int, fin_lo: np.ndarray, fin_hi:
     return out
 
 
+def _split(
+    lam: FloatArray, me: int, mi: int, n: int
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """(lam_E, lam_I, lower, upper) of the layout of :func:`_spread`."""
+    return lam[:me], lam[me : me + mi], lam[me + mi : me + mi + n], lam[me + mi + n :]
+
+
 def sqp(problem: ConstrainedProblem, x0: FloatArray, options: SQPOptions | None = None
         ) -> SQPResult:  # fmt: skip
     """Solve ``problem`` from x0 (clipped into the bounds) by the module's method."""
@@ -202,8 +209,7 @@ def sqp(problem: ConstrainedProblem, x0: FloatArray, options: SQPOptions | None 
     kkt = (np.inf, np.inf, np.inf)
     nit = 0
     for nit in range(opts.max_iter + 1):
-        parts = (lam[:me], lam[me : me + mi], lam[me + mi : me + mi + n], lam[me + mi + n :])
-        kkt = _kkt(problem, x, g, parts)
+        kkt = _kkt(problem, x, g, _split(lam, me, mi, n))
         history.append((f, *kkt))
         if max(kkt) <= opts.tol:
             status = Status.CONVERGED
@@ -248,8 +254,7 @@ def sqp(problem: ConstrainedProblem, x0: FloatArray, options: SQPOptions | None 
         lam = lam_qp
         g_new_l = g - ae.T @ lam[:me] - ai.T @ lam[me : me + mi]
         b_mat = _damped_bfgs(b_mat, x - x_prev, g_new_l - g_old_l)
-    parts = (lam[:me], lam[me : me + mi], lam[me + mi : me + mi + n], lam[me + mi + n :])
-    return SQPResult(x, *parts, status, nit, kkt, np.array(history))
+    return SQPResult(x, *_split(lam, me, mi, n), status, nit, kkt, np.array(history))
 
 
 def _second_order(ce: FloatArray, ae: FloatArray, ci: FloatArray, ai: FloatArray,
