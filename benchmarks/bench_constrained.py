@@ -1,125 +1,288 @@
-"""kinopt's SQP and interior point beside IPOPT (cyipopt), SLSQP and trust-constr on the
-Hock-Schittkowski subset of kinopt.optimize.hock_schittkowski.
+"""kinopt's SQP and interior point beside IPOPT (cyipopt), SLSQP and trust-constr on the seeded
+suite of benchmarks/constrained_suite.py (100 problems: planar IK among circles, Panda IK
+among spheres, multi-stage motions up to 500 variables, a Hock-Schittkowski subset), and
+kinopt's own augmented Lagrangian + barrier on the motions.
 
-    python benchmarks/bench_constrained.py
+    python benchmarks/bench_constrained.py               # the tables of RESULTS.md
+    python benchmarks/bench_constrained.py --family hs   # one family
 
-Protocol: every solver gets the same analytic gradients and constraint Jacobians (no
-Hessians: kinopt's methods use damped BFGS, IPOPT its limited-memory quasi-Newton, SLSQP
-BFGS, trust-constr BFGS), the standard start, tolerance 1e-9 where the solver has one; the
-objective error |f - f*| / (1 + |f*|) against the published optimum, the iterations, and the
-best of 5 wall times per solve (one core).
+Protocol: one local solve per problem and solver from the suite's start, every solver given
+the same callbacks (values, gradients, dense Jacobians, and the same Hessian: exact for the
+motions and HS, Gauss-Newton + |r| I for IK, kinopt.ik.constrained), tolerance 1e-9 where
+the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so that its
+bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12;
+trust-constr: gtol 1e-9). Wall time of the call as a user makes it (the problem object
+built beforehand; one core). Checks on the returned point, by this script with the
+callback: constraint violation (max |c_E|, max(-c_I), bounds) and the objective against
+IPOPT's: a match is |f - f_ipopt| <= 1e-6 max(1, |f_ipopt|) with violation <= 1e-8. A
+false success is a solver claiming success at a point with violation > 1e-8.
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import platform
 import time
 import warnings
 from importlib import metadata
+from typing import Any
 
 import numpy as np
-from scipy.optimize import BFGS, minimize
+from constrained_suite import load, problem_of
+from scipy.optimize import NonlinearConstraint, minimize
 
-from kinopt.optimize.hock_schittkowski import HS_PROBLEMS
+import kinopt
 from kinopt.optimize.ipm import ipm
+from kinopt.optimize.nlp import ConstrainedProblem, NLPOptions
 from kinopt.optimize.sqp import sqp
 
-
-def scipy_constraints(p, kind: str):
-    out = []
-    if p.eq is not None:
-        out.append({"type": "eq", "fun": p.eq, "jac": p.eq_jac})
-    if p.ineq is not None:
-        out.append({"type": "ineq", "fun": p.ineq, "jac": p.ineq_jac})
-    if kind == "trust-constr":
-        from scipy.optimize import NonlinearConstraint
-
-        out = []
-        if p.eq is not None:
-            out.append(NonlinearConstraint(p.eq, 0.0, 0.0, jac=p.eq_jac, hess=BFGS()))
-        if p.ineq is not None:
-            out.append(NonlinearConstraint(p.ineq, 0.0, np.inf, jac=p.ineq_jac, hess=BFGS()))
-    return out
+TOL = 1e-9
+SOLVERS = ["kinopt sqp", "kinopt ipm", "ipopt", "slsqp", "trust-constr"]
 
 
-def bounds(p):
+class Callbacks:
+    """A problem's callback seen from Python, memoized per point (peers ask for f, g, c, J
+    separately)."""
+
+    def __init__(self, p: ConstrainedProblem) -> None:
+        self.p = p
+        self.key: bytes | None = None
+        self.vals: tuple[Any, ...] = ()
+
+    def at(self, x: np.ndarray) -> tuple[Any, ...]:
+        x = np.ascontiguousarray(x, dtype=np.float64)
+        k = x.tobytes()
+        if k != self.key:
+            self.key, self.vals = k, self.p.derivatives(x)
+        return self.vals
+
+    def f(self, x: np.ndarray) -> float:
+        return self.at(x)[0]
+
+    def g(self, x: np.ndarray) -> np.ndarray:
+        return self.at(x)[1]
+
+    def c(self, x: np.ndarray) -> np.ndarray:
+        return self.at(x)[2]
+
+    def jac(self, x: np.ndarray) -> np.ndarray:
+        return self.at(x)[3]
+
+    def hess_f(self, x: np.ndarray) -> np.ndarray:
+        return self.p.hessian_at(x, np.zeros(self.p.m))
+
+    def hess_c(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """sum v_i grad^2 c_i (the peers' Lagrangian f + sum v c)."""
+        return self.hess_f(x) - self.p.hessian_at(x, v)
+
+
+def _bounds(p: ConstrainedProblem) -> list[tuple[float | None, float | None]]:
     return [(None if not np.isfinite(lo) else lo, None if not np.isfinite(hi) else hi)
             for lo, hi in zip(p.lower, p.upper, strict=True)]  # fmt: skip
 
 
-def run(name: str, solver: str, case):
-    p = case.make()
-    x0 = case.x0.copy()
-    if solver == "kinopt sqp":
-        res = sqp(p, x0)
-        return res.x, res.nit, res.success
-    if solver == "kinopt ipm":
-        res = ipm(p, x0)
-        return res.x, res.nit, res.success
-    if solver == "ipopt":
-        from cyipopt import minimize_ipopt
+class _Ipopt:
+    """cyipopt's problem interface over the callbacks (dense Jacobian and Hessian)."""
 
-        res = minimize_ipopt(
-            p.f,
-            x0,
-            jac=p.grad,
-            constraints=scipy_constraints(p, "slsqp"),
-            bounds=bounds(p),
-            options={"tol": 1e-9, "print_level": 0},
-        )
-        return res.x, res.nit, bool(res.success)
+    def __init__(self, cb: Callbacks) -> None:
+        self.cb = cb
+        n = cb.p.n
+        self.rows, self.cols = np.tril_indices(n)
+        self.iterations = 0
+
+    def intermediate(self, alg_mod: int, iter_count: int, *args: Any) -> bool:
+        self.iterations = iter_count
+        return True
+
+    def objective(self, x: np.ndarray) -> float:
+        return self.cb.f(x)
+
+    def gradient(self, x: np.ndarray) -> np.ndarray:
+        return self.cb.g(x)
+
+    def constraints(self, x: np.ndarray) -> np.ndarray:
+        return self.cb.c(x)
+
+    def jacobian(self, x: np.ndarray) -> np.ndarray:
+        return self.cb.jac(x).ravel()
+
+    def hessianstructure(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.rows, self.cols
+
+    def hessian(self, x: np.ndarray, lagrange: np.ndarray, obj_factor: float) -> np.ndarray:
+        p = self.cb.p
+        if obj_factor > 0.0:  # sigma (H_f + sum (lam / sigma) H_c) = sigma h(x, -lam / sigma)
+            h = obj_factor * p.hessian_at(x, -lagrange / obj_factor)
+        else:
+            h = self.cb.hess_c(x, lagrange)
+        return h[self.rows, self.cols]
+
+
+def run(solver: str, p: ConstrainedProblem, x0: np.ndarray) -> tuple[np.ndarray, int, bool, float]:
+    """(x, iterations, claimed success, wall time [s])."""
+    if solver.startswith("kinopt"):
+        fn = sqp if solver == "kinopt sqp" else ipm
+        opts = NLPOptions(tol=TOL, max_iter=500)
+        t0 = time.perf_counter()
+        res = fn(p, x0, opts)
+        dt = time.perf_counter() - t0
+        return res.x, res.nit, res.success, dt
+    cb = Callbacks(p)
+    meq, m = p.meq, p.m
+    if solver == "ipopt":
+        import cyipopt
+
+        t0 = time.perf_counter()
+        lb = np.where(np.isfinite(p.lower), p.lower, -2e19)
+        ub = np.where(np.isfinite(p.upper), p.upper, 2e19)
+        cl = np.zeros(m)
+        cu = np.concatenate([np.zeros(meq), np.full(m - meq, 2e19)])
+        obj = _Ipopt(cb)
+        nlp = cyipopt.Problem(n=p.n, m=m, problem_obj=obj, lb=lb, ub=ub, cl=cl, cu=cu)
+        nlp.add_option("tol", TOL)
+        nlp.add_option("constr_viol_tol", TOL)
+        nlp.add_option("bound_relax_factor", 0.0)
+        nlp.add_option("max_iter", 3000)
+        nlp.add_option("print_level", 0)
+        nlp.add_option("sb", "yes")
+        x, info = nlp.solve(np.clip(x0, p.lower, p.upper))
+        dt = time.perf_counter() - t0
+        return x, obj.iterations, info["status"] in (0, 1), dt
     x0 = np.clip(x0, p.lower, p.upper)
     if solver == "slsqp":
-        res = minimize(
-            p.f,
-            x0,
-            jac=p.grad,
-            method="SLSQP",
-            bounds=bounds(p),
-            constraints=scipy_constraints(p, "slsqp"),
-            options={"ftol": 1e-12, "maxiter": 500},
-        )
-        return res.x, res.nit, bool(res.success)
-    res = minimize(
-        p.f,
-        x0,
-        jac=p.grad,
-        hess=BFGS(),
-        method="trust-constr",
-        bounds=bounds(p),
-        constraints=scipy_constraints(p, "trust-constr"),
-        options={"gtol": 1e-9, "xtol": 1e-12, "maxiter": 3000},
-    )
-    return res.x, res.nit, bool(res.success)
+        cons = []
+        if meq:
+            cons.append({"type": "eq", "fun": lambda x: cb.c(x)[:meq],
+                         "jac": lambda x: cb.jac(x)[:meq]})  # fmt: skip
+        if m > meq:
+            cons.append({"type": "ineq", "fun": lambda x: cb.c(x)[meq:],
+                         "jac": lambda x: cb.jac(x)[meq:]})  # fmt: skip
+        t0 = time.perf_counter()
+        res = minimize(cb.f, x0, jac=cb.g, method="SLSQP", bounds=_bounds(p), constraints=cons,
+                       options={"ftol": 1e-12, "maxiter": 1000})  # fmt: skip
+        return res.x, int(res.nit), bool(res.success), time.perf_counter() - t0
+    tcons = []
+    if m:
+        lo = np.zeros(m)
+        hi = np.concatenate([np.zeros(meq), np.full(m - meq, np.inf)])
+        tcons.append(NonlinearConstraint(cb.c, lo, hi, jac=cb.jac, hess=cb.hess_c))
+    t0 = time.perf_counter()
+    bounded = np.isfinite(np.r_[p.lower, p.upper]).any()
+    res = minimize(cb.f, x0, jac=cb.g, hess=cb.hess_f, method="trust-constr",
+                   bounds=_bounds(p) if bounded else None, constraints=tcons,
+                   options={"gtol": TOL, "xtol": 1e-14, "maxiter": 3000})  # fmt: skip
+    return res.x, int(res.nit), bool(res.success), time.perf_counter() - t0
 
 
-SOLVERS = ["kinopt sqp", "kinopt ipm", "ipopt", "slsqp", "trust-constr"]
+def violation(p: ConstrainedProblem, x: np.ndarray) -> float:
+    """max |c_E|, max(-c_I), bound excess at x."""
+    _, c = p.values(x)
+    v = max(np.abs(c[: p.meq]).max(initial=0.0), (-c[p.meq :]).max(initial=0.0))
+    return float(max(v, (p.lower - x).max(initial=0.0), (x - p.upper).max(initial=0.0)))
+
+
+def motion_methods(entries: list[dict[str, Any]]) -> list[str]:
+    """plan_motion's four methods on the suite's motions (same start phi = 0, one start)."""
+    from constrained_suite import _motion_arm
+
+    from kinopt.collision import PlanarBodies, Scene
+
+    arm = _motion_arm()
+    rows = []
+    for method in ("auglag", "penalty", "sqp", "ipm"):
+        times, ok, energy = [], 0, []
+        for e in entries:
+            scene = Scene(e["obstacles"]) if e["obstacles"] else None
+            kw: dict[str, Any] = {"scene": scene, "margin": e["margin"]}
+            if scene is not None:
+                kw["collision"] = PlanarBodies(arm, 0.05)
+            t0 = time.perf_counter()
+            plan = kinopt.plan_motion(arm, e["q_start"], e["target"], stages=e["stages"],
+                                      method=method, starts=1, **kw)  # fmt: skip
+            times.append(time.perf_counter() - t0)
+            ok += plan.success
+            energy.append(plan.energy if plan.success else np.nan)
+        rows.append((method, ok, np.median(times), np.array(energy)))
+    ref = rows[0][3]
+    out = ["| plan_motion method | success | median time | energy vs auglag (both met) |",
+           "|---|---|---|---|"]  # fmt: skip
+    for method, ok, med, en in rows:
+        both = np.isfinite(en) & np.isfinite(ref)
+        rel = (en[both] - ref[both]) / ref[both]
+        lower = int((rel < -1e-6).sum())
+        higher = int((rel > 1e-6).sum())
+        same = int(both.sum()) - lower - higher
+        out.append(f"| {method} | {ok}/{len(entries)} | {med * 1e3:.1f} ms | "
+                   f"{same} equal, {lower} lower, {higher} higher |")  # fmt: skip
+    return out
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--family", default=None)
+    args = parser.parse_args()
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     warnings.simplefilter("ignore")
-    print("| problem | " + " | ".join(SOLVERS) + " |")
-    print("|---|" + "---|" * len(SOLVERS))
-    for name, case in HS_PROBLEMS.items():
-        cells = []
+    entries = [e for e in load() if args.family in (None, e["family"])]
+    cache: dict[str, Any] = {}
+    # results[solver][family] -> list of (time, nit, claimed, violation, f)
+    results: dict[str, dict[str, list[tuple[float, int, bool, float, float]]]] = {
+        s: {} for s in SOLVERS
+    }
+    refs: dict[str, list[float]] = {}
+    for i, e in enumerate(entries):
+        p, x0 = problem_of(e, cache)
         for solver in SOLVERS:
-            run(name, solver, case)  # warm (imports, compilation)
-            best = np.inf
-            for _ in range(5):
-                t0 = time.perf_counter()
-                x, nit, ok = run(name, solver, case)
-                best = min(best, time.perf_counter() - t0)
-            p = case.make()
-            err = abs(p.f(x) - case.f_star) / (1.0 + abs(case.f_star))
-            cells.append(f"{err:.0e}, {nit} it, {best * 1e3:.2f} ms" + ("" if ok else " (failed)"))
-        print(f"| {name} | " + " | ".join(cells) + " |")
+            if i == 0 or e["family"] != entries[i - 1]["family"]:
+                run(solver, p, x0)  # warm: imports, compilation
+            x, nit, claimed, dt = run(solver, p, x0)
+            f, _ = p.values(x)
+            results[solver].setdefault(e["family"], []).append(
+                (dt, nit, claimed, violation(p, x), float(f))
+            )
+        refs.setdefault(e["family"], []).append(results["ipopt"][e["family"]][-1][4])
+    families = list(results["ipopt"])
+    print("| family (problems) | solver | success | matches IPOPT | false successes | "
+          "median iterations | median time | IPOPT time / this |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
+    for fam in families:
+        ip = results["ipopt"][fam]
+        ip_ok = np.array([r[2] and r[3] <= 1e-8 for r in ip])
+        f_ref = np.array(refs[fam])
+        t_ref = np.array([r[0] for r in ip])
+        for solver in SOLVERS:
+            rows = results[solver][fam]
+            t = np.array([r[0] for r in rows])
+            claimed = np.array([r[2] for r in rows])
+            viol = np.array([r[3] for r in rows])
+            fval = np.array([r[4] for r in rows])
+            good = claimed & (viol <= 1e-8)
+            match = good & ip_ok & (np.abs(fval - f_ref) <= 1e-6 * np.maximum(1, np.abs(f_ref)))
+            false = int((claimed & (viol > 1e-8)).sum())
+            ratio = np.median(t_ref) / np.median(t)
+            print(f"| {fam} ({len(rows)}) | {solver} | {int(good.sum())} | "
+                  f"{int(match.sum())}/{int(ip_ok.sum())} | {false} | "
+                  f"{np.median([r[1] for r in rows]):.0f} | {np.median(t) * 1e3:.3g} ms | "
+                  f"{ratio:.3g}x |")  # fmt: skip
+    robot = [f for f in families if f != "hs"]
+    if robot:
+        print("\nAll robot problems (planar-ik, panda-ik, motion):")
+        t_ip = np.concatenate([[r[0] for r in results["ipopt"][f]] for f in robot])
+        for solver in SOLVERS:
+            t = np.concatenate([[r[0] for r in results[solver][f]] for f in robot])
+            print(f"- {solver}: median {np.median(t) * 1e3:.3g} ms, IPOPT / this "
+                  f"{np.median(t_ip) / np.median(t):.3g}x (median of per-problem ratios "
+                  f"{np.median(t_ip / t):.3g}x)")  # fmt: skip
+    if "motion" in families:
+        print()
+        print("\n".join(motion_methods([e for e in entries if e["family"] == "motion"])))
     print(
-        f"\ncyipopt {metadata.version('cyipopt-wheels')}, scipy {metadata.version('scipy')}, "
-        f"numpy {metadata.version('numpy')}, Python {platform.python_version()}, "
-        f"{platform.machine()}"
+        f"\nkinopt {kinopt.__version__}, cyipopt {metadata.version('cyipopt-wheels')}, "
+        f"scipy {metadata.version('scipy')}, numpy {metadata.version('numpy')}, "
+        f"numba {metadata.version('numba')}, Python {platform.python_version()}, "
+        f"{platform.machine()}, {os.cpu_count()} cores (one used)"
     )
 
 

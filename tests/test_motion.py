@@ -131,7 +131,7 @@ def test_target_outside_the_workspace_is_unreachable() -> None:
         ({"stages": 0}, "stages must be an integer >= 1"),
         ({"target": [np.nan, 0]}, "target must be finite"),
         ({"q_start": [0.0, 0.0]}, r"q_start must have shape \(3,\)"),
-        ({"method": "sqp"}, "method must be one of"),
+        ({"method": "newton"}, "method must be one of"),
         ({"tol": -1.0}, "tol must be a finite number > 0"),
         ({"budget": 0.0}, "budget must be a finite number > 0"),
         ({"starts": 0}, "starts must be an integer >= 1"),

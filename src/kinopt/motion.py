@@ -45,7 +45,13 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float, as_vector
-from kinopt.collision.bodies import BUFFER, PlanarBodies, planar_clearance_rows
+from kinopt.collision.bodies import (
+    AIM,
+    BUFFER,
+    PlanarBodies,
+    planar_clearance_constraints,
+    planar_clearance_rows,
+)
 from kinopt.collision.scene import Scene
 from kinopt.errors import KinoptError
 from kinopt.ik import IKSolver
@@ -53,15 +59,20 @@ from kinopt.models.planar import PlanarArm, planar_residual
 from kinopt.optimize.auglag import AugLagOptions, AugLagRule
 from kinopt.optimize.barrier import BarrierOptions, BarrierRule, box_barrier, box_step_limit
 from kinopt.optimize.bfgs import BFGSOptions, bfgs
+from kinopt.optimize.ipm import ipm, ipm_kernel
+from kinopt.optimize.nlp import ConstrainedProblem, NLPOptions, NLPParams
 from kinopt.optimize.outer import ConstrainedResult, OuterHistory, outer_loop
 from kinopt.optimize.penalty import PenaltyOptions, PenaltyRule
 from kinopt.optimize.result import OptimizeResult
+from kinopt.optimize.sqp import sqp, sqp_kernel
 from kinopt.status import Status
 
 __all__ = ["MotionPlan", "MotionProblem", "build_motion", "plan_motion", "solve_plan_from"]
 
-PlanMethod = Literal["auglag", "penalty"]
-_METHODS = ("auglag", "penalty")
+PlanMethod = Literal["auglag", "penalty", "sqp", "ipm"]
+_METHODS = ("auglag", "penalty", "sqp", "ipm")
+# How far beyond m' [m] the constrained form's clearances are computed (then capped).
+CAP_BAND = 0.05
 # Layout of the weights array passed to the compiled merit: mu, beta, lambda (2).
 _MU, _BETA, _LAM = 0, 1, 2
 
@@ -173,6 +184,92 @@ def motion_step_limit(phi: FloatArray, p: FloatArray, args: Any) -> float:
             dpsi[j] += p[k * n + j] / s
         alpha = min(alpha, box_step_limit(psi[k + 1], dpsi, lower, upper))
     return alpha
+
+
+@njit(cache=True)
+def motion_evaluate(
+    x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
+    c: FloatArray, jac: FloatArray,
+) -> float:  # fmt: skip
+    r"""The :mod:`kinopt.optimize.nlp` callback of the motion problem in its waypoints
+    x = (psi_1 .. psi_s) (see :meth:`MotionProblem.constrained`); exact Hessian of the
+    energy and of the tip constraint, the clearances' curvature left out.
+
+    data = (lengths, target, theta, s, coll, sample_k (M,), sample_t (M,), rows per sample,
+    band).
+    """
+    lengths, target, theta, s, coll, sample_k, sample_t, rows, band = data
+    n = theta.shape[0]
+    f = 0.0
+    if order >= 1:
+        g[:] = 0.0
+        jac[:, :] = 0.0
+    for k in range(s):
+        for j in range(n):
+            prev = theta[j] if k == 0 else x[(k - 1) * n + j]
+            d = x[k * n + j] - prev
+            f += 0.5 * s * d * d
+            if order >= 1:
+                g[k * n + j] += s * d
+                if k > 0:
+                    g[(k - 1) * n + j] -= s * d
+    r = np.empty(2)
+    jt = np.empty((2, n))
+    last = (s - 1) * n
+    planar_residual(x[last:], (lengths, target), r, jt)
+    c[0], c[1] = r[0], r[1]
+    if order >= 1:
+        for j in range(n):
+            jac[0, last + j] = jt[0, j]
+            jac[1, last + j] = jt[1, j]
+    if order >= 2:
+        h[:, :] = 0.0
+        for k in range(s):
+            for j in range(n):
+                i = k * n + j
+                h[i, i] = 2.0 * s if k < s - 1 else 1.0 * s
+                if k < s - 1:
+                    h[i, i + n] = -1.0 * s
+                    h[i + n, i] = -1.0 * s
+        # - lam_0 d2 F_x - lam_1 d2 F_y, d2 F_x[a, b] = -J[1, max], d2 F_y[a, b] = J[0, max]
+        for a in range(n):
+            for b in range(n):
+                top = max(a, b)
+                h[last + a, last + b] += lam[0] * jt[1, top] - lam[1] * jt[0, top]
+    if rows > 0:
+        arow = np.empty((rows, n))
+        brow = np.empty(rows)
+        y = np.empty(n)
+        for i in range(sample_k.shape[0]):
+            k = sample_k[i]
+            t = sample_t[i]
+            for j in range(n):
+                prev = theta[j] if k == 1 else x[(k - 2) * n + j]
+                y[j] = prev + t * (x[(k - 1) * n + j] - prev)
+            planar_clearance_constraints(lengths, y, coll, band, True, arow, brow)
+            base = 2 + i * rows
+            for q in range(rows):
+                c[base + q] = brow[q] + AIM
+                if order >= 1:
+                    for j in range(n):
+                        jac[base + q, (k - 1) * n + j] = -t * arow[q, j]
+                        if k > 1:
+                            jac[base + q, (k - 2) * n + j] = -(1.0 - t) * arow[q, j]
+    return f
+
+
+@njit(cache=True)
+def motion_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    """SQP on :func:`motion_evaluate` (cached entry point, :mod:`kinopt.optimize.entries`)."""
+    return sqp_kernel(motion_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def motion_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    """The interior point on :func:`motion_evaluate` (cached entry point)."""
+    return ipm_kernel(motion_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
 @dataclass(frozen=True)
@@ -309,6 +406,41 @@ class MotionProblem:
     def _flat(self, phi: Any) -> FloatArray:
         return np.ascontiguousarray(np.asarray(phi, dtype=np.float64).reshape(-1))
 
+    def constrained(self) -> ConstrainedProblem:
+        r"""The same problem for :mod:`kinopt.optimize.sqp` / :mod:`~kinopt.optimize.ipm`, in
+        the waypoints :math:`x = (\psi_1, \dots, \psi_s)` (a linear change of variables,
+        :math:`\varphi_k = s(\psi_k - \psi_{k-1})`, so the limits become bounds):
+
+        .. math:: \min_x \frac s2 \sum_k \|\psi_k - \psi_{k-1}\|^2 \quad\text{s.t.}\quad
+            F(\psi_s) - q = 0, \quad l \le \psi_k \le u, \quad
+            \min(d(y_i), m' + b) - m' \ge 0
+
+        with, among obstacles, one inequality per (link, obstacle) and checked pair at
+        each sample :math:`y_i` of the path (as the penalty's clearance rows, capped at
+        ``CAP_BAND`` beyond m'). Convert with :meth:`waypoints` and :meth:`velocities`."""
+        coll = self.coll or PlanarBodies(self.arm).kernel_data(Scene(), 0.0, False)
+        n, s = self.arm.n, self.stages
+        rows = n * coll[1].shape[0] + coll[0].shape[0] if self.rows else 0
+        smp = self.samples if rows else np.zeros((0, 2))
+        data = (
+            self.arm.lengths, self.target, self.q_start, s, coll,
+            np.ascontiguousarray(smp[:, 0].astype(np.int64)), np.ascontiguousarray(smp[:, 1]),
+            rows, CAP_BAND,
+        )  # fmt: skip
+        return ConstrainedProblem(
+            motion_evaluate, data, np.tile(self.lower, s), np.tile(self.upper, s), 2,
+            2 + smp.shape[0] * rows, "exact", (motion_sqp, motion_ipm),
+        )  # fmt: skip
+
+    def waypoints(self, phi: Any) -> FloatArray:
+        """(s n,) x = (psi_1 .. psi_s) of the constrained form, from velocities phi."""
+        return np.ascontiguousarray(self.path(phi)[1:].reshape(-1))
+
+    def velocities(self, x: Any) -> FloatArray:
+        """(s n,) phi from the constrained form's waypoints x."""
+        psi = np.vstack([self.q_start, np.asarray(x, dtype=np.float64).reshape(self.stages, -1)])
+        return np.ascontiguousarray((self.stages * np.diff(psi, axis=0)).reshape(-1))
+
 
 def build_motion(
     arm: PlanarArm,
@@ -385,7 +517,7 @@ class MotionPlan:
         start_energies: energy reached from each start tried (nan where it failed), in the
             order of the search (see :func:`plan_motion`); chosen_start: the returned one's
             index. start_labels: what each start was.
-        method: "auglag" or "penalty".
+        method: "auglag", "penalty", "sqp" or "ipm".
         closest: with a scene, the closest link (or pair "a|b") over the configurations
             and its distance [m]; None otherwise.
     """
@@ -474,6 +606,8 @@ def _solve_from(
     auglag: AugLagOptions,
     barrier: BarrierOptions,
 ) -> ConstrainedResult:
+    if method in ("sqp", "ipm"):
+        return _solve_constrained(problem, x0, method, tol, max_outer)
     rule: PenaltyRule | AugLagRule
     m = problem.constraints
     rule = PenaltyRule(penalty, m) if method == "penalty" else AugLagRule(auglag, m)
@@ -487,6 +621,29 @@ def _solve_from(
         tol=tol,
         max_outer=max_outer,
     )
+
+
+# Most SQP / interior-point iterations of one motion solve.
+CONSTRAINED_MAX_ITER = 300
+
+
+def _solve_constrained(
+    problem: MotionProblem, x0: FloatArray, method: str, tol: float, max_outer: int
+) -> ConstrainedResult:
+    """One SQP or interior-point solve of :meth:`MotionProblem.constrained` from phi = x0,
+    as the outer loop's result (one row of history)."""
+    cp = problem.constrained()
+    start = problem.waypoints(x0)
+    opts = NLPOptions(tol=tol, max_iter=CONSTRAINED_MAX_ITER)
+    res = sqp(cp, start, opts) if method == "sqp" else ipm(cp, start, opts)
+    phi = problem.velocities(res.x)
+    violation = float(np.linalg.norm(problem.met_constraint(phi)))
+    history = OuterHistory(
+        np.zeros(1), np.zeros(1), np.array([violation]), np.array([problem.energy(phi)]),
+        np.array([res.nit]), (res.status,), phi[None].copy(),
+    )  # fmt: skip
+    status = Status.CONVERGED if res.success and violation <= tol else res.status
+    return ConstrainedResult(phi, violation, res.lam, status, 1, res.nit, res.nfev, history)
 
 
 # Rounds of adding samples where a plan's stage is not proven collision-free.
@@ -565,8 +722,10 @@ def plan_motion(
         stages: number s of piecewise-constant velocity stages (>= 1).
         limits: (lower, upper) joint limits [rad] on every configuration psi_1..psi_s,
             scalars or (n,); None uses the arm's own limits (none if it has none).
-        method: "auglag" (augmented Lagrangian, default) or "penalty" (the seed's quadratic
-            penalty, mu <- 2 mu).
+        method: "auglag" (augmented Lagrangian, default), "penalty" (the seed's quadratic
+            penalty, mu <- 2 mu), or the constrained programs "sqp" / "ipm" on
+            :meth:`MotionProblem.constrained` (:mod:`kinopt.optimize.sqp`,
+            :mod:`~kinopt.optimize.ipm`; ``max_outer`` and the penalty options unused).
         tol: success threshold on the constraint violation ||F(psi_s) - target|| [m].
         starts: how many starts to solve from, in the order above; None (default): up to
             SEARCH_STARTS (8) within ``budget``.

@@ -61,7 +61,9 @@ class Tracker:
             configuration lap after lap.
         q0: (n,) (nq for a Robot) starting configuration, inside the limits.
         method, orientation, orientation_weight, tol, rotation_tol, max_iter: as
-            :class:`kinopt.IKSolver` (no restarts, no time limit).
+            :class:`kinopt.IKSolver` (no restarts, no time limit); with "sqp" or "ipm"
+            each step is warm-started from the last success's q and constraint multipliers
+            (:meth:`kinopt.IKSolver.solve_warm`; the interior point with mu0 = 1e-6).
         max_step: largest allowed change of any joint per step [rad or m]; None: no bound.
         scene, collision, margin, self_collision: collision avoidance on every step, as
             :class:`kinopt.IKSolver` (models; a Robot takes a CollisionTask in its stack).
@@ -88,7 +90,7 @@ class Tracker:
         *,
         tasks: Any = None,
         frame: str | None = None,
-        method: Literal["bfgs", "lm"] = "lm",
+        method: Literal["bfgs", "lm", "sqp", "ipm"] = "lm",
         orientation: Literal["full"] | None = "full",
         orientation_weight: float = 0.5,
         tol: float = 1e-9,
@@ -143,6 +145,7 @@ class Tracker:
 
             self.swept = SweptCheck(self.solver.bodies, self.solver.scene, margin, self_collision)
         self.q = q.copy()
+        self._multipliers: FloatArray | None = None  # sqp / ipm: the last success's
 
     def step(self, target: Any) -> IKResult | TaskResult:
         """Solve for ``target`` from the current q; on success move there, else stay.
@@ -161,7 +164,10 @@ class Tracker:
             else:
                 self.lost += 1
             return out
-        res = self.solver.solve(target, self.q)
+        if self.solver.method in ("sqp", "ipm"):  # warm: the last step's q and multipliers
+            res, lam = self.solver.solve_warm(target, self.q, self._multipliers)
+        else:
+            res, lam = self.solver.solve(target, self.q), None
         if res.success and self.max_step is not None:
             assert not isinstance(self.model, Robot)
             if max_joint_change(res.q, self.q, self.model.wrap) > self.max_step:
@@ -173,6 +179,7 @@ class Tracker:
                 res = res.with_status(Status.MOTION_IN_COLLISION)
         if res.success:
             self.q = res.q
+            self._multipliers = lam
         else:
             self.lost += 1
         return res

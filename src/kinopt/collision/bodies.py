@@ -217,12 +217,17 @@ def chain_clearance_rows(
 @njit(cache=True)
 def chain_clearance_constraints(
     fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, band: float,
-    a: FloatArray, b: FloatArray,
+    fixed: bool, a: FloatArray, b: FloatArray,
 ) -> tuple[int, float]:  # fmt: skip
     """Linearized clearance constraints a_i dq <= b_i (i.e. d_i + grad d_i dq >= m'), one per
     (moving group, obstacle) and per pair whose closest element lies within m' + band:
     a_i = -grad d_i^T J, b_i = d_i - m' - AIM. Returns (rows written, smallest distance met [m]);
-    a needs (G K + P, n) rows (coll as :func:`chain_clearance_rows`)."""
+    a needs (M K + P, n) rows (coll as :func:`chain_clearance_rows`).
+
+    ``fixed``: every (group, obstacle) and pair has its own row (group i, obstacle o: row
+    i K + o; pair t: row M K + t), and those farther than m' + band read a = 0,
+    b = band - AIM: the capped distance min(d, m' + band) - m' - AIM, continuous in q, with
+    a fixed row count (the constrained solvers' inequality c = b + AIM >= 0)."""
     _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats, obounds = coll
     need = floats[1]
     n = q.shape[0]
@@ -230,6 +235,11 @@ def chain_clearance_constraints(
     serial_frames(fk_frames, types, q, frames)
     count = 0
     nearest = np.inf
+    n_obs = obstacles.shape[0]
+    if fixed:
+        for i in range(moving.shape[0] * n_obs + pairs.shape[0]):
+            a[i, :] = 0.0
+            b[i] = band - AIM
     for i in range(moving.shape[0]):
         grp = moving[i]
         k = gframe[grp]
@@ -247,9 +257,10 @@ def chain_clearance_constraints(
                     best, bc0, bc1, bc2, bg0, bg1, bg2 = d, c0, c1, c2, g0, g1, g2
             nearest = min(nearest, best)
             if best <= need + band:
-                a[count, :] = 0.0
-                _chain_point_row(frames, types, k, bc0, bc1, bc2, bg0, bg1, bg2, -1.0, a[count])
-                b[count] = best - need - AIM
+                row = i * n_obs + o if fixed else count
+                a[row, :] = 0.0
+                _chain_point_row(frames, types, k, bc0, bc1, bc2, bg0, bg1, bg2, -1.0, a[row])
+                b[row] = best - need - AIM
                 count += 1
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
@@ -277,11 +288,14 @@ def chain_clearance_constraints(
                 w0, w1, w2 = w0 / norm, w1 / norm, w2 / norm
             else:
                 w0, w1, w2 = 0.0, 0.0, 1.0
-            a[count, :] = 0.0
-            _chain_point_row(frames, types, ka, bc0, bc1, bc2, w0, w1, w2, -1.0, a[count])
-            _chain_point_row(frames, types, kb, be0, be1, be2, w0, w1, w2, 1.0, a[count])
-            b[count] = best - need - AIM
+            row = moving.shape[0] * n_obs + t if fixed else count
+            a[row, :] = 0.0
+            _chain_point_row(frames, types, ka, bc0, bc1, bc2, w0, w1, w2, -1.0, a[row])
+            _chain_point_row(frames, types, kb, be0, be1, be2, w0, w1, w2, 1.0, a[row])
+            b[row] = best - need - AIM
             count += 1
+    if fixed:
+        count = moving.shape[0] * n_obs + pairs.shape[0]
     return count, nearest
 
 
@@ -720,10 +734,12 @@ def planar_clearance_rows(
 
 @njit(cache=True)
 def planar_clearance_constraints(
-    lengths: FloatArray, q: FloatArray, coll: Any, band: float, a: FloatArray, b: FloatArray
-) -> tuple[int, float]:
+    lengths: FloatArray, q: FloatArray, coll: Any, band: float, fixed: bool, a: FloatArray,
+    b: FloatArray,
+) -> tuple[int, float]:  # fmt: skip
     """As :func:`chain_clearance_constraints` for capsule links: one row per (link,
-    obstacle) and per pair within m' + band; a needs (n K + P, n) rows."""
+    obstacle) and per pair within m' + band; a needs (n K + P, n) rows (``fixed``: link i,
+    obstacle o at row i K + o, pair t at n K + t, the capped distance elsewhere)."""
     pairs, obstacles, floats, obounds = coll
     need = floats[1]
     radius = floats[2]
@@ -731,6 +747,11 @@ def planar_clearance_constraints(
     joints = _planar_joints(lengths, q)
     count = 0
     nearest = np.inf
+    n_obs = obstacles.shape[0]
+    if fixed:
+        for i in range(n * n_obs + pairs.shape[0]):
+            a[i, :] = 0.0
+            b[i] = band - AIM
     for i in range(n if floats[3] > 0.0 else 0):
         m0, m1 = 0.5 * (joints[i, 0] + joints[i + 1, 0]), 0.5 * (joints[i, 1] + joints[i + 1, 1])
         for o in range(obstacles.shape[0]):
@@ -740,9 +761,10 @@ def planar_clearance_constraints(
             d -= radius
             nearest = min(nearest, d)
             if d <= need + band:
-                a[count, :] = 0.0
-                _planar_point_row(joints, i, c0, c1, g0, g1, -1.0, a[count])
-                b[count] = d - need - AIM
+                row = i * n_obs + o if fixed else count
+                a[row, :] = 0.0
+                _planar_point_row(joints, i, c0, c1, g0, g1, -1.0, a[row])
+                b[row] = d - need - AIM
                 count += 1
     for t in range(pairs.shape[0]):
         i, j = pairs[t, 0], pairs[t, 1]
@@ -758,11 +780,14 @@ def planar_clearance_constraints(
                 w0, w1 = sign * w0 / norm, sign * w1 / norm
             else:
                 w0, w1 = 1.0, 0.0
-            a[count, :] = 0.0
-            _planar_point_row(joints, i, c0, c1, w0, w1, -1.0, a[count])
-            _planar_point_row(joints, j, e0, e1, w0, w1, 1.0, a[count])
-            b[count] = d - need - AIM
+            row = n * n_obs + t if fixed else count
+            a[row, :] = 0.0
+            _planar_point_row(joints, i, c0, c1, w0, w1, -1.0, a[row])
+            _planar_point_row(joints, j, e0, e1, w0, w1, 1.0, a[row])
+            b[row] = d - need - AIM
             count += 1
+    if fixed:
+        count = n * n_obs + pairs.shape[0]
     return count, nearest
 
 

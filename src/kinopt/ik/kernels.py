@@ -319,7 +319,7 @@ def planar_collision_errors(r: FloatArray, args: Any) -> tuple[float, float]:
 def _planar_constraints(
     q: FloatArray, cargs: Any, band: float, a: FloatArray, b: FloatArray
 ) -> tuple[int, float]:
-    return planar_clearance_constraints(cargs[0], q, cargs[1], band, a, b)
+    return planar_clearance_constraints(cargs[0], q, cargs[1], band, False, a, b)
 
 
 @njit(cache=True)
@@ -423,7 +423,7 @@ def chain_collision_errors(r: FloatArray, args: Any) -> tuple[float, float]:
 def _chain_constraints(
     q: FloatArray, cargs: Any, band: float, a: FloatArray, b: FloatArray
 ) -> tuple[int, float]:
-    return chain_clearance_constraints(cargs[0], cargs[1], q, cargs[2], band, a, b)
+    return chain_clearance_constraints(cargs[0], cargs[1], q, cargs[2], band, False, a, b)
 
 
 @njit(cache=True)

@@ -44,7 +44,9 @@ from kinopt.ik.kernels import BAD_START_COLLISION, FAMILIES, BatchOut, KernelFam
 if TYPE_CHECKING:
     from kinopt.collision import Scene
     from kinopt.collision.bodies import ChainBodies, PlanarBodies
+    from kinopt.ik.constrained import ConstrainedIK
     from kinopt.ik.problem import IKProblem
+    from kinopt.optimize.nlp import ConstrainedProblem
 from kinopt.ik.result import BatchResult, IKResult
 from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
@@ -53,8 +55,9 @@ from kinopt.optimize.lm import LMOptions, LMParams
 
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
-Method = Literal["lm", "bfgs"]
-_METHODS = {"lm": METHOD_LM, "bfgs": METHOD_BFGS}
+Method = Literal["lm", "bfgs", "sqp", "ipm"]
+# sqp / ipm run kinopt.ik.constrained (the driver's records are built with LM's code).
+_METHODS = {"lm": METHOD_LM, "bfgs": METHOD_BFGS, "sqp": METHOD_LM, "ipm": METHOD_LM}
 
 # Stationarity test of the IK solves: tiny, so that a degenerate minimum (a target on the
 # workspace boundary, where the gradient vanishes like error^(3/2)) is iterated down to the
@@ -126,9 +129,11 @@ class IKSolver:
             :class:`~kinopt.TaskSolver` instead: ``IKSolver(robot, tasks)`` for a task stack,
             ``IKSolver(robot, frame=link)`` for one frame (its options: those of
             :func:`kinopt.solve_tasks`).
-        method: "lm" (Levenberg-Marquardt, keeps every iterate inside the limits; default)
-            or "bfgs" (BFGS with a strong-Wolfe line search; an end outside the limits is
-            continued by LM).
+        method: "lm" (Levenberg-Marquardt, keeps every iterate inside the limits; default),
+            "bfgs" (BFGS with a strong-Wolfe line search; an end outside the limits is
+            continued by LM), or the constrained programs of :mod:`kinopt.ik.constrained`:
+            "sqp" (:mod:`kinopt.optimize.sqp`) or "ipm" (:mod:`kinopt.optimize.ipm`), the
+            limits as bounds and each collision pair's distance as an inequality.
         orientation: "full" solves the 6-D pose; None only the position (chains).
         orientation_weight: w [m/rad] in r = (p - p_t, w log(R R_t')); > 0.
         tol, rotation_tol: success thresholds on the position [m] and rotation [rad] errors,
@@ -281,6 +286,11 @@ class IKSolver:
         if self.bodies is not None:
             bodies, sc, own = self.bodies, self.scene, self_collision
             self._clearance = lambda q: bodies.clearances(q, sc, own)
+        self._constrained: ConstrainedIK | None = None
+        if method in ("sqp", "ipm"):
+            from kinopt.ik.constrained import ConstrainedIK
+
+            self._constrained = ConstrainedIK(self, max_iter)
 
     def _with_collision(
         self, scene: Any, collision: Any, margin: Any, self_collision: bool
@@ -423,6 +433,8 @@ class IKSolver:
         cannot reach; raises KinoptError for bad input)."""
         t = self._target(target)
         q = self._q0(q0)
+        if self._constrained is not None:
+            return self.solve_warm(target, q)[0]
         history = np.empty((self._rows, 5 + q.shape[0]))
         args = (
             self._data,
@@ -443,6 +455,41 @@ class IKSolver:
         if outcome.status_code < 0:
             self._raise_bad_input(outcome.status_code, t, q, "target", "q0")
         return IKResult(outcome, history, self._spec, clearance=self._clearance)
+
+    def solve_warm(
+        self, target: Any, q0: Any = None, multipliers: Any = None
+    ) -> tuple[IKResult, FloatArray]:
+        """With method "sqp" or "ipm": :meth:`solve`, warm-started from a previous solve's
+        ``multipliers`` (the second item this returns; None: a cold start), e.g. along a
+        trajectory. Returns (result, the returned attempt's constraint multipliers)."""
+        if self._constrained is None:
+            raise KinoptError(
+                f"solve_warm needs method 'sqp' or 'ipm' (multipliers), this solver uses "
+                f"{self.method!r}"
+            )
+        t = self._target(target)
+        q = self._q0(q0)
+        lam = None
+        if multipliers is not None:
+            lam = np.asarray(multipliers, dtype=np.float64)
+            if lam.shape != (self._constrained.m,) or not np.isfinite(lam).all():
+                raise KinoptError(
+                    f"multipliers must be a finite ({self._constrained.m},) array (from a "
+                    f"previous solve_warm), got shape {lam.shape}"
+                )
+        return self._constrained.solve(t, q, lam)
+
+    def constrained_problem(self, target: Any) -> ConstrainedProblem:
+        """With method "sqp" or "ipm": the :class:`~kinopt.optimize.nlp.ConstrainedProblem`
+        one attempt solves for ``target`` (:mod:`kinopt.ik.constrained`)."""
+        if self._constrained is None:
+            raise KinoptError(
+                f"constrained_problem needs method 'sqp' or 'ipm', this solver uses {self.method!r}"
+            )
+        t = self._target(target)
+        if not np.isfinite(t).all():
+            raise KinoptError("target must be finite (no NaN or inf)")
+        return self._constrained.problem(t)
 
     def build(self, target: Any) -> IKProblem:
         """The inspectable :class:`~kinopt.IKProblem` of one target (value, gradient, ...)."""
@@ -497,11 +544,18 @@ class IKSolver:
         wrap = self.model.wrap
         for k in range(attempts):
             x0 = start if k == 0 else self.model.random_configuration(rng)
-            history = np.empty((self._rows, 5 + self.model.n))
-            raw = self._family.solve(
-                self._data, t, x0, self._bounds, self._thresholds, single, self._table, history
-            )
-            out = tuple.__new__(Outcome, raw)
+            if self._constrained is not None:
+                if k > 0 and self.bodies is not None and not self._clear(x0):
+                    continue  # a random start in collision: not a start
+                one = self._constrained.solve(t, x0, single=True)[0]
+                out, history = one._outcome, one.history_rows
+            else:
+                history = np.empty((self._rows, 5 + self.model.n))
+                raw = self._family.solve(
+                    self._data, t, x0, self._bounds, self._thresholds, single, self._table,
+                    history,
+                )  # fmt: skip
+                out = tuple.__new__(Outcome, raw)
             if out.status_code == BAD_START_COLLISION and k > 0:
                 continue  # a random start in collision: not a start
             if out.status_code < 0:
@@ -519,6 +573,12 @@ class IKSolver:
         outcome = outcome._replace(attempts=attempts)
         sols = np.array([o.q for o, _ in found]).reshape(-1, self.model.n)
         return IKResult(outcome, history, self._spec, sols)
+
+    def _clear(self, q: FloatArray) -> bool:
+        """q at least the margin clear (with collision bodies)."""
+        assert self.bodies is not None
+        configs = np.ascontiguousarray(q[None], dtype=np.float64)
+        return bool(self.bodies.clear_mask(configs, self._data[-2], self._data[-1])[0])
 
     # --- many targets ----------------------------------------------------------------------
     def solve_batch(
@@ -549,6 +609,8 @@ class IKSolver:
         count = arr.shape[0]
         starts = batch_starts(self.model, q0, count)
         n = self.model.n
+        if self._constrained is not None:  # sqp / ipm: one solve after another, this thread
+            return _batch_of([self.solve(arr[i], starts[i]) for i in range(count)], n)
         out = BatchOut(
             np.empty((count, n)),
             np.empty(count),
@@ -617,6 +679,20 @@ def _thread_pool() -> ThreadPoolExecutor:
     if _pool is None:
         _pool = ThreadPoolExecutor(max_workers=numba.get_num_threads(), thread_name_prefix="kinopt")
     return _pool
+
+
+def _batch_of(results: list[IKResult], n: int) -> BatchResult:
+    """A BatchResult of single results."""
+    status = np.array([int(r.status) for r in results], dtype=np.int8)
+    return BatchResult(
+        np.array([r.q for r in results]).reshape(-1, n),
+        status == 0,
+        status,
+        np.array([r.position_error for r in results]),
+        np.array([r.rotation_error for r in results]),
+        np.array([r.nit for r in results], dtype=np.int64),
+        np.array([r.attempts for r in results], dtype=np.int64),
+    )
 
 
 def batch_starts(model: KinematicModel, q0: Any, count: int) -> FloatArray:

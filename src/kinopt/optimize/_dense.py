@@ -9,46 +9,69 @@ from kinopt._validate import FloatArray
 
 
 @njit(cache=True)
-def cholesky_factor(a: FloatArray) -> bool:
+def bandwidth(a: FloatArray) -> int:
+    """The half-bandwidth w of a symmetric (k, k) matrix: the largest i - j with a[i, j] != 0
+    in its lower triangle (0 for a diagonal matrix, k - 1 for a full one)."""
+    k = a.shape[0]
+    w = 0
+    for i in range(k):
+        for j in range(i - w):  # only entries farther out than the band found so far
+            if a[i, j] != 0.0:
+                w = i - j
+                break
+    return w
+
+
+@njit(cache=True)
+def cholesky_factor(a: FloatArray, band: int = -1) -> bool:
     """Factorize symmetric positive definite A (k, k) = L L' in place in the lower triangle
     of ``a`` (the upper triangle is left alone). False if A is not numerically positive
-    definite (``a`` is then partly overwritten)."""
+    definite (``a`` is then partly overwritten).
+
+    ``band`` >= 0: A's half-bandwidth (:func:`bandwidth`); L then has the same band and the
+    cost is O(k band^2) instead of O(k^3) (entries beyond the band are neither read nor
+    written). -1: a full matrix."""
     k = a.shape[0]
+    w = k - 1 if band < 0 else band
     for j in range(k):
         s = a[j, j]
-        for m in range(j):
+        for m in range(max(0, j - w), j):
             s -= a[j, m] * a[j, m]
         if not (s > 0.0):
             return False
         d = np.sqrt(s)
         a[j, j] = d
-        for i in range(j + 1, k):
+        for i in range(j + 1, min(k, j + w + 1)):
             t = a[i, j]
-            for m in range(j):
+            for m in range(max(0, i - w), j):
                 t -= a[i, m] * a[j, m]
             a[i, j] = t / d
     return True
 
 
 @njit(cache=True)
-def forward_substitute(lower: FloatArray, b: FloatArray, out: FloatArray) -> None:
-    """Solve L y = b into ``out`` (k,) for the lower triangle L of ``lower``."""
+def forward_substitute(lower: FloatArray, b: FloatArray, out: FloatArray, band: int = -1) -> None:
+    """Solve L y = b into ``out`` (k,) for the lower triangle L of ``lower`` (half-bandwidth
+    ``band``, -1: full)."""
     k = lower.shape[0]
+    w = k - 1 if band < 0 else band
     for i in range(k):
         t = b[i]
-        for m in range(i):
+        for m in range(max(0, i - w), i):
             t -= lower[i, m] * out[m]
         out[i] = t / lower[i, i]
 
 
 @njit(cache=True)
-def cholesky_apply(lower: FloatArray, b: FloatArray, out: FloatArray) -> None:
-    """Solve L L' x = b into ``out`` (k,) with the factor of :func:`cholesky_factor`."""
+def cholesky_apply(lower: FloatArray, b: FloatArray, out: FloatArray, band: int = -1) -> None:
+    """Solve L L' x = b into ``out`` (k,) with the factor of :func:`cholesky_factor` (the same
+    ``band``)."""
     k = lower.shape[0]
-    forward_substitute(lower, b, out)
+    w = k - 1 if band < 0 else band
+    forward_substitute(lower, b, out, band)
     for i in range(k - 1, -1, -1):
         t = out[i]
-        for m in range(i + 1, k):
+        for m in range(i + 1, min(k, i + w + 1)):
             t -= lower[m, i] * out[m]
         out[i] = t / lower[i, i]
 

@@ -1,5 +1,5 @@
-r"""Primal-dual interior point (Nocedal & Wright, *Numerical Optimization*, 2nd ed., ch. 19)
-for the problems of :class:`kinopt.optimize.sqp.ConstrainedProblem`.
+r"""Primal-dual interior point (Nocedal & Wright, *Numerical Optimization*, 2nd ed., ch. 19),
+compiled, for the problems of :mod:`kinopt.optimize.nlp`.
 
 With slacks :math:`c_I(x) - s = 0`, s > 0, and the bounds kept strictly, the barrier problem
 
@@ -10,156 +10,426 @@ is solved by Newton steps on its primal-dual conditions for a decreasing :math:`
 slack, bound and inequality-multiplier steps are eliminated (:math:`\Sigma = Z_l (X - L)^{-1}
 + Z_u (U - X)^{-1}`, :math:`D = Y_I S^{-1}`), leaving
 
-.. math:: \begin{bmatrix} W + \Sigma + A_I^T D A_I + \delta I & A_E^T \\ A_E & 0 \end{bmatrix}
+.. math:: \begin{bmatrix} \tilde W & A_E^T \\ A_E & -\delta_c I \end{bmatrix}
     \begin{bmatrix} \Delta x \\ -\Delta y_E \end{bmatrix} =
     \begin{bmatrix} -\nabla_x \mathcal L_\mu + A_I^T (\mu S^{-1} e - y_I - D (c_I - s)) \\
-    -c_E \end{bmatrix}
+    -c_E \end{bmatrix}, \qquad \tilde W = W + \Sigma + A_I^T D A_I + \delta I,
 
-with W a damped BFGS approximation of the Lagrangian's Hessian and :math:`\delta \ge 0` the
-inertia correction: raised (from 1e-8, tenfold) until the matrix has n positive and
-:math:`m_E` negative eigenvalues. The fraction-to-the-boundary rule
-(:math:`\tau = \max(0.99, 1 - \mu)`) caps the primal step (s, x - l, u - x) and, separately,
-the dual step (y_I, z_l, z_u), so no iterate ever leaves the strict interior; the primal
+with W the callback's Lagrangian Hessian (``hessian="exact"``) or a damped BFGS
+approximation. **Inertia correction**: where :math:`\tilde W` is not positive definite,
+:math:`\rho A_E^T A_E` is added first (:func:`~kinopt.optimize.sqp.augmentation`: the same
+:math:`\Delta x` when :math:`\tilde W` is positive definite on the equalities' tangent
+space); otherwise the system has the inertia (n, m_E, 0) a descent step
+needs exactly when :math:`\tilde W` is positive definite and the Schur complement
+:math:`A_E \tilde W^{-1} A_E^T + \delta_c I` is too (for full-rank :math:`A_E` the second
+holds with :math:`\delta_c = 0`); so :math:`\tilde W` is Cholesky-factorized (banded:
+O(n w^2) for half-bandwidth w, e.g. the block-tridiagonal waypoints of a motion) with
+:math:`\delta = 0`, then :math:`\delta` from ``regularization`` (1 + max |W_ii|) up tenfold
+until it succeeds, and :math:`\delta_c = 10^{-10}` is added where :math:`A_E` is rank
+deficient. The fraction-to-the-boundary rule (:math:`\tau = \max(0.99, 1 - \mu)`) caps the
+primal step (s, x - l, u - x) and, separately, the dual step (y_I, z_l, z_u), so no iterate
+— and no point where the callback is evaluated — ever leaves the strict interior; the primal
 step is then shortened by backtracking on the merit
 :math:`\phi_\mu = f - \mu \sum \log(\cdot) + \nu \|(c_E, c_I - s)\|_1`. :math:`\mu` is
 monotone: :math:`\mu \leftarrow \max(\text{tol}/10, \min(0.2\mu, \mu^{1.5}))` once the barrier
-problem's KKT error is below :math:`10\mu`.
+problem's KKT error is below :math:`10\mu`. After each step the bound and inequality
+multipliers are reset into :math:`[\mu / (\kappa\, \text{gap}), \kappa \mu / \text{gap}]`,
+:math:`\kappa = 10^{10}` (IPOPT's safeguard, Wachter & Biegler 2006, eq. 16), so the
+primal-dual curvature cannot drift arbitrarily far from the primal barrier's.
+
+Warm starts: x0 is moved strictly inside the bounds by at most ``PUSH`` (relative), ``lam0``
+starts the multipliers (inequality multipliers at least :math:`\mu_0 / s`), and a small
+``mu0`` keeps the barrier from pushing a good start off its active set.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.optimize.sqp import ConstrainedProblem, SQPOptions, SQPResult, _damped_bfgs, _kkt
-from kinopt.status import Status
+from kinopt.optimize._dense import bandwidth, cholesky_apply, cholesky_factor
+from kinopt.optimize.nlp import (
+    HISTORY_COLUMNS,
+    ConstrainedProblem,
+    NLPOptions,
+    NLPParams,
+    NLPResult,
+    damped_bfgs,
+    kkt_residuals,
+    lagrangian_gradient,
+    result_of,
+)
+from kinopt.optimize.sqp import augmentation
+from kinopt.status import (
+    CODE_CONVERGED,
+    CODE_LINE_SEARCH_FAILED,
+    CODE_MAX_ITER,
+    CODE_NON_FINITE,
+)
 
-__all__ = ["ipm"]
+__all__ = ["PUSH", "fraction_to_boundary", "ipm", "ipm_kernel"]
 
-# Smallest distance [units of x] of the start from a bound.
-_PUSH = 1e-2
-
-
-def _interior(x: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
-    """x moved strictly inside [lo, hi]."""
-    width = np.where(np.isfinite(hi - lo), hi - lo, np.inf)
-    push = np.minimum(_PUSH * np.maximum(1.0, np.abs(x)), 0.25 * width)
-    return np.minimum(np.maximum(x, lo + push), hi - push)
-
-
-def _fraction_to_boundary(v: FloatArray, dv: FloatArray, tau: float) -> float:
-    """Largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v (v > 0)."""
-    neg = dv < 0.0
-    if not neg.any():
-        return 1.0
-    return float(min(1.0, (-tau * v[neg] / dv[neg]).min()))
+# Relative distance of the start from a bound: x moved to at least PUSH max(1, |x|) inside
+# (at most a quarter of the bound interval), with cold multipliers mu0 / gap.
+PUSH = 1e-2
+# A warm start (mu0 < 1e-3) is moved only this far.
+WARM_PUSH = 1e-8
+_BACKTRACKS = 40
+_DELTA_C = 1e-10
+# After each step z (x - l), z (u - x) and y_I s are kept within [mu / KAPPA, KAPPA mu].
+KAPPA = 1e10
 
 
-def ipm(problem: ConstrainedProblem, x0: FloatArray, options: SQPOptions | None = None
-        ) -> SQPResult:  # fmt: skip
-    """Solve ``problem`` from x0 (moved strictly inside the bounds); the result's fields as
-    :class:`~kinopt.optimize.sqp.SQPResult` (bound multipliers z_l, z_u)."""
-    opts = options or SQPOptions()
-    lo, hi = problem.lower, problem.upper
-    x = _interior(np.asarray(x0, dtype=np.float64), lo, hi)
-    n = x.shape[0]
-    has_lo, has_hi = np.isfinite(lo), np.isfinite(hi)
-    f, g = problem.f(x), problem.grad(x)
-    ce, ae, ci, ai = problem.constraints(x)
-    me, mi = ce.shape[0], ci.shape[0]
-    s = np.maximum(ci, 1e-2)
-    y_e, y_i = np.zeros(me), np.ones(mi)
-    mu = 0.1
-    z_l = np.where(has_lo, mu / np.where(has_lo, x - lo, 1.0), 0.0)
-    z_u = np.where(has_hi, mu / np.where(has_hi, hi - x, 1.0), 0.0)
-    w = np.eye(n)
+@njit(cache=True)
+def fraction_to_boundary(v: FloatArray, dv: FloatArray, tau: float, mask: np.ndarray) -> float:
+    """Largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v over the entries of ``mask``
+    (v > 0 there)."""
+    alpha = 1.0
+    for i in range(v.shape[0]):
+        if mask[i] and dv[i] < 0.0:
+            alpha = min(alpha, -tau * v[i] / dv[i])
+    return alpha
+
+
+@njit(cache=True)
+def _merit(
+    f: float, c: FloatArray, s: FloatArray, x: FloatArray, lower: FloatArray,
+    upper: FloatArray, meq: int, mu: float, nu: float,
+) -> float:  # fmt: skip
+    """phi_mu of the module text (inf outside the strict interior)."""
+    logs = 0.0
+    viol = 0.0
+    for i in range(c.shape[0]):
+        if i < meq:
+            viol += abs(c[i])
+        else:
+            si = s[i - meq]
+            if not (si > 0.0):
+                return np.inf
+            logs += np.log(si)
+            viol += abs(c[i] - si)
+    for j in range(x.shape[0]):
+        if np.isfinite(lower[j]):
+            if not (x[j] > lower[j]):
+                return np.inf
+            logs += np.log(x[j] - lower[j])
+        if np.isfinite(upper[j]):
+            if not (x[j] < upper[j]):
+                return np.inf
+            logs += np.log(upper[j] - x[j])
+    return f - mu * logs + nu * viol
+
+
+@njit(cache=True)
+def _newton_step(
+    wt: FloatArray, ae: FloatArray, rhs_x: FloatArray, ce: FloatArray, regularization: float
+) -> tuple[FloatArray, FloatArray, bool]:
+    """(dx, -dy_E) of the reduced system (module text), with the inertia correction."""
+    n = rhs_x.shape[0]
+    me = ce.shape[0]
+    big = 0.0
+    for j in range(n):
+        big = max(big, abs(wt[j, j]))
+    band = bandwidth(wt)  # e.g. block tridiagonal for a motion's waypoints
+    low = wt.copy()
+    ok = cholesky_factor(low, band)
+    rho = 0.0
+    if not ok and me > 0:  # W~ + rho A_E' A_E: the same dx, -dy_E less rho c_E
+        rho = augmentation(wt, ae, low)
+        if rho > 0.0:
+            band = bandwidth(low)
+            ok = cholesky_factor(low, band)
+        if not ok:
+            rho = 0.0
+            band = bandwidth(wt)
+    delta = 0.0
+    for _ in range(25):
+        if ok:
+            break
+        delta = regularization * (1.0 + big) if delta == 0.0 else 10.0 * delta
+        low[:, :] = wt
+        for j in range(n):
+            low[j, j] += delta
+        ok = cholesky_factor(low, band)
+    v = np.zeros(me)
+    dx = np.zeros(n)
+    if not ok:
+        return dx, v, False
+    # dx = W~^-1 (r1 - A_E' v), v = S^-1 (A_E W~^-1 r1 - r2), S = A_E W~^-1 A_E' (+ delta_c)
+    w_r1 = np.empty(n)
+    cholesky_apply(low, rhs_x, w_r1, band)
+    if me > 0:
+        w_at = np.empty((me, n))  # rows: W~^-1 a_i
+        for i in range(me):
+            cholesky_apply(low, np.ascontiguousarray(ae[i]), w_at[i], band)
+        schur = np.empty((me, me))
+        rhs_v = np.empty(me)
+        for i in range(me):
+            acc = ce[i]  # -r2 = c_E
+            for j in range(n):
+                acc += ae[i, j] * w_r1[j]
+            rhs_v[i] = acc
+            for k in range(me):
+                acc = 0.0
+                for j in range(n):
+                    acc += ae[i, j] * w_at[k, j]
+                schur[i, k] = acc
+        sl = schur.copy()
+        if not cholesky_factor(sl):
+            sl[:, :] = schur
+            for i in range(me):
+                sl[i, i] += _DELTA_C * (1.0 + abs(schur[i, i]))
+            if not cholesky_factor(sl):
+                return dx, v, False
+        cholesky_apply(sl, rhs_v, v)
+        for j in range(n):
+            acc = w_r1[j]
+            for i in range(me):
+                acc -= w_at[i, j] * v[i]
+            dx[j] = acc
+        for i in range(me):
+            v[i] -= rho * ce[i]
+    else:
+        dx[:] = w_r1
+    return dx, v, True
+
+
+@njit(cache=True, inline="always")
+def ipm_kernel(
+    evaluate: Any, data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+    upper: FloatArray, meq: int, params: NLPParams,
+) -> Any:  # fmt: skip
+    """The method of the module text; returns (x, f, lam, z_l, z_u, status code, nit, nfev,
+    kkt (3,), history (max_iter + 1, 5 + n)) as :func:`~kinopt.optimize.sqp.sqp_kernel`
+    (inlined into each callback's entry point, as that)."""
+    n = x0.shape[0]
+    m = lam0.shape[0]
+    mi = m - meq
+    order = 2 if params.exact_hessian else 1
+    has_lo = np.empty(n, dtype=np.bool_)
+    has_hi = np.empty(n, dtype=np.bool_)
+    push = WARM_PUSH if params.mu0 < 1e-3 else PUSH
+    x = np.empty(n)
+    for j in range(n):
+        has_lo[j] = np.isfinite(lower[j])
+        has_hi[j] = np.isfinite(upper[j])
+        width = upper[j] - lower[j] if has_lo[j] and has_hi[j] else np.inf
+        d = min(push * max(1.0, abs(x0[j])), 0.25 * width)
+        x[j] = min(max(x0[j], lower[j] + d), upper[j] - d)
+    lam = lam0.copy()
+    g = np.empty(n)
+    c = np.empty(m)
+    jac = np.empty((m, n))
+    w = np.zeros((n, n))
+    f = evaluate(x, lam, data, order, g, w, c, jac)
+    nfev = 1
+    if not params.exact_hessian:
+        w[:, :] = 0.0
+        for j in range(n):
+            w[j, j] = 1.0
+    history = np.zeros((params.max_iter + 1, HISTORY_COLUMNS + n))
+    kkt = np.full(3, np.inf)
+    mu = params.mu0
+    zl = np.zeros(n)
+    zu = np.zeros(n)
+    for j in range(n):
+        if has_lo[j]:
+            zl[j] = mu / (x[j] - lower[j])
+        if has_hi[j]:
+            zu[j] = mu / (upper[j] - x[j])
+    if not (np.isfinite(f) and np.isfinite(c).all()):
+        return x, f, lam, zl, zu, CODE_NON_FINITE, 0, nfev, kkt, history
+    s = np.empty(mi)
+    for i in range(mi):
+        s[i] = max(c[meq + i], max(1e-2, 10.0 * mu) if params.mu0 >= 1e-3 else 1e-8)
+        lam[meq + i] = max(lam[meq + i], mu / s[i])
     nu = 1.0
-    history = []
-    status = Status.MAX_ITER
-    kkt = (np.inf, np.inf, np.inf)
+    code = CODE_MAX_ITER
     nit = 0
-    for nit in range(opts.max_iter + 1):
-        kkt = _kkt(problem, x, g, (y_e, y_i, z_l, z_u))
-        history.append((f, *kkt))
-        if max(kkt) <= opts.tol:
-            status = Status.CONVERGED
+    alpha = 0.0
+    ones = np.ones(mi, dtype=np.bool_)
+    gap_l = np.empty(n)
+    gap_u = np.empty(n)
+    lag = np.empty(n)
+    lag_old = np.empty(n)
+    gt = np.empty(n)
+    wt_scratch = np.empty((n, n))
+    ct = np.empty(m)
+    jt = np.empty((m, n))
+    while True:
+        st, fe, co = kkt_residuals(x, g, c, jac, meq, lam, zl, zu, lower, upper)
+        kkt[0], kkt[1], kkt[2] = st, fe, co
+        history[nit, 0] = f
+        history[nit, 1] = st
+        history[nit, 2] = fe
+        history[nit, 3] = co
+        history[nit, 4] = alpha
+        history[nit, HISTORY_COLUMNS:] = x
+        if (st <= params.tol and fe <= params.tol and co <= params.tol) or (
+            f <= params.f_target and fe <= params.tol
+        ):
+            code = CODE_CONVERGED
             break
-        if nit == opts.max_iter:
+        if nit == params.max_iter:
             break
-        gap_l = np.where(has_lo, x - lo, 1.0)
-        gap_u = np.where(has_hi, hi - x, 1.0)
+        for j in range(n):
+            gap_l[j] = x[j] - lower[j] if has_lo[j] else 1.0
+            gap_u[j] = upper[j] - x[j] if has_hi[j] else 1.0
         # the barrier problem's KKT error decides when mu falls
-        barrier_err = max(
-            float(np.abs(g - ae.T @ y_e - ai.T @ y_i - z_l + z_u).max(initial=0.0)),
-            float(np.abs(ce).max(initial=0.0)), float(np.abs(ci - s).max(initial=0.0)),
-            float(np.abs(s * y_i - mu).max(initial=0.0)),
-            float(np.abs(np.where(has_lo, gap_l * z_l - mu, 0.0)).max(initial=0.0)),
-            float(np.abs(np.where(has_hi, gap_u * z_u - mu, 0.0)).max(initial=0.0)),
-        )  # fmt: skip
-        if barrier_err <= 10.0 * mu:
-            mu = max(opts.tol / 10.0, min(0.2 * mu, mu**1.5))
-        sig = np.where(has_lo, z_l / gap_l, 0.0) + np.where(has_hi, z_u / gap_u, 0.0)
-        d = y_i / s
-        grad_b = (
-            g - ae.T @ y_e - np.where(has_lo, mu / gap_l, 0.0) + np.where(has_hi, mu / gap_u, 0.0)
-        )  # grad_x of the barrier Lagrangian without the inequality term
-        rhs_x = -(grad_b - ai.T @ y_i) + ai.T @ (mu / s - y_i - d * (ci - s))
-        h = w + np.diag(sig) + ai.T @ (d[:, None] * ai)
-        delta = 0.0
-        step = None
-        for _ in range(30):
-            k = np.zeros((n + me, n + me))
-            k[:n, :n] = h + delta * np.eye(n)
-            k[:n, n:] = ae.T
-            k[n:, :n] = ae
-            eig = np.linalg.eigvalsh(k)
-            if (eig > 1e-12).sum() == n and (eig < -1e-12).sum() == me:
-                step = np.linalg.solve(k, np.concatenate([rhs_x, -ce]))
-                break
-            delta = 1e-8 if delta == 0.0 else 10.0 * delta
-        if step is None:
-            status = Status.LINE_SEARCH_FAILED
+        lagrangian_gradient(g, jac, lam, lag)
+        err = 0.0
+        for j in range(n):
+            err = max(err, abs(lag[j] - zl[j] + zu[j]))
+            if has_lo[j]:
+                err = max(err, abs(gap_l[j] * zl[j] - mu))
+            if has_hi[j]:
+                err = max(err, abs(gap_u[j] * zu[j] - mu))
+        for i in range(m):
+            if i < meq:
+                err = max(err, abs(c[i]))
+            else:
+                err = max(err, abs(c[i] - s[i - meq]), abs(s[i - meq] * lam[i] - mu))
+        if err <= 10.0 * mu:
+            mu = max(params.tol / 10.0, min(0.2 * mu, mu**1.5))
+        # reduced Newton system
+        wt = w.copy()
+        rhs_x = np.empty(n)
+        for j in range(n):
+            sig = 0.0
+            if has_lo[j]:
+                sig += zl[j] / gap_l[j]
+            if has_hi[j]:
+                sig += zu[j] / gap_u[j]
+            wt[j, j] += sig
+            r = -lag[j]  # -(grad f - A_E' y_E - A_I' y_I) - mu/gap_l + mu/gap_u terms below
+            if has_lo[j]:
+                r += mu / gap_l[j]
+            if has_hi[j]:
+                r -= mu / gap_u[j]
+            rhs_x[j] = r
+        for i in range(mi):
+            row = meq + i
+            d = lam[row] / s[i]
+            t = mu / s[i] - lam[row] - d * (c[row] - s[i])
+            for j in range(n):
+                aij = jac[row, j]
+                if aij != 0.0:
+                    rhs_x[j] += aij * t
+                    for k in range(n):
+                        wt[j, k] += d * aij * jac[row, k]
+        dx, v, ok = _newton_step(wt, jac[:meq], rhs_x, c[:meq], params.regularization)
+        if not ok:
+            code = CODE_LINE_SEARCH_FAILED
             break
-        dx, dy_e = step[:n], -step[n:]
-        ds = ci + ai @ dx - s
-        dy_i = mu / s - y_i - d * ds
-        dz_l = np.where(has_lo, mu / gap_l - z_l - z_l / gap_l * dx, 0.0)
-        dz_u = np.where(has_hi, mu / gap_u - z_u + z_u / gap_u * dx, 0.0)
+        ds = np.empty(mi)
+        dyi = np.empty(mi)
+        for i in range(mi):
+            row = meq + i
+            acc = c[row] - s[i]
+            for j in range(n):
+                acc += jac[row, j] * dx[j]
+            ds[i] = acc
+            dyi[i] = mu / s[i] - lam[row] - lam[row] / s[i] * acc
+        dzl = np.zeros(n)
+        dzu = np.zeros(n)
+        for j in range(n):
+            if has_lo[j]:
+                dzl[j] = mu / gap_l[j] - zl[j] - zl[j] / gap_l[j] * dx[j]
+            if has_hi[j]:
+                dzu[j] = mu / gap_u[j] - zu[j] + zu[j] / gap_u[j] * dx[j]
         tau = max(0.99, 1.0 - mu)
         a_pri = min(
-            _fraction_to_boundary(s, ds, tau),
-            _fraction_to_boundary(gap_l[has_lo], dx[has_lo], tau),
-            _fraction_to_boundary(gap_u[has_hi], -dx[has_hi], tau),
+            fraction_to_boundary(s, ds, tau, ones),
+            fraction_to_boundary(gap_l, dx, tau, has_lo),
+            fraction_to_boundary(gap_u, -dx, tau, has_hi),
         )
+        yi = lam[meq:].copy()
         a_dual = min(
-            _fraction_to_boundary(y_i, dy_i, tau),
-            _fraction_to_boundary(z_l[has_lo], dz_l[has_lo], tau),
-            _fraction_to_boundary(z_u[has_hi], dz_u[has_hi], tau),
+            fraction_to_boundary(yi, dyi, tau, ones),
+            fraction_to_boundary(zl, dzl, tau, has_lo),
+            fraction_to_boundary(zu, dzu, tau, has_hi),
         )
-        nu = max(nu, float(np.abs(np.concatenate([y_e + dy_e, y_i + dy_i])).max(initial=0.0)))
-
-        def merit(xv: FloatArray, sv: FloatArray, nu: float = nu, mu: float = mu) -> float:
-            cev, _, civ, _ = problem.constraints(xv)
-            logs = np.log(sv).sum() + np.log(xv[has_lo] - lo[has_lo]).sum()
-            logs += np.log(hi[has_hi] - xv[has_hi]).sum()
-            return float(problem.f(xv) - mu * logs + nu * (np.abs(cev).sum()
-                                                           + np.abs(civ - sv).sum()))  # fmt: skip
-
-        phi = merit(x, s)
+        for i in range(meq):
+            nu = max(nu, abs(lam[i] - v[i]))
+        for i in range(mi):
+            nu = max(nu, abs(yi[i] + dyi[i]))
+        phi = _merit(f, c, s, x, lower, upper, meq, mu, nu)
+        decrease = 0.0
+        for j in range(n):
+            decrease += dx[j] * rhs_x[j]
+        decrease = max(0.0, decrease)
         alpha = a_pri
-        for _ in range(40):
-            x_t, s_t = x + alpha * dx, s + alpha * ds
-            if merit(x_t, s_t) <= phi - 1e-4 * alpha * max(0.0, -float(dx @ rhs_x)) or (
-                alpha < 1e-10
-            ):
-                break
+        xt = np.empty(n)
+        stt = np.empty(mi)
+        accepted = False
+        ft = f
+        for _ in range(_BACKTRACKS):
+            for j in range(n):
+                xt[j] = x[j] + alpha * dx[j]
+            for i in range(mi):
+                stt[i] = s[i] + alpha * ds[i]
+            ft = evaluate(xt, lam, data, 0, gt, wt_scratch, ct, jt)
+            nfev += 1
+            if np.isfinite(ft) and np.isfinite(ct).all():
+                if _merit(ft, ct, stt, xt, lower, upper, meq, mu, nu) <= phi - (
+                    params.armijo * alpha * decrease
+                ):
+                    accepted = True
+                    break
             alpha *= 0.5
-        lag_old = g - ae.T @ (y_e + a_dual * dy_e) - ai.T @ (y_i + a_dual * dy_i)
-        x_prev = x
-        x, s = x + alpha * dx, s + alpha * ds
-        y_e, y_i = y_e + a_dual * dy_e, y_i + a_dual * dy_i
-        z_l, z_u = z_l + a_dual * dz_l, z_u + a_dual * dz_u
-        f, g = problem.f(x), problem.grad(x)
-        ce, ae, ci, ai = problem.constraints(x)
-        w = _damped_bfgs(w, x - x_prev, g - ae.T @ y_e - ai.T @ y_i - lag_old)
-    return SQPResult(x, y_e, y_i, z_l, z_u, status, nit, kkt, np.array(history))
+            if alpha < 1e-12:
+                break
+        if not accepted:
+            if not (np.isfinite(ft) and np.isfinite(ct).all()):
+                code = CODE_NON_FINITE
+                break
+            # take the shortest step tried: the merit's model may be poor, the barrier
+            # keeps the point interior
+        for i in range(meq):
+            lam[i] -= a_dual * v[i]
+        for i in range(mi):
+            lam[meq + i] += a_dual * dyi[i]
+        for j in range(n):
+            zl[j] += a_dual * dzl[j]
+            zu[j] += a_dual * dzu[j]
+        lagrangian_gradient(g, jac, lam, lag_old)  # old Jacobian, new multipliers
+        s_step = xt - x
+        x[:] = xt
+        s[:] = stt
+        # keep each primal-dual product within a factor KAPPA of mu (IPOPT's safeguard)
+        for j in range(n):
+            if has_lo[j]:
+                gap = x[j] - lower[j]
+                zl[j] = min(max(zl[j], mu / (KAPPA * gap)), KAPPA * mu / gap)
+            if has_hi[j]:
+                gap = upper[j] - x[j]
+                zu[j] = min(max(zu[j], mu / (KAPPA * gap)), KAPPA * mu / gap)
+        for i in range(mi):
+            lam[meq + i] = min(max(lam[meq + i], mu / (KAPPA * s[i])), KAPPA * mu / s[i])
+        f = evaluate(x, lam, data, order, g, wt_scratch, c, jac)
+        nfev += 1
+        nit += 1
+        if params.exact_hessian:
+            w[:, :] = wt_scratch
+        else:
+            lagrangian_gradient(g, jac, lam, lag)
+            damped_bfgs(w, s_step, lag - lag_old)
+    return x, f, lam, zl, zu, code, nit, nfev, kkt, history
+
+
+def ipm(
+    problem: ConstrainedProblem, x0: Any, options: NLPOptions | None = None, lam0: Any = None
+) -> NLPResult:
+    """Solve ``problem`` from x0 (moved strictly inside the bounds) by the module's method;
+    ``lam0`` (m,) warm-starts the multipliers; pass ``NLPOptions(mu0=1e-6)`` with a warm
+    start."""
+    opts = options or NLPOptions()
+    x, lam = problem.start(x0, lam0)
+    raw = problem.entries[1](
+        problem.data, x, lam, problem.lower, problem.upper, problem.meq,
+        opts.params(problem.hessian == "exact"),
+    )  # fmt: skip
+    return result_of(raw, problem.meq)

@@ -40,7 +40,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.optimize._dense import cholesky_factor, forward_substitute
+from kinopt.optimize._dense import bandwidth, cholesky_factor
 
 __all__ = [
     "QP_INFEASIBLE",
@@ -71,19 +71,25 @@ class QPResult(NamedTuple):
 
 @njit(cache=True)
 def _inverse_factor(g: FloatArray) -> tuple[FloatArray, bool]:
-    """L^-1 for G = L L' (False if G is not positive definite): the initial J' = Q' L^-1."""
+    """L^-1 for G = L L' (False if G is not positive definite): the initial J' = Q' L^-1.
+    A banded G (half-bandwidth w) costs O(n^2 w), not O(n^3)."""
     n = g.shape[0]
     low = g.copy()
-    if not cholesky_factor(low):
+    w = bandwidth(low)
+    if not cholesky_factor(low, w):
         return low, False
-    inv = np.empty((n, n))  # L^-1 e_c, column by column
-    e = np.zeros(n)
+    inv = np.zeros((n, n))  # L^-1 e_c, column by column (zero above the diagonal)
     col = np.empty(n)
     for c in range(n):
-        e[c] = 1.0
-        forward_substitute(low, e, col)
-        inv[:, c] = col
-        e[c] = 0.0
+        # L y = e_c: y = 0 before row c
+        col[c] = 1.0 / low[c, c]
+        for i in range(c + 1, n):
+            t = 0.0
+            for m in range(max(c, i - w), i):
+                t -= low[i, m] * col[m]
+            col[i] = t / low[i, i]
+        for i in range(c, n):
+            inv[i, c] = col[i]
     return inv, True
 
 

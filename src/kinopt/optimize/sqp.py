@@ -1,282 +1,419 @@
 r"""Line-search sequential quadratic programming (Nocedal & Wright, *Numerical Optimization*,
-2nd ed., Algorithm 18.3) for
-
-.. math:: \min_x f(x) \quad\text{s.t.}\quad c_E(x) = 0, \quad c_I(x) \ge 0,
-    \quad l \le x \le u.
+2nd ed., Algorithm 18.3), compiled, for the problems of :mod:`kinopt.optimize.nlp`.
 
 Each iteration solves the QP
 
 .. math:: \min_p \tfrac12 p^T B p + \nabla f^T p \quad\text{s.t.}\quad
     c_E + A_E p = 0, \quad c_I + A_I p \ge 0, \quad l - x \le p \le u - x
 
-with the dense dual active-set solver of :mod:`kinopt.optimize.qp`; B is a damped BFGS
-approximation of the Lagrangian's Hessian (Powell's damping keeps it positive definite:
-with :math:`s = \alpha p`, :math:`y = \nabla_x L(x^+, \lambda^+) - \nabla_x L(x, \lambda^+)`,
-:math:`r = \theta y + (1 - \theta) B s`, :math:`\theta = 1` if :math:`s^T y \ge 0.2\,
-s^T B s` else :math:`0.8\, s^T B s / (s^T B s - s^T y)`). The step length comes from a
-backtracking line search on the :math:`\ell_1` merit function
+with the dense dual active-set solver of :mod:`kinopt.optimize.qp`. B is the callback's
+Lagrangian Hessian (``hessian="exact"``; where it is not positive definite, first augmented
+by :math:`\rho A_E^T A_E` (:func:`augmentation`: the same step when B is positive definite on
+the equalities' tangent space), else shifted by :math:`\delta I`: first :math:`\delta` =
+``regularization`` (1 + max |H_ii|), enough for a semidefinite Gauss-Newton matrix, then
+:math:`10^{-3}` (1 + max |H_ii|) growing tenfold until the QP's Cholesky factorization
+succeeds, N&W Algorithm 3.3) or a damped BFGS approximation (``hessian="bfgs"``, Powell's
+damping,
+:func:`~kinopt.optimize.nlp.damped_bfgs`, with :math:`s = x^+ - x`,
+:math:`y = \nabla_x L(x^+, \lambda^+) - \nabla_x L(x, \lambda^+)`). The step length comes
+from a backtracking line search on the :math:`\ell_1` merit function
 
 .. math:: \phi(x) = f(x) + \nu \big(\|c_E(x)\|_1 + \|\min(0, c_I(x))\|_1\big),
 
 :math:`\nu` raised to :math:`\|\lambda\|_\infty + 1` whenever it is lower (so the QP step is a
-descent direction of :math:`\phi`: :math:`D\phi(x; p) \le \nabla f^T p - \nu \|c\|_1`). When
-the full step is refused, a second-order correction (the least-norm step
+descent direction of :math:`\phi`: :math:`D\phi(x; p) \le \nabla f^T p - \nu \|c^-\|_1`).
+When the full step is refused, a second-order correction (the least-norm step
 :math:`\hat p = -A_W^T (A_W A_W^T)^{-1} c_W(x + p)` onto the working constraints) is tried
 once against the Maratos effect. A QP without a solution (inconsistent linearized
 constraints) is replaced by its elastic form: the constraints relaxed by slacks
-:math:`v, w \ge 0` charged :math:`\nu (1^T v + 1^T w)`, which always has one.
+:math:`v, w \ge 0` charged :math:`\nu (1^T v + 1^T w)`, which always has one; an elastic step
+of zero length at an infeasible point (a stationary point of the violation) ends the run as
+INFEASIBLE.
 
-The iteration stops when the KKT residuals (stationarity :math:`\|\nabla f - A^T
-\lambda\|_\infty`, feasibility, complementarity :math:`\max |\lambda_i c_i|`) are all below
-``tol``; bounds are kept: every iterate lies in [l, u].
+Warm starts: ``lam0`` (the multipliers of a previous solve) starts the Hessian of the
+Lagrangian and the merit weight; x0 is clipped into the bounds. Every iterate lies in [l, u].
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.optimize.qp import QP_OPTIMAL, solve_qp
-from kinopt.status import Status
+from kinopt.optimize._dense import bandwidth, cholesky_factor, cholesky_solve
+from kinopt.optimize.nlp import (
+    HISTORY_COLUMNS,
+    ConstrainedProblem,
+    NLPOptions,
+    NLPParams,
+    NLPResult,
+    damped_bfgs,
+    kkt_residuals,
+    lagrangian_gradient,
+    result_of,
+)
+from kinopt.optimize.qp import QP_NOT_CONVEX, QP_OPTIMAL, solve_qp
+from kinopt.status import (
+    CODE_CONVERGED,
+    CODE_INFEASIBLE,
+    CODE_LINE_SEARCH_FAILED,
+    CODE_MAX_ITER,
+    CODE_NON_FINITE,
+)
 
-__all__ = ["ConstrainedProblem", "SQPOptions", "SQPResult", "sqp"]
+__all__ = ["qp_step", "sqp", "sqp_kernel"]
 
-Fun = Callable[[FloatArray], float]
-Vec = Callable[[FloatArray], FloatArray]
-
-
-@dataclass(frozen=True)
-class ConstrainedProblem:
-    """min f(x) s.t. c_E(x) = 0, c_I(x) >= 0, lower <= x <= upper.
-
-    Attributes:
-        f, grad: the objective and its gradient (n,).
-        eq, eq_jac: c_E (m_E,) and its Jacobian (m_E, n) (None: no equalities).
-        ineq, ineq_jac: c_I (m_I,) and its Jacobian (m_I, n) (None: none).
-        lower, upper: (n,) bounds (+-inf where none).
-    """
-
-    f: Fun
-    grad: Vec
-    lower: FloatArray
-    upper: FloatArray
-    eq: Vec | None = None
-    eq_jac: Vec | None = None
-    ineq: Vec | None = None
-    ineq_jac: Vec | None = None
-
-    def constraints(self, x: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-        """(c_E, A_E, c_I, A_I) at x, empty arrays where there are none."""
-        n = x.shape[0]
-        ce = np.zeros(0) if self.eq is None else np.atleast_1d(self.eq(x))
-        ae = np.zeros((0, n)) if self.eq_jac is None else np.atleast_2d(self.eq_jac(x))
-        ci = np.zeros(0) if self.ineq is None else np.atleast_1d(self.ineq(x))
-        ai = np.zeros((0, n)) if self.ineq_jac is None else np.atleast_2d(self.ineq_jac(x))
-        return ce, ae, ci, ai
+# Most halvings of the merit line search.
+_BACKTRACKS = 40
+# QP feasibility tolerance [units of c].
+_QP_TOL = 1e-13
 
 
-@dataclass(frozen=True)
-class SQPOptions:
-    """tol: KKT tolerance (stationarity, feasibility, complementarity); max_iter: most
-    iterations; armijo: sufficient-decrease constant of the merit line search."""
-
-    tol: float = 1e-9
-    max_iter: int = 200
-    armijo: float = 1e-4
-
-
-@dataclass(frozen=True)
-class SQPResult:
-    """x; multipliers of c_E, c_I and the bounds (lower, upper; >= 0); status; nit;
-    kkt: (stationarity, feasibility, complementarity) at x; history: (nit + 1, 4) rows
-    (f, stationarity, feasibility, complementarity) per iterate."""
-
-    x: FloatArray
-    lam_eq: FloatArray
-    lam_ineq: FloatArray
-    lam_lower: FloatArray
-    lam_upper: FloatArray
-    status: Status
-    nit: int
-    kkt: tuple[float, float, float]
-    history: FloatArray
-
-    @property
-    def success(self) -> bool:
-        return self.status is Status.CONVERGED
-
-
-def _kkt(problem: ConstrainedProblem, x: FloatArray, g: FloatArray, lam: tuple[FloatArray, ...]
-         ) -> tuple[float, float, float]:  # fmt: skip
-    """(stationarity, feasibility, complementarity) at x for the multipliers lam."""
-    ce, ae, ci, ai = problem.constraints(x)
-    le, li, ll, lu = lam
-    station = g - ae.T @ le - ai.T @ li - ll + lu
-    feas = max(
-        np.abs(ce).max(initial=0.0),
-        (-np.minimum(ci, 0.0)).max(initial=0.0),
-    )
-    lo_gap = np.where(np.isfinite(problem.lower), x - problem.lower, 0.0)
-    hi_gap = np.where(np.isfinite(problem.upper), problem.upper - x, 0.0)
-    comp = max(
-        np.abs(li * ci).max(initial=0.0),
-        np.abs(ll * lo_gap).max(initial=0.0),
-        np.abs(lu * hi_gap).max(initial=0.0),
-    )
-    return float(np.abs(station).max(initial=0.0)), float(feas), float(comp)
-
-
-def _violation(ce: FloatArray, ci: FloatArray) -> float:
+@njit(cache=True)
+def _violation(c: FloatArray, meq: int) -> float:
     """||c_E||_1 + ||min(0, c_I)||_1."""
-    return float(np.abs(ce).sum() - np.minimum(ci, 0.0).sum())
+    v = 0.0
+    for i in range(c.shape[0]):
+        v += abs(c[i]) if i < meq else max(0.0, -c[i])
+    return v
 
 
-def _qp_step(b_mat: FloatArray, g: FloatArray, ce: FloatArray, ae: FloatArray, ci: FloatArray,
-             ai: FloatArray, lo: FloatArray, hi: FloatArray, nu: float
-             ) -> tuple[FloatArray, FloatArray, bool] | None:  # fmt: skip
-    """The QP step p and its multipliers (rows: c_E, c_I, bounds lower, bounds upper), and
-    whether the elastic form was needed; None if even that failed."""
-    n = g.shape[0]
-    fin_lo, fin_hi = np.flatnonzero(np.isfinite(lo)), np.flatnonzero(np.isfinite(hi))
-    eye = np.eye(n)
-    rows = np.vstack([ae, ai, eye[fin_lo], -eye[fin_hi]])
-    rhs = np.concatenate([-ce, -ci, lo[fin_lo], -hi[fin_hi]])
-    meq = ce.shape[0]
-    x, u, status, _, _ = solve_qp(b_mat, g, np.ascontiguousarray(rows), rhs, meq, 1e-13,
-                                  10 * (n + rows.shape[0]) + 10)  # fmt: skip
+@njit(cache=True)
+def qp_step(
+    b: FloatArray, g: FloatArray, c: FloatArray, jac: FloatArray, meq: int, lo: FloatArray,
+    hi: FloatArray, nu: float, regularization: float,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, int]:  # fmt: skip
+    """The SQP step of the module text: (p, lam (m,), z_l (n,), z_u (n,), kind) with kind 0
+    (the QP), 1 (its elastic form) or -1 (no step). lo, hi: the bounds on p (l - x, u - x).
+    Where b is not positive definite it is shifted (module text; b itself is not changed)."""
+    n, m = g.shape[0], c.shape[0]
+    n_lo = 0
+    n_hi = 0
+    for j in range(n):
+        n_lo += np.isfinite(lo[j])
+        n_hi += np.isfinite(hi[j])
+    rows = np.zeros((m + n_lo + n_hi, n))
+    rhs = np.empty(m + n_lo + n_hi)
+    rows[:m] = jac
+    rhs[:m] = -c
+    k = m
+    for j in range(n):
+        if np.isfinite(lo[j]):
+            rows[k, j] = 1.0
+            rhs[k] = lo[j]
+            k += 1
+    for j in range(n):
+        if np.isfinite(hi[j]):
+            rows[k, j] = -1.0
+            rhs[k] = -hi[j]
+            k += 1
+    big = 0.0
+    for j in range(n):
+        big = max(big, abs(b[j, j]))
+    gm = b.copy()
+    x, u, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10)
+    rho = 0.0
+    if status == QP_NOT_CONVEX and meq > 0:  # B + rho A_E' A_E: the same step (module text)
+        rho = augmentation(b, jac[:meq], gm)
+        if rho > 0.0:
+            x, u, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10)
+            if status == QP_OPTIMAL:
+                for i in range(meq):
+                    u[i] += rho * c[i]
+    shift = regularization * (1.0 + big)  # first enough for a semidefinite (Gauss-Newton) B
+    for _ in range(12):
+        if status != QP_NOT_CONVEX:
+            break
+        gm[:, :] = b
+        for j in range(n):
+            gm[j, j] += shift
+        x, u, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10)
+        rho = 0.0
+        shift = 1e-3 * (1.0 + big) if shift < 1e-3 * (1.0 + big) else 10.0 * shift
+    zl = np.zeros(n)
+    zu = np.zeros(n)
     if status == QP_OPTIMAL:
-        return x, _spread(u, meq, ci.shape[0], n, fin_lo, fin_hi), False
-    # elastic: p, v_E+, v_E-, w_I >= 0 with c_E + A_E p = v+ - v-, c_I + A_I p + w >= 0
-    me, mi = meq, ci.shape[0]
-    k = n + 2 * me + mi
-    big = np.eye(k) * 1e-8
-    big[:n, :n] = b_mat
-    lin = np.concatenate([g, nu * np.ones(2 * me + mi)])
-    er = np.zeros((me, k))
-    er[:, :n] = ae
-    er[:, n : n + me] = -np.eye(me)
-    er[:, n + me : n + 2 * me] = np.eye(me)
-    ir = np.zeros((mi, k))
-    ir[:, :n] = ai
-    ir[:, n + 2 * me :] = np.eye(mi)
-    slack = np.hstack([np.zeros((2 * me + mi, n)), np.eye(2 * me + mi)])
-    ek = np.eye(k)[:n]
-    rows = np.vstack([er, ir, slack, ek[fin_lo], -ek[fin_hi]])
-    rhs = np.concatenate([-ce, -ci, np.zeros(2 * me + mi), lo[fin_lo], -hi[fin_hi]])
-    x, u, status, _, _ = solve_qp(big, lin, np.ascontiguousarray(rows), rhs, me, 1e-13,
-                                  10 * (k + rows.shape[0]) + 10)  # fmt: skip
+        _bound_multipliers(u, m, lo, hi, zl, zu)
+        return x, u[:m].copy(), zl, zu, 0
+    if status == QP_NOT_CONVEX:
+        return x, np.zeros(m), zl, zu, -1
+    # elastic: (p, v+ (meq), v- (meq), w (m - meq)) with c_E + A_E p = v+ - v-,
+    # c_I + A_I p + w >= 0, slacks >= 0, charged nu each
+    mi = m - meq
+    ns = 2 * meq + mi
+    kk = n + ns
+    ge = np.zeros((kk, kk))
+    ge[:n, :n] = gm
+    for j in range(n, kk):
+        ge[j, j] = 1e-8 * (1.0 + big)
+    ae = np.empty(kk)
+    ae[:n] = g
+    ae[n:] = nu
+    erows = np.zeros((m + ns + n_lo + n_hi, kk))
+    erhs = np.zeros(m + ns + n_lo + n_hi)
+    erows[:m, :n] = jac
+    erhs[:m] = -c
+    for i in range(meq):
+        erows[i, n + i] = -1.0
+        erows[i, n + meq + i] = 1.0
+    for i in range(mi):
+        erows[meq + i, n + 2 * meq + i] = 1.0
+    for j in range(ns):
+        erows[m + j, n + j] = 1.0
+    erows[m + ns :, :n] = rows[m:]
+    erhs[m + ns :] = rhs[m:]
+    xe, ue, status, _, _ = solve_qp(ge, ae, erows, erhs, meq, _QP_TOL, 10 * (kk + m + ns) + 10)
     if status != QP_OPTIMAL:
-        return None
-    u = np.concatenate([u[: me + mi], u[me + mi + 2 * me + mi :]])
-    return x[:n], _spread(u, me, mi, n, fin_lo, fin_hi), True
+        return x, np.zeros(m), zl, zu, -1
+    ub = np.empty(n_lo + n_hi + m)  # the bound rows' multipliers after the m constraint rows
+    ub[:m] = ue[:m]
+    ub[m:] = ue[m + ns :]
+    _bound_multipliers(ub, m, lo, hi, zl, zu)
+    return xe[:n].copy(), ue[:m].copy(), zl, zu, 1
 
 
-def _spread(u: FloatArray, me: int, mi: int, n: int, fin_lo: np.ndarray, fin_hi: np.ndarray
-            ) -> FloatArray:  # fmt: skip
-    """QP multipliers laid out as (lam_E (me), lam_I (mi), lower (n), upper (n))."""
-    out = np.zeros(me + mi + 2 * n)
-    out[: me + mi] = u[: me + mi]
-    out[me + mi + fin_lo] = u[me + mi : me + mi + fin_lo.size]
-    out[me + mi + n + fin_hi] = u[me + mi + fin_lo.size :]
-    return out
+@njit(cache=True)
+def augmentation(b: FloatArray, ae: FloatArray, out: FloatArray) -> float:
+    r"""The smallest :math:`\rho = 10^k (1 + \max|B_{jj}|) / (1 + \max_j (A_E^T A_E)_{jj})`,
+    k = -2 .. 6, for which :math:`B + \rho A_E^T A_E` is positive definite, written into
+    ``out`` (not factorized); 0 if none is (``out`` is then garbage). On
+    :math:`A_E p = -c_E` the term adds only the constant :math:`\rho \|c_E\|^2 / 2`, so a
+    QP (or Newton system) with it has the same primal step, and its equality multipliers
+    are those of the original less
+    :math:`\rho c_E`: it convexifies a Lagrangian Hessian that is positive definite only on
+    the constraints' tangent space without changing the Newton step."""
+    n = b.shape[0]
+    me = ae.shape[0]
+    ata = np.zeros((n, n))
+    for i in range(me):
+        for a in range(n):
+            if ae[i, a] != 0.0:
+                for c in range(n):
+                    ata[a, c] += ae[i, a] * ae[i, c]
+    big_b = 0.0
+    big_a = 0.0
+    for j in range(n):
+        big_b = max(big_b, abs(b[j, j]))
+        big_a = max(big_a, ata[j, j])
+    test = np.empty((n, n))
+    band = -1
+    for k in range(-2, 7):
+        rho = 10.0**k * (1.0 + big_b) / (1.0 + big_a)
+        for a in range(n):
+            for c in range(n):
+                out[a, c] = b[a, c] + rho * ata[a, c]
+        if band < 0:
+            band = bandwidth(out)
+        test[:, :] = out
+        if cholesky_factor(test, band):
+            return rho
+    return 0.0
 
 
-def _split(
-    lam: FloatArray, me: int, mi: int, n: int
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """(lam_E, lam_I, lower, upper) of the layout of :func:`_spread`."""
-    return lam[:me], lam[me : me + mi], lam[me + mi : me + mi + n], lam[me + mi + n :]
+@njit(cache=True)
+def _bound_multipliers(
+    u: FloatArray, m: int, lo: FloatArray, hi: FloatArray, zl: FloatArray, zu: FloatArray
+) -> None:
+    """Spread the QP multipliers of the bound rows (after the m constraint rows, lower bounds
+    then upper, finite ones only) into z_l, z_u."""
+    k = m
+    for j in range(lo.shape[0]):
+        if np.isfinite(lo[j]):
+            zl[j] = u[k]
+            k += 1
+    for j in range(hi.shape[0]):
+        if np.isfinite(hi[j]):
+            zu[j] = u[k]
+            k += 1
 
 
-def sqp(problem: ConstrainedProblem, x0: FloatArray, options: SQPOptions | None = None
-        ) -> SQPResult:  # fmt: skip
-    """Solve ``problem`` from x0 (clipped into the bounds) by the module's method."""
-    opts = options or SQPOptions()
-    lo, hi = problem.lower, problem.upper
-    x = np.clip(np.asarray(x0, dtype=np.float64), lo, hi)
-    n = x.shape[0]
-    b_mat = np.eye(n)
-    f, g = problem.f(x), problem.grad(x)
-    ce, ae, ci, ai = problem.constraints(x)
-    me, mi = ce.shape[0], ci.shape[0]
-    lam = np.zeros(me + mi + 2 * n)
+@njit(cache=True)
+def _second_order(c: FloatArray, jac: FloatArray, meq: int, lam: FloatArray) -> FloatArray:
+    """The least-norm step onto the linearized working set at the trial point (module text):
+    the equalities and the inequalities with positive multipliers."""
+    m, n = jac.shape
+    work = np.empty(m, dtype=np.int64)
+    w = 0
+    for i in range(m):
+        if i < meq or lam[i] > 0.0:
+            work[w] = i
+            w += 1
+    corr = np.zeros(n)
+    if w == 0:
+        return corr
+    aat = np.empty((w, w))
+    for a in range(w):
+        for b in range(w):
+            acc = 0.0
+            for j in range(n):
+                acc += jac[work[a], j] * jac[work[b], j]
+            aat[a, b] = acc
+    cw = np.empty(w)
+    for a in range(w):
+        cw[a] = c[work[a]]
+    sol = np.empty(w)
+    if not cholesky_solve(aat, cw, sol):
+        return corr
+    for a in range(w):
+        for j in range(n):
+            corr[j] -= jac[work[a], j] * sol[a]
+    return corr
+
+
+@njit(cache=True)
+def _finite(f: float, c: FloatArray) -> bool:
+    if not np.isfinite(f):
+        return False
+    for i in range(c.shape[0]):
+        if not np.isfinite(c[i]):
+            return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def sqp_kernel(
+    evaluate: Any, data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+    upper: FloatArray, meq: int, params: NLPParams,
+) -> Any:  # fmt: skip
+    """The method of the module text; returns (x, f, lam, z_l, z_u, status code, nit, nfev,
+    kkt (3,), history (max_iter + 1, 5 + n)).
+
+    ``inline="always"``: each callback gets its own entry point that names it as a global
+    (Numba caches a kernel that receives a function as an argument only if it is inlined
+    into one that does not; :func:`~kinopt.optimize.nlp.entry_points`)."""
+    n = x0.shape[0]
+    m = lam0.shape[0]
+    order = 2 if params.exact_hessian else 1
+    x = np.empty(n)
+    for j in range(n):
+        x[j] = min(max(x0[j], lower[j]), upper[j])
+    lam = lam0.copy()
+    zl = np.zeros(n)
+    zu = np.zeros(n)
+    g = np.empty(n)
+    h = np.zeros((n, n))
+    c = np.empty(m)
+    jac = np.empty((m, n))
+    f = evaluate(x, lam, data, order, g, h, c, jac)
+    nfev = 1
+    bmat = h if params.exact_hessian else np.eye(n)
+    history = np.zeros((params.max_iter + 1, HISTORY_COLUMNS + n))
+    kkt = np.full(3, np.inf)
+    if not _finite(f, c):
+        return x, f, lam, zl, zu, CODE_NON_FINITE, 0, nfev, kkt, history
     nu = 1.0
-    history = []
-    status = Status.MAX_ITER
-    kkt = (np.inf, np.inf, np.inf)
+    for i in range(m):
+        nu = max(nu, abs(lam[i]) + 1.0)
+    lo = np.empty(n)
+    hi = np.empty(n)
+    trial = np.empty(n)
+    gt = np.empty(n)
+    ht = np.empty((n, n))
+    ct = np.empty(m)
+    jt = np.empty((m, n))
+    lag_old = np.empty(n)
+    lag_new = np.empty(n)
+    code = CODE_MAX_ITER
     nit = 0
-    for nit in range(opts.max_iter + 1):
-        kkt = _kkt(problem, x, g, _split(lam, me, mi, n))
-        history.append((f, *kkt))
-        if max(kkt) <= opts.tol:
-            status = Status.CONVERGED
+    alpha = 0.0
+    while True:
+        st, fe, co = kkt_residuals(x, g, c, jac, meq, lam, zl, zu, lower, upper)
+        kkt[0], kkt[1], kkt[2] = st, fe, co
+        history[nit, 0] = f
+        history[nit, 1] = st
+        history[nit, 2] = fe
+        history[nit, 3] = co
+        history[nit, 4] = alpha
+        history[nit, HISTORY_COLUMNS:] = x
+        if (st <= params.tol and fe <= params.tol and co <= params.tol) or (
+            f <= params.f_target and fe <= params.tol
+        ):
+            code = CODE_CONVERGED
             break
-        if nit == opts.max_iter:
+        if nit == params.max_iter:
             break
-        step = _qp_step(b_mat, g, ce, ae, ci, ai, lo - x, hi - x, nu)
-        if step is None:
-            status = Status.INFEASIBLE
+        for j in range(n):
+            lo[j] = lower[j] - x[j]
+            hi[j] = upper[j] - x[j]
+        p, lam_qp, zl_qp, zu_qp, kind = qp_step(
+            bmat, g, c, jac, meq, lo, hi, nu, params.regularization
+        )
+        if kind < 0:
+            code = CODE_INFEASIBLE
             break
-        p, lam_qp, _ = step
-        nu = max(nu, float(np.abs(lam_qp[: me + mi]).max(initial=0.0)) + 1.0)
-        phi = f + nu * _violation(ce, ci)
-        slope = float(g @ p) - nu * _violation(ce, ci)
-        alpha, accepted = 1.0, False
-        x_new = x
-        for trial in range(40):
-            cand = np.clip(x + alpha * p, lo, hi)
-            ce_t, _, ci_t, _ = problem.constraints(cand)
-            phi_t = problem.f(cand) + nu * _violation(ce_t, ci_t)
-            if phi_t <= phi + opts.armijo * alpha * min(slope, 0.0):
-                x_new, accepted = cand, True
+        pmax = 0.0
+        for j in range(n):
+            pmax = max(pmax, abs(p[j]))
+        viol = _violation(c, meq)
+        if kind == 1 and pmax <= 1e-14 * (1.0 + np.abs(x).max()) and viol > params.tol:
+            code = CODE_INFEASIBLE  # the violation cannot be reduced to first order
+            break
+        for i in range(m):
+            nu = max(nu, abs(lam_qp[i]) + 1.0)
+        phi = f + nu * viol
+        slope = -nu * viol
+        for j in range(n):
+            slope += g[j] * p[j]
+        slope = min(slope, 0.0)
+        alpha = 1.0
+        accepted = False
+        for back in range(_BACKTRACKS):
+            for j in range(n):
+                trial[j] = min(max(x[j] + alpha * p[j], lower[j]), upper[j])
+            ft = evaluate(trial, lam_qp, data, 0, gt, ht, ct, jt)
+            nfev += 1
+            if _finite(ft, ct) and ft + nu * _violation(ct, meq) <= phi + (
+                params.armijo * alpha * slope
+            ):
+                accepted = True
                 break
-            if trial == 0:  # second-order correction of the full step
-                corr = _second_order(ce_t, ae, ci_t, ai, lam_qp[me : me + mi])
-                cand2 = np.clip(x + p + corr, lo, hi)
-                ce2, _, ci2, _ = problem.constraints(cand2)
-                if problem.f(cand2) + nu * _violation(ce2, ci2) <= phi + opts.armijo * min(
-                    slope, 0.0
+            if back == 0 and _finite(ft, ct):  # second-order correction of the full step
+                corr = _second_order(ct, jac, meq, lam_qp)
+                for j in range(n):
+                    trial[j] = min(max(x[j] + p[j] + corr[j], lower[j]), upper[j])
+                ft = evaluate(trial, lam_qp, data, 0, gt, ht, ct, jt)
+                nfev += 1
+                if _finite(ft, ct) and ft + nu * _violation(ct, meq) <= phi + (
+                    params.armijo * slope
                 ):
-                    x_new, accepted = cand2, True
+                    accepted = True
                     break
             alpha *= 0.5
         if not accepted:
-            status = Status.LINE_SEARCH_FAILED
+            code = CODE_LINE_SEARCH_FAILED
             break
-        g_old_l = g - ae.T @ lam_qp[:me] - ai.T @ lam_qp[me : me + mi]
-        x_prev = x
-        x = x_new
-        f, g = problem.f(x), problem.grad(x)
-        ce, ae, ci, ai = problem.constraints(x)
-        lam = lam_qp
-        g_new_l = g - ae.T @ lam[:me] - ai.T @ lam[me : me + mi]
-        b_mat = _damped_bfgs(b_mat, x - x_prev, g_new_l - g_old_l)
-    return SQPResult(x, *_split(lam, me, mi, n), status, nit, kkt, np.array(history))
+        lagrangian_gradient(g, jac, lam_qp, lag_old)
+        ft = evaluate(trial, lam_qp, data, order, gt, ht, ct, jt)
+        nfev += 1
+        s = trial - x
+        x[:] = trial
+        f = ft
+        g[:] = gt
+        c[:] = ct
+        jac[:, :] = jt
+        lam[:] = lam_qp
+        zl[:] = zl_qp
+        zu[:] = zu_qp
+        nit += 1
+        if params.exact_hessian:
+            bmat[:, :] = ht
+        else:
+            lagrangian_gradient(g, jac, lam, lag_new)
+            damped_bfgs(bmat, s, lag_new - lag_old)
+    return x, f, lam, zl, zu, code, nit, nfev, kkt, history
 
 
-def _second_order(ce: FloatArray, ae: FloatArray, ci: FloatArray, ai: FloatArray,
-                  lam_i: FloatArray) -> FloatArray:  # fmt: skip
-    """The least-norm step onto the linearized working set (the equalities and the
-    inequalities with positive multipliers) at the trial point."""
-    work = lam_i > 0.0
-    a = np.vstack([ae, ai[work]])
-    c = np.concatenate([ce, ci[work]])
-    if a.shape[0] == 0:
-        return np.zeros(ae.shape[1])
-    sol, *_ = np.linalg.lstsq(a @ a.T, c, rcond=None)
-    return -a.T @ sol
-
-
-def _damped_bfgs(b_mat: FloatArray, s: FloatArray, y: FloatArray) -> FloatArray:
-    """Powell's damped BFGS update of B (module text); B unchanged for a zero step."""
-    bs = b_mat @ s
-    sbs = float(s @ bs)
-    if sbs <= 1e-300:
-        return b_mat
-    sy = float(s @ y)
-    theta = 1.0 if sy >= 0.2 * sbs else 0.8 * sbs / (sbs - sy)
-    r = theta * y + (1.0 - theta) * bs
-    return b_mat - np.outer(bs, bs) / sbs + np.outer(r, r) / float(s @ r)
+def sqp(
+    problem: ConstrainedProblem, x0: Any, options: NLPOptions | None = None, lam0: Any = None
+) -> NLPResult:
+    """Solve ``problem`` from x0 (clipped into the bounds) by the module's method; ``lam0``
+    (m,) warm-starts the multipliers (default 0)."""
+    opts = options or NLPOptions()
+    x, lam = problem.start(x0, lam0)
+    raw = problem.entries[0](
+        problem.data, x, lam, problem.lower, problem.upper, problem.meq,
+        opts.params(problem.hessian == "exact"),
+    )  # fmt: skip
+    return result_of(raw, problem.meq)

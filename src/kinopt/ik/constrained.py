@@ -1,0 +1,411 @@
+r"""IK as a constrained program, for ``IKSolver(method="sqp")`` and ``method="ipm"``:
+
+.. math:: \min_q \tfrac12 \|r(q)\|^2 \quad\text{s.t.}\quad l \le q \le u, \qquad
+    \min\big(d_k(q), m' + b\big) - m' \ge 0 \ \text{(every collision pair k)},
+
+r the model's target residual (as the LM and BFGS solves), the joint limits as bounds, and,
+with a scene, one inequality per (moving link, obstacle) and per checked link pair: its
+smallest sphere (or capsule) distance :math:`d_k` minus :math:`m'` (the margin plus
+:data:`~kinopt.collision.bodies.BUFFER`), capped at ``CAP_BAND`` beyond it so that far
+pairs cost nothing and the row count is fixed (:func:`~kinopt.collision.bodies.
+chain_clearance_constraints` with ``fixed=True``). The Hessian given to the solvers is
+Gauss-Newton with a Levenberg-Marquardt term, :math:`J_r^T J_r + (\|r\| + \epsilon) I`
+(the constraints' curvature left out): at a singular or redundant configuration
+:math:`J_r^T J_r` alone has no bounded inverse, and the damping :math:`\|r\|` (Fan and Yuan's
+choice, 1 m/rad^2 per m of residual) bounds the step while vanishing at a solution, which
+keeps the convergence to a reachable target quadratic; the floor
+:math:`\epsilon` = ``DAMPING_FLOOR`` (1e-4) bounds the interior point's steps along the null
+space of :math:`J_r` (the barrier's push over the curvature there) once r is tiny.
+
+A solve runs the caller's start, then the seed table's nearest stored configurations, then
+seeded random starts (:mod:`kinopt.ik.driver`'s order), until one succeeds or the budget
+(restarts, timeout, checked between attempts) is spent; the best is re-checked on its q
+and classified with the driver's :func:`~kinopt.ik.driver.classify`. Each attempt is one
+compiled :func:`~kinopt.optimize.sqp.sqp_kernel` or :func:`~kinopt.optimize.ipm.ipm_kernel`
+call (through this module's cached entry points); a warm start passes the previous
+solution's multipliers (:meth:`ConstrainedIK.solve` ``lam0``).
+"""
+
+from __future__ import annotations
+
+import time
+import zlib
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray
+from kinopt.collision.bodies import (
+    AIM,
+    chain_clearance_constraints,
+    planar_clearance_constraints,
+)
+from kinopt.ik.driver import BAD_START, BAD_TARGET, Outcome, classify, settle_angles
+from kinopt.ik.kernels import FAMILIES
+from kinopt.ik.result import IKResult
+from kinopt.ik.seeds import nearest_seeds
+from kinopt.models.planar import planar_min_error, planar_residual
+from kinopt.models.serial import _rigid_defect, chain_residual
+from kinopt.optimize.ipm import ipm_kernel
+from kinopt.optimize.nlp import (
+    HISTORY_COLUMNS,
+    ConstrainedProblem,
+    NLPOptions,
+    NLPParams,
+    NLPResult,
+    result_of,
+)
+from kinopt.optimize.sqp import sqp_kernel
+from kinopt.pose import pose_features
+from kinopt.status import CODE_CONVERGED, CODE_IN_COLLISION, CODE_LOCAL_MINIMUM
+
+if TYPE_CHECKING:
+    from kinopt.ik.solver import IKSolver
+
+__all__ = ["CAP_BAND", "ConstrainedIK"]
+
+# How far beyond m' [m] a pair's distance is computed; farther pairs read the cap.
+CAP_BAND = 0.05
+# The damping's floor [m^2/rad^2]: the interior point's barrier pushes along the null space of
+# J_r, where ||r|| alone is too little curvature once r is tiny (steps of mu / ||r||).
+DAMPING_FLOOR = 1e-4
+# KKT tolerance of an IK attempt (a reachable target has f = 0, so its stationarity and the
+# residual fall together; an attempt also ends once the residual is below the polish level,
+# NLPOptions.f_target; the success test is on the re-checked errors).
+IK_TOL = 1e-13
+
+
+@njit(cache=True, inline="always")
+def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: FloatArray
+                   ) -> float:  # fmt: skip
+    """f = 1/2 ||r||^2, g = Jr' r, h = Jr' Jr + (||r|| + DAMPING_FLOOR) I as order asks
+    (module text)."""
+    m, n = jr.shape
+    f = 0.0
+    for i in range(m):
+        f += 0.5 * r[i] * r[i]
+    damping = np.sqrt(2.0 * f) + DAMPING_FLOOR
+    if order >= 1:
+        for j in range(n):
+            acc = 0.0
+            for i in range(m):
+                acc += jr[i, j] * r[i]
+            g[j] = acc
+    if order >= 2:
+        for a in range(n):
+            for b in range(a, n):
+                acc = 0.0
+                for i in range(m):
+                    acc += jr[i, a] * jr[i, b]
+                h[a, b] = acc
+                h[b, a] = acc
+            h[a, a] += damping
+    return f
+
+
+@njit(cache=True, inline="always")
+def _capped(count: int, c: FloatArray, jac: FloatArray) -> None:
+    """Rows a dq <= b of the fixed-layout constraints into c = b + AIM, jac = -a, in place."""
+    for i in range(count):
+        c[i] += AIM
+        for j in range(jac.shape[1]):
+            jac[i, j] = -jac[i, j]
+
+
+@njit(cache=True)
+def planar_ik_evaluate(
+    x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
+    c: FloatArray, jac: FloatArray,
+) -> float:  # fmt: skip
+    """The :mod:`kinopt.optimize.nlp` callback of a planar IK target; data = ((lengths,
+    target),); Gauss-Newton Hessian."""
+    r = np.empty(2)
+    jr = np.empty((2, x.shape[0]))
+    planar_residual(x, data[0], r, jr)
+    return _least_squares(r, jr, order, g, h)
+
+
+@njit(cache=True)
+def planar_collision_ik_evaluate(
+    x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
+    c: FloatArray, jac: FloatArray,
+) -> float:  # fmt: skip
+    """As :func:`planar_ik_evaluate` with the capped clearances (module text) as c;
+    data = ((lengths, target), coll, band)."""
+    base, coll, band = data
+    r = np.empty(2)
+    jr = np.empty((2, x.shape[0]))
+    planar_residual(x, base, r, jr)
+    count, _ = planar_clearance_constraints(base[0], x, coll, band, True, jac, c)
+    _capped(count, c, jac)
+    return _least_squares(r, jr, order, g, h)
+
+
+@njit(cache=True)
+def chain_ik_evaluate(
+    x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
+    c: FloatArray, jac: FloatArray,
+) -> float:  # fmt: skip
+    """The callback of a chain's pose (or position) target; data = (chain residual args,)."""
+    base = data[0]
+    m = base[4]
+    r = np.empty(m)
+    jr = np.empty((m, x.shape[0]))
+    chain_residual(x, base, r, jr)
+    return _least_squares(r, jr, order, g, h)
+
+
+@njit(cache=True)
+def chain_collision_ik_evaluate(
+    x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
+    c: FloatArray, jac: FloatArray,
+) -> float:  # fmt: skip
+    """As :func:`chain_ik_evaluate` with the capped clearances; data = (chain args, coll,
+    band)."""
+    base, coll, band = data
+    m = base[4]
+    r = np.empty(m)
+    jr = np.empty((m, x.shape[0]))
+    chain_residual(x, base, r, jr)
+    count, _ = chain_clearance_constraints(base[0], base[1], x, coll, band, True, jac, c)
+    _capped(count, c, jac)
+    return _least_squares(r, jr, order, g, h)
+
+
+# Cached entry points (kinopt.optimize.entries): (data, x0, lam0, lower, upper, meq, params).
+
+
+@njit(cache=True)
+def planar_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return sqp_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def planar_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return ipm_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def planar_collision_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return sqp_kernel(planar_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def planar_collision_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return ipm_kernel(planar_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def chain_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+              upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return sqp_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def chain_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+              upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return ipm_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def chain_collision_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return sqp_kernel(chain_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def chain_collision_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return ipm_kernel(chain_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+# (callback, SQP entry, IPM entry) per kernel family
+_KERNELS = {
+    "planar": (planar_ik_evaluate, planar_sqp, planar_ipm),
+    "chain": (chain_ik_evaluate, chain_sqp, chain_ipm),
+    "planar+collision": (planar_collision_ik_evaluate, planar_collision_sqp,
+                         planar_collision_ipm),
+    "chain+collision": (chain_collision_ik_evaluate, chain_collision_sqp, chain_collision_ipm),
+}  # fmt: skip
+
+
+class ConstrainedIK:
+    """The constrained form of one :class:`~kinopt.IKSolver`'s problems (module text)."""
+
+    def __init__(self, solver: IKSolver, max_iter: int | None) -> None:
+        self.solver = solver
+        kind = solver.kind
+        self.collision = solver.bodies is not None
+        key = kind.kernel + ("+collision" if self.collision else "")
+        self.evaluate, sqp_entry, ipm_entry = _KERNELS[key]
+        self.entries = (sqp_entry, ipm_entry)
+        self.kernel = sqp_entry if solver.method == "sqp" else ipm_entry
+        self.base_family = FAMILIES[kind.kernel]
+        base_data = solver._data[:-2] if self.collision else solver._data
+        self.base_data = base_data
+        model = solver.model
+        if self.collision:
+            coll = solver._data[-2]
+            if kind.kernel == "planar":
+                self.m = model.n * coll[1].shape[0] + coll[0].shape[0]
+                self.coll_args: Any = coll
+            else:
+                self.m = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
+                self.coll_args = coll
+        else:
+            self.m = 0
+        iters = kind.max_iter if max_iter is None else max_iter
+        polish = solver._thresholds.polish  # the residual norm LM polishes a success to
+        self.options = NLPOptions(tol=IK_TOL, max_iter=iters, f_target=0.5 * polish * polish)
+        self.params = self.options.params(True)
+        self.warm_params = self.params._replace(mu0=1e-6)
+
+    def data(self, target: FloatArray) -> Any:
+        """The callback's data for one kernel-form target."""
+        base = self.base_family.args(self.base_data, target, self.solver.model.n)
+        if not self.collision:
+            return (base,)
+        return (base, self.coll_args, CAP_BAND)
+
+    def problem(self, target: FloatArray) -> ConstrainedProblem:
+        """The :class:`~kinopt.optimize.nlp.ConstrainedProblem` of one kernel-form target
+        (for :func:`~kinopt.optimize.sqp.sqp`, :func:`~kinopt.optimize.ipm.ipm`, or a peer
+        solver through its callbacks)."""
+        model = self.solver.model
+        return ConstrainedProblem(
+            self.evaluate, self.data(target), model.lower, model.upper, 0, self.m, "exact",
+            self.entries,
+        )  # fmt: skip
+
+    def attempt(self, data: Any, x0: FloatArray, lam0: FloatArray | None = None) -> NLPResult:
+        """One local solve from x0 (lam0: a warm start's multipliers)."""
+        s = self.solver
+        warm = lam0 is not None
+        lam = np.zeros(self.m) if lam0 is None else np.array(lam0, dtype=np.float64)
+        raw = self.kernel(
+            data, np.array(x0, dtype=np.float64), lam, s.model.lower,
+            s.model.upper, 0, self.warm_params if warm else self.params,
+        )  # fmt: skip
+        return result_of(raw, 0)
+
+    def _bad_target(self, t: FloatArray) -> bool:
+        if not np.isfinite(t).all():
+            return True
+        return self.solver.kind.kernel == "chain" and _rigid_defect(t) > 1e-9
+
+    def solve(self, t: FloatArray, q0: FloatArray, lam0: Any = None, single: bool = False
+              ) -> tuple[IKResult, FloatArray]:  # fmt: skip
+        """Solve kernel-form target t from q0 (checked by the caller; ``single``: that start
+        only); returns the result and the multipliers of the returned attempt (for a warm
+        start)."""
+        s = self.solver
+        model = s.model
+        if self._bad_target(t):
+            s._raise_bad_input(BAD_TARGET, t, q0, "target", "q0")
+        if not (np.isfinite(q0).all() and (q0 >= model.lower).all() and (q0 <= model.upper).all()):
+            s._raise_bad_input(BAD_START, t, q0, "target", "q0")
+        if self.collision:
+            from kinopt.collision.bodies import check_q_clear
+
+            assert s.bodies is not None and s.scene is not None
+            check_q_clear(s.bodies, q0, s.scene, "q0", s._self_collision)
+        data = self.data(t)
+        th = s._thresholds
+        min_error = 0.0
+        if s.kind.kernel == "planar":
+            min_error = float(planar_min_error(self.base_data[0], t))
+            th = th._replace(accept=max(th.accept, min_error + th.tol), min_error=min_error)
+        restarts = s._params.restart
+        start = time.perf_counter()
+        rng: np.random.Generator | None = None
+        nearest = np.empty(restarts.table_seeds, dtype=np.int64)
+        n_near = -1
+        best: tuple[float, NLPResult, FloatArray] | None = None
+        attempts = 0
+        while attempts < (1 if single else restarts.max_attempts):
+            if attempts == 0:
+                x0 = q0
+            else:
+                if s.timeout is not None and time.perf_counter() - start > s.timeout:
+                    break
+                if n_near < 0:
+                    n_near = nearest_seeds(s._table, self._features(t), len(nearest), nearest)
+                if attempts <= n_near:
+                    x0 = s._table.configs[nearest[attempts - 1]]
+                else:
+                    if rng is None:  # seeded by the call, as the driver's stream
+                        rng = np.random.default_rng(
+                            [s.seed, zlib.crc32(t.tobytes()), zlib.crc32(q0.tobytes())]
+                        )
+                    x0 = rng.uniform(s._bounds.sample_lo, s._bounds.sample_hi)
+            res = self.attempt(data, x0, lam0 if attempts == 0 else None)
+            attempts += 1
+            q = res.x.copy()
+            settle_angles(q, s._bounds)
+            error = self._error(data, q, res)
+            if best is None or error < best[0]:
+                best = (error, res, q)
+            if error <= th.accept:
+                break
+        assert best is not None
+        _, res, q = best
+        outcome = self._outcome(data, q, res, attempts, th, min_error)
+        history = np.zeros((res.nit + 1, 5 + model.n))
+        history[:, 0] = res.history[:, 0]
+        history[:, 1] = res.history[:, 1]
+        xs = res.history[:, HISTORY_COLUMNS:]
+        history[1:, 2] = np.linalg.norm(np.diff(xs, axis=0), axis=1)
+        history[:, 3] = res.history[:, 4]
+        history[:, 5:] = xs
+        return IKResult(outcome, history, s._spec, clearance=s._clearance), res.lam
+
+    def _features(self, t: FloatArray) -> FloatArray:
+        s = self.solver
+        if s.kind.kernel == "planar":
+            return t
+        out = np.empty(12 if s.kind.m == 6 else 3)
+        pose_features(t, s.orientation_weight, s.kind.m, out)
+        return out
+
+    def _target_residual(self, data: Any, q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        m = self.solver.kind.m
+        r = np.empty(m)
+        jr = np.empty((m, q.shape[0]))
+        self.base_family.residual(q, data[0], r, jr)
+        return r, jr
+
+    def _error(self, data: Any, q: FloatArray, res: NLPResult) -> float:
+        """The attempt's residual norm, inf where a collision constraint is violated."""
+        r, _ = self._target_residual(data, q)
+        if self.collision and self.m:
+            c = np.empty(self.m)
+            n = q.shape[0]
+            self.evaluate(q, np.zeros(self.m), data, 0, np.empty(n), np.empty((n, n)), c,
+                          np.empty((self.m, n)))  # fmt: skip
+            if c.min() < 0.0:
+                return float(np.inf)
+        return float(np.linalg.norm(r))
+
+    def _outcome(self, data: Any, q: FloatArray, res: NLPResult, attempts: int, th: Any,
+                 min_error: float) -> Outcome:  # fmt: skip
+        """The driver's Outcome for q, re-checked (errors, limits, clearance)."""
+        s = self.solver
+        r, jr = self._target_residual(data, q)
+        f = 0.5 * float(r @ r)
+        pos, rot = self.base_family.errors(r, data[0])
+        inside = bool(np.all((q >= s.model.lower) & (q <= s.model.upper)))
+        code = int(classify(inside, pos, rot, f, int(res.status), th))
+        if self.collision and code in (CODE_CONVERGED, CODE_LOCAL_MINIMUM):
+            assert s._clearance is not None
+            d = s._clearance(q)
+            if d and min(d.values()) < s.margin:
+                code = CODE_IN_COLLISION
+        return Outcome(
+            q, f, float(np.linalg.norm(jr.T @ r)), float(pos), float(rot), res.nit, res.nfev,
+            attempts, int(res.status), code, min_error,
+        )  # fmt: skip
