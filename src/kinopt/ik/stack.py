@@ -34,6 +34,7 @@ from kinopt._validate import FloatArray, all_finite
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot, RobotData, robot_fk, robot_integrate
 from kinopt.optimize.hls import hls_solve
+from kinopt.optimize.hqp import hqp_solve
 from kinopt.status import CODE_CONVERGED, CODE_INFEASIBLE, CODE_MAX_ITER, CODE_NON_FINITE
 from kinopt.tasks.base import (
     KIND_COLLISION,
@@ -97,6 +98,31 @@ class StackParams(NamedTuple):
     damping: float
     rank_tol: float
     objective_rtol: float
+    step_method: int  # STEP_HLS or STEP_HQP
+
+
+# How each iteration's linearized hierarchy is solved: null-space hierarchical least squares
+# (kinopt.optimize.hls) or the cascade of QPs (kinopt.optimize.hqp; method="sqp").
+STEP_HLS = 0
+STEP_HQP = 1
+
+
+@njit(cache=True)
+def _hierarchy_step(
+    stack: StackData, params: StackParams, a: FloatArray, b: FloatArray, lo: FloatArray,
+    hi: FloatArray, damping: float, levels: int, dv: FloatArray,
+) -> None:  # fmt: skip
+    """The step dv of the first ``levels`` levels of the linearized stack."""
+    if params.step_method == STEP_HQP:
+        hqp_solve(
+            a, b, stack.level_start, stack.inequality, lo, hi, damping, params.rank_tol,
+            params.max_step, levels, dv,
+        )  # fmt: skip
+    else:
+        hls_solve(
+            a, b, stack.level_start, stack.inequality, lo, hi, damping, params.rank_tol,
+            params.max_step, levels, dv,
+        )  # fmt: skip
 
 
 @njit(cache=True)
@@ -245,10 +271,7 @@ def _restore(
             return True
         _fill(stack, e, jac, False, levels - 1, a, b)
         _step_box(stack, q, base_q, base_v, lo, hi)
-        hls_solve(
-            a, b, stack.level_start, stack.inequality, lo, hi, params.damping,
-            params.rank_tol, params.max_step, levels, dv,
-        )  # fmt: skip
+        _hierarchy_step(stack, params, a, b, lo, hi, params.damping, levels, dv)
         _move(data, stack, q, dv, q_tmp)
         q[:] = q_tmp
         evaluate_stack(data, stack, q, poses, e, jac, ja, jb)
@@ -302,7 +325,7 @@ def solve_stack(
     loose = StackParams(
         max(params.tol, LOOSE), max(params.rotation_tol, LOOSE), params.max_iter,
         params.max_step, params.step_tol, params.damping, params.rank_tol,
-        params.objective_rtol,
+        params.objective_rtol, params.step_method,
     )  # fmt: skip
     held = params  # the tolerances the targets are judged by: params, then loose
     lam = params.damping
@@ -337,10 +360,9 @@ def solve_stack(
         while lam <= MAX_DAMPING:
             _fill(stack, e, jac, objectives, levels - 1 if objectives else judged, a, b)
             _step_box(stack, q, base_q, base_v, lo, hi)
-            hls_solve(
-                a, b, stack.level_start, stack.inequality, lo, hi, lam, params.rank_tol,
-                params.max_step, levels if objectives else judged + 1, dv,
-            )  # fmt: skip
+            _hierarchy_step(
+                stack, params, a, b, lo, hi, lam, levels if objectives else judged + 1, dv
+            )
             big = _max_abs(dv)
             if not np.isfinite(big):
                 return CODE_NON_FINITE, it
@@ -377,6 +399,7 @@ def solve_stack(
         tight = StackParams(
             POLISH * params.tol, POLISH * params.rotation_tol, params.max_iter, params.max_step,
             params.step_tol, params.damping, params.rank_tol, params.objective_rtol,
+            params.step_method,
         )  # fmt: skip
         _restore(data, stack, tight, levels, q, e, jac, work)
     return code, it

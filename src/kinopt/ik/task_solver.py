@@ -21,7 +21,7 @@ import numpy as np
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik.solver import entry_point
-from kinopt.ik.stack import StackParams, TaskStack, solve_stack
+from kinopt.ik.stack import STEP_HLS, STEP_HQP, StackParams, TaskStack, solve_stack
 from kinopt.models.robot import Robot
 from kinopt.status import CODE_CONVERGED, Status
 from kinopt.tasks.base import Task
@@ -122,6 +122,9 @@ def recheck(
     return errors, unmet, inside
 
 
+_STEP_METHODS = {"hls": STEP_HLS, "sqp": STEP_HQP}
+
+
 @dataclass(frozen=True)
 class StackOptions:
     """Validated options of :func:`solve_tasks` (see there)."""
@@ -137,8 +140,14 @@ class StackOptions:
     restarts: int = 50
     timeout: float | None = 0.01
     seed: int = 0
+    method: str = "hls"
 
     def __post_init__(self) -> None:
+        if self.method not in _STEP_METHODS:
+            raise KinoptError(
+                f"method must be one of {tuple(_STEP_METHODS)} for a task stack, got "
+                f"{self.method!r}"
+            )
         for name in ("tol", "rotation_tol", "max_step", "step_tol", "damping", "rank_tol",
                      "objective_rtol"):  # fmt: skip
             as_positive_float(getattr(self, name), name)
@@ -152,7 +161,7 @@ class StackOptions:
     def params(self) -> StackParams:
         return StackParams(
             self.tol, self.rotation_tol, self.max_iter, self.max_step, self.step_tol,
-            self.damping, self.rank_tol, self.objective_rtol,
+            self.damping, self.rank_tol, self.objective_rtol, _STEP_METHODS[self.method],
         )  # fmt: skip
 
 
@@ -327,7 +336,7 @@ class TaskSolver:
             ``frame``: the one-frame case, a pose task on that link (``orientation=None``
             for its position only) whose target each :meth:`solve` call gives.
         options: those of :func:`solve_tasks` (tol, rotation_tol, max_iter, max_step,
-            step_tol, damping, rank_tol, objective_rtol, restarts, timeout, seed).
+            step_tol, damping, rank_tol, objective_rtol, restarts, timeout, seed, method).
     """
 
     def __init__(
@@ -428,6 +437,11 @@ def solve_tasks(robot: Robot, tasks: Any, q0: Any = None, **options: Any) -> Tas
         restarts: most attempts from random joints after the first while a target is unmet
             (default 50); timeout: wall-clock budget of the attempts [s] (default 0.01; None:
             no limit; the first attempt always runs to its end); seed: of the random starts.
+        method: how each iteration's linearized hierarchy is solved: "hls" (default, the
+            null-space hierarchical least squares of :mod:`kinopt.optimize.hls`) or "sqp"
+            (a cascade of convex QPs, one per level, :mod:`kinopt.optimize.hqp`, each by the
+            dual active-set solver of :mod:`kinopt.optimize.qp`): the iterations are then a
+            sequential (hierarchical) QP method.
 
     Returns:
         :class:`TaskResult`, re-checked on its q.

@@ -20,7 +20,9 @@ the primal step :math:`t_2 = -s_p / z^T n_p` (s_p the violation) makes p active,
 dual step :math:`t_1 = \min_{r_j > 0} u_j / r_j` over the active inequalities is the
 largest keeping their multipliers nonnegative. A full step (:math:`t_2 \le t_1`) adds p; a
 partial one drops the blocking constraint and tries again; :math:`z = 0` with
-:math:`t_1 = \infty` proves the constraints infeasible. Each step strictly increases the
+:math:`t_1 = \infty` proves the constraints infeasible, except for an equality that the
+active set already meets to ``tol`` (linearly dependent on it, consistent): that one is
+marked met and skipped (multiplier 0). Each step strictly increases the
 dual objective, so the active set never repeats and the method ends in finitely many steps.
 
 As in Goldfarb and Idnani's paper (and quadprog), :math:`M` is never formed: with
@@ -213,6 +215,10 @@ def solve_qp(
         if znorm > 1e-14 and zn > 1e-300:
             t2 = -s_p / zn
         if not np.isfinite(t1) and not np.isfinite(t2):
+            if p < meq and abs(s_p) <= tol:  # a dependent equality the active set meets
+                active[p] = True
+                p = -1
+                continue
             status = QP_INFEASIBLE
             break
         step = min(t1, t2)
