@@ -10,8 +10,8 @@ Protocol: one local solve per problem and solver from the suite's start, every s
 the same callbacks (values, gradients, dense Jacobians, and the same Hessian: exact for the
 motions and HS, Gauss-Newton + |r| I for IK, kinopt.ik.constrained), tolerance 1e-9 where
 the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so that its
-bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12;
-trust-constr: gtol 1e-9). Wall time of the call as a user makes it (the problem object
+bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12, 500
+iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: tol 1e-9, 500 iterations). Wall time of the call as a user makes it (the problem object
 built beforehand; one core). Checks on the returned point, by this script with the
 callback: constraint violation (max |c_E|, max(-c_I), bounds) and the objective against
 IPOPT's: a match is |f - f_ipopt| <= 1e-6 max(1, |f_ipopt|) with violation <= 1e-8. A
@@ -160,7 +160,7 @@ def run(solver: str, p: ConstrainedProblem, x0: np.ndarray) -> tuple[np.ndarray,
                          "jac": lambda x: cb.jac(x)[meq:]})  # fmt: skip
         t0 = time.perf_counter()
         res = minimize(cb.f, x0, jac=cb.g, method="SLSQP", bounds=_bounds(p), constraints=cons,
-                       options={"ftol": 1e-12, "maxiter": 1000})  # fmt: skip
+                       options={"ftol": 1e-12, "maxiter": 500})  # fmt: skip
         return res.x, int(res.nit), bool(res.success), time.perf_counter() - t0
     tcons = []
     if m:
@@ -171,7 +171,7 @@ def run(solver: str, p: ConstrainedProblem, x0: np.ndarray) -> tuple[np.ndarray,
     bounded = np.isfinite(np.r_[p.lower, p.upper]).any()
     res = minimize(cb.f, x0, jac=cb.g, hess=cb.hess_f, method="trust-constr",
                    bounds=_bounds(p) if bounded else None, constraints=tcons,
-                   options={"gtol": TOL, "xtol": 1e-14, "maxiter": 3000})  # fmt: skip
+                   options={"gtol": TOL, "xtol": 1e-14, "maxiter": 1000})  # fmt: skip
     return res.x, int(res.nit), bool(res.success), time.perf_counter() - t0
 
 
@@ -221,6 +221,7 @@ def motion_methods(entries: list[dict[str, Any]]) -> list[str]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--family", default=None)
+    parser.add_argument("--verbose", action="store_true", help="one line per solve")
     args = parser.parse_args()
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
@@ -238,6 +239,8 @@ def main() -> None:
             if i == 0 or e["family"] != entries[i - 1]["family"]:
                 run(solver, p, x0)  # warm: imports, compilation
             x, nit, claimed, dt = run(solver, p, x0)
+            if args.verbose:
+                print(i, e["family"], solver, claimed, nit, f"{dt * 1e3:.2f} ms", flush=True)
             f, _ = p.values(x)
             results[solver].setdefault(e["family"], []).append(
                 (dt, nit, claimed, violation(p, x), float(f))

@@ -191,11 +191,43 @@ def test_motion_constrained_form_is_the_same_problem() -> None:
 
 
 def test_plan_motion_among_circles_with_sqp() -> None:
-    """Among obstacles the SQP plan (the default search of starts) is a success the swept
+    """Among obstacles the SQP plan (the search of 8 starts, no time budget) is a success the swept
     check proves collision-free (the single solve from phi = 0 is not, as the augmented
     Lagrangian's is not)."""
     arm = kinopt.PlanarArm([1.0] * 4)
     scene = Scene([{"type": "sphere", "center": [2.0, 1.2, 0.0], "radius": 0.4}])
-    plan = kinopt.plan_motion(arm, [0.0] * 4, [0.5, 3.0], stages=8, scene=scene, method="sqp")
+    plan = kinopt.plan_motion(arm, [0.0] * 4, [0.5, 3.0], stages=8, scene=scene, method="sqp",
+                              starts=8, budget=None)  # fmt: skip
     assert plan.success, plan.message
     assert plan.closest is not None and plan.closest[1] >= 0.01
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_panda_pose_among_spheres(method: str, panda) -> None:
+    """The Panda's 6-D pose among spheres: successes to 1e-9 m / 1e-9 rad inside the limits
+    and at least the margin clear on its URDF collision spheres (re-checked with NumPy);
+    without a scene the same callback runs with no constraint rows."""
+    scene = Scene([
+        {"type": "sphere", "center": [0.45, 0.25, 0.45], "radius": 0.08},
+        {"type": "sphere", "center": [0.2, -0.45, 0.6], "radius": 0.1},
+    ])  # fmt: skip
+    solver = kinopt.IKSolver(panda, method=method, scene=scene, timeout=None, restarts=10)
+    bodies = solver.bodies
+    assert bodies is not None
+    rng = np.random.default_rng(2)
+    ok = 0
+    for _ in range(5):
+        while True:
+            q = panda.random_configuration(rng)
+            if min(bodies.clearances(q, scene).values()) >= 0.01:
+                break
+        res = solver.solve(panda.fk(q))
+        if res.success:
+            ok += 1
+            assert res.position_error <= 1e-9 and res.rotation_error <= 1e-9
+            assert ((res.q >= panda.lower) & (res.q <= panda.upper)).all()
+            assert min(bodies.clearances(res.q, scene).values()) >= 0.01
+    assert ok >= 4
+    free = kinopt.IKSolver(panda, method=method, timeout=None, restarts=10)
+    assert free.constrained_problem(panda.fk(q)).m == 0
+    assert free.solve(panda.fk(q)).success

@@ -58,9 +58,9 @@ def test_matches_slsqp(rng) -> None:
         jac=lambda x: g @ x + a,
         constraints=cons,
         method="SLSQP",
-        options={"ftol": 1e-14, "maxiter": 500},
+        options={"ftol": 1e-12, "maxiter": 500},
     )
-    assert ref.success
+    assert ref.success, ref.message
     f = 0.5 * res.x @ g @ res.x + a @ res.x
     assert f == pytest.approx(ref.fun, rel=1e-8, abs=1e-10)
     np.testing.assert_allclose(res.x, ref.x, atol=1e-6)

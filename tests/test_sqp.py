@@ -10,11 +10,10 @@ from typing import Any
 
 import numpy as np
 import pytest
-from numba import njit
 from scipy.optimize import minimize
 
 from kinopt.errors import KinoptError
-from kinopt.optimize.hock_schittkowski import HS_PROBLEMS
+from kinopt.optimize.hock_schittkowski import HS_PROBLEMS, hs_evaluate, numbered_problem
 from kinopt.optimize.ipm import fraction_to_boundary, ipm
 from kinopt.optimize.nlp import ConstrainedProblem, NLPOptions, NLPResult, kkt_residuals
 from kinopt.optimize.sqp import qp_step, sqp
@@ -56,31 +55,11 @@ def test_hock_schittkowski(method: str, hessian: str) -> None:
         np.testing.assert_array_equal(res.history[-1, 5:], res.x)
 
 
-@njit(cache=True)
-def _rosenbrock_disk(x: Any, lam: Any, data: Any, order: int, g: Any, h: Any, c: Any,
-                     jac: Any) -> float:  # fmt: skip
-    """Rosenbrock in the disk |x|^2 <= 1.5 (data[0] counts evaluations outside the strict
-    box (data[1], data[2]) -- the interior-point test's witness)."""
-    lo, hi, outside = data
-    for j in range(2):
-        if not (lo[j] < x[j] < hi[j]):
-            outside[0] += 1.0
-    c[0] = 1.5 - x[0] ** 2 - x[1] ** 2
-    if order >= 1:
-        g[0] = -2 * (1 - x[0]) - 400 * x[0] * (x[1] - x[0] ** 2)
-        g[1] = 200 * (x[1] - x[0] ** 2)
-        jac[0, 0], jac[0, 1] = -2 * x[0], -2 * x[1]
-    if order >= 2:
-        h[0, 0] = 2 - 400 * (x[1] - x[0] ** 2) + 800 * x[0] ** 2 + 2 * lam[0]
-        h[0, 1] = h[1, 0] = -400 * x[0]
-        h[1, 1] = 200 + 2 * lam[0]
-    return (1 - x[0]) ** 2 + 100 * (x[1] - x[0] ** 2) ** 2
-
-
 def _disk(lo: Any, hi: Any, hessian: str = "exact") -> tuple[ConstrainedProblem, Any]:
-    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
-    outside = np.zeros(1)
-    return ConstrainedProblem(_rosenbrock_disk, (lo, hi, outside), lo, hi, 0, 1, hessian), outside
+    """Rosenbrock in the disk |x|^2 <= 1.5 within the box [lo, hi], and the counter of its
+    evaluations outside the strict box."""
+    p = numbered_problem(1, 2, 0, 1, lo, hi)
+    return dataclasses.replace(p, hessian=hessian), p.data[3]  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize("method", sorted(SOLVERS))
@@ -135,26 +114,11 @@ def test_fraction_to_the_boundary() -> None:
             assert np.isclose(v + alpha * dv, (1 - tau) * v)[mask].any()
 
 
-@njit(cache=True)
-def _contradiction(x: Any, lam: Any, data: Any, order: int, g: Any, h: Any, c: Any,
-                   jac: Any) -> float:  # fmt: skip
-    """min |x|^2 s.t. x1 = 1 and x1 + x2^2 = 3."""
-    c[0] = x[0] - 1.0
-    c[1] = x[0] + x[1] ** 2 - 3.0
-    if order >= 1:
-        g[0], g[1] = 2 * x[0], 2 * x[1]
-        jac[0, 0], jac[0, 1], jac[1, 0], jac[1, 1] = 1.0, 0.0, 1.0, 2 * x[1]
-    if order >= 2:
-        h[0, 0], h[0, 1], h[1, 0], h[1, 1] = 2.0, 0.0, 0.0, 2.0 + 2.0 * lam[1]
-    return x[0] ** 2 + x[1] ** 2
-
-
 def test_elastic_qp_and_honest_failure() -> None:
     """At x2 = 0 the linearized equalities x1 = 1 and x1 = 3 - x2^2 contradict each other:
     the elastic QP still returns a step; from there x2 can never move (its derivative is
     0 everywhere on x2 = 0), so neither method may claim success."""
-    problem = ConstrainedProblem(_contradiction, (0,), np.full(2, -INF), np.full(2, INF), 2, 2,
-                                 "exact")  # fmt: skip
+    problem = numbered_problem(2, 2, 2, 2)  # x1 = 1, x1 + x2^2 = 3
     _, g, c, jac = problem.derivatives(np.zeros(2))
     p, _, _, _, kind = qp_step(np.eye(2), g, c, jac, 2, np.full(2, -INF), np.full(2, INF),
                                  10.0, 1e-10)  # fmt: skip
@@ -192,8 +156,8 @@ def test_bad_input_is_refused() -> None:
     with pytest.raises(KinoptError, match="lower <= upper"):
         _disk([1.0, -2.0], [0.0, 2.0])
     with pytest.raises(KinoptError, match="meq"):
-        ConstrainedProblem(_rosenbrock_disk, (), np.zeros(2), np.ones(2), 2, 1)
+        ConstrainedProblem(hs_evaluate, (), np.zeros(2), np.ones(2), 2, 1)
     with pytest.raises(KinoptError, match="hessian"):
-        ConstrainedProblem(_rosenbrock_disk, (), np.zeros(2), np.ones(2), 0, 1, "newton")  # type: ignore[arg-type]
+        ConstrainedProblem(hs_evaluate, (), np.zeros(2), np.ones(2), 0, 1, "newton")  # type: ignore[arg-type]
     with pytest.raises(KinoptError, match="armijo"):
         NLPOptions(armijo=0.7)

@@ -9,13 +9,15 @@ smallest sphere (or capsule) distance :math:`d_k` minus :math:`m'` (the margin p
 :data:`~kinopt.collision.bodies.BUFFER`), capped at ``CAP_BAND`` beyond it so that far
 pairs cost nothing and the row count is fixed (:func:`~kinopt.collision.bodies.
 chain_clearance_constraints` with ``fixed=True``). The Hessian given to the solvers is
-Gauss-Newton with a Levenberg-Marquardt term, :math:`J_r^T J_r + (\|r\| + \epsilon) I`
+Gauss-Newton with a Levenberg-Marquardt term, :math:`J_r^T J_r + (c\|r\| + \epsilon) I`
 (the constraints' curvature left out): at a singular or redundant configuration
-:math:`J_r^T J_r` alone has no bounded inverse, and the damping :math:`\|r\|` (Fan and Yuan's
-choice, 1 m/rad^2 per m of residual) bounds the step while vanishing at a solution, which
-keeps the convergence to a reachable target quadratic; the floor
-:math:`\epsilon` = ``DAMPING_FLOOR`` (1e-4) bounds the interior point's steps along the null
-space of :math:`J_r` (the barrier's push over the curvature there) once r is tiny.
+:math:`J_r^T J_r` alone has no bounded inverse, and the damping :math:`c\|r\|` (Fan and
+Yuan's choice, with c = ``RESIDUAL_DAMPING`` = 0.1 m/rad^2 per m of residual) bounds the
+step while vanishing at a solution, which keeps the convergence to a reachable target fast;
+the floor
+:math:`\epsilon` = ``DAMPING_FLOOR`` (1e-4 for the interior point, 1e-10 for SQP) bounds the
+interior point's steps along the null space of :math:`J_r` (the barrier's push over the
+curvature there) once r is tiny.
 
 A solve runs the caller's start, then the seed table's nearest stored configurations, then
 seeded random starts (:mod:`kinopt.ik.driver`'s order), until one succeeds or the budget
@@ -38,9 +40,11 @@ from numba import njit
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
     AIM,
+    BUFFER,
     chain_clearance_constraints,
     planar_clearance_constraints,
 )
+from kinopt.collision.scene import ROW
 from kinopt.ik.driver import BAD_START, BAD_TARGET, Outcome, classify, settle_angles
 from kinopt.ik.kernels import FAMILIES
 from kinopt.ik.result import IKResult
@@ -67,9 +71,16 @@ __all__ = ["CAP_BAND", "ConstrainedIK"]
 
 # How far beyond m' [m] a pair's distance is computed; farther pairs read the cap.
 CAP_BAND = 0.05
-# The damping's floor [m^2/rad^2]: the interior point's barrier pushes along the null space of
-# J_r, where ||r|| alone is too little curvature once r is tiny (steps of mu / ||r||).
-DAMPING_FLOOR = 1e-4
+# The damping c ||r|| [m^2/rad^2 per m]: 1 (Fan and Yuan) holds a Panda's first steps from 1 m
+# away to a fifth of Gauss-Newton's (about 25 iterations where LM takes 9); 0.1 takes 11-17.
+RESIDUAL_DAMPING = 0.1
+# The damping's floor [m^2/rad^2] for the interior point (its barrier pushes along the null
+# space of J_r, where c ||r|| alone is too little curvature once r is tiny: steps of
+# mu / ||r||), and for SQP (no barrier: only a guard, so the last steps stay quadratic).
+DAMPING_FLOOR = {"ipm": 1e-4, "sqp": 1e-10}
+# The interior point's attempt gets this many times the model kind's LM iterations (its
+# barrier needs mu down to ~tol where a collision constraint is active at the solution).
+IPM_ITER_FACTOR = 3
 # KKT tolerance of an IK attempt (a reachable target has f = 0, so its stationarity and the
 # residual fall together; an attempt also ends once the residual is below the polish level,
 # NLPOptions.f_target; the success test is on the re-checked errors).
@@ -77,15 +88,15 @@ IK_TOL = 1e-13
 
 
 @njit(cache=True, inline="always")
-def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: FloatArray
-                   ) -> float:  # fmt: skip
-    """f = 1/2 ||r||^2, g = Jr' r, h = Jr' Jr + (||r|| + DAMPING_FLOOR) I as order asks
-    (module text)."""
+def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: FloatArray,
+                   floor: float) -> float:  # fmt: skip
+    """f = 1/2 ||r||^2, g = Jr' r, h = Jr' Jr + (c ||r|| + floor) I as order asks (module
+    text; c = RESIDUAL_DAMPING)."""
     m, n = jr.shape
     f = 0.0
     for i in range(m):
         f += 0.5 * r[i] * r[i]
-    damping = np.sqrt(2.0 * f) + DAMPING_FLOOR
+    damping = RESIDUAL_DAMPING * np.sqrt(2.0 * f) + floor
     if order >= 1:
         for j in range(n):
             acc = 0.0
@@ -118,28 +129,16 @@ def planar_ik_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
 ) -> float:  # fmt: skip
-    """The :mod:`kinopt.optimize.nlp` callback of a planar IK target; data = ((lengths,
-    target),); Gauss-Newton Hessian."""
-    r = np.empty(2)
-    jr = np.empty((2, x.shape[0]))
-    planar_residual(x, data[0], r, jr)
-    return _least_squares(r, jr, order, g, h)
-
-
-@njit(cache=True)
-def planar_collision_ik_evaluate(
-    x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
-    c: FloatArray, jac: FloatArray,
-) -> float:  # fmt: skip
-    """As :func:`planar_ik_evaluate` with the capped clearances (module text) as c;
-    data = ((lengths, target), coll, band)."""
-    base, coll, band = data
+    """The :mod:`kinopt.optimize.nlp` callback of a planar IK target: c the capped
+    clearances (module text, none for empty bodies); data = ((lengths, target), coll, band,
+    damping floor); Gauss-Newton Hessian with damping."""
+    base, coll, band, floor = data
     r = np.empty(2)
     jr = np.empty((2, x.shape[0]))
     planar_residual(x, base, r, jr)
     count, _ = planar_clearance_constraints(base[0], x, coll, band, True, jac, c)
     _capped(count, c, jac)
-    return _least_squares(r, jr, order, g, h)
+    return _least_squares(r, jr, order, g, h, floor)
 
 
 @njit(cache=True)
@@ -147,30 +146,16 @@ def chain_ik_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
 ) -> float:  # fmt: skip
-    """The callback of a chain's pose (or position) target; data = (chain residual args,)."""
-    base = data[0]
-    m = base[4]
-    r = np.empty(m)
-    jr = np.empty((m, x.shape[0]))
-    chain_residual(x, base, r, jr)
-    return _least_squares(r, jr, order, g, h)
-
-
-@njit(cache=True)
-def chain_collision_ik_evaluate(
-    x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
-    c: FloatArray, jac: FloatArray,
-) -> float:  # fmt: skip
-    """As :func:`chain_ik_evaluate` with the capped clearances; data = (chain args, coll,
-    band)."""
-    base, coll, band = data
+    """The callback of a chain's pose (or position) target with the capped clearances;
+    data = (chain residual args, coll, band, damping floor)."""
+    base, coll, band, floor = data
     m = base[4]
     r = np.empty(m)
     jr = np.empty((m, x.shape[0]))
     chain_residual(x, base, r, jr)
     count, _ = chain_clearance_constraints(base[0], base[1], x, coll, band, True, jac, c)
     _capped(count, c, jac)
-    return _least_squares(r, jr, order, g, h)
+    return _least_squares(r, jr, order, g, h, floor)
 
 
 # Cached entry points (kinopt.optimize.entries): (data, x0, lam0, lower, upper, meq, params).
@@ -178,60 +163,46 @@ def chain_collision_ik_evaluate(
 
 @njit(cache=True)
 def planar_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
 @njit(cache=True)
 def planar_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return ipm_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
 @njit(cache=True)
-def planar_collision_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
-    return sqp_kernel(planar_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
-
-
-@njit(cache=True)
-def planar_collision_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
-    return ipm_kernel(planar_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
-
-
-@njit(cache=True)
 def chain_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-              upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
 @njit(cache=True)
 def chain_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-              upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return ipm_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
-def chain_collision_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
-    return sqp_kernel(chain_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
-
-
-@njit(cache=True)
-def chain_collision_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
-    return ipm_kernel(chain_collision_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
-
-
-# (callback, SQP entry, IPM entry) per kernel family
+# (callback, SQP entry, IPM entry) per model kind; without a scene the same callbacks run
+# with empty bodies (no rows), so each kind compiles once.
 _KERNELS = {
     "planar": (planar_ik_evaluate, planar_sqp, planar_ipm),
     "chain": (chain_ik_evaluate, chain_sqp, chain_ipm),
-    "planar+collision": (planar_collision_ik_evaluate, planar_collision_sqp,
-                         planar_collision_ipm),
-    "chain+collision": (chain_collision_ik_evaluate, chain_collision_sqp, chain_collision_ipm),
-}  # fmt: skip
+}
+
+
+def _no_bodies(kind: str) -> tuple[Any, ...]:
+    """The ``coll`` data of an empty body set (the fixed-layout constraints have no rows)."""
+    i0 = np.zeros(0, dtype=np.int64)
+    floats = np.array([0.0, BUFFER])
+    if kind == "planar":
+        return (np.zeros((0, 2), dtype=np.int64), np.zeros((0, ROW)),
+                np.array([0.0, BUFFER, 0.0, 0.0]), np.zeros((0, 4)))  # fmt: skip
+    return (i0, i0, np.zeros((0, 2), dtype=np.int64), i0, np.zeros((0, 2), dtype=np.int64),
+            np.zeros((0, 3)), np.zeros(0), np.zeros((0, 4)), np.zeros((0, ROW)), floats,
+            np.zeros((0, 4)))  # fmt: skip
 
 
 class ConstrainedIK:
@@ -241,25 +212,21 @@ class ConstrainedIK:
         self.solver = solver
         kind = solver.kind
         self.collision = solver.bodies is not None
-        key = kind.kernel + ("+collision" if self.collision else "")
-        self.evaluate, sqp_entry, ipm_entry = _KERNELS[key]
+        self.evaluate, sqp_entry, ipm_entry = _KERNELS[kind.kernel]
         self.entries = (sqp_entry, ipm_entry)
         self.kernel = sqp_entry if solver.method == "sqp" else ipm_entry
         self.base_family = FAMILIES[kind.kernel]
         base_data = solver._data[:-2] if self.collision else solver._data
         self.base_data = base_data
         model = solver.model
-        if self.collision:
-            coll = solver._data[-2]
-            if kind.kernel == "planar":
-                self.m = model.n * coll[1].shape[0] + coll[0].shape[0]
-                self.coll_args: Any = coll
-            else:
-                self.m = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
-                self.coll_args = coll
+        coll = solver._data[-2] if self.collision else _no_bodies(kind.kernel)
+        self.coll_args: Any = coll
+        if kind.kernel == "planar":
+            self.m = model.n * coll[1].shape[0] + coll[0].shape[0]
         else:
-            self.m = 0
-        iters = kind.max_iter if max_iter is None else max_iter
+            self.m = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
+        iters = kind.max_iter * (IPM_ITER_FACTOR if solver.method == "ipm" else 1)
+        iters = iters if max_iter is None else max_iter
         polish = solver._thresholds.polish  # the residual norm LM polishes a success to
         self.options = NLPOptions(tol=IK_TOL, max_iter=iters, f_target=0.5 * polish * polish)
         self.params = self.options.params(True)
@@ -268,9 +235,7 @@ class ConstrainedIK:
     def data(self, target: FloatArray) -> Any:
         """The callback's data for one kernel-form target."""
         base = self.base_family.args(self.base_data, target, self.solver.model.n)
-        if not self.collision:
-            return (base,)
-        return (base, self.coll_args, CAP_BAND)
+        return (base, self.coll_args, CAP_BAND, DAMPING_FLOOR[self.solver.method])
 
     def problem(self, target: FloatArray) -> ConstrainedProblem:
         """The :class:`~kinopt.optimize.nlp.ConstrainedProblem` of one kernel-form target

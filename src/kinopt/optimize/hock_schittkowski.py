@@ -4,8 +4,9 @@ problem, its standard start and the published optimum (f*, x*), for the constrai
 tests and benchmarks.
 
 All problems share one compiled callback, :func:`hs_evaluate`, that switches on the problem
-number in ``data`` (so the solvers compile once for the whole set); it gives exact
-Lagrangian Hessians.
+number in ``data`` (so the solvers compile once for the whole set, two more test problems
+included: Rosenbrock in a disk, and a pair of contradictory equalities); it gives exact
+Lagrangian Hessians and counts evaluations outside the strict bounds.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from kinopt.optimize.ipm import ipm_kernel
 from kinopt.optimize.nlp import ConstrainedProblem, NLPParams
 from kinopt.optimize.sqp import sqp_kernel
 
-__all__ = ["HS_PROBLEMS", "TestProblem", "hs_evaluate"]
+__all__ = ["HS_PROBLEMS", "TestProblem", "hs_evaluate", "numbered_problem"]
 
 INF = np.inf
 
@@ -55,13 +56,39 @@ def hs_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
 ) -> float:  # fmt: skip
-    """The callback of :mod:`kinopt.optimize.nlp` for problem ``data[0]`` (the HS number);
-    exact Lagrangian Hessians."""
-    pid = data[0]
+    """The callback of :mod:`kinopt.optimize.nlp` for problem ``data[0]`` (the HS number, or
+    1: Rosenbrock in a disk, 2: contradictory equalities); exact Lagrangian Hessians.
+
+    data = (number, lower, upper, outside): ``outside[0]`` counts the evaluations at points
+    not strictly inside (lower, upper) (the interior point's tests read it)."""
+    pid, lower, upper, outside = data
+    for j in range(x.shape[0]):
+        if not (lower[j] < x[j] < upper[j]):
+            outside[0] += 1.0
     if order >= 1:
         jac[:, :] = 0.0
     if order >= 2:
         h[:, :] = 0.0
+    if pid == 1:  # Rosenbrock in the disk |x|^2 <= 1.5
+        c[0] = 1.5 - x[0] ** 2 - x[1] ** 2
+        if order >= 1:
+            g[0] = -2.0 * (1.0 - x[0]) - 400.0 * x[0] * (x[1] - x[0] ** 2)
+            g[1] = 200.0 * (x[1] - x[0] ** 2)
+            jac[0, 0], jac[0, 1] = -2.0 * x[0], -2.0 * x[1]
+        if order >= 2:
+            h[0, 0] = 2.0 - 400.0 * (x[1] - x[0] ** 2) + 800.0 * x[0] ** 2 + 2.0 * lam[0]
+            h[0, 1] = h[1, 0] = -400.0 * x[0]
+            h[1, 1] = 200.0 + 2.0 * lam[0]
+        return (1.0 - x[0]) ** 2 + 100.0 * (x[1] - x[0] ** 2) ** 2
+    if pid == 2:  # min |x|^2 s.t. x1 = 1 and x1 + x2^2 = 3
+        c[0] = x[0] - 1.0
+        c[1] = x[0] + x[1] ** 2 - 3.0
+        if order >= 1:
+            g[0], g[1] = 2.0 * x[0], 2.0 * x[1]
+            jac[0, 0], jac[0, 1], jac[1, 0], jac[1, 1] = 1.0, 0.0, 1.0, 2.0 * x[1]
+        if order >= 2:
+            h[0, 0], h[1, 1] = 2.0, 2.0 + 2.0 * lam[1]
+        return x[0] ** 2 + x[1] ** 2
     if pid == 6:  # min (1 - x1)^2 s.t. 10 (x2 - x1^2) = 0
         c[0] = 10.0 * (x[1] - x[0] ** 2)
         if order >= 1:
@@ -215,11 +242,19 @@ class TestProblem(NamedTuple):
     x_star: FloatArray
 
 
-def _case(pid: int, n: int, meq: int, m: int, lower: Any, upper: Any, x0: Any, f_star: float,
-          x_star: Any) -> TestProblem:  # fmt: skip
+def numbered_problem(pid: int, n: int, meq: int, m: int, lower: Any = None, upper: Any = None
+                 ) -> ConstrainedProblem:  # fmt: skip
+    """Problem ``pid`` of :func:`hs_evaluate` with these bounds (None: none), its own
+    ``outside`` counter in ``problem.data[3]``."""
     lo = np.full(n, -INF) if lower is None else np.asarray(lower, dtype=float)
     hi = np.full(n, INF) if upper is None else np.asarray(upper, dtype=float)
-    problem = ConstrainedProblem(hs_evaluate, (pid,), lo, hi, meq, m, "exact", (hs_sqp, hs_ipm))
+    data = (pid, lo, hi, np.zeros(1))
+    return ConstrainedProblem(hs_evaluate, data, lo, hi, meq, m, "exact", (hs_sqp, hs_ipm))
+
+
+def _case(pid: int, n: int, meq: int, m: int, lower: Any, upper: Any, x0: Any, f_star: float,
+          x_star: Any) -> TestProblem:  # fmt: skip
+    problem = numbered_problem(pid, n, meq, m, lower, upper)
     return TestProblem(problem, np.asarray(x0, dtype=float), f_star,
                        np.asarray(x_star, dtype=float))  # fmt: skip
 

@@ -30,7 +30,9 @@ deficient. The fraction-to-the-boundary rule (:math:`\tau = \max(0.99, 1 - \mu)`
 primal step (s, x - l, u - x) and, separately, the dual step (y_I, z_l, z_u), so no iterate
 — and no point where the callback is evaluated — ever leaves the strict interior; the primal
 step is then shortened by backtracking on the merit
-:math:`\phi_\mu = f - \mu \sum \log(\cdot) + \nu \|(c_E, c_I - s)\|_1`. :math:`\mu` is
+:math:`\phi_\mu = f - \mu \sum \log(\cdot) + \nu \|(c_E, c_I - s)\|_1` (a full step whose
+predicted decrease is at the merit's rounding level, ``TINY``, is taken when the merit does
+not rise beyond that level). :math:`\mu` is
 monotone: :math:`\mu \leftarrow \max(\text{tol}/10, \min(0.2\mu, \mu^{1.5}))` once the barrier
 problem's KKT error is below :math:`10\mu`. After each step the bound and inequality
 multipliers are reset into :math:`[\mu / (\kappa\, \text{gap}), \kappa \mu / \text{gap}]`,
@@ -79,6 +81,8 @@ PUSH = 1e-2
 WARM_PUSH = 1e-8
 _BACKTRACKS = 40
 _DELTA_C = 1e-10
+# A predicted merit decrease below TINY (1 + |phi|) is rounding: the full step is taken.
+TINY = 1e-14
 # After each step z (x - l), z (u - x) and y_I s are kept within [mu / KAPPA, KAPPA mu].
 KAPPA = 1e10
 
@@ -374,8 +378,12 @@ def ipm_kernel(
             ft = evaluate(xt, lam, data, 0, gt, wt_scratch, ct, jt)
             nfev += 1
             if np.isfinite(ft) and np.isfinite(ct).all():
-                if _merit(ft, ct, stt, xt, lower, upper, meq, mu, nu) <= phi - (
-                    params.armijo * alpha * decrease
+                phi_t = _merit(ft, ct, stt, xt, lower, upper, meq, mu, nu)
+                # a full step whose predicted decrease is below the merit's rounding is
+                # taken as it is (the merit cannot tell it apart; IPOPT's tiny-step rule)
+                tiny = alpha == a_pri and decrease <= TINY * max(1.0, abs(phi))
+                if phi_t <= phi - params.armijo * alpha * decrease or (
+                    tiny and phi_t <= phi + TINY * max(1.0, abs(phi))
                 ):
                     accepted = True
                     break
