@@ -8,12 +8,12 @@ kinopt's own augmented Lagrangian + barrier on the motions.
 
 Protocol: one local solve per problem and solver from the suite's start, every solver given
 the same callbacks (values, gradients, dense Jacobians, and the same Hessian: exact for the
-motions and HS, Gauss-Newton + |r| I for IK, kinopt.ik.constrained), tolerance 1e-9 where
+motions and HS, Gauss-Newton + damping for IK, kinopt.ik.constrained), tolerance 1e-9 where
 the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so that its
 bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12, 500
-iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: tol 1e-9, 500 iterations). Wall time of the call as a user makes it (the problem object
-built beforehand; one core). Checks on the returned point, by this script with the
-callback: constraint violation (max |c_E|, max(-c_I), bounds) and the objective against
+iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: tol 1e-9, 500 iterations).
+Wall time of the call as a user makes it (the problem object built beforehand; one core).
+Checks on the returned point, by this script with the callback: constraint violation (max |c_E|, max(-c_I), bounds) and the objective against
 IPOPT's: a match is |f - f_ipopt| <= 1e-6 max(1, |f_ipopt|) with violation <= 1e-8. A
 false success is a solver claiming success at a point with violation > 1e-8.
 """

@@ -54,7 +54,7 @@ def test_bounds_and_inequalities_level_by_level_optimal() -> None:
         hqp_solve(a, b, STARTS, ineq, lo, hi, 1e-9, 1e-8, np.inf, 3, x2)
         assert (x2 >= lo - 1e-12).all() and (x2 <= hi + 1e-12).all()
 
-        def first(x):
+        def first(x, a=a, b=b, ineq=ineq):
             return 0.5 * _levels(a, b, ineq, x)[0] ** 2
 
         ref = minimize(first, np.zeros(N), method="SLSQP", bounds=[(-0.3, 0.3)] * N,
