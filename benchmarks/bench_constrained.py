@@ -13,9 +13,10 @@ the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so
 bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12, 500
 iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: tol 1e-9, 500 iterations).
 Wall time of the call as a user makes it (the problem object built beforehand; one core).
-Checks on the returned point, by this script with the callback: constraint violation (max |c_E|, max(-c_I), bounds) and the objective against
-IPOPT's: a match is |f - f_ipopt| <= 1e-6 max(1, |f_ipopt|) with violation <= 1e-8. A
-false success is a solver claiming success at a point with violation > 1e-8.
+Checks on the returned point, by this script with the callback: constraint violation
+(max |c_E|, max(-c_I), bounds) and the objective against IPOPT's: a match is
+|f - f_ipopt| <= 1e-6 max(1, |f_ipopt|) with violation <= 1e-8. A false success is a
+solver claiming success at a point with violation > 1e-8.
 """
 
 from __future__ import annotations
