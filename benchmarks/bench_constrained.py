@@ -6,7 +6,8 @@ kinopt's own augmented Lagrangian + barrier on the motions.
     python benchmarks/bench_constrained.py               # the tables of RESULTS.md
     python benchmarks/bench_constrained.py --family hs   # one family
 
-Protocol: one local solve per problem and solver from the suite's start, every solver given
+Protocol: one local solve per problem and solver from the suite's start (trust-constr only up
+to 50 variables: beyond, a solve takes 20 s to many minutes), every solver given
 the same callbacks (values, gradients, dense Jacobians, and the same Hessian: exact for the
 motions and HS, Gauss-Newton + damping for IK, kinopt.ik.constrained), tolerance 1e-9 where
 the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so that its
@@ -39,6 +40,8 @@ from kinopt.optimize.nlp import ConstrainedProblem, NLPOptions
 from kinopt.optimize.sqp import sqp
 
 TOL = 1e-9
+# trust-constr takes 20 s to many minutes per motion of 100-500 variables: not run beyond this.
+TRUST_CONSTR_MAX_N = 50
 SOLVERS = ["kinopt sqp", "kinopt ipm", "ipopt", "slsqp", "trust-constr"]
 
 
@@ -237,6 +240,8 @@ def main() -> None:
     for i, e in enumerate(entries):
         p, x0 = problem_of(e, cache)
         for solver in SOLVERS:
+            if solver == "trust-constr" and p.n > TRUST_CONSTR_MAX_N:
+                continue  # minutes per solve: not run (the table says so)
             if i == 0 or e["family"] != entries[i - 1]["family"]:
                 run(solver, p, x0)  # warm: imports, compilation
             x, nit, claimed, dt = run(solver, p, x0)
@@ -258,16 +263,20 @@ def main() -> None:
         t_ref = np.array([r[0] for r in ip])
         for solver in SOLVERS:
             rows = results[solver][fam]
+            if not rows:
+                continue
+            k = len(rows)  # trust-constr skips the largest motions, the family's last ones
             t = np.array([r[0] for r in rows])
             claimed = np.array([r[2] for r in rows])
             viol = np.array([r[3] for r in rows])
             fval = np.array([r[4] for r in rows])
             good = claimed & (viol <= 1e-8)
-            match = good & ip_ok & (np.abs(fval - f_ref) <= 1e-6 * np.maximum(1, np.abs(f_ref)))
+            ref_f, ref_ok = f_ref[:k], ip_ok[:k]
+            match = good & ref_ok & (np.abs(fval - ref_f) <= 1e-6 * np.maximum(1, np.abs(ref_f)))
             false = int((claimed & (viol > 1e-8)).sum())
-            ratio = np.median(t_ref) / np.median(t)
-            print(f"| {fam} ({len(rows)}) | {solver} | {int(good.sum())} | "
-                  f"{int(match.sum())}/{int(ip_ok.sum())} | {false} | "
+            ratio = np.median(t_ref[:k]) / np.median(t)
+            print(f"| {fam} ({k}) | {solver} | {int(good.sum())} | "
+                  f"{int(match.sum())}/{int(ref_ok.sum())} | {false} | "
                   f"{np.median([r[1] for r in rows]):.0f} | {np.median(t) * 1e3:.3g} ms | "
                   f"{ratio:.3g}x |")  # fmt: skip
     robot = [f for f in families if f != "hs"]
@@ -276,6 +285,8 @@ def main() -> None:
         t_ip = np.concatenate([[r[0] for r in results["ipopt"][f]] for f in robot])
         for solver in SOLVERS:
             t = np.concatenate([[r[0] for r in results[solver][f]] for f in robot])
+            if t.shape != t_ip.shape:
+                continue  # trust-constr: not run on the largest motions
             print(f"- {solver}: median {np.median(t) * 1e3:.3g} ms, IPOPT / this "
                   f"{np.median(t_ip) / np.median(t):.3g}x (median of per-problem ratios "
                   f"{np.median(t_ip / t):.3g}x)")  # fmt: skip

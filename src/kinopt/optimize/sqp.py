@@ -25,8 +25,10 @@ descent direction of :math:`\phi`: :math:`D\phi(x; p) \le \nabla f^T p - \nu \|c
 When the full step is refused, a second-order correction (the least-norm step
 :math:`\hat p = -A_W^T (A_W A_W^T)^{-1} c_W(x + p)` onto the working constraints) is tried
 once against the Maratos effect. A QP without a solution (inconsistent linearized
-constraints) is replaced by its elastic form: the constraints relaxed by slacks
-:math:`v, w \ge 0` charged :math:`\nu (1^T v + 1^T w)`, which always has one; an elastic step
+constraints) is replaced by its elastic form: the equalities relaxed by slacks
+:math:`v^\pm \ge 0`, each inequality violated at x by its own slack :math:`w_i \ge 0` and
+the met ones by one common slack (so the QP stays narrow however many rows there are),
+charged :math:`\nu (1^T v^+ + 1^T v^- + 1^T w)`, which always has a solution; an elastic step
 of zero length at an infeasible point (a stationary point of the violation) ends the run as
 INFEASIBLE.
 
@@ -139,10 +141,21 @@ def qp_step(
         return x, u[:m].copy(), zl, zu, 0
     if status == QP_NOT_CONVEX:
         return x, np.zeros(m), zl, zu, -1
-    # elastic: (p, v+ (meq), v- (meq), w (m - meq)) with c_E + A_E p = v+ - v-,
-    # c_I + A_I p + w >= 0, slacks >= 0, charged nu each
+    # elastic: (p, v+ (meq), v- (meq), w) with c_E + A_E p = v+ - v-, c_I + A_I p + w_i >= 0
+    # where each inequality violated at x has its own w_i and the others share one (so the
+    # QP stays narrow however many rows are met), slacks >= 0, charged nu each
     mi = m - meq
-    ns = 2 * meq + mi
+    slack_of = np.empty(mi, dtype=np.int64)
+    own = 0
+    for i in range(mi):
+        if c[meq + i] < 0.0:
+            slack_of[i] = own
+            own += 1
+    shared = own
+    for i in range(mi):
+        if c[meq + i] >= 0.0:
+            slack_of[i] = shared
+    ns = 2 * meq + own + (1 if own < mi else 0)
     kk = n + ns
     ge = np.zeros((kk, kk))
     ge[:n, :n] = gm
@@ -159,7 +172,7 @@ def qp_step(
         erows[i, n + i] = -1.0
         erows[i, n + meq + i] = 1.0
     for i in range(mi):
-        erows[meq + i, n + 2 * meq + i] = 1.0
+        erows[meq + i, n + 2 * meq + slack_of[i]] = 1.0
     for j in range(ns):
         erows[m + j, n + j] = 1.0
     erows[m + ns :, :n] = rows[m:]
@@ -353,7 +366,12 @@ def sqp_kernel(
         for i in range(m):
             nu = max(nu, abs(lam_qp[i]) + 1.0)
         phi = f + nu * viol
-        slope = -nu * viol
+        # D phi(x; p) <= g'p + nu (||(c + J p)^-||_1 - ||c^-||_1) (-nu ||c^-||_1 for a QP step)
+        lin = c.copy()
+        for i in range(m):
+            for j in range(n):
+                lin[i] += jac[i, j] * p[j]
+        slope = nu * (_violation(lin, meq) - viol)
         for j in range(n):
             slope += g[j] * p[j]
         slope = min(slope, 0.0)
