@@ -81,6 +81,9 @@ PUSH = 1e-2
 WARM_PUSH = 1e-8
 _BACKTRACKS = 40
 _DELTA_C = 1e-10
+# The least gap [relative to max(1, |x|)] kept to a bound or of a slack: below it the gaps'
+# rounding reaches 0 (the fraction to the boundary shrinks a gap by mu per step at most).
+ROUNDING = 1e-14
 # A predicted merit decrease below TINY (1 + |phi|) is rounding: the full step is taken.
 TINY = 1e-14
 # After each step z (x - l), z (u - x) and y_I s are kept within [mu / KAPPA, KAPPA mu].
@@ -404,6 +407,16 @@ def ipm_kernel(
             zl[j] += a_dual * dzl[j]
             zu[j] += a_dual * dzu[j]
         lagrangian_gradient(g, jac, lam, lag_old)  # old Jacobian, new multipliers
+        # strictly inside in floating point too: a gap the fraction to the boundary shrank
+        # below the rounding of x is put back to it (a shift of one ulp or so)
+        for j in range(n):
+            floor = ROUNDING * max(1.0, abs(xt[j]))
+            if has_lo[j] and xt[j] - lower[j] < floor:
+                xt[j] = lower[j] + floor
+            if has_hi[j] and upper[j] - xt[j] < floor:
+                xt[j] = upper[j] - floor
+        for i in range(mi):
+            stt[i] = max(stt[i], ROUNDING * max(1.0, abs(ct[meq + i])))
         s_step = xt - x
         x[:] = xt
         s[:] = stt
