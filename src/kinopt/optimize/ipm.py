@@ -60,8 +60,8 @@ from kinopt.optimize.nlp import (
     NLPParams,
     NLPResult,
     damped_bfgs,
-    kkt_residuals,
     lagrangian_gradient,
+    record_iterate,
     result_of,
 )
 from kinopt.optimize.sqp import augmentation
@@ -267,17 +267,8 @@ def ipm_kernel(
     ct = np.empty(m)
     jt = np.empty((m, n))
     while True:
-        st, fe, co = kkt_residuals(x, g, c, jac, meq, lam, zl, zu, lower, upper)
-        kkt[0], kkt[1], kkt[2] = st, fe, co
-        history[nit, 0] = f
-        history[nit, 1] = st
-        history[nit, 2] = fe
-        history[nit, 3] = co
-        history[nit, 4] = alpha
-        history[nit, HISTORY_COLUMNS:] = x
-        if (st <= params.tol and fe <= params.tol and co <= params.tol) or (
-            f <= params.f_target and fe <= params.tol
-        ):
+        if record_iterate(x, f, g, c, jac, meq, lam, zl, zu, lower, upper, alpha, nit, params,
+                          kkt, history):  # fmt: skip
             code = CODE_CONVERGED
             break
         if nit == params.max_iter:

@@ -45,6 +45,7 @@ __all__ = [
     "NLPResult",
     "damped_bfgs",
     "kkt_residuals",
+    "record_iterate",
 ]
 
 # history columns before the iterate: f, stationarity, feasibility, complementarity, step
@@ -332,3 +333,24 @@ def damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> None:
     for i in range(n):
         for j in range(n):
             b[i, j] += r[i] * r[j] / sr - bs[i] * bs[j] / sbs
+
+
+@njit(cache=True)
+def record_iterate(
+    x: FloatArray, f: float, g: FloatArray, c: FloatArray, jac: FloatArray, meq: int,
+    lam: FloatArray, zl: FloatArray, zu: FloatArray, lower: FloatArray, upper: FloatArray,
+    alpha: float, nit: int, params: NLPParams, kkt: FloatArray, history: FloatArray,
+) -> bool:  # fmt: skip
+    """The KKT residuals of the iterate into ``kkt`` and its history row (f, the residuals,
+    the step length, x); True when it meets the stopping test (module text)."""
+    st, fe, co = kkt_residuals(x, g, c, jac, meq, lam, zl, zu, lower, upper)
+    kkt[0], kkt[1], kkt[2] = st, fe, co
+    history[nit, 0] = f
+    history[nit, 1] = st
+    history[nit, 2] = fe
+    history[nit, 3] = co
+    history[nit, 4] = alpha
+    history[nit, HISTORY_COLUMNS:] = x
+    return (st <= params.tol and fe <= params.tol and co <= params.tol) or (
+        f <= params.f_target and fe <= params.tol
+    )
