@@ -9,7 +9,9 @@ kinopt's own augmented Lagrangian + barrier on the motions.
 Protocol: one local solve per problem and solver from the suite's start (trust-constr only up
 to 50 variables: beyond, a solve takes 20 s to many minutes), every solver given
 the same callbacks (values, gradients, dense Jacobians, and the same Hessian: exact for the
-motions and HS, Gauss-Newton + damping for IK, kinopt.ik.constrained), tolerance 1e-9 where
+motions and HS, Gauss-Newton + damping for IK, kinopt.ik.constrained, with SQP's damping
+floor 1e-10; kinopt's interior point gets its own floor, 1e-4: the same f, c and
+minimizers, a Hessian that differs by 1e-4 I), tolerance 1e-9 where
 the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so that its
 bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12, 500
 iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: tol 1e-9, 500 iterations).
@@ -239,12 +241,14 @@ def main() -> None:
     refs: dict[str, list[float]] = {}
     for i, e in enumerate(entries):
         p, x0 = problem_of(e, cache)
+        p_ipm = problem_of(e, cache, "ipm")[0] if e["family"].endswith("-ik") else p
         for solver in SOLVERS:
             if solver == "trust-constr" and p.n > TRUST_CONSTR_MAX_N:
                 continue  # minutes per solve: not run (the table says so)
+            q = p_ipm if solver == "kinopt ipm" else p
             if i == 0 or e["family"] != entries[i - 1]["family"]:
-                run(solver, p, x0)  # warm: imports, compilation
-            x, nit, claimed, dt = run(solver, p, x0)
+                run(solver, q, x0)  # warm: imports, compilation
+            x, nit, claimed, dt = run(solver, q, x0)
             if args.verbose:
                 print(i, e["family"], solver, claimed, nit, f"{dt * 1e3:.2f} ms", flush=True)
             f, _ = p.values(x)

@@ -129,22 +129,24 @@ def load() -> list[dict[str, Any]]:
 
 
 def problem_of(
-    entry: dict[str, Any], cache: dict[str, Any]
+    entry: dict[str, Any], cache: dict[str, Any], method: str = "sqp"
 ) -> tuple[ConstrainedProblem, np.ndarray]:
-    """(problem, start) of one entry; ``cache`` keeps the models between calls."""
+    """(problem, start) of one entry; ``cache`` keeps the models between calls; ``method``:
+    whose IK Hessian (its damping floor, kinopt.ik.constrained.DAMPING_FLOOR) the IK
+    families get."""
     fam = entry["family"]
     if fam == "hs":
         case = HS_PROBLEMS[entry["name"]]
         return case.problem, case.x0.copy()
     if fam == "planar-ik":
         arm = cache.setdefault("planar", _planar_arm())
-        solver = kinopt.IKSolver(arm, method="sqp", scene=Scene(entry["obstacles"]),
+        solver = kinopt.IKSolver(arm, method=method, scene=Scene(entry["obstacles"]),
                                  collision=PlanarBodies(arm, 0.05), margin=entry["margin"],
                                  table_seeds=0)  # fmt: skip
         return solver.constrained_problem(entry["target"]), np.array(entry["x0"])
     if fam == "panda-ik":
         panda = cache.setdefault("panda", _panda())
-        solver = kinopt.IKSolver(panda, method="sqp", scene=Scene(entry["obstacles"]),
+        solver = kinopt.IKSolver(panda, method=method, scene=Scene(entry["obstacles"]),
                                  margin=entry["margin"], table_seeds=0)  # fmt: skip
         return solver.constrained_problem(np.array(entry["target"])), np.array(entry["x0"])
     marm = cache.setdefault("motion", _motion_arm())

@@ -4,6 +4,9 @@ limits as bounds, collision distances as inequalities, warm starts, bad input.""
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -13,7 +16,7 @@ from kinopt.errors import KinoptError
 from kinopt.ik.constrained import CAP_BAND
 from kinopt.motion import build_motion
 from kinopt.optimize.ipm import ipm
-from kinopt.optimize.nlp import kkt_residuals
+from kinopt.optimize.nlp import HISTORY_COLUMNS, kkt_residuals
 from kinopt.optimize.sqp import sqp
 
 METHODS = ("sqp", "ipm")
@@ -80,10 +83,61 @@ def test_planar_ik_among_circles_is_clear(method: str) -> None:
     assert problem.m == 8 * 2 + len(bodies.pairs)
     out = (sqp if method == "sqp" else ipm)(problem, solver.solve(target).q)
     _, g, c, jac = problem.derivatives(out.x)
-    assert c.min() >= -1e-9 and c.max() <= CAP_BAND + 1e-9
+    assert c.min() >= -1e-9 and c.max() <= CAP_BAND / 2 + 1e-9
     kkt = kkt_residuals(out.x, g, c, jac, 0, out.lam, out.lam_lower, out.lam_upper,
                         problem.lower, problem.upper)  # fmt: skip
     assert max(kkt) <= 1e-9
+
+
+def _suite_problem(index: int, method: str) -> tuple[object, np.ndarray]:
+    """Problem ``index`` of the planar family of benchmarks/data/constrained_suite.json (an
+    8-link arm among 3 circles, a clear start) and its start."""
+    data = Path(__file__).parents[1] / "benchmarks" / "data" / "constrained_suite.json"
+    entry = [e for e in json.loads(data.read_text()) if e["family"] == "planar-ik"][index]
+    arm = kinopt.PlanarArm([0.5] * 8, lower=-2.6, upper=2.6)
+    solver = kinopt.IKSolver(arm, method=method, scene=Scene(entry["obstacles"]),
+                             collision=PlanarBodies(arm, 0.05), margin=entry["margin"],
+                             table_seeds=0)  # fmt: skip
+    return solver.constrained_problem(entry["target"]), np.array(entry["x0"])
+
+
+def test_saturated_clearances_are_continuously_differentiable() -> None:
+    """c = sat(d - m') (kinopt.collision.bodies.clearance_inequalities): the Jacobian matches
+    central differences at random configurations, many of them inside the saturation band
+    where the old cap min(d - m', band) had its kink, and c never exceeds band / 2."""
+    problem, _ = _suite_problem(0, "sqp")
+    rng = np.random.default_rng(2)
+    inside = 0
+    for _ in range(40):
+        q = rng.uniform(-2.6, 2.6, 8)
+        _, _, c, jac = problem.derivatives(q)
+        inside += int(((c > 0) & (c < CAP_BAND / 2)).sum())
+        assert c.max() <= CAP_BAND / 2 + 1e-15
+        h = 1e-6
+        fd = np.array([(problem.values(q + h * e)[1] - problem.values(q - h * e)[1]) / (2 * h)
+                       for e in np.eye(8)]).T  # fmt: skip
+        np.testing.assert_allclose(jac, fd, atol=1e-6)
+    assert inside >= 20
+
+
+def test_interior_point_keeps_met_inequalities_met_at_every_iterate() -> None:
+    """From a clear start every iterate stays clear (s = c_I(x) for the inequalities met at
+    the start): with slacks alone, an iterate of this run is inside a circle (c = -0.55)."""
+    problem, x0 = _suite_problem(0, "ipm")
+    res = ipm(problem, x0)
+    for x in res.history[:, HISTORY_COLUMNS:]:
+        assert problem.values(x)[1].min() > 0.0
+    assert res.success and res.f < 1e-18
+
+
+def test_sqp_guard_keeps_a_long_step_from_crossing_a_circle() -> None:
+    """Without the feasibility guard, SQP's first steps from this start crossed an obstacle
+    whose saturated distance had no gradient, and it ended stuck at an infeasible point
+    (violation 0.30); with it, the target is reached clear."""
+    problem, x0 = _suite_problem(16, "sqp")
+    res = sqp(problem, x0)
+    assert res.success and res.f < 1e-18
+    assert problem.values(res.x)[1].min() >= -1e-12
 
 
 def test_an_obstacle_between_start_and_target_constrains_the_sqp_path() -> None:
@@ -108,7 +162,8 @@ def test_an_obstacle_between_start_and_target_constrains_the_sqp_path() -> None:
 def test_warm_start_tracking_takes_a_third_of_the_cold_iterations(method: str) -> None:
     """Along a circle of 1 mm steps, a Tracker warm-started with q and the multipliers
     needs at most a third of the iterations of cold solves (from the solver's default
-    start)."""
+    start): 3 against 9 for the interior point (its damping floor 1e-4 contracts the
+    residual by ~3e-4 a step, so 1 mm takes three steps to the 1e-12 m polish level)."""
     arm, scene, bodies = _planar_scene()
     q0 = np.full(8, 0.3)
     while min(bodies.clearances(q0, scene).values()) < 0.05:
@@ -119,6 +174,7 @@ def test_warm_start_tracking_takes_a_third_of_the_cold_iterations(method: str) -
                              margin=0.05)  # fmt: skip
     cold = kinopt.IKSolver(arm, method=method, scene=scene, collision=bodies, margin=0.05,
                            timeout=None, restarts=0, table_seeds=0)  # fmt: skip
+    assert tracker.step(targets[0]).success  # the first solve: q0's own target, multipliers
     warm_it = cold_it = 0
     for t in targets[1:]:
         res = tracker.step(t)

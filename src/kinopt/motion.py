@@ -46,9 +46,9 @@ from numba import njit
 
 from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float, as_vector
 from kinopt.collision.bodies import (
-    AIM,
     BUFFER,
     PlanarBodies,
+    clearance_inequalities,
     planar_clearance_constraints,
     planar_clearance_rows,
 )
@@ -71,7 +71,7 @@ __all__ = ["MotionPlan", "MotionProblem", "build_motion", "plan_motion", "solve_
 
 PlanMethod = Literal["auglag", "penalty", "sqp", "ipm"]
 _METHODS = ("auglag", "penalty", "sqp", "ipm")
-# How far beyond m' [m] the constrained form's clearances are computed (then capped).
+# How far beyond m' [m] the constrained form's clearances are computed (then saturated).
 CAP_BAND = 0.05
 # Layout of the weights array passed to the compiled merit: mu, beta, lambda (2).
 _MU, _BETA, _LAM = 0, 1, 2
@@ -247,14 +247,15 @@ def motion_evaluate(
                 prev = theta[j] if k == 1 else x[(k - 2) * n + j]
                 y[j] = prev + t * (x[(k - 1) * n + j] - prev)
             planar_clearance_constraints(lengths, y, coll, band, True, arow, brow)
+            clearance_inequalities(rows, brow, arow, band)
             base = 2 + i * rows
             for q in range(rows):
-                c[base + q] = brow[q] + AIM
+                c[base + q] = brow[q]
                 if order >= 1:
                     for j in range(n):
-                        jac[base + q, (k - 1) * n + j] = -t * arow[q, j]
+                        jac[base + q, (k - 1) * n + j] = t * arow[q, j]
                         if k > 1:
-                            jac[base + q, (k - 2) * n + j] = -(1.0 - t) * arow[q, j]
+                            jac[base + q, (k - 2) * n + j] = (1.0 - t) * arow[q, j]
     return f
 
 
@@ -413,11 +414,13 @@ class MotionProblem:
 
         .. math:: \min_x \frac s2 \sum_k \|\psi_k - \psi_{k-1}\|^2 \quad\text{s.t.}\quad
             F(\psi_s) - q = 0, \quad l \le \psi_k \le u, \quad
-            \min(d(y_i), m' + b) - m' \ge 0
+            \operatorname{sat}(d(y_i) - m') \ge 0
 
         with, among obstacles, one inequality per (link, obstacle) and checked pair at
-        each sample :math:`y_i` of the path (as the penalty's clearance rows, capped at
-        ``CAP_BAND`` beyond m'). Convert with :meth:`waypoints` and :meth:`velocities`."""
+        each sample :math:`y_i` of the path (as the penalty's clearance rows, saturated
+        smoothly at ``CAP_BAND`` / 2 beyond m':
+        :func:`~kinopt.collision.bodies.clearance_inequalities`). Convert with
+        :meth:`waypoints` and :meth:`velocities`."""
         coll = self.coll or PlanarBodies(self.arm).kernel_data(Scene(), 0.0, False)
         n, s = self.arm.n, self.stages
         rows = n * coll[1].shape[0] + coll[0].shape[0] if self.rows else 0

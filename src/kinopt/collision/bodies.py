@@ -214,6 +214,32 @@ def chain_clearance_rows(
     return nearest
 
 
+@njit(cache=True, inline="always")
+def clearance_inequalities(count: int, b: FloatArray, a: FloatArray, band: float) -> None:
+    r"""The first ``count`` fixed-layout rows (b = min(t, band) - AIM, a; t = d - m' the
+    clearance excess [m]) turned, in place, into the constrained solvers' inequalities
+    c(q) >= 0 and their gradients: b <- sat(t), a <- -sat'(t) a with
+
+    .. math:: \operatorname{sat}(t) = t \;(t \le 0), \quad t - \frac{t^2}{2 w}
+        \;(0 < t < w), \quad \frac{w}{2} \;(t \ge w), \qquad w = \text{band},
+
+    continuously differentiable (the cap min(t, w) has a kink at t = w, where a barrier's
+    line search stalls) and equal to t where the constraint is violated or active."""
+    for i in range(count):
+        t = b[i] + AIM
+        if t <= 0.0:
+            slope = 1.0
+        elif t < band:
+            slope = 1.0 - t / band
+            t -= 0.5 * t * t / band
+        else:
+            slope = 0.0
+            t = 0.5 * band
+        b[i] = t
+        for j in range(a.shape[1]):
+            a[i, j] = -slope * a[i, j]
+
+
 @njit(cache=True)
 def chain_clearance_constraints(
     fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, band: float,
@@ -233,6 +259,10 @@ def chain_clearance_constraints(
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
+    world = np.empty((centers.shape[0], 3))  # every sphere's centre, once
+    for grp in range(gframe.shape[0]):
+        for s in range(gspan[grp, 0], gspan[grp, 1]):
+            world[s, 0], world[s, 1], world[s, 2] = _to_world(frames, gframe[grp], centers[s])
     count = 0
     nearest = np.inf
     n_obs = obstacles.shape[0]
@@ -250,7 +280,7 @@ def chain_clearance_constraints(
             best = np.inf
             bc0 = bc1 = bc2 = bg0 = bg1 = bg2 = 0.0
             for s in range(gspan[grp, 0], gspan[grp, 1]):
-                c0, c1, c2 = _to_world(frames, k, centers[s])
+                c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
                 d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
                 d -= radii[s]
                 if d < best:
@@ -273,11 +303,18 @@ def chain_clearance_constraints(
         best = np.inf
         bc0 = bc1 = bc2 = be0 = be1 = be2 = 0.0
         for s in range(gspan[ga, 0], gspan[ga, 1]):
-            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
+            # sphere pairs that cannot be nearer than min(best, m' + band) are skipped
+            lim = radii[s] + bounds[gb, 3] + min(best, need + band)
+            if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
+                continue
             for u in range(gspan[gb, 0], gspan[gb, 1]):
-                e0, e1, e2 = _to_world(frames, kb, centers[u])
-                d = np.sqrt((c0 - e0) ** 2 + (c1 - e1) ** 2 + (c2 - e2) ** 2)
-                d -= radii[s] + radii[u]
+                e0, e1, e2 = world[u, 0], world[u, 1], world[u, 2]
+                sq = (c0 - e0) ** 2 + (c1 - e1) ** 2 + (c2 - e2) ** 2
+                lim = radii[s] + radii[u] + min(best, need + band)
+                if sq > lim * lim:
+                    continue
+                d = np.sqrt(sq) - radii[s] - radii[u]
                 if d < best:
                     best, bc0, bc1, bc2, be0, be1, be2 = d, c0, c1, c2, e0, e1, e2
         nearest = min(nearest, best)

@@ -1,23 +1,29 @@
 r"""IK as a constrained program, for ``IKSolver(method="sqp")`` and ``method="ipm"``:
 
 .. math:: \min_q \tfrac12 \|r(q)\|^2 \quad\text{s.t.}\quad l \le q \le u, \qquad
-    \min\big(d_k(q), m' + b\big) - m' \ge 0 \ \text{(every collision pair k)},
+    \operatorname{sat}\big(d_k(q) - m'\big) \ge 0 \ \text{(every collision pair k)},
 
 r the model's target residual (as the LM and BFGS solves), the joint limits as bounds, and,
 with a scene, one inequality per (moving link, obstacle) and per checked link pair: its
 smallest sphere (or capsule) distance :math:`d_k` minus :math:`m'` (the margin plus
-:data:`~kinopt.collision.bodies.BUFFER`), capped at ``CAP_BAND`` beyond it so that far
-pairs cost nothing and the row count is fixed (:func:`~kinopt.collision.bodies.
-chain_clearance_constraints` with ``fixed=True``). The Hessian given to the solvers is
-Gauss-Newton with a Levenberg-Marquardt term, :math:`J_r^T J_r + (c\|r\| + \epsilon) I`
-(the constraints' curvature left out): at a singular or redundant configuration
-:math:`J_r^T J_r` alone has no bounded inverse, and the damping :math:`c\|r\|` (Fan and
-Yuan's choice, with c = ``RESIDUAL_DAMPING`` = 0.1 m/rad^2 per m of residual) bounds the
-step while vanishing at a solution, which keeps the convergence to a reachable target fast;
-the floor
-:math:`\epsilon` = ``DAMPING_FLOOR`` (1e-4 for the interior point, 1e-10 for SQP) bounds the
-interior point's steps along the null space of :math:`J_r` (the barrier's push over the
-curvature there) once r is tiny.
+:data:`~kinopt.collision.bodies.BUFFER`), saturated smoothly at ``CAP_BAND`` / 2 beyond
+it (:func:`~kinopt.collision.bodies.clearance_inequalities`: C^1, equal to the excess where
+violated) so that far pairs cost nothing and the row count is fixed
+(:func:`~kinopt.collision.bodies.chain_clearance_constraints` with ``fixed=True``). The
+Hessian given to the solvers is Gauss-Newton with a Levenberg-Marquardt term, :math:`J_r^T
+J_r + (c\|J_r^T r\| + \epsilon) I` (the constraints' curvature left out): at a singular or
+redundant configuration :math:`J_r^T J_r` alone has no bounded inverse, and the damping
+:math:`c\|J_r^T r\|` (the gradient-norm variant of Fan and Yuan's :math:`c\|r\|`, c =
+``RESIDUAL_DAMPING`` = 0.1) bounds the step while vanishing at every stationary point,
+reachable (r = 0) or not (at a local minimum with r != 0, :math:`c\|r\|` would stay and slow
+Gauss-Newton's linear rate further); the floor :math:`\epsilon` = ``DAMPING_FLOOR`` bounds
+the steps along the null space of :math:`J_r` once the gradient is tiny: 1e-4 for the
+interior point, whose barrier pushes there (steps of :math:`\mu / \epsilon`; with 1e-10 it
+stalled at f ~ 1e-12 on most planar problems of ``benchmarks/constrained_suite.py``, its
+steps chasing the barrier's analytic centre along the self-motion manifold), 1e-10 for SQP
+(no barrier: a floor :math:`\epsilon` = 1e-4 contracts the error along a singular direction
+of :math:`J_r` only by :math:`\epsilon / (\sigma^2 + \epsilon)` per step, near 1 where
+:math:`\sigma^2 \ll \epsilon`: 200 iterations on a Panda problem of that suite).
 
 A solve runs the caller's start, then the seed table's nearest stored configurations, then
 seeded random starts (:mod:`kinopt.ik.driver`'s order), until one succeeds or the budget
@@ -39,9 +45,9 @@ from numba import njit
 
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
-    AIM,
     BUFFER,
     chain_clearance_constraints,
+    clearance_inequalities,
     planar_clearance_constraints,
 )
 from kinopt.collision.scene import ROW
@@ -71,12 +77,10 @@ __all__ = ["CAP_BAND", "ConstrainedIK"]
 
 # How far beyond m' [m] a pair's distance is computed; farther pairs read the cap.
 CAP_BAND = 0.05
-# The damping c ||r|| [m^2/rad^2 per m]: 1 (Fan and Yuan) holds a Panda's first steps from 1 m
-# away to a fifth of Gauss-Newton's (about 25 iterations where LM takes 9); 0.1 takes 11-17.
+# The damping c ||J_r' r|| (module text): 1 holds a Panda's first steps from 1 m away to a
+# fifth of Gauss-Newton's; 0.1 keeps them near it.
 RESIDUAL_DAMPING = 0.1
-# The damping's floor [m^2/rad^2] for the interior point (its barrier pushes along the null
-# space of J_r, where c ||r|| alone is too little curvature once r is tiny: steps of
-# mu / ||r||), and for SQP (no barrier: only a guard, so the last steps stay quadratic).
+# The damping's floor [m^2/rad^2] per method (module text).
 DAMPING_FLOOR = {"ipm": 1e-4, "sqp": 1e-10}
 # The interior point's attempt gets this many times the model kind's LM iterations (its
 # barrier needs mu down to ~tol where a collision constraint is active at the solution).
@@ -90,13 +94,12 @@ IK_TOL = 1e-13
 @njit(cache=True, inline="always")
 def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: FloatArray,
                    floor: float) -> float:  # fmt: skip
-    """f = 1/2 ||r||^2, g = Jr' r, h = Jr' Jr + (c ||r|| + floor) I as order asks (module
+    """f = 1/2 ||r||^2, g = Jr' r, h = Jr' Jr + (c ||g|| + floor) I as order asks (module
     text; c = RESIDUAL_DAMPING)."""
     m, n = jr.shape
     f = 0.0
     for i in range(m):
         f += 0.5 * r[i] * r[i]
-    damping = RESIDUAL_DAMPING * np.sqrt(2.0 * f) + floor
     if order >= 1:
         for j in range(n):
             acc = 0.0
@@ -104,6 +107,7 @@ def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: 
                 acc += jr[i, j] * r[i]
             g[j] = acc
     if order >= 2:
+        damping = RESIDUAL_DAMPING * np.sqrt(np.dot(g, g)) + floor
         for a in range(n):
             for b in range(a, n):
                 acc = 0.0
@@ -115,21 +119,12 @@ def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: 
     return f
 
 
-@njit(cache=True, inline="always")
-def _capped(count: int, c: FloatArray, jac: FloatArray) -> None:
-    """Rows a dq <= b of the fixed-layout constraints into c = b + AIM, jac = -a, in place."""
-    for i in range(count):
-        c[i] += AIM
-        for j in range(jac.shape[1]):
-            jac[i, j] = -jac[i, j]
-
-
 @njit(cache=True)
 def planar_ik_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
 ) -> float:  # fmt: skip
-    """The :mod:`kinopt.optimize.nlp` callback of a planar IK target: c the capped
+    """The :mod:`kinopt.optimize.nlp` callback of a planar IK target: c the saturated
     clearances (module text, none for empty bodies); data = ((lengths, target), coll, band,
     damping floor); Gauss-Newton Hessian with damping."""
     base, coll, band, floor = data
@@ -137,7 +132,7 @@ def planar_ik_evaluate(
     jr = np.empty((2, x.shape[0]))
     planar_residual(x, base, r, jr)
     count, _ = planar_clearance_constraints(base[0], x, coll, band, True, jac, c)
-    _capped(count, c, jac)
+    clearance_inequalities(count, c, jac, band)
     return _least_squares(r, jr, order, g, h, floor)
 
 
@@ -146,7 +141,7 @@ def chain_ik_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
 ) -> float:  # fmt: skip
-    """The callback of a chain's pose (or position) target with the capped clearances;
+    """The callback of a chain's pose (or position) target with the saturated clearances;
     data = (chain residual args, coll, band, damping floor)."""
     base, coll, band, floor = data
     m = base[4]
@@ -154,7 +149,7 @@ def chain_ik_evaluate(
     jr = np.empty((m, x.shape[0]))
     chain_residual(x, base, r, jr)
     count, _ = chain_clearance_constraints(base[0], base[1], x, coll, band, True, jac, c)
-    _capped(count, c, jac)
+    clearance_inequalities(count, c, jac, band)
     return _least_squares(r, jr, order, g, h, floor)
 
 
@@ -230,7 +225,7 @@ class ConstrainedIK:
         polish = solver._thresholds.polish  # the residual norm LM polishes a success to
         self.options = NLPOptions(tol=IK_TOL, max_iter=iters, f_target=0.5 * polish * polish)
         self.params = self.options.params(True)
-        self.warm_params = self.params._replace(mu0=1e-6)
+        self.warm_params = self.params._replace(mu0=1e-9)
 
     def data(self, target: FloatArray) -> Any:
         """The callback's data for one kernel-form target."""

@@ -39,6 +39,15 @@ multipliers are reset into :math:`[\mu / (\kappa\, \text{gap}), \kappa \mu / \te
 :math:`\kappa = 10^{10}` (IPOPT's safeguard, Wachter & Biegler 2006, eq. 16), so the
 primal-dual curvature cannot drift arbitrarily far from the primal barrier's.
 
+**Met inequalities stay met**: an inequality met strictly at the start, :math:`c_i(x_0) > 0`,
+keeps its slack equal to its value, :math:`s_i = c_i(x)`, at every iterate: the step is the
+same Newton step (its linearized residual :math:`c_i - s_i` is 0), the merit is
+:math:`+\infty` where :math:`c_i(x) \le 0` (so the line search backtracks as at a bound),
+and every iterate satisfies it, like the bounds (a robot's clearances stay positive along
+the whole solve; with free slacks a long step entered an obstacle and stalled there, the
+linearized distance far away having no information). Inequalities violated at the start
+get free slacks, as above.
+
 Warm starts: x0 is moved strictly inside the bounds by at most ``PUSH`` (relative), ``lam0``
 starts the multipliers (inequality multipliers at least :math:`\mu_0 / s`), and a small
 ``mu0`` keeps the barrier from pushing a good start off its active set.
@@ -55,6 +64,7 @@ from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_apply, cholesky_factor
 from kinopt.optimize.nlp import (
     HISTORY_COLUMNS,
+    TINY,
     ConstrainedProblem,
     NLPOptions,
     NLPParams,
@@ -84,8 +94,6 @@ _DELTA_C = 1e-10
 # The least gap [relative to max(1, |x|)] kept to a bound or of a slack: below it the gaps'
 # rounding reaches 0 (the fraction to the boundary shrinks a gap by mu per step at most).
 ROUNDING = 1e-14
-# A predicted merit decrease below TINY (1 + |phi|) is rounding: the full step is taken.
-TINY = 1e-14
 # After each step z (x - l), z (u - x) and y_I s are kept within [mu / KAPPA, KAPPA mu].
 KAPPA = 1e10
 
@@ -250,8 +258,14 @@ def ipm_kernel(
     if not (np.isfinite(f) and np.isfinite(c).all()):
         return x, f, lam, zl, zu, CODE_NON_FINITE, 0, nfev, kkt, history
     s = np.empty(mi)
+    # inequalities met strictly at the start are kept met (s = c_I(x) at every iterate)
+    kept = np.empty(mi, dtype=np.bool_)
     for i in range(mi):
-        s[i] = max(c[meq + i], max(1e-2, 10.0 * mu) if params.mu0 >= 1e-3 else 1e-8)
+        kept[i] = c[meq + i] > 0.0
+        if kept[i]:
+            s[i] = c[meq + i]
+        else:
+            s[i] = max(c[meq + i], max(1e-2, 10.0 * mu) if params.mu0 >= 1e-3 else 1e-8)
         lam[meq + i] = max(lam[meq + i], mu / s[i])
     nu = 1.0
     code = CODE_MAX_ITER
@@ -367,10 +381,11 @@ def ipm_kernel(
         for _ in range(_BACKTRACKS):
             for j in range(n):
                 xt[j] = x[j] + alpha * dx[j]
-            for i in range(mi):
-                stt[i] = s[i] + alpha * ds[i]
             ft = evaluate(xt, lam, data, 0, gt, wt_scratch, ct, jt)
             nfev += 1
+            for i in range(mi):
+                # a kept inequality's slack is its value: the merit is inf where it fails
+                stt[i] = ct[meq + i] if kept[i] else s[i] + alpha * ds[i]
             if np.isfinite(ft) and np.isfinite(ct).all():
                 phi_t = _merit(ft, ct, stt, xt, lower, upper, meq, mu, nu)
                 # a full step whose predicted decrease is below the merit's rounding is
@@ -387,6 +402,9 @@ def ipm_kernel(
         if not accepted:
             if not (np.isfinite(ft) and np.isfinite(ct).all()):
                 code = CODE_NON_FINITE
+                break
+            if (stt <= 0.0).any():
+                code = CODE_LINE_SEARCH_FAILED
                 break
             # take the shortest step tried: the merit's model may be poor, the barrier
             # keeps the point interior
@@ -407,7 +425,8 @@ def ipm_kernel(
             if has_hi[j] and upper[j] - xt[j] < floor:
                 xt[j] = upper[j] - floor
         for i in range(mi):
-            stt[i] = max(stt[i], ROUNDING * max(1.0, abs(ct[meq + i])))
+            if not kept[i]:
+                stt[i] = max(stt[i], ROUNDING * max(1.0, abs(ct[meq + i])))
         s_step = xt - x
         x[:] = xt
         s[:] = stt

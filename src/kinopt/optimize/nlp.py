@@ -50,6 +50,9 @@ __all__ = [
 
 # history columns before the iterate: f, stationarity, feasibility, complementarity, step
 HISTORY_COLUMNS = 5
+# A predicted merit decrease below TINY max(1, |phi|) is rounding: the full step is taken
+# where the merit does not rise beyond that level (both methods; IPOPT's tiny-step rule).
+TINY = 1e-14
 
 
 class NLPParams(NamedTuple):

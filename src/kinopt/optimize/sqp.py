@@ -20,11 +20,23 @@ from a backtracking line search on the :math:`\ell_1` merit function
 
 .. math:: \phi(x) = f(x) + \nu \big(\|c_E(x)\|_1 + \|\min(0, c_I(x))\|_1\big),
 
-:math:`\nu` raised to :math:`\|\lambda\|_\infty + 1` whenever it is lower (so the QP step is a
-descent direction of :math:`\phi`: :math:`D\phi(x; p) \le \nabla f^T p - \nu \|c^-\|_1`).
+:math:`\nu` set each iteration by Powell's rule, :math:`\nu \leftarrow \max(\|\lambda\|_\infty
++ 1, (\nu + \|\lambda\|_\infty + 1) / 2)` (so the QP step is a descent direction of
+:math:`\phi`: :math:`D\phi(x; p) \le \nabla f^T p - \nu \|c^-\|_1`; a weight raised by the
+huge multipliers of a far-off iterate falls back instead of freezing the steps: with the
+monotone rule a 10-stage motion of the suite crept at steps of 4e-6 for 490 iterations).
+A full step whose predicted decrease is below the merit's rounding (``TINY``
+:math:`\max(1, |\phi|)`) is taken when the merit does not rise beyond that level.
 When the full step is refused, a second-order correction (the least-norm step
 :math:`\hat p = -A_W^T (A_W A_W^T)^{-1} c_W(x + p)` onto the working constraints) is tried
-once against the Maratos effect. A QP without a solution (inconsistent linearized
+once against the Maratos effect. **Feasibility guard**: a trial point is also refused where an
+inequality met at x, :math:`c_i(x) > 0`, whose linearization keeps at least ``GUARD`` = 1/2
+of it over the step (:math:`c_i + A_i \Delta x \ge c_i / 2`) is violated: the model was
+wrong to first order there (e.g. an obstacle's saturated distance, which has no gradient,
+crossed by a long step), and the :math:`\ell_1` merit alone would accept the crossing into
+a region whose only stationary points are infeasible. Active inequalities (the curvature
+of a tangential step) are left to the merit and the correction.
+A QP without a solution (inconsistent linearized
 constraints) is replaced by its elastic form: the equalities relaxed by slacks
 :math:`v^\pm \ge 0`, each inequality violated at x by its own slack :math:`w_i \ge 0` and
 the met ones by one common slack (so the QP stays narrow however many rows there are),
@@ -47,6 +59,7 @@ from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_factor, cholesky_solve
 from kinopt.optimize.nlp import (
     HISTORY_COLUMNS,
+    TINY,
     ConstrainedProblem,
     NLPOptions,
     NLPParams,
@@ -71,6 +84,8 @@ __all__ = ["qp_step", "sqp", "sqp_kernel"]
 _BACKTRACKS = 40
 # QP feasibility tolerance [units of c].
 _QP_TOL = 1e-13
+# A met inequality whose linearization keeps at least this fraction of it is kept met.
+GUARD = 0.5
 
 
 @njit(cache=True)
@@ -276,6 +291,17 @@ def _second_order(c: FloatArray, jac: FloatArray, meq: int, lam: FloatArray) -> 
 
 
 @njit(cache=True)
+def _kept(ct: FloatArray, c: FloatArray, change: FloatArray, meq: int, tol: float) -> bool:
+    """The guard of the module text: False where an inequality met at x whose linearization
+    stays above GUARD c_i(x) over the step (``change`` = A dx) is violated (below -tol) at
+    the trial point."""
+    for i in range(meq, c.shape[0]):
+        if c[i] > 0.0 and c[i] + change[i] >= GUARD * c[i] and ct[i] < -tol:
+            return False
+    return True
+
+
+@njit(cache=True)
 def _finite(f: float, c: FloatArray) -> bool:
     if not np.isfinite(f):
         return False
@@ -354,8 +380,12 @@ def sqp_kernel(
         if kind == 1 and pmax <= 1e-14 * (1.0 + np.abs(x).max()) and viol > params.tol:
             code = CODE_INFEASIBLE  # the violation cannot be reduced to first order
             break
+        # Powell's weight: at least |lambda|_inf + 1, else halfway down to it (so a weight
+        # raised by a far-off iterate's multipliers does not freeze the steps for good)
+        big = 0.0
         for i in range(m):
-            nu = max(nu, abs(lam_qp[i]) + 1.0)
+            big = max(big, abs(lam_qp[i]) + 1.0)
+        nu = max(big, 0.5 * (nu + big))
         phi = f + nu * viol
         # D phi(x; p) <= g'p + nu (||(c + J p)^-||_1 - ||c^-||_1) (-nu ||c^-||_1 for a QP step)
         lin = c.copy()
@@ -366,6 +396,7 @@ def sqp_kernel(
         for j in range(n):
             slope += g[j] * p[j]
         slope = min(slope, 0.0)
+        change = lin - c
         alpha = 1.0
         accepted = False
         for back in range(_BACKTRACKS):
@@ -373,19 +404,25 @@ def sqp_kernel(
                 trial[j] = min(max(x[j] + alpha * p[j], lower[j]), upper[j])
             ft = evaluate(trial, lam_qp, data, 0, gt, ht, ct, jt)
             nfev += 1
-            if _finite(ft, ct) and ft + nu * _violation(ct, meq) <= phi + (
-                params.armijo * alpha * slope
-            ):
+            finite = _finite(ft, ct)
+            phi_t = ft + nu * _violation(ct, meq) if finite else np.inf
+            rounding = TINY * max(1.0, abs(phi))
+            if (
+                phi_t <= phi + params.armijo * alpha * slope
+                or (back == 0 and -slope <= rounding and phi_t <= phi + rounding)
+            ) and _kept(ct, c, alpha * change, meq, params.tol):
                 accepted = True
                 break
-            if back == 0 and _finite(ft, ct):  # second-order correction of the full step
+            if back == 0 and finite:  # second-order correction of the full step
                 corr = _second_order(ct, jac, meq, lam_qp)
                 for j in range(n):
                     trial[j] = min(max(x[j] + p[j] + corr[j], lower[j]), upper[j])
                 ft = evaluate(trial, lam_qp, data, 0, gt, ht, ct, jt)
                 nfev += 1
-                if _finite(ft, ct) and ft + nu * _violation(ct, meq) <= phi + (
-                    params.armijo * slope
+                if (
+                    _finite(ft, ct)
+                    and ft + nu * _violation(ct, meq) <= phi + params.armijo * slope
+                    and _kept(ct, c, change, meq, params.tol)
                 ):
                     accepted = True
                     break
