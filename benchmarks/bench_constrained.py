@@ -5,21 +5,24 @@ kinopt's own augmented Lagrangian + barrier on the motions.
 
     python benchmarks/bench_constrained.py               # the tables of RESULTS.md
     python benchmarks/bench_constrained.py --family hs   # one family
+    python benchmarks/bench_constrained.py --plan-motion-only   # plan_motion's four methods
 
 Protocol: one local solve per problem and solver from the suite's start (trust-constr only up
 to 50 variables: beyond, a solve takes 20 s to many minutes), every solver given
 the same callbacks (values, gradients, dense Jacobians, and the same Hessian: exact for the
-motions and HS, Gauss-Newton + damping for IK, kinopt.ik.constrained, with SQP's damping
-floor 1e-10; kinopt's interior point gets its own floor, 1e-4: the same f, c and
-minimizers, a Hessian that differs by 1e-4 I), tolerance 1e-9 where
+motions and HS, Gauss-Newton + damping for IK, kinopt.ik.constrained: the barrier methods
+(kinopt's interior point, IPOPT, trust-constr) get the interior point's damping floor 1e-4,
+SQP and SLSQP SQP's 1e-10 -- the same f, c and minimizers, Hessians that differ by
+1e-4 I), tolerance 1e-9 where
 the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so that its
 bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12, 500
 iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: tol 1e-9, 500 iterations).
 Wall time of the call as a user makes it (the problem object built beforehand; one core).
 Checks on the returned point, by this script with the callback: constraint violation
 (max |c_E|, max(-c_I), bounds) and the objective against IPOPT's: a match is
-|f - f_ipopt| <= 1e-6 max(1, |f_ipopt|) with violation <= 1e-8. A false success is a
-solver claiming success at a point with violation > 1e-8.
+|f - f_ipopt| <= 1e-6 max(1, |f_ipopt|) with violation <= 1e-8; a success beyond that is
+another local minimum (lower or higher f than IPOPT's: the robot problems are
+non-convex). A false success is a solver claiming success at a point with violation > 1e-8.
 """
 
 from __future__ import annotations
@@ -45,6 +48,11 @@ TOL = 1e-9
 # trust-constr takes 20 s to many minutes per motion of 100-500 variables: not run beyond this.
 TRUST_CONSTR_MAX_N = 50
 SOLVERS = ["kinopt sqp", "kinopt ipm", "ipopt", "slsqp", "trust-constr"]
+# Who gets the IK problems with the interior point's damping floor (1e-4; the others: SQP's
+# 1e-10): the interior points and trust-constr (itself a barrier method), each of which
+# solved more and faster with it (IPOPT on the planar IK: 134 median iterations with 1e-10,
+# 12 with 1e-4); SLSQP never calls the Hessian.
+IPM_FLOOR = ("kinopt ipm", "ipopt", "trust-constr")
 
 
 class Callbacks:
@@ -228,11 +236,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--family", default=None)
     parser.add_argument("--verbose", action="store_true", help="one line per solve")
+    parser.add_argument(
+        "--plan-motion-only",
+        action="store_true",
+        help="only the plan_motion methods' table (the suite's motions)",
+    )
     args = parser.parse_args()
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     warnings.simplefilter("ignore")
     entries = [e for e in load() if args.family in (None, e["family"])]
+    if args.plan_motion_only:
+        print("\n".join(motion_methods([e for e in entries if e["family"] == "motion"])))
+        return
     cache: dict[str, Any] = {}
     # results[solver][family] -> list of (time, nit, claimed, violation, f)
     results: dict[str, dict[str, list[tuple[float, int, bool, float, float]]]] = {
@@ -245,21 +261,23 @@ def main() -> None:
         for solver in SOLVERS:
             if solver == "trust-constr" and p.n > TRUST_CONSTR_MAX_N:
                 continue  # minutes per solve: not run (the table says so)
-            q = p_ipm if solver == "kinopt ipm" else p
+            q = p_ipm if solver in IPM_FLOOR else p
             if i == 0 or e["family"] != entries[i - 1]["family"]:
                 run(solver, q, x0)  # warm: imports, compilation
             x, nit, claimed, dt = run(solver, q, x0)
             if args.verbose:
-                print(i, e["family"], solver, claimed, nit, f"{dt * 1e3:.2f} ms", flush=True)
+                print(i, e["family"], solver, claimed, nit, f"{dt * 1e3:.2f} ms",
+                      f"f={float(p.values(x)[0]):.10e}", flush=True)  # fmt: skip
             f, _ = p.values(x)
             results[solver].setdefault(e["family"], []).append(
                 (dt, nit, claimed, violation(p, x), float(f))
             )
         refs.setdefault(e["family"], []).append(results["ipopt"][e["family"]][-1][4])
     families = list(results["ipopt"])
-    print("| family (problems) | solver | success | matches IPOPT | false successes | "
-          "median iterations | median time | IPOPT time / this |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|---|")
+    print("| family (problems) | solver | success | matches IPOPT | other minimum (lower, "
+          "higher f) | false successes | median iterations | median time | "
+          "IPOPT time / this |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|")
     for fam in families:
         ip = results["ipopt"][fam]
         ip_ok = np.array([r[2] and r[3] <= 1e-8 for r in ip])
@@ -276,11 +294,14 @@ def main() -> None:
             fval = np.array([r[4] for r in rows])
             good = claimed & (viol <= 1e-8)
             ref_f, ref_ok = f_ref[:k], ip_ok[:k]
-            match = good & ref_ok & (np.abs(fval - ref_f) <= 1e-6 * np.maximum(1, np.abs(ref_f)))
+            gap = (fval - ref_f) / np.maximum(1, np.abs(ref_f))
+            match = good & ref_ok & (np.abs(gap) <= 1e-6)
+            lower = int((good & ref_ok & (gap < -1e-6)).sum())
+            higher = int((good & ref_ok & (gap > 1e-6)).sum())
             false = int((claimed & (viol > 1e-8)).sum())
             ratio = np.median(t_ref[:k]) / np.median(t)
             print(f"| {fam} ({k}) | {solver} | {int(good.sum())} | "
-                  f"{int(match.sum())}/{int(ref_ok.sum())} | {false} | "
+                  f"{int(match.sum())}/{int(ref_ok.sum())} | {lower}, {higher} | {false} | "
                   f"{np.median([r[1] for r in rows]):.0f} | {np.median(t) * 1e3:.3g} ms | "
                   f"{ratio:.3g}x |")  # fmt: skip
     robot = [f for f in families if f != "hs"]

@@ -911,48 +911,58 @@ class PlanarBodies:
     def clearances(self, q: Any, scene: Scene, self_collision: bool = True) -> dict[str, float]:
         """Smallest distance [m] of each link's capsule to the scene (key ``link<i>``) and of
         each checked pair (``link<i>|link<j>``; negative where the segments cross), with
-        NumPy."""
+        NumPy (every link, or every pair, at once)."""
         pts = np.zeros((self.arm.n + 1, 3))
         pts[:, :2] = self.arm.joint_positions(q)
+        start, end = pts[:-1], pts[1:]
         out: dict[str, float] = {}
-        for i in range(self.arm.n if len(scene) else 0):
-            a, b = pts[i], pts[i + 1]
-            best = min(_np_link_obstacle(row, a, b) for row in scene.rows)
-            out[f"link{i}"] = best - self.radius
-        if self_collision:
-            for i, j in self.pairs:
-                d = _np_segment_distance(pts[i, :2], pts[i + 1, :2], pts[j, :2], pts[j + 1, :2])
-                out[f"link{i}|link{j}"] = d - 2.0 * self.radius
+        if len(scene):
+            best = np.min([_np_link_obstacle(row, start, end) for row in scene.rows], axis=0)
+            out.update((f"link{i}", float(d - self.radius)) for i, d in enumerate(best))
+        if self_collision and len(self.pairs):
+            i, j = self.pairs[:, 0], self.pairs[:, 1]
+            d = _np_segment_distance(start[i, :2], end[i, :2], start[j, :2], end[j, :2])
+            out.update((f"link{a}|link{b}", float(v - 2.0 * self.radius))
+                       for a, b, v in zip(i, j, d, strict=True))  # fmt: skip
         return out
 
 
-def _np_point_segment(p: FloatArray, x: FloatArray, y: FloatArray) -> float:
-    t = np.clip((p - x) @ (y - x) / max(float((y - x) @ (y - x)), 1e-300), 0.0, 1.0)
-    return float(np.linalg.norm(p - (x + t * (y - x))))
+def _np_point_segment(p: FloatArray, x: FloatArray, y: FloatArray) -> FloatArray:
+    """Distance from points p to segments x-y (arrays (..., k), broadcast), with NumPy."""
+    e = y - x
+    t = np.clip(np.sum((p - x) * e, axis=-1) / np.maximum(np.sum(e * e, axis=-1), 1e-300),
+                0.0, 1.0)  # fmt: skip
+    return np.asarray(np.linalg.norm(p - (x + t[..., None] * e), axis=-1))
 
 
-def _np_link_obstacle(row: FloatArray, a: FloatArray, b: FloatArray) -> float:
-    """Signed distance from the planar segment a-b (3-vectors, z = 0) to one obstacle row,
-    in closed form with NumPy (the independent re-check of the compiled rows)."""
+def _np_link_obstacle(row: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
+    """Signed distance from the planar segments a-b ((n, 3), z = 0) to one obstacle row, in
+    closed form with NumPy (the independent re-check of the compiled rows)."""
     kind = int(row[0])
     if kind == HALFSPACE:
-        return float(min(row[1:4] @ a, row[1:4] @ b) - row[4])
+        return np.minimum(a @ row[1:4], b @ row[1:4]) - row[4]
     if kind == SPHERE:
-        return _np_point_segment(row[1:4], a, b) - float(row[4])
-    c, d = row[1:4], row[4:7]  # a capsule in the plane, signed where the segments cross
-    return _np_segment_distance(a[:2], b[:2], c[:2], d[:2]) - float(row[7])
+        return _np_point_segment(row[1:4], a, b) - row[4]
+    # a capsule in the plane (ends row[1:3], row[4:6]), signed where the segments cross
+    c = np.broadcast_to(row[1:3], (a.shape[0], 2))
+    d = np.broadcast_to(row[4:6], (a.shape[0], 2))
+    return _np_segment_distance(a[:, :2], b[:, :2], c, d) - row[7]
 
 
-def _np_segment_distance(a: FloatArray, b: FloatArray, c: FloatArray, d: FloatArray) -> float:
-    """Signed distance of two planar segments (negative where they cross), with NumPy."""
-    ends = min(_np_point_segment(a, c, d), _np_point_segment(b, c, d),
-               _np_point_segment(c, a, b), _np_point_segment(d, a, b))  # fmt: skip
+def _np_segment_distance(a: FloatArray, b: FloatArray, c: FloatArray, d: FloatArray
+                         ) -> FloatArray:  # fmt: skip
+    """Signed distance of planar segments a-b and c-d ((P, 2) each; negative where they
+    cross), with NumPy."""
+    ends = np.minimum(
+        np.minimum(_np_point_segment(a, c, d), _np_point_segment(b, c, d)),
+        np.minimum(_np_point_segment(c, a, b), _np_point_segment(d, a, b)),
+    )
 
-    def cross(o: FloatArray, p: FloatArray, x: FloatArray) -> float:
-        return float((p[0] - o[0]) * (x[1] - o[1]) - (p[1] - o[1]) * (x[0] - o[0]))
+    def cross(o: FloatArray, p: FloatArray, x: FloatArray) -> FloatArray:
+        return (p[:, 0] - o[:, 0]) * (x[:, 1] - o[:, 1]) - (p[:, 1] - o[:, 1]) * (x[:, 0] - o[:, 0])
 
-    crossing = cross(a, b, c) * cross(a, b, d) < 0 and cross(c, d, a) * cross(c, d, b) < 0
-    return -ends if crossing else ends
+    crossing = (cross(a, b, c) * cross(a, b, d) < 0) & (cross(c, d, a) * cross(c, d, b) < 0)
+    return np.where(crossing, -ends, ends)
 
 
 def as_bodies(model: Any, collision: Any) -> ChainBodies | PlanarBodies:
