@@ -378,10 +378,16 @@ def ipm_kernel(
         stt = np.empty(mi)
         accepted = False
         ft = f
+        lam_t = lam.copy()  # the multipliers after the dual step (it does not depend on alpha)
+        for i in range(meq):
+            lam_t[i] -= a_dual * v[i]
+        for i in range(mi):
+            lam_t[meq + i] += a_dual * dyi[i]
         for _ in range(_BACKTRACKS):
             for j in range(n):
                 xt[j] = x[j] + alpha * dx[j]
-            ft = evaluate(xt, lam, data, 0, gt, wt_scratch, ct, jt)
+            # with its derivatives: an accepted trial needs no second evaluation
+            ft = evaluate(xt, lam_t, data, order, gt, wt_scratch, ct, jt)
             nfev += 1
             for i in range(mi):
                 # a kept inequality's slack is its value: the merit is inf where it fails
@@ -408,22 +414,22 @@ def ipm_kernel(
                 break
             # take the shortest step tried: the merit's model may be poor, the barrier
             # keeps the point interior
-        for i in range(meq):
-            lam[i] -= a_dual * v[i]
-        for i in range(mi):
-            lam[meq + i] += a_dual * dyi[i]
+        lam[:] = lam_t
         for j in range(n):
             zl[j] += a_dual * dzl[j]
             zu[j] += a_dual * dzu[j]
         lagrangian_gradient(g, jac, lam, lag_old)  # old Jacobian, new multipliers
         # strictly inside in floating point too: a gap the fraction to the boundary shrank
         # below the rounding of x is put back to it (a shift of one ulp or so)
+        stale = False  # whether the trial's evaluation no longer holds at (x, lam)
         for j in range(n):
             floor = ROUNDING * max(1.0, abs(xt[j]))
             if has_lo[j] and xt[j] - lower[j] < floor:
                 xt[j] = lower[j] + floor
+                stale = True
             if has_hi[j] and upper[j] - xt[j] < floor:
                 xt[j] = upper[j] - floor
+                stale = True
         for i in range(mi):
             if not kept[i]:
                 stt[i] = max(stt[i], ROUNDING * max(1.0, abs(ct[meq + i])))
@@ -439,9 +445,17 @@ def ipm_kernel(
                 gap = upper[j] - x[j]
                 zu[j] = min(max(zu[j], mu / (KAPPA * gap)), KAPPA * mu / gap)
         for i in range(mi):
-            lam[meq + i] = min(max(lam[meq + i], mu / (KAPPA * s[i])), KAPPA * mu / s[i])
-        f = evaluate(x, lam, data, order, g, wt_scratch, c, jac)
-        nfev += 1
+            kept_y = min(max(lam[meq + i], mu / (KAPPA * s[i])), KAPPA * mu / s[i])
+            stale = stale or (kept_y != lam[meq + i] and params.exact_hessian)
+            lam[meq + i] = kept_y
+        if stale:
+            f = evaluate(x, lam, data, order, g, wt_scratch, c, jac)
+            nfev += 1
+        else:
+            f = ft
+            g[:] = gt
+            c[:] = ct
+            jac[:, :] = jt
         nit += 1
         if params.exact_hessian:
             w[:, :] = wt_scratch

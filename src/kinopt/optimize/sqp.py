@@ -402,7 +402,7 @@ def sqp_kernel(
         for back in range(_BACKTRACKS):
             for j in range(n):
                 trial[j] = min(max(x[j] + alpha * p[j], lower[j]), upper[j])
-            ft = evaluate(trial, lam_qp, data, 0, gt, ht, ct, jt)
+            ft = evaluate(trial, lam_qp, data, order, gt, ht, ct, jt)
             nfev += 1
             finite = _finite(ft, ct)
             phi_t = ft + nu * _violation(ct, meq) if finite else np.inf
@@ -417,7 +417,7 @@ def sqp_kernel(
                 corr = _second_order(ct, jac, meq, lam_qp)
                 for j in range(n):
                     trial[j] = min(max(x[j] + p[j] + corr[j], lower[j]), upper[j])
-                ft = evaluate(trial, lam_qp, data, 0, gt, ht, ct, jt)
+                ft = evaluate(trial, lam_qp, data, order, gt, ht, ct, jt)
                 nfev += 1
                 if (
                     _finite(ft, ct)
@@ -431,9 +431,7 @@ def sqp_kernel(
             code = CODE_LINE_SEARCH_FAILED
             break
         lagrangian_gradient(g, jac, lam_qp, lag_old)
-        ft = evaluate(trial, lam_qp, data, order, gt, ht, ct, jt)
-        nfev += 1
-        s = trial - x
+        s = trial - x  # the accepted trial was evaluated with its derivatives
         x[:] = trial
         f = ft
         g[:] = gt
