@@ -27,22 +27,20 @@ huge multipliers of a far-off iterate falls back instead of freezing the steps: 
 monotone rule a 10-stage motion of the suite crept at steps of 4e-6 for 490 iterations).
 A full step whose predicted decrease is below the merit's rounding (``TINY``
 :math:`\max(1, |\phi|)`) is taken when the merit does not rise beyond that level.
-When the full step is refused, a second-order correction (the least-norm step
-:math:`\hat p = -A_W^T (A_W A_W^T)^{-1} c_W(x + p)` onto the working constraints) is tried
-once against the Maratos effect. **Feasibility guard**: a trial point is also refused where an
-inequality met at x, :math:`c_i(x) > 0`, whose linearization keeps at least ``GUARD`` = 1/2
-of it over the step (:math:`c_i + A_i \Delta x \ge c_i / 2`) is violated: the model was
-wrong to first order there (e.g. an obstacle's saturated distance, which has no gradient,
-crossed by a long step), and the :math:`\ell_1` merit alone would accept the crossing into
-a region whose only stationary points are infeasible. Active inequalities (the curvature
-of a tangential step) are left to the merit and the correction.
-A QP without a solution (inconsistent linearized
-constraints) is replaced by its elastic form: the equalities relaxed by slacks
-:math:`v^\pm \ge 0`, each inequality violated at x by its own slack :math:`w_i \ge 0` and
-the met ones by one common slack (so the QP stays narrow however many rows there are),
-charged :math:`\nu (1^T v^+ + 1^T v^- + 1^T w)`, which always has a solution; an elastic step
-of zero length at an infeasible point (a stationary point of the violation) ends the run as
-INFEASIBLE.
+When the full step is refused, a second-order correction (the least-norm step :math:`\hat p
+= -A_W^T (A_W A_W^T)^{-1} c_W(x + p)` onto the working constraints) is tried once against
+the Maratos effect. **Feasibility guard**: a trial point is also refused where an inequality
+met at x, :math:`c_i(x) > 0`, whose linearization keeps at least ``GUARD`` = 1/2 of it over
+the step (:math:`c_i + A_i \Delta x \ge c_i / 2`) is violated: the model was wrong to first
+order there (e.g. an obstacle's saturated distance, which has no gradient, crossed by a long
+step), and the :math:`\ell_1` merit alone would accept the crossing into a region whose only
+stationary points are infeasible. Active inequalities (the curvature of a tangential step)
+are left to the merit and the correction. A QP without a solution (inconsistent linearized
+constraints) is replaced by its elastic form: the equalities relaxed by slacks :math:`v^\pm
+\ge 0`, each inequality violated at x by its own slack :math:`w_i \ge 0` and the met ones by
+one common slack (so the QP stays narrow however many rows there are), charged :math:`\nu
+(1^T v^+ + 1^T v^- + 1^T w)`, which always has a solution; an elastic step of zero length at
+an infeasible point (a stationary point of the violation) ends the run as INFEASIBLE.
 
 Warm starts: ``lam0`` (the multipliers of a previous solve) starts the Hessian of the
 Lagrangian and the merit weight; x0 is clipped into the bounds. Every iterate lies in [l, u].
