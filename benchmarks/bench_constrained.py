@@ -16,7 +16,8 @@ SQP and SLSQP SQP's 1e-10 -- the same f, c and minimizers, Hessians that differ 
 1e-4 I), tolerance 1e-9 where
 the solver has one (IPOPT: tol and constr_viol_tol 1e-9, bound_relax_factor 0 so that its
 bounds are not relaxed by 1e-8, max_iter 3000, the exact Hessian; SLSQP: ftol 1e-12, 500
-iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: tol 1e-9, 500 iterations).
+iterations; trust-constr: gtol 1e-9, 1000 iterations; kinopt: its defaults, NLPOptions():
+tol 1e-9, 500 iterations).
 Wall time of the call as a user makes it (the problem object built beforehand; one core).
 Checks on the returned point, by this script with the callback: constraint violation
 (max |c_E|, max(-c_I), bounds) and the objective against IPOPT's: a match is
@@ -137,7 +138,7 @@ def run(solver: str, p: ConstrainedProblem, x0: np.ndarray) -> tuple[np.ndarray,
     """(x, iterations, claimed success, wall time [s])."""
     if solver.startswith("kinopt"):
         fn = sqp if solver == "kinopt sqp" else ipm
-        opts = NLPOptions(tol=TOL, max_iter=500)
+        opts = NLPOptions()  # the defaults: tol 1e-9 (= TOL), 500 iterations
         t0 = time.perf_counter()
         res = fn(p, x0, opts)
         dt = time.perf_counter() - t0

@@ -86,7 +86,7 @@ class NLPOptions:
     """
 
     tol: float = 1e-9
-    max_iter: int = 200
+    max_iter: int = 500
     armijo: float = 1e-4
     mu0: float = 0.1
     regularization: float = 1e-10
