@@ -158,25 +158,25 @@ def chain_ik_evaluate(
 
 @njit(cache=True)
 def planar_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
 @njit(cache=True)
 def planar_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                         upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return ipm_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
 @njit(cache=True)
 def chain_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+              upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
 @njit(cache=True)
 def chain_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
-                        upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+              upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return ipm_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 

@@ -64,13 +64,13 @@ from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_apply, cholesky_factor
 from kinopt.optimize.nlp import (
     HISTORY_COLUMNS,
-    TINY,
     ConstrainedProblem,
     NLPOptions,
     NLPParams,
     NLPResult,
     damped_bfgs,
     lagrangian_gradient,
+    merit_accepts,
     record_iterate,
     result_of,
 )
@@ -394,12 +394,7 @@ def ipm_kernel(
                 stt[i] = ct[meq + i] if kept[i] else s[i] + alpha * ds[i]
             if np.isfinite(ft) and np.isfinite(ct).all():
                 phi_t = _merit(ft, ct, stt, xt, lower, upper, meq, mu, nu)
-                # a full step whose predicted decrease is below the merit's rounding is
-                # taken as it is (the merit cannot tell it apart; IPOPT's tiny-step rule)
-                tiny = alpha == a_pri and decrease <= TINY * max(1.0, abs(phi))
-                if phi_t <= phi - params.armijo * alpha * decrease or (
-                    tiny and phi_t <= phi + TINY * max(1.0, abs(phi))
-                ):
+                if merit_accepts(phi_t, phi, decrease, alpha, params.armijo, alpha == a_pri):
                     accepted = True
                     break
             alpha *= 0.5
@@ -445,9 +440,9 @@ def ipm_kernel(
                 gap = upper[j] - x[j]
                 zu[j] = min(max(zu[j], mu / (KAPPA * gap)), KAPPA * mu / gap)
         for i in range(mi):
-            kept_y = min(max(lam[meq + i], mu / (KAPPA * s[i])), KAPPA * mu / s[i])
-            stale = stale or (kept_y != lam[meq + i] and params.exact_hessian)
-            lam[meq + i] = kept_y
+            safe = min(max(lam[meq + i], mu / (KAPPA * s[i])), KAPPA * mu / s[i])
+            stale = stale or (safe != lam[meq + i] and params.exact_hessian)
+            lam[meq + i] = safe
         if stale:
             f = evaluate(x, lam, data, order, g, wt_scratch, c, jac)
             nfev += 1

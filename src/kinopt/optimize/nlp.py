@@ -45,6 +45,7 @@ __all__ = [
     "NLPResult",
     "damped_bfgs",
     "kkt_residuals",
+    "merit_accepts",
     "record_iterate",
 ]
 
@@ -357,3 +358,16 @@ def record_iterate(
     return (st <= params.tol and fe <= params.tol and co <= params.tol) or (
         f <= params.f_target and fe <= params.tol
     )
+
+
+@njit(cache=True, inline="always")
+def merit_accepts(phi_t: float, phi: float, predicted: float, alpha: float, armijo: float,
+                  full: bool) -> bool:  # fmt: skip
+    """The line searches' acceptance of a trial merit phi_t: Armijo's phi_t <= phi - armijo
+    alpha predicted (predicted >= 0: the model's decrease of the full step), or, for the full
+    step (``full``) whose predicted decrease is rounding (<= TINY max(1, |phi|)), a merit
+    that does not rise beyond that level (IPOPT's tiny-step rule)."""
+    if phi_t <= phi - armijo * alpha * predicted:
+        return True
+    rounding = TINY * max(1.0, abs(phi))
+    return full and predicted <= rounding and phi_t <= phi + rounding

@@ -57,13 +57,13 @@ from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_factor, cholesky_solve
 from kinopt.optimize.nlp import (
     HISTORY_COLUMNS,
-    TINY,
     ConstrainedProblem,
     NLPOptions,
     NLPParams,
     NLPResult,
     damped_bfgs,
     lagrangian_gradient,
+    merit_accepts,
     record_iterate,
     result_of,
 )
@@ -404,11 +404,9 @@ def sqp_kernel(
             nfev += 1
             finite = _finite(ft, ct)
             phi_t = ft + nu * _violation(ct, meq) if finite else np.inf
-            rounding = TINY * max(1.0, abs(phi))
-            if (
-                phi_t <= phi + params.armijo * alpha * slope
-                or (back == 0 and -slope <= rounding and phi_t <= phi + rounding)
-            ) and _kept(ct, c, alpha * change, meq, params.tol):
+            if merit_accepts(phi_t, phi, -slope, alpha, params.armijo, back == 0) and _kept(
+                ct, c, alpha * change, meq, params.tol
+            ):
                 accepted = True
                 break
             if back == 0 and finite:  # second-order correction of the full step
@@ -417,10 +415,9 @@ def sqp_kernel(
                     trial[j] = min(max(x[j] + p[j] + corr[j], lower[j]), upper[j])
                 ft = evaluate(trial, lam_qp, data, order, gt, ht, ct, jt)
                 nfev += 1
-                if (
-                    _finite(ft, ct)
-                    and ft + nu * _violation(ct, meq) <= phi + params.armijo * slope
-                    and _kept(ct, c, change, meq, params.tol)
+                phi_t = ft + nu * _violation(ct, meq) if _finite(ft, ct) else np.inf
+                if merit_accepts(phi_t, phi, -slope, 1.0, params.armijo, False) and _kept(
+                    ct, c, change, meq, params.tol
                 ):
                     accepted = True
                     break
