@@ -12,8 +12,9 @@ import pytest
 
 import kinopt
 from kinopt.collision import PlanarBodies, Scene
+from kinopt.collision.bodies import chain_clearance_constraints
 from kinopt.errors import KinoptError
-from kinopt.ik.constrained import CAP_BAND
+from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
 from kinopt.motion import build_motion
 from kinopt.optimize.ipm import ipm
 from kinopt.optimize.nlp import HISTORY_COLUMNS, kkt_residuals
@@ -118,6 +119,45 @@ def test_saturated_clearances_are_continuously_differentiable() -> None:
                        for e in np.eye(8)]).T  # fmt: skip
         np.testing.assert_allclose(jac, fd, atol=1e-6)
     assert inside >= 20
+
+
+def _panda_suite_problem(index: int, method: str, panda) -> tuple[object, np.ndarray]:
+    """Problem ``index`` of the suite's Panda family (6-D pose among 10 spheres)."""
+    data = Path(__file__).parents[1] / "benchmarks" / "data" / "constrained_suite.json"
+    entry = [e for e in json.loads(data.read_text()) if e["family"] == "panda-ik"][index]
+    solver = kinopt.IKSolver(panda, method=method, scene=Scene(entry["obstacles"]),
+                             margin=entry["margin"], table_seeds=0)  # fmt: skip
+    return solver.constrained_problem(np.array(entry["target"])), np.array(entry["x0"])
+
+
+def test_chain_clearances_are_a_smooth_conservative_minimum(panda) -> None:
+    """A chain row's distance is the smooth minimum of its spheres' (SMOOTH_MIN): never
+    above the hard minimum, at most k log N below it, its Jacobian the central differences;
+    and the interior point converges where, on the hard minimum's kink (two spheres equally
+    near an obstacle), its line search stalled for 500 iterations."""
+    problem, x0 = _panda_suite_problem(19, "ipm", panda)
+    base, coll, band, _ = problem.data
+    m = problem.m
+    rng = np.random.default_rng(4)
+    near = 0
+    for _ in range(30):
+        q = np.clip(x0 + 0.3 * rng.normal(size=7), panda.lower, panda.upper)
+        soft, hard = np.empty(m), np.empty(m)
+        chain_clearance_constraints(base[0], base[1], q, coll, band, True, np.empty((m, 7)),
+                                    soft, SMOOTH_MIN)  # fmt: skip
+        chain_clearance_constraints(base[0], base[1], q, coll, band, True, np.empty((m, 7)),
+                                    hard)  # fmt: skip
+        assert (soft <= hard + 1e-15).all()
+        assert (hard - soft <= SMOOTH_MIN * np.log(100)).all()
+        near += int((hard - soft > 1e-6).sum())
+        _, _, _, jac = problem.derivatives(q)
+        h = 1e-6
+        fd = np.array([(problem.values(q + h * e)[1] - problem.values(q - h * e)[1]) / (2 * h)
+                       for e in np.eye(7)]).T  # fmt: skip
+        np.testing.assert_allclose(jac, fd, atol=1e-7)
+    assert near >= 5  # rows where two spheres are within a few k: the smoothing acts
+    res = ipm(problem, x0)
+    assert res.success and problem.values(res.x)[1].min() >= 0.0
 
 
 def test_interior_point_keeps_met_inequalities_met_at_every_iterate() -> None:

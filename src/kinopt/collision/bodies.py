@@ -78,6 +78,9 @@ __all__ = [
 BUFFER = 1e-4
 # How far past m' [m] the linearized constraints aim, so that a converged step is >= m'.
 AIM = 1e-6
+# The smooth minimum's terms more than SOFT_CUT k above the nearest (weights below e^-36,
+# 2e-16) are skipped (chain_clearance_constraints).
+SOFT_CUT = 36.0
 _EMPTY_ROWS = np.zeros((0, ROW))
 
 
@@ -134,6 +137,39 @@ def _chain_point_row(
             row[j] += scale * (
                 w0 * (z1 * d2 - z2 * d1) + w1 * (z2 * d0 - z0 * d2) + w2 * (z0 * d1 - z1 * d0)
             )
+
+
+@njit(cache=True, inline="always")
+def _chain_wrench_row(
+    frames: FloatArray, types: np.ndarray, k: int, force: FloatArray, moment: FloatArray,
+    row: FloatArray,
+) -> None:  # fmt: skip
+    """row += sum_s w_s^T J_{c_s} over points c_s fixed to joint frame k, given their sums
+    force = sum_s w_s and moment = sum_s c_s x w_s: revolute joint j gets
+    z_j . (moment - o_j x force) (= sum_s w_s . (z_j x (c_s - o_j))), prismatic z_j . force."""
+    for j in range(k + 1):
+        f = frames[j]
+        z0, z1, z2 = f[2], f[5], f[8]
+        if types[j] == 1:
+            row[j] += z0 * force[0] + z1 * force[1] + z2 * force[2]
+        else:
+            o0, o1, o2 = f[9], f[10], f[11]
+            m0 = moment[0] - (o1 * force[2] - o2 * force[1])
+            m1 = moment[1] - (o2 * force[0] - o0 * force[2])
+            m2 = moment[2] - (o0 * force[1] - o1 * force[0])
+            row[j] += z0 * m0 + z1 * m1 + z2 * m2
+
+
+@njit(cache=True, inline="always")
+def _add_point(force: FloatArray, moment: FloatArray, c0: float, c1: float, c2: float,
+               w0: float, w1: float, w2: float) -> None:  # fmt: skip
+    """force += w, moment += c x w (the sums of :func:`_chain_wrench_row`)."""
+    force[0] += w0
+    force[1] += w1
+    force[2] += w2
+    moment[0] += c1 * w2 - c2 * w1
+    moment[1] += c2 * w0 - c0 * w2
+    moment[2] += c0 * w1 - c1 * w0
 
 
 @njit(cache=True)
@@ -243,9 +279,9 @@ def clearance_inequalities(count: int, b: FloatArray, a: FloatArray, band: float
 @njit(cache=True)
 def chain_clearance_constraints(
     fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, band: float,
-    fixed: bool, a: FloatArray, b: FloatArray,
+    fixed: bool, a: FloatArray, b: FloatArray, soft: float = 0.0,
 ) -> tuple[int, float]:  # fmt: skip
-    """Linearized clearance constraints a_i dq <= b_i (i.e. d_i + grad d_i dq >= m'), one per
+    r"""Linearized clearance constraints a_i dq <= b_i (i.e. d_i + grad d_i dq >= m'), one per
     (moving group, obstacle) and per pair whose closest element lies within m' + band:
     a_i = -grad d_i^T J, b_i = d_i - m' - AIM. Returns (rows written, smallest distance met [m]);
     a needs (M K + P, n) rows (coll as :func:`chain_clearance_rows`).
@@ -253,7 +289,20 @@ def chain_clearance_constraints(
     ``fixed``: every (group, obstacle) and pair has its own row (group i, obstacle o: row
     i K + o; pair t: row M K + t), and those farther than m' + band read a = 0,
     b = band - AIM: the capped distance min(d, m' + band) - m' - AIM, continuous in q, with
-    a fixed row count (the constrained solvers' inequality c = b + AIM >= 0)."""
+    a fixed row count (the constrained solvers' inequality c = b + AIM >= 0).
+
+    ``soft`` > 0 (a length k [m]): a row's distance is the smooth minimum of its sphere
+    (or sphere-pair) distances :math:`d_s`,
+
+    .. math:: d = d_{\min} - k \log \sum_s e^{-(d_s - d_{\min}) / k}, \qquad
+        \nabla d = \sum_s w_s \nabla d_s, \quad w_s \propto e^{-(d_s - d_{\min})/k},
+
+    smooth where the hard minimum has a kink (two spheres equally near: an interior point's
+    line search stalls on such a kink), never above :math:`d_{\min}` (so d >= m' implies
+    the true clearance) and at most k log N below it (N spheres within a few k of the
+    nearest; terms beyond ``SOFT_CUT`` k are below rounding and skipped). A row is then
+    computed wherever :math:`d_{\min} - k \log N` can reach m' + band, so the capped
+    value stays continuous."""
     _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats, obounds = coll
     need = floats[1]
     n = q.shape[0]
@@ -263,6 +312,12 @@ def chain_clearance_constraints(
     for grp in range(gframe.shape[0]):
         for s in range(gspan[grp, 0], gspan[grp, 1]):
             world[s, 0], world[s, 1], world[s, 2] = _to_world(frames, gframe[grp], centers[s])
+    dist = np.empty(centers.shape[0])  # a group's sphere distances to one obstacle
+    grad = np.empty((centers.shape[0], 3))
+    force = np.empty(3)
+    moment = np.empty(3)
+    force_b = np.empty(3)
+    moment_b = np.empty(3)
     count = 0
     nearest = np.inf
     n_obs = obstacles.shape[0]
@@ -274,66 +329,126 @@ def chain_clearance_constraints(
         grp = moving[i]
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        s0, s1 = gspan[grp, 0], gspan[grp, 1]
+        reach = need + band + soft * np.log(max(1, s1 - s0))
         for o in range(obstacles.shape[0]):
-            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need + band):
+            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], reach):
                 continue
             best = np.inf
-            bc0 = bc1 = bc2 = bg0 = bg1 = bg2 = 0.0
-            for s in range(gspan[grp, 0], gspan[grp, 1]):
-                c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
-                d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
-                d -= radii[s]
-                if d < best:
-                    best, bc0, bc1, bc2, bg0, bg1, bg2 = d, c0, c1, c2, g0, g1, g2
+            for s in range(s0, s1):
+                d, g0, g1, g2 = obstacle_distance(obstacles, o, world[s, 0], world[s, 1],
+                                                  world[s, 2])  # fmt: skip
+                dist[s] = d - radii[s]
+                grad[s, 0], grad[s, 1], grad[s, 2] = g0, g1, g2
+                best = min(best, dist[s])
             nearest = min(nearest, best)
-            if best <= need + band:
-                row = i * n_obs + o if fixed else count
-                a[row, :] = 0.0
-                _chain_point_row(frames, types, k, bc0, bc1, bc2, bg0, bg1, bg2, -1.0, a[row])
-                b[row] = best - need - AIM
-                count += 1
+            if best > reach:
+                continue
+            row = i * n_obs + o if fixed else count
+            a[row, :] = 0.0
+            force[:] = 0.0
+            moment[:] = 0.0
+            total = 0.0
+            for s in range(s0, s1):
+                if soft > 0.0 and dist[s] - best <= SOFT_CUT * soft:
+                    w = -np.exp(-(dist[s] - best) / soft)  # -: a = -grad d
+                elif soft == 0.0 and dist[s] == best and total == 0.0:
+                    w = -1.0
+                else:
+                    continue
+                total -= w
+                _add_point(force, moment, world[s, 0], world[s, 1], world[s, 2], w * grad[s, 0],
+                           w * grad[s, 1], w * grad[s, 2])  # fmt: skip
+            force /= total
+            moment /= total
+            _chain_wrench_row(frames, types, k, force, moment, a[row])
+            value = best - soft * np.log(total) if soft > 0.0 else best
+            b[row] = min(value - need, band) - AIM if fixed else value - need - AIM
+            count += 1
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
         ka, kb = gframe[ga], gframe[gb]
         a0, a1, a2 = _to_world(frames, ka, bounds[ga])
         b0, b1, b2 = _to_world(frames, kb, bounds[gb])
-        lim = bounds[ga, 3] + bounds[gb, 3] + need + band
+        spheres = (gspan[ga, 1] - gspan[ga, 0]) * (gspan[gb, 1] - gspan[gb, 0])
+        reach = need + band + soft * np.log(max(1, spheres))
+        lim = bounds[ga, 3] + bounds[gb, 3] + reach
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
-        best = np.inf
-        bc0 = bc1 = bc2 = be0 = be1 = be2 = 0.0
+        # pass 1: the nearest sphere pair; pass 2 (soft): every pair within SOFT_CUT k of it
+        best = _nearest_pair(world, radii, gspan, ga, gb, b0, b1, b2, bounds[gb, 3], reach)
+        nearest = min(nearest, best)
+        if best > reach:
+            continue
+        row = moving.shape[0] * n_obs + t if fixed else count
+        a[row, :] = 0.0
+        window = SOFT_CUT * soft + 1e-9  # 1e-9: the nearest pair itself despite rounding
+        total = 0.0
+        force[:] = 0.0
+        moment[:] = 0.0
+        force_b[:] = 0.0
+        moment_b[:] = 0.0
         for s in range(gspan[ga, 0], gspan[ga, 1]):
             c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
-            # sphere pairs that cannot be nearer than min(best, m' + band) are skipped
-            lim = radii[s] + bounds[gb, 3] + min(best, need + band)
+            lim = radii[s] + bounds[gb, 3] + best + window
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue
             for u in range(gspan[gb, 0], gspan[gb, 1]):
                 e0, e1, e2 = world[u, 0], world[u, 1], world[u, 2]
                 sq = (c0 - e0) ** 2 + (c1 - e1) ** 2 + (c2 - e2) ** 2
-                lim = radii[s] + radii[u] + min(best, need + band)
+                lim = radii[s] + radii[u] + best + window
                 if sq > lim * lim:
                     continue
-                d = np.sqrt(sq) - radii[s] - radii[u]
-                if d < best:
-                    best, bc0, bc1, bc2, be0, be1, be2 = d, c0, c1, c2, e0, e1, e2
-        nearest = min(nearest, best)
-        if best <= need + band:
-            w0, w1, w2 = bc0 - be0, bc1 - be1, bc2 - be2
-            norm = np.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
-            if norm > 0.0:
-                w0, w1, w2 = w0 / norm, w1 / norm, w2 / norm
-            else:
-                w0, w1, w2 = 0.0, 0.0, 1.0
-            row = moving.shape[0] * n_obs + t if fixed else count
-            a[row, :] = 0.0
-            _chain_point_row(frames, types, ka, bc0, bc1, bc2, w0, w1, w2, -1.0, a[row])
-            _chain_point_row(frames, types, kb, be0, be1, be2, w0, w1, w2, 1.0, a[row])
-            b[row] = best - need - AIM
-            count += 1
+                norm = np.sqrt(sq)
+                d = norm - radii[s] - radii[u]
+                if soft > 0.0:
+                    w = np.exp(-(d - best) / soft)
+                elif d == best and total == 0.0:
+                    w = 1.0
+                else:
+                    continue
+                total += w
+                if norm > 0.0:
+                    w0, w1, w2 = (c0 - e0) / norm, (c1 - e1) / norm, (c2 - e2) / norm
+                else:
+                    w0, w1, w2 = 0.0, 0.0, 1.0
+                _add_point(force, moment, c0, c1, c2, -w * w0, -w * w1, -w * w2)
+                _add_point(force_b, moment_b, e0, e1, e2, w * w0, w * w1, w * w2)
+        force /= total
+        moment /= total
+        force_b /= total
+        moment_b /= total
+        _chain_wrench_row(frames, types, ka, force, moment, a[row])
+        _chain_wrench_row(frames, types, kb, force_b, moment_b, a[row])
+        value = best - soft * np.log(total) if soft > 0.0 else best
+        b[row] = min(value - need, band) - AIM if fixed else value - need - AIM
+        count += 1
     if fixed:
         count = moving.shape[0] * n_obs + pairs.shape[0]
     return count, nearest
+
+
+@njit(cache=True, inline="always")
+def _nearest_pair(
+    world: FloatArray, radii: FloatArray, gspan: np.ndarray, ga: int, gb: int, b0: float,
+    b1: float, b2: float, rb: float, reach: float,
+) -> float:  # fmt: skip
+    """The smallest sphere-pair distance between groups ga and gb (b, rb: gb's bounding
+    sphere), pruning pairs that cannot be nearer than min(best so far, reach)."""
+    best = np.inf
+    for s in range(gspan[ga, 0], gspan[ga, 1]):
+        c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
+        lim = radii[s] + rb + min(best, reach)
+        if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
+            continue
+        for u in range(gspan[gb, 0], gspan[gb, 1]):
+            e0, e1, e2 = world[u, 0], world[u, 1], world[u, 2]
+            sq = (c0 - e0) ** 2 + (c1 - e1) ** 2 + (c2 - e2) ** 2
+            lim = radii[s] + radii[u] + min(best, reach)
+            if sq > lim * lim:
+                continue
+            best = min(best, np.sqrt(sq) - radii[s] - radii[u])
+    return best
 
 
 @njit(cache=True, inline="always")

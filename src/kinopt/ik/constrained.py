@@ -5,7 +5,11 @@ r"""IK as a constrained program, for ``IKSolver(method="sqp")`` and ``method="ip
 
 r the model's target residual (as the LM and BFGS solves), the joint limits as bounds, and,
 with a scene, one inequality per (moving link, obstacle) and per checked link pair: its
-smallest sphere (or capsule) distance :math:`d_k` minus :math:`m'` (the margin plus
+smallest capsule distance (planar) or the smooth minimum of its sphere distances (chains,
+length ``SMOOTH_MIN`` = 2 mm: :func:`~kinopt.collision.bodies.chain_clearance_constraints`;
+never above the true minimum, so the clearance holds; the hard minimum has a kink where two
+spheres are equally near, and on two Panda problems of the benchmark suite the interior
+point's line search stalled on it for 500 iterations) :math:`d_k` minus :math:`m'` (the margin plus
 :data:`~kinopt.collision.bodies.BUFFER`), saturated smoothly at ``CAP_BAND`` / 2 beyond
 it (:func:`~kinopt.collision.bodies.clearance_inequalities`: C^1, equal to the excess where
 violated) so that far pairs cost nothing and the row count is fixed
@@ -77,6 +81,8 @@ __all__ = ["CAP_BAND", "ConstrainedIK"]
 
 # How far beyond m' [m] a pair's distance is computed; farther pairs read the cap.
 CAP_BAND = 0.05
+# The smooth minimum's length k [m] over a chain row's spheres (module text).
+SMOOTH_MIN = 2e-3
 # The damping c ||J_r' r|| (module text): 1 holds a Panda's first steps from 1 m away to a
 # fifth of Gauss-Newton's; 0.1 keeps them near it.
 RESIDUAL_DAMPING = 0.1
@@ -148,7 +154,8 @@ def chain_ik_evaluate(
     r = np.empty(m)
     jr = np.empty((m, x.shape[0]))
     chain_residual(x, base, r, jr)
-    count, _ = chain_clearance_constraints(base[0], base[1], x, coll, band, True, jac, c)
+    count, _ = chain_clearance_constraints(base[0], base[1], x, coll, band, True, jac, c,
+                                           SMOOTH_MIN)  # fmt: skip
     clearance_inequalities(count, c, jac, band)
     return _least_squares(r, jr, order, g, h, floor)
 
