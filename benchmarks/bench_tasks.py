@@ -3,6 +3,7 @@ side with placo and pink.
 
     python benchmarks/bench_tasks.py                       # the tables of RESULTS.md
     python benchmarks/bench_tasks.py --targets 500 --sets 50 --peer-targets 100   # quick
+    python benchmarks/bench_tasks.py --methods-only    # the step methods' table alone
 
 Every figure is measured with kinopt's defaults (``kinopt.TaskSolver(robot, stack)``), on one
 core (the compiled solve is single-threaded), checked on the returned q with NumPy.
@@ -18,6 +19,9 @@ core (the compiled solve is single-threaded), checked on the returned q with Num
   configurations whose centre of mass lies over their own support polygon (so every target
   set is feasible); "near" draws them 30 % of the way from the start to a uniform sample of
   the limits. Success: every task within 1e-4 m and 1e-3 rad.
+- Step methods (``method="hls"``, the default; ``"sqp"`` and ``"ipm"``: the cascade of QPs,
+  each by the active-set QP or by the interior point): the Panda's full stack on the
+  redundancy targets, and the humanoids' near sets, the same starts and checks.
 - Peers: placo 0.10 and pink 4.4, both on Pinocchio, one QP step per iteration iterated to
   convergence (100 steps at most), with weighted tasks: neither has strict levels below a
   hard constraint (placo's "hard" hand task made its QP infeasible at the joint limits on the
@@ -428,18 +432,65 @@ def humanoids(count: int) -> None:
         print(f"| {name} | {stats(times)} | {1.0 / np.mean(times):.0f} Hz | {worst:.1e} m |")
 
 
+METHODS_TITLE = "Step methods: hierarchical least squares, QP cascade (active set, interior point)"
+
+
+def step_methods(count: int, sets: int) -> None:
+    """The three ways of solving each iteration's linearized hierarchy, side by side."""
+    print("| problem | method | solves | success | median / p99 time [µs] | median iterations |")
+    print("|---|---|---|---|---|---|")
+    panda = kinopt.Robot.from_urdf(ROBOTS_DIR / "panda_description/urdf/panda.urdf")
+    cases = panda_cases(panda, count)
+    for method in ("hls", "sqp", "ipm"):
+        stack = [[FrameTask(TCP, np.eye(4), name="hand")], secondary(panda)]
+        solver = kinopt.TaskSolver(panda, stack, method=method)
+        solver.solve({"hand": cases[0][0]}, cases[0][1])  # load kernels
+        ok, times, its = 0, [], []
+        for target, q0 in cases:
+            res = solver.solve({"hand": target}, q0)
+            times.append(res.time)
+            its.append(res.iterations)
+            ok += hand_ok(panda, res.q, target)
+        print(f"| Panda, hand + level 2 | {method} | {count} | {100 * ok / count:.1f}% | "
+              f"{stats(times)} | {np.median(its):.0f} |")  # fmt: skip
+    for name, (path, feet, hands) in HUMANOIDS.items():
+        robot = kinopt.Robot.from_urdf(ROBOTS_DIR / path, floating_base=True)
+        start = humanoid_start(name, robot)
+        targets, _ = target_sets(robot, start, feet, sets, 0.3, seed=1)
+        for method in ("hls", "sqp", "ipm"):
+            ok, times, its = 0, [], []
+            for i, q_t in enumerate(targets):
+                stack = humanoid_stack(robot, q_t, feet, hands, start)
+                solver = kinopt.TaskSolver(robot, stack, method=method)
+                if i == 0:
+                    solver.solve(q0=start)  # load kernels
+                res = solver.solve(q0=start)
+                times.append(res.time)
+                its.append(res.iterations)
+                ok += all_met(res)
+            print(f"| {name}, near (30 %) | {method} | {sets} | {100 * ok / sets:.1f}% | "
+                  f"{stats(times)} | {np.median(its):.0f} |")  # fmt: skip
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--targets", type=int, default=10_000)
     parser.add_argument("--peer-targets", type=int, default=1000)
     parser.add_argument("--sweep-targets", type=int, default=200)
     parser.add_argument("--sets", type=int, default=200)
+    parser.add_argument(
+        "--methods-only", action="store_true", help="only the step methods' table (hls, sqp, ipm)"
+    )
     args = parser.parse_args()
     versions = ", ".join(
         f"{p} {metadata.version(p)}" for p in ("numpy", "numba", "pin", "placo", "pin-pink")
     )
     print(f"- kinopt {kinopt.__version__}; {versions}")
     print(f"- {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}\n")
+    if args.methods_only:
+        print(f"### {METHODS_TITLE}\n")
+        step_methods(min(args.targets, 1000), min(args.sets, 100))
+        return
     panda = kinopt.Robot.from_urdf(ROBOTS_DIR / "panda_description/urdf/panda.urdf")
     print("### Redundancy: Panda, TRAC-IK protocol\n")
     redundancy(panda, args.targets, args.peer_targets)
@@ -453,6 +504,8 @@ def main() -> None:
     laps(panda)
     print("\n### Humanoids: feet + CoM polygon / hands 6-D / posture\n")
     humanoids(args.sets)
+    print(f"\n### {METHODS_TITLE}\n")
+    step_methods(min(args.targets, 1000), min(args.sets, 100))
 
 
 if __name__ == "__main__":

@@ -98,13 +98,15 @@ class StackParams(NamedTuple):
     damping: float
     rank_tol: float
     objective_rtol: float
-    step_method: int  # STEP_HLS or STEP_HQP
+    step_method: int  # STEP_HLS, STEP_HQP or STEP_HQP_IPM
 
 
 # How each iteration's linearized hierarchy is solved: null-space hierarchical least squares
-# (kinopt.optimize.hls) or the cascade of QPs (kinopt.optimize.hqp; method="sqp").
+# (kinopt.optimize.hls) or the cascade of QPs (kinopt.optimize.hqp), each QP by the
+# active-set method (method="sqp") or the interior point (method="ipm").
 STEP_HLS = 0
 STEP_HQP = 1
+STEP_HQP_IPM = 2
 
 
 @njit(cache=True)
@@ -113,10 +115,10 @@ def _hierarchy_step(
     hi: FloatArray, damping: float, levels: int, dv: FloatArray,
 ) -> None:  # fmt: skip
     """The step dv of the first ``levels`` levels of the linearized stack."""
-    if params.step_method == STEP_HQP:
+    if params.step_method != STEP_HLS:
         hqp_solve(
             a, b, stack.level_start, stack.inequality, lo, hi, damping, params.rank_tol,
-            params.max_step, levels, dv,
+            params.max_step, levels, dv, params.step_method == STEP_HQP_IPM,
         )  # fmt: skip
     else:
         hls_solve(

@@ -21,7 +21,14 @@ import numpy as np
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik.solver import entry_point
-from kinopt.ik.stack import STEP_HLS, STEP_HQP, StackParams, TaskStack, solve_stack
+from kinopt.ik.stack import (
+    STEP_HLS,
+    STEP_HQP,
+    STEP_HQP_IPM,
+    StackParams,
+    TaskStack,
+    solve_stack,
+)
 from kinopt.models.robot import Robot
 from kinopt.status import CODE_CONVERGED, Status
 from kinopt.tasks.base import Task
@@ -122,7 +129,7 @@ def recheck(
     return errors, unmet, inside
 
 
-_STEP_METHODS = {"hls": STEP_HLS, "sqp": STEP_HQP}
+_STEP_METHODS = {"hls": STEP_HLS, "sqp": STEP_HQP, "ipm": STEP_HQP_IPM}
 
 
 @dataclass(frozen=True)
@@ -441,7 +448,9 @@ def solve_tasks(robot: Robot, tasks: Any, q0: Any = None, **options: Any) -> Tas
             null-space hierarchical least squares of :mod:`kinopt.optimize.hls`) or "sqp"
             (a cascade of convex QPs, one per level, :mod:`kinopt.optimize.hqp`, each by the
             dual active-set solver of :mod:`kinopt.optimize.qp`): the iterations are then a
-            sequential (hierarchical) QP method.
+            sequential (hierarchical) QP method; or "ipm" (the same cascade, each level's QP
+            by the primal-dual interior point of :mod:`kinopt.optimize.ipm`, made exact by
+            a crossover to the active-set QP over the constraints it found active).
 
     Returns:
         :class:`TaskResult`, re-checked on its q.
