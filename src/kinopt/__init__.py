@@ -9,13 +9,16 @@ from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solv
 from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
 from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
+from kinopt.mpc import MPC, MPCCommand
 from kinopt.pathplan import plan_path
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
 from kinopt.reach import ReachMap, reachability_map
+from kinopt.simulation import SimulationRecord, scripted_target, simulate
 from kinopt.status import Status
 from kinopt.tracking import Tracker, cartesian_path
 
 __all__ = [
+    "MPC",
     "BatchResult",
     "ChainBodies",
     "CollisionModel",
@@ -24,6 +27,7 @@ __all__ = [
     "IKSolver",
     "KinematicModel",
     "KinoptError",
+    "MPCCommand",
     "MinimaCensus",
     "MotionPlan",
     "MotionProblem",
@@ -33,6 +37,7 @@ __all__ = [
     "Robot",
     "Scene",
     "SerialChain",
+    "SimulationRecord",
     "Status",
     "TaskResult",
     "TaskSolver",
@@ -48,6 +53,8 @@ __all__ = [
     "quaternion_wxyz",
     "reachability_map",
     "rotation_angle",
+    "scripted_target",
+    "simulate",
     "solve_ik",
     "solve_ik_batch",
     "solve_tasks",

@@ -26,6 +26,8 @@ CODE_INFEASIBLE = 8
 CODE_TARGET_LOST = 9
 CODE_IN_COLLISION = 10
 CODE_MOTION_IN_COLLISION = 11
+CODE_TIME_BUDGET = 12
+CODE_SAFE_STOP = 13
 
 
 class Status(IntEnum):
@@ -43,6 +45,8 @@ class Status(IntEnum):
     TARGET_LOST = CODE_TARGET_LOST
     IN_COLLISION = CODE_IN_COLLISION
     MOTION_IN_COLLISION = CODE_MOTION_IN_COLLISION
+    TIME_BUDGET = CODE_TIME_BUDGET
+    SAFE_STOP = CODE_SAFE_STOP
 
     @property
     def description(self) -> str:
@@ -73,4 +77,6 @@ _DESCRIPTIONS = {
     Status.IN_COLLISION: "no collision-free solution found at the requested margin",
     Status.MOTION_IN_COLLISION: "the solution is collision-free, but the straight joint "
     "motion to it is not proven collision-free (the swept check)",
+    Status.TIME_BUDGET: "the time budget ran out; returned the best feasible command found",
+    Status.SAFE_STOP: "no feasible plan found: decelerating within the limits",
 }

@@ -1,0 +1,551 @@
+r"""Model predictive control: every control tick, a short-horizon plan from the robot's
+current state to a (moving) target among (moving) obstacles, its first stage applied, the
+plan shifted to warm-start the next tick.
+
+**The plan.** With the current joints :math:`q_0` and velocities :math:`v_0`, the
+variables are the joint positions :math:`q_1 \dots q_N` of the next N ticks (``horizon``,
+spacing ``dt`` [s]); the velocities and accelerations are their differences,
+:math:`v_k = (q_k - q_{k-1}) / \Delta t` and :math:`a_k = (v_k - v_{k-1}) / \Delta t`. The
+plan solves
+
+.. math:: \min_{q_1..q_N} \sum_{k=1}^{N} \frac{w_k}{2} \|r(q_k)\|^2
+    + \frac{w_e \Delta t}{2} \sum_k \|v_k\|^2 + \frac{w_s \Delta t}{2} \sum_k \|a_k\|^2
+
+subject to :math:`l \le q_k \le u` (bounds), :math:`|v_k| \le v_{\max}`, :math:`|a_k| \le
+a_{\max}` (linear rows) and, with a scene, every collision distance of every stage at least
+the margin (:mod:`kinopt.ik.constrained`'s saturated clearance rows). r is the IK residual
+of the stage's target (position, or the 6-D pose with ``orientation_weight``): one target
+held over the horizon, or the target predicted at each stage (a scripted path's next N
+points: a moving target is then tracked without lag); :math:`w_k` = ``tracking_weight`` for
+k < N and ``terminal_weight`` for the last stage. The control effort is the seed's energy
+(the squared joint velocities), the smoothness the squared accelerations.
+
+**Terminal condition: a cost, not a constraint.** A terminal equality
+:math:`r(q_N) = 0` is infeasible whenever the target moves faster, or jumps farther, than
+the limits let the arm follow within N ticks, and an infeasible plan leaves the controller
+with nothing but its safe stop; a heavier terminal weight pulls the plan's end onto the
+target whenever that is possible and degrades gracefully when it is not.
+
+**Solver.** The SQP of :mod:`kinopt.optimize.sqp` on one compiled callback
+(:func:`chain_mpc_evaluate` / :func:`planar_mpc_evaluate`); Hessian: Gauss-Newton for the
+tracking terms plus the exact (constant) Hessian of the effort and smoothness terms, which
+makes it positive definite (``effort_weight`` > 0). Each tick starts from the previous plan
+shifted by one stage (its last stage repeated) and its shifted multipliers. (The interior
+point, warm-started the same way with a small barrier parameter, ran into its iteration
+limit on most ticks of a Panda circle among a moving sphere and fell back to the safe stop:
+an interior point's warm starts are weak, so it is not offered here.)
+
+**Command and safety.** The command is the joint velocity :math:`v_1` for the next tick (the
+robot is taken to integrate it: :math:`q \leftarrow q + v_1 \Delta t`). It is returned only
+if, re-checked, it keeps the next position inside the limits, the velocity and the
+acceleration within theirs (clipped into that box exactly: the solve meets its linear rows
+to ``MPC_TOL``) and the next configuration's distances at least the margin; the solve runs
+in chunks of ``CHUNK`` iterations, each chunk's feasible command kept, until it converges or
+the per-tick ``time_budget`` is spent (status ``TIME_BUDGET``: the best feasible command of
+the chunks). Where no feasible command was found the controller **stops safely**: each joint
+decelerates at most at its acceleration limit, the velocity clipped so the next position
+stays inside the limits (status ``SAFE_STOP``)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray, as_int, as_positive_float
+from kinopt.collision.bodies import (
+    chain_clearance_constraints,
+    clearance_inequalities,
+    planar_clearance_constraints,
+)
+from kinopt.collision.scene import Scene
+from kinopt.errors import KinoptError
+from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
+from kinopt.ik.solver import IKSolver
+from kinopt.models.planar import planar_residual
+from kinopt.models.protocol import KinematicModel
+from kinopt.models.serial import chain_residual
+from kinopt.optimize.nlp import NLPParams, result_of
+from kinopt.optimize.sqp import sqp_kernel
+from kinopt.status import Status
+
+__all__ = ["MPC", "MPCCommand"]
+
+# Solver iterations per chunk: the time budget and the feasibility of the command are
+# checked between chunks.
+CHUNK = 2
+# Most chunks per tick when no time budget is given.
+MAX_CHUNKS = 25
+# KKT tolerance of a tick's plan (its first stage is applied and the rest re-planned next
+# tick: far below the tracking accuracy asked, 1e-3 m, is enough).
+MPC_TOL = 1e-6
+# How far outside the joint limits a given state q may lie (rounding) [rad].
+FEASIBLE_TOL = 1e-9
+
+
+@njit(cache=True, inline="always")
+def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
+               c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
+    """f, g, h, c, jac of the plan (module text), ``stage`` evaluating one configuration's
+    residual (toward its own target, ``targets[k]``) and clearance rows; data = (base,
+    targets (N, ...), coll, band, weights (N,), quad (nv, nv), linear (nv,), constant, rows
+    (nl, nv), rhs (nl,), n, m_res, mc)."""
+    base, targets, coll, band, weights, quad, linear, constant, rows, rhs, n, m_res, mc = data
+    nv = x.shape[0]
+    stages = nv // n
+    nl = rows.shape[0]
+    qx = quad @ x
+    f = constant + 0.5 * np.dot(x, qx) + np.dot(linear, x)
+    for i in range(nl):
+        c[i] = np.dot(rows[i], x) - rhs[i]
+    if order >= 1:
+        for j in range(nv):
+            g[j] = qx[j] + linear[j]
+        jac[:nl] = rows
+        jac[nl:] = 0.0
+    if order >= 2:
+        h[:, :] = quad
+    r = np.empty(m_res)
+    jr = np.empty((m_res, n))
+    cc = np.empty(mc)
+    cj = np.empty((mc, n))
+    for k in range(stages):
+        q = x[k * n : (k + 1) * n]
+        stage(q, base, targets[k], coll, band, r, jr, cc, cj)
+        w = weights[k]
+        off = k * n
+        for i in range(m_res):
+            f += 0.5 * w * r[i] * r[i]
+        row0 = nl + k * mc
+        for i in range(mc):
+            c[row0 + i] = cc[i]
+        if order >= 1:
+            for j in range(n):
+                acc = 0.0
+                for i in range(m_res):
+                    acc += jr[i, j] * r[i]
+                g[off + j] += w * acc
+            for i in range(mc):
+                for j in range(n):
+                    jac[row0 + i, off + j] = cj[i, j]
+        if order >= 2:
+            for a in range(n):
+                for b in range(n):
+                    acc = 0.0
+                    for i in range(m_res):
+                        acc += jr[i, a] * jr[i, b]
+                    h[off + a, off + b] += w * acc
+
+    return f
+
+
+@njit(cache=True)
+def _planar_stage(
+    q: FloatArray, base: Any, target: FloatArray, coll: Any, band: float, r: FloatArray,
+    jr: FloatArray, cc: FloatArray, cj: FloatArray,
+) -> None:  # fmt: skip
+    planar_residual(q, (base[0], target), r, jr)
+    count, _ = planar_clearance_constraints(base[0], q, coll, band, True, cj, cc)
+    clearance_inequalities(count, cc, cj, band)
+
+
+@njit(cache=True)
+def _chain_stage(
+    q: FloatArray, base: Any, target: FloatArray, coll: Any, band: float, r: FloatArray,
+    jr: FloatArray, cc: FloatArray, cj: FloatArray,
+) -> None:  # fmt: skip
+    chain_residual(q, (base[0], base[1], target, base[3], base[4], base[5], base[6]), r, jr)
+    count, _ = chain_clearance_constraints(base[0], base[1], q, coll, band, True, cj, cc,
+                                           SMOOTH_MIN)  # fmt: skip
+    clearance_inequalities(count, cc, cj, band)
+
+
+@njit(cache=True)
+def planar_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
+                        h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
+    """The :mod:`kinopt.optimize.nlp` callback of a planar arm's plan (module text)."""
+    return _mpc_terms(_planar_stage, x, data, order, g, h, c, jac)
+
+
+@njit(cache=True)
+def chain_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
+                       h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
+    """The :mod:`kinopt.optimize.nlp` callback of a serial chain's plan (module text)."""
+    return _mpc_terms(_chain_stage, x, data, order, g, h, c, jac)
+
+
+@njit(cache=True)
+def planar_mpc_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+                   upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return sqp_kernel(planar_mpc_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+@njit(cache=True)
+def chain_mpc_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
+                  upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
+    return sqp_kernel(chain_mpc_evaluate, data, x0, lam0, lower, upper, meq, params)
+
+
+_ENTRIES = {
+    "planar": (planar_mpc_evaluate, planar_mpc_sqp),
+    "chain": (chain_mpc_evaluate, chain_mpc_sqp),
+}
+
+
+def difference_operators(n: int, stages: int, dt: float) -> tuple[FloatArray, FloatArray]:
+    """(D_v, D_a), (N n, N n): v = D_v x + e_v and a = D_a x + e_a for x = (q_1..q_N) (module
+    text; the offsets from q_0, v_0 in :func:`difference_offsets`)."""
+    nv = n * stages
+    eye = np.eye(n)
+    dv = np.zeros((nv, nv))
+    da = np.zeros((nv, nv))
+    for k in range(stages):
+        dv[k * n : (k + 1) * n, k * n : (k + 1) * n] = eye / dt
+        if k >= 1:
+            dv[k * n : (k + 1) * n, (k - 1) * n : k * n] = -eye / dt
+    for k in range(stages):  # a_k = (v_k - v_{k-1}) / dt, v_0 a constant
+        da[k * n : (k + 1) * n] = dv[k * n : (k + 1) * n] / dt
+        if k >= 1:
+            da[k * n : (k + 1) * n] -= dv[(k - 1) * n : k * n] / dt
+    return dv, da
+
+
+def difference_offsets(q0: FloatArray, v0: FloatArray, stages: int, dt: float
+                       ) -> tuple[FloatArray, FloatArray]:  # fmt: skip
+    """(e_v, e_a) of :func:`difference_operators` for the state (q_0, v_0)."""
+    n = q0.shape[0]
+    ev = np.zeros(n * stages)
+    ea = np.zeros(n * stages)
+    ev[:n] = -q0 / dt
+    ea[:n] = ev[:n] / dt - v0 / dt
+    if stages > 1:
+        ea[n : 2 * n] = -ev[:n] / dt
+    return ev, ea
+
+
+@dataclass(frozen=True)
+class MPCCommand:
+    """One tick of :meth:`MPC.step`.
+
+    Attributes:
+        velocity: (n,) joint velocities for the next tick [rad/s or m/s].
+        status: CONVERGED, MAX_ITER (the chunks ran out, the command feasible), TIME_BUDGET
+            (the budget ran out; the best feasible command found), or SAFE_STOP (no feasible
+            command: decelerating within the limits).
+        plan: (N + 1, n) the predicted positions q_0..q_N (q_0 the state).
+        iterations: solver iterations this tick; time: wall-clock seconds of the tick.
+        tracking_error: the residual norm of the plan's first stage [m, or m and w rad].
+        feasible: whether the command passed its re-check (False only with SAFE_STOP).
+    """
+
+    velocity: FloatArray
+    status: Status
+    plan: FloatArray
+    iterations: int
+    time: float
+    tracking_error: float
+    feasible: bool
+
+    @property
+    def success(self) -> bool:
+        return self.feasible
+
+
+class MPC:
+    """A receding-horizon controller for a planar arm or serial chain (module text).
+
+    Args:
+        model: a :class:`~kinopt.PlanarArm` or :class:`~kinopt.SerialChain`.
+        horizon: stages N >= 1; dt: their spacing [s] > 0.
+        velocity_limit, acceleration_limit: per joint (scalar or (n,)) [rad/s, rad/s^2] > 0.
+        scene: obstacles (a :class:`~kinopt.Scene`); ``step`` may pass a moved copy with the
+            same obstacles (count and kinds). collision: the bodies (default: the model's
+            URDF spheres, or capsules for a planar arm); margin [m]; self_collision.
+        orientation: "full" (6-D pose targets for a chain) or None (position only).
+        orientation_weight: w [m/rad] of the rotation residual.
+        tracking_weight, terminal_weight: w_k of the stages before the last and of the last.
+        effort_weight (> 0), smoothness_weight (>= 0): w_e, w_s of the module text.
+        time_budget: seconds per tick (None: up to MAX_CHUNKS chunks of CHUNK iterations).
+    """
+
+    def __init__(
+        self,
+        model: KinematicModel,
+        *,
+        horizon: int = 10,
+        dt: float = 0.02,
+        velocity_limit: Any = 2.0,
+        acceleration_limit: Any = 20.0,
+        scene: Scene | None = None,
+        collision: Any = None,
+        margin: float = 0.01,
+        self_collision: bool = True,
+        orientation: Literal["full"] | None = "full",
+        orientation_weight: float = 0.5,
+        tracking_weight: float = 1.0,
+        terminal_weight: float = 10.0,
+        effort_weight: float = 1e-4,
+        smoothness_weight: float = 1e-7,
+        time_budget: float | None = None,
+    ) -> None:
+        if not isinstance(model, KinematicModel):
+            raise KinoptError(
+                f"model must be a kinopt model (PlanarArm, SerialChain), got {type(model).__name__}"
+            )
+        self.horizon = as_int(horizon, "horizon", minimum=1)
+        self.dt = as_positive_float(dt, "dt")
+        n = model.n
+        self.velocity_limit = _per_joint(velocity_limit, n, "velocity_limit")
+        self.acceleration_limit = _per_joint(acceleration_limit, n, "acceleration_limit")
+        self.effort_weight = as_positive_float(effort_weight, "effort_weight")
+        self.smoothness_weight = float(smoothness_weight)
+        if not (np.isfinite(self.smoothness_weight) and self.smoothness_weight >= 0.0):
+            raise KinoptError(
+                f"smoothness_weight must be a finite number >= 0, got {smoothness_weight!r}"
+            )
+        tracking = as_positive_float(tracking_weight, "tracking_weight")
+        terminal = as_positive_float(terminal_weight, "terminal_weight")
+        self.time_budget = (
+            None if time_budget is None else as_positive_float(time_budget, "time_budget")
+        )
+        self.model = model
+        self._ik = IKSolver(
+            model, method="sqp", orientation=orientation, orientation_weight=orientation_weight,
+            scene=scene, collision=collision, margin=margin, self_collision=self_collision,
+            restarts=0, timeout=None, table_seeds=0,
+        )  # fmt: skip
+        constrained = self._ik._constrained
+        assert constrained is not None
+        self._constrained = constrained
+        kernel = self._ik.kind.kernel
+        self._evaluate, self._entry = _ENTRIES[kernel]
+        self._self_collision = bool(self_collision)
+        self.scene: Scene = Scene() if self._ik.scene is None else self._ik.scene
+        self._mc = constrained.m
+        self._coll = constrained.coll_args
+        self._weights = np.full(self.horizon, tracking)
+        self._weights[-1] = terminal
+        dv, da = difference_operators(n, self.horizon, self.dt)
+        self._dv, self._da = dv, da
+        self._quad = self.dt * (self.effort_weight * dv.T @ dv + self.smoothness_weight * da.T @ da)
+        self._lower = np.tile(model.lower, self.horizon)
+        self._upper = np.tile(model.upper, self.horizon)
+        self._params = NLPParams(MPC_TOL, CHUNK, 1e-4, True, 0.1, 1e-10, -np.inf)
+        self._plan: FloatArray | None = None
+        self._lam: FloatArray | None = None
+        self._v = np.zeros(n)
+
+    @property
+    def rows(self) -> int:
+        """Constraint rows of a plan: 4 n per stage (velocity and acceleration, both signs)
+        and the clearance rows of each stage."""
+        return self.horizon * (4 * self.model.n + self._mc)
+
+    def reset(self) -> None:
+        """Forget the previous plan (the next step starts cold, from rest)."""
+        self._plan = None
+        self._lam = None
+        self._v = np.zeros(self.model.n)
+
+    def _data(self, q0: FloatArray, v0: FloatArray, targets: FloatArray) -> Any:
+        n, stages, dt = self.model.n, self.horizon, self.dt
+        ev, ea = difference_offsets(q0, v0, stages, dt)
+        we, ws = self.effort_weight * dt, self.smoothness_weight * dt
+        linear = we * self._dv.T @ ev + ws * self._da.T @ ea
+        constant = 0.5 * (we * ev @ ev + ws * ea @ ea)
+        vmax = np.tile(self.velocity_limit, stages)
+        amax = np.tile(self.acceleration_limit, stages)
+        # per stage: vmax - v >= 0, vmax + v >= 0, amax - a >= 0, amax + a >= 0 (c = C x - d)
+        rows = np.empty((4 * n * stages, n * stages))
+        rhs = np.empty(4 * n * stages)
+        for k in range(stages):
+            s = slice(k * n, (k + 1) * n)
+            r0 = 4 * n * k
+            rows[r0 : r0 + n] = -self._dv[s]
+            rhs[r0 : r0 + n] = ev[s] - vmax[s]
+            rows[r0 + n : r0 + 2 * n] = self._dv[s]
+            rhs[r0 + n : r0 + 2 * n] = -ev[s] - vmax[s]
+            rows[r0 + 2 * n : r0 + 3 * n] = -self._da[s]
+            rhs[r0 + 2 * n : r0 + 3 * n] = ea[s] - amax[s]
+            rows[r0 + 3 * n : r0 + 4 * n] = self._da[s]
+            rhs[r0 + 3 * n : r0 + 4 * n] = -ea[s] - amax[s]
+        base = self._constrained.base_family.args(self._constrained.base_data, targets[0], n)
+        return (base, targets, self._coll, CAP_BAND, self._weights, self._quad, linear,
+                float(constant), rows, rhs, n, self._ik.kind.m, self._mc)  # fmt: skip
+
+    def _state(self, state: Any) -> tuple[FloatArray, FloatArray]:
+        n = self.model.n
+        if isinstance(state, tuple):
+            if len(state) != 2:
+                raise KinoptError("state must be q (n,) or a pair (q, v) of (n,) arrays")
+            q, v = (np.asarray(s, dtype=np.float64) for s in state)
+        else:
+            q, v = np.asarray(state, dtype=np.float64), self._v.copy()
+        for name, a in (("state q", q), ("state v", v)):
+            if a.shape != (n,) or not np.isfinite(a).all():
+                raise KinoptError(f"{name} must be a finite ({n},) array, got shape {a.shape}")
+        if (q < self.model.lower - FEASIBLE_TOL).any() or (
+            q > self.model.upper + FEASIBLE_TOL
+        ).any():
+            raise KinoptError("state q must lie within the joint limits")
+        return np.clip(q, self.model.lower, self.model.upper), v
+
+    def _targets(self, target: Any) -> FloatArray:
+        """(N, ...) kernel-form targets: one target held over the horizon, or N of them."""
+        single = (2,) if self._ik.kind.kernel == "planar" else None
+        a = np.asarray(target, dtype=np.float64)
+        one = a.shape == single if single else a.shape in ((4, 4), (3,))
+        items = [a] if one else list(a) if a.ndim >= 1 else []
+        if not one and len(items) != self.horizon:
+            raise KinoptError(
+                f"target must be one target or a sequence of horizon={self.horizon} targets "
+                f"(one per stage), got shape {a.shape}"
+            )
+        out = np.array([self._ik._target(t) for t in items])
+        if not np.isfinite(out).all():
+            raise KinoptError("target must be finite (no NaN or inf)")
+        return np.repeat(out, self.horizon, axis=0) if one else out
+
+    def _set_scene(self, scene: Scene) -> None:
+        if not isinstance(scene, Scene):
+            raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
+        bodies = self._ik.bodies
+        if bodies is None:
+            raise KinoptError("this MPC has no collision bodies: give it a scene at construction")
+        coll = bodies.kernel_data(scene, self._ik.margin, self._self_collision)
+        old = self._coll
+        if any(np.shape(a) != np.shape(b) for a, b in zip(coll, old, strict=True)):
+            raise KinoptError(
+                "scene must have the same obstacles (count and kinds) as the MPC's scene"
+            )
+        self._coll = coll
+        self.scene = scene
+
+    def step(self, state: Any, target: Any, scene: Scene | None = None) -> MPCCommand:
+        """One control tick from ``state`` (q, or (q, v); q alone takes v as the last
+        command) toward ``target`` (a (2,) point for a planar arm, a (4, 4) pose or (3,)
+        point for a chain, held over the horizon; or a sequence of ``horizon`` of them, the
+        target predicted at each stage), among ``scene`` (the obstacles moved; None: as
+        before)."""
+        start = time.perf_counter()
+        q0, v0 = self._state(state)
+        if scene is not None:
+            self._set_scene(scene)
+        targets = self._targets(target)
+        n, stages = self.model.n, self.horizon
+        data = self._data(q0, v0, targets)
+        m = self.rows
+        if self._plan is None:
+            x = np.tile(q0, stages)
+            lam = np.zeros(m)
+        else:
+            x = np.concatenate([self._plan[n:], self._plan[-n:]])
+            np.clip(x, self._lower, self._upper, out=x)
+            lam = self._shift(self._lam)
+        best: FloatArray | None = None
+        best_x = x
+        iterations = 0
+        status = Status.MAX_ITER
+        for chunk in range(MAX_CHUNKS):
+            raw = self._entry(data, x, lam, self._lower, self._upper, 0, self._params)
+            res = result_of(raw, 0)
+            iterations += res.nit
+            x, lam = res.x, res.lam
+            v = self._feasible(q0, v0, x, data)
+            if v is not None:
+                best, best_x = v, x
+                self._lam = lam
+            if res.status == Status.CONVERGED and best is not None:
+                status = Status.CONVERGED
+                break
+            if res.status not in (Status.CONVERGED, Status.MAX_ITER):
+                break
+            if self.time_budget is not None and time.perf_counter() - start > self.time_budget:
+                status = Status.TIME_BUDGET
+                break
+            if chunk == MAX_CHUNKS - 1:
+                status = Status.MAX_ITER
+        feasible = best is not None
+        if best is None:
+            status = Status.SAFE_STOP
+            best = self.safe_stop(q0, v0)
+            best_x = np.tile(q0 + best * self.dt, stages)
+            self._plan = None
+            self._lam = None
+        else:
+            self._plan = best_x.copy()
+            if self._lam is None:
+                self._lam = np.zeros(m)
+        self._v = best.copy()
+        plan = np.vstack([q0, best_x.reshape(stages, n)])
+        r, _ = self._constrained._target_residual(self._constrained.data(targets[0]), plan[1])
+        return MPCCommand(best, status, plan, iterations, time.perf_counter() - start,
+                          float(np.linalg.norm(r)), feasible)  # fmt: skip
+
+    def _shift(self, lam: FloatArray | None) -> FloatArray:
+        """The multipliers of a plan shifted by one stage: the linear rows' blocks (4 n per
+        stage) and the clearance rows' (mc per stage), each stage-major, the last repeated."""
+        assert lam is not None
+        n4, stages, mc = 4 * self.model.n, self.horizon, self._mc
+        lin = lam[: n4 * stages].reshape(stages, n4)
+        col = lam[n4 * stages :].reshape(stages, mc)
+        return np.concatenate([lin[1:].ravel(), lin[-1], col[1:].ravel(), col[-1]])
+
+    def _command_box(self, q0: FloatArray, v0: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """The per-joint interval of commands that keep the next position inside the joint
+        limits, the velocity and the acceleration within theirs (empty where lo > hi)."""
+        dt = self.dt
+        lo = np.maximum.reduce([-self.velocity_limit, v0 - self.acceleration_limit * dt,
+                                (self.model.lower - q0) / dt])  # fmt: skip
+        hi = np.minimum.reduce([self.velocity_limit, v0 + self.acceleration_limit * dt,
+                                (self.model.upper - q0) / dt])  # fmt: skip
+        return lo, hi
+
+    def _feasible(self, q0: FloatArray, v0: FloatArray, x: FloatArray, data: Any
+                  ) -> FloatArray | None:  # fmt: skip
+        """The plan's first command made exact and re-checked (module text): v1 clipped into
+        :meth:`_command_box` (the solve meets its linear rows to MPC_TOL), None where it is
+        off that box by more than MPC_TOL or the next configuration's clearance rows are
+        violated (beyond MPC_TOL, which the rows' BUFFER of 1e-4 m covers)."""
+        n = self.model.n
+        v = (x[:n] - q0) / self.dt
+        lo, hi = self._command_box(q0, v0)
+        if (lo > hi).any() or (v < lo - MPC_TOL).any() or (v > hi + MPC_TOL).any():
+            return None
+        v = np.clip(v, lo, hi)
+        if self._mc:
+            x1 = x.copy()
+            x1[:n] = q0 + v * self.dt
+            nv = x.shape[0]
+            c = np.empty(self.rows)
+            self._evaluate(x1, np.zeros(self.rows), data, 0, np.empty(nv), np.empty((nv, nv)),
+                           c, np.empty((self.rows, nv)))  # fmt: skip
+            nl = 4 * n * self.horizon
+            if c[nl : nl + self._mc].min() < -MPC_TOL:
+                return None
+        return v
+
+    def safe_stop(self, q0: FloatArray, v0: FloatArray) -> FloatArray:
+        """The safe-stop command (module text): v0 decelerated toward 0 by at most the
+        acceleration limit per joint, clipped into what keeps the next position within the
+        joint limits wherever the acceleration limit allows that."""
+        dv = self.acceleration_limit * self.dt
+        v = v0 - np.clip(v0, -dv, dv)
+        lo = np.maximum((self.model.lower - q0) / self.dt, v0 - dv)
+        hi = np.minimum((self.model.upper - q0) / self.dt, v0 + dv)
+        return np.where(lo <= hi, np.clip(v, lo, hi), v)
+
+
+def _per_joint(value: Any, n: int, name: str) -> FloatArray:
+    try:
+        a = np.array(np.broadcast_to(np.asarray(value, dtype=np.float64), (n,)))
+    except (TypeError, ValueError) as exc:
+        raise KinoptError(
+            f"{name} must be a positive number or ({n},) array, got {value!r}"
+        ) from exc
+    if a.shape != (n,) or not np.isfinite(a).all() or (a <= 0).any():
+        raise KinoptError(f"{name} must be a positive finite number or ({n},) array, got {value!r}")
+    return a

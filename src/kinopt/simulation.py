@@ -1,0 +1,226 @@
+r"""Closed-loop simulation of a :class:`~kinopt.MPC` against a kinematic model of the robot,
+with scripted targets and obstacles.
+
+The robot integrates each command exactly, :math:`q \leftarrow q + v \Delta t` (a
+kinematic model: the commanded joint velocity is the joint velocity). Every tick the
+controller sees the state (q, v), the target's next ``horizon`` points of its script (the
+prediction a planner of a scripted path has) and the scene at that time; the record keeps,
+per tick, the solve time and iterations, the status, the tracking error after the tick (the
+position [m] and rotation [rad] errors of the new configuration against the target at
+t + dt), the margins to the joint, velocity and acceleration limits (negative: violated)
+and, with a scene, the smallest clearance of the new configuration (NumPy re-check of the
+bodies against the scene at t + dt).
+
+Scripted targets (:func:`scripted_target`): ``circle`` (radius, speed), ``figure8``
+(a lemniscate of Gerono with the same size), ``random_walk`` (seeded steps of ``speed``
+dt, kept within ``radius`` of the start), ``jump`` (held, then displaced by ``jump`` [m]
+along x at ``jump_time``).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from kinopt._validate import FloatArray, as_int, as_positive_float
+from kinopt.collision.scene import Scene
+from kinopt.errors import KinoptError
+from kinopt.mpc import MPC
+from kinopt.pose import rotation_angle
+from kinopt.status import Status
+
+__all__ = ["SCRIPTS", "SimulationRecord", "scripted_target", "simulate"]
+
+SCRIPTS = ("circle", "figure8", "random_walk", "jump")
+
+
+def scripted_target(
+    kind: str, start: Any, *, radius: float = 0.2, speed: float = 0.5, jump: float = 0.3,
+    jump_time: float = 0.5, seed: int = 0, dt: float = 0.01,
+) -> Callable[[float], FloatArray]:  # fmt: skip
+    """t [s] -> target: the start target's position moved on the script (module text), its
+    orientation (for a (4, 4) pose) held. ``start``: a (2,) point (planar arm), (3,) point
+    or (4, 4) pose; radius [m], speed [m/s], jump [m] at jump_time [s]; random_walk: seeded,
+    one step per ``dt``."""
+    if kind not in SCRIPTS:
+        raise KinoptError(f"kind must be one of {SCRIPTS}, got {kind!r}")
+    base = np.array(start, dtype=np.float64)
+    if base.shape not in ((2,), (3,), (4, 4)) or not np.isfinite(base).all():
+        raise KinoptError(f"start must be a finite (2,), (3,) or (4, 4) target, got {base.shape}")
+    radius = as_positive_float(radius, "radius")
+    speed = as_positive_float(speed, "speed")
+    point = base[:3, 3] if base.shape == (4, 4) else base
+    dim = point.shape[0]
+    omega = speed / radius
+
+    def offset(t: float) -> FloatArray:
+        d = np.zeros(dim)
+        if kind == "circle":  # starts at the start point, centre radius to -x
+            d[0], d[1] = radius * (np.cos(omega * t) - 1.0), radius * np.sin(omega * t)
+        elif kind == "figure8":
+            d[0], d[1] = radius * np.sin(omega * t), 0.5 * radius * np.sin(2.0 * omega * t)
+        elif kind == "jump" and t >= jump_time:
+            d[0] = jump
+        return d
+
+    walk: list[FloatArray] = [np.zeros(dim)]
+    rng = np.random.default_rng(seed)
+
+    def walked(t: float) -> FloatArray:
+        k = max(0, round(t / dt))
+        while len(walk) <= k:
+            step = rng.normal(size=dim)
+            nxt = walk[-1] + speed * dt * step / np.linalg.norm(step)
+            if np.linalg.norm(nxt) > radius:  # reflect back toward the start
+                nxt = walk[-1] - (nxt - walk[-1])
+            walk.append(nxt)
+        return walk[k]
+
+    def target(t: float) -> FloatArray:
+        d = walked(t) if kind == "random_walk" else offset(t)
+        if base.shape == (4, 4):
+            out = base.copy()
+            out[:3, 3] += d
+            return out
+        return base + d
+
+    return target
+
+
+@dataclass(frozen=True)
+class SimulationRecord:
+    """Per-tick arrays of :func:`simulate` (T ticks; n joints).
+
+    Attributes:
+        t: (T,) time at the start of each tick [s]; q, v: (T + 1, n) states (the first the
+            initial one) [rad, rad/s]; targets: (T, ...) the target at t + dt.
+        solve_time: (T,) seconds per tick; iterations: (T,); status: (T,) Status codes.
+        position_error, rotation_error: (T,) after each tick [m, rad] (rotation 0 for
+            point targets).
+        limit_margin, velocity_margin, acceleration_margin: (T,) the smallest margin to the
+            joint limits [rad], velocity limits [rad/s] and acceleration limits [rad/s^2];
+            negative: violated.
+        clearance: (T,) the smallest body distance after each tick [m] (inf: no scene).
+        margin: the collision margin the controller keeps [m].
+    """
+
+    t: FloatArray
+    q: FloatArray
+    v: FloatArray
+    targets: FloatArray
+    solve_time: FloatArray
+    iterations: np.ndarray
+    status: np.ndarray
+    position_error: FloatArray
+    rotation_error: FloatArray
+    limit_margin: FloatArray
+    velocity_margin: FloatArray
+    acceleration_margin: FloatArray
+    clearance: FloatArray
+    margin: float
+
+    def summary(self, settle: float = 0.0) -> dict[str, float]:
+        """Figures over the ticks from ``settle`` seconds on (tracking RMS; every tick for
+        the counts): solve time median / p99 [ms], iterations median, RMS position and
+        rotation errors, limit violations, collisions (clearance below 0), margin
+        violations (below the margin), safe stops."""
+        late = self.t >= settle
+        tol = 1e-9
+        return {
+            "ticks": float(self.t.shape[0]),
+            "median_ms": float(np.median(self.solve_time) * 1e3),
+            "p99_ms": float(np.percentile(self.solve_time, 99) * 1e3),
+            "iterations": float(np.median(self.iterations)),
+            "rms_position": float(np.sqrt(np.mean(self.position_error[late] ** 2))),
+            "rms_rotation": float(np.sqrt(np.mean(self.rotation_error[late] ** 2))),
+            "limit_violations": float(
+                np.sum(
+                    (self.limit_margin < -tol)
+                    | (self.velocity_margin < -tol)
+                    | (self.acceleration_margin < -tol)
+                )
+            ),
+            "collisions": float(np.sum(self.clearance < 0.0)),
+            "margin_violations": float(np.sum(self.clearance < self.margin - 1e-6)),
+            "safe_stops": float(np.sum(self.status == int(Status.SAFE_STOP))),
+        }
+
+
+def simulate(
+    mpc: MPC, q0: Any, target: Callable[[float], Any], ticks: int,
+    scene: Callable[[float], Scene] | Scene | None = None, v0: Any = None,
+) -> SimulationRecord:  # fmt: skip
+    """Run ``mpc`` for ``ticks`` ticks from (q0, v0 = 0) toward ``target(t)`` among
+    ``scene(t)`` (or a fixed Scene; None: the MPC's own); module text."""
+    ticks = as_int(ticks, "ticks", minimum=1)
+    if not callable(target):
+        raise KinoptError("target must be a function of time t [s] -> target")
+    model = mpc.model
+    n = model.n
+    q = np.array(q0, dtype=np.float64)
+    v = np.zeros(n) if v0 is None else np.array(v0, dtype=np.float64)
+    dt, horizon = mpc.dt, mpc.horizon
+    scene_at: Callable[[float], Scene | None]
+    if scene is None or isinstance(scene, Scene):
+        scene_at = lambda t: scene  # noqa: E731
+    elif callable(scene):
+        scene_at = scene
+    else:
+        raise KinoptError("scene must be a kinopt.Scene, a function t -> Scene, or None")
+    mpc.reset()
+    qs, vs = [q.copy()], [v.copy()]
+    rec: dict[str, list[Any]] = {k: [] for k in (
+        "t", "targets", "time", "it", "status", "pos", "rot", "lim", "vel", "acc", "clear"
+    )}  # fmt: skip
+    bodies = mpc._ik.bodies
+    for k in range(ticks):
+        t = k * dt
+        preds = [target(t + (i + 1) * dt) for i in range(horizon)]
+        world = scene_at(t)
+        start = time.perf_counter()
+        cmd = mpc.step((q, v), preds, world)
+        elapsed = time.perf_counter() - start
+        v_new = cmd.velocity
+        q_new = q + v_new * dt
+        goal = np.asarray(preds[0], dtype=np.float64)
+        pos, rot = _errors(model, q_new, goal)
+        rec["t"].append(t)
+        rec["targets"].append(goal)
+        rec["time"].append(elapsed)
+        rec["it"].append(cmd.iterations)
+        rec["status"].append(int(cmd.status))
+        rec["pos"].append(pos)
+        rec["rot"].append(rot)
+        rec["lim"].append(float(min((q_new - model.lower).min(), (model.upper - q_new).min())))
+        rec["vel"].append(float((mpc.velocity_limit - np.abs(v_new)).min()))
+        acc = np.abs(v_new - v) / dt
+        rec["acc"].append(float((mpc.acceleration_limit - acc).min()))
+        moved = scene_at(t + dt)
+        after: Scene = mpc.scene if moved is None else moved
+        if bodies is not None and mpc._mc:
+            d = bodies.clearances(q_new, after)
+            rec["clear"].append(float(min(d.values())) if d else np.inf)
+        else:
+            rec["clear"].append(np.inf)
+        q, v = q_new, v_new.copy()
+        qs.append(q.copy())
+        vs.append(v.copy())
+    return SimulationRecord(
+        np.array(rec["t"]), np.array(qs), np.array(vs), np.array(rec["targets"]),
+        np.array(rec["time"]), np.array(rec["it"]), np.array(rec["status"]),
+        np.array(rec["pos"]), np.array(rec["rot"]), np.array(rec["lim"]), np.array(rec["vel"]),
+        np.array(rec["acc"]), np.array(rec["clear"]), float(mpc._ik.margin),
+    )  # fmt: skip
+
+
+def _errors(model: Any, q: FloatArray, goal: FloatArray) -> tuple[float, float]:
+    """(position [m], rotation [rad]) errors of configuration q against the target."""
+    tip = model.fk(q)
+    if goal.shape == (4, 4):
+        return float(np.linalg.norm(tip[:3, 3] - goal[:3, 3])), float(rotation_angle(tip, goal))
+    point = tip[:3, 3] if np.ndim(tip) == 2 else np.asarray(tip)[: goal.shape[0]]
+    return float(np.linalg.norm(point - goal)), 0.0
