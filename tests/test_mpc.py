@@ -47,6 +47,39 @@ def test_difference_operators_are_the_velocities_and_accelerations() -> None:
     np.testing.assert_allclose(da @ x + ea, a.ravel(), atol=1e-6)
 
 
+def test_the_plan_callback_matches_finite_differences(arm) -> None:
+    """f's gradient and every constraint row's Jacobian (velocity, acceleration, clearance,
+    terminal braking) against central differences, at moving random plans; every row is
+    written (none left as uninitialized memory)."""
+    from kinopt.mpc import chain_mpc_evaluate, planar_mpc_evaluate  # noqa: F401
+
+    mpc = MPC(arm, horizon=4, dt=DT, scene=_passing_circle(T_TOP))
+    rng = np.random.default_rng(5)
+    q0, v0 = Q0, rng.uniform(-1, 1, 4)
+    data = mpc._data(q0, v0, mpc._targets(arm.fk(Q0) + 0.05))
+    nv, m = 16, mpc.rows
+    for _ in range(5):
+        x = np.tile(Q0, 4) + rng.uniform(-0.1, 0.1, nv)
+        g, c, jac = np.empty(nv), np.full(m, np.nan), np.full((m, nv), np.nan)
+        f = mpc._evaluate(x, np.zeros(m), data, 1, g, np.empty((nv, nv)), c, jac)
+        assert np.isfinite(c).all() and np.isfinite(jac).all()
+        h = 1e-7
+        fd_g, fd_j = np.empty(nv), np.empty((m, nv))
+        for j in range(nv):
+            e = np.zeros(nv)
+            e[j] = h
+            cp, cm = np.empty(m), np.empty(m)
+            fp = mpc._evaluate(x + e, np.zeros(m), data, 0, g.copy(), np.empty((nv, nv)), cp,
+                               np.empty((m, nv)))  # fmt: skip
+            fm = mpc._evaluate(x - e, np.zeros(m), data, 0, g.copy(), np.empty((nv, nv)), cm,
+                               np.empty((m, nv)))  # fmt: skip
+            fd_g[j] = (fp - fm) / (2 * h)
+            fd_j[:, j] = (cp - cm) / (2 * h)
+        np.testing.assert_allclose(g, fd_g, rtol=1e-5, atol=1e-6)
+        np.testing.assert_allclose(jac, fd_j, rtol=1e-5, atol=1e-4)
+        assert np.isfinite(f)
+
+
 @pytest.mark.parametrize("kind", ["circle", "figure8", "random_walk", "jump"])
 def test_a_seeded_run_keeps_every_limit_and_tracks(arm, kind: str) -> None:
     """300 ticks: no limit, velocity or acceleration violation, no safe stop, and the target
@@ -177,3 +210,25 @@ def test_bad_input_gets_clear_errors(arm) -> None:
         kinopt.scripted_target("spiral", [1.0, 1.0])
     with pytest.raises(KinoptError, match="ticks"):
         kinopt.simulate(mpc, Q0, lambda t: [1.0, 1.0], 0)
+
+
+def test_cli_runs_plots_and_animates(tmp_path, capsys) -> None:
+    """``kinopt mpc``: exit 0 with its figures and pictures; 1 when the controller had to stop
+    safely (a sphere dropped on the arm); 2 for bad input."""
+    import json
+
+    from kinopt.cli import main
+
+    png, gif = tmp_path / "mpc.png", tmp_path / "mpc.gif"
+    common = ["mpc", "--lengths", "0.5,0.5,0.5,0.5", "--q0", "0.3,0.6,0.6,0.4", "--dt", "0.02",
+              "--speed", "0.3", "--ticks", "40"]  # fmt: skip
+    assert main([*common, "--obstacle", "1.2,1.9,0,0.1", "--obstacle-velocity", "-0.2,0,0",
+                 "--plot", str(png), "--gif", str(gif), "--json"]) == 0  # fmt: skip
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert summary["ticks"] == 40 and summary["limit_violations"] == 0
+    assert png.stat().st_size > 10_000 and gif.stat().st_size > 10_000
+    elbow = kinopt.PlanarArm([0.5, 0.5]).fk(np.array([0.3, 0.6]))
+    assert main([*common, "--obstacle", f"{elbow[0]},{elbow[1]},0,0.3"]) == 1
+    assert "safe stops" in capsys.readouterr().out
+    assert main([*common, "--horizon", "0"]) == 2
+    assert main([*common, "--velocity-limit", "1,2"]) == 2

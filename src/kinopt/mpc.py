@@ -20,7 +20,15 @@ points: a moving target is then tracked without lag); :math:`w_k` = ``tracking_w
 k < N and ``terminal_weight`` for the last stage. The control effort is the seed's energy
 (the squared joint velocities), the smoothness the squared accelerations.
 
-**Terminal condition: a cost, not a constraint.** A terminal equality
+**Terminal braking rows.** The last stage must be able to stop within the joint limits at
+the acceleration limit: per joint, :math:`q_N + \max(v_N, 0)^2 / (2 a_{\max}) \le u` and
+:math:`q_N - \min(v_N, 0)^2 / (2 a_{\max}) \ge l` (C^1). Without them a plan could end
+moving fast toward a limit it no longer had time to brake for: on the Panda's circle a
+joint reached its limit at 0.29 rad/s with 4 mm left, 5.6 mm of braking needed, and the
+safe stop could not keep it inside. With them the shifted plan followed by braking is
+feasible at the next tick (the limits are recursively feasible).
+
+**Terminal condition for tracking: a cost, not a constraint.** A terminal equality
 :math:`r(q_N) = 0` is infeasible whenever the target moves faster, or jumps farther, than
 the limits let the arm follow within N ticks, and an infeasible plan leaves the controller
 with nothing but its safe stop; a heavier terminal weight pulls the plan's end onto the
@@ -39,12 +47,15 @@ an interior point's warm starts are weak, so it is not offered here.)
 robot is taken to integrate it: :math:`q \leftarrow q + v_1 \Delta t`). It is returned only
 if, re-checked, it keeps the next position inside the limits, the velocity and the
 acceleration within theirs (clipped into that box exactly: the solve meets its linear rows
-to ``MPC_TOL``) and the next configuration's distances at least the margin; the solve runs
-in chunks of ``CHUNK`` iterations, each chunk's feasible command kept, until it converges or
-the per-tick ``time_budget`` is spent (status ``TIME_BUDGET``: the best feasible command of
-the chunks). Where no feasible command was found the controller **stops safely**: each joint
+to ``MPC_TOL``) and the next configuration's distances at least the margin, and only from a
+plan that is feasible as a whole (every stage, the terminal braking rows). The previous
+plan, shifted and continued by braking, is the first candidate; the solve runs in chunks of
+``CHUNK`` iterations, each chunk's feasible plan replacing it, until it converges or the
+per-tick ``time_budget`` is spent (status ``TIME_BUDGET``: the last feasible plan's
+command). Where no feasible command was found the controller **stops safely**: each joint
 decelerates at most at its acceleration limit, the velocity clipped so the next position
-stays inside the limits (status ``SAFE_STOP``)."""
+stays inside the limits (status ``SAFE_STOP``).
+"""
 
 from __future__ import annotations
 
@@ -92,8 +103,10 @@ def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, 
     """f, g, h, c, jac of the plan (module text), ``stage`` evaluating one configuration's
     residual (toward its own target, ``targets[k]``) and clearance rows; data = (base,
     targets (N, ...), coll, band, weights (N,), quad (nv, nv), linear (nv,), constant, rows
-    (nl, nv), rhs (nl,), n, m_res, mc)."""
-    base, targets, coll, band, weights, quad, linear, constant, rows, rhs, n, m_res, mc = data
+    (nl, nv), rhs (nl,), n, m_res, mc, brake = (lower, upper, amax, dt, q0)): rows are the
+    linear ones, then each stage's clearance rows, then the 2 n terminal braking rows."""
+    (base, targets, coll, band, weights, quad, linear, constant, rows, rhs, n, m_res, mc,
+     brake) = data  # fmt: skip
     nv = x.shape[0]
     stages = nv // n
     nl = rows.shape[0]
@@ -138,8 +151,33 @@ def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, 
                     for i in range(m_res):
                         acc += jr[i, a] * jr[i, b]
                     h[off + a, off + b] += w * acc
-
+    _braking_rows(x, brake, n, stages, nl + stages * mc, order, c, jac)
     return f
+
+
+@njit(cache=True, inline="always")
+def _braking_rows(x: FloatArray, brake: Any, n: int, stages: int, row0: int, order: int,
+                  c: FloatArray, jac: FloatArray) -> None:  # fmt: skip
+    """The terminal braking rows (module text): per joint, u - q_N - max(v_N, 0)^2 / (2 a)
+    >= 0 and q_N - l - min(v_N, 0)^2 / (2 a) >= 0, v_N = (q_N - q_{N-1}) / dt (q_0 when
+    N = 1)."""
+    lower, upper, amax, dt, q0 = brake
+    last = (stages - 1) * n
+    for j in range(n):
+        prev = x[last - n + j] if stages > 1 else q0[j]
+        v = (x[last + j] - prev) / dt
+        up = max(v, 0.0)
+        down = min(v, 0.0)
+        c[row0 + j] = upper[j] - x[last + j] - up * up / (2.0 * amax[j])
+        c[row0 + n + j] = x[last + j] - lower[j] - down * down / (2.0 * amax[j])
+        if order >= 1:
+            du = up / (amax[j] * dt)  # d(up^2 / 2a) / dq_N; its negative along q_{N-1}
+            dd = down / (amax[j] * dt)
+            jac[row0 + j, last + j] = -1.0 - du
+            jac[row0 + n + j, last + j] = 1.0 - dd
+            if stages > 1:
+                jac[row0 + j, last - n + j] = du
+                jac[row0 + n + j, last - n + j] = dd
 
 
 @njit(cache=True)
@@ -340,9 +378,9 @@ class MPC:
 
     @property
     def rows(self) -> int:
-        """Constraint rows of a plan: 4 n per stage (velocity and acceleration, both signs)
-        and the clearance rows of each stage."""
-        return self.horizon * (4 * self.model.n + self._mc)
+        """Constraint rows of a plan: 4 n per stage (velocity and acceleration, both signs),
+        the clearance rows of each stage, and 2 n terminal braking rows."""
+        return self.horizon * (4 * self.model.n + self._mc) + 2 * self.model.n
 
     def reset(self) -> None:
         """Forget the previous plan (the next step starts cold, from rest)."""
@@ -374,7 +412,8 @@ class MPC:
             rhs[r0 + 3 * n : r0 + 4 * n] = -ea[s] - amax[s]
         base = self._constrained.base_family.args(self._constrained.base_data, targets[0], n)
         return (base, targets, self._coll, CAP_BAND, self._weights, self._quad, linear,
-                float(constant), rows, rhs, n, self._ik.kind.m, self._mc)  # fmt: skip
+                float(constant), rows, rhs, n, self._ik.kind.m, self._mc,
+                (self.model.lower, self.model.upper, self.acceleration_limit, dt, q0))  # fmt: skip
 
     def _state(self, state: Any) -> tuple[FloatArray, FloatArray]:
         n = self.model.n
@@ -438,18 +477,18 @@ class MPC:
         n, stages = self.model.n, self.horizon
         data = self._data(q0, v0, targets)
         m = self.rows
+        best: FloatArray | None = None
         if self._plan is None:
             x = np.tile(q0, stages)
             lam = np.zeros(m)
         else:
-            x = np.concatenate([self._plan[n:], self._plan[-n:]])
-            np.clip(x, self._lower, self._upper, out=x)
+            x = self._shifted(self._plan)
             lam = self._shift(self._lam)
-        best: FloatArray | None = None
+            best = self._feasible(q0, v0, x, data)  # the previous plan, continued
         best_x = x
         iterations = 0
         status = Status.MAX_ITER
-        for chunk in range(MAX_CHUNKS):
+        for _ in range(MAX_CHUNKS):
             raw = self._entry(data, x, lam, self._lower, self._upper, 0, self._params)
             res = result_of(raw, 0)
             iterations += res.nit
@@ -458,7 +497,7 @@ class MPC:
             if v is not None:
                 best, best_x = v, x
                 self._lam = lam
-            if res.status == Status.CONVERGED and best is not None:
+            if res.status == Status.CONVERGED and v is not None:
                 status = Status.CONVERGED
                 break
             if res.status not in (Status.CONVERGED, Status.MAX_ITER):
@@ -466,8 +505,6 @@ class MPC:
             if self.time_budget is not None and time.perf_counter() - start > self.time_budget:
                 status = Status.TIME_BUDGET
                 break
-            if chunk == MAX_CHUNKS - 1:
-                status = Status.MAX_ITER
         feasible = best is not None
         if best is None:
             status = Status.SAFE_STOP
@@ -485,14 +522,30 @@ class MPC:
         return MPCCommand(best, status, plan, iterations, time.perf_counter() - start,
                           float(np.linalg.norm(r)), feasible)  # fmt: skip
 
+    def _shifted(self, plan: FloatArray) -> FloatArray:
+        """A plan shifted by one stage, continued by braking: its new last stage moves on
+        from the old last one at the old last velocity decelerated by at most the
+        acceleration limit (so the shifted plan meets every row the old one met, with the
+        obstacles where they were)."""
+        n, dt = self.model.n, self.dt
+        last = plan[-n:]
+        prev = plan[-2 * n : -n] if self.horizon > 1 else last
+        v = (last - prev) / dt
+        dv = self.acceleration_limit * dt
+        v = v - np.clip(v, -dv, dv)
+        nxt = np.clip(last + v * dt, self.model.lower, self.model.upper)
+        return np.concatenate([plan[n:], nxt])
+
     def _shift(self, lam: FloatArray | None) -> FloatArray:
         """The multipliers of a plan shifted by one stage: the linear rows' blocks (4 n per
-        stage) and the clearance rows' (mc per stage), each stage-major, the last repeated."""
+        stage) and the clearance rows' (mc per stage), each stage-major, the last repeated;
+        the braking rows' kept."""
         assert lam is not None
         n4, stages, mc = 4 * self.model.n, self.horizon, self._mc
         lin = lam[: n4 * stages].reshape(stages, n4)
-        col = lam[n4 * stages :].reshape(stages, mc)
-        return np.concatenate([lin[1:].ravel(), lin[-1], col[1:].ravel(), col[-1]])
+        col = lam[n4 * stages : (n4 + mc) * stages].reshape(stages, mc)
+        brake = lam[(n4 + mc) * stages :]
+        return np.concatenate([lin[1:].ravel(), lin[-1], col[1:].ravel(), col[-1], brake])
 
     def _command_box(self, q0: FloatArray, v0: FloatArray) -> tuple[FloatArray, FloatArray]:
         """The per-joint interval of commands that keep the next position inside the joint
@@ -506,27 +559,22 @@ class MPC:
 
     def _feasible(self, q0: FloatArray, v0: FloatArray, x: FloatArray, data: Any
                   ) -> FloatArray | None:  # fmt: skip
-        """The plan's first command made exact and re-checked (module text): v1 clipped into
-        :meth:`_command_box` (the solve meets its linear rows to MPC_TOL), None where it is
-        off that box by more than MPC_TOL or the next configuration's clearance rows are
-        violated (beyond MPC_TOL, which the rows' BUFFER of 1e-4 m covers)."""
+        """The plan's first command if the whole plan is feasible (every row, including every
+        stage's clearance and the terminal braking rows, to MPC_TOL in its units: so the
+        next tick has this plan, continued, to fall back on), clipped into
+        :meth:`_command_box` (exact limits for the next tick); None otherwise."""
         n = self.model.n
         v = (x[:n] - q0) / self.dt
         lo, hi = self._command_box(q0, v0)
         if (lo > hi).any() or (v < lo - MPC_TOL).any() or (v > hi + MPC_TOL).any():
             return None
-        v = np.clip(v, lo, hi)
-        if self._mc:
-            x1 = x.copy()
-            x1[:n] = q0 + v * self.dt
-            nv = x.shape[0]
-            c = np.empty(self.rows)
-            self._evaluate(x1, np.zeros(self.rows), data, 0, np.empty(nv), np.empty((nv, nv)),
-                           c, np.empty((self.rows, nv)))  # fmt: skip
-            nl = 4 * n * self.horizon
-            if c[nl : nl + self._mc].min() < -MPC_TOL:
-                return None
-        return v
+        nv = x.shape[0]
+        c = np.empty(self.rows)
+        self._evaluate(x, np.zeros(self.rows), data, 0, np.empty(nv), np.empty((nv, nv)), c,
+                       np.empty((self.rows, nv)))  # fmt: skip
+        if c.min() < -MPC_TOL:
+            return None
+        return np.clip(v, lo, hi)
 
     def safe_stop(self, q0: FloatArray, v0: FloatArray) -> FloatArray:
         """The safe-stop command (module text): v0 decelerated toward 0 by at most the

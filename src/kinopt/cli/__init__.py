@@ -10,7 +10,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from kinopt.cli import batch, demo, ik, plan, reach, solve, track
+from kinopt.cli import batch, demo, ik, mpc, plan, reach, solve, track
 from kinopt.cli._args import join_negative_values, parse_list, parse_number
 from kinopt.errors import KinoptError
 
@@ -20,7 +20,8 @@ DESCRIPTION = """\
 kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization.
 
 Solve IK for planar arms and URDF chains (ik, batch, track, reach), task stacks with strict
-priorities on whole robots (solve) and plan minimum-energy motions (plan); `kinopt demo`
+priorities on whole robots (solve), plan minimum-energy motions (plan) and run a receding-
+horizon controller against a moving target (mpc); `kinopt demo`
 replays the seed write-up and writes its figures. Each command has --help; --json prints
 machine-readable results."""
 
@@ -48,7 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"kinopt {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (ik, plan, batch, track, reach, solve, demo):
+    for module in (ik, plan, batch, track, reach, solve, mpc, demo):
         module.add_parser(sub)
     return parser
 

@@ -117,6 +117,8 @@ NUMERIC_OPTIONS = (
     "--limits",
     "--position",
     "--wxyz",
+    "--obstacle",
+    "--obstacle-velocity",
 )
 
 
