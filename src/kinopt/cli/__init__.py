@@ -32,6 +32,7 @@ examples:
       --position 0.4,0.1,0.5 --wxyz 0,1,0,0
   kinopt plan --lengths 3,2,2 --start pi/2,pi/2,pi/2 --target 2,1 --stages 20 --limits -3pi/4,3pi/4
   kinopt solve humanoid.toml --plot humanoid.png
+  kinopt mpc --lengths 0.5,0.5,0.5,0.5 --script figure8 --speed 0.3 --gif mpc.gif
   kinopt demo --out kinopt-demo
 
 exit codes: 0 success, 1 the solve ran but did not succeed, 2 bad input."""
