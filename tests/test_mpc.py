@@ -51,8 +51,6 @@ def test_the_plan_callback_matches_finite_differences(arm) -> None:
     """f's gradient and every constraint row's Jacobian (velocity, acceleration, clearance,
     terminal braking) against central differences, at moving random plans; every row is
     written (none left as uninitialized memory)."""
-    from kinopt.mpc import chain_mpc_evaluate, planar_mpc_evaluate  # noqa: F401
-
     mpc = MPC(arm, horizon=4, dt=DT, scene=_passing_circle(T_TOP))
     rng = np.random.default_rng(5)
     q0, v0 = Q0, rng.uniform(-1, 1, 4)

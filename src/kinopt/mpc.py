@@ -369,12 +369,16 @@ class MPC:
         dv, da = difference_operators(n, self.horizon, self.dt)
         self._dv, self._da = dv, da
         self._quad = self.dt * (self.effort_weight * dv.T @ dv + self.smoothness_weight * da.T @ da)
+        self._rows = _linear_rows(dv, da, n, self.horizon)
         self._lower = np.tile(model.lower, self.horizon)
         self._upper = np.tile(model.upper, self.horizon)
         self._params = NLPParams(MPC_TOL, CHUNK, 1e-4, True, 0.1, 1e-10, -np.inf)
         self._plan: FloatArray | None = None
         self._lam: FloatArray | None = None
         self._v = np.zeros(n)
+        nv, m = n * self.horizon, self.rows  # the re-check's scratch (values only)
+        self._scratch = (np.zeros(m), np.empty(nv), np.empty((nv, nv)), np.empty(m),
+                         np.empty((m, nv)))  # fmt: skip
 
     @property
     def rows(self) -> int:
@@ -394,25 +398,14 @@ class MPC:
         we, ws = self.effort_weight * dt, self.smoothness_weight * dt
         linear = we * self._dv.T @ ev + ws * self._da.T @ ea
         constant = 0.5 * (we * ev @ ev + ws * ea @ ea)
-        vmax = np.tile(self.velocity_limit, stages)
-        amax = np.tile(self.acceleration_limit, stages)
-        # per stage: vmax - v >= 0, vmax + v >= 0, amax - a >= 0, amax + a >= 0 (c = C x - d)
-        rows = np.empty((4 * n * stages, n * stages))
-        rhs = np.empty(4 * n * stages)
-        for k in range(stages):
-            s = slice(k * n, (k + 1) * n)
-            r0 = 4 * n * k
-            rows[r0 : r0 + n] = -self._dv[s]
-            rhs[r0 : r0 + n] = ev[s] - vmax[s]
-            rows[r0 + n : r0 + 2 * n] = self._dv[s]
-            rhs[r0 + n : r0 + 2 * n] = -ev[s] - vmax[s]
-            rows[r0 + 2 * n : r0 + 3 * n] = -self._da[s]
-            rhs[r0 + 2 * n : r0 + 3 * n] = ea[s] - amax[s]
-            rows[r0 + 3 * n : r0 + 4 * n] = self._da[s]
-            rhs[r0 + 3 * n : r0 + 4 * n] = -ea[s] - amax[s]
+        vmax = np.tile(self.velocity_limit, stages).reshape(stages, n)
+        amax = np.tile(self.acceleration_limit, stages).reshape(stages, n)
+        ev2, ea2 = ev.reshape(stages, n), ea.reshape(stages, n)
+        # the rows' offsets, per stage in the order of _linear_rows (c = C x - d)
+        rhs = np.hstack([ev2 - vmax, -ev2 - vmax, ea2 - amax, -ea2 - amax]).ravel()
         base = self._constrained.base_family.args(self._constrained.base_data, targets[0], n)
         return (base, targets, self._coll, CAP_BAND, self._weights, self._quad, linear,
-                float(constant), rows, rhs, n, self._ik.kind.m, self._mc,
+                float(constant), self._rows, rhs, n, self._ik.kind.m, self._mc,
                 (self.model.lower, self.model.upper, self.acceleration_limit, dt, q0))  # fmt: skip
 
     def _state(self, state: Any) -> tuple[FloatArray, FloatArray]:
@@ -568,23 +561,30 @@ class MPC:
         lo, hi = self._command_box(q0, v0)
         if (lo > hi).any() or (v < lo - MPC_TOL).any() or (v > hi + MPC_TOL).any():
             return None
-        nv = x.shape[0]
-        c = np.empty(self.rows)
-        self._evaluate(x, np.zeros(self.rows), data, 0, np.empty(nv), np.empty((nv, nv)), c,
-                       np.empty((self.rows, nv)))  # fmt: skip
+        lam, g, h, c, jac = self._scratch
+        self._evaluate(x, lam, data, 0, g, h, c, jac)
         if c.min() < -MPC_TOL:
             return None
         return np.clip(v, lo, hi)
 
     def safe_stop(self, q0: FloatArray, v0: FloatArray) -> FloatArray:
         """The safe-stop command (module text): v0 decelerated toward 0 by at most the
-        acceleration limit per joint, clipped into what keeps the next position within the
-        joint limits wherever the acceleration limit allows that."""
+        acceleration limit per joint, clipped into :meth:`_command_box` wherever that box is
+        not empty."""
         dv = self.acceleration_limit * self.dt
         v = v0 - np.clip(v0, -dv, dv)
-        lo = np.maximum((self.model.lower - q0) / self.dt, v0 - dv)
-        hi = np.minimum((self.model.upper - q0) / self.dt, v0 + dv)
+        lo, hi = self._command_box(q0, v0)
         return np.where(lo <= hi, np.clip(v, lo, hi), v)
+
+
+def _linear_rows(dv: FloatArray, da: FloatArray, n: int, stages: int) -> FloatArray:
+    """C of the velocity and acceleration rows C x - d >= 0, per stage: vmax - v, vmax + v,
+    amax - a, amax + a (n rows each; constant, d follows the state in MPC._data)."""
+    blocks = []
+    for k in range(stages):
+        s = slice(k * n, (k + 1) * n)
+        blocks += [-dv[s], dv[s], -da[s], da[s]]
+    return np.vstack(blocks)
 
 
 def _per_joint(value: Any, n: int, name: str) -> FloatArray:
