@@ -26,8 +26,11 @@ def test_defaults_reach_tracik_protocol_targets_to_machine_precision(name: str) 
     _, base, tip = CHAINS[name]
     chain = SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
     targets, starts = tracik_problem(chain, 150, seed=11)
-    solver = IKSolver(chain)
-    assert solver.method == "lm" and solver.timeout == 0.005 and solver.restarts is None
+    default = IKSolver(chain)
+    assert default.method == "lm" and default.timeout == 0.005 and default.restarts is None
+    # the defaults but a restart count in place of the clock (a test must not depend on the
+    # machine's speed): 20 restarts take well under the 5 ms timeout here (~40 us each)
+    solver = IKSolver(chain, timeout=None, restarts=20)
     for target, start in zip(targets, starts, strict=True):
         res = solver.solve(target, start)
         assert res.success, res.message

@@ -50,11 +50,26 @@ def test_difference_operators_are_the_velocities_and_accelerations() -> None:
 def test_the_plan_callback_matches_finite_differences(arm) -> None:
     """f's gradient and every constraint row's Jacobian (velocity, acceleration, clearance,
     terminal braking) against central differences, at moving random plans; every row is
-    written (none left as uninitialized memory)."""
+    written (none left as uninitialized memory). The obstacle is predicted per stage: each
+    stage's clearance rows are the IK's rows against its own scene."""
     mpc = MPC(arm, horizon=4, dt=DT, scene=_passing_circle(T_TOP))
     rng = np.random.default_rng(5)
     q0, v0 = Q0, rng.uniform(-1, 1, 4)
+    scenes = [_passing_circle(T_TOP + 0.3 * k) for k in range(1, 5)]
+    mpc._stage_scenes(scenes)
     data = mpc._data(q0, v0, mpc._targets(arm.fk(Q0) + 0.05))
+    x = np.tile(Q0, 4) + rng.uniform(-0.1, 0.1, 16)
+    c = np.empty(mpc.rows)
+    mpc._evaluate(x, np.zeros(mpc.rows), data, 0, np.empty(16), np.empty((16, 16)), c,
+                  np.empty((mpc.rows, 16)))  # fmt: skip
+    lin, mc = mpc._rows.shape[0], mpc._mc
+    for k, scene in enumerate(scenes):
+        one = MPC(arm, horizon=1, dt=DT, scene=scene)
+        d1 = one._data(q0, v0, one._targets(arm.fk(Q0) + 0.05))
+        c1 = np.empty(one.rows)
+        one._evaluate(x[4 * k : 4 * k + 4], np.zeros(one.rows), d1, 0, np.empty(4),
+                      np.empty((4, 4)), c1, np.empty((one.rows, 4)))  # fmt: skip
+        np.testing.assert_array_equal(c[lin + k * mc : lin + (k + 1) * mc], c1[16 : 16 + mc])
     nv, m = 16, mpc.rows
     for _ in range(5):
         x = np.tile(Q0, 4) + rng.uniform(-0.1, 0.1, nv)
@@ -82,13 +97,17 @@ def test_the_plan_callback_matches_finite_differences(arm) -> None:
 def test_a_seeded_run_keeps_every_limit_and_tracks(arm, kind: str) -> None:
     """300 ticks: no limit, velocity or acceleration violation, no safe stop, and the target
     tracked: within 1 mm RMS after the first second on the smooth scripts; the jump's 0.15 m
-    step reached (within 1 mm) within 0.5 s."""
-    mpc = MPC(arm, horizon=10, dt=DT, velocity_limit=3.0, acceleration_limit=30.0)
+    step reached (within 1 mm) within 0.5 s; the plans converged."""
+    mpc = MPC(arm, horizon=10, dt=DT, velocity_limit=3.0, acceleration_limit=30.0,
+              time_budget=None)  # fmt: skip
     target = kinopt.scripted_target(kind, arm.fk(Q0), radius=0.2, speed=0.3, jump=0.15,
                                     jump_time=1.0, dt=DT, seed=3)  # fmt: skip
     rec = kinopt.simulate(mpc, Q0, target, 300)
     s = rec.summary(settle=1.0)
     assert s["limit_violations"] == 0 and s["safe_stops"] == 0
+    # the plans solved (a failed solve, say a non-finite row, leaves MAX_ITER on every tick;
+    # the jump's first tick may run out of iterations with a feasible command)
+    assert (rec.status == int(Status.CONVERGED)).mean() >= 0.99
     if kind == "jump":
         after = rec.t >= 1.5
         assert rec.position_error[after].max() <= 1e-3
@@ -99,23 +118,27 @@ def test_a_seeded_run_keeps_every_limit_and_tracks(arm, kind: str) -> None:
 def test_a_passing_obstacle_is_avoided_within_every_limit(arm) -> None:
     """A circle passing over the tracked circle: the clearance constraint becomes active
     (the tip dips: the smallest clearance is within 5 mm of the margin), no collision, no
-    limit violation, no safe stop; the margin itself is kept up to what the obstacle moves
-    in one tick (the plan holds the obstacle where it is now)."""
+    limit violation, no safe stop, and the margin kept: the plan sees the obstacle where it
+    will be at each stage. Held where it is now (no prediction), the margin is kept only up
+    to what the obstacle moves in one tick."""
     mpc = MPC(arm, horizon=10, dt=DT, scene=_passing_circle(0.0), margin=0.01,
-              velocity_limit=3.0, acceleration_limit=30.0)  # fmt: skip
+              velocity_limit=3.0, acceleration_limit=30.0, time_budget=None)  # fmt: skip
     target = kinopt.scripted_target("circle", arm.fk(Q0), radius=0.2, speed=0.3, dt=DT)
     rec = kinopt.simulate(mpc, Q0, target, 350, scene=_passing_circle)
     s = rec.summary()
     assert s["limit_violations"] == 0 and s["collisions"] == 0 and s["safe_stops"] == 0
-    assert rec.clearance.min() >= 0.01 - 0.25 * DT
+    assert s["margin_violations"] == 0
     assert rec.clearance.min() <= 0.015
+    held = kinopt.simulate(mpc, Q0, target, 350, scene=_passing_circle, predict=False)
+    assert held.summary()["collisions"] == 0
+    assert held.clearance.min() >= 0.01 - 0.25 * DT
 
 
 def test_warm_starts_take_fewer_iterations_than_cold_ones(arm) -> None:
     """The same states re-planned from the shifted previous plan (warm) and from rest
     (reset: cold)."""
     target = kinopt.scripted_target("circle", arm.fk(Q0), radius=0.2, speed=0.3, dt=DT)
-    mpc = MPC(arm, horizon=10, dt=DT)
+    mpc = MPC(arm, horizon=10, dt=DT, time_budget=None)
     rec = kinopt.simulate(mpc, Q0, target, 60)
     warm, cold = [], []
     for k in range(20, 60, 10):
@@ -168,7 +191,7 @@ def test_panda_tracks_a_circle_among_a_crossing_sphere(panda) -> None:
         return kinopt.Scene([{"type": "sphere", "center": [0.5, -0.6 + 0.3 * t, 0.2],
                               "radius": 0.1}])  # fmt: skip
 
-    mpc = MPC(panda, horizon=10, dt=dt, scene=sphere(0.0),
+    mpc = MPC(panda, horizon=10, dt=dt, scene=sphere(0.0), time_budget=None,
               velocity_limit=[2.175] * 4 + [2.61] * 3,
               acceleration_limit=[15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0])  # fmt: skip
     target = kinopt.scripted_target("circle", panda.fk(q0), radius=0.2, speed=0.5, dt=dt)
@@ -204,6 +227,11 @@ def test_bad_input_gets_clear_errors(arm) -> None:
         mpc.step(
             Q0, [1.0, 1.0], kinopt.Scene([{"type": "sphere", "center": [1, 1, 0], "radius": 0.1}])
         )
+    seen = MPC(arm, horizon=3, dt=DT, scene=_passing_circle(0.0))
+    with pytest.raises(KinoptError, match="horizon=3"):
+        seen.step(Q0, [1.0, 1.0], [_passing_circle(0.0)] * 2)
+    with pytest.raises(KinoptError, match="same obstacles"):
+        seen.step(Q0, [1.0, 1.0], [kinopt.Scene()] * 3)
     with pytest.raises(KinoptError, match="kind"):
         kinopt.scripted_target("spiral", [1.0, 1.0])
     with pytest.raises(KinoptError, match="ticks"):
@@ -219,11 +247,12 @@ def test_cli_runs_plots_and_animates(tmp_path, capsys) -> None:
 
     png, gif = tmp_path / "mpc.png", tmp_path / "mpc.gif"
     common = ["mpc", "--lengths", "0.5,0.5,0.5,0.5", "--q0", "0.3,0.6,0.6,0.4", "--dt", "0.02",
-              "--speed", "0.3", "--ticks", "40"]  # fmt: skip
+              "--speed", "0.3", "--ticks", "40", "--time-budget", "none"]  # fmt: skip
     assert main([*common, "--obstacle", "1.2,1.9,0,0.1", "--obstacle-velocity", "-0.2,0,0",
                  "--plot", str(png), "--gif", str(gif), "--json"]) == 0  # fmt: skip
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert summary["ticks"] == 40 and summary["limit_violations"] == 0
+    assert summary["iterations"] >= 1  # the plans are solved (the arm has no joint limits)
     assert png.stat().st_size > 10_000 and gif.stat().st_size > 10_000
     elbow = kinopt.PlanarArm([0.5, 0.5]).fk(np.array([0.3, 0.6]))
     assert main([*common, "--obstacle", f"{elbow[0]},{elbow[1]},0,0.3"]) == 1

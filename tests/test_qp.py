@@ -1,6 +1,6 @@
 """The dense dual active-set QP solver (kinopt.optimize.qp): KKT conditions on random
 problems, SciPy's SLSQP as a second opinion, a textbook example, infeasible and nonconvex
-problems."""
+problems, warm starts from right and wrong guesses."""
 
 from __future__ import annotations
 
@@ -43,6 +43,28 @@ def test_kkt_conditions_hold_on_random_problems(rng, n: int, m: int, meq: int) -
         assert u[meq:].min(initial=0.0) >= -1e-12  # dual feasible
         assert np.abs(u[meq:] * slack[meq:]).max(initial=0.0) <= 1e-8 * scale  # complementary
         assert not u[~res.active].any()
+
+
+@pytest.mark.parametrize(("n", "m", "meq"), [(8, 12, 2), (20, 60, 0), (30, 10, 10)])
+def test_warm_starts_reach_the_cold_optimum(rng, n: int, m: int, meq: int) -> None:
+    """Any guess (the optimal active set, a random one, every inequality, a duplicated
+    row) ends at the cold start's optimum; the optimal active set as the guess needs no
+    step beyond entering it."""
+    for _ in range(20):
+        g, a, c, b = _random_qp(rng, n, m, meq)
+        c = np.vstack([c, c[-1]])  # a duplicated inequality: dependent when both guessed
+        b = np.append(b, b[-1])
+        cold = quadratic_program(g, a, c, b, meq)
+        assert cold.status == QP_OPTIMAL
+        guesses = [cold.active, rng.random(m + 1) < 0.5, np.ones(m + 1, dtype=bool)]
+        for guess in guesses:
+            warm = quadratic_program(g, a, c, b, meq, guess=guess)
+            assert warm.status == QP_OPTIMAL
+            np.testing.assert_allclose(warm.x, cold.x, atol=1e-8 * (1.0 + np.abs(cold.x).max()))
+            np.testing.assert_allclose(c.T @ warm.multipliers, c.T @ cold.multipliers,
+                                       atol=1e-7 * (1.0 + np.abs(a).max()))  # fmt: skip
+        exact = quadratic_program(g, a, c, b, meq, guess=cold.active)
+        assert exact.iterations <= cold.active[meq:].sum() + meq
 
 
 def test_matches_slsqp(rng) -> None:

@@ -121,7 +121,7 @@ def test_elastic_qp_and_honest_failure() -> None:
     problem = numbered_problem(2, 2, 2, 2)  # x1 = 1, x1 + x2^2 = 3
     _, g, c, jac = problem.derivatives(np.zeros(2))
     p, _, _, _, kind = qp_step(np.eye(2), g, c, jac, 2, np.full(2, -INF), np.full(2, INF),
-                                 10.0, 1e-10)  # fmt: skip
+                                 10.0, 1e-10, np.zeros(2), np.zeros(2), np.zeros(2))  # fmt: skip
     assert kind == 1  # the elastic form was used
     assert p[0] == pytest.approx(1.0, abs=1e-6) or abs(p[0] - 3.0) < 1e-6 or 1 <= p[0] <= 3
     for method in SOLVERS.values():

@@ -13,9 +13,11 @@ plan solves
 
 subject to :math:`l \le q_k \le u` (bounds), :math:`|v_k| \le v_{\max}`, :math:`|a_k| \le
 a_{\max}` (linear rows) and, with a scene, every collision distance of every stage at least
-the margin (:mod:`kinopt.ik.constrained`'s saturated clearance rows). r is the IK residual
-of the stage's target (position, or the 6-D pose with ``orientation_weight``): one target
-held over the horizon, or the target predicted at each stage (a scripted path's next N
+the margin (:mod:`kinopt.ik.constrained`'s saturated clearance rows), each stage against
+its own obstacles: the scene held over the horizon, or the obstacles predicted at each
+stage (a moving obstacle's scripted path: the plan then clears where it will be). r is the
+IK residual of the stage's target (position, or the 6-D pose with ``orientation_weight``):
+one target held over the horizon, or the target predicted at each stage (a scripted path's next N
 points: a moving target is then tracked without lag); :math:`w_k` = ``tracking_weight`` for
 k < N and ``terminal_weight`` for the last stage. The control effort is the seed's energy
 (the squared joint velocities), the smoothness the squared accelerations.
@@ -51,10 +53,15 @@ to ``MPC_TOL``) and the next configuration's distances at least the margin, and 
 plan that is feasible as a whole (every stage, the terminal braking rows). The previous
 plan, shifted and continued by braking, is the first candidate; the solve runs in chunks of
 ``CHUNK`` iterations, each chunk's feasible plan replacing it, until it converges or the
-per-tick ``time_budget`` is spent (status ``TIME_BUDGET``: the last feasible plan's
-command). Where no feasible command was found the controller **stops safely**: each joint
-decelerates at most at its acceleration limit, the velocity clipped so the next position
-stays inside the limits (status ``SAFE_STOP``).
+per-tick ``time_budget`` would be spent (status ``TIME_BUDGET``: the last feasible plan's
+command). A chunk starts only if the time spent plus the chunks' expected duration (the
+latest chunk's at once if it was longer, else a decaying average) stays within the
+budget, so a tick overruns it by at most one chunk slower than the ones before it. The
+default budget, 1.5 ms, is a 500 Hz loop's (the issue's real-time figure); ``None`` runs
+up to ``MAX_CHUNKS`` chunks, the same iterations on every machine. Where no feasible
+command was found the controller **stops safely**: each joint decelerates at most at its
+acceleration limit, the velocity clipped so the next position stays inside the limits
+(status ``SAFE_STOP``).
 """
 
 from __future__ import annotations
@@ -72,7 +79,7 @@ from kinopt.collision.bodies import (
     clearance_inequalities,
     planar_clearance_constraints,
 )
-from kinopt.collision.scene import Scene
+from kinopt.collision.scene import Scene, obstacle_bounds
 from kinopt.errors import KinoptError
 from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
 from kinopt.ik.solver import IKSolver
@@ -87,26 +94,34 @@ __all__ = ["MPC", "MPCCommand"]
 
 # Solver iterations per chunk: the time budget and the feasibility of the command are
 # checked between chunks.
-CHUNK = 2
-# Most chunks per tick when no time budget is given.
-MAX_CHUNKS = 25
+CHUNK = 1
+# Most chunks per tick.
+MAX_CHUNKS = 50
+# The default per-tick time budget [s]: a 500 Hz loop with a quarter of its period left to
+# the robot's own.
+TIME_BUDGET = 1.5e-3
 # KKT tolerance of a tick's plan (its first stage is applied and the rest re-planned next
 # tick: far below the tracking accuracy asked, 1e-3 m, is enough).
 MPC_TOL = 1e-6
 # How far outside the joint limits a given state q may lie (rounding) [rad].
 FEASIBLE_TOL = 1e-9
+# How far below the margin a plan's stages after the first may come (a fraction of the
+# margin): they are re-planned before they run, against the obstacles seen then.
+LATER_STAGE_SLACK = 0.5
 
 
 @njit(cache=True, inline="always")
 def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
                c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """f, g, h, c, jac of the plan (module text), ``stage`` evaluating one configuration's
-    residual (toward its own target, ``targets[k]``) and clearance rows; data = (base,
-    targets (N, ...), coll, band, weights (N,), quad (nv, nv), linear (nv,), constant, rows
-    (nl, nv), rhs (nl,), n, m_res, mc, brake = (lower, upper, amax, dt, q0)): rows are the
-    linear ones, then each stage's clearance rows, then the 2 n terminal braking rows."""
-    (base, targets, coll, band, weights, quad, linear, constant, rows, rhs, n, m_res, mc,
-     brake) = data  # fmt: skip
+    residual (toward its own target, ``targets[k]``) and clearance rows (against its own
+    obstacles, ``obstacles[k]`` with their bounding spheres ``bounds[k]``); data = (base,
+    targets (N, ...), coll, obstacles (N, K, 16), bounds (N, K, 4), band, weights (N,), quad
+    (nv, nv), linear (nv,), constant, rows (nl, nv), rhs (nl,), n, m_res, mc, brake =
+    (lower, upper, amax, dt, q0)): rows are the linear ones, then each stage's clearance
+    rows, then the 2 n terminal braking rows."""
+    (base, targets, coll, obstacles, bounds, band, weights, quad, linear, constant, rows, rhs,
+     n, m_res, mc, brake) = data  # fmt: skip
     nv = x.shape[0]
     stages = nv // n
     nl = rows.shape[0]
@@ -127,7 +142,7 @@ def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, 
     cj = np.empty((mc, n))
     for k in range(stages):
         q = x[k * n : (k + 1) * n]
-        stage(q, base, targets[k], coll, band, r, jr, cc, cj)
+        stage(q, base, targets[k], coll, obstacles[k], bounds[k], band, r, jr, cc, cj)
         w = weights[k]
         off = k * n
         for i in range(m_res):
@@ -160,7 +175,7 @@ def _braking_rows(x: FloatArray, brake: Any, n: int, stages: int, row0: int, ord
                   c: FloatArray, jac: FloatArray) -> None:  # fmt: skip
     """The terminal braking rows (module text): per joint, u - q_N - max(v_N, 0)^2 / (2 a)
     >= 0 and q_N - l - min(v_N, 0)^2 / (2 a) >= 0, v_N = (q_N - q_{N-1}) / dt (q_0 when
-    N = 1)."""
+    N = 1); a joint without finite limits gets the met rows 1 >= 0."""
     lower, upper, amax, dt, q0 = brake
     last = (stages - 1) * n
     for j in range(n):
@@ -170,6 +185,9 @@ def _braking_rows(x: FloatArray, brake: Any, n: int, stages: int, row0: int, ord
         down = min(v, 0.0)
         c[row0 + j] = upper[j] - x[last + j] - up * up / (2.0 * amax[j])
         c[row0 + n + j] = x[last + j] - lower[j] - down * down / (2.0 * amax[j])
+        if not (np.isfinite(lower[j]) and np.isfinite(upper[j])):  # no limit to brake for
+            c[row0 + j] = c[row0 + n + j] = 1.0  # (met; its Jacobian rows stay 0)
+            continue
         if order >= 1:
             du = up / (amax[j] * dt)  # d(up^2 / 2a) / dq_N; its negative along q_{N-1}
             dd = down / (amax[j] * dt)
@@ -182,21 +200,26 @@ def _braking_rows(x: FloatArray, brake: Any, n: int, stages: int, row0: int, ord
 
 @njit(cache=True)
 def _planar_stage(
-    q: FloatArray, base: Any, target: FloatArray, coll: Any, band: float, r: FloatArray,
-    jr: FloatArray, cc: FloatArray, cj: FloatArray,
+    q: FloatArray, base: Any, target: FloatArray, coll: Any, obstacles: FloatArray,
+    bounds: FloatArray, band: float, r: FloatArray, jr: FloatArray, cc: FloatArray,
+    cj: FloatArray,
 ) -> None:  # fmt: skip
     planar_residual(q, (base[0], target), r, jr)
-    count, _ = planar_clearance_constraints(base[0], q, coll, band, True, cj, cc)
+    stage_coll = (coll[0], obstacles, coll[2], bounds)
+    count, _ = planar_clearance_constraints(base[0], q, stage_coll, band, True, cj, cc)
     clearance_inequalities(count, cc, cj, band)
 
 
 @njit(cache=True)
 def _chain_stage(
-    q: FloatArray, base: Any, target: FloatArray, coll: Any, band: float, r: FloatArray,
-    jr: FloatArray, cc: FloatArray, cj: FloatArray,
+    q: FloatArray, base: Any, target: FloatArray, coll: Any, obstacles: FloatArray,
+    bounds: FloatArray, band: float, r: FloatArray, jr: FloatArray, cc: FloatArray,
+    cj: FloatArray,
 ) -> None:  # fmt: skip
     chain_residual(q, (base[0], base[1], target, base[3], base[4], base[5], base[6]), r, jr)
-    count, _ = chain_clearance_constraints(base[0], base[1], q, coll, band, True, cj, cc,
+    stage_coll = (coll[0], coll[1], coll[2], coll[3], coll[4], coll[5], coll[6], coll[7],
+                  obstacles, coll[9], bounds)  # fmt: skip
+    count, _ = chain_clearance_constraints(base[0], base[1], q, stage_coll, band, True, cj, cc,
                                            SMOOTH_MIN)  # fmt: skip
     clearance_inequalities(count, cc, cj, band)
 
@@ -306,7 +329,8 @@ class MPC:
         orientation_weight: w [m/rad] of the rotation residual.
         tracking_weight, terminal_weight: w_k of the stages before the last and of the last.
         effort_weight (> 0), smoothness_weight (>= 0): w_e, w_s of the module text.
-        time_budget: seconds per tick (None: up to MAX_CHUNKS chunks of CHUNK iterations).
+        time_budget: seconds per tick (None: up to MAX_CHUNKS chunks of CHUNK iterations,
+            the same iterations on every machine).
     """
 
     def __init__(
@@ -314,7 +338,7 @@ class MPC:
         model: KinematicModel,
         *,
         horizon: int = 10,
-        dt: float = 0.02,
+        dt: float = 0.01,
         velocity_limit: Any = 2.0,
         acceleration_limit: Any = 20.0,
         scene: Scene | None = None,
@@ -327,7 +351,7 @@ class MPC:
         terminal_weight: float = 10.0,
         effort_weight: float = 1e-4,
         smoothness_weight: float = 1e-7,
-        time_budget: float | None = None,
+        time_budget: float | None = TIME_BUDGET,
     ) -> None:
         if not isinstance(model, KinematicModel):
             raise KinoptError(
@@ -364,17 +388,25 @@ class MPC:
         self.scene: Scene = Scene() if self._ik.scene is None else self._ik.scene
         self._mc = constrained.m
         self._coll = constrained.coll_args
+        # the obstacle rows and their bounding spheres sit at coll[at], coll[at + 2]
+        self._obstacles_at = 1 if kernel == "planar" else 8
+        self._stage_scenes(self.scene)
         self._weights = np.full(self.horizon, tracking)
         self._weights[-1] = terminal
         dv, da = difference_operators(n, self.horizon, self.dt)
         self._dv, self._da = dv, da
         self._quad = self.dt * (self.effort_weight * dv.T @ dv + self.smoothness_weight * da.T @ da)
         self._rows = _linear_rows(dv, da, n, self.horizon)
+        self._vmax = np.tile(self.velocity_limit, (self.horizon, 1))
+        self._amax = np.tile(self.acceleration_limit, (self.horizon, 1))
+        self._chunk_time = 0.0
+        self._loaded = False
         self._lower = np.tile(model.lower, self.horizon)
         self._upper = np.tile(model.upper, self.horizon)
         self._params = NLPParams(MPC_TOL, CHUNK, 1e-4, True, 0.1, 1e-10, -np.inf)
-        self._plan: FloatArray | None = None
+        self._plan: FloatArray | None = None  # the last iterate and its multipliers
         self._lam: FloatArray | None = None
+        self._fallback: FloatArray | None = None  # the last feasible plan
         self._v = np.zeros(n)
         nv, m = n * self.horizon, self.rows  # the re-check's scratch (values only)
         self._scratch = (np.zeros(m), np.empty(nv), np.empty((nv, nv)), np.empty(m),
@@ -390,22 +422,24 @@ class MPC:
         """Forget the previous plan (the next step starts cold, from rest)."""
         self._plan = None
         self._lam = None
+        self._fallback = None
         self._v = np.zeros(self.model.n)
 
     def _data(self, q0: FloatArray, v0: FloatArray, targets: FloatArray) -> Any:
         n, stages, dt = self.model.n, self.horizon, self.dt
         ev, ea = difference_offsets(q0, v0, stages, dt)
         we, ws = self.effort_weight * dt, self.smoothness_weight * dt
-        linear = we * self._dv.T @ ev + ws * self._da.T @ ea
-        constant = 0.5 * (we * ev @ ev + ws * ea @ ea)
-        vmax = np.tile(self.velocity_limit, stages).reshape(stages, n)
-        amax = np.tile(self.acceleration_limit, stages).reshape(stages, n)
+        k = min(2, stages) * n  # e_v, e_a vanish past the first two stages
+        linear = we * self._dv[:k].T @ ev[:k] + ws * self._da[:k].T @ ea[:k]
+        constant = 0.5 * (we * ev[:k] @ ev[:k] + ws * ea[:k] @ ea[:k])
         ev2, ea2 = ev.reshape(stages, n), ea.reshape(stages, n)
         # the rows' offsets, per stage in the order of _linear_rows (c = C x - d)
+        vmax, amax = self._vmax, self._amax
         rhs = np.hstack([ev2 - vmax, -ev2 - vmax, ea2 - amax, -ea2 - amax]).ravel()
         base = self._constrained.base_family.args(self._constrained.base_data, targets[0], n)
-        return (base, targets, self._coll, CAP_BAND, self._weights, self._quad, linear,
-                float(constant), self._rows, rhs, n, self._ik.kind.m, self._mc,
+        return (base, targets, self._coll, self._obstacles, self._bounds, CAP_BAND,
+                self._weights, self._quad, linear, float(constant), self._rows, rhs, n,
+                self._ik.kind.m, self._mc,
                 (self.model.lower, self.model.upper, self.acceleration_limit, dt, q0))  # fmt: skip
 
     def _state(self, state: Any) -> tuple[FloatArray, FloatArray]:
@@ -441,74 +475,99 @@ class MPC:
             raise KinoptError("target must be finite (no NaN or inf)")
         return np.repeat(out, self.horizon, axis=0) if one else out
 
-    def _set_scene(self, scene: Scene) -> None:
-        if not isinstance(scene, Scene):
-            raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
-        bodies = self._ik.bodies
-        if bodies is None:
+    def _stage_scenes(self, scene: Any) -> None:
+        """Each stage's obstacles: one Scene held over the horizon, or a sequence of
+        ``horizon`` Scenes (the obstacles predicted at each stage), each with the obstacles
+        (count and kinds) of the MPC's scene."""
+        scenes = [scene] if isinstance(scene, Scene) else scene
+        if not isinstance(scenes, list | tuple) or len(scenes) not in (1, self.horizon):
+            raise KinoptError(
+                f"scene must be a kinopt.Scene or a sequence of horizon={self.horizon} Scenes "
+                f"(one per stage), got {type(scene).__name__}"
+            )
+        for sc in scenes:
+            if not isinstance(sc, Scene):
+                raise KinoptError(f"scene must be a kinopt.Scene, got {type(sc).__name__}")
+        ref = self._coll[self._obstacles_at]
+        if self._ik.bodies is None and any(len(sc) for sc in scenes):
             raise KinoptError("this MPC has no collision bodies: give it a scene at construction")
-        coll = bodies.kernel_data(scene, self._ik.margin, self._self_collision)
-        old = self._coll
-        if any(np.shape(a) != np.shape(b) for a, b in zip(coll, old, strict=True)):
+        rows = np.array([sc.rows for sc in scenes]).reshape(len(scenes), -1, ref.shape[1])
+        if rows.shape[1:] != ref.shape or not np.array_equal(rows[:, :, 0], np.broadcast_to(
+            ref[:, 0], rows.shape[:2]
+        )):  # fmt: skip
             raise KinoptError(
                 "scene must have the same obstacles (count and kinds) as the MPC's scene"
             )
-        self._coll = coll
-        self.scene = scene
+        if rows.shape[0] == 1:
+            rows = np.repeat(rows, self.horizon, axis=0)
+        self._obstacles = np.ascontiguousarray(rows)
+        self._bounds = np.ascontiguousarray(obstacle_bounds(rows))
+        self.scene = scenes[0]
 
-    def step(self, state: Any, target: Any, scene: Scene | None = None) -> MPCCommand:
+    def step(self, state: Any, target: Any, scene: Any = None) -> MPCCommand:
         """One control tick from ``state`` (q, or (q, v); q alone takes v as the last
         command) toward ``target`` (a (2,) point for a planar arm, a (4, 4) pose or (3,)
         point for a chain, held over the horizon; or a sequence of ``horizon`` of them, the
-        target predicted at each stage), among ``scene`` (the obstacles moved; None: as
-        before)."""
+        target predicted at each stage), among ``scene`` (the obstacles moved, held over the
+        horizon; or a sequence of ``horizon`` Scenes, the obstacles predicted at each stage;
+        None: as before)."""
         start = time.perf_counter()
         q0, v0 = self._state(state)
         if scene is not None:
-            self._set_scene(scene)
+            self._stage_scenes(scene)
         targets = self._targets(target)
         n, stages = self.model.n, self.horizon
         data = self._data(q0, v0, targets)
         m = self.rows
         best: FloatArray | None = None
-        if self._plan is None:
-            x = np.tile(q0, stages)
+        if self._plan is None or self._lam is None:  # from the state, braking
+            x = self._braking_plan(q0, v0)
             lam = np.zeros(m)
-        else:
+        else:  # the last iterate, shifted (it goes on where the last tick stopped)
             x = self._shifted(self._plan)
             lam = self._shift(self._lam)
-            best = self._feasible(q0, v0, x, data)  # the previous plan, continued
         best_x = x
+        if self._fallback is not None:  # the last feasible plan, continued
+            best_x = x if self._fallback is self._plan else self._shifted(self._fallback)
+            best = self._feasible(q0, v0, best_x, data)
         iterations = 0
         status = Status.MAX_ITER
-        for _ in range(MAX_CHUNKS):
+        for chunk in range(MAX_CHUNKS):
+            if (
+                self.time_budget is not None
+                and chunk
+                and (time.perf_counter() - start + self._chunk_time > self.time_budget)
+            ):  # another chunk would likely overrun the budget
+                status = Status.TIME_BUDGET
+                break
+            began = time.perf_counter()
             raw = self._entry(data, x, lam, self._lower, self._upper, 0, self._params)
             res = result_of(raw, 0)
             iterations += res.nit
+            if res.status not in (Status.CONVERGED, Status.MAX_ITER):
+                break  # (x, lam) stay the last good iterate
             x, lam = res.x, res.lam
             v = self._feasible(q0, v0, x, data)
+            # the chunks' duration expected: the latest at once if longer, else decaying to it
+            spent = time.perf_counter() - began
+            if self._loaded:  # (the first chunk ever loads the compiled kernels)
+                expected = max(spent, 0.8 * self._chunk_time + 0.2 * spent)
+                self._chunk_time = min(expected, self.time_budget or expected)
+            self._loaded = True
             if v is not None:
                 best, best_x = v, x
-                self._lam = lam
             if res.status == Status.CONVERGED and v is not None:
                 status = Status.CONVERGED
                 break
-            if res.status not in (Status.CONVERGED, Status.MAX_ITER):
-                break
-            if self.time_budget is not None and time.perf_counter() - start > self.time_budget:
-                status = Status.TIME_BUDGET
-                break
+        self._plan, self._lam = x, lam
         feasible = best is not None
         if best is None:
             status = Status.SAFE_STOP
             best = self.safe_stop(q0, v0)
-            best_x = np.tile(q0 + best * self.dt, stages)
-            self._plan = None
-            self._lam = None
+            best_x = self._braking_plan(q0, v0)
+            self._fallback = None
         else:
-            self._plan = best_x.copy()
-            if self._lam is None:
-                self._lam = np.zeros(m)
+            self._fallback = best_x
         self._v = best.copy()
         plan = np.vstack([q0, best_x.reshape(stages, n)])
         r, _ = self._constrained._target_residual(self._constrained.data(targets[0]), plan[1])
@@ -520,14 +579,25 @@ class MPC:
         from the old last one at the old last velocity decelerated by at most the
         acceleration limit (so the shifted plan meets every row the old one met, with the
         obstacles where they were)."""
-        n, dt = self.model.n, self.dt
+        n = self.model.n
         last = plan[-n:]
         prev = plan[-2 * n : -n] if self.horizon > 1 else last
-        v = (last - prev) / dt
-        dv = self.acceleration_limit * dt
+        return np.concatenate([plan[n:], self._braked(last, (last - prev) / self.dt)])
+
+    def _braked(self, q: FloatArray, v: FloatArray) -> FloatArray:
+        """The next position from (q, v) braking at the acceleration limit (clipped into the
+        joint limits)."""
+        dv = self.acceleration_limit * self.dt
         v = v - np.clip(v, -dv, dv)
-        nxt = np.clip(last + v * dt, self.model.lower, self.model.upper)
-        return np.concatenate([plan[n:], nxt])
+        return np.clip(q + v * self.dt, self.model.lower, self.model.upper)
+
+    def _braking_plan(self, q0: FloatArray, v0: FloatArray) -> FloatArray:
+        """The N stages of braking from the state: the first the safe stop's command, each
+        next one braked from the last (:meth:`_braked`)."""
+        out = [q0, q0 + self.safe_stop(q0, v0) * self.dt]
+        for _ in range(self.horizon - 1):
+            out.append(self._braked(out[-1], (out[-1] - out[-2]) / self.dt))
+        return np.concatenate(out[1:])
 
     def _shift(self, lam: FloatArray | None) -> FloatArray:
         """The multipliers of a plan shifted by one stage: the linear rows' blocks (4 n per
@@ -552,9 +622,10 @@ class MPC:
 
     def _feasible(self, q0: FloatArray, v0: FloatArray, x: FloatArray, data: Any
                   ) -> FloatArray | None:  # fmt: skip
-        """The plan's first command if the whole plan is feasible (every row, including every
-        stage's clearance and the terminal braking rows, to MPC_TOL in its units: so the
-        next tick has this plan, continued, to fall back on), clipped into
+        """The plan's first command if the whole plan is feasible (every row, including the
+        first stage's clearance and the terminal braking rows, to MPC_TOL in its units: so
+        the next tick has this plan, continued, to fall back on; the later stages'
+        clearances to LATER_STAGE_SLACK of the margin), clipped into
         :meth:`_command_box` (exact limits for the next tick); None otherwise."""
         n = self.model.n
         v = (x[:n] - q0) / self.dt
@@ -563,7 +634,14 @@ class MPC:
             return None
         lam, g, h, c, jac = self._scratch
         self._evaluate(x, lam, data, 0, g, h, c, jac)
-        if c.min() < -MPC_TOL:
+        first = self._rows.shape[0] + self._mc  # the linear rows, the first stage's clearance
+        brake = first + (self.horizon - 1) * self._mc
+        slack = LATER_STAGE_SLACK * self._ik.margin
+        if (
+            c[:first].min(initial=0.0) < -MPC_TOL
+            or c[first:brake].min(initial=0.0) < -slack - MPC_TOL
+            or c[brake:].min(initial=0.0) < -MPC_TOL
+        ):
             return None
         return np.clip(v, lo, hi)
 

@@ -3,8 +3,10 @@ with scripted targets and obstacles.
 
 The robot integrates each command exactly, :math:`q \leftarrow q + v \Delta t` (a
 kinematic model: the commanded joint velocity is the joint velocity). Every tick the
-controller sees the state (q, v), the target's next ``horizon`` points of its script (the
-prediction a planner of a scripted path has) and the scene at that time; the record keeps,
+controller sees the state (q, v) and, with ``predict`` (the default), the target's and the
+obstacles' next ``horizon`` points of their scripts, one per stage (the prediction a
+planner of scripted paths has), or without it the target and the scene of that time held
+over the horizon (a controller with no model of their motion); the record keeps,
 per tick, the solve time and iterations, the status, the tracking error after the tick (the
 position [m] and rotation [rad] errors of the new configuration against the target at
 t + dt), the margins to the joint, velocity and acceleration limits (negative: violated)
@@ -153,9 +155,11 @@ class SimulationRecord:
 def simulate(
     mpc: MPC, q0: Any, target: Callable[[float], Any], ticks: int,
     scene: Callable[[float], Scene] | Scene | None = None, v0: Any = None,
+    predict: bool = True,
 ) -> SimulationRecord:  # fmt: skip
     """Run ``mpc`` for ``ticks`` ticks from (q0, v0 = 0) toward ``target(t)`` among
-    ``scene(t)`` (or a fixed Scene; None: the MPC's own); module text."""
+    ``scene(t)`` (or a fixed Scene; None: the MPC's own), the target and obstacles
+    predicted over the horizon or held (``predict``); module text."""
     ticks = as_int(ticks, "ticks", minimum=1)
     if not callable(target):
         raise KinoptError("target must be a function of time t [s] -> target")
@@ -179,14 +183,20 @@ def simulate(
     bodies = mpc._ik.bodies
     for k in range(ticks):
         t = k * dt
-        preds = [target(t + (i + 1) * dt) for i in range(horizon)]
-        world = scene_at(t)
+        moved = scene_at(t + dt)  # where the obstacles are when the command has run
+        if predict:
+            preds = [target(t + (i + 1) * dt) for i in range(horizon)]
+            world: Any = moved
+            if moved is not None and callable(scene):  # the obstacles at each stage
+                world = [moved] + [scene_at(t + (i + 1) * dt) for i in range(1, horizon)]
+        else:
+            preds, world = [target(t)] * horizon, scene_at(t)
         start = time.perf_counter()
         cmd = mpc.step((q, v), preds, world)
         elapsed = time.perf_counter() - start
         v_new = cmd.velocity
         q_new = q + v_new * dt
-        goal = np.asarray(preds[0], dtype=np.float64)
+        goal = np.asarray(target(t + dt), dtype=np.float64)
         pos, rot = _errors(model, q_new, goal)
         rec["t"].append(t)
         rec["targets"].append(goal)
@@ -199,7 +209,6 @@ def simulate(
         rec["vel"].append(float((mpc.velocity_limit - np.abs(v_new)).min()))
         acc = np.abs(v_new - v) / dt
         rec["acc"].append(float((mpc.acceleration_limit - acc).min()))
-        moved = scene_at(t + dt)
         after: Scene = mpc.scene if moved is None else moved
         if bodies is not None and mpc._mc:
             d = bodies.clearances(q_new, after)

@@ -45,7 +45,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--obstacle", help="a moving sphere x,y,z,radius [m] (z = 0 for a planar arm)")
     p.add_argument("--obstacle-velocity", default="0,0,0", help="its velocity [m/s]")
     p.add_argument("--margin", type=float, default=0.01, help="clearance kept [m]")
-    p.add_argument("--time-budget", type=float, default=None, help="seconds per tick")
+    p.add_argument("--time-budget", help="seconds per tick, or 'none' (default: the MPC's, "
+                   "1.5 ms)")  # fmt: skip
     p.add_argument("--plot", metavar="FILE", help="save the per-tick figures (PNG)")
     p.add_argument("--gif", metavar="FILE", help="save an animation (GIF, every 5th tick)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
@@ -73,9 +74,15 @@ def run(args: argparse.Namespace) -> int:
         def scene_at(t: float) -> Scene:
             return Scene([{"type": "sphere", "center": list(start + vel * t), "radius": r}])
 
+    budget: dict[str, Any] = {}
+    if args.time_budget is not None:
+        budget["time_budget"] = (
+            None if args.time_budget.lower() == "none"
+            else parse_list(args.time_budget, "--time-budget", 1)[0]
+        )  # fmt: skip
     mpc = MPC(model, horizon=args.horizon, dt=args.dt, velocity_limit=vlim,
-              acceleration_limit=alim, margin=args.margin, time_budget=args.time_budget,
-              scene=None if scene_at is None else scene_at(0.0))  # fmt: skip
+              acceleration_limit=alim, margin=args.margin,
+              scene=None if scene_at is None else scene_at(0.0), **budget)  # fmt: skip
     target = scripted_target(args.script, model.fk(q0), radius=args.radius, speed=args.speed,
                              jump=args.jump, dt=args.dt)  # fmt: skip
     mpc.step(q0, target(args.dt))  # load the compiled kernels before timing

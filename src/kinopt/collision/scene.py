@@ -71,21 +71,20 @@ def obstacle_distance(
 
 
 def obstacle_bounds(rows: FloatArray) -> FloatArray:
-    """(K, 4) a bounding sphere (center, radius [m]) of each obstacle row, for the broad
-    phase of the compiled loops (a half-space: radius inf, never skipped)."""
-    out = np.zeros((rows.shape[0], 4))
-    for o, row in enumerate(rows):
-        kind = int(row[0])
-        if kind == SPHERE:
-            out[o] = (*row[1:4], row[4])
-        elif kind == CAPSULE:
-            out[o, :3] = 0.5 * (row[1:4] + row[4:7])
-            out[o, 3] = 0.5 * np.linalg.norm(row[4:7] - row[1:4]) + row[7]
-        elif kind == BOX:
-            out[o] = (*row[1:4], np.linalg.norm(row[13:16]))
-        else:
-            out[o, 3] = np.inf
-    return out
+    """(..., 4) a bounding sphere (center, radius [m]) of each obstacle row (..., 16), for
+    the broad phase of the compiled loops (a half-space: radius inf, never skipped)."""
+    rows = np.asarray(rows, dtype=np.float64)
+    kind = rows[..., 0:1]
+    center = np.where(kind == CAPSULE, 0.5 * (rows[..., 1:4] + rows[..., 4:7]), rows[..., 1:4])
+    radius = np.where(
+        kind[..., 0] == CAPSULE,
+        0.5 * np.linalg.norm(rows[..., 4:7] - rows[..., 1:4], axis=-1) + rows[..., 7],
+        np.where(kind[..., 0] == BOX, np.linalg.norm(rows[..., 13:16], axis=-1), rows[..., 4]),
+    )
+    halfspace = kind[..., 0] == HALFSPACE
+    center = np.where(halfspace[..., None], 0.0, center)
+    radius = np.where(halfspace, np.inf, radius)
+    return np.concatenate([center, radius[..., None]], axis=-1)
 
 
 @njit(cache=True)

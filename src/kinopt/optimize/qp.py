@@ -32,11 +32,23 @@ As in Goldfarb and Idnani's paper (and quadprog), :math:`M` is never formed: wit
 rotates :math:`d_2` onto its first entry (Givens rotations of J's columns) and appends
 :math:`[d_1; \|d_2\|]` to R; dropping a constraint deletes its column of R and restores the
 triangle by rotations applied to R's rows and J's columns. Each step costs O(n^2).
+
+**Warm start.** Any active set whose equality-constrained minimum has nonnegative
+inequality multipliers is a valid start of the method. Given a guess (say the active set
+of the previous QP of an SQP, or of the previous tick of a controller), the equalities and
+the guessed inequalities are entered as equalities: each a full step of either sign, so x
+stays the minimum with the set entered as equalities (a guessed row dependent on those
+before is skipped). The inequality with the most negative multiplier is then dropped, x
+and u recomputed for the smaller set (with :math:`y_1 = R^{-T} b_A`:
+:math:`x = J_1 y_1 - J_2 J_2^T a`, :math:`u = R^{-1}(y_1 + J_1^T a)`), until none is
+negative; the method goes on from there. A right guess leaves only the changes to do
+(without it, a controller's QP with 50 active rows out of 700 took 257 steps); a wrong
+one costs its entries and drops but never the optimum (tested).
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -45,6 +57,7 @@ from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_factor
 
 __all__ = [
+    "NO_GUESS",
     "QP_INFEASIBLE",
     "QP_MAX_ITER",
     "QP_NOT_CONVEX",
@@ -58,6 +71,8 @@ QP_OPTIMAL = 0
 QP_INFEASIBLE = 1
 QP_NOT_CONVEX = 2
 QP_MAX_ITER = 3
+# solve_qp's guess when there is none (a cold start).
+NO_GUESS = np.zeros(0, dtype=np.bool_)
 
 
 class QPResult(NamedTuple):
@@ -107,13 +122,14 @@ def _rotate_rows(mat: FloatArray, a: int, b: int, c: float, s: float) -> None:
 @njit(cache=True)
 def solve_qp(
     g: FloatArray, a: FloatArray, c: FloatArray, b: FloatArray, meq: int, tol: float,
-    max_iter: int,
+    max_iter: int, guess: np.ndarray,
 ) -> tuple[FloatArray, FloatArray, int, int, np.ndarray]:  # fmt: skip
     """Solve the QP of the module text; returns the fields of :class:`QPResult`.
 
     g (n, n) SPD; a (n,); c (m, n) constraint rows, the first ``meq`` equalities; b (m,);
     tol: the violation [units of b] below which a constraint counts as met; max_iter: most
-    steps (each adds or drops one constraint).
+    steps (each adds or drops one constraint); guess: (m,) bool, the inequalities thought
+    active (module text, *warm start*), or (0,) for none.
     """
     n = g.shape[0]
     m = c.shape[0]
@@ -123,6 +139,21 @@ def solve_qp(
     active = np.zeros(m, dtype=np.bool_)
     if not ok:
         return x, u_all, QP_NOT_CONVEX, 0, active
+    # the rows' nonzeros (CSR): the scans for violated rows touch only them
+    start = np.zeros(m + 1, dtype=np.int64)
+    for i in range(m):
+        count = 0
+        for j in range(n):
+            count += c[i, j] != 0.0
+        start[i + 1] = start[i] + count
+    cols = np.empty(start[m], dtype=np.int64)
+    vals = np.empty(start[m])
+    for i in range(m):
+        k = start[i]
+        for j in range(n):
+            if c[i, j] != 0.0:
+                cols[k], vals[k] = j, c[i, j]
+                k += 1
     # x = -G^-1 a = -J J' a
     t = np.empty(n)
     for i in range(n):
@@ -147,15 +178,16 @@ def solve_qp(
     p = -1
     sp_sign = 1.0
     u_p = 0.0
+    if guess.shape[0] == m:
+        q, steps = _warm_start(c, b, a, meq, guess, jt, rr, act, sign, u, x, active, max_iter)
     while True:
         if p < 0:  # choose the next constraint to add
             worst = 0.0
             for i in range(meq):
                 if not active[i]:
-                    s = 0.0
-                    for j in range(n):
-                        s += c[i, j] * x[j]
-                    s -= b[i]
+                    s = -b[i]
+                    for k in range(start[i], start[i + 1]):
+                        s += vals[k] * x[cols[k]]
                     if p < 0 or abs(s) > worst:
                         p, worst = i, abs(s)
                         sp_sign = -1.0 if s > 0.0 else 1.0
@@ -163,10 +195,9 @@ def solve_qp(
                 worst = -tol
                 for i in range(meq, m):
                     if not active[i]:
-                        s = 0.0
-                        for j in range(n):
-                            s += c[i, j] * x[j]
-                        s -= b[i]
+                        s = -b[i]
+                        for k in range(start[i], start[i + 1]):
+                            s += vals[k] * x[cols[k]]
                         if s < worst:
                             p, worst = i, s
                 sp_sign = 1.0
@@ -228,53 +259,162 @@ def solve_qp(
         for k in range(q):
             u[k] -= step * r[k]
         u_p += step
-        if t2 <= t1:  # full step: p joins; rotate d2 onto its first entry
-            for i in range(n - 1, q, -1):
-                h = np.hypot(d[i - 1], d[i])
-                if h == 0.0:
-                    continue
-                cs, sn = d[i - 1] / h, d[i] / h
-                _rotate_rows(jt, i - 1, i, cs, sn)
-                d[i - 1], d[i] = h, 0.0
-            for k in range(q + 1):
-                rr[k, q] = d[k]
-            act[q] = p
-            sign[q] = sp_sign
-            u[q] = u_p
-            q += 1
+        if t2 <= t1:  # full step: p joins
+            q = _append(jt, rr, d, act, sign, u, q, p, sp_sign, u_p)
             active[p] = True
             p = -1
         else:  # partial step: drop the blocking constraint, restore R's triangle, p again
             active[act[block]] = False
-            for k in range(block, q - 1):
-                act[k] = act[k + 1]
-                sign[k] = sign[k + 1]
-                u[k] = u[k + 1]
-                for row in range(q):
-                    rr[row, k] = rr[row, k + 1]
-            for row in range(q):
-                rr[row, q - 1] = 0.0
-            for k in range(block, q - 1):
-                h = np.hypot(rr[k, k], rr[k + 1, k])
-                if h == 0.0:
-                    continue
-                cs, sn = rr[k, k] / h, rr[k + 1, k] / h
-                for col in range(k, q - 1):
-                    y0, y1 = rr[k, col], rr[k + 1, col]
-                    rr[k, col] = cs * y0 + sn * y1
-                    rr[k + 1, col] = -sn * y0 + cs * y1
-                _rotate_rows(jt, k, k + 1, cs, sn)
-            q -= 1
+            q = _drop(rr, jt, act, sign, u, q, block)
     for k in range(q):
         u_all[act[k]] = sign[k] * u[k]
     return x, u_all, status, steps, active
 
 
+@njit(cache=True)
+def _warm_start(
+    c: FloatArray, b: FloatArray, a: FloatArray, meq: int, guess: np.ndarray, jt: FloatArray,
+    rr: FloatArray, act: np.ndarray, sign: FloatArray, u: FloatArray, x: FloatArray,
+    active: np.ndarray, max_iter: int,
+) -> tuple[int, int]:  # fmt: skip
+    """The warm start of the module text: the equalities and the guessed inequalities
+    entered as equalities (each a full step of any sign, skipped where dependent on those
+    before), then the inequality
+    with the most negative multiplier dropped until none is, x and u recomputed for the
+    active set each time; returns (q, steps). On return (x, the active set, u) is a dual
+    feasible start of the method: x the minimum with the active set as equalities."""
+    n, m = x.shape[0], c.shape[0]
+    q = 0
+    steps = 0
+    d = np.empty(n)
+    z = np.empty(n)
+    r = np.empty(n)
+    for p in range(m):
+        if not (p < meq or guess[p]) or q == n or steps >= max_iter:
+            continue
+        for i in range(n):
+            acc = 0.0
+            for j in range(n):
+                acc += jt[i, j] * c[p, j]
+            d[i] = acc
+        tail = 0.0
+        full = 0.0
+        for i in range(n):
+            full += d[i] * d[i]
+            if i >= q:
+                tail += d[i] * d[i]
+        if tail <= 1e-20 * (1.0 + full):
+            continue  # dependent on the rows entered
+        steps += 1
+        z[:] = 0.0
+        for i in range(q, n):
+            for j in range(n):
+                z[j] += jt[i, j] * d[i]
+        for k in range(q - 1, -1, -1):
+            acc = d[k]
+            for l in range(k + 1, q):
+                acc -= rr[k, l] * r[l]
+            r[k] = acc / rr[k, k]
+        s_p = -b[p]
+        for j in range(n):
+            s_p += c[p, j] * x[j]
+        t = -s_p / tail  # z' n_p = |d2|^2
+        for j in range(n):
+            x[j] += t * z[j]
+        for k in range(q):
+            u[k] -= t * r[k]
+        q = _append(jt, rr, d, act, sign, u, q, p, 1.0, t)
+        active[p] = True
+    while q > 0:
+        worst, block = 0.0, -1
+        for k in range(q):
+            if act[k] >= meq and u[k] < worst:
+                worst, block = u[k], k
+        if block < 0:
+            break
+        steps += 1
+        active[act[block]] = False
+        q = _drop(rr, jt, act, sign, u, q, block)
+        # y1 = R^-T b_A; x = J1 y1 - J2 J2' a; u = R^-1 (y1 + J1' a)
+        y = np.empty(q)
+        for k in range(q):
+            acc = sign[k] * b[act[k]]
+            for l in range(k):
+                acc -= rr[l, k] * y[l]
+            y[k] = acc / rr[k, k]
+        x[:] = 0.0
+        for i in range(n):
+            coef = y[i] if i < q else 0.0
+            if i >= q:
+                for j in range(n):
+                    coef -= jt[i, j] * a[j]
+            for j in range(n):
+                x[j] += jt[i, j] * coef
+        for k in range(q):
+            acc = y[k]
+            for j in range(n):
+                acc += jt[k, j] * a[j]
+            d[k] = acc
+        for k in range(q - 1, -1, -1):
+            acc = d[k]
+            for l in range(k + 1, q):
+                acc -= rr[k, l] * u[l]
+            u[k] = acc / rr[k, k]
+    return q, steps
+
+
+@njit(cache=True)
+def _append(jt: FloatArray, rr: FloatArray, d: FloatArray, act: np.ndarray, sign: FloatArray,
+            u: FloatArray, q: int, p: int, sign_p: float, u_p: float) -> int:  # fmt: skip
+    """Make constraint p (d = J' n_p) active slot q: d2 rotated onto its first entry (Givens
+    rotations of J's columns), [d1; |d2|] appended to R; returns the new q."""
+    for i in range(d.shape[0] - 1, q, -1):
+        h = np.hypot(d[i - 1], d[i])
+        if h == 0.0:
+            continue
+        cs, sn = d[i - 1] / h, d[i] / h
+        _rotate_rows(jt, i - 1, i, cs, sn)
+        d[i - 1], d[i] = h, 0.0
+    for k in range(q + 1):
+        rr[k, q] = d[k]
+    act[q] = p
+    sign[q] = sign_p
+    u[q] = u_p
+    return q + 1
+
+
+@njit(cache=True)
+def _drop(rr: FloatArray, jt: FloatArray, act: np.ndarray, sign: FloatArray, u: FloatArray,
+          q: int, block: int) -> int:  # fmt: skip
+    """Delete active slot ``block``: its column of R, the triangle restored by rotations of
+    R's rows and J's columns; returns the new q."""
+    for k in range(block, q - 1):
+        act[k] = act[k + 1]
+        sign[k] = sign[k + 1]
+        u[k] = u[k + 1]
+        for row in range(q):
+            rr[row, k] = rr[row, k + 1]
+    for row in range(q):
+        rr[row, q - 1] = 0.0
+    for k in range(block, q - 1):
+        h = np.hypot(rr[k, k], rr[k + 1, k])
+        if h == 0.0:
+            continue
+        cs, sn = rr[k, k] / h, rr[k + 1, k] / h
+        for col in range(k, q - 1):
+            y0, y1 = rr[k, col], rr[k + 1, col]
+            rr[k, col] = cs * y0 + sn * y1
+            rr[k + 1, col] = -sn * y0 + cs * y1
+        _rotate_rows(jt, k, k + 1, cs, sn)
+    return q - 1
+
+
 def quadratic_program(
     g: FloatArray, a: FloatArray, c: FloatArray | None = None, b: FloatArray | None = None,
-    meq: int = 0, *, tol: float = 1e-12, max_iter: int | None = None,
+    meq: int = 0, *, tol: float = 1e-12, max_iter: int | None = None, guess: Any = None,
 ) -> QPResult:  # fmt: skip
-    """:func:`solve_qp` from Python (C and b default to no constraints)."""
+    """:func:`solve_qp` from Python (C and b default to no constraints; guess: the
+    inequalities thought active, (m,) bool, or None)."""
     n = g.shape[0]
     cc = np.zeros((0, n)) if c is None else np.ascontiguousarray(c, dtype=np.float64)
     bb = np.zeros(0) if b is None else np.ascontiguousarray(b, dtype=np.float64)
@@ -288,5 +428,6 @@ def quadratic_program(
             meq,
             tol,
             limit,
+            np.zeros(0, dtype=np.bool_) if guess is None else np.asarray(guess, dtype=np.bool_),
         )
     )

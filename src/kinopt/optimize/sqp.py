@@ -67,7 +67,7 @@ from kinopt.optimize.nlp import (
     record_iterate,
     result_of,
 )
-from kinopt.optimize.qp import QP_NOT_CONVEX, QP_OPTIMAL, solve_qp
+from kinopt.optimize.qp import NO_GUESS, QP_NOT_CONVEX, QP_OPTIMAL, solve_qp
 from kinopt.status import (
     CODE_CONVERGED,
     CODE_INFEASIBLE,
@@ -98,22 +98,38 @@ def _violation(c: FloatArray, meq: int) -> float:
 @njit(cache=True)
 def qp_step(
     b: FloatArray, g: FloatArray, c: FloatArray, jac: FloatArray, meq: int, lo: FloatArray,
-    hi: FloatArray, nu: float, regularization: float,
+    hi: FloatArray, nu: float, regularization: float, lam: FloatArray, zl0: FloatArray,
+    zu0: FloatArray,
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, int]:  # fmt: skip
     """The SQP step of the module text: (p, lam (m,), z_l (n,), z_u (n,), kind) with kind 0
     (the QP), 1 (its elastic form) or -1 (no step). lo, hi: the bounds on p (l - x, u - x).
-    Where b is not positive definite it is shifted (module text; b itself is not changed)."""
+    Where b is not positive definite it is shifted (module text; b itself is not changed).
+    The QP starts warm from the rows whose multipliers (lam, zl0, zu0: the last step's, or
+    the caller's) are positive. A met inequality with a zero gradient row (a saturated
+    clearance row) is left out of the QP: it holds for every step (multiplier 0)."""
     n, m = g.shape[0], c.shape[0]
     n_lo = 0
     n_hi = 0
     for j in range(n):
         n_lo += np.isfinite(lo[j])
         n_hi += np.isfinite(hi[j])
-    rows = np.zeros((m + n_lo + n_hi, n))
-    rhs = np.empty(m + n_lo + n_hi)
-    rows[:m] = jac
-    rhs[:m] = -c
-    k = m
+    live = np.empty(m, dtype=np.int64)  # the constraint rows the QP keeps
+    ml = 0
+    for i in range(m):
+        keep = i < meq or c[i] < 0.0
+        j = 0
+        while not keep and j < n:
+            keep = jac[i, j] != 0.0
+            j += 1
+        if keep:
+            live[ml] = i
+            ml += 1
+    rows = np.zeros((ml + n_lo + n_hi, n))
+    rhs = np.empty(ml + n_lo + n_hi)
+    for r in range(ml):
+        rows[r] = jac[live[r]]
+        rhs[r] = -c[live[r]]
+    k = ml
     for j in range(n):
         if np.isfinite(lo[j]):
             rows[k, j] = 1.0
@@ -124,19 +140,32 @@ def qp_step(
             rows[k, j] = -1.0
             rhs[k] = -hi[j]
             k += 1
+    guess = np.zeros(ml + n_lo + n_hi, dtype=np.bool_)
+    for r in range(ml):
+        guess[r] = live[r] >= meq and lam[live[r]] > 0.0
+    k = ml
+    for j in range(n):
+        if np.isfinite(lo[j]):
+            guess[k] = zl0[j] > 0.0
+            k += 1
+    for j in range(n):
+        if np.isfinite(hi[j]):
+            guess[k] = zu0[j] > 0.0
+            k += 1
     big = 0.0
     for j in range(n):
         big = max(big, abs(b[j, j]))
     gm = b.copy()
-    x, u, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10)
+    x, ul, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10, guess)
     rho = 0.0
     if status == QP_NOT_CONVEX and meq > 0:  # B + rho A_E' A_E: the same step (module text)
         rho = augmentation(b, jac[:meq], gm)
         if rho > 0.0:
-            x, u, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10)
+            x, ul, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10,
+                                           guess)  # fmt: skip
             if status == QP_OPTIMAL:
                 for i in range(meq):
-                    u[i] += rho * c[i]
+                    ul[i] += rho * c[i]
     shift = regularization * (1.0 + big)  # first enough for a semidefinite (Gauss-Newton) B
     for _ in range(12):
         if status != QP_NOT_CONVEX:
@@ -144,11 +173,16 @@ def qp_step(
         gm[:, :] = b
         for j in range(n):
             gm[j, j] += shift
-        x, u, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10)
+        x, ul, status, _, _ = solve_qp(gm, g, rows, rhs, meq, _QP_TOL, 10 * (n + k) + 10,
+                                       guess)  # fmt: skip
         rho = 0.0
         shift = 1e-3 * (1.0 + big) if shift < 1e-3 * (1.0 + big) else 10.0 * shift
     zl = np.zeros(n)
     zu = np.zeros(n)
+    u = np.zeros(m + n_lo + n_hi)  # the multipliers of every row (0 for those left out)
+    for r in range(ml):
+        u[live[r]] = ul[r]
+    u[m:] = ul[ml:]
     if status == QP_OPTIMAL:
         _bound_multipliers(u, m, lo, hi, zl, zu)
         return x, u[:m].copy(), zl, zu, 0
@@ -188,9 +222,10 @@ def qp_step(
         erows[meq + i, n + 2 * meq + slack_of[i]] = 1.0
     for j in range(ns):
         erows[m + j, n + j] = 1.0
-    erows[m + ns :, :n] = rows[m:]
-    erhs[m + ns :] = rhs[m:]
-    xe, ue, status, _, _ = solve_qp(ge, ae, erows, erhs, meq, _QP_TOL, 10 * (kk + m + ns) + 10)
+    erows[m + ns :, :n] = rows[ml:]
+    erhs[m + ns :] = rhs[ml:]
+    xe, ue, status, _, _ = solve_qp(ge, ae, erows, erhs, meq, _QP_TOL, 10 * (kk + m + ns) + 10,
+                                    NO_GUESS)  # fmt: skip
     if status != QP_OPTIMAL:
         return x, np.zeros(m), zl, zu, -1
     ub = np.empty(n_lo + n_hi + m)  # the bound rows' multipliers after the m constraint rows
@@ -366,7 +401,7 @@ def sqp_kernel(
             lo[j] = lower[j] - x[j]
             hi[j] = upper[j] - x[j]
         p, lam_qp, zl_qp, zu_qp, kind = qp_step(
-            bmat, g, c, jac, meq, lo, hi, nu, params.regularization
+            bmat, g, c, jac, meq, lo, hi, nu, params.regularization, lam, zl, zu
         )
         if kind < 0:
             code = CODE_INFEASIBLE
