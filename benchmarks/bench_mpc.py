@@ -100,9 +100,11 @@ def main() -> None:
                 records[kind] = (rec, target)
             seen = "sphere predicted" if predict else "sphere held (not predicted)"
             print(row(f"{kind}, {seen}", rec.summary(settle=0.5), mesh_clearance(rec)))
-    jump = kinopt.scripted_target("jump", start, jump=0.3, jump_time=0.5, dt=DT)
-    rec = kinopt.simulate(mpc, Q0, jump, 200)
-    print(row("0.3 m jump at 0.5 s (sphere far)", rec.summary(settle=0.0), np.inf))
+    # (0.3 m along +x leaves the Panda's reach with the hand's orientation held; along +y not)
+    jump = kinopt.scripted_target("jump", start, jump=[0.0, 0.3, 0.0], jump_time=0.5, dt=DT)
+    rec = kinopt.simulate(mpc, Q0, jump, 200, predict=False)  # unforeseen: seen as it happens
+    print(row("0.3 m jump along y at 0.5 s, unforeseen (sphere far)", rec.summary(settle=0.0),
+              np.inf))  # fmt: skip
     late = rec.t >= 0.5
     back = np.flatnonzero(late & (rec.position_error <= 5e-3))
     settle = [t for t in rec.t[back] if (rec.position_error[(rec.t >= t)] <= 5e-3).all()]

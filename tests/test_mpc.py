@@ -201,6 +201,25 @@ def test_panda_tracks_a_circle_among_a_crossing_sphere(panda) -> None:
     assert s["rms_position"] <= 5e-3 and s["rms_rotation"] <= 0.02
 
 
+def test_scripts_are_smooth_and_jumps_go_where_told() -> None:
+    """The random walk keeps its speed and radius with a bounded acceleration (its heading
+    turns at a random rate: p99 below 10 m/s^2 at 0.5 m/s, where a heading drawn afresh
+    each step gives about 2 speed / dt = 100); a jump moves by its vector at its time."""
+    walk = kinopt.scripted_target("random_walk", np.eye(4), radius=0.2, speed=0.5, dt=0.01,
+                                  seed=1)  # fmt: skip
+    p = np.array([walk(0.01 * k)[:3, 3] for k in range(3000)])
+    v = np.diff(p, axis=0) / 0.01
+    a = np.diff(v, axis=0) / 0.01
+    assert np.linalg.norm(p, axis=1).max() <= 0.2 + 1e-12
+    np.testing.assert_allclose(np.linalg.norm(v, axis=1), 0.5, rtol=1e-9)
+    assert np.percentile(np.linalg.norm(a, axis=1), 99) < 10.0
+    leap = kinopt.scripted_target("jump", [1.0, 1.0], jump=[0.0, -0.3], jump_time=0.5)
+    np.testing.assert_array_equal(leap(0.49), [1.0, 1.0])
+    np.testing.assert_allclose(leap(0.5), [1.0, 0.7])
+    with pytest.raises(KinoptError, match="jump"):
+        kinopt.scripted_target("jump", [1.0, 1.0], jump=[0.0, 0.1, 0.2])
+
+
 def test_bad_input_gets_clear_errors(arm) -> None:
     with pytest.raises(KinoptError, match="horizon"):
         MPC(arm, horizon=0)
@@ -212,6 +231,10 @@ def test_bad_input_gets_clear_errors(arm) -> None:
         MPC(arm, acceleration_limit=-1.0)
     with pytest.raises(KinoptError, match="effort_weight"):
         MPC(arm, effort_weight=0.0)
+    with pytest.raises(KinoptError, match="posture_weight"):
+        MPC(arm, posture_weight=-1.0)
+    with pytest.raises(KinoptError, match="posture"):
+        MPC(arm, posture=[0.0, 1.0])
     mpc = MPC(arm, horizon=3, dt=DT)
     with pytest.raises(KinoptError, match="state q"):
         mpc.step(np.array([np.nan, 0.0, 0.0, 0.0]), [1.0, 1.0])

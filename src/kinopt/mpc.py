@@ -10,6 +10,7 @@ plan solves
 
 .. math:: \min_{q_1..q_N} \sum_{k=1}^{N} \frac{w_k}{2} \|r(q_k)\|^2
     + \frac{w_e \Delta t}{2} \sum_k \|v_k\|^2 + \frac{w_s \Delta t}{2} \sum_k \|a_k\|^2
+    + \frac{w_p \Delta t}{2} \sum_k \|q_k - \bar q\|^2
 
 subject to :math:`l \le q_k \le u` (bounds), :math:`|v_k| \le v_{\max}`, :math:`|a_k| \le
 a_{\max}` (linear rows) and, with a scene, every collision distance of every stage at least
@@ -20,7 +21,12 @@ IK residual of the stage's target (position, or the 6-D pose with ``orientation_
 one target held over the horizon, or the target predicted at each stage (a scripted path's next N
 points: a moving target is then tracked without lag); :math:`w_k` = ``tracking_weight`` for
 k < N and ``terminal_weight`` for the last stage. The control effort is the seed's energy
-(the squared joint velocities), the smoothness the squared accelerations.
+(the squared joint velocities), the smoothness the squared accelerations; the posture
+term (``posture_weight``, toward ``posture`` :math:`\bar q`, by default the first state the
+controller sees) holds a redundant arm's self-motion: without it the Panda's elbow drifted
+a little every lap of a 6-D circle until joint 2 reached its limit (every third lap,
+tracking errors of 25 mm; 13 % of the ticks above 5 mm); its default is small enough to
+cost the tracking nothing measurable (a 0.5 rad deviation weighs as a 0.02 mm error).
 
 **Terminal braking rows.** The last stage must be able to stop within the joint limits at
 the acceleration limit: per joint, :math:`q_N + \max(v_N, 0)^2 / (2 a_{\max}) \le u` and
@@ -50,18 +56,23 @@ robot is taken to integrate it: :math:`q \leftarrow q + v_1 \Delta t`). It is re
 if, re-checked, it keeps the next position inside the limits, the velocity and the
 acceleration within theirs (clipped into that box exactly: the solve meets its linear rows
 to ``MPC_TOL``) and the next configuration's distances at least the margin, and only from a
-plan that is feasible as a whole (every stage, the terminal braking rows). The previous
-plan, shifted and continued by braking, is the first candidate; the solve runs in chunks of
-``CHUNK`` iterations, each chunk's feasible plan replacing it, until it converges or the
-per-tick ``time_budget`` would be spent (status ``TIME_BUDGET``: the last feasible plan's
-command). A chunk starts only if the time spent plus the chunks' expected duration (the
-latest chunk's at once if it was longer, else a decaying average) stays within the
-budget, so a tick overruns it by at most one chunk slower than the ones before it. The
-default budget, 1.5 ms, is a 500 Hz loop's (the issue's real-time figure); ``None`` runs
-up to ``MAX_CHUNKS`` chunks, the same iterations on every machine. Where no feasible
-command was found the controller **stops safely**: each joint decelerates at most at its
-acceleration limit, the velocity clipped so the next position stays inside the limits
-(status ``SAFE_STOP``).
+plan that is feasible as a whole (the first stage to ``MPC_TOL``, the later stages'
+clearances to ``LATER_STAGE_SLACK`` of the margin, the terminal braking rows). **Real-time
+iterations**: the solve runs in chunks of ``CHUNK`` SQP iteration(s), warm from the last
+tick's iterate (feasible or not: the iteration goes on where the last tick stopped, as in
+acados' real-time iteration scheme) and its multipliers; each chunk's feasible plan is the
+command's candidate, until the plan converges or the per-tick ``time_budget`` would be
+spent (status ``TIME_BUDGET``: the last feasible plan's command). If no chunk gave a
+feasible plan, the last feasible plan, shifted and continued by braking, is the fallback
+(feasible with the obstacles where it saw them; re-checked against the new ones). A
+chunk starts only if the time spent plus the chunks' expected duration (the latest
+chunk's at once if it was longer, else a decaying average) stays within the budget, so a
+tick overruns it by at most one chunk slower than the ones before it. The default budget,
+1.5 ms, is a 500 Hz loop's (the issue's real-time figure); ``None`` runs up to
+``MAX_CHUNKS`` chunks, the same iterations on every machine. Where no feasible command was
+found the controller **stops safely**: each joint decelerates at most at its acceleration
+limit, the velocity clipped so the next position stays inside the limits (status
+``SAFE_STOP``).
 """
 
 from __future__ import annotations
@@ -73,7 +84,7 @@ from typing import Any, Literal
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray, as_int, as_positive_float
+from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector
 from kinopt.collision.bodies import (
     chain_clearance_constraints,
     clearance_inequalities,
@@ -328,7 +339,9 @@ class MPC:
         orientation: "full" (6-D pose targets for a chain) or None (position only).
         orientation_weight: w [m/rad] of the rotation residual.
         tracking_weight, terminal_weight: w_k of the stages before the last and of the last.
-        effort_weight (> 0), smoothness_weight (>= 0): w_e, w_s of the module text.
+        effort_weight (> 0), smoothness_weight (>= 0), posture_weight (>= 0): w_e, w_s, w_p
+            of the module text; posture: (n,) the posture q-bar [rad] (None: the first state
+            stepped from, again after reset()).
         time_budget: seconds per tick (None: up to MAX_CHUNKS chunks of CHUNK iterations,
             the same iterations on every machine).
     """
@@ -351,6 +364,8 @@ class MPC:
         terminal_weight: float = 10.0,
         effort_weight: float = 1e-4,
         smoothness_weight: float = 1e-7,
+        posture_weight: float = 1e-3,
+        posture: Any = None,
         time_budget: float | None = TIME_BUDGET,
     ) -> None:
         if not isinstance(model, KinematicModel):
@@ -368,6 +383,13 @@ class MPC:
             raise KinoptError(
                 f"smoothness_weight must be a finite number >= 0, got {smoothness_weight!r}"
             )
+        self.posture_weight = float(posture_weight)
+        if not (np.isfinite(self.posture_weight) and self.posture_weight >= 0.0):
+            raise KinoptError(
+                f"posture_weight must be a finite number >= 0, got {posture_weight!r}"
+            )
+        self._posture = None if posture is None else as_vector(posture, "posture", n).copy()
+        self._rest = self._posture
         tracking = as_positive_float(tracking_weight, "tracking_weight")
         terminal = as_positive_float(terminal_weight, "terminal_weight")
         self.time_budget = (
@@ -395,7 +417,11 @@ class MPC:
         self._weights[-1] = terminal
         dv, da = difference_operators(n, self.horizon, self.dt)
         self._dv, self._da = dv, da
-        self._quad = self.dt * (self.effort_weight * dv.T @ dv + self.smoothness_weight * da.T @ da)
+        self._quad = self.dt * (
+            self.effort_weight * dv.T @ dv
+            + self.smoothness_weight * da.T @ da
+            + self.posture_weight * np.eye(n * self.horizon)
+        )
         self._rows = _linear_rows(dv, da, n, self.horizon)
         self._vmax = np.tile(self.velocity_limit, (self.horizon, 1))
         self._amax = np.tile(self.acceleration_limit, (self.horizon, 1))
@@ -423,6 +449,7 @@ class MPC:
         self._plan = None
         self._lam = None
         self._fallback = None
+        self._rest = self._posture
         self._v = np.zeros(self.model.n)
 
     def _data(self, q0: FloatArray, v0: FloatArray, targets: FloatArray) -> Any:
@@ -432,6 +459,11 @@ class MPC:
         k = min(2, stages) * n  # e_v, e_a vanish past the first two stages
         linear = we * self._dv[:k].T @ ev[:k] + ws * self._da[:k].T @ ea[:k]
         constant = 0.5 * (we * ev[:k] @ ev[:k] + ws * ea[:k] @ ea[:k])
+        if self._rest is None:
+            self._rest = q0.copy()
+        wp = self.posture_weight * dt
+        linear = linear - wp * np.tile(self._rest, stages)
+        constant += 0.5 * wp * stages * float(self._rest @ self._rest)
         ev2, ea2 = ev.reshape(stages, n), ea.reshape(stages, n)
         # the rows' offsets, per stage in the order of _linear_rows (c = C x - d)
         vmax, amax = self._vmax, self._amax
@@ -527,9 +559,6 @@ class MPC:
             x = self._shifted(self._plan)
             lam = self._shift(self._lam)
         best_x = x
-        if self._fallback is not None:  # the last feasible plan, continued
-            best_x = x if self._fallback is self._plan else self._shifted(self._fallback)
-            best = self._feasible(q0, v0, best_x, data)
         iterations = 0
         status = Status.MAX_ITER
         for chunk in range(MAX_CHUNKS):
@@ -547,7 +576,7 @@ class MPC:
             if res.status not in (Status.CONVERGED, Status.MAX_ITER):
                 break  # (x, lam) stay the last good iterate
             x, lam = res.x, res.lam
-            v = self._feasible(q0, v0, x, data)
+            v = self._feasible(q0, v0, x, data, res.kkt[1] <= MPC_TOL)
             # the chunks' duration expected: the latest at once if longer, else decaying to it
             spent = time.perf_counter() - began
             if self._loaded:  # (the first chunk ever loads the compiled kernels)
@@ -559,6 +588,9 @@ class MPC:
             if res.status == Status.CONVERGED and v is not None:
                 status = Status.CONVERGED
                 break
+        if best is None and self._fallback is not None:  # the last feasible plan, continued
+            best_x = self._shifted(self._fallback)
+            best = self._feasible(q0, v0, best_x, data)
         self._plan, self._lam = x, lam
         feasible = best is not None
         if best is None:
@@ -620,18 +652,23 @@ class MPC:
                                 (self.model.upper - q0) / dt])  # fmt: skip
         return lo, hi
 
-    def _feasible(self, q0: FloatArray, v0: FloatArray, x: FloatArray, data: Any
-                  ) -> FloatArray | None:  # fmt: skip
+    def _feasible(self, q0: FloatArray, v0: FloatArray, x: FloatArray, data: Any,
+                  met: bool = False) -> FloatArray | None:  # fmt: skip
         """The plan's first command if the whole plan is feasible (every row, including the
         first stage's clearance and the terminal braking rows, to MPC_TOL in its units: so
         the next tick has this plan, continued, to fall back on; the later stages'
         clearances to LATER_STAGE_SLACK of the margin), clipped into
-        :meth:`_command_box` (exact limits for the next tick); None otherwise."""
+        :meth:`_command_box` (exact limits for the next tick); None otherwise. ``met``: the
+        solver found every row met to MPC_TOL at x (its feasibility residual): the rows
+        are not evaluated again."""
         n = self.model.n
         v = (x[:n] - q0) / self.dt
         lo, hi = self._command_box(q0, v0)
-        if (lo > hi).any() or (v < lo - MPC_TOL).any() or (v > hi + MPC_TOL).any():
+        # (a plan braking onto a joint limit meets it exactly: lo may exceed hi by rounding)
+        if (lo > hi + MPC_TOL).any() or (v < lo - MPC_TOL).any() or (v > hi + MPC_TOL).any():
             return None
+        if met:
+            return np.clip(v, lo, hi)
         lam, g, h, c, jac = self._scratch
         self._evaluate(x, lam, data, 0, g, h, c, jac)
         first = self._rows.shape[0] + self._mc  # the linear rows, the first stage's clearance
@@ -652,7 +689,7 @@ class MPC:
         dv = self.acceleration_limit * self.dt
         v = v0 - np.clip(v0, -dv, dv)
         lo, hi = self._command_box(q0, v0)
-        return np.where(lo <= hi, np.clip(v, lo, hi), v)
+        return np.where(lo <= hi + MPC_TOL, np.clip(v, lo, hi), v)
 
 
 def _linear_rows(dv: FloatArray, da: FloatArray, n: int, stages: int) -> FloatArray:

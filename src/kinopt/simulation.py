@@ -14,9 +14,11 @@ and, with a scene, the smallest clearance of the new configuration (NumPy re-che
 bodies against the scene at t + dt).
 
 Scripted targets (:func:`scripted_target`): ``circle`` (radius, speed), ``figure8``
-(a lemniscate of Gerono with the same size), ``random_walk`` (seeded steps of ``speed``
-dt, kept within ``radius`` of the start), ``jump`` (held, then displaced by ``jump`` [m]
-along x at ``jump_time``).
+(a lemniscate of Gerono with the same size), ``random_walk`` (seeded: at ``speed``, its
+heading turning at a random rate, an Ornstein-Uhlenbeck process of ``TURN_RATE`` and
+``TURN_TIME``, pulled back toward the start near ``radius``; a heading drawn afresh each
+step would jitter with accelerations no arm follows), ``jump`` (held, then displaced by
+``jump`` [m] along x, or by the vector ``jump``, at ``jump_time``).
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt._validate import FloatArray, as_int, as_positive_float
+from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector
 from kinopt.collision.scene import Scene
 from kinopt.errors import KinoptError
 from kinopt.mpc import MPC
@@ -38,16 +40,22 @@ from kinopt.status import Status
 __all__ = ["SCRIPTS", "SimulationRecord", "scripted_target", "simulate"]
 
 SCRIPTS = ("circle", "figure8", "random_walk", "jump")
+# The random walk's rate of turn: an Ornstein-Uhlenbeck process with this standard deviation
+# [rad/s] and correlation time [s]: a smooth path whose acceleration (speed times the rate)
+# stays bounded, not a jitter.
+TURN_RATE = 2.0
+TURN_TIME = 0.5
 
 
 def scripted_target(
-    kind: str, start: Any, *, radius: float = 0.2, speed: float = 0.5, jump: float = 0.3,
+    kind: str, start: Any, *, radius: float = 0.2, speed: float = 0.5, jump: Any = 0.3,
     jump_time: float = 0.5, seed: int = 0, dt: float = 0.01,
 ) -> Callable[[float], FloatArray]:  # fmt: skip
     """t [s] -> target: the start target's position moved on the script (module text), its
     orientation (for a (4, 4) pose) held. ``start``: a (2,) point (planar arm), (3,) point
-    or (4, 4) pose; radius [m], speed [m/s], jump [m] at jump_time [s]; random_walk: seeded,
-    one step per ``dt``."""
+    or (4, 4) pose; radius [m], speed [m/s], jump [m] at jump_time [s] (along x, or a
+    displacement vector of the target's dimension); random_walk: seeded, one step per
+    ``dt``."""
     if kind not in SCRIPTS:
         raise KinoptError(f"kind must be one of {SCRIPTS}, got {kind!r}")
     base = np.array(start, dtype=np.float64)
@@ -58,6 +66,11 @@ def scripted_target(
     point = base[:3, 3] if base.shape == (4, 4) else base
     dim = point.shape[0]
     omega = speed / radius
+    if np.ndim(jump) == 0:
+        leap = np.zeros(dim)
+        leap[0] = float(jump)
+    else:
+        leap = as_vector(jump, "jump", dim)
 
     def offset(t: float) -> FloatArray:
         d = np.zeros(dim)
@@ -66,19 +79,35 @@ def scripted_target(
         elif kind == "figure8":
             d[0], d[1] = radius * np.sin(omega * t), 0.5 * radius * np.sin(2.0 * omega * t)
         elif kind == "jump" and t >= jump_time:
-            d[0] = jump
+            d[:] = leap
         return d
 
     walk: list[FloatArray] = [np.zeros(dim)]
     rng = np.random.default_rng(seed)
+    heading: list[FloatArray] = [_unit(np.asarray(rng.normal(size=dim)))]
+    turning: list[FloatArray] = [np.zeros(dim)]  # the heading's rate of turn [rad/s] (OU)
 
     def walked(t: float) -> FloatArray:
         k = max(0, round(t / dt))
         while len(walk) <= k:
-            step = rng.normal(size=dim)
-            nxt = walk[-1] + speed * dt * step / np.linalg.norm(step)
-            if np.linalg.norm(nxt) > radius:  # reflect back toward the start
-                nxt = walk[-1] - (nxt - walk[-1])
+            rate = turning[-1] * (1.0 - dt / TURN_TIME) + TURN_RATE * np.sqrt(
+                2.0 * dt / TURN_TIME
+            ) * rng.normal(size=dim)
+            head = heading[-1]
+            pos = walk[-1]
+            # toward the start, harder the nearer the edge (inside half the radius: none),
+            # turning at up to 10 rad/s there
+            reach = float(np.linalg.norm(pos))
+            pull = max(0.0, reach / radius - 0.5) * 20.0
+            inward = -pos / max(reach, 1e-12)
+            head = _unit(head + dt * (rate - (rate @ head) * head + pull * inward))
+            nxt = pos + speed * dt * head
+            if np.linalg.norm(nxt) > radius:  # (never outside: mirrored as a last resort)
+                out = _unit(nxt)
+                head = _unit(head - 2.0 * (head @ out) * out)
+                nxt = pos + speed * dt * head
+            turning.append(rate)
+            heading.append(head)
             walk.append(nxt)
         return walk[k]
 
@@ -91,6 +120,10 @@ def scripted_target(
         return base + d
 
     return target
+
+
+def _unit(v: FloatArray) -> FloatArray:
+    return v / np.linalg.norm(v)
 
 
 @dataclass(frozen=True)
