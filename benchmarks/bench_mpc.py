@@ -91,6 +91,7 @@ def main() -> None:
     mpc = controller(panda)
     mpc.step(Q0, start)  # load the compiled kernels
     records = {}
+    limited: list[str] = []
     for kind in ("circle", "random_walk"):
         target = kinopt.scripted_target(kind, start, radius=0.2, speed=0.5, dt=DT, seed=1)
         for predict in (True, False):
@@ -100,6 +101,10 @@ def main() -> None:
                 records[kind] = (rec, target)
             seen = "sphere predicted" if predict else "sphere held (not predicted)"
             print(row(f"{kind}, {seen}", rec.summary(settle=0.5), mesh_clearance(rec)))
+            off = rec.position_error > 5e-3
+            limited.append(f"{kind}, {seen}: {100 * off.mean():.1f} % of the ticks above 5 mm, "
+                           f"{100 * (rec.acceleration_margin[off] < 1e-3).mean():.0f} % of them "
+                           "at the acceleration limit")  # fmt: skip
     # (0.3 m along +x leaves the Panda's reach with the hand's orientation held; along +y not)
     jump = kinopt.scripted_target("jump", start, jump=[0.0, 0.3, 0.0], jump_time=0.5, dt=DT)
     rec = kinopt.simulate(mpc, Q0, jump, 200, predict=False)  # unforeseen: seen as it happens
@@ -108,6 +113,7 @@ def main() -> None:
     late = rec.t >= 0.5
     back = np.flatnonzero(late & (rec.position_error <= 5e-3))
     settle = [t for t in rec.t[back] if (rec.position_error[(rec.t >= t)] <= 5e-3).all()]
+    print("\n" + "\n".join(f"- {line}" for line in limited))
     print(f"\nAfter the 0.3 m jump at 0.5 s: back within 5 mm (and staying) after "
           f"{(settle[0] - 0.5 if settle else float('nan')):.2f} s.")  # fmt: skip
     rec, target = records["circle"]
