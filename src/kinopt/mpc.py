@@ -502,7 +502,15 @@ class MPC:
                 f"target must be one target or a sequence of horizon={self.horizon} targets "
                 f"(one per stage), got shape {a.shape}"
             )
-        out = np.array([self._ik._target(t) for t in items])
+        kind = self._ik.kind
+        first = self._ik._target(items[0])  # (checks the shape, naming what is valid)
+        if one:
+            out = first[None]
+        else:  # all N at once, in the first one's form
+            batch = a[:, :3, 3] if a.shape[1:] == (4, 4) and kind.m == 3 else a
+            if batch.shape[1:] != kind.shape:
+                raise KinoptError(f"target: every stage's target must have shape {kind.shape}")
+            out = self.model.as_kernel_targets(np.ascontiguousarray(batch), kind)
         if not np.isfinite(out).all():
             raise KinoptError("target must be finite (no NaN or inf)")
         return np.repeat(out, self.horizon, axis=0) if one else out

@@ -74,17 +74,26 @@ def obstacle_bounds(rows: FloatArray) -> FloatArray:
     """(..., 4) a bounding sphere (center, radius [m]) of each obstacle row (..., 16), for
     the broad phase of the compiled loops (a half-space: radius inf, never skipped)."""
     rows = np.asarray(rows, dtype=np.float64)
-    kind = rows[..., 0:1]
-    center = np.where(kind == CAPSULE, 0.5 * (rows[..., 1:4] + rows[..., 4:7]), rows[..., 1:4])
-    radius = np.where(
-        kind[..., 0] == CAPSULE,
-        0.5 * np.linalg.norm(rows[..., 4:7] - rows[..., 1:4], axis=-1) + rows[..., 7],
-        np.where(kind[..., 0] == BOX, np.linalg.norm(rows[..., 13:16], axis=-1), rows[..., 4]),
-    )
-    halfspace = kind[..., 0] == HALFSPACE
-    center = np.where(halfspace[..., None], 0.0, center)
-    radius = np.where(halfspace, np.inf, radius)
-    return np.concatenate([center, radius[..., None]], axis=-1)
+    out = np.empty((*rows.shape[:-1], 4))
+    _bounds(np.ascontiguousarray(rows.reshape(-1, ROW)), out.reshape(-1, 4))
+    return out
+
+
+@njit(cache=True)
+def _bounds(rows: FloatArray, out: FloatArray) -> None:
+    for o in range(rows.shape[0]):
+        kind = int(rows[o, 0])
+        if kind == SPHERE:
+            out[o, :] = rows[o, 1:5]
+        elif kind == CAPSULE:
+            out[o, :3] = 0.5 * (rows[o, 1:4] + rows[o, 4:7])
+            out[o, 3] = 0.5 * np.linalg.norm(rows[o, 4:7] - rows[o, 1:4]) + rows[o, 7]
+        elif kind == BOX:
+            out[o, :3] = rows[o, 1:4]
+            out[o, 3] = np.linalg.norm(rows[o, 13:16])
+        else:
+            out[o, :3] = 0.0
+            out[o, 3] = np.inf
 
 
 @njit(cache=True)
