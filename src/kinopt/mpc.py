@@ -331,7 +331,7 @@ class MPC:
 
     Args:
         model: a :class:`~kinopt.PlanarArm` or :class:`~kinopt.SerialChain`.
-        horizon: stages N >= 1; dt: their spacing [s] > 0.
+        horizon: stages N >= 1 (default 10); dt: their spacing [s] > 0 (default 10 ms).
         velocity_limit, acceleration_limit: per joint (scalar or (n,)) [rad/s, rad/s^2] > 0.
         scene: obstacles (a :class:`~kinopt.Scene`); ``step`` may pass a moved copy with the
             same obstacles (count and kinds). collision: the bodies (default: the model's
@@ -342,8 +342,8 @@ class MPC:
         effort_weight (> 0), smoothness_weight (>= 0), posture_weight (>= 0): w_e, w_s, w_p
             of the module text; posture: (n,) the posture q-bar [rad] (None: the first state
             stepped from, again after reset()).
-        time_budget: seconds per tick (None: up to MAX_CHUNKS chunks of CHUNK iterations,
-            the same iterations on every machine).
+        time_budget: seconds per tick (default 1.5 ms; None: up to MAX_CHUNKS chunks of
+            CHUNK iterations, the same iterations on every machine).
     """
 
     def __init__(
