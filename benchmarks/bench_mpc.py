@@ -49,6 +49,12 @@ def crossing_sphere(t: float) -> kinopt.Scene:
     return kinopt.Scene([{"type": "sphere", "center": [0.55, y, 0.25], "radius": 0.1}])
 
 
+def panda_chain() -> kinopt.SerialChain:
+    """The Panda of example-robot-data, base to hand TCP."""
+    _, base, tip = CHAINS["panda"]
+    return kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
+
+
 def controller(panda: kinopt.SerialChain, **options: object) -> kinopt.MPC:
     """The benchmark's controller: the MPC's defaults (horizon 10, dt 10 ms, the 1.5 ms time
     budget) but the Panda's limits and the crossing sphere."""
@@ -76,8 +82,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ticks", type=int, default=10_000)
     args = parser.parse_args()
-    _, base, tip = CHAINS["panda"]
-    panda = kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
+    panda = panda_chain()
     start = panda.fk(Q0)
     print(f"- kinopt {kinopt.__version__}, numpy {metadata.version('numpy')}, numba "
           f"{metadata.version('numba')}, coal {metadata.version('coal')}; "

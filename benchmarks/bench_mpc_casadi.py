@@ -28,7 +28,7 @@ from importlib import metadata
 
 import casadi as ca
 import numpy as np
-from bench_mpc import ALIM, CHAINS, DT, HORIZON, Q0, VLIM, urdf_path
+from bench_mpc import ALIM, DT, HORIZON, Q0, VLIM, panda_chain
 
 import kinopt
 
@@ -117,8 +117,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ticks", type=int, default=1000)
     args = parser.parse_args()
-    _, base, tip = CHAINS["panda"]
-    panda = kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
+    panda = panda_chain()
     start = panda.fk(Q0)
     target = kinopt.scripted_target("circle", start, radius=0.2, speed=0.5, dt=DT)
     mpc = kinopt.MPC(panda, velocity_limit=VLIM, acceleration_limit=ALIM)

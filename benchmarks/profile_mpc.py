@@ -16,7 +16,7 @@ import time
 from typing import Any
 
 import numpy as np
-from bench_mpc import CHAINS, DT, Q0, controller, crossing_sphere, urdf_path
+from bench_mpc import DT, Q0, controller, crossing_sphere, panda_chain
 
 import kinopt
 
@@ -25,8 +25,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ticks", type=int, default=3000)
     args = parser.parse_args()
-    _, base, tip = CHAINS["panda"]
-    panda = kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
+    panda = panda_chain()
     start = panda.fk(Q0)
     mpc = controller(panda)
     mpc.step(Q0, start)  # load the compiled kernels

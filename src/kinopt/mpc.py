@@ -496,14 +496,13 @@ class MPC:
         single = (2,) if self._ik.kind.kernel == "planar" else None
         a = np.asarray(target, dtype=np.float64)
         one = a.shape == single if single else a.shape in ((4, 4), (3,))
-        items = [a] if one else list(a) if a.ndim >= 1 else []
-        if not one and len(items) != self.horizon:
+        if not one and (a.ndim == 0 or a.shape[0] != self.horizon):
             raise KinoptError(
                 f"target must be one target or a sequence of horizon={self.horizon} targets "
                 f"(one per stage), got shape {a.shape}"
             )
         kind = self._ik.kind
-        first = self._ik._target(items[0])  # (checks the shape, naming what is valid)
+        first = self._ik._target(a if one else a[0])  # (checks the shape, naming what is valid)
         if one:
             out = first[None]
         else:  # all N at once, in the first one's form
@@ -624,12 +623,15 @@ class MPC:
         prev = plan[-2 * n : -n] if self.horizon > 1 else last
         return np.concatenate([plan[n:], self._braked(last, (last - prev) / self.dt)])
 
+    def _decelerated(self, v: FloatArray) -> FloatArray:
+        """v decelerated toward 0 by at most the acceleration limit over one tick."""
+        dv = self.acceleration_limit * self.dt
+        return v - np.clip(v, -dv, dv)
+
     def _braked(self, q: FloatArray, v: FloatArray) -> FloatArray:
         """The next position from (q, v) braking at the acceleration limit (clipped into the
         joint limits)."""
-        dv = self.acceleration_limit * self.dt
-        v = v - np.clip(v, -dv, dv)
-        return np.clip(q + v * self.dt, self.model.lower, self.model.upper)
+        return np.clip(q + self._decelerated(v) * self.dt, self.model.lower, self.model.upper)
 
     def _braking_plan(self, q0: FloatArray, v0: FloatArray) -> FloatArray:
         """The N stages of braking from the state: the first the safe stop's command, each
@@ -694,8 +696,7 @@ class MPC:
         """The safe-stop command (module text): v0 decelerated toward 0 by at most the
         acceleration limit per joint, clipped into :meth:`_command_box` wherever that box is
         not empty."""
-        dv = self.acceleration_limit * self.dt
-        v = v0 - np.clip(v0, -dv, dv)
+        v = self._decelerated(v0)
         lo, hi = self._command_box(q0, v0)
         return np.where(lo <= hi + MPC_TOL, np.clip(v, lo, hi), v)
 

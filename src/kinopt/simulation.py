@@ -84,16 +84,16 @@ def scripted_target(
 
     walk: list[FloatArray] = [np.zeros(dim)]
     rng = np.random.default_rng(seed)
-    heading: list[FloatArray] = [_unit(np.asarray(rng.normal(size=dim)))]
-    turning: list[FloatArray] = [np.zeros(dim)]  # the heading's rate of turn [rad/s] (OU)
+    # the heading and its rate of turn [rad/s] (an OU process) at the last step walked
+    state = {"head": _unit(np.asarray(rng.normal(size=dim))), "rate": np.zeros(dim)}
 
     def walked(t: float) -> FloatArray:
         k = max(0, round(t / dt))
         while len(walk) <= k:
-            rate = turning[-1] * (1.0 - dt / TURN_TIME) + TURN_RATE * np.sqrt(
+            rate = state["rate"] * (1.0 - dt / TURN_TIME) + TURN_RATE * np.sqrt(
                 2.0 * dt / TURN_TIME
             ) * rng.normal(size=dim)
-            head = heading[-1]
+            head = state["head"]
             pos = walk[-1]
             # toward the start, harder the nearer the edge (inside half the radius: none),
             # turning at up to 10 rad/s there
@@ -106,8 +106,7 @@ def scripted_target(
                 out = _unit(nxt)
                 head = _unit(head - 2.0 * (head @ out) * out)
                 nxt = pos + speed * dt * head
-            turning.append(rate)
-            heading.append(head)
+            state["rate"], state["head"] = rate, head
             walk.append(nxt)
         return walk[k]
 

@@ -213,22 +213,7 @@ def solve_qp(
         s_p = -sp_sign * b[p]
         for j in range(n):
             s_p += np_[j] * x[j]
-        # d = J' n_p; z = J2 d2 (primal direction); r = R^-1 d1 (dual direction)
-        for i in range(n):
-            acc = 0.0
-            for j in range(n):
-                acc += jt[i, j] * np_[j]
-            d[i] = acc
-        z[:] = 0.0
-        for i in range(q, n):
-            di = d[i]
-            for j in range(n):
-                z[j] += jt[i, j] * di
-        for k in range(q - 1, -1, -1):
-            acc = d[k]
-            for l in range(k + 1, q):
-                acc -= rr[k, l] * r[l]
-            r[k] = acc / rr[k, k]
+        _directions(jt, rr, np_, q, d, z, r)
         # step lengths
         t1 = np.inf
         block = -1
@@ -292,11 +277,7 @@ def _warm_start(
     for p in range(m):
         if not (p < meq or guess[p]) or q == n or steps >= max_iter:
             continue
-        for i in range(n):
-            acc = 0.0
-            for j in range(n):
-                acc += jt[i, j] * c[p, j]
-            d[i] = acc
+        _directions(jt, rr, c[p], q, d, z, r)
         tail = 0.0
         full = 0.0
         for i in range(n):
@@ -306,15 +287,6 @@ def _warm_start(
         if tail <= 1e-20 * (1.0 + full):
             continue  # dependent on the rows entered
         steps += 1
-        z[:] = 0.0
-        for i in range(q, n):
-            for j in range(n):
-                z[j] += jt[i, j] * d[i]
-        for k in range(q - 1, -1, -1):
-            acc = d[k]
-            for l in range(k + 1, q):
-                acc -= rr[k, l] * r[l]
-            r[k] = acc / rr[k, k]
         s_p = -b[p]
         for j in range(n):
             s_p += c[p, j] * x[j]
@@ -344,8 +316,10 @@ def _warm_start(
             y[k] = acc / rr[k, k]
         x[:] = 0.0
         for i in range(n):
-            coef = y[i] if i < q else 0.0
-            if i >= q:
+            if i < q:
+                coef = y[i]
+            else:
+                coef = 0.0
                 for j in range(n):
                     coef -= jt[i, j] * a[j]
             for j in range(n):
@@ -361,6 +335,29 @@ def _warm_start(
                 acc -= rr[k, l] * u[l]
             u[k] = acc / rr[k, k]
     return q, steps
+
+
+@njit(cache=True)
+def _directions(jt: FloatArray, rr: FloatArray, normal: FloatArray, q: int, d: FloatArray,
+                z: FloatArray, r: FloatArray) -> None:  # fmt: skip
+    """For a constraint normal n_p: d = J' n_p, the primal direction z = J2 d2 and the dual
+    direction r = R^-1 d1 (module text), into d, z, r."""
+    n = d.shape[0]
+    for i in range(n):
+        acc = 0.0
+        for j in range(n):
+            acc += jt[i, j] * normal[j]
+        d[i] = acc
+    z[:] = 0.0
+    for i in range(q, n):
+        di = d[i]
+        for j in range(n):
+            z[j] += jt[i, j] * di
+    for k in range(q - 1, -1, -1):
+        acc = d[k]
+        for l in range(k + 1, q):
+            acc -= rr[k, l] * r[l]
+        r[k] = acc / rr[k, k]
 
 
 @njit(cache=True)
@@ -428,6 +425,6 @@ def quadratic_program(
             meq,
             tol,
             limit,
-            np.zeros(0, dtype=np.bool_) if guess is None else np.asarray(guess, dtype=np.bool_),
+            NO_GUESS if guess is None else np.asarray(guess, dtype=np.bool_),
         )
     )

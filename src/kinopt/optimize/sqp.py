@@ -126,30 +126,22 @@ def qp_step(
             ml += 1
     rows = np.zeros((ml + n_lo + n_hi, n))
     rhs = np.empty(ml + n_lo + n_hi)
+    guess = np.zeros(ml + n_lo + n_hi, dtype=np.bool_)
     for r in range(ml):
         rows[r] = jac[live[r]]
         rhs[r] = -c[live[r]]
+        guess[r] = live[r] >= meq and lam[live[r]] > 0.0
     k = ml
     for j in range(n):
         if np.isfinite(lo[j]):
             rows[k, j] = 1.0
             rhs[k] = lo[j]
+            guess[k] = zl0[j] > 0.0
             k += 1
     for j in range(n):
         if np.isfinite(hi[j]):
             rows[k, j] = -1.0
             rhs[k] = -hi[j]
-            k += 1
-    guess = np.zeros(ml + n_lo + n_hi, dtype=np.bool_)
-    for r in range(ml):
-        guess[r] = live[r] >= meq and lam[live[r]] > 0.0
-    k = ml
-    for j in range(n):
-        if np.isfinite(lo[j]):
-            guess[k] = zl0[j] > 0.0
-            k += 1
-    for j in range(n):
-        if np.isfinite(hi[j]):
             guess[k] = zu0[j] > 0.0
             k += 1
     big = 0.0
