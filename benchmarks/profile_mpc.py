@@ -6,7 +6,8 @@ Python around them, on bench_mpc.py's circle with the sphere predicted.
 Each tick's step() is timed as simulate times it; the compiled entry (one SQP chunk: its
 evaluations, QP and line search) and MPC._feasible (the re-check) are timed by wrapping
 them; the rest is Python (state checks, per-stage targets and obstacles, shifting, the
-result). Medians and p99 over the ticks, and the same split over the slowest 1 % of ticks.
+result). Medians and p99 over the ticks, and the same split over the slowest 1 % of ticks;
+the first WARMUP ticks, whose first calls load compiled kernels, are left out.
 """
 
 from __future__ import annotations
@@ -19,6 +20,8 @@ import numpy as np
 from bench_mpc import DT, Q0, controller, crossing_sphere, panda_chain
 
 import kinopt
+
+WARMUP = 20
 
 
 def main() -> None:
@@ -57,7 +60,7 @@ def main() -> None:
         rows.append((total, spent["entry"], spent["recheck"]))
         v = cmd.velocity
         q = q + v * DT
-    a = 1e3 * np.array(rows)
+    a = 1e3 * np.array(rows[WARMUP:])
     split = np.column_stack([a, a[:, 0] - a[:, 1] - a[:, 2]])
     slow = split[a[:, 0] >= np.percentile(a[:, 0], 99)]
     print("| ticks | | tick [ms] | compiled SQP chunk(s) [ms] | re-check [ms] | Python [ms] |")
@@ -65,7 +68,8 @@ def main() -> None:
     for name, values in (("median", np.median(split, axis=0)),
                          ("p99", np.percentile(split, 99, axis=0)),
                          ("slowest 1 %, mean", slow.mean(axis=0))):  # fmt: skip
-        print(f"| {args.ticks} | {name} | " + " | ".join(f"{x:.2f}" for x in values) + " |")
+        cells = " | ".join(f"{x:.2f}" for x in values)
+        print(f"| {args.ticks - WARMUP} | {name} | {cells} |")
 
 
 if __name__ == "__main__":
