@@ -10,6 +10,7 @@ from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
 from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.mpc import MPC, MPCCommand
+from kinopt.mpc_stack import StackMPC
 from kinopt.pathplan import plan_path
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
 from kinopt.reach import ReachMap, reachability_map
@@ -38,6 +39,7 @@ __all__ = [
     "Scene",
     "SerialChain",
     "SimulationRecord",
+    "StackMPC",
     "Status",
     "TaskResult",
     "TaskSolver",

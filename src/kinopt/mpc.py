@@ -96,9 +96,11 @@ from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
 from kinopt.ik.solver import IKSolver
 from kinopt.models.planar import planar_residual
 from kinopt.models.protocol import KinematicModel
+from kinopt.models.robot import Robot
 from kinopt.models.serial import chain_residual
 from kinopt.optimize.nlp import NLPParams, result_of
 from kinopt.optimize.sqp import sqp_kernel
+from kinopt.pose import rotation_angle
 from kinopt.status import Status
 
 __all__ = ["MPC", "MPCCommand"]
@@ -124,52 +126,61 @@ LATER_STAGE_SLACK = 0.5
 @njit(cache=True, inline="always")
 def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
                c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
-    """f, g, h, c, jac of the plan (module text), ``stage`` evaluating one configuration's
-    residual (toward its own target, ``targets[k]``) and clearance rows (against its own
-    obstacles, ``obstacles[k]`` with their bounding spheres ``bounds[k]``); data = (base,
-    targets (N, ...), coll, obstacles (N, K, 16), bounds (N, K, 4), band, weights (N,), quad
-    (nv, nv), linear (nv,), constant, rows (nl, nv), rhs (nl,), n, m_res, mc, brake =
-    (lower, upper, amax, dt, q0)): rows are the linear ones, then each stage's clearance
-    rows, then the 2 n terminal braking rows."""
-    (base, targets, coll, obstacles, bounds, band, weights, quad, linear, constant, rows, rhs,
-     n, m_res, mc, brake) = data  # fmt: skip
+    """f, g, h, c, jac of the plan (module text), ``stage(q, k, stage_data, r, jr, ce, cje,
+    cc, cj)`` evaluating stage k's configuration: its m_res cost residuals r (weighted by the
+    stage's w_k), me equality rows ce and mc inequality rows cc (>= 0), with their Jacobians;
+    data = (stage_data, weights (N,), quad (nv, nv), linear (nv,), constant, rows (nl, nv),
+    rhs (nl,), n, m_res, me, mc, brake = (lower, upper, amax, dt, q0)). The rows: each
+    stage's equality rows (the SQP's first meq = N me), the linear ones, each stage's
+    inequality rows, then the 2 n terminal braking rows."""
+    (stage_data, weights, quad, linear, constant, rows, rhs, n, m_res, me, mc,
+     brake) = data  # fmt: skip
     nv = x.shape[0]
     stages = nv // n
     nl = rows.shape[0]
+    meq = stages * me
     qx = quad @ x
     f = constant + 0.5 * np.dot(x, qx) + np.dot(linear, x)
     for i in range(nl):
-        c[i] = np.dot(rows[i], x) - rhs[i]
+        c[meq + i] = np.dot(rows[i], x) - rhs[i]
     if order >= 1:
         for j in range(nv):
             g[j] = qx[j] + linear[j]
-        jac[:nl] = rows
-        jac[nl:] = 0.0
+        jac[:, :] = 0.0
+        jac[meq : meq + nl] = rows
     if order >= 2:
         h[:, :] = quad
     r = np.empty(m_res)
     jr = np.empty((m_res, n))
+    ce = np.empty(me)
+    cje = np.empty((me, n))
     cc = np.empty(mc)
     cj = np.empty((mc, n))
     for k in range(stages):
         q = x[k * n : (k + 1) * n]
-        stage(q, base, targets[k], coll, obstacles[k], bounds[k], band, r, jr, cc, cj)
+        stage(q, k, stage_data, r, jr, ce, cje, cc, cj)
         w = weights[k]
         off = k * n
         for i in range(m_res):
             f += 0.5 * w * r[i] * r[i]
-        row0 = nl + k * mc
+        row_e = k * me
+        row_i = meq + nl + k * mc
+        for i in range(me):
+            c[row_e + i] = ce[i]
         for i in range(mc):
-            c[row0 + i] = cc[i]
+            c[row_i + i] = cc[i]
         if order >= 1:
             for j in range(n):
                 acc = 0.0
                 for i in range(m_res):
                     acc += jr[i, j] * r[i]
                 g[off + j] += w * acc
+            for i in range(me):
+                for j in range(n):
+                    jac[row_e + i, off + j] = cje[i, j]
             for i in range(mc):
                 for j in range(n):
-                    jac[row0 + i, off + j] = cj[i, j]
+                    jac[row_i + i, off + j] = cj[i, j]
         if order >= 2:
             for a in range(n):
                 for b in range(n):
@@ -177,7 +188,7 @@ def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, 
                     for i in range(m_res):
                         acc += jr[i, a] * jr[i, b]
                     h[off + a, off + b] += w * acc
-    _braking_rows(x, brake, n, stages, nl + stages * mc, order, c, jac)
+    _braking_rows(x, brake, n, stages, meq + nl + stages * mc, order, c, jac)
     return f
 
 
@@ -211,10 +222,14 @@ def _braking_rows(x: FloatArray, brake: Any, n: int, stages: int, row0: int, ord
 
 @njit(cache=True)
 def _planar_stage(
-    q: FloatArray, base: Any, target: FloatArray, coll: Any, obstacles: FloatArray,
-    bounds: FloatArray, band: float, r: FloatArray, jr: FloatArray, cc: FloatArray,
-    cj: FloatArray,
+    q: FloatArray, k: int, stage_data: Any, r: FloatArray, jr: FloatArray, ce: FloatArray,
+    cje: FloatArray, cc: FloatArray, cj: FloatArray,
 ) -> None:  # fmt: skip
+    """Stage k of a planar arm: the residual toward targets[k], the clearance rows against
+    obstacles[k]; stage_data = (base, targets, coll, obstacles, bounds, band); no
+    equality rows."""
+    base, targets, coll, all_obstacles, all_bounds, band = stage_data
+    target, obstacles, bounds = targets[k], all_obstacles[k], all_bounds[k]
     planar_residual(q, (base[0], target), r, jr)
     stage_coll = (coll[0], obstacles, coll[2], bounds)
     count, _ = planar_clearance_constraints(base[0], q, stage_coll, band, True, cj, cc)
@@ -223,10 +238,12 @@ def _planar_stage(
 
 @njit(cache=True)
 def _chain_stage(
-    q: FloatArray, base: Any, target: FloatArray, coll: Any, obstacles: FloatArray,
-    bounds: FloatArray, band: float, r: FloatArray, jr: FloatArray, cc: FloatArray,
-    cj: FloatArray,
+    q: FloatArray, k: int, stage_data: Any, r: FloatArray, jr: FloatArray, ce: FloatArray,
+    cje: FloatArray, cc: FloatArray, cj: FloatArray,
 ) -> None:  # fmt: skip
+    """Stage k of a serial chain (as :func:`_planar_stage`)."""
+    base, targets, coll, all_obstacles, all_bounds, band = stage_data
+    target, obstacles, bounds = targets[k], all_obstacles[k], all_bounds[k]
     chain_residual(q, (base[0], base[1], target, base[3], base[4], base[5], base[6]), r, jr)
     stage_coll = (coll[0], coll[1], coll[2], coll[3], coll[4], coll[5], coll[6], coll[7],
                   obstacles, coll[9], bounds)  # fmt: skip
@@ -346,6 +363,15 @@ class MPC:
             CHUNK iterations, the same iterations on every machine).
     """
 
+    def __new__(cls, model: Any = None, *args: Any, **kwargs: Any) -> MPC:
+        """``MPC(robot, tasks=...)`` (a :class:`~kinopt.Robot`) builds a
+        :class:`~kinopt.mpc_stack.StackMPC`."""
+        if cls is MPC and isinstance(model, Robot):
+            from kinopt.mpc_stack import StackMPC
+
+            return super().__new__(StackMPC)
+        return super().__new__(cls)
+
     def __init__(
         self,
         model: KinematicModel,
@@ -370,11 +396,47 @@ class MPC:
     ) -> None:
         if not isinstance(model, KinematicModel):
             raise KinoptError(
-                f"model must be a kinopt model (PlanarArm, SerialChain), got {type(model).__name__}"
+                "model must be a kinopt model (PlanarArm, SerialChain) or a TaskStack, got "
+                f"{type(model).__name__}"
             )
+        self.model = model
+        self._ik = IKSolver(
+            model, method="sqp", orientation=orientation, orientation_weight=orientation_weight,
+            scene=scene, collision=collision, margin=margin, self_collision=self_collision,
+            restarts=0, timeout=None, table_seeds=0,
+        )  # fmt: skip
+        constrained = self._ik._constrained
+        assert constrained is not None
+        self._constrained = constrained
+        kernel = self._ik.kind.kernel
+        self._evaluate, self._entry = _ENTRIES[kernel]
+        self._self_collision = bool(self_collision)
+        self.scene: Scene = Scene() if self._ik.scene is None else self._ik.scene
+        self._me = 0  # equality rows per stage (a task stack's hard levels)
+        self._mc = constrained.m
+        self._m_res = self._ik.kind.m
+        self._coll = constrained.coll_args
+        # the obstacle rows and their bounding spheres sit at coll[at], coll[at + 2]
+        self._obstacles_at = 1 if kernel == "planar" else 8
+        self._setup(
+            model.n, model.lower, model.upper, horizon, dt, velocity_limit,
+            acceleration_limit, tracking_weight, terminal_weight, effort_weight,
+            smoothness_weight, posture_weight, posture, time_budget,
+            LATER_STAGE_SLACK * self._ik.margin,
+        )  # fmt: skip
+        self._stage_scenes(self.scene)
+
+    def _setup(
+        self, n: int, lower: FloatArray, upper: FloatArray, horizon: Any, dt: Any,
+        velocity_limit: Any, acceleration_limit: Any, tracking_weight: Any,
+        terminal_weight: Any, effort_weight: Any, smoothness_weight: Any,
+        posture_weight: Any, posture: Any, time_budget: Any, later_slack: float,
+    ) -> None:  # fmt: skip
+        """The options and matrices every plan has (n variables per stage within [lower,
+        upper]); the model's own (rows per stage: _me, _mc, _m_res) are set before."""
         self.horizon = as_int(horizon, "horizon", minimum=1)
         self.dt = as_positive_float(dt, "dt")
-        n = model.n
+        self._n = n
         self.velocity_limit = _per_joint(velocity_limit, n, "velocity_limit")
         self.acceleration_limit = _per_joint(acceleration_limit, n, "acceleration_limit")
         self.effort_weight = as_positive_float(effort_weight, "effort_weight")
@@ -395,24 +457,8 @@ class MPC:
         self.time_budget = (
             None if time_budget is None else as_positive_float(time_budget, "time_budget")
         )
-        self.model = model
-        self._ik = IKSolver(
-            model, method="sqp", orientation=orientation, orientation_weight=orientation_weight,
-            scene=scene, collision=collision, margin=margin, self_collision=self_collision,
-            restarts=0, timeout=None, table_seeds=0,
-        )  # fmt: skip
-        constrained = self._ik._constrained
-        assert constrained is not None
-        self._constrained = constrained
-        kernel = self._ik.kind.kernel
-        self._evaluate, self._entry = _ENTRIES[kernel]
-        self._self_collision = bool(self_collision)
-        self.scene: Scene = Scene() if self._ik.scene is None else self._ik.scene
-        self._mc = constrained.m
-        self._coll = constrained.coll_args
-        # the obstacle rows and their bounding spheres sit at coll[at], coll[at + 2]
-        self._obstacles_at = 1 if kernel == "planar" else 8
-        self._stage_scenes(self.scene)
+        self._later_slack = later_slack
+        self._hard_tol = MPC_TOL  # the applied stage's equality rows
         self._weights = np.full(self.horizon, tracking)
         self._weights[-1] = terminal
         dv, da = difference_operators(n, self.horizon, self.dt)
@@ -427,8 +473,10 @@ class MPC:
         self._amax = np.tile(self.acceleration_limit, (self.horizon, 1))
         self._chunk_time = 0.0
         self._loaded = False
-        self._lower = np.tile(model.lower, self.horizon)
-        self._upper = np.tile(model.upper, self.horizon)
+        self._lo = np.asarray(lower, dtype=np.float64)
+        self._hi = np.asarray(upper, dtype=np.float64)
+        self._lower = np.tile(lower, self.horizon)
+        self._upper = np.tile(upper, self.horizon)
         self._params = NLPParams(MPC_TOL, CHUNK, 1e-4, True, 0.1, 1e-10, -np.inf)
         self._plan: FloatArray | None = None  # the last iterate and its multipliers
         self._lam: FloatArray | None = None
@@ -440,9 +488,10 @@ class MPC:
 
     @property
     def rows(self) -> int:
-        """Constraint rows of a plan: 4 n per stage (velocity and acceleration, both signs),
-        the clearance rows of each stage, and 2 n terminal braking rows."""
-        return self.horizon * (4 * self.model.n + self._mc) + 2 * self.model.n
+        """Constraint rows of a plan: me equality rows per stage (none for a model), 4 n
+        per stage (velocity and acceleration, both signs), the mc inequality (clearance)
+        rows of each stage, and 2 n terminal braking rows."""
+        return self.horizon * (self._me + 4 * self._n + self._mc) + 2 * self._n
 
     def reset(self) -> None:
         """Forget the previous plan (the next step starts cold, from rest)."""
@@ -450,10 +499,10 @@ class MPC:
         self._lam = None
         self._fallback = None
         self._rest = self._posture
-        self._v = np.zeros(self.model.n)
+        self._v = np.zeros(self._n)
 
     def _data(self, q0: FloatArray, v0: FloatArray, targets: FloatArray) -> Any:
-        n, stages, dt = self.model.n, self.horizon, self.dt
+        n, stages, dt = self._n, self.horizon, self.dt
         ev, ea = difference_offsets(q0, v0, stages, dt)
         we, ws = self.effort_weight * dt, self.smoothness_weight * dt
         k = min(2, stages) * n  # e_v, e_a vanish past the first two stages
@@ -468,11 +517,16 @@ class MPC:
         # the rows' offsets, per stage in the order of _linear_rows (c = C x - d)
         vmax, amax = self._vmax, self._amax
         rhs = np.hstack([ev2 - vmax, -ev2 - vmax, ea2 - amax, -ea2 - amax]).ravel()
-        base = self._constrained.base_family.args(self._constrained.base_data, targets[0], n)
-        return (base, targets, self._coll, self._obstacles, self._bounds, CAP_BAND,
-                self._weights, self._quad, linear, float(constant), self._rows, rhs, n,
-                self._ik.kind.m, self._mc,
-                (self.model.lower, self.model.upper, self.acceleration_limit, dt, q0))  # fmt: skip
+        return (self._stage_data(targets), self._weights, self._quad, linear, float(constant),
+                self._rows, rhs, n, self._m_res, self._me, self._mc,
+                (self._lo, self._hi, self.acceleration_limit, dt, q0))  # fmt: skip
+
+    def _stage_data(self, targets: Any) -> Any:
+        """The stage kernel's data (:func:`_planar_stage`, :func:`_chain_stage`)."""
+        base = self._constrained.base_family.args(
+            self._constrained.base_data, targets[0], self.model.n
+        )
+        return (base, targets, self._coll, self._obstacles, self._bounds, CAP_BAND)
 
     def _state(self, state: Any) -> tuple[FloatArray, FloatArray]:
         n = self.model.n
@@ -555,7 +609,7 @@ class MPC:
         if scene is not None:
             self._stage_scenes(scene)
         targets = self._targets(target)
-        n, stages = self.model.n, self.horizon
+        n, stages = self._n, self.horizon
         data = self._data(q0, v0, targets)
         m = self.rows
         best: FloatArray | None = None
@@ -577,8 +631,9 @@ class MPC:
                 status = Status.TIME_BUDGET
                 break
             began = time.perf_counter()
-            raw = self._entry(data, x, lam, self._lower, self._upper, 0, self._params)
-            res = result_of(raw, 0)
+            meq = stages * self._me
+            raw = self._entry(data, x, lam, self._lower, self._upper, meq, self._params)
+            res = result_of(raw, meq)
             iterations += res.nit
             if res.status not in (Status.CONVERGED, Status.MAX_ITER):
                 break  # (x, lam) stay the last good iterate
@@ -609,16 +664,52 @@ class MPC:
             self._fallback = best_x
         self._v = best.copy()
         plan = np.vstack([q0, best_x.reshape(stages, n)])
-        r, _ = self._constrained._target_residual(self._constrained.data(targets[0]), plan[1])
-        return MPCCommand(best, status, plan, iterations, time.perf_counter() - start,
-                          float(np.linalg.norm(r)), feasible)  # fmt: skip
+        return MPCCommand(self._command(best), status, self._configurations(plan), iterations,
+                          time.perf_counter() - start, self._tracking_error(targets, plan),
+                          feasible)  # fmt: skip
+
+    def _command(self, v: FloatArray) -> FloatArray:
+        """The command of a plan's first velocity (in the plan's coordinates)."""
+        return v
+
+    def _configurations(self, plan: FloatArray) -> FloatArray:
+        """The configurations of a plan's stages (N + 1, n): the plan itself."""
+        return plan
+
+    def _tracking_error(self, targets: Any, plan: FloatArray) -> float:
+        """The residual norm of the plan's first stage toward its target."""
+        data = self._constrained.data(targets[0])
+        r, _ = self._constrained._target_residual(data, plan[1])
+        return float(np.linalg.norm(r))
+
+    # --- the simulated robot (kinopt.simulate) ---------------------------------------------
+    _joint_columns = slice(None)  # the velocity entries that are joints' (all)
+
+    def integrate(self, q: Any, velocity: Any) -> FloatArray:
+        """The configuration after one tick at ``velocity``: q + v dt (the kinematic model)."""
+        return np.asarray(q, dtype=np.float64) + np.asarray(velocity, dtype=np.float64) * self.dt
+
+    def target_errors(self, q: Any, target: Any) -> tuple[float, float]:
+        """(position [m], rotation [rad]) errors of configuration q against ``target`` (a
+        (4, 4) pose, or a point: rotation 0)."""
+        goal = np.asarray(target, dtype=np.float64)
+        tip = self.model.fk(np.asarray(q, dtype=np.float64))
+        if goal.shape == (4, 4):
+            return (float(np.linalg.norm(tip[:3, 3] - goal[:3, 3])),
+                    float(rotation_angle(tip, goal)))  # fmt: skip
+        point = tip[:3, 3] if np.ndim(tip) == 2 else np.asarray(tip)[: goal.shape[0]]
+        return float(np.linalg.norm(point - goal)), 0.0
+
+    def hard_error(self, q: Any) -> float:
+        """The largest error of the hard task rows at q (a task stack's; none here: 0)."""
+        return 0.0
 
     def _shifted(self, plan: FloatArray) -> FloatArray:
         """A plan shifted by one stage, continued by braking: its new last stage moves on
         from the old last one at the old last velocity decelerated by at most the
         acceleration limit (so the shifted plan meets every row the old one met, with the
         obstacles where they were)."""
-        n = self.model.n
+        n = self._n
         last = plan[-n:]
         prev = plan[-2 * n : -n] if self.horizon > 1 else last
         return np.concatenate([plan[n:], self._braked(last, (last - prev) / self.dt)])
@@ -631,7 +722,7 @@ class MPC:
     def _braked(self, q: FloatArray, v: FloatArray) -> FloatArray:
         """The next position from (q, v) braking at the acceleration limit (clipped into the
         joint limits)."""
-        return np.clip(q + self._decelerated(v) * self.dt, self.model.lower, self.model.upper)
+        return np.clip(q + self._decelerated(v) * self.dt, self._lo, self._hi)
 
     def _braking_plan(self, q0: FloatArray, v0: FloatArray) -> FloatArray:
         """The N stages of braking from the state: the first the safe stop's command, each
@@ -642,24 +733,26 @@ class MPC:
         return np.concatenate(out[1:])
 
     def _shift(self, lam: FloatArray | None) -> FloatArray:
-        """The multipliers of a plan shifted by one stage: the linear rows' blocks (4 n per
-        stage) and the clearance rows' (mc per stage), each stage-major, the last repeated;
-        the braking rows' kept."""
+        """The multipliers of a plan shifted by one stage: the equality rows' blocks (me per
+        stage), the linear rows' (4 n per stage) and the inequality rows' (mc per stage),
+        each stage-major, the last repeated; the braking rows' kept."""
         assert lam is not None
-        n4, stages, mc = 4 * self.model.n, self.horizon, self._mc
-        lin = lam[: n4 * stages].reshape(stages, n4)
-        col = lam[n4 * stages : (n4 + mc) * stages].reshape(stages, mc)
-        brake = lam[(n4 + mc) * stages :]
-        return np.concatenate([lin[1:].ravel(), lin[-1], col[1:].ravel(), col[-1], brake])
+        stages = self.horizon
+        out, at = [], 0
+        for width in (self._me, 4 * self._n, self._mc):
+            block = lam[at : at + width * stages].reshape(stages, width)
+            out += [block[1:].ravel(), block[-1]]
+            at += width * stages
+        return np.concatenate([*out, lam[at:]])
 
     def _command_box(self, q0: FloatArray, v0: FloatArray) -> tuple[FloatArray, FloatArray]:
         """The per-joint interval of commands that keep the next position inside the joint
         limits, the velocity and the acceleration within theirs (empty where lo > hi)."""
         dt = self.dt
         lo = np.maximum.reduce([-self.velocity_limit, v0 - self.acceleration_limit * dt,
-                                (self.model.lower - q0) / dt])  # fmt: skip
+                                (self._lo - q0) / dt])  # fmt: skip
         hi = np.minimum.reduce([self.velocity_limit, v0 + self.acceleration_limit * dt,
-                                (self.model.upper - q0) / dt])  # fmt: skip
+                                (self._hi - q0) / dt])  # fmt: skip
         return lo, hi
 
     def _feasible(self, q0: FloatArray, v0: FloatArray, x: FloatArray, data: Any,
@@ -671,7 +764,7 @@ class MPC:
         :meth:`_command_box` (exact limits for the next tick); None otherwise. ``met``: the
         solver found every row met to MPC_TOL at x (its feasibility residual): the rows
         are not evaluated again."""
-        n = self.model.n
+        n = self._n
         v = (x[:n] - q0) / self.dt
         lo, hi = self._command_box(q0, v0)
         # (a plan braking onto a joint limit meets it exactly: lo may exceed hi by rounding)
@@ -681,11 +774,14 @@ class MPC:
             return np.clip(v, lo, hi)
         lam, g, h, c, jac = self._scratch
         self._evaluate(x, lam, data, 0, g, h, c, jac)
-        first = self._rows.shape[0] + self._mc  # the linear rows, the first stage's clearance
+        me, meq = self._me, self.horizon * self._me
+        first = meq + self._rows.shape[0] + self._mc  # the linear rows, the first stage's
         brake = first + (self.horizon - 1) * self._mc
-        slack = LATER_STAGE_SLACK * self._ik.margin
+        slack = self._later_slack
         if (
-            c[:first].min(initial=0.0) < -MPC_TOL
+            np.abs(c[:me]).max(initial=0.0) > self._hard_tol
+            or np.abs(c[me:meq]).max(initial=0.0) > slack + MPC_TOL
+            or c[meq:first].min(initial=0.0) < -MPC_TOL
             or c[first:brake].min(initial=0.0) < -slack - MPC_TOL
             or c[brake:].min(initial=0.0) < -MPC_TOL
         ):

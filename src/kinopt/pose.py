@@ -79,6 +79,45 @@ def so3_log_sin_cos(
 
 
 @njit(cache=True)
+def so3_exp(w: FloatArray, out: FloatArray) -> None:
+    r"""The rotation exp([w]x) of the rotation vector w (3,) into ``out`` (3, 3) (Rodrigues:
+    :math:`I + \frac{\sin\theta}{\theta}[w]_\times + \frac{1 - \cos\theta}{\theta^2}
+    [w]_\times^2`, series below 1e-5 rad)."""
+    theta = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
+    if theta < 1e-5:
+        a, b = 1.0 - theta * theta / 6.0, 0.5 - theta * theta / 24.0
+    else:
+        a, b = np.sin(theta) / theta, (1.0 - np.cos(theta)) / (theta * theta)
+    _skew_series(w, 1.0, -a, b, out)
+
+
+@njit(cache=True)
+def so3_right_jacobian(w: FloatArray, out: FloatArray) -> None:
+    r"""The right Jacobian of SO(3) at w into ``out`` (3, 3): exp([w + d]x) = exp([w]x)
+    exp([J_r d]x) to first order, :math:`J_r = I - \frac{1 - \cos\theta}{\theta^2}
+    [w]_\times + \frac{\theta - \sin\theta}{\theta^3} [w]_\times^2` (series below 1e-5
+    rad)."""
+    theta = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
+    if theta < 1e-5:
+        a, b = 0.5 - theta * theta / 24.0, 1.0 / 6.0 - theta * theta / 120.0
+    else:
+        a = (1.0 - np.cos(theta)) / (theta * theta)
+        b = (theta - np.sin(theta)) / (theta * theta * theta)
+    _skew_series(w, 1.0, a, b, out)
+
+
+@njit(cache=True)
+def _skew_series(w: FloatArray, c0: float, c1: float, c2: float, out: FloatArray) -> None:
+    """out = c0 I - c1 [w]x + c2 [w]x^2."""
+    x, y, z = w[0], w[1], w[2]
+    k = ((0.0, -z, y), (z, 0.0, -x), (-y, x, 0.0))
+    for i in range(3):
+        for j in range(3):
+            k2 = k[i][0] * k[0][j] + k[i][1] * k[1][j] + k[i][2] * k[2][j]
+            out[i, j] = (c0 if i == j else 0.0) - c1 * k[i][j] + c2 * k2
+
+
+@njit(cache=True)
 def left_jacobian_inverse_coefficient(theta: float, sin_theta: float, cos_theta: float) -> float:
     """c(theta) = 1/theta^2 - (1 + cos theta) / (2 theta sin theta) in
     J_l^{-1} = I - 1/2 [rho]x + c [rho]x^2 (series below 1e-5 rad)."""

@@ -34,7 +34,6 @@ from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector
 from kinopt.collision.scene import Scene
 from kinopt.errors import KinoptError
 from kinopt.mpc import MPC
-from kinopt.pose import rotation_angle
 from kinopt.status import Status
 
 __all__ = ["SCRIPTS", "SimulationRecord", "scripted_target", "simulate"]
@@ -139,6 +138,9 @@ class SimulationRecord:
             joint limits [rad], velocity limits [rad/s] and acceleration limits [rad/s^2];
             negative: violated.
         clearance: (T,) the smallest body distance after each tick [m] (inf: no scene).
+        hard_error: (T,) the largest error of a task stack's hard rows after each tick
+            (its hard levels' equality rows, |e|, and its inequality rows, max(e, 0)) [m,
+            rad] (0 for a planar arm or a chain).
         margin: the collision margin the controller keeps [m].
     """
 
@@ -155,6 +157,7 @@ class SimulationRecord:
     velocity_margin: FloatArray
     acceleration_margin: FloatArray
     clearance: FloatArray
+    hard_error: FloatArray
     margin: float
 
     def summary(self, settle: float = 0.0) -> dict[str, float]:
@@ -181,6 +184,7 @@ class SimulationRecord:
             "collisions": float(np.sum(self.clearance < 0.0)),
             "margin_violations": float(np.sum(self.clearance < self.margin - 1e-6)),
             "safe_stops": float(np.sum(self.status == int(Status.SAFE_STOP))),
+            "hard_error": float(self.hard_error.max(initial=0.0)),
         }
 
 
@@ -195,10 +199,8 @@ def simulate(
     ticks = as_int(ticks, "ticks", minimum=1)
     if not callable(target):
         raise KinoptError("target must be a function of time t [s] -> target")
-    model = mpc.model
-    n = model.n
     q = np.array(q0, dtype=np.float64)
-    v = np.zeros(n) if v0 is None else np.array(v0, dtype=np.float64)
+    v = np.zeros(mpc._n) if v0 is None else np.array(v0, dtype=np.float64)
     dt, horizon = mpc.dt, mpc.horizon
     scene_at: Callable[[float], Scene | None]
     if scene is None or isinstance(scene, Scene):
@@ -210,14 +212,16 @@ def simulate(
     mpc.reset()
     qs, vs = [q.copy()], [v.copy()]
     rec: dict[str, list[Any]] = {k: [] for k in (
-        "t", "targets", "time", "it", "status", "pos", "rot", "lim", "vel", "acc", "clear"
+        "t", "targets", "time", "it", "status", "pos", "rot", "lim", "vel", "acc", "clear",
+        "hard",
     )}  # fmt: skip
-    bodies = mpc._ik.bodies
+    bodies = mpc._ik.bodies if hasattr(mpc, "_ik") else None
+    joints = mpc._joint_columns
     for k in range(ticks):
         t = k * dt
         moved = scene_at(t + dt)  # where the obstacles are when the command has run
         if predict:
-            preds = [target(t + (i + 1) * dt) for i in range(horizon)]
+            preds = _stages([target(t + (i + 1) * dt) for i in range(horizon)])
             world: Any = moved
             if moved is not None and callable(scene):  # the obstacles at each stage
                 world = [moved] + [scene_at(t + (i + 1) * dt) for i in range(1, horizon)]
@@ -227,9 +231,9 @@ def simulate(
         cmd = mpc.step((q, v), preds, world)
         elapsed = time.perf_counter() - start
         v_new = cmd.velocity
-        q_new = q + v_new * dt
-        goal = np.asarray(target(t + dt), dtype=np.float64)
-        pos, rot = _errors(model, q_new, goal)
+        q_new = mpc.integrate(q, v_new)
+        goal = target(t + dt)
+        pos, rot = mpc.target_errors(q_new, goal)
         rec["t"].append(t)
         rec["targets"].append(goal)
         rec["time"].append(elapsed)
@@ -237,10 +241,12 @@ def simulate(
         rec["status"].append(int(cmd.status))
         rec["pos"].append(pos)
         rec["rot"].append(rot)
-        rec["lim"].append(float(min((q_new - model.lower).min(), (model.upper - q_new).min())))
-        rec["vel"].append(float((mpc.velocity_limit - np.abs(v_new)).min()))
-        acc = np.abs(v_new - v) / dt
-        rec["acc"].append(float((mpc.acceleration_limit - acc).min()))
+        lower, upper = mpc.model.lower, mpc.model.upper
+        rec["lim"].append(float(min((q_new - lower).min(), (upper - q_new).min())))
+        rec["vel"].append(float((mpc.velocity_limit[joints] - np.abs(v_new[joints])).min()))
+        acc = np.abs(v_new[joints] - v[joints]) / dt
+        rec["acc"].append(float((mpc.acceleration_limit[joints] - acc).min()))
+        rec["hard"].append(mpc.hard_error(q_new))
         after: Scene = mpc.scene if moved is None else moved
         if bodies is not None and mpc._mc:
             d = bodies.clearances(q_new, after)
@@ -254,14 +260,14 @@ def simulate(
         np.array(rec["t"]), np.array(qs), np.array(vs), np.array(rec["targets"]),
         np.array(rec["time"]), np.array(rec["it"]), np.array(rec["status"]),
         np.array(rec["pos"]), np.array(rec["rot"]), np.array(rec["lim"]), np.array(rec["vel"]),
-        np.array(rec["acc"]), np.array(rec["clear"]), float(mpc._ik.margin),
+        np.array(rec["acc"]), np.array(rec["clear"]), np.array(rec["hard"]),
+        float(mpc._ik.margin) if hasattr(mpc, "_ik") else 0.0,
     )  # fmt: skip
 
 
-def _errors(model: Any, q: FloatArray, goal: FloatArray) -> tuple[float, float]:
-    """(position [m], rotation [rad]) errors of configuration q against the target."""
-    tip = model.fk(q)
-    if goal.shape == (4, 4):
-        return float(np.linalg.norm(tip[:3, 3] - goal[:3, 3])), float(rotation_angle(tip, goal))
-    point = tip[:3, 3] if np.ndim(tip) == 2 else np.asarray(tip)[: goal.shape[0]]
-    return float(np.linalg.norm(point - goal)), 0.0
+def _stages(preds: list[Any]) -> Any:
+    """The N predicted targets as step takes them: the list, or for a task stack's
+    {name: target} dicts one dict of {name: the N targets}."""
+    if preds and isinstance(preds[0], dict):
+        return {name: [p[name] for p in preds] for name in preds[0]}
+    return preds
