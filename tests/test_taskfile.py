@@ -141,3 +141,35 @@ name = "hand"
     assert out["success"] and out["errors"]["collision"]["distance"] >= 0.01
     assert out["errors"]["hand"]["position"] < 1e-9
     assert main(["solve", str(panda), "--scene", str(tmp_path / "missing.json")]) == 2
+
+
+def test_mpc_of_a_task_file_follows_a_hand_with_the_feet_held(tmp_path, capsys) -> None:
+    spec = load_task_file(_talos_file(tmp_path))
+    hand = spec.robot.frame_pose(spec.q0, "gripper_left_base_link")[:3, 3]
+    path = _talos_file(tmp_path, hand=str(hand.tolist()))
+    args = ["mpc", "--tasks", str(path), "--follow", "left hand", "--radius", "0.05",
+            "--speed", "0.1", "--ticks", "60", "--time-budget", "none", "--json"]  # fmt: skip
+    assert main(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["safe_stops"] == 0 and out["limit_violations"] == 0
+    assert out["hard_error"] <= 1e-6 and out["rms_position"] <= 1e-3
+
+
+@pytest.mark.parametrize(
+    ("flags", "match"),
+    [
+        (["--follow", "right hand"], "no task named 'right hand'"),
+        (["--follow", "posture"], "a frame task must follow"),
+        ([], "--tasks needs --follow"),
+        (["--follow", "left hand", "--gif", "x.gif"], "--gif does not go with --tasks"),
+    ],
+)
+def test_mpc_of_a_task_file_bad_input_exits_2(tmp_path, capsys, flags, match) -> None:
+    assert main(["mpc", "--tasks", str(_talos_file(tmp_path)), *flags]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and re.search(match, err), err
+
+
+def test_mpc_follow_needs_a_task_file(capsys) -> None:
+    assert main(["mpc", "--lengths", "1,1", "--follow", "hand"]) == 2
+    assert "--follow needs --tasks" in capsys.readouterr().err
