@@ -24,7 +24,7 @@ def plot_simulation(rec: SimulationRecord, *, title: str = "MPC") -> Figure:
     """Four panels over time: the tracking error [mm] (and rotation [mrad]), the solve time per
     tick [ms] (safe stops marked), the smallest margins to the joint, velocity and
     acceleration limits (relative to each limit), and the smallest clearance [mm] against the
-    margin."""
+    margin (for a task stack without a scene: the largest error of its hard rows)."""
     fig = Figure(figsize=(11.0, 7.0), layout="constrained")
     ax = fig.subplots(2, 2)
     t = rec.t
@@ -48,12 +48,16 @@ def plot_simulation(rec: SimulationRecord, *, title: str = "MPC") -> Figure:
     ax[1, 0].set_yscale("symlog", linthresh=1e-3)
     ax[1, 0].set_title("smallest margin to each limit (< 0: violated)")
     ax[1, 0].legend()
-    if np.isfinite(rec.clearance).any():
-        ax[1, 1].plot(t, rec.clearance * 1e3)
-        ax[1, 1].axhline(rec.margin * 1e3, color="C3", lw=0.8, label="margin")
-        ax[1, 1].axhline(0.0, color="k", lw=0.8)
-        ax[1, 1].legend()
-    ax[1, 1].set_title("smallest clearance [mm]")
+    if np.isfinite(rec.clearance).any() or not rec.hard_error.any():
+        if np.isfinite(rec.clearance).any():
+            ax[1, 1].plot(t, rec.clearance * 1e3)
+            ax[1, 1].axhline(rec.margin * 1e3, color="C3", lw=0.8, label="margin")
+            ax[1, 1].axhline(0.0, color="k", lw=0.8)
+            ax[1, 1].legend()
+        ax[1, 1].set_title("smallest clearance [mm]")
+    else:  # a task stack's hard rows (the feet), no scene
+        ax[1, 1].semilogy(t, np.maximum(rec.hard_error, 1e-16))
+        ax[1, 1].set_title("largest error of the hard rows (feet, CoM) [m, rad]")
     for a in ax.ravel():
         a.set_xlabel("t [s]")
         a.grid(True, alpha=0.3)
