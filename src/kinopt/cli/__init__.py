@@ -10,7 +10,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from kinopt.cli import batch, demo, ik, mpc, plan, reach, solve, track
+from kinopt.cli import batch, demo, ik, mpc, plan, reach, solve, track, view
 from kinopt.cli._args import join_negative_values, parse_list, parse_number
 from kinopt.errors import KinoptError
 
@@ -21,9 +21,9 @@ kinopt: robot-arm inverse kinematics and motion planning as non-convex optimizat
 
 Solve IK for planar arms and URDF chains (ik, batch, track, reach), task stacks with strict
 priorities on whole robots (solve), plan minimum-energy motions (plan) and run a receding-
-horizon controller against a moving target (mpc); `kinopt demo`
-replays the seed write-up and writes its figures. Each command has --help; --json prints
-machine-readable results."""
+horizon controller against a moving target (mpc), pose robots in a live browser viewer
+(view); `kinopt demo` replays the seed write-up and writes its figures. Each command has
+--help; --json prints machine-readable results."""
 
 EPILOG = """\
 examples:
@@ -33,6 +33,7 @@ examples:
   kinopt plan --lengths 3,2,2 --start pi/2,pi/2,pi/2 --target 2,1 --stages 20 --limits -3pi/4,3pi/4
   kinopt solve humanoid.toml --plot humanoid.png
   kinopt mpc --lengths 0.5,0.5,0.5,0.5 --script figure8 --speed 0.3 --gif mpc.gif
+  kinopt view --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp
   kinopt demo --out kinopt-demo
 
 exit codes: 0 success, 1 the solve ran but did not succeed, 2 bad input."""
@@ -50,7 +51,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"kinopt {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (ik, plan, batch, track, reach, solve, mpc, demo):
+    for module in (ik, plan, batch, track, reach, solve, mpc, view, demo):
         module.add_parser(sub)
     return parser
 

@@ -1,0 +1,50 @@
+"""``kinopt view``: the live viewer in the browser (drag the target, the robot follows)."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+import numpy as np
+
+from kinopt.cli._args import add_model_options, model_from_args, parse_list
+
+HELP = "a live 3-D viewer in the browser: drag the target, the robot follows"
+DESCRIPTION = """\
+Serve a local page (http://127.0.0.1:PORT/ by default; nothing is fetched from the internet)
+that draws the robot with its visual meshes and a red target: drag the target's gizmo and
+every move is solved by IK, the robot following. Runs until Ctrl-C. Needs the `viewer` extra
+(pip install 'kinopt[viewer]').
+
+  kinopt view --lengths 3,2,1,1
+  kinopt view --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp --port 8080 --open"""
+
+
+def add_parser(sub: Any) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser(
+        "view", help=HELP, description=DESCRIPTION, formatter_class=argparse.RawTextHelpFormatter
+    )
+    add_model_options(p, restarts=2)
+    p.add_argument("--q0", help="start configuration (default 0.3 rad each / the chain's start)")
+    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=0, help="port (default: a free one)")
+    p.add_argument("--open", action="store_true", help="open the page in the default browser")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``kinopt view``; returns the exit code (0 after Ctrl-C)."""
+    from kinopt.viewer import Viewer
+
+    model = model_from_args(args)
+    q0 = np.array(parse_list(args.q0, "--q0", model.n)) if args.q0 else None
+    viewer = Viewer(model, q0=q0, host=args.host, port=args.port, restarts=args.restarts)
+    url = viewer.start()
+    print(f"kinopt viewer at {url} (Ctrl-C to stop)", flush=True)
+    if args.open:
+        import webbrowser
+
+        webbrowser.open(url)
+    viewer.serve_forever()
+    return 0

@@ -1,0 +1,183 @@
+"""The live viewer (kinopt.viewer) end to end in a real headless Chromium, driven by
+Playwright: the page draws, a mouse drag of the gizmo moves the robot onto the dropped
+target, nothing is requested from any host but 127.0.0.1, no console errors.
+
+Chromium comes from Debian (``apt-get install -y chromium``; ``bash .ci/run`` installs it),
+launched by path, so Playwright downloads nothing. Where it is missing these tests skip with
+that hint, except under CI (``CI`` set), where a missing browser fails them.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import shutil
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+from urllib.parse import urlparse
+
+import numpy as np
+import pytest
+from robots import CHAINS, urdf_path
+
+import kinopt
+from kinopt.viewer import Viewer
+
+CHROMIUM = shutil.which("chromium") or "/usr/lib/chromium/chromium"
+# Software WebGL (SwiftShader); --disable-software-rasterizer would turn WebGL off.
+CHROMIUM_ARGS = ["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"]
+WAIT_MS = 600_000  # the longest wait for an event (a loaded machine), never a sleep
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Any]:
+    if not Path(CHROMIUM).exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"Chromium is missing ({CHROMIUM}): apt-get install -y chromium")
+        pytest.skip("Chromium is missing: apt-get install -y chromium (bash .ci/run does)")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+        yield b
+        b.close()
+
+
+class Page:
+    """A page on a viewer, with its requests to other hosts and its console errors."""
+
+    def __init__(self, browser: Any, viewer: Viewer) -> None:
+        self.foreign: list[str] = []
+        self.errors: list[str] = []
+        self.page = browser.new_page(viewport={"width": 900, "height": 700})
+        self.page.route("**/*", self._guard)
+        self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
+        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
+        self.page.goto(viewer.url)
+        self.page.wait_for_function("window.kinopt && window.kinopt.drawn", timeout=WAIT_MS)
+
+    def _guard(self, route: Any) -> None:
+        if urlparse(route.request.url).hostname != "127.0.0.1":
+            self.foreign.append(route.request.url)
+            route.abort()
+        else:
+            route.continue_()
+
+    def eval(self, script: str, *args: Any) -> Any:
+        return self.page.evaluate(script, *args)
+
+    def drag_target(self, shift: np.ndarray, steps: int = 20) -> None:
+        """Drag the target's gizmo by its centre handle by about ``shift`` [m] (the screen
+        displacement of that shift: the handle moves in the view plane), then wait until
+        the page shows the solve of the last position sent."""
+        p = np.array(self.eval("kinopt.targetPosition()"))
+        x, y = self.eval("([x, y, z]) => kinopt.screenOf(x, y, z)", p.tolist())
+        x1, y1 = self.eval("([x, y, z]) => kinopt.screenOf(x, y, z)", (p + shift).tolist())
+        dx, dy = x1 - x, y1 - y
+        mouse = self.page.mouse
+        mouse.move(x, y)
+        mouse.down()
+        for k in range(1, steps + 1):
+            mouse.move(x + dx * k / steps, y + dy * k / steps)
+        mouse.up()
+        self.page.wait_for_function(
+            "kinopt.sent > 0 && kinopt.lastState && kinopt.lastState.id === kinopt.sent",
+            timeout=WAIT_MS,
+        )
+
+    def canvas_pixels(self) -> np.ndarray:
+        import matplotlib.image
+
+        png = self.page.locator("#view").screenshot()
+        return np.asarray(matplotlib.image.imread(io.BytesIO(png), format="png"))
+
+
+def _check_view(browser: Any, viewer: Viewer, name: str, tmp_path: Path, planar: bool,
+                shift: np.ndarray) -> None:  # fmt: skip
+    with viewer:
+        page = Page(browser, viewer)
+        pixels = page.canvas_pixels()[..., :3]
+        background = pixels[0, 0]
+        drawn = np.abs(pixels - background).sum(axis=-1) > 0.05
+        assert drawn.mean() > 0.01  # the robot, the target, the grid: not a blank canvas
+        assert page.eval("kinopt.lastState === null")  # nothing solved before the drag
+        page.drag_target(shift)
+        state = page.eval("kinopt.lastState")
+        assert state["success"], state["status"]
+        target = np.array(page.eval("kinopt.targetPosition()"))
+        tip = np.array(state["tip"]).reshape(4, 4)[:3, 3]
+        if planar:  # the target moves in the arm's plane
+            assert np.linalg.norm(tip[:2] - target[:2]) <= 1e-3
+        else:
+            assert np.linalg.norm(tip - target) <= 1e-3
+        # the robot followed: the configuration moved off its start
+        assert np.abs(np.array(state["q"]) - viewer.q0).max() > 1e-3
+        shot = tmp_path / f"viewer-{name}.png"
+        page.page.screenshot(path=str(shot))
+        assert shot.stat().st_size > 10_000
+        assert page.foreign == []
+        assert page.errors == []
+        page.page.close()
+
+
+def test_planar_arm_view_follows_a_drag(browser, tmp_path) -> None:
+    viewer = Viewer(kinopt.PlanarArm([3, 2, 1, 1]))
+    _check_view(browser, viewer, "planar", tmp_path, True, np.array([-0.8, 0.5, 0.0]))
+
+
+def test_panda_view_follows_a_drag(browser, tmp_path) -> None:
+    _, base, tip = CHAINS["panda"]
+    chain = kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
+    viewer = Viewer(chain)
+    assert len(viewer.drawing.names) == 11 and viewer.drawing.notes == []
+    _check_view(browser, viewer, "panda", tmp_path, False, np.array([0.0, 0.08, 0.05]))
+
+
+def test_latest_wins_solves_the_newest_waiting_target_only() -> None:
+    from threading import Event
+
+    from kinopt.viewer.server import _LatestWins
+
+    started, release, done = Event(), Event(), Event()
+    solved: list[int] = []
+
+    def solve(item: int) -> None:
+        if item == 0:
+            started.set()
+            release.wait()
+        solved.append(item)
+        if item == 5:
+            done.set()
+
+    worker = _LatestWins(solve)
+    worker.submit(0)
+    started.wait()  # the first solve runs; five more targets arrive meanwhile
+    for item in range(1, 6):
+        worker.submit(item)
+    release.set()
+    done.wait()
+    worker.close()
+    assert solved == [0, 5] and worker.replaced == 4
+
+
+def test_viewer_bad_input() -> None:
+    with pytest.raises(kinopt.KinoptError, match="PlanarArm or a SerialChain"):
+        Viewer("panda")
+    dh = kinopt.SerialChain.from_dh([[0.0, 0.3, 0.0, 0.0]])
+    with pytest.raises(kinopt.KinoptError, match="loaded from a URDF"):
+        Viewer(dh)
+    viewer = Viewer(kinopt.PlanarArm([1, 1]))
+    with pytest.raises(kinopt.KinoptError, match="finite"):
+        viewer.target_of(np.full(16, np.nan))
+    with pytest.raises(kinopt.KinoptError, match="q0"):
+        Viewer(kinopt.PlanarArm([1, 1]), q0=[0.0])
+
+
+def test_view_cli_bad_input_exits_2(capsys) -> None:
+    from kinopt.cli import main
+
+    assert main(["view"]) == 2
+    assert "--lengths" in capsys.readouterr().err
+    assert main(["view", "--lengths", "1,1", "--q0", "0.1"]) == 2
+    assert "--q0" in capsys.readouterr().err

@@ -1,0 +1,229 @@
+// The kinopt viewer's page: draws the robot the server describes, a draggable target per
+// task frame, and applies each solve's link poses as soon as they arrive (no frame wait).
+//
+// Protocol (JSON over the WebSocket /ws; matrices are 16 numbers, row-major 4x4):
+//   server -> page  {type: "scene", links: [{name, meshes: [{url, color, opacity}]}],
+//                    targets: [{name, pose, planar}], poses: [...], status, up}
+//                   {type: "state", id, t, poses: [... one per link ...], status, error,
+//                    solve_ms, targets: [{name, pose}]}
+//   page -> server  {type: "target", name, pose, id, t}  (t: performance.now() at sending)
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { TransformControls } from "three/examples/jsm/controls/TransformControls.js";
+
+const info = document.getElementById("status");
+const canvas = document.getElementById("view");
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(window.devicePixelRatio);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0xf2f2f2);
+const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
+camera.up.set(0, 0, 1);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x777777, 2.2));
+const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+sun.position.set(2, -3, 4);
+scene.add(sun);
+const grid = new THREE.GridHelper(4, 40, 0xbbbbbb, 0xdddddd);
+grid.rotation.x = Math.PI / 2;
+scene.add(grid);
+
+const orbit = new OrbitControls(camera, canvas);
+orbit.addEventListener("change", render);
+const gizmo = new TransformControls(camera, canvas);
+gizmo.setSize(0.8);
+gizmo.addEventListener("dragging-changed", (e) => { orbit.enabled = !e.value; });
+gizmo.addEventListener("change", render);
+gizmo.addEventListener("objectChange", sendTarget);
+scene.add(gizmo.getHelper());
+
+const links = [];           // THREE.Group per link, in the server's order
+const targets = new Map();  // name -> THREE.Object3D
+const planar = new Set();   // targets held in the z = 0 plane (a planar arm's)
+const kinopt = {            // read by the tests and the latency benchmark
+  connected: false, drawn: false, drawnAt: null, latencies: [], renderMs: [], states: 0,
+  lastState: null, sent: 0, received: 0,
+};
+window.kinopt = kinopt;
+let nextId = 0;
+
+function matrixOf(rowMajor) {
+  const m = new THREE.Matrix4();
+  m.set(...rowMajor);
+  return m;
+}
+
+function rowMajor(m) {
+  const e = m.elements;  // column-major
+  return [e[0], e[4], e[8], e[12], e[1], e[5], e[9], e[13], e[2], e[6], e[10], e[14],
+          e[3], e[7], e[11], e[15]];
+}
+
+function render() {
+  renderer.render(scene, camera);
+}
+
+function resize() {
+  const w = window.innerWidth, h = window.innerHeight;
+  renderer.setSize(w, h, false);
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+  render();
+}
+window.addEventListener("resize", resize);
+
+async function loadMesh(spec) {
+  const data = await (await fetch(spec.url)).arrayBuffer();
+  const head = new Uint32Array(data, 0, 2);
+  const positions = new Float32Array(data, 8, head[0] * 3);
+  const indices = new Uint32Array(data, 8 + head[0] * 12, head[1] * 3);
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute("position", new THREE.BufferAttribute(positions, 3));
+  geometry.setIndex(new THREE.BufferAttribute(indices, 1));
+  geometry.computeVertexNormals();
+  const opacity = spec.opacity ?? 1.0;
+  const material = new THREE.MeshLambertMaterial({
+    color: new THREE.Color(...spec.color), transparent: opacity < 1, opacity,
+  });
+  return new THREE.Mesh(geometry, material);
+}
+
+function applyPoses(poses) {
+  for (let i = 0; i < links.length; i++) {
+    links[i].matrix.copy(matrixOf(poses[i]));
+    links[i].matrixWorldNeedsUpdate = true;
+  }
+}
+
+function sendTarget() {
+  const obj = gizmo.object;
+  if (!obj || !kinopt.connected) return;
+  if (planar.has(obj.name)) obj.position.z = 0;  // (the centre handle drags in the view plane)
+  obj.updateMatrix();
+  nextId += 1;
+  kinopt.sent += 1;
+  ws.send(JSON.stringify({
+    type: "target", name: obj.name, pose: rowMajor(obj.matrix), id: nextId,
+    t: performance.now(),
+  }));
+}
+
+function targetMarker(spec) {
+  const marker = new THREE.Group();
+  marker.name = spec.name;
+  const ball = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12),
+                              new THREE.MeshLambertMaterial({ color: 0xe0462c }));
+  ball.name = "ball";
+  marker.add(ball);
+  const axes = new THREE.AxesHelper(4);
+  axes.name = "axes";
+  marker.add(axes);
+  matrixOf(spec.pose).decompose(marker.position, marker.quaternion, marker.scale);
+  return marker;
+}
+
+function frame(box) {
+  const size = box.getSize(new THREE.Vector3()).length() || 1;
+  const center = box.getCenter(new THREE.Vector3());
+  for (const t of targets.values()) {  // markers a size the robot's scale
+    t.getObjectByName("ball").scale.setScalar(0.015 * size);
+    t.getObjectByName("axes").scale.setScalar(0.015 * size);
+  }
+  grid.scale.setScalar(Math.max(size, 0.5) / 2);
+  orbit.target.copy(center);
+  const view = planar.size ? [0.0, -0.35, 1.1] : [0.45, -0.95, 0.7];  // a plane seen from above
+  camera.position.copy(center).add(new THREE.Vector3(...view).multiplyScalar(size));
+  camera.near = size / 100;
+  camera.far = size * 100;
+  camera.updateProjectionMatrix();
+  orbit.update();
+}
+
+async function onScene(msg) {
+  for (const spec of msg.links) {
+    const group = new THREE.Group();
+    group.name = spec.name;
+    group.matrixAutoUpdate = false;
+    const meshes = await Promise.all(spec.meshes.map(loadMesh));
+    for (const mesh of meshes) group.add(mesh);
+    scene.add(group);
+    links.push(group);
+  }
+  applyPoses(msg.poses);
+  for (const spec of msg.targets) {
+    const marker = targetMarker(spec);
+    scene.add(marker);
+    targets.set(spec.name, marker);
+    if (spec.planar) planar.add(spec.name);
+  }
+  const first = msg.targets[0];
+  if (first) gizmo.attach(targets.get(first.name));
+  scene.updateMatrixWorld(true);
+  const box = new THREE.Box3();
+  for (const g of links) box.expandByObject(g);
+  for (const t of targets.values()) box.expandByPoint(t.position);
+  frame(box);
+  info.textContent = msg.status;
+  resize();
+  kinopt.drawn = true;
+  kinopt.drawnAt = performance.now();  // [ms] since the page's navigation started
+}
+
+function onState(msg) {
+  applyPoses(msg.poses);
+  const began = performance.now();
+  render();  // drawn now, not at the next animation frame
+  kinopt.renderMs.push(performance.now() - began);
+  kinopt.received += 1;
+  if (msg.t !== undefined && msg.t !== null) kinopt.latencies.push(performance.now() - msg.t);
+  kinopt.states += 1;
+  kinopt.lastState = msg;
+  const solve = msg.solve_ms === undefined ? "" : ` · solve ${msg.solve_ms.toFixed(2)} ms`;
+  const err = msg.error === undefined ? "" : ` · error ${(1e3 * msg.error).toFixed(3)} mm`;
+  info.textContent = `${msg.status}${solve}${err}`;
+  info.className = msg.success ? "ok" : "failed";
+}
+
+// Pick a target to drag by clicking its marker.
+const picker = new THREE.Raycaster();
+canvas.addEventListener("pointerdown", (e) => {
+  if (gizmo.dragging || gizmo.axis !== null) return;  // (a gizmo handle was grabbed)
+  const r = canvas.getBoundingClientRect();
+  const p = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1,
+                              -((e.clientY - r.top) / r.height) * 2 + 1);
+  picker.setFromCamera(p, camera);
+  const hit = picker.intersectObjects([...targets.values()], true)[0];
+  if (hit) {
+    let o = hit.object;
+    while (o.parent && !targets.has(o.name)) o = o.parent;
+    if (targets.has(o.name) && gizmo.object !== o) gizmo.attach(o);
+  }
+});
+
+// The screen position [CSS px] of a world point, for scripted drags.
+kinopt.screenOf = (x, y, z) => {
+  camera.updateMatrixWorld();
+  const v = new THREE.Vector3(x, y, z).project(camera);
+  const r = canvas.getBoundingClientRect();
+  return [r.left + (v.x + 1) / 2 * r.width, r.top + (1 - v.y) / 2 * r.height];
+};
+kinopt.targetPosition = (name) => {
+  const t = targets.get(name ?? gizmo.object?.name);
+  return t ? [t.position.x, t.position.y, t.position.z] : null;
+};
+kinopt.moveTarget = (name, x, y, z) => {  // a drag step without a pointer (the benchmark)
+  const t = targets.get(name);
+  t.position.set(x, y, z);
+  gizmo.attach(t);
+  sendTarget();
+  render();
+};
+
+const ws = new WebSocket(`ws://${location.host}/ws`);
+ws.addEventListener("open", () => { kinopt.connected = true; });
+ws.addEventListener("close", () => { kinopt.connected = false; info.textContent = "disconnected"; });
+ws.addEventListener("message", (event) => {
+  const msg = JSON.parse(event.data);
+  if (msg.type === "scene") onScene(msg).catch((e) => { info.textContent = `error: ${e}`; throw e; });
+  else if (msg.type === "state") onState(msg);
+});
+resize();
