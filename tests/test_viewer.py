@@ -134,6 +134,26 @@ def test_panda_view_follows_a_drag(browser, tmp_path) -> None:
     _check_view(browser, viewer, "panda", tmp_path, False, np.array([0.0, 0.08, 0.05]))
 
 
+def test_panda_among_an_obstacle_draws_it_and_its_collision_spheres(browser, tmp_path) -> None:
+    _, base, tip = CHAINS["panda"]
+    chain = kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
+    ball = kinopt.Scene([{"type": "sphere", "center": [0.3, -0.45, 0.4], "radius": 0.1}])
+    viewer = Viewer(chain, scene=ball, margin=0.01)
+    with viewer:
+        page = Page(browser, viewer)
+        assert page.eval("kinopt.worldMeshes") == 1
+        assert page.eval("kinopt.spheres") == viewer.solver.bodies.radii.shape[0] > 10
+        page.drag_target(np.array([0.0, 0.06, 0.04]))
+        state = page.eval("kinopt.lastState")
+        assert state["success"], state["status"]
+        tip_at = np.array(state["tip"]).reshape(4, 4)[:3, 3]
+        assert np.linalg.norm(tip_at - np.array(page.eval("kinopt.targetPosition()"))) <= 1e-3
+        clear = viewer.solver.bodies.clearances(np.array(state["q"]), ball)
+        assert min(clear.values()) >= 0.01 - 1e-6  # the drawn solve keeps the margin
+        page.page.screenshot(path=str(tmp_path / "viewer-panda-scene.png"))
+        assert page.foreign == [] and page.errors == []
+
+
 def test_latest_wins_solves_the_newest_waiting_target_only() -> None:
     from threading import Event
 

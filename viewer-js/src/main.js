@@ -87,10 +87,24 @@ async function loadMesh(spec) {
   return new THREE.Mesh(geometry, material);
 }
 
-function applyPoses(poses) {
+const spheres = [];  // the collision spheres, [x, y, z, r] each (world)
+const sphereMaterial = new THREE.MeshLambertMaterial({
+  color: 0x3a9e5c, transparent: true, opacity: 0.25, depthWrite: false,
+});
+const unitSphere = new THREE.SphereGeometry(1, 16, 12);
+
+function applyPoses(poses, balls) {
   for (let i = 0; i < links.length; i++) {
     links[i].matrix.copy(matrixOf(poses[i]));
     links[i].matrixWorldNeedsUpdate = true;
+  }
+  for (let i = 0; i < (balls ?? []).length; i++) {
+    if (i >= spheres.length) {
+      spheres.push(new THREE.Mesh(unitSphere, sphereMaterial));
+      scene.add(spheres[i]);
+    }
+    spheres[i].position.set(balls[i][0], balls[i][1], balls[i][2]);
+    spheres[i].scale.setScalar(balls[i][3]);
   }
 }
 
@@ -148,7 +162,10 @@ async function onScene(msg) {
     scene.add(group);
     links.push(group);
   }
-  applyPoses(msg.poses);
+  for (const mesh of await Promise.all((msg.world ?? []).map(loadMesh))) scene.add(mesh);
+  kinopt.worldMeshes = (msg.world ?? []).length;
+  applyPoses(msg.poses, msg.spheres);
+  kinopt.spheres = spheres.length;
   for (const spec of msg.targets) {
     const marker = targetMarker(spec);
     scene.add(marker);
@@ -169,7 +186,7 @@ async function onScene(msg) {
 }
 
 function onState(msg) {
-  applyPoses(msg.poses);
+  applyPoses(msg.poses, msg.spheres);
   const began = performance.now();
   render();  // drawn now, not at the next animation frame
   kinopt.renderMs.push(performance.now() - began);

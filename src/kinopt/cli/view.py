@@ -17,6 +17,7 @@ every move is solved by IK, the robot following. Runs until Ctrl-C. Needs the `v
 (pip install 'kinopt[viewer]').
 
   kinopt view --lengths 3,2,1,1
+  kinopt view --lengths 3,2,1,1 --scene scene.json --margin 0.05
   kinopt view --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp --port 8080 --open"""
 
 
@@ -25,8 +26,11 @@ def add_parser(sub: Any) -> None:
     p = sub.add_parser(
         "view", help=HELP, description=DESCRIPTION, formatter_class=argparse.RawTextHelpFormatter
     )
-    add_model_options(p, restarts=2)
+    add_model_options(p, restarts=None)
     p.add_argument("--q0", help="start configuration (default 0.3 rad each / the chain's start)")
+    p.add_argument("--scene", metavar="FILE", help="obstacles (a scene JSON file): drawn, and "
+                   "every drag solved clear of them")  # fmt: skip
+    p.add_argument("--margin", type=float, default=0.01, help="clearance kept from the scene [m]")
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=0, help="port (default: a free one)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
@@ -39,7 +43,12 @@ def run(args: argparse.Namespace) -> int:
 
     model = model_from_args(args)
     q0 = np.array(parse_list(args.q0, "--q0", model.n)) if args.q0 else None
-    viewer = Viewer(model, q0=q0, host=args.host, port=args.port, restarts=args.restarts)
+    options: dict[str, Any] = {} if args.restarts is None else {"restarts": args.restarts}
+    if args.scene:
+        from kinopt import Scene
+
+        options.update(scene=Scene.load(args.scene), margin=args.margin)
+    viewer = Viewer(model, q0=q0, host=args.host, port=args.port, **options)
     url = viewer.start()
     print(f"kinopt viewer at {url} (Ctrl-C to stop)", flush=True)
     if args.open:

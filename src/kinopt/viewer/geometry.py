@@ -27,12 +27,15 @@ from kinopt.models.planar import PlanarArm
 from kinopt.models.robot import Robot
 from kinopt.models.serial import SerialChain
 
-__all__ = ["Drawing", "LinkMesh", "drawing_of"]
+__all__ = ["Drawing", "LinkMesh", "drawing_of", "obstacle_meshes"]
 
 # The radius of a planar arm's links as drawn [a fraction of its reach].
 LINK_RADIUS = 0.025
 # A URDF visual without a material colour.
 DEFAULT_COLOR = (0.82, 0.82, 0.85)
+# Obstacles, as drawn.
+OBSTACLE_COLOR = (0.85, 0.55, 0.2)
+OBSTACLE_OPACITY = 0.6
 
 
 @dataclass
@@ -173,3 +176,39 @@ def _geometry(element: Any, root: Path, notes: list[str], link: str) -> list[Lin
         color = tuple(float(c) for c in material.color.rgba[:3])  # type: ignore[assignment]
     mesh.merge_vertices(merge_tex=True, merge_norm=True)
     return [LinkMesh(np.asarray(mesh.vertices), np.asarray(mesh.faces), color)]
+
+
+def obstacle_meshes(scene: Any) -> tuple[list[LinkMesh], list[str]]:
+    """A :class:`~kinopt.Scene`'s obstacles as world meshes (spheres, boxes, capsules, point
+    clouds as spheres), and notes on those not drawn (half-spaces: unbounded)."""
+    import trimesh
+
+    meshes, notes = [], []
+    for i, ob in enumerate(scene.obstacles):
+        kind = ob["type"]
+        parts = []
+        if kind == "sphere":
+            parts = [trimesh.creation.icosphere(2, float(ob["radius"]))]
+            parts[0].apply_translation(np.asarray(ob["center"], dtype=float))
+        elif kind == "points":
+            for p in np.asarray(ob["points"], dtype=float):
+                parts.append(trimesh.creation.icosphere(1, float(ob["radius"])))
+                parts[-1].apply_translation(p)
+        elif kind == "box":
+            t = np.eye(4)
+            t[:3, :3] = np.asarray(ob.get("rotation", np.eye(3)), dtype=float)
+            t[:3, 3] = np.asarray(ob["center"], dtype=float)
+            parts = [trimesh.creation.box(np.asarray(ob["size"], dtype=float), transform=t)]
+        elif kind == "capsule":
+            a, b = np.asarray(ob["a"], dtype=float), np.asarray(ob["b"], dtype=float)
+            r = float(ob["radius"])
+            parts = [trimesh.creation.cylinder(r, segment=np.array([a, b]))]
+            for end in (a, b):
+                parts.append(trimesh.creation.icosphere(2, r))
+                parts[-1].apply_translation(end)
+        else:
+            notes.append(f"obstacles[{i}] ({kind}) not drawn")
+        for m in parts:
+            meshes.append(LinkMesh(np.asarray(m.vertices), np.asarray(m.faces), OBSTACLE_COLOR,
+                                   OBSTACLE_OPACITY))  # fmt: skip
+    return meshes, notes

@@ -30,7 +30,7 @@ from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 from kinopt.ik.solver import IKSolver
 from kinopt.models.planar import PlanarArm
-from kinopt.viewer.geometry import Drawing, drawing_of
+from kinopt.viewer.geometry import Drawing, drawing_of, obstacle_meshes
 
 __all__ = ["Viewer"]
 
@@ -88,6 +88,9 @@ class Viewer:
     Args:
         model: a :class:`~kinopt.PlanarArm` or a :class:`~kinopt.SerialChain` loaded from a
             URDF (its visual meshes are drawn).
+        scene: a :class:`~kinopt.Scene`: its obstacles are drawn and every drag is solved
+            clear of them (the IK's collision avoidance; a chain's collision spheres are
+            drawn too).
         q0: the first configuration (default: the model's default start, 0.3 rad per joint
             for a planar arm).
         host, port: where to listen (default 127.0.0.1 and a free port).
@@ -97,8 +100,8 @@ class Viewer:
     ``serve_forever()`` blocks (the CLI). ``q`` is the configuration shown (``q0`` the first).
     """
 
-    def __init__(self, model: Any, *, q0: Any = None, host: str = "127.0.0.1", port: int = 0,
-                 **ik_options: Any) -> None:  # fmt: skip
+    def __init__(self, model: Any, *, q0: Any = None, scene: Any = None,
+                 host: str = "127.0.0.1", port: int = 0, **ik_options: Any) -> None:  # fmt: skip
         try:
             import tornado  # noqa: F401
         except ImportError:
@@ -110,11 +113,17 @@ class Viewer:
             q0 = np.full(model.n, 0.3) if self.planar else model.default_start()
         self.q0: FloatArray = model.check_q(q0, "q0").copy()
         self.q: FloatArray = self.q0.copy()
+        if scene is not None:
+            ik_options["scene"] = scene
         self.solver = IKSolver(model, **ik_options)
+        world, notes = obstacle_meshes(self.solver.scene) if self.solver.scene else ([], [])
+        self.drawing.notes.extend(notes)
+        self._world = world
         # one solve now (the first loads or compiles the kernels), not on the first drag
         self.solver.solve(self.target_of(self._tip_pose(self.q).ravel()), q0=self.q)
         self.host, self.port = str(host), int(port)
         self._meshes = [m.to_bytes() for link in self.drawing.meshes for m in link]
+        self._meshes += [m.to_bytes() for m in world]
         self._clients: set[Any] = set()
         self._loop: asyncio.AbstractEventLoop | None = None
         self._thread: threading.Thread | None = None
@@ -136,6 +145,15 @@ class Viewer:
     def _poses(self, q: FloatArray) -> list[list[float]]:
         return [p.ravel().tolist() for p in self.drawing.poses(q)]
 
+    def _spheres(self, q: FloatArray) -> list[list[float]]:
+        """The collision spheres (world centres and radii) of a chain solved among a scene."""
+        bodies = self.solver.bodies
+        if self.planar or bodies is None or not hasattr(bodies, "world_spheres"):
+            return []
+        s = bodies.world_spheres(q)
+        centers = s[:, :3] @ self.drawing.base[:3, :3].T + self.drawing.base[:3, 3]
+        return np.column_stack([centers, s[:, 3]]).tolist()
+
     def scene_message(self) -> dict[str, Any]:
         """The first message to a page: the links, their meshes' URLs, the target."""
         links, k = [], 0
@@ -147,7 +165,13 @@ class Viewer:
                 )
                 k += 1
             links.append({"name": name, "meshes": specs})
+        world = []
+        for m in self._world:
+            world.append({"url": f"/mesh/{k}.bin", "color": list(m.color), "opacity": m.opacity})
+            k += 1
         return {
+            "world": world,
+            "spheres": self._spheres(self.q),
             "type": "scene",
             "links": links,
             "poses": self._poses(self.q),
@@ -186,6 +210,7 @@ class Viewer:
             "type": "state", "id": msg.get("id"), "t": msg.get("t"), "success": ok,
             "status": status, "error": error if np.isfinite(error) else None,
             "solve_ms": 1e3 * (time.perf_counter() - started), "poses": self._poses(self.q),
+            "spheres": self._spheres(self.q),
             "tip": self._tip_pose(self.q).ravel().tolist(), "q": self.q.tolist(),
         }  # fmt: skip
         self._broadcast(json.dumps(reply))
