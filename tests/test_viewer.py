@@ -154,6 +154,31 @@ def test_panda_among_an_obstacle_draws_it_and_its_collision_spheres(browser, tmp
         assert page.foreign == [] and page.errors == []
 
 
+def test_playback_of_a_plan_and_a_reach_map_point_cloud(browser) -> None:
+    arm = kinopt.PlanarArm([3, 2, 1, 1])
+    plan = kinopt.plan_motion(arm, [0.3, 0.3, 0.3, 0.3], [2.0, 3.0], stages=10)
+    reach = kinopt.reachability_map(arm, x=(-7, 7, 15), y=(-7, 7, 15))
+    with Viewer(arm) as viewer:
+        viewer.play(plan)  # before the page opens: sent when it connects
+        viewer.show_points(reach)
+        page = Page(browser, viewer)
+        page.page.wait_for_function("kinopt.frame === 0 && kinopt.points > 0", timeout=WAIT_MS)
+        assert page.eval("kinopt.points") == int(reach.success.sum())
+        last = plan.path.shape[0] - 1
+        page.page.locator("#time").fill(str(last))  # the slider to the plan's end
+        page.page.wait_for_function(f"kinopt.frame === {last}", timeout=WAIT_MS)
+        expected = viewer.drawing.poses(plan.path[-1])
+        for i in range(arm.n):
+            shown = np.array(page.eval(f"kinopt.linkPose({i})")).reshape(4, 4)
+            np.testing.assert_allclose(shown, expected[i], atol=1e-6)
+        assert "t = " in page.page.locator("#clock").inner_text()
+        assert page.foreign == [] and page.errors == []
+    with pytest.raises(kinopt.KinoptError, match="configurations"):
+        viewer.play(np.zeros((3, 2)))
+    with pytest.raises(kinopt.KinoptError, match="points"):
+        viewer.show_points(np.zeros((3, 4)))
+
+
 def test_latest_wins_solves_the_newest_waiting_target_only() -> None:
     from threading import Event
 

@@ -1,7 +1,7 @@
 """kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization."""
 
 import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kernels load)
-from kinopt import tasks
+from kinopt import tasks, viewer
 from kinopt.collision import ChainBodies, CollisionModel, PlanarBodies, Scene
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError
@@ -61,6 +61,7 @@ __all__ = [
     "solve_ik_batch",
     "solve_tasks",
     "tasks",
+    "viewer",
     "wrap_angles",
 ]
 __version__ = "0.2.0"

@@ -200,6 +200,55 @@ function onState(msg) {
   info.className = msg.success ? "ok" : "failed";
 }
 
+// Playback: a run's configurations behind a time slider and a play button.
+const bar = document.getElementById("playback");
+const slider = document.getElementById("time");
+const clock = document.getElementById("clock");
+const playButton = document.getElementById("play");
+let run = null;
+let playing = null;
+const trail = new THREE.Line(new THREE.BufferGeometry(),
+                             new THREE.LineBasicMaterial({ color: 0xe0462c }));
+scene.add(trail);
+
+function showFrame(k) {
+  applyPoses(run.frames[k], run.spheres[k]);
+  slider.value = String(k);
+  clock.textContent = `t = ${(k * run.dt).toFixed(2)} s (${k + 1} / ${run.frames.length})`;
+  kinopt.frame = k;
+  render();
+}
+
+function onPlayback(msg) {
+  run = msg;
+  bar.style.display = "flex";
+  slider.max = String(msg.frames.length - 1);
+  trail.geometry.setFromPoints(msg.tips.map((p) => new THREE.Vector3(...p)));
+  showFrame(0);
+}
+slider.addEventListener("input", () => { if (run) showFrame(Number(slider.value)); });
+playButton.addEventListener("click", () => {
+  if (playing !== null) { clearInterval(playing); playing = null; playButton.textContent = "play"; return; }
+  playButton.textContent = "pause";
+  playing = setInterval(() => {
+    const k = (Number(slider.value) + 1) % run.frames.length;
+    showFrame(k);
+  }, Math.max(5, 1000 * run.dt));
+});
+
+// A point cloud (a reachability map), coloured per point.
+function onPoints(msg) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute("position", new THREE.Float32BufferAttribute(msg.positions, 3));
+  geometry.setAttribute("color", new THREE.Float32BufferAttribute(msg.colors, 3));
+  const cloud = new THREE.Points(geometry, new THREE.PointsMaterial({
+    size: 4, sizeAttenuation: false, vertexColors: true,
+  }));
+  scene.add(cloud);
+  kinopt.points = msg.positions.length / 3;
+  render();
+}
+
 // Pick a target to drag by clicking its marker.
 const picker = new THREE.Raycaster();
 canvas.addEventListener("pointerdown", (e) => {
@@ -227,6 +276,7 @@ kinopt.targetPosition = (name) => {
   const t = targets.get(name ?? gizmo.object?.name);
   return t ? [t.position.x, t.position.y, t.position.z] : null;
 };
+kinopt.linkPose = (i) => rowMajor(links[i].matrix);
 kinopt.moveTarget = (name, x, y, z) => {  // a drag step without a pointer (the benchmark)
   const t = targets.get(name);
   t.position.set(x, y, z);
@@ -242,5 +292,7 @@ ws.addEventListener("message", (event) => {
   const msg = JSON.parse(event.data);
   if (msg.type === "scene") onScene(msg).catch((e) => { info.textContent = `error: ${e}`; throw e; });
   else if (msg.type === "state") onState(msg);
+  else if (msg.type === "playback") onPlayback(msg);
+  else if (msg.type === "points") onPoints(msg);
 });
 resize();

@@ -30,6 +30,7 @@ from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 from kinopt.ik.solver import IKSolver
 from kinopt.models.planar import PlanarArm
+from kinopt.reach import ReachMap
 from kinopt.viewer.geometry import Drawing, drawing_of, obstacle_meshes
 
 __all__ = ["Viewer"]
@@ -40,8 +41,13 @@ PAGE = """<!doctype html>
 <style>html, body { margin: 0; height: 100%; overflow: hidden; font: 13px sans-serif; }
 #view { width: 100%; height: 100%; display: block; }
 #status { position: absolute; left: 8px; top: 8px; padding: 4px 8px; background: #fffd;
-border-radius: 4px; } .failed { color: #b3261e; }</style></head>
+border-radius: 4px; } .failed { color: #b3261e; }
+#playback { position: absolute; left: 8px; right: 8px; bottom: 8px; display: none; gap: 8px;
+align-items: center; padding: 4px 8px; background: #fffd; border-radius: 4px; }
+#time { flex: 1; }</style></head>
 <body><canvas id="view"></canvas><div id="status">connecting…</div>
+<div id="playback"><button id="play">play</button><input id="time" type="range" min="0"
+max="0" value="0" step="1"><span id="clock"></span></div>
 <script type="module" src="/viewer.js"></script></body></html>
 """
 
@@ -130,6 +136,8 @@ class Viewer:
         self._server: Any = None
         self._ready = threading.Event()
         self._worker = _LatestWins(self._solve)
+        self._playback: dict[str, Any] | None = None  # (sent to every page that connects)
+        self._points: dict[str, Any] | None = None
         self.solve_times: list[float] = []  # seconds per solve (each target solved)
 
     # --- what the page is sent -------------------------------------------------------------
@@ -184,6 +192,51 @@ class Viewer:
             ],
             "status": "drag the red target" + "".join(f" · {n}" for n in self.drawing.notes[:3]),
         }
+
+    # --- playback ---------------------------------------------------------------------------
+    def play(self, run: Any, *, dt: float = 0.01) -> None:
+        """Show a sequence of configurations with a time slider (and a play button): a
+        (T, n) array, or a run that has one (a :class:`~kinopt.MotionPlan`'s ``path``, a
+        :class:`~kinopt.SimulationRecord`'s ``q``: a tracking or MPC run); dt [s] per
+        configuration (a plan's stages: its index)."""
+        qs = getattr(run, "path", getattr(run, "q", run))
+        arr = np.asarray(qs, dtype=np.float64)
+        n = self.model.n
+        if arr.ndim != 2 or arr.shape[1] != n or arr.shape[0] < 1 or not np.isfinite(arr).all():
+            raise KinoptError(f"run must hold finite (T, {n}) configurations, got {arr.shape}")
+        if not (np.isfinite(dt) and dt > 0):
+            raise KinoptError(f"dt must be a positive number of seconds, got {dt!r}")
+        frames = [self._poses(q) for q in arr]
+        tips = [self._tip_pose(q)[:3, 3].tolist() for q in arr]
+        self._playback = {"type": "playback", "frames": frames, "tips": tips, "dt": float(dt),
+                          "spheres": [self._spheres(q) for q in arr]}  # fmt: skip
+        self._broadcast(json.dumps(self._playback))
+
+    def show_points(self, points: Any, values: Any = None) -> None:
+        """Show a point cloud (a reachability map: (P, 3) or (P, 2) points [m], or a
+        :class:`~kinopt.ReachMap`, its reached points), coloured by ``values`` (P,) (a map's
+        manipulability) from blue (low) to yellow (high)."""
+        if isinstance(points, ReachMap):
+            grid = (len(points.z), len(points.y), len(points.x))
+            ok = np.asarray(points.success, dtype=bool).reshape(grid)
+            zz, yy, xx = np.meshgrid(points.z, points.y, points.x, indexing="ij")
+            if values is None:
+                values = np.asarray(points.manipulability).reshape(grid)[ok]
+            points = np.column_stack([xx[ok], yy[ok], zz[ok]])
+        pts = np.asarray(points, dtype=np.float64)
+        if pts.ndim != 2 or pts.shape[1] not in (2, 3) or not np.isfinite(pts).all():
+            raise KinoptError(f"points must be finite (P, 2) or (P, 3), got {pts.shape}")
+        if pts.shape[1] == 2:
+            pts = np.column_stack([pts, np.zeros(len(pts))])
+        v = np.zeros(len(pts)) if values is None else np.asarray(values, dtype=np.float64)
+        if v.shape != (len(pts),):
+            raise KinoptError(f"values must have one number per point ({len(pts)})")
+        span = float(np.ptp(v)) if len(v) else 0.0
+        shade = (v - v.min()) / span if span > 0 else np.zeros(len(v))
+        colors = np.column_stack([shade, 0.2 + 0.6 * shade, 1.0 - shade])
+        self._points = {"type": "points", "positions": pts.ravel().tolist(),
+                        "colors": colors.ravel().tolist()}  # fmt: skip
+        self._broadcast(json.dumps(self._points))
 
     # --- solving ---------------------------------------------------------------------------
     def target_of(self, pose: Any) -> Any:
@@ -252,6 +305,9 @@ class Viewer:
             def open(self, *args: Any) -> None:
                 viewer._clients.add(self)
                 self.write_message(json.dumps(viewer.scene_message()))
+                for extra in (viewer._playback, viewer._points):
+                    if extra is not None:
+                        self.write_message(json.dumps(extra))
 
             def on_message(self, message: str | bytes) -> None:
                 try:
