@@ -71,6 +71,18 @@ def drag(page: Any, steps: int, paced: bool) -> dict[str, Any]:
     return out
 
 
+def talos() -> tuple[kinopt.Robot, dict[str, Any]]:
+    """Talos on its floating base with bench_tasks.py's humanoid stack, the left hand's
+    target dragged."""
+    sys.path.insert(0, str(Path(__file__).parent))
+    from bench_tasks import HUMANOIDS, ROBOTS_DIR, humanoid_stack, humanoid_start
+
+    path, feet, hands = HUMANOIDS["talos"]
+    robot = kinopt.Robot.from_urdf(ROBOTS_DIR / path, floating_base=True)
+    q = humanoid_start("talos", robot)
+    return robot, {"tasks": humanoid_stack(robot, q, feet, hands[:1], q), "q0": q}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=200)
@@ -79,11 +91,13 @@ def main() -> None:
     from playwright.sync_api import sync_playwright
 
     _, base, tip = CHAINS["panda"]
-    models = {
-        "planar 4-link (3, 2, 1, 1)": kinopt.PlanarArm([3, 2, 1, 1]),
-        "Panda (visual meshes)": kinopt.SerialChain.from_urdf(
-            urdf_path("panda"), base_link=base, tip_link=tip
+    models: dict[str, Any] = {
+        "planar 4-link (3, 2, 1, 1)": (kinopt.PlanarArm([3, 2, 1, 1]), {}),
+        "Panda (visual meshes)": (
+            kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip),
+            {},
         ),
+        "Talos task stack (left hand; feet, CoM, posture)": talos(),
     }
     print(f"- kinopt {kinopt.__version__}, playwright {metadata.version('playwright')}, "
           f"tornado {metadata.version('tornado')}; {platform.machine()}, {os.cpu_count()} "
@@ -94,8 +108,8 @@ def main() -> None:
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
         print(f"(Chromium {browser.version})\n", file=sys.stderr)
-        for name, model in models.items():
-            with Viewer(model) as viewer:
+        for name, (model, options) in models.items():
+            with Viewer(model, **options) as viewer:
                 page = browser.new_page(viewport={"width": 900, "height": 700})
                 page.goto(viewer.url)
                 page.wait_for_function("window.kinopt && window.kinopt.drawn", timeout=WAIT_MS)

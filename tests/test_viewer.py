@@ -22,6 +22,7 @@ import pytest
 from robots import CHAINS, urdf_path
 
 import kinopt
+from kinopt.tasks import FrameTask
 from kinopt.viewer import Viewer
 
 CHROMIUM = shutil.which("chromium") or "/usr/lib/chromium/chromium"
@@ -154,6 +155,41 @@ def test_panda_among_an_obstacle_draws_it_and_its_collision_spheres(browser, tmp
         assert page.foreign == [] and page.errors == []
 
 
+def test_humanoid_task_stack_view_follows_a_hand_drag_with_the_feet_held(browser) -> None:
+    from robots import ROBOTS_DIR
+
+    from kinopt.tasks import ComPolygonTask, PostureTask, support_polygon
+
+    talos = kinopt.Robot.from_urdf(ROBOTS_DIR / "talos_data/robots/talos_reduced.urdf",
+                                   floating_base=True)  # fmt: skip
+    q = talos.srdf_configuration(ROBOTS_DIR / "talos_data/srdf/talos.srdf", "half_sitting")
+    feet = ("left_sole_link", "right_sole_link")
+    sole = [[x, y, 0.0] for x in (-0.1, 0.1) for y in (-0.05, 0.05)]
+    hand = "gripper_left_base_link"
+    stack = [
+        [FrameTask(f, talos.frame_pose(q, f)) for f in feet]
+        + [ComPolygonTask(support_polygon(talos, q, {f: sole for f in feet}))],
+        [FrameTask(hand, talos.frame_pose(q, hand), mode="position", name="hand")],
+        [PostureTask(q)],
+    ]
+    with Viewer(talos, tasks=stack, q0=q) as viewer:
+        assert viewer.active == "hand" and len(viewer.frames) == 3
+        page = Page(browser, viewer)
+        assert page.eval("kinopt.targetPosition()") == pytest.approx(
+            talos.frame_pose(q, hand)[:3, 3].tolist()
+        )
+        page.drag_target(np.array([0.05, 0.05, 0.05]))
+        state = page.eval("kinopt.lastState")
+        assert state["success"], state["status"]
+        target = np.array(page.eval("kinopt.targetPosition('hand')"))
+        q_shown = np.array(state["q"])
+        assert np.linalg.norm(talos.frame_pose(q_shown, hand)[:3, 3] - target) <= 1e-3
+        for f in feet:
+            np.testing.assert_allclose(talos.frame_pose(q_shown, f), talos.frame_pose(q, f),
+                                       atol=1e-6)  # fmt: skip
+        assert page.foreign == [] and page.errors == []
+
+
 def test_playback_of_a_plan_and_a_reach_map_point_cloud(browser) -> None:
     arm = kinopt.PlanarArm([3, 2, 1, 1])
     plan = kinopt.plan_motion(arm, [0.3, 0.3, 0.3, 0.3], [2.0, 3.0], stages=10)
@@ -226,3 +262,7 @@ def test_view_cli_bad_input_exits_2(capsys) -> None:
     assert "--lengths" in capsys.readouterr().err
     assert main(["view", "--lengths", "1,1", "--q0", "0.1"]) == 2
     assert "--q0" in capsys.readouterr().err
+    assert main(["view", "--tasks", "missing.toml"]) == 2
+    assert "cannot be read" in capsys.readouterr().err
+    assert main(["view", "--tasks", "x.toml", "--lengths", "1,1"]) == 2
+    assert "--lengths does not go with --tasks" in capsys.readouterr().err

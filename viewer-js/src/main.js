@@ -172,7 +172,7 @@ async function onScene(msg) {
     targets.set(spec.name, marker);
     if (spec.planar) planar.add(spec.name);
   }
-  const first = msg.targets[0];
+  const first = msg.targets.find((t) => t.active) ?? msg.targets[0];
   if (first) gizmo.attach(targets.get(first.name));
   scene.updateMatrixWorld(true);
   const box = new THREE.Box3();

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from kinopt.cli._args import add_model_options, model_from_args, parse_list
+from kinopt.errors import KinoptError
 
 HELP = "a live 3-D viewer in the browser: drag the target, the robot follows"
 DESCRIPTION = """\
@@ -18,7 +19,8 @@ every move is solved by IK, the robot following. Runs until Ctrl-C. Needs the `v
 
   kinopt view --lengths 3,2,1,1
   kinopt view --lengths 3,2,1,1 --scene scene.json --margin 0.05
-  kinopt view --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp --port 8080 --open"""
+  kinopt view --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp --port 8080 --open
+  kinopt view --tasks humanoid.toml      # a whole robot's stack: drag any frame task's target"""
 
 
 def add_parser(sub: Any) -> None:
@@ -27,6 +29,8 @@ def add_parser(sub: Any) -> None:
         "view", help=HELP, description=DESCRIPTION, formatter_class=argparse.RawTextHelpFormatter
     )
     add_model_options(p, restarts=None)
+    p.add_argument("--tasks", metavar="FILE", help="a task file (as `kinopt solve` reads): a "
+                   "whole robot, a target per frame task")  # fmt: skip
     p.add_argument("--q0", help="start configuration (default 0.3 rad each / the chain's start)")
     p.add_argument("--scene", metavar="FILE", help="obstacles (a scene JSON file): drawn, and "
                    "every drag solved clear of them")  # fmt: skip
@@ -41,14 +45,25 @@ def run(args: argparse.Namespace) -> int:
     """Run ``kinopt view``; returns the exit code (0 after Ctrl-C)."""
     from kinopt.viewer import Viewer
 
-    model = model_from_args(args)
-    q0 = np.array(parse_list(args.q0, "--q0", model.n)) if args.q0 else None
     options: dict[str, Any] = {} if args.restarts is None else {"restarts": args.restarts}
-    if args.scene:
-        from kinopt import Scene
+    if args.tasks:
+        from kinopt.taskfile import load_task_file
 
-        options.update(scene=Scene.load(args.scene), margin=args.margin)
-    viewer = Viewer(model, q0=q0, host=args.host, port=args.port, **options)
+        for flag, given in (("--lengths", args.lengths), ("--urdf", args.urdf),
+                            ("--scene", args.scene), ("--q0", args.q0)):  # fmt: skip
+            if given:
+                raise KinoptError(f"{flag} does not go with --tasks (the file holds the robot)")
+        spec = load_task_file(args.tasks)
+        viewer = Viewer(spec.robot, tasks=spec.levels, q0=spec.q0, host=args.host,
+                        port=args.port, **{**spec.options, **options})  # fmt: skip
+    else:
+        model = model_from_args(args)
+        q0 = np.array(parse_list(args.q0, "--q0", model.n)) if args.q0 else None
+        if args.scene:
+            from kinopt import Scene
+
+            options.update(scene=Scene.load(args.scene), margin=args.margin)
+        viewer = Viewer(model, q0=q0, host=args.host, port=args.port, **options)
     url = viewer.start()
     print(f"kinopt viewer at {url} (Ctrl-C to stop)", flush=True)
     if args.open:

@@ -365,6 +365,7 @@ class Robot:
         self.frame_names = tuple(frame_names)
         self.joint_names = tuple(joint_names)
         self.floating_base = bool(floating_base)
+        self.urdf: Path | None = None  # the file it was loaded from (from_urdf)
         self._parents = np.asarray(parents, dtype=np.int64)
         self._origins = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 12)
         self._axes = np.ascontiguousarray(axes, dtype=np.float64).reshape(-1, 3)
@@ -492,7 +493,7 @@ class Robot:
             else:
                 lower.append(-np.inf if lim.lower is None else float(lim.lower))
                 upper.append(np.inf if lim.upper is None else float(lim.upper))
-        return cls(
+        out = cls(
             frame_names=names,
             parents=parents,
             origins=np.array(origins),
@@ -508,6 +509,10 @@ class Robot:
             floating_base=floating_base,
             mimic_links=tuple(mimic_links),
         )
+        text = str(source)
+        if not (isinstance(source, str) and text.lstrip().startswith("<")):
+            out.urdf = Path(text)
+        return out
 
     # --- configuration ------------------------------------------------------------------
     @property

@@ -3,6 +3,8 @@ a configuration.
 
 - A **planar arm**: link k a capsule of radius ``LINK_RADIUS`` along its own x axis from
   joint k to joint k + 1 (length l_k), posed at joint k rotated by q_1 + ... + q_k about z.
+- A **whole robot** (:class:`~kinopt.Robot`, with its floating base): the same meshes,
+  posed by the robot's own q.
 - A **serial chain from a URDF**: every link of the URDF tree with its visual geometry
   (meshes through trimesh, Collada ``.dae`` with pycollada; boxes, cylinders, spheres), the
   visual's origin and scale applied, posed by :class:`~kinopt.Robot`'s forward kinematics
@@ -68,14 +70,19 @@ class Drawing:
 
 
 def drawing_of(model: Any) -> Drawing:
-    """The :class:`Drawing` of a planar arm or of a serial chain loaded from a URDF."""
+    """The :class:`Drawing` of a planar arm, of a serial chain loaded from a URDF, or of a
+    whole :class:`~kinopt.Robot` loaded from a URDF (posed by its own q)."""
     if isinstance(model, PlanarArm):
         return _planar_drawing(model)
-    if isinstance(model, SerialChain):
+    if isinstance(model, SerialChain | Robot):
         if model.urdf is None:
-            raise KinoptError("the viewer draws a SerialChain loaded from a URDF (from_urdf)")
+            raise KinoptError(
+                f"the viewer draws a {type(model).__name__} loaded from a URDF file (from_urdf)"
+            )
         return _urdf_drawing(model)
-    raise KinoptError(f"model must be a PlanarArm or a SerialChain, got {type(model).__name__}")
+    raise KinoptError(
+        f"model must be a PlanarArm, a SerialChain or a Robot, got {type(model).__name__}"
+    )
 
 
 def _planar_drawing(arm: PlanarArm) -> Drawing:
@@ -106,19 +113,14 @@ def _planar_drawing(arm: PlanarArm) -> Drawing:
     return Drawing([f"link{k}" for k in range(arm.n)], meshes, poses)
 
 
-def _urdf_drawing(chain: SerialChain) -> Drawing:
+def _urdf_drawing(model: SerialChain | Robot) -> Drawing:
     from kinopt.models.urdf import load_urdf
 
-    assert chain.urdf is not None
-    path = Path(chain.urdf)
-    robot = Robot.from_urdf(path)
+    assert model.urdf is not None
+    path = Path(model.urdf)
+    whole = isinstance(model, Robot)
+    robot = model if isinstance(model, Robot) else Robot.from_urdf(path)
     urdf = load_urdf(path).robot
-    index = {name: i for i, name in enumerate(robot.joint_names)}
-    missing = [j for j in chain.joint_names if j not in index]
-    if missing:
-        raise KinoptError(f"the chain's joints {missing} are not joints of {path.name}")
-    columns = np.array([index[j] for j in chain.joint_names], dtype=np.int64)
-    neutral = robot.neutral()
     notes: list[str] = []
     names, meshes = [], []
     for link in urdf.links:
@@ -132,6 +134,16 @@ def _urdf_drawing(chain: SerialChain) -> Drawing:
             names.append(link.name)
             meshes.append(parts)
     frames = np.array([robot.frame_index(n) for n in names], dtype=np.int64)
+    if whole:
+        return Drawing(names, meshes, lambda q: robot.frame_poses(q)[frames], np.eye(4), notes)
+    chain = model
+    assert isinstance(chain, SerialChain)
+    index = {name: i for i, name in enumerate(robot.joint_names)}
+    missing = [j for j in chain.joint_names if j not in index]
+    if missing:
+        raise KinoptError(f"the chain's joints {missing} are not joints of {path.name}")
+    columns = np.array([index[j] for j in chain.joint_names], dtype=np.int64)
+    neutral = robot.neutral()
     full = neutral.copy()
     full[columns] = chain.default_start()
     base = robot.frame_pose(full, chain.base_link)  # (no chain joint moves it)

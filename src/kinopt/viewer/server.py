@@ -29,9 +29,12 @@ import numpy as np
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 from kinopt.ik.solver import IKSolver
+from kinopt.ik.task_solver import TaskSolver
 from kinopt.models.planar import PlanarArm
+from kinopt.models.robot import Robot
 from kinopt.reach import ReachMap
-from kinopt.viewer.geometry import Drawing, drawing_of, obstacle_meshes
+from kinopt.tasks.frame import FrameTask
+from kinopt.viewer.geometry import Drawing, LinkMesh, drawing_of, obstacle_meshes
 
 __all__ = ["Viewer"]
 
@@ -92,8 +95,12 @@ class Viewer:
     """A live viewer of a planar arm or a serial chain (module text).
 
     Args:
-        model: a :class:`~kinopt.PlanarArm` or a :class:`~kinopt.SerialChain` loaded from a
-            URDF (its visual meshes are drawn).
+        model: a :class:`~kinopt.PlanarArm`, a :class:`~kinopt.SerialChain` loaded from a
+            URDF (its visual meshes are drawn), or a :class:`~kinopt.Robot` loaded from a
+            URDF with ``tasks``.
+        tasks: with a Robot, its task stack (as :class:`~kinopt.TaskSolver`'s): a target
+            per frame task, each drag solved by the stack (``**ik_options``: the
+            TaskSolver's options).
         scene: a :class:`~kinopt.Scene`: its obstacles are drawn and every drag is solved
             clear of them (the IK's collision avoidance; a chain's collision spheres are
             drawn too).
@@ -106,7 +113,7 @@ class Viewer:
     ``serve_forever()`` blocks (the CLI). ``q`` is the configuration shown (``q0`` the first).
     """
 
-    def __init__(self, model: Any, *, q0: Any = None, scene: Any = None,
+    def __init__(self, model: Any, *, tasks: Any = None, q0: Any = None, scene: Any = None,
                  host: str = "127.0.0.1", port: int = 0, **ik_options: Any) -> None:  # fmt: skip
         try:
             import tornado  # noqa: F401
@@ -115,18 +122,39 @@ class Viewer:
         self.model = model
         self.drawing: Drawing = drawing_of(model)
         self.planar = isinstance(model, PlanarArm)
+        self.whole = isinstance(model, Robot)
+        if self.whole != (tasks is not None):
+            raise KinoptError("give tasks with a Robot (a task stack), and only with a Robot")
         if q0 is None:
-            q0 = np.full(model.n, 0.3) if self.planar else model.default_start()
+            q0 = (np.full(model.n, 0.3) if self.planar
+                  else model.neutral() if self.whole else model.default_start())  # fmt: skip
         self.q0: FloatArray = model.check_q(q0, "q0").copy()
         self.q: FloatArray = self.q0.copy()
-        if scene is not None:
-            ik_options["scene"] = scene
-        self.solver = IKSolver(model, **ik_options)
-        world, notes = obstacle_meshes(self.solver.scene) if self.solver.scene else ([], [])
+        if self.whole:
+            if scene is not None:
+                raise KinoptError("a Robot's obstacles are its stack's CollisionTasks: no scene")
+            self.tasks = TaskSolver(model, tasks, **ik_options)
+            self.frames = {t.name: t.frame for t in self.tasks.stack.tasks
+                           if isinstance(t, FrameTask) and t.relative_to is None}  # fmt: skip
+            if not self.frames:
+                raise KinoptError("tasks: the stack has no frame task (in the world) to drag")
+            stack = self.tasks.stack
+            below = [n for n in self.frames if stack.level_of[stack._index[n]] > 0]
+            self.active = (below or list(self.frames))[0]  # (the first under the top level)
+            world: list[LinkMesh] = []
+            notes: list[str] = []
+            self.tasks.solve(None, q0=self.q)  # (loads or compiles the kernels now)
+        else:
+            if scene is not None:
+                ik_options["scene"] = scene
+            self.solver = IKSolver(model, **ik_options)
+            self.frames = {"tip": ""}
+            self.active = "tip"
+            world, notes = obstacle_meshes(self.solver.scene) if self.solver.scene else ([], [])
+            # one solve now (the first loads or compiles the kernels), not on the first drag
+            self.solver.solve(self.target_of(self._tip_pose(self.q).ravel()), q0=self.q)
         self.drawing.notes.extend(notes)
         self._world = world
-        # one solve now (the first loads or compiles the kernels), not on the first drag
-        self.solver.solve(self.target_of(self._tip_pose(self.q).ravel()), q0=self.q)
         self.host, self.port = str(host), int(port)
         self._meshes = [m.to_bytes() for link in self.drawing.meshes for m in link]
         self._meshes += [m.to_bytes() for m in world]
@@ -141,8 +169,12 @@ class Viewer:
         self.solve_times: list[float] = []  # seconds per solve (each target solved)
 
     # --- what the page is sent -------------------------------------------------------------
-    def _tip_pose(self, q: FloatArray) -> FloatArray:
-        """The end effector's world pose (a planar arm's tip at z = 0, unrotated)."""
+    def _tip_pose(self, q: FloatArray, name: str = "tip") -> FloatArray:
+        """The end effector's world pose (a planar arm's tip at z = 0, unrotated; with a
+        stack: the frame of task ``name``)."""
+        if self.whole:
+            frame: FloatArray = self.model.frame_pose(q, self.frames[name])
+            return frame
         if self.planar:
             out = np.eye(4)
             out[:2, 3] = self.model.fk(q)
@@ -155,6 +187,8 @@ class Viewer:
 
     def _spheres(self, q: FloatArray) -> list[list[float]]:
         """The collision spheres (world centres and radii) of a chain solved among a scene."""
+        if self.whole:
+            return []
         bodies = self.solver.bodies
         if self.planar or bodies is None or not hasattr(bodies, "world_spheres"):
             return []
@@ -183,15 +217,20 @@ class Viewer:
             "type": "scene",
             "links": links,
             "poses": self._poses(self.q),
-            "targets": [
-                {
-                    "name": "tip",
-                    "pose": self._tip_pose(self.q).ravel().tolist(),
-                    "planar": self.planar,
-                }
-            ],
+            "targets": [self._target_spec(name) for name in self.frames],
             "status": "drag the red target" + "".join(f" · {n}" for n in self.drawing.notes[:3]),
         }
+
+    def _target_spec(self, name: str) -> dict[str, Any]:
+        return {"name": name, "pose": self._target_pose(name).ravel().tolist(),
+                "planar": self.planar, "active": name == self.active}  # fmt: skip
+
+    def _target_pose(self, name: str) -> FloatArray:
+        """Where target ``name`` is drawn at first: its task's target, or the tip."""
+        if self.whole:
+            pose: FloatArray = self.tasks.stack.task(name).target  # type: ignore[attr-defined]
+            return pose
+        return self._tip_pose(self.q)
 
     # --- playback ---------------------------------------------------------------------------
     def play(self, run: Any, *, dt: float = 0.01) -> None:
@@ -201,13 +240,14 @@ class Viewer:
         configuration (a plan's stages: its index)."""
         qs = getattr(run, "path", getattr(run, "q", run))
         arr = np.asarray(qs, dtype=np.float64)
-        n = self.model.n
+        n = self.model.nq if self.whole else self.model.n
         if arr.ndim != 2 or arr.shape[1] != n or arr.shape[0] < 1 or not np.isfinite(arr).all():
             raise KinoptError(f"run must hold finite (T, {n}) configurations, got {arr.shape}")
         if not (np.isfinite(dt) and dt > 0):
             raise KinoptError(f"dt must be a positive number of seconds, got {dt!r}")
         frames = [self._poses(q) for q in arr]
-        tips = [self._tip_pose(q)[:3, 3].tolist() for q in arr]
+        first = next(iter(self.frames))
+        tips = [self._tip_pose(q, first)[:3, 3].tolist() for q in arr]
         self._playback = {"type": "playback", "frames": frames, "tips": tips, "dt": float(dt),
                           "spheres": [self._spheres(q) for q in arr]}  # fmt: skip
         self._broadcast(json.dumps(self._playback))
@@ -244,16 +284,26 @@ class Viewer:
         t = np.asarray(pose, dtype=np.float64).reshape(4, 4)
         if not np.isfinite(t).all():
             raise KinoptError("target pose must be finite")
+        if self.whole:
+            return t
         return t[:2, 3].copy() if self.planar else np.linalg.inv(self.drawing.base) @ t
 
     def _solve(self, msg: dict[str, Any]) -> None:
         started = time.perf_counter()
+        name = str(msg.get("name", "tip"))
         try:
+            if name not in self.frames:
+                raise KinoptError(f"no target named {name!r}")
             target = self.target_of(msg["pose"])
-            res = self.solver.solve(target, q0=self.q)
+            res: Any
+            if self.whole:
+                res = self.tasks.solve({name: target}, q0=self.q)
+                error = float(res.errors[name].get("position", 0.0))
+            else:
+                res = self.solver.solve(target, q0=self.q)
+                error = float(res.position_error)
             ok = bool(res.success)
             status = "converged" if ok else f"failed: {res.status.name.lower()}"
-            error = float(res.position_error)
             if ok:
                 self.q = res.q.copy()
         except KinoptError as exc:
@@ -264,7 +314,8 @@ class Viewer:
             "status": status, "error": error if np.isfinite(error) else None,
             "solve_ms": 1e3 * (time.perf_counter() - started), "poses": self._poses(self.q),
             "spheres": self._spheres(self.q),
-            "tip": self._tip_pose(self.q).ravel().tolist(), "q": self.q.tolist(),
+            "tip": self._tip_pose(self.q, name if name in self.frames else "tip").ravel().tolist(),
+            "q": self.q.tolist(),
         }  # fmt: skip
         self._broadcast(json.dumps(reply))
 
