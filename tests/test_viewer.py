@@ -266,3 +266,29 @@ def test_view_cli_bad_input_exits_2(capsys) -> None:
     assert "cannot be read" in capsys.readouterr().err
     assert main(["view", "--tasks", "x.toml", "--lengths", "1,1"]) == 2
     assert "--lengths does not go with --tasks" in capsys.readouterr().err
+
+
+def test_view_cli_serves_the_page_until_stopped() -> None:
+    """``kinopt view --lengths 3,2,1,1`` prints its URL, serves the page and the script, and
+    stops on SIGINT (Ctrl-C) with exit code 0."""
+    import signal
+    import subprocess
+    import sys
+    import urllib.request
+
+    proc = subprocess.Popen(
+        [sys.executable, "-c", "from kinopt.cli import main; raise SystemExit(main())",
+         "view", "--lengths", "3,2,1,1"],
+        stdout=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        assert proc.stdout is not None
+        line = proc.stdout.readline()  # (waits for the server to listen)
+        url = line.split()[3]
+        assert line.startswith("kinopt viewer at http://127.0.0.1:"), line
+        page = urllib.request.urlopen(url).read().decode()
+        assert '<script type="module" src="/viewer.js">' in page
+        assert len(urllib.request.urlopen(url + "viewer.js").read()) > 100_000
+    finally:
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait() == 0
