@@ -243,7 +243,7 @@ def test_latest_wins_solves_the_newest_waiting_target_only() -> None:
 
 
 def test_viewer_bad_input() -> None:
-    with pytest.raises(kinopt.KinoptError, match="PlanarArm or a SerialChain"):
+    with pytest.raises(kinopt.KinoptError, match="a PlanarArm, a SerialChain or a Robot"):
         Viewer("panda")
     dh = kinopt.SerialChain.from_dh([[0.0, 0.3, 0.0, 0.0]])
     with pytest.raises(kinopt.KinoptError, match="loaded from a URDF"):
@@ -276,10 +276,13 @@ def test_view_cli_serves_the_page_until_stopped() -> None:
     import sys
     import urllib.request
 
+    def interruptible() -> None:  # (a pytest-xdist worker ignores SIGINT; its child would too)
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+
     proc = subprocess.Popen(
         [sys.executable, "-c", "from kinopt.cli import main; raise SystemExit(main())",
          "view", "--lengths", "3,2,1,1"],
-        stdout=subprocess.PIPE, text=True,
+        stdout=subprocess.PIPE, text=True, preexec_fn=interruptible,
     )  # fmt: skip
     try:
         assert proc.stdout is not None
@@ -291,4 +294,8 @@ def test_view_cli_serves_the_page_until_stopped() -> None:
         assert len(urllib.request.urlopen(url + "viewer.js").read()) > 100_000
     finally:
         proc.send_signal(signal.SIGINT)
-        assert proc.wait() == 0
+        try:
+            code = proc.wait(timeout=600)  # (a guard against a hang, not a condition)
+        finally:
+            proc.kill()
+    assert code == 0
