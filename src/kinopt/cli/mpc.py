@@ -61,6 +61,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--plot", metavar="FILE", help="save the per-tick figures (PNG)")
     p.add_argument("--gif", metavar="FILE", help="save an animation (GIF, every 5th tick)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--save", metavar="FILE", help="save the run's configurations (.npz) for "
+                   "`kinopt view --play`")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -133,6 +135,10 @@ def _report(args: argparse.Namespace, rec: Any, horizon: int) -> dict[str, float
             f"{int(summary['collisions'])} collisions, {int(summary['safe_stops'])} safe stops"
             f"; hard rows within {summary['hard_error']:.1e}"
         )
+    if args.save:
+        from kinopt.runfile import save_run
+
+        save_run(args.save, rec.q, args.dt, f"MPC, {args.script}")
     if args.plot:
         from kinopt.viz.mpc import plot_simulation
         from kinopt.viz.planar import save_figure

@@ -70,6 +70,7 @@ def add_parser(sub: Any) -> None:
     add_scene_options(p)
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
     p.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
+    p.add_argument("--save", metavar="FILE", help="save the path (.npz) for `kinopt view --play`")
     p.add_argument("--animate", metavar="FILE.gif", help="save an animation of the motion")
     p.set_defaults(func=run)
 
@@ -101,6 +102,7 @@ def run(args: argparse.Namespace) -> int:
         **(avoid := scene_options(args, arm)),
     )
     _report(args, plan)
+    _save(args, plan, f"planar arm {args.lengths}")
     if args.plot:
         from kinopt.viz.motion import plot_joint_paths
         from kinopt.viz.planar import save_figure
@@ -120,6 +122,18 @@ def _budget(args: argparse.Namespace) -> dict[str, Any]:
     if args.budget.strip().lower() == "none":
         return {"budget": None}
     return {"budget": parse_list(args.budget, "--budget", 1)[0]}
+
+
+# A plan's stages have no duration; played back at this many seconds per stage.
+PLAYBACK_DT = 0.1
+
+
+def _save(args: argparse.Namespace, plan: MotionPlan, model: str) -> None:
+    """--save: the plan's path as a run file (kinopt.runfile)."""
+    if args.save:
+        from kinopt.runfile import save_run
+
+        save_run(args.save, plan.path, PLAYBACK_DT, model)
 
 
 def _report(args: argparse.Namespace, plan: MotionPlan) -> None:
@@ -155,6 +169,7 @@ def _run_chain(args: argparse.Namespace) -> int:
         **avoid,
     )
     _report(args, plan)
+    _save(args, plan, f"{args.urdf} {args.base} -> {args.tip}")
     if args.plot:
         from kinopt.viz.motion import plot_joint_paths
         from kinopt.viz.planar import save_figure

@@ -29,6 +29,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--q0", help="start configuration (default 0.6 rad each / the chain's middle)")
     p.add_argument("--max-step", type=float, default=None, help="bound on a joint's change [rad]")
     p.add_argument("--plot", metavar="FILE", help="save the error and joint paths")
+    p.add_argument("--save", metavar="FILE", help="save the configurations (.npz) for "
+                   "`kinopt view --play` (0.01 s a step)")  # fmt: skip
     p.set_defaults(func=run)
 
 
@@ -68,6 +70,10 @@ def run(args: argparse.Namespace) -> int:
         f"p99 {np.percentile(us, 99):.1f} us ({1e6 / us.mean():.0f} Hz); max error "
         f"{max(errors):.2e} m"
     )
+    if args.save:
+        from kinopt.runfile import save_run
+
+        save_run(args.save, qs, 0.01, f"tracking a {args.path}")
     if args.plot:
         from kinopt.viz.maps import plot_tracking
         from kinopt.viz.planar import save_figure

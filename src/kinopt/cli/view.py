@@ -20,7 +20,9 @@ every move is solved by IK, the robot following. Runs until Ctrl-C. Needs the `v
   kinopt view --lengths 3,2,1,1
   kinopt view --lengths 3,2,1,1 --scene scene.json --margin 0.05
   kinopt view --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp --port 8080 --open
-  kinopt view --tasks humanoid.toml      # a whole robot's stack: drag any frame task's target"""
+  kinopt view --tasks humanoid.toml      # a whole robot's stack: drag any frame task's target
+  kinopt mpc --lengths 3,2,1,1 --script circle --radius 1 --save run.npz
+  kinopt view --lengths 3,2,1,1 --play run.npz   # play a saved run back (a time slider)"""
 
 
 def add_parser(sub: Any) -> None:
@@ -35,6 +37,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--scene", metavar="FILE", help="obstacles (a scene JSON file): drawn, and "
                    "every drag solved clear of them")  # fmt: skip
     p.add_argument("--margin", type=float, default=0.01, help="clearance kept from the scene [m]")
+    p.add_argument("--play", metavar="FILE", help="a run to play back behind a time slider (a "
+                   ".npz of `kinopt plan`, `track` or `mpc` --save) of the same model")  # fmt: skip
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=0, help="port (default: a free one)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
@@ -64,6 +68,11 @@ def run(args: argparse.Namespace) -> int:
 
             options.update(scene=Scene.load(args.scene), margin=args.margin)
         viewer = Viewer(model, q0=q0, host=args.host, port=args.port, **options)
+    if args.play:
+        from kinopt.runfile import load_run
+
+        qs, dt = load_run(args.play, viewer.q.shape[0])
+        viewer.play(qs, dt=dt)
     url = viewer.start()
     print(f"kinopt viewer at {url} (Ctrl-C to stop)", flush=True)
     if args.open:
