@@ -103,6 +103,12 @@ def _check_view(browser: Any, viewer: Viewer, name: str, tmp_path: Path, planar:
         drawn = np.abs(pixels - background).sum(axis=-1) > 0.05
         assert drawn.mean() > 0.01  # the robot, the target, the grid: not a blank canvas
         assert page.eval("kinopt.lastState === null")  # nothing solved before the drag
+        links = len(viewer.drawing.names)
+        assert page.eval("[kinopt.linkFrames, kinopt.framesShown]") == [links, links]
+        page.page.locator("#show-frames").click()  # the link frames' toggle
+        assert page.eval("kinopt.framesShown") == 0
+        page.page.locator("#show-frames").click()
+        assert page.eval("kinopt.framesShown") == links
         page.drag_target(shift)
         state = page.eval("kinopt.lastState")
         assert state["success"], state["status"]
@@ -152,6 +158,44 @@ def test_panda_among_an_obstacle_draws_it_and_its_collision_spheres(browser, tmp
         clear = viewer.solver.bodies.clearances(np.array(state["q"]), ball)
         assert min(clear.values()) >= 0.01 - 1e-6  # the drawn solve keeps the margin
         page.page.screenshot(path=str(tmp_path / "viewer-panda-scene.png"))
+        assert page.foreign == [] and page.errors == []
+
+
+def test_whole_robot_stack_with_a_collision_task_draws_its_spheres_and_obstacle(
+    browser, panda_robot
+) -> None:
+    from robots import ROBOTS_DIR
+
+    from kinopt.collision import robot_collision_model
+    from kinopt.tasks import CollisionTask
+
+    srdf = ROBOTS_DIR / "panda_description/srdf/panda.srdf"
+    model = robot_collision_model(panda_robot.urdf, panda_robot, srdf=srdf)
+    ball = kinopt.Scene([{"type": "sphere", "center": [0.35, -0.35, 0.45], "radius": 0.08}])
+    q = panda_robot.neutral()
+    q[:7] = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8]
+    hand = "panda_hand_tcp"
+    stack = [
+        [CollisionTask(model, ball, margin=0.01)],
+        [FrameTask(hand, panda_robot.frame_pose(q, hand), mode="position", name="hand")],
+    ]
+    with Viewer(panda_robot, tasks=stack, q0=q) as viewer:
+        page = Page(browser, viewer)
+        assert page.eval("kinopt.worldMeshes") == 1
+        assert page.eval("[kinopt.spheres, kinopt.spheresShown]") == [len(model.links)] * 2
+        page.page.locator("#show-spheres").click()
+        assert page.eval("kinopt.spheresShown") == 0
+        page.drag_target(np.array([0.0, -0.08, 0.0]))
+        state = page.eval("kinopt.lastState")
+        assert state["success"], state["status"]
+        q_shown = np.array(state["q"])
+        target = np.array(page.eval("kinopt.targetPosition('hand')"))
+        assert np.linalg.norm(panda_robot.frame_pose(q_shown, hand)[:3, 3] - target) <= 1e-3
+        # the spheres drawn are the model's at the solved q, clear of the ball by the margin
+        spheres = np.array(state["spheres"])
+        np.testing.assert_allclose(spheres, model.world_spheres(panda_robot, q_shown), atol=1e-12)
+        gap = np.linalg.norm(spheres[:, :3] - [0.35, -0.35, 0.45], axis=1) - spheres[:, 3] - 0.08
+        assert gap.min() >= 0.01 - 1e-6
         assert page.foreign == [] and page.errors == []
 
 
@@ -266,22 +310,36 @@ def test_view_cli_bad_input_exits_2(capsys) -> None:
     assert "cannot be read" in capsys.readouterr().err
     assert main(["view", "--tasks", "x.toml", "--lengths", "1,1"]) == 2
     assert "--lengths does not go with --tasks" in capsys.readouterr().err
+    assert main(["view", "--lengths", "1,1", "--play", "missing.npz"]) == 2
+    assert "cannot be read" in capsys.readouterr().err
 
 
-def test_view_cli_serves_the_page_until_stopped() -> None:
-    """``kinopt view --lengths 3,2,1,1`` prints its URL, serves the page and the script, and
-    stops on SIGINT (Ctrl-C) with exit code 0."""
+def test_view_cli_serves_the_page_and_plays_a_saved_run_until_stopped(tmp_path) -> None:
+    """``kinopt mpc ... --save run.npz`` then ``kinopt view --lengths 3,2,1,1 --play
+    run.npz``: it prints its URL, serves the page and the script, sends a connecting page the
+    run's frames, and stops on SIGINT (Ctrl-C) with exit code 0."""
+    import asyncio
+    import json
     import signal
     import subprocess
     import sys
     import urllib.request
+    from concurrent.futures import ThreadPoolExecutor
+
+    from tornado.websocket import websocket_connect
+
+    from kinopt.cli import main
+
+    run = tmp_path / "run.npz"
+    assert main(["mpc", "--lengths", "3,2,1,1", "--ticks", "30", "--save", str(run)]) == 0
+    assert main(["view", "--lengths", "3,2", "--play", str(run)]) == 2  # (another model)
 
     def interruptible() -> None:  # (a pytest-xdist worker ignores SIGINT; its child would too)
         signal.signal(signal.SIGINT, signal.SIG_DFL)
 
     proc = subprocess.Popen(
         [sys.executable, "-c", "from kinopt.cli import main; raise SystemExit(main())",
-         "view", "--lengths", "3,2,1,1"],
+         "view", "--lengths", "3,2,1,1", "--play", str(run)],
         stdout=subprocess.PIPE, text=True, preexec_fn=interruptible,
     )  # fmt: skip
     try:
@@ -292,6 +350,17 @@ def test_view_cli_serves_the_page_until_stopped() -> None:
         page = urllib.request.urlopen(url).read().decode()
         assert '<script type="module" src="/viewer.js">' in page
         assert len(urllib.request.urlopen(url + "viewer.js").read()) > 100_000
+
+        async def first_messages() -> list[dict[str, Any]]:
+            ws = await websocket_connect(url.replace("http", "ws") + "ws")
+            out = [json.loads(await ws.read_message()) for _ in range(2)]
+            ws.close()
+            return out
+
+        with ThreadPoolExecutor(1) as pool:  # (an event loop of its own, off this thread's)
+            scene, playback = pool.submit(asyncio.run, first_messages()).result()
+        assert scene["type"] == "scene" and playback["type"] == "playback"
+        assert len(playback["frames"]) == 31 and playback["dt"] == 0.01  # (31 states)
     finally:
         proc.send_signal(signal.SIGINT)
         try:

@@ -1,12 +1,18 @@
 // The kinopt viewer's page: draws the robot the server describes, a draggable target per
 // task frame, and applies each solve's link poses as soon as they arrive (no frame wait).
 //
-// Protocol (JSON over the WebSocket /ws; matrices are 16 numbers, row-major 4x4):
+// Protocol (JSON over the WebSocket /ws; matrices are 16 numbers, row-major 4x4; spheres
+// [x, y, z, r] in the world [m]):
 //   server -> page  {type: "scene", links: [{name, meshes: [{url, color, opacity}]}],
-//                    targets: [{name, pose, planar}], poses: [...], status, up}
-//                   {type: "state", id, t, poses: [... one per link ...], status, error,
-//                    solve_ms, targets: [{name, pose}]}
+//                    world: [{url, color, opacity}] (obstacles), targets: [{name, pose,
+//                    planar, active}], poses: [... one per link ...], spheres, status}
+//                   {type: "state", id, t, success, poses, spheres, status, error, solve_ms,
+//                    tip, q}                  (a solve's answer to the target with that id)
+//                   {type: "playback", frames: [poses per time step], tips: [[x, y, z]],
+//                    spheres: [per step], dt}  (a run behind the time slider)
+//                   {type: "points", positions: [x, y, z, ...], colors: [r, g, b, ...]}
 //   page -> server  {type: "target", name, pose, id, t}  (t: performance.now() at sending)
+// A mesh URL answers uint32 vertex and triangle counts, float32 positions, uint32 indices.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { TransformControls } from "three/examples/jsm/controls/TransformControls.js";
@@ -37,6 +43,7 @@ gizmo.addEventListener("objectChange", sendTarget);
 scene.add(gizmo.getHelper());
 
 const links = [];           // THREE.Group per link, in the server's order
+const linkAxes = [];        // each link's frame (x red, y green, z blue), a child of its group
 const targets = new Map();  // name -> THREE.Object3D
 const planar = new Set();   // targets held in the z = 0 plane (a planar arm's)
 const kinopt = {            // read by the tests and the latency benchmark
@@ -93,6 +100,18 @@ const sphereMaterial = new THREE.MeshLambertMaterial({
 });
 const unitSphere = new THREE.SphereGeometry(1, 16, 12);
 
+const showFrames = document.getElementById("show-frames");
+const showSpheres = document.getElementById("show-spheres");
+function applyLayers() {
+  for (const a of linkAxes) a.visible = showFrames.checked;
+  for (const s of spheres) s.visible = showSpheres.checked;
+  kinopt.framesShown = showFrames.checked ? linkAxes.length : 0;
+  kinopt.spheresShown = showSpheres.checked ? spheres.length : 0;
+  render();
+}
+showFrames.addEventListener("change", applyLayers);
+showSpheres.addEventListener("change", applyLayers);
+
 function applyPoses(poses, balls) {
   for (let i = 0; i < links.length; i++) {
     links[i].matrix.copy(matrixOf(poses[i]));
@@ -101,6 +120,7 @@ function applyPoses(poses, balls) {
   for (let i = 0; i < (balls ?? []).length; i++) {
     if (i >= spheres.length) {
       spheres.push(new THREE.Mesh(unitSphere, sphereMaterial));
+      spheres[i].visible = showSpheres.checked;
       scene.add(spheres[i]);
     }
     spheres[i].position.set(balls[i][0], balls[i][1], balls[i][2]);
@@ -142,6 +162,7 @@ function frame(box) {
     t.getObjectByName("ball").scale.setScalar(0.015 * size);
     t.getObjectByName("axes").scale.setScalar(0.015 * size);
   }
+  for (const a of linkAxes) a.scale.setScalar(0.04 * size);
   grid.scale.setScalar(Math.max(size, 0.5) / 2);
   orbit.target.copy(center);
   const view = planar.size ? [0.0, -0.35, 1.1] : [0.45, -0.95, 0.7];  // a plane seen from above
@@ -159,6 +180,10 @@ async function onScene(msg) {
     group.matrixAutoUpdate = false;
     const meshes = await Promise.all(spec.meshes.map(loadMesh));
     for (const mesh of meshes) group.add(mesh);
+    const axes = new THREE.AxesHelper(1);
+    axes.name = "frame";
+    group.add(axes);
+    linkAxes.push(axes);
     scene.add(group);
     links.push(group);
   }
@@ -166,6 +191,7 @@ async function onScene(msg) {
   kinopt.worldMeshes = (msg.world ?? []).length;
   applyPoses(msg.poses, msg.spheres);
   kinopt.spheres = spheres.length;
+  kinopt.linkFrames = linkAxes.length;
   for (const spec of msg.targets) {
     const marker = targetMarker(spec);
     scene.add(marker);
@@ -176,9 +202,10 @@ async function onScene(msg) {
   if (first) gizmo.attach(targets.get(first.name));
   scene.updateMatrixWorld(true);
   const box = new THREE.Box3();
-  for (const g of links) box.expandByObject(g);
+  for (const g of links) for (const c of g.children) if (c.isMesh) box.expandByObject(c);
   for (const t of targets.values()) box.expandByPoint(t.position);
   frame(box);
+  applyLayers();
   info.textContent = msg.status;
   resize();
   kinopt.drawn = true;

@@ -33,6 +33,7 @@ from kinopt.ik.task_solver import TaskSolver
 from kinopt.models.planar import PlanarArm
 from kinopt.models.robot import Robot
 from kinopt.reach import ReachMap
+from kinopt.tasks.collision import CollisionTask
 from kinopt.tasks.frame import FrameTask
 from kinopt.viewer.geometry import Drawing, LinkMesh, drawing_of, obstacle_meshes
 
@@ -47,8 +48,12 @@ PAGE = """<!doctype html>
 border-radius: 4px; } .failed { color: #b3261e; }
 #playback { position: absolute; left: 8px; right: 8px; bottom: 8px; display: none; gap: 8px;
 align-items: center; padding: 4px 8px; background: #fffd; border-radius: 4px; }
-#time { flex: 1; }</style></head>
+#time { flex: 1; }
+#layers { position: absolute; right: 8px; top: 8px; padding: 4px 8px; background: #fffd;
+border-radius: 4px; }</style></head>
 <body><canvas id="view"></canvas><div id="status">connecting…</div>
+<div id="layers"><label><input type="checkbox" id="show-frames" checked> link frames</label>
+<label><input type="checkbox" id="show-spheres" checked> collision spheres</label></div>
 <div id="playback"><button id="play">play</button><input id="time" type="range" min="0"
 max="0" value="0" step="1"><span id="clock"></span></div>
 <script type="module" src="/viewer.js"></script></body></html>
@@ -103,7 +108,8 @@ class Viewer:
             TaskSolver's options).
         scene: a :class:`~kinopt.Scene`: its obstacles are drawn and every drag is solved
             clear of them (the IK's collision avoidance; a chain's collision spheres are
-            drawn too).
+            drawn too). A whole robot's obstacles are its stack's
+            :class:`~kinopt.tasks.CollisionTask` scenes (drawn, with the task's spheres).
         q0: the first configuration (default: the model's default start, 0.3 rad per joint
             for a planar arm).
         host, port: where to listen (default 127.0.0.1 and a free port).
@@ -141,8 +147,14 @@ class Viewer:
             stack = self.tasks.stack
             below = [n for n in self.frames if stack.level_of[stack._index[n]] > 0]
             self.active = (below or list(self.frames))[0]  # (the first under the top level)
+            # a stack's collision tasks: their obstacles drawn, their spheres drawn per solve
+            self._collision = [t for t in stack.tasks if isinstance(t, CollisionTask)]
             world: list[LinkMesh] = []
             notes: list[str] = []
+            for task in self._collision:
+                meshes, skipped = obstacle_meshes(task.scene)
+                world += meshes
+                notes += skipped
             self.tasks.solve(None, q0=self.q)  # (loads or compiles the kernels now)
         else:
             if scene is not None:
@@ -186,9 +198,11 @@ class Viewer:
         return [p.ravel().tolist() for p in self.drawing.poses(q)]
 
     def _spheres(self, q: FloatArray) -> list[list[float]]:
-        """The collision spheres (world centres and radii) of a chain solved among a scene."""
+        """The collision spheres (world centres and radii): a chain's solved among a scene, a
+        whole robot's of its stack's collision tasks."""
         if self.whole:
-            return []
+            spheres = [t.model.world_spheres(self.model, q) for t in self._collision]
+            return np.concatenate(spheres).tolist() if spheres else []
         bodies = self.solver.bodies
         if self.planar or bodies is None or not hasattr(bodies, "world_spheres"):
             return []
