@@ -14,6 +14,12 @@ targets are counted). Latency per answered target: performance.now() at the page
 the end of the synchronous render of the new poses (page clock). Also the server's solve
 time and the page's render time per state. First frame: navigation start to the first
 drawn frame, in the page's clock. One run; the browser and the server share the machine.
+
+**viser beside it** (``viser_rival.py``; skipped with ``--no-viser`` or without viser): the
+same planar arm and Panda, the same meshes and ``IKSolver`` behind viser's own gizmo, a real
+mouse drag of one of its arrows, paced; the latency from the pointer move to the end of the
+first render showing the tip link moved (page clock), with viser's defaults and with its
+shadows and environment map off (what software rendering spends its frames on).
 """
 
 from __future__ import annotations
@@ -87,6 +93,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--shots", help="folder for a screenshot of each view")
+    parser.add_argument("--no-viser", action="store_true", help="skip viser's side")
     args = parser.parse_args()
     from playwright.sync_api import sync_playwright
 
@@ -127,7 +134,29 @@ def main() -> None:
                     slug = name.split()[0].lower()
                     page.screenshot(path=str(Path(args.shots) / f"viewer-{slug}.png"))
                 page.close()
+        if not args.no_viser:
+            rival(browser, {k: models[k][0] for k in list(models)[:2]}, args.steps)
         browser.close()
+
+
+def rival(browser: Any, models: dict[str, Any], steps: int) -> None:
+    """viser's paced drags beside ours (module text), printed as a second table."""
+    try:
+        import viser_rival
+    except ImportError:
+        print("\n(viser not installed: pip install 'kinopt[bench]')")
+        return
+    print(f"\nviser {metadata.version('viser')}, the same models, meshes and IKSolver, paced "
+          f"drags of {steps} steps:\n")  # fmt: skip
+    print("| model | page | steps shown | latency median / p95 / max [ms] | frames per second "
+          "| solve median [ms] | render median [ms] | first frame [ms] |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
+    for name, model in models.items():
+        for light, label in ((True, "viser, defaults"), (False, "viser, no shadows or env. map")):
+            out = viser_rival.drag(browser, model, steps, light=light)
+            print(f"| {name} | {label} | {len(out['lat'])} / {steps} | {stats(out['lat'])} | "
+                  f"{out['fps']:.1f} | {np.median(out['solve']) * 1e3:.2f} | "
+                  f"{np.median(out['render']):.1f} | {out['first']:.0f} |")  # fmt: skip
 
 
 if __name__ == "__main__":
