@@ -16,6 +16,8 @@ showing the tip link moved; each step waits for it (paced), like kinopt's paced 
 
 from __future__ import annotations
 
+import contextlib
+import io
 import socket
 import time
 from typing import Any
@@ -113,7 +115,8 @@ class ViserView:
         self.solver = IKSolver(model)
         self.q = np.full(model.n, 0.3) if self.planar else model.default_start()
         self.port = _free_port()
-        self.server = viser.ViserServer(host="127.0.0.1", port=self.port, verbose=False)
+        with contextlib.redirect_stdout(io.StringIO()):  # (its banner)
+            self.server = viser.ViserServer(host="127.0.0.1", port=self.port, verbose=False)
         if not light:  # (what software rendering spends its frames on)
             self.server.scene.configure_default_lights(cast_shadow=False)
             self.server.scene.configure_environment_map(None)
@@ -183,15 +186,16 @@ class ViserView:
         pose[:3, :3] = self._so3(np.asarray(self.gizmo.wxyz)).as_matrix()
         pose[:3, 3] = self.gizmo.position
         res = self.solver.solve(self._target(pose), q0=self.q)
+        self.solve_times.append(time.perf_counter() - started)
         if res.success:
             self.q = res.q.copy()
             self._pose_links(self.q)
         else:
             self.failures += 1
-        self.solve_times.append(time.perf_counter() - started)
 
     def close(self) -> None:
-        self.server.stop()
+        with contextlib.redirect_stdout(io.StringIO()):
+            self.server.stop()
 
 
 def drag(browser: Any, model: Any, steps: int, *, light: bool = True,

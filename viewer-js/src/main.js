@@ -162,7 +162,7 @@ function frame(box) {
     t.getObjectByName("ball").scale.setScalar(0.015 * size);
     t.getObjectByName("axes").scale.setScalar(0.015 * size);
   }
-  for (const a of linkAxes) a.scale.setScalar(0.04 * size);
+  for (const a of linkAxes) a.scale.setScalar(0.05 * size);
   grid.scale.setScalar(Math.max(size, 0.5) / 2);
   orbit.target.copy(center);
   const view = planar.size ? [0.0, -0.35, 1.1] : [0.45, -0.95, 0.7];  // a plane seen from above
@@ -182,6 +182,8 @@ async function onScene(msg) {
     for (const mesh of meshes) group.add(mesh);
     const axes = new THREE.AxesHelper(1);
     axes.name = "frame";
+    axes.material.depthTest = false;  // (drawn over the meshes that hide the frame's origin)
+    axes.renderOrder = 1;
     group.add(axes);
     linkAxes.push(axes);
     scene.add(group);
