@@ -1,0 +1,35 @@
+r"""Subproblem 3: the rotations about an axis that put a point at a distance from another.
+
+Find every :math:`\theta` with :math:`\lVert R(k, \theta)\, p_1 - p_2 \rVert = d`
+(:math:`d \ge 0`), or, where none exists, the :math:`\theta` minimizing
+:math:`\lvert\, \lVert R(k, \theta) p_1 - p_2 \rVert - d \,\rvert`.
+
+Derivation. :math:`\lVert R p_1 - p_2 \rVert^2 = \lVert p_1 \rVert^2 + \lVert p_2 \rVert^2
+- 2\, p_2^T R p_1` (a rotation keeps lengths), so the equation is
+
+.. math:: p_2^T R(k, \theta)\, p_1 = \tfrac12 (\lVert p_1 \rVert^2 + \lVert p_2 \rVert^2 - d^2),
+
+subproblem 4 (:mod:`kinopt.analytic.sp4`) with :math:`h = p_2`, :math:`p = p_1`. Its
+least-squares answer is also this one's: the distance is monotone in :math:`p_2^T R p_1`,
+so the angle that brings :math:`p_2^T R p_1` nearest to its target brings the distance
+nearest to ``d``.
+
+Returns ``(theta_1, theta_2, count, exact)`` as subproblem 4 does.
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from kinopt._validate import FloatArray
+from kinopt.analytic.sp4 import sp4
+
+__all__ = ["sp3"]
+
+
+@njit(cache=True)
+def sp3(p1: FloatArray, p2: FloatArray, k: FloatArray, d: float) -> tuple[float, float, int, bool]:
+    """(theta_1, theta_2, count, exact) of the module text."""
+    n1 = p1[0] * p1[0] + p1[1] * p1[1] + p1[2] * p1[2]
+    n2 = p2[0] * p2[0] + p2[1] * p2[1] + p2[2] * p2[2]
+    return sp4(p2, p1, k, 0.5 * (n1 + n2 - d * d))

@@ -1,0 +1,62 @@
+r"""Subproblem 4: the rotations about an axis that bring a point onto a plane.
+
+Find every :math:`\theta` with :math:`h^T R(k, \theta)\, p = d` (``h`` need not be a unit
+vector), or, where none exists, the :math:`\theta` minimizing
+:math:`\lvert h^T R(k, \theta) p - d \rvert`.
+
+Derivation. From the Rodrigues form,
+
+.. math:: h^T R(k, \theta)\, p = (h^T k)(k^T p) + A \cos\theta + B \sin\theta,\qquad
+          A = h^T (p - k k^T p),\; B = h^T (k \times p),
+
+so with :math:`c = d - (h^T k)(k^T p)`, :math:`\rho = \sqrt{A^2 + B^2}` and
+:math:`\varphi = \operatorname{atan2}(B, A)` the equation reads
+:math:`\rho \cos(\theta - \varphi) = c`: two solutions
+:math:`\theta = \varphi \pm \arccos(c / \rho)` when :math:`\lvert c \rvert \le \rho` (one
+when :math:`\lvert c \rvert = \rho`), else the least-squares one, :math:`\theta = \varphi`
+for :math:`c > 0` and :math:`\varphi + \pi` for :math:`c < 0` (the extreme of the cosine
+nearest to ``c``). When :math:`\rho = 0` the left side does not depend on
+:math:`\theta`: one solution, 0, exact only if :math:`c = 0`.
+
+Returns ``(theta_1, theta_2, count, exact)``: ``count`` solutions (1 or 2; theta_2 repeats
+theta_1 when 1) and whether they solve the equation exactly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from kinopt._validate import FloatArray
+
+__all__ = ["sp4"]
+
+# |c| may exceed rho by this relative amount (rounding) and still count as the double root.
+TANGENT_TOL = 1e-12
+
+
+@njit(cache=True)
+def sp4(h: FloatArray, p: FloatArray, k: FloatArray, d: float) -> tuple[float, float, int, bool]:
+    """(theta_1, theta_2, count, exact) of the module text."""
+    kp = k[0] * p[0] + k[1] * p[1] + k[2] * p[2]
+    hk = h[0] * k[0] + h[1] * k[1] + h[2] * k[2]
+    a = h[0] * (p[0] - kp * k[0]) + h[1] * (p[1] - kp * k[1]) + h[2] * (p[2] - kp * k[2])
+    b = (h[0] * (k[1] * p[2] - k[2] * p[1]) + h[1] * (k[2] * p[0] - k[0] * p[2])
+         + h[2] * (k[0] * p[1] - k[1] * p[0]))  # fmt: skip
+    c = d - hk * kp
+    rho = np.sqrt(a * a + b * b)
+    scale = abs(d) + abs(hk * kp) + rho
+    if rho <= 1e-300 or rho <= 1e-15 * scale:
+        return 0.0, 0.0, 1, abs(c) <= 1e-12 * max(scale, 1.0)
+    phi = np.arctan2(b, a)
+    ratio = c / rho
+    if abs(ratio) <= 1.0:
+        delta = np.arccos(ratio)
+        if delta == 0.0:
+            return phi, phi, 1, True
+        return phi + delta, phi - delta, 2, True
+    if abs(ratio) <= 1.0 + TANGENT_TOL:
+        t = phi if ratio > 0 else phi + np.pi
+        return t, t, 1, True
+    t = phi if ratio > 0 else phi + np.pi
+    return t, t, 1, False

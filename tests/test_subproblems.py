@@ -1,0 +1,153 @@
+"""The subproblems of geometric IK (kinopt.analytic): on random instances, every solution
+returned satisfies its defining equation to rounding, the angles the instance was built
+from are among them, the count matches a brute-force census, and least-squares answers
+are the minimizers a dense scan finds."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import fsolve
+from scipy.spatial.transform import Rotation
+
+from kinopt.analytic.quartic import real_roots
+from kinopt.analytic.sp1 import sp1
+from kinopt.analytic.sp2 import sp2
+from kinopt.analytic.sp3 import sp3
+from kinopt.analytic.sp4 import sp4
+from kinopt.analytic.sp6 import sp6
+
+SCAN = np.linspace(-np.pi, np.pi, 20001)
+
+
+def rot(k: np.ndarray, t: float) -> np.ndarray:
+    return Rotation.from_rotvec(k * t).as_matrix()
+
+
+def unit(rng: np.random.Generator) -> np.ndarray:
+    v = rng.normal(size=3)
+    return v / np.linalg.norm(v)
+
+
+def same_angle(a: float, b: float, tol: float = 1e-9) -> bool:
+    return abs(np.angle(np.exp(1j * (a - b)))) <= tol
+
+
+def test_sp1_exact_and_least_squares(rng) -> None:
+    for _ in range(200):
+        k, p1, t = unit(rng), rng.normal(size=3), rng.uniform(-np.pi, np.pi)
+        theta, residual = sp1(p1, rot(k, t) @ p1, k)
+        assert same_angle(theta, t) and residual <= 1e-14 * (1 + np.linalg.norm(p1))
+    for _ in range(50):
+        k, p1, p2 = unit(rng), rng.normal(size=3), rng.normal(size=3)
+        theta, residual = sp1(p1, p2, k)
+        scan = [np.linalg.norm(rot(k, s) @ p1 - p2) for s in SCAN[::10]]
+        assert residual == pytest.approx(np.linalg.norm(rot(k, theta) @ p1 - p2), abs=1e-14)
+        assert residual <= min(scan) + 1e-12
+
+
+def test_sp4_every_solution_and_least_squares(rng) -> None:
+    for _ in range(200):
+        h, p, k, t = rng.normal(size=3), rng.normal(size=3), unit(rng), rng.uniform(-3, 3)
+        d = h @ rot(k, t) @ p
+        t1, t2, count, exact = sp4(h, p, k, d)
+        assert exact and count == 2
+        for s in (t1, t2):
+            assert abs(h @ rot(k, s) @ p - d) <= 1e-12 * (1 + np.linalg.norm(h) * np.linalg.norm(p))
+        assert same_angle(t1, t) or same_angle(t2, t)
+    for _ in range(50):
+        h, p, k = rng.normal(size=3), rng.normal(size=3), unit(rng)
+        values = np.array([h @ rot(k, s) @ p for s in SCAN[::10]])
+        d = values.max() + 0.5 if rng.random() < 0.5 else values.min() - 0.5
+        t1, _, count, exact = sp4(h, p, k, d)
+        assert not exact and count == 1
+        assert abs(h @ rot(k, t1) @ p - d) <= np.abs(values - d).min() + 1e-9
+    # no dependence on the angle: p along k and h along k
+    k = unit(rng)
+    assert sp4(k, 2 * k, k, 2.0)[2:] == (1, True)
+    assert sp4(k, 2 * k, k, 1.0)[2:] == (1, False)
+
+
+def test_sp3_every_solution(rng) -> None:
+    for _ in range(200):
+        p1, p2, k, t = rng.normal(size=3), rng.normal(size=3), unit(rng), rng.uniform(-3, 3)
+        d = np.linalg.norm(rot(k, t) @ p1 - p2)
+        t1, t2, count, exact = sp3(p1, p2, k, d)
+        assert exact and count == 2
+        for s in (t1, t2):
+            assert abs(np.linalg.norm(rot(k, s) @ p1 - p2) - d) <= 1e-11 * (1 + d)
+        assert same_angle(t1, t, 1e-7) or same_angle(t2, t, 1e-7)
+    p1, p2, k = rng.normal(size=3), rng.normal(size=3), unit(rng)
+    far = np.linalg.norm(p1) + np.linalg.norm(p2) + 1.0  # beyond any distance: least squares
+    t1, _, count, exact = sp3(p1, p2, k, far)
+    scan = [abs(np.linalg.norm(rot(k, s) @ p1 - p2) - far) for s in SCAN[::10]]
+    assert not exact and abs(np.linalg.norm(rot(k, t1) @ p1 - p2) - far) <= min(scan) + 1e-9
+
+
+def test_sp2_every_solution_and_least_squares(rng) -> None:
+    for _ in range(200):
+        k1, k2, p1 = unit(rng), unit(rng), rng.normal(size=3)
+        a, b = rng.uniform(-3, 3, size=2)
+        p2 = rot(k2, b).T @ rot(k1, a) @ p1
+        t1a, t2a, t1b, t2b, count, exact = sp2(p1, p2, k1, k2)
+        assert exact and count == 2
+        for s1, s2 in ((t1a, t2a), (t1b, t2b)):
+            gap = np.linalg.norm(rot(k1, s1) @ p1 - rot(k2, s2) @ p2)
+            assert gap <= 1e-11 * (1 + np.linalg.norm(p1))
+        assert any(same_angle(s1, a, 1e-7) and same_angle(s2, b, 1e-7)
+                   for s1, s2 in ((t1a, t2a), (t1b, t2b)))  # fmt: skip
+    # circles that miss: the least-squares pair is no worse than a coarse scan of both angles
+    k1, k2 = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])
+    p1, p2 = np.array([0.1, 0.0, 0.99]), np.array([0.99, 0.1, 0.0])  # (two small caps)
+    t1, t2, _, _, count, exact = sp2(p1, p2, k1, k2)
+    assert not exact and count == 1
+    grid = SCAN[::200]
+    best = min(np.linalg.norm(rot(k1, s) @ p1 - rot(k2, u) @ p2) for s in grid for u in grid)
+    assert np.linalg.norm(rot(k1, t1) @ p1 - rot(k2, t2) @ p2) <= best + 1e-3
+
+
+def _sp6_equations(h, k, p, d1, d2):
+    def f(t):
+        return [h[0] @ rot(k[0], t[0]) @ p[0] + h[1] @ rot(k[1], t[1]) @ p[1] - d1,
+                h[2] @ rot(k[2], t[0]) @ p[2] + h[3] @ rot(k[3], t[1]) @ p[3] - d2]  # fmt: skip
+
+    return f
+
+
+def test_sp6_finds_every_solution_a_census_finds(rng) -> None:
+    for _ in range(25):
+        h, p = rng.normal(size=(4, 3)), rng.normal(size=(4, 3))
+        k = np.array([unit(rng) for _ in range(4)])
+        a, b = rng.uniform(-3, 3, size=2)
+        f = _sp6_equations(h, k, p, 0.0, 0.0)
+        d1, d2 = np.array(f([a, b]))
+        f = _sp6_equations(h, k, p, d1, d2)
+        sols, count = sp6(h, k, p, d1, d2)
+        assert 1 <= count <= 4
+        for t in sols[:count]:
+            assert np.abs(f(t)).max() <= 1e-9 * (1 + abs(d1) + abs(d2))
+        assert any(same_angle(t[0], a, 1e-7) and same_angle(t[1], b, 1e-7) for t in sols[:count])
+        # census: Newton (fsolve) from a 12 x 12 grid of starts
+        found: list[np.ndarray] = []
+        for s in np.linspace(-np.pi, np.pi, 12, endpoint=False):
+            for u in np.linspace(-np.pi, np.pi, 12, endpoint=False):
+                t, _, ok, _ = fsolve(f, [s, u], full_output=True, xtol=1e-13)
+                if ok == 1 and np.abs(f(t)).max() < 1e-10:
+                    if not any(same_angle(t[0], g[0], 1e-6) and same_angle(t[1], g[1], 1e-6)
+                               for g in found):  # fmt: skip
+                        found.append(t)
+        assert len(found) == count
+
+
+def test_real_roots_of_quartics(rng) -> None:
+    for _ in range(200):
+        roots = np.sort(rng.uniform(-3, 3, size=4))
+        c = np.poly(roots) * rng.uniform(0.5, 2.0)
+        got, count = real_roots(c)
+        assert count == 4
+        np.testing.assert_allclose(np.sort(got), roots, atol=1e-9)
+    got, count = real_roots(np.poly([1.0, 2.0, 1j, -1j]).real)  # two real, two complex
+    assert count == 2 and np.allclose(np.sort(got[:2]), [1.0, 2.0])
+    got, count = real_roots(np.array([0.0, 0.0, 1.0, -3.0, 2.0]))  # a quadratic
+    assert count == 2 and np.allclose(np.sort(got[:2]), [1.0, 2.0])
+    assert real_roots(np.zeros(5))[1] == 0
