@@ -26,7 +26,7 @@ from numba import njit
 
 from kinopt._validate import FloatArray
 
-__all__ = ["rotate", "sp1"]
+__all__ = ["perpendicular", "rotate", "rotation", "sp1"]
 
 
 @njit(cache=True, inline="always")
@@ -53,3 +53,24 @@ def sp1(p1: FloatArray, p2: FloatArray, k: FloatArray) -> tuple[float, float]:
     theta = np.arctan2(p2[0] * cross[0] + p2[1] * cross[1] + p2[2] * cross[2], along)
     r = rotate(k, theta, p1)
     return theta, np.sqrt((r[0] - p2[0]) ** 2 + (r[1] - p2[1]) ** 2 + (r[2] - p2[2]) ** 2)
+
+
+@njit(cache=True)
+def rotation(k: FloatArray, theta: float) -> FloatArray:
+    """The (3, 3) matrix :math:`R(k, \\theta)` (k a unit vector)."""
+    c, s = np.cos(theta), np.sin(theta)
+    v = 1.0 - c
+    x, y, z = k[0], k[1], k[2]
+    out = np.empty((3, 3))
+    out[0, 0], out[0, 1], out[0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
+    out[1, 0], out[1, 1], out[1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
+    out[2, 0], out[2, 1], out[2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+    return out
+
+
+@njit(cache=True)
+def perpendicular(k: FloatArray) -> FloatArray:
+    """A unit vector perpendicular to the unit vector k."""
+    a = np.array([1.0, 0.0, 0.0]) if abs(k[0]) < 0.6 else np.array([0.0, 1.0, 0.0])
+    v = a - (a @ k) * k
+    return v / np.sqrt(v @ v)

@@ -588,6 +588,15 @@ class SerialChain:
         pts.append((t @ self._tip)[:3, 3])
         return np.array(pts)
 
+    @property
+    def ik_structure(self) -> Any:
+        """Which subproblem decomposition solves this chain in closed form
+        (:class:`kinopt.analytic.structure.IKStructure`: a spherical wrist or shoulder,
+        three parallel axes, or none and why)."""
+        from kinopt.analytic.structure import ik_structure
+
+        return ik_structure(self)
+
     # --- the solver protocol (kinopt.models.protocol.KinematicModel) ----------------------
     @property
     def wrap(self) -> np.ndarray:

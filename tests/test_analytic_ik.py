@@ -1,0 +1,98 @@
+"""Geometric IK by subproblem decomposition (kinopt.analytic): the product-of-exponentials
+form against the chain's FK, the structure found on real robots, and every solution the
+decomposition returns checked by FK, the configuration the target came from among them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from robots import CHAINS, urdf_path
+from scipy.spatial.transform import Rotation
+
+import kinopt
+from kinopt.analytic.solver import AnalyticIK
+from kinopt.analytic.structure import PoeChain, ik_structure, poe_chain
+
+
+def chain_of(name: str) -> kinopt.SerialChain:
+    _, base, tip = CHAINS[name]
+    return kinopt.SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
+
+
+def poe_fk(c: PoeChain, q: np.ndarray) -> np.ndarray:
+    """The POE formula of kinopt.analytic.structure, written out."""
+    r, p = np.eye(3), c.p[0].copy()
+    for i in range(c.h.shape[0]):
+        r = r @ Rotation.from_rotvec(c.h[i] * q[i]).as_matrix()
+        p += r @ c.p[i + 1]
+    out = np.eye(4)
+    out[:3, :3], out[:3, 3] = r @ c.tip[:3, :3], p
+    return out
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "kinova"])
+def test_poe_form_reversal_and_holding_a_joint_match_the_chains_fk(name, rng) -> None:
+    chain = chain_of(name)
+    poe = poe_chain(chain)
+    for _ in range(5):
+        q = rng.uniform(-2, 2, size=chain.n)
+        np.testing.assert_allclose(poe_fk(poe, q), chain.fk(q), atol=1e-12)
+        np.testing.assert_allclose(poe_fk(poe.reversed(), q[::-1]), np.linalg.inv(chain.fk(q)),
+                                   atol=1e-12)  # fmt: skip
+        j = chain.n - 1
+        np.testing.assert_allclose(poe_fk(poe.fixed(j, q[j]), np.delete(q, j)), chain.fk(q),
+                                   atol=1e-12)  # fmt: skip
+
+
+EXPECTED = {  # what a person reading the URDF finds
+    "ur5": ("three parallel", None, None),
+    "ur3": ("three parallel", None, None),
+    "ur10": ("three parallel", None, None),
+    "z1": ("three parallel", None, None),
+    "kinova": ("spherical wrist", "1-2 intersecting", None),
+    "panda": ("spherical shoulder", "1-2 intersecting", 6),  # (joint 7 held)
+    "xarm7": ("spherical shoulder", "1-2 intersecting", 6),  # (a rounded pi/2: within tol)
+    "talos_left_arm": ("spherical wrist", "1-2 intersecting", 0),  # (joint 1 held)
+    "baxter_left_arm": (None, None, None),  # (offset shoulder and wrist)
+    "tiago_torso_arm": (None, None, None),  # (a prismatic torso)
+}
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_structure_of_each_robot(name) -> None:
+    family, position, held = EXPECTED[name]
+    chain = chain_of(name)
+    if family is None:
+        with pytest.raises(kinopt.KinoptError, match="decomposable"):
+            AnalyticIK(chain)
+        return
+    ik = AnalyticIK(chain)
+    assert (ik.structure.family, ik.structure.position, ik.fixed_joint) == (family, position, held)
+    if chain.n == 6:
+        assert ik_structure(chain).family == chain.ik_structure.family == family
+
+
+@pytest.mark.parametrize(
+    "name", ["ur5", "ur10", "z1", "kinova", "panda", "xarm7", "talos_left_arm"]
+)
+def test_every_solution_reaches_the_target_and_the_source_is_among_them(name, rng) -> None:
+    chain = chain_of(name)
+    ik = AnalyticIK(chain)
+    lo = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
+    hi = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
+    for _ in range(25):
+        q = rng.uniform(lo, hi)
+        target = chain.fk(q)
+        held = 0.0 if ik.fixed_joint is None else q[ik.fixed_joint]
+        sols = ik.solve(target, q0=q, held=held)
+        assert len(sols) >= 1
+        assert np.abs(sols[0] - q).max() <= 1e-6  # sorted by distance to q0: q itself first
+        for s in sols:
+            pose = chain.fk(s)
+            assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-12
+            assert kinopt.rotation_angle(pose, target) <= 1e-12
+            assert ((s >= chain.lower - 1e-12) & (s <= chain.upper + 1e-12)).all()
+        # distinct solutions
+        for i in range(len(sols)):
+            for j in range(i):
+                assert np.abs(sols[i] - sols[j]).max() > 1e-7
