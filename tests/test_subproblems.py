@@ -151,3 +151,5 @@ def test_real_roots_of_quartics(rng) -> None:
     got, count = real_roots(np.array([0.0, 0.0, 1.0, -3.0, 2.0]))  # a quadratic
     assert count == 2 and np.allclose(np.sort(got[:2]), [1.0, 2.0])
     assert real_roots(np.zeros(5))[1] == 0
+    got, count = real_roots(np.poly([1.0, 1.0, 2.0, -1.0]))  # a double root counts once
+    assert count == 3 and np.allclose(got[:3], [-1.0, 1.0, 2.0])

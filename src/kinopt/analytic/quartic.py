@@ -1,12 +1,15 @@
 r"""The real roots of a polynomial of degree at most 4 (subproblem 6's resultant).
 
-Roots are the eigenvalues of the companion matrix of the polynomial made monic (after
-dropping leading coefficients that vanish relative to the largest), kept where their
-imaginary part is small, then polished by Newton steps on the polynomial itself, which
-makes a simple root exact to rounding. A double root (two circles touching) may come out
-of the eigenvalues as a close complex pair: such a pair is kept as one real root.
+Between two consecutive real roots of its derivative a polynomial is monotone, so it has at
+most one root there, found where the ends differ in sign. The derivative's roots come the
+same way from the second derivative, and so on down to a linear polynomial: degree 1, 2, 3,
+4 in turn. On each monotone interval (the outer ones ended by Cauchy's bound
+:math:`1 + \max_i \lvert c_i / c_0 \rvert`, beyond which there is no root) the root is found
+by Newton steps kept inside a shrinking bracket (a bisection step where Newton would leave
+it), to rounding. A critical point where the polynomial itself vanishes (to rounding,
+relative to the size of its terms) is a double root (two circles touching) and counts once.
 
-Returns ``(roots, count)``: the first ``count`` entries of the (4,) array.
+Returns ``(roots, count)``: the first ``count`` entries of the (4,) array, increasing.
 """
 
 from __future__ import annotations
@@ -18,61 +21,99 @@ from kinopt._validate import FloatArray
 
 __all__ = ["real_roots"]
 
-# Imaginary parts up to this (relative to the root's size + 1) count as rounding.
-IMAG_TOL = 1e-7
-NEWTON_STEPS = 3
+# A critical point with |p| below this times the size of p's terms is a double root.
+TANGENT_TOL = 1e-12
+BRACKET_STEPS = 100
 
 
 @njit(cache=True)
-def _value_and_slope(c: FloatArray, m: int, x: float) -> tuple[float, float]:
-    """p(x) and p'(x) for p = c[0] x^m + ... + c[m] (Horner)."""
-    p, dp = c[0], 0.0
+def _eval(c: FloatArray, m: int, x: float) -> tuple[float, float, float]:
+    """p(x), p'(x) and sum |c_i| |x|^(m - i) (the terms' size) for p = c[0] x^m + ... + c[m]."""
+    p, dp, size = c[0], 0.0, abs(c[0])
+    ax = abs(x)
     for i in range(1, m + 1):
         dp = dp * x + p
         p = p * x + c[i]
-    return p, dp
+        size = size * ax + abs(c[i])
+    return p, dp, size
+
+
+@njit(cache=True)
+def _root_in(c: FloatArray, m: int, a: float, b: float, pa: float) -> float:
+    """The root of p in [a, b] where p(a) = pa and p(b) differ in sign (p monotone there)."""
+    x = 0.5 * (a + b)
+    for _ in range(BRACKET_STEPS):
+        p, dp, _ = _eval(c, m, x)
+        if p == 0.0:
+            return x
+        if (p < 0.0) == (pa < 0.0):
+            a = x
+        else:
+            b = x
+        step = x - p / dp if dp != 0.0 else 0.5 * (a + b)
+        if not (a < step < b):
+            step = 0.5 * (a + b)
+        if step == x or b - a <= 4e-16 * max(abs(a), abs(b)):
+            return step
+        x = step
+    return x
+
+
+@njit(cache=True)
+def _roots_given_critical(c: FloatArray, m: int, crit: FloatArray, ncrit: int, bound: float,
+                          out: FloatArray) -> int:  # fmt: skip
+    """The real roots of p (degree m), increasing, from the sorted roots of p'."""
+    count = 0
+    a = -bound
+    pa, _, _ = _eval(c, m, a)
+    for i in range(ncrit + 1):
+        b = crit[i] if i < ncrit else bound
+        pb, _, size = _eval(c, m, b)
+        if i < ncrit and abs(pb) <= TANGENT_TOL * size:  # a double root at the critical point
+            if count == 0 or out[count - 1] != b:
+                out[count] = b
+                count += 1
+        elif pa != 0.0 and pb != 0.0 and (pa < 0.0) != (pb < 0.0):
+            out[count] = _root_in(c, m, a, b, pa)
+            count += 1
+        a, pa = b, pb
+    return count
 
 
 @njit(cache=True)
 def real_roots(coefficients: FloatArray) -> tuple[FloatArray, int]:
     """(roots, count) of c[0] x^4 + c[1] x^3 + c[2] x^2 + c[3] x + c[4] (module text)."""
-    scale = np.max(np.abs(coefficients))
     roots = np.zeros(4)
+    scale = np.max(np.abs(coefficients))
     if scale == 0.0:
         return roots, 0
     first = 0
-    while first < 4 and abs(coefficients[first]) <= 1e-13 * scale:
+    while first < 4 and abs(coefficients[first]) <= 1e-14 * scale:
         first += 1
     m = 4 - first
     if m == 0:
         return roots, 0
     c = coefficients[first:] / coefficients[first]
-    companion = np.zeros((m, m))
-    for j in range(m):
-        companion[0, j] = -c[j + 1]
-    for i in range(1, m):
-        companion[i, i - 1] = 1.0
-    eig = np.linalg.eigvals(companion.astype(np.complex128))
-    count = 0
-    for e in eig:
-        if abs(e.imag) > IMAG_TOL * (abs(e.real) + 1.0):
-            continue
-        x = e.real
-        duplicate = False
-        for j in range(count):  # (a complex pair of a double root: one real root)
-            if abs(roots[j] - x) <= IMAG_TOL * (abs(x) + 1.0) and e.imag != 0.0:
-                duplicate = True
-        if duplicate:
-            continue
-        p, dp = _value_and_slope(c, m, x)
-        for _ in range(NEWTON_STEPS):  # (a step is kept only where it lowers |p|)
-            if dp == 0.0:
-                break
-            trial = x - p / dp
-            pt, dpt = _value_and_slope(c, m, trial)
-            if abs(pt) >= abs(p):
-                break
-            x, p, dp = trial, pt, dpt
-        roots[count] = x
-        count += 1
-    return roots, count
+    bound = 1.0
+    for i in range(1, m + 1):
+        bound = max(bound, 1.0 + abs(c[i]))
+    # derivatives: d[k] holds the k-th derivative's coefficients (degree m - k), monic
+    d = np.zeros((m, 5))
+    d[0, : m + 1] = c
+    for k in range(1, m):
+        deg = m - k
+        for i in range(deg + 1):
+            d[k, i] = d[k - 1, i] * (deg + 1 - i)
+        d[k, : deg + 1] /= d[k, 0]
+    crit = np.zeros(4)
+    ncrit = 1
+    crit[0] = -d[m - 1, 1]  # the root of the (m-1)-th derivative, linear
+    if m == 1:
+        roots[0] = crit[0]
+        return roots, 1
+    level = np.zeros(4)
+    for k in range(m - 2, -1, -1):  # the roots of derivative k from those of k + 1
+        ncrit = _roots_given_critical(d[k], m - k, crit, ncrit, bound, level)
+        crit[:ncrit] = level[:ncrit]
+    roots[:ncrit] = crit[:ncrit]
+    return roots, ncrit

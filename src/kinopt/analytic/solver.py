@@ -1,20 +1,12 @@
-r"""All IK solutions of a 6R chain by subproblem decomposition, polished and checked.
+r"""All IK solutions of a 6R chain (or a 7R chain with an end joint held) by subproblem
+decomposition, polished and checked.
 
 :class:`AnalyticIK` detects the chain's structure once (:mod:`kinopt.analytic.structure`)
-and keeps the geometry its solver needs; :meth:`AnalyticIK.solve` then
-
-1. computes every candidate with the family's kernel (:mod:`~kinopt.analytic.three_parallel`,
-   :mod:`~kinopt.analytic.spherical_wrist`; a spherical shoulder through the reversed chain
-   and the inverse target);
-2. polishes each by Gauss-Newton steps on the chain's own FK (the decomposition is solved
-   on the chain's axes as found; where the URDF's geometry is off the structure within the
-   detection tolerance, or rounding has entered, the steps make the pose exact),
-   :math:`\Delta q = J^{+} e` with e the position error [m] and the rotation vector of
-   :math:`R^* R(q)^T` [rad];
-3. keeps the candidates within ``accuracy`` of the target (a least-squares branch, an
-   unreachable target, does not converge), wraps each joint by a multiple of 2 pi into its
-   limits where one exists (dropping the solution where none does), removes duplicates and
-   sorts by distance to ``q0``.
+and keeps the geometry its family's kernel needs (:mod:`~kinopt.analytic.three_parallel`,
+:mod:`~kinopt.analytic.spherical_wrist`; a spherical shoulder through the reversed chain
+and the inverse target); :meth:`AnalyticIK.solve` runs the whole solve in one compiled call
+(:mod:`kinopt.analytic.kernel`: the candidates, a Gauss-Newton polish on the chain's own
+FK, the joint limits, duplicates, the order by distance to q0).
 """
 
 from __future__ import annotations
@@ -24,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from kinopt._validate import FloatArray
+from kinopt.analytic.kernel import FAMILY_THREE_PARALLEL, FAMILY_WRIST, all_solutions_kernel
 from kinopt.analytic.spherical_wrist import (
     POSITION_INTERSECTING,
     POSITION_PARALLEL,
@@ -40,17 +33,11 @@ from kinopt.analytic.structure import (
 )
 from kinopt.analytic.three_parallel import three_parallel_ik
 from kinopt.errors import KinoptError
-from kinopt.pose import so3_log
 
 __all__ = ["AnalyticIK"]
 
-# Polishing: at most this many Gauss-Newton steps, stopping at this error [m and rad].
-POLISH_STEPS = 8
-POLISH_TOL = 1e-14
-# A polished candidate within this of the target is a solution [m and rad].
-ACCURACY = 1e-10
-# Two solutions closer than this in every joint are one [rad].
-SAME = 1e-7
+# The most solutions a decomposition returns (both families: 2 x 2 x 2 or 4 x 2).
+MAX_SOLUTIONS = 8
 
 
 class _Decomposition:
@@ -121,6 +108,10 @@ class AnalyticIK:
         assert poe is not None
         self._poe = poe
         self._six = None if self.fixed_joint is not None else _Decomposition(poe, structure, tol)
+        self._lower = np.ascontiguousarray(chain.lower, dtype=np.float64)
+        self._upper = np.ascontiguousarray(chain.upper, dtype=np.float64)
+        self.out = np.zeros((MAX_SOLUTIONS, chain.n))
+        self.errors = np.zeros((MAX_SOLUTIONS, 2))
 
     def candidates(self, target: Any, held: float = 0.0) -> tuple[FloatArray, np.ndarray]:
         """(q (m, n), exact (m,)): the decomposition's candidates for a (4, 4) target
@@ -135,65 +126,41 @@ class AnalyticIK:
         q = np.insert(q6, j, held, axis=1)
         return q, exact
 
-    def _errors(self, q: FloatArray, target: FloatArray) -> FloatArray:
-        pose = self.chain.fk(q)
-        e = np.empty(6)
-        e[:3] = target[:3, 3] - pose[:3, 3]
-        so3_log(np.ascontiguousarray(target[:3, :3] @ pose[:3, :3].T), e[3:])
-        return e
+    def _geometry(self, held: float) -> tuple[Any, ...]:
+        """The kernel's geometry arguments (the held joint's angle decides a 7R's)."""
+        if self._six is not None:
+            six = self._six
+        else:
+            assert self.fixed_joint is not None
+            six = _Decomposition(self._poe.fixed(self.fixed_joint, held), self.structure, self.tol)
+        c = six.poe
+        wrist = six.kind == "wrist"
+        return (
+            FAMILY_WRIST if wrist else FAMILY_THREE_PARALLEL, c.h, c.o, c.p,
+            six.c0 if wrist else _ZERO, six.s if wrist else _ZERO, six.pt, six.rt,
+            six.position if wrist else 0, six.reversed,
+            -1 if self.fixed_joint is None else self.fixed_joint, float(held),
+        )  # fmt: skip
 
-    def polish(self, q: FloatArray, target: FloatArray) -> tuple[FloatArray, float, float]:
-        """(q, position error [m], rotation error [rad]) after Gauss-Newton steps (a
-        7-joint chain's held joint stays held: the steps stay on its branch)."""
-        q = q.copy()
-        free = np.arange(self.chain.n) != (-1 if self.fixed_joint is None else self.fixed_joint)
-        e = self._errors(q, target)
-        for _ in range(POLISH_STEPS):
-            if max(np.linalg.norm(e[:3]), np.linalg.norm(e[3:])) <= POLISH_TOL:
-                break
-            q[free] += np.linalg.lstsq(self.chain.jacobian(q)[:, free], e, rcond=None)[0]
-            e = self._errors(q, target)
-        return q, float(np.linalg.norm(e[:3])), float(np.linalg.norm(e[3:]))
+    def solve_into(self, target: FloatArray, q0: FloatArray, held: float = 0.0) -> int:
+        """The compiled solve into ``self.out`` / ``self.errors`` (their first rows);
+        returns the count. ``target`` a C-contiguous (4, 4), ``q0`` an (n,) array."""
+        frames, types = self.chain.fk_data
+        args = (*self._geometry(held), frames, types, self._lower, self._upper, target, q0)
+        kernel: Any = all_solutions_kernel  # (a Dispatcher: mypy cannot count its arguments)
+        return int(kernel(*args, self.out, self.errors))
 
     def solve(self, target: Any, q0: Any = None, held: float = 0.0) -> FloatArray:
         """(m, n) every in-limit solution for a (4, 4) target, sorted by distance to q0
         (default: the chain's default start); (0, n) where there is none. A 7-joint
-        chain's held joint starts at ``held`` [rad] (the polish may move it a little)."""
-        t = np.asarray(target, dtype=np.float64)
-        lo, hi = self.chain.lower, self.chain.upper
+        chain's held joint at ``held`` [rad]."""
+        t = np.ascontiguousarray(target, dtype=np.float64)
+        if t.shape != (4, 4) or not np.isfinite(t).all():
+            raise KinoptError(f"target must be a finite 4x4 pose, got shape {t.shape}")
         ref = self.chain.default_start() if q0 is None else self.chain.check_q(q0, "q0")
-        found: list[FloatArray] = []
-        for q in self.candidates(t, held)[0]:
-            q, ep, er = self.polish(q, t)
-            if ep > ACCURACY or er > ACCURACY:
-                continue
-            q = _wrap_into(q, lo, hi, ref)
-            if q is None:
-                continue
-            if any(np.abs(q - f).max() <= SAME for f in found):
-                continue
-            found.append(q)
-        found.sort(key=lambda f: float(np.linalg.norm(f - ref)))
-        return np.array(found).reshape(-1, self.chain.n)
+        ref = np.where(np.isfinite(ref), ref, 0.0)
+        count = self.solve_into(t, ref, held)
+        return self.out[:count].copy()
 
 
-def _wrap_into(q: FloatArray, lo: FloatArray, hi: FloatArray, ref: FloatArray) -> FloatArray | None:
-    """q with each joint shifted by a multiple of 2 pi into [lo, hi] (nearest ref among the
-    shifts that fit), or None where a joint has no such shift."""
-    out = q.copy()
-    for i in range(q.shape[0]):
-        k = np.round((ref[i] - q[i]) / (2 * np.pi))  # the shift nearest the reference
-        best = None
-        for shift in (k, k - 1, k + 1, k - 2, k + 2):
-            v = q[i] + 2 * np.pi * shift
-            if lo[i] - 1e-12 <= v <= hi[i] + 1e-12 and (
-                best is None or abs(v - ref[i]) < abs(best - ref[i])
-            ):
-                best = v
-        if best is None:
-            if not (np.isfinite(lo[i]) or np.isfinite(hi[i])):
-                best = q[i] + 2 * np.pi * k
-            else:
-                return None
-        out[i] = min(max(best, lo[i]), hi[i])
-    return out
+_ZERO = np.zeros(3)

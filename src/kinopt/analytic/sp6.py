@@ -13,7 +13,8 @@ Derivation. Each term is affine in :math:`(\cos\theta, \sin\theta)`
 with :math:`e = (h^T k)(k^T p)`, :math:`A = h^T (p - k k^T p)`, :math:`B = h^T (k \times p)`.
 With :math:`x = (\cos\theta_1, \sin\theta_1, \cos\theta_2, \sin\theta_2)` the equations are
 two linear ones, :math:`M x = b` (M 2 x 4), so :math:`x = x_0 + N z` with :math:`x_0` the
-least-norm solution, N (4 x 2) an orthonormal basis of M's null space (both from M's SVD)
+least-norm solution, N (4 x 2) an orthonormal basis of M's null space (both by
+Gram-Schmidt on M's rows)
 and :math:`z \in \mathbb{R}^2`. The two unit-circle conditions
 :math:`\lVert x_{1:2} \rVert^2 = 1`, :math:`\lVert x_{3:4} \rVert^2 = 1` are two conics in
 z, each written as a quadratic in :math:`z_2` whose coefficients are polynomials in
@@ -94,15 +95,39 @@ def sp6(
     m = np.array([[a[0], b[0], a[1], b[1]], [a[2], b[2], a[3], b[3]]])
     rhs = np.array([d1 - e[0] - e[1], d2 - e[2] - e[3]])
     scale = max(np.max(np.abs(m)), abs(rhs[0]), abs(rhs[1]), 1e-300)
-    u, s, vt = np.linalg.svd(m)
     out = np.zeros((4, 2))
-    if s[1] <= 1e-13 * s[0]:  # (the two equations are not independent: a family)
+    # an orthonormal basis (u1, u2) of M's rows (Gram-Schmidt); x0 = M^+ rhs
+    n1 = np.sqrt(m[0] @ m[0])
+    if n1 <= 1e-300:
         return out, 0
-    x0 = vt[0] * ((u[:, 0] @ rhs) / s[0]) + vt[1] * ((u[:, 1] @ rhs) / s[1])
+    u1 = m[0] / n1
+    w = m[1] - (m[1] @ u1) * u1
+    n2 = np.sqrt(w @ w)
+    if n2 <= 1e-13 * max(n1, np.sqrt(m[1] @ m[1])):  # (dependent equations: a family)
+        return out, 0
+    u2 = w / n2
+    # M = L [u1; u2] with L lower triangular: solve L y = rhs, x0 = y1 u1 + y2 u2
+    y1 = rhs[0] / n1
+    y2 = (rhs[1] - (m[1] @ u1) * y1) / n2
+    x0 = y1 * u1 + y2 * u2
+    # the null space: the two coordinate axes least in the row space, orthonormalized
+    basis = np.empty((2, 4))
+    got = 0
+    residual = np.empty(4)
+    for j in range(4):
+        residual[j] = 1.0 - u1[j] * u1[j] - u2[j] * u2[j]
+    order = np.argsort(-residual)
+    for j in order[:2]:
+        v = -u1[j] * u1 - u2[j] * u2
+        v[j] += 1.0
+        for i in range(got):
+            v -= (v @ basis[i]) * basis[i]
+        basis[got] = v / np.sqrt(v @ v)
+        got += 1
     c, sn = np.cos(TURN), np.sin(TURN)
     n = np.empty((4, 2))
-    n[:, 0] = c * vt[2] + sn * vt[3]
-    n[:, 1] = -sn * vt[2] + c * vt[3]
+    n[:, 0] = c * basis[0] + sn * basis[1]
+    n[:, 1] = -sn * basis[0] + c * basis[1]
     # conic i: ||x0[2i:2i+2] + N[2i:2i+2] z||^2 - 1 = a_i z2^2 + B_i(z1) z2 + C_i(z1)
     qa = np.empty(2)
     qb = np.empty((2, 2))  # B_i = qb[i, 0] z1 + qb[i, 1]
