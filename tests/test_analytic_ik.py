@@ -96,3 +96,46 @@ def test_every_solution_reaches_the_target_and_the_source_is_among_them(name, rn
         for i in range(len(sols)):
             for j in range(i):
                 assert np.abs(sols[i] - sols[j]).max() > 1e-7
+
+
+def test_iksolver_analytic_returns_every_solution_nearest_first(rng) -> None:
+    chain = chain_of("ur5")
+    solver = kinopt.IKSolver(chain, method="analytic")
+    q = rng.uniform(-3, 3, size=6)
+    res = solver.solve(chain.fk(q), q0=q)
+    assert res.success and res.method == "analytic"
+    assert np.abs(res.q - q).max() <= 1e-9 and res.position_error <= 1e-12
+    assert res.solutions.shape[0] >= 2 and np.array_equal(res.solutions[0], res.q)
+    # all_solutions is the same census, exact (the restarts census is not needed)
+    same = kinopt.solve_ik(chain, chain.fk(q), q0=q, method="analytic", all_solutions=True)
+    np.testing.assert_array_equal(same.solutions, res.solutions)
+    # the LM census finds no solution the analytic one misses
+    lm = kinopt.IKSolver(chain, restarts=0, timeout=None).all_solutions(chain.fk(q), q, attempts=40)
+    for s in lm.solutions:
+        d = np.abs(np.angle(np.exp(1j * (res.solutions - s)))).max(axis=1)
+        assert d.min() <= 1e-6
+    far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)  # beyond the UR5's reach
+    assert far.status == kinopt.Status.UNREACHABLE and not far.success and far.solutions.size == 0
+
+
+def test_iksolver_auto_falls_back_to_lm_and_analytic_refuses_what_it_cannot_solve() -> None:
+    chain = chain_of("ur5")
+    auto = kinopt.IKSolver(chain, method="auto")
+    res = auto.solve(kinopt.pose([3.0, 0.0, 0.0]))
+    assert not res.success and res.nit > 0  # (LM ran: the least-squares answer)
+    baxter = chain_of("baxter_left_arm")
+    assert kinopt.IKSolver(baxter, method="auto").solve(baxter.fk(baxter.default_start())).success
+    with pytest.raises(kinopt.KinoptError, match="decomposable"):
+        kinopt.IKSolver(baxter, method="analytic")
+    with pytest.raises(kinopt.KinoptError, match="pose targets"):
+        kinopt.IKSolver(chain, method="analytic", orientation=None)
+    with pytest.raises(kinopt.KinoptError, match="SerialChain"):
+        kinopt.IKSolver(kinopt.PlanarArm([1, 1]), method="analytic")
+    ball = kinopt.Scene([{"type": "sphere", "center": [2, 2, 2], "radius": 0.1}])
+    with pytest.raises(kinopt.KinoptError, match="scene"):
+        kinopt.IKSolver(chain, method="analytic", scene=ball)
+    solver = kinopt.IKSolver(chain, method="analytic")
+    with pytest.raises(kinopt.KinoptError, match="target"):
+        solver.solve(np.full((4, 4), np.nan))
+    with pytest.raises(kinopt.KinoptError, match="q0 must lie within the joint limits"):
+        solver.solve(chain.fk(np.zeros(6)), q0=np.full(6, 7.0))

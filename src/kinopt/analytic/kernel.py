@@ -5,7 +5,8 @@ wrist, the reversed chain for a spherical shoulder; a 7-joint chain's held joint
 at ``held``), then for each candidate
 
 1. **polish**: Gauss-Newton steps on the chain's compiled FK and Jacobian,
-   :math:`\Delta q_F = J_F^{+} e` over the free joints F (the held one stays), e the
+   :math:`J_F \Delta q_F = e` over the six free joints F (the held one stays; at a
+   singular :math:`J_F` a step damped by 1e-12), e the
    position error [m] and the rotation vector of :math:`R^* R(q)^T` [rad], until both are
    below ``POLISH_TOL`` (at most ``POLISH_STEPS``);
 2. **accept** it when both errors are at most ``ACCURACY`` (a least-squares branch, an
@@ -15,8 +16,9 @@ at ``held``), then for each candidate
    solution;
 4. **distinct**: a solution within ``SAME`` of a kept one in every joint is dropped;
 
-and sorts the kept ones by distance to q0. Returns the count; the solutions fill the first
-rows of ``out``; ``errors[i]`` holds solution i's position and rotation errors.
+and sorts the kept ones by distance to q0. Returns the count (and how many candidates were
+accurate before the limits); the solutions fill the first rows of ``out``; ``errors[i]``
+holds solution i's position and rotation errors.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ from numba import njit
 from kinopt._validate import FloatArray
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
 from kinopt.analytic.three_parallel import three_parallel_ik
+from kinopt.analytic.vec3 import mmt, mv, solve_square
 from kinopt.models.serial import serial_fk_jacobian
 from kinopt.pose import so3_log
 
@@ -48,7 +51,7 @@ def _errors(frames: FloatArray, types: np.ndarray, q: FloatArray, target: FloatA
     serial_fk_jacobian(frames, types, q, pose, jac, True)
     for i in range(3):
         e[i] = target[i, 3] - pose[i, 3]
-    so3_log(np.ascontiguousarray(target[:3, :3]) @ np.ascontiguousarray(pose[:3, :3].T), e[3:])
+    so3_log(mmt(target[:3, :3], pose[:3, :3]), e[3:])
 
 
 @njit(cache=True)
@@ -69,15 +72,17 @@ def all_solutions_kernel(
     pt: FloatArray, rt: FloatArray, position: int, reverse: bool, held_joint: int, held: float,
     frames: FloatArray, types: np.ndarray, lower: FloatArray, upper: FloatArray,
     target: FloatArray, q0: FloatArray, out: FloatArray, errors: FloatArray,
-) -> int:  # fmt: skip
-    """The count of solutions (module text); h, o, p, c0, s, pt, rt: the 6R decomposition's
-    geometry (the reversed chain's when ``reverse``); held_joint: -1 for a 6-joint chain."""
+) -> tuple[int, int]:  # fmt: skip
+    """(count, accurate): the solutions kept (module text) and the candidates that reached
+    the target before the limits were applied (0: the target is out of reach); h, o, p,
+    c0, s, pt, rt: the 6R decomposition's geometry (the reversed chain's when
+    ``reverse``); held_joint: -1 for a 6-joint chain."""
     n = q0.shape[0]
     r = np.ascontiguousarray(target[:3, :3])
     t = np.ascontiguousarray(target[:3, 3])
     if reverse:
         r = np.ascontiguousarray(r.T)
-        t = -(r @ t)
+        t = -mv(r, t)
     if family == FAMILY_THREE_PARALLEL:
         cand, _, m = three_parallel_ik(h, p, rt, r, t)
     else:
@@ -87,8 +92,11 @@ def all_solutions_kernel(
     e = np.empty(6)
     q = np.empty(n)
     free = np.array([j for j in range(n) if j != held_joint])
+    square = np.empty((6, 6))
+    step = np.empty(6)
     order = np.empty(m)
     count = 0
+    accurate = 0
     for c in range(m):
         k = 0
         for j in range(n):  # (the 6R solution in the chain's joint order)
@@ -103,14 +111,21 @@ def all_solutions_kernel(
             er = np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
             if ep <= POLISH_TOL and er <= POLISH_TOL:
                 break
-            step = np.linalg.lstsq(np.ascontiguousarray(jac[:, free]), e)[0]
-            for i in range(free.shape[0]):
+            for i in range(6):
+                for j in range(6):
+                    square[i, j] = jac[i, free[j]]
+            if not solve_square(square, e, step):  # (singular: a damped step instead)
+                normal = square.T @ square + 1e-12 * np.eye(6)
+                if not solve_square(normal, square.T @ e, step):
+                    break
+            for i in range(6):
                 q[free[i]] += step[i]
             _errors(frames, types, q, target, pose, jac, e)
         ep = np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2)
         er = np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
         if not (ep <= ACCURACY and er <= ACCURACY):
             continue
+        accurate += 1
         inside = True
         for j in range(n):
             q[j], ok = _nearest_copy(q[j], lower[j], upper[j], q0[j])
@@ -138,4 +153,4 @@ def all_solutions_kernel(
             errors[j - 1, 0], errors[j, 0] = errors[j, 0], errors[j - 1, 0]
             errors[j - 1, 1], errors[j, 1] = errors[j, 1], errors[j - 1, 1]
             j -= 1
-    return count
+    return count, accurate

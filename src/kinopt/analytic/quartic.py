@@ -1,10 +1,11 @@
-r"""The real roots of a polynomial of degree at most 4 (subproblem 6's resultant).
+r"""The real roots in an interval [-b, b] of a polynomial of degree at most 4 (subproblem
+6's resultant, whose unknown is bounded).
 
 Between two consecutive real roots of its derivative a polynomial is monotone, so it has at
 most one root there, found where the ends differ in sign. The derivative's roots come the
 same way from the second derivative, and so on down to a linear polynomial: degree 1, 2, 3,
-4 in turn. On each monotone interval (the outer ones ended by Cauchy's bound
-:math:`1 + \max_i \lvert c_i / c_0 \rvert`, beyond which there is no root) the root is found
+4 in turn. On each monotone interval (the outer ones ended by -b and b; Cauchy's bound
+:math:`1 + \max_i \lvert c_i / c_0 \rvert` where that is smaller) the root is found
 by Newton steps kept inside a shrinking bracket (a bisection step where Newton would leave
 it), to rounding. A critical point where the polynomial itself vanishes (to rounding,
 relative to the size of its terms) is a double root (two circles touching) and counts once.
@@ -53,7 +54,7 @@ def _root_in(c: FloatArray, m: int, a: float, b: float, pa: float) -> float:
         step = x - p / dp if dp != 0.0 else 0.5 * (a + b)
         if not (a < step < b):
             step = 0.5 * (a + b)
-        if step == x or b - a <= 4e-16 * max(abs(a), abs(b)):
+        if abs(step - x) <= 4e-16 * abs(x) + 1e-300 or b - a <= 4e-16 * max(abs(a), abs(b)):
             return step
         x = step
     return x
@@ -81,8 +82,9 @@ def _roots_given_critical(c: FloatArray, m: int, crit: FloatArray, ncrit: int, b
 
 
 @njit(cache=True)
-def real_roots(coefficients: FloatArray) -> tuple[FloatArray, int]:
-    """(roots, count) of c[0] x^4 + c[1] x^3 + c[2] x^2 + c[3] x + c[4] (module text)."""
+def real_roots(coefficients: FloatArray, limit: float) -> tuple[FloatArray, int]:
+    """(roots, count): the real roots in [-limit, limit] of c[0] x^4 + c[1] x^3 + c[2] x^2
+    + c[3] x + c[4] (module text)."""
     roots = np.zeros(4)
     scale = np.max(np.abs(coefficients))
     if scale == 0.0:
@@ -97,6 +99,7 @@ def real_roots(coefficients: FloatArray) -> tuple[FloatArray, int]:
     bound = 1.0
     for i in range(1, m + 1):
         bound = max(bound, 1.0 + abs(c[i]))
+    bound = min(bound, limit)
     # derivatives: d[k] holds the k-th derivative's coefficients (degree m - k), monic
     d = np.zeros((m, 5))
     d[0, : m + 1] = c
@@ -110,7 +113,9 @@ def real_roots(coefficients: FloatArray) -> tuple[FloatArray, int]:
     crit[0] = -d[m - 1, 1]  # the root of the (m-1)-th derivative, linear
     if m == 1:
         roots[0] = crit[0]
-        return roots, 1
+        return roots, 1 if abs(crit[0]) <= bound else 0
+    if not abs(crit[0]) < bound:  # (outside the interval: p' has no critical point in it)
+        ncrit = 0
     level = np.zeros(4)
     for k in range(m - 2, -1, -1):  # the roots of derivative k from those of k + 1
         ncrit = _roots_given_critical(d[k], m - k, crit, ncrit, bound, level)

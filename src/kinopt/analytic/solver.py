@@ -142,13 +142,15 @@ class AnalyticIK:
             -1 if self.fixed_joint is None else self.fixed_joint, float(held),
         )  # fmt: skip
 
-    def solve_into(self, target: FloatArray, q0: FloatArray, held: float = 0.0) -> int:
+    def solve_into(self, target: FloatArray, q0: FloatArray, held: float = 0.0) -> tuple[int, int]:
         """The compiled solve into ``self.out`` / ``self.errors`` (their first rows);
-        returns the count. ``target`` a C-contiguous (4, 4), ``q0`` an (n,) array."""
+        returns (count, candidates accurate before the limits). ``target`` a C-contiguous
+        (4, 4), ``q0`` a finite (n,) array."""
         frames, types = self.chain.fk_data
         args = (*self._geometry(held), frames, types, self._lower, self._upper, target, q0)
         kernel: Any = all_solutions_kernel  # (a Dispatcher: mypy cannot count its arguments)
-        return int(kernel(*args, self.out, self.errors))
+        count, accurate = kernel(*args, self.out, self.errors)
+        return int(count), int(accurate)
 
     def solve(self, target: Any, q0: Any = None, held: float = 0.0) -> FloatArray:
         """(m, n) every in-limit solution for a (4, 4) target, sorted by distance to q0
@@ -159,7 +161,7 @@ class AnalyticIK:
             raise KinoptError(f"target must be a finite 4x4 pose, got shape {t.shape}")
         ref = self.chain.default_start() if q0 is None else self.chain.check_q(q0, "q0")
         ref = np.where(np.isfinite(ref), ref, 0.0)
-        count = self.solve_into(t, ref, held)
+        count, _ = self.solve_into(t, ref, held)
         return self.out[:count].copy()
 
 

@@ -72,5 +72,6 @@ def rotation(k: FloatArray, theta: float) -> FloatArray:
 def perpendicular(k: FloatArray) -> FloatArray:
     """A unit vector perpendicular to the unit vector k."""
     a = np.array([1.0, 0.0, 0.0]) if abs(k[0]) < 0.6 else np.array([0.0, 1.0, 0.0])
-    v = a - (a @ k) * k
-    return v / np.sqrt(v @ v)
+    d = a[0] * k[0] + a[1] * k[1] + a[2] * k[2]
+    v = a - d * k
+    return v / np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])

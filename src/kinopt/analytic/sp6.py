@@ -24,7 +24,9 @@ vanishes,
 
 .. math:: (a_1 C_2 - a_2 C_1)^2 - (a_1 B_2 - a_2 B_1)(B_1 C_2 - B_2 C_1) = 0,
 
-a quartic in :math:`z_1` (:mod:`kinopt.analytic.quartic`). For each real root,
+a quartic in :math:`z_1` (:mod:`kinopt.analytic.quartic`), whose roots lie in
+:math:`\lvert z_1 \rvert \le \lVert z \rVert = \sqrt{2 - \lVert x_0 \rVert^2}` (x0 is
+orthogonal to N's columns and :math:`\lVert x \rVert^2 = 2`). For each real root,
 :math:`z_2 = -(a_1 C_2 - a_2 C_1) / (a_1 B_2 - a_2 B_1)` (the difference of the two
 quadratics, scaled to cancel :math:`z_2^2`), then :math:`\theta_i` from
 :math:`(\cos\theta_i, \sin\theta_i)` by atan2. The basis N is first turned by a fixed
@@ -51,6 +53,11 @@ RESIDUAL_TOL = 1e-9
 NEWTON_STEPS = 4
 # The fixed turn of the null-space basis (rad): keeps the z2^2 coefficients generic.
 TURN = 0.3719
+
+
+@njit(cache=True, inline="always")
+def _dot4(a: FloatArray, b: FloatArray) -> float:
+    return float(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
 
 
 @njit(cache=True, inline="always")
@@ -97,18 +104,18 @@ def sp6(
     scale = max(np.max(np.abs(m)), abs(rhs[0]), abs(rhs[1]), 1e-300)
     out = np.zeros((4, 2))
     # an orthonormal basis (u1, u2) of M's rows (Gram-Schmidt); x0 = M^+ rhs
-    n1 = np.sqrt(m[0] @ m[0])
+    n1 = np.sqrt(_dot4(m[0], m[0]))
     if n1 <= 1e-300:
         return out, 0
     u1 = m[0] / n1
-    w = m[1] - (m[1] @ u1) * u1
-    n2 = np.sqrt(w @ w)
-    if n2 <= 1e-13 * max(n1, np.sqrt(m[1] @ m[1])):  # (dependent equations: a family)
+    w = m[1] - _dot4(m[1], u1) * u1
+    n2 = np.sqrt(_dot4(w, w))
+    if n2 <= 1e-13 * max(n1, np.sqrt(_dot4(m[1], m[1]))):  # (dependent equations: a family)
         return out, 0
     u2 = w / n2
     # M = L [u1; u2] with L lower triangular: solve L y = rhs, x0 = y1 u1 + y2 u2
     y1 = rhs[0] / n1
-    y2 = (rhs[1] - (m[1] @ u1) * y1) / n2
+    y2 = (rhs[1] - _dot4(m[1], u1) * y1) / n2
     x0 = y1 * u1 + y2 * u2
     # the null space: the two coordinate axes least in the row space, orthonormalized
     basis = np.empty((2, 4))
@@ -121,8 +128,8 @@ def sp6(
         v = -u1[j] * u1 - u2[j] * u2
         v[j] += 1.0
         for i in range(got):
-            v -= (v @ basis[i]) * basis[i]
-        basis[got] = v / np.sqrt(v @ v)
+            v -= _dot4(v, basis[i]) * basis[i]
+        basis[got] = v / np.sqrt(_dot4(v, v))
         got += 1
     c, sn = np.cos(TURN), np.sin(TURN)
     n = np.empty((4, 2))
@@ -145,7 +152,11 @@ def sp6(
     slope = qa[0] * qb[1] - qa[1] * qb[0]  # a1 B2 - a2 B1 (degree 1)
     cross = _pad(_poly_mul(qb[0], qc[1]) - _poly_mul(qb[1], qc[0]), 4)  # B1 C2 - B2 C1
     resultant = _pad(_poly_mul(lead, lead), 5) - _poly_mul(slope, cross)
-    roots, nroots = real_roots(resultant)
+    # x0 is orthogonal to N's columns, so ||z||^2 = ||x||^2 - ||x0||^2 = 2 - ||x0||^2
+    spare = 2.0 - _dot4(x0, x0)
+    if spare < -1e-9:
+        return out, 0
+    roots, nroots = real_roots(resultant, np.sqrt(max(spare, 0.0)) * (1.0 + 1e-9) + 1e-9)
     count = 0
     for r in range(nroots):
         z1 = roots[r]

@@ -36,6 +36,7 @@ from kinopt.analytic.sp1 import perpendicular, rotation, sp1
 from kinopt.analytic.sp2 import sp2
 from kinopt.analytic.sp3 import sp3
 from kinopt.analytic.sp4 import sp4
+from kinopt.analytic.vec3 import dot, mm, mmt, mtm, mtv, mv
 
 __all__ = ["POSITION_INTERSECTING", "POSITION_PARALLEL", "spherical_wrist_ik"]
 
@@ -50,15 +51,15 @@ def _wrist(
     count: int, ok: bool,
 ) -> int:  # fmt: skip
     """Append the (up to two) wrist solutions for q[:3] to out; returns the new count."""
-    r03 = rotation(h[0], q[0]) @ rotation(h[1], q[1]) @ rotation(h[2], q[2])
-    r36 = r03.T @ r06
-    t4a, t5a, t4b, t5b, n45, ok45 = sp2(r36 @ h[5], h[5], -h[3], h[4])
+    r03 = mm(mm(rotation(h[0], q[0]), rotation(h[1], q[1])), rotation(h[2], q[2]))
+    r36 = mtm(r03, r06)
+    t4a, t5a, t4b, t5b, n45, ok45 = sp2(mv(r36, h[5]), h[5], -h[3], h[4])
     x = perpendicular(h[5])
     for j in range(n45):
         q4 = t4a if j == 0 else t4b
         q5 = t5a if j == 0 else t5b
-        r45 = rotation(h[3], q4) @ rotation(h[4], q5)
-        q6, e6 = sp1(x, r45.T @ r36 @ x, h[5])
+        r45 = mm(rotation(h[3], q4), rotation(h[4], q5))
+        q6, e6 = sp1(x, mtv(r45, mv(r36, x)), h[5])
         out[count, 0], out[count, 1], out[count, 2] = q[0], q[1], q[2]
         out[count, 3], out[count, 4], out[count, 5] = q4, q5, q6
         exact[count] = ok and ok45 and e6 <= EXACT_TOL
@@ -76,31 +77,31 @@ def spherical_wrist_ik(
     2 (POSITION_INTERSECTING), pt and rt the tip's pose at q = 0."""
     out = np.zeros((8, 6))
     exact = np.zeros(8, dtype=np.bool_)
-    r06 = r @ rt.T
-    w = t - r06 @ (pt - c0)
+    r06 = mmt(r, rt)
+    w = t - mv(r06, pt - c0)
     q = np.zeros(3)
     count = 0
     if position == POSITION_INTERSECTING:
         ws = w - s
-        dist = float(np.sqrt(ws @ ws))
+        dist = float(np.sqrt(dot(ws, ws)))
         t3a, t3b, n3, ok3 = sp3(c0 - o[2], s - o[2], h[2], dist)
         for i in range(n3):
             q[2] = t3a if i == 0 else t3b
-            u = o[2] - s + rotation(h[2], q[2]) @ (c0 - o[2])
+            u = o[2] - s + mv(rotation(h[2], q[2]), c0 - o[2])
             t1a, t2a, t1b, t2b, n12, ok12 = sp2(ws, u, -h[0], h[1])
             for j in range(n12):
                 q[0] = t1a if j == 0 else t1b
                 q[1] = t2a if j == 0 else t2b
                 count = _wrist(h, r06, q, out, exact, count, ok3 and ok12)
         return out, exact, count
-    t1a, t1b, n1, ok1 = sp4(h[1], w - o[0], -h[0], h[1] @ (c0 - o[0]))
+    t1a, t1b, n1, ok1 = sp4(h[1], w - o[0], -h[0], dot(h[1], c0 - o[0]))
     for i in range(n1):
         q[0] = t1a if i == 0 else t1b
-        v = rotation(h[0], q[0]).T @ (w - o[0]) - (o[1] - o[0])
-        dv = float(np.sqrt(v @ v))
+        v = mtv(rotation(h[0], q[0]), w - o[0]) - (o[1] - o[0])
+        dv = float(np.sqrt(dot(v, v)))
         t3a, t3b, n3, ok3 = sp3(c0 - o[2], o[1] - o[2], h[2], dv)
         for j in range(n3):
             q[2] = t3a if j == 0 else t3b
-            q[1], e2 = sp1(o[2] - o[1] + rotation(h[2], q[2]) @ (c0 - o[2]), v, h[1])
+            q[1], e2 = sp1(o[2] - o[1] + mv(rotation(h[2], q[2]), c0 - o[2]), v, h[1])
             count = _wrist(h, r06, q, out, exact, count, ok1 and ok3 and e2 <= EXACT_TOL * (1 + dv))
     return out, exact, count

@@ -40,6 +40,7 @@ from kinopt._validate import FloatArray
 from kinopt.analytic.sp1 import perpendicular, rotation, sp1
 from kinopt.analytic.sp3 import sp3
 from kinopt.analytic.sp6 import sp6
+from kinopt.analytic.vec3 import dot, mmt, mtm, mtv, mv
 
 __all__ = ["three_parallel_ik"]
 
@@ -56,33 +57,33 @@ def three_parallel_ik(
     h (6, 3) axes, p (7, 3) offsets, rt (3, 3) the tip's rotation at q = 0."""
     out = np.zeros((8, 6))
     exact = np.zeros(8, dtype=np.bool_)
-    r06 = r @ rt.T
-    p16 = t - p[0] - r06 @ p[6]
+    r06 = mmt(r, rt)
+    p16 = t - p[0] - mv(r06, p[6])
     terms_h = np.empty((4, 3))
     terms_k = np.empty((4, 3))
     terms_p = np.empty((4, 3))
     terms_h[0], terms_k[0], terms_p[0] = h[1], -h[0], p16
     terms_h[1], terms_k[1], terms_p[1] = -h[1], h[4], p[5]
-    terms_h[2], terms_k[2], terms_p[2] = h[1], -h[0], r06 @ h[5]
+    terms_h[2], terms_k[2], terms_p[2] = h[1], -h[0], mv(r06, h[5])
     terms_h[3], terms_k[3], terms_p[3] = -h[1], h[4], h[5]
-    d1 = h[1] @ (p[1] + p[2] + p[3] + p[4])
+    d1 = dot(h[1], p[1] + p[2] + p[3] + p[4])
     pairs, npairs = sp6(terms_h, terms_k, terms_p, d1, 0.0)
     x2 = perpendicular(h[1])
     count = 0
     for i in range(npairs):
         q1, q5 = pairs[i, 0], pairs[i, 1]
         r1, r5 = rotation(h[0], q1), rotation(h[4], q5)
-        r16 = r1.T @ r06
-        q6, e6 = sp1(r5.T @ h[1], r16.T @ h[1], -h[5])
+        r16 = mtm(r1, r06)
+        q6, e6 = sp1(mtv(r5, h[1]), mtv(r16, h[1]), -h[5])
         r6 = rotation(h[5], q6)
-        r234 = r16 @ r6.T @ r5.T
-        q234, e234 = sp1(x2, r234 @ x2, h[1])
-        v = r1.T @ p16 - p[1] - r234 @ (p[4] + r5 @ p[5])
-        dv = float(np.sqrt(v @ v))
+        r234 = mmt(mmt(r16, r6), r5)
+        q234, e234 = sp1(x2, mv(r234, x2), h[1])
+        v = mtv(r1, p16) - p[1] - mv(r234, p[4] + mv(r5, p[5]))
+        dv = float(np.sqrt(dot(v, v)))
         t3a, t3b, n3, ok3 = sp3(p[3], -p[2], h[2], dv)
         for j in range(n3):
             q3 = t3a if j == 0 else t3b
-            w = p[2] + rotation(h[2], q3) @ p[3]
+            w = p[2] + mv(rotation(h[2], q3), p[3])
             q2, e2 = sp1(w, v, h[1])
             q4 = q234 - q2 - q3
             out[count, 0], out[count, 1], out[count, 2] = q1, q2, q3

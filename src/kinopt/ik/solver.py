@@ -52,12 +52,16 @@ from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
+from kinopt.pose import rotation_angle
+from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
 
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
-Method = Literal["lm", "bfgs", "sqp", "ipm"]
-# sqp / ipm run kinopt.ik.constrained (the driver's records are built with LM's code).
-_METHODS = {"lm": METHOD_LM, "bfgs": METHOD_BFGS, "sqp": METHOD_LM, "ipm": METHOD_LM}
+Method = Literal["lm", "bfgs", "sqp", "ipm", "analytic", "auto"]
+# sqp / ipm run kinopt.ik.constrained, analytic / auto kinopt.analytic first (the driver's
+# records are built with LM's code).
+_METHODS = {"lm": METHOD_LM, "bfgs": METHOD_BFGS, "sqp": METHOD_LM, "ipm": METHOD_LM,
+            "analytic": METHOD_LM, "auto": METHOD_LM}  # fmt: skip
 
 # Stationarity test of the IK solves: tiny, so that a degenerate minimum (a target on the
 # workspace boundary, where the gradient vanishes like error^(3/2)) is iterated down to the
@@ -134,6 +138,12 @@ class IKSolver:
             continued by LM), or the constrained programs of :mod:`kinopt.ik.constrained`:
             "sqp" (:mod:`kinopt.optimize.sqp`) or "ipm" (:mod:`kinopt.optimize.ipm`), the
             limits as bounds and each collision pair's distance as an inequality.
+            "analytic": every solution by subproblem decomposition (:mod:`kinopt.analytic`;
+            a SerialChain of 6 revolute joints with a spherical wrist or shoulder or three
+            parallel axes, or of 7 with an end joint held at q0's value; pose targets, no
+            scene), polished to machine precision, in the limits, nearest q0 first: ``q``
+            the nearest, ``solutions`` all. "auto": "analytic" where the chain's structure
+            allows and a solution exists, else "lm".
         orientation: "full" solves the 6-D pose; None only the position (chains).
         orientation_weight: w [m/rad] in r = (p - p_t, w log(R R_t')); > 0.
         tol, rotation_tol: success thresholds on the position [m] and rotation [rad] errors,
@@ -286,11 +296,66 @@ class IKSolver:
         if self.bodies is not None:
             bodies, sc, own = self.bodies, self.scene, self_collision
             self._clearance = lambda q: bodies.clearances(q, sc, own)
+        self._analytic: Any = None
+        if method in ("analytic", "auto"):
+            self._analytic = self._analytic_solver(method)
         self._constrained: ConstrainedIK | None = None
         if method in ("sqp", "ipm"):
             from kinopt.ik.constrained import ConstrainedIK
 
             self._constrained = ConstrainedIK(self, max_iter)
+
+    def _analytic_solver(self, method: str) -> Any:
+        """The :class:`~kinopt.analytic.solver.AnalyticIK` of the chain (None for "auto"
+        where the structure does not allow one); KinoptError for "analytic" there."""
+        from kinopt.analytic.solver import AnalyticIK
+        from kinopt.models.serial import SerialChain
+
+        why = ""
+        if not isinstance(self.model, SerialChain):
+            why = f"a SerialChain, not a {type(self.model).__name__}"
+        elif self.kind.m != 6:
+            why = "pose targets (orientation='full')"
+        elif self.bodies is not None:
+            why = "no scene or collision bodies (it does not avoid obstacles)"
+        if not why:
+            try:
+                return AnalyticIK(self.model)
+            except KinoptError:
+                if method == "analytic":
+                    raise
+                return None
+        if method == "analytic":
+            raise KinoptError(f"method='analytic' needs {why}")
+        return None
+
+    def _solve_analytic(self, t: FloatArray, q: FloatArray) -> IKResult | None:
+        """The analytic solve of one target (None: "auto" found no solution, LM goes on)."""
+        ik = self._analytic
+        if not np.isfinite(t).all():
+            self._raise_bad_input(BAD_TARGET, t, q, "target", "q0")
+        if not ((q >= self.model.lower) & (q <= self.model.upper)).all():
+            self._raise_bad_input(BAD_START, t, q, "target", "q0")
+        fixed = ik.fixed_joint
+        count, accurate = ik.solve_into(t, q, 0.0 if fixed is None else float(q[fixed]))
+        n = self.model.n
+        if count == 0 and self.method == "auto":
+            return None
+        if count:
+            sols = ik.out[:count].copy()
+            ep, er = float(ik.errors[0, 0]), float(ik.errors[0, 1])
+            best, code = sols[0], CODE_CONVERGED
+        else:
+            sols = np.empty((0, n))
+            pose = self.model.fk(q)
+            ep = float(np.linalg.norm(pose[:3, 3] - t[:3, 3]))
+            er = rotation_angle(pose, t)
+            best = q.copy()
+            code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
+        w = self.orientation_weight
+        f = 0.5 * (ep * ep + (w * er) ** 2)
+        outcome = Outcome(best, f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
+        return IKResult(outcome, np.empty((0, 5 + n)), self._spec, sols)
 
     def _with_collision(
         self, scene: Any, collision: Any, margin: Any, self_collision: bool
@@ -433,6 +498,10 @@ class IKSolver:
         cannot reach; raises KinoptError for bad input)."""
         t = self._target(target)
         q = self._q0(q0)
+        if self._analytic is not None:
+            res = self._solve_analytic(t, q)
+            if res is not None:
+                return res
         if self._constrained is not None:
             return self.solve_warm(target, q)[0]
         history = np.empty((self._rows, 5 + q.shape[0]))
@@ -534,6 +603,8 @@ class IKSolver:
         sorted by distance to q0, in ``result.solutions``; ``result.q`` is the nearest one.
         """
         attempts = as_int(attempts, "attempts", minimum=1)
+        if self._analytic is not None:  # (every solution already, exactly)
+            return self.solve(target, q0)
         p = self._params  # single full attempts: no restarts, no early probe
         single = p._replace(first=p.lm, restart=p.restart._replace(max_attempts=1))
         t = self._target(target)
