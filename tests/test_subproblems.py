@@ -143,13 +143,15 @@ def test_real_roots_of_quartics(rng) -> None:
     for _ in range(200):
         roots = np.sort(rng.uniform(-3, 3, size=4))
         c = np.poly(roots) * rng.uniform(0.5, 2.0)
-        got, count = real_roots(c)
+        got, count = real_roots(c, 10.0)
         assert count == 4
         np.testing.assert_allclose(np.sort(got), roots, atol=1e-9)
-    got, count = real_roots(np.poly([1.0, 2.0, 1j, -1j]).real)  # two real, two complex
+    got, count = real_roots(np.poly([1.0, 2.0, 1j, -1j]).real, 10.0)  # two real, two complex
     assert count == 2 and np.allclose(np.sort(got[:2]), [1.0, 2.0])
-    got, count = real_roots(np.array([0.0, 0.0, 1.0, -3.0, 2.0]))  # a quadratic
+    got, count = real_roots(np.array([0.0, 0.0, 1.0, -3.0, 2.0]), 10.0)  # a quadratic
     assert count == 2 and np.allclose(np.sort(got[:2]), [1.0, 2.0])
-    assert real_roots(np.zeros(5))[1] == 0
-    got, count = real_roots(np.poly([1.0, 1.0, 2.0, -1.0]))  # a double root counts once
+    assert real_roots(np.zeros(5), 10.0)[1] == 0
+    got, count = real_roots(np.poly([1.0, 1.0, 2.0, -1.0]), 10.0)  # a double root counts once
     assert count == 3 and np.allclose(got[:3], [-1.0, 1.0, 2.0])
+    got, count = real_roots(np.poly([-3.0, -0.5, 0.5, 3.0]), 1.0)  # only those in [-1, 1]
+    assert count == 2 and np.allclose(got[:2], [-0.5, 0.5])

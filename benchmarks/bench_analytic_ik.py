@@ -1,0 +1,155 @@
+"""All IK solutions of 6-joint arms by subproblem decomposition, side by side in one run:
+kinopt's ``IKSolver(chain, method="analytic")``, ik-geo (Rust, IK-Geo's authors) and EAIK
+(C++), with kinopt's default LM (one solution) beside them.
+
+    python benchmarks/bench_analytic_ik.py --targets 10000
+
+Protocol (TRAC-IK's): seeded random configurations within the limits (a joint without
+limits within [-pi, pi]) give the target poses (kinopt's FK of the URDF chain, tool frame
+included); each solver gets each target once, one call timed alone (Python call included),
+median over the targets. Every returned solution is checked here with kinopt's FK: a
+solution is *exact* when within 1e-10 m and 1e-10 rad of the target; the worst error is
+over the exact ones; "source found": the configuration the target came from is among the
+solutions (modulo 2 pi). The peers get the chain as its product-of-exponentials form
+(kinopt.analytic.structure.poe_chain, the URDF's offsets and tool frame exact; the target's
+rotation right-multiplied by the tool's inverse rotation, as they take an identity tool),
+ik-geo with the points on the wrist axes moved to their meeting point (its spherical-wrist
+solvers need p45 = p56 = 0). Solution counts: kinopt's before its limit filter (the peers
+do not apply limits) and after.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import sys
+import time
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import kinopt
+from kinopt.analytic.solver import AnalyticIK
+from kinopt.analytic.structure import PoeChain, meeting_point, poe_chain
+
+sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
+from robots import CHAINS, urdf_path
+
+EXACT = 1e-10
+
+
+def errors(chain: kinopt.SerialChain, q: np.ndarray, target: np.ndarray) -> tuple[float, float]:
+    pose = chain.fk(q)
+    return float(np.linalg.norm(pose[:3, 3] - target[:3, 3])), kinopt.rotation_angle(pose, target)
+
+
+def remodel(poe: PoeChain, family: str) -> PoeChain:
+    """The POE form with the points of meeting axes at their meeting point (ik-geo's)."""
+    o = poe.o.copy()
+    if family == "spherical wrist":
+        c = meeting_point(poe, 3, 4, 1e-5)
+        o[3] = o[4] = o[5] = c
+        s = meeting_point(poe, 0, 1, 1e-5)
+        if s is not None:
+            o[0] = o[1] = s
+    return PoeChain.from_axes(poe.h, o, poe.tip)
+
+
+def peers(chain: kinopt.SerialChain, family: str) -> dict[str, Any]:
+    """name -> solve(target) -> list of candidate q (exact or least squares)."""
+    out: dict[str, Any] = {}
+    poe = poe_chain(chain)
+    rt = poe.tip[:3, :3]
+    try:
+        import ik_geo
+
+        geo = remodel(poe, family)
+        # (UR arms: its three-parallel solver with axes 1-2 and 5-6 intersecting; its general
+        # three_parallel returned only least-squares answers here, 0.56-0.75 m off)
+        make = ik_geo.Robot.three_parallel_two_intersecting if family == "three parallel" else (
+            ik_geo.Robot.spherical_two_intersecting)  # fmt: skip
+        robot = make(geo.h.tolist(), geo.p.tolist())
+
+        def geo_solve(t: np.ndarray) -> list[np.ndarray]:
+            r = (t[:3, :3] @ rt.T).T.tolist()  # (it reads the rows as columns)
+            return [np.array(q) for q, _ in robot.get_ik(r, t[:3, 3].tolist())]
+
+        out[f"ik-geo {metadata.version('ik-geo')}"] = geo_solve
+    except ImportError:
+        pass
+    try:
+        from eaik.IK_HP import HPRobot
+
+        eaik = HPRobot(poe.h, poe.p)
+
+        def eaik_solve(t: np.ndarray) -> list[np.ndarray]:
+            pose = t.copy()
+            pose[:3, :3] = t[:3, :3] @ rt.T
+            sol = eaik.IK(pose)
+            return [np.asarray(q) for q in sol.Q]
+
+        out[f"EAIK {metadata.version('eaik')} ({eaik.getKinematicFamily()})"] = eaik_solve
+    except ImportError:
+        pass
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--targets", type=int, default=10_000)
+    parser.add_argument("--robots", default="ur5,ur10,kinova")
+    args = parser.parse_args()
+    print(f"- kinopt {kinopt.__version__}; {platform.machine()}, Python "
+          f"{platform.python_version()}; {args.targets} targets per robot\n")  # fmt: skip
+    print("| robot (structure) | solver | median [us] | source found | exact solutions / "
+          "target (mean) | worst error [m / rad] |")  # fmt: skip
+    print("|---|---|---|---|---|---|")
+    rng = np.random.default_rng(7)
+    for name in args.robots.split(","):
+        _, base, tip = CHAINS[name]
+        chain = kinopt.SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
+        family = str(AnalyticIK(chain).structure.family)
+        lo = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
+        hi = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
+        qs = rng.uniform(lo, hi, size=(args.targets, chain.n))
+        targets = [np.ascontiguousarray(chain.fk(q)) for q in qs]
+        q0 = chain.default_start()
+        solver = kinopt.IKSolver(chain, method="analytic")
+        lm = kinopt.IKSolver(chain)
+        solvers: dict[str, Any] = {
+            "kinopt analytic (all, in limits)": lambda t, s=solver, q=q0: list(
+                s.solve(t, q).solutions
+            ),
+        }
+        solvers.update(peers(chain, family))
+        solvers["kinopt LM, defaults (one)"] = lambda t, s=lm, q=q0: [s.solve(t, q).q]
+        census = AnalyticIK(chain)  # (kinopt's count before its limit filter: not timed)
+        before = [census.solve_into(t, np.where(np.isfinite(q0), q0, 0.0))[1] for t in targets]
+        for label, solve in solvers.items():
+            solve(targets[0])  # (loads the compiled code)
+            times, found, counts, worst = [], 0, [], [0.0, 0.0]
+            for q, t in zip(qs, targets, strict=True):
+                start = time.perf_counter()
+                sols = solve(t)
+                times.append(time.perf_counter() - start)
+                exact = 0
+                for s in sols:
+                    ep, er = errors(chain, s, t)
+                    if ep <= EXACT and er <= EXACT:
+                        exact += 1
+                        worst = [max(worst[0], ep), max(worst[1], er)]
+                        if np.abs(np.angle(np.exp(1j * (s - q)))).max() <= 1e-6:
+                            found += 1
+                counts.append(exact)
+            mean = f"{np.mean(counts):.2f}"
+            if label.startswith("kinopt analytic"):
+                mean = f"{np.mean(before):.2f} before limits, {mean} in them"
+            print(f"| {name} ({family}) | {label} | {np.median(times) * 1e6:.1f} | "
+                  f"{100 * found / len(qs):.2f}% | {mean} | "
+                  f"{worst[0]:.1e} / {worst[1]:.1e} |")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
