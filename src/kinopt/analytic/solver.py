@@ -91,8 +91,8 @@ class AnalyticIK:
         self.chain = chain
         self.tol = tol
         self.fixed_joint: int | None = None
-        structure = ik_structure(chain, tol)
-        poe = poe_chain(chain) if "prismatic" not in chain.kinds else None
+        poe = None if "prismatic" in chain.kinds else poe_chain(chain)
+        structure = ik_structure(chain, tol) if poe is None else classify(poe, tol)
         if chain.n == 7 and poe is not None:
             for j in (6, 0):  # (holding an end joint keeps the other axes' relations)
                 held = classify(poe.fixed(j, 0.0), tol)

@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.models.serial import rodrigues
 
 __all__ = ["perpendicular", "rotate", "rotation", "sp1"]
 
@@ -57,14 +58,10 @@ def sp1(p1: FloatArray, p2: FloatArray, k: FloatArray) -> tuple[float, float]:
 
 @njit(cache=True)
 def rotation(k: FloatArray, theta: float) -> FloatArray:
-    """The (3, 3) matrix :math:`R(k, \\theta)` (k a unit vector)."""
-    c, s = np.cos(theta), np.sin(theta)
-    v = 1.0 - c
-    x, y, z = k[0], k[1], k[2]
+    """The (3, 3) matrix :math:`R(k, \\theta)` (k a unit vector; serial.rodrigues)."""
     out = np.empty((3, 3))
-    out[0, 0], out[0, 1], out[0, 2] = c + x * x * v, x * y * v - z * s, x * z * v + y * s
-    out[1, 0], out[1, 1], out[1, 2] = y * x * v + z * s, c + y * y * v, y * z * v - x * s
-    out[2, 0], out[2, 1], out[2, 2] = z * x * v - y * s, z * y * v + x * s, c + z * z * v
+    (out[0, 0], out[0, 1], out[0, 2], out[1, 0], out[1, 1], out[1, 2],
+     out[2, 0], out[2, 1], out[2, 2]) = rodrigues(k[0], k[1], k[2], theta)  # fmt: skip
     return out
 
 

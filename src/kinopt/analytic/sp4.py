@@ -29,23 +29,30 @@ from numba import njit
 
 from kinopt._validate import FloatArray
 
-__all__ = ["sp4"]
+__all__ = ["sp4", "sp4_terms"]
 
 # |c| may exceed rho by this relative amount (rounding) and still count as the double root.
 TANGENT_TOL = 1e-12
 
 
-@njit(cache=True)
-def sp4(h: FloatArray, p: FloatArray, k: FloatArray, d: float) -> tuple[float, float, int, bool]:
-    """(theta_1, theta_2, count, exact) of the module text."""
+@njit(cache=True, inline="always")
+def sp4_terms(h: FloatArray, k: FloatArray, p: FloatArray) -> tuple[float, float, float]:
+    """(e, A, B) with h^T R(k, t) p = e + A cos t + B sin t: e = (h^T k)(k^T p) (module text)."""
     kp = k[0] * p[0] + k[1] * p[1] + k[2] * p[2]
     hk = h[0] * k[0] + h[1] * k[1] + h[2] * k[2]
     a = h[0] * (p[0] - kp * k[0]) + h[1] * (p[1] - kp * k[1]) + h[2] * (p[2] - kp * k[2])
     b = (h[0] * (k[1] * p[2] - k[2] * p[1]) + h[1] * (k[2] * p[0] - k[0] * p[2])
          + h[2] * (k[0] * p[1] - k[1] * p[0]))  # fmt: skip
-    c = d - hk * kp
+    return hk * kp, a, b
+
+
+@njit(cache=True)
+def sp4(h: FloatArray, p: FloatArray, k: FloatArray, d: float) -> tuple[float, float, int, bool]:
+    """(theta_1, theta_2, count, exact) of the module text."""
+    e, a, b = sp4_terms(h, k, p)
+    c = d - e
     rho = np.sqrt(a * a + b * b)
-    scale = abs(d) + abs(hk * kp) + rho
+    scale = abs(d) + abs(e) + rho
     if rho <= 1e-300 or rho <= 1e-15 * scale:
         return 0.0, 0.0, 1, abs(c) <= 1e-12 * max(scale, 1.0)
     phi = np.arctan2(b, a)

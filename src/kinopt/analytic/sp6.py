@@ -9,7 +9,8 @@ Find every :math:`(\theta_1, \theta_2)` with
 of a UR arm). Up to four solutions.
 
 Derivation. Each term is affine in :math:`(\cos\theta, \sin\theta)`
-(:mod:`kinopt.analytic.sp4`): :math:`h^T R(k, \theta) p = e + A \cos\theta + B \sin\theta`
+(:func:`kinopt.analytic.sp4.sp4_terms`):
+:math:`h^T R(k, \theta) p = e + A \cos\theta + B \sin\theta`
 with :math:`e = (h^T k)(k^T p)`, :math:`A = h^T (p - k k^T p)`, :math:`B = h^T (k \times p)`.
 With :math:`x = (\cos\theta_1, \sin\theta_1, \cos\theta_2, \sin\theta_2)` the equations are
 two linear ones, :math:`M x = b` (M 2 x 4), so :math:`x = x_0 + N z` with :math:`x_0` the
@@ -45,6 +46,7 @@ from numba import njit
 
 from kinopt._validate import FloatArray
 from kinopt.analytic.quartic import real_roots
+from kinopt.analytic.sp4 import sp4_terms
 
 __all__ = ["sp6"]
 
@@ -58,17 +60,6 @@ TURN = 0.3719
 @njit(cache=True, inline="always")
 def _dot4(a: FloatArray, b: FloatArray) -> float:
     return float(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
-
-
-@njit(cache=True, inline="always")
-def _terms(h: FloatArray, k: FloatArray, p: FloatArray) -> tuple[float, float, float]:
-    """(e, A, B) of h^T R(k, t) p = e + A cos t + B sin t."""
-    kp = k[0] * p[0] + k[1] * p[1] + k[2] * p[2]
-    hk = h[0] * k[0] + h[1] * k[1] + h[2] * k[2]
-    a = h[0] * (p[0] - kp * k[0]) + h[1] * (p[1] - kp * k[1]) + h[2] * (p[2] - kp * k[2])
-    b = (h[0] * (k[1] * p[2] - k[2] * p[1]) + h[1] * (k[2] * p[0] - k[0] * p[2])
-         + h[2] * (k[0] * p[1] - k[1] * p[0]))  # fmt: skip
-    return hk * kp, a, b
 
 
 @njit(cache=True)
@@ -98,7 +89,7 @@ def sp6(
     a = np.empty(4)
     b = np.empty(4)
     for i in range(4):
-        e[i], a[i], b[i] = _terms(h[i], k[i], p[i])
+        e[i], a[i], b[i] = sp4_terms(h[i], k[i], p[i])
     m = np.array([[a[0], b[0], a[1], b[1]], [a[2], b[2], a[3], b[3]]])
     rhs = np.array([d1 - e[0] - e[1], d2 - e[2] - e[3]])
     scale = max(np.max(np.abs(m)), abs(rhs[0]), abs(rhs[1]), 1e-300)

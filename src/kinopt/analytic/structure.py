@@ -37,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from kinopt._validate import FloatArray
+from kinopt.analytic.sp1 import rotation
 from kinopt.errors import KinoptError
 
 __all__ = ["IKStructure", "PoeChain", "classify", "ik_structure", "meeting_point", "poe_chain"]
@@ -75,7 +76,7 @@ class PoeChain:
     def fixed(self, joint: int, angle: float) -> PoeChain:
         """The chain with joint ``joint`` (0-based) held at ``angle`` [rad]: its rotation
         moves every later axis and the tip, and it leaves the chain."""
-        r = _rotation(self.h[joint], angle)
+        r = rotation(np.ascontiguousarray(self.h[joint]), float(angle))
         about = self.o[joint]
         h, o = self.h.copy(), self.o.copy()
         h[joint + 1 :] = h[joint + 1 :] @ r.T
@@ -85,11 +86,6 @@ class PoeChain:
         tip[:3, 3] = r @ (tip[:3, 3] - about) + about
         keep = np.arange(self.h.shape[0]) != joint
         return PoeChain.from_axes(h[keep], o[keep], tip)
-
-
-def _rotation(k: FloatArray, angle: float) -> FloatArray:
-    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + np.sin(angle) * kx + (1.0 - np.cos(angle)) * (kx @ kx)
 
 
 def poe_chain(chain: object) -> PoeChain:
