@@ -4,19 +4,19 @@ kinopt's ``IKSolver(chain, method="analytic")``, ik-geo (Rust, IK-Geo's authors)
 
     python benchmarks/bench_analytic_ik.py --targets 10000
 
-Protocol (TRAC-IK's): seeded random configurations within the limits (a joint without
-limits within [-pi, pi]) give the target poses (kinopt's FK of the URDF chain, tool frame
-included); each solver gets each target once, one call timed alone (Python call included),
-median over the targets. Every returned solution is checked here with kinopt's FK: a
-solution is *exact* when within 1e-10 m and 1e-10 rad of the target; the worst error is
-over the exact ones; "source found": the configuration the target came from is among the
-solutions (modulo 2 pi). The peers get the chain as its product-of-exponentials form
-(kinopt.analytic.structure.poe_chain, the URDF's offsets and tool frame exact; the target's
-rotation right-multiplied by the tool's inverse rotation, as they take an identity tool),
-ik-geo with the points on the wrist axes moved to their meeting point (its spherical-wrist
-solvers need p45 = p56 = 0). Solution counts: kinopt's before its limit filter (the peers
-do not apply limits) and after.
-"""
+Protocol (TRAC-IK's): seeded random configurations within the limits (a joint without limits
+within [-pi, pi]) give the target poses (kinopt's FK of the URDF chain, tool frame
+included); the solvers take each target in turn, each one call timed alone (the Python call
+included; the target already in the library's own input form, its answer read after the
+clock stops), median and mean over the targets. Every returned solution is checked here with
+kinopt's FK: a solution is *exact* when within 1e-10 m and 1e-10 rad of the target; the
+worst error is over the exact ones; "source found": the configuration the target came from
+is among the solutions (modulo 2 pi). The peers get the chain as its product-of-exponentials
+form (kinopt.analytic.structure.poe_chain, the URDF's offsets and tool frame exact; the
+target's rotation right-multiplied by the tool's inverse rotation, as they take an identity
+tool), ik-geo with the points on the wrist axes moved to their meeting point (its spherical-
+wrist solvers need p45 = p56 = 0). Solution counts: kinopt's without the joint limits (the
+peers do not apply limits) and within them."""
 
 from __future__ import annotations
 
@@ -24,9 +24,10 @@ import argparse
 import platform
 import sys
 import time
+from collections.abc import Callable
 from importlib import metadata
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -57,9 +58,18 @@ def remodel(poe: PoeChain, family: str) -> PoeChain:
     return PoeChain.from_axes(poe.h, o, poe.tip)
 
 
-def peers(chain: kinopt.SerialChain, family: str) -> dict[str, Any]:
-    """name -> solve(target) -> list of candidate q (exact or least squares)."""
-    out: dict[str, Any] = {}
+class Solver(NamedTuple):
+    """prepare(target) -> the call's arguments (not timed: each library's own input form);
+    call(*arguments) (timed); collect(what call returned) -> list of q (not timed)."""
+
+    prepare: Callable[[np.ndarray], tuple[Any, ...]]
+    call: Callable[..., Any]
+    collect: Callable[[Any], list[np.ndarray]]
+
+
+def peers(chain: kinopt.SerialChain, family: str) -> dict[str, Solver]:
+    """name -> Solver returning every candidate q (exact or least squares)."""
+    out: dict[str, Solver] = {}
     poe = poe_chain(chain)
     rt = poe.tip[:3, :3]
     try:
@@ -71,12 +81,12 @@ def peers(chain: kinopt.SerialChain, family: str) -> dict[str, Any]:
         make = ik_geo.Robot.three_parallel_two_intersecting if family == "three parallel" else (
             ik_geo.Robot.spherical_two_intersecting)  # fmt: skip
         robot = make(geo.h.tolist(), geo.p.tolist())
-
-        def geo_solve(t: np.ndarray) -> list[np.ndarray]:
-            r = (t[:3, :3] @ rt.T).T.tolist()  # (it reads the rows as columns)
-            return [np.array(q) for q, _ in robot.get_ik(r, t[:3, 3].tolist())]
-
-        out[f"ik-geo {metadata.version('ik-geo')}"] = geo_solve
+        out[f"ik-geo {metadata.version('ik-geo')}"] = Solver(
+            # (it reads the rows as columns; an identity tool: the tool's rotation taken off)
+            lambda t: ((t[:3, :3] @ rt.T).T.tolist(), t[:3, 3].tolist()),
+            robot.get_ik,
+            lambda sols: [np.array(q) for q, _ in sols],
+        )
     except ImportError:
         pass
     try:
@@ -84,13 +94,14 @@ def peers(chain: kinopt.SerialChain, family: str) -> dict[str, Any]:
 
         eaik = HPRobot(poe.h, poe.p)
 
-        def eaik_solve(t: np.ndarray) -> list[np.ndarray]:
+        def eaik_target(t: np.ndarray) -> tuple[np.ndarray]:
             pose = t.copy()
             pose[:3, :3] = t[:3, :3] @ rt.T
-            sol = eaik.IK(pose)
-            return [np.asarray(q) for q in sol.Q]
+            return (pose,)
 
-        out[f"EAIK {metadata.version('eaik')} ({eaik.getKinematicFamily()})"] = eaik_solve
+        out[f"EAIK {metadata.version('eaik')} ({eaik.getKinematicFamily()})"] = Solver(
+            eaik_target, eaik.IK, lambda sol: [np.asarray(q) for q in sol.Q]
+        )
     except ImportError:
         pass
     return out
@@ -103,9 +114,9 @@ def main() -> None:
     args = parser.parse_args()
     print(f"- kinopt {kinopt.__version__}; {platform.machine()}, Python "
           f"{platform.python_version()}; {args.targets} targets per robot\n")  # fmt: skip
-    print("| robot (structure) | solver | median [us] | source found | exact solutions / "
-          "target (mean) | worst error [m / rad] |")  # fmt: skip
-    print("|---|---|---|---|---|---|")
+    print("| robot (structure) | solver | median [us] | mean [us] | source found | exact "
+          "solutions / target (mean) | worst error [m / rad] |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|")
     rng = np.random.default_rng(7)
     for name in args.robots.split(","):
         _, base, tip = CHAINS[name]
@@ -118,37 +129,45 @@ def main() -> None:
         q0 = chain.default_start()
         solver = kinopt.IKSolver(chain, method="analytic")
         lm = kinopt.IKSolver(chain)
-        solvers: dict[str, Any] = {
-            "kinopt analytic (all, in limits)": lambda t, s=solver, q=q0: list(
-                s.solve(t, q).solutions
+        solvers: dict[str, Solver] = {
+            "kinopt analytic (all, in limits)": Solver(
+                lambda t, q=q0: (t, q), solver.solve, lambda res: list(res.solutions)
             ),
         }
         solvers.update(peers(chain, family))
-        solvers["kinopt LM, defaults (one)"] = lambda t, s=lm, q=q0: [s.solve(t, q).q]
-        census = AnalyticIK(chain)  # (kinopt's count before its limit filter: not timed)
-        before = [census.solve_into(t, np.where(np.isfinite(q0), q0, 0.0))[1] for t in targets]
-        for label, solve in solvers.items():
-            solve(targets[0])  # (loads the compiled code)
-            times, found, counts, worst = [], 0, [], [0.0, 0.0]
-            for q, t in zip(qs, targets, strict=True):
+        solvers["kinopt LM, defaults (one)"] = Solver(
+            lambda t, q=q0: (t, q), lm.solve, lambda res: [res.q]
+        )
+        census = AnalyticIK(chain, limits=False)  # (kinopt's count without limits: not timed)
+        before = [len(census.solve(t, q0)) for t in targets]
+        times: dict[str, list[float]] = {label: [] for label in solvers}
+        found = dict.fromkeys(solvers, 0)
+        counts: dict[str, list[int]] = {label: [] for label in solvers}
+        worst = {label: [0.0, 0.0] for label in solvers}
+        for solve in solvers.values():  # (loads the compiled code)
+            solve.call(*solve.prepare(targets[0]))
+        for q, t in zip(qs, targets, strict=True):
+            for label, solve in solvers.items():  # (in turn on each target: same conditions)
+                inputs = solve.prepare(t)
                 start = time.perf_counter()
-                sols = solve(t)
-                times.append(time.perf_counter() - start)
+                raw = solve.call(*inputs)
+                times[label].append(time.perf_counter() - start)
                 exact = 0
-                for s in sols:
+                for s in solve.collect(raw):
                     ep, er = errors(chain, s, t)
                     if ep <= EXACT and er <= EXACT:
                         exact += 1
-                        worst = [max(worst[0], ep), max(worst[1], er)]
+                        worst[label] = [max(worst[label][0], ep), max(worst[label][1], er)]
                         if np.abs(np.angle(np.exp(1j * (s - q)))).max() <= 1e-6:
-                            found += 1
-                counts.append(exact)
-            mean = f"{np.mean(counts):.2f}"
+                            found[label] += 1
+                counts[label].append(exact)
+        for label in solvers:
+            mean = f"{np.mean(counts[label]):.2f}"
             if label.startswith("kinopt analytic"):
-                mean = f"{np.mean(before):.2f} before limits, {mean} in them"
-            print(f"| {name} ({family}) | {label} | {np.median(times) * 1e6:.1f} | "
-                  f"{100 * found / len(qs):.2f}% | {mean} | "
-                  f"{worst[0]:.1e} / {worst[1]:.1e} |")  # fmt: skip
+                mean = f"{np.mean(before):.2f} without limits, {mean} in them"
+            print(f"| {name} ({family}) | {label} | {np.median(times[label]) * 1e6:.1f} | "
+                  f"{np.mean(times[label]) * 1e6:.1f} | {100 * found[label] / len(qs):.2f}% | "
+                  f"{mean} | {worst[label][0]:.1e} / {worst[label][1]:.1e} |")  # fmt: skip
 
 
 if __name__ == "__main__":

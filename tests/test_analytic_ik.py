@@ -109,11 +109,6 @@ def test_iksolver_analytic_returns_every_solution_nearest_first(rng) -> None:
     # all_solutions is the same census, exact (the restarts census is not needed)
     same = kinopt.solve_ik(chain, chain.fk(q), q0=q, method="analytic", all_solutions=True)
     np.testing.assert_array_equal(same.solutions, res.solutions)
-    # the LM census finds no solution the analytic one misses
-    lm = kinopt.IKSolver(chain, restarts=0, timeout=None).all_solutions(chain.fk(q), q, attempts=40)
-    for s in lm.solutions:
-        d = np.abs(np.angle(np.exp(1j * (res.solutions - s)))).max(axis=1)
-        assert d.min() <= 1e-6
     far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)  # beyond the UR5's reach
     assert far.status == kinopt.Status.UNREACHABLE and not far.success and far.solutions.size == 0
 

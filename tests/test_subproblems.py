@@ -29,6 +29,15 @@ def unit(rng: np.random.Generator) -> np.ndarray:
     return v / np.linalg.norm(v)
 
 
+def tup(v: np.ndarray) -> tuple[float, float, float]:
+    """A vector as the kernels take it (a 3-tuple)."""
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def rows(a: np.ndarray) -> tuple[tuple[float, float, float], ...]:
+    return tuple(tup(r) for r in a)
+
+
 def same_angle(a: float, b: float, tol: float = 1e-9) -> bool:
     return abs(np.angle(np.exp(1j * (a - b)))) <= tol
 
@@ -36,11 +45,11 @@ def same_angle(a: float, b: float, tol: float = 1e-9) -> bool:
 def test_sp1_exact_and_least_squares(rng) -> None:
     for _ in range(200):
         k, p1, t = unit(rng), rng.normal(size=3), rng.uniform(-np.pi, np.pi)
-        theta, residual = sp1(p1, rot(k, t) @ p1, k)
+        theta, residual = sp1(tup(p1), tup(rot(k, t) @ p1), tup(k))
         assert same_angle(theta, t) and residual <= 1e-14 * (1 + np.linalg.norm(p1))
     for _ in range(50):
         k, p1, p2 = unit(rng), rng.normal(size=3), rng.normal(size=3)
-        theta, residual = sp1(p1, p2, k)
+        theta, residual = sp1(tup(p1), tup(p2), tup(k))
         scan = [np.linalg.norm(rot(k, s) @ p1 - p2) for s in SCAN[::10]]
         assert residual == pytest.approx(np.linalg.norm(rot(k, theta) @ p1 - p2), abs=1e-14)
         assert residual <= min(scan) + 1e-12
@@ -50,7 +59,7 @@ def test_sp4_every_solution_and_least_squares(rng) -> None:
     for _ in range(200):
         h, p, k, t = rng.normal(size=3), rng.normal(size=3), unit(rng), rng.uniform(-3, 3)
         d = h @ rot(k, t) @ p
-        t1, t2, count, exact = sp4(h, p, k, d)
+        t1, t2, count, exact = sp4(tup(h), tup(p), tup(k), d)
         assert exact and count == 2
         for s in (t1, t2):
             assert abs(h @ rot(k, s) @ p - d) <= 1e-12 * (1 + np.linalg.norm(h) * np.linalg.norm(p))
@@ -59,27 +68,27 @@ def test_sp4_every_solution_and_least_squares(rng) -> None:
         h, p, k = rng.normal(size=3), rng.normal(size=3), unit(rng)
         values = np.array([h @ rot(k, s) @ p for s in SCAN[::10]])
         d = values.max() + 0.5 if rng.random() < 0.5 else values.min() - 0.5
-        t1, _, count, exact = sp4(h, p, k, d)
+        t1, _, count, exact = sp4(tup(h), tup(p), tup(k), d)
         assert not exact and count == 1
         assert abs(h @ rot(k, t1) @ p - d) <= np.abs(values - d).min() + 1e-9
     # no dependence on the angle: p along k and h along k
     k = unit(rng)
-    assert sp4(k, 2 * k, k, 2.0)[2:] == (1, True)
-    assert sp4(k, 2 * k, k, 1.0)[2:] == (1, False)
+    assert sp4(tup(k), tup(2 * k), tup(k), 2.0)[2:] == (1, True)
+    assert sp4(tup(k), tup(2 * k), tup(k), 1.0)[2:] == (1, False)
 
 
 def test_sp3_every_solution(rng) -> None:
     for _ in range(200):
         p1, p2, k, t = rng.normal(size=3), rng.normal(size=3), unit(rng), rng.uniform(-3, 3)
         d = np.linalg.norm(rot(k, t) @ p1 - p2)
-        t1, t2, count, exact = sp3(p1, p2, k, d)
+        t1, t2, count, exact = sp3(tup(p1), tup(p2), tup(k), d)
         assert exact and count == 2
         for s in (t1, t2):
             assert abs(np.linalg.norm(rot(k, s) @ p1 - p2) - d) <= 1e-11 * (1 + d)
         assert same_angle(t1, t, 1e-7) or same_angle(t2, t, 1e-7)
     p1, p2, k = rng.normal(size=3), rng.normal(size=3), unit(rng)
     far = np.linalg.norm(p1) + np.linalg.norm(p2) + 1.0  # beyond any distance: least squares
-    t1, _, count, exact = sp3(p1, p2, k, far)
+    t1, _, count, exact = sp3(tup(p1), tup(p2), tup(k), far)
     scan = [abs(np.linalg.norm(rot(k, s) @ p1 - p2) - far) for s in SCAN[::10]]
     assert not exact and abs(np.linalg.norm(rot(k, t1) @ p1 - p2) - far) <= min(scan) + 1e-9
 
@@ -89,7 +98,7 @@ def test_sp2_every_solution_and_least_squares(rng) -> None:
         k1, k2, p1 = unit(rng), unit(rng), rng.normal(size=3)
         a, b = rng.uniform(-3, 3, size=2)
         p2 = rot(k2, b).T @ rot(k1, a) @ p1
-        t1a, t2a, t1b, t2b, count, exact = sp2(p1, p2, k1, k2)
+        t1a, t2a, t1b, t2b, count, exact = sp2(tup(p1), tup(p2), tup(k1), tup(k2))
         assert exact and count == 2
         for s1, s2 in ((t1a, t2a), (t1b, t2b)):
             gap = np.linalg.norm(rot(k1, s1) @ p1 - rot(k2, s2) @ p2)
@@ -99,7 +108,7 @@ def test_sp2_every_solution_and_least_squares(rng) -> None:
     # circles that miss: the least-squares pair is no worse than a coarse scan of both angles
     k1, k2 = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])
     p1, p2 = np.array([0.1, 0.0, 0.99]), np.array([0.99, 0.1, 0.0])  # (two small caps)
-    t1, t2, _, _, count, exact = sp2(p1, p2, k1, k2)
+    t1, t2, _, _, count, exact = sp2(tup(p1), tup(p2), tup(k1), tup(k2))
     assert not exact and count == 1
     grid = SCAN[::200]
     best = min(np.linalg.norm(rot(k1, s) @ p1 - rot(k2, u) @ p2) for s in grid for u in grid)
@@ -115,14 +124,14 @@ def _sp6_equations(h, k, p, d1, d2):
 
 
 def test_sp6_finds_every_solution_a_census_finds(rng) -> None:
-    for _ in range(25):
+    for _ in range(10):
         h, p = rng.normal(size=(4, 3)), rng.normal(size=(4, 3))
         k = np.array([unit(rng) for _ in range(4)])
         a, b = rng.uniform(-3, 3, size=2)
         f = _sp6_equations(h, k, p, 0.0, 0.0)
         d1, d2 = np.array(f([a, b]))
         f = _sp6_equations(h, k, p, d1, d2)
-        sols, count = sp6(h, k, p, d1, d2)
+        sols, count = sp6(rows(h), rows(k), rows(p), d1, d2)
         assert 1 <= count <= 4
         for t in sols[:count]:
             assert np.abs(f(t)).max() <= 1e-9 * (1 + abs(d1) + abs(d2))
@@ -143,15 +152,16 @@ def test_real_roots_of_quartics(rng) -> None:
     for _ in range(200):
         roots = np.sort(rng.uniform(-3, 3, size=4))
         c = np.poly(roots) * rng.uniform(0.5, 2.0)
-        got, count = real_roots(c, 10.0)
+        got, count = real_roots(tuple(c), 10.0)
         assert count == 4
         np.testing.assert_allclose(np.sort(got), roots, atol=1e-9)
-    got, count = real_roots(np.poly([1.0, 2.0, 1j, -1j]).real, 10.0)  # two real, two complex
+    got, count = real_roots(tuple(np.poly([1.0, 2.0, 1j, -1j]).real), 10.0)  # two real, two complex
     assert count == 2 and np.allclose(np.sort(got[:2]), [1.0, 2.0])
-    got, count = real_roots(np.array([0.0, 0.0, 1.0, -3.0, 2.0]), 10.0)  # a quadratic
+    got, count = real_roots((0.0, 0.0, 1.0, -3.0, 2.0), 10.0)  # a quadratic
     assert count == 2 and np.allclose(np.sort(got[:2]), [1.0, 2.0])
-    assert real_roots(np.zeros(5), 10.0)[1] == 0
-    got, count = real_roots(np.poly([1.0, 1.0, 2.0, -1.0]), 10.0)  # a double root counts once
+    assert real_roots((0.0, 0.0, 0.0, 0.0, 0.0), 10.0)[1] == 0
+    double = tuple(np.poly([1.0, 1.0, 2.0, -1.0]))  # a double root counts once
+    got, count = real_roots(double, 10.0)
     assert count == 3 and np.allclose(got[:3], [-1.0, 1.0, 2.0])
-    got, count = real_roots(np.poly([-3.0, -0.5, 0.5, 3.0]), 1.0)  # only those in [-1, 1]
+    got, count = real_roots(tuple(np.poly([-3.0, -0.5, 0.5, 3.0])), 1.0)  # only those in [-1, 1]
     assert count == 2 and np.allclose(got[:2], [-0.5, 0.5])

@@ -1,24 +1,36 @@
-r"""The whole analytic solve in one compiled call: candidates, polish, limits, order.
+r"""The whole analytic solve in one compiled call: candidates, check, polish, limits, order.
 
-``all_solutions_kernel`` runs the family's kernel (three parallel axes, or a spherical
-wrist, the reversed chain for a spherical shoulder; a 7-joint chain's held joint inserted
-at ``held``), then for each candidate
+A chain's data is one flat float64 array (:func:`pack`, layout below): one array crosses
+from Python at a call instead of twenty. ``all_solutions_kernel`` checks its input (a
+finite rigid target, q0 finite and within the limits: a negative status otherwise, as the other
+IK kernels), turns the target into the 6R decomposition's (a 7-joint chain's held joint,
+module :mod:`kinopt.analytic.solver`; the inverse for a reversed chain), runs the family's
+kernel (:mod:`~kinopt.analytic.three_parallel`, :mod:`~kinopt.analytic.spherical_wrist`),
+then for each candidate
 
-1. **polish**: Gauss-Newton steps on the chain's compiled FK and Jacobian,
-   :math:`J_F \Delta q_F = e` over the six free joints F (the held one stays; at a
-   singular :math:`J_F` a step damped by 1e-12), e the
-   position error [m] and the rotation vector of :math:`R^* R(q)^T` [rad], until both are
-   below ``POLISH_TOL`` (at most ``POLISH_STEPS``);
-2. **accept** it when both errors are at most ``ACCURACY`` (a least-squares branch, an
-   unreachable target, does not get there);
-3. **limits**: each joint takes the copy :math:`q_i + 2\pi k` inside its limits nearest to
+1. **check** it by the chain's forward kinematics in product-of-exponentials form
+   (:mod:`kinopt.analytic.structure`: the chain's own FK to rounding): the position error
+   [m] and the rotation vector of :math:`R^* R(q)^T` [rad];
+2. **polish** only where either is above ``CHECK_TOL`` and both below ``REACH`` (a
+   least-squares branch of an unreachable target is left as it is): Gauss-Newton steps
+   :math:`J_F \Delta q_F = e` over the free joints F (a held joint stays) by Gaussian
+   elimination; near a singularity the pseudo-inverse cut at ``RCOND`` instead (the step
+   stays in the directions that move the tip), until both are below ``POLISH_TOL`` (at
+   most ``POLISH_STEPS``);
+3. **accept** it when both errors are at most ``ACCURACY``;
+4. **limits**: each joint takes the copy :math:`q_i + 2\pi k` inside its limits nearest to
    q0 (a joint without limits: nearest to q0); a joint with no copy inside drops the
    solution;
-4. **distinct**: a solution within ``SAME`` of a kept one in every joint is dropped;
+5. **distinct**: a solution within ``SAME`` of a kept one in every joint is dropped;
 
-and sorts the kept ones by distance to q0. Returns the count (and how many candidates were
-accurate before the limits); the solutions fill the first rows of ``out``; ``errors[i]``
-holds solution i's position and rotation errors.
+and sorts the kept ones by distance to q0. Returns how many it kept, the cost and errors
+of the nearest (or of q0 where none is kept) and the status that says why.
+
+Holding an end joint of a 7-joint chain at :math:`\theta` is a change of target for the 6R
+chain of the other six: with :math:`E_j(\theta)` joint j's motion (a rotation about its
+axis line at q = 0) and M the tip's pose at q = 0, :math:`T(q) = T_6(q)\, M^{-1}
+E_7(\theta) M` for the last joint and :math:`T(q) = E_1(\theta)\, T_6(q)` for the first,
+so :math:`T_6 = T^* M^{-1} E_7(-\theta) M` or :math:`E_1(-\theta)\, T^*`.
 """
 
 from __future__ import annotations
@@ -29,128 +41,318 @@ from numba import njit
 from kinopt._validate import FloatArray
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
 from kinopt.analytic.three_parallel import three_parallel_ik
-from kinopt.analytic.vec3 import mmt, mv, solve_square
-from kinopt.models.serial import serial_fk_jacobian
-from kinopt.pose import so3_log
+from kinopt.analytic.vec3 import (
+    Mat,
+    Vec,
+    add,
+    cross,
+    mat,
+    mm,
+    mmt,
+    mtm,
+    mtv,
+    mv,
+    rotation,
+    sub,
+    transpose,
+)  # fmt: skip
+from kinopt.ik.driver import BAD_START, BAD_TARGET
+from kinopt.models.serial import _rigid_defect
+from kinopt.pose import so3_log_sin_cos
+from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
 
-__all__ = ["ACCURACY", "FAMILY_THREE_PARALLEL", "FAMILY_WRIST", "all_solutions_kernel"]
+__all__ = ["ACCURACY", "FAMILY_THREE_PARALLEL", "FAMILY_WRIST", "all_solutions_kernel", "pack"]
 
 FAMILY_THREE_PARALLEL = 0
 FAMILY_WRIST = 1
-POLISH_STEPS = 8
+CHECK_TOL = 5e-13  # [m, rad]
 POLISH_TOL = 1e-14
+POLISH_STEPS = 10
+REACH = 1e-4  # [m, rad]
+RCOND = 1e-12
 ACCURACY = 1e-10
 SAME = 1e-7
 TWO_PI = 2.0 * np.pi
+MAX_SOLUTIONS = 8
+
+# The layout of the data array: the chain (n <= 7 joints) for FK and limits, then the 6R
+# decomposition, then the held joint's axis line and the tip at q = 0.
+N, HELD, FAMILY, POSITION, REVERSED = 0, 1, 2, 3, 4
+H, P, RT, LOWER, UPPER = 5, 26, 50, 59, 66  # h (7, 3), p (8, 3), tip rotation, limits (7)
+DH, DO, DP, DC0, DS, DPT, DRT = 73, 91, 109, 130, 133, 136, 139  # the 6R decomposition's
+HA, HO, MR, MP = 148, 151, 154, 163  # the held joint's axis and point; M's rotation, position
+SIZE = 166
+
+
+def pack(
+    h: FloatArray, p: FloatArray, rt: FloatArray, lower: FloatArray, upper: FloatArray,
+    held: int, family: int, position: int, reversed_: bool, dh: FloatArray, do: FloatArray,
+    dp: FloatArray, c0: FloatArray, s: FloatArray, pt: FloatArray, drt: FloatArray,
+    axis: FloatArray, point: FloatArray, tip: FloatArray,
+) -> FloatArray:  # fmt: skip
+    """The data array of the module text (limits: +-inf where a joint has none)."""
+    n = h.shape[0]
+    g = np.zeros(SIZE)
+    g[N], g[HELD], g[FAMILY], g[POSITION], g[REVERSED] = n, held, family, position, reversed_
+    g[H : H + 3 * n] = h.ravel()
+    g[P : P + 3 * (n + 1)] = p.ravel()
+    g[RT : RT + 9] = rt.ravel()
+    g[LOWER : LOWER + n], g[UPPER : UPPER + n] = lower, upper
+    for at, a in ((DH, dh), (DO, do), (DP, dp), (DC0, c0), (DS, s), (DPT, pt), (DRT, drt),
+                  (HA, axis), (HO, point), (MR, tip[:3, :3]), (MP, tip[:3, 3])):  # fmt: skip
+        g[at : at + a.size] = a.ravel()
+    return g
 
 
 @njit(cache=True)
-def _errors(frames: FloatArray, types: np.ndarray, q: FloatArray, target: FloatArray,
-            pose: FloatArray, jac: FloatArray, e: FloatArray) -> None:  # fmt: skip
-    """Pose and Jacobian at q into pose, jac; the error rows (position, rotation) into e."""
-    serial_fk_jacobian(frames, types, q, pose, jac, True)
-    for i in range(3):
-        e[i] = target[i, 3] - pose[i, 3]
-    so3_log(mmt(target[:3, :3], pose[:3, :3]), e[3:])
+def _vec(g: FloatArray, at: int) -> Vec:
+    return (g[at], g[at + 1], g[at + 2])
+
+
+@njit(cache=True)
+def _mat(g: FloatArray, at: int) -> Mat:
+    return (g[at], g[at + 1], g[at + 2], g[at + 3], g[at + 4], g[at + 5], g[at + 6],
+            g[at + 7], g[at + 8])  # fmt: skip
+
+
+@njit(cache=True)
+def _motion(g: FloatArray, theta: float) -> tuple[Mat, Vec]:
+    """The held joint's motion E(theta): a rotation about its axis line at q = 0."""
+    r = rotation(_vec(g, HA), theta)
+    o = _vec(g, HO)
+    return r, sub(o, mv(r, o))
+
+
+@njit(cache=True)
+def _six_target(g: FloatArray, r: Mat, t: Vec, theta: float) -> tuple[Mat, Vec]:
+    """The 6R decomposition's target (module text), inverted for a reversed chain."""
+    held = int(g[HELD])
+    if held == 0:  # E1(-theta) T
+        e, et = _motion(g, -theta)
+        r, t = mm(e, r), add(mv(e, t), et)
+    elif held > 0:  # T M^-1 E7(-theta) M
+        e, et = _motion(g, -theta)
+        mr, mp = _mat(g, MR), _vec(g, MP)
+        # X = M^-1 E M: rotation Mr^T e Mr, position Mr^T (e mp + et - mp)
+        xr = mtm(mr, mm(e, mr))
+        xp = mtv(mr, sub(add(mv(e, mp), et), mp))
+        r, t = mm(r, xr), add(mv(r, xp), t)
+    if g[REVERSED] != 0.0:
+        return transpose(r), mtv(r, (-t[0], -t[1], -t[2]))
+    return r, t
+
+
+@njit(cache=True)
+def _fk(g: FloatArray, q: FloatArray, jac: FloatArray, want: bool) -> tuple[Mat, Vec]:
+    """The chain's pose at q by its POE form; when ``want``, its spatial Jacobian at the
+    tip into the (6, n) ``jac`` too (linear rows first)."""
+    n = int(g[N])
+    r: Mat = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+    pos = _vec(g, P)
+    for i in range(n):
+        if want:  # axis i's direction now, and its point (pos) stored for the cross
+            w = mv(r, _vec(g, H + 3 * i))
+            jac[3, i], jac[4, i], jac[5, i] = w
+            jac[0, i], jac[1, i], jac[2, i] = pos
+        r = mm(r, rotation(_vec(g, H + 3 * i), q[i]))
+        pos = add(pos, mv(r, _vec(g, P + 3 * (i + 1))))
+    if want:
+        for i in range(n):
+            w = (jac[3, i], jac[4, i], jac[5, i])
+            jac[0, i], jac[1, i], jac[2, i] = cross(w, sub(pos, (jac[0, i], jac[1, i], jac[2, i])))
+    return mm(r, _mat(g, RT)), pos
+
+
+@njit(cache=True)
+def _error(
+    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, want: bool, e: FloatArray
+) -> tuple[float, float]:
+    """(position error [m], rotation error [rad]) of q for target (r, t); the error vector
+    into e (6,) (and, when ``want``, the Jacobian into jac)."""
+    pr, pp = _fk(g, q, jac, want)
+    dp = sub(t, pp)
+    d = mmt(r, pr)
+    angle, x, y, z, _, _ = so3_log_sin_cos(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8])
+    e[0], e[1], e[2], e[3], e[4], e[5] = dp[0], dp[1], dp[2], x, y, z
+    return float(np.sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2])), angle
+
+
+@njit(cache=True)
+def _solve6(a: FloatArray, b: FloatArray, x: FloatArray) -> bool:
+    """x with a x = b (a (6, 6), overwritten, as b) by Gaussian elimination with partial
+    pivoting; False where a pivot falls below 1e-10 of the largest entry (near-singular)."""
+    big = 0.0
+    for i in range(6):
+        for j in range(6):
+            big = max(big, abs(a[i, j]))
+    for k in range(6):
+        p = k
+        for i in range(k + 1, 6):
+            if abs(a[i, k]) > abs(a[p, k]):
+                p = i
+        if not abs(a[p, k]) > 1e-10 * big:
+            return False
+        if p != k:
+            for j in range(6):
+                a[k, j], a[p, j] = a[p, j], a[k, j]
+            b[k], b[p] = b[p], b[k]
+        for i in range(k + 1, 6):
+            f = a[i, k] / a[k, k]
+            for j in range(k, 6):
+                a[i, j] -= f * a[k, j]
+            b[i] -= f * b[k]
+    for k in range(5, -1, -1):
+        v = b[k]
+        for j in range(k + 1, 6):
+            v -= a[k, j] * x[j]
+        x[k] = v / a[k, k]
+    return True
+
+
+@njit(cache=True)
+def _polish(
+    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, e: FloatArray
+) -> tuple[float, float]:
+    """Gauss-Newton steps on the free joints (module text); returns the errors after."""
+    n = int(g[N])
+    held = int(g[HELD])
+    square = np.empty((6, 6))
+    rhs = np.empty(6)
+    step = np.empty(6)
+    ep, er = _error(g, q, r, t, jac, True, e)
+    for _ in range(POLISH_STEPS):
+        if ep <= POLISH_TOL and er <= POLISH_TOL:
+            break
+        k = 0
+        for j in range(n):
+            if j != held:
+                for i in range(6):
+                    square[i, k] = jac[i, j]
+                k += 1
+        rhs[:] = e
+        if not _solve6(square, rhs, step):  # (near a singularity: the cut pseudo-inverse)
+            free = np.array([j for j in range(n) if j != held])
+            step[:] = np.linalg.lstsq(np.ascontiguousarray(jac[:, free]), e, rcond=RCOND)[0]
+        k = 0
+        for j in range(n):
+            if j != held:
+                q[j] += step[k]
+                k += 1
+        ep, er = _error(g, q, r, t, jac, True, e)
+    return ep, er
 
 
 @njit(cache=True)
 def _nearest_copy(v: float, lo: float, hi: float, ref: float) -> tuple[float, bool]:
     """The copy v + 2 pi k within [lo, hi] nearest ref (any k; unlimited: nearest ref)."""
-    k = np.round((ref - v) / TWO_PI)
-    best, found = v, False
-    for dk in (0.0, -1.0, 1.0, -2.0, 2.0, -3.0, 3.0):
-        c = v + TWO_PI * (k + dk)
-        if lo - 1e-12 <= c <= hi + 1e-12 and (not found or abs(c - ref) < abs(best - ref)):
-            best, found = min(max(c, lo), hi), True
-    return best, found
+    k = np.round((ref - v) / TWO_PI)  # (the copy nearest ref), then into the limits
+    first = np.ceil((lo - 1e-12 - v) / TWO_PI) if np.isfinite(lo) else -np.inf
+    last = np.floor((hi + 1e-12 - v) / TWO_PI) if np.isfinite(hi) else np.inf
+    if first > last:
+        return v, False
+    c = v + TWO_PI * min(max(k, first), last)
+    return min(max(c, lo), hi), True
+
+
+@njit(cache=True)
+def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
+    """0, or the status of bad input (a target not a finite rigid transform; q0 not finite
+    or outside the limits)."""
+    if _rigid_defect(target) > 1e-9:
+        return BAD_TARGET
+    for j in range(q0.shape[0]):
+        if not (g[LOWER + j] <= q0[j] <= g[UPPER + j]) or not np.isfinite(q0[j]):
+            return BAD_START
+    return 0
 
 
 @njit(cache=True)
 def all_solutions_kernel(
-    family: int, h: FloatArray, o: FloatArray, p: FloatArray, c0: FloatArray, s: FloatArray,
-    pt: FloatArray, rt: FloatArray, position: int, reverse: bool, held_joint: int, held: float,
-    frames: FloatArray, types: np.ndarray, lower: FloatArray, upper: FloatArray,
-    target: FloatArray, q0: FloatArray, out: FloatArray, errors: FloatArray,
-) -> tuple[int, int]:  # fmt: skip
-    """(count, accurate): the solutions kept (module text) and the candidates that reached
-    the target before the limits were applied (0: the target is out of reach); h, o, p,
-    c0, s, pt, rt: the 6R decomposition's geometry (the reversed chain's when
-    ``reverse``); held_joint: -1 for a 6-joint chain."""
-    n = q0.shape[0]
-    r = np.ascontiguousarray(target[:3, :3])
-    t = np.ascontiguousarray(target[:3, 3])
-    if reverse:
-        r = np.ascontiguousarray(r.T)
-        t = -mv(r, t)
-    if family == FAMILY_THREE_PARALLEL:
-        cand, _, m = three_parallel_ik(h, p, rt, r, t)
+    g: FloatArray, target: FloatArray, q0: FloatArray, held: float, weight: float,
+    out: FloatArray,
+) -> tuple[int, float, float, float, int]:  # fmt: skip
+    """(count, cost, position error [m], rotation error [rad], status): every solution
+    into the first ``count`` rows of ``out`` (MAX_SOLUTIONS, n), nearest q0 first (module
+    text); the cost 0.5 (e_p^2 + (weight e_r)^2) and errors of the first, or of q0 where
+    there is none; status converged, LIMITS_VIOLATED where solutions exist only outside
+    the limits, UNREACHABLE where none exists, or BAD_TARGET / BAD_START. ``held``: the
+    held joint's angle [rad] (a 7-joint chain; ignored for 6). (Scalars out, the array
+    given: boxing an array for Python costs about a microsecond.)"""
+    n = int(g[N])
+    status = _valid(g, target, q0)
+    if status:
+        return 0, 0.0, 0.0, 0.0, status
+    hj = int(g[HELD])
+    r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
+    r6, t6 = _six_target(g, r, t, held)
+    # one allocation for the workspace: candidates, q, order, errors, error vector, Jacobian
+    work = np.empty(6 * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n)
+    cand = work[: 6 * MAX_SOLUTIONS].reshape(MAX_SOLUTIONS, 6)
+    at = 6 * MAX_SOLUTIONS
+    q, order = work[at : at + n], work[at + n : at + n + MAX_SOLUTIONS]
+    at += n + MAX_SOLUTIONS
+    eps, ers = work[at : at + MAX_SOLUTIONS], work[at + MAX_SOLUTIONS : at + 2 * MAX_SOLUTIONS]
+    at += 2 * MAX_SOLUTIONS
+    e, jac = work[at : at + 6], work[at + 6 :].reshape(6, n)
+    dh, do, dp = g[DH : DH + 18].reshape(6, 3), g[DO : DO + 18].reshape(6, 3), g[DP : DP + 21]
+    if g[FAMILY] == FAMILY_THREE_PARALLEL:
+        m = three_parallel_ik(dh, dp.reshape(7, 3), _mat(g, DRT), r6, t6, cand)
     else:
-        cand, _, m = spherical_wrist_ik(h, o, c0, s, pt, rt, position, r, t)
-    pose = np.empty((4, 4))
-    jac = np.empty((6, n))
-    e = np.empty(6)
-    q = np.empty(n)
-    free = np.array([j for j in range(n) if j != held_joint])
-    square = np.empty((6, 6))
-    step = np.empty(6)
-    order = np.empty(m)
+        m = spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
+                               int(g[POSITION]), r6, t6, cand)  # fmt: skip
+    reverse = g[REVERSED] != 0.0
     count = 0
     accurate = 0
     for c in range(m):
         k = 0
         for j in range(n):  # (the 6R solution in the chain's joint order)
-            if j == held_joint:
+            if j == hj:
                 q[j] = held
             else:
                 q[j] = cand[c, 5 - k] if reverse else cand[c, k]
                 k += 1
-        _errors(frames, types, q, target, pose, jac, e)
-        for _ in range(POLISH_STEPS):
-            ep = np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2)
-            er = np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
-            if ep <= POLISH_TOL and er <= POLISH_TOL:
-                break
-            for i in range(6):
-                for j in range(6):
-                    square[i, j] = jac[i, free[j]]
-            if not solve_square(square, e, step):  # (singular: a damped step instead)
-                normal = square.T @ square + 1e-12 * np.eye(6)
-                if not solve_square(normal, square.T @ e, step):
-                    break
-            for i in range(6):
-                q[free[i]] += step[i]
-            _errors(frames, types, q, target, pose, jac, e)
-        ep = np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2)
-        er = np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
+        ep, er = _error(g, q, r, t, jac, False, e)
+        if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
+            ep, er = _polish(g, q, r, t, jac, e)
         if not (ep <= ACCURACY and er <= ACCURACY):
             continue
         accurate += 1
         inside = True
         for j in range(n):
-            q[j], ok = _nearest_copy(q[j], lower[j], upper[j], q0[j])
+            q[j], ok = _nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
             inside = inside and ok
         if not inside:
             continue
         duplicate = False
         for i in range(count):
-            if np.max(np.abs(out[i, :n] - q)) <= SAME:
+            same = True
+            for j in range(n):
+                same = same and abs(out[i, j] - q[j]) <= SAME
+            if same:
                 duplicate = True
                 break
         if duplicate:
             continue
-        out[count, :n] = q
-        errors[count, 0], errors[count, 1] = ep, er
-        order[count] = np.sqrt(np.sum((q - q0) ** 2))
+        dist = 0.0
+        for j in range(n):
+            out[count, j] = q[j]
+            dist += (q[j] - q0[j]) ** 2
+        eps[count], ers[count], order[count] = ep, er, dist
         count += 1
     # insertion sort by distance to q0 (at most 8 rows)
     for i in range(1, count):
         j = i
         while j > 0 and order[j - 1] > order[j]:
             order[j - 1], order[j] = order[j], order[j - 1]
+            eps[j - 1], eps[j] = eps[j], eps[j - 1]
+            ers[j - 1], ers[j] = ers[j], ers[j - 1]
             for col in range(n):
                 out[j - 1, col], out[j, col] = out[j, col], out[j - 1, col]
-            errors[j - 1, 0], errors[j, 0] = errors[j, 0], errors[j - 1, 0]
-            errors[j - 1, 1], errors[j, 1] = errors[j, 1], errors[j - 1, 1]
             j -= 1
-    return count, accurate
+    if count:
+        ep, er, code = eps[0], ers[0], CODE_CONVERGED
+    else:
+        q[:] = q0
+        ep, er = _error(g, q, r, t, jac, False, e)
+        code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
+    return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code

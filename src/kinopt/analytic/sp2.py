@@ -33,8 +33,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray
 from kinopt.analytic.sp1 import sp1
+from kinopt.analytic.vec3 import Vec, axpy, cross, dot, norm, scale
 
 __all__ = ["sp2"]
 
@@ -43,37 +43,31 @@ LENGTH_TOL = 1e-10
 
 
 @njit(cache=True)
-def sp2(
-    p1: FloatArray, p2: FloatArray, k1: FloatArray, k2: FloatArray
-) -> tuple[float, float, float, float, int, bool]:
+def sp2(p1: Vec, p2: Vec, k1: Vec, k2: Vec) -> tuple[float, float, float, float, int, bool]:
     """(theta1_a, theta2_a, theta1_b, theta2_b, count, exact) of the module text."""
-    n1 = np.sqrt(p1[0] * p1[0] + p1[1] * p1[1] + p1[2] * p1[2])
-    n2 = np.sqrt(p2[0] * p2[0] + p2[1] * p2[1] + p2[2] * p2[2])
-    u1, u2 = p1 / n1, p2 / n2
-    a1 = k1[0] * u1[0] + k1[1] * u1[1] + k1[2] * u1[2]
-    a2 = k2[0] * u2[0] + k2[1] * u2[1] + k2[2] * u2[2]
-    c = k1[0] * k2[0] + k1[1] * k2[1] + k1[2] * k2[2]
+    n1, n2 = norm(p1), norm(p2)
+    u1, u2 = scale(1.0 / n1, p1), scale(1.0 / n2, p2)
+    a1, a2, c = dot(k1, u1), dot(k2, u2), dot(k1, k2)
     den = 1.0 - c * c
     alpha = (a1 - c * a2) / den
     beta = (a2 - c * a1) / den
-    w = np.array([k1[1] * k2[2] - k1[2] * k2[1], k1[2] * k2[0] - k1[0] * k2[2],
-                  k1[0] * k2[1] - k1[1] * k2[0]])  # fmt: skip
-    base = alpha * k1 + beta * k2
+    w = cross(k1, k2)
+    base = axpy(alpha, k1, scale(beta, k2))
     g2 = (1.0 - alpha * alpha - beta * beta - 2.0 * c * alpha * beta) / den
     exact = abs(n1 - n2) <= LENGTH_TOL * max(n1, n2)
     if g2 < 0.0:
         exact = exact and g2 >= -1e-14
-        x = base / np.sqrt(base[0] ** 2 + base[1] ** 2 + base[2] ** 2)
+        x = scale(1.0 / norm(base), base)
         t1, _ = sp1(u1, x, k1)
         t2, _ = sp1(u2, x, k2)
         return t1, t2, t1, t2, 1, exact
-    g = np.sqrt(g2)
-    xa = base + g * w
+    g = float(np.sqrt(g2))
+    xa = axpy(g, w, base)
     t1a, _ = sp1(u1, xa, k1)
     t2a, _ = sp1(u2, xa, k2)
     if g == 0.0:
         return t1a, t2a, t1a, t2a, 1, exact
-    xb = base - g * w
+    xb = axpy(-g, w, base)
     t1b, _ = sp1(u1, xb, k1)
     t2b, _ = sp1(u2, xb, k2)
     return t1a, t2a, t1b, t2b, 2, exact

@@ -21,15 +21,13 @@ from __future__ import annotations
 
 from numba import njit
 
-from kinopt._validate import FloatArray
 from kinopt.analytic.sp4 import sp4
+from kinopt.analytic.vec3 import Vec, dot
 
 __all__ = ["sp3"]
 
 
 @njit(cache=True)
-def sp3(p1: FloatArray, p2: FloatArray, k: FloatArray, d: float) -> tuple[float, float, int, bool]:
+def sp3(p1: Vec, p2: Vec, k: Vec, d: float) -> tuple[float, float, int, bool]:
     """(theta_1, theta_2, count, exact) of the module text."""
-    n1 = p1[0] * p1[0] + p1[1] * p1[1] + p1[2] * p1[2]
-    n2 = p2[0] * p2[0] + p2[1] * p2[1] + p2[2] * p2[2]
-    return sp4(p2, p1, k, 0.5 * (n1 + n2 - d * d))
+    return sp4(p2, p1, k, 0.5 * (dot(p1, p1) + dot(p2, p2) - d * d))

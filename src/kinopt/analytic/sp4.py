@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from kinopt._validate import FloatArray
+from kinopt.analytic.vec3 import Vec, cross, dot
 
 __all__ = ["sp4", "sp4_terms"]
 
@@ -35,19 +35,15 @@ __all__ = ["sp4", "sp4_terms"]
 TANGENT_TOL = 1e-12
 
 
-@njit(cache=True, inline="always")
-def sp4_terms(h: FloatArray, k: FloatArray, p: FloatArray) -> tuple[float, float, float]:
+@njit(cache=True)
+def sp4_terms(h: Vec, k: Vec, p: Vec) -> tuple[float, float, float]:
     """(e, A, B) with h^T R(k, t) p = e + A cos t + B sin t: e = (h^T k)(k^T p) (module text)."""
-    kp = k[0] * p[0] + k[1] * p[1] + k[2] * p[2]
-    hk = h[0] * k[0] + h[1] * k[1] + h[2] * k[2]
-    a = h[0] * (p[0] - kp * k[0]) + h[1] * (p[1] - kp * k[1]) + h[2] * (p[2] - kp * k[2])
-    b = (h[0] * (k[1] * p[2] - k[2] * p[1]) + h[1] * (k[2] * p[0] - k[0] * p[2])
-         + h[2] * (k[0] * p[1] - k[1] * p[0]))  # fmt: skip
-    return hk * kp, a, b
+    kp, hk = dot(k, p), dot(h, k)
+    return hk * kp, dot(h, p) - hk * kp, dot(h, cross(k, p))
 
 
 @njit(cache=True)
-def sp4(h: FloatArray, p: FloatArray, k: FloatArray, d: float) -> tuple[float, float, int, bool]:
+def sp4(h: Vec, p: Vec, k: Vec, d: float) -> tuple[float, float, int, bool]:
     """(theta_1, theta_2, count, exact) of the module text."""
     e, a, b = sp4_terms(h, k, p)
     c = d - e

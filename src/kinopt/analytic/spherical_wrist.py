@@ -23,85 +23,100 @@ Lengths give :math:`\lVert R_3 (c_0 - o_3) - (s - o_3) \rVert = \lVert w - s \rV
 up to two :math:`(q_4, q_5)`), then :math:`q_6` takes a vector x perpendicular to
 :math:`h_6` onto :math:`R_5^T R_4^T R_{36}\, x` (subproblem 1).
 
-Up to 8 solutions, each with a flag: whether every subproblem on its way was exact.
+Up to 8 candidates, written into the first rows of ``out`` (checked by the caller, as in
+:mod:`kinopt.analytic.three_parallel`).
 """
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.analytic.sp1 import perpendicular, rotation, sp1
+from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp2 import sp2
 from kinopt.analytic.sp3 import sp3
 from kinopt.analytic.sp4 import sp4
-from kinopt.analytic.vec3 import dot, mm, mmt, mtm, mtv, mv
+from kinopt.analytic.vec3 import (
+    Mat,
+    Vec,
+    add,
+    dot,
+    mm,
+    mmt,
+    mtm,
+    mtv,
+    mv,
+    norm,
+    perpendicular,
+    rotate,
+    rotation,
+    row,
+    scale,
+    sub,
+)  # fmt: skip
 
 __all__ = ["POSITION_INTERSECTING", "POSITION_PARALLEL", "spherical_wrist_ik"]
 
 POSITION_INTERSECTING = 0  # axes 1 and 2 meet
 POSITION_PARALLEL = 1  # axes 2 and 3 parallel
-EXACT_TOL = 1e-8
 
 
 @njit(cache=True)
 def _wrist(
-    h: FloatArray, r06: FloatArray, q: FloatArray, out: FloatArray, exact: np.ndarray,
-    count: int, ok: bool,
-) -> int:  # fmt: skip
-    """Append the (up to two) wrist solutions for q[:3] to out; returns the new count."""
-    r03 = mm(mm(rotation(h[0], q[0]), rotation(h[1], q[1])), rotation(h[2], q[2]))
+    h: FloatArray, r06: Mat, q1: float, q2: float, q3: float, out: FloatArray, count: int
+) -> int:
+    """Append the (up to two) wrist solutions for (q1, q2, q3) to out; returns the new count."""
+    h4, h5, h6 = row(h, 3), row(h, 4), row(h, 5)
+    r03 = mm(mm(rotation(row(h, 0), q1), rotation(row(h, 1), q2)), rotation(row(h, 2), q3))
     r36 = mtm(r03, r06)
-    t4a, t5a, t4b, t5b, n45, ok45 = sp2(mv(r36, h[5]), h[5], -h[3], h[4])
-    x = perpendicular(h[5])
+    t4a, t5a, t4b, t5b, n45, _ = sp2(mv(r36, h6), h6, scale(-1.0, h4), h5)
+    x = perpendicular(h6)
+    r36x = mv(r36, x)
     for j in range(n45):
         q4 = t4a if j == 0 else t4b
         q5 = t5a if j == 0 else t5b
-        r45 = mm(rotation(h[3], q4), rotation(h[4], q5))
-        q6, e6 = sp1(x, mtv(r45, mv(r36, x)), h[5])
-        out[count, 0], out[count, 1], out[count, 2] = q[0], q[1], q[2]
+        r45 = mm(rotation(h4, q4), rotation(h5, q5))
+        q6, _ = sp1(x, mtv(r45, r36x), h6)
+        out[count, 0], out[count, 1], out[count, 2] = q1, q2, q3
         out[count, 3], out[count, 4], out[count, 5] = q4, q5, q6
-        exact[count] = ok and ok45 and e6 <= EXACT_TOL
         count += 1
     return count
 
 
 @njit(cache=True)
 def spherical_wrist_ik(
-    h: FloatArray, o: FloatArray, c0: FloatArray, s: FloatArray, pt: FloatArray,
-    rt: FloatArray, position: int, r: FloatArray, t: FloatArray,
-) -> tuple[FloatArray, np.ndarray, int]:  # fmt: skip
-    """(q (8, 6), exact (8,), count) for target rotation r (3, 3) and position t (3,); h, o
-    (6, 3) axes and points on them, c0 the wrist centre, s the meeting point of axes 1 and
-    2 (POSITION_INTERSECTING), pt and rt the tip's pose at q = 0."""
-    out = np.zeros((8, 6))
-    exact = np.zeros(8, dtype=np.bool_)
+    h: FloatArray, o: FloatArray, c0: Vec, s: Vec, pt: Vec, rt: Mat, position: int, r: Mat,
+    t: Vec, out: FloatArray,
+) -> int:  # fmt: skip
+    """The number of candidates written into ``out`` (8, 6) for target rotation r and
+    position t; h, o (6, 3) axes and points on them, c0 the wrist centre, s the meeting
+    point of axes 1 and 2 (POSITION_INTERSECTING), pt and rt the tip's pose at q = 0."""
+    h1, h2, h3 = row(h, 0), row(h, 1), row(h, 2)
+    o1, o2, o3 = row(o, 0), row(o, 1), row(o, 2)
     r06 = mmt(r, rt)
-    w = t - mv(r06, pt - c0)
-    q = np.zeros(3)
+    w = sub(t, mv(r06, sub(pt, c0)))
+    c3 = sub(c0, o3)
     count = 0
     if position == POSITION_INTERSECTING:
-        ws = w - s
-        dist = float(np.sqrt(dot(ws, ws)))
-        t3a, t3b, n3, ok3 = sp3(c0 - o[2], s - o[2], h[2], dist)
+        ws = sub(w, s)
+        t3a, t3b, n3, _ = sp3(c3, sub(s, o3), h3, norm(ws))
         for i in range(n3):
-            q[2] = t3a if i == 0 else t3b
-            u = o[2] - s + mv(rotation(h[2], q[2]), c0 - o[2])
-            t1a, t2a, t1b, t2b, n12, ok12 = sp2(ws, u, -h[0], h[1])
+            q3 = t3a if i == 0 else t3b
+            u = add(sub(o3, s), rotate(h3, q3, c3))
+            t1a, t2a, t1b, t2b, n12, _ = sp2(ws, u, scale(-1.0, h1), h2)
             for j in range(n12):
-                q[0] = t1a if j == 0 else t1b
-                q[1] = t2a if j == 0 else t2b
-                count = _wrist(h, r06, q, out, exact, count, ok3 and ok12)
-        return out, exact, count
-    t1a, t1b, n1, ok1 = sp4(h[1], w - o[0], -h[0], dot(h[1], c0 - o[0]))
+                q1 = t1a if j == 0 else t1b
+                q2 = t2a if j == 0 else t2b
+                count = _wrist(h, r06, q1, q2, q3, out, count)
+        return count
+    w1, o21 = sub(w, o1), sub(o2, o1)
+    t1a, t1b, n1, _ = sp4(h2, w1, scale(-1.0, h1), dot(h2, sub(c0, o1)))
     for i in range(n1):
-        q[0] = t1a if i == 0 else t1b
-        v = mtv(rotation(h[0], q[0]), w - o[0]) - (o[1] - o[0])
-        dv = float(np.sqrt(dot(v, v)))
-        t3a, t3b, n3, ok3 = sp3(c0 - o[2], o[1] - o[2], h[2], dv)
+        q1 = t1a if i == 0 else t1b
+        v = sub(mtv(rotation(h1, q1), w1), o21)
+        t3a, t3b, n3, _ = sp3(c3, sub(o2, o3), h3, norm(v))
         for j in range(n3):
-            q[2] = t3a if j == 0 else t3b
-            q[1], e2 = sp1(o[2] - o[1] + mv(rotation(h[2], q[2]), c0 - o[2]), v, h[1])
-            count = _wrist(h, r06, q, out, exact, count, ok1 and ok3 and e2 <= EXACT_TOL * (1 + dv))
-    return out, exact, count
+            q3 = t3a if j == 0 else t3b
+            q2, _ = sp1(add(sub(o3, o2), rotate(h3, q3, c3)), v, h2)
+            count = _wrist(h, r06, q1, q2, q3, out, count)
+    return count

@@ -33,12 +33,13 @@ method refuses the chain with what it found.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from kinopt._validate import FloatArray
-from kinopt.analytic.sp1 import rotation
 from kinopt.errors import KinoptError
+from kinopt.models.serial import rodrigues
 
 __all__ = ["IKStructure", "PoeChain", "classify", "ik_structure", "meeting_point", "poe_chain"]
 
@@ -76,7 +77,8 @@ class PoeChain:
     def fixed(self, joint: int, angle: float) -> PoeChain:
         """The chain with joint ``joint`` (0-based) held at ``angle`` [rad]: its rotation
         moves every later axis and the tip, and it leaves the chain."""
-        r = rotation(np.ascontiguousarray(self.h[joint]), float(angle))
+        entries: Any = rodrigues  # (a Dispatcher: mypy cannot count its arguments)
+        r = np.reshape(np.array(entries(*self.h[joint], float(angle))), (3, 3))
         about = self.o[joint]
         h, o = self.h.copy(), self.o.copy()
         h[joint + 1 :] = h[joint + 1 :] @ r.T

@@ -27,67 +27,68 @@ about :math:`h_2`.
 5. :math:`q_2` takes :math:`p_{23} + R_3 p_{34}` onto v about :math:`h_2` (subproblem 1), and
    :math:`q_4 = q_{234} - q_2 - q_3`.
 
-Up to 8 solutions. Each comes with a flag: whether every subproblem on its way was exact
-(a least-squares step means the target is out of reach along that branch).
+Up to 8 candidates, written into the first rows of ``out``; a least-squares step on the
+way (a target out of reach along that branch) is not flagged here: the caller checks
+every candidate by FK (:mod:`kinopt.analytic.kernel`).
 """
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.analytic.sp1 import perpendicular, rotation, sp1
+from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp3 import sp3
 from kinopt.analytic.sp6 import sp6
-from kinopt.analytic.vec3 import dot, mmt, mtm, mtv, mv
+from kinopt.analytic.vec3 import (
+    Mat,
+    Vec,
+    add,
+    dot,
+    mmt,
+    mtm,
+    mtv,
+    mv,
+    norm,
+    perpendicular,
+    rotate,
+    rotation,
+    row,
+    scale,
+    sub,
+)  # fmt: skip
 
 __all__ = ["three_parallel_ik"]
-
-# A subproblem-1 step counts as exact when its residual is below this [m, or for unit
-# vectors rad].
-EXACT_TOL = 1e-8
 
 
 @njit(cache=True)
 def three_parallel_ik(
-    h: FloatArray, p: FloatArray, rt: FloatArray, r: FloatArray, t: FloatArray
-) -> tuple[FloatArray, np.ndarray, int]:
-    """(q (8, 6), exact (8,), count) for target rotation r (3, 3) and position t (3,);
-    h (6, 3) axes, p (7, 3) offsets, rt (3, 3) the tip's rotation at q = 0."""
-    out = np.zeros((8, 6))
-    exact = np.zeros(8, dtype=np.bool_)
+    h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, out: FloatArray
+) -> int:
+    """The number of candidates written into ``out`` (8, 6) for target rotation r and
+    position t; h (6, 3) axes, p (7, 3) offsets, rt the tip's rotation at q = 0."""
+    h1, h2, h3, h5, h6 = row(h, 0), row(h, 1), row(h, 2), row(h, 4), row(h, 5)
+    p23, p34, p45, p56 = row(p, 2), row(p, 3), row(p, 4), row(p, 5)
     r06 = mmt(r, rt)
-    p16 = t - p[0] - mv(r06, p[6])
-    terms_h = np.empty((4, 3))
-    terms_k = np.empty((4, 3))
-    terms_p = np.empty((4, 3))
-    terms_h[0], terms_k[0], terms_p[0] = h[1], -h[0], p16
-    terms_h[1], terms_k[1], terms_p[1] = -h[1], h[4], p[5]
-    terms_h[2], terms_k[2], terms_p[2] = h[1], -h[0], mv(r06, h[5])
-    terms_h[3], terms_k[3], terms_p[3] = -h[1], h[4], h[5]
-    d1 = dot(h[1], p[1] + p[2] + p[3] + p[4])
-    pairs, npairs = sp6(terms_h, terms_k, terms_p, d1, 0.0)
-    x2 = perpendicular(h[1])
+    p16 = sub(sub(t, row(p, 0)), mv(r06, row(p, 6)))
+    m1, m2 = scale(-1.0, h1), scale(-1.0, h2)
+    d1 = dot(h2, add(add(row(p, 1), p23), add(p34, p45)))
+    pairs, npairs = sp6((h2, m2, h2, m2), (m1, h5, m1, h5), (p16, p56, mv(r06, h6), h6), d1, 0.0)
+    x2 = perpendicular(h2)
     count = 0
     for i in range(npairs):
         q1, q5 = pairs[i, 0], pairs[i, 1]
-        r1, r5 = rotation(h[0], q1), rotation(h[4], q5)
+        r1, r5 = rotation(h1, q1), rotation(h5, q5)
         r16 = mtm(r1, r06)
-        q6, e6 = sp1(mtv(r5, h[1]), mtv(r16, h[1]), -h[5])
-        r6 = rotation(h[5], q6)
-        r234 = mmt(mmt(r16, r6), r5)
-        q234, e234 = sp1(x2, mv(r234, x2), h[1])
-        v = mtv(r1, p16) - p[1] - mv(r234, p[4] + mv(r5, p[5]))
-        dv = float(np.sqrt(dot(v, v)))
-        t3a, t3b, n3, ok3 = sp3(p[3], -p[2], h[2], dv)
+        q6, _ = sp1(mtv(r5, h2), mtv(r16, h2), scale(-1.0, h6))
+        r234 = mmt(mmt(r16, rotation(h6, q6)), r5)
+        q234, _ = sp1(x2, mv(r234, x2), h2)
+        v = sub(sub(mtv(r1, p16), row(p, 1)), mv(r234, add(p45, mv(r5, p56))))
+        t3a, t3b, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
         for j in range(n3):
             q3 = t3a if j == 0 else t3b
-            w = p[2] + mv(rotation(h[2], q3), p[3])
-            q2, e2 = sp1(w, v, h[1])
-            q4 = q234 - q2 - q3
+            q2, _ = sp1(add(p23, rotate(h3, q3, p34)), v, h2)
             out[count, 0], out[count, 1], out[count, 2] = q1, q2, q3
-            out[count, 3], out[count, 4], out[count, 5] = q4, q5, q6
-            exact[count] = ok3 and max(e6, e234, e2) <= EXACT_TOL * (1.0 + dv)
+            out[count, 3], out[count, 4], out[count, 5] = q234 - q2 - q3, q5, q6
             count += 1
-    return out, exact, count
+    return count

@@ -1,6 +1,8 @@
-"""Small fixed-size linear algebra for the analytic kernels, written out: NumPy's ``@`` on a
-3-vector or a 3 x 3 matrix inside a Numba kernel goes through BLAS, whose call costs more
-than the product itself.
+"""Small fixed-size linear algebra for the analytic kernels on tuples: a vector is a
+3-tuple, a rotation a 9-tuple of its entries row by row (as :func:`kinopt.models.serial.
+rodrigues` gives it). Tuples live in registers, where a NumPy array inside a Numba kernel is
+a heap allocation (tens of nanoseconds each, hundreds of them in one solve) and ``@`` on it a
+BLAS call.
 """
 
 from __future__ import annotations
@@ -9,94 +11,140 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.models.serial import rodrigues
 
-__all__ = ["dot", "mm", "mmt", "mtm", "mtv", "mv", "solve_square"]
+__all__ = [
+    "add", "axpy", "cross", "dot", "mat", "mm", "mmt", "mtm", "mtv", "mv", "norm", "perpendicular",
+    "rotate", "rotation", "row", "scale", "sub", "transpose",
+]  # fmt: skip
 
-
-@njit(cache=True, inline="always")
-def dot(a: FloatArray, b: FloatArray) -> float:
-    """a . b for 3-vectors."""
-    return float(a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
-
-
-@njit(cache=True, inline="always")
-def mv(m: FloatArray, v: FloatArray) -> FloatArray:
-    """m v (3 x 3 times 3)."""
-    out = np.empty(3)
-    for i in range(3):
-        out[i] = m[i, 0] * v[0] + m[i, 1] * v[1] + m[i, 2] * v[2]
-    return out
-
-
-@njit(cache=True, inline="always")
-def mtv(m: FloatArray, v: FloatArray) -> FloatArray:
-    """m^T v (3 x 3 transposed times 3)."""
-    out = np.empty(3)
-    for i in range(3):
-        out[i] = m[0, i] * v[0] + m[1, i] * v[1] + m[2, i] * v[2]
-    return out
-
-
-@njit(cache=True, inline="always")
-def mm(a: FloatArray, b: FloatArray) -> FloatArray:
-    """a b (3 x 3)."""
-    out = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
-    return out
-
-
-@njit(cache=True, inline="always")
-def mtm(a: FloatArray, b: FloatArray) -> FloatArray:
-    """a^T b (3 x 3)."""
-    out = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = a[0, i] * b[0, j] + a[1, i] * b[1, j] + a[2, i] * b[2, j]
-    return out
-
-
-@njit(cache=True, inline="always")
-def mmt(a: FloatArray, b: FloatArray) -> FloatArray:
-    """a b^T (3 x 3)."""
-    out = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = a[i, 0] * b[j, 0] + a[i, 1] * b[j, 1] + a[i, 2] * b[j, 2]
-    return out
+Vec = tuple[float, float, float]
+Mat = tuple[float, float, float, float, float, float, float, float, float]
 
 
 @njit(cache=True)
-def solve_square(a: FloatArray, b: FloatArray, out: FloatArray) -> bool:
-    """x with a x = b into ``out`` (a square, small) by Gaussian elimination with partial
-    pivoting, on copies; False (out untouched) where a pivot is below 1e-13 of the largest
-    entry (a singular matrix)."""
-    n = b.shape[0]
-    m = a.copy()
-    r = b.copy()
-    big = np.max(np.abs(m))
-    if big == 0.0:
-        return False
-    for k in range(n):
-        p = k
-        for i in range(k + 1, n):
-            if abs(m[i, k]) > abs(m[p, k]):
-                p = i
-        if abs(m[p, k]) <= 1e-13 * big:
-            return False
-        if p != k:
-            for j in range(n):
-                m[k, j], m[p, j] = m[p, j], m[k, j]
-            r[k], r[p] = r[p], r[k]
-        for i in range(k + 1, n):
-            f = m[i, k] / m[k, k]
-            for j in range(k, n):
-                m[i, j] -= f * m[k, j]
-            r[i] -= f * r[k]
-    for k in range(n - 1, -1, -1):
-        s = r[k]
-        for j in range(k + 1, n):
-            s -= m[k, j] * out[j]
-        out[k] = s / m[k, k]
-    return True
+def row(a: FloatArray, i: int) -> Vec:
+    """Row i of an (m, 3) array as a vector."""
+    return (a[i, 0], a[i, 1], a[i, 2])
+
+
+@njit(cache=True)
+def mat(a: FloatArray) -> Mat:
+    """The top-left 3 x 3 block of an array as a rotation tuple."""
+    return (a[0, 0], a[0, 1], a[0, 2], a[1, 0], a[1, 1], a[1, 2], a[2, 0], a[2, 1], a[2, 2])
+
+
+@njit(cache=True)
+def add(a: Vec, b: Vec) -> Vec:
+    return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
+
+
+@njit(cache=True)
+def sub(a: Vec, b: Vec) -> Vec:
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+@njit(cache=True)
+def scale(s: float, a: Vec) -> Vec:
+    return (s * a[0], s * a[1], s * a[2])
+
+
+@njit(cache=True)
+def axpy(s: float, a: Vec, b: Vec) -> Vec:
+    """s a + b."""
+    return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
+
+
+@njit(cache=True)
+def dot(a: Vec, b: Vec) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@njit(cache=True)
+def cross(a: Vec, b: Vec) -> Vec:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+@njit(cache=True)
+def norm(a: Vec) -> float:
+    return float(np.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]))
+
+
+@njit(cache=True)
+def mv(m: Mat, v: Vec) -> Vec:
+    """m v."""
+    return (
+        m[0] * v[0] + m[1] * v[1] + m[2] * v[2],
+        m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
+        m[6] * v[0] + m[7] * v[1] + m[8] * v[2],
+    )
+
+
+@njit(cache=True)
+def mtv(m: Mat, v: Vec) -> Vec:
+    """m^T v."""
+    return (
+        m[0] * v[0] + m[3] * v[1] + m[6] * v[2],
+        m[1] * v[0] + m[4] * v[1] + m[7] * v[2],
+        m[2] * v[0] + m[5] * v[1] + m[8] * v[2],
+    )
+
+
+@njit(cache=True)
+def transpose(m: Mat) -> Mat:
+    return (m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8])
+
+
+@njit(cache=True)
+def mm(a: Mat, b: Mat) -> Mat:
+    """a b."""
+    return (
+        a[0] * b[0] + a[1] * b[3] + a[2] * b[6],
+        a[0] * b[1] + a[1] * b[4] + a[2] * b[7],
+        a[0] * b[2] + a[1] * b[5] + a[2] * b[8],
+        a[3] * b[0] + a[4] * b[3] + a[5] * b[6],
+        a[3] * b[1] + a[4] * b[4] + a[5] * b[7],
+        a[3] * b[2] + a[4] * b[5] + a[5] * b[8],
+        a[6] * b[0] + a[7] * b[3] + a[8] * b[6],
+        a[6] * b[1] + a[7] * b[4] + a[8] * b[7],
+        a[6] * b[2] + a[7] * b[5] + a[8] * b[8],
+    )
+
+
+@njit(cache=True)
+def mtm(a: Mat, b: Mat) -> Mat:
+    """a^T b."""
+    return mm(transpose(a), b)
+
+
+@njit(cache=True)
+def mmt(a: Mat, b: Mat) -> Mat:
+    """a b^T."""
+    return mm(a, transpose(b))
+
+
+@njit(cache=True)
+def rotation(k: Vec, theta: float) -> Mat:
+    """:math:`R(k, \\theta)` (k a unit vector; serial.rodrigues)."""
+    return rodrigues(k[0], k[1], k[2], theta)
+
+
+@njit(cache=True)
+def rotate(k: Vec, theta: float, p: Vec) -> Vec:
+    """:math:`R(k, \\theta)\\, p` by the Rodrigues form (k a unit vector)."""
+    c, s = np.cos(theta), np.sin(theta)
+    kp = dot(k, p)
+    kxp = cross(k, p)
+    return (
+        kp * k[0] + c * (p[0] - kp * k[0]) + s * kxp[0],
+        kp * k[1] + c * (p[1] - kp * k[1]) + s * kxp[1],
+        kp * k[2] + c * (p[2] - kp * k[2]) + s * kxp[2],
+    )
+
+
+@njit(cache=True)
+def perpendicular(k: Vec) -> Vec:
+    """A unit vector perpendicular to the unit vector k."""
+    a = (1.0, 0.0, 0.0) if abs(k[0]) < 0.6 else (0.0, 1.0, 0.0)
+    v = axpy(-dot(a, k), k, a)
+    return scale(1.0 / norm(v), v)

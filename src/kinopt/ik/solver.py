@@ -27,6 +27,7 @@ import numpy as np
 
 from kinopt._intrinsics import HAS_CLOCK
 from kinopt._validate import FloatArray, as_int, as_positive_float
+from kinopt.analytic.kernel import MAX_SOLUTIONS, all_solutions_kernel
 from kinopt.errors import KinoptError
 from kinopt.ik.driver import (
     BAD_START,
@@ -52,8 +53,7 @@ from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
-from kinopt.pose import rotation_angle
-from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
+from kinopt.status import CODE_CONVERGED
 
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
@@ -297,6 +297,9 @@ class IKSolver:
             bodies, sc, own = self.bodies, self.scene, self_collision
             self._clearance = lambda q: bodies.clearances(q, sc, own)
         self._analytic: Any = None
+        self._analytic_entry: dict[bool, Any] = {}
+        self._no_history = np.empty((0, 5 + model.n))
+        self._no_history.setflags(write=False)
         if method in ("analytic", "auto"):
             self._analytic = self._analytic_solver(method)
         self._constrained: ConstrainedIK | None = None
@@ -329,33 +332,37 @@ class IKSolver:
             raise KinoptError(f"method='analytic' needs {why}")
         return None
 
+    def _analytic_q0(self, q0: Any) -> FloatArray:
+        """q0 for the analytic kernel: an (n,) float64 array as given (the kernel checks
+        its values), or the default start."""
+        if q0 is None:
+            return self._start
+        q = np.asarray(q0, dtype=np.float64)
+        if q.shape != (self.model.n,) or not q.flags.c_contiguous:
+            q = self.model.check_q(q0, "q0")
+        return q
+
     def _solve_analytic(self, t: FloatArray, q: FloatArray) -> IKResult | None:
         """The analytic solve of one target (None: "auto" found no solution, LM goes on)."""
         ik = self._analytic
-        if not np.isfinite(t).all():
-            self._raise_bad_input(BAD_TARGET, t, q, "target", "q0")
-        if not ((q >= self.model.lower) & (q <= self.model.upper)).all():
-            self._raise_bad_input(BAD_START, t, q, "target", "q0")
         fixed = ik.fixed_joint
-        count, accurate = ik.solve_into(t, q, 0.0 if fixed is None else float(q[fixed]))
-        n = self.model.n
-        if count == 0 and self.method == "auto":
+        held = 0.0 if fixed is None else float(q[fixed])
+        out = np.empty((MAX_SOLUTIONS, self.model.n))
+        args = (ik.data, t, q, held, self.orientation_weight, out)
+        writable = q.flags.writeable  # (a read-only array is another type: its own entry)
+        entry = self._analytic_entry.get(writable)
+        if entry is None:  # (the first solve of this type: dispatch, then go direct)
+            all_solutions_kernel(*args)
+            entry = self._analytic_entry[writable] = entry_point(all_solutions_kernel, args)
+        count, f, ep, er, code = entry(*args)
+        if code < 0:
+            self._raise_bad_input(code, t, q, "target", "q0")
+        if code != CODE_CONVERGED and self.method == "auto":
             return None
-        if count:
-            sols = ik.out[:count].copy()
-            ep, er = float(ik.errors[0, 0]), float(ik.errors[0, 1])
-            best, code = sols[0], CODE_CONVERGED
-        else:
-            sols = np.empty((0, n))
-            pose = self.model.fk(q)
-            ep = float(np.linalg.norm(pose[:3, 3] - t[:3, 3]))
-            er = rotation_angle(pose, t)
-            best = q.copy()
-            code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
-        w = self.orientation_weight
-        f = 0.5 * (ep * ep + (w * er) ** 2)
-        outcome = Outcome(best, f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
-        return IKResult(outcome, np.empty((0, 5 + n)), self._spec, sols)
+        sols = out[:count]
+        best = sols[0] if count else q.copy()
+        outcome = tuple.__new__(Outcome, (best, f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0))
+        return IKResult(outcome, self._no_history, self._spec, sols)
 
     def _with_collision(
         self, scene: Any, collision: Any, margin: Any, self_collision: bool
@@ -497,11 +504,11 @@ class IKSolver:
         default start); returns an :class:`~kinopt.IKResult` (never raises for a target it
         cannot reach; raises KinoptError for bad input)."""
         t = self._target(target)
-        q = self._q0(q0)
         if self._analytic is not None:
-            res = self._solve_analytic(t, q)
+            res = self._solve_analytic(t, self._analytic_q0(q0))
             if res is not None:
                 return res
+        q = self._q0(q0)
         if self._constrained is not None:
             return self.solve_warm(target, q)[0]
         history = np.empty((self._rows, 5 + q.shape[0]))
