@@ -63,7 +63,10 @@ class Tracker:
         method, orientation, orientation_weight, tol, rotation_tol, max_iter: as
             :class:`kinopt.IKSolver` (no restarts, no time limit); with "sqp" or "ipm"
             each step is warm-started from the last success's q and constraint multipliers
-            (:meth:`kinopt.IKSolver.solve_warm`; the interior point with mu0 = 1e-6).
+            (:meth:`kinopt.IKSolver.solve_warm`; the interior point with mu0 = 1e-6); with
+            "analytic" (or "auto") each step takes the exact solution nearest the last q (a
+            7-joint arm: its held joint searched from the last q's value outward), and where
+            that one is more than max_step away (or there is none), LM's step from q.
         max_step: largest allowed change of any joint per step [rad or m]; None: no bound.
         scene, collision, margin, self_collision: collision avoidance on every step, as
             :class:`kinopt.IKSolver` (models; a Robot takes a CollisionTask in its stack).
@@ -90,7 +93,7 @@ class Tracker:
         *,
         tasks: Any = None,
         frame: str | None = None,
-        method: Literal["bfgs", "lm", "sqp", "ipm"] = "lm",
+        method: Literal["bfgs", "lm", "sqp", "ipm", "analytic", "auto"] = "lm",
         orientation: Literal["full"] | None = "full",
         orientation_weight: float = 0.5,
         tol: float = 1e-9,
@@ -132,6 +135,7 @@ class Tracker:
             collision=collision,
             margin=margin,
             self_collision=self_collision,
+            held_search="nearest",
         )
         q = model.check_q(q0, "q0")
         if ((q < model.lower) | (q > model.upper)).any():
@@ -146,6 +150,22 @@ class Tracker:
             self.swept = SweptCheck(self.solver.bodies, self.solver.scene, margin, self_collision)
         self.q = q.copy()
         self._multipliers: FloatArray | None = None  # sqp / ipm: the last success's
+        # analytic / auto: where the nearest exact solution is more than max_step away (a
+        # 7-joint arm whose held joint must move, a branch ending at a limit), LM from q
+        self._local: IKSolver | None = None
+        if method in ("analytic", "auto"):
+            self._local = IKSolver(
+                model, orientation=orientation, orientation_weight=orientation_weight,
+                tol=tol, rotation_tol=rotation_tol, max_iter=max_iter, restarts=0,
+                timeout=None, table_seeds=0,
+            )  # fmt: skip
+
+    def _within_step(self, res: IKResult) -> bool:
+        """A success no further than max_step from q (any success without max_step)."""
+        if not res.success or self.max_step is None:
+            return res.success
+        assert not isinstance(self.model, Robot)
+        return max_joint_change(res.q, self.q, self.model.wrap) <= self.max_step
 
     def step(self, target: Any) -> IKResult | TaskResult:
         """Solve for ``target`` from the current q; on success move there, else stay.
@@ -168,10 +188,10 @@ class Tracker:
             res, lam = self.solver.solve_warm(target, self.q, self._multipliers)
         else:
             res, lam = self.solver.solve(target, self.q), None
-        if res.success and self.max_step is not None:
-            assert not isinstance(self.model, Robot)
-            if max_joint_change(res.q, self.q, self.model.wrap) > self.max_step:
-                res = res.with_status(Status.TARGET_LOST)
+        if not self._within_step(res) and self._local is not None:
+            res = self._local.solve(target, self.q)  # (no exact solution near: a local step)
+        if not self._within_step(res):
+            res = res.with_status(Status.TARGET_LOST) if res.success else res
         if res.success and self.swept is not None:  # the motion to it, not only its end
             assert not isinstance(self.model, Robot)
             end = self.q + joint_change(res.q, self.q, self.model.wrap)

@@ -39,6 +39,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic.limits import nearest_copy
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
 from kinopt.analytic.three_parallel import three_parallel_ik
 from kinopt.analytic.vec3 import (
@@ -72,8 +73,10 @@ REACH = 1e-4  # [m, rad]
 RCOND = 1e-12
 ACCURACY = 1e-10
 SAME = 1e-7
-TWO_PI = 2.0 * np.pi
 MAX_SOLUTIONS = 8
+# Held-joint values at which a failed search asks whether the target is reached outside
+# the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
+CENSUS_VALUES = 4
 
 # The layout of the data array: the chain (n <= 7 joints) for FK and limits, then the 6R
 # decomposition, then the held joint's axis line and the tip at q = 0.
@@ -81,7 +84,8 @@ N, HELD, FAMILY, POSITION, REVERSED = 0, 1, 2, 3, 4
 H, P, RT, LOWER, UPPER = 5, 26, 50, 59, 66  # h (7, 3), p (8, 3), tip rotation, limits (7)
 DH, DO, DP, DC0, DS, DPT, DRT = 73, 91, 109, 130, 133, 136, 139  # the 6R decomposition's
 HA, HO, MR, MP = 148, 151, 154, 163  # the held joint's axis and point; M's rotation, position
-SIZE = 166
+DLO, DHI = 166, 172  # the limits in the 6R decomposition's joint order
+SIZE = 178
 
 
 def pack(
@@ -98,6 +102,9 @@ def pack(
     g[P : P + 3 * (n + 1)] = p.ravel()
     g[RT : RT + 9] = rt.ravel()
     g[LOWER : LOWER + n], g[UPPER : UPPER + n] = lower, upper
+    six = [j for j in range(n) if j != held]
+    order = six[::-1] if reversed_ else six
+    g[DLO : DLO + 6], g[DHI : DHI + 6] = lower[order], upper[order]
     for at, a in ((DH, dh), (DO, do), (DP, dp), (DC0, c0), (DS, s), (DPT, pt), (DRT, drt),
                   (HA, axis), (HO, point), (MR, tip[:3, :3]), (MP, tip[:3, 3])):  # fmt: skip
         g[at : at + a.size] = a.ravel()
@@ -243,18 +250,6 @@ def _polish(
 
 
 @njit(cache=True)
-def _nearest_copy(v: float, lo: float, hi: float, ref: float) -> tuple[float, bool]:
-    """The copy v + 2 pi k within [lo, hi] nearest ref (any k; unlimited: nearest ref)."""
-    k = np.round((ref - v) / TWO_PI)  # (the copy nearest ref), then into the limits
-    first = np.ceil((lo - 1e-12 - v) / TWO_PI) if np.isfinite(lo) else -np.inf
-    last = np.floor((hi + 1e-12 - v) / TWO_PI) if np.isfinite(hi) else np.inf
-    if first > last:
-        return v, False
-    c = v + TWO_PI * min(max(k, first), last)
-    return min(max(c, lo), hi), True
-
-
-@njit(cache=True)
 def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
     """0, or the status of bad input (a target not a finite rigid transform; q0 not finite
     or outside the limits)."""
@@ -267,42 +262,40 @@ def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
 
 
 @njit(cache=True)
-def all_solutions_kernel(
-    g: FloatArray, target: FloatArray, q0: FloatArray, held: float, weight: float,
-    out: FloatArray,
-) -> tuple[int, float, float, float, int]:  # fmt: skip
-    """(count, cost, position error [m], rotation error [rad], status): every solution
-    into the first ``count`` rows of ``out`` (MAX_SOLUTIONS, n), nearest q0 first (module
-    text); the cost 0.5 (e_p^2 + (weight e_r)^2) and errors of the first, or of q0 where
-    there is none; status converged, LIMITS_VIOLATED where solutions exist only outside
-    the limits, UNREACHABLE where none exists, or BAD_TARGET / BAD_START. ``held``: the
-    held joint's angle [rad] (a 7-joint chain; ignored for 6). (Scalars out, the array
-    given: boxing an array for Python costs about a microsecond.)"""
+def _candidates(g: FloatArray, r6: Mat, t6: Vec, prune: bool, cand: FloatArray) -> int:
+    """The family kernel's candidates for the 6R target (r6, t6) into cand; ``prune``:
+    branches with a joint outside its limits (every copy) dropped as they are found."""
+    dh, do, dp = g[DH : DH + 18].reshape(6, 3), g[DO : DO + 18].reshape(6, 3), g[DP : DP + 21]
+    lo, hi = g[DLO : DLO + 6], g[DHI : DHI + 6]
+    if g[FAMILY] == FAMILY_THREE_PARALLEL:
+        return three_parallel_ik(dh, dp.reshape(7, 3), _mat(g, DRT), r6, t6, lo, hi, prune, cand)
+    return spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
+                              int(g[POSITION]), r6, t6, lo, hi, prune, cand)  # fmt: skip
+
+
+@njit(cache=True)
+def _solutions(
+    g: FloatArray, r: Mat, t: Vec, q0: FloatArray, held: float, census: bool,
+    out: FloatArray, work: FloatArray,
+) -> tuple[int, int, float, float]:  # fmt: skip
+    """(count, accurate, position error, rotation error of the first) for target (r, t)
+    with the held joint at ``held``: the kept solutions sorted into out's first rows
+    (module text); when none is kept and ``census``, accurate counts the candidates that
+    reach the target outside the limits. ``work``: scratch of _work_size(n) floats."""
     n = int(g[N])
-    status = _valid(g, target, q0)
-    if status:
-        return 0, 0.0, 0.0, 0.0, status
     hj = int(g[HELD])
-    r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
-    r6, t6 = _six_target(g, r, t, held)
-    # one allocation for the workspace: candidates, q, order, errors, error vector, Jacobian
-    work = np.empty(6 * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n)
     cand = work[: 6 * MAX_SOLUTIONS].reshape(MAX_SOLUTIONS, 6)
     at = 6 * MAX_SOLUTIONS
     q, order = work[at : at + n], work[at + n : at + n + MAX_SOLUTIONS]
     at += n + MAX_SOLUTIONS
     eps, ers = work[at : at + MAX_SOLUTIONS], work[at + MAX_SOLUTIONS : at + 2 * MAX_SOLUTIONS]
     at += 2 * MAX_SOLUTIONS
-    e, jac = work[at : at + 6], work[at + 6 :].reshape(6, n)
-    dh, do, dp = g[DH : DH + 18].reshape(6, 3), g[DO : DO + 18].reshape(6, 3), g[DP : DP + 21]
-    if g[FAMILY] == FAMILY_THREE_PARALLEL:
-        m = three_parallel_ik(dh, dp.reshape(7, 3), _mat(g, DRT), r6, t6, cand)
-    else:
-        m = spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
-                               int(g[POSITION]), r6, t6, cand)  # fmt: skip
+    e, jac = work[at : at + 6], work[at + 6 : at + 6 + 6 * n].reshape(6, n)
+    inside = work[at + 6 + 6 * n : at + 6 + 6 * n + MAX_SOLUTIONS]
+    r6, t6 = _six_target(g, r, t, held)
+    m = _candidates(g, r6, t6, True, cand)
     reverse = g[REVERSED] != 0.0
     count = 0
-    accurate = 0
     for c in range(m):
         k = 0
         for j in range(n):  # (the 6R solution in the chain's joint order)
@@ -311,17 +304,21 @@ def all_solutions_kernel(
             else:
                 q[j] = cand[c, 5 - k] if reverse else cand[c, k]
                 k += 1
+        # the limits first (cheap, and most candidates of a limited arm fail them)
+        within = True
+        for j in range(n):
+            q[j], ok = nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
+            within = within and ok
+        inside[c] = within
+        if not within:
+            continue
         ep, er = _error(g, q, r, t, jac, False, e)
         if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
             ep, er = _polish(g, q, r, t, jac, e)
-        if not (ep <= ACCURACY and er <= ACCURACY):
-            continue
-        accurate += 1
-        inside = True
-        for j in range(n):
-            q[j], ok = _nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
-            inside = inside and ok
-        if not inside:
+            for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
+                within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
+                q[j] = min(max(q[j], g[LOWER + j]), g[UPPER + j])
+        if not (within and ep <= ACCURACY and er <= ACCURACY):
             continue
         duplicate = False
         for i in range(count):
@@ -339,6 +336,24 @@ def all_solutions_kernel(
             dist += (q[j] - q0[j]) ** 2
         eps[count], ers[count], order[count] = ep, er, dist
         count += 1
+    if count == 0:  # why none: do the candidates outside the limits reach the target?
+        accurate = 0
+        if not census:
+            return 0, 0, 0.0, 0.0
+        m = _candidates(g, r6, t6, False, cand)
+        for c in range(m):
+            k = 0
+            for j in range(n):
+                if j == hj:
+                    q[j] = held
+                else:
+                    q[j] = cand[c, 5 - k] if reverse else cand[c, k]
+                    k += 1
+            ep, er = _error(g, q, r, t, jac, False, e)
+            if (ep > ACCURACY or er > ACCURACY) and ep <= REACH and er <= REACH:
+                ep, er = _polish(g, q, r, t, jac, e)
+            accurate += ep <= ACCURACY and er <= ACCURACY
+        return 0, accurate, 0.0, 0.0
     # insertion sort by distance to q0 (at most 8 rows)
     for i in range(1, count):
         j = i
@@ -349,10 +364,137 @@ def all_solutions_kernel(
             for col in range(n):
                 out[j - 1, col], out[j, col] = out[j, col], out[j - 1, col]
             j -= 1
+    return count, count, eps[0], ers[0]
+
+
+@njit(cache=True)
+def _work_size(n: int) -> int:
+    """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
+    return 6 * MAX_SOLUTIONS + n + 4 * MAX_SOLUTIONS + 6 + 6 * n
+
+
+@njit(cache=True)
+def _outcome(
+    g: FloatArray, r: Mat, t: Vec, q0: FloatArray, count: int, accurate: int, ep: float,
+    er: float, weight: float, work: FloatArray,
+) -> tuple[int, float, float, float, int]:  # fmt: skip
+    """What the kernels return (all_solutions_kernel's text)."""
     if count:
-        ep, er, code = eps[0], ers[0], CODE_CONVERGED
+        code = CODE_CONVERGED
     else:
+        n = int(g[N])
+        q = work[:n]
         q[:] = q0
-        ep, er = _error(g, q, r, t, jac, False, e)
+        ep, er = _error(g, q, r, t, work[n : n + 6 * n].reshape(6, n), False, work[7 * n :])
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
     return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
+
+
+@njit(cache=True)
+def all_solutions_kernel(
+    g: FloatArray, target: FloatArray, q0: FloatArray, held: float, weight: float,
+    out: FloatArray,
+) -> tuple[int, float, float, float, int]:  # fmt: skip
+    """(count, cost, position error [m], rotation error [rad], status): every solution
+    into the first ``count`` rows of ``out`` (MAX_SOLUTIONS, n), nearest q0 first (module
+    text); the cost 0.5 (e_p^2 + (weight e_r)^2) and errors of the first, or of q0 where
+    there is none; status converged, LIMITS_VIOLATED where solutions exist only outside
+    the limits, UNREACHABLE where none exists, or BAD_TARGET / BAD_START. ``held``: the
+    held joint's angle [rad] (a 7-joint chain; ignored for 6). (Scalars out, the array
+    given: boxing an array for Python costs about a microsecond.)"""
+    status = _valid(g, target, q0)
+    if status:
+        return 0, 0.0, 0.0, 0.0, status
+    r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
+    work = np.empty(_work_size(int(g[N])))
+    count, accurate, ep, er = _solutions(g, r, t, q0, held, True, out, work)
+    return _outcome(g, r, t, q0, count, accurate, ep, er, weight, work)
+
+
+@njit(cache=True)
+def _van_der_corput(k: int) -> float:
+    """The k-th point of the base-2 van der Corput sequence in (0, 1): 1/2, 1/4, 3/4,
+    1/8, ... (each new point halves the largest gap left)."""
+    x, f = 0.0, 0.5
+    while k:
+        if k & 1:
+            x += f
+        k >>= 1
+        f *= 0.5
+    return x
+
+
+@njit(cache=True)
+def search_kernel(
+    g: FloatArray, target: FloatArray, q0: FloatArray, steps: int, weight: float,
+    out: FloatArray,
+) -> tuple[int, float, float, float, int, float]:  # fmt: skip
+    """A 7-joint chain's solutions by a search over its held joint: as
+    all_solutions_kernel, with the held joint at q0's value first, then at |steps| values
+    across its limits ([-pi, pi] about q0's without): for ``steps`` > 0 coarse to fine (a
+    van der Corput sequence: a branch of in-limit solutions spans an interval of the held
+    angle, which the halving gaps meet early), for ``steps`` < 0 outward from q0's value
+    in steps of range / |steps|, both sides in turn (continuity, for tracking); stops at
+    the first value with a solution in the limits. Returns all_solutions_kernel's tuple
+    and the held angle [rad] the solutions have (q0's where none was found; then the
+    status says what a census at CENSUS_VALUES held values found: an interval of in-limit
+    solutions narrower than the grid can be missed, so for a 7-joint chain a failed search
+    is not a proof)."""
+    status = _valid(g, target, q0)
+    if status:
+        return 0, 0.0, 0.0, 0.0, status, 0.0
+    hj = int(g[HELD])
+    r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
+    work = np.empty(_work_size(int(g[N])))
+    start = q0[hj]
+    lo, hi = g[LOWER + hj], g[UPPER + hj]
+    if not np.isfinite(lo):
+        lo = start - np.pi
+    if not np.isfinite(hi):
+        hi = start + np.pi
+    held = start
+    count, _, ep, er = _solutions(g, r, t, q0, held, False, out, work)
+    k = 1
+    while count == 0 and k <= abs(steps):
+        if steps > 0:
+            held = lo + (hi - lo) * _van_der_corput(k)  # (coarse to fine across the range)
+        else:  # (outward: start + d, start - d, start + 2 d, ...)
+            held = start + (hi - lo) / -steps * ((k + 1) // 2) * (1.0 if k % 2 else -1.0)
+            if not lo <= held <= hi:
+                if abs(held - start) > hi - lo:
+                    break
+                k += 1
+                continue
+        count, _, ep, er = _solutions(g, r, t, q0, held, False, out, work)
+        k += 1
+    any_accurate = 0
+    if count == 0:  # why none: a census of the candidates outside the limits at a few values
+        held = start
+        for k in range(CENSUS_VALUES):
+            value = start if k == 0 else lo + (hi - lo) * _van_der_corput(k)
+            _, any_accurate, _, _ = _solutions(g, r, t, q0, value, True, out, work)
+            if any_accurate:
+                break
+    found = _outcome(g, r, t, q0, count, any_accurate, ep, er, weight, work)
+    return found[0], found[1], found[2], found[3], found[4], held
+
+
+@njit(cache=True, nogil=True)
+def batch_kernel(
+    g: FloatArray, targets: FloatArray, starts: FloatArray, steps: int, weight: float,
+    q: FloatArray, position_error: FloatArray, rotation_error: FloatArray,
+    status: np.ndarray,
+) -> None:  # fmt: skip
+    """Row i: the nearest solution for targets[i] from starts[i] (all_solutions_kernel;
+    search_kernel with ``steps`` > 0, a 7-joint chain), or the start where there is none,
+    with its errors and status. Releases the GIL (callers run slices on threads)."""
+    out = np.empty((MAX_SOLUTIONS, int(g[N])))
+    for i in range(targets.shape[0]):
+        if steps != 0:
+            found = search_kernel(g, targets[i], starts[i], steps, weight, out)
+            count, ep, er, code = found[0], found[2], found[3], found[4]
+        else:
+            found6 = all_solutions_kernel(g, targets[i], starts[i], 0.0, weight, out)
+            count, ep, er, code = found6[0], found6[2], found6[3], found6[4]
+        q[i] = out[0] if count else starts[i]
+        position_error[i], rotation_error[i], status[i] = ep, er, code

@@ -37,6 +37,7 @@ from __future__ import annotations
 from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic.limits import has_copy
 from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp3 import sp3
 from kinopt.analytic.sp6 import sp6
@@ -63,10 +64,12 @@ __all__ = ["three_parallel_ik"]
 
 @njit(cache=True)
 def three_parallel_ik(
-    h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, out: FloatArray
-) -> int:
+    h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, lo: FloatArray, hi: FloatArray,
+    prune: bool, out: FloatArray,
+) -> int:  # fmt: skip
     """The number of candidates written into ``out`` (8, 6) for target rotation r and
-    position t; h (6, 3) axes, p (7, 3) offsets, rt the tip's rotation at q = 0."""
+    position t; h (6, 3) axes, p (7, 3) offsets, rt the tip's rotation at q = 0; with
+    ``prune``, a branch stops at a joint with no copy in [lo, hi] (per joint)."""
     h1, h2, h3, h5, h6 = row(h, 0), row(h, 1), row(h, 2), row(h, 4), row(h, 5)
     p23, p34, p45, p56 = row(p, 2), row(p, 3), row(p, 4), row(p, 5)
     r06 = mmt(r, rt)
@@ -78,9 +81,13 @@ def three_parallel_ik(
     count = 0
     for i in range(npairs):
         q1, q5 = pairs[i, 0], pairs[i, 1]
+        if prune and not (has_copy(q1, lo[0], hi[0]) and has_copy(q5, lo[4], hi[4])):
+            continue
         r1, r5 = rotation(h1, q1), rotation(h5, q5)
         r16 = mtm(r1, r06)
         q6, _ = sp1(mtv(r5, h2), mtv(r16, h2), scale(-1.0, h6))
+        if prune and not has_copy(q6, lo[5], hi[5]):
+            continue
         r234 = mmt(mmt(r16, rotation(h6, q6)), r5)
         q234, _ = sp1(x2, mv(r234, x2), h2)
         v = sub(sub(mtv(r1, p16), row(p, 1)), mv(r234, add(p45, mv(r5, p56))))
@@ -88,6 +95,9 @@ def three_parallel_ik(
         for j in range(n3):
             q3 = t3a if j == 0 else t3b
             q2, _ = sp1(add(p23, rotate(h3, q3, p34)), v, h2)
+            if prune and not (has_copy(q2, lo[1], hi[1]) and has_copy(q3, lo[2], hi[2])
+                              and has_copy(q234 - q2 - q3, lo[3], hi[3])):  # fmt: skip
+                continue
             out[count, 0], out[count, 1], out[count, 2] = q1, q2, q3
             out[count, 3], out[count, 4], out[count, 5] = q234 - q2 - q3, q5, q6
             count += 1

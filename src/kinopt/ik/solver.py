@@ -27,7 +27,13 @@ import numpy as np
 
 from kinopt._intrinsics import HAS_CLOCK
 from kinopt._validate import FloatArray, as_int, as_positive_float
-from kinopt.analytic.kernel import MAX_SOLUTIONS, all_solutions_kernel
+from kinopt.analytic.kernel import (
+    MAX_SOLUTIONS,
+    all_solutions_kernel,
+    batch_kernel,
+    search_kernel,
+)
+from kinopt.analytic.solver import SEARCH_STEPS
 from kinopt.errors import KinoptError
 from kinopt.ik.driver import (
     BAD_START,
@@ -140,10 +146,13 @@ class IKSolver:
             limits as bounds and each collision pair's distance as an inequality.
             "analytic": every solution by subproblem decomposition (:mod:`kinopt.analytic`;
             a SerialChain of 6 revolute joints with a spherical wrist or shoulder or three
-            parallel axes, or of 7 with an end joint held at q0's value; pose targets, no
-            scene), polished to machine precision, in the limits, nearest q0 first: ``q``
-            the nearest, ``solutions`` all. "auto": "analytic" where the chain's structure
-            allows and a solution exists, else "lm".
+            parallel axes, or of 7 whose other six are such with an end joint held; pose
+            targets, no scene), checked by FK and polished to machine precision, in the
+            limits, nearest q0 first: ``q`` the nearest, ``solutions`` all. A 7-joint chain
+            searches its held joint (q0's value first, then 128 values across its range,
+            coarse to fine) and returns the solutions at the first value that has some in
+            the limits; where none has, LM from q0 takes over. "auto": "analytic" where the
+            chain's structure allows and a solution exists, else "lm".
         orientation: "full" solves the 6-D pose; None only the position (chains).
         orientation_weight: w [m/rad] in r = (p - p_t, w log(R R_t')); > 0.
         tol, rotation_tol: success thresholds on the position [m] and rotation [rad] errors,
@@ -176,6 +185,10 @@ class IKSolver:
             the collision bodies, re-checked on the returned q; a target met only closer
             gives IN_COLLISION. A q0 in collision (distance < 0) raises KinoptError.
         self_collision: with collision avoidance, also keep the bodies' link pairs apart.
+        held_search: the order a 7-joint chain's analytic search tries its held joint after
+            q0's value: "spread" (coarse to fine across the range: finds a branch in the
+            fewest tries from an arbitrary q0) or "nearest" (outward from q0's value in
+            equal steps: keeps the held joint near q0's, as tracking wants).
 
     Example:
         >>> import kinopt
@@ -219,6 +232,7 @@ class IKSolver:
         collision: ChainBodies | PlanarBodies | None = None,
         margin: float = 0.01,
         self_collision: bool = True,
+        held_search: Literal["spread", "nearest"] = "spread",
     ) -> None:
         if not isinstance(model, KinematicModel):
             raise KinoptError(
@@ -297,7 +311,10 @@ class IKSolver:
             bodies, sc, own = self.bodies, self.scene, self_collision
             self._clearance = lambda q: bodies.clearances(q, sc, own)
         self._analytic: Any = None
-        self._analytic_entry: dict[bool, Any] = {}
+        self._analytic_entry: dict[tuple[bool, bool], Any] = {}
+        if held_search not in ("spread", "nearest"):
+            raise KinoptError(f"held_search must be 'spread' or 'nearest', got {held_search!r}")
+        self.held_search = held_search
         self._no_history = np.empty((0, 5 + model.n))
         self._no_history.setflags(write=False)
         if method in ("analytic", "auto"):
@@ -345,20 +362,21 @@ class IKSolver:
     def _solve_analytic(self, t: FloatArray, q: FloatArray) -> IKResult | None:
         """The analytic solve of one target (None: "auto" found no solution, LM goes on)."""
         ik = self._analytic
-        fixed = ik.fixed_joint
-        held = 0.0 if fixed is None else float(q[fixed])
         out = np.empty((MAX_SOLUTIONS, self.model.n))
-        args = (ik.data, t, q, held, self.orientation_weight, out)
-        writable = q.flags.writeable  # (a read-only array is another type: its own entry)
-        entry = self._analytic_entry.get(writable)
+        seven = ik.fixed_joint is not None  # (a search over the held joint)
+        kernel = search_kernel if seven else all_solutions_kernel
+        steps = (SEARCH_STEPS if self.held_search == "spread" else -SEARCH_STEPS) if seven else 0
+        args = (ik.data, t, q, steps if seven else 0.0, self.orientation_weight, out)
+        key = (seven, q.flags.writeable)  # (a read-only array is another type: its own entry)
+        entry = self._analytic_entry.get(key)
         if entry is None:  # (the first solve of this type: dispatch, then go direct)
-            all_solutions_kernel(*args)
-            entry = self._analytic_entry[writable] = entry_point(all_solutions_kernel, args)
-        count, f, ep, er, code = entry(*args)
+            kernel(*args)
+            entry = self._analytic_entry[key] = entry_point(kernel, args)
+        count, f, ep, er, code = entry(*args)[:5]
         if code < 0:
             self._raise_bad_input(code, t, q, "target", "q0")
-        if code != CODE_CONVERGED and self.method == "auto":
-            return None
+        if code != CODE_CONVERGED and (self.method == "auto" or seven):
+            return None  # (LM goes on; a 7-joint search can miss a narrow branch)
         sols = out[:count]
         best = sols[0] if count else q.copy()
         outcome = tuple.__new__(Outcome, (best, f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0))
@@ -704,13 +722,48 @@ class IKSolver:
             from tqdm import tqdm
 
             bar = tqdm(total=count, unit="IK", desc="solve_batch")
+        rest = None  # (analytic: the targets LM still solves)
+        if self._analytic is not None:
+            out.nit[:], out.attempts[:] = 0, 1
+            ik = self._analytic
+            steps = 0 if ik.fixed_joint is None else (
+                SEARCH_STEPS if self.held_search == "spread" else -SEARCH_STEPS)  # fmt: skip
+            w = self.orientation_weight
+            pool = _thread_pool()
+            for lo in chunks:
+                hi = min(lo + chunk_size, count)
+                tasks = [(a, min(a + _TASK, hi)) for a in range(lo, hi, _TASK)]
+                jobs = [pool.submit(batch_kernel, ik.data, arr[a:b], starts[a:b], steps, w,
+                                    out.q[a:b], out.position_error[a:b],
+                                    out.rotation_error[a:b], out.status[a:b])
+                        for a, b in tasks]  # fmt: skip
+                for future in jobs:
+                    future.result()
+            fallback = self.method == "auto" or steps != 0
+            rest = np.flatnonzero(out.status > 0) if fallback else np.empty(0, dtype=np.int64)
+            if bar is not None:
+                bar.update(count - rest.size)
 
         def solve_slice(lo: int, hi: int) -> None:
-            part = BatchOut(*(a[lo:hi] for a in out))
+            if rest is None:
+                part = BatchOut(*(a[lo:hi] for a in out))
+                self._family.batch(
+                    self._data, arr[lo:hi], starts[lo:hi], self._bounds, self._thresholds,
+                    self._params, self._table, self._rows, part,
+                )  # fmt: skip
+                return
+            pick = rest[lo:hi]  # (the analytic misses, by LM)
+            part = BatchOut(*(np.ascontiguousarray(a[pick]) for a in out))
             self._family.batch(
-                self._data, arr[lo:hi], starts[lo:hi], self._bounds, self._thresholds,
-                self._params, self._table, self._rows, part,
+                self._data, np.ascontiguousarray(arr[pick]), np.ascontiguousarray(starts[pick]),
+                self._bounds, self._thresholds, self._params, self._table, self._rows, part,
             )  # fmt: skip
+            for full, got in zip(out, part, strict=True):
+                full[pick] = got
+
+        if rest is not None:
+            count = rest.size
+            chunks = range(0, count, chunk_size)
 
         pool = _thread_pool()
         for lo in chunks:
