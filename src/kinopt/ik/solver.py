@@ -364,8 +364,8 @@ class IKSolver:
         ik = self._analytic
         out = np.empty((MAX_SOLUTIONS, self.model.n))
         seven = ik.fixed_joint is not None  # (a search over the held joint)
-        kernel = search_kernel if seven else all_solutions_kernel
-        steps = (SEARCH_STEPS if self.held_search == "spread" else -SEARCH_STEPS) if seven else 0
+        kernel: Any = search_kernel if seven else all_solutions_kernel
+        steps = SEARCH_STEPS if self.held_search == "spread" else -SEARCH_STEPS
         args = (ik.data, t, q, steps if seven else 0.0, self.orientation_weight, out)
         key = (seven, q.flags.writeable)  # (a read-only array is another type: its own entry)
         entry = self._analytic_entry.get(key)
