@@ -134,3 +134,66 @@ def test_iksolver_auto_falls_back_to_lm_and_analytic_refuses_what_it_cannot_solv
         solver.solve(np.full((4, 4), np.nan))
     with pytest.raises(kinopt.KinoptError, match="q0 must lie within the joint limits"):
         solver.solve(chain.fk(np.zeros(6)), q0=np.full(6, 7.0))
+
+
+def test_seven_joints_search_the_held_joint_and_solve_exactly(rng) -> None:
+    chain = chain_of("panda")
+    solver = kinopt.IKSolver(chain, method="analytic")
+    for _ in range(20):
+        q = rng.uniform(chain.lower, chain.upper)
+        start = rng.uniform(chain.lower, chain.upper)  # (a random seed, as TRAC-IK's protocol)
+        res = solver.solve(chain.fk(q), q0=start)
+        assert res.success and res.position_error <= 1e-12 and res.rotation_error <= 1e-12
+        for s in res.solutions:
+            pose = chain.fk(s)
+            assert np.linalg.norm(pose[:3, 3] - chain.fk(q)[:3, 3]) <= 1e-12
+            assert ((s >= chain.lower) & (s <= chain.upper)).all()
+        if res.nit == 0:  # (found by the search: every solution at one held angle)
+            assert np.ptp(res.solutions[:, 6]) == 0.0
+    # q0's own held angle first: the source configuration comes back when it is q0
+    q = rng.uniform(chain.lower, chain.upper)
+    assert np.abs(solver.solve(chain.fk(q), q0=q).q - q).max() <= 1e-9
+    far = solver.solve(kinopt.pose([2.0, 0.0, 0.5]))  # (out of reach: LM's answer, not a success)
+    assert not far.success and far.nit > 0
+
+
+def test_analytic_batch_matches_solve_and_tracking_follows_the_nearest_solution(rng) -> None:
+    for name in ("ur5", "panda"):
+        chain = chain_of(name)
+        lo = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
+        hi = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
+        targets = np.array([chain.fk(rng.uniform(lo, hi)) for _ in range(12)])
+        targets[3, 0, 3] = 5.0  # (out of reach)
+        solver = kinopt.IKSolver(chain, method="analytic")
+        batch = solver.solve_batch(targets)
+        for i, t in enumerate(targets):
+            one = solver.solve(t)
+            assert batch.success[i] == one.success
+            np.testing.assert_array_equal(batch.q[i], one.q)
+        assert not batch.success[3] and batch.success.sum() == 11
+    chain = chain_of("ur5")
+    q = np.array([0.3, -1.2, 1.4, -0.6, 1.1, 0.4])
+    tracker = kinopt.Tracker(chain, q0=q, method="analytic", max_step=0.05)
+    for k in range(1, 40):  # a smooth path in joint space: tracked exactly, no branch jump
+        res = tracker.step(chain.fk(q + 0.01 * k * np.sin(np.arange(6) + 1.0)))
+        assert res.success and res.position_error <= 1e-12
+    np.testing.assert_allclose(tracker.q, q + 0.39 * np.sin(np.arange(6) + 1.0), atol=1e-9)
+
+
+def test_all_solutions_without_limits_and_bad_input() -> None:
+    chain = chain_of("kinova")
+    lo = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
+    hi = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
+    target = chain.fk(lo + 0.37 * (hi - lo))  # (a generic pose: 8 solutions)
+    inside = AnalyticIK(chain).solve(target)
+    everywhere = AnalyticIK(chain, limits=False).solve(target)
+    assert len(everywhere) == 8 and 1 <= len(inside) <= len(everywhere)
+    solver = kinopt.IKSolver(chain, method="analytic")
+    skew = target.copy()
+    skew[:3, :3] *= 1.01  # (not a rotation)
+    with pytest.raises(kinopt.KinoptError, match="rigid transform"):
+        solver.solve(skew)
+    with pytest.raises(kinopt.KinoptError, match="4x4"):
+        solver.solve(np.eye(3))
+    with pytest.raises(kinopt.KinoptError, match="held_search"):
+        kinopt.IKSolver(chain, method="analytic", held_search="random")
