@@ -91,7 +91,8 @@ def test_ik_plot_writes_a_png(tmp_path: Path) -> None:
 
 
 def test_demo_writes_its_figures(tmp_path: Path, capsys) -> None:
-    assert main(["demo", "--out", str(tmp_path), "--starts", "60", "--plan-starts", "10"]) == 0
+    argv = ["demo", "--out", str(tmp_path), "--starts", "60", "--plan-starts", "10"]
+    assert main([*argv, "--basin-starts", "30"]) == 0
     text = capsys.readouterr().out
     for name in (
         "ik_solution.png",
@@ -101,10 +102,12 @@ def test_demo_writes_its_figures(tmp_path: Path, capsys) -> None:
         "plan_joints.png",
         "plan_outer_loop.png",
         "plan_motion.gif",
+        "ur5_solutions.png",
     ):
         assert (tmp_path / name).stat().st_size > 10_000
     assert "bfgs" in text and "nearest true solution" in text and "census" in text
     assert "equivalence theorem" in text and "misses the target" in text
+    assert "8 exact solutions" in text and "every solution LM found is one" in text
 
 
 def test_plan_json_plot_and_animation(tmp_path: Path, capsys) -> None:

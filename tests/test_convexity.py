@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from kinopt import KinoptError, PlanarArm, convexity_gap, local_minima, wrap_angles
-from kinopt.demo import census, seed_convexity_gaps
+from kinopt.convexity import solution_basins
+from kinopt.demo import UR5_Q, census, seed_convexity_gaps, ur5_chain
 
 
 @pytest.mark.parametrize("length", [0.5, 1.0, 3.0])
@@ -62,3 +63,27 @@ def test_wrap_angles() -> None:
     np.testing.assert_allclose(
         wrap_angles([np.pi, -np.pi, 3 * np.pi, 0.5]), [-np.pi, -np.pi, -np.pi, 0.5]
     )
+
+
+def test_exact_census_every_lm_end_is_one_of_the_analytic_solutions() -> None:
+    chain = ur5_chain()
+    target = chain.fk(UR5_Q)
+    b = solution_basins(chain, target, starts=40, grid=7)
+    assert len(b.solutions) == 8  # (a generic UR5 pose: 2 x 2 x 2)
+    for q in b.solutions:
+        pose = chain.fk(q)
+        assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-12
+    # every start accounted for: a solution (matched, else solution_basins raises) or none
+    assert b.counts.sum() + (b.reached < 0).sum() == 40 and b.counts.sum() > 0
+    assert (b.counts > 0).sum() >= 3  # (the random starts reach several solutions)
+    assert b.grid.shape == (7, 7) and (b.grid >= -1).all() and (b.grid < 8).all()
+    with pytest.raises(KinoptError, match="joints"):
+        solution_basins(chain, target, starts=2, grid=2, joints=(1, 1))
+    with pytest.raises(KinoptError, match="no exact solution"):
+        solution_basins(chain, kinopt_pose_far(), starts=2, grid=2)
+
+
+def kinopt_pose_far() -> np.ndarray:
+    far = np.eye(4)
+    far[0, 3] = 5.0  # (beyond a UR5's reach)
+    return far

@@ -16,7 +16,9 @@ real d: all three points give d = (l^2 + 1)/2 and the gap is 0. The same points 
 The seed's segment does violate convexity at other weights: at alpha = 3/4 the gap is l.
 
 :func:`local_minima` runs many seeded starts without restarts and groups the stationary points
-they reach, modulo 2 pi per joint.
+they reach, modulo 2 pi per joint. :func:`solution_basins` does the same for a 6-joint arm
+whose every solution is known exactly (:mod:`kinopt.analytic`): which of them a local solver
+reaches, from where.
 """
 
 from __future__ import annotations
@@ -31,7 +33,14 @@ from kinopt.errors import KinoptError
 from kinopt.ik import Method, build_ik
 from kinopt.models.planar import PlanarArm
 
-__all__ = ["MinimaCensus", "convexity_gap", "local_minima", "wrap_angles"]
+__all__ = [
+    "MinimaCensus",
+    "SolutionBasins",
+    "convexity_gap",
+    "local_minima",
+    "solution_basins",
+    "wrap_angles",
+]
 
 
 def wrap_angles(q: Any) -> FloatArray:
@@ -170,3 +179,87 @@ def _projected_grad_norm(g: FloatArray, q: FloatArray, arm: PlanarArm) -> float:
     at_lower = (q <= arm.lower) & (g > 0.0)
     at_upper = (q >= arm.upper) & (g < 0.0)
     return float(np.linalg.norm(np.where(at_lower | at_upper, 0.0, g)))
+
+
+@dataclass(frozen=True)
+class SolutionBasins:
+    """Every IK solution of a pose target and which one a local solver reaches from where
+    (:func:`solution_basins`).
+
+    Attributes:
+        solutions: (k, n) every exact solution (the analytic method), nearest the
+            reference configuration first.
+        starts: (m, n) the random starts; reached: (m,) the solution each start's local
+            solve ended at (an index into ``solutions``), -1 where it ended without success.
+        joints: the two joints (0-based) of the slice map; values: (g,) their angles [rad].
+        grid: (g, g) the solution reached from each point of the slice (joint
+            ``joints[0]`` at values[row], ``joints[1]`` at values[col], the others at
+            solutions[0]'s), -1 where none.
+    """
+
+    solutions: FloatArray
+    starts: FloatArray
+    reached: np.ndarray
+    joints: tuple[int, int]
+    values: FloatArray
+    grid: np.ndarray
+
+    @property
+    def counts(self) -> np.ndarray:
+        """(k,) how many random starts reached each solution."""
+        return np.bincount(self.reached[self.reached >= 0], minlength=len(self.solutions))
+
+
+def solution_basins(
+    chain: Any,
+    target: Any,
+    *,
+    starts: int = 200,
+    seed: int = 0,
+    grid: int = 41,
+    joints: tuple[int, int] = (1, 2),
+    max_iter: int = 200,
+) -> SolutionBasins:
+    """The seed's census of local minima made exact: every solution of ``target`` (a 4x4
+    pose) by subproblem decomposition (``IKSolver(chain, method="analytic")``), then
+    single LM solves (no restarts, at most ``max_iter`` iterations: the basins, not the
+    iteration budget) from ``starts`` seeded random configurations and from
+    each point of a ``grid`` x ``grid`` slice over two joints, each end matched to the
+    solution it equals (every joint within 1e-6 rad, modulo 2 pi). A successful end that
+    matches none would be a solution the decomposition missed: KinoptError.
+    """
+    from kinopt.ik import IKSolver
+
+    starts = as_int(starts, "starts", minimum=1)
+    seed = as_int(seed, "seed", minimum=0)
+    grid = as_int(grid, "grid", minimum=2)
+    exact = IKSolver(chain, method="analytic").solve(target)
+    if not exact.success:
+        raise KinoptError(f"target has no exact solution within the limits ({exact.status})")
+    sols = exact.solutions
+    if len(set(joints)) != 2 or not all(0 <= j < chain.n for j in joints):
+        raise KinoptError(f"joints must be two distinct joints in [0, {chain.n}), got {joints}")
+    local = IKSolver(chain, restarts=0, timeout=None, table_seeds=0, max_iter=max_iter)
+
+    def reach(q0: FloatArray) -> int:
+        res = local.solve(target, q0)
+        if not res.success:
+            return -1
+        diff = np.abs(wrap_angles(sols - res.q)).max(axis=1)
+        if diff.min() > 1e-6:
+            raise KinoptError(f"LM found a solution the decomposition missed: {res.q}")
+        return int(diff.argmin())
+
+    rng = np.random.default_rng(seed)
+    lo = np.maximum(chain.lower, -np.pi)
+    hi = np.minimum(chain.upper, np.pi)
+    qs = rng.uniform(lo, hi, size=(starts, chain.n))
+    reached = np.array([reach(q) for q in qs], dtype=np.int64)
+    values = np.linspace(-np.pi, np.pi, grid)
+    cells = np.empty((grid, grid), dtype=np.int64)
+    for a, va in enumerate(values):
+        for b, vb in enumerate(values):
+            q = sols[0].copy()
+            q[joints[0]], q[joints[1]] = va, vb
+            cells[a, b] = reach(np.clip(q, chain.lower, chain.upper))
+    return SolutionBasins(sols, qs, reached, (joints[0], joints[1]), values, cells)

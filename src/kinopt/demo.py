@@ -10,9 +10,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from kinopt._validate import FloatArray
-from kinopt.convexity import MinimaCensus, convexity_gap, local_minima
+from kinopt.convexity import (
+    MinimaCensus,
+    SolutionBasins,
+    convexity_gap,
+    local_minima,
+    solution_basins,
+)
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
+from kinopt.models.serial import SerialChain
 from kinopt.motion import MotionPlan, build_motion, plan_motion, solve_plan_from
 
 #: The seed's 4-link arm and target, and the start the demo documents.
@@ -21,6 +28,18 @@ SEED_TARGET = (0.0, 0.0)
 DEMO_Q0 = (0.3, 0.3, 0.3, 0.3)
 #: The solution the seed prints (to 4 decimals).
 SEED_THETA = (1.5342, 3.7950, 4.5470, 0.7437)
+
+#: The exact census: a UR5 (standard DH, joints within +-2 pi, as the real arm's) and the
+#: pose of UR5_Q.
+UR5_DH = (
+    (0.0, np.pi / 2, 0.089159, 0.0),
+    (-0.425, 0.0, 0.0, 0.0),
+    (-0.39225, 0.0, 0.0, 0.0),
+    (0.0, np.pi / 2, 0.10915, 0.0),
+    (0.0, -np.pi / 2, 0.09465, 0.0),
+    (0.0, 0.0, 0.0823, 0.0),
+)
+UR5_Q = (0.4, -1.1, 1.3, -0.8, 1.2, 0.3)
 
 #: Census case: a 2-link arm with the seed's +-3 pi/4 limits and a target behind it.
 CENSUS_LENGTHS = (1.0, 1.0)
@@ -93,6 +112,17 @@ def census_arm() -> PlanarArm:
 def census(starts: int = 200) -> MinimaCensus:
     """Distinct minima of d for the census example (LM keeps the starts inside the limits)."""
     return local_minima(census_arm(), CENSUS_TARGET, starts=starts, method="lm")
+
+
+def ur5_chain() -> SerialChain:
+    """The UR5 of the exact census (its DH table, every joint within +-2 pi)."""
+    return SerialChain.from_dh(UR5_DH, lower=[-2 * np.pi] * 6, upper=[2 * np.pi] * 6)
+
+
+def exact_census(starts: int = 200, grid: int = 41) -> SolutionBasins:
+    """Every solution of the UR5 pose and which one LM reaches from where."""
+    chain = ur5_chain()
+    return solution_basins(chain, chain.fk(UR5_Q), starts=starts, grid=grid)
 
 
 #: The seed's motion-planning case and its reported stage velocity.

@@ -12,7 +12,8 @@ HELP = "replay the seed's story and write its figures"
 DESCRIPTION = """\
 Recompute every figure of the seed write-up (IK of the 4-link arm, the convexity
 counterexample, the local-minima census, minimum-energy motion planning with and without
-joint limits), print what we found, and write the figures to --out."""
+joint limits; then, exactly, every solution of a UR5 pose and which one a local solver
+reaches from where), print what we found, and write the figures to --out."""
 
 
 def add_parser(sub: Any) -> None:
@@ -23,6 +24,9 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("--starts", type=int, default=200, help="starts of the minima census")
     p.add_argument("--plan-starts", type=int, default=20, help="starts of the planning search")
+    p.add_argument(
+        "--basin-starts", type=int, default=200, help="random LM starts of the exact census"
+    )
     p.set_defaults(func=run)
 
 
@@ -37,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
         plot_convexity,
         save_figure,
     )
+    from kinopt.viz.spatial import plot_solution_basins
 
     out = Path(args.out)
     arm = demo.seed_arm()
@@ -121,6 +126,20 @@ def run(args: argparse.Namespace) -> int:
         f"   with limits +-3pi/4: {limited.status}, energy {limited.energy:.4f}, "
         f"closest approach to a limit {limited.limit_margin:.1e} rad;\n   {limited.message}"
     )
+    ur5 = demo.ur5_chain()
+    basins = demo.exact_census(args.basin_starts)
+    print(
+        f"\n6. Every solution at once: a UR5 ({ur5.ik_structure.family}), the pose of "
+        f"q = {list(demo.UR5_Q)}"
+    )
+    print(f"   {len(basins.solutions)} exact solutions by subproblem decomposition; LM (one "
+          f"attempt each) from {len(basins.reached)} random starts:")  # fmt: skip
+    for i, (q, c) in enumerate(zip(basins.solutions, basins.counts, strict=True)):
+        qs = np.array2string(q, precision=3, separator=", ", floatmode="fixed", sign=" ")
+        print(f"   #{i}: q = {qs}  {c:>4} starts")
+    missed = int((basins.reached < 0).sum())
+    print(f"   {missed} starts ended at no solution (a local minimum of the error); every "
+          "solution LM found is one of the exact ones")  # fmt: skip
     lims = (-demo.PLAN_LIMIT, demo.PLAN_LIMIT)
     files = [
         save_figure(
@@ -147,6 +166,7 @@ def run(args: argparse.Namespace) -> int:
         ),
         save_figure(plot_outer_history(plans), out / "plan_outer_loop.png"),
         animate_motion(demo.plan_arm(), limited, demo.PLAN_TARGET, out / "plan_motion.gif"),
+        save_figure(plot_solution_basins(ur5, basins), out / "ur5_solutions.png"),
     ]
     print("\nfigures:")
     for f in files:

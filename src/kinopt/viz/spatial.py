@@ -1,4 +1,5 @@
-"""3-D drawing of a serial chain at a configuration, with the target frame."""
+"""3-D drawing of a serial chain at a configuration, with the target frame; the exact census
+of a pose's solutions and their basins."""
 
 from __future__ import annotations
 
@@ -11,7 +12,9 @@ from kinopt.models.serial import SerialChain
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["draw_frame", "plot_chain"]
+    from kinopt.convexity import SolutionBasins
+
+__all__ = ["draw_frame", "plot_chain", "plot_solution_basins"]
 
 
 def draw_frame(ax: Any, t: np.ndarray, length: float, alpha: float = 1.0) -> None:
@@ -49,4 +52,52 @@ def plot_chain(
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
     ax.set_title(title or f"{chain.base_link} -> {chain.tip_link}")
+    return fig
+
+
+def plot_solution_basins(chain: SerialChain, basins: SolutionBasins) -> Figure:
+    """Every solution of one pose (3-D, one colour each), how many random LM starts reached
+    each (and how many ended at no solution), and the slice map of which solution LM
+    reaches from each start of a 2-D slice (:func:`kinopt.convexity.solution_basins`)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from matplotlib.colors import ListedColormap
+    from matplotlib.figure import Figure
+
+    k = len(basins.solutions)
+    colors = [f"C{i}" for i in (0, 1, 2, 3, 4, 5, 6, 8, 9)][:k]  # (C7 is grey: "none")
+    fig = Figure(figsize=(16.0, 5.2), layout="constrained")
+    ax3 = fig.add_subplot(1, 3, 1, projection="3d")
+    for i, q in enumerate(basins.solutions):
+        pts = chain.joint_positions(q)
+        ax3.plot(pts[:, 0], pts[:, 1], pts[:, 2], "-o", color=colors[i], lw=2.5, ms=3,
+                 label=f"#{i}")  # fmt: skip
+    target = chain.fk(basins.solutions[0])
+    draw_frame(ax3, target, 0.12)
+    ax3.set_xlabel("x [m]")
+    ax3.set_ylabel("y [m]")
+    ax3.set_zlabel("z [m]")
+    ax3.legend(fontsize=8, loc="upper left")
+    ax3.set_title(f"all {k} exact solutions of one pose (analytic)")
+    bars = fig.add_subplot(1, 3, 2)
+    counts = basins.counts
+    missed = int((basins.reached < 0).sum())
+    bars.bar(np.arange(k), counts, color=colors)
+    bars.bar([k], [missed], color="0.6")
+    bars.set_xticks(np.arange(k + 1), [f"#{i}" for i in range(k)] + ["none"])
+    bars.set_ylabel("random starts ending there")
+    bars.set_title(f"LM (one attempt) from {len(basins.reached)} random starts")
+    bars.grid(True, axis="y", alpha=0.3)
+    cells = fig.add_subplot(1, 3, 3)
+    cmap = ListedColormap(["0.85", *colors])
+    v = basins.values
+    image = cells.imshow(basins.grid + 1, origin="lower", cmap=cmap, vmin=0, vmax=k,
+                         extent=(v[0], v[-1], v[0], v[-1]), interpolation="nearest")  # fmt: skip
+    del image
+    a, b = basins.joints
+    cells.set_xlabel(f"start of joint {b + 1} [rad]")
+    cells.set_ylabel(f"start of joint {a + 1} [rad]")
+    cells.set_title("which solution LM reaches from where (grey: none)")
+    fig.suptitle("IK is non-convex: one pose, every solution, and each one's basin")
     return fig
