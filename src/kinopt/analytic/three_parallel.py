@@ -19,13 +19,15 @@ about :math:`h_2`.
    subproblem 6, up to four pairs.
 2. :math:`q_6`. With :math:`R_{16} = R_1^T R_{06} = R_{234} R_5 R_6`,
    :math:`R(h_6, -q_6) (R_5^T h_2) = R_{16}^T h_2`: subproblem 1 about :math:`-h_6`.
-3. :math:`q_{234} = q_2 + q_3 + q_4`: :math:`R_{234} = R_{16} R_6^T R_5^T`, subproblem 1
-   about :math:`h_2` on a vector perpendicular to it.
+3. :math:`q_{234} = q_2 + \sigma_3 q_3 + \sigma_4 q_4` (:math:`\sigma_i = h_i^T h_2 = \pm 1`:
+   an axis may point against :math:`h_2`, as a leg's knee does):
+   :math:`R_{234} = R_{16} R_6^T R_5^T`, subproblem 1 about :math:`h_2` on a vector
+   perpendicular to it.
 4. :math:`q_3`. :math:`v = R_1^T p_{16} - p_{12} - R_{234}(p_{45} + R_5 p_{56}) = R_2 (p_{23}
    + R_3 p_{34})`, so :math:`\lVert R_3 p_{34} + p_{23} \rVert = \lVert v \rVert`: subproblem
    3, up to two.
 5. :math:`q_2` takes :math:`p_{23} + R_3 p_{34}` onto v about :math:`h_2` (subproblem 1), and
-   :math:`q_4 = q_{234} - q_2 - q_3`.
+   :math:`q_4 = \sigma_4 (q_{234} - q_2 - \sigma_3 q_3)`.
 
 Up to 8 candidates, written into the first rows of ``out``; a least-squares step on the
 way (a target out of reach along that branch) is not flagged here: the caller checks
@@ -34,6 +36,7 @@ every candidate by FK (:mod:`kinopt.analytic.kernel`).
 
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
@@ -78,6 +81,7 @@ def three_parallel_ik(
     d1 = dot(h2, add(add(row(p, 1), p23), add(p34, p45)))
     pairs, npairs = sp6((h2, m2, h2, m2), (m1, h5, m1, h5), (p16, p56, mv(r06, h6), h6), d1, 0.0)
     x2 = perpendicular(h2)
+    s3, s4 = np.sign(dot(h3, h2)), np.sign(dot(row(h, 3), h2))  # (along h2 or against it)
     count = 0
     for i in range(npairs):
         q1, q5 = pairs[i, 0], pairs[i, 1]
@@ -96,9 +100,9 @@ def three_parallel_ik(
             q3 = t3a if j == 0 else t3b
             q2, _ = sp1(add(p23, rotate(h3, q3, p34)), v, h2)
             if prune and not (has_copy(q2, lo[1], hi[1]) and has_copy(q3, lo[2], hi[2])
-                              and has_copy(q234 - q2 - q3, lo[3], hi[3])):  # fmt: skip
+                              and has_copy(s4 * (q234 - q2 - s3 * q3), lo[3], hi[3])):  # fmt: skip
                 continue
             out[count, 0], out[count, 1], out[count, 2] = q1, q2, q3
-            out[count, 3], out[count, 4], out[count, 5] = q234 - q2 - q3, q5, q6
+            out[count, 3], out[count, 4], out[count, 5] = s4 * (q234 - q2 - s3 * q3), q5, q6
             count += 1
     return count
