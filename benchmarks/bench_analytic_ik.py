@@ -4,6 +4,7 @@ kinopt's ``IKSolver(chain, method="analytic")``, ik-geo (Rust, IK-Geo's authors)
 
     python benchmarks/bench_analytic_ik.py --targets 10000
 
+(and the 7-joint arms, --seven: see :func:`seven`)
 Protocol (TRAC-IK's): seeded random configurations within the limits (a joint without limits
 within [-pi, pi]) give the target poses (kinopt's FK of the URDF chain, tool frame
 included); the solvers take each target in turn, each one call timed alone (the Python call
@@ -111,6 +112,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--targets", type=int, default=10_000)
     parser.add_argument("--robots", default="ur5,ur10,kinova")
+    parser.add_argument("--seven", default="panda,xarm7", help="7-joint robots (from seeds)")
     args = parser.parse_args()
     print(f"- kinopt {kinopt.__version__}; {platform.machine()}, Python "
           f"{platform.python_version()}; {args.targets} targets per robot\n")  # fmt: skip
@@ -168,6 +170,52 @@ def main() -> None:
             print(f"| {name} ({family}) | {label} | {np.median(times[label]) * 1e6:.1f} | "
                   f"{np.mean(times[label]) * 1e6:.1f} | {100 * found[label] / len(qs):.2f}% | "
                   f"{mean} | {worst[label][0]:.1e} / {worst[label][1]:.1e} |")  # fmt: skip
+
+
+    seven(args.seven.split(",") if args.seven else [], args.targets)
+
+
+def seven(robots: list[str], count: int) -> None:
+    """7-joint arms, TRAC-IK's protocol from random seeds: kinopt's analytic method (the held
+    joint searched, LM where the search finds nothing) against kinopt's default LM, each
+    target in turn, one solution each."""
+    if not robots:
+        return
+    print(f"\n7-joint arms, {count} targets, each from a random seed within the limits:\n")
+    print("| robot | solver | success | median [us] | mean [us] | p99 [us] | worst error "
+          "[m / rad] |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|")
+    rng = np.random.default_rng(11)
+    for name in robots:
+        _, base, tip = CHAINS[name]
+        chain = kinopt.SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
+        qs = rng.uniform(chain.lower, chain.upper, size=(count, chain.n))
+        seeds = rng.uniform(chain.lower, chain.upper, size=(count, chain.n))
+        targets = [np.ascontiguousarray(chain.fk(q)) for q in qs]
+        solvers = {
+            "kinopt analytic (held joint searched)": kinopt.IKSolver(chain, method="analytic"),
+            "kinopt LM, defaults": kinopt.IKSolver(chain),
+        }
+        for solver in solvers.values():  # (loads the compiled code, LM's fallback too)
+            solver.solve(targets[0], seeds[0])
+            solver.solve(kinopt.pose([5.0, 0.0, 0.0]), seeds[0])
+        times: dict[str, list[float]] = {label: [] for label in solvers}
+        wins = dict.fromkeys(solvers, 0)
+        worst = {label: [0.0, 0.0] for label in solvers}
+        for t, q0 in zip(targets, seeds, strict=True):
+            for label, solver in solvers.items():
+                start = time.perf_counter()
+                res = solver.solve(t, q0)
+                times[label].append(time.perf_counter() - start)
+                if res.success:
+                    wins[label] += 1
+                    ep, er = errors(chain, res.q, t)
+                    worst[label] = [max(worst[label][0], ep), max(worst[label][1], er)]
+        for label in solvers:
+            us = np.array(times[label]) * 1e6
+            print(f"| {name} | {label} | {100 * wins[label] / count:.2f}% | {np.median(us):.1f} | "
+                  f"{us.mean():.1f} | {np.percentile(us, 99):.1f} | "
+                  f"{worst[label][0]:.1e} / {worst[label][1]:.1e} |")  # fmt: skip
 
 
 if __name__ == "__main__":
