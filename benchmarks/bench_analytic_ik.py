@@ -171,7 +171,6 @@ def main() -> None:
                   f"{np.mean(times[label]) * 1e6:.1f} | {100 * found[label] / len(qs):.2f}% | "
                   f"{mean} | {worst[label][0]:.1e} / {worst[label][1]:.1e} |")  # fmt: skip
 
-
     seven(args.seven.split(",") if args.seven else [], args.targets)
 
 
