@@ -14,9 +14,10 @@ then for each candidate
 2. **polish** only where either is above ``CHECK_TOL`` and both below ``REACH`` (a
    least-squares branch of an unreachable target is left as it is): Gauss-Newton steps
    :math:`J_F \Delta q_F = e` over the free joints F (a held joint stays) by Gaussian
-   elimination; near a singularity the pseudo-inverse cut at ``RCOND`` instead (the step
-   stays in the directions that move the tip), until both are below ``POLISH_TOL`` (at
-   most ``POLISH_STEPS``);
+   elimination; near a singularity the damped normal equations instead,
+   :math:`(J_F^T J_F + \lambda I) \Delta q_F = J_F^T e` with :math:`\lambda` ``DAMPING``
+   times the largest diagonal entry (the step stays in the directions that move the tip),
+   until both are below ``POLISH_TOL`` (at most ``POLISH_STEPS``);
 3. **accept** it when both errors are at most ``ACCURACY``;
 4. **limits**: each joint takes the copy :math:`q_i + 2\pi k` inside its limits nearest to
    q0 (a joint without limits: nearest to q0); a joint with no copy inside drops the
@@ -70,7 +71,7 @@ CHECK_TOL = 5e-13  # [m, rad]
 POLISH_TOL = 1e-14
 POLISH_STEPS = 10
 REACH = 1e-4  # [m, rad]
-RCOND = 1e-12
+DAMPING = 1e-9
 ACCURACY = 1e-10
 SAME = 1e-7
 MAX_SOLUTIONS = 8
@@ -217,6 +218,45 @@ def _solve6(a: FloatArray, b: FloatArray, x: FloatArray) -> bool:
 
 
 @njit(cache=True)
+def _damped(
+    jac: FloatArray,
+    held: int,
+    e: FloatArray,
+    square: FloatArray,
+    rhs: FloatArray,
+    step: FloatArray,
+) -> None:
+    """step = (J^T J + lambda I)^-1 J^T e over the free joints, lambda = DAMPING times J^T J's
+    largest diagonal entry: a step that stays out of the directions that do not move the
+    tip (the pseudo-inverse's, to DAMPING), where J itself is near-singular."""
+    n = jac.shape[1]
+    free = 0
+    for a in range(n):
+        if a == held:
+            continue
+        rhs[free] = 0.0
+        for i in range(6):
+            rhs[free] += jac[i, a] * e[i]
+        other = 0
+        for b in range(n):
+            if b == held:
+                continue
+            v = 0.0
+            for i in range(6):
+                v += jac[i, a] * jac[i, b]
+            square[free, other] = v
+            other += 1
+        free += 1
+    big = 0.0
+    for i in range(6):
+        big = max(big, square[i, i])
+    for i in range(6):
+        square[i, i] += DAMPING * big
+    if not _solve6(square, rhs, step):
+        step[:] = 0.0
+
+
+@njit(cache=True)
 def _polish(
     g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, e: FloatArray
 ) -> tuple[float, float]:
@@ -237,9 +277,8 @@ def _polish(
                     square[i, k] = jac[i, j]
                 k += 1
         rhs[:] = e
-        if not _solve6(square, rhs, step):  # (near a singularity: the cut pseudo-inverse)
-            free = np.array([j for j in range(n) if j != held])
-            step[:] = np.linalg.lstsq(np.ascontiguousarray(jac[:, free]), e, rcond=RCOND)[0]
+        if not _solve6(square, rhs, step):  # (near a singularity: damped normal equations)
+            _damped(jac, held, e, square, rhs, step)
         k = 0
         for j in range(n):
             if j != held:
@@ -291,68 +330,61 @@ def _solutions(
     eps, ers = work[at : at + MAX_SOLUTIONS], work[at + MAX_SOLUTIONS : at + 2 * MAX_SOLUTIONS]
     at += 2 * MAX_SOLUTIONS
     e, jac = work[at : at + 6], work[at + 6 : at + 6 + 6 * n].reshape(6, n)
-    inside = work[at + 6 + 6 * n : at + 6 + 6 * n + MAX_SOLUTIONS]
     r6, t6 = _six_target(g, r, t, held)
-    m = _candidates(g, r6, t6, True, cand)
     reverse = g[REVERSED] != 0.0
     count = 0
-    for c in range(m):
-        k = 0
-        for j in range(n):  # (the 6R solution in the chain's joint order)
-            if j == hj:
-                q[j] = held
-            else:
-                q[j] = cand[c, 5 - k] if reverse else cand[c, k]
-                k += 1
-        # the limits first (cheap, and most candidates of a limited arm fail them)
-        within = True
-        for j in range(n):
-            q[j], ok = nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
-            within = within and ok
-        inside[c] = within
-        if not within:
-            continue
-        ep, er = _error(g, q, r, t, jac, False, e)
-        if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
-            ep, er = _polish(g, q, r, t, jac, e)
-            for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
-                within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
-                q[j] = min(max(q[j], g[LOWER + j]), g[UPPER + j])
-        if not (within and ep <= ACCURACY and er <= ACCURACY):
-            continue
-        duplicate = False
-        for i in range(count):
-            same = True
-            for j in range(n):
-                same = same and abs(out[i, j] - q[j]) <= SAME
-            if same:
-                duplicate = True
-                break
-        if duplicate:
-            continue
-        dist = 0.0
-        for j in range(n):
-            out[count, j] = q[j]
-            dist += (q[j] - q0[j]) ** 2
-        eps[count], ers[count], order[count] = ep, er, dist
-        count += 1
-    if count == 0:  # why none: do the candidates outside the limits reach the target?
-        accurate = 0
-        if not census:
-            return 0, 0, 0.0, 0.0
-        m = _candidates(g, r6, t6, False, cand)
+    accurate = 0
+    # pass 0: the candidates within the limits (pruned as found), kept; pass 1, when none
+    # is kept and census is asked: every candidate, counted where it reaches the target
+    # (one call site for each part: Numba's LLVM inlines them all, and code size counts)
+    for census_pass in range(2):
+        if census_pass and (count or not census):
+            break
+        m = _candidates(g, r6, t6, not census_pass, cand)
         for c in range(m):
             k = 0
-            for j in range(n):
+            for j in range(n):  # (the 6R solution in the chain's joint order)
                 if j == hj:
                     q[j] = held
                 else:
                     q[j] = cand[c, 5 - k] if reverse else cand[c, k]
                     k += 1
+            within = True
+            if not census_pass:  # the limits first (cheap; most candidates of a limited arm fail)
+                for j in range(n):
+                    q[j], ok = nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
+                    within = within and ok
+                if not within:
+                    continue
             ep, er = _error(g, q, r, t, jac, False, e)
-            if (ep > ACCURACY or er > ACCURACY) and ep <= REACH and er <= REACH:
+            if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
                 ep, er = _polish(g, q, r, t, jac, e)
-            accurate += ep <= ACCURACY and er <= ACCURACY
+                if not census_pass:
+                    for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
+                        within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
+                        q[j] = min(max(q[j], g[LOWER + j]), g[UPPER + j])
+            if not (within and ep <= ACCURACY and er <= ACCURACY):
+                continue
+            if census_pass:
+                accurate += 1
+                continue
+            duplicate = False
+            for i in range(count):
+                same = True
+                for j in range(n):
+                    same = same and abs(out[i, j] - q[j]) <= SAME
+                if same:
+                    duplicate = True
+                    break
+            if duplicate:
+                continue
+            dist = 0.0
+            for j in range(n):
+                out[count, j] = q[j]
+                dist += (q[j] - q0[j]) ** 2
+            eps[count], ers[count], order[count] = ep, er, dist
+            count += 1
+    if count == 0:
         return 0, accurate, 0.0, 0.0
     # insertion sort by distance to q0 (at most 8 rows)
     for i in range(1, count):
@@ -370,7 +402,7 @@ def _solutions(
 @njit(cache=True)
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return 6 * MAX_SOLUTIONS + n + 4 * MAX_SOLUTIONS + 6 + 6 * n
+    return 6 * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n
 
 
 @njit(cache=True)
@@ -452,29 +484,31 @@ def search_kernel(
         lo = start - np.pi
     if not np.isfinite(hi):
         hi = start + np.pi
-    held = start
-    count, _, ep, er = _solutions(g, r, t, q0, held, False, out, work)
-    k = 1
-    while count == 0 and k <= abs(steps):
-        if steps > 0:
-            held = lo + (hi - lo) * _van_der_corput(k)  # (coarse to fine across the range)
-        else:  # (outward: start + d, start - d, start + 2 d, ...)
-            held = start + (hi - lo) / -steps * ((k + 1) // 2) * (1.0 if k % 2 else -1.0)
-            if not lo <= held <= hi:
-                if abs(held - start) > hi - lo:
-                    break
-                k += 1
-                continue
-        count, _, ep, er = _solutions(g, r, t, q0, held, False, out, work)
-        k += 1
-    any_accurate = 0
-    if count == 0:  # why none: a census of the candidates outside the limits at a few values
-        held = start
-        for k in range(CENSUS_VALUES):
-            value = start if k == 0 else lo + (hi - lo) * _van_der_corput(k)
-            _, any_accurate, _, _ = _solutions(g, r, t, q0, value, True, out, work)
+    tries = abs(steps)
+    held, count, any_accurate, ep, er = start, 0, 0, 0.0, 0.0
+    k = 0  # 0: q0's value; 1..tries: the search; then the census (one _solutions call site)
+    while k <= tries + CENSUS_VALUES:
+        census = k > tries
+        if census:  # (why none: the candidates outside the limits, at a few values)
+            j = k - tries - 1
             if any_accurate:
                 break
+            value = start if j == 0 else lo + (hi - lo) * _van_der_corput(j)
+        elif k == 0:
+            value = start
+        elif steps > 0:
+            value = lo + (hi - lo) * _van_der_corput(k)  # (coarse to fine across the range)
+        else:  # (outward: start + d, start - d, start + 2 d, ...)
+            value = start + (hi - lo) / tries * ((k + 1) // 2) * (1.0 if k % 2 else -1.0)
+            if not lo <= value <= hi:
+                k = k + 1 if abs(value - start) <= hi - lo else tries + 1
+                continue
+        count, accurate, ep, er = _solutions(g, r, t, q0, value, census, out, work)
+        any_accurate += accurate
+        if count:
+            held = value
+            break
+        k += 1
     found = _outcome(g, r, t, q0, count, any_accurate, ep, er, weight, work)
     return found[0], found[1], found[2], found[3], found[4], held
 

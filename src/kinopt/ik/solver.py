@@ -311,7 +311,7 @@ class IKSolver:
             bodies, sc, own = self.bodies, self.scene, self_collision
             self._clearance = lambda q: bodies.clearances(q, sc, own)
         self._analytic: Any = None
-        self._analytic_entry: dict[tuple[bool, bool], Any] = {}
+        self._analytic_entry: dict[bool, Any] = {}
         if held_search not in ("spread", "nearest"):
             raise KinoptError(f"held_search must be 'spread' or 'nearest', got {held_search!r}")
         self.held_search = held_search
@@ -319,6 +319,11 @@ class IKSolver:
         self._no_history.setflags(write=False)
         if method in ("analytic", "auto"):
             self._analytic = self._analytic_solver(method)
+        # the analytic kernel's fourth argument: a 6-joint chain's (unused) held angle, or a
+        # 7-joint chain's search steps (> 0 spread, < 0 nearest)
+        self._analytic_steps: Any = 0.0
+        if self._analytic is not None and self._analytic.fixed_joint is not None:
+            self._analytic_steps = SEARCH_STEPS if held_search == "spread" else -SEARCH_STEPS
         self._constrained: ConstrainedIK | None = None
         if method in ("sqp", "ipm"):
             from kinopt.ik.constrained import ConstrainedIK
@@ -361,26 +366,31 @@ class IKSolver:
 
     def _solve_analytic(self, t: FloatArray, q: FloatArray) -> IKResult | None:
         """The analytic solve of one target (None: "auto" found no solution, LM goes on)."""
-        ik = self._analytic
         out = np.empty((MAX_SOLUTIONS, self.model.n))
-        seven = ik.fixed_joint is not None  # (a search over the held joint)
-        kernel: Any = search_kernel if seven else all_solutions_kernel
-        steps = SEARCH_STEPS if self.held_search == "spread" else -SEARCH_STEPS
-        args = (ik.data, t, q, steps if seven else 0.0, self.orientation_weight, out)
-        key = (seven, q.flags.writeable)  # (a read-only array is another type: its own entry)
-        entry = self._analytic_entry.get(key)
+        entry = self._analytic_entry.get(q.flags.writeable)
         if entry is None:  # (the first solve of this type: dispatch, then go direct)
-            kernel(*args)
-            entry = self._analytic_entry[key] = entry_point(kernel, args)
-        count, f, ep, er, code = entry(*args)[:5]
-        if code < 0:
-            self._raise_bad_input(code, t, q, "target", "q0")
-        if code != CODE_CONVERGED and (self.method == "auto" or seven):
-            return None  # (LM goes on; a 7-joint search can miss a narrow branch)
+            entry = self._analytic_entry_for(t, q, out)
+        count, f, ep, er, code = entry(self._analytic.data, t, q, self._analytic_steps,
+                                       self.orientation_weight, out)[:5]  # fmt: skip
+        if code != CODE_CONVERGED:
+            if code < 0:
+                self._raise_bad_input(code, t, q, "target", "q0")
+            if self.method == "auto" or self._analytic_steps:
+                return None  # (LM goes on; a 7-joint search can miss a narrow branch)
         sols = out[:count]
-        best = sols[0] if count else q.copy()
-        outcome = tuple.__new__(Outcome, (best, f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0))
+        outcome = tuple.__new__(
+            Outcome, (sols[0] if count else q.copy(), f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
+        )
         return IKResult(outcome, self._no_history, self._spec, sols)
+
+    def _analytic_entry_for(self, t: FloatArray, q: FloatArray, out: FloatArray) -> Any:
+        """The analytic kernel's compiled entry point for q's array type (a read-only array
+        is another type than a writable one: each gets its own), loaded on first use."""
+        kernel: Any = search_kernel if self._analytic_steps else all_solutions_kernel
+        args = (self._analytic.data, t, q, self._analytic_steps, self.orientation_weight, out)
+        kernel(*args)
+        entry = self._analytic_entry[q.flags.writeable] = entry_point(kernel, args)
+        return entry
 
     def _with_collision(
         self, scene: Any, collision: Any, margin: Any, self_collision: bool
@@ -726,8 +736,7 @@ class IKSolver:
         if self._analytic is not None:
             out.nit[:], out.attempts[:] = 0, 1
             ik = self._analytic
-            steps = 0 if ik.fixed_joint is None else (
-                SEARCH_STEPS if self.held_search == "spread" else -SEARCH_STEPS)  # fmt: skip
+            steps = self._analytic_steps or 0
             w = self.orientation_weight
             pool = _thread_pool()
             for lo in chunks:
