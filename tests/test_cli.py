@@ -176,6 +176,24 @@ def test_ik_urdf_pose_json_and_plot(tmp_path: Path, capsys) -> None:
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
+def test_ik_urdf_analytic_prints_every_solution(capsys) -> None:
+    from robots import urdf_path
+
+    argv = ["ik", "--urdf", str(urdf_path("ur5")), "--base", "base_link", "--tip", "tool0",
+            "--position", "0.3,0.2,0.4", "--wxyz", "0,1,0,0", "--method", "analytic"]  # fmt: skip
+    assert main([*argv, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] and out["method"] == "analytic" and out["position_error"] <= 1e-12
+    assert len(out["solutions"]) >= 2 and out["solutions"][0] == out["q"]
+    assert main(argv) == 0
+    assert f"solutions       {len(out['solutions'])}, nearest q0 first" in capsys.readouterr().out
+    # a planar arm has no decomposition to use: bad input, exit 2
+    assert main(["ik", "--lengths", "1,1", "--target", "1,1", "--method", "analytic"]) == 2
+    assert "SerialChain" in capsys.readouterr().err
+    far = [*argv[:-5], "3,0,0", "--wxyz", "0,1,0,0", "--method", "analytic"]
+    assert main(far) == 1  # (out of reach: the solve ran, no solution)
+
+
 def test_ik_urdf_bad_link_exits_2(capsys) -> None:
     from robots import urdf_path
 

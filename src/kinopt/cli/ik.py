@@ -51,7 +51,14 @@ def add_parser(sub: Any) -> None:
     p.add_argument(
         "--q0", help="start angles [rad], e.g. 0.3,0.3,pi/4,0 (default: zeros / mid-limits)"
     )
-    p.add_argument("--method", choices=("lm", "bfgs"), default="lm", help="optimizer (default lm)")
+    p.add_argument(
+        "--method",
+        choices=("lm", "bfgs", "analytic", "auto"),
+        default="lm",
+        help="lm, bfgs (optimizers; default lm), analytic (URDF chains whose axes allow it, "
+        "pose targets: every solution in closed form, nearest --q0 first), auto (analytic "
+        "where it applies, else lm)",
+    )
     p.add_argument("--tol", type=float, default=1e-9, help="position tolerance [m] (default 1e-9)")
     p.add_argument("--timeout", type=float, default=0.005, help="time budget [s] (default 0.005)")
     p.add_argument(
@@ -149,5 +156,9 @@ def show(res: IKResult, as_json: bool, names: tuple[str, ...] | None = None) -> 
     print(f"rotation error  {res.rotation_error:.3e} rad")
     print(f"gradient norm   {res.grad_norm:.3e}")
     print(f"iterations      {res.nit} ({res.nfev} evaluations, {res.attempts} attempt(s))")
+    if len(res.solutions) > 1:
+        print(f"solutions       {len(res.solutions)}, nearest q0 first:")
+        for s in res.solutions:
+            print(f"                {np.array2string(s, precision=6, separator=', ')}")
     if res.closest is not None:
         print(f"closest         {res.closest[0]} at {res.closest[1]:.4g} m")

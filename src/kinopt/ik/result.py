@@ -242,6 +242,7 @@ class IKResult:
             **(
                 {} if (c := self.closest) is None else {"closest": {"name": c[0], "distance": c[1]}}
             ),
+            **({"solutions": sols.tolist()} if (sols := self.solutions).size else {}),
             "history": {
                 "f": h.f.tolist(),
                 "grad_norm": h.grad_norm.tolist(),
