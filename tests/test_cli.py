@@ -6,8 +6,10 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+import kinopt
 from kinopt.cli import main, parse_number
 from kinopt.errors import KinoptError
 
@@ -176,7 +178,7 @@ def test_ik_urdf_pose_json_and_plot(tmp_path: Path, capsys) -> None:
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
-def test_ik_urdf_analytic_prints_every_solution(capsys) -> None:
+def test_ik_urdf_analytic_prints_every_solution(tmp_path: Path, capsys) -> None:
     from robots import urdf_path
 
     argv = ["ik", "--urdf", str(urdf_path("ur5")), "--base", "base_link", "--tip", "tool0",
@@ -192,6 +194,13 @@ def test_ik_urdf_analytic_prints_every_solution(capsys) -> None:
     assert "SerialChain" in capsys.readouterr().err
     far = [*argv[:-5], "3,0,0", "--wxyz", "0,1,0,0", "--method", "analytic"]
     assert main(far) == 1  # (out of reach: the solve ran, no solution)
+    capsys.readouterr()
+    chain = kinopt.SerialChain.from_urdf(urdf_path("ur5"), base_link="base_link", tip_link="tool0")
+    poses = tmp_path / "poses.npy"
+    np.save(poses, np.array([chain.fk(np.full(6, 0.1 * k)) for k in range(1, 5)]))
+    batch = ["batch", "--urdf", str(urdf_path("ur5")), "--base", "base_link", "--tip", "tool0",
+             "--targets", str(poses), "--method", "analytic"]  # fmt: skip
+    assert main(batch) == 0 and "100.00% of 4 targets solved" in capsys.readouterr().out
 
 
 def test_ik_urdf_bad_link_exits_2(capsys) -> None:

@@ -27,7 +27,12 @@ def add_parser(sub: Any) -> None:
     )
     add_model_options(p, restarts=None)
     p.add_argument("--targets", required=True, help=".npy/.npz/.csv: (N,2), (N,3) or (N,4,4)")
-    p.add_argument("--method", choices=("lm", "bfgs"), default="lm")
+    p.add_argument(
+        "--method",
+        choices=("lm", "bfgs", "analytic", "auto"),
+        default="lm",
+        help="as kinopt ik's (analytic: the nearest exact solution per target)",
+    )
     p.add_argument("--timeout", type=float, default=0.005, help="time budget per target [s]")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--scheduler", help="Dask scheduler address, or 'local' for a local cluster")
