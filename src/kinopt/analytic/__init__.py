@@ -9,7 +9,9 @@ Each subproblem is a compiled kernel in its own module, with its derivation:
 rotation to a plane), :mod:`~kinopt.analytic.sp6` (two angles from two equations of the
 SP4 kind, the subproblem of three parallel axes), with :mod:`~kinopt.analytic.quartic`.
 
-Conventions: vectors are (3,) float64 arrays, axes unit vectors, and
+Conventions: vectors are 3-tuples of floats and rotations 9-tuples, row by row
+(:mod:`~kinopt.analytic.vec3`: they stay in registers inside the compiled code), axes unit
+vectors, and
 :math:`R(k, \\theta)` the right-handed rotation by :math:`\\theta` about ``k``:
 
 .. math:: R(k, \\theta)\\, p = k (k^T p) + \\cos\\theta\\,(p - k (k^T p))

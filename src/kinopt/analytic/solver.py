@@ -23,7 +23,6 @@ from kinopt.analytic.kernel import (
     MAX_SOLUTIONS,
     all_solutions_kernel,
     pack,
-    search_kernel,
 )
 from kinopt.analytic.spherical_wrist import POSITION_INTERSECTING, POSITION_PARALLEL
 from kinopt.analytic.structure import (
@@ -118,17 +117,6 @@ class AnalyticIK:
         kernel: Any = all_solutions_kernel  # (a Dispatcher: mypy cannot count its arguments)
         out = np.empty((MAX_SOLUTIONS, self.chain.n))
         raw = kernel(self.data, target, q0, float(held), float(weight), out)
-        return out[: raw[0]], raw
-
-    def search_raw(
-        self, target: FloatArray, q0: FloatArray, steps: int = SEARCH_STEPS, weight: float = 1.0
-    ) -> tuple[FloatArray, tuple[Any, ...]]:
-        """A 7-joint chain: as :meth:`solve_raw`, the held joint searched from q0's value
-        across its limits (:func:`~kinopt.analytic.kernel.search_kernel`); the tuple ends
-        with the held angle found."""
-        kernel: Any = search_kernel
-        out = np.empty((MAX_SOLUTIONS, self.chain.n))
-        raw = kernel(self.data, target, q0, int(steps), float(weight), out)
         return out[: raw[0]], raw
 
     def solve(self, target: Any, q0: Any = None, held: float = 0.0) -> FloatArray:
