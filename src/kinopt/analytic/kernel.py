@@ -60,10 +60,20 @@ from kinopt.analytic.vec3 import (
 )  # fmt: skip
 from kinopt.ik.driver import BAD_START, BAD_TARGET
 from kinopt.models.serial import _rigid_defect
+from kinopt.optimize._dense import cholesky_solve
 from kinopt.pose import so3_log_sin_cos
 from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
 
-__all__ = ["ACCURACY", "FAMILY_THREE_PARALLEL", "FAMILY_WRIST", "all_solutions_kernel", "pack"]
+__all__ = [
+    "ACCURACY",
+    "FAMILY_THREE_PARALLEL",
+    "FAMILY_WRIST",
+    "MAX_SOLUTIONS",
+    "all_solutions_kernel",
+    "batch_kernel",
+    "pack",
+    "search_kernel",
+]
 
 FAMILY_THREE_PARALLEL = 0
 FAMILY_WRIST = 1
@@ -252,7 +262,7 @@ def _damped(
         big = max(big, square[i, i])
     for i in range(6):
         square[i, i] += DAMPING * big
-    if not _solve6(square, rhs, step):
+    if not cholesky_solve(square, rhs, step):  # (symmetric positive definite)
         step[:] = 0.0
 
 

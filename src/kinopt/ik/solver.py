@@ -354,9 +354,9 @@ class IKSolver:
             raise KinoptError(f"method='analytic' needs {why}")
         return None
 
-    def _analytic_q0(self, q0: Any) -> FloatArray:
-        """q0 for the analytic kernel: an (n,) float64 array as given (the kernel checks
-        its values), or the default start."""
+    def _q0_array(self, q0: Any) -> FloatArray:
+        """q0 as an (n,) C-contiguous float64 array, as given where it already is one (the
+        kernels check its values), or the default start."""
         if q0 is None:
             return self._start
         q = np.asarray(q0, dtype=np.float64)
@@ -517,11 +517,7 @@ class IKSolver:
     def _q0(self, q0: Any) -> FloatArray:
         """q0 as a read-only (n,) array: the kernels take one array type (a writable and a
         read-only q0 would each compile the whole driver)."""
-        if q0 is None:
-            return self._start
-        q = np.asarray(q0, dtype=np.float64)
-        if q.shape != (self.model.n,) or not q.flags.c_contiguous:
-            q = self.model.check_q(q0, "q0")
+        q = self._q0_array(q0)
         if q.flags.writeable:
             q = q.view()
             q.setflags(write=False)
@@ -533,7 +529,7 @@ class IKSolver:
         cannot reach; raises KinoptError for bad input)."""
         t = self._target(target)
         if self._analytic is not None:
-            res = self._solve_analytic(t, self._analytic_q0(q0))
+            res = self._solve_analytic(t, self._q0_array(q0))
             if res is not None:
                 return res
         q = self._q0(q0)
