@@ -45,10 +45,10 @@ def test_poe_form_reversal_and_holding_a_joint_match_the_chains_fk(name, rng) ->
 
 
 EXPECTED = {  # what a person reading the URDF finds
-    "ur5": ("three parallel", None, None),
-    "ur3": ("three parallel", None, None),
-    "ur10": ("three parallel", None, None),
-    "z1": ("three parallel", None, None),
+    "ur5": ("three parallel", "5-6 meeting", None),
+    "ur3": ("three parallel", "5-6 meeting", None),
+    "ur10": ("three parallel", "5-6 meeting", None),
+    "z1": ("three parallel", "5-6 meeting", None),
     "kinova": ("spherical wrist", "1-2 intersecting", None),
     "panda": ("spherical shoulder", "1-2 intersecting", 6),  # (joint 7 held)
     "xarm7": ("spherical shoulder", "1-2 intersecting", 6),  # (a rounded pi/2: within tol)

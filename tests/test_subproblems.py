@@ -38,6 +38,13 @@ def rows(a: np.ndarray) -> tuple[tuple[float, float, float], ...]:
     return tuple(tup(r) for r in a)
 
 
+def th(a: tuple[float, float, float]) -> float:
+    """A subproblem's angle (theta, cos theta, sin theta): its theta, after checking that
+    the cosine and sine it carries are theta's to rounding."""
+    assert abs(a[1] - np.cos(a[0])) <= 1e-15 and abs(a[2] - np.sin(a[0])) <= 1e-15
+    return a[0]
+
+
 def same_angle(a: float, b: float, tol: float = 1e-9) -> bool:
     return abs(np.angle(np.exp(1j * (a - b)))) <= tol
 
@@ -45,11 +52,13 @@ def same_angle(a: float, b: float, tol: float = 1e-9) -> bool:
 def test_sp1_exact_and_least_squares(rng) -> None:
     for _ in range(200):
         k, p1, t = unit(rng), rng.normal(size=3), rng.uniform(-np.pi, np.pi)
-        theta, residual = sp1(tup(p1), tup(rot(k, t) @ p1), tup(k))
+        a, residual = sp1(tup(p1), tup(rot(k, t) @ p1), tup(k))
+        theta = th(a)
         assert same_angle(theta, t) and residual <= 1e-14 * (1 + np.linalg.norm(p1))
     for _ in range(50):
         k, p1, p2 = unit(rng), rng.normal(size=3), rng.normal(size=3)
-        theta, residual = sp1(tup(p1), tup(p2), tup(k))
+        a, residual = sp1(tup(p1), tup(p2), tup(k))
+        theta = th(a)
         scan = [np.linalg.norm(rot(k, s) @ p1 - p2) for s in SCAN[::10]]
         assert residual == pytest.approx(np.linalg.norm(rot(k, theta) @ p1 - p2), abs=1e-14)
         assert residual <= min(scan) + 1e-12
@@ -59,7 +68,8 @@ def test_sp4_every_solution_and_least_squares(rng) -> None:
     for _ in range(200):
         h, p, k, t = rng.normal(size=3), rng.normal(size=3), unit(rng), rng.uniform(-3, 3)
         d = h @ rot(k, t) @ p
-        t1, t2, count, exact = sp4(tup(h), tup(p), tup(k), d)
+        a1, a2, count, exact = sp4(tup(h), tup(p), tup(k), d)
+        t1, t2 = th(a1), th(a2)
         assert exact and count == 2
         for s in (t1, t2):
             assert abs(h @ rot(k, s) @ p - d) <= 1e-12 * (1 + np.linalg.norm(h) * np.linalg.norm(p))
@@ -68,7 +78,8 @@ def test_sp4_every_solution_and_least_squares(rng) -> None:
         h, p, k = rng.normal(size=3), rng.normal(size=3), unit(rng)
         values = np.array([h @ rot(k, s) @ p for s in SCAN[::10]])
         d = values.max() + 0.5 if rng.random() < 0.5 else values.min() - 0.5
-        t1, _, count, exact = sp4(tup(h), tup(p), tup(k), d)
+        a1, _, count, exact = sp4(tup(h), tup(p), tup(k), d)
+        t1 = th(a1)
         assert not exact and count == 1
         assert abs(h @ rot(k, t1) @ p - d) <= np.abs(values - d).min() + 1e-9
     # no dependence on the angle: p along k and h along k
@@ -81,14 +92,16 @@ def test_sp3_every_solution(rng) -> None:
     for _ in range(200):
         p1, p2, k, t = rng.normal(size=3), rng.normal(size=3), unit(rng), rng.uniform(-3, 3)
         d = np.linalg.norm(rot(k, t) @ p1 - p2)
-        t1, t2, count, exact = sp3(tup(p1), tup(p2), tup(k), d)
+        a1, a2, count, exact = sp3(tup(p1), tup(p2), tup(k), d)
+        t1, t2 = th(a1), th(a2)
         assert exact and count == 2
         for s in (t1, t2):
             assert abs(np.linalg.norm(rot(k, s) @ p1 - p2) - d) <= 1e-11 * (1 + d)
         assert same_angle(t1, t, 1e-7) or same_angle(t2, t, 1e-7)
     p1, p2, k = rng.normal(size=3), rng.normal(size=3), unit(rng)
     far = np.linalg.norm(p1) + np.linalg.norm(p2) + 1.0  # beyond any distance: least squares
-    t1, _, count, exact = sp3(tup(p1), tup(p2), tup(k), far)
+    a1, _, count, exact = sp3(tup(p1), tup(p2), tup(k), far)
+    t1 = th(a1)
     scan = [abs(np.linalg.norm(rot(k, s) @ p1 - p2) - far) for s in SCAN[::10]]
     assert not exact and abs(np.linalg.norm(rot(k, t1) @ p1 - p2) - far) <= min(scan) + 1e-9
 
@@ -98,7 +111,8 @@ def test_sp2_every_solution_and_least_squares(rng) -> None:
         k1, k2, p1 = unit(rng), unit(rng), rng.normal(size=3)
         a, b = rng.uniform(-3, 3, size=2)
         p2 = rot(k2, b).T @ rot(k1, a) @ p1
-        t1a, t2a, t1b, t2b, count, exact = sp2(tup(p1), tup(p2), tup(k1), tup(k2))
+        *angles, count, exact = sp2(tup(p1), tup(p2), tup(k1), tup(k2))
+        t1a, t2a, t1b, t2b = (th(a) for a in angles)
         assert exact and count == 2
         for s1, s2 in ((t1a, t2a), (t1b, t2b)):
             gap = np.linalg.norm(rot(k1, s1) @ p1 - rot(k2, s2) @ p2)
@@ -108,7 +122,8 @@ def test_sp2_every_solution_and_least_squares(rng) -> None:
     # circles that miss: the least-squares pair is no worse than a coarse scan of both angles
     k1, k2 = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])
     p1, p2 = np.array([0.1, 0.0, 0.99]), np.array([0.99, 0.1, 0.0])  # (two small caps)
-    t1, t2, _, _, count, exact = sp2(tup(p1), tup(p2), tup(k1), tup(k2))
+    a1, a2, _, _, count, exact = sp2(tup(p1), tup(p2), tup(k1), tup(k2))
+    t1, t2 = th(a1), th(a2)
     assert not exact and count == 1
     grid = SCAN[::200]
     best = min(np.linalg.norm(rot(k1, s) @ p1 - rot(k2, u) @ p2) for s in grid for u in grid)

@@ -9,8 +9,9 @@ kernel (:mod:`~kinopt.analytic.three_parallel`, :mod:`~kinopt.analytic.spherical
 then for each candidate
 
 1. **check** it by the chain's forward kinematics in product-of-exponentials form
-   (:mod:`kinopt.analytic.structure`: the chain's own FK to rounding): the position error
-   [m] and the rotation vector of :math:`R^* R(q)^T` [rad];
+   (:mod:`kinopt.analytic.structure`: the chain's own FK to rounding) with the cosines and
+   sines the decomposition found (no trigonometric call): the position error [m] and the
+   angle of :math:`R^* R(q)^T` [rad] (from the Frobenius distance, :func:`_check`);
 2. **polish** only where either is above ``CHECK_TOL`` and both below ``REACH`` (a
    least-squares branch of an unreachable target is left as it is): Gauss-Newton steps
    :math:`J_F \Delta q_F = e` over the free joints F (a held joint stays) by Gaussian
@@ -47,6 +48,7 @@ from kinopt.analytic.vec3 import (
     Mat,
     Vec,
     add,
+    angle_of,
     cross,
     mat,
     mm,
@@ -54,12 +56,13 @@ from kinopt.analytic.vec3 import (
     mtm,
     mtv,
     mv,
+    norm,
     rotation,
     sub,
     transpose,
 )  # fmt: skip
 from kinopt.ik.driver import BAD_START, BAD_TARGET
-from kinopt.models.serial import _rigid_defect
+from kinopt.models.serial import _rigid_defect, rodrigues_cs
 from kinopt.optimize._dense import cholesky_solve
 from kinopt.pose import so3_log_sin_cos
 from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
@@ -85,6 +88,7 @@ DAMPING = 1e-9
 ACCURACY = 1e-10
 SAME = 1e-7
 MAX_SOLUTIONS = 8
+CANDIDATE = 18  # a candidate row: 6 angles, their cosines, their sines
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
@@ -136,7 +140,7 @@ def _mat(g: FloatArray, at: int) -> Mat:
 @njit(cache=True)
 def _motion(g: FloatArray, theta: float) -> tuple[Mat, Vec]:
     """The held joint's motion E(theta): a rotation about its axis line at q = 0."""
-    r = rotation(_vec(g, HA), theta)
+    r = rotation(_vec(g, HA), angle_of(theta))
     o = _vec(g, HO)
     return r, sub(o, mv(r, o))
 
@@ -161,38 +165,66 @@ def _six_target(g: FloatArray, r: Mat, t: Vec, theta: float) -> tuple[Mat, Vec]:
 
 
 @njit(cache=True)
-def _fk(g: FloatArray, q: FloatArray, jac: FloatArray, want: bool) -> tuple[Mat, Vec]:
-    """The chain's pose at q by its POE form; when ``want``, its spatial Jacobian at the
-    tip into the (6, n) ``jac`` too (linear rows first)."""
+def _fk(
+    g: FloatArray, cq: FloatArray, sq: FloatArray, jac: FloatArray, want: bool
+) -> tuple[Mat, Vec]:
+    """(R_1 ... R_n, the tip's position) of the chain by its POE form for the joint angles
+    whose cosines and sines are cq, sq (the tip's pose: R_1 ... R_n R_T and that position);
+    when ``want``, its spatial Jacobian at the tip into the (6, n) ``jac`` too (linear rows
+    first)."""
     n = int(g[N])
     r: Mat = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
     pos = _vec(g, P)
     for i in range(n):
+        h = _vec(g, H + 3 * i)
         if want:  # axis i's direction now, and its point (pos) stored for the cross
-            w = mv(r, _vec(g, H + 3 * i))
+            w = mv(r, h)
             jac[3, i], jac[4, i], jac[5, i] = w
             jac[0, i], jac[1, i], jac[2, i] = pos
-        r = mm(r, rotation(_vec(g, H + 3 * i), q[i]))
+        r = mm(r, rodrigues_cs(h[0], h[1], h[2], cq[i], sq[i]))
         pos = add(pos, mv(r, _vec(g, P + 3 * (i + 1))))
     if want:
         for i in range(n):
             w = (jac[3, i], jac[4, i], jac[5, i])
             jac[0, i], jac[1, i], jac[2, i] = cross(w, sub(pos, (jac[0, i], jac[1, i], jac[2, i])))
-    return mm(r, _mat(g, RT)), pos
+    return r, pos
 
 
 @njit(cache=True)
 def _error(
-    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, want: bool, e: FloatArray
-) -> tuple[float, float]:
+    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, want: bool, e: FloatArray,
+    cs: FloatArray,
+) -> tuple[float, float]:  # fmt: skip
     """(position error [m], rotation error [rad]) of q for target (r, t); the error vector
-    into e (6,) (and, when ``want``, the Jacobian into jac)."""
-    pr, pp = _fk(g, q, jac, want)
+    (position, rotation vector of :math:`R^* R(q)^T`) into e (6,) (and, when ``want``, the
+    Jacobian into jac); cs: (2 n) scratch for the cosines and sines."""
+    n = q.shape[0]
+    cq, sq = cs[:n], cs[n : 2 * n]
+    for j in range(n):
+        cq[j], sq[j] = np.cos(q[j]), np.sin(q[j])
+    pr, pp = _fk(g, cq, sq, jac, want)
     dp = sub(t, pp)
-    d = mmt(r, pr)
+    d = mmt(r, mm(pr, _mat(g, RT)))
     angle, x, y, z, _, _ = so3_log_sin_cos(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8])
     e[0], e[1], e[2], e[3], e[4], e[5] = dp[0], dp[1], dp[2], x, y, z
-    return float(np.sqrt(dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2])), angle
+    return norm(dp), angle
+
+
+@njit(cache=True)
+def _check(
+    g: FloatArray, cq: FloatArray, sq: FloatArray, r06: Mat, t: Vec, jac: FloatArray
+) -> tuple[float, float]:
+    """(position error [m], rotation error [rad]) of the candidate with joint cosines and
+    sines cq, sq for the target (r06 = R^* R_T^T, t), with no trigonometric call: the
+    rotation error is the angle of :math:`R^* R(q)^T` from the Frobenius distance,
+    :math:`\\lVert R^* - R(q) \\rVert_F = 2 \\sqrt{2} \\sin(\\theta / 2)` (R_T cancels: it
+    is orthogonal), so the small angles that matter come from entry differences, at
+    rounding."""
+    pr, pp = _fk(g, cq, sq, jac, False)
+    f = 0.0
+    for i in range(9):
+        f += (r06[i] - pr[i]) ** 2
+    return norm(sub(t, pp)), 2.0 * np.arcsin(min(1.0, np.sqrt(f) / (2.0 * np.sqrt(2.0))))
 
 
 @njit(cache=True)
@@ -268,15 +300,16 @@ def _damped(
 
 @njit(cache=True)
 def _polish(
-    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, e: FloatArray
-) -> tuple[float, float]:
+    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, e: FloatArray,
+    cs: FloatArray,
+) -> tuple[float, float]:  # fmt: skip
     """Gauss-Newton steps on the free joints (module text); returns the errors after."""
     n = int(g[N])
     held = int(g[HELD])
     square = np.empty((6, 6))
     rhs = np.empty(6)
     step = np.empty(6)
-    ep, er = _error(g, q, r, t, jac, True, e)
+    ep, er = _error(g, q, r, t, jac, True, e, cs)
     for _ in range(POLISH_STEPS):
         if ep <= POLISH_TOL and er <= POLISH_TOL:
             break
@@ -294,7 +327,7 @@ def _polish(
             if j != held:
                 q[j] += step[k]
                 k += 1
-        ep, er = _error(g, q, r, t, jac, True, e)
+        ep, er = _error(g, q, r, t, jac, True, e, cs)
     return ep, er
 
 
@@ -311,13 +344,17 @@ def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
 
 
 @njit(cache=True)
-def _candidates(g: FloatArray, r6: Mat, t6: Vec, prune: bool, cand: FloatArray) -> int:
-    """The family kernel's candidates for the 6R target (r6, t6) into cand; ``prune``:
-    branches with a joint outside its limits (every copy) dropped as they are found."""
+def _candidates(
+    g: FloatArray, r6: Mat, t6: Vec, prune: bool, pairs: FloatArray, cand: FloatArray
+) -> int:
+    """The family kernel's candidates for the 6R target (r6, t6) into cand (8, 18: angles,
+    cosines, sines); ``prune``: branches with a joint outside its limits (every copy)
+    dropped as they are found; ``pairs`` (4, 6) scratch."""
     dh, do, dp = g[DH : DH + 18].reshape(6, 3), g[DO : DO + 18].reshape(6, 3), g[DP : DP + 21]
     lo, hi = g[DLO : DLO + 6], g[DHI : DHI + 6]
     if g[FAMILY] == FAMILY_THREE_PARALLEL:
-        return three_parallel_ik(dh, dp.reshape(7, 3), _mat(g, DRT), r6, t6, lo, hi, prune, cand)
+        return three_parallel_ik(dh, dp.reshape(7, 3), _mat(g, DRT), r6, t6, int(g[POSITION]),
+                                 lo, hi, prune, pairs, cand)  # fmt: skip
     return spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
                               int(g[POSITION]), r6, t6, lo, hi, prune, cand)  # fmt: skip
 
@@ -333,14 +370,19 @@ def _solutions(
     reach the target outside the limits. ``work``: scratch of _work_size(n) floats."""
     n = int(g[N])
     hj = int(g[HELD])
-    cand = work[: 6 * MAX_SOLUTIONS].reshape(MAX_SOLUTIONS, 6)
-    at = 6 * MAX_SOLUTIONS
+    cand = work[: CANDIDATE * MAX_SOLUTIONS].reshape(MAX_SOLUTIONS, CANDIDATE)
+    at = CANDIDATE * MAX_SOLUTIONS
     q, order = work[at : at + n], work[at + n : at + n + MAX_SOLUTIONS]
     at += n + MAX_SOLUTIONS
     eps, ers = work[at : at + MAX_SOLUTIONS], work[at + MAX_SOLUTIONS : at + 2 * MAX_SOLUTIONS]
     at += 2 * MAX_SOLUTIONS
     e, jac = work[at : at + 6], work[at + 6 : at + 6 + 6 * n].reshape(6, n)
+    at += 6 + 6 * n
+    cs, pairs = work[at : at + 2 * n], work[at + 2 * n : at + 2 * n + 24].reshape(4, 6)
+    cq, sq = cs[:n], cs[n:]  # (the candidate's cosines and sines; the polish's scratch too)
     r6, t6 = _six_target(g, r, t, held)
+    r06 = mmt(r, _mat(g, RT))
+    held_cos, held_sin = np.cos(held), np.sin(held)
     reverse = g[REVERSED] != 0.0
     count = 0
     accurate = 0
@@ -350,14 +392,15 @@ def _solutions(
     for census_pass in range(2):
         if census_pass and (count or not census):
             break
-        m = _candidates(g, r6, t6, not census_pass, cand)
+        m = _candidates(g, r6, t6, not census_pass, pairs, cand)
         for c in range(m):
             k = 0
             for j in range(n):  # (the 6R solution in the chain's joint order)
                 if j == hj:
-                    q[j] = held
+                    q[j], cq[j], sq[j] = held, held_cos, held_sin
                 else:
-                    q[j] = cand[c, 5 - k] if reverse else cand[c, k]
+                    col = 5 - k if reverse else k
+                    q[j], cq[j], sq[j] = cand[c, col], cand[c, 6 + col], cand[c, 12 + col]
                     k += 1
             within = True
             if not census_pass:  # the limits first (cheap; most candidates of a limited arm fail)
@@ -366,9 +409,9 @@ def _solutions(
                     within = within and ok
                 if not within:
                     continue
-            ep, er = _error(g, q, r, t, jac, False, e)
+            ep, er = _check(g, cq, sq, r06, t, jac)
             if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
-                ep, er = _polish(g, q, r, t, jac, e)
+                ep, er = _polish(g, q, r, t, jac, e, cs)
                 if not census_pass:
                     for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
                         within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
@@ -412,7 +455,7 @@ def _solutions(
 @njit(cache=True)
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return 6 * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n
+    return CANDIDATE * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n + 2 * n + 24
 
 
 @njit(cache=True)
@@ -427,7 +470,8 @@ def _outcome(
         n = int(g[N])
         q = work[:n]
         q[:] = q0
-        ep, er = _error(g, q, r, t, work[n : n + 6 * n].reshape(6, n), False, work[7 * n :])
+        jac = work[n : n + 6 * n].reshape(6, n)
+        ep, er = _error(g, q, r, t, jac, False, work[7 * n : 7 * n + 6], work[7 * n + 6 :])
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
     return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
 

@@ -11,6 +11,7 @@ from numba import njit
 __all__ = ["has_copy", "nearest_copy"]
 
 TWO_PI = 2.0 * np.pi
+INV_TWO_PI = 1.0 / TWO_PI  # (a product, not a division, in the hot path)
 SLACK = 1e-12  # [rad] a copy this far outside a limit counts (and is clamped onto it)
 
 
@@ -18,14 +19,16 @@ SLACK = 1e-12  # [rad] a copy this far outside a limit counts (and is clamped on
 def _range(v: float, lo: float, hi: float) -> tuple[float, float]:
     """The k with v + 2 pi k within [lo, hi] (SLACK included): (first, last); first > last
     when none; +-inf for a side without a limit."""
-    first = np.ceil((lo - SLACK - v) / TWO_PI) if np.isfinite(lo) else -np.inf
-    last = np.floor((hi + SLACK - v) / TWO_PI) if np.isfinite(hi) else np.inf
+    first = np.ceil((lo - SLACK - v) * INV_TWO_PI) if np.isfinite(lo) else -np.inf
+    last = np.floor((hi + SLACK - v) * INV_TWO_PI) if np.isfinite(hi) else np.inf
     return first, last
 
 
 @njit(cache=True)
 def has_copy(v: float, lo: float, hi: float) -> bool:
     """Some v + 2 pi k lies within [lo, hi]."""
+    if lo <= v <= hi:
+        return True
     first, last = _range(v, lo, hi)
     return first <= last
 
@@ -33,8 +36,10 @@ def has_copy(v: float, lo: float, hi: float) -> bool:
 @njit(cache=True)
 def nearest_copy(v: float, lo: float, hi: float, ref: float) -> tuple[float, bool]:
     """(the copy v + 2 pi k within [lo, hi] nearest ref, whether there is one)."""
+    if lo <= v <= hi and abs(ref - v) <= np.pi:  # (v is the nearest copy of all, and inside)
+        return v, True
     first, last = _range(v, lo, hi)
     if first > last:
         return v, False
-    c = v + TWO_PI * min(max(np.round((ref - v) / TWO_PI), first), last)
+    c = v + TWO_PI * min(max(np.round((ref - v) * INV_TWO_PI), first), last)
     return min(max(c, lo), hi), True

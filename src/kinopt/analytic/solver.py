@@ -34,6 +34,7 @@ from kinopt.analytic.structure import (
     meeting_point,
     poe_chain,
 )
+from kinopt.analytic.three_parallel import POSITION_GENERAL, POSITION_MEETING
 from kinopt.errors import KinoptError
 from kinopt.ik.driver import BAD_START, BAD_TARGET
 
@@ -51,8 +52,15 @@ def _decomposition(poe: PoeChain, structure: IKStructure, tol: float) -> dict[st
         poe = poe.reversed()
     zero = np.zeros(3)
     c0 = s = zero
-    position = 0
-    if structure.family != "three parallel":
+    position = POSITION_GENERAL
+    if structure.position == "5-6 meeting":  # (both points at the meeting point: p56 = 0)
+        meet = meeting_point(poe, 4, 5, tol)
+        assert meet is not None
+        o = poe.o.copy()
+        o[4] = o[5] = meet
+        poe = PoeChain.from_axes(poe.h, o, poe.tip)
+        position = POSITION_MEETING
+    elif structure.family != "three parallel":
         a, b = meeting_point(poe, 3, 4, tol), meeting_point(poe, 4, 5, tol)
         assert a is not None and b is not None
         c0 = 0.5 * (a + b)

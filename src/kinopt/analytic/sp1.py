@@ -15,24 +15,24 @@ about the axis (:math:`k^T p_1 = k^T p_2` and equal distances from it), otherwis
 least-squares one. When :math:`p_1` lies on the axis every :math:`\theta` is as good
 (atan2(0, 0) = 0 is returned).
 
-Returns ``(theta, residual)``, the residual :math:`\lVert R(k, \theta) p_1 - p_2 \rVert`
-[the points' unit]: zero (to rounding) for an exact solution.
+Returns ``(angle, residual)``: the angle :math:`(\theta, \cos\theta, \sin\theta)`
+(:mod:`kinopt.analytic.vec3`; the cosine and sine are the atan2 pair normalized), the
+residual :math:`\lVert R(k, \theta) p_1 - p_2 \rVert` [the points' unit]: zero (to
+rounding) for an exact solution.
 """
 
 from __future__ import annotations
 
-import numpy as np
 from numba import njit
 
-from kinopt.analytic.vec3 import Vec, cross, dot, norm, rotate, sub
+from kinopt.analytic.vec3 import Angle, Vec, angle_cs, cross, dot, norm, rotate, sub
 
 __all__ = ["sp1"]
 
 
 @njit(cache=True)
-def sp1(p1: Vec, p2: Vec, k: Vec) -> tuple[float, float]:
-    """(theta [rad], residual) of the module text."""
+def sp1(p1: Vec, p2: Vec, k: Vec) -> tuple[Angle, float]:
+    """(angle, residual) of the module text."""
     kp1 = dot(k, p1)
-    along = dot(p2, p1) - kp1 * dot(k, p2)
-    theta = float(np.arctan2(dot(p2, cross(k, p1)), along))
-    return theta, norm(sub(rotate(k, theta, p1), p2))
+    a = angle_cs(dot(p2, p1) - kp1 * dot(k, p2), dot(p2, cross(k, p1)))
+    return a, norm(sub(rotate(k, a, p1), p2))

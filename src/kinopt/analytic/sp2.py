@@ -24,8 +24,9 @@ Write :math:`x = \alpha k_1 + \beta k_2 + \gamma\, (k_1 \times k_2)`; with
 then subproblem 1 (:mod:`kinopt.analytic.sp1`): :math:`\theta_i` takes :math:`u_i` onto
 :math:`x` about :math:`k_i`.
 
-Returns ``(theta1_a, theta2_a, theta1_b, theta2_b, count, exact)``: ``count`` (1 or 2)
-solutions, the second repeating the first when 1.
+Returns ``(angle1_a, angle2_a, angle1_b, angle2_b, count, exact)``: ``count`` (1 or 2)
+solutions, the second repeating the first when 1, each angle
+:math:`(\theta, \cos\theta, \sin\theta)` (:mod:`kinopt.analytic.vec3`).
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ import numpy as np
 from numba import njit
 
 from kinopt.analytic.sp1 import sp1
-from kinopt.analytic.vec3 import Vec, axpy, cross, dot, norm, scale
+from kinopt.analytic.vec3 import Angle, Vec, axpy, cross, dot, norm, scale
 
 __all__ = ["sp2"]
 
@@ -43,8 +44,8 @@ LENGTH_TOL = 1e-10
 
 
 @njit(cache=True)
-def sp2(p1: Vec, p2: Vec, k1: Vec, k2: Vec) -> tuple[float, float, float, float, int, bool]:
-    """(theta1_a, theta2_a, theta1_b, theta2_b, count, exact) of the module text."""
+def sp2(p1: Vec, p2: Vec, k1: Vec, k2: Vec) -> tuple[Angle, Angle, Angle, Angle, int, bool]:
+    """(angle1_a, angle2_a, angle1_b, angle2_b, count, exact) of the module text."""
     n1, n2 = norm(p1), norm(p2)
     u1, u2 = scale(1.0 / n1, p1), scale(1.0 / n2, p2)
     a1, a2, c = dot(k1, u1), dot(k2, u2), dot(k1, k2)

@@ -14,7 +14,8 @@ least-squares answer is also this one's: the distance is monotone in :math:`p_2^
 so the angle that brings :math:`p_2^T R p_1` nearest to its target brings the distance
 nearest to ``d``.
 
-Returns ``(theta_1, theta_2, count, exact)`` as subproblem 4 does.
+Returns ``(angle_1, angle_2, count, exact)`` as subproblem 4 does (angles
+:math:`(\theta, \cos\theta, \sin\theta)`).
 """
 
 from __future__ import annotations
@@ -22,12 +23,12 @@ from __future__ import annotations
 from numba import njit
 
 from kinopt.analytic.sp4 import sp4
-from kinopt.analytic.vec3 import Vec, dot
+from kinopt.analytic.vec3 import Angle, Vec, dot
 
 __all__ = ["sp3"]
 
 
 @njit(cache=True)
-def sp3(p1: Vec, p2: Vec, k: Vec, d: float) -> tuple[float, float, int, bool]:
-    """(theta_1, theta_2, count, exact) of the module text."""
+def sp3(p1: Vec, p2: Vec, k: Vec, d: float) -> tuple[Angle, Angle, int, bool]:
+    """(angle_1, angle_2, count, exact) of the module text."""
     return sp4(p2, p1, k, 0.5 * (dot(p1, p1) + dot(p2, p2) - d * d))

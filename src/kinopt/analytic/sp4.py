@@ -18,8 +18,14 @@ for :math:`c > 0` and :math:`\varphi + \pi` for :math:`c < 0` (the extreme of th
 nearest to ``c``). When :math:`\rho = 0` the left side does not depend on
 :math:`\theta`: one solution, 0, exact only if :math:`c = 0`.
 
-Returns ``(theta_1, theta_2, count, exact)``: ``count`` solutions (1 or 2; theta_2 repeats
-theta_1 when 1) and whether they solve the equation exactly.
+The two angles come as cosine-sine pairs, :math:`(\cos\varphi, \sin\varphi) = (A, B) /
+\rho` turned by :math:`\pm\delta` with :math:`\cos\delta = c / \rho`,
+:math:`\sin\delta = \sqrt{1 - (c/\rho)^2}` (the addition formulas), and each
+:math:`\theta` is the atan2 of its pair: no arccos, and angle and pair agree to rounding.
+
+Returns ``(angle_1, angle_2, count, exact)``: ``count`` solutions (1 or 2; angle_2 repeats
+angle_1 when 1), each :math:`(\theta, \cos\theta, \sin\theta)`
+(:mod:`kinopt.analytic.vec3`), and whether they solve the equation exactly.
 """
 
 from __future__ import annotations
@@ -27,7 +33,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from kinopt.analytic.vec3 import Vec, cross, dot
+from kinopt.analytic.vec3 import Angle, Vec, angle_cs, cross, dot
 
 __all__ = ["sp4", "sp4_terms"]
 
@@ -43,23 +49,21 @@ def sp4_terms(h: Vec, k: Vec, p: Vec) -> tuple[float, float, float]:
 
 
 @njit(cache=True)
-def sp4(h: Vec, p: Vec, k: Vec, d: float) -> tuple[float, float, int, bool]:
-    """(theta_1, theta_2, count, exact) of the module text."""
+def sp4(h: Vec, p: Vec, k: Vec, d: float) -> tuple[Angle, Angle, int, bool]:
+    """(angle_1, angle_2, count, exact) of the module text."""
     e, a, b = sp4_terms(h, k, p)
     c = d - e
     rho = np.sqrt(a * a + b * b)
     scale = abs(d) + abs(e) + rho
     if rho <= 1e-300 or rho <= 1e-15 * scale:
-        return 0.0, 0.0, 1, abs(c) <= 1e-12 * max(scale, 1.0)
-    phi = np.arctan2(b, a)
+        zero = (0.0, 1.0, 0.0)
+        return zero, zero, 1, abs(c) <= 1e-12 * max(scale, 1.0)
+    cp, sp = a / rho, b / rho
     ratio = c / rho
-    if abs(ratio) <= 1.0:
-        delta = np.arccos(ratio)
-        if delta == 0.0:
-            return phi, phi, 1, True
-        return phi + delta, phi - delta, 2, True
-    if abs(ratio) <= 1.0 + TANGENT_TOL:
-        t = phi if ratio > 0 else phi + np.pi
-        return t, t, 1, True
-    t = phi if ratio > 0 else phi + np.pi
-    return t, t, 1, False
+    if abs(ratio) < 1.0:
+        cd, sd = ratio, np.sqrt((1.0 - ratio) * (1.0 + ratio))
+        return (angle_cs(cp * cd - sp * sd, sp * cd + cp * sd),
+                angle_cs(cp * cd + sp * sd, sp * cd - cp * sd), 2, True)  # fmt: skip
+    # the double root (|ratio| = 1 to rounding), or the least-squares extreme: phi or phi + pi
+    t = angle_cs(cp, sp) if ratio > 0 else angle_cs(-cp, -sp)
+    return t, t, 1, abs(ratio) <= 1.0 + TANGENT_TOL

@@ -23,7 +23,8 @@ Lengths give :math:`\lVert R_3 (c_0 - o_3) - (s - o_3) \rVert = \lVert w - s \rV
 up to two :math:`(q_4, q_5)`), then :math:`q_6` takes a vector x perpendicular to
 :math:`h_6` onto :math:`R_5^T R_4^T R_{36}\, x` (subproblem 1).
 
-Up to 8 candidates, written into the first rows of ``out`` (checked by the caller, as in
+Up to 8 candidates, written into the first rows of ``out`` (angles with their cosines and
+sines, :func:`kinopt.analytic.three_parallel.store`; checked by the caller, as in
 :mod:`kinopt.analytic.three_parallel`).
 """
 
@@ -37,7 +38,9 @@ from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp2 import sp2
 from kinopt.analytic.sp3 import sp3
 from kinopt.analytic.sp4 import sp4
+from kinopt.analytic.three_parallel import store
 from kinopt.analytic.vec3 import (
+    Angle,
     Mat,
     Vec,
     add,
@@ -64,27 +67,26 @@ POSITION_PARALLEL = 1  # axes 2 and 3 parallel
 
 @njit(cache=True)
 def _wrist(
-    h: FloatArray, r06: Mat, q1: float, q2: float, q3: float, lo: FloatArray, hi: FloatArray,
+    h: FloatArray, r06: Mat, q1: Angle, q2: Angle, q3: Angle, lo: FloatArray, hi: FloatArray,
     prune: bool, out: FloatArray, count: int,
 ) -> int:  # fmt: skip
     """Append the (up to two) wrist solutions for (q1, q2, q3) to out; returns the new count."""
     h4, h5, h6 = row(h, 3), row(h, 4), row(h, 5)
     r03 = mm(mm(rotation(row(h, 0), q1), rotation(row(h, 1), q2)), rotation(row(h, 2), q3))
     r36 = mtm(r03, r06)
-    t4a, t5a, t4b, t5b, n45, _ = sp2(mv(r36, h6), h6, scale(-1.0, h4), h5)
+    a4, a5, b4, b5, n45, _ = sp2(mv(r36, h6), h6, scale(-1.0, h4), h5)
     x = perpendicular(h6)
     r36x = mv(r36, x)
     for j in range(n45):
-        q4 = t4a if j == 0 else t4b
-        q5 = t5a if j == 0 else t5b
-        if prune and not (has_copy(q4, lo[3], hi[3]) and has_copy(q5, lo[4], hi[4])):
+        q4 = a4 if j == 0 else b4
+        q5 = a5 if j == 0 else b5
+        if prune and not (has_copy(q4[0], lo[3], hi[3]) and has_copy(q5[0], lo[4], hi[4])):
             continue
         r45 = mm(rotation(h4, q4), rotation(h5, q5))
         q6, _ = sp1(x, mtv(r45, r36x), h6)
-        if prune and not has_copy(q6, lo[5], hi[5]):
+        if prune and not has_copy(q6[0], lo[5], hi[5]):
             continue
-        out[count, 0], out[count, 1], out[count, 2] = q1, q2, q3
-        out[count, 3], out[count, 4], out[count, 5] = q4, q5, q6
+        store(out, count, (q1, q2, q3, q4, q5, q6))
         count += 1
     return count
 
@@ -94,7 +96,7 @@ def spherical_wrist_ik(
     h: FloatArray, o: FloatArray, c0: Vec, s: Vec, pt: Vec, rt: Mat, position: int, r: Mat,
     t: Vec, lo: FloatArray, hi: FloatArray, prune: bool, out: FloatArray,
 ) -> int:  # fmt: skip
-    """The number of candidates written into ``out`` (8, 6) for target rotation r and
+    """The number of candidates written into ``out`` (8, 18) for target rotation r and
     position t; h, o (6, 3) axes and points on them, c0 the wrist centre, s the meeting
     point of axes 1 and 2 (POSITION_INTERSECTING), pt and rt the tip's pose at q = 0; with
     ``prune``, a branch stops at a joint with no copy in [lo, hi] (per joint)."""
@@ -106,32 +108,32 @@ def spherical_wrist_ik(
     count = 0
     if position == POSITION_INTERSECTING:
         ws = sub(w, s)
-        t3a, t3b, n3, _ = sp3(c3, sub(s, o3), h3, norm(ws))
+        a3, b3, n3, _ = sp3(c3, sub(s, o3), h3, norm(ws))
         for i in range(n3):
-            q3 = t3a if i == 0 else t3b
-            if prune and not has_copy(q3, lo[2], hi[2]):
+            q3 = a3 if i == 0 else b3
+            if prune and not has_copy(q3[0], lo[2], hi[2]):
                 continue
             u = add(sub(o3, s), rotate(h3, q3, c3))
-            t1a, t2a, t1b, t2b, n12, _ = sp2(ws, u, scale(-1.0, h1), h2)
+            a1, a2, b1, b2, n12, _ = sp2(ws, u, scale(-1.0, h1), h2)
             for j in range(n12):
-                q1 = t1a if j == 0 else t1b
-                q2 = t2a if j == 0 else t2b
-                if prune and not (has_copy(q1, lo[0], hi[0]) and has_copy(q2, lo[1], hi[1])):
+                q1 = a1 if j == 0 else b1
+                q2 = a2 if j == 0 else b2
+                if prune and not (has_copy(q1[0], lo[0], hi[0]) and has_copy(q2[0], lo[1], hi[1])):
                     continue
                 count = _wrist(h, r06, q1, q2, q3, lo, hi, prune, out, count)
         return count
     w1, o21 = sub(w, o1), sub(o2, o1)
-    t1a, t1b, n1, _ = sp4(h2, w1, scale(-1.0, h1), dot(h2, sub(c0, o1)))
+    a1, b1, n1, _ = sp4(h2, w1, scale(-1.0, h1), dot(h2, sub(c0, o1)))
     for i in range(n1):
-        q1 = t1a if i == 0 else t1b
-        if prune and not has_copy(q1, lo[0], hi[0]):
+        q1 = a1 if i == 0 else b1
+        if prune and not has_copy(q1[0], lo[0], hi[0]):
             continue
         v = sub(mtv(rotation(h1, q1), w1), o21)
-        t3a, t3b, n3, _ = sp3(c3, sub(o2, o3), h3, norm(v))
+        a3, b3, n3, _ = sp3(c3, sub(o2, o3), h3, norm(v))
         for j in range(n3):
-            q3 = t3a if j == 0 else t3b
+            q3 = a3 if j == 0 else b3
             q2, _ = sp1(add(sub(o3, o2), rotate(h3, q3, c3)), v, h2)
-            if prune and not (has_copy(q2, lo[1], hi[1]) and has_copy(q3, lo[2], hi[2])):
+            if prune and not (has_copy(q2[0], lo[1], hi[1]) and has_copy(q3[0], lo[2], hi[2])):
                 continue
             count = _wrist(h, r06, q1, q2, q3, lo, hi, prune, out, count)
     return count

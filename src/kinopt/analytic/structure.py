@@ -23,8 +23,9 @@ reverse order. A spherical *shoulder* is a spherical wrist of the reversed chain
   intersecting (subproblem 3 for q3, then 2 for q1, q2) or with axes 2 and 3 parallel
   (subproblem 4 for q1, 3 for q3, 1 for q2); joints 4-6 the orientation (subproblems 2, 1).
 - ``"spherical shoulder"``: axes 1, 2, 3 meet in one point: the reversed chain's wrist.
-- ``"three parallel"``: axes 2, 3 and 4 parallel (UR arms): q1 and q5 from subproblem 6,
-  q6 and q2 + q3 + q4 from subproblem 1, q3 from subproblem 3, q2 from subproblem 1.
+- ``"three parallel"``: axes 2, 3 and 4 parallel: q1 and q5 from subproblem 6 (from two
+  subproblems 4 in closed form where axes 5 and 6 meet, ``position`` ``"5-6 meeting"``: UR
+  arms), q6 and q2 + q3 + q4 from subproblem 1, q3 from subproblem 3, q2 from subproblem 1.
 
 None of these (or a prismatic joint, or not 6 joints): no decomposition, and the analytic
 method refuses the chain with what it found.
@@ -104,9 +105,10 @@ def poe_chain(chain: object) -> PoeChain:
 class IKStructure:
     """What :func:`ik_structure` found: ``family`` (``"spherical wrist"``, ``"spherical
     shoulder"``, ``"three parallel"`` or None), ``position`` (how joints 1-3 of a wrist
-    solve: ``"1-2 intersecting"`` or ``"2-3 parallel"``), the intersecting and parallel
-    consecutive axis pairs (1-based; a consecutive pair's relation holds at every
-    configuration), and ``reason`` when no family applies."""
+    solve: ``"1-2 intersecting"`` or ``"2-3 parallel"``; for three parallel axes
+    ``"5-6 meeting"`` where q1 and q5 come in closed form, else None), the intersecting
+    and parallel consecutive axis pairs (1-based; a consecutive pair's relation holds at
+    every configuration), and ``reason`` when no family applies."""
 
     family: str | None
     position: str | None
@@ -124,6 +126,8 @@ class IKStructure:
         if self.family is None:
             return f"no subproblem decomposition ({self.reason}; axes: {pairs or 'none'})"
         how = f", joints 1-3 with {self.position}" if self.position else ""
+        if self.family == "three parallel" and self.position:
+            how = f", axes {self.position}"
         return f"{self.family}{how} (axes: {pairs})"
 
 
@@ -179,7 +183,8 @@ def classify(c: PoeChain, tol: float = DEFAULT_TOL) -> IKStructure:
         if rev.family == "spherical wrist":
             return IKStructure("spherical shoulder", rev.position, tuple(inter), tuple(par))
     if (2, 3) in par and (3, 4) in par:
-        return IKStructure("three parallel", None, tuple(inter), tuple(par))
+        meeting = "5-6 meeting" if (5, 6) in inter else None
+        return IKStructure("three parallel", meeting, tuple(inter), tuple(par))
     reason = "no spherical wrist or shoulder with the other three solvable, no three parallel axes"
     return IKStructure(None, None, tuple(inter), tuple(par), reason)
 

@@ -16,7 +16,10 @@ about :math:`h_2`.
              h_2^T R(-h_1, q_1) R_{06} h_6 - h_2^T R(h_5, q_5)\, h_6 = 0
 
    (the second from :math:`h_2^T R_1^T R_{06} = h_2^T R_5 R_6` and :math:`R_6 h_6 = h_6`):
-   subproblem 6, up to four pairs.
+   subproblem 6, up to four pairs. Where axes 5 and 6 meet (UR arms; ``POSITION_MEETING``)
+   their points are both taken at the meeting point, :math:`p_{56} = 0`, and the equations
+   separate: the first is subproblem 4 for :math:`q_1` (up to two), the second then
+   subproblem 4 for :math:`q_5` (up to two each), in closed form.
 2. :math:`q_6`. With :math:`R_{16} = R_1^T R_{06} = R_{234} R_5 R_6`,
    :math:`R(h_6, -q_6) (R_5^T h_2) = R_{16}^T h_2`: subproblem 1 about :math:`-h_6`.
 3. :math:`q_{234} = q_2 + \sigma_3 q_3 + \sigma_4 q_4` (:math:`\sigma_i = h_i^T h_2 = \pm 1`:
@@ -29,7 +32,9 @@ about :math:`h_2`.
 5. :math:`q_2` takes :math:`p_{23} + R_3 p_{34}` onto v about :math:`h_2` (subproblem 1), and
    :math:`q_4 = \sigma_4 (q_{234} - q_2 - \sigma_3 q_3)`.
 
-Up to 8 candidates, written into the first rows of ``out``; a least-squares step on the
+Up to 8 candidates, written into the first rows of ``out`` (:func:`store`: each
+angle with its cosine and sine, :mod:`kinopt.analytic.vec3`; :math:`q_4` by the addition
+formulas); a least-squares step on the
 way (a target out of reach along that branch) is not flagged here: the caller checks
 every candidate by FK (:mod:`kinopt.analytic.kernel`).
 """
@@ -43,11 +48,15 @@ from kinopt._validate import FloatArray
 from kinopt.analytic.limits import has_copy
 from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp3 import sp3
+from kinopt.analytic.sp4 import sp4
 from kinopt.analytic.sp6 import sp6
 from kinopt.analytic.vec3 import (
+    Angle,
     Mat,
     Vec,
     add,
+    angle_of,
+    angle_sum,
     dot,
     mmt,
     mtm,
@@ -62,47 +71,91 @@ from kinopt.analytic.vec3 import (
     sub,
 )  # fmt: skip
 
-__all__ = ["three_parallel_ik"]
+__all__ = ["POSITION_GENERAL", "POSITION_MEETING", "store", "three_parallel_ik"]
+
+POSITION_GENERAL = 0  # q1, q5 by subproblem 6
+POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
+
+
+@njit(cache=True)
+def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, Angle]) -> None:
+    """Candidate i's six angles into out's row i: the angles, then their cosines, then their
+    sines (columns 0-5, 6-11, 12-17)."""
+    for j in range(6):
+        out[i, j], out[i, 6 + j], out[i, 12 + j] = a[j]
+
+
+@njit(cache=True)
+def _pairs(
+    h: FloatArray, p: FloatArray, r06: Mat, p16: Vec, position: int, pairs: FloatArray
+) -> int:
+    """Step 1: the (q1, q5) pairs into pairs' rows (angle, cos, sin of q1, then of q5)."""
+    h1, h2, h5, h6 = row(h, 0), row(h, 1), row(h, 4), row(h, 5)
+    m1 = scale(-1.0, h1)
+    d1 = dot(h2, add(add(row(p, 1), row(p, 2)), add(row(p, 3), row(p, 4))))
+    r06h6 = mv(r06, h6)
+    count = 0
+    if position == POSITION_MEETING:
+        a1, b1, n1, _ = sp4(h2, p16, m1, d1)
+        for i in range(n1):
+            q1 = a1 if i == 0 else b1
+            d5 = dot(rotate(h1, q1, h2), r06h6)  # h2^T R1^T R06 h6 = (R1 h2)^T R06 h6
+            a5, b5, n5, _ = sp4(h2, h6, h5, d5)
+            for j in range(n5):
+                q5 = a5 if j == 0 else b5
+                pairs[count, 0], pairs[count, 1], pairs[count, 2] = q1
+                pairs[count, 3], pairs[count, 4], pairs[count, 5] = q5
+                count += 1
+        return count
+    m2 = scale(-1.0, h2)
+    found, count = sp6((h2, m2, h2, m2), (m1, h5, m1, h5), (p16, row(p, 5), r06h6, h6), d1, 0.0)
+    for i in range(count):
+        pairs[i, 0], pairs[i, 1], pairs[i, 2] = angle_of(found[i, 0])
+        pairs[i, 3], pairs[i, 4], pairs[i, 5] = angle_of(found[i, 1])
+    return count
 
 
 @njit(cache=True)
 def three_parallel_ik(
-    h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, lo: FloatArray, hi: FloatArray,
-    prune: bool, out: FloatArray,
+    h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, position: int, lo: FloatArray,
+    hi: FloatArray, prune: bool, pairs: FloatArray, out: FloatArray,
 ) -> int:  # fmt: skip
-    """The number of candidates written into ``out`` (8, 6) for target rotation r and
-    position t; h (6, 3) axes, p (7, 3) offsets, rt the tip's rotation at q = 0; with
+    """The number of candidates written into ``out`` (8, 18) (:func:`store`) for target
+    rotation r and position t; h (6, 3) axes, p (7, 3) offsets (p56 = 0 for
+    POSITION_MEETING), rt the tip's rotation at q = 0; ``pairs`` (4, 6) scratch; with
     ``prune``, a branch stops at a joint with no copy in [lo, hi] (per joint)."""
     h1, h2, h3, h5, h6 = row(h, 0), row(h, 1), row(h, 2), row(h, 4), row(h, 5)
     p23, p34, p45, p56 = row(p, 2), row(p, 3), row(p, 4), row(p, 5)
     r06 = mmt(r, rt)
     p16 = sub(sub(t, row(p, 0)), mv(r06, row(p, 6)))
-    m1, m2 = scale(-1.0, h1), scale(-1.0, h2)
-    d1 = dot(h2, add(add(row(p, 1), p23), add(p34, p45)))
-    pairs, npairs = sp6((h2, m2, h2, m2), (m1, h5, m1, h5), (p16, p56, mv(r06, h6), h6), d1, 0.0)
+    npairs = _pairs(h, p, r06, p16, position, pairs)
     x2 = perpendicular(h2)
     s3, s4 = np.sign(dot(h3, h2)), np.sign(dot(row(h, 3), h2))  # (along h2 or against it)
     count = 0
     for i in range(npairs):
-        q1, q5 = pairs[i, 0], pairs[i, 1]
-        if prune and not (has_copy(q1, lo[0], hi[0]) and has_copy(q5, lo[4], hi[4])):
+        q1 = (pairs[i, 0], pairs[i, 1], pairs[i, 2])
+        q5 = (pairs[i, 3], pairs[i, 4], pairs[i, 5])
+        if prune and not (has_copy(q1[0], lo[0], hi[0]) and has_copy(q5[0], lo[4], hi[4])):
             continue
         r1, r5 = rotation(h1, q1), rotation(h5, q5)
         r16 = mtm(r1, r06)
         q6, _ = sp1(mtv(r5, h2), mtv(r16, h2), scale(-1.0, h6))
-        if prune and not has_copy(q6, lo[5], hi[5]):
+        if prune and not has_copy(q6[0], lo[5], hi[5]):
             continue
         r234 = mmt(mmt(r16, rotation(h6, q6)), r5)
         q234, _ = sp1(x2, mv(r234, x2), h2)
         v = sub(sub(mtv(r1, p16), row(p, 1)), mv(r234, add(p45, mv(r5, p56))))
-        t3a, t3b, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
+        a3, b3, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
         for j in range(n3):
-            q3 = t3a if j == 0 else t3b
+            q3 = a3 if j == 0 else b3
             q2, _ = sp1(add(p23, rotate(h3, q3, p34)), v, h2)
-            if prune and not (has_copy(q2, lo[1], hi[1]) and has_copy(q3, lo[2], hi[2])
-                              and has_copy(s4 * (q234 - q2 - s3 * q3), lo[3], hi[3])):  # fmt: skip
+            # q4 = s4 (q234 - q2 - s3 q3)
+            q4 = angle_sum(angle_sum(q234, q2, -1.0), q3, -s3)
+            if s4 < 0:
+                q4 = (-q4[0], q4[1], -q4[2])
+            if prune and not (has_copy(q2[0], lo[1], hi[1]) and has_copy(q3[0], lo[2], hi[2])
+                              and has_copy(q4[0], lo[3], hi[3])):  # fmt: skip
                 continue
-            out[count, 0], out[count, 1], out[count, 2] = q1, q2, q3
-            out[count, 3], out[count, 4], out[count, 5] = s4 * (q234 - q2 - s3 * q3), q5, q6
+            store(out, count, (q1, q2, q3, q4, q5, q6))
             count += 1
     return count

@@ -1,8 +1,13 @@
 """Small fixed-size linear algebra for the analytic kernels on tuples: a vector is a
 3-tuple, a rotation a 9-tuple of its entries row by row (as :func:`kinopt.models.serial.
-rodrigues` gives it). Tuples live in registers, where a NumPy array inside a Numba kernel is
-a heap allocation (tens of nanoseconds each, hundreds of them in one solve) and ``@`` on it a
-BLAS call.
+rodrigues` gives it), an angle a 3-tuple :math:`(\\theta, \\cos\\theta, \\sin\\theta)`.
+Tuples live in registers, where a NumPy array inside a Numba kernel is a heap allocation
+(tens of nanoseconds each, hundreds of them in one solve) and ``@`` on it a BLAS call.
+
+An angle carries its cosine and sine because the subproblems find them algebraically (a
+normalized pair, an angle sum) and every later rotation by the angle, the FK check of a
+candidate included, needs them: no trigonometric call but the one ``atan2`` that gives
+:math:`\\theta` itself, computed from that same pair so the two agree to rounding.
 """
 
 from __future__ import annotations
@@ -11,15 +16,17 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.models.serial import rodrigues
+from kinopt.models.serial import rodrigues_cs
 
 __all__ = [
-    "add", "axpy", "cross", "dot", "mat", "mm", "mmt", "mtm", "mtv", "mv", "norm", "perpendicular",
-    "rotate", "rotation", "row", "scale", "sub", "transpose",
+    "Angle", "add", "angle_cs", "angle_of", "angle_sum", "axpy", "cross", "dot", "mat", "mm",
+    "mmt", "mtm", "mtv", "mv", "norm", "perpendicular", "rotate", "rotation", "row", "scale",
+    "sub", "transpose",
 ]  # fmt: skip
 
 Vec = tuple[float, float, float]
 Mat = tuple[float, float, float, float, float, float, float, float, float]
+Angle = tuple[float, float, float]  # (theta [rad], cos theta, sin theta)
 
 
 @njit(cache=True)
@@ -124,15 +131,39 @@ def mmt(a: Mat, b: Mat) -> Mat:
 
 
 @njit(cache=True)
-def rotation(k: Vec, theta: float) -> Mat:
-    """:math:`R(k, \\theta)` (k a unit vector; serial.rodrigues)."""
-    return rodrigues(k[0], k[1], k[2], theta)
+def angle_of(theta: float) -> Angle:
+    """The angle theta [rad] with its cosine and sine."""
+    return (theta, float(np.cos(theta)), float(np.sin(theta)))
 
 
 @njit(cache=True)
-def rotate(k: Vec, theta: float, p: Vec) -> Vec:
-    """:math:`R(k, \\theta)\\, p` by the Rodrigues form (k a unit vector)."""
-    c, s = np.cos(theta), np.sin(theta)
+def angle_cs(x: float, y: float) -> Angle:
+    """The angle of the direction (x, y): atan2(y, x) with (x, y) normalized (0 for
+    (0, 0))."""
+    r = np.sqrt(x * x + y * y)
+    if not r > 0.0:
+        return (0.0, 1.0, 0.0)
+    c, s = x / r, y / r
+    return (float(np.arctan2(s, c)), c, s)
+
+
+@njit(cache=True)
+def angle_sum(a: Angle, b: Angle, sign: float) -> Angle:
+    """a + sign b (sign +-1): the angle sum, its cosine and sine by the addition formulas."""
+    sb = sign * b[2]
+    return (a[0] + sign * b[0], a[1] * b[1] - a[2] * sb, a[2] * b[1] + a[1] * sb)
+
+
+@njit(cache=True)
+def rotation(k: Vec, a: Angle) -> Mat:
+    """:math:`R(k, \\theta)` (k a unit vector; serial.rodrigues_cs) for the angle a."""
+    return rodrigues_cs(k[0], k[1], k[2], a[1], a[2])
+
+
+@njit(cache=True)
+def rotate(k: Vec, a: Angle, p: Vec) -> Vec:
+    """:math:`R(k, \\theta)\\, p` by the Rodrigues form (k a unit vector) for the angle a."""
+    c, s = a[1], a[2]
     kp = dot(k, p)
     kxp = cross(k, p)
     return (

@@ -51,12 +51,11 @@ JOINT_PRISMATIC = 1
 
 
 @njit(cache=True)
-def rodrigues(
-    x: float, y: float, z: float, angle: float
+def rodrigues_cs(
+    x: float, y: float, z: float, c: float, s: float
 ) -> tuple[float, float, float, float, float, float, float, float, float]:
-    """Entries (row-major) of the rotation by ``angle`` about the unit axis (x, y, z)."""
-    c = np.cos(angle)
-    s = np.sin(angle)
+    """Entries (row-major) of the rotation about the unit axis (x, y, z) by the angle whose
+    cosine and sine are c and s: :math:`c I + s [k]_\\times + (1 - c) k k^T`."""
     v = 1.0 - c
     return (
         c + x * x * v,
@@ -69,6 +68,14 @@ def rodrigues(
         z * y * v + x * s,
         c + z * z * v,
     )
+
+
+@njit(cache=True)
+def rodrigues(
+    x: float, y: float, z: float, angle: float
+) -> tuple[float, float, float, float, float, float, float, float, float]:
+    """Entries (row-major) of the rotation by ``angle`` about the unit axis (x, y, z)."""
+    return rodrigues_cs(x, y, z, np.cos(angle), np.sin(angle))
 
 
 @njit(cache=True, inline="always")
