@@ -120,7 +120,7 @@ def main() -> None:
           "solutions / target (mean) | worst error [m / rad] |")  # fmt: skip
     print("|---|---|---|---|---|---|---|")
     rng = np.random.default_rng(7)
-    for name in args.robots.split(","):
+    for name in filter(None, args.robots.split(",")):
         _, base, tip = CHAINS[name]
         chain = kinopt.SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
         family = str(AnalyticIK(chain).structure.family)

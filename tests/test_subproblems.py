@@ -180,3 +180,28 @@ def test_real_roots_of_quartics(rng) -> None:
     assert count == 3 and np.allclose(got[:3], [-1.0, 1.0, 2.0])
     got, count = real_roots(tuple(np.poly([-3.0, -0.5, 0.5, 3.0])), 1.0)  # only those in [-1, 1]
     assert count == 2 and np.allclose(got[:2], [-0.5, 0.5])
+
+
+def test_angles_carry_their_cosine_and_sine(rng) -> None:
+    """The inline atan2 of a unit pair agrees with NumPy's to a few 1e-16 rad (octant
+    edges and the axes included), the angle sum with the addition formulas, and a polish
+    step's Taylor turn with the trigonometric functions."""
+    from kinopt.analytic.kernel import SMALL_TURN, _turn
+    from kinopt.analytic.vec3 import angle_cs, angle_of, angle_sum, atan2_unit
+
+    theta = np.concatenate([rng.uniform(-np.pi, np.pi, 20000), np.arange(-16, 17) * np.pi / 16])
+    for t in theta:
+        c, s = np.cos(t), np.sin(t)
+        assert abs(np.angle(np.exp(1j * (atan2_unit(c, s) - np.arctan2(s, c))))) <= 5e-16
+    assert atan2_unit(1.0, 0.0) == 0.0 and atan2_unit(-1.0, 0.0) == pytest.approx(np.pi, abs=1e-16)
+    assert atan2_unit(0.0, -1.0) == pytest.approx(-np.pi / 2, abs=1e-16)
+    x, y = rng.normal(size=2)
+    assert th(angle_cs(3 * x, 3 * y)) == pytest.approx(np.arctan2(y, x), abs=5e-16)
+    assert angle_cs(0.0, 0.0) == (0.0, 1.0, 0.0)
+    a, b = angle_of(1.1), angle_of(-2.7)
+    for sign in (1.0, -1.0):
+        assert th(angle_sum(a, b, sign)) == pytest.approx(1.1 - sign * 2.7, abs=1e-15)
+    for d in (1e-12, -3e-7, 0.9 * SMALL_TURN, 0.3):
+        t = 0.4
+        c, s = _turn(np.cos(t), np.sin(t), d, t + d)
+        assert abs(c - np.cos(t + d)) <= 2e-16 and abs(s - np.sin(t + d)) <= 2e-16

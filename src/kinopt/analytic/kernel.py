@@ -83,6 +83,7 @@ FAMILY_WRIST = 1
 CHECK_TOL = 5e-13  # [m, rad]
 POLISH_TOL = 1e-14
 POLISH_STEPS = 10
+SMALL_TURN = 1e-3  # [rad] a polish step below this turns the cosines and sines by Taylor
 REACH = 1e-4  # [m, rad]
 DAMPING = 1e-9
 ACCURACY = 1e-10
@@ -126,12 +127,12 @@ def pack(
     return g
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _vec(g: FloatArray, at: int) -> Vec:
     return (g[at], g[at + 1], g[at + 2])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _mat(g: FloatArray, at: int) -> Mat:
     return (g[at], g[at + 1], g[at + 2], g[at + 3], g[at + 4], g[at + 5], g[at + 6],
             g[at + 7], g[at + 8])  # fmt: skip
@@ -192,22 +193,32 @@ def _fk(
 
 @njit(cache=True)
 def _error(
-    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, want: bool, e: FloatArray,
-    cs: FloatArray,
+    g: FloatArray, cq: FloatArray, sq: FloatArray, r: Mat, t: Vec, jac: FloatArray,
+    want: bool, e: FloatArray,
 ) -> tuple[float, float]:  # fmt: skip
-    """(position error [m], rotation error [rad]) of q for target (r, t); the error vector
-    (position, rotation vector of :math:`R^* R(q)^T`) into e (6,) (and, when ``want``, the
-    Jacobian into jac); cs: (2 n) scratch for the cosines and sines."""
-    n = q.shape[0]
-    cq, sq = cs[:n], cs[n : 2 * n]
-    for j in range(n):
-        cq[j], sq[j] = np.cos(q[j]), np.sin(q[j])
+    """(position error [m], rotation error [rad]) for target (r, t) of the joint angles
+    whose cosines and sines are cq, sq; the error vector (position, rotation vector of
+    :math:`R^* R(q)^T`) into e (6,) (and, when ``want``, the Jacobian into jac)."""
     pr, pp = _fk(g, cq, sq, jac, want)
     dp = sub(t, pp)
     d = mmt(r, mm(pr, _mat(g, RT)))
     angle, x, y, z, _, _ = so3_log_sin_cos(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8])
     e[0], e[1], e[2], e[3], e[4], e[5] = dp[0], dp[1], dp[2], x, y, z
     return norm(dp), angle
+
+
+@njit(cache=True)
+def _turn(c: float, s: float, d: float, theta: float) -> tuple[float, float]:
+    """(cos, sin) of theta (already moved by d) from those of theta - d: the addition
+    formulas with :math:`\\cos d = 1 - d^2/2 + d^4/24`, :math:`\\sin d = d - d^3/6 + d^5/120`
+    (what they leave out is below 1e-20 for |d| <= SMALL_TURN: a polish step, no
+    trigonometric call); the trigonometric functions of theta for a larger d."""
+    if abs(d) > SMALL_TURN:
+        return np.cos(theta), np.sin(theta)
+    d2 = d * d
+    cd = 1.0 - d2 * (0.5 - d2 / 24.0)
+    sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0))
+    return c * cd - s * sd, s * cd + c * sd
 
 
 @njit(cache=True)
@@ -300,19 +311,18 @@ def _damped(
 
 @njit(cache=True)
 def _polish(
-    g: FloatArray, q: FloatArray, r: Mat, t: Vec, jac: FloatArray, e: FloatArray,
-    cs: FloatArray,
+    g: FloatArray, q: FloatArray, cq: FloatArray, sq: FloatArray, r: Mat, r06: Mat, t: Vec,
+    jac: FloatArray, e: FloatArray, scratch: FloatArray,
 ) -> tuple[float, float]:  # fmt: skip
-    """Gauss-Newton steps on the free joints (module text); returns the errors after."""
+    """Gauss-Newton steps on the free joints (module text) from q with cosines and sines
+    cq, sq (all three updated in place, the cosines and sines by :func:`_turn`), each
+    step's result verified by :func:`_check`; returns the errors after. ``scratch``: 48
+    floats."""
     n = int(g[N])
     held = int(g[HELD])
-    square = np.empty((6, 6))
-    rhs = np.empty(6)
-    step = np.empty(6)
-    ep, er = _error(g, q, r, t, jac, True, e, cs)
-    for _ in range(POLISH_STEPS):
-        if ep <= POLISH_TOL and er <= POLISH_TOL:
-            break
+    square, rhs, step = scratch[:36].reshape(6, 6), scratch[36:42], scratch[42:48]
+    ep, er = _error(g, cq, sq, r, t, jac, True, e)
+    for it in range(POLISH_STEPS):
         k = 0
         for j in range(n):
             if j != held:
@@ -326,8 +336,12 @@ def _polish(
         for j in range(n):
             if j != held:
                 q[j] += step[k]
+                cq[j], sq[j] = _turn(cq[j], sq[j], step[k], q[j])
                 k += 1
-        ep, er = _error(g, q, r, t, jac, True, e, cs)
+        ep, er = _check(g, cq, sq, r06, t, jac)
+        if (ep <= POLISH_TOL and er <= POLISH_TOL) or it == POLISH_STEPS - 1:
+            break
+        ep, er = _error(g, cq, sq, r, t, jac, True, e)  # (another step: its e and J)
     return ep, er
 
 
@@ -378,8 +392,9 @@ def _solutions(
     at += 2 * MAX_SOLUTIONS
     e, jac = work[at : at + 6], work[at + 6 : at + 6 + 6 * n].reshape(6, n)
     at += 6 + 6 * n
-    cs, pairs = work[at : at + 2 * n], work[at + 2 * n : at + 2 * n + 24].reshape(4, 6)
-    cq, sq = cs[:n], cs[n:]  # (the candidate's cosines and sines; the polish's scratch too)
+    cq, sq = work[at : at + n], work[at + n : at + 2 * n]  # (the candidate's cosines, sines)
+    at += 2 * n
+    pairs, scratch = work[at : at + 24].reshape(4, 6), work[at + 24 : at + 72]
     r6, t6 = _six_target(g, r, t, held)
     r06 = mmt(r, _mat(g, RT))
     held_cos, held_sin = np.cos(held), np.sin(held)
@@ -411,7 +426,7 @@ def _solutions(
                     continue
             ep, er = _check(g, cq, sq, r06, t, jac)
             if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
-                ep, er = _polish(g, q, r, t, jac, e, cs)
+                ep, er = _polish(g, q, cq, sq, r, r06, t, jac, e, scratch)
                 if not census_pass:
                     for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
                         within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
@@ -455,7 +470,7 @@ def _solutions(
 @njit(cache=True)
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return CANDIDATE * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n + 2 * n + 24
+    return CANDIDATE * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n + 2 * n + 72
 
 
 @njit(cache=True)
@@ -468,10 +483,11 @@ def _outcome(
         code = CODE_CONVERGED
     else:
         n = int(g[N])
-        q = work[:n]
-        q[:] = q0
-        jac = work[n : n + 6 * n].reshape(6, n)
-        ep, er = _error(g, q, r, t, jac, False, work[7 * n : 7 * n + 6], work[7 * n + 6 :])
+        cq, sq = work[:n], work[n : 2 * n]
+        for j in range(n):
+            cq[j], sq[j] = np.cos(q0[j]), np.sin(q0[j])
+        jac = work[2 * n : 8 * n].reshape(6, n)
+        ep, er = _error(g, cq, sq, r, t, jac, False, work[8 * n : 8 * n + 6])
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
     return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
 

@@ -30,7 +30,7 @@ from kinopt.analytic.vec3 import Angle, Vec, angle_cs, cross, dot, norm, rotate,
 __all__ = ["sp1"]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def sp1(p1: Vec, p2: Vec, k: Vec) -> tuple[Angle, float]:
     """(angle, residual) of the module text."""
     kp1 = dot(k, p1)

@@ -48,7 +48,7 @@ def sp4_terms(h: Vec, k: Vec, p: Vec) -> tuple[float, float, float]:
     return hk * kp, dot(h, p) - hk * kp, dot(h, cross(k, p))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def sp4(h: Vec, p: Vec, k: Vec, d: float) -> tuple[Angle, Angle, int, bool]:
     """(angle_1, angle_2, count, exact) of the module text."""
     e, a, b = sp4_terms(h, k, p)

@@ -77,7 +77,7 @@ POSITION_GENERAL = 0  # q1, q5 by subproblem 6
 POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, Angle]) -> None:
     """Candidate i's six angles into out's row i: the angles, then their cosines, then their
     sines (columns 0-5, 6-11, 12-17)."""

@@ -19,9 +19,9 @@ from kinopt._validate import FloatArray
 from kinopt.models.serial import rodrigues_cs
 
 __all__ = [
-    "Angle", "add", "angle_cs", "angle_of", "angle_sum", "axpy", "cross", "dot", "mat", "mm",
-    "mmt", "mtm", "mtv", "mv", "norm", "perpendicular", "rotate", "rotation", "row", "scale",
-    "sub", "transpose",
+    "Angle", "add", "angle_cs", "angle_of", "angle_sum", "atan2_unit", "axpy", "cross", "dot",
+    "mat", "mm", "mmt", "mtm", "mtv", "mv", "norm", "perpendicular", "rotate", "rotation", "row",
+    "scale", "sub", "transpose",
 ]  # fmt: skip
 
 Vec = tuple[float, float, float]
@@ -29,13 +29,13 @@ Mat = tuple[float, float, float, float, float, float, float, float, float]
 Angle = tuple[float, float, float]  # (theta [rad], cos theta, sin theta)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def row(a: FloatArray, i: int) -> Vec:
     """Row i of an (m, 3) array as a vector."""
     return (a[i, 0], a[i, 1], a[i, 2])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def mat(a: FloatArray) -> Mat:
     """The top-left 3 x 3 block of an array as a rotation tuple."""
     return (a[0, 0], a[0, 1], a[0, 2], a[1, 0], a[1, 1], a[1, 2], a[2, 0], a[2, 1], a[2, 2])
@@ -136,6 +136,42 @@ def angle_of(theta: float) -> Angle:
     return (theta, float(np.cos(theta)), float(np.sin(theta)))
 
 
+# atan2_unit's constants: the turn by pi/8, and the Taylor coefficients of atan(t) / t
+_C8, _S8 = float(np.cos(np.pi / 8)), float(np.sin(np.pi / 8))
+_ATAN = tuple((-1.0) ** k / (2 * k + 1) for k in range(11))
+
+
+@njit(cache=True)
+def atan2_unit(c: float, s: float) -> float:
+    """atan2(s, c) in [-pi, pi] for a unit pair (c, s) (to a few 1e-16 rad), inline.
+
+    The libm call would spill every live register of the tuple code around it (the
+    subproblems make some thirty per solve); this is arithmetic only. Reduction: by the
+    symmetries to :math:`\\varphi = \\operatorname{atan2}(b, a) \\in [0, \\pi/4]`
+    (:math:`a = \\max(|c|, |s|)`, :math:`b = \\min`), turned by :math:`-\\pi/8` to
+    :math:`(a', b')` at angle :math:`\\varphi - \\pi/8 \\in [-\\pi/8, \\pi/8]`, whose half-angle
+    tangent :math:`t = b' / (1 + a')` (a unit pair) has :math:`|t| \\le \\tan(\\pi/16) < 0.199`;
+    :math:`\\arctan t = \\sum_{k \\le 10} (-1)^k t^{2k+1} / (2k+1)` leaves out less than
+    :math:`0.199^{23} / 23 < 4 \\cdot 10^{-18}`; then :math:`\\varphi = \\pi/8 + 2 \\arctan t`
+    and the symmetries undone."""
+    a, b = abs(c), abs(s)
+    swap = b > a
+    if swap:
+        a, b = b, a
+    a2, b2 = a * _C8 + b * _S8, b * _C8 - a * _S8
+    t = b2 / (1.0 + a2)
+    z = t * t
+    p = _ATAN[10]
+    for k in range(9, -1, -1):
+        p = p * z + _ATAN[k]
+    phi = np.pi / 8 + 2.0 * t * p
+    if swap:
+        phi = np.pi / 2 - phi
+    if c < 0.0:
+        phi = np.pi - phi
+    return -phi if s < 0.0 else phi
+
+
 @njit(cache=True)
 def angle_cs(x: float, y: float) -> Angle:
     """The angle of the direction (x, y): atan2(y, x) with (x, y) normalized (0 for
@@ -144,7 +180,7 @@ def angle_cs(x: float, y: float) -> Angle:
     if not r > 0.0:
         return (0.0, 1.0, 0.0)
     c, s = x / r, y / r
-    return (float(np.arctan2(s, c)), c, s)
+    return (atan2_unit(c, s), c, s)
 
 
 @njit(cache=True)

@@ -59,7 +59,7 @@ from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
-from kinopt.status import CODE_CONVERGED
+from kinopt.status import CODE_CONVERGED, Status
 
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
@@ -88,6 +88,8 @@ COLLISION_STALL_WINDOW = 8
 # Where the compiled code has no monotonic clock (see kinopt._intrinsics), a time budget
 # without a restart count becomes this many restarts.
 NO_CLOCK_RESTARTS = 200
+_F64 = np.dtype(np.float64)
+_POSE_SHAPE = (4, 4)
 
 _tables: weakref.WeakKeyDictionary[Any, dict[Any, SeedTable]]
 _tables = weakref.WeakKeyDictionary()
@@ -311,7 +313,6 @@ class IKSolver:
             bodies, sc, own = self.bodies, self.scene, self_collision
             self._clearance = lambda q: bodies.clearances(q, sc, own)
         self._analytic: Any = None
-        self._analytic_entry: dict[bool, Any] = {}
         if held_search not in ("spread", "nearest"):
             raise KinoptError(f"held_search must be 'spread' or 'nearest', got {held_search!r}")
         self.held_search = held_search
@@ -324,6 +325,13 @@ class IKSolver:
         self._analytic_steps: Any = 0.0
         if self._analytic is not None and self._analytic.fixed_joint is not None:
             self._analytic_steps = SEARCH_STEPS if held_search == "spread" else -SEARCH_STEPS
+        # what the analytic hot path reads: (compiled entry, loaded on the first solve; its
+        # arguments; the default start and q0's shape; the solutions' shape; the result's parts)
+        self._hot: tuple[Any, ...] = (
+            None, None if self._analytic is None else self._analytic.data, self._analytic_steps,
+            self.orientation_weight, self._start, self._start.shape, (MAX_SOLUTIONS, model.n),
+            self._no_history, self._spec,
+        )  # fmt: skip
         self._constrained: ConstrainedIK | None = None
         if method in ("sqp", "ipm"):
             from kinopt.ik.constrained import ConstrainedIK
@@ -364,32 +372,60 @@ class IKSolver:
             q = self.model.check_q(q0, "q0")
         return q
 
-    def _solve_analytic(self, t: FloatArray, q: FloatArray) -> IKResult | None:
-        """The analytic solve of one target (None: "auto" found no solution, LM goes on)."""
-        out = np.empty((MAX_SOLUTIONS, self.model.n))
-        entry = self._analytic_entry.get(q.flags.writeable)
-        if entry is None:  # (the first solve of this type: dispatch, then go direct)
-            entry = self._analytic_entry_for(t, q, out)
-        count, f, ep, er, code = entry(self._analytic.data, t, q, self._analytic_steps,
-                                       self.orientation_weight, out)[:5]  # fmt: skip
+    def _solve_analytic(self, target: Any, q0: Any) -> IKResult | None:
+        """The analytic solve of one target (None: "auto" found no solution, LM goes on).
+
+        The hot path of a 6-joint arm (a few microseconds in all): a C-contiguous float64
+        (4, 4) target and (n,) q0 go to the compiled entry point as they are (it checks
+        their values, not their types: the type checks here are what make that safe),
+        anything else through the general conversion.
+        """
+        entry, data, steps, weight, start, shape, out_shape, history, spec = self._hot
+        t = target
+        if not (type(t) is np.ndarray and t.dtype is _F64 and t.shape == _POSE_SHAPE
+                and t.flags.c_contiguous):  # fmt: skip
+            t = self._target(target)
+        if q0 is None:
+            q = start
+        elif (
+            type(q0) is np.ndarray
+            and q0.dtype is _F64
+            and q0.shape == shape
+            and q0.flags.c_contiguous
+        ):
+            q = q0
+        else:
+            q = self._q0_array(q0)
+        out = np.empty(out_shape)
+        if entry is None:  # (the first solve: dispatch, then go direct)
+            entry = self._analytic_entry(t, q, out)
+        raw = entry(data, t, q, steps, weight, out)
+        count, code = raw[0], raw[4]
         if code != CODE_CONVERGED:
             if code < 0:
                 self._raise_bad_input(code, t, q, "target", "q0")
-            if self.method == "auto" or self._analytic_steps:
+            if self.method == "auto" or steps:
                 return None  # (LM goes on; a 7-joint search can miss a narrow branch)
+            status = None
+        else:
+            status = Status.CONVERGED
         sols = out[:count]
         outcome = tuple.__new__(
-            Outcome, (sols[0] if count else q.copy(), f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
-        )
-        return IKResult(outcome, self._no_history, self._spec, sols)
+            Outcome, (sols[0] if count else q.copy(), raw[1], 0.0, raw[2], raw[3], 0, 1, 1, 0,
+                      code, 0.0)
+        )  # fmt: skip
+        return IKResult(outcome, history, spec, sols, status)
 
-    def _analytic_entry_for(self, t: FloatArray, q: FloatArray, out: FloatArray) -> Any:
-        """The analytic kernel's compiled entry point for q's array type (a read-only array
-        is another type than a writable one: each gets its own), loaded on first use."""
+    def _analytic_entry(self, t: FloatArray, q: FloatArray, out: FloatArray) -> Any:
+        """The analytic kernel's compiled entry point, loaded on the first solve (a
+        read-only array is another Numba type than a writable one, but the same memory: the
+        kernel only reads q0 and the target, so one entry serves both) and kept first in
+        ``_hot``, what the hot path reads (one attribute)."""
         kernel: Any = search_kernel if self._analytic_steps else all_solutions_kernel
         args = (self._analytic.data, t, q, self._analytic_steps, self.orientation_weight, out)
         kernel(*args)
-        entry = self._analytic_entry[q.flags.writeable] = entry_point(kernel, args)
+        entry = entry_point(kernel, args)
+        self._hot = (entry, *self._hot[1:])
         return entry
 
     def _with_collision(
@@ -527,11 +563,11 @@ class IKSolver:
         """Solve for ``target`` from ``q0`` ((n,), inside the limits; default: the model's
         default start); returns an :class:`~kinopt.IKResult` (never raises for a target it
         cannot reach; raises KinoptError for bad input)."""
-        t = self._target(target)
         if self._analytic is not None:
-            res = self._solve_analytic(t, self._q0_array(q0))
+            res = self._solve_analytic(target, q0)
             if res is not None:
                 return res
+        t = self._target(target)
         q = self._q0(q0)
         if self._constrained is not None:
             return self.solve_warm(target, q)[0]
