@@ -9,7 +9,9 @@ Protocol (TRAC-IK's): seeded random configurations within the limits (a joint wi
 within [-pi, pi]) give the target poses (kinopt's FK of the URDF chain, tool frame
 included); the solvers take each target in turn, each one call timed alone (the Python call
 included; the target already in the library's own input form, its answer read after the
-clock stops), median and mean over the targets. Every returned solution is checked here with
+clock stops), median and mean over the targets ("interleaved": the solvers in turn on each
+target, the checks below between calls; "in a row": each solver over all targets, one call
+after another, nothing between). Every returned solution is checked here with
 kinopt's FK: a solution is *exact* when within 1e-10 m and 1e-10 rad of the target; the
 worst error is over the exact ones; "source found": the configuration the target came from
 is among the solutions (modulo 2 pi). The peers get the chain as its product-of-exponentials
@@ -108,6 +110,16 @@ def peers(chain: kinopt.SerialChain, family: str) -> dict[str, Solver]:
     return out
 
 
+def in_row(call: Callable[..., Any], inputs: list[tuple[Any, ...]]) -> float:
+    """The median [us] of ``call`` over the inputs, one call after another."""
+    times = []
+    for args in inputs:
+        start = time.perf_counter()
+        call(*args)
+        times.append(time.perf_counter() - start)
+    return float(np.median(times)) * 1e6
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--targets", type=int, default=10_000)
@@ -116,9 +128,10 @@ def main() -> None:
     args = parser.parse_args()
     print(f"- kinopt {kinopt.__version__}; {platform.machine()}, Python "
           f"{platform.python_version()}; {args.targets} targets per robot\n")  # fmt: skip
-    print("| robot (structure) | solver | median [us] | mean [us] | source found | exact "
-          "solutions / target (mean) | worst error [m / rad] |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|")
+    print("| robot (structure) | solver | median interleaved [us] | mean interleaved [us] | "
+          "median in a row [us] | source found | exact solutions / target (mean) | "
+          "worst error [m / rad] |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
     rng = np.random.default_rng(7)
     for name in filter(None, args.robots.split(",")):
         _, base, tip = CHAINS[name]
@@ -163,12 +176,15 @@ def main() -> None:
                         if np.abs(np.angle(np.exp(1j * (s - q)))).max() <= 1e-6:
                             found[label] += 1
                 counts[label].append(exact)
+        in_a_row = {label: in_row(solve.call, [solve.prepare(t) for t in targets])
+                    for label, solve in solvers.items()}  # fmt: skip
         for label in solvers:
             mean = f"{np.mean(counts[label]):.2f}"
             if label.startswith("kinopt analytic"):
                 mean = f"{np.mean(before):.2f} without limits, {mean} in them"
             print(f"| {name} ({family}) | {label} | {np.median(times[label]) * 1e6:.1f} | "
-                  f"{np.mean(times[label]) * 1e6:.1f} | {100 * found[label] / len(qs):.2f}% | "
+                  f"{np.mean(times[label]) * 1e6:.1f} | {in_a_row[label]:.1f} | "
+                  f"{100 * found[label] / len(qs):.2f}% | "
                   f"{mean} | {worst[label][0]:.1e} / {worst[label][1]:.1e} |")  # fmt: skip
 
     seven(args.seven.split(",") if args.seven else [], args.targets)
@@ -181,9 +197,9 @@ def seven(robots: list[str], count: int) -> None:
     if not robots:
         return
     print(f"\n7-joint arms, {count} targets, each from a random seed within the limits:\n")
-    print("| robot | solver | success | median [us] | mean [us] | p99 [us] | worst error "
-          "[m / rad] |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|")
+    print("| robot | solver | success | median interleaved [us] | mean [us] | p99 [us] | "
+          "median in a row [us] | worst error [m / rad] |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
     rng = np.random.default_rng(11)
     for name in robots:
         _, base, tip = CHAINS[name]
@@ -210,10 +226,12 @@ def seven(robots: list[str], count: int) -> None:
                     wins[label] += 1
                     ep, er = errors(chain, res.q, t)
                     worst[label] = [max(worst[label][0], ep), max(worst[label][1], er)]
+        in_a_row = {label: in_row(solver.solve, list(zip(targets, seeds, strict=True)))
+                    for label, solver in solvers.items()}  # fmt: skip
         for label in solvers:
             us = np.array(times[label]) * 1e6
             print(f"| {name} | {label} | {100 * wins[label] / count:.2f}% | {np.median(us):.1f} | "
-                  f"{us.mean():.1f} | {np.percentile(us, 99):.1f} | "
+                  f"{us.mean():.1f} | {np.percentile(us, 99):.1f} | {in_a_row[label]:.1f} | "
                   f"{worst[label][0]:.1e} / {worst[label][1]:.1e} |")  # fmt: skip
 
 
