@@ -98,6 +98,32 @@ def test_every_solution_reaches_the_target_and_the_source_is_among_them(name, rn
                 assert np.abs(sols[i] - sols[j]).max() > 1e-7
 
 
+def test_ur_closed_form_gives_what_subproblem_6_gives(rng) -> None:
+    """A UR arm's axes 5 and 6 meet: q1 and q5 come from two subproblems 4 in closed form;
+    the general three-parallel route (subproblem 6 and its quartic) on the same chain finds
+    the same solutions."""
+    from dataclasses import replace
+
+    from kinopt.analytic.kernel import pack
+    from kinopt.analytic.solver import _decomposition
+
+    chain = chain_of("ur10")
+    ik, general = AnalyticIK(chain), AnalyticIK(chain)
+    assert ik.structure.position == "5-6 meeting"
+    poe = poe_chain(chain)
+    general.data = pack(
+        poe.h, poe.p, poe.tip[:3, :3], chain.lower, chain.upper, -1, axis=poe.h[0],
+        point=poe.o[0], tip=poe.tip,
+        **_decomposition(poe, replace(ik.structure, position=None), ik.tol),
+    )  # fmt: skip
+    for _ in range(20):
+        q = rng.uniform(-np.pi, np.pi, size=6)
+        a, b = ik.solve(chain.fk(q), q0=q), general.solve(chain.fk(q), q0=q)
+        assert a.shape == b.shape and a.shape[0] >= 1
+        # (modulo 2 pi: a wrist flip puts q6 at q0's +- pi, a tie between two copies)
+        assert np.abs(np.angle(np.exp(1j * (a - b)))).max() <= 1e-9
+
+
 def test_iksolver_analytic_returns_every_solution_nearest_first(rng) -> None:
     chain = chain_of("ur5")
     solver = kinopt.IKSolver(chain, method="analytic")

@@ -530,21 +530,21 @@ def _van_der_corput(k: int) -> float:
 def search_kernel(
     g: FloatArray, target: FloatArray, q0: FloatArray, steps: int, weight: float,
     out: FloatArray,
-) -> tuple[int, float, float, float, int, float]:  # fmt: skip
+) -> tuple[int, float, float, float, int]:  # fmt: skip
     """A 7-joint chain's solutions by a search over its held joint: as
     all_solutions_kernel, with the held joint at q0's value first, then at |steps| values
     across its limits ([-pi, pi] about q0's without): for ``steps`` > 0 coarse to fine (a
     van der Corput sequence: a branch of in-limit solutions spans an interval of the held
     angle, which the halving gaps meet early), for ``steps`` < 0 outward from q0's value
     in steps of range / |steps|, both sides in turn (continuity, for tracking); stops at
-    the first value with a solution in the limits. Returns all_solutions_kernel's tuple
-    and the held angle [rad] the solutions have (q0's where none was found; then the
-    status says what a census at CENSUS_VALUES held values found: an interval of in-limit
+    the first value with a solution in the limits. Returns all_solutions_kernel's tuple (the
+    solutions hold the held angle they were found at; where none was found, the status
+    says what a census at CENSUS_VALUES held values found: an interval of in-limit
     solutions narrower than the grid can be missed, so for a 7-joint chain a failed search
     is not a proof)."""
     status = _valid(g, target, q0)
     if status:
-        return 0, 0.0, 0.0, 0.0, status, 0.0
+        return 0, 0.0, 0.0, 0.0, status
     hj = int(g[HELD])
     r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
     work = np.empty(_work_size(int(g[N])))
@@ -555,7 +555,7 @@ def search_kernel(
     if not np.isfinite(hi):
         hi = start + np.pi
     tries = abs(steps)
-    held, count, any_accurate, ep, er = start, 0, 0, 0.0, 0.0
+    count, any_accurate, ep, er = 0, 0, 0.0, 0.0
     k = 0  # 0: q0's value; 1..tries: the search; then the census (one _solutions call site)
     while k <= tries + CENSUS_VALUES:
         census = k > tries
@@ -576,11 +576,9 @@ def search_kernel(
         count, accurate, ep, er = _solutions(g, r, t, q0, value, census, out, work)
         any_accurate += accurate
         if count:
-            held = value
             break
         k += 1
-    found = _outcome(g, r, t, q0, count, any_accurate, ep, er, weight, work)
-    return found[0], found[1], found[2], found[3], found[4], held
+    return _outcome(g, r, t, q0, count, any_accurate, ep, er, weight, work)
 
 
 @njit(cache=True, nogil=True)
@@ -595,10 +593,9 @@ def batch_kernel(
     out = np.empty((MAX_SOLUTIONS, int(g[N])))
     for i in range(targets.shape[0]):
         if steps != 0:
-            found = search_kernel(g, targets[i], starts[i], steps, weight, out)
-            count, ep, er, code = found[0], found[2], found[3], found[4]
+            count, _, ep, er, code = search_kernel(g, targets[i], starts[i], steps, weight, out)
         else:
-            found6 = all_solutions_kernel(g, targets[i], starts[i], 0.0, weight, out)
-            count, ep, er, code = found6[0], found6[2], found6[3], found6[4]
+            count, _, ep, er, code = all_solutions_kernel(g, targets[i], starts[i], 0.0, weight,
+                                                           out)  # fmt: skip
         q[i] = out[0] if count else starts[i]
         position_error[i], rotation_error[i], status[i] = ep, er, code

@@ -161,9 +161,12 @@ def atan2_unit(c: float, s: float) -> float:
     a2, b2 = a * _C8 + b * _S8, b * _C8 - a * _S8
     t = b2 / (1.0 + a2)
     z = t * t
-    p = _ATAN[10]
-    for k in range(9, -1, -1):
-        p = p * z + _ATAN[k]
+    z2 = z * z
+    z4 = z2 * z2
+    k = _ATAN  # (Estrin's scheme: the powers and the pairs in parallel, a short chain)
+    p = ((k[0] + k[1] * z) + z2 * (k[2] + k[3] * z)) + z4 * (
+        ((k[4] + k[5] * z) + z2 * (k[6] + k[7] * z)) + z4 * ((k[8] + k[9] * z) + z2 * k[10])
+    )
     phi = np.pi / 8 + 2.0 * t * p
     if swap:
         phi = np.pi / 2 - phi

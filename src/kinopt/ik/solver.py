@@ -399,8 +399,7 @@ class IKSolver:
         out = np.empty(out_shape)
         if entry is None:  # (the first solve: dispatch, then go direct)
             entry = self._analytic_entry(t, q, out)
-        raw = entry(data, t, q, steps, weight, out)
-        count, code = raw[0], raw[4]
+        count, f, ep, er, code = entry(data, t, q, steps, weight, out)
         if code != CODE_CONVERGED:
             if code < 0:
                 self._raise_bad_input(code, t, q, "target", "q0")
@@ -411,9 +410,8 @@ class IKSolver:
             status = Status.CONVERGED
         sols = out[:count]
         outcome = tuple.__new__(
-            Outcome, (sols[0] if count else q.copy(), raw[1], 0.0, raw[2], raw[3], 0, 1, 1, 0,
-                      code, 0.0)
-        )  # fmt: skip
+            Outcome, (sols[0] if count else q.copy(), f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
+        )
         return IKResult(outcome, history, spec, sols, status)
 
     def _analytic_entry(self, t: FloatArray, q: FloatArray, out: FloatArray) -> Any:
