@@ -192,19 +192,28 @@ def _fk(
 
 
 @njit(cache=True)
-def _error(
-    g: FloatArray, cq: FloatArray, sq: FloatArray, r: Mat, t: Vec, jac: FloatArray,
-    want: bool, e: FloatArray,
-) -> tuple[float, float]:  # fmt: skip
-    """(position error [m], rotation error [rad]) for target (r, t) of the joint angles
-    whose cosines and sines are cq, sq; the error vector (position, rotation vector of
-    :math:`R^* R(q)^T`) into e (6,) (and, when ``want``, the Jacobian into jac)."""
-    pr, pp = _fk(g, cq, sq, jac, want)
+def _residual(
+    g: FloatArray, r: Mat, t: Vec, pr: Mat, pp: Vec, e: FloatArray
+) -> tuple[float, float]:
+    """(position error [m], rotation error [rad]) for target (r, t) of the FK result
+    (pr = R_1 ... R_n, pp) of :func:`_fk`; the error vector (position, rotation vector of
+    :math:`R^* R(q)^T`) into e (6,)."""
     dp = sub(t, pp)
     d = mmt(r, mm(pr, _mat(g, RT)))
     angle, x, y, z, _, _ = so3_log_sin_cos(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8])
     e[0], e[1], e[2], e[3], e[4], e[5] = dp[0], dp[1], dp[2], x, y, z
     return norm(dp), angle
+
+
+@njit(cache=True)
+def _error(
+    g: FloatArray, cq: FloatArray, sq: FloatArray, r: Mat, t: Vec, jac: FloatArray,
+    want: bool, e: FloatArray,
+) -> tuple[float, float]:  # fmt: skip
+    """:func:`_residual` of the joint angles whose cosines and sines are cq, sq (and, when
+    ``want``, the Jacobian into jac)."""
+    pr, pp = _fk(g, cq, sq, jac, want)
+    return _residual(g, r, t, pr, pp, e)
 
 
 @njit(cache=True)
@@ -223,19 +232,22 @@ def _turn(c: float, s: float, d: float, theta: float) -> tuple[float, float]:
 
 @njit(cache=True)
 def _check(
-    g: FloatArray, cq: FloatArray, sq: FloatArray, r06: Mat, t: Vec, jac: FloatArray
-) -> tuple[float, float]:
-    """(position error [m], rotation error [rad]) of the candidate with joint cosines and
-    sines cq, sq for the target (r06 = R^* R_T^T, t), with no trigonometric call: the
-    rotation error is the angle of :math:`R^* R(q)^T` from the Frobenius distance,
-    :math:`\\lVert R^* - R(q) \\rVert_F = 2 \\sqrt{2} \\sin(\\theta / 2)` (R_T cancels: it
-    is orthogonal), so the small angles that matter come from entry differences, at
-    rounding."""
-    pr, pp = _fk(g, cq, sq, jac, False)
+    g: FloatArray, cq: FloatArray, sq: FloatArray, r06: Mat, t: Vec, jac: FloatArray,
+    want: bool,
+) -> tuple[float, float, Mat, Vec]:  # fmt: skip
+    """(position error [m], rotation error [rad], and the FK result of :func:`_fk`) of the
+    candidate with joint cosines and sines cq, sq for the target (r06 = R^* R_T^T, t), with
+    no trigonometric call (the Jacobian into jac too when ``want``: a polish then starts
+    from it). The rotation error is the angle of :math:`R^* R(q)^T` from the Frobenius
+    distance, :math:`\\lVert R^* - R(q) \\rVert_F = 2 \\sqrt{2} \\sin(\\theta / 2)` (R_T
+    cancels: it is orthogonal), so the small angles that matter come from entry
+    differences, at rounding."""
+    pr, pp = _fk(g, cq, sq, jac, want)
     f = 0.0
     for i in range(9):
         f += (r06[i] - pr[i]) ** 2
-    return norm(sub(t, pp)), 2.0 * np.arcsin(min(1.0, np.sqrt(f) / (2.0 * np.sqrt(2.0))))
+    angle = 2.0 * np.arcsin(min(1.0, np.sqrt(f) / (2.0 * np.sqrt(2.0))))
+    return norm(sub(t, pp)), angle, pr, pp
 
 
 @njit(cache=True)
@@ -312,16 +324,20 @@ def _damped(
 @njit(cache=True)
 def _polish(
     g: FloatArray, q: FloatArray, cq: FloatArray, sq: FloatArray, r: Mat, r06: Mat, t: Vec,
-    jac: FloatArray, e: FloatArray, scratch: FloatArray,
+    jac: FloatArray, e: FloatArray, scratch: FloatArray, fk: tuple[Mat, Vec], have_jac: bool,
 ) -> tuple[float, float]:  # fmt: skip
     """Gauss-Newton steps on the free joints (module text) from q with cosines and sines
     cq, sq (all three updated in place, the cosines and sines by :func:`_turn`), each
-    step's result verified by :func:`_check`; returns the errors after. ``scratch``: 48
-    floats."""
+    step's result verified by :func:`_check`; returns the errors after. ``fk``: q's FK
+    result from the check, whose Jacobian jac already holds where ``have_jac``.
+    ``scratch``: 48 floats."""
     n = int(g[N])
     held = int(g[HELD])
     square, rhs, step = scratch[:36].reshape(6, 6), scratch[36:42], scratch[42:48]
-    ep, er = _error(g, cq, sq, r, t, jac, True, e)
+    if have_jac:
+        ep, er = _residual(g, r, t, fk[0], fk[1], e)
+    else:
+        ep, er = _error(g, cq, sq, r, t, jac, True, e)
     for it in range(POLISH_STEPS):
         k = 0
         for j in range(n):
@@ -338,7 +354,7 @@ def _polish(
                 q[j] += step[k]
                 cq[j], sq[j] = _turn(cq[j], sq[j], step[k], q[j])
                 k += 1
-        ep, er = _check(g, cq, sq, r06, t, jac)
+        ep, er, _, _ = _check(g, cq, sq, r06, t, jac, False)
         if (ep <= POLISH_TOL and er <= POLISH_TOL) or it == POLISH_STEPS - 1:
             break
         ep, er = _error(g, cq, sq, r, t, jac, True, e)  # (another step: its e and J)
@@ -401,6 +417,9 @@ def _solutions(
     reverse = g[REVERSED] != 0.0
     count = 0
     accurate = 0
+    # a chain whose structure holds only approximately (a URDF's rounded angles) has every
+    # candidate polished: after the first, each check takes the Jacobian a polish starts from
+    polishing = False
     # pass 0: the candidates within the limits (pruned as found), kept; pass 1, when none
     # is kept and census is asked: every candidate, counted where it reaches the target
     # (one call site for each part: Numba's LLVM inlines them all, and code size counts)
@@ -424,9 +443,10 @@ def _solutions(
                     within = within and ok
                 if not within:
                     continue
-            ep, er = _check(g, cq, sq, r06, t, jac)
+            ep, er, pr, pp = _check(g, cq, sq, r06, t, jac, polishing)
             if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
-                ep, er = _polish(g, q, cq, sq, r, r06, t, jac, e, scratch)
+                ep, er = _polish(g, q, cq, sq, r, r06, t, jac, e, scratch, (pr, pp), polishing)
+                polishing = True  # (the next checks of this solve take the Jacobian too)
                 if not census_pass:
                     for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
                         within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
