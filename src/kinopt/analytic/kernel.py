@@ -43,8 +43,9 @@ from numba import njit
 from kinopt._validate import FloatArray
 from kinopt.analytic.limits import nearest_copy
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
-from kinopt.analytic.three_parallel import three_parallel_ik
+from kinopt.analytic.three_parallel import CANDIDATE, three_parallel_ik
 from kinopt.analytic.vec3 import (
+    Angle,
     Mat,
     Vec,
     add,
@@ -89,7 +90,6 @@ DAMPING = 1e-9
 ACCURACY = 1e-10
 SAME = 1e-7
 MAX_SOLUTIONS = 8
-CANDIDATE = 18  # a candidate row: 6 angles, their cosines, their sines
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
@@ -139,22 +139,25 @@ def _mat(g: FloatArray, at: int) -> Mat:
 
 
 @njit(cache=True)
-def _motion(g: FloatArray, theta: float) -> tuple[Mat, Vec]:
-    """The held joint's motion E(theta): a rotation about its axis line at q = 0."""
-    r = rotation(_vec(g, HA), angle_of(theta))
+def _motion(g: FloatArray, a: Angle) -> tuple[Mat, Vec]:
+    """The held joint's motion E(theta) (the angle a): a rotation about its axis line at
+    q = 0."""
+    r = rotation(_vec(g, HA), a)
     o = _vec(g, HO)
     return r, sub(o, mv(r, o))
 
 
 @njit(cache=True)
-def _six_target(g: FloatArray, r: Mat, t: Vec, theta: float) -> tuple[Mat, Vec]:
-    """The 6R decomposition's target (module text), inverted for a reversed chain."""
+def _six_target(g: FloatArray, r: Mat, t: Vec, a: Angle) -> tuple[Mat, Vec]:
+    """The 6R decomposition's target (module text) for the held angle a, inverted for a
+    reversed chain."""
     held = int(g[HELD])
+    minus = (-a[0], a[1], -a[2])
     if held == 0:  # E1(-theta) T
-        e, et = _motion(g, -theta)
+        e, et = _motion(g, minus)
         r, t = mm(e, r), add(mv(e, t), et)
     elif held > 0:  # T M^-1 E7(-theta) M
-        e, et = _motion(g, -theta)
+        e, et = _motion(g, minus)
         mr, mp = _mat(g, MR), _vec(g, MP)
         # X = M^-1 E M: rotation Mr^T e Mr, position Mr^T (e mp + et - mp)
         xr = mtm(mr, mm(e, mr))
@@ -377,14 +380,14 @@ def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
 def _candidates(
     g: FloatArray, r6: Mat, t6: Vec, prune: bool, pairs: FloatArray, cand: FloatArray
 ) -> int:
-    """The family kernel's candidates for the 6R target (r6, t6) into cand (8, 18: angles,
-    cosines, sines); ``prune``: branches with a joint outside its limits (every copy)
-    dropped as they are found; ``pairs`` (4, 6) scratch."""
-    dh, do, dp = g[DH : DH + 18].reshape(6, 3), g[DO : DO + 18].reshape(6, 3), g[DP : DP + 21]
+    """The family kernel's candidates for the 6R target (r6, t6) into cand (8 CANDIDATE:
+    angles, cosines, sines); ``prune``: branches with a joint outside its limits (every
+    copy) dropped as they are found; ``pairs`` (24) scratch."""
+    dh, do, dp = g[DH : DH + 18], g[DO : DO + 18], g[DP : DP + 21]
     lo, hi = g[DLO : DLO + 6], g[DHI : DHI + 6]
     if g[FAMILY] == FAMILY_THREE_PARALLEL:
-        return three_parallel_ik(dh, dp.reshape(7, 3), _mat(g, DRT), r6, t6, int(g[POSITION]),
-                                 lo, hi, prune, pairs, cand)  # fmt: skip
+        return three_parallel_ik(dh, dp, _mat(g, DRT), r6, t6, int(g[POSITION]), lo, hi, prune,
+                                 pairs, cand)  # fmt: skip
     return spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
                               int(g[POSITION]), r6, t6, lo, hi, prune, cand)  # fmt: skip
 
@@ -400,7 +403,7 @@ def _solutions(
     reach the target outside the limits. ``work``: scratch of _work_size(n) floats."""
     n = int(g[N])
     hj = int(g[HELD])
-    cand = work[: CANDIDATE * MAX_SOLUTIONS].reshape(MAX_SOLUTIONS, CANDIDATE)
+    cand = work[: CANDIDATE * MAX_SOLUTIONS]
     at = CANDIDATE * MAX_SOLUTIONS
     q, order = work[at : at + n], work[at + n : at + n + MAX_SOLUTIONS]
     at += n + MAX_SOLUTIONS
@@ -410,10 +413,11 @@ def _solutions(
     at += 6 + 6 * n
     cq, sq = work[at : at + n], work[at + n : at + 2 * n]  # (the candidate's cosines, sines)
     at += 2 * n
-    pairs, scratch = work[at : at + 24].reshape(4, 6), work[at + 24 : at + 72]
-    r6, t6 = _six_target(g, r, t, held)
+    pairs, scratch = work[at : at + 24], work[at + 24 : at + 72]
+    held_angle = angle_of(held)
+    r6, t6 = _six_target(g, r, t, held_angle)
     r06 = mmt(r, _mat(g, RT))
-    held_cos, held_sin = np.cos(held), np.sin(held)
+    held_cos, held_sin = held_angle[1], held_angle[2]
     reverse = g[REVERSED] != 0.0
     count = 0
     accurate = 0
@@ -433,8 +437,8 @@ def _solutions(
                 if j == hj:
                     q[j], cq[j], sq[j] = held, held_cos, held_sin
                 else:
-                    col = 5 - k if reverse else k
-                    q[j], cq[j], sq[j] = cand[c, col], cand[c, 6 + col], cand[c, 12 + col]
+                    col = CANDIDATE * c + (5 - k if reverse else k)
+                    q[j], cq[j], sq[j] = cand[col], cand[col + 6], cand[col + 12]
                     k += 1
             within = True
             if not census_pass:  # the limits first (cheap; most candidates of a limited arm fail)

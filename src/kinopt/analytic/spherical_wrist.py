@@ -96,10 +96,12 @@ def spherical_wrist_ik(
     h: FloatArray, o: FloatArray, c0: Vec, s: Vec, pt: Vec, rt: Mat, position: int, r: Mat,
     t: Vec, lo: FloatArray, hi: FloatArray, prune: bool, out: FloatArray,
 ) -> int:  # fmt: skip
-    """The number of candidates written into ``out`` (8, 18) for target rotation r and
-    position t; h, o (6, 3) axes and points on them, c0 the wrist centre, s the meeting
-    point of axes 1 and 2 (POSITION_INTERSECTING), pt and rt the tip's pose at q = 0; with
-    ``prune``, a branch stops at a joint with no copy in [lo, hi] (per joint)."""
+    """The number of candidates written into ``out`` (8 CANDIDATE,
+    :func:`~kinopt.analytic.three_parallel.store`) for target rotation r and position t;
+    h, o the 6 axes and points on them (flat, :func:`~kinopt.analytic.vec3.row`), c0 the
+    wrist centre, s the meeting point of axes 1 and 2 (POSITION_INTERSECTING), pt and rt
+    the tip's pose at q = 0; with ``prune``, a branch stops at a joint with no copy in
+    [lo, hi] (per joint)."""
     h1, h2, h3 = row(h, 0), row(h, 1), row(h, 2)
     o1, o2, o3 = row(o, 0), row(o, 1), row(o, 2)
     r06 = mmt(r, rt)

@@ -70,25 +70,28 @@ from kinopt.analytic.vec3 import (
     sub,
 )  # fmt: skip
 
-__all__ = ["POSITION_GENERAL", "POSITION_MEETING", "store", "three_parallel_ik"]
+__all__ = ["CANDIDATE", "POSITION_GENERAL", "POSITION_MEETING", "store", "three_parallel_ik"]
 
+CANDIDATE = 18  # a candidate's entries in the family kernels' output: angles, cosines, sines
 POSITION_GENERAL = 0  # q1, q5 by subproblem 6
 POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
 
 
 @njit(cache=True, inline="always")
 def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, Angle]) -> None:
-    """Candidate i's six angles into out's row i: the angles, then their cosines, then their
-    sines (columns 0-5, 6-11, 12-17)."""
+    """Candidate i's six angles into out (flat, CANDIDATE = 18 entries a candidate): the
+    angles, then their cosines, then their sines (entries 18 i + 0-5, 6-11, 12-17)."""
+    at = CANDIDATE * i
     for j in range(6):
-        out[i, j], out[i, 6 + j], out[i, 12 + j] = a[j]
+        out[at + j], out[at + 6 + j], out[at + 12 + j] = a[j]
 
 
 @njit(cache=True)
 def _pairs(
     h: FloatArray, p: FloatArray, r06: Mat, p16: Vec, position: int, pairs: FloatArray
 ) -> int:
-    """Step 1: the (q1, q5) pairs into pairs' rows (angle, cos, sin of q1, then of q5)."""
+    """Step 1: the (q1, q5) pairs into pairs (flat, 6 entries a pair: angle, cos, sin of
+    q1, then of q5)."""
     h1, h2, h5, h6 = row(h, 0), row(h, 1), row(h, 4), row(h, 5)
     m1 = scale(-1.0, h1)
     d1 = dot(h2, add(add(row(p, 1), row(p, 2)), add(row(p, 3), row(p, 4))))
@@ -102,15 +105,16 @@ def _pairs(
             a5, b5, n5, _ = sp4(h2, h6, h5, d5)
             for j in range(n5):
                 q5 = a5 if j == 0 else b5
-                pairs[count, 0], pairs[count, 1], pairs[count, 2] = q1
-                pairs[count, 3], pairs[count, 4], pairs[count, 5] = q5
+                at = 6 * count
+                pairs[at], pairs[at + 1], pairs[at + 2] = q1
+                pairs[at + 3], pairs[at + 4], pairs[at + 5] = q5
                 count += 1
         return count
     m2 = scale(-1.0, h2)
     found, count = sp6((h2, m2, h2, m2), (m1, h5, m1, h5), (p16, row(p, 5), r06h6, h6), d1, 0.0)
     for i in range(count):
-        pairs[i, 0], pairs[i, 1], pairs[i, 2] = angle_of(found[i, 0])
-        pairs[i, 3], pairs[i, 4], pairs[i, 5] = angle_of(found[i, 1])
+        pairs[6 * i], pairs[6 * i + 1], pairs[6 * i + 2] = angle_of(found[i, 0])
+        pairs[6 * i + 3], pairs[6 * i + 4], pairs[6 * i + 5] = angle_of(found[i, 1])
     return count
 
 
@@ -119,10 +123,11 @@ def three_parallel_ik(
     h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, position: int, lo: FloatArray,
     hi: FloatArray, prune: bool, pairs: FloatArray, out: FloatArray,
 ) -> int:  # fmt: skip
-    """The number of candidates written into ``out`` (8, 18) (:func:`store`) for target
-    rotation r and position t; h (6, 3) axes, p (7, 3) offsets (p56 = 0 for
-    POSITION_MEETING), rt the tip's rotation at q = 0; ``pairs`` (4, 6) scratch; with
-    ``prune``, a branch stops at a joint with no copy in [lo, hi] (per joint)."""
+    """The number of candidates written into ``out`` (8 CANDIDATE, :func:`store`) for
+    target rotation r and position t; h the 6 axes, p the 7 offsets (flat, :func:`row`;
+    p56 = 0 for POSITION_MEETING), rt the tip's rotation at q = 0; ``pairs`` (24)
+    scratch; with ``prune``, a branch stops at a joint with no copy in [lo, hi] (per
+    joint)."""
     h1, h2, h3, h5, h6 = row(h, 0), row(h, 1), row(h, 2), row(h, 4), row(h, 5)
     p23, p34, p45, p56 = row(p, 2), row(p, 3), row(p, 4), row(p, 5)
     r06 = mmt(r, rt)
@@ -132,8 +137,8 @@ def three_parallel_ik(
     s3, s4 = np.sign(dot(h3, h2)), np.sign(dot(row(h, 3), h2))  # (along h2 or against it)
     count = 0
     for i in range(npairs):
-        q1 = (pairs[i, 0], pairs[i, 1], pairs[i, 2])
-        q5 = (pairs[i, 3], pairs[i, 4], pairs[i, 5])
+        q1 = (pairs[6 * i], pairs[6 * i + 1], pairs[6 * i + 2])
+        q5 = (pairs[6 * i + 3], pairs[6 * i + 4], pairs[6 * i + 5])
         if prune and not (has_copy(q1[0], lo[0], hi[0]) and has_copy(q5[0], lo[4], hi[4])):
             continue
         r1, r5 = rotation(h1, q1), rotation(h5, q5)

@@ -31,8 +31,9 @@ Angle = tuple[float, float, float]  # (theta [rad], cos theta, sin theta)
 
 @njit(cache=True, inline="always")
 def row(a: FloatArray, i: int) -> Vec:
-    """Row i of an (m, 3) array as a vector."""
-    return (a[i, 0], a[i, 1], a[i, 2])
+    """Vector i of a flat array of vectors, entries 3 i to 3 i + 2 (an (m, 3) array row by
+    row, flat: a slice of the kernels' data array, no reshape)."""
+    return (a[3 * i], a[3 * i + 1], a[3 * i + 2])
 
 
 @njit(cache=True, inline="always")
