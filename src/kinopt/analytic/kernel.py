@@ -10,8 +10,9 @@ then for each candidate
 
 1. **check** it by the chain's forward kinematics in product-of-exponentials form
    (:mod:`kinopt.analytic.structure`: the chain's own FK to rounding) with the cosines and
-   sines the decomposition found (no trigonometric call): the position error [m] and the
-   angle of :math:`R^* R(q)^T` [rad] (from the Frobenius distance, :func:`_check`);
+   sines the decomposition found (no trigonometric call), all candidates together joint
+   by joint (vector instructions, :func:`_check`): the position error [m] and the angle of
+   :math:`R^* R(q)^T` [rad] (from the Frobenius distance);
 2. **polish** only where either is above ``CHECK_TOL`` and both below ``REACH`` (a
    least-squares branch of an unreachable target is left as it is): Gauss-Newton steps
    :math:`J_F \Delta q_F = e` over the free joints F (a held joint stays) by Gaussian
@@ -90,6 +91,7 @@ DAMPING = 1e-9
 ACCURACY = 1e-10
 SAME = 1e-7
 MAX_SOLUTIONS = 8
+LANES = MAX_SOLUTIONS  # candidates :func:`_check` turns together (a row of its block)
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
@@ -169,13 +171,11 @@ def _six_target(g: FloatArray, r: Mat, t: Vec, a: Angle) -> tuple[Mat, Vec]:
 
 
 @njit(cache=True)
-def _fk(
-    g: FloatArray, cq: FloatArray, sq: FloatArray, jac: FloatArray, want: bool
-) -> tuple[Mat, Vec]:
+def _fk(g: FloatArray, lanes: FloatArray, c: int, jac: FloatArray, want: bool) -> tuple[Mat, Vec]:
     """(R_1 ... R_n, the tip's position) of the chain by its POE form for the joint angles
-    whose cosines and sines are cq, sq (the tip's pose: R_1 ... R_n R_T and that position);
-    when ``want``, its spatial Jacobian at the tip into the (6, n) ``jac`` too (linear rows
-    first)."""
+    whose cosines and sines are lane c of ``lanes`` (:func:`_check`; the tip's pose:
+    R_1 ... R_n R_T and that position); when ``want``, its spatial Jacobian at the tip
+    into the (6, n) ``jac`` too (linear rows first)."""
     n = int(g[N])
     r: Mat = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
     pos = _vec(g, P)
@@ -185,7 +185,8 @@ def _fk(
             w = mv(r, h)
             jac[3, i], jac[4, i], jac[5, i] = w
             jac[0, i], jac[1, i], jac[2, i] = pos
-        r = mm(r, rodrigues_cs(h[0], h[1], h[2], cq[i], sq[i]))
+        cos, sin = lanes[LANES * (9 + i) + c], lanes[LANES * (9 + n + i) + c]
+        r = mm(r, rodrigues_cs(h[0], h[1], h[2], cos, sin))
         pos = add(pos, mv(r, _vec(g, P + 3 * (i + 1))))
     if want:
         for i in range(n):
@@ -210,12 +211,12 @@ def _residual(
 
 @njit(cache=True)
 def _error(
-    g: FloatArray, cq: FloatArray, sq: FloatArray, r: Mat, t: Vec, jac: FloatArray,
-    want: bool, e: FloatArray,
+    g: FloatArray, lanes: FloatArray, c: int, r: Mat, t: Vec, jac: FloatArray, want: bool,
+    e: FloatArray,
 ) -> tuple[float, float]:  # fmt: skip
-    """:func:`_residual` of the joint angles whose cosines and sines are cq, sq (and, when
-    ``want``, the Jacobian into jac)."""
-    pr, pp = _fk(g, cq, sq, jac, want)
+    """:func:`_residual` of the joint angles whose cosines and sines are lane c of
+    ``lanes`` (and, when ``want``, the Jacobian into jac)."""
+    pr, pp = _fk(g, lanes, c, jac, want)
     return _residual(g, r, t, pr, pp, e)
 
 
@@ -235,22 +236,61 @@ def _turn(c: float, s: float, d: float, theta: float) -> tuple[float, float]:
 
 @njit(cache=True)
 def _check(
-    g: FloatArray, cq: FloatArray, sq: FloatArray, r06: Mat, t: Vec, jac: FloatArray,
-    want: bool,
-) -> tuple[float, float, Mat, Vec]:  # fmt: skip
-    """(position error [m], rotation error [rad], and the FK result of :func:`_fk`) of the
-    candidate with joint cosines and sines cq, sq for the target (r06 = R^* R_T^T, t), with
-    no trigonometric call (the Jacobian into jac too when ``want``: a polish then starts
-    from it). The rotation error is the angle of :math:`R^* R(q)^T` from the Frobenius
-    distance, :math:`\\lVert R^* - R(q) \\rVert_F = 2 \\sqrt{2} \\sin(\\theta / 2)` (R_T
-    cancels: it is orthogonal), so the small angles that matter come from entry
+    g: FloatArray, lanes: FloatArray, first: int, stop: int, r06: Mat, t: Vec,
+    ep: FloatArray, er: FloatArray,
+) -> None:  # fmt: skip
+    """The position error [m] and rotation error [rad] of the candidates in lanes
+    [first, stop) for the target (r06 = R^* R_T^T, t) into ep and er, with no
+    trigonometric call, all lanes turned together joint by joint (the loops over lanes
+    compile to vector instructions).
+
+    ``lanes`` (flat, LANES entries a row, :func:`_lanes_size`): 9 rows of state, then a
+    row of cosines for each joint, then a row of sines. The POE form from the tip inward,
+    :math:`p_{0T} = p_{01} + R_1 (p_{12} + R_2 (\\cdots + R_n p_{nT}))`, and the first two
+    columns of :math:`R_1 \\cdots R_n` the same way (the state rows; the third column is
+    their cross product). The rotation error is the angle of :math:`R^* R(q)^T` from the
+    Frobenius distance, :math:`\\lVert R^* - R(q) \\rVert_F = 2 \\sqrt{2} \\sin(\\theta / 2)`
+    (R_T cancels: it is orthogonal), so the small angles that matter come from entry
     differences, at rounding."""
-    pr, pp = _fk(g, cq, sq, jac, want)
-    f = 0.0
-    for i in range(9):
-        f += (r06[i] - pr[i]) ** 2
-    angle = 2.0 * np.arcsin(min(1.0, np.sqrt(f) / (2.0 * np.sqrt(2.0))))
-    return norm(sub(t, pp)), angle, pr, pp
+    n = int(g[N])
+    px, py, pz = _vec(g, P + 3 * n)
+    for c in range(first, stop):
+        lanes[c], lanes[LANES + c], lanes[2 * LANES + c] = px, py, pz
+        lanes[3 * LANES + c], lanes[4 * LANES + c], lanes[5 * LANES + c] = 1.0, 0.0, 0.0
+        lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c] = 0.0, 1.0, 0.0
+    for i in range(n - 1, -1, -1):
+        hx, hy, hz = _vec(g, H + 3 * i)
+        ox, oy, oz = _vec(g, P + 3 * i)
+        cos_row, sin_row = LANES * (9 + i), LANES * (9 + n + i)
+        for c in range(first, stop):
+            cc, ss = lanes[cos_row + c], lanes[sin_row + c]
+            for v in range(3):  # (the position, then the two columns)
+                b = 3 * LANES * v + c
+                x, y, z = lanes[b], lanes[b + LANES], lanes[b + 2 * LANES]
+                kp = hx * x + hy * y + hz * z
+                nx = kp * hx + cc * (x - kp * hx) + ss * (hy * z - hz * y)
+                ny = kp * hy + cc * (y - kp * hy) + ss * (hz * x - hx * z)
+                nz = kp * hz + cc * (z - kp * hz) + ss * (hx * y - hy * x)
+                if v == 0:
+                    nx, ny, nz = nx + ox, ny + oy, nz + oz
+                lanes[b], lanes[b + LANES], lanes[b + 2 * LANES] = nx, ny, nz
+    for c in range(first, stop):
+        pos = (lanes[c], lanes[LANES + c], lanes[2 * LANES + c])
+        u1 = (lanes[3 * LANES + c], lanes[4 * LANES + c], lanes[5 * LANES + c])
+        u2 = (lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c])
+        u3 = cross(u1, u2)
+        f = 0.0
+        for k in range(3):
+            f += (u1[k] - r06[3 * k]) ** 2 + (u2[k] - r06[3 * k + 1]) ** 2
+            f += (u3[k] - r06[3 * k + 2]) ** 2
+        ep[c] = norm(sub(t, pos))
+        er[c] = 2.0 * np.arcsin(min(1.0, np.sqrt(f) / (2.0 * np.sqrt(2.0))))
+
+
+@njit(cache=True)
+def _lanes_size(n: int) -> int:
+    """Floats of :func:`_check`'s lanes block for an n-joint chain."""
+    return LANES * (9 + 2 * n)
 
 
 @njit(cache=True)
@@ -326,21 +366,17 @@ def _damped(
 
 @njit(cache=True)
 def _polish(
-    g: FloatArray, q: FloatArray, cq: FloatArray, sq: FloatArray, r: Mat, r06: Mat, t: Vec,
-    jac: FloatArray, e: FloatArray, scratch: FloatArray, fk: tuple[Mat, Vec], have_jac: bool,
-) -> tuple[float, float]:  # fmt: skip
-    """Gauss-Newton steps on the free joints (module text) from q with cosines and sines
-    cq, sq (all three updated in place, the cosines and sines by :func:`_turn`), each
-    step's result verified by :func:`_check`; returns the errors after. ``fk``: q's FK
-    result from the check, whose Jacobian jac already holds where ``have_jac``.
-    ``scratch``: 48 floats."""
+    g: FloatArray, q: FloatArray, lanes: FloatArray, c: int, r: Mat, r06: Mat, t: Vec,
+    jac: FloatArray, e: FloatArray, scratch: FloatArray, ep: FloatArray, er: FloatArray,
+) -> None:  # fmt: skip
+    """Gauss-Newton steps on the free joints (module text) from q (n,) whose cosines and
+    sines are lane c of ``lanes`` (both updated in place, the cosines and sines by
+    :func:`_turn`), each step's result verified by :func:`_check` on that lane; the errors
+    after in ep[c], er[c]. ``scratch``: 48 floats."""
     n = int(g[N])
     held = int(g[HELD])
     square, rhs, step = scratch[:36].reshape(6, 6), scratch[36:42], scratch[42:48]
-    if have_jac:
-        ep, er = _residual(g, r, t, fk[0], fk[1], e)
-    else:
-        ep, er = _error(g, cq, sq, r, t, jac, True, e)
+    _error(g, lanes, c, r, t, jac, True, e)
     for it in range(POLISH_STEPS):
         k = 0
         for j in range(n):
@@ -355,13 +391,13 @@ def _polish(
         for j in range(n):
             if j != held:
                 q[j] += step[k]
-                cq[j], sq[j] = _turn(cq[j], sq[j], step[k], q[j])
+                at, bt = LANES * (9 + j) + c, LANES * (9 + n + j) + c
+                lanes[at], lanes[bt] = _turn(lanes[at], lanes[bt], step[k], q[j])
                 k += 1
-        ep, er, _, _ = _check(g, cq, sq, r06, t, jac, False)
-        if (ep <= POLISH_TOL and er <= POLISH_TOL) or it == POLISH_STEPS - 1:
+        _check(g, lanes, c, c + 1, r06, t, ep, er)
+        if (ep[c] <= POLISH_TOL and er[c] <= POLISH_TOL) or it == POLISH_STEPS - 1:
             break
-        ep, er = _error(g, cq, sq, r, t, jac, True, e)  # (another step: its e and J)
-    return ep, er
+        _error(g, lanes, c, r, t, jac, True, e)  # (another step: its e and J)
 
 
 @njit(cache=True)
@@ -408,22 +444,19 @@ def _solutions(
     q, order = work[at : at + n], work[at + n : at + n + MAX_SOLUTIONS]
     at += n + MAX_SOLUTIONS
     eps, ers = work[at : at + MAX_SOLUTIONS], work[at + MAX_SOLUTIONS : at + 2 * MAX_SOLUTIONS]
-    at += 2 * MAX_SOLUTIONS
+    cep, cer = work[at + 2 * LANES : at + 3 * LANES], work[at + 3 * LANES : at + 4 * LANES]
+    at += 4 * MAX_SOLUTIONS
     e, jac = work[at : at + 6], work[at + 6 : at + 6 + 6 * n].reshape(6, n)
     at += 6 + 6 * n
-    cq, sq = work[at : at + n], work[at + n : at + 2 * n]  # (the candidate's cosines, sines)
-    at += 2 * n
+    lanes = work[at : at + _lanes_size(n)]
+    at += _lanes_size(n)
     pairs, scratch = work[at : at + 24], work[at + 24 : at + 72]
     held_angle = angle_of(held)
     r6, t6 = _six_target(g, r, t, held_angle)
     r06 = mmt(r, _mat(g, RT))
-    held_cos, held_sin = held_angle[1], held_angle[2]
     reverse = g[REVERSED] != 0.0
     count = 0
     accurate = 0
-    # a chain whose structure holds only approximately (a URDF's rounded angles) has every
-    # candidate polished: after the first, each check takes the Jacobian a polish starts from
-    polishing = False
     # pass 0: the candidates within the limits (pruned as found), kept; pass 1, when none
     # is kept and census is asked: every candidate, counted where it reaches the target
     # (one call site for each part: Numba's LLVM inlines them all, and code size counts)
@@ -431,26 +464,40 @@ def _solutions(
         if census_pass and (count or not census):
             break
         m = _candidates(g, r6, t6, not census_pass, pairs, cand)
+        if m == 0:
+            continue
+        k = 0
+        for j in range(n):  # (the 6R solutions' cosines and sines, in the chain's order)
+            cos_row, sin_row = LANES * (9 + j), LANES * (9 + n + j)
+            col = 5 - k if reverse else k
+            for c in range(m):
+                if j == hj:
+                    lanes[cos_row + c], lanes[sin_row + c] = held_angle[1], held_angle[2]
+                else:
+                    at = CANDIDATE * c + col
+                    lanes[cos_row + c], lanes[sin_row + c] = cand[at + 6], cand[at + 12]
+            if j != hj:
+                k += 1
+        _check(g, lanes, 0, m, r06, t, cep, cer)
         for c in range(m):
             k = 0
-            for j in range(n):  # (the 6R solution in the chain's joint order)
+            for j in range(n):  # (the angles, in the chain's order)
                 if j == hj:
-                    q[j], cq[j], sq[j] = held, held_cos, held_sin
+                    q[j] = held
                 else:
-                    col = CANDIDATE * c + (5 - k if reverse else k)
-                    q[j], cq[j], sq[j] = cand[col], cand[col + 6], cand[col + 12]
+                    q[j] = cand[CANDIDATE * c + (5 - k if reverse else k)]
                     k += 1
             within = True
-            if not census_pass:  # the limits first (cheap; most candidates of a limited arm fail)
+            if not census_pass:  # (each joint's copy in its limits nearest q0's angle)
                 for j in range(n):
                     q[j], ok = nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
                     within = within and ok
                 if not within:
                     continue
-            ep, er, pr, pp = _check(g, cq, sq, r06, t, jac, polishing)
+            ep, er = cep[c], cer[c]
             if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
-                ep, er = _polish(g, q, cq, sq, r, r06, t, jac, e, scratch, (pr, pp), polishing)
-                polishing = True  # (the next checks of this solve take the Jacobian too)
+                _polish(g, q, lanes, c, r, r06, t, jac, e, scratch, cep, cer)
+                ep, er = cep[c], cer[c]
                 if not census_pass:
                     for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
                         within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
@@ -494,7 +541,7 @@ def _solutions(
 @njit(cache=True)
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return CANDIDATE * MAX_SOLUTIONS + n + 3 * MAX_SOLUTIONS + 6 + 6 * n + 2 * n + 72
+    return CANDIDATE * MAX_SOLUTIONS + n + 5 * MAX_SOLUTIONS + 6 + 6 * n + _lanes_size(n) + 72
 
 
 @njit(cache=True)
@@ -507,11 +554,12 @@ def _outcome(
         code = CODE_CONVERGED
     else:
         n = int(g[N])
-        cq, sq = work[:n], work[n : 2 * n]
+        lanes = work[: _lanes_size(n)]
         for j in range(n):
-            cq[j], sq[j] = np.cos(q0[j]), np.sin(q0[j])
-        jac = work[2 * n : 8 * n].reshape(6, n)
-        ep, er = _error(g, cq, sq, r, t, jac, False, work[8 * n : 8 * n + 6])
+            lanes[LANES * (9 + j)], lanes[LANES * (9 + n + j)] = np.cos(q0[j]), np.sin(q0[j])
+        jac = work[_lanes_size(n) : _lanes_size(n) + 6 * n].reshape(6, n)
+        e = work[_lanes_size(n) + 6 * n : _lanes_size(n) + 6 * n + 6]
+        ep, er = _error(g, lanes, 0, r, t, jac, False, e)
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
     return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
 
