@@ -444,6 +444,7 @@ def _solutions(
     q, order = work[at : at + n], work[at + n : at + n + MAX_SOLUTIONS]
     at += n + MAX_SOLUTIONS
     eps, ers = work[at : at + MAX_SOLUTIONS], work[at + MAX_SOLUTIONS : at + 2 * MAX_SOLUTIONS]
+    # (the check's errors, a lane each)
     cep, cer = work[at + 2 * LANES : at + 3 * LANES], work[at + 3 * LANES : at + 4 * LANES]
     at += 4 * MAX_SOLUTIONS
     e, jac = work[at : at + 6], work[at + 6 : at + 6 + 6 * n].reshape(6, n)
@@ -474,8 +475,8 @@ def _solutions(
                 if j == hj:
                     lanes[cos_row + c], lanes[sin_row + c] = held_angle[1], held_angle[2]
                 else:
-                    at = CANDIDATE * c + col
-                    lanes[cos_row + c], lanes[sin_row + c] = cand[at + 6], cand[at + 12]
+                    src = CANDIDATE * c + col
+                    lanes[cos_row + c], lanes[sin_row + c] = cand[src + 6], cand[src + 12]
             if j != hj:
                 k += 1
         _check(g, lanes, 0, m, r06, t, cep, cer)
