@@ -116,6 +116,7 @@ def test_ur_closed_form_gives_what_subproblem_6_gives(rng) -> None:
         point=poe.o[0], tip=poe.tip,
         **_decomposition(poe, replace(ik.structure, position=None), ik.tol),
     )  # fmt: skip
+    general.data.setflags(write=False)  # (as AnalyticIK's: the kernel's one compiled type)
     for _ in range(20):
         q = rng.uniform(-np.pi, np.pi, size=6)
         a, b = ik.solve(chain.fk(q), q0=q), general.solve(chain.fk(q), q0=q)

@@ -121,10 +121,14 @@ class AnalyticIK:
         """(every solution (count, n), (count, cost, position error, rotation error,
         status)) by the compiled solve
         (:func:`~kinopt.analytic.kernel.all_solutions_kernel`). ``target`` a C-contiguous
-        (4, 4), ``q0`` an (n,) array; ``held`` a 7-joint chain's held joint [rad]."""
+        (4, 4), ``q0`` an (n,) array; ``held`` a 7-joint chain's held joint [rad]. (Both
+        passed as writable arrays, copied where they are not: the types IKSolver compiles
+        the kernel for, one signature of ~40 s.)"""
         kernel: Any = all_solutions_kernel  # (a Dispatcher: mypy cannot count its arguments)
         out = np.empty((MAX_SOLUTIONS, self.chain.n))
-        raw = kernel(self.data, target, q0, float(held), float(weight), out)
+        t = np.require(target, np.float64, ["C", "W"])
+        q = np.require(q0, np.float64, ["C", "W"])
+        raw = kernel(self.data, t, q, float(held), float(weight), out)
         return out[: raw[0]], raw
 
     def solve(self, target: Any, q0: Any = None, held: float = 0.0) -> FloatArray:

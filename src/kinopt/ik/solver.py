@@ -415,12 +415,14 @@ class IKSolver:
         return IKResult(outcome, history, spec, sols, status)
 
     def _analytic_entry(self, t: FloatArray, q: FloatArray, out: FloatArray) -> Any:
-        """The analytic kernel's compiled entry point, loaded on the first solve (a
-        read-only array is another Numba type than a writable one, but the same memory: the
-        kernel only reads q0 and the target, so one entry serves both) and kept first in
-        ``_hot``, what the hot path reads (one attribute)."""
+        """The analytic kernel's compiled entry point, loaded on the first solve and kept
+        first in ``_hot``, what the hot path reads (one attribute). A read-only array is
+        another Numba type than a writable one but the same memory, and the kernel only
+        reads the target and q0: the entry is taken for writable copies, one compiled
+        signature (of ~40 s) for every solver and every caller of the kernel."""
         kernel: Any = search_kernel if self._analytic_steps else all_solutions_kernel
-        args = (self._analytic.data, t, q, self._analytic_steps, self.orientation_weight, out)
+        args = (self._analytic.data, np.array(t), np.array(q), self._analytic_steps,
+                self.orientation_weight, out)  # fmt: skip
         kernel(*args)
         entry = entry_point(kernel, args)
         self._hot = (entry, *self._hot[1:])
