@@ -51,6 +51,7 @@ from kinopt.analytic.vec3 import (
     Vec,
     add,
     angle_of,
+    angle_sum,
     cross,
     mat,
     mm,
@@ -223,15 +224,17 @@ def _error(
 @njit(cache=True)
 def _turn(c: float, s: float, d: float, theta: float) -> tuple[float, float]:
     """(cos, sin) of theta (already moved by d) from those of theta - d: the addition
-    formulas with :math:`\\cos d = 1 - d^2/2 + d^4/24`, :math:`\\sin d = d - d^3/6 + d^5/120`
-    (what they leave out is below 1e-20 for |d| <= SMALL_TURN: a polish step, no
-    trigonometric call); the trigonometric functions of theta for a larger d."""
+    formulas (vec3.angle_sum) with :math:`\\cos d = 1 - d^2/2 + d^4/24`,
+    :math:`\\sin d = d - d^3/6 + d^5/120` (what they leave out is below 1e-20 for
+    |d| <= SMALL_TURN: a polish step, no trigonometric call); the trigonometric functions
+    of theta for a larger d."""
     if abs(d) > SMALL_TURN:
         return np.cos(theta), np.sin(theta)
     d2 = d * d
     cd = 1.0 - d2 * (0.5 - d2 / 24.0)
     sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0))
-    return c * cd - s * sd, s * cd + c * sd
+    _, cos, sin = angle_sum((theta - d, c, s), (d, cd, sd), 1.0)
+    return cos, sin
 
 
 @njit(cache=True)
