@@ -20,7 +20,7 @@ import numpy as np
 import quadprog
 from scipy.optimize import minimize
 
-from kinopt.optimize.qp import NO_GUESS, QP_OPTIMAL, solve_qp
+from kinopt.optimize.qp import QP_OPTIMAL, no_guess, solve_qp
 
 SIZES = [(7, 14), (30, 60), (100, 150), (224, 300)]
 
@@ -55,7 +55,7 @@ def main() -> None:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     rng = np.random.default_rng(11)
     g, a, c, b = problem(rng, 3, 4)
-    solve_qp(g, a, c, b, 0, 1e-12, 100, NO_GUESS)  # compile
+    solve_qp(g, a, c, b, 0, 1e-12, 100, no_guess())  # compile
     print("| n | m | kinopt qp | quadprog | SLSQP | kinopt / quadprog | max rel. objective gap |")
     print("|---|---|---|---|---|---|---|")
     for n, m in SIZES:
@@ -63,7 +63,7 @@ def main() -> None:
         count = 200 if n < 100 else 40
         for k in range(count):
             g, a, c, b = problem(rng, n, m)
-            t, out = timed(solve_qp, g, a, c, b, 0, 1e-12, 10 * (n + m), NO_GUESS)
+            t, out = timed(solve_qp, g, a, c, b, 0, 1e-12, 10 * (n + m), no_guess())
             assert out[2] == QP_OPTIMAL
             tk.append(t)
             t, ref = timed(quadprog.solve_qp, g, -a, c.T.copy(), b, 0)

@@ -58,7 +58,7 @@ def test_bounds_and_inequalities_level_by_level_optimal(interior) -> None:
         hqp_solve(a, b, STARTS, ineq, lo, hi, 1e-9, 1e-8, np.inf, 3, x2, interior)
         if interior:  # after the crossover: the active-set cascade's optima
             x3 = np.empty(N)
-            hqp_solve(a, b, STARTS, ineq, lo, hi, 1e-9, 1e-8, np.inf, 3, x3)
+            hqp_solve(a, b, STARTS, ineq, lo, hi, 1e-9, 1e-8, np.inf, 3, x3, False)
             np.testing.assert_allclose(x2, x3, atol=1e-9)
         assert (x2 >= lo - 1e-12).all() and (x2 <= hi + 1e-12).all()
 

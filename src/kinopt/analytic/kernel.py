@@ -585,7 +585,9 @@ def all_solutions_kernel(
         return 0, 0.0, 0.0, 0.0, status
     r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
     work = np.empty(_work_size(int(g[N])))
-    count, accurate, ep, er = _solutions(g, r, t, q0, held, True, out, work)
+    # (census asked, as a value known only at run time: a literal True would compile
+    # _solutions a second time beside search_kernel's, ~20 s)
+    count, accurate, ep, er = _solutions(g, r, t, q0, held, status == 0, out, work)
     return _outcome(g, r, t, q0, count, accurate, ep, er, weight, work)
 
 

@@ -85,7 +85,10 @@ def clearance_repair(
         for j in range(n):
             lo[j] = lower[j] - x[j]
             hi[j] = upper[j] - x[j]
-        hls_solve(a, b, level_start, inequality, lo, hi, _DAMPING, _RANK_TOL, _MAX_STEP, 2, dq)
+        # (both levels, counted at run time: a literal 2 would compile hls_solve again)
+        levels = level_start.shape[0] - 1
+        hls_solve(a, b, level_start, inequality, lo, hi, _DAMPING, _RANK_TOL, _MAX_STEP, levels,
+                  dq)  # fmt: skip
         big = 0.0
         for j in range(n):
             x[j] = min(max(x[j] + dq[j], lower[j]), upper[j])

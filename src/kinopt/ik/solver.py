@@ -681,7 +681,7 @@ class IKSolver:
         best: tuple[Outcome, FloatArray] | None = None
         wrap = self.model.wrap
         for k in range(attempts):
-            x0 = start if k == 0 else self.model.random_configuration(rng)
+            x0 = start if k == 0 else self._q0(self.model.random_configuration(rng))
             if self._constrained is not None:
                 if k > 0 and self.bodies is not None and not self._clear(x0):
                     continue  # a random start in collision: not a start

@@ -52,7 +52,7 @@ from numba import njit
 from kinopt._validate import FloatArray
 from kinopt.optimize.ipm import ipm_kernel
 from kinopt.optimize.nlp import NLPParams
-from kinopt.optimize.qp import NO_GUESS, QP_OPTIMAL, solve_qp
+from kinopt.optimize.qp import QP_OPTIMAL, no_guess, solve_qp
 from kinopt.status import CODE_CONVERGED
 
 __all__ = ["LEVEL_TOL", "hqp_solve", "qp_evaluate", "qp_ipm"]
@@ -178,7 +178,7 @@ def _crossover(
                 sub_rhs[r] = -hi[j]
                 r += 1
         x, _, status, _, _ = solve_qp(g, c, sub, sub_rhs, n_eq, rank_tol,
-                                      10 * (nv + count) + 10, NO_GUESS)  # fmt: skip
+                                      10 * (nv + count) + 10, no_guess())  # fmt: skip
         if status != QP_OPTIMAL:
             return np.zeros(0)
         met = True
@@ -213,7 +213,7 @@ def hqp_solve(
     max_step: float,
     levels: int,
     x: FloatArray,
-    interior: bool = False,
+    interior: bool,
 ) -> int:
     """Solve the first ``levels`` levels (module text) into ``x`` (n,); returns the number of
     QP active-set steps (``interior``: interior-point iterations). Arguments as
@@ -321,7 +321,7 @@ def hqp_solve(
                     rhs[e] = -hi[j]
                     e += 1
             sol, _, status, it, _ = solve_qp(g, c, rows, rhs, n_eq, rank_tol,
-                                             10 * (nv + e) + 10, NO_GUESS)  # fmt: skip
+                                             10 * (nv + e) + 10, no_guess())  # fmt: skip
             steps += it
             if status != QP_OPTIMAL:
                 break  # this level contradicts the ones above: keep their x

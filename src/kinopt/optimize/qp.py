@@ -57,12 +57,12 @@ from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_factor
 
 __all__ = [
-    "NO_GUESS",
     "QP_INFEASIBLE",
     "QP_MAX_ITER",
     "QP_NOT_CONVEX",
     "QP_OPTIMAL",
     "QPResult",
+    "no_guess",
     "quadratic_program",
     "solve_qp",
 ]
@@ -71,8 +71,13 @@ QP_OPTIMAL = 0
 QP_INFEASIBLE = 1
 QP_NOT_CONVEX = 2
 QP_MAX_ITER = 3
-# solve_qp's guess when there is none (a cold start).
-NO_GUESS = np.zeros(0, dtype=np.bool_)
+
+
+@njit(cache=True)
+def no_guess() -> np.ndarray:
+    """solve_qp's guess when there is none (a cold start): a writable (0,) array, as every
+    guess is (a global array is read-only in compiled code: another solve_qp to compile)."""
+    return np.zeros(0, dtype=np.bool_)
 
 
 class QPResult(NamedTuple):
@@ -425,6 +430,6 @@ def quadratic_program(
             meq,
             tol,
             limit,
-            NO_GUESS if guess is None else np.asarray(guess, dtype=np.bool_),
+            no_guess() if guess is None else np.asarray(guess, dtype=np.bool_),
         )
     )

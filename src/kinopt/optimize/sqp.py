@@ -67,7 +67,7 @@ from kinopt.optimize.nlp import (
     record_iterate,
     result_of,
 )
-from kinopt.optimize.qp import NO_GUESS, QP_NOT_CONVEX, QP_OPTIMAL, solve_qp
+from kinopt.optimize.qp import QP_NOT_CONVEX, QP_OPTIMAL, no_guess, solve_qp
 from kinopt.status import (
     CODE_CONVERGED,
     CODE_INFEASIBLE,
@@ -217,7 +217,7 @@ def qp_step(
     erows[m + ns :, :n] = rows[ml:]
     erhs[m + ns :] = rhs[ml:]
     xe, ue, status, _, _ = solve_qp(ge, ae, erows, erhs, meq, _QP_TOL, 10 * (kk + m + ns) + 10,
-                                    NO_GUESS)  # fmt: skip
+                                    no_guess())  # fmt: skip
     if status != QP_OPTIMAL:
         return x, np.zeros(m), zl, zu, -1
     ub = np.empty(n_lo + n_hi + m)  # the bound rows' multipliers after the m constraint rows
