@@ -115,6 +115,15 @@ def _seed_table(
     return table
 
 
+def _read_only(a: FloatArray) -> FloatArray:
+    """A read-only view of a (itself where it is one): the LM drivers take read-only starts,
+    one array type (a writable and a read-only start would each compile the whole driver)."""
+    if a.flags.writeable:
+        a = a.view()
+        a.setflags(write=False)
+    return a
+
+
 def entry_point(kernel: Any, args: tuple[Any, ...]) -> Any:
     """The compiled entry point of ``kernel`` for these (already compiled) argument types.
 
@@ -553,11 +562,7 @@ class IKSolver:
     def _q0(self, q0: Any) -> FloatArray:
         """q0 as a read-only (n,) array: the kernels take one array type (a writable and a
         read-only q0 would each compile the whole driver)."""
-        q = self._q0_array(q0)
-        if q.flags.writeable:
-            q = q.view()
-            q.setflags(write=False)
-        return q
+        return _read_only(self._q0_array(q0))
 
     def solve(self, target: Any, q0: Any = None) -> IKResult:
         """Solve for ``target`` from ``q0`` ((n,), inside the limits; default: the model's
@@ -789,15 +794,16 @@ class IKSolver:
             if rest is None:
                 part = BatchOut(*(a[lo:hi] for a in out))
                 self._family.batch(
-                    self._data, arr[lo:hi], starts[lo:hi], self._bounds, self._thresholds,
-                    self._params, self._table, self._rows, part,
+                    self._data, arr[lo:hi], _read_only(starts[lo:hi]), self._bounds,
+                    self._thresholds, self._params, self._table, self._rows, part,
                 )  # fmt: skip
                 return
             pick = rest[lo:hi]  # (the analytic misses, by LM)
             part = BatchOut(*(np.ascontiguousarray(a[pick]) for a in out))
             self._family.batch(
-                self._data, np.ascontiguousarray(arr[pick]), np.ascontiguousarray(starts[pick]),
-                self._bounds, self._thresholds, self._params, self._table, self._rows, part,
+                self._data, np.ascontiguousarray(arr[pick]),
+                _read_only(np.ascontiguousarray(starts[pick])), self._bounds, self._thresholds,
+                self._params, self._table, self._rows, part,
             )  # fmt: skip
             for full, got in zip(out, part, strict=True):
                 full[pick] = got
