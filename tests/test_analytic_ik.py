@@ -4,6 +4,8 @@ decomposition returns checked by FK, the configuration the target came from amon
 
 from __future__ import annotations
 
+import pickle
+
 import numpy as np
 import pytest
 from robots import CHAINS, urdf_path
@@ -12,6 +14,8 @@ from scipy.spatial.transform import Rotation
 import kinopt
 from kinopt.analytic.solver import AnalyticIK
 from kinopt.analytic.structure import PoeChain, ik_structure, poe_chain
+from kinopt.ik.driver import Outcome
+from kinopt.ik.result import AnalyticResult
 
 
 def chain_of(name: str) -> kinopt.SerialChain:
@@ -138,6 +142,41 @@ def test_iksolver_analytic_returns_every_solution_nearest_first(rng) -> None:
     np.testing.assert_array_equal(same.solutions, res.solutions)
     far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)  # beyond the UR5's reach
     assert far.status == kinopt.Status.UNREACHABLE and not far.success and far.solutions.size == 0
+
+
+def test_the_lean_analytic_result_is_a_whole_ikresult(rng) -> None:
+    """IKSolver's hot path makes an AnalyticResult without __init__: every field, the ones
+    it reads from the kernel's parts and the ones the base class makes on first use, is
+    what an IKResult of the same solve says."""
+    chain = chain_of("ur5")
+    q = rng.uniform(-3, 3, size=6)
+    target = chain.fk(q)
+    res = kinopt.IKSolver(chain, method="analytic").solve(target, q0=q)
+    assert type(res) is AnalyticResult and isinstance(res, kinopt.IKResult)
+    assert res.solutions.shape[0] >= 2 and res.status is kinopt.Status.CONVERGED and res.success
+    assert res.method == "analytic" and np.array_equal(res.q, res.solutions[0])
+    pose = chain.fk(res.q)  # (the errors and the cost: the kernel's, of q)
+    ep = np.linalg.norm(pose[:3, 3] - target[:3, 3])
+    assert abs(res.position_error - ep) <= 1e-13 and res.position_error <= 1e-12
+    assert abs(res.rotation_error - kinopt.rotation_angle(pose, target)) <= 1e-12
+    assert res.f == pytest.approx(0.5 * (res.position_error**2 + res.rotation_error**2), rel=1e-9)
+    outcome = Outcome(res.q, res.f, 0.0, res.position_error, res.rotation_error, 0, 1, 1, 0,
+                      0, 0.0)  # fmt: skip
+    whole = kinopt.IKResult(outcome, res.history_rows, (res.method, res.tol, res.rotation_tol),
+                            res.solutions)  # fmt: skip
+    for field in ("q", "solutions", "position_error", "rotation_error", "f", "grad_norm", "nit",
+                  "nfev", "attempts", "method", "tol", "rotation_tol", "min_error",
+                  "optimizer_status", "status", "success", "closest", "message"):  # fmt: skip
+        np.testing.assert_equal(getattr(res, field), getattr(whole, field), err_msg=field)
+    assert res.to_dict() == whole.to_dict() and repr(res) == repr(whole)
+    assert res.history.f.shape == (0,) and res.history_rows.shape == (0, 11)
+    lost = res.with_status(kinopt.Status.TARGET_LOST)
+    assert not lost.success and np.array_equal(lost.q, res.q)
+    back = pickle.loads(pickle.dumps(res))
+    np.testing.assert_array_equal(back.solutions, res.solutions)
+    assert back.message == res.message
+    with pytest.raises(AttributeError):
+        res.no_such_field  # noqa: B018
 
 
 def test_iksolver_auto_falls_back_to_lm_and_analytic_refuses_what_it_cannot_solve() -> None:

@@ -54,12 +54,12 @@ if TYPE_CHECKING:
     from kinopt.ik.constrained import ConstrainedIK
     from kinopt.ik.problem import IKProblem
     from kinopt.optimize.nlp import ConstrainedProblem
-from kinopt.ik.result import BatchResult, IKResult
+from kinopt.ik.result import AnalyticResult, BatchResult, IKResult
 from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
-from kinopt.status import CODE_CONVERGED, Status
+from kinopt.status import CODE_CONVERGED
 
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
@@ -88,8 +88,12 @@ COLLISION_STALL_WINDOW = 8
 # Where the compiled code has no monotonic clock (see kinopt._intrinsics), a time budget
 # without a restart count becomes this many restarts.
 NO_CLOCK_RESTARTS = 200
+# (what the analytic hot path reads, bound once: a global name costs less than an attribute)
 _F64 = np.dtype(np.float64)
 _POSE_SHAPE = (4, 4)
+_empty = np.empty
+_ndarray = np.ndarray
+_new = object.__new__
 
 _tables: weakref.WeakKeyDictionary[Any, dict[Any, SeedTable]]
 _tables = weakref.WeakKeyDictionary()
@@ -391,13 +395,13 @@ class IKSolver:
         """
         entry, data, steps, weight, start, shape, out_shape, history, spec = self._hot
         t = target
-        if not (type(t) is np.ndarray and t.dtype is _F64 and t.shape == _POSE_SHAPE
+        if not (type(t) is _ndarray and t.dtype is _F64 and t.shape == _POSE_SHAPE
                 and t.flags.c_contiguous):  # fmt: skip
             t = self._target(target)
         if q0 is None:
             q = start
         elif (
-            type(q0) is np.ndarray
+            type(q0) is _ndarray
             and q0.dtype is _F64
             and q0.shape == shape
             and q0.flags.c_contiguous
@@ -405,23 +409,21 @@ class IKSolver:
             q = q0
         else:
             q = self._q0_array(q0)
-        out = np.empty(out_shape)
+        out = _empty(out_shape)
         if entry is None:  # (the first solve: dispatch, then go direct)
             entry = self._analytic_entry(t, q, out)
-        count, f, ep, er, code = entry(data, t, q, steps, weight, out)
-        if code != CODE_CONVERGED:
-            if code < 0:
-                self._raise_bad_input(code, t, q, "target", "q0")
-            if self.method == "auto" or steps:
-                return None  # (LM goes on; a 7-joint search can miss a narrow branch)
-            status = None
-        else:
-            status = Status.CONVERGED
-        sols = out[:count]
-        outcome = tuple.__new__(
-            Outcome, (sols[0] if count else q.copy(), f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
-        )
-        return IKResult(outcome, history, spec, sols, status)
+        raw = entry(data, t, q, steps, weight, out)
+        if raw[4] == CODE_CONVERGED:  # (solutions: the lean result, the kernel's parts)
+            res = _new(AnalyticResult)
+            res._out, res._raw, res._spec, res._history = out, raw, spec, history
+            return res
+        _, f, ep, er, code = raw  # (none: q0 and its errors)
+        if code < 0:
+            self._raise_bad_input(code, t, q, "target", "q0")
+        if self.method == "auto" or steps:
+            return None  # (LM goes on; a 7-joint search can miss a narrow branch)
+        outcome = Outcome(q.copy(), f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
+        return IKResult(outcome, history, spec, out[:0])
 
     def _analytic_entry(self, t: FloatArray, q: FloatArray, out: FloatArray) -> Any:
         """The analytic kernel's compiled entry point, loaded on the first solve and kept
