@@ -12,6 +12,7 @@ from robots import CHAINS, urdf_path
 from scipy.spatial.transform import Rotation
 
 import kinopt
+from kinopt.analytic import kernel
 from kinopt.analytic.solver import AnalyticIK
 from kinopt.analytic.structure import PoeChain, ik_structure, poe_chain
 from kinopt.ik.driver import Outcome
@@ -142,6 +143,34 @@ def test_iksolver_analytic_returns_every_solution_nearest_first(rng) -> None:
     np.testing.assert_array_equal(same.solutions, res.solutions)
     far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)  # beyond the UR5's reach
     assert far.status == kinopt.Status.UNREACHABLE and not far.success and far.solutions.size == 0
+
+
+def test_the_fk_check_measures_both_errors_at_every_scale(rng) -> None:
+    """kernel._check (all candidates together, from the cosines and sines, the rotation
+    error from the Frobenius distance) against the chain's FK: configurations 1e-13 to
+    1 rad from the target's."""
+    chain = chain_of("ur5")
+    g = AnalyticIK(chain).data
+    base = rng.uniform(-3, 3, size=6)
+    target = chain.fk(base)
+    steps = [1e-13, 1e-10, 1e-7, 4e-5, 1e-3, 1e-2, 0.3, 1.0]
+    assert len(steps) == kernel.LANES
+    qs = [base + step * rng.normal(size=6) / np.sqrt(6) for step in steps]
+    lanes = np.zeros(kernel._lanes_size(6))
+    for c, q in enumerate(qs):
+        for j in range(6):
+            lanes[kernel.LANES * (9 + j) + c] = np.cos(q[j])
+            lanes[kernel.LANES * (15 + j) + c] = np.sin(q[j])
+    rt = g[kernel.RT : kernel.RT + 9].reshape(3, 3)
+    r06 = tuple((target[:3, :3] @ rt.T).ravel().tolist())
+    ep, er = np.empty(kernel.LANES), np.empty(kernel.LANES)
+    kernel._check(g, lanes, 0, kernel.LANES, r06, tuple(target[:3, 3].tolist()), ep, er)
+    for c, q in enumerate(qs):
+        pose = chain.fk(q)
+        angle = kinopt.rotation_angle(pose, target)
+        assert ep[c] == pytest.approx(np.linalg.norm(pose[:3, 3] - target[:3, 3]), rel=1e-9,
+                                      abs=1e-15)  # fmt: skip
+        assert er[c] == pytest.approx(angle, rel=1e-9, abs=1e-15), (steps[c], er[c], angle)
 
 
 def test_the_lean_analytic_result_is_a_whole_ikresult(rng) -> None:
