@@ -11,7 +11,7 @@ then for each candidate
 1. **check** it by the chain's forward kinematics in product-of-exponentials form
    (:mod:`kinopt.analytic.structure`: the chain's own FK to rounding) with the cosines and
    sines the decomposition found (no trigonometric call), all candidates together joint
-   by joint (vector instructions, :func:`_check`): the position error [m] and the angle of
+   by joint (:func:`_check`): the position error [m] and the angle of
    :math:`R^* R(q)^T` [rad] (from the Frobenius distance);
 2. **polish** only where either is above ``CHECK_TOL`` and both below ``REACH`` (a
    least-squares branch of an unreachable target is left as it is): Gauss-Newton steps
@@ -244,8 +244,9 @@ def _check(
 ) -> None:  # fmt: skip
     """The position error [m] and rotation error [rad] of the candidates in lanes
     [first, stop) for the target (r06 = R^* R_T^T, t) into ep and er, with no
-    trigonometric call, all lanes turned together joint by joint (the loops over lanes
-    compile to vector instructions).
+    trigonometric call, all lanes turned together joint by joint (independent lanes
+    overlap in the processor; LLVM compiles the loop over them to scalar instructions,
+    not vector ones, as of Numba 0.68).
 
     ``lanes`` (flat, LANES entries a row, :func:`_lanes_size`): 9 rows of state, then a
     row of cosines for each joint, then a row of sines. The POE form from the tip inward,
