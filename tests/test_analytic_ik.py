@@ -159,8 +159,8 @@ def test_the_fk_check_measures_both_errors_at_every_scale(rng) -> None:
     lanes = np.zeros(kernel._lanes_size(6))
     for c, q in enumerate(qs):
         for j in range(6):
-            lanes[kernel.LANES * (9 + j) + c] = np.cos(q[j])
-            lanes[kernel.LANES * (15 + j) + c] = np.sin(q[j])
+            lanes[kernel.LANES * (kernel.ROWS + j) + c] = np.cos(q[j])
+            lanes[kernel.LANES * (kernel.ROWS + 6 + j) + c] = np.sin(q[j])
     rt = g[kernel.RT : kernel.RT + 9].reshape(3, 3)
     r06 = tuple((target[:3, :3] @ rt.T).ravel().tolist())
     ep, er = np.empty(kernel.LANES), np.empty(kernel.LANES)

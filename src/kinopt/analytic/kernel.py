@@ -93,6 +93,9 @@ ACCURACY = 1e-10
 SAME = 1e-7
 MAX_SOLUTIONS = 8
 LANES = MAX_SOLUTIONS  # candidates :func:`_check` turns together (a row of its block)
+# the rows of _check's block before the joints' cosines and sines: 9 of state, then the
+# cosines and the sines of the joint being turned (at offsets known when compiling)
+TURN_COS, TURN_SIN, ROWS = 9, 10, 11
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
@@ -186,7 +189,7 @@ def _fk(g: FloatArray, lanes: FloatArray, c: int, jac: FloatArray, want: bool) -
             w = mv(r, h)
             jac[3, i], jac[4, i], jac[5, i] = w
             jac[0, i], jac[1, i], jac[2, i] = pos
-        cos, sin = lanes[LANES * (9 + i) + c], lanes[LANES * (9 + n + i) + c]
+        cos, sin = lanes[LANES * (ROWS + i) + c], lanes[LANES * (ROWS + n + i) + c]
         r = mm(r, rodrigues_cs(h[0], h[1], h[2], cos, sin))
         pos = add(pos, mv(r, _vec(g, P + 3 * (i + 1))))
     if want:
@@ -244,12 +247,12 @@ def _check(
 ) -> None:  # fmt: skip
     """The position error [m] and rotation error [rad] of the candidates in lanes
     [first, stop) for the target (r06 = R^* R_T^T, t) into ep and er, with no
-    trigonometric call, all lanes turned together joint by joint (independent lanes
-    overlap in the processor; LLVM compiles the loop over them to scalar instructions,
-    not vector ones, as of Numba 0.68).
+    trigonometric call, all lanes turned together joint by joint (the loop over lanes
+    compiles to vector instructions).
 
-    ``lanes`` (flat, LANES entries a row, :func:`_lanes_size`): 9 rows of state, then a
-    row of cosines for each joint, then a row of sines. The POE form from the tip inward,
+    ``lanes`` (flat, LANES entries a row, :func:`_lanes_size`): 9 rows of state, the
+    cosines and sines of the joint being turned (TURN_COS, TURN_SIN), then a row of
+    cosines for each joint, then a row of sines. The POE form from the tip inward,
     :math:`p_{0T} = p_{01} + R_1 (p_{12} + R_2 (\\cdots + R_n p_{nT}))`, and the first two
     columns of :math:`R_1 \\cdots R_n` the same way (the state rows; the third column is
     their cross product). The rotation error is the angle of :math:`R^* R(q)^T` from the
@@ -258,16 +261,22 @@ def _check(
     differences, at rounding."""
     n = int(g[N])
     px, py, pz = _vec(g, P + 3 * n)
-    for c in range(first, stop):
+    # (every lane is turned, [first, stop) read: loops of LANES trips over rows at offsets
+    # known when compiling are what LLVM turns into vector instructions; a lane without a
+    # candidate holds finite cosines and sines, _solutions sees to it)
+    for c in range(LANES):
         lanes[c], lanes[LANES + c], lanes[2 * LANES + c] = px, py, pz
         lanes[3 * LANES + c], lanes[4 * LANES + c], lanes[5 * LANES + c] = 1.0, 0.0, 0.0
         lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c] = 0.0, 1.0, 0.0
     for i in range(n - 1, -1, -1):
         hx, hy, hz = _vec(g, H + 3 * i)
         ox, oy, oz = _vec(g, P + 3 * i)
-        cos_row, sin_row = LANES * (9 + i), LANES * (9 + n + i)
-        for c in range(first, stop):
-            cc, ss = lanes[cos_row + c], lanes[sin_row + c]
+        cos_row, sin_row = LANES * (ROWS + i), LANES * (ROWS + n + i)
+        for c in range(LANES):  # (joint i's cosines and sines to the fixed rows)
+            lanes[TURN_COS * LANES + c] = lanes[cos_row + c]
+            lanes[TURN_SIN * LANES + c] = lanes[sin_row + c]
+        for c in range(LANES):
+            cc, ss = lanes[TURN_COS * LANES + c], lanes[TURN_SIN * LANES + c]
             for v in range(3):  # (the position, then the two columns)
                 b = 3 * LANES * v + c
                 x, y, z = lanes[b], lanes[b + LANES], lanes[b + 2 * LANES]
@@ -294,7 +303,7 @@ def _check(
 @njit(cache=True)
 def _lanes_size(n: int) -> int:
     """Floats of :func:`_check`'s lanes block for an n-joint chain."""
-    return LANES * (9 + 2 * n)
+    return LANES * (ROWS + 2 * n)
 
 
 @njit(cache=True)
@@ -395,7 +404,7 @@ def _polish(
         for j in range(n):
             if j != held:
                 q[j] += step[k]
-                at, bt = LANES * (9 + j) + c, LANES * (9 + n + j) + c
+                at, bt = LANES * (ROWS + j) + c, LANES * (ROWS + n + j) + c
                 lanes[at], lanes[bt] = _turn(lanes[at], lanes[bt], step[k], q[j])
                 k += 1
         _check(g, lanes, c, c + 1, r06, t, ep, er)
@@ -473,7 +482,7 @@ def _solutions(
             continue
         k = 0
         for j in range(n):  # (the 6R solutions' cosines and sines, in the chain's order)
-            cos_row, sin_row = LANES * (9 + j), LANES * (9 + n + j)
+            cos_row, sin_row = LANES * (ROWS + j), LANES * (ROWS + n + j)
             col = 5 - k if reverse else k
             for c in range(m):
                 if j == hj:
@@ -481,6 +490,8 @@ def _solutions(
                 else:
                     src = CANDIDATE * c + col
                     lanes[cos_row + c], lanes[sin_row + c] = cand[src + 6], cand[src + 12]
+            for c in range(m, LANES):  # (no candidate: turned by _check, not read)
+                lanes[cos_row + c], lanes[sin_row + c] = 1.0, 0.0
             if j != hj:
                 k += 1
         _check(g, lanes, 0, m, r06, t, cep, cer)
@@ -561,7 +572,7 @@ def _outcome(
         n = int(g[N])
         lanes = work[: _lanes_size(n)]
         for j in range(n):
-            lanes[LANES * (9 + j)], lanes[LANES * (9 + n + j)] = np.cos(q0[j]), np.sin(q0[j])
+            lanes[LANES * (ROWS + j)], lanes[LANES * (ROWS + n + j)] = np.cos(q0[j]), np.sin(q0[j])
         jac = work[_lanes_size(n) : _lanes_size(n) + 6 * n].reshape(6, n)
         e = work[_lanes_size(n) + 6 * n : _lanes_size(n) + 6 * n + 6]
         ep, er = _error(g, lanes, 0, r, t, jac, False, e)
