@@ -60,6 +60,7 @@ from kinopt.analytic.vec3 import (
     mtv,
     mv,
     norm,
+    rotate,
     rotation,
     sub,
     transpose,
@@ -279,11 +280,8 @@ def _check(
             cc, ss = lanes[TURN_COS * LANES + c], lanes[TURN_SIN * LANES + c]
             for v in range(3):  # (the position, then the two columns)
                 b = 3 * LANES * v + c
-                x, y, z = lanes[b], lanes[b + LANES], lanes[b + 2 * LANES]
-                kp = hx * x + hy * y + hz * z
-                nx = kp * hx + cc * (x - kp * hx) + ss * (hy * z - hz * y)
-                ny = kp * hy + cc * (y - kp * hy) + ss * (hz * x - hx * z)
-                nz = kp * hz + cc * (z - kp * hz) + ss * (hx * y - hy * x)
+                xyz = (lanes[b], lanes[b + LANES], lanes[b + 2 * LANES])
+                nx, ny, nz = rotate((hx, hy, hz), (0.0, cc, ss), xyz)
                 if v == 0:
                     nx, ny, nz = nx + ox, ny + oy, nz + oz
                 lanes[b], lanes[b + LANES], lanes[b + 2 * LANES] = nx, ny, nz
@@ -570,11 +568,12 @@ def _outcome(
         code = CODE_CONVERGED
     else:
         n = int(g[N])
-        lanes = work[: _lanes_size(n)]
+        size = _lanes_size(n)
+        lanes = work[:size]
         for j in range(n):
             lanes[LANES * (ROWS + j)], lanes[LANES * (ROWS + n + j)] = np.cos(q0[j]), np.sin(q0[j])
-        jac = work[_lanes_size(n) : _lanes_size(n) + 6 * n].reshape(6, n)
-        e = work[_lanes_size(n) + 6 * n : _lanes_size(n) + 6 * n + 6]
+        jac = work[size : size + 6 * n].reshape(6, n)
+        e = work[size + 6 * n : size + 6 * n + 6]
         ep, er = _error(g, lanes, 0, r, t, jac, False, e)
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
     return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
