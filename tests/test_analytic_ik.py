@@ -164,13 +164,101 @@ def test_the_fk_check_measures_both_errors_at_every_scale(rng) -> None:
     rt = g[kernel.RT : kernel.RT + 9].reshape(3, 3)
     r06 = tuple((target[:3, :3] @ rt.T).ravel().tolist())
     ep, er = np.empty(kernel.LANES), np.empty(kernel.LANES)
-    kernel._check(g, lanes, 0, kernel.LANES, r06, tuple(target[:3, 3].tolist()), ep, er)
+    kernel._check(g, lanes, kernel.LANES, r06, tuple(target[:3, 3].tolist()), ep, er)
     for c, q in enumerate(qs):
         pose = chain.fk(q)
         angle = kinopt.rotation_angle(pose, target)
         assert ep[c] == pytest.approx(np.linalg.norm(pose[:3, 3] - target[:3, 3]), rel=1e-9,
                                       abs=1e-15)  # fmt: skip
         assert er[c] == pytest.approx(angle, rel=1e-9, abs=1e-15), (steps[c], er[c], angle)
+
+
+def _lanes_of(qs: list[np.ndarray]) -> np.ndarray:
+    """A lanes block with lane c at configuration qs[c] (its cosine and sine rows)."""
+    n = qs[0].shape[0]
+    lanes = np.zeros(kernel._lanes_size(n))
+    for c, q in enumerate(qs):
+        for j in range(n):
+            lanes[kernel.LANES * (kernel.ROWS + j) + c] = np.cos(q[j])
+            lanes[kernel.LANES * (kernel.ROWS + n + j) + c] = np.sin(q[j])
+    return lanes
+
+
+def test_the_polish_jacobians_match_finite_differences_of_the_fk(rng) -> None:
+    """kernel._jacobians: each lane's Jacobian in the tip's frame (without the tool's
+    rotation R_T) against central differences of the chain's FK, and its error rows
+    against R^T (t - p) and, near the target, the rotation vector of R^T R* R_T^T
+    (SciPy's)."""
+    chain = chain_of("kinova")
+    g = AnalyticIK(chain).data
+    rt = g[kernel.RT : kernel.RT + 9].reshape(3, 3)
+    target = chain.fk(rng.uniform(-3, 3, size=6))
+    r06 = target[:3, :3] @ rt.T
+    qs = [rng.uniform(-3, 3, size=6) for _ in range(kernel.LANES)]
+    lanes = _lanes_of(qs)
+    kernel._jacobians(g, lanes, tuple(r06.ravel().tolist()), tuple(target[:3, 3].tolist()))
+    h = 1e-6
+    for c, q in enumerate(qs):
+        pose = chain.fk(q)
+        r = pose[:3, :3] @ rt.T  # (R_1 ... R_n)
+        for j in range(6):
+            dq = np.zeros(6)
+            dq[j] = h
+            up, down = chain.fk(q + dq), chain.fk(q - dq)
+            dp = (up[:3, 3] - down[:3, 3]) / (2 * h)
+            dr = (up[:3, :3] - down[:3, :3]) @ rt.T / (2 * h)  # d(R_1 ... R_n)/dq_j
+            w = r.T @ dr  # (skew)
+            column = np.concatenate([r.T @ dp, [w[2, 1], w[0, 2], w[1, 0]]])
+            at = kernel._jacobian_row(6, j) + c
+            got = lanes[at : at + 6 * kernel.LANES : kernel.LANES]
+            np.testing.assert_allclose(got, column, atol=1e-8)
+        at = kernel._error_row(6) + c
+        error = lanes[at : at + 6 * kernel.LANES : kernel.LANES]
+        np.testing.assert_allclose(error[:3], r.T @ (target[:3, 3] - pose[:3, 3]), atol=1e-14)
+    # near the target (where the polish works) the error rows are the rotation vector
+    q = rng.uniform(-3, 3, size=6)
+    target = chain.fk(q + 1e-3 * rng.normal(size=6))
+    r06 = target[:3, :3] @ rt.T
+    lanes = _lanes_of([q] * kernel.LANES)
+    kernel._jacobians(g, lanes, tuple(r06.ravel().tolist()), tuple(target[:3, 3].tolist()))
+    vector = Rotation.from_matrix((chain.fk(q)[:3, :3] @ rt.T).T @ r06).as_rotvec()
+    error = lanes[kernel._error_row(6) + 3 * kernel.LANES :: kernel.LANES][:3]
+    np.testing.assert_allclose(error, vector, rtol=1e-9, atol=1e-20)
+
+
+def test_the_polish_takes_every_lane_it_is_given_to_the_target_and_no_other(rng) -> None:
+    """kernel._polish on lanes 1e-13 to 1e-5 rad from a target's configuration: the lanes
+    of ``need`` end within POLISH_TOL of the target, their MOVE rows are the way back
+    (to rounding), their cosines and sines those of the angles reached; a lane not in
+    ``need`` keeps its cosines and sines."""
+    chain = chain_of("kinova")
+    g = AnalyticIK(chain).data
+    rt = g[kernel.RT : kernel.RT + 9].reshape(3, 3)
+    source = rng.uniform(-2.5, 2.5, size=6)
+    target = chain.fk(source)
+    r06, t = tuple((target[:3, :3] @ rt.T).ravel().tolist()), tuple(target[:3, 3].tolist())
+    offsets = [d * rng.normal(size=6) for d in (1e-13, 1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 3e-5, 1e-2)]
+    lanes = _lanes_of([source + d for d in offsets])
+    before = lanes.copy()
+    ep, er = np.empty(kernel.LANES), np.empty(kernel.LANES)
+    kernel._check(g, lanes, kernel.LANES, r06, t, ep, er)
+    need = 0b0111_1110  # (lane 0 and lane 7 left as they are)
+    scratch = np.empty(kernel.POLISH_SCRATCH)
+    kernel._polish(g, lanes, kernel.LANES, need, r06, t, ep, er, scratch)
+    for c in range(1, 7):
+        assert ep[c] <= kernel.POLISH_TOL and er[c] <= kernel.POLISH_TOL, (c, ep[c], er[c])
+        moves = lanes[kernel._move_row(6, 0) + c : kernel._move_row(6, 6) : kernel.LANES]
+        np.testing.assert_allclose(moves, -offsets[c], atol=1e-12)
+        reached = source + offsets[c] + moves
+        np.testing.assert_allclose(lanes[kernel.LANES * kernel.ROWS + c :: kernel.LANES][:12],
+                                   np.concatenate([np.cos(reached), np.sin(reached)]),
+                                   atol=1e-15)  # fmt: skip
+        pose = chain.fk(reached)
+        assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-14
+    for c in (0, 7):
+        rows = slice(kernel.LANES * kernel.ROWS + c, kernel._move_row(6, 0), kernel.LANES)
+        np.testing.assert_array_equal(lanes[rows], before[rows])
+    assert er[7] > 1e-3  # (its check, not moved)
 
 
 def test_the_lean_analytic_result_is_a_whole_ikresult(rng) -> None:

@@ -203,5 +203,5 @@ def test_angles_carry_their_cosine_and_sine(rng) -> None:
         assert th(angle_sum(a, b, sign)) == pytest.approx(1.1 - sign * 2.7, abs=1e-15)
     for d in (1e-12, -3e-7, 0.9 * SMALL_TURN, 0.3):
         t = 0.4
-        c, s = _turn(np.cos(t), np.sin(t), d, t + d)
+        c, s = _turn(np.cos(t), np.sin(t), d)
         assert abs(c - np.cos(t + d)) <= 2e-16 and abs(s - np.sin(t + d)) <= 2e-16

@@ -14,12 +14,15 @@ then for each candidate
    by joint (:func:`_check`): the position error [m] and the angle of
    :math:`R^* R(q)^T` [rad] (from the Frobenius distance);
 2. **polish** only where either is above ``CHECK_TOL`` and both below ``REACH`` (a
-   least-squares branch of an unreachable target is left as it is): Gauss-Newton steps
-   :math:`J_F \Delta q_F = e` over the free joints F (a held joint stays) by Gaussian
+   least-squares branch of an unreachable target is left as it is), all such candidates
+   at once (:func:`_polish`): Gauss-Newton steps :math:`J_F \Delta q_F = e` over the free
+   joints F (a held joint stays) in the tip's frame, every lane's Jacobian and error from
+   one inward pass as the check's (:func:`_jacobians`), each lane's step by Gaussian
    elimination; near a singularity the damped normal equations instead,
    :math:`(J_F^T J_F + \lambda I) \Delta q_F = J_F^T e` with :math:`\lambda` ``DAMPING``
    times the largest diagonal entry (the step stays in the directions that move the tip),
-   until both are below ``POLISH_TOL`` (at most ``POLISH_STEPS``);
+   then the check again, until both errors are below ``POLISH_TOL`` (at most
+   ``POLISH_STEPS``; one step for the rounded geometry of a URDF, ~1e-12 off);
 3. **accept** it when both errors are at most ``ACCURACY``;
 4. **limits**: each joint takes the copy :math:`q_i + 2\pi k` inside its limits nearest to
    q0 (a joint without limits: nearest to q0); a joint with no copy inside drops the
@@ -28,6 +31,14 @@ then for each candidate
 
 and sorts the kept ones by distance to q0. Returns how many it kept, the cost and errors
 of the nearest (or of q0 where none is kept) and the status that says why.
+
+The lanes block (``LANES`` = 8 floats a row, one candidate a lane, :func:`_lanes_size`):
+rows 0-8 the state of the inward FK pass (the position, two columns of the rotation),
+TURN_COS and TURN_SIN the cosines and sines of the joint being turned and JCOL a Jacobian
+column (rows at offsets known when compiling: the loops over lanes that read and write
+only those compile to vector instructions), then from ROWS a cosine row for each joint, a
+sine row for each, a MOVE row for each (the polish's moves of the joint's angle), six
+JACOBIAN rows for each and the six ERROR rows (:func:`_jacobians`).
 
 Holding an end joint of a 7-joint chain at :math:`\theta` is a change of target for the 6R
 chain of the other six: with :math:`E_j(\theta)` joint j's motion (a rotation about its
@@ -53,6 +64,7 @@ from kinopt.analytic.vec3 import (
     angle_of,
     angle_sum,
     cross,
+    dot,
     mat,
     mm,
     mmt,
@@ -66,9 +78,8 @@ from kinopt.analytic.vec3 import (
     transpose,
 )  # fmt: skip
 from kinopt.ik.driver import BAD_START, BAD_TARGET
-from kinopt.models.serial import _rigid_defect, rodrigues_cs
+from kinopt.models.serial import _rigid_defect
 from kinopt.optimize._dense import cholesky_solve
-from kinopt.pose import so3_log_sin_cos
 from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
 
 __all__ = [
@@ -92,11 +103,12 @@ REACH = 1e-4  # [m, rad]
 DAMPING = 1e-9
 ACCURACY = 1e-10
 SAME = 1e-7
+POLISH_SCRATCH = 90  # floats of _polish's scratch
 MAX_SOLUTIONS = 8
 LANES = MAX_SOLUTIONS  # candidates :func:`_check` turns together (a row of its block)
-# the rows of _check's block before the joints' cosines and sines: 9 of state, then the
-# cosines and the sines of the joint being turned (at offsets known when compiling)
-TURN_COS, TURN_SIN, ROWS = 9, 10, 11
+# the rows of the lanes block before the joints' (module text): 9 of state, the cosines
+# and the sines of the joint being turned, a Jacobian column (at offsets known when compiling)
+TURN_COS, TURN_SIN, JCOL, ROWS = 9, 10, 11, 17
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
@@ -176,120 +188,87 @@ def _six_target(g: FloatArray, r: Mat, t: Vec, a: Angle) -> tuple[Mat, Vec]:
 
 
 @njit(cache=True)
-def _fk(g: FloatArray, lanes: FloatArray, c: int, jac: FloatArray, want: bool) -> tuple[Mat, Vec]:
-    """(R_1 ... R_n, the tip's position) of the chain by its POE form for the joint angles
-    whose cosines and sines are lane c of ``lanes`` (:func:`_check`; the tip's pose:
-    R_1 ... R_n R_T and that position); when ``want``, its spatial Jacobian at the tip
-    into the (6, n) ``jac`` too (linear rows first)."""
-    n = int(g[N])
-    r: Mat = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
-    pos = _vec(g, P)
-    for i in range(n):
-        h = _vec(g, H + 3 * i)
-        if want:  # axis i's direction now, and its point (pos) stored for the cross
-            w = mv(r, h)
-            jac[3, i], jac[4, i], jac[5, i] = w
-            jac[0, i], jac[1, i], jac[2, i] = pos
-        cos, sin = lanes[LANES * (ROWS + i) + c], lanes[LANES * (ROWS + n + i) + c]
-        r = mm(r, rodrigues_cs(h[0], h[1], h[2], cos, sin))
-        pos = add(pos, mv(r, _vec(g, P + 3 * (i + 1))))
-    if want:
-        for i in range(n):
-            w = (jac[3, i], jac[4, i], jac[5, i])
-            jac[0, i], jac[1, i], jac[2, i] = cross(w, sub(pos, (jac[0, i], jac[1, i], jac[2, i])))
-    return r, pos
-
-
-@njit(cache=True)
-def _residual(
-    g: FloatArray, r: Mat, t: Vec, pr: Mat, pp: Vec, e: FloatArray
-) -> tuple[float, float]:
-    """(position error [m], rotation error [rad]) for target (r, t) of the FK result
-    (pr = R_1 ... R_n, pp) of :func:`_fk`; the error vector (position, rotation vector of
-    :math:`R^* R(q)^T`) into e (6,)."""
-    dp = sub(t, pp)
-    d = mmt(r, mm(pr, _mat(g, RT)))
-    angle, x, y, z, _, _ = so3_log_sin_cos(d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8])
-    e[0], e[1], e[2], e[3], e[4], e[5] = dp[0], dp[1], dp[2], x, y, z
-    return norm(dp), angle
-
-
-@njit(cache=True)
-def _error(
-    g: FloatArray, lanes: FloatArray, c: int, r: Mat, t: Vec, jac: FloatArray, want: bool,
-    e: FloatArray,
-) -> tuple[float, float]:  # fmt: skip
-    """:func:`_residual` of the joint angles whose cosines and sines are lane c of
-    ``lanes`` (and, when ``want``, the Jacobian into jac)."""
-    pr, pp = _fk(g, lanes, c, jac, want)
-    return _residual(g, r, t, pr, pp, e)
-
-
-@njit(cache=True)
-def _turn(c: float, s: float, d: float, theta: float) -> tuple[float, float]:
-    """(cos, sin) of theta (already moved by d) from those of theta - d: the addition
-    formulas (vec3.angle_sum) with :math:`\\cos d = 1 - d^2/2 + d^4/24`,
+def _turn(c: float, s: float, d: float) -> tuple[float, float]:
+    """(cos, sin) of an angle moved by d from its (c, s): the addition formulas
+    (vec3.angle_sum) with :math:`\\cos d = 1 - d^2/2 + d^4/24`,
     :math:`\\sin d = d - d^3/6 + d^5/120` (what they leave out is below 1e-20 for
-    |d| <= SMALL_TURN: a polish step, no trigonometric call); the trigonometric functions
-    of theta for a larger d."""
+    |d| <= SMALL_TURN: a polish step, no trigonometric call), or with the trigonometric
+    functions of a larger d."""
     if abs(d) > SMALL_TURN:
-        return np.cos(theta), np.sin(theta)
-    d2 = d * d
-    cd = 1.0 - d2 * (0.5 - d2 / 24.0)
-    sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0))
-    _, cos, sin = angle_sum((theta - d, c, s), (d, cd, sd), 1.0)
+        cd, sd = np.cos(d), np.sin(d)
+    else:
+        d2 = d * d
+        cd = 1.0 - d2 * (0.5 - d2 / 24.0)
+        sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0))
+    _, cos, sin = angle_sum((0.0, c, s), (d, cd, sd), 1.0)
     return cos, sin
 
 
-@njit(cache=True)
-def _check(
-    g: FloatArray, lanes: FloatArray, first: int, stop: int, r06: Mat, t: Vec,
-    ep: FloatArray, er: FloatArray,
-) -> None:  # fmt: skip
-    """The position error [m] and rotation error [rad] of the candidates in lanes
-    [first, stop) for the target (r06 = R^* R_T^T, t) into ep and er, with no
-    trigonometric call, all lanes turned together joint by joint (the loop over lanes
-    compiles to vector instructions).
-
-    ``lanes`` (flat, LANES entries a row, :func:`_lanes_size`): 9 rows of state, the
-    cosines and sines of the joint being turned (TURN_COS, TURN_SIN), then a row of
-    cosines for each joint, then a row of sines. The POE form from the tip inward,
-    :math:`p_{0T} = p_{01} + R_1 (p_{12} + R_2 (\\cdots + R_n p_{nT}))`, and the first two
-    columns of :math:`R_1 \\cdots R_n` the same way (the state rows; the third column is
-    their cross product). The rotation error is the angle of :math:`R^* R(q)^T` from the
-    Frobenius distance, :math:`\\lVert R^* - R(q) \\rVert_F = 2 \\sqrt{2} \\sin(\\theta / 2)`
-    (R_T cancels: it is orthogonal), so the small angles that matter come from entry
-    differences, at rounding."""
-    n = int(g[N])
-    px, py, pz = _vec(g, P + 3 * n)
-    # (every lane is turned, [first, stop) read: loops of LANES trips over rows at offsets
-    # known when compiling are what LLVM turns into vector instructions; a lane without a
-    # candidate holds finite cosines and sines, _solutions sees to it)
+@njit(cache=True, inline="always")
+def _start_lanes(g: FloatArray, lanes: FloatArray) -> None:
+    """The state rows of every lane at the tip: :math:`p_{nT}` and the columns e1, e2."""
+    px, py, pz = _vec(g, P + 3 * int(g[N]))
     for c in range(LANES):
         lanes[c], lanes[LANES + c], lanes[2 * LANES + c] = px, py, pz
         lanes[3 * LANES + c], lanes[4 * LANES + c], lanes[5 * LANES + c] = 1.0, 0.0, 0.0
         lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c] = 0.0, 1.0, 0.0
-    for i in range(n - 1, -1, -1):
-        hx, hy, hz = _vec(g, H + 3 * i)
-        ox, oy, oz = _vec(g, P + 3 * i)
-        cos_row, sin_row = LANES * (ROWS + i), LANES * (ROWS + n + i)
-        for c in range(LANES):  # (joint i's cosines and sines to the fixed rows)
-            lanes[TURN_COS * LANES + c] = lanes[cos_row + c]
-            lanes[TURN_SIN * LANES + c] = lanes[sin_row + c]
-        for c in range(LANES):
-            cc, ss = lanes[TURN_COS * LANES + c], lanes[TURN_SIN * LANES + c]
-            for v in range(3):  # (the position, then the two columns)
-                b = 3 * LANES * v + c
-                xyz = (lanes[b], lanes[b + LANES], lanes[b + 2 * LANES])
-                nx, ny, nz = rotate((hx, hy, hz), (0.0, cc, ss), xyz)
-                if v == 0:
-                    nx, ny, nz = nx + ox, ny + oy, nz + oz
-                lanes[b], lanes[b + LANES], lanes[b + 2 * LANES] = nx, ny, nz
-    for c in range(first, stop):
-        pos = (lanes[c], lanes[LANES + c], lanes[2 * LANES + c])
-        u1 = (lanes[3 * LANES + c], lanes[4 * LANES + c], lanes[5 * LANES + c])
-        u2 = (lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c])
-        u3 = cross(u1, u2)
+
+
+@njit(cache=True, inline="always")
+def _turn_lanes(g: FloatArray, lanes: FloatArray, i: int) -> None:
+    """Every lane's state turned by joint i and moved by its offset: position
+    :math:`p_i + R_i\\, s`, columns :math:`R_i c_1`, :math:`R_i c_2` (loops of LANES trips
+    over rows at offsets known when compiling: what LLVM turns into vector instructions;
+    a lane without a candidate holds finite cosines and sines, _solutions sees to it)."""
+    n = int(g[N])
+    hx, hy, hz = _vec(g, H + 3 * i)
+    ox, oy, oz = _vec(g, P + 3 * i)
+    cos_row, sin_row = LANES * (ROWS + i), LANES * (ROWS + n + i)
+    for c in range(LANES):  # (joint i's cosines and sines to the fixed rows)
+        lanes[TURN_COS * LANES + c] = lanes[cos_row + c]
+        lanes[TURN_SIN * LANES + c] = lanes[sin_row + c]
+    for c in range(LANES):
+        cc, ss = lanes[TURN_COS * LANES + c], lanes[TURN_SIN * LANES + c]
+        for v in range(3):  # (the position, then the two columns)
+            b = 3 * LANES * v + c
+            xyz = (lanes[b], lanes[b + LANES], lanes[b + 2 * LANES])
+            nx, ny, nz = rotate((hx, hy, hz), (0.0, cc, ss), xyz)
+            if v == 0:
+                nx, ny, nz = nx + ox, ny + oy, nz + oz
+            lanes[b], lanes[b + LANES], lanes[b + 2 * LANES] = nx, ny, nz
+
+
+@njit(cache=True, inline="always")
+def _lane_state(lanes: FloatArray, c: int) -> tuple[Vec, Vec, Vec, Vec]:
+    """Lane c's state: the position and the three columns (the third: c1 x c2)."""
+    pos = (lanes[c], lanes[LANES + c], lanes[2 * LANES + c])
+    u1 = (lanes[3 * LANES + c], lanes[4 * LANES + c], lanes[5 * LANES + c])
+    u2 = (lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c])
+    return pos, u1, u2, cross(u1, u2)
+
+
+@njit(cache=True)
+def _check(
+    g: FloatArray, lanes: FloatArray, stop: int, r06: Mat, t: Vec, ep: FloatArray,
+    er: FloatArray,
+) -> None:  # fmt: skip
+    """The position error [m] and rotation error [rad] of the candidates in lanes
+    [0, stop) for the target (r06 = R^* R_T^T, t) into ep and er, with no trigonometric
+    call, all lanes turned together joint by joint (:func:`_turn_lanes`).
+
+    ``lanes`` (flat, LANES entries a row, :func:`_lanes_size`): the rows of the module
+    text. The POE form from the tip inward, :math:`p_{0T} = p_{01} + R_1 (p_{12} + R_2
+    (\\cdots + R_n p_{nT}))`, and the first two columns of :math:`R_1 \\cdots R_n` the
+    same way (the state rows; the third column is their cross product). The rotation
+    error is the angle of :math:`R^* R(q)^T` from the Frobenius distance,
+    :math:`\\lVert R^* - R(q) \\rVert_F = 2 \\sqrt{2} \\sin(\\theta / 2)` (R_T cancels: it is
+    orthogonal), so the small angles that matter come from entry differences, at
+    rounding."""
+    _start_lanes(g, lanes)
+    for i in range(int(g[N]) - 1, -1, -1):
+        _turn_lanes(g, lanes, i)
+    for c in range(stop):
+        pos, u1, u2, u3 = _lane_state(lanes, c)
         f = 0.0
         for k in range(3):
             f += (u1[k] - r06[3 * k]) ** 2 + (u2[k] - r06[3 * k + 1]) ** 2
@@ -299,9 +278,69 @@ def _check(
 
 
 @njit(cache=True)
+def _jacobians(g: FloatArray, lanes: FloatArray, r06: Mat, t: Vec) -> None:
+    """Every lane's Jacobian and error in the tip's frame (without R_T), for a
+    Gauss-Newton step :math:`J_b \\Delta q = e_b` (:func:`_polish`), into the JACOBIAN
+    rows (6 a joint: linear, then angular) and the ERROR rows (6).
+
+    With :math:`Q_{>i} = R_{i+1} \\cdots R_n` (the state's columns before joint i turns
+    them) and s the state's position then (the tip from :math:`o_i`, joints up to i at
+    zero), joint i's column in the world is :math:`Q_{\\le i} [h_i \\times s; h_i]`, so in
+    the tip's frame (:math:`R(q)^T = Q_{>i}^T Q_{\\le i}^T`)
+    :math:`J_{b,i} = [Q_{>i}^T (h_i \\times s); Q_{>i}^T h_i]`,
+    :math:`Q^T x = (c_1 \\cdot x, c_2 \\cdot x, c_3 \\cdot x)`. The errors:
+    :math:`R^T (t - p)` and the rotation vector of :math:`B = R^T R^* R_T^T`,
+    :math:`\\operatorname{vee}(B - B^T)/2` (its length :math:`\\sin\\theta`) times
+    :math:`\\theta / \\sin\\theta \\approx 1 + \\sin^2\\theta / 6` (to 2e-9 below REACH)."""
+    n = int(g[N])
+    _start_lanes(g, lanes)
+    for i in range(n - 1, -1, -1):
+        h = _vec(g, H + 3 * i)
+        for c in range(LANES):
+            s, u1, u2, u3 = _lane_state(lanes, c)
+            m = cross(h, s)
+            lanes[JCOL * LANES + c], lanes[(JCOL + 1) * LANES + c] = dot(u1, m), dot(u2, m)
+            lanes[(JCOL + 2) * LANES + c], lanes[(JCOL + 3) * LANES + c] = dot(u3, m), dot(u1, h)
+            lanes[(JCOL + 4) * LANES + c], lanes[(JCOL + 5) * LANES + c] = dot(u2, h), dot(u3, h)
+        at = _jacobian_row(n, i)
+        for k in range(6 * LANES):  # (the fixed rows to joint i's)
+            lanes[at + k] = lanes[JCOL * LANES + k]
+        _turn_lanes(g, lanes, i)
+    at = _error_row(n)
+    for c in range(LANES):
+        pos, u1, u2, u3 = _lane_state(lanes, c)
+        d = sub(t, pos)
+        c1, c2, c3 = (r06[0], r06[3], r06[6]), (r06[1], r06[4], r06[7]), (r06[2], r06[5], r06[8])
+        x = 0.5 * (dot(u3, c2) - dot(u2, c3))
+        y = 0.5 * (dot(u1, c3) - dot(u3, c1))
+        z = 0.5 * (dot(u2, c1) - dot(u1, c2))
+        f = 1.0 + (x * x + y * y + z * z) / 6.0
+        for k, v in enumerate((dot(u1, d), dot(u2, d), dot(u3, d), f * x, f * y, f * z)):
+            lanes[at + k * LANES + c] = v
+
+
+@njit(cache=True)
 def _lanes_size(n: int) -> int:
-    """Floats of :func:`_check`'s lanes block for an n-joint chain."""
-    return LANES * (ROWS + 2 * n)
+    """Floats of the lanes block for an n-joint chain (module text)."""
+    return LANES * (ROWS + 9 * n + 6)
+
+
+@njit(cache=True, inline="always")
+def _move_row(n: int, j: int) -> int:
+    """Where joint j's MOVE row starts in the lanes block (module text)."""
+    return LANES * (ROWS + 2 * n + j)
+
+
+@njit(cache=True, inline="always")
+def _jacobian_row(n: int, j: int) -> int:
+    """Where joint j's six JACOBIAN rows start in the lanes block (module text)."""
+    return LANES * (ROWS + 3 * n + 6 * j)
+
+
+@njit(cache=True, inline="always")
+def _error_row(n: int) -> int:
+    """Where the six ERROR rows start in the lanes block (module text)."""
+    return LANES * (ROWS + 9 * n)
 
 
 @njit(cache=True)
@@ -338,34 +377,21 @@ def _solve6(a: FloatArray, b: FloatArray, x: FloatArray) -> bool:
 
 @njit(cache=True)
 def _damped(
-    jac: FloatArray,
-    held: int,
-    e: FloatArray,
-    square: FloatArray,
-    rhs: FloatArray,
-    step: FloatArray,
+    jac: FloatArray, e: FloatArray, square: FloatArray, rhs: FloatArray, step: FloatArray
 ) -> None:
-    """step = (J^T J + lambda I)^-1 J^T e over the free joints, lambda = DAMPING times J^T J's
-    largest diagonal entry: a step that stays out of the directions that do not move the
-    tip (the pseudo-inverse's, to DAMPING), where J itself is near-singular."""
-    n = jac.shape[1]
-    free = 0
-    for a in range(n):
-        if a == held:
-            continue
-        rhs[free] = 0.0
+    """step = (J^T J + lambda I)^-1 J^T e (J (6, 6): the free joints' columns), lambda =
+    DAMPING times J^T J's largest diagonal entry: a step that stays out of the directions
+    that do not move the tip (the pseudo-inverse's, to DAMPING), where J itself is
+    near-singular."""
+    for a in range(6):
+        rhs[a] = 0.0
         for i in range(6):
-            rhs[free] += jac[i, a] * e[i]
-        other = 0
-        for b in range(n):
-            if b == held:
-                continue
+            rhs[a] += jac[i, a] * e[i]
+        for b in range(6):
             v = 0.0
             for i in range(6):
                 v += jac[i, a] * jac[i, b]
-            square[free, other] = v
-            other += 1
-        free += 1
+            square[a, b] = v
     big = 0.0
     for i in range(6):
         big = max(big, square[i, i])
@@ -377,38 +403,54 @@ def _damped(
 
 @njit(cache=True)
 def _polish(
-    g: FloatArray, q: FloatArray, lanes: FloatArray, c: int, r: Mat, r06: Mat, t: Vec,
-    jac: FloatArray, e: FloatArray, scratch: FloatArray, ep: FloatArray, er: FloatArray,
+    g: FloatArray, lanes: FloatArray, m: int, need: int, r06: Mat, t: Vec, ep: FloatArray,
+    er: FloatArray, scratch: FloatArray,
 ) -> None:  # fmt: skip
-    """Gauss-Newton steps on the free joints (module text) from q (n,) whose cosines and
-    sines are lane c of ``lanes`` (both updated in place, the cosines and sines by
-    :func:`_turn`), each step's result verified by :func:`_check` on that lane; the errors
-    after in ep[c], er[c]. ``scratch``: 48 floats."""
+    """Gauss-Newton steps (module text) for the candidates in the lanes of ``need`` (a bit
+    a lane, of [0, m)), all of them at once: their Jacobians and errors by
+    :func:`_jacobians`, each lane's step by elimination (:func:`_solve6`; the damped normal
+    equations near a singularity), its cosine and sine rows turned by the step
+    (:func:`_turn`) and its moves so far into the MOVE rows, then :func:`_check` of every
+    lane for the errors after (ep, er), until each lane is within POLISH_TOL (at most
+    POLISH_STEPS). ``scratch``: POLISH_SCRATCH floats."""
     n = int(g[N])
     held = int(g[HELD])
+    for j in range(n):  # (the polished lanes' moves so far)
+        for c in range(m):
+            if need >> c & 1:
+                lanes[_move_row(n, j) + c] = 0.0
     square, rhs, step = scratch[:36].reshape(6, 6), scratch[36:42], scratch[42:48]
-    _error(g, lanes, c, r, t, jac, True, e)
-    for it in range(POLISH_STEPS):
-        k = 0
-        for j in range(n):
-            if j != held:
-                for i in range(6):
-                    square[i, k] = jac[i, j]
-                k += 1
-        rhs[:] = e
-        if not _solve6(square, rhs, step):  # (near a singularity: damped normal equations)
-            _damped(jac, held, e, square, rhs, step)
-        k = 0
-        for j in range(n):
-            if j != held:
-                q[j] += step[k]
-                at, bt = LANES * (ROWS + j) + c, LANES * (ROWS + n + j) + c
-                lanes[at], lanes[bt] = _turn(lanes[at], lanes[bt], step[k], q[j])
-                k += 1
-        _check(g, lanes, c, c + 1, r06, t, ep, er)
-        if (ep[c] <= POLISH_TOL and er[c] <= POLISH_TOL) or it == POLISH_STEPS - 1:
-            break
-        _error(g, lanes, c, r, t, jac, True, e)  # (another step: its e and J)
+    jac, e = scratch[48:84].reshape(6, 6), scratch[84:90]
+    steps = 0
+    while need and steps < POLISH_STEPS:
+        steps += 1
+        _jacobians(g, lanes, r06, t)
+        for c in range(m):
+            if not need >> c & 1:
+                continue
+            k = 0
+            for j in range(n):
+                if j != held:
+                    at = _jacobian_row(n, j) + c
+                    for i in range(6):
+                        jac[i, k] = square[i, k] = lanes[at + LANES * i]
+                    k += 1
+            for i in range(6):
+                e[i] = rhs[i] = lanes[_error_row(n) + LANES * i + c]
+            if not _solve6(square, rhs, step):  # (near a singularity: damped normal equations)
+                _damped(jac, e, square, rhs, step)
+            k = 0
+            for j in range(n):
+                if j != held:
+                    at, bt, qt = (LANES * (ROWS + j) + c, LANES * (ROWS + n + j) + c,
+                                  _move_row(n, j) + c)  # fmt: skip
+                    lanes[qt] += step[k]
+                    lanes[at], lanes[bt] = _turn(lanes[at], lanes[bt], step[k])
+                    k += 1
+        _check(g, lanes, m, r06, t, ep, er)
+        for c in range(m):
+            if ep[c] <= POLISH_TOL and er[c] <= POLISH_TOL:
+                need &= ~(1 << c)
 
 
 @njit(cache=True)
@@ -458,11 +500,9 @@ def _solutions(
     # (the check's errors, a lane each)
     cep, cer = work[at + 2 * LANES : at + 3 * LANES], work[at + 3 * LANES : at + 4 * LANES]
     at += 4 * MAX_SOLUTIONS
-    e, jac = work[at : at + 6], work[at + 6 : at + 6 + 6 * n].reshape(6, n)
-    at += 6 + 6 * n
     lanes = work[at : at + _lanes_size(n)]
     at += _lanes_size(n)
-    pairs, scratch = work[at : at + 24], work[at + 24 : at + 72]
+    pairs, scratch = work[at : at + 24], work[at + 24 : at + 24 + POLISH_SCRATCH]
     held_angle = angle_of(held)
     r6, t6 = _six_target(g, r, t, held_angle)
     r06 = mmt(r, _mat(g, RT))
@@ -492,30 +532,32 @@ def _solutions(
                 lanes[cos_row + c], lanes[sin_row + c] = 1.0, 0.0
             if j != hj:
                 k += 1
-        _check(g, lanes, 0, m, r06, t, cep, cer)
+        _check(g, lanes, m, r06, t, cep, cer)
+        polished = 0
         for c in range(m):
+            if (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL) and cep[c] <= REACH and cer[c] <= REACH:
+                polished |= 1 << c
+        if polished:
+            _polish(g, lanes, m, polished, r06, t, cep, cer, scratch)
+        for c in range(m):
+            moved = polished >> c & 1
             k = 0
-            for j in range(n):  # (the angles, in the chain's order)
-                if j == hj:
-                    q[j] = held
-                else:
-                    q[j] = cand[CANDIDATE * c + (5 - k if reverse else k)]
-                    k += 1
             within = True
-            if not census_pass:  # (each joint's copy in its limits nearest q0's angle)
-                for j in range(n):
-                    q[j], ok = nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
+            for j in range(n):  # (the angles, in the chain's order)
+                q[j] = held if j == hj else cand[CANDIDATE * c + (5 - k if reverse else k)]
+                if not census_pass:  # (each joint's copy in its limits nearest q0's angle)
+                    v, ok = nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
+                    if moved:  # (as the polish moved it: by ~1e-12 at most)
+                        v += lanes[_move_row(n, j) + c]
+                        ok = ok and g[LOWER + j] - 1e-9 <= v <= g[UPPER + j] + 1e-9
+                        v = min(max(v, g[LOWER + j]), g[UPPER + j])
+                    q[j] = v
                     within = within and ok
-                if not within:
-                    continue
+                elif moved:
+                    q[j] += lanes[_move_row(n, j) + c]
+                if j != hj:
+                    k += 1
             ep, er = cep[c], cer[c]
-            if (ep > CHECK_TOL or er > CHECK_TOL) and ep <= REACH and er <= REACH:
-                _polish(g, q, lanes, c, r, r06, t, jac, e, scratch, cep, cer)
-                ep, er = cep[c], cer[c]
-                if not census_pass:
-                    for j in range(n):  # (the polish moves a joint by ~1e-12 at most)
-                        within = within and g[LOWER + j] - 1e-9 <= q[j] <= g[UPPER + j] + 1e-9
-                        q[j] = min(max(q[j], g[LOWER + j]), g[UPPER + j])
             if not (within and ep <= ACCURACY and er <= ACCURACY):
                 continue
             if census_pass:
@@ -555,7 +597,7 @@ def _solutions(
 @njit(cache=True)
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return CANDIDATE * MAX_SOLUTIONS + n + 5 * MAX_SOLUTIONS + 6 + 6 * n + _lanes_size(n) + 72
+    return CANDIDATE * MAX_SOLUTIONS + n + 5 * MAX_SOLUTIONS + _lanes_size(n) + 24 + POLISH_SCRATCH
 
 
 @njit(cache=True)
@@ -569,12 +611,13 @@ def _outcome(
     else:
         n = int(g[N])
         size = _lanes_size(n)
-        lanes = work[:size]
-        for j in range(n):
-            lanes[LANES * (ROWS + j)], lanes[LANES * (ROWS + n + j)] = np.cos(q0[j]), np.sin(q0[j])
-        jac = work[size : size + 6 * n].reshape(6, n)
-        e = work[size + 6 * n : size + 6 * n + 6]
-        ep, er = _error(g, lanes, 0, r, t, jac, False, e)
+        lanes, errors = work[:size], work[size : size + 2]
+        for j in range(n):  # (q0 in every lane)
+            cos, sin = np.cos(q0[j]), np.sin(q0[j])
+            for c in range(LANES):
+                lanes[LANES * (ROWS + j) + c], lanes[LANES * (ROWS + n + j) + c] = cos, sin
+        _check(g, lanes, 1, mmt(r, _mat(g, RT)), t, errors[:1], errors[1:])
+        ep, er = errors[0], errors[1]
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
     return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
 
