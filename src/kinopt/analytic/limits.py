@@ -15,20 +15,17 @@ INV_TWO_PI = 1.0 / TWO_PI  # (a product, not a division, in the hot path)
 SLACK = 1e-12  # [rad] a copy this far outside a limit counts (and is clamped onto it)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _range(v: float, lo: float, hi: float) -> tuple[float, float]:
     """The k with v + 2 pi k within [lo, hi] (SLACK included): (first, last); first > last
-    when none; +-inf for a side without a limit."""
-    first = np.ceil((lo - SLACK - v) * INV_TWO_PI) if np.isfinite(lo) else -np.inf
-    last = np.floor((hi + SLACK - v) * INV_TWO_PI) if np.isfinite(hi) else np.inf
-    return first, last
+    when none; +-inf for a side without a limit (an infinite limit gives an infinite bound
+    by IEEE arithmetic: no branch, a few instructions where it is inlined)."""
+    return np.ceil((lo - SLACK - v) * INV_TWO_PI), np.floor((hi + SLACK - v) * INV_TWO_PI)
 
 
 @njit(cache=True)
 def has_copy(v: float, lo: float, hi: float) -> bool:
     """Some v + 2 pi k lies within [lo, hi]."""
-    if lo <= v <= hi:
-        return True
     first, last = _range(v, lo, hi)
     return first <= last
 
