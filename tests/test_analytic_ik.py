@@ -296,6 +296,38 @@ def test_the_lean_analytic_result_is_a_whole_ikresult(rng) -> None:
         res.no_such_field  # noqa: B018
 
 
+def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> None:
+    """IKSolver.solve of the analytic method becomes the instance's own closure on the first
+    solve (a bound solve taken before then reaches the same one); targets and starts in any
+    form (lists, Fortran order, strided, read-only, float32 starts) give the same solutions
+    as C-contiguous float64 arrays; an unreachable target gives q0 and its status."""
+    chain = chain_of("ur5")
+    solver = kinopt.IKSolver(chain, method="analytic")
+    early = solver.solve
+    q = rng.uniform(-3, 3, size=6)
+    target = chain.fk(q)
+    reference = early(target, q0=q)
+    hot = solver._hot
+    assert hot is not None and solver.solve is hot and reference.success
+    assert early(target, q0=q).solutions.tolist() == reference.solutions.tolist()
+    assert solver._hot is hot
+    read_only = target.copy()
+    read_only.setflags(write=False)
+    strided = np.repeat(q, 2)[::2]
+    forms = [(target.tolist(), q.tolist(), 1e-12), (np.asfortranarray(target), strided, 1e-12),
+             (read_only, q.astype(np.float32), 1e-12)]  # fmt: skip
+    for t, start, tol in forms:
+        got = solver.solve(t, q0=start)
+        assert got.success and got.solutions.shape == reference.solutions.shape
+        np.testing.assert_allclose(got.solutions, reference.solutions, atol=tol)
+    far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)
+    assert far.status == kinopt.Status.UNREACHABLE and np.array_equal(far.q, q)
+    with pytest.raises(kinopt.KinoptError, match="target"):
+        solver.solve(np.eye(3))
+    with pytest.raises(kinopt.KinoptError, match="q0"):
+        solver.solve(target, q0=np.zeros(5))
+
+
 def test_iksolver_auto_falls_back_to_lm_and_analytic_refuses_what_it_cannot_solve() -> None:
     chain = chain_of("ur5")
     auto = kinopt.IKSolver(chain, method="auto")

@@ -338,13 +338,7 @@ class IKSolver:
         self._analytic_steps: Any = 0.0
         if self._analytic is not None and self._analytic.fixed_joint is not None:
             self._analytic_steps = SEARCH_STEPS if held_search == "spread" else -SEARCH_STEPS
-        # what the analytic hot path reads: (compiled entry, loaded on the first solve; its
-        # arguments; the default start and q0's shape; the solutions' shape; the result's parts)
-        self._hot: tuple[Any, ...] = (
-            None, None if self._analytic is None else self._analytic.data, self._analytic_steps,
-            self.orientation_weight, self._start, self._start.shape, (MAX_SOLUTIONS, model.n),
-            self._no_history, self._spec,
-        )  # fmt: skip
+        self._hot: Any = None  # (the analytic solve, made on the first: _analytic_hot_path)
         self._constrained: ConstrainedIK | None = None
         if method in ("sqp", "ipm"):
             from kinopt.ik.constrained import ConstrainedIK
@@ -385,59 +379,64 @@ class IKSolver:
             q = self.model.check_q(q0, "q0")
         return q
 
-    def _solve_analytic(self, target: Any, q0: Any) -> IKResult | None:
-        """The analytic solve of one target (None: "auto" found no solution, LM goes on).
-
-        The hot path of a 6-joint arm (a few microseconds in all): a C-contiguous float64
+    def _analytic_hot_path(self) -> Any:
+        """``solve`` for the analytic method, made on the first solve and set on the
+        instance (it shadows the method from then on): a closure whose names sit in its
+        cells, one Python frame a call (a few microseconds in all). A C-contiguous float64
         (4, 4) target and (n,) q0 go to the compiled entry point as they are (it checks
         their values, not their types: the type checks here are what make that safe),
-        anything else through the general conversion.
+        anything else through the general conversion; a solution set comes back as the
+        lean :class:`~kinopt.ik.result.AnalyticResult`.
+
+        The entry point is taken for writable copies of the first target and q0: a
+        read-only array is another Numba type than a writable one but the same memory, and
+        the kernel only reads them, so every solver and every caller of the kernel shares
+        one compiled signature (of ~40 s).
         """
-        entry, data, steps, weight, start, shape, out_shape, history, spec = self._hot
-        t = target
-        if not (type(t) is _ndarray and t.dtype is _F64 and t.shape == _POSE_SHAPE
-                and t.flags.c_contiguous):  # fmt: skip
-            t = self._target(target)
-        if q0 is None:
-            q = start
-        elif (
-            type(q0) is _ndarray
-            and q0.dtype is _F64
-            and q0.shape == shape
-            and q0.flags.c_contiguous
-        ):
-            q = q0
-        else:
-            q = self._q0_array(q0)
-        out = _empty(out_shape)
-        if entry is None:  # (the first solve: dispatch, then go direct)
-            entry = self._analytic_entry(t, q, out)
-        raw = entry(data, t, q, steps, weight, out)
-        if raw[4] == CODE_CONVERGED:  # (solutions: the lean result, the kernel's parts)
-            res = _new(AnalyticResult)
-            res._out, res._raw, res._spec, res._history = out, raw, spec, history
-            return res
-        _, f, ep, er, code = raw  # (none: q0 and its errors)
+        kernel: Any = search_kernel if self._analytic_steps else all_solutions_kernel
+        data, steps, weight = self._analytic.data, self._analytic_steps, self.orientation_weight
+        start, n = self._start, self.model.n
+        shape, out_shape = start.shape, (MAX_SOLUTIONS, n)
+        spec, history = self._spec, self._no_history
+        args = (data, np.array(self.model.fk(start)), np.array(start), steps, weight,
+                _empty(out_shape))  # fmt: skip
+        kernel(*args)  # (compiles, or loads from the cache)
+        entry = entry_point(kernel, args)
+        target_of, q0_of, fallback = self._target, self._q0_array, self._analytic_fallback
+
+        def solve(target: Any, q0: Any = None) -> IKResult:
+            q = start if q0 is None else q0
+            if not (type(target) is _ndarray and target.dtype is _F64
+                    and target.shape == _POSE_SHAPE and target.flags.c_contiguous):  # fmt: skip
+                target = target_of(target)
+            if not (type(q) is _ndarray and q.dtype is _F64 and q.shape == shape
+                    and q.flags.c_contiguous):  # fmt: skip
+                q = q0_of(q0)
+            out = _empty(out_shape)
+            raw = entry(data, target, q, steps, weight, out)
+            if raw[4] == CODE_CONVERGED:  # (solutions: the lean result, the kernel's parts)
+                res = _new(AnalyticResult)
+                res._out, res._raw, res._spec, res._history = out, raw, spec, history
+                return res
+            return fallback(raw, target, q, q0, out)
+
+        solve.__doc__ = IKSolver.solve.__doc__
+        return solve
+
+    def _analytic_fallback(
+        self, raw: tuple[Any, ...], t: FloatArray, q: FloatArray, q0: Any, out: FloatArray
+    ) -> IKResult:
+        """The analytic hot path's answer where the kernel kept no solution (``raw``, for
+        target t from q): KinoptError for bad input; "auto" and a 7-joint search that found
+        none go on with LM from q0 (a search can miss a narrow branch); else q0 with its
+        errors and the status that says why."""
+        _, f, ep, er, code = raw
         if code < 0:
             self._raise_bad_input(code, t, q, "target", "q0")
-        if self.method == "auto" or steps:
-            return None  # (LM goes on; a 7-joint search can miss a narrow branch)
+        if self.method == "auto" or self._analytic_steps:
+            return self._solve_numeric(t, q0)
         outcome = Outcome(q.copy(), f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
-        return IKResult(outcome, history, spec, out[:0])
-
-    def _analytic_entry(self, t: FloatArray, q: FloatArray, out: FloatArray) -> Any:
-        """The analytic kernel's compiled entry point, loaded on the first solve and kept
-        first in ``_hot``, what the hot path reads (one attribute). A read-only array is
-        another Numba type than a writable one but the same memory, and the kernel only
-        reads the target and q0: the entry is taken for writable copies, one compiled
-        signature (of ~40 s) for every solver and every caller of the kernel."""
-        kernel: Any = search_kernel if self._analytic_steps else all_solutions_kernel
-        args = (self._analytic.data, np.array(t), np.array(q), self._analytic_steps,
-                self.orientation_weight, out)  # fmt: skip
-        kernel(*args)
-        entry = entry_point(kernel, args)
-        self._hot = (entry, *self._hot[1:])
-        return entry
+        return IKResult(outcome, self._no_history, self._spec, out[:0])
 
     def _with_collision(
         self, scene: Any, collision: Any, margin: Any, self_collision: bool
@@ -570,10 +569,14 @@ class IKSolver:
         """Solve for ``target`` from ``q0`` ((n,), inside the limits; default: the model's
         default start); returns an :class:`~kinopt.IKResult` (never raises for a target it
         cannot reach; raises KinoptError for bad input)."""
-        if self._analytic is not None:
-            res = self._solve_analytic(target, q0)
-            if res is not None:
-                return res
+        if self._analytic is not None:  # (after the first solve, the instance's own solve)
+            if self._hot is None:
+                self._hot = self.solve = self._analytic_hot_path()  # type: ignore[method-assign]
+            return self._hot(target, q0)  # (a bound solve taken before that comes here)
+        return self._solve_numeric(target, q0)
+
+    def _solve_numeric(self, target: Any, q0: Any) -> IKResult:
+        """:meth:`solve` by the numeric method (LM, BFGS, SQP, IPM)."""
         t = self._target(target)
         q = self._q0(q0)
         if self._constrained is not None:
