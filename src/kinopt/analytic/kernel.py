@@ -291,7 +291,7 @@ def _jacobians(g: FloatArray, lanes: FloatArray, r06: Mat, t: Vec) -> None:
     :math:`Q^T x = (c_1 \\cdot x, c_2 \\cdot x, c_3 \\cdot x)`. The errors:
     :math:`R^T (t - p)` and the rotation vector of :math:`B = R^T R^* R_T^T`,
     :math:`\\operatorname{vee}(B - B^T)/2` (its length :math:`\\sin\\theta`) times
-    :math:`\\theta / \\sin\\theta \\approx 1 + \\sin^2\\theta / 6` (to 2e-9 below REACH)."""
+    :math:`\\theta / \\sin\\theta \\approx 1 + \\sin^2\\theta / 6` (to 1e-17 below REACH)."""
     n = int(g[N])
     _start_lanes(g, lanes)
     for i in range(n - 1, -1, -1):

@@ -388,10 +388,10 @@ class IKSolver:
         anything else through the general conversion; a solution set comes back as the
         lean :class:`~kinopt.ik.result.AnalyticResult`.
 
-        The entry point is taken for writable copies of the first target and q0: a
+        The entry point is taken for writable arrays (the default start and its pose): a
         read-only array is another Numba type than a writable one but the same memory, and
-        the kernel only reads them, so every solver and every caller of the kernel shares
-        one compiled signature (of ~40 s).
+        the kernel only reads the target and q0, so every solver and every caller of the
+        kernel shares one compiled signature (of ~40 s).
         """
         kernel: Any = search_kernel if self._analytic_steps else all_solutions_kernel
         data, steps, weight = self._analytic.data, self._analytic_steps, self.orientation_weight
