@@ -320,6 +320,10 @@ def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> N
         got = solver.solve(t, q0=start)
         assert got.success and got.solutions.shape == reference.solutions.shape
         np.testing.assert_allclose(got.solutions, reference.solutions, atol=tol)
+    default = solver.solve(target)  # (from the default start: the same solutions, its copies)
+    assert default.success and default.solutions.shape == reference.solutions.shape
+    for s in default.solutions:
+        assert np.linalg.norm(chain.fk(s)[:3, 3] - target[:3, 3]) <= 1e-12
     far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)
     assert far.status == kinopt.Status.UNREACHABLE and np.array_equal(far.q, q)
     with pytest.raises(kinopt.KinoptError, match="target"):

@@ -405,12 +405,14 @@ class IKSolver:
         target_of, q0_of, fallback = self._target, self._q0_array, self._analytic_fallback
 
         def solve(target: Any, q0: Any = None) -> IKResult:
-            q = start if q0 is None else q0
             if not (type(target) is _ndarray and target.dtype is _F64
                     and target.shape == _POSE_SHAPE and target.flags.c_contiguous):  # fmt: skip
                 target = target_of(target)
-            if not (type(q) is _ndarray and q.dtype is _F64 and q.shape == shape
-                    and q.flags.c_contiguous):  # fmt: skip
+            q = q0
+            if q is None:
+                q = start
+            elif not (type(q) is _ndarray and q.dtype is _F64 and q.shape == shape
+                      and q.flags.c_contiguous):  # fmt: skip
                 q = q0_of(q0)
             out = _empty(out_shape)
             raw = entry(data, target, q, steps, weight, out)
