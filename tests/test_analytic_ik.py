@@ -174,13 +174,14 @@ def test_the_fk_check_measures_both_errors_at_every_scale(rng) -> None:
 
 
 def _lanes_of(qs: list[np.ndarray]) -> np.ndarray:
-    """A lanes block with lane c at configuration qs[c] (its cosine and sine rows)."""
+    """A lanes block with lane c at configuration qs[c] (its angle, cosine and sine rows)."""
     n = qs[0].shape[0]
     lanes = np.zeros(kernel._lanes_size(n))
     for c, q in enumerate(qs):
         for j in range(n):
             lanes[kernel.LANES * (kernel.ROWS + j) + c] = np.cos(q[j])
             lanes[kernel.LANES * (kernel.ROWS + n + j) + c] = np.sin(q[j])
+            lanes[kernel._angle_row(n, j) + c] = q[j]
     return lanes
 
 
@@ -228,9 +229,9 @@ def test_the_polish_jacobians_match_finite_differences_of_the_fk(rng) -> None:
 
 def test_the_polish_takes_every_lane_it_is_given_to_the_target_and_no_other(rng) -> None:
     """kernel._polish on lanes 1e-13 to 1e-5 rad from a target's configuration: the lanes
-    of ``need`` end within POLISH_TOL of the target, their MOVE rows are the way back
-    (to rounding), their cosines and sines those of the angles reached; a lane not in
-    ``need`` keeps its cosines and sines."""
+    of ``need`` end within POLISH_TOL of the target, their ANGLE rows back at the source
+    (to rounding) and their cosines and sines those of the angles reached; a lane not in
+    ``need`` keeps its rows."""
     chain = chain_of("kinova")
     g = AnalyticIK(chain).data
     rt = g[kernel.RT : kernel.RT + 9].reshape(3, 3)
@@ -247,18 +248,41 @@ def test_the_polish_takes_every_lane_it_is_given_to_the_target_and_no_other(rng)
     kernel._polish(g, lanes, kernel.LANES, need, r06, t, ep, er, scratch)
     for c in range(1, 7):
         assert ep[c] <= kernel.POLISH_TOL and er[c] <= kernel.POLISH_TOL, (c, ep[c], er[c])
-        moves = lanes[kernel._move_row(6, 0) + c : kernel._move_row(6, 6) : kernel.LANES]
-        np.testing.assert_allclose(moves, -offsets[c], atol=1e-12)
-        reached = source + offsets[c] + moves
+        reached = lanes[kernel._angle_row(6, 0) + c : kernel._angle_row(6, 6) : kernel.LANES]
+        np.testing.assert_allclose(reached, source, atol=1e-12)
         np.testing.assert_allclose(lanes[kernel.LANES * kernel.ROWS + c :: kernel.LANES][:12],
                                    np.concatenate([np.cos(reached), np.sin(reached)]),
                                    atol=1e-15)  # fmt: skip
         pose = chain.fk(reached)
         assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-14
     for c in (0, 7):
-        rows = slice(kernel.LANES * kernel.ROWS + c, kernel._move_row(6, 0), kernel.LANES)
+        rows = slice(kernel.LANES * kernel.ROWS + c, kernel._angle_row(6, 6), kernel.LANES)
         np.testing.assert_array_equal(lanes[rows], before[rows])
     assert er[7] > 1e-3  # (its check, not moved)
+
+
+def test_a_configuration_on_its_limits_is_found_where_the_urdf_is_rounded(rng) -> None:
+    """Kinova's axes meet or are parallel only to ~1e-13, so its decomposition's angles are
+    off by a few 1e-12 rad: a target whose source sits on joint limits (its joints 2, 3 and
+    5 have them) still gets the source back, exact and within the limits (SLACK, then the
+    FK check of the clamped angles)."""
+    chain = chain_of("kinova")
+    solver = kinopt.IKSolver(chain, method="analytic")
+    for k in range(12):
+        q = rng.uniform(-2.5, 2.5, size=6)
+        bounded = np.flatnonzero(np.isfinite(chain.lower))
+        on = bounded[k % len(bounded)]
+        q[on] = chain.lower[on] if k % 2 else chain.upper[on]
+        q = np.clip(q, chain.lower, chain.upper)
+        target = chain.fk(q)
+        res = solver.solve(target, q0=q)
+        assert res.success, (q, res.status)
+        assert np.abs(res.q - q).max() <= 1e-9  # (the source: nearest q0 = q)
+        for s in res.solutions:
+            assert ((s >= chain.lower) & (s <= chain.upper)).all()
+            pose = chain.fk(s)
+            assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-12
+            assert kinopt.rotation_angle(pose, target) <= 1e-12
 
 
 def test_the_lean_analytic_result_is_a_whole_ikresult(rng) -> None:

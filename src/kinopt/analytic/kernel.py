@@ -37,7 +37,7 @@ rows 0-8 the state of the inward FK pass (the position, two columns of the rotat
 TURN_COS and TURN_SIN the cosines and sines of the joint being turned and JCOL a Jacobian
 column (rows at offsets known when compiling: the loops over lanes that read and write
 only those compile to vector instructions), then from ROWS a cosine row for each joint, a
-sine row for each, a MOVE row for each (the polish's moves of the joint's angle), six
+sine row for each, an ANGLE row for each (the candidates' angles, moved by the polish), six
 JACOBIAN rows for each and the six ERROR rows (:func:`_jacobians`).
 
 Holding an end joint of a 7-joint chain at :math:`\theta` is a change of target for the 6R
@@ -53,7 +53,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.analytic.limits import nearest_copy
+from kinopt.analytic.limits import SLACK, nearest_copy
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
 from kinopt.analytic.three_parallel import CANDIDATE, three_parallel_ik
 from kinopt.analytic.vec3 import (
@@ -326,8 +326,8 @@ def _lanes_size(n: int) -> int:
 
 
 @njit(cache=True, inline="always")
-def _move_row(n: int, j: int) -> int:
-    """Where joint j's MOVE row starts in the lanes block (module text)."""
+def _angle_row(n: int, j: int) -> int:
+    """Where joint j's ANGLE row starts in the lanes block (module text)."""
     return LANES * (ROWS + 2 * n + j)
 
 
@@ -410,15 +410,11 @@ def _polish(
     a lane, of [0, m)), all of them at once: their Jacobians and errors by
     :func:`_jacobians`, each lane's step by elimination (:func:`_solve6`; the damped normal
     equations near a singularity), its cosine and sine rows turned by the step
-    (:func:`_turn`) and its moves so far into the MOVE rows, then :func:`_check` of every
+    (:func:`_turn`) and its ANGLE rows moved by it, then :func:`_check` of every
     lane for the errors after (ep, er), until each lane is within POLISH_TOL (at most
     POLISH_STEPS). ``scratch``: POLISH_SCRATCH floats."""
     n = int(g[N])
     held = int(g[HELD])
-    for j in range(n):  # (the polished lanes' moves so far)
-        for c in range(m):
-            if need >> c & 1:
-                lanes[_move_row(n, j) + c] = 0.0
     square, rhs, step = scratch[:36].reshape(6, 6), scratch[36:42], scratch[42:48]
     jac, e = scratch[48:84].reshape(6, 6), scratch[84:90]
     steps = 0
@@ -443,7 +439,7 @@ def _polish(
             for j in range(n):
                 if j != held:
                     at, bt, qt = (LANES * (ROWS + j) + c, LANES * (ROWS + n + j) + c,
-                                  _move_row(n, j) + c)  # fmt: skip
+                                  _angle_row(n, j) + c)  # fmt: skip
                     lanes[qt] += step[k]
                     lanes[at], lanes[bt] = _turn(lanes[at], lanes[bt], step[k])
                     k += 1
@@ -519,50 +515,71 @@ def _solutions(
         if m == 0:
             continue
         k = 0
-        for j in range(n):  # (the 6R solutions' cosines and sines, in the chain's order)
+        inside = (1 << m) - 1  # (a bit a lane: each joint has a copy within its limits)
+        for j in range(n):  # (the 6R solutions' angles, cosines and sines in the chain's order;
+            # outside the census, each angle's copy in its limits nearest q0's, clamped onto
+            # a limit it lies within SLACK outside of, its cosine and sine turned with it)
             cos_row, sin_row = LANES * (ROWS + j), LANES * (ROWS + n + j)
+            angle_row = _angle_row(n, j)
             col = 5 - k if reverse else k
             for c in range(m):
                 if j == hj:
-                    lanes[cos_row + c], lanes[sin_row + c] = held_angle[1], held_angle[2]
-                else:
-                    src = CANDIDATE * c + col
-                    lanes[cos_row + c], lanes[sin_row + c] = cand[src + 6], cand[src + 12]
+                    lanes[angle_row + c], lanes[cos_row + c], lanes[sin_row + c] = held_angle
+                    continue
+                src = CANDIDATE * c + col
+                v, cos, sin = cand[src], cand[src + 6], cand[src + 12]
+                if not census_pass:
+                    v, clamp, ok = nearest_copy(v, g[LOWER + j], g[UPPER + j], q0[j])
+                    if not ok:
+                        inside &= ~(1 << c)
+                    elif clamp != 0.0:
+                        cos, sin = _turn(cos, sin, clamp)
+                lanes[angle_row + c], lanes[cos_row + c], lanes[sin_row + c] = v, cos, sin
             for c in range(m, LANES):  # (no candidate: turned by _check, not read)
-                lanes[cos_row + c], lanes[sin_row + c] = 1.0, 0.0
+                lanes[angle_row + c], lanes[cos_row + c], lanes[sin_row + c] = 0.0, 1.0, 0.0
             if j != hj:
                 k += 1
         _check(g, lanes, m, r06, t, cep, cer)
         polished = 0
         for c in range(m):
-            if (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL) and cep[c] <= REACH and cer[c] <= REACH:
+            if (inside >> c & 1 and (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL)
+                    and cep[c] <= REACH and cer[c] <= REACH):  # fmt: skip
                 polished |= 1 << c
         if polished:
             _polish(g, lanes, m, polished, r06, t, cep, cer, scratch)
+            if not census_pass:  # (a polished angle past a limit: onto it, checked again, and
+                # kept only where that leaves it exact: else the exact solution is outside)
+                clamped = 0
+                for c in range(m):
+                    for j in range(n):
+                        if not polished >> c & 1 or j == hj:
+                            continue
+                        at, lo, hi = _angle_row(n, j) + c, g[LOWER + j], g[UPPER + j]
+                        v = min(max(lanes[at], lo), hi)
+                        if v == lanes[at]:
+                            continue
+                        if not lo - SLACK <= lanes[at] <= hi + SLACK:
+                            inside &= ~(1 << c)
+                            continue
+                        cos_at, sin_at = LANES * (ROWS + j) + c, LANES * (ROWS + n + j) + c
+                        lanes[cos_at], lanes[sin_at] = _turn(lanes[cos_at], lanes[sin_at],
+                                                             v - lanes[at])  # fmt: skip
+                        lanes[at] = v
+                        clamped |= 1 << c
+                if clamped:
+                    _check(g, lanes, m, r06, t, cep, cer)
+                    for c in range(m):
+                        if clamped >> c & 1 and (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL):
+                            inside &= ~(1 << c)
         for c in range(m):
-            moved = polished >> c & 1
-            k = 0
-            within = True
-            for j in range(n):  # (the angles, in the chain's order)
-                q[j] = held if j == hj else cand[CANDIDATE * c + (5 - k if reverse else k)]
-                if not census_pass:  # (each joint's copy in its limits nearest q0's angle)
-                    v, ok = nearest_copy(q[j], g[LOWER + j], g[UPPER + j], q0[j])
-                    if moved:  # (as the polish moved it: by ~1e-12 at most)
-                        v += lanes[_move_row(n, j) + c]
-                        ok = ok and g[LOWER + j] - 1e-9 <= v <= g[UPPER + j] + 1e-9
-                        v = min(max(v, g[LOWER + j]), g[UPPER + j])
-                    q[j] = v
-                    within = within and ok
-                elif moved:
-                    q[j] += lanes[_move_row(n, j) + c]
-                if j != hj:
-                    k += 1
             ep, er = cep[c], cer[c]
-            if not (within and ep <= ACCURACY and er <= ACCURACY):
+            if not (inside >> c & 1 and ep <= ACCURACY and er <= ACCURACY):
                 continue
             if census_pass:
                 accurate += 1
                 continue
+            for j in range(n):
+                q[j] = lanes[_angle_row(n, j) + c]
             duplicate = False
             for i in range(count):
                 same = True
