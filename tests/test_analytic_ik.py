@@ -261,6 +261,29 @@ def test_the_polish_takes_every_lane_it_is_given_to_the_target_and_no_other(rng)
     assert er[7] > 1e-3  # (its check, not moved)
 
 
+def test_a_straight_wrist_gets_a_member_of_its_family_of_solutions(rng) -> None:
+    """A UR5 with q5 = 0 (axis 6 along axes 2-4): only q2 + q3 + q4 + q6 is fixed, and the
+    decomposition's q6 (subproblem 1 on a point on its axis) is degenerate. Every such
+    target is solved: from q0 = the source, the source comes back (the family's member at
+    q0's q6); from q0 0.1 rad away, an exact member (q6 = q0's where the wrist reaches,
+    else the middle of its reach)."""
+    chain = chain_of("ur5")
+    solver = kinopt.IKSolver(chain, method="analytic")
+    for k in range(30):
+        q = rng.uniform(-2.5, 2.5, size=6)
+        q[4] = 0.0
+        target = chain.fk(q)
+        start = q if k % 2 else q + 0.1
+        res = solver.solve(target, q0=start)
+        assert res.success, (k, q, res.status)
+        if k % 2:
+            assert np.abs(res.q - q).max() <= 1e-9
+        for s in res.solutions:
+            pose = chain.fk(s)
+            assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-12
+            assert kinopt.rotation_angle(pose, target) <= 1e-12
+
+
 def test_a_configuration_on_its_limits_is_found_where_the_urdf_is_rounded(rng) -> None:
     """Kinova's axes meet or are parallel only to ~1e-13, so its decomposition's angles are
     off by a few 1e-12 rad: a target whose source sits on joint limits (its joints 2, 3 and

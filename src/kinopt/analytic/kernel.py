@@ -463,8 +463,9 @@ def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
 
 @njit(cache=True)
 def _candidates(
-    g: FloatArray, r6: Mat, t6: Vec, prune: bool, pairs: FloatArray, cand: FloatArray
-) -> int:
+    g: FloatArray, r6: Mat, t6: Vec, prune: bool, hint: float, pairs: FloatArray,
+    cand: FloatArray,
+) -> int:  # fmt: skip
     """The family kernel's candidates for the 6R target (r6, t6) into cand (8 CANDIDATE:
     angles, cosines, sines); ``prune``: branches with a joint outside its limits (every
     copy) dropped as they are found; ``pairs`` (24) scratch."""
@@ -472,7 +473,7 @@ def _candidates(
     lo, hi = g[DLO : DLO + 6], g[DHI : DHI + 6]
     if g[FAMILY] == FAMILY_THREE_PARALLEL:
         return three_parallel_ik(dh, dp, _mat(g, DRT), r6, t6, int(g[POSITION]), lo, hi, prune,
-                                 pairs, cand)  # fmt: skip
+                                 hint, pairs, cand)  # fmt: skip
     return spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
                               int(g[POSITION]), r6, t6, lo, hi, prune, cand)  # fmt: skip
 
@@ -503,6 +504,12 @@ def _solutions(
     r6, t6 = _six_target(g, r, t, held_angle)
     r06 = mmt(r, _mat(g, RT))
     reverse = g[REVERSED] != 0.0
+    hint, k = 0.0, 0  # (q0's angle of the 6R chain's last joint: a straight wrist's q6)
+    for j in range(n):
+        if j != hj:
+            if (5 - k if reverse else k) == 5:
+                hint = q0[j]
+            k += 1
     count = 0
     accurate = 0
     # pass 0: the candidates within the limits (pruned as found), kept; pass 1, when none
@@ -511,7 +518,7 @@ def _solutions(
     for census_pass in range(2):
         if census_pass and (count or not census):
             break
-        m = _candidates(g, r6, t6, not census_pass, pairs, cand)
+        m = _candidates(g, r6, t6, not census_pass, hint, pairs, cand)
         if m == 0:
             continue
         k = 0

@@ -22,6 +22,15 @@ about :math:`h_2`.
    subproblem 4 for :math:`q_5` (up to two each), in closed form.
 2. :math:`q_6`. With :math:`R_{16} = R_1^T R_{06} = R_{234} R_5 R_6`,
    :math:`R(h_6, -q_6) (R_5^T h_2) = R_{16}^T h_2`: subproblem 1 about :math:`-h_6`.
+   **Straight wrist** (axis 6 along :math:`h_2`, :math:`R_5 h_6 = \sigma_6 h_2`: subproblem
+   1 is degenerate): :math:`R_5 R_6 = R(h_2, \sigma_6 q_6) R_5`, so only
+   :math:`q_{234} + \sigma_6 q_6 = \psi`, the angle of :math:`R_{16} R_5^T` about
+   :math:`h_2`, is fixed: a one-parameter family of solutions. ``hint`` (q0's q6) picks
+   its member where that puts the wrist in reach (step 4's distance within what joint
+   3 allows), else :math:`q_{234}` puts :math:`\lVert v \rVert` in the middle of what
+   both joint 3 and the rotation of :math:`u = p_{45} + R_5 p_{56}` about :math:`h_2`
+   allow (subproblem 3, the root nearer the hint's), and :math:`q_6 = \sigma_6 (\psi -
+   q_{234})`.
 3. :math:`q_{234} = q_2 + \sigma_3 q_3 + \sigma_4 q_4` (:math:`\sigma_i = h_i^T h_2 = \pm 1`:
    an axis may point against :math:`h_2`, as a leg's knee does):
    :math:`R_{234} = R_{16} R_6^T R_5^T`, subproblem 1 about :math:`h_2` on a vector
@@ -47,7 +56,7 @@ from kinopt._validate import FloatArray
 from kinopt.analytic.limits import has_copy
 from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp3 import sp3
-from kinopt.analytic.sp4 import sp4
+from kinopt.analytic.sp4 import sp4, sp4_terms
 from kinopt.analytic.sp6 import sp6
 from kinopt.analytic.vec3 import (
     Angle,
@@ -56,6 +65,7 @@ from kinopt.analytic.vec3 import (
     add,
     angle_of,
     angle_sum,
+    cross,
     dot,
     mmt,
     mtm,
@@ -75,6 +85,9 @@ __all__ = ["CANDIDATE", "POSITION_GENERAL", "POSITION_MEETING", "store", "three_
 CANDIDATE = 18  # a candidate's entries in the family kernels' output: angles, cosines, sines
 POSITION_GENERAL = 0  # q1, q5 by subproblem 6
 POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
+# |R5^T h2 x h6| below this: a straight wrist (module text; at sqrt(eps): subproblem 1's angle
+# there is as uncertain as the family's member is off the isolated solutions nearby)
+STRAIGHT = 1e-8
 
 
 @njit(cache=True, inline="always")
@@ -119,15 +132,50 @@ def _pairs(
 
 
 @njit(cache=True)
+def _squared_range(c: Vec, k: Vec, p: Vec) -> tuple[float, float]:
+    """The least and greatest :math:`\\lVert c + R(k, \\theta) p \\rVert^2` over theta
+    (:math:`\\lVert c \\rVert^2 + \\lVert p \\rVert^2 + 2 c^T R p`, subproblem 4's terms)."""
+    e, a, b = sp4_terms(c, k, p)
+    rho, base = np.sqrt(a * a + b * b), dot(c, c) + dot(p, p) + 2.0 * e
+    return base - 2.0 * rho, base + 2.0 * rho
+
+
+@njit(cache=True)
+def _straight_wrist(
+    h2: Vec, h3: Vec, h6: Vec, p23: Vec, p34: Vec, r16: Mat, r5: Mat, u: Vec, w: Vec, x2: Vec,
+    hint: float,
+) -> tuple[Angle, Angle]:  # fmt: skip
+    """(q6, q234) of the straight wrist (module text, step 2): u = p45 + R5 p56, w =
+    R1^T p16 - p12 (so v = w - R234 u), x2 a unit vector perpendicular to h2."""
+    s6 = 1.0 if dot(h2, mv(r5, h6)) > 0.0 else -1.0
+    psi, _ = sp1(x2, mv(mmt(r16, r5), x2), h2)
+    q6 = angle_of(hint)
+    q234 = angle_sum(psi, q6, -s6)
+    lo3, hi3 = _squared_range(p23, h3, p34)  # (what joint 3 reaches: |p23 + R3 p34|^2)
+    v = sub(w, mv(rotation(h2, q234), u))
+    if lo3 <= dot(v, v) <= hi3:
+        return q6, q234
+    lo2, hi2 = _squared_range(w, h2, scale(-1.0, u))  # (|w - R234 u|^2 over q234)
+    middle = 0.5 * (max(lo3, lo2) + min(hi3, hi2))
+    a, b, n, _ = sp3(u, w, h2, np.sqrt(max(middle, 0.0)))
+    if n == 2 and abs(np.sin(0.5 * (b[0] - q234[0]))) < abs(np.sin(0.5 * (a[0] - q234[0]))):
+        a = b  # (the root nearer the hint's q234)
+    q6 = angle_sum(psi, a, -1.0)
+    if s6 < 0.0:
+        q6 = (-q6[0], q6[1], -q6[2])
+    return q6, a
+
+
+@njit(cache=True)
 def three_parallel_ik(
     h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, position: int, lo: FloatArray,
-    hi: FloatArray, prune: bool, pairs: FloatArray, out: FloatArray,
+    hi: FloatArray, prune: bool, hint: float, pairs: FloatArray, out: FloatArray,
 ) -> int:  # fmt: skip
     """The number of candidates written into ``out`` (8 CANDIDATE, :func:`store`) for
     target rotation r and position t; h the 6 axes, p the 7 offsets (flat, :func:`row`;
-    p56 = 0 for POSITION_MEETING), rt the tip's rotation at q = 0; ``pairs`` (24)
-    scratch; with ``prune``, a branch stops at a joint with no copy in [lo, hi] (per
-    joint)."""
+    p56 = 0 for POSITION_MEETING), rt the tip's rotation at q = 0; ``hint`` the q6 a
+    straight wrist takes where it can (q0's); ``pairs`` (24) scratch; with ``prune``, a
+    branch stops at a joint with no copy in [lo, hi] (per joint)."""
     h1, h2, h3, h5, h6 = row(h, 0), row(h, 1), row(h, 2), row(h, 4), row(h, 5)
     p23, p34, p45, p56 = row(p, 2), row(p, 3), row(p, 4), row(p, 5)
     r06 = mmt(r, rt)
@@ -143,12 +191,19 @@ def three_parallel_ik(
             continue
         r1, r5 = rotation(h1, q1), rotation(h5, q5)
         r16 = mtm(r1, r06)
-        q6, _ = sp1(mtv(r5, h2), mtv(r16, h2), scale(-1.0, h6))
+        u, w = add(p45, mv(r5, p56)), sub(mtv(r1, p16), row(p, 1))
+        a6 = mtv(r5, h2)
+        off = cross(a6, h6)
+        if dot(off, off) > STRAIGHT * STRAIGHT:
+            q6, _ = sp1(a6, mtv(r16, h2), scale(-1.0, h6))
+            r234 = mmt(mmt(r16, rotation(h6, q6)), r5)
+            q234, _ = sp1(x2, mv(r234, x2), h2)
+        else:
+            q6, q234 = _straight_wrist(h2, h3, h6, p23, p34, r16, r5, u, w, x2, hint)
+            r234 = rotation(h2, q234)
         if prune and not has_copy(q6[0], lo[5], hi[5]):
             continue
-        r234 = mmt(mmt(r16, rotation(h6, q6)), r5)
-        q234, _ = sp1(x2, mv(r234, x2), h2)
-        v = sub(sub(mtv(r1, p16), row(p, 1)), mv(r234, add(p45, mv(r5, p56))))
+        v = sub(w, mv(r234, u))
         a3, b3, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
         for j in range(n3):
             q3 = a3 if j == 0 else b3
