@@ -266,18 +266,22 @@ def test_a_straight_wrist_gets_a_member_of_its_family_of_solutions(rng) -> None:
     decomposition's q6 (subproblem 1 on a point on its axis) is degenerate. Every such
     target is solved: from q0 = the source, the source comes back (the family's member at
     q0's q6); from q0 0.1 rad away, an exact member (q6 = q0's where the wrist reaches,
-    else the middle of its reach)."""
+    else the middle of its reach). Nearly straight (q5 = 1e-9, 1e-6; the elbow straight
+    too, q3 = 0 or 1e-8, for some): q5 from the sine |h2 x R1^T R06 h6|, q6 from the
+    points' parts off the axis, every solution exact to 1e-12."""
     chain = chain_of("ur5")
     solver = kinopt.IKSolver(chain, method="analytic")
-    for k in range(30):
+    for k in range(48):
         q = rng.uniform(-2.5, 2.5, size=6)
-        q[4] = 0.0
+        q[4] = (0.0, 1e-9, 1e-6)[k % 3]
+        if k % 4 == 3:
+            q[2] = (0.0, 1e-8)[k % 2]
         target = chain.fk(q)
         start = q if k % 2 else q + 0.1
         res = solver.solve(target, q0=start)
         assert res.success, (k, q, res.status)
-        if k % 2:
-            assert np.abs(res.q - q).max() <= 1e-9
+        if k % 4 == 1:  # (with the elbow straight too, exact neighbours of the source count)
+            assert np.abs(res.q - q).max() <= 1e-6
         for s in res.solutions:
             pose = chain.fk(s)
             assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-12

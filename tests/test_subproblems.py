@@ -64,6 +64,19 @@ def test_sp1_exact_and_least_squares(rng) -> None:
         assert residual <= min(scan) + 1e-12
 
 
+def test_sp1_keeps_its_angle_for_points_near_the_axis(rng) -> None:
+    """Points 1e-9 to 1e-5 off the axis (as a nearly straight wrist's): the angle to the
+    precision their off-axis parts carry (~1e-16 / offset), not lost to a difference of two
+    products near 1."""
+    for offset in (1e-9, 1e-7, 1e-5):
+        for _ in range(20):
+            k, x, t = unit(rng), rng.normal(size=3), rng.uniform(-np.pi, np.pi)
+            x -= (x @ k) * k
+            p1 = k + offset * x / np.linalg.norm(x)
+            a, _ = sp1(tup(p1), tup(rot(k, t) @ p1), tup(k))
+            assert same_angle(th(a), t, tol=1e-14 / offset), (offset, th(a), t)
+
+
 def test_sp4_every_solution_and_least_squares(rng) -> None:
     for _ in range(200):
         h, p, k, t = rng.normal(size=3), rng.normal(size=3), unit(rng), rng.uniform(-3, 3)

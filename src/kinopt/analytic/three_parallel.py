@@ -63,6 +63,7 @@ from kinopt.analytic.vec3 import (
     Mat,
     Vec,
     add,
+    angle_cs,
     angle_of,
     angle_sum,
     cross,
@@ -85,9 +86,9 @@ __all__ = ["CANDIDATE", "POSITION_GENERAL", "POSITION_MEETING", "store", "three_
 CANDIDATE = 18  # a candidate's entries in the family kernels' output: angles, cosines, sines
 POSITION_GENERAL = 0  # q1, q5 by subproblem 6
 POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
-# |R5^T h2 x h6| below this: a straight wrist (module text; at sqrt(eps): subproblem 1's angle
-# there is as uncertain as the family's member is off the isolated solutions nearby)
-STRAIGHT = 1e-8
+# |R5^T h2 x h6| below this: a straight wrist (module text; above it subproblem 1's q6 may be
+# far off, q234 makes up for it: the pose is right to ~1e-16 / STRAIGHT x that)
+STRAIGHT = 1e-12
 
 
 @njit(cache=True, inline="always")
@@ -97,6 +98,18 @@ def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, A
     at = CANDIDATE * i
     for j in range(6):
         out[at + j], out[at + 6 + j], out[at + 12 + j] = a[j]
+
+
+@njit(cache=True)
+def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Angle, int]:
+    """The angles t with a cos t + b sin t = cos (a^2 + b^2 = 1: t = phi +- delta, phi the
+    angle of (a, b)), delta's sine given as ``sin`` >= 0 (not from 1 - cos^2: exact near a
+    double root); one where sin is 0."""
+    r = np.sqrt(cos * cos + sin * sin)
+    cd, sd = cos / r, sin / r
+    plus = angle_cs(a * cd - b * sd, b * cd + a * sd)
+    minus = angle_cs(a * cd + b * sd, b * cd - a * sd)
+    return plus, minus, 1 if sin == 0.0 else 2
 
 
 @njit(cache=True)
@@ -111,11 +124,19 @@ def _pairs(
     r06h6 = mv(r06, h6)
     count = 0
     if position == POSITION_MEETING:
+        e5, c5, s5 = sp4_terms(h2, h5, h6)
+        # (h6's cone about h5 through h2, as UR arms': h2^T R5 h6 = cos(q5 - phi) exactly,
+        # so the sine of q5 - phi is |h2 x R1^T R06 h6|, exact where the cosine is near 1)
+        through = abs(e5) <= 1e-15 and abs(c5 * c5 + s5 * s5 - 1.0) <= 1e-15
         a1, b1, n1, _ = sp4(h2, p16, m1, d1)
         for i in range(n1):
             q1 = a1 if i == 0 else b1
-            d5 = dot(rotate(h1, q1, h2), r06h6)  # h2^T R1^T R06 h6 = (R1 h2)^T R06 h6
-            a5, b5, n5, _ = sp4(h2, h6, h5, d5)
+            r1h2 = rotate(h1, q1, h2)
+            d5 = dot(r1h2, r06h6)  # h2^T R1^T R06 h6 = (R1 h2)^T R06 h6
+            if through:
+                a5, b5, n5 = _cone_angles(c5, s5, d5, norm(cross(r1h2, r06h6)))
+            else:
+                a5, b5, n5, _ = sp4(h2, h6, h5, d5)
             for j in range(n5):
                 q5 = a5 if j == 0 else b5
                 at = 6 * count
@@ -153,7 +174,8 @@ def _straight_wrist(
     q234 = angle_sum(psi, q6, -s6)
     lo3, hi3 = _squared_range(p23, h3, p34)  # (what joint 3 reaches: |p23 + R3 p34|^2)
     v = sub(w, mv(rotation(h2, q234), u))
-    if lo3 <= dot(v, v) <= hi3:
+    slack = 1e-12 * hi3  # (a straight elbow too: at the end of joint 3's reach, to rounding)
+    if lo3 - slack <= dot(v, v) <= hi3 + slack:
         return q6, q234
     lo2, hi2 = _squared_range(w, h2, scale(-1.0, u))  # (|w - R234 u|^2 over q234)
     middle = 0.5 * (max(lo3, lo2) + min(hi3, hi2))
