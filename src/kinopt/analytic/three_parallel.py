@@ -19,7 +19,12 @@ about :math:`h_2`.
    subproblem 6, up to four pairs. Where axes 5 and 6 meet (UR arms; ``POSITION_MEETING``)
    their points are both taken at the meeting point, :math:`p_{56} = 0`, and the equations
    separate: the first is subproblem 4 for :math:`q_1` (up to two), the second then
-   subproblem 4 for :math:`q_5` (up to two each), in closed form.
+   subproblem 4 for :math:`q_5` (up to two each), in closed form. Where :math:`h_6`'s cone
+   about :math:`h_5` passes through :math:`h_2` (UR arms: :math:`h_2^T R_5 h_6 =
+   \cos(q_5 - \varphi)`), :math:`q_5 - \varphi = \pm\delta` with
+   :math:`\cos\delta = h_2^T y`, :math:`\sin\delta = \lVert h_2 \times y \rVert`,
+   :math:`y = R_1^T R_{06} h_6` (:func:`_cone_angles`: exact near the straight wrist, where
+   subproblem 4's :math:`\sqrt{1 - \cos^2}` is not).
 2. :math:`q_6`. With :math:`R_{16} = R_1^T R_{06} = R_{234} R_5 R_6`,
    :math:`R(h_6, -q_6) (R_5^T h_2) = R_{16}^T h_2`: subproblem 1 about :math:`-h_6`.
    **Straight wrist** (axis 6 along :math:`h_2`, :math:`R_5 h_6 = \sigma_6 h_2`: subproblem
