@@ -558,8 +558,10 @@ def _solutions(
                 # kept only where that leaves it exact: else the exact solution is outside)
                 clamped = 0
                 for c in range(m):
+                    if not polished >> c & 1:
+                        continue
                     for j in range(n):
-                        if not polished >> c & 1 or j == hj:
+                        if j == hj:
                             continue
                         at, lo, hi = _angle_row(n, j) + c, g[LOWER + j], g[UPPER + j]
                         v = min(max(lanes[at], lo), hi)

@@ -35,7 +35,7 @@ from numba import njit
 
 from kinopt.analytic.vec3 import Angle, Vec, angle_cs, cross, dot
 
-__all__ = ["sp4", "sp4_terms"]
+__all__ = ["sp4", "sp4_terms", "turned_pair"]
 
 # |c| may exceed rho by this relative amount (rounding) and still count as the double root.
 TANGENT_TOL = 1e-12
@@ -46,6 +46,14 @@ def sp4_terms(h: Vec, k: Vec, p: Vec) -> tuple[float, float, float]:
     """(e, A, B) with h^T R(k, t) p = e + A cos t + B sin t: e = (h^T k)(k^T p) (module text)."""
     kp, hk = dot(k, p), dot(h, k)
     return hk * kp, dot(h, p) - hk * kp, dot(h, cross(k, p))
+
+
+@njit(cache=True, inline="always")
+def turned_pair(cp: float, sp: float, cd: float, sd: float) -> tuple[Angle, Angle]:
+    """The angles phi + delta and phi - delta from the cosines and sines of phi (cp, sp)
+    and delta (cd, sd), by the addition formulas (module text)."""
+    return (angle_cs(cp * cd - sp * sd, sp * cd + cp * sd),
+            angle_cs(cp * cd + sp * sd, sp * cd - cp * sd))  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -61,9 +69,8 @@ def sp4(h: Vec, p: Vec, k: Vec, d: float) -> tuple[Angle, Angle, int, bool]:
     cp, sp = a / rho, b / rho
     ratio = c / rho
     if abs(ratio) < 1.0:
-        cd, sd = ratio, np.sqrt((1.0 - ratio) * (1.0 + ratio))
-        return (angle_cs(cp * cd - sp * sd, sp * cd + cp * sd),
-                angle_cs(cp * cd + sp * sd, sp * cd - cp * sd), 2, True)  # fmt: skip
+        plus, minus = turned_pair(cp, sp, ratio, np.sqrt((1.0 - ratio) * (1.0 + ratio)))
+        return plus, minus, 2, True
     # the double root (|ratio| = 1 to rounding), or the least-squares extreme: phi or phi + pi
     t = angle_cs(cp, sp) if ratio > 0 else angle_cs(-cp, -sp)
     return t, t, 1, abs(ratio) <= 1.0 + TANGENT_TOL

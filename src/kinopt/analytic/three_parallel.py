@@ -61,14 +61,13 @@ from kinopt._validate import FloatArray
 from kinopt.analytic.limits import has_copy
 from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp3 import sp3
-from kinopt.analytic.sp4 import sp4, sp4_terms
+from kinopt.analytic.sp4 import sp4, sp4_terms, turned_pair
 from kinopt.analytic.sp6 import sp6
 from kinopt.analytic.vec3 import (
     Angle,
     Mat,
     Vec,
     add,
-    angle_cs,
     angle_of,
     angle_sum,
     cross,
@@ -111,9 +110,7 @@ def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Ang
     angle of (a, b)), delta's sine given as ``sin`` >= 0 (not from 1 - cos^2: exact near a
     double root); one where sin is 0."""
     r = np.sqrt(cos * cos + sin * sin)
-    cd, sd = cos / r, sin / r
-    plus = angle_cs(a * cd - b * sd, b * cd + a * sd)
-    minus = angle_cs(a * cd + b * sd, b * cd - a * sd)
+    plus, minus = turned_pair(a, b, cos / r, sin / r)
     return plus, minus, 1 if sin == 0.0 else 2
 
 
