@@ -288,6 +288,43 @@ def test_a_straight_wrist_gets_a_member_of_its_family_of_solutions(rng) -> None:
             assert kinopt.rotation_angle(pose, target) <= 1e-12
 
 
+def test_the_limits_arc_test_keeps_every_angle_with_a_copy_inside(rng) -> None:
+    """has_copy decides from an angle's cosine and sine alone (the decomposition's prune):
+    it keeps every angle some copy of which lies within the limits (SLACK included: at the
+    ends to rounding, ranges a hair short of 2 pi, one-sided and no limits) and drops one
+    whose every copy is clear of them."""
+    from numba import njit
+
+    from kinopt.analytic.limits import SLACK, has_copy, limit_arcs
+
+    @njit
+    def kept(theta: np.ndarray, arcs: np.ndarray) -> np.ndarray:
+        out = np.empty(theta.shape[0], dtype=np.bool_)
+        for i in range(theta.shape[0]):
+            out[i] = has_copy((theta[i], np.cos(theta[i]), np.sin(theta[i])), arcs, 0)
+        return out
+
+    two_pi = 2 * np.pi
+    ranges = [(-np.inf, np.inf), (-np.inf, 0.3), (-1.0, np.inf), (-np.pi, np.pi),
+              (-3.14159265, 3.14159265), (0.0, two_pi - 3e-9), (0.8203, 5.4629),
+              (-0.01, 0.01), (2.0, 2.0)]  # fmt: skip
+    ranges += [tuple(sorted(rng.uniform(-7, 7, 2))) for _ in range(30)]
+    for lo, hi in ranges:
+        arcs = limit_arcs(np.array([lo]), np.array([hi])).ravel()
+        ends = [v for v in (lo - SLACK, hi + SLACK) if np.isfinite(v)]
+        near = [e + np.array([-1e-6, -1e-15, 0.0, 1e-15, 1e-6]) for e in ends]
+        theta = np.concatenate([rng.uniform(-4 * np.pi, 4 * np.pi, 4000), *near])
+        # the truth from the angle: the k with lo - SLACK <= theta + 2 pi k <= hi + SLACK
+        first = np.ceil((lo - SLACK - theta) / two_pi)
+        last = np.floor((hi + SLACK - theta) / two_pi)
+        inside = first <= last
+        gap = np.abs(np.angle(np.exp(1j * (theta[:, None] - np.array(ends or [0.0])))))
+        clear = ~inside & (gap.min(axis=1) > 1e-9)
+        got = kept(theta, arcs)
+        assert got[inside].all(), (lo, hi, theta[inside & ~got])
+        assert not got[clear].any(), (lo, hi, theta[clear & got])
+
+
 def test_a_configuration_on_its_limits_is_found_where_the_urdf_is_rounded(rng) -> None:
     """Kinova's axes meet or are parallel only to ~1e-13, so its decomposition's angles are
     off by a few 1e-12 rad: a target whose source sits on joint limits (its joints 2, 3 and

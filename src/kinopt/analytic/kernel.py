@@ -45,6 +45,10 @@ chain of the other six: with :math:`E_j(\theta)` joint j's motion (a rotation ab
 axis line at q = 0) and M the tip's pose at q = 0, :math:`T(q) = T_6(q)\, M^{-1}
 E_7(\theta) M` for the last joint and :math:`T(q) = E_1(\theta)\, T_6(q)` for the first,
 so :math:`T_6 = T^* M^{-1} E_7(-\theta) M` or :math:`E_1(-\theta)\, T^*`.
+
+The functions of :mod:`kinopt.analytic` compile with NumPy's error model
+(``error_model="numpy"``): a division by zero gives an inf or a nan, which the FK check
+rejects, instead of a test and an exception path at each of the subproblems' divisions.
 """
 
 from __future__ import annotations
@@ -53,7 +57,7 @@ import numpy as np
 from numba import njit
 
 from kinopt._validate import FloatArray
-from kinopt.analytic.limits import SLACK, nearest_copy
+from kinopt.analytic.limits import SLACK, limit_arcs, nearest_copy
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
 from kinopt.analytic.three_parallel import CANDIDATE, three_parallel_ik
 from kinopt.analytic.vec3 import (
@@ -63,6 +67,7 @@ from kinopt.analytic.vec3 import (
     add,
     angle_of,
     angle_sum,
+    atan2_unit,
     cross,
     dot,
     mat,
@@ -119,8 +124,8 @@ N, HELD, FAMILY, POSITION, REVERSED = 0, 1, 2, 3, 4
 H, P, RT, LOWER, UPPER = 5, 26, 50, 59, 66  # h (7, 3), p (8, 3), tip rotation, limits (7)
 DH, DO, DP, DC0, DS, DPT, DRT = 73, 91, 109, 130, 133, 136, 139  # the 6R decomposition's
 HA, HO, MR, MP = 148, 151, 154, 163  # the held joint's axis and point; M's rotation, position
-DLO, DHI = 166, 172  # the limits in the 6R decomposition's joint order
-SIZE = 178
+DARC = 166  # the limits' arcs in the 6R decomposition's joint order (limits.limit_arcs)
+SIZE = 184
 
 
 def pack(
@@ -139,25 +144,25 @@ def pack(
     g[LOWER : LOWER + n], g[UPPER : UPPER + n] = lower, upper
     six = [j for j in range(n) if j != held]
     order = six[::-1] if reversed_ else six
-    g[DLO : DLO + 6], g[DHI : DHI + 6] = lower[order], upper[order]
+    g[DARC : DARC + 18] = limit_arcs(lower[order], upper[order]).ravel()
     for at, a in ((DH, dh), (DO, do), (DP, dp), (DC0, c0), (DS, s), (DPT, pt), (DRT, drt),
                   (HA, axis), (HO, point), (MR, tip[:3, :3]), (MP, tip[:3, 3])):  # fmt: skip
         g[at : at + a.size] = a.ravel()
     return g
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _vec(g: FloatArray, at: int) -> Vec:
     return (g[at], g[at + 1], g[at + 2])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _mat(g: FloatArray, at: int) -> Mat:
     return (g[at], g[at + 1], g[at + 2], g[at + 3], g[at + 4], g[at + 5], g[at + 6],
             g[at + 7], g[at + 8])  # fmt: skip
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _motion(g: FloatArray, a: Angle) -> tuple[Mat, Vec]:
     """The held joint's motion E(theta) (the angle a): a rotation about its axis line at
     q = 0."""
@@ -166,7 +171,7 @@ def _motion(g: FloatArray, a: Angle) -> tuple[Mat, Vec]:
     return r, sub(o, mv(r, o))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _six_target(g: FloatArray, r: Mat, t: Vec, a: Angle) -> tuple[Mat, Vec]:
     """The 6R decomposition's target (module text) for the held angle a, inverted for a
     reversed chain."""
@@ -187,7 +192,7 @@ def _six_target(g: FloatArray, r: Mat, t: Vec, a: Angle) -> tuple[Mat, Vec]:
     return r, t
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _turn(c: float, s: float, d: float) -> tuple[float, float]:
     """(cos, sin) of an angle moved by d from its (c, s): the addition formulas
     (vec3.angle_sum) with :math:`\\cos d = 1 - d^2/2 + d^4/24`,
@@ -204,7 +209,7 @@ def _turn(c: float, s: float, d: float) -> tuple[float, float]:
     return cos, sin
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _start_lanes(g: FloatArray, lanes: FloatArray) -> None:
     """The state rows of every lane at the tip: :math:`p_{nT}` and the columns e1, e2."""
     px, py, pz = _vec(g, P + 3 * int(g[N]))
@@ -214,7 +219,7 @@ def _start_lanes(g: FloatArray, lanes: FloatArray) -> None:
         lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c] = 0.0, 1.0, 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _turn_lanes(g: FloatArray, lanes: FloatArray, i: int) -> None:
     """Every lane's state turned by joint i and moved by its offset: position
     :math:`p_i + R_i\\, s`, columns :math:`R_i c_1`, :math:`R_i c_2` (loops of LANES trips
@@ -238,7 +243,7 @@ def _turn_lanes(g: FloatArray, lanes: FloatArray, i: int) -> None:
             lanes[b], lanes[b + LANES], lanes[b + 2 * LANES] = nx, ny, nz
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _lane_state(lanes: FloatArray, c: int) -> tuple[Vec, Vec, Vec, Vec]:
     """Lane c's state: the position and the three columns (the third: c1 x c2)."""
     pos = (lanes[c], lanes[LANES + c], lanes[2 * LANES + c])
@@ -247,7 +252,7 @@ def _lane_state(lanes: FloatArray, c: int) -> tuple[Vec, Vec, Vec, Vec]:
     return pos, u1, u2, cross(u1, u2)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _check(
     g: FloatArray, lanes: FloatArray, stop: int, r06: Mat, t: Vec, ep: FloatArray,
     er: FloatArray,
@@ -274,10 +279,14 @@ def _check(
             f += (u1[k] - r06[3 * k]) ** 2 + (u2[k] - r06[3 * k + 1]) ** 2
             f += (u3[k] - r06[3 * k + 2]) ** 2
         ep[c] = norm(sub(t, pos))
-        er[c] = 2.0 * np.arcsin(min(1.0, np.sqrt(f) / (2.0 * np.sqrt(2.0))))
+        x = min(1.0, np.sqrt(f) * (0.25 * np.sqrt(2.0)))  # sin(theta / 2)
+        if x < 1e-3:  # (arcsin's series: what it leaves out is below 5e-20 of it)
+            er[c] = 2.0 * x * (1.0 + x * x * (1.0 / 6.0 + x * x * (3.0 / 40.0)))
+        else:
+            er[c] = 2.0 * np.arcsin(x)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _jacobians(g: FloatArray, lanes: FloatArray, r06: Mat, t: Vec) -> None:
     """Every lane's Jacobian and error in the tip's frame (without R_T), for a
     Gauss-Newton step :math:`J_b \\Delta q = e_b` (:func:`_polish`), into the JACOBIAN
@@ -319,31 +328,31 @@ def _jacobians(g: FloatArray, lanes: FloatArray, r06: Mat, t: Vec) -> None:
             lanes[at + k * LANES + c] = v
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _lanes_size(n: int) -> int:
     """Floats of the lanes block for an n-joint chain (module text)."""
     return LANES * (ROWS + 9 * n + 6)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _angle_row(n: int, j: int) -> int:
     """Where joint j's ANGLE row starts in the lanes block (module text)."""
     return LANES * (ROWS + 2 * n + j)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _jacobian_row(n: int, j: int) -> int:
     """Where joint j's six JACOBIAN rows start in the lanes block (module text)."""
     return LANES * (ROWS + 3 * n + 6 * j)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _error_row(n: int) -> int:
     """Where the six ERROR rows start in the lanes block (module text)."""
     return LANES * (ROWS + 9 * n)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _solve6(a: FloatArray, b: FloatArray, x: FloatArray) -> bool:
     """x with a x = b (a (6, 6), overwritten, as b) by Gaussian elimination with partial
     pivoting; False where a pivot falls below 1e-10 of the largest entry (near-singular)."""
@@ -375,7 +384,7 @@ def _solve6(a: FloatArray, b: FloatArray, x: FloatArray) -> bool:
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _damped(
     jac: FloatArray, e: FloatArray, square: FloatArray, rhs: FloatArray, step: FloatArray
 ) -> None:
@@ -401,7 +410,7 @@ def _damped(
         step[:] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _polish(
     g: FloatArray, lanes: FloatArray, m: int, need: int, r06: Mat, t: Vec, ep: FloatArray,
     er: FloatArray, scratch: FloatArray,
@@ -449,7 +458,7 @@ def _polish(
                 need &= ~(1 << c)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
     """0, or the status of bad input (a target not a finite rigid transform; q0 not finite
     or outside the limits)."""
@@ -461,7 +470,7 @@ def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _candidates(
     g: FloatArray, r6: Mat, t6: Vec, prune: bool, hint: float, pairs: FloatArray,
     cand: FloatArray,
@@ -470,15 +479,15 @@ def _candidates(
     angles, cosines, sines); ``prune``: branches with a joint outside its limits (every
     copy) dropped as they are found; ``pairs`` (24) scratch."""
     dh, do, dp = g[DH : DH + 18], g[DO : DO + 18], g[DP : DP + 21]
-    lo, hi = g[DLO : DLO + 6], g[DHI : DHI + 6]
+    arcs = g[DARC : DARC + 18]
     if g[FAMILY] == FAMILY_THREE_PARALLEL:
-        return three_parallel_ik(dh, dp, _mat(g, DRT), r6, t6, int(g[POSITION]), lo, hi, prune,
+        return three_parallel_ik(dh, dp, _mat(g, DRT), r6, t6, int(g[POSITION]), arcs, prune,
                                  hint, pairs, cand)  # fmt: skip
     return spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
-                              int(g[POSITION]), r6, t6, lo, hi, prune, cand)  # fmt: skip
+                              int(g[POSITION]), r6, t6, arcs, prune, cand)  # fmt: skip
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _solutions(
     g: FloatArray, r: Mat, t: Vec, q0: FloatArray, held: float, census: bool,
     out: FloatArray, work: FloatArray,
@@ -523,29 +532,42 @@ def _solutions(
             continue
         k = 0
         inside = (1 << m) - 1  # (a bit a lane: each joint has a copy within its limits)
-        for j in range(n):  # (the 6R solutions' angles, cosines and sines in the chain's order;
-            # outside the census, each angle's copy in its limits nearest q0's, clamped onto
-            # a limit it lies within SLACK outside of, its cosine and sine turned with it)
+        for j in range(n):  # (the 6R solutions' cosines and sines in the chain's order, their
+            # angles by atan2; outside the census, each angle's copy in its limits nearest
+            # q0's, clamped onto a limit it lies within SLACK outside of, its cosine and sine
+            # turned with it)
             cos_row, sin_row = LANES * (ROWS + j), LANES * (ROWS + n + j)
             angle_row = _angle_row(n, j)
             col = 5 - k if reverse else k
-            for c in range(m):
-                if j == hj:
+            if j == hj:
+                for c in range(LANES):
                     lanes[angle_row + c], lanes[cos_row + c], lanes[sin_row + c] = held_angle
-                    continue
+                continue
+            cos_at, sin_at = TURN_COS * LANES, TURN_SIN * LANES
+            for c in range(m):
                 src = CANDIDATE * c + col
-                v, cos, sin = cand[src], cand[src + 6], cand[src + 12]
-                if not census_pass:
-                    v, clamp, ok = nearest_copy(v, g[LOWER + j], g[UPPER + j], q0[j])
-                    if not ok:
-                        inside &= ~(1 << c)
-                    elif clamp != 0.0:
-                        cos, sin = _turn(cos, sin, clamp)
-                lanes[angle_row + c], lanes[cos_row + c], lanes[sin_row + c] = v, cos, sin
+                lanes[cos_at + c], lanes[sin_at + c] = cand[src], cand[src + 6]
             for c in range(m, LANES):  # (no candidate: turned by _check, not read)
-                lanes[angle_row + c], lanes[cos_row + c], lanes[sin_row + c] = 0.0, 1.0, 0.0
-            if j != hj:
-                k += 1
+                lanes[cos_at + c], lanes[sin_at + c] = 1.0, 0.0
+            for c in range(m):  # (every candidate's angle at once, rows at offsets known
+                # when compiling: vector instructions)
+                lanes[JCOL * LANES + c] = atan2_unit(lanes[cos_at + c], lanes[sin_at + c])
+            for c in range(LANES):
+                lanes[angle_row + c] = lanes[JCOL * LANES + c]
+                lanes[cos_row + c], lanes[sin_row + c] = lanes[cos_at + c], lanes[sin_at + c]
+            k += 1
+            if census_pass:
+                continue
+            for c in range(m):
+                v, clamp, ok = nearest_copy(lanes[angle_row + c], g[LOWER + j], g[UPPER + j],
+                                            q0[j])  # fmt: skip
+                if not ok:
+                    inside &= ~(1 << c)
+                elif clamp != 0.0:
+                    lanes[cos_row + c], lanes[sin_row + c] = _turn(
+                        lanes[cos_row + c], lanes[sin_row + c], clamp
+                    )
+                lanes[angle_row + c] = v
         _check(g, lanes, m, r06, t, cep, cer)
         polished = 0
         for c in range(m):
@@ -620,13 +642,13 @@ def _solutions(
     return count, count, eps[0], ers[0]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
     return CANDIDATE * MAX_SOLUTIONS + n + 5 * MAX_SOLUTIONS + _lanes_size(n) + 24 + POLISH_SCRATCH
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _outcome(
     g: FloatArray, r: Mat, t: Vec, q0: FloatArray, count: int, accurate: int, ep: float,
     er: float, weight: float, work: FloatArray,
@@ -648,7 +670,7 @@ def _outcome(
     return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def all_solutions_kernel(
     g: FloatArray, target: FloatArray, q0: FloatArray, held: float, weight: float,
     out: FloatArray,
@@ -671,7 +693,7 @@ def all_solutions_kernel(
     return _outcome(g, r, t, q0, count, accurate, ep, er, weight, work)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _van_der_corput(k: int) -> float:
     """The k-th point of the base-2 van der Corput sequence in (0, 1): 1/2, 1/4, 3/4,
     1/8, ... (each new point halves the largest gap left)."""
@@ -684,7 +706,7 @@ def _van_der_corput(k: int) -> float:
     return x
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def search_kernel(
     g: FloatArray, target: FloatArray, q0: FloatArray, steps: int, weight: float,
     out: FloatArray,
@@ -739,7 +761,7 @@ def search_kernel(
     return _outcome(g, r, t, q0, count, any_accurate, ep, er, weight, work)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def batch_kernel(
     g: FloatArray, targets: FloatArray, starts: FloatArray, steps: int, weight: float,
     q: FloatArray, position_error: FloatArray, rotation_error: FloatArray,

@@ -8,7 +8,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["SLACK", "has_copy", "nearest_copy"]
+from kinopt._validate import FloatArray
+from kinopt.analytic.vec3 import Angle
+
+__all__ = ["SLACK", "has_copy", "limit_arcs", "nearest_copy"]
 
 TWO_PI = 2.0 * np.pi
 INV_TWO_PI = 1.0 / TWO_PI  # (a product, not a division, in the hot path)
@@ -17,9 +20,12 @@ INV_TWO_PI = 1.0 / TWO_PI  # (a product, not a division, in the hot path)
 # (Kinova's: ~4e-12 rad), so a configuration on a limit is found; the caller checks the
 # clamped angles by FK
 SLACK = 1e-9
+# has_copy's allowance for the rounding of its dot product and of cos(w + SLACK): a
+# direction this close to an arc's end passes (the angle then decides)
+ARC_ROUNDING = 1e-15
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _range(v: float, lo: float, hi: float) -> tuple[float, float]:
     """The k with v + 2 pi k within [lo, hi] (SLACK included): (first, last); first > last
     when none; +-inf for a side without a limit (an infinite limit gives an infinite bound
@@ -27,14 +33,36 @@ def _range(v: float, lo: float, hi: float) -> tuple[float, float]:
     return np.ceil((lo - SLACK - v) * INV_TWO_PI), np.floor((hi + SLACK - v) * INV_TWO_PI)
 
 
-@njit(cache=True)
-def has_copy(v: float, lo: float, hi: float) -> bool:
-    """Some v + 2 pi k lies within [lo, hi]."""
-    first, last = _range(v, lo, hi)
-    return first <= last
+def limit_arcs(lower: FloatArray, upper: FloatArray) -> FloatArray:
+    """(k, 3) each joint's range [lo - SLACK, hi + SLACK] as the arc of the unit circle its
+    copies cover: :math:`(\\cos m, \\sin m, \\cos(w + \\mathrm{SLACK}) - \\mathrm{ARC\\_ROUNDING})`,
+    m the range's middle and w its half width (:func:`has_copy`); the last entry -2 (every
+    direction passes) where the range spans 2 pi or a side has no limit."""
+    lo, hi = np.asarray(lower, dtype=np.float64), np.asarray(upper, dtype=np.float64)
+    arcs = np.empty((lo.shape[0], 3))
+    arcs[:] = (1.0, 0.0, -2.0)
+    narrow = np.isfinite(lo) & np.isfinite(hi)
+    narrow[narrow] = hi[narrow] - lo[narrow] + 2.0 * SLACK < TWO_PI
+    middle, half = 0.5 * (lo[narrow] + hi[narrow]), 0.5 * (hi[narrow] - lo[narrow])
+    arcs[narrow, 0], arcs[narrow, 1] = np.cos(middle), np.sin(middle)
+    arcs[narrow, 2] = np.cos(half + SLACK) - ARC_ROUNDING
+    return arcs
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", inline="always")
+def has_copy(a: Angle, arcs: FloatArray, j: int) -> bool:
+    """Some copy of the angle a (:mod:`~kinopt.analytic.vec3`) lies within joint j's range
+    (SLACK included), from its direction alone: a copy is within [m - w, m + w] (w < pi)
+    where :math:`\\cos(\\theta - m) = \\cos\\theta \\cos m + \\sin\\theta \\sin m \\ge
+    \\cos w` (``arcs``: :func:`limit_arcs`, flat). No angle is needed (the decomposition
+    computes none it does not return), and the test errs on the side of keeping: by
+    ARC_ROUNDING a direction at the arc's end to rounding passes, and
+    :func:`nearest_copy` decides on the angle."""
+    at = 3 * j
+    return a[1] * arcs[at] + a[2] * arcs[at + 1] >= arcs[at + 2]
+
+
+@njit(cache=True, error_model="numpy")
 def nearest_copy(v: float, lo: float, hi: float, ref: float) -> tuple[float, float, bool]:
     """(the copy v + 2 pi k within [lo, hi] nearest ref, clamped onto [lo, hi]; the clamp
     it took (0 unless the copy lay within SLACK outside); whether there is one)."""

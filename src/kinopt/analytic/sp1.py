@@ -33,7 +33,7 @@ from kinopt.analytic.vec3 import Angle, Vec, angle_cs, axpy, cross, dot, norm, r
 __all__ = ["sp1"]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def sp1(p1: Vec, p2: Vec, k: Vec) -> tuple[Angle, float]:
     """(angle, residual) of the module text."""
     u1, u2 = axpy(-dot(k, p1), k, p1), axpy(-dot(k, p2), k, p2)  # (the parts off the axis)

@@ -65,9 +65,9 @@ POSITION_INTERSECTING = 0  # axes 1 and 2 meet
 POSITION_PARALLEL = 1  # axes 2 and 3 parallel
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _wrist(
-    h: FloatArray, r06: Mat, q1: Angle, q2: Angle, q3: Angle, lo: FloatArray, hi: FloatArray,
+    h: FloatArray, r06: Mat, q1: Angle, q2: Angle, q3: Angle, arcs: FloatArray,
     prune: bool, out: FloatArray, count: int,
 ) -> int:  # fmt: skip
     """Append the (up to two) wrist solutions for (q1, q2, q3) to out; returns the new count."""
@@ -80,28 +80,28 @@ def _wrist(
     for j in range(n45):
         q4 = a4 if j == 0 else b4
         q5 = a5 if j == 0 else b5
-        if prune and not (has_copy(q4[0], lo[3], hi[3]) and has_copy(q5[0], lo[4], hi[4])):
+        if prune and not (has_copy(q4, arcs, 3) and has_copy(q5, arcs, 4)):
             continue
         r45 = mm(rotation(h4, q4), rotation(h5, q5))
         q6, _ = sp1(x, mtv(r45, r36x), h6)
-        if prune and not has_copy(q6[0], lo[5], hi[5]):
+        if prune and not has_copy(q6, arcs, 5):
             continue
         store(out, count, (q1, q2, q3, q4, q5, q6))
         count += 1
     return count
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def spherical_wrist_ik(
     h: FloatArray, o: FloatArray, c0: Vec, s: Vec, pt: Vec, rt: Mat, position: int, r: Mat,
-    t: Vec, lo: FloatArray, hi: FloatArray, prune: bool, out: FloatArray,
+    t: Vec, arcs: FloatArray, prune: bool, out: FloatArray,
 ) -> int:  # fmt: skip
     """The number of candidates written into ``out`` (8 CANDIDATE,
     :func:`~kinopt.analytic.three_parallel.store`) for target rotation r and position t;
     h, o the 6 axes and points on them (flat, :func:`~kinopt.analytic.vec3.row`), c0 the
     wrist centre, s the meeting point of axes 1 and 2 (POSITION_INTERSECTING), pt and rt
-    the tip's pose at q = 0; with ``prune``, a branch stops at a joint with no copy in
-    [lo, hi] (per joint)."""
+    the tip's pose at q = 0; with ``prune``, a branch stops at a joint with no copy
+    within its limits (``arcs``, flat: :func:`~kinopt.analytic.limits.limit_arcs`)."""
     h1, h2, h3 = row(h, 0), row(h, 1), row(h, 2)
     o1, o2, o3 = row(o, 0), row(o, 1), row(o, 2)
     r06 = mmt(r, rt)
@@ -113,29 +113,29 @@ def spherical_wrist_ik(
         a3, b3, n3, _ = sp3(c3, sub(s, o3), h3, norm(ws))
         for i in range(n3):
             q3 = a3 if i == 0 else b3
-            if prune and not has_copy(q3[0], lo[2], hi[2]):
+            if prune and not has_copy(q3, arcs, 2):
                 continue
             u = add(sub(o3, s), rotate(h3, q3, c3))
             a1, a2, b1, b2, n12, _ = sp2(ws, u, scale(-1.0, h1), h2)
             for j in range(n12):
                 q1 = a1 if j == 0 else b1
                 q2 = a2 if j == 0 else b2
-                if prune and not (has_copy(q1[0], lo[0], hi[0]) and has_copy(q2[0], lo[1], hi[1])):
+                if prune and not (has_copy(q1, arcs, 0) and has_copy(q2, arcs, 1)):
                     continue
-                count = _wrist(h, r06, q1, q2, q3, lo, hi, prune, out, count)
+                count = _wrist(h, r06, q1, q2, q3, arcs, prune, out, count)
         return count
     w1, o21 = sub(w, o1), sub(o2, o1)
     a1, b1, n1, _ = sp4(h2, w1, scale(-1.0, h1), dot(h2, sub(c0, o1)))
     for i in range(n1):
         q1 = a1 if i == 0 else b1
-        if prune and not has_copy(q1[0], lo[0], hi[0]):
+        if prune and not has_copy(q1, arcs, 0):
             continue
         v = sub(mtv(rotation(h1, q1), w1), o21)
         a3, b3, n3, _ = sp3(c3, sub(o2, o3), h3, norm(v))
         for j in range(n3):
             q3 = a3 if j == 0 else b3
             q2, _ = sp1(add(sub(o3, o2), rotate(h3, q3, c3)), v, h2)
-            if prune and not (has_copy(q2[0], lo[1], hi[1]) and has_copy(q3[0], lo[2], hi[2])):
+            if prune and not (has_copy(q2, arcs, 1) and has_copy(q3, arcs, 2)):
                 continue
-            count = _wrist(h, r06, q1, q2, q3, lo, hi, prune, out, count)
+            count = _wrist(h, r06, q1, q2, q3, arcs, prune, out, count)
     return count

@@ -87,7 +87,7 @@ from kinopt.analytic.vec3 import (
 
 __all__ = ["CANDIDATE", "POSITION_GENERAL", "POSITION_MEETING", "store", "three_parallel_ik"]
 
-CANDIDATE = 18  # a candidate's entries in the family kernels' output: angles, cosines, sines
+CANDIDATE = 12  # a candidate's entries in the family kernels' output: cosines, sines
 POSITION_GENERAL = 0  # q1, q5 by subproblem 6
 POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
 # |R5^T h2 x h6| below this: a straight wrist (module text; above it subproblem 1's q6 may be
@@ -95,16 +95,19 @@ POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
 STRAIGHT = 1e-12
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, Angle]) -> None:
-    """Candidate i's six angles into out (flat, CANDIDATE = 18 entries a candidate): the
-    angles, then their cosines, then their sines (entries 18 i + 0-5, 6-11, 12-17)."""
+    """Candidate i's six angles into out (flat, CANDIDATE = 12 entries a candidate) as their
+    cosines, then their sines (entries 12 i + 0-5, 6-11): the caller takes the angles from
+    them, all candidates together (:func:`kinopt.analytic.kernel._solutions`), so the
+    decomposition computes no angle it does not use (no atan2 but in :func:`has_copy`
+    for a joint whose range is narrower than 2 pi)."""
     at = CANDIDATE * i
     for j in range(6):
-        out[at + j], out[at + 6 + j], out[at + 12 + j] = a[j]
+        out[at + j], out[at + 6 + j] = a[j][1], a[j][2]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Angle, int]:
     """The angles t with a cos t + b sin t = cos (a^2 + b^2 = 1: t = phi +- delta, phi the
     angle of (a, b)), delta's sine given as ``sin`` >= 0 (not from 1 - cos^2: exact near a
@@ -114,7 +117,7 @@ def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Ang
     return plus, minus, 1 if sin == 0.0 else 2
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _pairs(
     h: FloatArray, p: FloatArray, r06: Mat, p16: Vec, position: int, pairs: FloatArray
 ) -> int:
@@ -154,7 +157,7 @@ def _pairs(
     return count
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _squared_range(c: Vec, k: Vec, p: Vec) -> tuple[float, float]:
     """The least and greatest :math:`\\lVert c + R(k, \\theta) p \\rVert^2` over theta
     (:math:`\\lVert c \\rVert^2 + \\lVert p \\rVert^2 + 2 c^T R p`, subproblem 4's terms)."""
@@ -163,7 +166,7 @@ def _squared_range(c: Vec, k: Vec, p: Vec) -> tuple[float, float]:
     return base - 2.0 * rho, base + 2.0 * rho
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _straight_wrist(
     h2: Vec, h3: Vec, h6: Vec, p23: Vec, p34: Vec, r16: Mat, r5: Mat, u: Vec, w: Vec, x2: Vec,
     hint: float,
@@ -190,16 +193,17 @@ def _straight_wrist(
     return q6, a
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def three_parallel_ik(
-    h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, position: int, lo: FloatArray,
-    hi: FloatArray, prune: bool, hint: float, pairs: FloatArray, out: FloatArray,
+    h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, position: int, arcs: FloatArray,
+    prune: bool, hint: float, pairs: FloatArray, out: FloatArray,
 ) -> int:  # fmt: skip
     """The number of candidates written into ``out`` (8 CANDIDATE, :func:`store`) for
     target rotation r and position t; h the 6 axes, p the 7 offsets (flat, :func:`row`;
     p56 = 0 for POSITION_MEETING), rt the tip's rotation at q = 0; ``hint`` the q6 a
     straight wrist takes where it can (q0's); ``pairs`` (24) scratch; with ``prune``, a
-    branch stops at a joint with no copy in [lo, hi] (per joint)."""
+    branch stops at a joint with no copy within its limits (``arcs``, flat:
+    :func:`~kinopt.analytic.limits.limit_arcs`)."""
     h1, h2, h3, h5, h6 = row(h, 0), row(h, 1), row(h, 2), row(h, 4), row(h, 5)
     p23, p34, p45, p56 = row(p, 2), row(p, 3), row(p, 4), row(p, 5)
     r06 = mmt(r, rt)
@@ -211,7 +215,7 @@ def three_parallel_ik(
     for i in range(npairs):
         q1 = (pairs[6 * i], pairs[6 * i + 1], pairs[6 * i + 2])
         q5 = (pairs[6 * i + 3], pairs[6 * i + 4], pairs[6 * i + 5])
-        if prune and not (has_copy(q1[0], lo[0], hi[0]) and has_copy(q5[0], lo[4], hi[4])):
+        if prune and not (has_copy(q1, arcs, 0) and has_copy(q5, arcs, 4)):
             continue
         r1, r5 = rotation(h1, q1), rotation(h5, q5)
         r16 = mtm(r1, r06)
@@ -225,7 +229,7 @@ def three_parallel_ik(
         else:
             q6, q234 = _straight_wrist(h2, h3, h6, p23, p34, r16, r5, u, w, x2, hint)
             r234 = rotation(h2, q234)
-        if prune and not has_copy(q6[0], lo[5], hi[5]):
+        if prune and not has_copy(q6, arcs, 5):
             continue
         v = sub(w, mv(r234, u))
         a3, b3, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
@@ -236,8 +240,8 @@ def three_parallel_ik(
             q4 = angle_sum(angle_sum(q234, q2, -1.0), q3, -s3)
             if s4 < 0:
                 q4 = (-q4[0], q4[1], -q4[2])
-            if prune and not (has_copy(q2[0], lo[1], hi[1]) and has_copy(q3[0], lo[2], hi[2])
-                              and has_copy(q4[0], lo[3], hi[3])):  # fmt: skip
+            if prune and not (has_copy(q2, arcs, 1) and has_copy(q3, arcs, 2)
+                              and has_copy(q4, arcs, 3)):  # fmt: skip
                 continue
             store(out, count, (q1, q2, q3, q4, q5, q6))
             count += 1

@@ -29,56 +29,56 @@ Mat = tuple[float, float, float, float, float, float, float, float, float]
 Angle = tuple[float, float, float]  # (theta [rad], cos theta, sin theta)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def row(a: FloatArray, i: int) -> Vec:
     """Vector i of a flat array of vectors, entries 3 i to 3 i + 2 (an (m, 3) array row by
     row, flat: a slice of the kernels' data array, no reshape)."""
     return (a[3 * i], a[3 * i + 1], a[3 * i + 2])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def mat(a: FloatArray) -> Mat:
     """The top-left 3 x 3 block of an array as a rotation tuple."""
     return (a[0, 0], a[0, 1], a[0, 2], a[1, 0], a[1, 1], a[1, 2], a[2, 0], a[2, 1], a[2, 2])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def add(a: Vec, b: Vec) -> Vec:
     return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def sub(a: Vec, b: Vec) -> Vec:
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def scale(s: float, a: Vec) -> Vec:
     return (s * a[0], s * a[1], s * a[2])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def axpy(s: float, a: Vec, b: Vec) -> Vec:
     """s a + b."""
     return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def dot(a: Vec, b: Vec) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def cross(a: Vec, b: Vec) -> Vec:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def norm(a: Vec) -> float:
     return float(np.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mv(m: Mat, v: Vec) -> Vec:
     """m v."""
     return (
@@ -88,7 +88,7 @@ def mv(m: Mat, v: Vec) -> Vec:
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mtv(m: Mat, v: Vec) -> Vec:
     """m^T v."""
     return (
@@ -98,12 +98,12 @@ def mtv(m: Mat, v: Vec) -> Vec:
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def transpose(m: Mat) -> Mat:
     return (m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mm(a: Mat, b: Mat) -> Mat:
     """a b."""
     return (
@@ -119,19 +119,19 @@ def mm(a: Mat, b: Mat) -> Mat:
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mtm(a: Mat, b: Mat) -> Mat:
     """a^T b."""
     return mm(transpose(a), b)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mmt(a: Mat, b: Mat) -> Mat:
     """a b^T."""
     return mm(a, transpose(b))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def angle_of(theta: float) -> Angle:
     """The angle theta [rad] with its cosine and sine."""
     return (theta, float(np.cos(theta)), float(np.sin(theta)))
@@ -142,7 +142,7 @@ _C8, _S8 = float(np.cos(np.pi / 8)), float(np.sin(np.pi / 8))
 _ATAN = tuple((-1.0) ** k / (2 * k + 1) for k in range(11))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", inline="always")
 def atan2_unit(c: float, s: float) -> float:
     """atan2(s, c) in [-pi, pi] for a unit pair (c, s) (to a few 1e-16 rad), inline.
 
@@ -176,7 +176,7 @@ def atan2_unit(c: float, s: float) -> float:
     return -phi if s < 0.0 else phi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def angle_cs(x: float, y: float) -> Angle:
     """The angle of the direction (x, y): atan2(y, x) with (x, y) normalized (0 for
     (0, 0))."""
@@ -187,20 +187,20 @@ def angle_cs(x: float, y: float) -> Angle:
     return (atan2_unit(c, s), c, s)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def angle_sum(a: Angle, b: Angle, sign: float) -> Angle:
     """a + sign b (sign +-1): the angle sum, its cosine and sine by the addition formulas."""
     sb = sign * b[2]
     return (a[0] + sign * b[0], a[1] * b[1] - a[2] * sb, a[2] * b[1] + a[1] * sb)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rotation(k: Vec, a: Angle) -> Mat:
     """:math:`R(k, \\theta)` (k a unit vector; serial.rodrigues_cs) for the angle a."""
     return rodrigues_cs(k[0], k[1], k[2], a[1], a[2])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rotate(k: Vec, a: Angle, p: Vec) -> Vec:
     """:math:`R(k, \\theta)\\, p` by the Rodrigues form (k a unit vector) for the angle a."""
     c, s = a[1], a[2]
@@ -213,7 +213,7 @@ def rotate(k: Vec, a: Angle, p: Vec) -> Vec:
     )
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def perpendicular(k: Vec) -> Vec:
     """A unit vector perpendicular to the unit vector k."""
     a = (1.0, 0.0, 0.0) if abs(k[0]) < 0.6 else (0.0, 1.0, 0.0)
