@@ -388,7 +388,8 @@ def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> N
     """IKSolver.solve of the analytic method becomes the instance's own closure on the first
     solve (a bound solve taken before then reaches the same one); targets and starts in any
     form (lists, Fortran order, strided, read-only, float32 starts) give the same solutions
-    as C-contiguous float64 arrays; an unreachable target gives q0 and its status."""
+    as C-contiguous float64 arrays; an unreachable target gives q0 and its status; a wrong
+    shape is refused by name."""
     chain = chain_of("ur5")
     solver = kinopt.IKSolver(chain, method="analytic")
     early = solver.solve
@@ -414,10 +415,14 @@ def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> N
         assert np.linalg.norm(chain.fk(s)[:3, 3] - target[:3, 3]) <= 1e-12
     far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)
     assert far.status == kinopt.Status.UNREACHABLE and np.array_equal(far.q, q)
-    with pytest.raises(kinopt.KinoptError, match="target"):
-        solver.solve(np.eye(3))
-    with pytest.raises(kinopt.KinoptError, match="q0"):
-        solver.solve(target, q0=np.zeros(5))
+    # (shapes the compiled entry gets to see, by their strides, and refuses: the general
+    # conversion then names what is wrong)
+    for bad in (np.eye(3), target[:3], np.vstack([target, target[:1]]), target.ravel()):
+        with pytest.raises(kinopt.KinoptError, match="target"):
+            solver.solve(bad)
+    for bad_q in (np.zeros(5), np.zeros(7), np.zeros((6, 1))):
+        with pytest.raises(kinopt.KinoptError, match="q0"):
+            solver.solve(target, q0=bad_q)
 
 
 def test_iksolver_auto_falls_back_to_lm_and_analytic_refuses_what_it_cannot_solve() -> None:

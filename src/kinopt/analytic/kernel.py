@@ -1,12 +1,13 @@
 r"""The whole analytic solve in one compiled call: candidates, check, polish, limits, order.
 
-A chain's data is one flat float64 array (:func:`pack`, layout below): one array crosses
-from Python at a call instead of twenty. ``all_solutions_kernel`` checks its input (a
-finite rigid target, q0 finite and within the limits: a negative status otherwise, as the other
-IK kernels), turns the target into the 6R decomposition's (a 7-joint chain's held joint,
-module :mod:`kinopt.analytic.solver`; the inverse for a reversed chain), runs the family's
-kernel (:mod:`~kinopt.analytic.three_parallel`, :mod:`~kinopt.analytic.spherical_wrist`),
-then for each candidate
+A chain's data is one flat float64 array (:func:`pack`, layout below; a solver's
+settings in it too, :func:`settings`): one array crosses from Python at a call instead of
+twenty. :func:`solve_kernel` checks its input (a (4, 4) finite rigid target, an (n,) q0
+finite and within the limits: a negative status otherwise, as the other IK kernels),
+turns the target into the 6R decomposition's (a 7-joint chain's held joint, module
+:mod:`kinopt.analytic.solver`; the inverse for a reversed chain), runs the family's kernel
+(:mod:`~kinopt.analytic.three_parallel`, :mod:`~kinopt.analytic.spherical_wrist`), then
+for each candidate
 
 1. **check** it by the chain's forward kinematics in product-of-exponentials form
    (:mod:`kinopt.analytic.structure`: the chain's own FK to rounding) with the cosines and
@@ -89,13 +90,15 @@ from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
 
 __all__ = [
     "ACCURACY",
+    "BAD_SHAPE",
     "FAMILY_THREE_PARALLEL",
     "FAMILY_WRIST",
     "MAX_SOLUTIONS",
-    "all_solutions_kernel",
+    "RAW",
     "batch_kernel",
     "pack",
-    "search_kernel",
+    "settings",
+    "solve_kernel",
 ]
 
 FAMILY_THREE_PARALLEL = 0
@@ -125,7 +128,11 @@ H, P, RT, LOWER, UPPER = 5, 26, 50, 59, 66  # h (7, 3), p (8, 3), tip rotation, 
 DH, DO, DP, DC0, DS, DPT, DRT = 73, 91, 109, 130, 133, 136, 139  # the 6R decomposition's
 HA, HO, MR, MP = 148, 151, 154, 163  # the held joint's axis and point; M's rotation, position
 DARC = 166  # the limits' arcs in the 6R decomposition's joint order (limits.limit_arcs)
-SIZE = 184
+STEPS, WEIGHT, HELD_AT = 184, 185, 186  # a solver's settings (:func:`settings`)
+SIZE = 187
+# out's last row (RAW): count, cost, position error, rotation error, status (solve_kernel)
+RAW = MAX_SOLUTIONS
+BAD_SHAPE = -3  # a status beside BAD_TARGET and BAD_START: target not (4, 4), q0 not (n,)
 
 
 def pack(
@@ -148,7 +155,19 @@ def pack(
     for at, a in ((DH, dh), (DO, do), (DP, dp), (DC0, c0), (DS, s), (DPT, pt), (DRT, drt),
                   (HA, axis), (HO, point), (MR, tip[:3, :3]), (MP, tip[:3, 3])):  # fmt: skip
         g[at : at + a.size] = a.ravel()
+    g[WEIGHT] = 1.0
     return g
+
+
+def settings(g: FloatArray, steps: int = 0, weight: float = 1.0, held: float = 0.0) -> FloatArray:
+    """A read-only copy of the data array g with a solver's settings: ``steps`` the held
+    joint's search (0: none, > 0 spread, < 0 nearest: :func:`solve_kernel`), ``weight``
+    the rotation error's in the cost, ``held`` the held joint's angle [rad] where there is
+    no search (a 7-joint chain)."""
+    out = g.copy()
+    out[STEPS], out[WEIGHT], out[HELD_AT] = steps, weight, held
+    out.setflags(write=False)
+    return out
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -649,11 +668,11 @@ def _work_size(n: int) -> int:
 
 
 @njit(cache=True, error_model="numpy")
-def _outcome(
+def _report(
     g: FloatArray, r: Mat, t: Vec, q0: FloatArray, count: int, accurate: int, ep: float,
-    er: float, weight: float, work: FloatArray,
-) -> tuple[int, float, float, float, int]:  # fmt: skip
-    """What the kernels return (all_solutions_kernel's text)."""
+    er: float, work: FloatArray, out: FloatArray,
+) -> int:  # fmt: skip
+    """out's RAW row (solve_kernel's text); returns count."""
     if count:
         code = CODE_CONVERGED
     else:
@@ -667,30 +686,9 @@ def _outcome(
         _check(g, lanes, 1, mmt(r, _mat(g, RT)), t, errors[:1], errors[1:])
         ep, er = errors[0], errors[1]
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
-    return count, 0.5 * (ep * ep + (weight * er) ** 2), ep, er, code
-
-
-@njit(cache=True, error_model="numpy")
-def all_solutions_kernel(
-    g: FloatArray, target: FloatArray, q0: FloatArray, held: float, weight: float,
-    out: FloatArray,
-) -> tuple[int, float, float, float, int]:  # fmt: skip
-    """(count, cost, position error [m], rotation error [rad], status): every solution
-    into the first ``count`` rows of ``out`` (MAX_SOLUTIONS, n), nearest q0 first (module
-    text); the cost 0.5 (e_p^2 + (weight e_r)^2) and errors of the first, or of q0 where
-    there is none; status converged, LIMITS_VIOLATED where solutions exist only outside
-    the limits, UNREACHABLE where none exists, or BAD_TARGET / BAD_START. ``held``: the
-    held joint's angle [rad] (a 7-joint chain; ignored for 6). (Scalars out, the array
-    given: boxing an array for Python costs about a microsecond.)"""
-    status = _valid(g, target, q0)
-    if status:
-        return 0, 0.0, 0.0, 0.0, status
-    r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
-    work = np.empty(_work_size(int(g[N])))
-    # (census asked, as a value known only at run time: a literal True would compile
-    # _solutions a second time beside search_kernel's, ~20 s)
-    count, accurate, ep, er = _solutions(g, r, t, q0, held, status == 0, out, work)
-    return _outcome(g, r, t, q0, count, accurate, ep, er, weight, work)
+    out[RAW, 0], out[RAW, 1] = count, 0.5 * (ep * ep + (g[WEIGHT] * er) ** 2)
+    out[RAW, 2], out[RAW, 3], out[RAW, 4] = ep, er, code
+    return count
 
 
 @njit(cache=True, error_model="numpy")
@@ -707,39 +705,52 @@ def _van_der_corput(k: int) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def search_kernel(
-    g: FloatArray, target: FloatArray, q0: FloatArray, steps: int, weight: float,
-    out: FloatArray,
-) -> tuple[int, float, float, float, int]:  # fmt: skip
-    """A 7-joint chain's solutions by a search over its held joint: as
-    all_solutions_kernel, with the held joint at q0's value first, then at |steps| values
-    across its limits ([-pi, pi] about q0's without): for ``steps`` > 0 coarse to fine (a
-    van der Corput sequence: a branch of in-limit solutions spans an interval of the held
-    angle, which the halving gaps meet early), for ``steps`` < 0 outward from q0's value
-    in steps of range / |steps|, both sides in turn (continuity, for tracking); stops at
-    the first value with a solution in the limits. Returns all_solutions_kernel's tuple (the
-    solutions hold the held angle they were found at; where none was found, the status
+def solve_kernel(g: FloatArray, target: FloatArray, q0: FloatArray, out: FloatArray) -> int:
+    """The number of solutions for ``target`` (4, 4) from ``q0`` (n,) put into the first
+    rows of ``out`` (MAX_SOLUTIONS + 1, n), nearest q0 first (module text), with the
+    settings in g (:func:`settings`); out's RAW row: (count, cost 0.5 (e_p^2 + (weight
+    e_r)^2), position error [m], rotation error [rad], status) of the first solution, or of
+    q0 where there is none: status converged, LIMITS_VIOLATED where solutions exist only
+    outside the limits, UNREACHABLE where none exists, or BAD_TARGET, BAD_START,
+    BAD_SHAPE. (An int out and the array given: boxing a tuple or an array for Python
+    costs more than the call.)
+
+    Without a search (g[STEPS] = 0) the held joint of a 7-joint chain is at g[HELD_AT].
+    With one, a 7-joint chain's held joint takes q0's value first, then ``|steps|``
+    values across its limits ([-pi, pi] about q0's without): for ``steps`` > 0 coarse to
+    fine (a van der Corput sequence: a branch of in-limit solutions spans an interval of
+    the held angle, which the halving gaps meet early), for ``steps`` < 0 outward from
+    q0's value in steps of range / |steps|, both sides in turn (continuity, for
+    tracking), and stops at the first value with a solution in the limits (the
+    solutions hold the held angle they were found at). Where none was found, the status
     says what a census at CENSUS_VALUES held values found: an interval of in-limit
-    solutions narrower than the grid can be missed, so for a 7-joint chain a failed search
-    is not a proof)."""
+    solutions narrower than the grid can be missed, so for a 7-joint chain a failed
+    search is not a proof."""
+    n = int(g[N])
+    if not (target.shape[0] == 4 and target.shape[1] == 4 and q0.shape[0] == n
+            and out.shape[0] == RAW + 1 and out.shape[1] == n):  # fmt: skip
+        out[RAW, 4] = BAD_SHAPE if out.shape[0] == RAW + 1 and out.shape[1] >= 5 else 0
+        return 0
     status = _valid(g, target, q0)
     if status:
-        return 0, 0.0, 0.0, 0.0, status
-    hj = int(g[HELD])
+        out[RAW, 0], out[RAW, 1], out[RAW, 2], out[RAW, 3], out[RAW, 4] = 0, 0, 0, 0, status
+        return 0
     r, t = mat(target), (target[0, 3], target[1, 3], target[2, 3])
-    work = np.empty(_work_size(int(g[N])))
-    start = q0[hj]
-    lo, hi = g[LOWER + hj], g[UPPER + hj]
-    if not np.isfinite(lo):
-        lo = start - np.pi
-    if not np.isfinite(hi):
-        hi = start + np.pi
+    work = np.empty(_work_size(n))
+    hj, steps = int(g[HELD]), int(g[STEPS])
     tries = abs(steps)
+    start, lo, hi = g[HELD_AT], 0.0, 0.0
+    if tries:
+        start, lo, hi = q0[hj], g[LOWER + hj], g[UPPER + hj]
+        if not np.isfinite(lo):
+            lo = start - np.pi
+        if not np.isfinite(hi):
+            hi = start + np.pi
     count, any_accurate, ep, er = 0, 0, 0.0, 0.0
-    k = 0  # 0: q0's value; 1..tries: the search; then the census (one _solutions call site)
+    k = 0  # 0: the first value; 1..tries: the search; then the census (one _solutions call)
     while k <= tries + CENSUS_VALUES:
-        census = k > tries
-        if census:  # (why none: the candidates outside the limits, at a few values)
+        census = k > tries or tries == 0  # (no search: the census in the one call)
+        if k > tries:  # (why none: the candidates outside the limits, at a few values)
             j = k - tries - 1
             if any_accurate:
                 break
@@ -755,27 +766,22 @@ def search_kernel(
                 continue
         count, accurate, ep, er = _solutions(g, r, t, q0, value, census, out, work)
         any_accurate += accurate
-        if count:
+        if count or tries == 0:
             break
         k += 1
-    return _outcome(g, r, t, q0, count, any_accurate, ep, er, weight, work)
+    return _report(g, r, t, q0, count, any_accurate, ep, er, work, out)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def batch_kernel(
-    g: FloatArray, targets: FloatArray, starts: FloatArray, steps: int, weight: float,
-    q: FloatArray, position_error: FloatArray, rotation_error: FloatArray,
-    status: np.ndarray,
+    g: FloatArray, targets: FloatArray, starts: FloatArray, q: FloatArray,
+    position_error: FloatArray, rotation_error: FloatArray, status: np.ndarray,
 ) -> None:  # fmt: skip
-    """Row i: the nearest solution for targets[i] from starts[i] (all_solutions_kernel;
-    search_kernel with ``steps`` > 0, a 7-joint chain), or the start where there is none,
-    with its errors and status. Releases the GIL (callers run slices on threads)."""
-    out = np.empty((MAX_SOLUTIONS, int(g[N])))
+    """Row i: the nearest solution for targets[i] from starts[i] (:func:`solve_kernel`, the
+    settings in g), or the start where there is none, with its errors and status.
+    Releases the GIL (callers run slices on threads)."""
+    out = np.empty((RAW + 1, int(g[N])))
     for i in range(targets.shape[0]):
-        if steps != 0:
-            count, _, ep, er, code = search_kernel(g, targets[i], starts[i], steps, weight, out)
-        else:
-            count, _, ep, er, code = all_solutions_kernel(g, targets[i], starts[i], 0.0, weight,
-                                                           out)  # fmt: skip
+        count = solve_kernel(g, targets[i], starts[i], out)
         q[i] = out[0] if count else starts[i]
-        position_error[i], rotation_error[i], status[i] = ep, er, code
+        position_error[i], rotation_error[i], status[i] = out[RAW, 2], out[RAW, 3], out[RAW, 4]

@@ -21,8 +21,10 @@ from kinopt.analytic.kernel import (
     FAMILY_THREE_PARALLEL,
     FAMILY_WRIST,
     MAX_SOLUTIONS,
-    all_solutions_kernel,
+    RAW,
     pack,
+    settings,
+    solve_kernel,
 )
 from kinopt.analytic.spherical_wrist import POSITION_INTERSECTING, POSITION_PARALLEL
 from kinopt.analytic.structure import (
@@ -117,19 +119,20 @@ class AnalyticIK:
 
     def solve_raw(
         self, target: FloatArray, q0: FloatArray, held: float = 0.0, weight: float = 1.0
-    ) -> tuple[FloatArray, tuple[Any, ...]]:
+    ) -> tuple[FloatArray, tuple[int, float, float, float, int]]:
         """(every solution (count, n), (count, cost, position error, rotation error,
-        status)) by the compiled solve
-        (:func:`~kinopt.analytic.kernel.all_solutions_kernel`). ``target`` a C-contiguous
-        (4, 4), ``q0`` an (n,) array; ``held`` a 7-joint chain's held joint [rad]. (Both
-        passed as writable arrays, copied where they are not: the types IKSolver compiles
-        the kernel for, one signature of ~40 s.)"""
-        kernel: Any = all_solutions_kernel  # (a Dispatcher: mypy cannot count its arguments)
-        out = np.empty((MAX_SOLUTIONS, self.chain.n))
+        status)) by the compiled solve (:func:`~kinopt.analytic.kernel.solve_kernel`).
+        ``target`` a C-contiguous (4, 4), ``q0`` an (n,) array; ``held`` a 7-joint chain's
+        held joint [rad]. (Both passed as writable arrays, copied where they are not: the
+        types IKSolver compiles the kernel for, one signature of ~40 s.)"""
+        kernel: Any = solve_kernel  # (a Dispatcher: mypy cannot count its arguments)
+        g = self.data if held == 0.0 and weight == 1.0 else settings(self.data, 0, weight, held)
+        out = np.empty((MAX_SOLUTIONS + 1, self.chain.n))
         t = np.require(target, np.float64, ["C", "W"])
         q = np.require(q0, np.float64, ["C", "W"])
-        raw = kernel(self.data, t, q, float(held), float(weight), out)
-        return out[: raw[0]], raw
+        count = kernel(g, t, q, out)
+        raw = out[RAW]
+        return out[:count], (count, float(raw[1]), float(raw[2]), float(raw[3]), int(raw[4]))
 
     def solve(self, target: Any, q0: Any = None, held: float = 0.0) -> FloatArray:
         """(m, n) every in-limit solution for a (4, 4) target, sorted by distance to q0

@@ -17,7 +17,7 @@ import numpy as np
 from kinopt._validate import FloatArray
 from kinopt.ik.driver import Outcome
 from kinopt.optimize.result import History
-from kinopt.status import Status
+from kinopt.status import CODE_CONVERGED, Status
 
 __all__ = ["AnalyticResult", "BatchResult", "IKResult"]
 
@@ -260,17 +260,18 @@ class IKResult:
 
 class AnalyticResult(IKResult):
     """The IKResult of an analytic solve that found solutions (IKSolver's hot path), made
-    without ``__init__``: the kernel's solutions array and its (count, cost, position error,
-    rotation error, status) tuple as they came, with the solver's spec and (empty) history.
-    What a caller reads after every solve (``q``, the first row; ``solutions``, the first
-    ``count`` rows; ``success``; the errors) comes straight from those; the base class's
-    other parts (its :class:`~kinopt.ik.driver.Outcome`: iterations, attempts, the message,
-    ``to_dict``) are made the first time one is asked for. An object, two array views and
-    an Outcome fewer a solve: about 0.5 us of the few microseconds it takes."""
+    without ``__init__``: the kernel's output array as it came (the solutions, then its
+    RAW row: count, cost, position error, rotation error, status) and the count, with the
+    solver's spec and (empty) history. What a caller reads after every solve (``q``, the
+    first row; ``solutions``, the first ``count`` rows; ``success``; the errors) comes
+    straight from those; the base class's other parts (its
+    :class:`~kinopt.ik.driver.Outcome`: iterations, attempts, the message, ``to_dict``)
+    are made the first time one is asked for. An object, two array views and an Outcome
+    fewer a solve: about 0.5 us of the few microseconds it takes."""
 
-    __slots__ = ("_out", "_raw")
+    __slots__ = ("_count", "_out")
     _out: FloatArray
-    _raw: tuple[int, float, float, float, int]
+    _count: int
 
     @property
     def q(self) -> FloatArray:
@@ -280,7 +281,7 @@ class AnalyticResult(IKResult):
     @property
     def solutions(self) -> FloatArray:
         """(k, n) every solution in the limits, nearest q0 first."""
-        return self._out[: self._raw[0]]
+        return self._out[: self._count]
 
     @property
     def status(self) -> Status:
@@ -295,26 +296,28 @@ class AnalyticResult(IKResult):
     @property
     def f(self) -> float:
         """1/2 ||r(q)||^2 at q."""
-        return self._raw[1]
+        return float(self._out[-1, 1])
 
     @property
     def position_error(self) -> float:
         """||p(q) - p_target|| [m], checked by FK in the kernel."""
-        return self._raw[2]
+        return float(self._out[-1, 2])
 
     @property
     def rotation_error(self) -> float:
         """Geodesic angle to the target rotation [rad], checked by FK in the kernel."""
-        return self._raw[3]
+        return float(self._out[-1, 3])
 
     def __getattr__(self, name: str) -> Any:
         """The base class's parts, made on the first access to one of them (Python calls
         this only for an attribute not set)."""
         if name not in ("_outcome", "_solutions", "_status", "_clearance"):
             raise AttributeError(name)
-        count, f, ep, er, code = self._raw
-        sols = self._out[:count]
-        self._outcome = Outcome(sols[0], f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
+        sols = self._out[: self._count]
+        self._outcome = Outcome(
+            sols[0], self.f, 0.0, self.position_error, self.rotation_error, 0, 1, 1, 0,
+            CODE_CONVERGED, 0.0,
+        )  # fmt: skip
         self._solutions, self._status, self._clearance = sols, Status.CONVERGED, None
         return getattr(self, name)
 

@@ -27,12 +27,8 @@ import numpy as np
 
 from kinopt._intrinsics import HAS_CLOCK
 from kinopt._validate import FloatArray, as_int, as_positive_float
-from kinopt.analytic.kernel import (
-    MAX_SOLUTIONS,
-    all_solutions_kernel,
-    batch_kernel,
-    search_kernel,
-)
+from kinopt.analytic.kernel import BAD_SHAPE, MAX_SOLUTIONS, RAW, batch_kernel, settings
+from kinopt.analytic.kernel import solve_kernel as analytic_kernel
 from kinopt.analytic.solver import SEARCH_STEPS
 from kinopt.errors import KinoptError
 from kinopt.ik.driver import (
@@ -59,7 +55,6 @@ from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
-from kinopt.status import CODE_CONVERGED
 
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
@@ -90,7 +85,8 @@ COLLISION_STALL_WINDOW = 8
 NO_CLOCK_RESTARTS = 200
 # (what the analytic hot path reads, bound once: a global name costs less than an attribute)
 _F64 = np.dtype(np.float64)
-_POSE_SHAPE = (4, 4)
+_POSE_STRIDES = (32, 8)  # (a C-contiguous float64 (4, 4) has them: the kernel checks the shape)
+_VECTOR_STRIDES = (8,)
 _empty = np.empty
 _ndarray = np.ndarray
 _new = object.__new__
@@ -333,11 +329,16 @@ class IKSolver:
         self._no_history.setflags(write=False)
         if method in ("analytic", "auto"):
             self._analytic = self._analytic_solver(method)
-        # the analytic kernel's fourth argument: a 6-joint chain's (unused) held angle, or a
-        # 7-joint chain's search steps (> 0 spread, < 0 nearest)
-        self._analytic_steps: Any = 0.0
-        if self._analytic is not None and self._analytic.fixed_joint is not None:
-            self._analytic_steps = SEARCH_STEPS if held_search == "spread" else -SEARCH_STEPS
+        # a 7-joint chain's search over its held joint (> 0 spread, < 0 nearest; 0 for 6),
+        # in the analytic kernel's data with the orientation weight
+        self._analytic_steps = 0
+        self._analytic_data: Any = None
+        if self._analytic is not None:
+            if self._analytic.fixed_joint is not None:
+                self._analytic_steps = SEARCH_STEPS if held_search == "spread" else -SEARCH_STEPS
+            self._analytic_data = settings(
+                self._analytic.data, self._analytic_steps, self.orientation_weight
+            )
         self._hot: Any = None  # (the analytic solve, made on the first: _analytic_hot_path)
         self._constrained: ConstrainedIK | None = None
         if method in ("sqp", "ipm"):
@@ -382,62 +383,62 @@ class IKSolver:
     def _analytic_hot_path(self) -> Any:
         """``solve`` for the analytic method, made on the first solve and set on the
         instance (it shadows the method from then on): a closure whose names sit in its
-        cells, one Python frame a call (a few microseconds in all). A C-contiguous float64
-        (4, 4) target and (n,) q0 go to the compiled entry point as they are (it checks
-        their values, not their types: the type checks here are what make that safe),
-        anything else through the general conversion; a solution set comes back as the
-        lean :class:`~kinopt.ik.result.AnalyticResult`.
+        cells, one Python frame a call (a few microseconds in all). A float64 target and q0
+        with C-contiguous strides go to the compiled entry point as they are (it checks
+        their shapes and values, not their types: the type and stride checks here are what
+        make that safe), anything else through the general conversion; a solution set
+        comes back as the lean :class:`~kinopt.ik.result.AnalyticResult`.
 
         The entry point is taken for writable arrays (the default start and its pose): a
         read-only array is another Numba type than a writable one but the same memory, and
         the kernel only reads the target and q0, so every solver and every caller of the
         kernel shares one compiled signature (of ~40 s).
         """
-        kernel: Any = search_kernel if self._analytic_steps else all_solutions_kernel
-        data, steps, weight = self._analytic.data, self._analytic_steps, self.orientation_weight
-        start, n = self._start, self.model.n
-        shape, out_shape = start.shape, (MAX_SOLUTIONS, n)
+        kernel: Any = analytic_kernel
+        data, start, n = self._analytic_data, self._start, self.model.n
+        out_shape = (MAX_SOLUTIONS + 1, n)
         spec, history = self._spec, self._no_history
-        args = (data, np.array(self.model.fk(start)), np.array(start), steps, weight,
-                _empty(out_shape))  # fmt: skip
+        args = (data, np.array(self.model.fk(start)), np.array(start), _empty(out_shape))
         kernel(*args)  # (compiles, or loads from the cache)
         entry = entry_point(kernel, args)
         target_of, q0_of, fallback = self._target, self._q0_array, self._analytic_fallback
 
         def solve(target: Any, q0: Any = None) -> IKResult:
             if not (type(target) is _ndarray and target.dtype is _F64
-                    and target.shape == _POSE_SHAPE and target.flags.c_contiguous):  # fmt: skip
+                    and target.strides == _POSE_STRIDES):  # fmt: skip
                 target = target_of(target)
             q = q0
             if q is None:
                 q = start
-            elif not (type(q) is _ndarray and q.dtype is _F64 and q.shape == shape
-                      and q.flags.c_contiguous):  # fmt: skip
+            elif not (type(q) is _ndarray and q.dtype is _F64 and q.strides == _VECTOR_STRIDES):
                 q = q0_of(q0)
             out = _empty(out_shape)
-            raw = entry(data, target, q, steps, weight, out)
-            if raw[4] == CODE_CONVERGED:  # (solutions: the lean result, the kernel's parts)
+            count = entry(data, target, q, out)
+            if count:  # (solutions: the lean result, the kernel's parts)
                 res = _new(AnalyticResult)
-                res._out, res._raw, res._spec, res._history = out, raw, spec, history
+                res._out, res._count, res._spec, res._history = out, count, spec, history
                 return res
-            return fallback(raw, target, q, q0, out)
+            return fallback(target, q, q0, out)
 
         solve.__doc__ = IKSolver.solve.__doc__
         return solve
 
-    def _analytic_fallback(
-        self, raw: tuple[Any, ...], t: FloatArray, q: FloatArray, q0: Any, out: FloatArray
-    ) -> IKResult:
-        """The analytic hot path's answer where the kernel kept no solution (``raw``, for
-        target t from q): KinoptError for bad input; "auto" and a 7-joint search that found
-        none go on with LM from q0 (a search can miss a narrow branch); else q0 with its
-        errors and the status that says why."""
-        _, f, ep, er, code = raw
+    def _analytic_fallback(self, t: Any, q: Any, q0: Any, out: FloatArray) -> IKResult:
+        """The analytic hot path's answer where the kernel kept no solution for target t
+        from q (its RAW row in out): a shape the kernel does not take goes through the
+        general conversion (KinoptError where it is wrong); KinoptError for bad values;
+        "auto" and a 7-joint search that found none go on with LM from q0 (a search can
+        miss a narrow branch); else q0 with its errors and the status that says why."""
+        _, f, ep, er, status = out[RAW, :5]
+        code = int(status)
+        if code == BAD_SHAPE:
+            assert self._hot is not None
+            return self._hot(self._target(t), self._q0_array(q0))
         if code < 0:
             self._raise_bad_input(code, t, q, "target", "q0")
         if self.method == "auto" or self._analytic_steps:
             return self._solve_numeric(t, q0)
-        outcome = Outcome(q.copy(), f, 0.0, ep, er, 0, 1, 1, 0, code, 0.0)
+        outcome = Outcome(q.copy(), float(f), 0.0, float(ep), float(er), 0, 1, 1, 0, code, 0.0)
         return IKResult(outcome, self._no_history, self._spec, out[:0])
 
     def _with_collision(
@@ -779,20 +780,18 @@ class IKSolver:
         rest = None  # (analytic: the targets LM still solves)
         if self._analytic is not None:
             out.nit[:], out.attempts[:] = 0, 1
-            ik = self._analytic
-            steps = self._analytic_steps or 0
-            w = self.orientation_weight
+            data = self._analytic_data
             pool = _thread_pool()
             for lo in chunks:
                 hi = min(lo + chunk_size, count)
                 tasks = [(a, min(a + _TASK, hi)) for a in range(lo, hi, _TASK)]
-                jobs = [pool.submit(batch_kernel, ik.data, arr[a:b], starts[a:b], steps, w,
-                                    out.q[a:b], out.position_error[a:b],
-                                    out.rotation_error[a:b], out.status[a:b])
+                jobs = [pool.submit(batch_kernel, data, arr[a:b], starts[a:b], out.q[a:b],
+                                    out.position_error[a:b], out.rotation_error[a:b],
+                                    out.status[a:b])
                         for a, b in tasks]  # fmt: skip
                 for future in jobs:
                     future.result()
-            fallback = self.method == "auto" or steps != 0
+            fallback = self.method == "auto" or self._analytic_steps != 0
             rest = np.flatnonzero(out.status > 0) if fallback else np.empty(0, dtype=np.int64)
             if bar is not None:
                 bar.update(count - rest.size)
