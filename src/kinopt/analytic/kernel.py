@@ -519,12 +519,10 @@ def _solutions(
     hj = int(g[HELD])
     cand = work[: CANDIDATE * MAX_SOLUTIONS]
     at = CANDIDATE * MAX_SOLUTIONS
-    q, order = work[at : at + n], work[at + n : at + n + MAX_SOLUTIONS]
-    at += n + MAX_SOLUTIONS
-    eps, ers = work[at : at + MAX_SOLUTIONS], work[at + MAX_SOLUTIONS : at + 2 * MAX_SOLUTIONS]
-    # (the check's errors, a lane each)
+    # (the kept lanes and their squared distances to q0, nearest first; the check's errors)
+    pick, order = work[at : at + LANES], work[at + LANES : at + 2 * LANES]
     cep, cer = work[at + 2 * LANES : at + 3 * LANES], work[at + 3 * LANES : at + 4 * LANES]
-    at += 4 * MAX_SOLUTIONS
+    at += 4 * LANES
     lanes = work[at : at + _lanes_size(n)]
     at += _lanes_size(n)
     pairs, scratch = work[at : at + 24], work[at + 24 : at + 24 + POLISH_SCRATCH]
@@ -622,49 +620,47 @@ def _solutions(
                         if clamped >> c & 1 and (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL):
                             inside &= ~(1 << c)
         for c in range(m):
-            ep, er = cep[c], cer[c]
-            if not (inside >> c & 1 and ep <= ACCURACY and er <= ACCURACY):
+            if not (inside >> c & 1 and cep[c] <= ACCURACY and cer[c] <= ACCURACY):
                 continue
             if census_pass:
                 accurate += 1
                 continue
-            for j in range(n):
-                q[j] = lanes[_angle_row(n, j) + c]
             duplicate = False
-            for i in range(count):
-                same = True
+            for i in range(count):  # (a kept lane within SAME in every joint)
+                d = int(pick[i])
+                duplicate = True
                 for j in range(n):
-                    same = same and abs(out[i, j] - q[j]) <= SAME
-                if same:
-                    duplicate = True
+                    at = _angle_row(n, j)
+                    if abs(lanes[at + d] - lanes[at + c]) > SAME:
+                        duplicate = False
+                        break
+                if duplicate:
                     break
             if duplicate:
                 continue
             dist = 0.0
             for j in range(n):
-                out[count, j] = q[j]
-                dist += (q[j] - q0[j]) ** 2
-            eps[count], ers[count], order[count] = ep, er, dist
+                dist += (lanes[_angle_row(n, j) + c] - q0[j]) ** 2
+            i = count  # (into its place among the kept lanes, nearest q0 first)
+            while i > 0 and order[i - 1] > dist:
+                order[i], pick[i] = order[i - 1], pick[i - 1]
+                i -= 1
+            order[i], pick[i] = dist, c
             count += 1
     if count == 0:
         return 0, accurate, 0.0, 0.0
-    # insertion sort by distance to q0 (at most 8 rows)
-    for i in range(1, count):
-        j = i
-        while j > 0 and order[j - 1] > order[j]:
-            order[j - 1], order[j] = order[j], order[j - 1]
-            eps[j - 1], eps[j] = eps[j], eps[j - 1]
-            ers[j - 1], ers[j] = ers[j], ers[j - 1]
-            for col in range(n):
-                out[j - 1, col], out[j, col] = out[j, col], out[j - 1, col]
-            j -= 1
-    return count, count, eps[0], ers[0]
+    for i in range(count):
+        c = int(pick[i])
+        for j in range(n):
+            out[i, j] = lanes[_angle_row(n, j) + c]
+    first = int(pick[0])
+    return count, count, cep[first], cer[first]
 
 
 @njit(cache=True, error_model="numpy")
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return CANDIDATE * MAX_SOLUTIONS + n + 5 * MAX_SOLUTIONS + _lanes_size(n) + 24 + POLISH_SCRATCH
+    return CANDIDATE * MAX_SOLUTIONS + 4 * LANES + _lanes_size(n) + 24 + POLISH_SCRATCH
 
 
 @njit(cache=True, error_model="numpy")
