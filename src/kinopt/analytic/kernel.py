@@ -23,7 +23,7 @@ for each candidate
    :math:`(J_F^T J_F + \lambda I) \Delta q_F = J_F^T e` with :math:`\lambda` ``DAMPING``
    times the largest diagonal entry (the step stays in the directions that move the tip),
    then the check again, until both errors are below ``POLISH_TOL`` (at most
-   ``POLISH_STEPS``; one step for the rounded geometry of a URDF, ~1e-12 off);
+   ``POLISH_STEPS``; one step for the rounded geometry of a URDF a little over 1e-12 off);
 3. **accept** it when both errors are at most ``ACCURACY``;
 4. **limits**: each joint takes the copy :math:`q_i + 2\pi k` inside its limits nearest to
    q0 (a joint without limits: nearest to q0); a joint with no copy inside drops the
@@ -103,7 +103,10 @@ __all__ = [
 
 FAMILY_THREE_PARALLEL = 0
 FAMILY_WRIST = 1
-CHECK_TOL = 5e-13  # [m, rad]
+# [m, rad] a candidate this close is returned as the decomposition found it (UR arms': ~1e-15;
+# a URDF whose axes meet or are parallel only to ~1e-13, as Kinova's, gives 3e-13 to 1e-12:
+# a polish step for all of them would cost more than the whole rest of the solve)
+CHECK_TOL = 1e-12
 POLISH_TOL = 1e-14
 POLISH_STEPS = 10
 SMALL_TURN = 1e-3  # [rad] a polish step below this turns the cosines and sines by Taylor
