@@ -23,8 +23,8 @@ Lengths give :math:`\lVert R_3 (c_0 - o_3) - (s - o_3) \rVert = \lVert w - s \rV
 up to two :math:`(q_4, q_5)`), then :math:`q_6` takes a vector x perpendicular to
 :math:`h_6` onto :math:`R_5^T R_4^T R_{36}\, x` (subproblem 1).
 
-Up to 8 candidates, written into the first rows of ``out`` (angles with their cosines and
-sines, :func:`kinopt.analytic.three_parallel.store`; checked by the caller, as in
+Up to 8 candidates, written into the first rows of ``out`` (each angle as its cosine and
+sine, :func:`kinopt.analytic.three_parallel.store`; checked by the caller, as in
 :mod:`kinopt.analytic.three_parallel`).
 """
 

@@ -46,10 +46,11 @@ about :math:`h_2`.
 5. :math:`q_2` takes :math:`p_{23} + R_3 p_{34}` onto v about :math:`h_2` (subproblem 1), and
    :math:`q_4 = \sigma_4 (q_{234} - q_2 - \sigma_3 q_3)`.
 
-Up to 8 candidates, written into the first rows of ``out`` (:func:`store`: each angle
-with its cosine and sine, :mod:`kinopt.analytic.vec3`; :math:`q_4` by the addition
-formulas); a least-squares step on the way (a target out of reach along that branch) is
-not flagged here: the caller checks every candidate by FK (:mod:`kinopt.analytic.kernel`).
+Up to 8 candidates, written into the first rows of ``out`` (:func:`store`: each angle as
+its cosine and sine, :mod:`kinopt.analytic.vec3`, the angles taken from them by the
+caller; :math:`q_4` by the addition formulas); a least-squares step on the way (a target
+out of reach along that branch) is not flagged here: the caller checks every candidate by
+FK (:mod:`kinopt.analytic.kernel`).
 """
 
 from __future__ import annotations

@@ -7,7 +7,9 @@ Tuples live in registers, where a NumPy array inside a Numba kernel is a heap al
 An angle carries its cosine and sine because the subproblems find them algebraically (a
 normalized pair, an angle sum) and every later rotation by the angle, the FK check of a
 candidate included, needs them: no trigonometric call but the one ``atan2`` that gives
-:math:`\\theta` itself, computed from that same pair so the two agree to rounding.
+:math:`\\theta` itself, computed from that same pair so the two agree to rounding (and
+only where the angle is used: the kernel takes every returned angle from its pair, all
+candidates at once, :func:`atan2_unit`).
 """
 
 from __future__ import annotations
@@ -146,8 +148,9 @@ _ATAN = tuple((-1.0) ** k / (2 * k + 1) for k in range(11))
 def atan2_unit(c: float, s: float) -> float:
     """atan2(s, c) in [-pi, pi] for a unit pair (c, s) (to a few 1e-16 rad), inline.
 
-    The libm call would spill every live register of the tuple code around it (the
-    subproblems make some thirty per solve); this is arithmetic only. Reduction: by the
+    Arithmetic only (the libm call would spill every live register of the tuple code
+    around it), so a loop of them over the candidates compiles to vector instructions
+    (the kernel takes every angle it returns from its cosine and sine so). Reduction: by the
     symmetries to :math:`\\varphi = \\operatorname{atan2}(b, a) \\in [0, \\pi/4]`
     (:math:`a = \\max(|c|, |s|)`, :math:`b = \\min`), turned by :math:`-\\pi/8` to
     :math:`(a', b')` at angle :math:`\\varphi - \\pi/8 \\in [-\\pi/8, \\pi/8]`, whose half-angle
