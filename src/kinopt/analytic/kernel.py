@@ -726,11 +726,11 @@ def solve_kernel(g: FloatArray, target: FloatArray, q0: FloatArray, out: FloatAr
     solutions narrower than the grid can be missed, so for a 7-joint chain a failed
     search is not a proof."""
     n = int(g[N])
-    if not (target.shape[0] == 4 and target.shape[1] == 4 and q0.shape[0] == n
-            and out.shape[0] == RAW + 1 and out.shape[1] == n):  # fmt: skip
-        out[RAW, 4] = BAD_SHAPE if out.shape[0] == RAW + 1 and out.shape[1] >= 5 else 0
+    if out.shape[0] != RAW + 1 or out.shape[1] != n:  # (the callers' own array: nothing to say)
         return 0
-    status = _valid(g, target, q0)
+    status = BAD_SHAPE
+    if target.shape[0] == 4 and target.shape[1] == 4 and q0.shape[0] == n:
+        status = _valid(g, target, q0)
     if status:
         out[RAW, 0], out[RAW, 1], out[RAW, 2], out[RAW, 3], out[RAW, 4] = 0, 0, 0, 0, status
         return 0
