@@ -388,8 +388,8 @@ def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> N
     """IKSolver.solve of the analytic method becomes the instance's own closure on the first
     solve (a bound solve taken before then reaches the same one); targets and starts in any
     form (lists, Fortran order, strided, read-only, float32 starts) give the same solutions
-    as C-contiguous float64 arrays; an unreachable target gives q0 and its status; a wrong
-    shape is refused by name."""
+    as C-contiguous float64 arrays; an unreachable target gives q0, its status and its cost
+    with the solver's orientation weight; a wrong shape is refused by name."""
     chain = chain_of("ur5")
     solver = kinopt.IKSolver(chain, method="analytic")
     early = solver.solve
@@ -415,6 +415,18 @@ def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> N
         assert np.linalg.norm(chain.fk(s)[:3, 3] - target[:3, 3]) <= 1e-12
     far = solver.solve(kinopt.pose([3.0, 0.0, 0.0]), q0=q)
     assert far.status == kinopt.Status.UNREACHABLE and np.array_equal(far.q, q)
+    for w in (0.5, 2.0):  # (the cost of q0 there, with the solver's orientation weight)
+        res = kinopt.IKSolver(chain, method="analytic", orientation_weight=w).solve(
+            kinopt.pose([3.0, 0.0, 0.0]), q0=q
+        )
+        pose = chain.fk(q)
+        ep, er = (
+            np.linalg.norm(pose[:3, 3] - [3.0, 0.0, 0.0]),
+            kinopt.rotation_angle(pose, np.eye(4)),
+        )
+        assert res.position_error == pytest.approx(ep, rel=1e-12) and er > 0.1
+        assert res.rotation_error == pytest.approx(er, rel=1e-9)
+        assert res.f == pytest.approx(0.5 * (ep**2 + (w * er) ** 2), rel=1e-9)
     # (shapes the compiled entry gets to see, by their strides, and refuses: the general
     # conversion then names what is wrong)
     for bad in (np.eye(3), target[:3], np.vstack([target, target[:1]]), target.ravel()):
