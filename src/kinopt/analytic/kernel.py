@@ -48,16 +48,16 @@ E_7(\theta) M` for the last joint and :math:`T(q) = E_1(\theta)\, T_6(q)` for th
 so :math:`T_6 = T^* M^{-1} E_7(-\theta) M` or :math:`E_1(-\theta)\, T^*`.
 
 The functions of :mod:`kinopt.analytic` compile with NumPy's error model
-(``error_model="numpy"``): a division by zero gives an inf or a nan, which the FK check
-rejects, instead of a test and an exception path at each of the subproblems' divisions.
+(:func:`kinopt.analytic._jit.compiled`): a division by zero gives an inf or a nan, which
+the FK check rejects.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.limits import SLACK, limit_arcs, nearest_copy
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
 from kinopt.analytic.three_parallel import CANDIDATE, three_parallel_ik
@@ -173,18 +173,18 @@ def settings(g: FloatArray, steps: int = 0, weight: float = 1.0, held: float = 0
     return out
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _vec(g: FloatArray, at: int) -> Vec:
     return (g[at], g[at + 1], g[at + 2])
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _mat(g: FloatArray, at: int) -> Mat:
     return (g[at], g[at + 1], g[at + 2], g[at + 3], g[at + 4], g[at + 5], g[at + 6],
             g[at + 7], g[at + 8])  # fmt: skip
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _motion(g: FloatArray, a: Angle) -> tuple[Mat, Vec]:
     """The held joint's motion E(theta) (the angle a): a rotation about its axis line at
     q = 0."""
@@ -193,7 +193,7 @@ def _motion(g: FloatArray, a: Angle) -> tuple[Mat, Vec]:
     return r, sub(o, mv(r, o))
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _six_target(g: FloatArray, r: Mat, t: Vec, a: Angle) -> tuple[Mat, Vec]:
     """The 6R decomposition's target (module text) for the held angle a, inverted for a
     reversed chain."""
@@ -214,7 +214,7 @@ def _six_target(g: FloatArray, r: Mat, t: Vec, a: Angle) -> tuple[Mat, Vec]:
     return r, t
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _turn(c: float, s: float, d: float) -> tuple[float, float]:
     """(cos, sin) of an angle moved by d from its (c, s): the addition formulas
     (vec3.angle_sum) with :math:`\\cos d = 1 - d^2/2 + d^4/24`,
@@ -231,7 +231,7 @@ def _turn(c: float, s: float, d: float) -> tuple[float, float]:
     return cos, sin
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _start_lanes(g: FloatArray, lanes: FloatArray) -> None:
     """The state rows of every lane at the tip: :math:`p_{nT}` and the columns e1, e2."""
     px, py, pz = _vec(g, P + 3 * int(g[N]))
@@ -241,7 +241,7 @@ def _start_lanes(g: FloatArray, lanes: FloatArray) -> None:
         lanes[6 * LANES + c], lanes[7 * LANES + c], lanes[8 * LANES + c] = 0.0, 1.0, 0.0
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _turn_lanes(g: FloatArray, lanes: FloatArray, i: int) -> None:
     """Every lane's state turned by joint i and moved by its offset: position
     :math:`p_i + R_i\\, s`, columns :math:`R_i c_1`, :math:`R_i c_2` (loops of LANES trips
@@ -265,7 +265,7 @@ def _turn_lanes(g: FloatArray, lanes: FloatArray, i: int) -> None:
             lanes[b], lanes[b + LANES], lanes[b + 2 * LANES] = nx, ny, nz
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _lane_state(lanes: FloatArray, c: int) -> tuple[Vec, Vec, Vec, Vec]:
     """Lane c's state: the position and the three columns (the third: c1 x c2)."""
     pos = (lanes[c], lanes[LANES + c], lanes[2 * LANES + c])
@@ -274,7 +274,7 @@ def _lane_state(lanes: FloatArray, c: int) -> tuple[Vec, Vec, Vec, Vec]:
     return pos, u1, u2, cross(u1, u2)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _check(
     g: FloatArray, lanes: FloatArray, stop: int, r06: Mat, t: Vec, ep: FloatArray,
     er: FloatArray,
@@ -308,7 +308,7 @@ def _check(
             er[c] = 2.0 * np.arcsin(x)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _jacobians(g: FloatArray, lanes: FloatArray, r06: Mat, t: Vec) -> None:
     """Every lane's Jacobian and error in the tip's frame (without R_T), for a
     Gauss-Newton step :math:`J_b \\Delta q = e_b` (:func:`_polish`), into the JACOBIAN
@@ -350,31 +350,31 @@ def _jacobians(g: FloatArray, lanes: FloatArray, r06: Mat, t: Vec) -> None:
             lanes[at + k * LANES + c] = v
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _lanes_size(n: int) -> int:
     """Floats of the lanes block for an n-joint chain (module text)."""
     return LANES * (ROWS + 9 * n + 6)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _angle_row(n: int, j: int) -> int:
     """Where joint j's ANGLE row starts in the lanes block (module text)."""
     return LANES * (ROWS + 2 * n + j)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _jacobian_row(n: int, j: int) -> int:
     """Where joint j's six JACOBIAN rows start in the lanes block (module text)."""
     return LANES * (ROWS + 3 * n + 6 * j)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _error_row(n: int) -> int:
     """Where the six ERROR rows start in the lanes block (module text)."""
     return LANES * (ROWS + 9 * n)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _solve6(a: FloatArray, b: FloatArray, x: FloatArray) -> bool:
     """x with a x = b (a (6, 6), overwritten, as b) by Gaussian elimination with partial
     pivoting; False where a pivot falls below 1e-10 of the largest entry (near-singular)."""
@@ -406,7 +406,7 @@ def _solve6(a: FloatArray, b: FloatArray, x: FloatArray) -> bool:
     return True
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _damped(
     jac: FloatArray, e: FloatArray, square: FloatArray, rhs: FloatArray, step: FloatArray
 ) -> None:
@@ -432,7 +432,7 @@ def _damped(
         step[:] = 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _polish(
     g: FloatArray, lanes: FloatArray, m: int, need: int, r06: Mat, t: Vec, ep: FloatArray,
     er: FloatArray, scratch: FloatArray,
@@ -480,7 +480,7 @@ def _polish(
                 need &= ~(1 << c)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
     """0, or the status of bad input (a target not a finite rigid transform; q0 not finite
     or outside the limits)."""
@@ -492,13 +492,13 @@ def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
     return 0
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _candidates(
     g: FloatArray, r6: Mat, t6: Vec, prune: bool, hint: float, pairs: FloatArray,
     cand: FloatArray,
 ) -> int:  # fmt: skip
     """The family kernel's candidates for the 6R target (r6, t6) into cand (8 CANDIDATE:
-    angles, cosines, sines); ``prune``: branches with a joint outside its limits (every
+    cosines, sines); ``prune``: branches with a joint outside its limits (every
     copy) dropped as they are found; ``pairs`` (24) scratch."""
     dh, do, dp = g[DH : DH + 18], g[DO : DO + 18], g[DP : DP + 21]
     arcs = g[DARC : DARC + 18]
@@ -509,7 +509,7 @@ def _candidates(
                               int(g[POSITION]), r6, t6, arcs, prune, cand)  # fmt: skip
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _solutions(
     g: FloatArray, r: Mat, t: Vec, q0: FloatArray, held: float, census: bool,
     out: FloatArray, work: FloatArray,
@@ -660,13 +660,13 @@ def _solutions(
     return count, count, cep[first], cer[first]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
     return CANDIDATE * MAX_SOLUTIONS + 4 * LANES + _lanes_size(n) + 24 + POLISH_SCRATCH
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _report(
     g: FloatArray, r: Mat, t: Vec, q0: FloatArray, count: int, accurate: int, ep: float,
     er: float, work: FloatArray, out: FloatArray,
@@ -690,7 +690,7 @@ def _report(
     return count
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _van_der_corput(k: int) -> float:
     """The k-th point of the base-2 van der Corput sequence in (0, 1): 1/2, 1/4, 3/4,
     1/8, ... (each new point halves the largest gap left)."""
@@ -703,7 +703,7 @@ def _van_der_corput(k: int) -> float:
     return x
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def solve_kernel(g: FloatArray, target: FloatArray, q0: FloatArray, out: FloatArray) -> int:
     """The number of solutions for ``target`` (4, 4) from ``q0`` (n,) put into the first
     rows of ``out`` (MAX_SOLUTIONS + 1, n), nearest q0 first (module text), with the
@@ -771,7 +771,7 @@ def solve_kernel(g: FloatArray, target: FloatArray, q0: FloatArray, out: FloatAr
     return _report(g, r, t, q0, count, any_accurate, ep, er, work, out)
 
 
-@njit(cache=True, error_model="numpy", nogil=True)
+@compiled(nogil=True)
 def batch_kernel(
     g: FloatArray, targets: FloatArray, starts: FloatArray, q: FloatArray,
     position_error: FloatArray, rotation_error: FloatArray, status: np.ndarray,

@@ -6,9 +6,9 @@ is in the limits where some copy is.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.vec3 import Angle
 
 __all__ = ["SLACK", "has_copy", "limit_arcs", "nearest_copy"]
@@ -25,7 +25,7 @@ SLACK = 1e-9
 ARC_ROUNDING = 1e-15
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def _range(v: float, lo: float, hi: float) -> tuple[float, float]:
     """The k with v + 2 pi k within [lo, hi] (SLACK included): (first, last); first > last
     when none; +-inf for a side without a limit (an infinite limit gives an infinite bound
@@ -49,7 +49,7 @@ def limit_arcs(lower: FloatArray, upper: FloatArray) -> FloatArray:
     return arcs
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def has_copy(a: Angle, arcs: FloatArray, j: int) -> bool:
     """Some copy of the angle a (:mod:`~kinopt.analytic.vec3`) lies within joint j's range
     (SLACK included), from its direction alone: a copy is within [m - w, m + w] (w < pi)
@@ -62,7 +62,7 @@ def has_copy(a: Angle, arcs: FloatArray, j: int) -> bool:
     return a[1] * arcs[at] + a[2] * arcs[at + 1] >= arcs[at + 2]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def nearest_copy(v: float, lo: float, hi: float, ref: float) -> tuple[float, float, bool]:
     """(the copy v + 2 pi k within [lo, hi] nearest ref, clamped onto [lo, hi]; the clamp
     it took (0 unless the copy lay within SLACK outside); whether there is one)."""

@@ -18,9 +18,9 @@ Returns ``(roots, count)``: the first ``count`` entries of the (4,) array, incre
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic._jit import compiled
 
 __all__ = ["real_roots"]
 
@@ -36,7 +36,7 @@ ROUNDING = 4e-16
 CRITICAL_STEP = 1e-9
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _eval(c: FloatArray, m: int, x: float) -> tuple[float, float, float]:
     """p(x), p'(x) and sum |c_i| |x|^(m - i) (the terms' size) for p = c[0] x^m + ... + c[m]."""
     p, dp, size = c[0], 0.0, abs(c[0])
@@ -48,7 +48,7 @@ def _eval(c: FloatArray, m: int, x: float) -> tuple[float, float, float]:
     return p, dp, size
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _root_in(c: FloatArray, m: int, a: float, b: float, pa: float, step_tol: float) -> float:
     """The root of p in [a, b] where p(a) = pa and p(b) differ in sign (p monotone there),
     to rounding or until a step is below step_tol (1 + |x|)."""
@@ -70,7 +70,7 @@ def _root_in(c: FloatArray, m: int, a: float, b: float, pa: float, step_tol: flo
     return x
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _roots_given_critical(c: FloatArray, m: int, crit: FloatArray, ncrit: int, bound: float,
                           out: FloatArray, step_tol: float) -> int:  # fmt: skip
     """The real roots of p (degree m), increasing, from the sorted roots of p'."""
@@ -92,7 +92,7 @@ def _roots_given_critical(c: FloatArray, m: int, crit: FloatArray, ncrit: int, b
     return count
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def real_roots(coefficients: Quartic, limit: float) -> tuple[FloatArray, int]:
     """(roots, count): the real roots in [-limit, limit] of c[0] x^4 + c[1] x^3 + c[2] x^2
     + c[3] x + c[4] (module text)."""

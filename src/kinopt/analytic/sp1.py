@@ -26,14 +26,13 @@ rounding) for an exact solution.
 
 from __future__ import annotations
 
-from numba import njit
-
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.vec3 import Angle, Vec, angle_cs, axpy, cross, dot, norm, rotate, sub
 
 __all__ = ["sp1"]
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def sp1(p1: Vec, p2: Vec, k: Vec) -> tuple[Angle, float]:
     """(angle, residual) of the module text."""
     u1, u2 = axpy(-dot(k, p1), k, p1), axpy(-dot(k, p2), k, p2)  # (the parts off the axis)

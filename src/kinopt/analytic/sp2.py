@@ -32,8 +32,8 @@ solutions, the second repeating the first when 1, each angle
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.vec3 import Angle, Vec, axpy, cross, dot, norm, scale
 
@@ -43,7 +43,7 @@ __all__ = ["sp2"]
 LENGTH_TOL = 1e-10
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def sp2(p1: Vec, p2: Vec, k1: Vec, k2: Vec) -> tuple[Angle, Angle, Angle, Angle, int, bool]:
     """(angle1_a, angle2_a, angle1_b, angle2_b, count, exact) of the module text."""
     n1, n2 = norm(p1), norm(p2)

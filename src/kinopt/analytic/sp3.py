@@ -20,15 +20,14 @@ Returns ``(angle_1, angle_2, count, exact)`` as subproblem 4 does (angles
 
 from __future__ import annotations
 
-from numba import njit
-
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.sp4 import sp4
 from kinopt.analytic.vec3 import Angle, Vec, dot
 
 __all__ = ["sp3"]
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def sp3(p1: Vec, p2: Vec, k: Vec, d: float) -> tuple[Angle, Angle, int, bool]:
     """(angle_1, angle_2, count, exact) of the module text."""
     return sp4(p2, p1, k, 0.5 * (dot(p1, p1) + dot(p2, p2) - d * d))

@@ -31,8 +31,8 @@ angle_1 when 1), each :math:`(\theta, \cos\theta, \sin\theta)`
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.vec3 import Angle, Vec, angle_cs, cross, dot
 
 __all__ = ["sp4", "sp4_terms", "turned_pair"]
@@ -41,14 +41,14 @@ __all__ = ["sp4", "sp4_terms", "turned_pair"]
 TANGENT_TOL = 1e-12
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def sp4_terms(h: Vec, k: Vec, p: Vec) -> tuple[float, float, float]:
     """(e, A, B) with h^T R(k, t) p = e + A cos t + B sin t: e = (h^T k)(k^T p) (module text)."""
     kp, hk = dot(k, p), dot(h, k)
     return hk * kp, dot(h, p) - hk * kp, dot(h, cross(k, p))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def turned_pair(cp: float, sp: float, cd: float, sd: float) -> tuple[Angle, Angle]:
     """The angles phi + delta and phi - delta from the cosines and sines of phi (cp, sp)
     and delta (cd, sd), by the addition formulas (module text)."""
@@ -56,7 +56,7 @@ def turned_pair(cp: float, sp: float, cd: float, sd: float) -> tuple[Angle, Angl
             angle_cs(cp * cd + sp * sd, sp * cd - cp * sd))  # fmt: skip
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def sp4(h: Vec, p: Vec, k: Vec, d: float) -> tuple[Angle, Angle, int, bool]:
     """(angle_1, angle_2, count, exact) of the module text."""
     e, a, b = sp4_terms(h, k, p)

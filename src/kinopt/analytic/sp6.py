@@ -43,9 +43,9 @@ not at rounding level are dropped.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.quartic import real_roots
 from kinopt.analytic.sp4 import sp4_terms
 from kinopt.analytic.vec3 import Vec
@@ -64,7 +64,7 @@ V4 = tuple[float, float, float, float]
 Terms = tuple[Vec, Vec, Vec, Vec]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _wrap(t: float) -> float:
     """t moved into [-pi, pi) (|t| at most a few turns)."""
     while t >= np.pi:
@@ -74,24 +74,24 @@ def _wrap(t: float) -> float:
     return t
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _dot4(a: V4, b: V4) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _axpy4(s: float, a: V4, b: V4) -> V4:
     """s a + b."""
     return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2], s * a[3] + b[3])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _unit4(a: V4) -> V4:
     s = 1.0 / np.sqrt(_dot4(a, a))
     return (s * a[0], s * a[1], s * a[2], s * a[3])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _axis4(j: int, u1: V4, u2: V4) -> V4:
     """e_j minus its projection on span(u1, u2) (orthonormal)."""
     v = _axpy4(-u2[j], u2, _axpy4(-u1[j], u1, (0.0, 0.0, 0.0, 0.0)))
@@ -104,7 +104,7 @@ def _axis4(j: int, u1: V4, u2: V4) -> V4:
     return (v[0], v[1], v[2], v[3] + 1.0)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _conic(n1: tuple[float, float], n2: tuple[float, float], x: tuple[float, float]) -> tuple[
     float, float, float, float, float, float
 ]:  # fmt: skip
@@ -120,7 +120,7 @@ def _conic(n1: tuple[float, float], n2: tuple[float, float], x: tuple[float, flo
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def sp6(h: Terms, k: Terms, p: Terms, d1: float, d2: float) -> tuple[FloatArray, int]:
     """(thetas (4, 2), count) of the module text."""
     e0, a0, b0 = sp4_terms(h[0], k[0], p[0])

@@ -30,9 +30,8 @@ sine, :func:`kinopt.analytic.three_parallel.store`; checked by the caller, as in
 
 from __future__ import annotations
 
-from numba import njit
-
 from kinopt._validate import FloatArray
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.limits import has_copy
 from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp2 import sp2
@@ -65,7 +64,7 @@ POSITION_INTERSECTING = 0  # axes 1 and 2 meet
 POSITION_PARALLEL = 1  # axes 2 and 3 parallel
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _wrist(
     h: FloatArray, r06: Mat, q1: Angle, q2: Angle, q3: Angle, arcs: FloatArray,
     prune: bool, out: FloatArray, count: int,
@@ -91,7 +90,7 @@ def _wrist(
     return count
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def spherical_wrist_ik(
     h: FloatArray, o: FloatArray, c0: Vec, s: Vec, pt: Vec, rt: Mat, position: int, r: Mat,
     t: Vec, arcs: FloatArray, prune: bool, out: FloatArray,

@@ -56,9 +56,9 @@ FK (:mod:`kinopt.analytic.kernel`).
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic._jit import compiled
 from kinopt.analytic.limits import has_copy
 from kinopt.analytic.sp1 import sp1
 from kinopt.analytic.sp3 import sp3
@@ -96,7 +96,7 @@ POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
 STRAIGHT = 1e-12
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, Angle]) -> None:
     """Candidate i's six angles into out (flat, CANDIDATE = 12 entries a candidate) as their
     cosines, then their sines (entries 12 i + 0-5, 6-11): the caller takes the angles from
@@ -108,7 +108,7 @@ def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, A
         out[at + j], out[at + 6 + j] = a[j][1], a[j][2]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Angle, int]:
     """The angles t with a cos t + b sin t = cos (a^2 + b^2 = 1: t = phi +- delta, phi the
     angle of (a, b)), delta's sine given as ``sin`` >= 0 (not from 1 - cos^2: exact near a
@@ -118,7 +118,7 @@ def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Ang
     return plus, minus, 1 if sin == 0.0 else 2
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _pairs(
     h: FloatArray, p: FloatArray, r06: Mat, p16: Vec, position: int, pairs: FloatArray
 ) -> int:
@@ -158,7 +158,7 @@ def _pairs(
     return count
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _squared_range(c: Vec, k: Vec, p: Vec) -> tuple[float, float]:
     """The least and greatest :math:`\\lVert c + R(k, \\theta) p \\rVert^2` over theta
     (:math:`\\lVert c \\rVert^2 + \\lVert p \\rVert^2 + 2 c^T R p`, subproblem 4's terms)."""
@@ -167,7 +167,7 @@ def _squared_range(c: Vec, k: Vec, p: Vec) -> tuple[float, float]:
     return base - 2.0 * rho, base + 2.0 * rho
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def _straight_wrist(
     h2: Vec, h3: Vec, h6: Vec, p23: Vec, p34: Vec, r16: Mat, r5: Mat, u: Vec, w: Vec, x2: Vec,
     hint: float,
@@ -194,7 +194,7 @@ def _straight_wrist(
     return q6, a
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def three_parallel_ik(
     h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, position: int, arcs: FloatArray,
     prune: bool, hint: float, pairs: FloatArray, out: FloatArray,

@@ -15,9 +15,9 @@ candidates at once, :func:`atan2_unit`).
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from kinopt._validate import FloatArray
+from kinopt.analytic._jit import compiled
 from kinopt.models.serial import rodrigues_cs
 
 __all__ = [
@@ -31,56 +31,56 @@ Mat = tuple[float, float, float, float, float, float, float, float, float]
 Angle = tuple[float, float, float]  # (theta [rad], cos theta, sin theta)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def row(a: FloatArray, i: int) -> Vec:
     """Vector i of a flat array of vectors, entries 3 i to 3 i + 2 (an (m, 3) array row by
     row, flat: a slice of the kernels' data array, no reshape)."""
     return (a[3 * i], a[3 * i + 1], a[3 * i + 2])
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def mat(a: FloatArray) -> Mat:
     """The top-left 3 x 3 block of an array as a rotation tuple."""
     return (a[0, 0], a[0, 1], a[0, 2], a[1, 0], a[1, 1], a[1, 2], a[2, 0], a[2, 1], a[2, 2])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def add(a: Vec, b: Vec) -> Vec:
     return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def sub(a: Vec, b: Vec) -> Vec:
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def scale(s: float, a: Vec) -> Vec:
     return (s * a[0], s * a[1], s * a[2])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def axpy(s: float, a: Vec, b: Vec) -> Vec:
     """s a + b."""
     return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def dot(a: Vec, b: Vec) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def cross(a: Vec, b: Vec) -> Vec:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def norm(a: Vec) -> float:
     return float(np.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]))
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def mv(m: Mat, v: Vec) -> Vec:
     """m v."""
     return (
@@ -90,7 +90,7 @@ def mv(m: Mat, v: Vec) -> Vec:
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def mtv(m: Mat, v: Vec) -> Vec:
     """m^T v."""
     return (
@@ -100,12 +100,12 @@ def mtv(m: Mat, v: Vec) -> Vec:
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def transpose(m: Mat) -> Mat:
     return (m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def mm(a: Mat, b: Mat) -> Mat:
     """a b."""
     return (
@@ -121,19 +121,19 @@ def mm(a: Mat, b: Mat) -> Mat:
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def mtm(a: Mat, b: Mat) -> Mat:
     """a^T b."""
     return mm(transpose(a), b)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def mmt(a: Mat, b: Mat) -> Mat:
     """a b^T."""
     return mm(a, transpose(b))
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def angle_of(theta: float) -> Angle:
     """The angle theta [rad] with its cosine and sine."""
     return (theta, float(np.cos(theta)), float(np.sin(theta)))
@@ -144,7 +144,7 @@ _C8, _S8 = float(np.cos(np.pi / 8)), float(np.sin(np.pi / 8))
 _ATAN = tuple((-1.0) ** k / (2 * k + 1) for k in range(11))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@compiled(inline="always")
 def atan2_unit(c: float, s: float) -> float:
     """atan2(s, c) in [-pi, pi] for a unit pair (c, s) (to a few 1e-16 rad), inline.
 
@@ -179,7 +179,7 @@ def atan2_unit(c: float, s: float) -> float:
     return -phi if s < 0.0 else phi
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def angle_cs(x: float, y: float) -> Angle:
     """The angle of the direction (x, y): atan2(y, x) with (x, y) normalized (0 for
     (0, 0))."""
@@ -190,20 +190,20 @@ def angle_cs(x: float, y: float) -> Angle:
     return (atan2_unit(c, s), c, s)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def angle_sum(a: Angle, b: Angle, sign: float) -> Angle:
     """a + sign b (sign +-1): the angle sum, its cosine and sine by the addition formulas."""
     sb = sign * b[2]
     return (a[0] + sign * b[0], a[1] * b[1] - a[2] * sb, a[2] * b[1] + a[1] * sb)
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def rotation(k: Vec, a: Angle) -> Mat:
     """:math:`R(k, \\theta)` (k a unit vector; serial.rodrigues_cs) for the angle a."""
     return rodrigues_cs(k[0], k[1], k[2], a[1], a[2])
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def rotate(k: Vec, a: Angle, p: Vec) -> Vec:
     """:math:`R(k, \\theta)\\, p` by the Rodrigues form (k a unit vector) for the angle a."""
     c, s = a[1], a[2]
@@ -216,7 +216,7 @@ def rotate(k: Vec, a: Angle, p: Vec) -> Vec:
     )
 
 
-@njit(cache=True, error_model="numpy")
+@compiled
 def perpendicular(k: Vec) -> Vec:
     """A unit vector perpendicular to the unit vector k."""
     a = (1.0, 0.0, 0.0) if abs(k[0]) < 0.6 else (0.0, 1.0, 0.0)
