@@ -5,6 +5,7 @@ decomposition returns checked by FK, the configuration the target came from amon
 from __future__ import annotations
 
 import pickle
+import weakref
 
 import numpy as np
 import pytest
@@ -435,6 +436,38 @@ def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> N
     for bad_q in (np.zeros(5), np.zeros(7), np.zeros((6, 1))):
         with pytest.raises(kinopt.KinoptError, match="q0"):
             solver.solve(target, q0=bad_q)
+
+
+def test_the_hot_path_uses_an_output_array_again_only_where_nothing_holds_it(rng) -> None:
+    """A result, its q, its solutions or a view of them kept keeps its answer through later
+    solves (each holds the output array); a loop that drops each result runs on two arrays,
+    taken in turn."""
+    chain = chain_of("ur5")
+    solver = kinopt.IKSolver(chain, method="analytic")
+    targets = [chain.fk(q) for q in rng.uniform(-3, 3, size=(8, 6))]
+    first = [solver.solve(t) for t in targets[:4]]
+    expect = [r.solutions.copy() for r in first]
+    kept_q = solver.solve(targets[4]).q
+    q_copy = kept_q.copy()
+    kept_rows = solver.solve(targets[5]).solutions[1:]
+    rows_copy = kept_rows.copy()
+    kept_memory = memoryview(solver.solve(targets[6]).q)
+    memory_copy = np.array(kept_memory)
+    for t in targets * 3:  # (results dropped at once, then rebound: the arrays used again)
+        solver.solve(t)
+        res = solver.solve(t)
+    for r, e in zip(first, expect, strict=True):
+        np.testing.assert_array_equal(r.solutions, e)
+    np.testing.assert_array_equal(kept_q, q_copy)
+    np.testing.assert_array_equal(kept_rows, rows_copy)
+    np.testing.assert_array_equal(np.array(kept_memory), memory_copy)
+    arrays = [weakref.ref(solver.solve(t)._out) for t in targets]  # (not held by this test)
+    assert all(a() is not None for a in arrays) and len({id(a()) for a in arrays}) == 2
+    assert res.success
+    held = [solver.solve(t) for t in targets]
+    assert len({id(r._out) for r in held}) == len(targets)
+    for r, t in zip(held, targets, strict=True):
+        assert np.linalg.norm(chain.fk(r.q)[:3, 3] - t[:3, 3]) <= 1e-12
 
 
 def test_iksolver_auto_falls_back_to_lm_and_analytic_refuses_what_it_cannot_solve() -> None:

@@ -90,6 +90,11 @@ _VECTOR_STRIDES = (8,)
 _empty = np.empty
 _ndarray = np.ndarray
 _new = object.__new__
+_refcount = sys.getrefcount
+# sys.getrefcount of an output array that nothing outside the hot path holds: its closure
+# cell, the local name and the call's own argument (a result or a view adds one: a view
+# holds its base)
+_FREE = 3
 
 _tables: weakref.WeakKeyDictionary[Any, dict[Any, SeedTable]]
 _tables = weakref.WeakKeyDictionary()
@@ -393,6 +398,13 @@ class IKSolver:
         read-only array is another Numba type than a writable one but the same memory, and
         the kernel only reads the target and q0, so every solver and every caller of the
         kernel shares one compiled signature (of ~40 s).
+
+        The output array of the solve before the last is used again where nothing holds it
+        any more (its result and every view of it gone: each holds a reference to it), else
+        a new one is made: a loop that keeps each result only until the next (``res =
+        solver.solve(t)``) or reads and drops it makes no array a solve (an allocation and
+        a free, with their cold memory, ~0.4 us of a UR5 call); a caller that keeps its
+        results gets a new array for each, as always.
         """
         kernel: Any = analytic_kernel
         data, start, n = self._analytic_data, self._start, self.model.n
@@ -402,8 +414,10 @@ class IKSolver:
         kernel(*args)  # (compiles, or loads from the cache)
         entry = entry_point(kernel, args)
         target_of, q0_of, fallback = self._target, self._q0_array, self._analytic_fallback
+        last, before = _empty(out_shape), _empty(out_shape)  # (the last two solves' outputs)
 
         def solve(target: Any, q0: Any = None) -> IKResult:
+            nonlocal last, before
             if not (type(target) is _ndarray and target.dtype is _F64
                     and target.strides == _POSE_STRIDES):  # fmt: skip
                 target = target_of(target)
@@ -412,7 +426,10 @@ class IKSolver:
                 q = start
             elif not (type(q) is _ndarray and q.dtype is _F64 and q.strides == _VECTOR_STRIDES):
                 q = q0_of(q0)
-            out = _empty(out_shape)
+            out = before
+            if _refcount(out) != _FREE:  # (held: a result, a view of it)
+                out = _empty(out_shape)
+            before, last = last, out
             count = entry(data, target, q, out)
             if count:  # (solutions: the lean result, the kernel's parts)
                 res = _new(AnalyticResult)
