@@ -60,7 +60,7 @@ from kinopt._validate import FloatArray
 from kinopt.analytic._jit import compiled
 from kinopt.analytic.limits import SLACK, limit_arcs, nearest_copy
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
-from kinopt.analytic.three_parallel import CANDIDATE, three_parallel_ik
+from kinopt.analytic.three_parallel import CANDIDATE, SCRATCH, three_parallel_ik
 from kinopt.analytic.vec3 import (
     Angle,
     Mat,
@@ -499,7 +499,7 @@ def _candidates(
 ) -> int:  # fmt: skip
     """The family kernel's candidates for the 6R target (r6, t6) into cand (8 CANDIDATE:
     cosines, sines); ``prune``: branches with a joint outside its limits (every
-    copy) dropped as they are found; ``pairs`` (24) scratch."""
+    copy) dropped as they are found; ``pairs`` (three_parallel.SCRATCH) scratch."""
     dh, do, dp = g[DH : DH + 18], g[DO : DO + 18], g[DP : DP + 21]
     arcs = g[DARC : DARC + 18]
     if g[FAMILY] == FAMILY_THREE_PARALLEL:
@@ -528,7 +528,7 @@ def _solutions(
     at += 4 * LANES
     lanes = work[at : at + _lanes_size(n)]
     at += _lanes_size(n)
-    pairs, scratch = work[at : at + 24], work[at + 24 : at + 24 + POLISH_SCRATCH]
+    pairs, scratch = work[at : at + SCRATCH], work[at + SCRATCH : at + SCRATCH + POLISH_SCRATCH]
     held_angle = angle_of(held)
     r6, t6 = _six_target(g, r, t, held_angle)
     r06 = mmt(r, _mat(g, RT))
@@ -663,7 +663,7 @@ def _solutions(
 @compiled
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return CANDIDATE * MAX_SOLUTIONS + 4 * LANES + _lanes_size(n) + 24 + POLISH_SCRATCH
+    return CANDIDATE * MAX_SOLUTIONS + 4 * LANES + _lanes_size(n) + SCRATCH + POLISH_SCRATCH
 
 
 @compiled

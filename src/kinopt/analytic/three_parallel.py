@@ -89,6 +89,12 @@ from kinopt.analytic.vec3 import (
 __all__ = ["CANDIDATE", "POSITION_GENERAL", "POSITION_MEETING", "store", "three_parallel_ik"]
 
 CANDIDATE = 12  # a candidate's entries in the family kernels' output: cosines, sines
+# three_parallel_ik's lanes block: PAIRS lanes (a (q1, q5) pair each) a row; its rows
+PAIRS = 4
+C1, S1, C5, S5, C6, S6, C234, S234, VX, VY, VZ = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10
+# q3's roots, then q2 and q4 for each: two rows each (root 0, root 1)
+C3, S3, ROOTS, STRAIGHT_ROW, C2, S2, C4, S4 = 11, 13, 15, 16, 17, 19, 21, 23
+SCRATCH = PAIRS * 25  # floats of the lanes block
 POSITION_GENERAL = 0  # q1, q5 by subproblem 6
 POSITION_MEETING = 1  # axes 5 and 6 meet: q1, q5 by subproblem 4 each
 # |R5^T h2 x h6| below this: a straight wrist (module text; above it subproblem 1's q6 may be
@@ -108,6 +114,13 @@ def store(out: FloatArray, i: int, a: tuple[Angle, Angle, Angle, Angle, Angle, A
         out[at + j], out[at + 6 + j] = a[j][1], a[j][2]
 
 
+@compiled(inline="always")
+def _put_pair(pairs: FloatArray, i: int, c1: float, s1: float, c5: float, s5: float) -> None:
+    """Pair i's cosines and sines into lane i's rows C1, S1, C5, S5."""
+    pairs[PAIRS * C1 + i], pairs[PAIRS * S1 + i] = c1, s1
+    pairs[PAIRS * C5 + i], pairs[PAIRS * S5 + i] = c5, s5
+
+
 @compiled
 def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Angle, int]:
     """The angles t with a cos t + b sin t = cos (a^2 + b^2 = 1: t = phi +- delta, phi the
@@ -122,8 +135,9 @@ def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Ang
 def _pairs(
     h: FloatArray, p: FloatArray, r06: Mat, p16: Vec, position: int, pairs: FloatArray
 ) -> int:
-    """Step 1: the (q1, q5) pairs into pairs (flat, 6 entries a pair: angle, cos, sin of
-    q1, then of q5)."""
+    """Step 1: the (q1, q5) pairs into the first four rows of the lanes block ``pairs``
+    (:func:`three_parallel_ik`: pair i in lane i; the cosine and sine of q1, then of q5;
+    no angle: the caller uses none, and one stored would be computed); returns how many."""
     h1, h2, h5, h6 = row(h, 0), row(h, 1), row(h, 4), row(h, 5)
     m1 = scale(-1.0, h1)
     d1 = dot(h2, add(add(row(p, 1), row(p, 2)), add(row(p, 3), row(p, 4))))
@@ -145,16 +159,14 @@ def _pairs(
                 a5, b5, n5, _ = sp4(h2, h6, h5, d5)
             for j in range(n5):
                 q5 = a5 if j == 0 else b5
-                at = 6 * count
-                pairs[at], pairs[at + 1], pairs[at + 2] = q1
-                pairs[at + 3], pairs[at + 4], pairs[at + 5] = q5
+                _put_pair(pairs, count, q1[1], q1[2], q5[1], q5[2])
                 count += 1
         return count
     m2 = scale(-1.0, h2)
     found, count = sp6((h2, m2, h2, m2), (m1, h5, m1, h5), (p16, row(p, 5), r06h6, h6), d1, 0.0)
     for i in range(count):
-        pairs[6 * i], pairs[6 * i + 1], pairs[6 * i + 2] = angle_of(found[i, 0])
-        pairs[6 * i + 3], pairs[6 * i + 4], pairs[6 * i + 5] = angle_of(found[i, 1])
+        a, b = found[i, 0], found[i, 1]
+        _put_pair(pairs, i, np.cos(a), np.sin(a), np.cos(b), np.sin(b))
     return count
 
 
@@ -194,53 +206,109 @@ def _straight_wrist(
     return q6, a
 
 
+@compiled(inline="always")
+def _lane(lanes: FloatArray, row: int, c: int) -> float:
+    return lanes[PAIRS * row + c]
+
+
+@compiled(inline="always")
+def _lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int) -> Angle:
+    """Lane c's angle of its cosine and sine rows (the angle slot unused: 0)."""
+    return (0.0, lanes[PAIRS * cos_row + c], lanes[PAIRS * sin_row + c])
+
+
+@compiled(inline="always")
+def _set_lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int, a: Angle) -> None:
+    lanes[PAIRS * cos_row + c], lanes[PAIRS * sin_row + c] = a[1], a[2]
+
+
+@compiled(inline="always")
+def _frames(
+    lanes: FloatArray, c: int, h1: Vec, h5: Vec, r06: Mat, p16: Vec, p12: Vec, p45: Vec,
+    p56: Vec,
+) -> tuple[Mat, Mat, Vec, Vec]:  # fmt: skip
+    """Lane c's R5, R16 = R1^T R06, u = p45 + R5 p56 and w = R1^T p16 - p12 (module text)."""
+    r1 = rotation(h1, _lane_angle(lanes, C1, S1, c))
+    r5 = rotation(h5, _lane_angle(lanes, C5, S5, c))
+    return r5, mtm(r1, r06), add(p45, mv(r5, p56)), sub(mtv(r1, p16), p12)
+
+
+@compiled(inline="always")
+def _wrist_and_elbow(
+    lanes: FloatArray, c: int, q6: Angle, q234: Angle, r234: Mat, u: Vec, w: Vec, p23: Vec,
+    p34: Vec, h3: Vec,
+) -> None:  # fmt: skip
+    """Steps 3-4's results for lane c: q6, q234, v and q3's roots with their count."""
+    v = sub(w, mv(r234, u))
+    a3, b3, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
+    _set_lane_angle(lanes, C6, S6, c, q6)
+    _set_lane_angle(lanes, C234, S234, c, q234)
+    lanes[PAIRS * VX + c], lanes[PAIRS * VY + c], lanes[PAIRS * VZ + c] = v
+    _set_lane_angle(lanes, C3, S3, c, a3)
+    _set_lane_angle(lanes, C3 + 1, S3 + 1, c, b3)
+    lanes[PAIRS * ROOTS + c] = n3
+
+
 @compiled
 def three_parallel_ik(
     h: FloatArray, p: FloatArray, rt: Mat, r: Mat, t: Vec, position: int, arcs: FloatArray,
-    prune: bool, hint: float, pairs: FloatArray, out: FloatArray,
+    prune: bool, hint: float, lanes: FloatArray, out: FloatArray,
 ) -> int:  # fmt: skip
     """The number of candidates written into ``out`` (8 CANDIDATE, :func:`store`) for
     target rotation r and position t; h the 6 axes, p the 7 offsets (flat, :func:`row`;
     p56 = 0 for POSITION_MEETING), rt the tip's rotation at q = 0; ``hint`` the q6 a
-    straight wrist takes where it can (q0's); ``pairs`` (24) scratch; with ``prune``, a
-    branch stops at a joint with no copy within its limits (``arcs``, flat:
-    :func:`~kinopt.analytic.limits.limit_arcs`)."""
+    straight wrist takes where it can (q0's); ``lanes`` (SCRATCH) scratch; with ``prune``,
+    a branch is dropped at a joint with no copy within its limits (``arcs``, flat:
+    :func:`~kinopt.analytic.limits.limit_arcs`).
+
+    Steps 2-5 run on every (q1, q5) pair at once, a pair a lane (rows of PAIRS floats at
+    offsets known when compiling: loops of PAIRS trips over them compile to vector
+    instructions, the pairs' arithmetic side by side instead of one pair after another);
+    a straight wrist's lane is done again alone (:func:`_straight_wrist`), and the pruning
+    and the candidates' order (pair by pair, root by root) come after, lane by lane."""
     h1, h2, h3, h5, h6 = row(h, 0), row(h, 1), row(h, 2), row(h, 4), row(h, 5)
-    p23, p34, p45, p56 = row(p, 2), row(p, 3), row(p, 4), row(p, 5)
+    p12, p23, p34, p45, p56 = row(p, 1), row(p, 2), row(p, 3), row(p, 4), row(p, 5)
     r06 = mmt(r, rt)
     p16 = sub(sub(t, row(p, 0)), mv(r06, row(p, 6)))
-    npairs = _pairs(h, p, r06, p16, position, pairs)
+    npairs = _pairs(h, p, r06, p16, position, lanes)
+    for c in range(npairs, PAIRS):  # (no pair: finite values, not read)
+        _put_pair(lanes, c, 1.0, 0.0, 1.0, 0.0)
     x2 = perpendicular(h2)
+    m6 = scale(-1.0, h6)
     s3, s4 = np.sign(dot(h3, h2)), np.sign(dot(row(h, 3), h2))  # (along h2 or against it)
-    count = 0
-    for i in range(npairs):
-        q1 = (pairs[6 * i], pairs[6 * i + 1], pairs[6 * i + 2])
-        q5 = (pairs[6 * i + 3], pairs[6 * i + 4], pairs[6 * i + 5])
-        if prune and not (has_copy(q1, arcs, 0) and has_copy(q5, arcs, 4)):
-            continue
-        r1, r5 = rotation(h1, q1), rotation(h5, q5)
-        r16 = mtm(r1, r06)
-        u, w = add(p45, mv(r5, p56)), sub(mtv(r1, p16), row(p, 1))
+    for c in range(PAIRS):  # (steps 2-4, every lane)
+        r5, r16, u, w = _frames(lanes, c, h1, h5, r06, p16, p12, p45, p56)
         a6 = mtv(r5, h2)
         off = cross(a6, h6)
-        if dot(off, off) > STRAIGHT * STRAIGHT:
-            q6, _ = sp1(a6, mtv(r16, h2), scale(-1.0, h6))
-            r234 = mmt(mmt(r16, rotation(h6, q6)), r5)
-            q234, _ = sp1(x2, mv(r234, x2), h2)
-        else:
+        lanes[PAIRS * STRAIGHT_ROW + c] = 1.0 if dot(off, off) <= STRAIGHT * STRAIGHT else 0.0
+        q6, _ = sp1(a6, mtv(r16, h2), m6)
+        r234 = mmt(mmt(r16, rotation(h6, q6)), r5)
+        q234, _ = sp1(x2, mv(r234, x2), h2)
+        _wrist_and_elbow(lanes, c, q6, q234, r234, u, w, p23, p34, h3)
+    for c in range(npairs):  # (a straight wrist's lane again: its own q6 and q234)
+        if lanes[PAIRS * STRAIGHT_ROW + c] != 0.0:
+            r5, r16, u, w = _frames(lanes, c, h1, h5, r06, p16, p12, p45, p56)
             q6, q234 = _straight_wrist(h2, h3, h6, p23, p34, r16, r5, u, w, x2, hint)
-            r234 = rotation(h2, q234)
-        if prune and not has_copy(q6, arcs, 5):
-            continue
-        v = sub(w, mv(r234, u))
-        a3, b3, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
-        for j in range(n3):
-            q3 = a3 if j == 0 else b3
+            _wrist_and_elbow(lanes, c, q6, q234, rotation(h2, q234), u, w, p23, p34, h3)
+    for j in range(2):  # (step 5 for root j of every lane: q2, then q4)
+        for c in range(PAIRS):
+            q3 = _lane_angle(lanes, C3 + j, S3 + j, c)
+            v = (_lane(lanes, VX, c), _lane(lanes, VY, c), _lane(lanes, VZ, c))
             q2, _ = sp1(add(p23, rotate(h3, q3, p34)), v, h2)
             # q4 = s4 (q234 - q2 - s3 q3)
-            q4 = angle_sum(angle_sum(q234, q2, -1.0), q3, -s3)
-            if s4 < 0:
-                q4 = (-q4[0], q4[1], -q4[2])
+            q4 = angle_sum(angle_sum(_lane_angle(lanes, C234, S234, c), q2, -1.0), q3, -s3)
+            _set_lane_angle(lanes, C2 + j, S2 + j, c, q2)
+            _set_lane_angle(lanes, C4 + j, S4 + j, c, (0.0, q4[1], s4 * q4[2]))
+    count = 0
+    for c in range(npairs):
+        q1, q5 = _lane_angle(lanes, C1, S1, c), _lane_angle(lanes, C5, S5, c)
+        q6 = _lane_angle(lanes, C6, S6, c)
+        if prune and not (has_copy(q1, arcs, 0) and has_copy(q5, arcs, 4)
+                          and has_copy(q6, arcs, 5)):  # fmt: skip
+            continue
+        for j in range(int(_lane(lanes, ROOTS, c))):
+            q2, q3 = _lane_angle(lanes, C2 + j, S2 + j, c), _lane_angle(lanes, C3 + j, S3 + j, c)
+            q4 = (0.0, _lane(lanes, C4 + j, c), _lane(lanes, S4 + j, c))
             if prune and not (has_copy(q2, arcs, 1) and has_copy(q3, arcs, 2)
                               and has_copy(q4, arcs, 3)):  # fmt: skip
                 continue
