@@ -569,8 +569,8 @@ def _solutions(
                 lanes[cos_at + c], lanes[sin_at + c] = cand[src], cand[src + 6]
             for c in range(m, LANES):  # (no candidate: turned by _check, not read)
                 lanes[cos_at + c], lanes[sin_at + c] = 1.0, 0.0
-            for c in range(m):  # (every candidate's angle at once, rows at offsets known
-                # when compiling: vector instructions)
+            for c in range(LANES):  # (every lane's angle at once, rows at offsets known
+                # when compiling, a trip count too: vector instructions)
                 lanes[JCOL * LANES + c] = atan2_unit(lanes[cos_at + c], lanes[sin_at + c])
             for c in range(LANES):
                 lanes[angle_row + c] = lanes[JCOL * LANES + c]
