@@ -622,6 +622,13 @@ def _solutions(
                     for c in range(m):
                         if clamped >> c & 1 and (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL):
                             inside &= ~(1 << c)
+        dist_at = JCOL * LANES  # (every lane's squared distance to q0: vector instructions)
+        for c in range(LANES):
+            lanes[dist_at + c] = 0.0
+        for j in range(n):
+            at, ref = _angle_row(n, j), q0[j]
+            for c in range(LANES):
+                lanes[dist_at + c] += (lanes[at + c] - ref) ** 2
         for c in range(m):
             if not (inside >> c & 1 and cep[c] <= ACCURACY and cer[c] <= ACCURACY):
                 continue
@@ -641,9 +648,7 @@ def _solutions(
                     break
             if duplicate:
                 continue
-            dist = 0.0
-            for j in range(n):
-                dist += (lanes[_angle_row(n, j) + c] - q0[j]) ** 2
+            dist = lanes[dist_at + c]
             i = count  # (into its place among the kept lanes, nearest q0 first)
             while i > 0 and order[i - 1] > dist:
                 order[i], pick[i] = order[i - 1], pick[i - 1]

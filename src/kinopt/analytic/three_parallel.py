@@ -121,7 +121,7 @@ def _put_pair(pairs: FloatArray, i: int, c1: float, s1: float, c5: float, s5: fl
     pairs[PAIRS * C5 + i], pairs[PAIRS * S5 + i] = c5, s5
 
 
-@compiled
+@compiled(inline="always")
 def _cone_angles(a: float, b: float, cos: float, sin: float) -> tuple[Angle, Angle, int]:
     """The angles t with a cos t + b sin t = cos (a^2 + b^2 = 1: t = phi +- delta, phi the
     angle of (a, b)), delta's sine given as ``sin`` >= 0 (not from 1 - cos^2: exact near a
