@@ -25,6 +25,12 @@ def chain_of(name: str) -> kinopt.SerialChain:
     return kinopt.SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
 
 
+def lanes_errors(lanes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every lane's position and rotation errors in the lanes block (kernel._check's rows)."""
+    ep, er = kernel.LANES * kernel.EP, kernel.LANES * kernel.ER
+    return lanes[ep : ep + kernel.LANES], lanes[er : er + kernel.LANES]
+
+
 def poe_fk(c: PoeChain, q: np.ndarray) -> np.ndarray:
     """The POE formula of kinopt.analytic.structure, written out."""
     r, p = np.eye(3), c.p[0].copy()
@@ -164,8 +170,8 @@ def test_the_fk_check_measures_both_errors_at_every_scale(rng) -> None:
             lanes[kernel.LANES * (kernel.ROWS + 6 + j) + c] = np.sin(q[j])
     rt = g[kernel.RT : kernel.RT + 9].reshape(3, 3)
     r06 = tuple((target[:3, :3] @ rt.T).ravel().tolist())
-    ep, er = np.empty(kernel.LANES), np.empty(kernel.LANES)
-    kernel._check(g, lanes, kernel.LANES, r06, tuple(target[:3, 3].tolist()), ep, er)
+    kernel._check(g, lanes, kernel.LANES, r06, tuple(target[:3, 3].tolist()))
+    ep, er = lanes_errors(lanes)
     for c, q in enumerate(qs):
         pose = chain.fk(q)
         angle = kinopt.rotation_angle(pose, target)
@@ -242,11 +248,11 @@ def test_the_polish_takes_every_lane_it_is_given_to_the_target_and_no_other(rng)
     offsets = [d * rng.normal(size=6) for d in (1e-13, 1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 3e-5, 1e-2)]
     lanes = _lanes_of([source + d for d in offsets])
     before = lanes.copy()
-    ep, er = np.empty(kernel.LANES), np.empty(kernel.LANES)
-    kernel._check(g, lanes, kernel.LANES, r06, t, ep, er)
+    kernel._check(g, lanes, kernel.LANES, r06, t)
     need = 0b0111_1110  # (lane 0 and lane 7 left as they are)
     scratch = np.empty(kernel.POLISH_SCRATCH)
-    kernel._polish(g, lanes, kernel.LANES, need, r06, t, ep, er, scratch)
+    kernel._polish(g, lanes, kernel.LANES, need, r06, t, scratch)
+    ep, er = lanes_errors(lanes)
     for c in range(1, 7):
         assert ep[c] <= kernel.POLISH_TOL and er[c] <= kernel.POLISH_TOL, (c, ep[c], er[c])
         reached = lanes[kernel._angle_row(6, 0) + c : kernel._angle_row(6, 6) : kernel.LANES]

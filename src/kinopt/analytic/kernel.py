@@ -35,11 +35,13 @@ of the nearest (or of q0 where none is kept) and the status that says why.
 
 The lanes block (``LANES`` = 8 floats a row, one candidate a lane, :func:`_lanes_size`):
 rows 0-8 the state of the inward FK pass (the position, two columns of the rotation),
-TURN_COS and TURN_SIN the cosines and sines of the joint being turned and JCOL a Jacobian
+TURN_COS and TURN_SIN the cosines and sines of the joint being turned, JCOL a Jacobian
 column (rows at offsets known when compiling: the loops over lanes that read and write
-only those compile to vector instructions), then from ROWS a cosine row for each joint, a
-sine row for each, an ANGLE row for each (the candidates' angles, moved by the polish), six
-JACOBIAN rows for each and the six ERROR rows (:func:`_jacobians`).
+only those compile to vector instructions), EP and ER the check's position and rotation
+errors, PICK and ORDER the kept lanes nearest q0 first and their squared distances, then
+from ROWS a cosine row for each joint, a sine row for each, an ANGLE row for each (the
+candidates' angles, moved by the polish), six JACOBIAN rows for each and the six ERROR
+rows (:func:`_jacobians`).
 
 Holding an end joint of a 7-joint chain at :math:`\theta` is a change of target for the 6R
 chain of the other six: with :math:`E_j(\theta)` joint j's motion (a rotation about its
@@ -118,8 +120,9 @@ POLISH_SCRATCH = 90  # floats of _polish's scratch
 MAX_SOLUTIONS = 8
 LANES = MAX_SOLUTIONS  # candidates :func:`_check` turns together (a row of its block)
 # the rows of the lanes block before the joints' (module text): 9 of state, the cosines
-# and the sines of the joint being turned, a Jacobian column (at offsets known when compiling)
-TURN_COS, TURN_SIN, JCOL, ROWS = 9, 10, 11, 17
+# and the sines of the joint being turned, a Jacobian column (at offsets known when compiling),
+# the check's errors, the kept lanes nearest q0 first and their squared distances
+TURN_COS, TURN_SIN, JCOL, EP, ER, PICK, ORDER, ROWS = 9, 10, 11, 17, 18, 19, 20, 21
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
@@ -276,12 +279,11 @@ def _lane_state(lanes: FloatArray, c: int) -> tuple[Vec, Vec, Vec, Vec]:
 
 @compiled
 def _check(
-    g: FloatArray, lanes: FloatArray, stop: int, r06: Mat, t: Vec, ep: FloatArray,
-    er: FloatArray,
+    g: FloatArray, lanes: FloatArray, stop: int, r06: Mat, t: Vec
 ) -> None:  # fmt: skip
     """The position error [m] and rotation error [rad] of the candidates in lanes
-    [0, stop) for the target (r06 = R^* R_T^T, t) into ep and er, with no trigonometric
-    call, all lanes turned together joint by joint (:func:`_turn_lanes`).
+    [0, stop) for the target (r06 = R^* R_T^T, t) into the rows EP and ER, with no
+    trigonometric call, all lanes turned together joint by joint (:func:`_turn_lanes`).
 
     ``lanes`` (flat, LANES entries a row, :func:`_lanes_size`): the rows of the module
     text. The POE form from the tip inward, :math:`p_{0T} = p_{01} + R_1 (p_{12} + R_2
@@ -300,12 +302,19 @@ def _check(
         for k in range(3):
             f += (u1[k] - r06[3 * k]) ** 2 + (u2[k] - r06[3 * k + 1]) ** 2
             f += (u3[k] - r06[3 * k + 2]) ** 2
-        ep[c] = norm(sub(t, pos))
+        lanes[EP * LANES + c] = norm(sub(t, pos))
         x = min(1.0, np.sqrt(f) * (0.25 * np.sqrt(2.0)))  # sin(theta / 2)
         if x < 1e-3:  # (arcsin's series: what it leaves out is below 5e-20 of it)
-            er[c] = 2.0 * x * (1.0 + x * x * (1.0 / 6.0 + x * x * (3.0 / 40.0)))
+            er = 2.0 * x * (1.0 + x * x * (1.0 / 6.0 + x * x * (3.0 / 40.0)))
         else:
-            er[c] = 2.0 * np.arcsin(x)
+            er = 2.0 * np.arcsin(x)
+        lanes[ER * LANES + c] = er
+
+
+@compiled(inline="always")
+def _errors(lanes: FloatArray, c: int) -> tuple[float, float]:
+    """Lane c's position error [m] and rotation error [rad] (rows EP, ER: :func:`_check`)."""
+    return lanes[EP * LANES + c], lanes[ER * LANES + c]
 
 
 @compiled
@@ -434,15 +443,15 @@ def _damped(
 
 @compiled
 def _polish(
-    g: FloatArray, lanes: FloatArray, m: int, need: int, r06: Mat, t: Vec, ep: FloatArray,
-    er: FloatArray, scratch: FloatArray,
+    g: FloatArray, lanes: FloatArray, m: int, need: int, r06: Mat, t: Vec,
+    scratch: FloatArray,
 ) -> None:  # fmt: skip
     """Gauss-Newton steps (module text) for the candidates in the lanes of ``need`` (a bit
     a lane, of [0, m)), all of them at once: their Jacobians and errors by
     :func:`_jacobians`, each lane's step by elimination (:func:`_solve6`; the damped normal
     equations near a singularity), its cosine and sine rows turned by the step
     (:func:`_turn`) and its ANGLE rows moved by it, then :func:`_check` of every
-    lane for the errors after (ep, er), until each lane is within POLISH_TOL (at most
+    lane for the errors after (rows EP, ER), until each lane is within POLISH_TOL (at most
     POLISH_STEPS). ``scratch``: POLISH_SCRATCH floats."""
     n = int(g[N])
     held = int(g[HELD])
@@ -474,9 +483,10 @@ def _polish(
                     lanes[qt] += step[k]
                     lanes[at], lanes[bt] = _turn(lanes[at], lanes[bt], step[k])
                     k += 1
-        _check(g, lanes, m, r06, t, ep, er)
+        _check(g, lanes, m, r06, t)
         for c in range(m):
-            if ep[c] <= POLISH_TOL and er[c] <= POLISH_TOL:
+            ep, er = _errors(lanes, c)
+            if ep <= POLISH_TOL and er <= POLISH_TOL:
                 need &= ~(1 << c)
 
 
@@ -522,10 +532,6 @@ def _solutions(
     hj = int(g[HELD])
     cand = work[: CANDIDATE * MAX_SOLUTIONS]
     at = CANDIDATE * MAX_SOLUTIONS
-    # (the kept lanes and their squared distances to q0, nearest first; the check's errors)
-    pick, order = work[at : at + LANES], work[at + LANES : at + 2 * LANES]
-    cep, cer = work[at + 2 * LANES : at + 3 * LANES], work[at + 3 * LANES : at + 4 * LANES]
-    at += 4 * LANES
     lanes = work[at : at + _lanes_size(n)]
     at += _lanes_size(n)
     pairs, scratch = work[at : at + SCRATCH], work[at + SCRATCH : at + SCRATCH + POLISH_SCRATCH]
@@ -588,14 +594,14 @@ def _solutions(
                         lanes[cos_row + c], lanes[sin_row + c], clamp
                     )
                 lanes[angle_row + c] = v
-        _check(g, lanes, m, r06, t, cep, cer)
+        _check(g, lanes, m, r06, t)
         polished = 0
         for c in range(m):
-            if (inside >> c & 1 and (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL)
-                    and cep[c] <= REACH and cer[c] <= REACH):  # fmt: skip
+            ep, er = _errors(lanes, c)
+            if inside >> c & 1 and max(ep, er) > CHECK_TOL and ep <= REACH and er <= REACH:
                 polished |= 1 << c
         if polished:
-            _polish(g, lanes, m, polished, r06, t, cep, cer, scratch)
+            _polish(g, lanes, m, polished, r06, t, scratch)
             if not census_pass:  # (a polished angle past a limit: onto it, checked again, and
                 # kept only where that leaves it exact: else the exact solution is outside)
                 clamped = 0
@@ -618,9 +624,9 @@ def _solutions(
                         lanes[at] = v
                         clamped |= 1 << c
                 if clamped:
-                    _check(g, lanes, m, r06, t, cep, cer)
+                    _check(g, lanes, m, r06, t)
                     for c in range(m):
-                        if clamped >> c & 1 and (cep[c] > CHECK_TOL or cer[c] > CHECK_TOL):
+                        if clamped >> c & 1 and max(_errors(lanes, c)) > CHECK_TOL:
                             inside &= ~(1 << c)
         dist_at = JCOL * LANES  # (every lane's squared distance to q0: vector instructions)
         for c in range(LANES):
@@ -630,14 +636,15 @@ def _solutions(
             for c in range(LANES):
                 lanes[dist_at + c] += (lanes[at + c] - ref) ** 2
         for c in range(m):
-            if not (inside >> c & 1 and cep[c] <= ACCURACY and cer[c] <= ACCURACY):
+            ep, er = _errors(lanes, c)
+            if not (inside >> c & 1 and ep <= ACCURACY and er <= ACCURACY):
                 continue
             if census_pass:
                 accurate += 1
                 continue
             duplicate = False
             for i in range(count):  # (a kept lane within SAME in every joint)
-                d = int(pick[i])
+                d = int(lanes[PICK * LANES + i])
                 duplicate = True
                 for j in range(n):
                     at = _angle_row(n, j)
@@ -650,25 +657,26 @@ def _solutions(
                 continue
             dist = lanes[dist_at + c]
             i = count  # (into its place among the kept lanes, nearest q0 first)
-            while i > 0 and order[i - 1] > dist:
-                order[i], pick[i] = order[i - 1], pick[i - 1]
+            while i > 0 and lanes[ORDER * LANES + i - 1] > dist:
+                lanes[ORDER * LANES + i] = lanes[ORDER * LANES + i - 1]
+                lanes[PICK * LANES + i] = lanes[PICK * LANES + i - 1]
                 i -= 1
-            order[i], pick[i] = dist, c
+            lanes[ORDER * LANES + i], lanes[PICK * LANES + i] = dist, c
             count += 1
     if count == 0:
         return 0, accurate, 0.0, 0.0
     for i in range(count):
-        c = int(pick[i])
+        c = int(lanes[PICK * LANES + i])
         for j in range(n):
             out[i, j] = lanes[_angle_row(n, j) + c]
-    first = int(pick[0])
-    return count, count, cep[first], cer[first]
+    ep, er = _errors(lanes, int(lanes[PICK * LANES]))
+    return count, count, ep, er
 
 
 @compiled
 def _work_size(n: int) -> int:
     """Floats of scratch :func:`_solutions` needs for an n-joint chain."""
-    return CANDIDATE * MAX_SOLUTIONS + 4 * LANES + _lanes_size(n) + SCRATCH + POLISH_SCRATCH
+    return CANDIDATE * MAX_SOLUTIONS + _lanes_size(n) + SCRATCH + POLISH_SCRATCH
 
 
 @compiled
@@ -682,13 +690,13 @@ def _report(
     else:
         n = int(g[N])
         size = _lanes_size(n)
-        lanes, errors = work[:size], work[size : size + 2]
+        lanes = work[:size]
         for j in range(n):  # (q0 in every lane)
             cos, sin = np.cos(q0[j]), np.sin(q0[j])
             for c in range(LANES):
                 lanes[LANES * (ROWS + j) + c], lanes[LANES * (ROWS + n + j) + c] = cos, sin
-        _check(g, lanes, 1, mmt(r, _mat(g, RT)), t, errors[:1], errors[1:])
-        ep, er = errors[0], errors[1]
+        _check(g, lanes, 1, mmt(r, _mat(g, RT)), t)
+        ep, er = _errors(lanes, 0)
         code = CODE_LIMITS_VIOLATED if accurate else CODE_UNREACHABLE
     out[RAW, 0], out[RAW, 1] = count, 0.5 * (ep * ep + (g[WEIGHT] * er) ** 2)
     out[RAW, 2], out[RAW, 3], out[RAW, 4] = ep, er, code
