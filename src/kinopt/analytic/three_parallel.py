@@ -208,6 +208,7 @@ def _straight_wrist(
 
 @compiled(inline="always")
 def _lane(lanes: FloatArray, row: int, c: int) -> float:
+    """Lane c's entry of a row of the lanes block."""
     return lanes[PAIRS * row + c]
 
 
@@ -219,6 +220,7 @@ def _lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int) -> Angle:
 
 @compiled(inline="always")
 def _set_lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int, a: Angle) -> None:
+    """The cosine and sine of the angle a into lane c of its rows."""
     lanes[PAIRS * cos_row + c], lanes[PAIRS * sin_row + c] = a[1], a[2]
 
 
@@ -308,7 +310,7 @@ def three_parallel_ik(
             continue
         for j in range(int(_lane(lanes, ROOTS, c))):
             q2, q3 = _lane_angle(lanes, C2 + j, S2 + j, c), _lane_angle(lanes, C3 + j, S3 + j, c)
-            q4 = (0.0, _lane(lanes, C4 + j, c), _lane(lanes, S4 + j, c))
+            q4 = _lane_angle(lanes, C4 + j, S4 + j, c)
             if prune and not (has_copy(q2, arcs, 1) and has_copy(q3, arcs, 2)
                               and has_copy(q4, arcs, 3)):  # fmt: skip
                 continue
