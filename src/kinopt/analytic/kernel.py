@@ -516,7 +516,7 @@ def _candidates(
         return three_parallel_ik(dh, dp, _mat(g, DRT), r6, t6, int(g[POSITION]), arcs, prune,
                                  hint, pairs, cand)  # fmt: skip
     return spherical_wrist_ik(dh, do, _vec(g, DC0), _vec(g, DS), _vec(g, DPT), _mat(g, DRT),
-                              int(g[POSITION]), r6, t6, arcs, prune, cand)  # fmt: skip
+                              int(g[POSITION]), r6, t6, arcs, prune, pairs, cand)  # fmt: skip
 
 
 @compiled

@@ -43,7 +43,7 @@ __all__ = ["sp2"]
 LENGTH_TOL = 1e-10
 
 
-@compiled
+@compiled(inline="always")
 def sp2(p1: Vec, p2: Vec, k1: Vec, k2: Vec) -> tuple[Angle, Angle, Angle, Angle, int, bool]:
     """(angle1_a, angle2_a, angle1_b, angle2_b, count, exact) of the module text."""
     n1, n2 = norm(p1), norm(p2)

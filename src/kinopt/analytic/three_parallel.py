@@ -86,10 +86,22 @@ from kinopt.analytic.vec3 import (
     sub,
 )  # fmt: skip
 
-__all__ = ["CANDIDATE", "POSITION_GENERAL", "POSITION_MEETING", "store", "three_parallel_ik"]
+__all__ = [
+    "CANDIDATE",
+    "PAIRS",
+    "POSITION_GENERAL",
+    "POSITION_MEETING",
+    "SCRATCH",
+    "lane",
+    "lane_angle",
+    "set_lane_angle",
+    "store",
+    "three_parallel_ik",
+]
 
 CANDIDATE = 12  # a candidate's entries in the family kernels' output: cosines, sines
-# three_parallel_ik's lanes block: PAIRS lanes (a (q1, q5) pair each) a row; its rows
+# a family kernel's lanes block: PAIRS lanes a row (three_parallel_ik: a (q1, q5) pair
+# each; spherical_wrist_ik: an arm solution (q1, q2, q3) each), SCRATCH floats; this one's rows
 PAIRS = 4
 C1, S1, C5, S5, C6, S6, C234, S234, VX, VY, VZ = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10
 # q3's roots, then q2 and q4 for each: two rows each (root 0, root 1)
@@ -207,19 +219,19 @@ def _straight_wrist(
 
 
 @compiled(inline="always")
-def _lane(lanes: FloatArray, row: int, c: int) -> float:
+def lane(lanes: FloatArray, row: int, c: int) -> float:
     """Lane c's entry of a row of the lanes block."""
     return lanes[PAIRS * row + c]
 
 
 @compiled(inline="always")
-def _lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int) -> Angle:
+def lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int) -> Angle:
     """Lane c's angle of its cosine and sine rows (the angle slot unused: 0)."""
     return (0.0, lanes[PAIRS * cos_row + c], lanes[PAIRS * sin_row + c])
 
 
 @compiled(inline="always")
-def _set_lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int, a: Angle) -> None:
+def set_lane_angle(lanes: FloatArray, cos_row: int, sin_row: int, c: int, a: Angle) -> None:
     """The cosine and sine of the angle a into lane c of its rows."""
     lanes[PAIRS * cos_row + c], lanes[PAIRS * sin_row + c] = a[1], a[2]
 
@@ -230,8 +242,8 @@ def _frames(
     p56: Vec,
 ) -> tuple[Mat, Mat, Vec, Vec]:  # fmt: skip
     """Lane c's R5, R16 = R1^T R06, u = p45 + R5 p56 and w = R1^T p16 - p12 (module text)."""
-    r1 = rotation(h1, _lane_angle(lanes, C1, S1, c))
-    r5 = rotation(h5, _lane_angle(lanes, C5, S5, c))
+    r1 = rotation(h1, lane_angle(lanes, C1, S1, c))
+    r5 = rotation(h5, lane_angle(lanes, C5, S5, c))
     return r5, mtm(r1, r06), add(p45, mv(r5, p56)), sub(mtv(r1, p16), p12)
 
 
@@ -243,11 +255,11 @@ def _wrist_and_elbow(
     """Steps 3-4's results for lane c: q6, q234, v and q3's roots with their count."""
     v = sub(w, mv(r234, u))
     a3, b3, n3, _ = sp3(p34, scale(-1.0, p23), h3, norm(v))
-    _set_lane_angle(lanes, C6, S6, c, q6)
-    _set_lane_angle(lanes, C234, S234, c, q234)
+    set_lane_angle(lanes, C6, S6, c, q6)
+    set_lane_angle(lanes, C234, S234, c, q234)
     lanes[PAIRS * VX + c], lanes[PAIRS * VY + c], lanes[PAIRS * VZ + c] = v
-    _set_lane_angle(lanes, C3, S3, c, a3)
-    _set_lane_angle(lanes, C3 + 1, S3 + 1, c, b3)
+    set_lane_angle(lanes, C3, S3, c, a3)
+    set_lane_angle(lanes, C3 + 1, S3 + 1, c, b3)
     lanes[PAIRS * ROOTS + c] = n3
 
 
@@ -294,23 +306,23 @@ def three_parallel_ik(
             _wrist_and_elbow(lanes, c, q6, q234, rotation(h2, q234), u, w, p23, p34, h3)
     for j in range(2):  # (step 5 for root j of every lane: q2, then q4)
         for c in range(PAIRS):
-            q3 = _lane_angle(lanes, C3 + j, S3 + j, c)
-            v = (_lane(lanes, VX, c), _lane(lanes, VY, c), _lane(lanes, VZ, c))
+            q3 = lane_angle(lanes, C3 + j, S3 + j, c)
+            v = (lane(lanes, VX, c), lane(lanes, VY, c), lane(lanes, VZ, c))
             q2, _ = sp1(add(p23, rotate(h3, q3, p34)), v, h2)
             # q4 = s4 (q234 - q2 - s3 q3)
-            q4 = angle_sum(angle_sum(_lane_angle(lanes, C234, S234, c), q2, -1.0), q3, -s3)
-            _set_lane_angle(lanes, C2 + j, S2 + j, c, q2)
-            _set_lane_angle(lanes, C4 + j, S4 + j, c, (0.0, q4[1], s4 * q4[2]))
+            q4 = angle_sum(angle_sum(lane_angle(lanes, C234, S234, c), q2, -1.0), q3, -s3)
+            set_lane_angle(lanes, C2 + j, S2 + j, c, q2)
+            set_lane_angle(lanes, C4 + j, S4 + j, c, (0.0, q4[1], s4 * q4[2]))
     count = 0
     for c in range(npairs):
-        q1, q5 = _lane_angle(lanes, C1, S1, c), _lane_angle(lanes, C5, S5, c)
-        q6 = _lane_angle(lanes, C6, S6, c)
+        q1, q5 = lane_angle(lanes, C1, S1, c), lane_angle(lanes, C5, S5, c)
+        q6 = lane_angle(lanes, C6, S6, c)
         if prune and not (has_copy(q1, arcs, 0) and has_copy(q5, arcs, 4)
                           and has_copy(q6, arcs, 5)):  # fmt: skip
             continue
-        for j in range(int(_lane(lanes, ROOTS, c))):
-            q2, q3 = _lane_angle(lanes, C2 + j, S2 + j, c), _lane_angle(lanes, C3 + j, S3 + j, c)
-            q4 = _lane_angle(lanes, C4 + j, S4 + j, c)
+        for j in range(int(lane(lanes, ROOTS, c))):
+            q2, q3 = lane_angle(lanes, C2 + j, S2 + j, c), lane_angle(lanes, C3 + j, S3 + j, c)
+            q4 = lane_angle(lanes, C4 + j, S4 + j, c)
             if prune and not (has_copy(q2, arcs, 1) and has_copy(q3, arcs, 2)
                               and has_copy(q4, arcs, 3)):  # fmt: skip
                 continue
