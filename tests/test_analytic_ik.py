@@ -444,6 +444,28 @@ def test_the_analytic_hot_path_is_made_once_and_takes_every_input_form(rng) -> N
             solver.solve(target, q0=bad_q)
 
 
+def test_every_kinova_solution_is_within_1e_12_m_by_the_chains_own_fk() -> None:
+    """Kinova's candidates land up to 1e-12 off (its URDF's axes meet only to 5e-13): the
+    kernel's check and SerialChain.fk measure the same error to ~1e-15, so a candidate the
+    check put a hair under 1e-12 could be 1.0002e-12 by the chain's FK (these three
+    sources, from the benchmark's 10,000, were: the polish bar now leaves a margin)."""
+    chain = chain_of("kinova")
+    solver = kinopt.IKSolver(chain, method="analytic")
+    for q in ([2.3276729850213407, 2.0434096262832853, 1.762062966365372, -0.26453064913910973,
+               2.995812419215004, 0.7238676024921342],
+              [-2.2443381750101596, 4.942427552435252, 4.579594954850503, -0.6140877491851002,
+               3.0954225335426653, -2.949539595392873],
+              [-1.0567036359932631, 4.0524185148406735, 1.6174923852697578, 0.13293595786718537,
+               3.9998594610819618, 2.7674663996408713]):  # fmt: skip
+        target = chain.fk(np.array(q))
+        res = solver.solve(target, q0=chain.default_start())
+        assert res.success
+        for s in res.solutions:
+            pose = chain.fk(s)
+            assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-12
+            assert kinopt.rotation_angle(pose, target) <= 1e-12
+
+
 def test_the_hot_path_uses_an_output_array_again_only_where_nothing_holds_it(rng) -> None:
     """A result, its q, its solutions or a view of them kept keeps its answer through later
     solves (each holds the output array); a loop that drops each result runs on two arrays,

@@ -107,8 +107,11 @@ FAMILY_THREE_PARALLEL = 0
 FAMILY_WRIST = 1
 # [m, rad] a candidate this close is returned as the decomposition found it (UR arms': ~1e-15;
 # a URDF whose axes meet or are parallel only to ~1e-13, as Kinova's, gives 3e-13 to 1e-12:
-# a polish step for all of them would cost more than the whole rest of the solve)
-CHECK_TOL = 1e-12
+# a polish step for all of them would cost more than the whole rest of the solve): 1e-12
+# (the bound kinopt promises) less a margin for the rounding by which another FK, such as
+# the chain's own, may measure the same error (~1e-15: a bar of exactly 1e-12 let 1.0002e-12
+# by SerialChain.fk through)
+CHECK_TOL = 0.99e-12
 POLISH_TOL = 1e-14
 POLISH_STEPS = 10
 SMALL_TURN = 1e-3  # [rad] a polish step below this turns the cosines and sines by Taylor
