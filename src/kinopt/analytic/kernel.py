@@ -38,10 +38,10 @@ rows 0-8 the state of the inward FK pass (the position, two columns of the rotat
 TURN_COS and TURN_SIN the cosines and sines of the joint being turned, JCOL a Jacobian
 column (rows at offsets known when compiling: the loops over lanes that read and write
 only those compile to vector instructions), EP and ER the check's position and rotation
-errors, PICK and ORDER the kept lanes nearest q0 first and their squared distances, then
-from ROWS a cosine row for each joint, a sine row for each, an ANGLE row for each (the
-candidates' angles, moved by the polish), six JACOBIAN rows for each and the six ERROR
-rows (:func:`_jacobians`).
+errors, PICK and ORDER the kept lanes nearest q0 first and their squared distances, DIST
+every lane's squared distance to q0, then from ROWS a cosine row for each joint, a sine
+row for each, an ANGLE row for each (the candidates' angles, moved by the polish), six
+JACOBIAN rows for each and the six ERROR rows (:func:`_jacobians`).
 
 Holding an end joint of a 7-joint chain at :math:`\theta` is a change of target for the 6R
 chain of the other six: with :math:`E_j(\theta)` joint j's motion (a rotation about its
@@ -124,8 +124,9 @@ MAX_SOLUTIONS = 8
 LANES = MAX_SOLUTIONS  # candidates :func:`_check` turns together (a row of its block)
 # the rows of the lanes block before the joints' (module text): 9 of state, the cosines
 # and the sines of the joint being turned, a Jacobian column (at offsets known when compiling),
-# the check's errors, the kept lanes nearest q0 first and their squared distances
-TURN_COS, TURN_SIN, JCOL, EP, ER, PICK, ORDER, ROWS = 9, 10, 11, 17, 18, 19, 20, 21
+# the check's errors, the kept lanes nearest q0 first and their squared distances, every
+# lane's squared distance
+TURN_COS, TURN_SIN, JCOL, EP, ER, PICK, ORDER, DIST, ROWS = 9, 10, 11, 17, 18, 19, 20, 21, 22
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
@@ -631,13 +632,12 @@ def _solutions(
                     for c in range(m):
                         if clamped >> c & 1 and max(_errors(lanes, c)) > CHECK_TOL:
                             inside &= ~(1 << c)
-        dist_at = JCOL * LANES  # (every lane's squared distance to q0: vector instructions)
-        for c in range(LANES):
-            lanes[dist_at + c] = 0.0
+        for c in range(LANES):  # (every lane's squared distance to q0: vector instructions)
+            lanes[DIST * LANES + c] = 0.0
         for j in range(n):
             at, ref = _angle_row(n, j), q0[j]
             for c in range(LANES):
-                lanes[dist_at + c] += (lanes[at + c] - ref) ** 2
+                lanes[DIST * LANES + c] += (lanes[at + c] - ref) ** 2
         for c in range(m):
             ep, er = _errors(lanes, c)
             if not (inside >> c & 1 and ep <= ACCURACY and er <= ACCURACY):
@@ -658,7 +658,7 @@ def _solutions(
                     break
             if duplicate:
                 continue
-            dist = lanes[dist_at + c]
+            dist = lanes[DIST * LANES + c]
             i = count  # (into its place among the kept lanes, nearest q0 first)
             while i > 0 and lanes[ORDER * LANES + i - 1] > dist:
                 lanes[ORDER * LANES + i] = lanes[ORDER * LANES + i - 1]

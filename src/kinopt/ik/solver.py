@@ -403,7 +403,7 @@ class IKSolver:
         any more (its result and every view of it gone: each holds a reference to it), else
         a new one is made: a loop that keeps each result only until the next (``res =
         solver.solve(t)``) or reads and drops it makes no array a solve (an allocation and
-        a free, with their cold memory, ~0.4 us of a UR5 call); a caller that keeps its
+        a free, with their cold memory, ~0.2 us of a UR5 call); a caller that keeps its
         results gets a new array for each, as always.
         """
         kernel: Any = analytic_kernel
