@@ -4,7 +4,8 @@ Numba keys a cached kernel on its own source file only, but kinopt's kernels inl
 callees (the optimizers into the IK drivers), so editing or upgrading one module can leave
 another module's cached machine code stale. At import we compare a stamp of every source
 file (name, size, mtime) with the one saved beside the cache; when it differs, kinopt's
-cache files are removed and Numba recompiles. Costs well under a millisecond.
+cache files are removed and Numba recompiles. Costs well under a millisecond. The cache
+is beside the sources (``__pycache__``), or under ``NUMBA_CACHE_DIR`` where that is set.
 """
 
 from __future__ import annotations
@@ -13,8 +14,10 @@ import hashlib
 import os
 from pathlib import Path
 
+from numba.core import config
+from numba.core.caching import _CacheLocator
+
 _PACKAGE = Path(__file__).resolve().parent
-_STAMP = _PACKAGE / "__pycache__" / "kinopt-sources.stamp"
 
 
 def _stamp() -> str:
@@ -25,6 +28,17 @@ def _stamp() -> str:
     return digest.hexdigest()
 
 
+def _cache_folders() -> list[Path]:
+    """The folders Numba keeps kinopt's cache in: each package folder's ``__pycache__``, or
+    their counterparts under ``NUMBA_CACHE_DIR`` (Numba's own naming)."""
+    folders = sorted({p.parent for p in _PACKAGE.rglob("*.py")})
+    store = getattr(config, "CACHE_DIR", "")  # (NUMBA_CACHE_DIR, read by Numba at import)
+    if store:
+        return [Path(store) / _CacheLocator.get_suitable_cache_subpath(str(d / "x.py"))
+                for d in folders]  # fmt: skip
+    return [d / "__pycache__" for d in folders]
+
+
 def refresh_numba_cache() -> bool:
     """Remove kinopt's Numba cache files if any source changed since they were written.
 
@@ -32,18 +46,24 @@ def refresh_numba_cache() -> bool:
     """
     try:
         stamp = _stamp()
-        if _STAMP.is_file() and _STAMP.read_text() == stamp:
+        folders = _cache_folders()
+        if not folders:
+            return False
+        saved = folders[0] / "kinopt-sources.stamp"  # (the package folder's cache)
+        if saved.is_file() and saved.read_text() == stamp:
             return False
         removed = False
-        for cache in _PACKAGE.rglob("__pycache__"):
+        for cache in folders:
+            if not cache.is_dir():
+                continue
             for f in cache.iterdir():
                 if f.suffix in (".nbi", ".nbc"):
                     f.unlink(missing_ok=True)
                     removed = True
-        _STAMP.parent.mkdir(exist_ok=True)
-        tmp = _STAMP.with_suffix(f".{os.getpid()}.tmp")
+        saved.parent.mkdir(parents=True, exist_ok=True)
+        tmp = saved.with_suffix(f".{os.getpid()}.tmp")
         tmp.write_text(stamp)
-        tmp.replace(_STAMP)
+        tmp.replace(saved)
         return removed
     except OSError:
         return False
