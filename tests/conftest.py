@@ -65,3 +65,10 @@ def talos():
     robot = Robot.from_urdf(ROBOTS_DIR / "talos_data/robots/talos_reduced.urdf", floating_base=True)
     srdf = ROBOTS_DIR / "talos_data/srdf/talos.srdf"
     return robot, robot.srdf_configuration(srdf, "half_sitting")
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """The compile-cache tests last: their fresh processes copy the package's cache as the
+    rest of the suite left it, so they load what it compiled instead of compiling it again
+    (each file stays whole for pytest-xdist's --dist loadfile)."""
+    items.sort(key=lambda item: item.nodeid.startswith("tests/test_compile_cache"))

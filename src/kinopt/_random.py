@@ -8,9 +8,10 @@ pure function of (seed, counter): every target of a batch draws its own reproduc
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, uint64
+from numba import uint64
 
 from kinopt._intrinsics import float_bits
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 
 _GOLDEN = uint64(0x9E3779B97F4A7C15)
@@ -18,7 +19,7 @@ _M1 = uint64(0xBF58476D1CE4E5B9)
 _M2 = uint64(0x94D049BB133111EB)
 
 
-@njit(cache=True)
+@kernel
 def splitmix64(state: np.uint64) -> tuple[np.uint64, np.uint64]:
     """One SplitMix64 step: returns (new state, 64 random bits)."""
     state = uint64(state + _GOLDEN)
@@ -28,7 +29,7 @@ def splitmix64(state: np.uint64) -> tuple[np.uint64, np.uint64]:
     return state, uint64(z ^ (z >> uint64(31)))
 
 
-@njit(cache=True)
+@kernel
 def uniform_fill(state: np.uint64, lo: FloatArray, hi: FloatArray, out: FloatArray) -> np.uint64:
     """Fill ``out`` with independent uniform draws in [lo_i, hi_i); returns the new state."""
     for i in range(out.shape[0]):
@@ -38,7 +39,7 @@ def uniform_fill(state: np.uint64, lo: FloatArray, hi: FloatArray, out: FloatArr
     return state
 
 
-@njit(cache=True)
+@kernel
 def mix_values(state: np.uint64, values: FloatArray) -> np.uint64:
     """Fold the exact bits of every entry of the 1-D ``values`` into a SplitMix64 state.
 

@@ -8,15 +8,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numba import njit
 from numpy.typing import NDArray
 
+from kinopt._jit import kernel
 from kinopt.errors import KinoptError
 
 FloatArray = NDArray[np.float64]
 
 
-@njit(cache=True)
+@kernel
 def all_finite(a: FloatArray) -> bool:
     """True if no entry of the 1-D array is NaN or +-inf (a compiled loop: ~0.2 us)."""
     for i in range(a.shape[0]):
@@ -25,7 +25,7 @@ def all_finite(a: FloatArray) -> bool:
     return True
 
 
-@njit(cache=True)
+@kernel
 def first_outside(q: FloatArray, lower: FloatArray, upper: FloatArray) -> int:
     """Index of the first i with q_i outside [lower_i, upper_i], or -1 if none."""
     for i in range(q.shape[0]):

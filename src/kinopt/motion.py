@@ -36,14 +36,13 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
-import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float, as_vector
 from kinopt.collision.bodies import (
     BUFFER,
@@ -58,7 +57,7 @@ from kinopt.ik import IKSolver
 from kinopt.models.planar import PlanarArm, planar_residual
 from kinopt.optimize.auglag import AugLagOptions, AugLagRule
 from kinopt.optimize.barrier import BarrierOptions, BarrierRule, box_barrier, box_step_limit
-from kinopt.optimize.bfgs import BFGSOptions, bfgs
+from kinopt.optimize.bfgs import BFGSOptions, BFGSParams, bfgs_kernel, run_bfgs
 from kinopt.optimize.ipm import ipm, ipm_kernel
 from kinopt.optimize.nlp import ConstrainedProblem, NLPOptions, NLPParams
 from kinopt.optimize.outer import ConstrainedResult, OuterHistory, outer_loop
@@ -77,7 +76,7 @@ CAP_BAND = 0.05
 _MU, _BETA, _LAM = 0, 1, 2
 
 
-@njit(cache=True)
+@kernel
 def _path(theta: FloatArray, phi: FloatArray, s: int, psi: FloatArray) -> None:
     """psi (s+1, n): psi_0 = theta, psi_k = theta + (1/s) sum_{i<=k} phi_i; phi flat (s n,)."""
     n = theta.shape[0]
@@ -88,7 +87,7 @@ def _path(theta: FloatArray, phi: FloatArray, s: int, psi: FloatArray) -> None:
             psi[k + 1, j] = psi[k, j] + phi[k * n + j] / s
 
 
-@njit(cache=True)
+@kernel
 def _clearance_term(
     lengths: FloatArray, q: FloatArray, coll: Any, weights: FloatArray, base: int, mu: float,
     rk: FloatArray, jk: FloatArray, grad: FloatArray,
@@ -107,7 +106,7 @@ def _clearance_term(
     return out
 
 
-@njit(cache=True)
+@kernel
 def motion_merit(phi: FloatArray, args: Any, g: FloatArray) -> float:
     """Merit M(phi) [rad^2] and its gradient into g; args see :func:`build_motion`.
 
@@ -168,7 +167,7 @@ def motion_merit(phi: FloatArray, args: Any, g: FloatArray) -> float:
     return merit
 
 
-@njit(cache=True)
+@kernel
 def motion_step_limit(phi: FloatArray, p: FloatArray, args: Any) -> float:
     """Largest alpha keeping every psi_k (k >= 1) of phi + alpha p within the limits."""
     _lengths, _target, theta, lower, upper, s, weights = args[:7]
@@ -186,7 +185,14 @@ def motion_step_limit(phi: FloatArray, p: FloatArray, args: Any) -> float:
     return alpha
 
 
-@njit(cache=True)
+@kernel
+def motion_bfgs(args: Any, x0: FloatArray, params: BFGSParams, history: FloatArray) -> Any:
+    """BFGS on :func:`motion_merit`, each line search capped by :func:`motion_step_limit`
+    (the cached entry of :func:`~kinopt.optimize.bfgs.run_bfgs`)."""
+    return bfgs_kernel(motion_merit, motion_step_limit, args, x0, params, history)
+
+
+@kernel
 def motion_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
@@ -259,14 +265,14 @@ def motion_evaluate(
     return f
 
 
-@njit(cache=True)
+@kernel
 def motion_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     """SQP on :func:`motion_evaluate` (cached entry point, :mod:`kinopt.optimize.entries`)."""
     return sqp_kernel(motion_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
+@kernel
 def motion_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     """The interior point on :func:`motion_evaluate` (cached entry point)."""
@@ -593,7 +599,7 @@ def _inner_solver(problem: MotionProblem, opts: BFGSOptions) -> Any:
 
     def inner(x0: FloatArray, mu: float, lam: FloatArray, beta: float) -> OptimizeResult:
         args = problem.args(mu, lam, beta)
-        return bfgs(motion_merit, x0, args=args, step_limit=motion_step_limit, options=opts)
+        return run_bfgs(motion_bfgs, x0, args=args, options=opts)
 
     return inner
 
@@ -733,7 +739,8 @@ def plan_motion(
         starts: how many starts to solve from, in the order above; None (default): up to
             SEARCH_STARTS (8) within ``budget``.
         budget: wall-clock budget of the search [s] (read between starts; the first always
-            runs); None: no limit.
+            runs; time spent loading or compiling kernels is not counted); None: no limit.
+            A search it stops before any start met the constraint is TIME_BUDGET.
         seed: seed of the IK and random starts (>= 0).
         phi0: (stages, n) first start instead of phi = 0 (a warm start); its path must lie
             strictly inside the limits.
@@ -779,11 +786,11 @@ def plan_motion(
         if problem.has_limits and _margin(problem, problem.path(first)) <= 0.0:
             raise KinoptError("phi0 must give a path strictly inside the limits")
         first, first_label = first.copy(), "given phi0"
-    deadline = None if budget is None else time.perf_counter() + budget
+    deadline = None if budget is None else solve_clock() + budget
     outcomes: list[ConstrainedResult] = []
     labels: list[str] = []
     for x0, label in _search_starts(problem, first, first_label, count, seed):
-        if outcomes and deadline is not None and time.perf_counter() > deadline:
+        if outcomes and deadline is not None and solve_clock() > deadline:
             break
         outcomes.append(
             _solve_clear(
@@ -799,7 +806,7 @@ def plan_motion(
             )
         )
         labels.append(label)
-    return _best_plan(problem, outcomes, labels, method, tol, searched=count > 1)
+    return _best_plan(problem, outcomes, labels, method, tol, count=count)
 
 
 def _search_starts(
@@ -941,9 +948,12 @@ def _best_plan(
     method: str,
     tol: float,
     *,
-    searched: bool,
+    count: int,
 ) -> MotionPlan:
-    """Re-check each start's plan; return the lowest-energy success (else the least violation)."""
+    """Re-check each start's plan; return the lowest-energy success (else the least
+    violation). ``count``: the starts the search was to solve (fewer ran if the budget
+    was spent)."""
+    searched = count > 1
     checked = []
     for out in outcomes:
         if problem.bodies is not None:
@@ -993,6 +1003,23 @@ def _best_plan(
     elif margin < 0.0:
         status = Status.LIMITS_VIOLATED
         message = f"the plan leaves the limits by {-margin:.3g} rad"
+    elif (gap := _workspace_gap(problem)) > tol:
+        status = Status.UNREACHABLE
+        message = (
+            f"target lies {gap:.6g} m outside the workspace; the returned plan ends "
+            f"{violation:.6g} m from it"
+        )
+    elif len(outcomes) < count:
+        status = Status.TIME_BUDGET
+        found = (
+            "the best meets the target but is not proven collision-free"
+            if violation <= tol
+            else f"none met the constraint yet (best violation {violation:.3g} m > tol {tol:g} m)"
+        )
+        message = (
+            f"budget spent after {len(outcomes)} of {count} starts: {found}; a larger budget "
+            "tries the other starts; the returned plan is the best feasible one found"
+        )
     elif problem.bodies is not None and violation <= tol:
         status = Status.IN_COLLISION
         name, dist = _clearance(problem, path)
@@ -1001,12 +1028,6 @@ def _best_plan(
             f"(margin {problem.margin:g} m)"
             + ("" if dist < problem.margin else ", or a segment is not proven free")
             + "; more stages or starts may find a way around"
-        )
-    elif (gap := _workspace_gap(problem)) > tol:
-        status = Status.UNREACHABLE
-        message = (
-            f"target lies {gap:.6g} m outside the workspace; the returned plan ends "
-            f"{violation:.6g} m from it"
         )
     else:
         status = Status.INFEASIBLE if out.status is not Status.MAX_ITER else Status.MAX_ITER

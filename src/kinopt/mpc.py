@@ -77,13 +77,12 @@ limit, the velocity clipped so the next position stays inside the limits (status
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector
 from kinopt.collision.bodies import (
     chain_clearance_constraints,
@@ -123,7 +122,7 @@ FEASIBLE_TOL = 1e-9
 LATER_STAGE_SLACK = 0.5
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
                c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """f, g, h, c, jac of the plan (module text), ``stage(q, k, stage_data, r, jr, ce, cje,
@@ -192,7 +191,7 @@ def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, 
     return f
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _braking_rows(x: FloatArray, brake: Any, n: int, stages: int, row0: int, order: int,
                   c: FloatArray, jac: FloatArray) -> None:  # fmt: skip
     """The terminal braking rows (module text): per joint, u - q_N - max(v_N, 0)^2 / (2 a)
@@ -220,7 +219,7 @@ def _braking_rows(x: FloatArray, brake: Any, n: int, stages: int, row0: int, ord
                 jac[row0 + n + j, last - n + j] = dd
 
 
-@njit(cache=True)
+@kernel
 def _planar_stage(
     q: FloatArray, k: int, stage_data: Any, r: FloatArray, jr: FloatArray, ce: FloatArray,
     cje: FloatArray, cc: FloatArray, cj: FloatArray,
@@ -236,7 +235,7 @@ def _planar_stage(
     clearance_inequalities(count, cc, cj, band)
 
 
-@njit(cache=True)
+@kernel
 def _chain_stage(
     q: FloatArray, k: int, stage_data: Any, r: FloatArray, jr: FloatArray, ce: FloatArray,
     cje: FloatArray, cc: FloatArray, cj: FloatArray,
@@ -252,27 +251,27 @@ def _chain_stage(
     clearance_inequalities(count, cc, cj, band)
 
 
-@njit(cache=True)
+@kernel
 def planar_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
                         h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """The :mod:`kinopt.optimize.nlp` callback of a planar arm's plan (module text)."""
     return _mpc_terms(_planar_stage, x, data, order, g, h, c, jac)
 
 
-@njit(cache=True)
+@kernel
 def chain_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
                        h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """The :mod:`kinopt.optimize.nlp` callback of a serial chain's plan (module text)."""
     return _mpc_terms(_chain_stage, x, data, order, g, h, c, jac)
 
 
-@njit(cache=True)
+@kernel
 def planar_mpc_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                    upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(planar_mpc_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
+@kernel
 def chain_mpc_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                   upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(chain_mpc_evaluate, data, x0, lam0, lower, upper, meq, params)
@@ -359,8 +358,9 @@ class MPC:
         effort_weight (> 0), smoothness_weight (>= 0), posture_weight (>= 0): w_e, w_s, w_p
             of the module text; posture: (n,) the posture q-bar [rad] (None: the first state
             stepped from, again after reset()).
-        time_budget: seconds per tick (default 1.5 ms; None: up to MAX_CHUNKS chunks of
-            CHUNK iterations, the same iterations on every machine).
+        time_budget: seconds of solving per tick (loading or compiling kernels not counted;
+            default 1.5 ms; None: up to MAX_CHUNKS chunks of CHUNK iterations, the same
+            iterations on every machine).
     """
 
     def __new__(cls, model: Any = None, *args: Any, **kwargs: Any) -> MPC:
@@ -472,7 +472,6 @@ class MPC:
         self._vmax = np.tile(self.velocity_limit, (self.horizon, 1))
         self._amax = np.tile(self.acceleration_limit, (self.horizon, 1))
         self._chunk_time = 0.0
-        self._loaded = False
         self._lo = np.asarray(lower, dtype=np.float64)
         self._hi = np.asarray(upper, dtype=np.float64)
         self._lower = np.tile(lower, self.horizon)
@@ -604,7 +603,7 @@ class MPC:
         target predicted at each stage), among ``scene`` (the obstacles moved, held over the
         horizon; or a sequence of ``horizon`` Scenes, the obstacles predicted at each stage;
         None: as before)."""
-        start = time.perf_counter()
+        start = solve_clock()
         q0, v0 = self._state(state)
         if scene is not None:
             self._stage_scenes(scene)
@@ -626,11 +625,11 @@ class MPC:
             if (
                 self.time_budget is not None
                 and chunk
-                and (time.perf_counter() - start + self._chunk_time > self.time_budget)
+                and (solve_clock() - start + self._chunk_time > self.time_budget)
             ):  # another chunk would likely overrun the budget
                 status = Status.TIME_BUDGET
                 break
-            began = time.perf_counter()
+            began = solve_clock()
             meq = stages * self._me
             raw = self._entry(data, x, lam, self._lower, self._upper, meq, self._params)
             res = result_of(raw, meq)
@@ -640,11 +639,9 @@ class MPC:
             x, lam = res.x, res.lam
             v = self._feasible(q0, v0, x, data, res.kkt[1] <= MPC_TOL)
             # the chunks' duration expected: the latest at once if longer, else decaying to it
-            spent = time.perf_counter() - began
-            if self._loaded:  # (the first chunk ever loads the compiled kernels)
-                expected = max(spent, 0.8 * self._chunk_time + 0.2 * spent)
-                self._chunk_time = min(expected, self.time_budget or expected)
-            self._loaded = True
+            spent = solve_clock() - began
+            expected = max(spent, 0.8 * self._chunk_time + 0.2 * spent)
+            self._chunk_time = min(expected, self.time_budget or expected)
             if v is not None:
                 best, best_x = v, x
             if res.status == Status.CONVERGED and v is not None:
@@ -665,7 +662,7 @@ class MPC:
         self._v = best.copy()
         plan = np.vstack([q0, best_x.reshape(stages, n)])
         return MPCCommand(self._command(best), status, self._configurations(plan), iterations,
-                          time.perf_counter() - start, self._tracking_error(targets, plan),
+                          solve_clock() - start, self._tracking_error(targets, plan),
                           feasible)  # fmt: skip
 
     def _command(self, v: FloatArray) -> FloatArray:

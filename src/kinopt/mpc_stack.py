@@ -36,8 +36,8 @@ from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.collision.scene import Scene
 from kinopt.errors import KinoptError
@@ -64,7 +64,7 @@ HARD_TOL = 1e-5
 LATER_STAGE_SLACK = 1e-4
 
 
-@njit(cache=True)
+@kernel
 def stack_configuration(x: FloatArray, q0: FloatArray, rot0: FloatArray, floating: bool,
                         v: FloatArray, q: FloatArray) -> None:  # fmt: skip
     """q = q(x) of the module text into ``q`` (nq,); v (nv,) scratch."""
@@ -82,7 +82,7 @@ def stack_configuration(x: FloatArray, q0: FloatArray, rot0: FloatArray, floatin
     robot_integrate(floating, q0, v, q)
 
 
-@njit(cache=True)
+@kernel
 def _stack_stage(
     x: FloatArray, k: int, stage_data: Any, r: FloatArray, jr: FloatArray, ce: FloatArray,
     cje: FloatArray, cc: FloatArray, cj: FloatArray,
@@ -125,14 +125,14 @@ def _stack_stage(
             cj[i, c] = -jac[row, c]
 
 
-@njit(cache=True)
+@kernel
 def stack_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
                        h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """The :mod:`kinopt.optimize.nlp` callback of a task stack's plan (module text)."""
     return _mpc_terms(_stack_stage, x, data, order, g, h, c, jac)
 
 
-@njit(cache=True)
+@kernel
 def stack_mpc_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                   upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(stack_mpc_evaluate, data, x0, lam0, lower, upper, meq, params)

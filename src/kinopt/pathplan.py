@@ -40,12 +40,11 @@ from __future__ import annotations
 
 import itertools
 import math
-import time
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float
 from kinopt.collision.bodies import (
     BUFFER,
@@ -94,7 +93,7 @@ SHAKE = 0.02
 VIA_SPREAD = 6
 
 
-@njit(cache=True)
+@kernel
 def chain_penalty(
     q: FloatArray, pargs: Any, grad: FloatArray, hess: FloatArray
 ) -> tuple[float, float]:
@@ -158,7 +157,7 @@ def chain_penalty(
     return v, nearest
 
 
-@njit(cache=True)
+@kernel
 def planar_penalty(
     q: FloatArray, pargs: Any, grad: FloatArray, hess: FloatArray
 ) -> tuple[float, float]:
@@ -183,7 +182,7 @@ def planar_penalty(
     return v, nearest
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _add_hinge(h: float, a: FloatArray, grad: FloatArray, hess: FloatArray) -> None:
     """The hinge h = need - d (grad d = a) into the gradient (-2 h a) and GN Hessian (2 a a')."""
     n = a.shape[0]
@@ -193,7 +192,7 @@ def _add_hinge(h: float, a: FloatArray, grad: FloatArray, hess: FloatArray) -> N
             hess[i, j] += 2.0 * a[i] * a[j]
 
 
-@njit(cache=True)
+@kernel(inline="always")
 def path_merit(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, penalty: Any, pargs: Any,
     mu: float, sample_k: np.ndarray, sample_t: FloatArray, diag: FloatArray, off: FloatArray,
@@ -263,7 +262,7 @@ def path_merit(
     return energy + half * pen, nearest
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _waypoint(x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, k: int,
               out: FloatArray) -> None:  # fmt: skip
     """psi_k into out: q_a, the free waypoints of x, q_b."""
@@ -277,7 +276,7 @@ def _waypoint(x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, k: int,
             out[j] = x[(k - 1) * n + j]
 
 
-@njit(cache=True)
+@kernel
 def block_tridiagonal_solve(
     diag: FloatArray, off: FloatArray, damping: float, rhs: FloatArray, out: FloatArray
 ) -> bool:
@@ -330,7 +329,7 @@ def block_tridiagonal_solve(
     return True
 
 
-@njit(cache=True)
+@kernel
 def _fix_bound_variables(
     x: FloatArray, g: FloatArray, lower: FloatArray, upper: FloatArray, diag: FloatArray,
     off: FloatArray, rhs: FloatArray,
@@ -355,7 +354,7 @@ def _fix_bound_variables(
         rhs[i] = 0.0
 
 
-@njit(cache=True)
+@kernel(inline="always")
 def gauss_newton_path(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, penalty: Any, pargs: Any,
     mu: float, sample_k: np.ndarray, sample_t: FloatArray, lower: FloatArray,
@@ -422,6 +421,29 @@ def gauss_newton_path(
     return it, evals, f, near
 
 
+@kernel
+def chain_path_solve(
+    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, pargs: Any, mu: float,
+    sample_k: np.ndarray, sample_t: FloatArray, lower: FloatArray, upper: FloatArray,
+    max_iter: int, rtol: float,
+) -> tuple[int, int, float, float]:  # fmt: skip
+    """:func:`gauss_newton_path` with :func:`chain_penalty` (a cached entry: no function
+    reaches it as an argument, see :mod:`kinopt._jit`)."""
+    return gauss_newton_path(x, qa, qb, s, chain_penalty, pargs, mu, sample_k, sample_t,
+                             lower, upper, max_iter, rtol)  # fmt: skip
+
+
+@kernel
+def planar_path_solve(
+    x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, pargs: Any, mu: float,
+    sample_k: np.ndarray, sample_t: FloatArray, lower: FloatArray, upper: FloatArray,
+    max_iter: int, rtol: float,
+) -> tuple[int, int, float, float]:  # fmt: skip
+    """:func:`gauss_newton_path` with :func:`planar_penalty` (the same for a planar arm)."""
+    return gauss_newton_path(x, qa, qb, s, planar_penalty, pargs, mu, sample_k, sample_t,
+                             lower, upper, max_iter, rtol)  # fmt: skip
+
+
 def plan_path(
     model: SerialChain | PlanarArm,
     q_start: Any,
@@ -454,15 +476,15 @@ def plan_path(
             in time lines through a random collision-free configuration; it stops at the
             first ``best_of`` successes and returns the lowest-energy one.
         budget: wall-clock budget [s] of the search (the straight line's solve may use
-            FIRST_SHARE of it, the seeded starts the rest; read between penalty weights);
-            None: no limit.
+            FIRST_SHARE of it, the seeded starts the rest; read between penalty weights;
+            time spent loading or compiling kernels is not counted); None: no limit.
         seed: seed of the random starts.
 
     Returns:
         A :class:`~kinopt.MotionPlan` (``velocities`` phi_k = s (psi_k - psi_{k-1})), a
         success only if every waypoint and stage middle is ``margin`` clear and every stage
-        is proven collision-free by the swept check; IN_COLLISION otherwise, with the
-        closest link or pair.
+        is proven collision-free by the swept check; otherwise TIME_BUDGET where the budget
+        cut the search short, else IN_COLLISION, with the closest link or pair.
     """
     if not isinstance(model, SerialChain | PlanarArm):
         raise KinoptError(
@@ -497,14 +519,13 @@ def plan_path(
     check_q_clear(bodies, qa, scene, "q_start", self_collision)
     check_q_clear(bodies, qb, scene, "q_goal", self_collision)
     search = _PathSearch(bodies, scene, m, self_collision, qa, qb, s, lo, hi)
-    search.compile()  # before the clock starts: a first call compiles for seconds
-    deadline = None if budget is None else time.perf_counter() + budget
+    deadline = None if budget is None else solve_clock() + budget
     rng = np.random.default_rng(seed)
     tried: list[_Attempt] = []
     labels: list[str] = []
     for index in range(count):
-        if index and deadline is not None and time.perf_counter() > deadline:
-            break
+        if index and deadline is not None and solve_clock() > deadline:
+            break  # (the plan says the budget was spent after `index` starts)
         seeded = None if index == 0 else search.sampled(rng, deadline)
         if index == 0:
             label, x0 = "straight line", search.line()
@@ -515,20 +536,22 @@ def plan_path(
         # the straight line may use FIRST_SHARE of the budget, the rest is the seeds'
         stop = deadline
         if index == 0 and budget is not None:
-            stop = time.perf_counter() + FIRST_SHARE * budget
+            stop = solve_clock() + FIRST_SHARE * budget
         tried.append(search.solve(x0, straight=index == 0, rng=rng, deadline=stop))
         labels.append(label)
         if sum(a.ok for a in tried) >= best_of:
             break
-    return search.plan(tried, labels)
+    return search.plan(tried, labels, count)
 
 
 class _Attempt:
-    """One start's outcome: free waypoints x, whether it is a proven success, the rounds."""
+    """One start's outcome: free waypoints x, whether it is a proven success, the rounds,
+    and whether the budget stopped it."""
 
     def __init__(self, x: FloatArray, ok: bool, rounds: list[tuple[float, float, int, float]],
-                 nit: int, nfev: int) -> None:  # fmt: skip
+                 nit: int, nfev: int, timed_out: bool = False) -> None:  # fmt: skip
         self.x, self.ok, self.rounds, self.nit, self.nfev = x, ok, rounds, nit, nfev
+        self.timed_out = timed_out
 
 
 class _PathSearch:
@@ -545,24 +568,14 @@ class _PathSearch:
         self.coll = bodies.kernel_data(scene, margin, self_collision)
         self.swept = SweptCheck(bodies, scene, margin, self_collision)
         self.need = margin + BUFFER
-        self.penalty: Any
+        self.path_solve: Any  # one penalty weight's Gauss-Newton solve
         if isinstance(bodies, ChainBodies):
-            self.penalty = chain_penalty
+            self.path_solve = chain_path_solve
             self.pargs: tuple[Any, ...] = (*bodies.chain.fk_data, self.coll, self.need + INFLATE)
         else:  # rows asking for the penalty's clearance
             inflated = bodies.kernel_data(scene, margin + INFLATE, self_collision)
-            self.penalty = planar_penalty
+            self.path_solve = planar_path_solve
             self.pargs = (bodies.arm.lengths, inflated, max(self.rows, 1))
-
-    def compile(self) -> None:
-        """Compile the solver's kernels for this problem's types (a no-op once cached)."""
-        x = self.line()
-        if self.s > 1:
-            one = np.ones(1, dtype=np.int64)
-            gauss_newton_path(x, self.qa, self.qb, self.s, self.penalty, self.pargs, 1.0, one,
-                              np.ones(1), self.lo, self.hi, 0, 1.0)  # fmt: skip
-        self.clear_at_samples(x, np.array([[1.0, 1.0]]))
-        self.swept.clear(self.qa, self.qa)
 
     def line(self) -> FloatArray:
         t = np.arange(1, self.s)[:, None] / self.s
@@ -645,10 +658,10 @@ class _PathSearch:
             st = np.ascontiguousarray(samples[:, 1])
             before = -np.inf
             while True:
-                if deadline is not None and time.perf_counter() > deadline:
-                    return _Attempt(x, False, rounds, nit, nfev)
-                it, ev, f, near = gauss_newton_path(
-                    x, self.qa, self.qb, self.s, self.penalty, self.pargs, mu, sk, st,
+                if deadline is not None and solve_clock() > deadline:
+                    return _Attempt(x, False, rounds, nit, nfev, timed_out=True)
+                it, ev, f, near = self.path_solve(
+                    x, self.qa, self.qb, self.s, self.pargs, mu, sk, st,
                     self.lo, self.hi, GN_ITER, GN_RTOL,
                 )  # fmt: skip
                 nit += it
@@ -670,7 +683,9 @@ class _PathSearch:
             mu = max(MU_START, mu / 100.0)  # room to move for the new samples
         return _Attempt(x, False, rounds, nit, nfev)
 
-    def plan(self, tried: list[_Attempt], labels: list[str]) -> MotionPlan:
+    def plan(self, tried: list[_Attempt], labels: list[str], count: int) -> MotionPlan:
+        """The lowest-energy success of ``tried`` (of the ``count`` starts the search may
+        solve), else the failure that came closest to clearing."""
         s = self.s
         energies = np.array([self.energy(a.x) if a.ok else np.nan for a in tried])
         ok_idx = [i for i, a in enumerate(tried) if a.ok]
@@ -694,6 +709,15 @@ class _PathSearch:
                 f"the swept check; energy {energies[best]:.6g}"
                 + (f", from start {best} ({labels[best]})" if best else ", the straight line")
                 + (" (the global minimum)" if not att.rounds else "")
+            )
+        elif len(tried) < count or any(a.timed_out for a in tried):
+            status = Status.TIME_BUDGET
+            cut = sum(a.timed_out for a in tried)
+            message = (
+                f"budget spent after {len(tried)} of {count} starts"
+                + (f" ({cut} stopped by it)" if cut else "")
+                + f", no collision-free plan found yet: the best comes {closest[1]:.4g} m "
+                f"close ({closest[0]}; margin {self.margin:g} m); a larger budget may find one"
             )
         else:
             status = Status.IN_COLLISION

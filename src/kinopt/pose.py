@@ -17,15 +17,15 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 
 __all__ = ["pose", "quaternion_wxyz", "rotation_angle", "so3_log"]
 
 
-@njit(cache=True)
+@kernel
 def so3_log(e: FloatArray, out: FloatArray) -> float:
     """Rotation vector of the 3x3 rotation e into ``out`` (3,); returns its angle in [0, pi]."""
     theta, x, y, z, _s, _c = so3_log_sin_cos(
@@ -37,7 +37,7 @@ def so3_log(e: FloatArray, out: FloatArray) -> float:
     return theta
 
 
-@njit(cache=True)
+@kernel
 def so3_log_sin_cos(
     e00: float,
     e01: float,
@@ -78,7 +78,7 @@ def so3_log_sin_cos(
     return theta, k * ux, k * uy, k * uz, s, c
 
 
-@njit(cache=True)
+@kernel
 def so3_exp(w: FloatArray, out: FloatArray) -> None:
     r"""The rotation exp([w]x) of the rotation vector w (3,) into ``out`` (3, 3) (Rodrigues:
     :math:`I + \frac{\sin\theta}{\theta}[w]_\times + \frac{1 - \cos\theta}{\theta^2}
@@ -91,7 +91,7 @@ def so3_exp(w: FloatArray, out: FloatArray) -> None:
     _skew_series(w, 1.0, -a, b, out)
 
 
-@njit(cache=True)
+@kernel
 def so3_right_jacobian(w: FloatArray, out: FloatArray) -> None:
     r"""The right Jacobian of SO(3) at w into ``out`` (3, 3): exp([w + d]x) = exp([w]x)
     exp([J_r d]x) to first order, :math:`J_r = I - \frac{1 - \cos\theta}{\theta^2}
@@ -106,7 +106,7 @@ def so3_right_jacobian(w: FloatArray, out: FloatArray) -> None:
     _skew_series(w, 1.0, a, b, out)
 
 
-@njit(cache=True)
+@kernel
 def _skew_series(w: FloatArray, c0: float, c1: float, c2: float, out: FloatArray) -> None:
     """out = c0 I - c1 [w]x + c2 [w]x^2."""
     x, y, z = w[0], w[1], w[2]
@@ -117,7 +117,7 @@ def _skew_series(w: FloatArray, c0: float, c1: float, c2: float, out: FloatArray
             out[i, j] = (c0 if i == j else 0.0) - c1 * k[i][j] + c2 * k2
 
 
-@njit(cache=True)
+@kernel
 def left_jacobian_inverse_coefficient(theta: float, sin_theta: float, cos_theta: float) -> float:
     """c(theta) = 1/theta^2 - (1 + cos theta) / (2 theta sin theta) in
     J_l^{-1} = I - 1/2 [rho]x + c [rho]x^2 (series below 1e-5 rad)."""
@@ -192,7 +192,7 @@ def quaternion_wxyz(t: Any) -> FloatArray:
     return np.array([w, x, y, z])
 
 
-@njit(cache=True)
+@kernel
 def pose_error_rows(
     pose: FloatArray,
     target: FloatArray,
@@ -254,7 +254,7 @@ def pose_error_rows(
         jac[5, k] = weight * (j20 * wx + j21 * wy + j22 * wz)
 
 
-@njit(cache=True)
+@kernel
 def pose_features(pose: FloatArray, weight: float, m: int, out: FloatArray) -> None:
     """A point in R^12 (m = 6) or R^3 (m = 3) whose distances approximate pose distances.
 

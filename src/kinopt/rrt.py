@@ -16,11 +16,11 @@ a resolution of 1 % of the space's extent).
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 
 import numpy as np
 
+from kinopt._jit import solve_clock
 from kinopt._validate import FloatArray
 
 __all__ = ["resample", "rrt_connect", "shortcut"]
@@ -91,14 +91,14 @@ def rrt_connect(
     deadline: float | None = None,
 ) -> FloatArray | None:
     """(k, n) a free path start .. goal, or None when the trees hold ``max_nodes`` or the
-    ``deadline`` (a time.perf_counter() value) passes. ``valid(configs (m, n)) -> (m,)
+    ``deadline`` (a :func:`kinopt._jit.solve_clock` value) passes. ``valid(configs (m, n)) -> (m,)
     bool``; start and goal must be valid; lower, upper finite (n,) bounds of the samples."""
     if _edge_free(valid, start, goal, resolution):
         return np.array([start, goal])
     trees = (_Tree(start, max_nodes + 1), _Tree(goal, max_nodes + 1))
     grow, other = trees
     while grow.size + other.size < max_nodes:
-        if deadline is not None and time.perf_counter() > deadline:
+        if deadline is not None and solve_clock() > deadline:
             return None
         new, _ = _extend(grow, rng.uniform(lower, upper), valid, step, resolution)
         if new >= 0:

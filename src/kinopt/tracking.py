@@ -14,8 +14,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik import IKResult, IKSolver
@@ -205,7 +205,7 @@ class Tracker:
         return res
 
 
-@njit(cache=True)
+@kernel
 def joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
     """a - b, taken modulo 2 pi into [-pi, pi) where wrap_i (continuous joints)."""
     out = np.empty(a.shape[0])
@@ -217,7 +217,7 @@ def joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
     return out
 
 
-@njit(cache=True)
+@kernel
 def max_joint_change(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> float:
     """max_i |a_i - b_i|, the difference taken modulo 2 pi where wrap_i (continuous joints)."""
     return float(np.abs(joint_change(a, b, wrap)).max()) if a.shape[0] else 0.0

@@ -43,8 +43,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.collision.model import CollisionModel, find_srdf, robot_collision_model
 from kinopt.collision.scene import (
@@ -87,7 +87,7 @@ _EMPTY_ROWS = np.zeros((0, ROW))
 # --- chains: spheres on joint frames -------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _to_world(frames: FloatArray, k: int, local: FloatArray) -> tuple[float, float, float]:
     if k < 0:
         return local[0], local[1], local[2]
@@ -99,7 +99,7 @@ def _to_world(frames: FloatArray, k: int, local: FloatArray) -> tuple[float, flo
     )
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _far(obounds: FloatArray, o: int, x0: float, x1: float, x2: float, reach: float) -> bool:
     """True if a sphere of radius ``reach`` about x misses obstacle o's bounding sphere (no
     square root: the broad phase's first test)."""
@@ -108,7 +108,7 @@ def _far(obounds: FloatArray, o: int, x0: float, x1: float, x2: float, reach: fl
     return d0 * d0 + d1 * d1 + d2 * d2 > lim * lim
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _group_far(
     obstacles: FloatArray, obounds: FloatArray, o: int, b0: float, b1: float, b2: float,
     radius: float, reach: float,
@@ -121,7 +121,7 @@ def _group_far(
     return obstacle_distance(obstacles, o, b0, b1, b2)[0] - radius > reach
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _chain_point_row(
     frames: FloatArray, types: np.ndarray, k: int, c0: float, c1: float, c2: float,
     w0: float, w1: float, w2: float, scale: float, row: FloatArray,
@@ -139,7 +139,7 @@ def _chain_point_row(
             )
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _chain_wrench_row(
     frames: FloatArray, types: np.ndarray, k: int, force: FloatArray, moment: FloatArray,
     row: FloatArray,
@@ -160,7 +160,7 @@ def _chain_wrench_row(
             row[j] += z0 * m0 + z1 * m1 + z2 * m2
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _add_point(force: FloatArray, moment: FloatArray, c0: float, c1: float, c2: float,
                w0: float, w1: float, w2: float) -> None:  # fmt: skip
     """force += w, moment += c x w (the sums of :func:`_chain_wrench_row`)."""
@@ -172,7 +172,7 @@ def _add_point(force: FloatArray, moment: FloatArray, c0: float, c1: float, c2: 
     moment[2] += c0 * w1 - c1 * w0
 
 
-@njit(cache=True)
+@kernel
 def chain_clearance_rows(
     fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, r: FloatArray,
     jac: FloatArray,
@@ -250,7 +250,7 @@ def chain_clearance_rows(
     return nearest
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def clearance_inequalities(count: int, b: FloatArray, a: FloatArray, band: float) -> None:
     r"""The first ``count`` fixed-layout rows (b = min(t, band) - AIM, a; t = d - m' the
     clearance excess [m]) turned, in place, into the constrained solvers' inequalities
@@ -276,7 +276,7 @@ def clearance_inequalities(count: int, b: FloatArray, a: FloatArray, band: float
             a[i, j] = -slope * a[i, j]
 
 
-@njit(cache=True)
+@kernel
 def chain_clearance_constraints(
     fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, band: float,
     fixed: bool, a: FloatArray, b: FloatArray, soft: float = 0.0,
@@ -428,7 +428,7 @@ def chain_clearance_constraints(
     return count, nearest
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _nearest_pair(
     world: FloatArray, radii: FloatArray, gspan: np.ndarray, ga: int, gb: int, b0: float,
     b1: float, b2: float, rb: float, reach: float,
@@ -451,7 +451,7 @@ def _nearest_pair(
     return best
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _finish_row(acc: float, r: FloatArray, jac: FloatArray, row_i: int) -> None:
     """r = sqrt(acc); the accumulated sum_e h_e grad h_e divided by it (the row's gradient)."""
     if acc > 0.0:
@@ -463,7 +463,7 @@ def _finish_row(acc: float, r: FloatArray, jac: FloatArray, row_i: int) -> None:
         r[row_i] = 0.0
 
 
-@njit(cache=True)
+@kernel
 def chain_clear_mask(
     fk_frames: FloatArray, types: np.ndarray, configs: FloatArray, coll: Any, rows: int
 ) -> np.ndarray:
@@ -672,7 +672,7 @@ class ChainBodies:
 # --- planar arms: capsules on the links ----------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _segment_params(
     p10: float, p11: float, p12: float, d10: float, d11: float, d12: float,
     p20: float, p21: float, p22: float, d20: float, d21: float, d22: float,
@@ -703,7 +703,7 @@ def _segment_params(
     return s, t
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _closest_on_link(
     rows: FloatArray, o: int, joints: FloatArray, i: int
 ) -> tuple[float, float, float]:
@@ -727,7 +727,7 @@ def _closest_on_link(
     return a0 + s * u0, a1 + s * u1, a2 + s * u2
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _planar_joints(lengths: FloatArray, q: FloatArray) -> FloatArray:
     """(n + 1, 3) the base, every joint and the tip (z = 0) [m]."""
     n = q.shape[0]
@@ -740,7 +740,7 @@ def _planar_joints(lengths: FloatArray, q: FloatArray) -> FloatArray:
     return joints
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _planar_point_row(
     joints: FloatArray, link: int, c0: float, c1: float, w0: float, w1: float, scale: float,
     row: FloatArray,
@@ -750,13 +750,13 @@ def _planar_point_row(
         row[j] += scale * (-w0 * (c1 - joints[j, 1]) + w1 * (c0 - joints[j, 0]))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _side(p0: float, p1: float, u0: float, u1: float, x0: float, x1: float) -> float:
     """Which side of the line p + t u the point x lies (the sign)."""
     return u0 * (x1 - p1) - u1 * (x0 - p0)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _signed_segments(
     pa0: float, pa1: float, ua0: float, ua1: float, pb0: float, pb1: float, ub0: float,
     ub1: float,
@@ -790,7 +790,7 @@ def _signed_segments(
     return out
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _link_obstacle(
     joints: FloatArray, i: int, rows: FloatArray, o: int
 ) -> tuple[float, float, float, float, float]:
@@ -813,7 +813,7 @@ def _link_obstacle(
     return d, c0, c1, g0, g1
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _pair_far(joints: FloatArray, lengths: FloatArray, a: int, b: int, reach: float) -> bool:
     """True if links a and b are farther apart than ``reach`` (their midpoints' circles)."""
     d0 = 0.5 * (joints[a, 0] + joints[a + 1, 0] - joints[b, 0] - joints[b + 1, 0])
@@ -822,7 +822,7 @@ def _pair_far(joints: FloatArray, lengths: FloatArray, a: int, b: int, reach: fl
     return d0 * d0 + d1 * d1 > lim * lim
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _pair_points(joints: FloatArray, a: int, b: int) -> tuple[float, float, float, float, float]:
     """:func:`_signed_segments` of links a and b."""
     pa0, pa1, pb0, pb1 = joints[a, 0], joints[a, 1], joints[b, 0], joints[b, 1]
@@ -832,7 +832,7 @@ def _pair_points(joints: FloatArray, a: int, b: int) -> tuple[float, float, floa
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def planar_clearance_rows(
     lengths: FloatArray, q: FloatArray, coll: Any, r: FloatArray, jac: FloatArray
 ) -> float:
@@ -884,7 +884,7 @@ def planar_clearance_rows(
     return nearest
 
 
-@njit(cache=True)
+@kernel
 def planar_clearance_constraints(
     lengths: FloatArray, q: FloatArray, coll: Any, band: float, fixed: bool, a: FloatArray,
     b: FloatArray,
@@ -943,7 +943,7 @@ def planar_clearance_constraints(
     return count, nearest
 
 
-@njit(cache=True)
+@kernel
 def planar_clear_mask(lengths: FloatArray, configs: FloatArray, coll: Any, rows: int) -> np.ndarray:
     """(M,) True where the configuration is at least the margin clear (compiled rows)."""
     out = np.empty(configs.shape[0], dtype=np.bool_)

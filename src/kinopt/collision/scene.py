@@ -25,8 +25,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_positive_float, as_vector, read_json
 from kinopt.errors import KinoptError
 
@@ -41,7 +41,7 @@ _KINDS = {"sphere": SPHERE, "box": BOX, "capsule": CAPSULE, "halfspace": HALFSPA
 ROW = 16
 
 
-@njit(cache=True)
+@kernel
 def obstacle_distance(
     rows: FloatArray, o: int, x0: float, x1: float, x2: float
 ) -> tuple[float, float, float, float]:
@@ -79,7 +79,7 @@ def obstacle_bounds(rows: FloatArray) -> FloatArray:
     return out
 
 
-@njit(cache=True)
+@kernel
 def _bounds(rows: FloatArray, out: FloatArray) -> None:
     for o in range(rows.shape[0]):
         kind = int(rows[o, 0])
@@ -96,7 +96,7 @@ def _bounds(rows: FloatArray, out: FloatArray) -> None:
             out[o, 3] = np.inf
 
 
-@njit(cache=True)
+@kernel
 def sphere_obstacle_distance(row: FloatArray, x: FloatArray, grad: FloatArray) -> float:
     """Signed distance from the point x (3,) to the obstacle ``row`` (see :class:`Scene`),
     its gradient with respect to x into ``grad`` (3,)."""
@@ -104,7 +104,7 @@ def sphere_obstacle_distance(row: FloatArray, x: FloatArray, grad: FloatArray) -
     return d
 
 
-@njit(cache=True)
+@kernel
 def _all_distances(
     rows: FloatArray, pts: FloatArray, radii: FloatArray, out: FloatArray, grad: FloatArray
 ) -> None:
@@ -118,7 +118,7 @@ def _all_distances(
             out[i, k] = d - radii[i]
 
 
-@njit(cache=True)
+@kernel
 def _box_distance(
     rows: FloatArray, o: int, x0: float, x1: float, x2: float
 ) -> tuple[float, float, float, float]:

@@ -28,8 +28,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import ChainBodies, PlanarBodies, _group_far, _to_world
 from kinopt.collision.scene import Scene, obstacle_distance
@@ -131,7 +131,7 @@ def chain_reach(bodies: ChainBodies) -> FloatArray:
     return out
 
 
-@njit(cache=True)
+@kernel
 def chain_sphere_distances(
     fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, cap: float,
     ds: FloatArray, dp: FloatArray,
@@ -186,14 +186,14 @@ SWEPT_CAP = 1.0
 SWEPT_DEPTH = 12
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _cap(h: float, largest: float) -> float:
     """Distances to compute exactly for a piece of length h: beyond four times its largest
     delta they cannot decide its proof, nor the next (twice as long) one's."""
     return min(4.0 * h * largest + 1e-9, SWEPT_CAP)
 
 
-@njit(cache=True)
+@kernel
 def chain_segment_clear(
     fk_frames: FloatArray, types: np.ndarray, qa: FloatArray, qb: FloatArray, coll: Any,
     reach: FloatArray, depth: int,

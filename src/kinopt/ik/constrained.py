@@ -40,13 +40,12 @@ solution's multipliers (:meth:`ConstrainedIK.solve` ``lam0``).
 
 from __future__ import annotations
 
-import time
 import zlib
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
     BUFFER,
@@ -97,7 +96,7 @@ IPM_ITER_FACTOR = 3
 IK_TOL = 1e-13
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: FloatArray,
                    floor: float) -> float:  # fmt: skip
     """f = 1/2 ||r||^2, g = Jr' r, h = Jr' Jr + (c ||g|| + floor) I as order asks (module
@@ -125,7 +124,7 @@ def _least_squares(r: FloatArray, jr: FloatArray, order: int, g: FloatArray, h: 
     return f
 
 
-@njit(cache=True)
+@kernel
 def planar_ik_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
@@ -142,7 +141,7 @@ def planar_ik_evaluate(
     return _least_squares(r, jr, order, g, h, floor)
 
 
-@njit(cache=True)
+@kernel
 def chain_ik_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
@@ -163,25 +162,25 @@ def chain_ik_evaluate(
 # Cached entry points (kinopt.optimize.entries): (data, x0, lam0, lower, upper, meq, params).
 
 
-@njit(cache=True)
+@kernel
 def planar_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
+@kernel
 def planar_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return ipm_kernel(planar_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
+@kernel
 def chain_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return sqp_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
+@kernel
 def chain_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
               upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
     return ipm_kernel(chain_ik_evaluate, data, x0, lam0, lower, upper, meq, params)
@@ -288,7 +287,7 @@ class ConstrainedIK:
             min_error = float(planar_min_error(self.base_data[0], t))
             th = th._replace(accept=max(th.accept, min_error + th.tol), min_error=min_error)
         restarts = s._params.restart
-        start = time.perf_counter()
+        start = solve_clock()
         rng: np.random.Generator | None = None
         nearest = np.empty(restarts.table_seeds, dtype=np.int64)
         n_near = -1
@@ -298,7 +297,7 @@ class ConstrainedIK:
             if attempts == 0:
                 x0 = q0
             else:
-                if s.timeout is not None and time.perf_counter() - start > s.timeout:
+                if s.timeout is not None and solve_clock() - start > s.timeout:
                     break
                 if n_near < 0:
                     n_near = nearest_seeds(s._table, self._features(t), len(nearest), nearest)

@@ -22,9 +22,9 @@ from __future__ import annotations
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
 from kinopt._intrinsics import monotonic_ns
+from kinopt._jit import kernel
 from kinopt._random import mix_values, uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.ik.seeds import SeedTable, nearest_seeds
@@ -135,7 +135,7 @@ class Outcome(NamedTuple):
     min_error: float
 
 
-@njit(cache=True)
+@kernel
 def wrap_into_limits(q: FloatArray, lower: FloatArray, upper: FloatArray) -> None:
     """Shift each angle, in place, by a multiple of 2 pi into [lower, upper] where possible.
 
@@ -152,7 +152,7 @@ def wrap_into_limits(q: FloatArray, lower: FloatArray, upper: FloatArray) -> Non
                 q[i] = shifted
 
 
-@njit(cache=True)
+@kernel
 def settle_angles(q: FloatArray, bounds: Bounds) -> None:
     """In place: shift angles by 2 pi into the limits where a copy fits
     (:func:`wrap_into_limits`), and wrap the joints flagged in ``bounds.wrap`` into
@@ -163,7 +163,7 @@ def settle_angles(q: FloatArray, bounds: Bounds) -> None:
             q[i] = np.mod(q[i] + np.pi, TWO_PI) - np.pi
 
 
-@njit(cache=True)
+@kernel
 def classify(
     inside: bool, pos: float, rot: float, f: float, optimizer_code: int, thresholds: Thresholds
 ) -> int:
@@ -179,7 +179,7 @@ def classify(
     return CODE_LOCAL_MINIMUM
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _attempt(
     residual: Any,
     objective: Any,
@@ -229,7 +229,7 @@ def _attempt(
     return q, f, nit, nfev, code, inside
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def drive(
     residual: Any,
     objective: Any,

@@ -16,8 +16,8 @@ from collections.abc import Callable
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
     chain_clearance_constraints,
@@ -67,7 +67,7 @@ class BatchOut(NamedTuple):
     status: np.ndarray
 
 
-@njit(cache=True)
+@kernel
 def _flat(o: Outcome) -> Any:
     return (
         o.q,
@@ -84,12 +84,12 @@ def _flat(o: Outcome) -> Any:
     )
 
 
-@njit(cache=True)
+@kernel
 def _bad_target(q0: FloatArray) -> Outcome:
     return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_TARGET, 0.0)
 
 
-@njit(cache=True)
+@kernel
 def _store(out: BatchOut, i: int, o: Outcome) -> None:
     out.q[i] = o.q
     out.position_error[i] = o.position_error
@@ -102,7 +102,7 @@ def _store(out: BatchOut, i: int, o: Outcome) -> None:
 # --- planar arms: data = (lengths,), target (2,) ----------------------------------------------
 
 
-@njit(cache=True)
+@kernel
 def _planar(
     data: Any,
     target: FloatArray,
@@ -131,7 +131,7 @@ def _planar(
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def planar_solve(
     data: Any,
     target: FloatArray,
@@ -146,7 +146,7 @@ def planar_solve(
     return _flat(_planar(data, target, q0, bounds, thresholds, params, table, history))
 
 
-@njit(cache=True, nogil=True)
+@kernel(nogil=True)
 def planar_batch(
     data: Any,
     targets: FloatArray,
@@ -170,7 +170,7 @@ def planar_batch(
         )
 
 
-@njit(cache=True)
+@kernel
 def planar_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
     """(M, 2) tip positions of the configurations (M, n): the planar seed-table features."""
     out = np.empty((configs.shape[0], 2))
@@ -187,7 +187,7 @@ def planar_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
 # --- serial chains: data = (frames, types, weight, m), target (4, 4) ------------------------
 
 
-@njit(cache=True)
+@kernel
 def _chain(
     data: Any,
     target: FloatArray,
@@ -211,7 +211,7 @@ def _chain(
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def chain_solve(
     data: Any,
     target: FloatArray,
@@ -226,7 +226,7 @@ def chain_solve(
     return _flat(_chain(data, target, q0, bounds, thresholds, params, table, history))
 
 
-@njit(cache=True, nogil=True)
+@kernel(nogil=True)
 def chain_batch(
     data: Any,
     targets: FloatArray,
@@ -248,7 +248,7 @@ def chain_batch(
         _store(out, i, _chain(data, targets[i], q0s[i], bounds, thresholds, params, table, history))
 
 
-@njit(cache=True)
+@kernel
 def chain_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
     """(M, 12) or (M, 3) pose features (:func:`kinopt.pose.pose_features`) of configurations."""
     frames, types, weight, _m = data
@@ -275,12 +275,12 @@ def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
 BAD_START_COLLISION = -3
 
 
-@njit(cache=True)
+@kernel
 def _start_in_collision(q0: FloatArray) -> Outcome:
     return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_START_COLLISION, 0.0)
 
 
-@njit(cache=True)
+@kernel
 def _collision_status(o: Outcome, nearest: float, margin: float) -> Outcome:
     code = o.status_code
     if (code == CODE_CONVERGED or code == CODE_LOCAL_MINIMUM) and nearest < margin:
@@ -291,7 +291,7 @@ def _collision_status(o: Outcome, nearest: float, margin: float) -> Outcome:
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def planar_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
     """Tip rows F(q) - p (2) then the clearance rows; args = ((lengths, target), coll)."""
     base, coll = args[0], args[1]
@@ -299,7 +299,7 @@ def planar_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: Floa
     planar_clearance_rows(base[0], q, coll, r[2:], jac[2:])
 
 
-@njit(cache=True)
+@kernel
 def planar_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     """1/2 ||r||^2 of :func:`planar_collision_residual` and its gradient into g."""
     rows = 2 + args[2]
@@ -309,20 +309,20 @@ def planar_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float
     return half_sq_norm_and_gradient(r, jac, g)
 
 
-@njit(cache=True)
+@kernel
 def planar_collision_errors(r: FloatArray, args: Any) -> tuple[float, float]:
     """The target's errors, from the first two rows."""
     return planar_errors(r[:2], args[0])
 
 
-@njit(cache=True)
+@kernel
 def _planar_constraints(
     q: FloatArray, cargs: Any, band: float, a: FloatArray, b: FloatArray
 ) -> tuple[int, float]:
     return planar_clearance_constraints(cargs[0], q, cargs[1], band, False, a, b)
 
 
-@njit(cache=True)
+@kernel
 def planar_repair(
     q: FloatArray, args: Any, lower: FloatArray, upper: FloatArray, accept: float
 ) -> bool:
@@ -335,7 +335,7 @@ def planar_repair(
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def _planar_collision(
     data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
     params: SolveParams, table: SeedTable, history: FloatArray,
@@ -360,7 +360,7 @@ def _planar_collision(
     return _collision_status(o, planar_clearance_rows(lengths, o.q, coll, r, jac), coll[2][0])
 
 
-@njit(cache=True)
+@kernel
 def planar_collision_solve(
     data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
     params: SolveParams, table: SeedTable, history: FloatArray,
@@ -369,7 +369,7 @@ def planar_collision_solve(
     return _flat(_planar_collision(data, target, q0, bounds, thresholds, params, table, history))
 
 
-@njit(cache=True, nogil=True)
+@kernel(nogil=True)
 def planar_collision_batch(
     data: Any, targets: FloatArray, q0s: FloatArray, bounds: Bounds, thresholds: Thresholds,
     params: SolveParams, table: SeedTable, rows: int, out: BatchOut,
@@ -383,7 +383,7 @@ def planar_collision_batch(
         ))  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def planar_collision_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
     """The planar seed-table features (the bodies do not change them)."""
     return planar_table((data[0],), configs, m)
@@ -394,7 +394,7 @@ def planar_collision_args(data: Any, target: FloatArray, n: int) -> tuple[Any, .
     return ((data[0], target), data[1], data[2])
 
 
-@njit(cache=True)
+@kernel
 def chain_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
     """Pose rows (m) then the clearance rows; args = (chain args, coll, rows)."""
     base, coll = args[0], args[1]
@@ -403,7 +403,7 @@ def chain_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: Float
     chain_clearance_rows(base[0], base[1], q, coll, r[m:], jac[m:])
 
 
-@njit(cache=True)
+@kernel
 def chain_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     """1/2 ||r||^2 of :func:`chain_collision_residual` and its gradient into g."""
     rows = args[0][4] + args[2]
@@ -413,20 +413,20 @@ def chain_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     return half_sq_norm_and_gradient(r, jac, g)
 
 
-@njit(cache=True)
+@kernel
 def chain_collision_errors(r: FloatArray, args: Any) -> tuple[float, float]:
     """The target's errors, from the first m rows."""
     return chain_errors(r[: args[0][4]], args[0])
 
 
-@njit(cache=True)
+@kernel
 def _chain_constraints(
     q: FloatArray, cargs: Any, band: float, a: FloatArray, b: FloatArray
 ) -> tuple[int, float]:
     return chain_clearance_constraints(cargs[0], cargs[1], q, cargs[2], band, False, a, b)
 
 
-@njit(cache=True)
+@kernel
 def chain_repair(
     q: FloatArray, args: Any, lower: FloatArray, upper: FloatArray, accept: float
 ) -> bool:
@@ -439,7 +439,7 @@ def chain_repair(
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def _chain_collision(
     data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
     params: SolveParams, table: SeedTable, history: FloatArray,
@@ -464,7 +464,7 @@ def _chain_collision(
     return _collision_status(o, nearest, coll[9][0])
 
 
-@njit(cache=True)
+@kernel
 def chain_collision_solve(
     data: Any, target: FloatArray, q0: FloatArray, bounds: Bounds, thresholds: Thresholds,
     params: SolveParams, table: SeedTable, history: FloatArray,
@@ -473,7 +473,7 @@ def chain_collision_solve(
     return _flat(_chain_collision(data, target, q0, bounds, thresholds, params, table, history))
 
 
-@njit(cache=True, nogil=True)
+@kernel(nogil=True)
 def chain_collision_batch(
     data: Any, targets: FloatArray, q0s: FloatArray, bounds: Bounds, thresholds: Thresholds,
     params: SolveParams, table: SeedTable, rows: int, out: BatchOut,
@@ -487,7 +487,7 @@ def chain_collision_batch(
         ))  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def chain_collision_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
     """The chain seed-table features (the bodies do not change them)."""
     return chain_table(data[:4], configs, m)

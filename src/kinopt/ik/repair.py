@@ -20,8 +20,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.optimize.hls import hls_solve
 
@@ -36,7 +36,7 @@ _DAMPING = 1e-6
 _RANK_TOL = 1e-8
 
 
-@njit(cache=True)
+@kernel
 def no_repair(
     q: FloatArray, args: Any, lower: FloatArray, upper: FloatArray, accept: float
 ) -> bool:
@@ -44,7 +44,7 @@ def no_repair(
     return False
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def clearance_repair(
     target_rows: Any, constraints: Any, targs: Any, cargs: Any, m: int, cap: int,
     q: FloatArray, lower: FloatArray, upper: FloatArray, accept: float, need: float,

@@ -19,8 +19,8 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 
 __all__ = ["PROBES", "SeedTable", "build_seed_table", "empty_seed_table", "nearest_seeds"]
@@ -79,7 +79,7 @@ def _labels(features: FloatArray, centers: FloatArray) -> np.ndarray:
     return np.argmin(d2 + (centers * centers).sum(1)[None, :], axis=1)
 
 
-@njit(cache=True)
+@kernel
 def _insert(best: FloatArray, out: np.ndarray, count: int, dist: float, row: int) -> None:
     """Insert (dist, row) into the sorted k-best lists (best ascending), if it belongs."""
     if dist >= best[count - 1]:
@@ -93,7 +93,7 @@ def _insert(best: FloatArray, out: np.ndarray, count: int, dist: float, row: int
     out[slot] = row
 
 
-@njit(cache=True)
+@kernel
 def _distance(a: FloatArray, b: FloatArray) -> float:
     total = 0.0
     for j in range(b.shape[0]):
@@ -102,7 +102,7 @@ def _distance(a: FloatArray, b: FloatArray) -> float:
     return total
 
 
-@njit(cache=True)
+@kernel
 def nearest_seeds(table: SeedTable, point: FloatArray, k: int, out: np.ndarray) -> int:
     """Rows of ``table`` nearest ``point`` (d,), nearest first, into ``out``; returns how many
     (min(k, rows in the probed clusters)). Approximate: only the PROBES nearest clusters."""

@@ -28,8 +28,8 @@ from collections.abc import Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, all_finite
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot, RobotData, robot_fk, robot_integrate
@@ -109,7 +109,7 @@ STEP_HQP = 1
 STEP_HQP_IPM = 2
 
 
-@njit(cache=True)
+@kernel
 def _hierarchy_step(
     stack: StackData, params: StackParams, a: FloatArray, b: FloatArray, lo: FloatArray,
     hi: FloatArray, damping: float, levels: int, dv: FloatArray,
@@ -127,7 +127,7 @@ def _hierarchy_step(
         )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def evaluate_stack(
     data: RobotData,
     stack: StackData,
@@ -173,7 +173,7 @@ def evaluate_stack(
                 jt[i, i] = 1.0
 
 
-@njit(cache=True)
+@kernel
 def _targets_met(stack: StackData, params: StackParams, e: FloatArray, levels: int) -> bool:
     """Every target row of the first ``levels`` levels within its tolerance / sqrt(3) (so a
     3-row norm is within it)."""
@@ -189,7 +189,7 @@ def _targets_met(stack: StackData, params: StackParams, e: FloatArray, levels: i
     return True
 
 
-@njit(cache=True)
+@kernel
 def _level_merit(stack: StackData, e: FloatArray, k: int, objectives: bool) -> float:
     """Level k's weighted squared rows (inequality rows only where violated; objective
     rows only with ``objectives``)."""
@@ -204,7 +204,7 @@ def _level_merit(stack: StackData, e: FloatArray, k: int, objectives: bool) -> f
     return acc
 
 
-@njit(cache=True)
+@kernel
 def _fill(
     stack: StackData,
     e: FloatArray,
@@ -226,7 +226,7 @@ def _fill(
             a[i, c] = w * jac[i, c]
 
 
-@njit(cache=True)
+@kernel
 def _step_box(
     stack: StackData, q: FloatArray, base_q: int, base_v: int, lo: FloatArray, hi: FloatArray
 ) -> None:
@@ -236,7 +236,7 @@ def _step_box(
         hi[base_v + j] = max(0.0, stack.upper[base_q + j] - q[base_q + j])
 
 
-@njit(cache=True)
+@kernel
 def _move(
     data: RobotData, stack: StackData, q: FloatArray, dv: FloatArray, out: FloatArray
 ) -> None:
@@ -246,7 +246,7 @@ def _move(
         out[i] = min(max(out[i], stack.lower[i]), stack.upper[i])
 
 
-@njit(cache=True)
+@kernel
 def _max_abs(x: FloatArray) -> float:
     big = 0.0
     for i in range(x.shape[0]):
@@ -254,7 +254,7 @@ def _max_abs(x: FloatArray) -> float:
     return big
 
 
-@njit(cache=True)
+@kernel
 def _restore(
     data: RobotData,
     stack: StackData,
@@ -280,7 +280,7 @@ def _restore(
     return _targets_met(stack, params, e, levels)
 
 
-@njit(cache=True)
+@kernel
 def solve_stack(
     data: RobotData, stack: StackData, params: StackParams, q0: FloatArray, q: FloatArray
 ) -> tuple[int, int]:

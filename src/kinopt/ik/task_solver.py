@@ -11,13 +11,13 @@ independently of the compiled rows.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from kinopt._jit import solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik.solver import entry_point
@@ -275,7 +275,7 @@ def run_stack(
     fixed base), then, while a target is unmet, from random joints (``restarts`` times at
     most, within ``timeout``). The first converged attempt, else the first, is re-checked
     and returned."""
-    start = time.perf_counter()
+    start = solve_clock()
     robot = stack.robot
     p = options.params if params is None else params
     q = np.empty(robot.nq)
@@ -287,7 +287,7 @@ def run_stack(
         if best is None or code == CODE_CONVERGED:
             best = (q.copy(), code, nit)
         out_of_time = options.timeout is not None and (
-            time.perf_counter() - start >= options.timeout
+            solve_clock() - start >= options.timeout
         )
         if code == CODE_CONVERGED or attempts > options.restarts or out_of_time:
             break
@@ -308,7 +308,7 @@ def run_stack(
                 status = Status.IN_COLLISION
     return TaskResult(
         q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
-        iterations=nit, attempts=attempts, time=time.perf_counter() - start, tol=options.tol,
+        iterations=nit, attempts=attempts, time=solve_clock() - start, tol=options.tol,
         rotation_tol=options.rotation_tol,
         levels=[list(names) for names in stack.level_names], closest=closest,
     )  # fmt: skip

@@ -15,8 +15,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_bounds, as_target_array, as_vector, first_outside
 from kinopt.errors import KinoptError
 from kinopt.models.protocol import TargetKind, start_box
@@ -35,7 +35,7 @@ POSITION = TargetKind(
 )
 
 
-@njit(cache=True)
+@kernel
 def planar_fk(lengths: FloatArray, q: FloatArray, out: FloatArray) -> None:
     """Write the tip position F(q) [m] into ``out`` (2,). lengths, q: (n,)."""
     phi = 0.0
@@ -49,7 +49,7 @@ def planar_fk(lengths: FloatArray, q: FloatArray, out: FloatArray) -> None:
     out[1] = y
 
 
-@njit(cache=True)
+@kernel
 def planar_jacobian(lengths: FloatArray, q: FloatArray, jac: FloatArray) -> None:
     """Write dF/dq [m/rad] into ``jac`` (2, n) and return nothing. O(n) by suffix sums."""
     n = lengths.shape[0]
@@ -63,7 +63,7 @@ def planar_jacobian(lengths: FloatArray, q: FloatArray, jac: FloatArray) -> None
         jac[1, i] += jac[1, i + 1]
 
 
-@njit(cache=True)
+@kernel
 def planar_objective(q: FloatArray, args: tuple[FloatArray, FloatArray], g: FloatArray) -> float:
     """d(q) = 1/2 ||F(q) - p||^2 [m^2], gradient J' (F - p) [m^2/rad] into g; O(n), n sin/cos.
 
@@ -90,7 +90,7 @@ def planar_objective(q: FloatArray, args: tuple[FloatArray, FloatArray], g: Floa
     return 0.5 * (rx * rx + ry * ry)
 
 
-@njit(cache=True)
+@kernel
 def planar_residual(
     q: FloatArray, args: tuple[FloatArray, FloatArray], r: FloatArray, jac: FloatArray
 ) -> None:
@@ -102,13 +102,13 @@ def planar_residual(
     r[1] = -jac[0, 0] - target[1]
 
 
-@njit(cache=True)
+@kernel
 def planar_errors(r: FloatArray, args: tuple[FloatArray, FloatArray]) -> tuple[float, float]:
     """(||r|| = ||F(q) - p|| [m], 0) from the residual: a planar target has no orientation."""
     return np.sqrt(r[0] * r[0] + r[1] * r[1]), 0.0
 
 
-@njit(cache=True)
+@kernel
 def planar_min_error(lengths: FloatArray, target: FloatArray) -> float:
     """Distance [m] from the target to the limit-free workspace annulus [min_reach, reach].
 

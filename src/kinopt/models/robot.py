@@ -30,8 +30,8 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.serial import SerialChain, rodrigues
@@ -65,7 +65,7 @@ class RobotData(NamedTuple):
     centers: FloatArray
 
 
-@njit(cache=True)
+@kernel
 def _quat_matrix(x: float, y: float, z: float, w: float, out: FloatArray) -> None:
     """Row-major rotation of the unit quaternion (x, y, z, w) into out[0:9]."""
     out[0] = 1.0 - 2.0 * (y * y + z * z)
@@ -79,7 +79,7 @@ def _quat_matrix(x: float, y: float, z: float, w: float, out: FloatArray) -> Non
     out[8] = 1.0 - 2.0 * (x * x + y * y)
 
 
-@njit(cache=True)
+@kernel
 def robot_fk(
     parents: np.ndarray,
     origins: FloatArray,
@@ -139,7 +139,7 @@ def robot_fk(
             pk[3 * i + 2] = a0 * m02 + a1 * m12 + a2 * m22
 
 
-@njit(cache=True)
+@kernel
 def robot_point_jacobian(
     parents: np.ndarray,
     axes: FloatArray,
@@ -201,7 +201,7 @@ def robot_point_jacobian(
         k = parents[k]
 
 
-@njit(cache=True)
+@kernel
 def robot_com(
     parents: np.ndarray,
     axes: FloatArray,
@@ -292,7 +292,7 @@ def robot_com(
             jac[2, col] += w * (zx * dy - zy * dx)
 
 
-@njit(cache=True)
+@kernel
 def robot_integrate(floating: bool, q: FloatArray, v: FloatArray, out: FloatArray) -> None:
     r"""out = q (+) v: joints add; a floating base moves by the body twist v[:6], first order
     in the position (:math:`p \leftarrow p + R_b v_{lin}`) and exactly on the quaternion

@@ -21,8 +21,8 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_target_array, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.protocol import TargetKind, start_box
@@ -50,7 +50,7 @@ JOINT_REVOLUTE = 0
 JOINT_PRISMATIC = 1
 
 
-@njit(cache=True)
+@kernel
 def rodrigues_cs(
     x: float, y: float, z: float, c: float, s: float
 ) -> tuple[float, float, float, float, float, float, float, float, float]:
@@ -70,7 +70,7 @@ def rodrigues_cs(
     )
 
 
-@njit(cache=True)
+@kernel
 def rodrigues(
     x: float, y: float, z: float, angle: float
 ) -> tuple[float, float, float, float, float, float, float, float, float]:
@@ -78,7 +78,7 @@ def rodrigues(
     return rodrigues_cs(x, y, z, np.cos(angle), np.sin(angle))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _compose(
     r00: float,
     r01: float,
@@ -111,7 +111,7 @@ def _compose(
     )
 
 
-@njit(cache=True)
+@kernel
 def serial_fk_jacobian(
     frames: FloatArray,
     types: np.ndarray,
@@ -180,7 +180,7 @@ def serial_fk_jacobian(
                 jac[2, k] = jac[3, k] * dy - jac[4, k] * dx
 
 
-@njit(cache=True)
+@kernel
 def serial_frames(frames: FloatArray, types: np.ndarray, q: FloatArray, out: FloatArray) -> None:
     """Every joint frame after its motion, into ``out`` (n, 12) (R row-major, p): row k is
     F_1 M_z(q_1) ... F_k M_z(q_k) in the z-aligned form of :func:`serial_fk_jacobian` (its z
@@ -217,7 +217,7 @@ def serial_frames(frames: FloatArray, types: np.ndarray, q: FloatArray, out: Flo
         o[9], o[10], o[11] = px, py, pz
 
 
-@njit(cache=True)
+@kernel
 def serial_fk(frames: FloatArray, types: np.ndarray, q: FloatArray, pose: FloatArray) -> None:
     """Tip pose (4, 4) into ``pose`` (see :func:`serial_fk_jacobian`)."""
     serial_fk_jacobian(frames, types, q, pose, np.empty((6, 0)), False)
@@ -265,7 +265,7 @@ def _z_to(axis: FloatArray) -> FloatArray:
     return np.column_stack([u, v, axis])
 
 
-@njit(cache=True)
+@kernel
 def chain_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
     """Tip pose residual r (m,) and its Jacobian (m, n) (see :func:`kinopt.pose.pose_error_rows`).
 
@@ -279,7 +279,7 @@ def chain_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> 
     pose_error_rows(pose, target, weight, full, r, jac)
 
 
-@njit(cache=True)
+@kernel
 def chain_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     """1/2 ||r(q)||^2 of :func:`chain_residual` (m rows from args), its gradient J' r into g."""
     m = args[4]
@@ -289,7 +289,7 @@ def chain_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     return half_sq_norm_and_gradient(r, jac, g)
 
 
-@njit(cache=True)
+@kernel
 def chain_errors(r: FloatArray, args: Any) -> tuple[float, float]:
     """(position error [m], rotation error [rad]) from the residual r of :func:`chain_residual`.
 
@@ -303,7 +303,7 @@ def chain_errors(r: FloatArray, args: Any) -> tuple[float, float]:
     return pos, np.sqrt(r[3] * r[3] + r[4] * r[4] + r[5] * r[5]) / weight
 
 
-@njit(cache=True)
+@kernel
 def _rigid_defect(t: FloatArray) -> float:
     """max |R R' - I|, |last row - (0 0 0 1)| of a 4x4 matrix; inf if non-finite or det <= 0."""
     for i in range(4):

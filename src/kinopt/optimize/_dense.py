@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 
 
-@njit(cache=True)
+@kernel
 def bandwidth(a: FloatArray) -> int:
     """The half-bandwidth w of a symmetric (k, k) matrix: the largest i - j with a[i, j] != 0
     in its lower triangle (0 for a diagonal matrix, k - 1 for a full one)."""
@@ -22,7 +22,7 @@ def bandwidth(a: FloatArray) -> int:
     return w
 
 
-@njit(cache=True)
+@kernel
 def cholesky_factor(a: FloatArray, band: int = -1) -> bool:
     """Factorize symmetric positive definite A (k, k) = L L' in place in the lower triangle
     of ``a`` (the upper triangle is left alone). False if A is not numerically positive
@@ -49,7 +49,7 @@ def cholesky_factor(a: FloatArray, band: int = -1) -> bool:
     return True
 
 
-@njit(cache=True)
+@kernel
 def forward_substitute(lower: FloatArray, b: FloatArray, out: FloatArray, band: int = -1) -> None:
     """Solve L y = b into ``out`` (k,) for the lower triangle L of ``lower`` (half-bandwidth
     ``band``, -1: full)."""
@@ -62,7 +62,7 @@ def forward_substitute(lower: FloatArray, b: FloatArray, out: FloatArray, band: 
         out[i] = t / lower[i, i]
 
 
-@njit(cache=True)
+@kernel
 def cholesky_apply(lower: FloatArray, b: FloatArray, out: FloatArray, band: int = -1) -> None:
     """Solve L L' x = b into ``out`` (k,) with the factor of :func:`cholesky_factor` (the same
     ``band``)."""
@@ -76,7 +76,7 @@ def cholesky_apply(lower: FloatArray, b: FloatArray, out: FloatArray, band: int 
         out[i] = t / lower[i, i]
 
 
-@njit(cache=True)
+@kernel
 def cholesky_solve(a: FloatArray, b: FloatArray, out: FloatArray) -> bool:
     """Solve A x = b for symmetric positive definite A (k, k); x goes into ``out`` (k,).
 
@@ -89,7 +89,7 @@ def cholesky_solve(a: FloatArray, b: FloatArray, out: FloatArray) -> bool:
     return True
 
 
-@njit(cache=True)
+@kernel
 def dot(a: FloatArray, b: FloatArray) -> float:
     """a' b for two (k,) vectors, as a plain loop.
 
@@ -102,7 +102,7 @@ def dot(a: FloatArray, b: FloatArray) -> float:
     return t
 
 
-@njit(cache=True)
+@kernel
 def half_sq_norm_and_gradient(r: FloatArray, jac: FloatArray, g: FloatArray) -> float:
     """f = 1/2 ||r||^2 of residuals r (m,), and its gradient J' r (n,) into g; J: (m, n)."""
     m, n = jac.shape

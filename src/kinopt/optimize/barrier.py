@@ -16,15 +16,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 
 __all__ = ["BarrierOptions", "BarrierRule", "box_barrier", "box_step_limit"]
 
 
-@njit(cache=True)
+@kernel
 def box_barrier(v: FloatArray, lower: FloatArray, upper: FloatArray, grad: FloatArray) -> float:
     """B(v) (inf outside the open box) and dB/dv into ``grad``; v, lower, upper: (k,)."""
     total = 0.0
@@ -45,7 +45,7 @@ def box_barrier(v: FloatArray, lower: FloatArray, upper: FloatArray, grad: Float
     return total
 
 
-@njit(cache=True)
+@kernel
 def box_step_limit(v: FloatArray, dv: FloatArray, lower: FloatArray, upper: FloatArray) -> float:
     """Largest alpha >= 0 with lower <= v + alpha dv <= upper (inf if no bound is met)."""
     alpha = np.inf

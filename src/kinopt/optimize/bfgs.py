@@ -25,8 +25,8 @@ from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 from kinopt.optimize._dense import dot
@@ -46,7 +46,7 @@ from kinopt.status import (
     Status,
 )
 
-__all__ = ["BFGSOptions", "BFGSParams", "bfgs", "bfgs_kernel"]
+__all__ = ["BFGSOptions", "BFGSParams", "bfgs", "bfgs_kernel", "run_bfgs", "unbounded_step"]
 
 
 class BFGSParams(NamedTuple):
@@ -116,7 +116,7 @@ class BFGSOptions:
         )
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def bfgs_kernel(
     fun: Any,
     step_limit: Any,
@@ -221,7 +221,7 @@ def bfgs_kernel(
     return x, f, gnorm, nit, nfev, status
 
 
-@njit(cache=True)
+@kernel
 def unbounded_step(x: FloatArray, p: FloatArray, args: Any) -> float:
     """The step limit of an objective defined everywhere: +inf."""
     return np.inf
@@ -254,6 +254,10 @@ def bfgs(
             along p that stays in f's domain (for a barrier); None: f is defined everywhere.
         options: tolerances, limits and the line search's constants.
 
+    The kernel is compiled with ``fun`` once per process: a signature that holds a function
+    is never cached (:mod:`kinopt._jit`). A library callback calls :func:`run_bfgs` with
+    its own cached entry instead.
+
     Example:
         >>> from kinopt.optimize.testfunctions import rosenbrock
         >>> res = bfgs(rosenbrock, [-1.2, 1.0])
@@ -263,9 +267,38 @@ def bfgs(
     opts = options or BFGSOptions()
     x = as_vector(x0, "x0")
     history = history_buffer(opts.max_iter, x.shape[0])
-    xk, f, gnorm, nit, nfev, code = bfgs_kernel(
-        fun, step_limit or unbounded_step, args, x, opts.params, history
-    )
+    out = bfgs_kernel(fun, step_limit or unbounded_step, args, x, opts.params, history)
+    return _result(out, history)
+
+
+def run_bfgs(
+    entry: Callable[..., Any],
+    x0: Any,
+    *,
+    args: tuple[Any, ...] = (),
+    options: BFGSOptions | None = None,
+) -> OptimizeResult:
+    """:func:`bfgs` through a compiled entry ``entry(args, x0, params, history)`` that
+    returns :func:`bfgs_kernel`'s tuple for one objective and step limit, such as
+
+    .. code-block:: python
+
+        @kernel
+        def my_bfgs(args, x0, params, history):
+            return bfgs_kernel(my_fun, unbounded_step, args, x0, params, history)
+
+    (cached, since no function reaches it as an argument: :mod:`kinopt._jit`).
+    """
+    opts = options or BFGSOptions()
+    x = as_vector(x0, "x0")
+    history = history_buffer(opts.max_iter, x.shape[0])
+    return _result(entry(args, x, opts.params, history), history)
+
+
+def _result(out: tuple[FloatArray, float, float, int, int, int], history: FloatArray
+            ) -> OptimizeResult:  # fmt: skip
+    """The :class:`OptimizeResult` of :func:`bfgs_kernel`'s tuple and history buffer."""
+    xk, f, gnorm, nit, nfev, code = out
     status = Status.from_code(code)
     return OptimizeResult(
         xk,

@@ -33,15 +33,15 @@ returned x satisfies every bound, and every inequality row that the levels above
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.optimize._dense import cholesky_solve
 
 __all__ = ["hls_solve"]
 
 
-@njit(cache=True)
+@kernel
 def _null_space_step(
     r: int, m_mat: FloatArray, rhs: FloatArray, damping: float, rank_tol: float
 ) -> tuple[FloatArray, FloatArray, int]:
@@ -65,7 +65,7 @@ def _null_space_step(
     return y, vt, rank
 
 
-@njit(cache=True)
+@kernel
 def _damped_solve(m_mat: FloatArray, rhs: FloatArray, damping: float, y: FloatArray) -> bool:
     """y = argmin ||M y - rhs||^2 + damping^2 ||y||^2 by Cholesky of the smaller Gram matrix
     (M M' + d^2 I or M' M + d^2 I); False if it is not numerically positive definite."""
@@ -105,7 +105,7 @@ def _damped_solve(m_mat: FloatArray, rhs: FloatArray, damping: float, y: FloatAr
     return cholesky_solve(g, mtr, y)
 
 
-@njit(cache=True)
+@kernel
 def _null_space_qr(m_mat: FloatArray, rank_tol: float) -> tuple[FloatArray, int]:
     """(Q^T (r, r), rank) of a Householder QR with column pivoting of M^T (r x mk): the rows
     of Q^T from ``rank`` on span the null space of M. The rank counts the diagonal entries
@@ -161,7 +161,7 @@ def _null_space_qr(m_mat: FloatArray, rank_tol: float) -> tuple[FloatArray, int]
     return qt, rank
 
 
-@njit(cache=True)
+@kernel
 def _restrict(z: FloatArray, vt: FloatArray, rank: int) -> FloatArray:
     """Z V[:, rank:]: the columns of Z that a level with right singular vectors V leaves."""
     n, r = z.shape
@@ -175,7 +175,7 @@ def _restrict(z: FloatArray, vt: FloatArray, rank: int) -> FloatArray:
     return out
 
 
-@njit(cache=True)
+@kernel
 def _drop_direction(z: FloatArray, w: FloatArray) -> FloatArray:
     """Z H[:, 1:] with the Householder reflection H that maps w to a multiple of e_1: the
     columns of Z that are orthogonal (in Z's coordinates) to w."""
@@ -197,7 +197,7 @@ def _drop_direction(z: FloatArray, w: FloatArray) -> FloatArray:
     return out
 
 
-@njit(cache=True)
+@kernel
 def _row_times(a: FloatArray, i: int, z: FloatArray, out: FloatArray) -> None:
     """out = a[i] Z."""
     for s in range(z.shape[1]):
@@ -209,7 +209,7 @@ def _row_times(a: FloatArray, i: int, z: FloatArray, out: FloatArray) -> None:
                 out[s] += aic * z[c, s]
 
 
-@njit(cache=True)
+@kernel
 def hls_solve(
     a: FloatArray,
     b: FloatArray,

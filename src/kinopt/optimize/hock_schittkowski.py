@@ -14,8 +14,8 @@ from __future__ import annotations
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.optimize.ipm import ipm_kernel
 from kinopt.optimize.nlp import ConstrainedProblem, NLPParams
@@ -33,7 +33,7 @@ _A76 = np.array([[-1.0, -2, -1, -1], [-3, -1, -2, 1], [0, 1, 4, 0]])
 _B76 = np.array([5.0, 4.0, -1.5])
 
 
-@njit(cache=True)
+@kernel
 def _quadratic(x: FloatArray, hq: FloatArray, cq: FloatArray, g: FloatArray, h: FloatArray,
                order: int) -> float:  # fmt: skip
     """1/2 x'Hx + c'x, its gradient and Hessian."""
@@ -51,7 +51,7 @@ def _quadratic(x: FloatArray, hq: FloatArray, cq: FloatArray, g: FloatArray, h: 
     return f
 
 
-@njit(cache=True)
+@kernel
 def hs_evaluate(
     x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
     c: FloatArray, jac: FloatArray,
@@ -219,14 +219,14 @@ def hs_evaluate(
     return _quadratic(x, _H76, _C76, g, h, order)
 
 
-@njit(cache=True)
+@kernel
 def hs_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray, upper: FloatArray,
            meq: int, params: NLPParams) -> Any:  # fmt: skip
     """SQP on :func:`hs_evaluate` (cached entry point)."""
     return sqp_kernel(hs_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
+@kernel
 def hs_ipm(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray, upper: FloatArray,
            meq: int, params: NLPParams) -> Any:  # fmt: skip
     """The interior point on :func:`hs_evaluate` (cached entry point)."""

@@ -47,8 +47,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.optimize.ipm import ipm_kernel
 from kinopt.optimize.nlp import NLPParams
@@ -68,7 +68,7 @@ LEVEL_CURVATURE = 1e-6
 _LEVEL_PARAMS = NLPParams(LEVEL_TOL, 200, 1e-4, True, 0.1, 1e-10, -np.inf)
 
 
-@njit(cache=True)
+@kernel
 def qp_evaluate(
     x: FloatArray, lam: FloatArray, data: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
     order: int, g: FloatArray, h: FloatArray, c: FloatArray, jac: FloatArray,
@@ -89,7 +89,7 @@ def qp_evaluate(
     return 0.5 * np.dot(x, gx) + np.dot(av, x)
 
 
-@njit(cache=True)
+@kernel
 def qp_ipm(data: tuple[FloatArray, FloatArray, FloatArray, FloatArray], x0: FloatArray,
            lam0: FloatArray, lower: FloatArray, upper: FloatArray, meq: int,
            params: NLPParams) -> Any:  # fmt: skip
@@ -98,7 +98,7 @@ def qp_ipm(data: tuple[FloatArray, FloatArray, FloatArray, FloatArray], x0: Floa
     return ipm_kernel(qp_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 
-@njit(cache=True)
+@kernel
 def _independent_equalities(
     rows: FloatArray, rhs: FloatArray, n_eq: int, rank_tol: float
 ) -> tuple[FloatArray, FloatArray, int]:
@@ -123,7 +123,7 @@ def _independent_equalities(
     return out, out_rhs, rank
 
 
-@njit(cache=True)
+@kernel
 def _crossover(
     g: FloatArray,
     c: FloatArray,
@@ -200,7 +200,7 @@ def _crossover(
     return np.zeros(0)
 
 
-@njit(cache=True)
+@kernel
 def hqp_solve(
     a: FloatArray,
     b: FloatArray,

@@ -58,8 +58,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_apply, cholesky_factor
 from kinopt.optimize.nlp import (
@@ -98,7 +98,7 @@ ROUNDING = 1e-14
 KAPPA = 1e10
 
 
-@njit(cache=True)
+@kernel
 def fraction_to_boundary(v: FloatArray, dv: FloatArray, tau: float, mask: np.ndarray) -> float:
     """Largest alpha in (0, 1] with v + alpha dv >= (1 - tau) v over the entries of ``mask``
     (v > 0 there)."""
@@ -109,7 +109,7 @@ def fraction_to_boundary(v: FloatArray, dv: FloatArray, tau: float, mask: np.nda
     return alpha
 
 
-@njit(cache=True)
+@kernel
 def _merit(
     f: float, c: FloatArray, s: FloatArray, x: FloatArray, lower: FloatArray,
     upper: FloatArray, meq: int, mu: float, nu: float,
@@ -138,7 +138,7 @@ def _merit(
     return f - mu * logs + nu * viol
 
 
-@njit(cache=True)
+@kernel
 def _newton_step(
     wt: FloatArray, ae: FloatArray, rhs_x: FloatArray, ce: FloatArray, regularization: float
 ) -> tuple[FloatArray, FloatArray, bool]:
@@ -212,7 +212,7 @@ def _newton_step(
     return dx, v, True
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def ipm_kernel(
     evaluate: Any, data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
     upper: FloatArray, meq: int, params: NLPParams,

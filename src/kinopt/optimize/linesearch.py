@@ -29,8 +29,8 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 
@@ -106,7 +106,7 @@ class WolfeOptions:
         return WolfeParams(float(self.c1), float(self.c2), int(self.max_eval))
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _phi(
     fun: Any,
     args: Any,
@@ -126,7 +126,7 @@ def _phi(
     return f, d
 
 
-@njit(cache=True)
+@kernel
 def _cubic_min(a: float, fa: float, da: float, b: float, fb: float, db: float) -> float:
     """Minimizer of the cubic matching phi, phi' at a and b (N&W eq. 3.59); NaN if none."""
     d1 = da + db - 3.0 * (fa - fb) / (a - b)
@@ -142,7 +142,7 @@ def _cubic_min(a: float, fa: float, da: float, b: float, fb: float, db: float) -
     return b - (b - a) * (db + d2 - d1) / denom
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def wolfe_search(
     fun: Any,
     args: Any,
@@ -277,6 +277,9 @@ def line_search(
         x: (n,) start; p: (n,) descent direction.
         alpha_init: first trial step > 0; alpha_max: cap on the step (>= alpha_init not needed).
         options: c1, c2 and the evaluation limit.
+
+    The search is compiled with ``fun`` once per process: a signature that holds a function
+    is never cached (:mod:`kinopt._jit`).
 
     Example:
         >>> from numba import njit

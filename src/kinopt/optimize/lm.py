@@ -34,8 +34,8 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_bounds, as_int, as_vector
 from kinopt.errors import KinoptError
 from kinopt.optimize._dense import cholesky_solve, dot
@@ -162,7 +162,7 @@ class LMWork(NamedTuple):
     free: np.ndarray  # (n,) bool: variables not held at a bound
 
 
-@njit(cache=True)
+@kernel
 def lm_workspace(m: int, n: int) -> LMWork:
     """Fresh :class:`LMWork` for m residuals and n variables."""
     k = min(m, n)
@@ -182,12 +182,12 @@ def lm_workspace(m: int, n: int) -> LMWork:
     )
 
 
-@njit(cache=True)
+@kernel
 def _norm(v: FloatArray) -> float:
     return np.sqrt(dot(v, v))
 
 
-@njit(cache=True)
+@kernel
 def _gradient_and_free_set(
     jac: FloatArray,
     r: FloatArray,
@@ -214,7 +214,7 @@ def _gradient_and_free_set(
     return np.sqrt(total)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def lm_kernel(
     res: Any,
     args: Any,
@@ -393,6 +393,9 @@ def levenberg_marquardt(
         m: number of residuals.
         lower, upper: (n,) bounds or None (unbounded).
         options: tolerances and limits.
+
+    The kernel is compiled with ``res`` once per process: a signature that holds a function
+    is never cached (:mod:`kinopt._jit`).
 
     Example:
         >>> from kinopt.optimize.testfunctions import rosenbrock_residual

@@ -32,8 +32,8 @@ from dataclasses import dataclass, field
 from typing import Any, Literal, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.status import Status
@@ -268,7 +268,7 @@ def result_of(raw: Any, meq: int) -> NLPResult:
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def kkt_residuals(
     x: FloatArray, g: FloatArray, c: FloatArray, jac: FloatArray, meq: int, lam: FloatArray,
     zl: FloatArray, zu: FloatArray, lower: FloatArray, upper: FloatArray,
@@ -297,7 +297,7 @@ def kkt_residuals(
     return station, feas, comp
 
 
-@njit(cache=True)
+@kernel
 def lagrangian_gradient(g: FloatArray, jac: FloatArray, lam: FloatArray, out: FloatArray) -> None:
     """out = grad f - J' lam (the bound terms left out)."""
     for j in range(g.shape[0]):
@@ -307,7 +307,7 @@ def lagrangian_gradient(g: FloatArray, jac: FloatArray, lam: FloatArray, out: Fl
         out[j] = s
 
 
-@njit(cache=True)
+@kernel
 def damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> None:
     r"""Powell's damped BFGS update of B (n, n) in place (N&W Procedure 18.2): with
     :math:`r = \theta y + (1 - \theta) B s`, :math:`\theta = 1` if :math:`s^T y \ge 0.2\,
@@ -339,7 +339,7 @@ def damped_bfgs(b: FloatArray, s: FloatArray, y: FloatArray) -> None:
             b[i, j] += r[i] * r[j] / sr - bs[i] * bs[j] / sbs
 
 
-@njit(cache=True)
+@kernel
 def record_iterate(
     x: FloatArray, f: float, g: FloatArray, c: FloatArray, jac: FloatArray, meq: int,
     lam: FloatArray, zl: FloatArray, zu: FloatArray, lower: FloatArray, upper: FloatArray,
@@ -360,7 +360,7 @@ def record_iterate(
     )
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def merit_accepts(phi_t: float, phi: float, predicted: float, alpha: float, armijo: float,
                   full: bool) -> bool:  # fmt: skip
     """The line searches' acceptance of a trial merit phi_t: Armijo's phi_t <= phi - armijo

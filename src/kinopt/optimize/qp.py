@@ -51,8 +51,8 @@ from __future__ import annotations
 from typing import Any, NamedTuple
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_factor
 
@@ -73,7 +73,7 @@ QP_NOT_CONVEX = 2
 QP_MAX_ITER = 3
 
 
-@njit(cache=True)
+@kernel
 def no_guess() -> np.ndarray:
     """solve_qp's guess when there is none (a cold start): a writable (0,) array, as every
     guess is (a global array is read-only in compiled code: another solve_qp to compile)."""
@@ -91,7 +91,7 @@ class QPResult(NamedTuple):
     active: np.ndarray
 
 
-@njit(cache=True)
+@kernel
 def _inverse_factor(g: FloatArray) -> tuple[FloatArray, bool]:
     """L^-1 for G = L L' (False if G is not positive definite): the initial J' = Q' L^-1.
     A banded G (half-bandwidth w) costs O(n^2 w), not O(n^3)."""
@@ -115,7 +115,7 @@ def _inverse_factor(g: FloatArray) -> tuple[FloatArray, bool]:
     return inv, True
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _rotate_rows(mat: FloatArray, a: int, b: int, c: float, s: float) -> None:
     """(row a, row b) <- (c a + s b, -s a + c b)."""
     for col in range(mat.shape[1]):
@@ -124,7 +124,7 @@ def _rotate_rows(mat: FloatArray, a: int, b: int, c: float, s: float) -> None:
         mat[b, col] = -s * x + c * y
 
 
-@njit(cache=True)
+@kernel
 def solve_qp(
     g: FloatArray, a: FloatArray, c: FloatArray, b: FloatArray, meq: int, tol: float,
     max_iter: int, guess: np.ndarray,
@@ -261,7 +261,7 @@ def solve_qp(
     return x, u_all, status, steps, active
 
 
-@njit(cache=True)
+@kernel
 def _warm_start(
     c: FloatArray, b: FloatArray, a: FloatArray, meq: int, guess: np.ndarray, jt: FloatArray,
     rr: FloatArray, act: np.ndarray, sign: FloatArray, u: FloatArray, x: FloatArray,
@@ -342,7 +342,7 @@ def _warm_start(
     return q, steps
 
 
-@njit(cache=True)
+@kernel
 def _directions(jt: FloatArray, rr: FloatArray, normal: FloatArray, q: int, d: FloatArray,
                 z: FloatArray, r: FloatArray) -> None:  # fmt: skip
     """For a constraint normal n_p: d = J' n_p, the primal direction z = J2 d2 and the dual
@@ -365,7 +365,7 @@ def _directions(jt: FloatArray, rr: FloatArray, normal: FloatArray, q: int, d: F
         r[k] = acc / rr[k, k]
 
 
-@njit(cache=True)
+@kernel
 def _append(jt: FloatArray, rr: FloatArray, d: FloatArray, act: np.ndarray, sign: FloatArray,
             u: FloatArray, q: int, p: int, sign_p: float, u_p: float) -> int:  # fmt: skip
     """Make constraint p (d = J' n_p) active slot q: d2 rotated onto its first entry (Givens
@@ -385,7 +385,7 @@ def _append(jt: FloatArray, rr: FloatArray, d: FloatArray, act: np.ndarray, sign
     return q + 1
 
 
-@njit(cache=True)
+@kernel
 def _drop(rr: FloatArray, jt: FloatArray, act: np.ndarray, sign: FloatArray, u: FloatArray,
           q: int, block: int) -> int:  # fmt: skip
     """Delete active slot ``block``: its column of R, the triangle restored by rotations of

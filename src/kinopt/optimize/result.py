@@ -5,8 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.status import Status
 
@@ -21,7 +21,7 @@ def history_buffer(max_iter: int, n: int) -> FloatArray:
     return np.empty((max_iter + 1, _SCALARS + n))
 
 
-@njit(cache=True)
+@kernel
 def record(
     history: FloatArray,
     k: int,

@@ -51,8 +51,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_factor, cholesky_solve
 from kinopt.optimize.nlp import (
@@ -86,7 +86,7 @@ _QP_TOL = 1e-13
 GUARD = 0.5
 
 
-@njit(cache=True)
+@kernel
 def _violation(c: FloatArray, meq: int) -> float:
     """||c_E||_1 + ||min(0, c_I)||_1."""
     v = 0.0
@@ -95,7 +95,7 @@ def _violation(c: FloatArray, meq: int) -> float:
     return v
 
 
-@njit(cache=True)
+@kernel
 def qp_step(
     b: FloatArray, g: FloatArray, c: FloatArray, jac: FloatArray, meq: int, lo: FloatArray,
     hi: FloatArray, nu: float, regularization: float, lam: FloatArray, zl0: FloatArray,
@@ -227,7 +227,7 @@ def qp_step(
     return xe[:n].copy(), ue[:m].copy(), zl, zu, 1
 
 
-@njit(cache=True)
+@kernel
 def augmentation(b: FloatArray, ae: FloatArray, out: FloatArray) -> float:
     r"""The smallest :math:`\rho = 10^k (1 + \max|B_{jj}|) / (1 + \max_j (A_E^T A_E)_{jj})`,
     k = -2 .. 6, for which :math:`B + \rho A_E^T A_E` is positive definite, written into
@@ -265,7 +265,7 @@ def augmentation(b: FloatArray, ae: FloatArray, out: FloatArray) -> float:
     return 0.0
 
 
-@njit(cache=True)
+@kernel
 def _bound_multipliers(
     u: FloatArray, m: int, lo: FloatArray, hi: FloatArray, zl: FloatArray, zu: FloatArray
 ) -> None:
@@ -282,7 +282,7 @@ def _bound_multipliers(
             k += 1
 
 
-@njit(cache=True)
+@kernel
 def _second_order(c: FloatArray, jac: FloatArray, meq: int, lam: FloatArray) -> FloatArray:
     """The least-norm step onto the linearized working set at the trial point (module text):
     the equalities and the inequalities with positive multipliers."""
@@ -315,7 +315,7 @@ def _second_order(c: FloatArray, jac: FloatArray, meq: int, lam: FloatArray) -> 
     return corr
 
 
-@njit(cache=True)
+@kernel
 def _kept(ct: FloatArray, c: FloatArray, change: FloatArray, meq: int, tol: float) -> bool:
     """The guard of the module text: False where an inequality met at x whose linearization
     stays above GUARD c_i(x) over the step (``change`` = A dx) is violated (below -tol) at
@@ -326,7 +326,7 @@ def _kept(ct: FloatArray, c: FloatArray, change: FloatArray, meq: int, tol: floa
     return True
 
 
-@njit(cache=True)
+@kernel
 def _finite(f: float, c: FloatArray) -> bool:
     if not np.isfinite(f):
         return False
@@ -336,7 +336,7 @@ def _finite(f: float, c: FloatArray) -> bool:
     return True
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def sqp_kernel(
     evaluate: Any, data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
     upper: FloatArray, meq: int, params: NLPParams,

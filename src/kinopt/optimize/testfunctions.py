@@ -9,14 +9,13 @@ from __future__ import annotations
 
 from typing import Any
 
-from numba import njit
-
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 
 __all__ = ["booth", "quadratic", "rosenbrock", "rosenbrock_residual"]
 
 
-@njit(cache=True)
+@kernel
 def rosenbrock(x: FloatArray, args: Any, g: FloatArray) -> float:
     """Extended Rosenbrock sum_i 100 (x_{i+1} - x_i^2)^2 + (1 - x_i)^2; minimum 0 at x = 1."""
     n = x.shape[0]
@@ -31,7 +30,7 @@ def rosenbrock(x: FloatArray, args: Any, g: FloatArray) -> float:
     return f
 
 
-@njit(cache=True)
+@kernel
 def quadratic(x: FloatArray, args: Any, g: FloatArray) -> float:
     """0.5 (x - c)' A (x - c) with args = (A, c), A SPD; minimum 0 at x = c."""
     a, c = args
@@ -46,7 +45,7 @@ def quadratic(x: FloatArray, args: Any, g: FloatArray) -> float:
     return f
 
 
-@njit(cache=True)
+@kernel
 def booth(x: FloatArray, args: Any, g: FloatArray) -> float:
     """Booth (x + 2y - 7)^2 + (2x + y - 5)^2; minimum 0 at (1, 3)."""
     u = x[0] + 2.0 * x[1] - 7.0
@@ -56,7 +55,7 @@ def booth(x: FloatArray, args: Any, g: FloatArray) -> float:
     return u * u + v * v
 
 
-@njit(cache=True)
+@kernel
 def rosenbrock_residual(x: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
     """Residuals r = (10 (x1 - x0^2), 1 - x0) of the 2-D Rosenbrock; root at (1, 1)."""
     r[0] = 10.0 * (x[1] - x[0] * x[0])

@@ -22,8 +22,8 @@ from __future__ import annotations
 from typing import Any, ClassVar
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.collision.model import CollisionModel
 from kinopt.collision.scene import ROW, Scene, sphere_obstacle_distance
@@ -34,14 +34,14 @@ from kinopt.tasks.base import KIND_COLLISION, POSITION, PackedTask, Task
 __all__ = ["CollisionTask", "collision_rows"]
 
 
-@njit(cache=True)
+@kernel
 def _world(poses: FloatArray, frame: int, local: FloatArray, out: FloatArray) -> None:
     p = poses[frame]
     for i in range(3):
         out[i] = p[9 + i] + p[3 * i] * local[0] + p[3 * i + 1] * local[1] + p[3 * i + 2] * local[2]
 
 
-@njit(cache=True)
+@kernel
 def _point_rows(
     data: RobotData, poses: FloatArray, frame: int, c: FloatArray, w: FloatArray,
     scratch: FloatArray, row: FloatArray, sign: float,
@@ -56,7 +56,7 @@ def _point_rows(
         row[k] += sign * (w[0] * scratch[0, k] + w[1] * scratch[1, k] + w[2] * scratch[2, k])
 
 
-@njit(cache=True)
+@kernel
 def collision_rows(
     data: RobotData,
     poses: FloatArray,

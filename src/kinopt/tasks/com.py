@@ -18,8 +18,8 @@ from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot, RobotData, robot_com
@@ -37,7 +37,7 @@ __all__ = ["ComPolygonTask", "ComTask", "com_rows", "support_polygon"]
 _AXES = {"x": 0, "y": 1, "z": 2}
 
 
-@njit(cache=True)
+@kernel
 def com_rows(
     data: RobotData,
     poses: FloatArray,

@@ -22,8 +22,8 @@ from __future__ import annotations
 from typing import Any, ClassVar, Literal
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot, RobotData, robot_point_jacobian
@@ -36,7 +36,7 @@ __all__ = ["FrameTask", "frame_rows"]
 _MODES = {"pose": 0, "position": 1, "orientation": 2}
 
 
-@njit(cache=True)
+@kernel
 def _frame_jacobian(data: RobotData, poses: FloatArray, link: int, jac: FloatArray) -> None:
     jac[:, :] = 0.0
     p = poses[link]
@@ -46,7 +46,7 @@ def _frame_jacobian(data: RobotData, poses: FloatArray, link: int, jac: FloatArr
     )  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def frame_rows(
     data: RobotData,
     poses: FloatArray,

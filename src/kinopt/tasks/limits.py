@@ -20,8 +20,8 @@ from collections.abc import Sequence
 from typing import Any, ClassVar
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot
@@ -31,7 +31,7 @@ from kinopt.tasks.posture import joint_columns
 __all__ = ["JointLimitTask", "limit_rows"]
 
 
-@njit(cache=True)
+@kernel
 def limit_rows(
     base: int,
     power: int,

@@ -26,8 +26,8 @@ from __future__ import annotations
 from typing import Any, ClassVar, Literal
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 from kinopt.models.robot import PRISMATIC, Robot, RobotData
@@ -36,7 +36,7 @@ from kinopt.tasks.base import KIND_MANIPULABILITY, UNBOUNDED, PackedTask, Task, 
 __all__ = ["ManipulabilityTask", "manipulability_rows"]
 
 
-@njit(cache=True)
+@kernel
 def manipulability_rows(
     data: RobotData,
     poses: FloatArray,

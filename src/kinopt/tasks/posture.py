@@ -13,8 +13,8 @@ from collections.abc import Sequence
 from typing import Any, ClassVar
 
 import numpy as np
-from numba import njit
 
+from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot
@@ -40,7 +40,7 @@ def joint_columns(robot: Robot, joints: Sequence[str] | None, what: str) -> np.n
     return np.array(out, dtype=np.int64)
 
 
-@njit(cache=True)
+@kernel
 def posture_rows(
     base: int, pool: np.ndarray, floats: FloatArray, q: FloatArray, e: FloatArray, jac: FloatArray
 ) -> None:
