@@ -7,7 +7,9 @@ import pytest
 from numba import njit
 
 from kinopt import KinoptError, Status
-from kinopt.optimize import BFGSOptions, WolfeOptions, bfgs
+from kinopt._jit import kernel
+from kinopt.optimize import BFGSOptions, WolfeOptions, bfgs, run_bfgs
+from kinopt.optimize.bfgs import bfgs_kernel, unbounded_step
 from kinopt.optimize.testfunctions import booth, quadratic, rosenbrock
 
 
@@ -73,6 +75,20 @@ def test_max_iter_is_honoured() -> None:
 def test_f_target_stops_early() -> None:
     res = bfgs(rosenbrock, [-1.2, 1.0], options=BFGSOptions(gtol=0.0, f_target=1e-3))
     assert res.success and res.f <= 1e-3 and res.history.f[-2] > 1e-3
+
+
+@kernel
+def rosenbrock_bfgs(args, x0, params, history):  # a cached entry: no function argument
+    return bfgs_kernel(rosenbrock, unbounded_step, args, x0, params, history)
+
+
+def test_run_bfgs_through_a_cached_entry_matches_bfgs() -> None:
+    """run_bfgs with an entry that names its objective: the same iterates as bfgs(fun)."""
+    direct = bfgs(rosenbrock, [-1.2, 1.0])
+    entry = run_bfgs(rosenbrock_bfgs, [-1.2, 1.0])
+    assert entry.success and entry.nit == direct.nit
+    np.testing.assert_array_equal(entry.x, direct.x)
+    np.testing.assert_array_equal(entry.history.f, direct.history.f)
 
 
 @njit(cache=True)

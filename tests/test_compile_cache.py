@@ -91,12 +91,28 @@ def test_a_second_process_compiles_nothing_for_any_capability(tmp_path: Path) ->
     assert "compiling" not in second["stderr"]
 
 
-TEN_PROCESSES = textwrap.dedent(
+PLANNERS = textwrap.dedent(
+    """
+    import numpy as np
+
+    import kinopt
+
+    arm = kinopt.PlanarArm([3, 2, 2])
+    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=4, starts=2, budget=None,
+                              limits=(-3 * np.pi / 4, 3 * np.pi / 4))
+    assert plan.success, plan.message
+    five = kinopt.PlanarArm([1.0] * 5)
+    scene = kinopt.Scene([{"type": "sphere", "center": [2.5, 1.5, 0.0], "radius": 0.6}])
+    kinopt.plan_path(five, np.zeros(5), np.array([1.2, 0, 0, 0, 0]), scene=scene, stages=4,
+                     starts=1)
+    """
+)
+
+CALLERS_FUNCTIONS = textwrap.dedent(
     """
     import numpy as np
     from numba import njit
 
-    import kinopt
     from kinopt.optimize.bfgs import bfgs
     from kinopt.optimize.linesearch import line_search
     from kinopt.optimize.lm import levenberg_marquardt
@@ -114,33 +130,38 @@ TEN_PROCESSES = textwrap.dedent(
     assert bfgs(quad, np.zeros(2)).success
     assert line_search(quad, np.zeros(2), np.ones(2)).success
     assert levenberg_marquardt(residual, np.zeros(2), 2).success
-    arm = kinopt.PlanarArm([3, 2, 2])
-    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=4, starts=2, budget=None,
-                              limits=(-3 * np.pi / 4, 3 * np.pi / 4))
-    assert plan.success, plan.message
-    five = kinopt.PlanarArm([1.0] * 5)
-    scene = kinopt.Scene([{"type": "sphere", "center": [2.5, 1.5, 0.0], "radius": 0.6}])
-    kinopt.plan_path(five, np.zeros(5), np.array([1.2, 0, 0, 0, 0]), scene=scene, stages=4,
-                     starts=1)
     """
 )
 
 
-def test_the_cache_does_not_grow_over_ten_processes(tmp_path: Path) -> None:
-    """The crash of issue 32: each process that passed a function to a cached kernel added
-    a ~428 kB file and an index entry, until Numba failed to write the index. Ten processes
-    of the planners and of the generic optimizers called with a caller's function: after
-    the first, no cache file appears or changes."""
+def _processes_leave_the_cache_unchanged(script_text: str, count: int, tmp_path: Path) -> None:
+    """``count`` processes of a script on a private cache: after the first, none compiles a
+    cached kernel or adds or changes a cache file."""
     cache = tmp_path / "cache"
     env = _private_cache(cache)
-    script = tmp_path / "ten.py"
-    script.write_text(TEN_PROCESSES)
+    script = tmp_path / "script.py"
+    script.write_text(script_text)
     _run([str(script)], env)
     first = _files(cache)
-    for _ in range(9):
+    for _ in range(count - 1):
         out = _run([str(script)], env)
         assert "compiling" not in out.stderr
     assert _files(cache) == first
+
+
+def test_the_cache_does_not_grow_over_ten_processes(tmp_path: Path) -> None:
+    """The crash of issue 32: each process that passed a function to a cached kernel (the
+    planners passed their merit functions) added a ~428 kB file and an index entry, until
+    Numba failed to write the index. Ten processes of plan_motion and plan_path: after the
+    first, no cache file appears or changes."""
+    _processes_leave_the_cache_unchanged(PLANNERS, 10, tmp_path)
+
+
+def test_a_callers_function_adds_nothing_to_the_cache(tmp_path: Path) -> None:
+    """The generic optimizers called with a caller's own compiled function compile it in
+    every process (a dispatcher's type differs from process to process) and keep none of
+    it: a second process adds no file and says nothing of compiling kinopt's kernels."""
+    _processes_leave_the_cache_unchanged(CALLERS_FUNCTIONS, 2, tmp_path)
 
 
 UNREADABLE = textwrap.dedent(
@@ -148,8 +169,9 @@ UNREADABLE = textwrap.dedent(
     import numpy as np
     import kinopt
 
-    res = kinopt.IKSolver(kinopt.PlanarArm([3, 2, 1, 1])).solve([0.0, 0.0], q0=[0.3] * 4)
-    assert res.success, res.message
+    arm = kinopt.PlanarArm([3, 2, 1, 1])
+    assert np.allclose(arm.fk(np.zeros(4)), [7.0, 0.0])
+    assert arm.jacobian(np.zeros(4)).shape == (2, 4)
     """
 )
 

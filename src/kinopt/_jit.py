@@ -151,13 +151,15 @@ class _CompilerTime(event.Listener):
 
 
 class _FirstCompile(event.Listener):
-    """Says on stderr, once a process, that cached kinopt kernels are being compiled."""
+    """Says on stderr, once a process, that cached kinopt kernels are being compiled (not
+    for a signature that holds a caller's function: that one compiles in every process)."""
 
     def __init__(self) -> None:
         self.said = False
 
     def on_start(self, ev: event.Event) -> None:
-        if not self.said and ev.data["dispatcher"] in _cached:
+        if (not self.said and ev.data["dispatcher"] in _cached
+                and not holds_function(ev.data["args"])):  # (compiled every process)
             self.said = True
             _say("compiling solver kernels for this machine (done once: later runs load them "
                  "from Numba's cache)")

@@ -8,7 +8,7 @@ Objectives are Numba-compiled functions ``fun(x, args, g_out) -> f``; residuals
 ``res(x, args, r_out, jac_out)``. Every minimizer returns an :class:`OptimizeResult`.
 """
 
-from kinopt.optimize.bfgs import BFGSOptions, bfgs
+from kinopt.optimize.bfgs import BFGSOptions, bfgs, run_bfgs
 from kinopt.optimize.linesearch import LineSearchResult, WolfeOptions, line_search
 from kinopt.optimize.lm import LMOptions, levenberg_marquardt
 from kinopt.optimize.result import History, OptimizeResult
@@ -23,4 +23,5 @@ __all__ = [
     "bfgs",
     "levenberg_marquardt",
     "line_search",
+    "run_bfgs",
 ]
