@@ -212,6 +212,52 @@ def test_a_free_straight_line_is_the_global_minimum(panda, bodies, blocked) -> N
     assert plan.energy == pytest.approx(0.5 * float((qb - qa) @ (qb - qa)))
 
 
+def test_an_endpoint_a_hair_beyond_a_limit_is_clamped_and_said(panda, bodies, blocked
+                                                               ) -> None:  # fmt: skip
+    """A request at a limit the URDF rounded (2.7e-6 rad beyond, as MBM's roll joints):
+    clamped into the limits, the message says which joint moved and by how much; beyond
+    the stated tolerance it is refused, and endpoint_tolerance=0 refuses the hair too."""
+    scene, qa, _ = blocked
+    qa = qa.copy()
+    qa[6] = panda.upper[6] - 0.05
+    qb = qa.copy()
+    qb[6] = panda.upper[6] + 2.7e-6
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, stages=4)
+    assert plan.success, plan.message
+    assert plan.path[-1, 6] == panda.upper[6] and plan.limit_margin >= 0.0
+    assert "q_goal clamped into the limits (joint 6 by 2.7e-06)" in plan.message
+    with pytest.raises(KinoptError, match=r"q_goal must lie inside the limits \(within 0\)"):
+        kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, endpoint_tolerance=0)
+    qb[6] = panda.upper[6] + 2e-3
+    with pytest.raises(KinoptError, match=r"q_goal must lie inside the limits .* joint 6"):
+        kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="endpoint_tolerance"):
+        kinopt.plan_path(panda, qa, qa, scene=scene, collision=bodies, endpoint_tolerance=-1)
+
+
+def test_continuous_joints_take_the_short_way() -> None:
+    """Kinova's joints 0, 3 and 5 are continuous: a goal written near -pi from a start
+    near +pi is reached through pi (0.28 rad), not the long way round (6 rad), and the
+    straight line to that equivalent is the global minimum (energy sum of squared steps)."""
+    from robots import CHAINS, urdf_path
+
+    _, base, tip = CHAINS["kinova"]
+    kinova = kinopt.SerialChain.from_urdf(urdf_path("kinova"), base_link=base, tip_link=tip)
+    qa = np.array([3.0, 2.0, 1.5, 3.0, 1.5, 3.0])
+    qb = np.array([-3.0, 2.1, 1.5, -3.1, 1.5, 3.0 + 4.0 * np.pi])
+    plan = kinopt.plan_path(kinova, qa, qb, stages=4, self_collision=False)
+    assert plan.success and "global minimum" in plan.message
+    short = qb - np.array([-2.0, 0.0, 0.0, -2.0, 0.0, 4.0]) * np.pi
+    np.testing.assert_allclose(plan.path[-1], short, atol=1e-12)
+    assert plan.energy == pytest.approx(0.5 * float((short - qa) @ (short - qa)))
+    assert plan.energy < 0.2  # (the long way: 0.5 (6^2 + 0.1^2 + 6.1^2 + (4 pi)^2) = 115)
+    assert "continuous joints take the short way" in plan.message
+    assert "joint 0 to 3.28319" in plan.message and "joint 5 to 3" in plan.message
+    written = kinopt.plan_path(kinova, qa, short, stages=4, self_collision=False)
+    assert "short way" not in written.message
+    np.testing.assert_allclose(written.path, plan.path, atol=1e-12)
+
+
 def test_no_way_round_is_in_collision(panda, bodies, blocked) -> None:
     """One stage has no waypoint to move: the blocked line is reported, with its closest
     link, not claimed."""
@@ -239,7 +285,7 @@ def test_bad_path_input(panda, bodies, blocked) -> None:
         kinopt.plan_path(panda, qa, hit, scene=scene, collision=bodies)
     far = qb.copy()
     far[3] = 5.0
-    with pytest.raises(KinoptError, match="q_goal must lie inside the limits; joint 3"):
+    with pytest.raises(KinoptError, match=r"inside the limits \(within 0.001\); joint 3"):
         kinopt.plan_path(panda, qa, far, scene=scene, collision=bodies)
     with pytest.raises(KinoptError, match="q_start"):
         kinopt.plan_path(panda, [np.nan] * 7, qb, scene=scene, collision=bodies)

@@ -94,6 +94,28 @@ def as_limit_pair(limits: Any, lower: FloatArray, upper: FloatArray, *,
     return lo, hi
 
 
+def into_limits(q: FloatArray, lower: FloatArray, upper: FloatArray, name: str,
+                tolerance: float) -> tuple[FloatArray, str]:  # fmt: skip
+    """``q`` clamped into [lower, upper] where it lies at most ``tolerance`` beyond (a URDF
+    that rounds pi to 3.14159 against a request at pi), with a note that says what moved
+    ("" if nothing did); a ``KinoptError`` that names the joint where it lies further out."""
+    below, above = lower - q, q - upper
+    beyond = np.maximum(below, above)
+    bad = np.flatnonzero(~(beyond <= tolerance))
+    if bad.size:
+        i = int(bad[0])
+        raise KinoptError(
+            f"{name} must lie inside the limits (within {tolerance:g}); joint {i} has "
+            f"{name}={q[i]} and limits [{lower[i]}, {upper[i]}]"
+        )
+    moved = np.flatnonzero(beyond > 0.0)
+    if not moved.size:
+        return q, ""
+    clamped = np.clip(q, lower, upper)
+    joints = ", ".join(f"joint {int(i)} by {beyond[i]:.3g}" for i in moved)
+    return clamped, f"{name} clamped into the limits ({joints})"
+
+
 def as_int(value: Any, name: str, *, minimum: int) -> int:
     """Return ``value`` as an int >= ``minimum`` (bools are refused)."""
     if type(value) is int and value >= minimum:

@@ -38,6 +38,7 @@ with OMPL; the lowest energy of the successes is returned.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from typing import Any
@@ -45,7 +46,13 @@ from typing import Any
 import numpy as np
 
 from kinopt._jit import kernel, solve_clock
-from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float
+from kinopt._validate import (
+    FloatArray,
+    as_int,
+    as_limit_pair,
+    as_positive_float,
+    into_limits,
+)
 from kinopt.collision.bodies import (
     BUFFER,
     ChainBodies,
@@ -87,6 +94,9 @@ PATH_STARTS = 12
 PATH_BUDGET = 1.0
 # The share of the budget the first start (the straight line) may use.
 FIRST_SHARE = 0.3
+# How far [rad or m] a start or goal may lie beyond a limit and be clamped into it (URDFs
+# round pi to 3.14159 while requests hold roll joints at +-pi: 2.7e-6 rad beyond).
+ENDPOINT_TOLERANCE = 1e-3
 # Random change [rad] of the waypoints when a penalty weight leaves the path stuck.
 SHAKE = 0.02
 # Restart k puts its via configuration min(1, k / VIA_SPREAD) of the way to a random one.
@@ -459,6 +469,7 @@ def plan_path(
     best_of: int = 1,
     budget: float | None = PATH_BUDGET,
     seed: int = 0,
+    endpoint_tolerance: float = ENDPOINT_TOLERANCE,
 ) -> MotionPlan:
     """Plan the minimum-energy motion of a chain (or a planar arm) from ``q_start`` to
     ``q_goal`` that keeps ``margin`` [m] from the scene's obstacles (and, with
@@ -466,7 +477,10 @@ def plan_path(
 
     Args:
         model: a serial chain, or a planar arm; q_start, q_goal: (n,) configurations [rad
-            or m], inside the limits and not in collision.
+            or m], inside the limits (or at most ``endpoint_tolerance`` beyond, clamped into
+            them: the message says so) and not in collision. A continuous joint's goal is
+            reached the short way: the path ends at the goal's angle plus the multiple of
+            2 pi nearest the start (the message names the joints it moved).
         stages: s >= 1 stages of constant velocity (s + 1 waypoints).
         scene, collision, margin, self_collision: as for :class:`kinopt.IKSolver` (the
             bodies default to the chain's URDF collision spheres, a planar arm's segments).
@@ -479,6 +493,8 @@ def plan_path(
             FIRST_SHARE of it, the seeded starts the rest; read between penalty weights;
             time spent loading or compiling kernels is not counted); None: no limit.
         seed: seed of the random starts.
+        endpoint_tolerance: how far [rad or m] q_start and q_goal may lie beyond a limit
+            (ENDPOINT_TOLERANCE, 1e-3; 0 refuses any).
 
     Returns:
         A :class:`~kinopt.MotionPlan` (``velocities`` phi_k = s (psi_k - psi_{k-1})), a
@@ -494,14 +510,17 @@ def plan_path(
     qb = model.check_q(q_goal, "q_goal")
     s = as_int(stages, "stages", minimum=1)
     lo, hi = as_limit_pair(limits, model.lower, model.upper, strict=False)
-    for name, q in (("q_start", qa), ("q_goal", qb)):
-        bad = np.flatnonzero(~((q >= lo) & (q <= hi)))
-        if bad.size:
-            i = int(bad[0])
-            raise KinoptError(
-                f"{name} must lie inside the limits; joint {i} has {name}={q[i]} and limits "
-                f"[{lo[i]}, {hi[i]}]"
-            )
+    try:
+        reach = float(endpoint_tolerance)
+    except (TypeError, ValueError):
+        reach = math.nan
+    if not (math.isfinite(reach) and reach >= 0.0):
+        raise KinoptError("endpoint_tolerance must be a finite number >= 0 [rad or m], got "
+                          f"{endpoint_tolerance!r}")  # fmt: skip
+    qa, start_note = into_limits(qa, lo, hi, "q_start", reach)
+    qb, goal_note = into_limits(qb, lo, hi, "q_goal", reach)
+    qb, turn_note = _short_way(model, qa, qb, lo, hi)
+    notes = [note for note in (start_note, goal_note, turn_note) if note]
     if scene is not None and not isinstance(scene, Scene):
         raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
     scene = Scene() if scene is None else scene
@@ -541,7 +560,31 @@ def plan_path(
         labels.append(label)
         if sum(a.ok for a in tried) >= best_of:
             break
-    return search.plan(tried, labels, count)
+    plan = search.plan(tried, labels, count)
+    if notes:
+        plan = dataclasses.replace(plan, message=f"{plan.message}; {'; '.join(notes)}")
+    return plan
+
+
+def _short_way(model: SerialChain | PlanarArm, qa: FloatArray, qb: FloatArray,
+               lo: FloatArray, hi: FloatArray) -> tuple[FloatArray, str]:  # fmt: skip
+    """``qb`` with each continuous joint's angle moved by the multiple of 2 pi that brings
+    it nearest ``qa`` (where the limits allow it), and a note naming the joints moved.
+    The energy is a sum over joints of squared steps, so this is the goal's equivalent of
+    least energy: without obstacles its straight line is the global minimum."""
+    out = qb.copy()
+    for j in np.flatnonzero(model.wrap):
+        # (the goal itself is inside the limits: the nearest equivalent there replaces it)
+        turn = np.round((qb[j] - qa[j]) / (2.0 * np.pi))
+        for k in (turn - 1.0, turn, turn + 1.0):
+            near = qb[j] - 2.0 * np.pi * k
+            if lo[j] <= near <= hi[j] and abs(near - qa[j]) < abs(out[j] - qa[j]):
+                out[j] = near
+    moved = np.flatnonzero(out != qb)
+    if not moved.size:
+        return qb, ""
+    joints = ", ".join(f"joint {int(i)} to {out[i]:.6g}" for i in moved)
+    return out, f"continuous joints take the short way to the goal's angle ({joints})"
 
 
 class _Attempt:
