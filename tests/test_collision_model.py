@@ -8,12 +8,14 @@ import pytest
 import trimesh
 from robots import ROBOTS_DIR
 
-from kinopt import KinoptError, Robot
+import kinopt
+from kinopt import KinoptError, KinoptWarning, Robot
 from kinopt.collision import CollisionModel, resolve_mesh_path, robot_collision_model
-from kinopt.collision.model import _box_spheres, _cylinder_spheres
+from kinopt.collision.model import _box_spheres, _cylinder_spheres, find_srdf
 
 PANDA = ROBOTS_DIR / "panda_description/urdf/panda.urdf"
 SRDF = ROBOTS_DIR / "panda_description/srdf/panda.srdf"
+KINOVA = ROBOTS_DIR / "kinova_description/robots/kinova.urdf"
 
 
 def _inside(points, centers, radii, slack=1e-12):
@@ -83,6 +85,74 @@ def test_self_collision_pairs_leave_out_adjacent_and_srdf_disabled_links(panda_m
     assert frozenset(("panda_link1", "panda_link7")) in pairs
     bare = robot_collision_model(PANDA)
     assert len(bare.pairs) > len(panda_model.pairs)
+
+
+def test_links_fixed_to_each_other_are_never_a_pair() -> None:
+    """Kinova's SRDF disables no pair, and its hand (link 6), end effector, fingers and
+    finger tips are welded by fixed joints: their spheres overlap at every configuration,
+    which made every collision-aware solve with self-collision refuse its start. They are
+    one rigid body now, never a pair; nor is that body against link 5 (one joint joins
+    them)."""
+    model = robot_collision_model(KINOVA, srdf=find_srdf(KINOVA))
+    hand = {"j2s6s200_link_6", "j2s6s200_link_finger_1", "j2s6s200_link_finger_tip_1",
+            "j2s6s200_link_finger_2", "j2s6s200_link_finger_tip_2"}  # fmt: skip
+    assert hand <= set(model.links)
+    for a, b in model.pairs:
+        assert not {a, b} <= hand, (a, b)
+        assert not ({a, b} & hand and {a, b} & {"j2s6s200_link_5"}), (a, b)
+    assert ("j2s6s200_link_2", "j2s6s200_link_finger_tip_1") in model.pairs
+
+
+def test_kinova_solves_among_obstacles_with_self_collision() -> None:
+    """The refusal of issue 33: Kinova's collision-aware IK with self-collision on."""
+    from robots import CHAINS
+
+    _, base, tip = CHAINS["kinova"]
+    kinova = kinopt.SerialChain.from_urdf(KINOVA, base_link=base, tip_link=tip)
+    scene = kinopt.Scene([{"type": "sphere", "center": [0.6, -0.5, 0.2], "radius": 0.1}])
+    solver = kinopt.IKSolver(kinova, scene=scene, margin=0.01, timeout=0.2)
+    q0 = np.array([0.0, 2.9, 1.3, -2.07, 1.4, 0.0])  # Kinova's home posture
+    assert min(solver.bodies.clearances(q0, scene).values()) > 0.01
+    rng = np.random.default_rng(3)
+    targets = []
+    while len(targets) < 8:  # configurations 1.5 cm clear of the sphere and of themselves
+        q = kinova.random_configuration(rng)
+        if min(solver.bodies.clearances(q, scene).values()) >= 0.015:
+            targets.append(kinova.fk(q))
+    solved = 0
+    for target in targets:
+        res = solver.solve(target, q0=q0)
+        solved += res.success
+        if res.success:
+            assert min(solver.bodies.clearances(res.q, scene).values()) >= 0.01 - 1e-9
+    assert solved >= 6
+
+
+ALWAYS_TOUCHING = """<robot name="two">
+  <link name="base"><collision><geometry><sphere radius="0.2"/></geometry></collision></link>
+  <link name="middle"/>
+  <link name="tip"><collision><geometry><sphere radius="0.2"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="middle"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="middle"/><child link="tip"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
+"""
+
+
+def test_a_pair_that_always_overlaps_is_dropped_with_a_warning(tmp_path) -> None:
+    """base and tip are not adjacent (middle has no geometry), and their spheres sit on the
+    same axis origin: no configuration clears them. An SRDF that leaves the pair on gets a
+    warning that names it, and the pair is dropped; without an SRDF the sampled filter
+    drops it quietly, as before."""
+    urdf = tmp_path / "two.urdf"
+    urdf.write_text(ALWAYS_TOUCHING)
+    srdf = tmp_path / "two.srdf"
+    srdf.write_text('<robot name="two"></robot>')
+    with pytest.warns(KinoptWarning, match=r"pair \('base', 'tip'\) overlaps .* every one of 501"):
+        model = robot_collision_model(urdf, srdf=srdf)
+    assert model.pairs == []
+    assert robot_collision_model(urdf).pairs == []
 
 
 def test_world_spheres_follow_the_links(panda_model) -> None:

@@ -4,7 +4,7 @@ import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kern
 from kinopt import tasks, viewer
 from kinopt.collision import ChainBodies, CollisionModel, PlanarBodies, Scene
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
-from kinopt.errors import KinoptError
+from kinopt.errors import KinoptError, KinoptWarning
 from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solve_ik, solve_ik_batch
 from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
@@ -28,6 +28,7 @@ __all__ = [
     "IKSolver",
     "KinematicModel",
     "KinoptError",
+    "KinoptWarning",
     "MPCCommand",
     "MinimaCensus",
     "MotionPlan",

@@ -22,10 +22,13 @@ reach beyond the geometry) that each link reports:
   the farthest point of the spheres' outer surface (sampled) from the mesh surface, an upper
   bound.
 
-Self-collision pairs: all pairs of links with spheres, less those joined by a joint (adjacent),
-less the SRDF's ``disable_collisions`` pairs when an SRDF is given; without one, less the
-pairs in collision at the neutral configuration or in 95 % of 500 seeded random ones (their
-spheres overlap by design).
+Self-collision pairs: all pairs of links with spheres, less those fixed to each other (one
+rigid body through fixed joints, as a hand and its fixed finger tips) and those whose rigid
+bodies a single joint joins (adjacent), less the SRDF's ``disable_collisions`` pairs when an
+SRDF is given; without one, less the pairs in collision at the neutral configuration or in
+95 % of 500 seeded random ones (their spheres overlap by design). With an SRDF, a pair it
+leaves that overlaps at every one of those configurations is dropped too, with a
+:class:`~kinopt.errors.KinoptWarning` that names it (no configuration could clear it).
 
 The model is plain data (:meth:`to_dict`, :meth:`save`, :meth:`load` as JSON) that users can
 inspect and edit; :func:`robot_collision_model` caches it per URDF file and options.
@@ -35,7 +38,8 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+import warnings
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -43,7 +47,7 @@ from typing import Any
 import numpy as np
 
 from kinopt._validate import FloatArray, read_json
-from kinopt.errors import KinoptError
+from kinopt.errors import KinoptError, KinoptWarning
 from kinopt.models.robot import Robot
 
 __all__ = ["CollisionModel", "find_srdf", "resolve_mesh_path", "robot_collision_model"]
@@ -319,19 +323,39 @@ def build_collision_model(
     if not names:
         raise KinoptError(f"{path.name} has no collision geometry for the links asked for")
     disabled = _srdf_disabled(srdf) if srdf is not None else set()
-    adjacent = {frozenset((j.parent, j.child)) for j in model.joints}
+    body = _rigid_bodies([(j.parent, j.child, j.type) for j in model.joints])
+    adjacent = {frozenset((body(j.parent), body(j.child))) for j in model.joints}
     present = sorted(set(names), key=names.index)
     pairs = [
         (a, b)
         for i, a in enumerate(present)
         for b in present[i + 1 :]
-        if frozenset((a, b)) not in adjacent and frozenset((a, b)) not in disabled
+        if body(a) != body(b)
+        and frozenset((body(a), body(b))) not in adjacent
+        and frozenset((a, b)) not in disabled
     ]
     out = CollisionModel(names, np.vstack(centers), np.concatenate(radii), pairs, protrusion)
     out.check_robot(robot)
-    if srdf is None:
-        out.pairs = _sampled_pairs(out, robot)
+    out.pairs = _sampled_pairs(out, robot, keep_colliding=srdf is not None)
     return out
+
+
+def _rigid_bodies(joints: Sequence[tuple[str, str, str]]) -> Callable[[str], str]:
+    """The rigid body of each link: joints (parent, child, type) whose type is "fixed" weld
+    their links into one body, named by one of its links (union-find)."""
+    root: dict[str, str] = {}
+
+    def find(link: str) -> str:
+        while root.get(link, link) != link:
+            link = root[link]
+        return link
+
+    for parent, child, kind in joints:
+        if kind == "fixed":
+            a, b = find(parent), find(child)
+            if a != b:
+                root[b] = a
+    return find
 
 
 # Pair filtering without an SRDF: samples, and the fraction of them in collision above
@@ -340,9 +364,12 @@ PAIR_SAMPLES = 500
 ALWAYS_COLLIDING = 0.95
 
 
-def _sampled_pairs(model: CollisionModel, robot: Robot) -> list[tuple[str, str]]:
+def _sampled_pairs(model: CollisionModel, robot: Robot, *, keep_colliding: bool
+                   ) -> list[tuple[str, str]]:  # fmt: skip
     """The model's pairs less those in collision at the robot's neutral configuration or in
-    at least 95 % of 500 seeded random configurations (as MoveIt's setup assistant does)."""
+    at least 95 % of 500 seeded random configurations (as MoveIt's setup assistant does);
+    with ``keep_colliding`` (an SRDF chose the pairs), less only those in collision at all
+    of them, each named in a warning."""
     rng = np.random.default_rng(0)
     lo = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
     hi = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
@@ -351,17 +378,26 @@ def _sampled_pairs(model: CollisionModel, robot: Robot) -> list[tuple[str, str]]
     for q in configs[1:]:
         q[offset:] = rng.uniform(lo[offset:], hi[offset:])
     names = np.array(model.links)
+    spheres = np.stack([model.world_spheres(robot, q) for q in configs])  # (K, S, 4)
     hits = np.zeros((len(model.pairs), len(configs)), dtype=bool)
-    for k, q in enumerate(configs):
-        spheres = model.world_spheres(robot, q)
-        for p, (a, b) in enumerate(model.pairs):
-            sa, sb = spheres[names == a], spheres[names == b]
-            gap = np.linalg.norm(sa[:, None, :3] - sb[None, :, :3], axis=2)
-            hits[p, k] = bool((gap - sa[:, None, 3] - sb[None, :, 3]).min() < 0.0)
-    return [
-        pair for p, pair in enumerate(model.pairs)
-        if not hits[p, 0] and hits[p, 1:].mean() < ALWAYS_COLLIDING
-    ]  # fmt: skip
+    for p, (a, b) in enumerate(model.pairs):  # every configuration at once
+        sa, sb = spheres[:, names == a], spheres[:, names == b]
+        gap = np.linalg.norm(sa[:, :, None, :3] - sb[:, None, :, :3], axis=3)
+        depth = gap - sa[:, :, None, 3] - sb[:, None, :, 3]
+        hits[p] = depth.min(axis=(1, 2)) < 0.0
+    if not keep_colliding:
+        return [
+            pair for p, pair in enumerate(model.pairs)
+            if not hits[p, 0] and hits[p, 1:].mean() < ALWAYS_COLLIDING
+        ]  # fmt: skip
+    for always in np.flatnonzero(hits.all(axis=1)):
+        a, b = model.pairs[int(always)]
+        warnings.warn(
+            f"self-collision pair ({a!r}, {b!r}) overlaps in the sphere model at every one of "
+            f"{len(configs)} sampled configurations, so no configuration could clear it; "
+            "dropped (disable it in the SRDF to silence this)", KinoptWarning, stacklevel=4,
+        )  # fmt: skip
+    return [pair for p, pair in enumerate(model.pairs) if not hits[p].all()]
 
 
 def find_srdf(urdf: str | Path) -> Path | None:
