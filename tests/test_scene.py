@@ -19,7 +19,10 @@ OBSTACLES = [
     {"type": "box", "center": [-0.2, 0.3, 0.2], "size": [0.3, 0.2, 0.1], "rotation": ROT.tolist()},
     {"type": "capsule", "a": [0.0, -0.3, 0.1], "b": [0.2, -0.3, 0.5], "radius": 0.05},
     {"type": "halfspace", "normal": [0.0, 0.0, 2.0], "offset": 0.0},
+    {"type": "cylinder", "center": [0.1, 0.4, -0.1], "radius": 0.12, "length": 0.4,
+     "rotation": ROT.tolist()},
 ]
+EXACT = [0, 1, 2, 4]  # the obstacles coal measures (not the half-space)
 
 
 def _coal_shape(ob):
@@ -31,6 +34,10 @@ def _coal_shape(ob):
         t.setTranslation(np.array(ob["center"]))
         t.setRotation(np.array(ob["rotation"]))
         return coal.Box(*ob["size"]), t
+    if ob["type"] == "cylinder":  # (coal's axis is its local z, as kinopt's)
+        t.setTranslation(np.array(ob["center"]))
+        t.setRotation(np.array(ob["rotation"]))
+        return coal.Cylinder(ob["radius"], ob["length"]), t
     a, b = np.array(ob["a"]), np.array(ob["b"])
     axis = (b - a) / np.linalg.norm(b - a)
     z = np.array([0.0, 0.0, 1.0])
@@ -49,7 +56,8 @@ def test_distances_match_coal_outside_the_obstacles(rng) -> None:
     radius = 0.03
     d, _ = scene.distances(points, radius)
     checked = 0
-    for k, ob in enumerate(OBSTACLES[:3]):
+    for k in EXACT:
+        ob = OBSTACLES[k]
         shape, tf = _coal_shape(ob)
         for i, p in enumerate(points):
             if d[i, k] <= 1e-3:
@@ -60,7 +68,7 @@ def test_distances_match_coal_outside_the_obstacles(rng) -> None:
             exact = coal.distance(coal.Sphere(radius), ts, shape, tf, req, res)
             assert d[i, k] == pytest.approx(exact, abs=1e-9), (ob["type"], p)
             checked += 1
-    assert checked > 500
+    assert checked > 700
     np.testing.assert_allclose(d[:, 3], points[:, 2] - radius)  # the floor z = 0
 
 
@@ -68,6 +76,14 @@ def test_inside_distances_are_negative_depths() -> None:
     scene = Scene(OBSTACLES[:2])
     d, _ = scene.distances([[0.3, 0.1, 0.4], [-0.2, 0.3, 0.2]])
     assert d[0, 0] == pytest.approx(-0.1) and d[1, 1] == pytest.approx(-0.05)
+    cylinder = Scene([OBSTACLES[4]])
+    centre, axis = np.array(OBSTACLES[4]["center"]), ROT[:, 2]
+    side = ROT[:, 0]
+    inside = [centre, centre + 0.15 * axis, centre + 0.1 * side]
+    d, g = cylinder.distances(inside)
+    np.testing.assert_allclose(d[:, 0], [-0.12, -0.05, -0.02], atol=1e-12)  # side, cap, side
+    np.testing.assert_allclose(g[1, 0], axis, atol=1e-12)
+    np.testing.assert_allclose(g[2, 0], side, atol=1e-12)
 
 
 def test_gradients_match_finite_differences(rng) -> None:
@@ -81,7 +97,7 @@ def test_gradients_match_finite_differences(rng) -> None:
 def test_point_clouds_become_spheres_and_scenes_round_trip(tmp_path) -> None:
     cloud = {"type": "points", "points": [[1, 0, 0], [0, 1, 0]], "radius": 0.02}
     scene = Scene([*OBSTACLES, cloud])
-    assert len(scene) == 6
+    assert len(scene) == 7
     path = tmp_path / "scene.json"
     scene.save(path)
     back = Scene.load(path)
@@ -101,6 +117,13 @@ def test_point_clouds_become_spheres_and_scenes_round_trip(tmp_path) -> None:
             "rotation",
         ),
         ({"type": "halfspace", "normal": [0, 0, 0]}, "normal must be non-zero"),
+        ({"type": "cylinder", "center": [0, 0, 0], "radius": 0.1}, "missing 'length'"),
+        ({"type": "cylinder", "center": [0, 0, 0], "radius": 0, "length": 1}, "radius must"),
+        (
+            {"type": "cylinder", "center": [0, 0, 0], "radius": 1, "length": 1,
+             "rotation": np.diag([1.0, 1.0, -1.0]).tolist()},
+            "rotation must be a 3x3 rotation",
+        ),
         ({"type": "points", "points": [[0, 0]], "radius": 0.1}, r"\(n, 3\)"),
         ("sphere", "must be a dict"),
     ],
@@ -119,3 +142,11 @@ def test_bad_scene_files(tmp_path) -> None:
     (tmp_path / "b.json").write_text(json.dumps({"obstacles": [{"type": "cube"}]}))
     with pytest.raises(KinoptError, match=r"obstacles\[0\].type"):
         Scene.load(tmp_path / "b.json")
+
+
+def test_a_planar_arm_refuses_a_cylinder_by_name() -> None:
+    import kinopt
+
+    scene = Scene([OBSTACLES[0] | {"center": [1.5, 0.5, 0.0]}, OBSTACLES[4]])
+    with pytest.raises(KinoptError, match="obstacle 1 is a cylinder; planar arms avoid"):
+        kinopt.IKSolver(kinopt.PlanarArm([1.0, 1.0]), scene=scene)

@@ -50,6 +50,7 @@ from kinopt.collision.model import CollisionModel, find_srdf, robot_collision_mo
 from kinopt.collision.scene import (
     BOX,
     CAPSULE,
+    CYLINDER,
     HALFSPACE,
     ROW,
     SPHERE,
@@ -985,10 +986,11 @@ class PlanarBodies:
     def check_scene(self, scene: Scene) -> None:
         """KinoptError for an obstacle a planar arm cannot be checked against."""
         for i, row in enumerate(scene.rows):
-            if int(row[0]) == BOX:
+            if int(row[0]) in (BOX, CYLINDER):
+                kind = "box" if int(row[0]) == BOX else "cylinder"
                 raise KinoptError(
-                    f"obstacle {i} is a box; planar arms avoid spheres (circles), capsules and "
-                    "half-spaces (use capsules or half-spaces for walls)"
+                    f"obstacle {i} is a {kind}; planar arms avoid spheres (circles), capsules "
+                    "and half-spaces (use capsules or half-spaces for walls)"
                 )
             if int(row[0]) == HALFSPACE and abs(row[3]) > 1e-12:
                 raise KinoptError(

@@ -8,6 +8,10 @@ of radius r is at :math:`d(x) - r`:
   :math:`u = |p| - h`: :math:`\|\max(u, 0)\| + \min(\max_i u_i, 0)`;
 - **capsule** (segment a-b, radius R): :math:`\|x - c(x)\| - R` with c the closest point of
   the segment;
+- **cylinder** (center o, rotation R whose z is the axis, radius R_c, half-length h): with
+  :math:`p = R^T (x - o)`, :math:`u = (\|p_{xy}\| - R_c,\ |p_z| - h)`:
+  :math:`\|\max(u, 0)\| + \min(\max(u_1, u_2), 0)` (MoveIt's and MotionBenchMaker's third
+  primitive);
 - **half-space** (unit normal n pointing out of the obstacle, offset): :math:`n^T x - \text{off}`
   (a table's top, a floor);
 - a **point cloud** is a set of spheres of one radius.
@@ -36,7 +40,7 @@ SPHERE = 0
 BOX = 1
 CAPSULE = 2
 HALFSPACE = 3
-_KINDS = {"sphere": SPHERE, "box": BOX, "capsule": CAPSULE, "halfspace": HALFSPACE}
+CYLINDER = 4
 # One obstacle is a row of 16 numbers: kind-specific parameters (see Scene.rows).
 ROW = 16
 
@@ -67,6 +71,8 @@ def obstacle_distance(
     if kind == HALFSPACE:
         g0, g1, g2 = rows[o, 1], rows[o, 2], rows[o, 3]
         return g0 * x0 + g1 * x1 + g2 * x2 - rows[o, 4], g0, g1, g2
+    if kind == CYLINDER:
+        return _cylinder_distance(rows, o, x0, x1, x2)
     return _box_distance(rows, o, x0, x1, x2)
 
 
@@ -91,6 +97,9 @@ def _bounds(rows: FloatArray, out: FloatArray) -> None:
         elif kind == BOX:
             out[o, :3] = rows[o, 1:4]
             out[o, 3] = np.linalg.norm(rows[o, 13:16])
+        elif kind == CYLINDER:
+            out[o, :3] = rows[o, 1:4]
+            out[o, 3] = np.sqrt(rows[o, 13] ** 2 + rows[o, 14] ** 2)
         else:
             out[o, :3] = 0.0
             out[o, 3] = np.inf
@@ -154,12 +163,44 @@ def _box_distance(
     return dist, w0, w1, w2
 
 
+@kernel
+def _cylinder_distance(
+    rows: FloatArray, o: int, x0: float, x1: float, x2: float
+) -> tuple[float, float, float, float]:
+    """The cylinder case of :func:`obstacle_distance`: a row (kind, center (3), rotation
+    row-major (9, its third column the axis), radius, half-length)."""
+    row = rows[o]
+    d0, d1, d2 = x0 - row[1], x1 - row[2], x2 - row[3]
+    p0 = row[4] * d0 + row[7] * d1 + row[10] * d2  # p = R^T (x - o)
+    p1 = row[5] * d0 + row[8] * d1 + row[11] * d2
+    p2 = row[6] * d0 + row[9] * d1 + row[12] * d2
+    rho = np.sqrt(p0 * p0 + p1 * p1)
+    e0, e1 = (p0 / rho, p1 / rho) if rho > 0.0 else (1.0, 0.0)  # the radial unit
+    sz = 1.0 if p2 >= 0.0 else -1.0
+    ur, uz = rho - row[13], abs(p2) - row[14]
+    vr, vz = max(ur, 0.0), max(uz, 0.0)
+    outside = vr * vr + vz * vz
+    if outside > 0.0:
+        dist = np.sqrt(outside)
+        g0, g1, g2 = e0 * vr / dist, e1 * vr / dist, sz * vz / dist
+    elif ur >= uz:  # inside, nearer the curved side
+        dist, g0, g1, g2 = ur, e0, e1, 0.0
+    else:  # inside, nearer a cap
+        dist, g0, g1, g2 = uz, 0.0, 0.0, sz
+    w0 = row[4] * g0 + row[5] * g1 + row[6] * g2  # back to the world: R g
+    w1 = row[7] * g0 + row[8] * g1 + row[9] * g2
+    w2 = row[10] * g0 + row[11] * g1 + row[12] * g2
+    return dist, w0, w1, w2
+
+
 @dataclass(eq=False)
 class Scene:
     """Obstacles: a list of dicts, each with ``type`` and its parameters:
 
     - ``{"type": "sphere", "center": [x, y, z], "radius": r}``
     - ``{"type": "box", "center": [...], "size": [sx, sy, sz], "rotation": 3x3 (optional)}``
+    - ``{"type": "cylinder", "center": [...], "radius": r, "length": l, "rotation": 3x3
+      (optional; its third column is the axis)}``
     - ``{"type": "capsule", "a": [...], "b": [...], "radius": r}``
     - ``{"type": "halfspace", "normal": [nx, ny, nz], "offset": d}``: the obstacle is
       n.x <= d (n points into free space)
@@ -221,13 +262,20 @@ def _rows(ob: Any, where: str) -> list[FloatArray]:
                 raise KinoptError(f"{where}.points must be (n, 3) finite points")
             radius = as_positive_float(ob["radius"], f"{where}.radius")
             return [np.r_[SPHERE, p, radius, np.zeros(ROW - 5)] for p in pts]
-        if kind == "box":
-            row[0] = BOX
+        if kind in ("box", "cylinder"):
+            row[0] = BOX if kind == "box" else CYLINDER
             row[1:4] = as_vector(ob["center"], f"{where}.center", 3)
             rot = np.asarray(ob.get("rotation", np.eye(3)), dtype=np.float64)
-            if rot.shape != (3, 3) or not np.allclose(rot @ rot.T, np.eye(3), atol=1e-9):
+            if (rot.shape != (3, 3) or not np.isfinite(rot).all()
+                    or not np.allclose(rot @ rot.T, np.eye(3), atol=1e-9)
+                    or not np.linalg.det(rot) > 0.0):  # fmt: skip
                 raise KinoptError(f"{where}.rotation must be a 3x3 rotation matrix")
             row[4:13] = rot.ravel()
+        if kind == "cylinder":
+            row[13] = as_positive_float(ob["radius"], f"{where}.radius")
+            row[14] = 0.5 * as_positive_float(ob["length"], f"{where}.length")
+            return [row]
+        if kind == "box":
             size = as_vector(ob["size"], f"{where}.size", 3)
             if not (size > 0).all():
                 raise KinoptError(f"{where}.size must be > 0 on every axis, got {size.tolist()}")
@@ -253,5 +301,6 @@ def _rows(ob: Any, where: str) -> list[FloatArray]:
     except KeyError as exc:
         raise KinoptError(f"{where} ({kind}) is missing {exc.args[0]!r}") from None
     raise KinoptError(
-        f"{where}.type must be one of sphere, box, capsule, halfspace, points; got {kind!r}"
+        f"{where}.type must be one of sphere, box, cylinder, capsule, halfspace, points; "
+        f"got {kind!r}"
     )

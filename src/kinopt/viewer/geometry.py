@@ -191,8 +191,8 @@ def _geometry(element: Any, root: Path, notes: list[str], link: str) -> list[Lin
 
 
 def obstacle_meshes(scene: Any) -> tuple[list[LinkMesh], list[str]]:
-    """A :class:`~kinopt.Scene`'s obstacles as world meshes (spheres, boxes, capsules, point
-    clouds as spheres), and notes on those not drawn (half-spaces: unbounded)."""
+    """A :class:`~kinopt.Scene`'s obstacles as world meshes (spheres, boxes, cylinders,
+    capsules, point clouds as spheres), and notes on those not drawn (half-spaces: unbounded)."""
     import trimesh
 
     meshes, notes = [], []
@@ -211,6 +211,12 @@ def obstacle_meshes(scene: Any) -> tuple[list[LinkMesh], list[str]]:
             t[:3, :3] = np.asarray(ob.get("rotation", np.eye(3)), dtype=float)
             t[:3, 3] = np.asarray(ob["center"], dtype=float)
             parts = [trimesh.creation.box(np.asarray(ob["size"], dtype=float), transform=t)]
+        elif kind == "cylinder":
+            t = np.eye(4)
+            t[:3, :3] = np.asarray(ob.get("rotation", np.eye(3)), dtype=float)
+            t[:3, 3] = np.asarray(ob["center"], dtype=float)
+            parts = [trimesh.creation.cylinder(float(ob["radius"]), float(ob["length"]),
+                                               transform=t)]  # fmt: skip
         elif kind == "capsule":
             a, b = np.asarray(ob["a"], dtype=float), np.asarray(ob["b"], dtype=float)
             r = float(ob["radius"])

@@ -47,6 +47,10 @@ def _draw(ax: Any, bodies: ChainBodies, q: Any, scene: Scene, lo: np.ndarray,
             _box(ax, ob)
         elif ob["type"] == "capsule":
             ax.plot(*np.array([ob["a"], ob["b"]], dtype=float).T, color="0.5", lw=6)
+        elif ob["type"] == "cylinder":  # its axis, as thick as the cylinder looks
+            axis = np.asarray(ob.get("rotation", np.eye(3)), float)[:, 2] * 0.5 * ob["length"]
+            ends = np.asarray(ob["center"], float) + np.array([-axis, axis])
+            ax.plot(*ends.T, color="0.5", lw=max(2.0, 150.0 * float(ob["radius"])))
         elif ob["type"] == "halfspace" and abs(ob["normal"][2]) > 0.5:
             n = np.asarray(ob["normal"], float)
             x, y = np.meshgrid([lo[0], hi[0]], [lo[1], hi[1]])
