@@ -150,3 +150,76 @@ def test_a_planar_arm_refuses_a_cylinder_by_name() -> None:
     scene = Scene([OBSTACLES[0] | {"center": [1.5, 0.5, 0.0]}, OBSTACLES[4]])
     with pytest.raises(KinoptError, match="obstacle 1 is a cylinder; planar arms avoid"):
         kinopt.IKSolver(kinopt.PlanarArm([1.0, 1.0]), scene=scene)
+
+
+MOVEIT_SCENE = """
+name: ""
+robot_model_name: panda
+world:
+  collision_objects:
+    - id: Can1
+      primitive_poses:
+        - position: [0.54, 0.35, -0.37]
+          orientation: [0, 0, 0.0740684436475012, 0.9972531602635496]
+      primitives:
+        - type: cylinder
+          dimensions: [0.14, 0.03]
+    - id: shelf
+      pose: {position: [1.0, 0.0, 0.5], orientation: [0, 0, 0.7071067811865476, 0.7071067811865476]}
+      primitives:
+        - {type: box, dimensions: [0.7, 0.04, 0.7]}
+        - {type: sphere, dimensions: [0.05]}
+      primitive_poses:
+        - {position: [0.1, 0.0, 0.0], orientation: [0, 0, 0, 1]}
+        - {position: [0.0, 0.2, 0.0], orientation: [0, 0, 0, 1]}
+"""
+
+
+def test_a_moveit_planning_scene_is_read_with_its_poses(tmp_path) -> None:
+    """MBM's form: a cylinder (height, radius) turned about z by its quaternion (x, y, z,
+    w), and an object whose primitives' poses are relative to the object's pose."""
+    path = tmp_path / "scene0001.yaml"
+    path.write_text(MOVEIT_SCENE)
+    scene = Scene.from_moveit(path)
+    can, box, ball = scene.obstacles
+    assert can["type"] == "cylinder" and can["name"] == "Can1"
+    assert (can["length"], can["radius"]) == (0.14, 0.03)
+    a = 2.0 * np.arctan2(0.0740684436475012, 0.9972531602635496)
+    turn = np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0, 0, 1.0]])
+    np.testing.assert_allclose(can["rotation"], turn, atol=1e-12)
+    np.testing.assert_allclose(can["center"], [0.54, 0.35, -0.37])
+    quarter = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # 90 deg about z
+    np.testing.assert_allclose(box["rotation"], quarter, atol=1e-12)
+    np.testing.assert_allclose(box["center"], [1.0, 0.1, 0.5], atol=1e-12)  # pose * (0.1, 0, 0)
+    np.testing.assert_allclose(ball["center"], [0.8, 0.0, 0.5], atol=1e-12)
+    assert box["size"] == [0.7, 0.04, 0.7] and ball["radius"] == 0.05
+    assert box["name"] == ball["name"] == "shelf"
+    d, _ = scene.distances([[0.54, 0.35, -0.37 + 0.07 + 0.01]])  # 1 cm above the can's lid
+    assert d[0, 0] == pytest.approx(0.01, abs=1e-12)
+    scene.save(tmp_path / "scene.json")
+    np.testing.assert_array_equal(Scene.load(tmp_path / "scene.json").rows, scene.rows)
+
+
+@pytest.mark.parametrize(
+    ("text", "match"),
+    [
+        ("world: {collision_objects: [{id: c, primitives: [{type: cone, dimensions: [1, 1]}],"
+         " primitive_poses: [{position: [0, 0, 0]}]}]}", r"\('c'\).primitives\[0\].type must be"),
+        ("world: {collision_objects: [{id: b, primitives: [{type: box, dimensions: [1, 1]}],"
+         " primitive_poses: [{position: [0, 0, 0]}]}]}", "needs 3 positive dimensions"),
+        ("world: {collision_objects: [{id: m, meshes: [{}], mesh_poses: [{}]}]}", "has meshes"),
+        ("world: {collision_objects: [{id: p, primitives: [{type: sphere, dimensions: [1]}],"
+         " primitive_poses: []}]}", "one primitive_poses entry per primitive"),
+        ("world: {collision_objects: [{id: q, primitives: [{type: sphere, dimensions: [1]}],"
+         " primitive_poses: [{orientation: [0, 0, 0, 0]}]}]}", "non-zero quaternion"),
+        ("world: [", "not valid YAML"),
+        ("42", "must be a planning scene"),
+    ],
+)
+def test_bad_moveit_scenes_name_the_object(tmp_path, text, match) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(KinoptError, match=match):
+        Scene.from_moveit(path)
+    with pytest.raises(KinoptError, match="cannot be read"):
+        Scene.from_moveit(tmp_path / "missing.yaml")

@@ -237,6 +237,15 @@ class Scene:
         Path(path).write_text(json.dumps({"obstacles": self.obstacles}, indent=1))
 
     @classmethod
+    def from_moveit(cls, path: str | Path) -> Scene:
+        """Read a MoveIt planning-scene YAML file (``world.collision_objects``: boxes,
+        spheres and cylinders with poses, under object poses, as MotionBenchMaker keeps its
+        scenes; :mod:`kinopt.collision.moveit`); errors name the object."""
+        from kinopt.collision.moveit import read_moveit_scene
+
+        return cls(read_moveit_scene(path))
+
+    @classmethod
     def load(cls, path: str | Path) -> Scene:
         """Read a scene file (JSON: ``{"obstacles": [...]}``); errors name the obstacle."""
         data = read_json(path, "scene")
