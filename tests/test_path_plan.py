@@ -331,6 +331,17 @@ def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> 
     assert "--goal" in capsys.readouterr().err
     assert main(["plan", *chain, *goal, "--target", "1,1"]) == 2
     assert main(["plan", *chain, "--goal", "0,0,0"]) == 2
+    ball = scene.obstacles[0]  # the same scene as MoveIt YAML: the same plan
+    moveit = tmp_path / "scene.yaml"
+    moveit.write_text(
+        "world:\n  collision_objects:\n    - id: ball\n      primitives: [{type: sphere, "
+        f"dimensions: [{ball['radius']!r}]}}]\n      primitive_poses: [{{position: "
+        f"{ball['center']!r}, orientation: [0, 0, 0, 1]}}]\n"
+    )
+    yaml_chain = [*chain[:-1], str(moveit)]
+    assert main(["plan", *yaml_chain, *goal, "--stages", "8", "--budget", "none", "--json"]) == 0
+    again = json.loads(capsys.readouterr().out)
+    assert again["path"] == out["path"]
 
 
 def test_planar_arm_goes_around_a_circle() -> None:

@@ -142,7 +142,8 @@ def join_negative_values(argv: Sequence[str]) -> list[str]:
 
 def add_scene_options(p: argparse.ArgumentParser) -> None:
     """--scene, --margin and --link-radius (collision avoidance)."""
-    p.add_argument("--scene", metavar="FILE", help="JSON scene of obstacles to keep clear of")
+    p.add_argument("--scene", metavar="FILE", help="scene of obstacles to keep clear of (JSON, "
+                   "or MoveIt planning-scene YAML)")  # fmt: skip
     p.add_argument("--margin", type=float, default=0.01,
                    help="clearance from the obstacles [m] (default 0.01)")  # fmt: skip
     p.add_argument("--link-radius", type=float, default=0.0,

@@ -24,8 +24,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--plot", metavar="FILE", help="save the robot at its solution with targets")
     p.add_argument(
         "--scene", metavar="FILE",
-        help="JSON scene of obstacles: a collision task (the robot's URDF spheres, its SRDF "
-        "pairs) becomes the first level",
+        help="scene of obstacles (JSON, or MoveIt YAML): a collision task (the robot's URDF "
+        "spheres, its SRDF pairs) becomes the first level",
     )  # fmt: skip
     p.add_argument("--margin", type=float, default=0.01,
                    help="clearance of the collision task [m] (default 0.01)")  # fmt: skip

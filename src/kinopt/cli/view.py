@@ -34,8 +34,8 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--tasks", metavar="FILE", help="a task file (as `kinopt solve` reads): a "
                    "whole robot, a target per frame task")  # fmt: skip
     p.add_argument("--q0", help="start configuration (default 0.3 rad each / the chain's start)")
-    p.add_argument("--scene", metavar="FILE", help="obstacles (a scene JSON file): drawn, and "
-                   "every drag solved clear of them")  # fmt: skip
+    p.add_argument("--scene", metavar="FILE", help="obstacles (a scene JSON or MoveIt YAML "
+                   "file): drawn, and every drag solved clear of them")  # fmt: skip
     p.add_argument("--margin", type=float, default=0.01, help="clearance kept from the scene [m]")
     p.add_argument("--play", metavar="FILE", help="a run to play back behind a time slider (a "
                    ".npz of `kinopt plan`, `track` or `mpc` --save) of the same model")  # fmt: skip

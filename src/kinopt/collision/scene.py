@@ -247,7 +247,10 @@ class Scene:
 
     @classmethod
     def load(cls, path: str | Path) -> Scene:
-        """Read a scene file (JSON: ``{"obstacles": [...]}``); errors name the obstacle."""
+        """Read a scene file: JSON (``{"obstacles": [...]}``), or a MoveIt planning scene
+        where the name ends in .yaml or .yml (:meth:`from_moveit`); errors name the obstacle."""
+        if Path(path).suffix.lower() in (".yaml", ".yml"):
+            return cls.from_moveit(path)
         data = read_json(path, "scene")
         if not isinstance(data, dict) or not isinstance(data.get("obstacles"), list):
             raise KinoptError(f"scene {str(path)!r} must be {{'obstacles': [...]}}")
