@@ -35,7 +35,7 @@ def run(command: list[str], env: dict[str, str], cwd: Path) -> dict[str, object]
                          capture_output=True, text=True, check=False)  # fmt: skip
     seconds = time.perf_counter() - began
     cache = Path(env["NUMBA_CACHE_DIR"])
-    files = [p for p in cache.rglob("*.nb[ic]")]
+    files = list(cache.rglob("*.nb[ic]"))
     row: dict[str, object] = {
         "command": command[0], "seconds": round(seconds, 2), "rc": out.returncode,
         "compiled": "kinopt: compiling" in out.stderr,

@@ -33,11 +33,13 @@ TESTS = Path(__file__).resolve().parent
 def _private_cache(tmp: Path) -> dict[str, str]:
     """An environment whose Numba cache is a copy of the package's cache files as they
     are now (each file whole: Numba writes them by renaming), in ``tmp``."""
-    for folder in package_cache._cache_folders():  # (the in-tree ones: CACHE_DIR unset)
+    sources = package_cache._cache_folders()  # (the in-tree ones: CACHE_DIR unset)
+    config.CACHE_DIR = str(tmp)  # (the fixture puts it back)
+    targets = package_cache._cache_folders()  # their counterparts under NUMBA_CACHE_DIR
+    config.CACHE_DIR = ""
+    for folder, target in zip(sources, targets, strict=True):
         if not folder.is_dir():
             continue
-        source = folder.parent / "x.py"
-        target = tmp / config_subpath(source)
         target.mkdir(parents=True, exist_ok=True)
         for f in folder.iterdir():
             if f.suffix in (".nbi", ".nbc", ".stamp"):
@@ -45,12 +47,6 @@ def _private_cache(tmp: Path) -> dict[str, str]:
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp), PYTHONUNBUFFERED="1")
     env.pop("NUMBA_DISABLE_JIT", None)
     return env
-
-
-def config_subpath(source: Path) -> str:
-    from numba.core.caching import _CacheLocator
-
-    return _CacheLocator.get_suitable_cache_subpath(str(source))
 
 
 def _run(args: list[str], env: dict[str, str]) -> subprocess.CompletedProcess[str]:

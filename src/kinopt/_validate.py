@@ -138,6 +138,17 @@ def as_positive_float(value: Any, name: str) -> float:
     return out
 
 
+def as_nonnegative_float(value: Any, name: str, unit: str) -> float:
+    """Return ``value`` as a finite float >= 0 (``unit`` is named in the error)."""
+    try:
+        out = float(value)
+    except (TypeError, ValueError):
+        out = math.nan
+    if not (math.isfinite(out) and out >= 0.0):
+        raise KinoptError(f"{name} must be a finite number >= 0 [{unit}], got {value!r}")
+    return out
+
+
 def as_target_array(targets: Any, shape: tuple[int, ...], want: str) -> FloatArray:
     """``targets`` as a C-contiguous float64 array of shape (N, *shape), or a KinoptError."""
     try:

@@ -50,6 +50,7 @@ from kinopt._validate import (
     FloatArray,
     as_int,
     as_limit_pair,
+    as_nonnegative_float,
     as_positive_float,
     into_limits,
 )
@@ -510,13 +511,7 @@ def plan_path(
     qb = model.check_q(q_goal, "q_goal")
     s = as_int(stages, "stages", minimum=1)
     lo, hi = as_limit_pair(limits, model.lower, model.upper, strict=False)
-    try:
-        reach = float(endpoint_tolerance)
-    except (TypeError, ValueError):
-        reach = math.nan
-    if not (math.isfinite(reach) and reach >= 0.0):
-        raise KinoptError("endpoint_tolerance must be a finite number >= 0 [rad or m], got "
-                          f"{endpoint_tolerance!r}")  # fmt: skip
+    reach = as_nonnegative_float(endpoint_tolerance, "endpoint_tolerance", "rad or m")
     qa, start_note = into_limits(qa, lo, hi, "q_start", reach)
     qb, goal_note = into_limits(qb, lo, hi, "q_goal", reach)
     qb, turn_note = _short_way(model, qa, qb, lo, hi)
@@ -524,9 +519,7 @@ def plan_path(
     if scene is not None and not isinstance(scene, Scene):
         raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
     scene = Scene() if scene is None else scene
-    m = float(margin)
-    if not (np.isfinite(m) and m >= 0.0):
-        raise KinoptError(f"margin must be a finite number >= 0 [m], got {margin!r}")
+    m = as_nonnegative_float(margin, "margin", "m")
     count = as_int(starts, "starts", minimum=1)
     best_of = as_int(best_of, "best_of", minimum=1)
     if budget is not None:
