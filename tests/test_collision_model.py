@@ -3,6 +3,8 @@ collision geometry, their protrusion, self-collision pairs, files."""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 import trimesh
@@ -11,7 +13,8 @@ from robots import ROBOTS_DIR
 import kinopt
 from kinopt import KinoptError, KinoptWarning, Robot
 from kinopt.collision import CollisionModel, resolve_mesh_path, robot_collision_model
-from kinopt.collision.model import _box_spheres, _cylinder_spheres, find_srdf
+from kinopt.collision.model import find_srdf
+from kinopt.collision.spherefit import box_solid, cylinder_solid, fit_spheres
 
 PANDA = ROBOTS_DIR / "panda_description/urdf/panda.urdf"
 SRDF = ROBOTS_DIR / "panda_description/srdf/panda.srdf"
@@ -28,35 +31,133 @@ def panda_model():
     return robot_collision_model(PANDA, srdf=SRDF)
 
 
-def test_a_box_is_enclosed_within_its_stated_protrusion(rng) -> None:
-    size = np.array([0.3, 0.1, 0.05])
-    centers, radii, protrusion = _box_spheres(size)
-    inside_box = (rng.random((20_000, 3)) - 0.5) * size
-    assert _inside(inside_box, centers, radii).all()
-    # every point of the spheres lies within the protrusion of the box
-    dirs = rng.normal(size=(20_000, 3))
+def _shell(centers, radii, rng, count=20_000):
+    """Random points on the spheres' surfaces."""
+    dirs = rng.normal(size=(count, 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
-    k = rng.integers(0, len(radii), 20_000)
-    shell = centers[k] + radii[k, None] * dirs
-    outside = np.linalg.norm(np.maximum(np.abs(shell) - size / 2, 0.0), axis=1)
-    assert outside.max() <= protrusion + 1e-12
-    assert outside.max() > 0.5 * protrusion  # the bound is not loose
+    k = rng.integers(0, len(radii), count)
+    return centers[k] + radii[k, None] * dirs
 
 
-def test_a_cylinder_is_enclosed_within_its_stated_protrusion(rng) -> None:
+@pytest.mark.parametrize("size", [(0.3, 0.1, 0.05), (0.2, 0.2, 0.002)])
+def test_a_fitted_box_is_enclosed_and_protrudes_at_most_its_bound(size, rng) -> None:
+    """The box's whole surface is inside the spheres, no sphere point is farther from the box
+    than the bound the fit states, and that bound is within the 1 cm asked. The second box
+    (2 mm thick, thinner than twice the pad) takes the sliver path."""
+    size = np.array(size)
+    centers, radii, bound = fit_spheres([box_solid(size, 0.002)], 0.01)
+    face = rng.integers(0, 3, 20_000)
+    surface = (rng.random((20_000, 3)) - 0.5) * size
+    surface[np.arange(20_000), face] = np.sign(rng.random(20_000) - 0.5) * size[face] / 2
+    assert _inside(surface, centers, radii).all()
+    outside = np.linalg.norm(np.maximum(np.abs(_shell(centers, radii, rng)) - size / 2, 0.0),
+                             axis=1)  # fmt: skip
+    assert outside.max() <= bound + 1e-12 <= 0.01 + 1e-12
+    assert outside.max() > 0.5 * bound  # the bound is not loose
+
+
+def test_a_fitted_cylinder_is_enclosed_and_protrudes_at_most_its_bound(rng) -> None:
     radius, length = 0.05, 0.3
-    centers, radii, protrusion = _cylinder_spheres(radius, length)
-    r = radius * np.sqrt(rng.random(20_000))
+    centers, radii, bound = fit_spheres([cylinder_solid(radius, length, 0.002)], 0.01)
     phi = 2 * np.pi * rng.random(20_000)
-    pts = np.column_stack([r * np.cos(phi), r * np.sin(phi), (rng.random(20_000) - 0.5) * length])
-    assert _inside(pts, centers, radii).all()
-    dirs = rng.normal(size=(20_000, 3))
-    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
-    k = rng.integers(0, len(radii), 20_000)
-    shell = centers[k] + radii[k, None] * dirs
+    z = (rng.random(20_000) - 0.5) * length
+    side = np.column_stack([radius * np.cos(phi), radius * np.sin(phi), z])
+    rho = radius * np.sqrt(rng.random(5000))
+    cap = np.column_stack([rho * np.cos(phi[:5000]), rho * np.sin(phi[:5000]),
+                           np.sign(z[:5000]) * length / 2])  # fmt: skip
+    assert _inside(np.vstack([side, cap]), centers, radii).all()
+    shell = _shell(centers, radii, rng)
     radial = np.maximum(np.linalg.norm(shell[:, :2], axis=1) - radius, 0.0)
     axial = np.maximum(np.abs(shell[:, 2]) - length / 2, 0.0)
-    assert np.hypot(radial, axial).max() <= protrusion + 1e-12
+    assert np.hypot(radial, axial).max() <= bound + 1e-12 <= 0.01 + 1e-12
+
+
+def _link_meshes(urdf):
+    """(link name, trimesh in the link frame) of each mesh collision element of a URDF."""
+    import yourdfpy
+
+    robot = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False)
+    for link in robot.robot.links:
+        for col in link.collisions:
+            if col.geometry.mesh is None:
+                continue
+            mesh = trimesh.load(resolve_mesh_path(col.geometry.mesh.filename, urdf.parent),
+                                force="mesh")  # fmt: skip
+            mesh.apply_transform(np.eye(4) if col.origin is None else col.origin)
+            yield link.name, mesh
+
+
+def _solids(mesh):
+    """The bodies of a mesh as solids whose signed distance is right: each watertight body
+    itself, any other its convex hull (the distance to their union is the least of them)."""
+    mesh = mesh.copy()
+    mesh.merge_vertices(merge_tex=True, merge_norm=True)
+    for body in mesh.split(only_watertight=False):
+        if body.is_watertight:
+            yield body
+        elif (
+            len(body.vertices) >= 4 and np.linalg.matrix_rank(body.vertices - body.vertices[0]) == 3
+        ):
+            yield body.convex_hull
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5", "kinova", "xarm7"])
+def test_every_mesh_vertex_is_enclosed_and_no_link_protrudes_over_1_cm(name, rng) -> None:
+    """Issue 33's protrusion: each link's stated protrusion is at most 1 cm, every vertex and
+    surface sample of its collision mesh is inside its spheres, and no point of the spheres
+    lies farther from the mesh than that (sampled: the distance from the solid — the mesh,
+    or the convex hull of a mesh that is not watertight — of points on the spheres)."""
+    from robots import urdf_path
+
+    urdf = urdf_path(name)
+    model = robot_collision_model(urdf)
+    for link, mesh in _link_meshes(urdf):
+        centers, radii = model.spheres_of(link)
+        samples, _ = trimesh.sample.sample_surface(mesh, 5000, seed=7)
+        assert _inside(np.vstack([mesh.vertices, samples]), centers, radii).all(), link
+        assert model.protrusion[link] <= 0.01 + 1e-12, link
+        shell = _shell(centers, radii, rng, 3000)
+        outside = np.min([np.maximum(-trimesh.proximity.signed_distance(solid, shell), 0.0)
+                          for solid in _solids(mesh)], axis=0)  # fmt: skip
+        assert outside.max() <= model.protrusion[link] + 1e-6, link
+    print(
+        name, {k: (round(1000 * v, 2), model.links.count(k)) for k, v in model.protrusion.items()}
+    )
+
+
+def test_fitted_spheres_are_kept_on_disk_and_refitted_when_unreadable(tmp_path, monkeypatch,
+                                                                     capfd) -> None:  # fmt: skip
+    """A second build reads every link's spheres from the cache (nothing fitted, nothing
+    said); a damaged entry is fitted again; the folder can be set by KINOPT_CACHE_DIR."""
+    from kinopt.collision.model import build_collision_model, sphere_cache_dir
+
+    monkeypatch.setenv("KINOPT_CACHE_DIR", str(tmp_path))
+    urdf = tmp_path / "box.urdf"
+    urdf.write_text(BOX_ARM)
+    robot = Robot.from_urdf(urdf)
+    first = build_collision_model(urdf, robot)
+    assert "fitting collision spheres to box.urdf" in capfd.readouterr().err
+    files = sorted(sphere_cache_dir().glob("*.json"))
+    assert sphere_cache_dir() == tmp_path / "spheres" and len(files) == 2
+    again = build_collision_model(urdf, robot)
+    assert capfd.readouterr().err == ""
+    np.testing.assert_array_equal(again.radii, first.radii)
+    files[0].write_text("{")
+    refit = build_collision_model(urdf, robot)  # (said once per process: not again here)
+    np.testing.assert_array_equal(refit.radii, first.radii)
+    assert json.loads(files[0].read_text())["radii"]  # written again, whole
+    with pytest.raises(KinoptError, match="pad must be < protrusion / 2"):
+        build_collision_model(urdf, robot, protrusion=0.004)
+
+
+BOX_ARM = """<robot name="boxes">
+  <link name="base"><collision><geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>
+  <link name="arm"><collision><origin xyz="0.2 0 0"/>
+    <geometry><cylinder radius="0.04" length="0.4"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
+"""
 
 
 def test_panda_meshes_are_inside_their_spheres(panda_model) -> None:
@@ -75,7 +176,7 @@ def test_panda_meshes_are_inside_their_spheres(panda_model) -> None:
             pts = np.vstack([mesh.vertices, samples]) @ origin[:3, :3].T + origin[:3, 3]
             centers, radii = panda_model.spheres_of(link.name)
             assert _inside(pts, centers, radii).all(), link.name
-    assert 0.0 < panda_model.max_protrusion < 0.1  # documented, and bounded
+    assert 0.0 < panda_model.max_protrusion <= 0.01 + 1e-12  # documented, and bounded
 
 
 def test_self_collision_pairs_leave_out_adjacent_and_srdf_disabled_links(panda_model) -> None:

@@ -37,7 +37,7 @@ from numba import njit, types
 from numba.core import event
 from numba.core.caching import FunctionCache
 
-__all__ = ["KernelCache", "compile_seconds", "holds_function", "kernel", "solve_clock"]
+__all__ = ["KernelCache", "compile_seconds", "holds_function", "kernel", "say", "solve_clock"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -48,7 +48,7 @@ _cached: weakref.WeakSet[Any] = weakref.WeakSet()
 _said: set[str] = set()
 
 
-def _say(line: str, once: str | None = None) -> None:
+def say(line: str, once: str | None = None) -> None:
     """One line on stderr (the only output of the library outside the CLI); with ``once``,
     only the first line of that key in this process."""
     if once is not None:
@@ -81,7 +81,7 @@ class KernelCache(FunctionCache):
         try:
             return super().load_overload(sig, target_context)
         except Exception as exc:
-            _say(f"the compiled-kernel cache of {self._py_func.__qualname__} could not be read "
+            say(f"the compiled-kernel cache of {self._py_func.__qualname__} could not be read "
                  f"({type(exc).__name__}: {exc}); compiling it again")  # fmt: skip
             with contextlib.suppress(Exception):  # (the save reports an unwritable cache)
                 self.flush()  # an empty index in place of the unreadable one
@@ -93,7 +93,7 @@ class KernelCache(FunctionCache):
         try:
             super().save_overload(sig, data)
         except Exception as exc:
-            _say(f"the compiled-kernel cache in {self.cache_path} could not be written "
+            say(f"the compiled-kernel cache in {self.cache_path} could not be written "
                  f"({type(exc).__name__}: {exc}); kernels stay compiled in memory, and the "
                  "next process compiles them again", once=f"save {self.cache_path}")  # fmt: skip
 
@@ -104,7 +104,7 @@ def _cache_for(dispatcher: Any) -> None:
     try:
         dispatcher._cache = KernelCache(dispatcher.py_func)
     except RuntimeError as exc:  # Numba found no folder it may write the cache to
-        _say(f"{dispatcher.py_func.__qualname__} is compiled without a cache ({exc})")
+        say(f"{dispatcher.py_func.__qualname__} is compiled without a cache ({exc})")
         return
     _cached.add(dispatcher)
 
@@ -161,7 +161,7 @@ class _FirstCompile(event.Listener):
         if (not self.said and ev.data["dispatcher"] in _cached
                 and not holds_function(ev.data["args"])):  # (compiled every process)
             self.said = True
-            _say("compiling solver kernels for this machine (done once: later runs load them "
+            say("compiling solver kernels for this machine (done once: later runs load them "
                  "from Numba's cache)")
 
     def on_end(self, ev: event.Event) -> None:

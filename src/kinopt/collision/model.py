@@ -3,24 +3,17 @@ geometry, that enclose it; and the link pairs checked for self-collision.
 
 Every sphere is fixed to a link (center in the link frame, radius); together they contain the
 link's collision geometry, so a positive distance between spheres proves the geometry apart.
-How each URDF geometry becomes spheres, and the worst-case **protrusion** (how far the spheres
-reach beyond the geometry) that each link reports:
+Each link's URDF collision geometry becomes spheres as follows:
 
-- **sphere**: itself (protrusion 0);
-- **box** (sides a, b, c): a grid of :math:`n_a n_b n_c` equal cells, each in the sphere
-  through its corners, :math:`n_i = \lceil a_i / s \rceil` with s the shortest side (so cells
-  are near cubes); protrusion :math:`r - \min(\text{cell}) / 2` with r the cells' radius;
-- **cylinder** (radius R, length L): :math:`n = \lceil L / R \rceil` spheres on the axis,
-  radius :math:`\sqrt{R^2 + (L/2n)^2}`; protrusion that radius minus :math:`\min(R, L/2n)`;
-- **mesh**: points on its surface (vertices and random samples; h the farthest any surface
-  point lies from them), covered by
-  :math:`k = \min(k_{max}, \lceil V_{box} / \text{resolution}^3 \rceil)` spheres (V_box
-  the volume of the mesh's bounding box)
-  h (so the mesh between samples is covered): the centres are the k-means clusters of the
-  mesh's filled voxels (inside the body), each surface point goes to its nearest centre, and
-  each sphere's radius is its farthest point's distance plus the covering pad h. Protrusion:
-  the farthest point of the spheres' outer surface (sampled) from the mesh surface, an upper
-  bound.
+- a **sphere** is itself (protrusion 0);
+- **boxes, cylinders and meshes** are solids to which one sphere set per link is fitted
+  (:mod:`kinopt.collision.spherefit`): every point of their surfaces enclosed, and no sphere
+  reaching more than ``protrusion`` (default 1 cm) beyond them. The **protrusion** each link
+  reports is the bound its spheres reach, r − d(c) at most (r a radius, d(c) the exact depth
+  of its centre in the solid), not a sample.
+
+Fits take seconds per link, so each link's is kept on disk (:func:`sphere_cache_dir`, keyed
+on its geometry, the options and the fitter's source): once per machine.
 
 Self-collision pairs: all pairs of links with spheres, less those fixed to each other (one
 rigid body through fixed joints, as a hand and its fixed finger tips) and those whose rigid
@@ -36,17 +29,22 @@ inspect and edit; :func:`robot_collision_model` caches it per URDF file and opti
 
 from __future__ import annotations
 
+import hashlib
 import json
-import math
+import os
 import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from kinopt._validate import FloatArray, read_json
+from kinopt._jit import say
+from kinopt._validate import FloatArray, as_positive_float, read_json
+from kinopt.collision import spherefit
+from kinopt.collision.spherefit import Solid, box_solid, cylinder_solid, fit_spheres, mesh_solids
 from kinopt.errors import KinoptError, KinoptWarning
 from kinopt.models.robot import Robot
 
@@ -153,6 +151,10 @@ class CollisionModel:
 
 
 # --- building ----------------------------------------------------------------------------------
+DEFAULT_PROTRUSION = 0.01  # the most a sphere reaches beyond its link's geometry [m]
+DEFAULT_PAD = 0.002  # surface sampling: every surface point within this of a sample [m]
+
+
 def resolve_mesh_path(filename: str, urdf_dir: Path) -> Path:
     """The file of a URDF mesh reference: ``package://PKG/REST`` is looked up in the URDF's
     folder and its ancestors (a folder named PKG, or a PKG folder inside one); ``file://``
@@ -174,81 +176,130 @@ def resolve_mesh_path(filename: str, urdf_dir: Path) -> Path:
     return path
 
 
-def _box_spheres(size: FloatArray) -> tuple[FloatArray, FloatArray, float]:
-    side = float(np.min(size))
-    counts = np.maximum(1, np.ceil(size / side - 1e-9)).astype(int)
-    cell = size / counts
-    radius = 0.5 * float(np.linalg.norm(cell))
-    axes = [(np.arange(n) + 0.5) * c - 0.5 * s for n, c, s in zip(counts, cell, size, strict=True)]
-    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-    return grid, np.full(grid.shape[0], radius), radius - 0.5 * float(cell.min())
+def sphere_cache_dir() -> Path:
+    """Where fitted sphere sets are kept between processes: ``$KINOPT_CACHE_DIR/spheres``, else
+    ``$XDG_CACHE_HOME/kinopt/spheres``, else ``~/.cache/kinopt/spheres``."""
+    root = os.environ.get("KINOPT_CACHE_DIR")
+    if root:
+        return Path(root) / "spheres"
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    return (Path(xdg) if xdg else Path.home() / ".cache") / "kinopt" / "spheres"
 
 
-def _cylinder_spheres(radius: float, length: float) -> tuple[FloatArray, FloatArray, float]:
-    n = max(1, math.ceil(length / radius - 1e-9))
-    half = 0.5 * length / n
-    rho = math.hypot(radius, half)
-    z = (np.arange(n) + 0.5) * (length / n) - 0.5 * length
-    centers = np.column_stack([np.zeros(n), np.zeros(n), z])
-    return centers, np.full(n, rho), rho - min(radius, half)
+# The fitter's own source is part of every key: a changed fit never reads an old one.
+_FIT_SOURCE = hashlib.sha256(Path(spherefit.__file__).read_bytes()).hexdigest()
 
 
-def _mesh_spheres(
-    mesh: Any, resolution: float, max_spheres: int
-) -> tuple[FloatArray, FloatArray, float]:
-    """Spheres enclosing a trimesh (its frame): k-means over surface samples."""
+# A link's shape to fit: a description (for the cache key) and how to make its solids.
+Shape = tuple[str, Callable[[], list[Solid]]]
+
+
+def _link_geometry(link: Any, urdf_dir: Path, pad: float
+                   ) -> tuple[list[FloatArray], list[float], list[Shape]]:  # fmt: skip
+    """A URDF link's collision spheres (kept as they are) and its other shapes."""
+    exact_c: list[FloatArray] = []
+    exact_r: list[float] = []
+    shapes: list[Shape] = []
+    for col in link.collisions:
+        geo = col.geometry
+        origin = np.eye(4) if col.origin is None else np.asarray(col.origin, dtype=float)
+        at = f"at {origin.round(12).tolist()}"
+        if geo.sphere is not None:  # itself: protrusion 0
+            exact_c.append(origin[:3, 3].copy())
+            exact_r.append(float(geo.sphere.radius))
+        elif geo.box is not None:
+            size = np.asarray(geo.box.size, dtype=float)
+            shapes.append((f"box {size.tolist()} {at}", partial(_box, size, pad, origin)))
+        elif geo.cylinder is not None:
+            rc, lc = float(geo.cylinder.radius), float(geo.cylinder.length)
+            shapes.append((f"cylinder {rc!r} {lc!r} {at}", partial(_cylinder, rc, lc, pad, origin)))
+        elif geo.mesh is not None:
+            file = resolve_mesh_path(geo.mesh.filename, urdf_dir)
+            scale = None if geo.mesh.scale is None else np.asarray(geo.mesh.scale, dtype=float)
+            try:
+                digest = hashlib.sha256(file.read_bytes()).hexdigest()
+            except OSError as exc:
+                raise KinoptError(f"mesh {str(file)!r} cannot be read: {exc}") from None
+            shapes.append((f"mesh {digest} {None if scale is None else scale.tolist()} {at}",
+                           partial(_mesh, file, scale, pad, origin)))  # fmt: skip
+    return exact_c, exact_r, shapes
+
+
+def _box(size: FloatArray, pad: float, origin: FloatArray) -> list[Solid]:
+    return [box_solid(size, pad).placed(origin)]
+
+
+def _cylinder(radius: float, length: float, pad: float, origin: FloatArray) -> list[Solid]:
+    return [cylinder_solid(radius, length, pad).placed(origin)]
+
+
+def _mesh(file: Path, scale: FloatArray | None, pad: float, origin: FloatArray) -> list[Solid]:
+    return [s.placed(origin) for s in mesh_solids(_read_mesh(file, scale), pad)]
+
+
+def _read_mesh(file: Path, scale: FloatArray | None) -> Any:
+    """A mesh file as one trimesh, scaled; KinoptError if unreadable or empty."""
     import trimesh
-    from scipy.cluster.vq import kmeans2
 
-    extent = float(np.max(mesh.extents))
-    spacing = max(extent / 40.0, 1e-4)
-    count = int(min(20_000, max(200, mesh.area / spacing**2)))
-    samples, _ = trimesh.sample.sample_surface(mesh, count, seed=0)
-    from scipy.spatial import cKDTree
-
-    points = np.vstack([np.asarray(mesh.vertices), samples])
-    # the farthest any surface point lies from its nearest sample: the covering pad
-    probe, _ = trimesh.sample.sample_surface(mesh, 4000, seed=1)
-    tree = cKDTree(points)
-    pad = float(tree.query(probe)[0].max())
-    k = int(min(max_spheres, max(1, math.ceil(float(np.prod(mesh.extents)) / resolution**3))))
-    # centers inside the body (k-means of its filled voxels), so each sphere reaches the
-    # surface from within instead of bulging out of one side of it
     try:
-        inner = np.asarray(mesh.voxelized(pitch=extent / 30.0).fill().points)
-    except Exception:  # a mesh trimesh cannot voxelize: cluster its surface instead
-        inner = points
-    if inner.shape[0] < k:
-        inner = points
-    if k == 1:
-        centers = inner.mean(axis=0, keepdims=True)
-    else:
-        centers, _ = kmeans2(inner, k, minit="++", seed=0)
-    labels = cKDTree(centers).query(points)[1]
-    keep, radii = [], []
-    for i in range(centers.shape[0]):
-        mine = points[labels == i]
-        if mine.shape[0] == 0:
-            continue
-        keep.append(i)
-        radii.append(float(np.linalg.norm(mine - centers[i], axis=1).max()) + pad)
-    centers = centers[keep]
-    radii_arr = np.array(radii)
-    # protrusion: the spheres' outer surface (points inside no other sphere), from the mesh
-    golden = np.pi * (3.0 - np.sqrt(5.0))
-    m = 200
-    t = np.arange(m) + 0.5
-    zs = 1.0 - 2.0 * t / m
-    unit = np.column_stack(
-        [np.sqrt(1 - zs**2) * np.cos(golden * t), np.sqrt(1 - zs**2) * np.sin(golden * t), zs]
-    )
-    shell = (centers[:, None, :] + radii_arr[:, None, None] * unit[None]).reshape(-1, 3)
-    d = np.linalg.norm(shell[:, None, :] - centers[None], axis=2) - radii_arr[None]
-    outer = shell[(d < -1e-9).sum(axis=1) == 0]
-    if outer.shape[0] == 0:
-        outer = shell
-    _, distance, _ = trimesh.proximity.closest_point(mesh, outer)
-    return centers, radii_arr, float(np.max(distance))
+        mesh = trimesh.load(file, force="mesh")
+    except Exception as exc:  # trimesh raises many types for bad files
+        raise KinoptError(f"mesh {str(file)!r} cannot be read: {exc}") from None
+    if len(getattr(mesh, "faces", ())) == 0:
+        raise KinoptError(f"mesh {str(file)!r} has no triangles")
+    if scale is not None:
+        mesh.apply_scale(scale)
+    return mesh
+
+
+class _SphereCache:
+    """Fitted sphere sets on disk, one JSON file per link geometry and options (a fit of a
+    Panda link takes seconds: once per machine). Unreadable entries are fitted again; an
+    unwritable folder is said once on stderr and the fits stay in memory."""
+
+    def __init__(self, robot_name: str) -> None:
+        self.robot_name = robot_name
+        self.folder = sphere_cache_dir()
+
+    @staticmethod
+    def key(shapes: list[Shape], protrusion: float, pad: float) -> str:
+        """A digest of the shapes' descriptions, the options and the fitter's source."""
+        text = ";".join([_FIT_SOURCE, repr(protrusion), repr(pad), *(d for d, _ in shapes)])
+        return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+    def get(self, key: str) -> tuple[FloatArray, FloatArray, float] | None:
+        try:
+            data = json.loads((self.folder / f"{key}.json").read_text())
+            centers = np.array(data["centers"], dtype=np.float64).reshape(-1, 3)
+            return centers, np.array(data["radii"], dtype=np.float64), float(data["protrusion"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+    def put(self, key: str, fit: tuple[FloatArray, FloatArray, float]) -> None:
+        c, r, p = fit
+        text = json.dumps({"centers": c.tolist(), "radii": r.tolist(), "protrusion": p})
+        try:
+            self.folder.mkdir(parents=True, exist_ok=True)
+            tmp = self.folder / f"{key}.{os.getpid()}.tmp"
+            tmp.write_text(text)
+            tmp.replace(self.folder / f"{key}.json")
+        except OSError as exc:
+            say(f"fitted collision spheres cannot be kept in {self.folder} ({exc}); the next "
+                "process fits them again", once=f"spheres {self.folder}")  # fmt: skip
+
+
+def _fitted(shapes: list[Shape], protrusion: float, pad: float, cache: _SphereCache
+            ) -> tuple[FloatArray, FloatArray, float]:  # fmt: skip
+    """A link's fitted spheres, from the disk cache or fitted now (said on stderr)."""
+    key = cache.key(shapes, protrusion, pad)
+    hit = cache.get(key)
+    if hit is not None:
+        return hit
+    say(f"fitting collision spheres to {cache.robot_name}'s links (once per machine: kept in "
+        f"{cache.folder})", once=f"fit {cache.robot_name}")  # fmt: skip
+    fit = fit_spheres([s for _, make in shapes for s in make()], protrusion)
+    cache.put(key, fit)
+    return fit
 
 
 def _transform(t: FloatArray, centers: FloatArray) -> FloatArray:
@@ -273,53 +324,44 @@ def build_collision_model(
     robot: Robot,
     *,
     srdf: str | Path | None = None,
-    resolution: float = 0.05,
-    max_spheres: int = 32,
+    protrusion: float = DEFAULT_PROTRUSION,
+    pad: float = DEFAULT_PAD,
     links: Sequence[str] | None = None,
 ) -> CollisionModel:
     """The collision model of a URDF file (see the module text).
 
-    resolution: target sphere spacing on meshes [m]; max_spheres: per mesh; links: only
-    these links (default: every link with collision geometry).
+    protrusion: the most any sphere may reach beyond the link's collision geometry [m];
+    pad: the surface sampling (every surface point within pad of a sample) [m], < protrusion/2;
+    links: only these links (default: every link with collision geometry).
     """
-    import trimesh
-
+    protrusion = as_positive_float(protrusion, "protrusion")
+    pad = as_positive_float(pad, "pad")
+    if not pad < 0.5 * protrusion:
+        raise KinoptError(f"pad must be < protrusion / 2 = {0.5 * protrusion:g} m; got {pad:g}")
     from kinopt.models.urdf import load_urdf
 
     path = Path(urdf)
     model = load_urdf(path).robot
+    cache = _SphereCache(path.name)
     wanted = None if links is None else set(links)
     names: list[str] = []
     centers: list[FloatArray] = []
     radii: list[FloatArray] = []
-    protrusion: dict[str, float] = {}
+    protrusion_of: dict[str, float] = {}
     for link in model.links:
         if wanted is not None and link.name not in wanted:
             continue
-        for col in link.collisions:
-            geo = col.geometry
-            origin = np.eye(4) if col.origin is None else np.asarray(col.origin, dtype=float)
-            if geo.sphere is not None:
-                c, r, p = np.zeros((1, 3)), np.array([float(geo.sphere.radius)]), 0.0
-            elif geo.box is not None:
-                c, r, p = _box_spheres(np.asarray(geo.box.size, dtype=float))
-            elif geo.cylinder is not None:
-                c, r, p = _cylinder_spheres(float(geo.cylinder.radius), float(geo.cylinder.length))
-            elif geo.mesh is not None:
-                file = resolve_mesh_path(geo.mesh.filename, path.parent)
-                try:
-                    mesh = trimesh.load(file, force="mesh")
-                except Exception as exc:  # trimesh raises many types for bad files
-                    raise KinoptError(f"mesh {str(file)!r} cannot be read: {exc}") from None
-                if geo.mesh.scale is not None:
-                    mesh.apply_scale(np.asarray(geo.mesh.scale, dtype=float))
-                c, r, p = _mesh_spheres(mesh, resolution, max_spheres)
-            else:
-                continue
-            names.extend([link.name] * len(r))
-            centers.append(_transform(origin, c))
-            radii.append(r)
-            protrusion[link.name] = max(protrusion.get(link.name, 0.0), float(p))
+        exact_c, exact_r, shapes = _link_geometry(link, path.parent, pad)
+        if not shapes and not exact_r:
+            continue
+        c, r, p = _fitted(shapes, protrusion, pad, cache) if shapes else (
+            np.empty((0, 3)), np.empty(0), 0.0)  # fmt: skip
+        c = np.vstack([np.array(exact_c).reshape(-1, 3), c])
+        r = np.concatenate([np.array(exact_r), r])
+        names.extend([link.name] * len(r))
+        centers.append(c)
+        radii.append(r)
+        protrusion_of[link.name] = float(p)
     if not names:
         raise KinoptError(f"{path.name} has no collision geometry for the links asked for")
     disabled = _srdf_disabled(srdf) if srdf is not None else set()
@@ -334,7 +376,7 @@ def build_collision_model(
         and frozenset((body(a), body(b))) not in adjacent
         and frozenset((a, b)) not in disabled
     ]
-    out = CollisionModel(names, np.vstack(centers), np.concatenate(radii), pairs, protrusion)
+    out = CollisionModel(names, np.vstack(centers), np.concatenate(radii), pairs, protrusion_of)
     out.check_robot(robot)
     out.pairs = _sampled_pairs(out, robot, keep_colliding=srdf is not None)
     return out
@@ -378,13 +420,26 @@ def _sampled_pairs(model: CollisionModel, robot: Robot, *, keep_colliding: bool
     for q in configs[1:]:
         q[offset:] = rng.uniform(lo[offset:], hi[offset:])
     names = np.array(model.links)
-    spheres = np.stack([model.world_spheres(robot, q) for q in configs])  # (K, S, 4)
+    index = np.array([robot.frame_index(name) for name in model.links], dtype=np.int64)
+    poses = np.stack([robot.frame_poses(q)[index] for q in configs])  # (K, S, 4, 4)
+    spheres = np.empty((len(configs), len(model.links), 4))  # (K, S, 4): world centre, radius
+    spheres[..., :3] = np.einsum("ksij,sj->ksi", poses[..., :3, :3], model.centers)
+    spheres[..., :3] += poses[..., :3, 3]
+    spheres[..., 3] = model.radii
     hits = np.zeros((len(model.pairs), len(configs)), dtype=bool)
+    bound = {}  # each link's bounding sphere at every configuration: (K, 3) centre, radius
+    for link in set(names):
+        mine = spheres[:, names == link]
+        mid = mine[:, :, :3].mean(axis=1)
+        reach = np.linalg.norm(mine[:, :, :3] - mid[:, None], axis=2) + mine[:, :, 3]
+        bound[link] = (mid, reach.max(axis=1))
     for p, (a, b) in enumerate(model.pairs):  # every configuration at once
-        sa, sb = spheres[:, names == a], spheres[:, names == b]
+        near = np.flatnonzero(np.linalg.norm(bound[a][0] - bound[b][0], axis=1)
+                              < bound[a][1] + bound[b][1])  # fmt: skip
+        sa, sb = spheres[near][:, names == a], spheres[near][:, names == b]
         gap = np.linalg.norm(sa[:, :, None, :3] - sb[:, None, :, :3], axis=3)
         depth = gap - sa[:, :, None, 3] - sb[:, None, :, 3]
-        hits[p] = depth.min(axis=(1, 2)) < 0.0
+        hits[p, near] = depth.min(axis=(1, 2)) < 0.0
     if not keep_colliding:
         return [
             pair for p, pair in enumerate(model.pairs)
@@ -416,20 +471,19 @@ def robot_collision_model(
     robot: Robot | None = None,
     *,
     srdf: str | Path | None = None,
-    resolution: float = 0.05,
-    max_spheres: int = 32,
+    protrusion: float = DEFAULT_PROTRUSION,
+    pad: float = DEFAULT_PAD,
 ) -> CollisionModel:
     """:func:`build_collision_model`, cached per (URDF file and its modification time, SRDF,
-    options) for the process; the robot defaults to ``Robot.from_urdf(urdf)``."""
+    options) for the process (each link's fitted spheres are kept on disk too, in
+    :func:`sphere_cache_dir`); the robot defaults to ``Robot.from_urdf(urdf)``."""
     path = Path(urdf).resolve()
     try:
         stamp = path.stat().st_mtime_ns
     except OSError as exc:
         raise KinoptError(f"urdf {str(urdf)!r} cannot be read: {exc}") from None
-    key = (str(path), stamp, None if srdf is None else str(srdf), resolution, max_spheres)
+    key = (str(path), stamp, None if srdf is None else str(srdf), protrusion, pad)
     if key not in _CACHE:
         rob = Robot.from_urdf(path) if robot is None else robot
-        _CACHE[key] = build_collision_model(
-            path, rob, srdf=srdf, resolution=resolution, max_spheres=max_spheres
-        )
+        _CACHE[key] = build_collision_model(path, rob, srdf=srdf, protrusion=protrusion, pad=pad)
     return _CACHE[key]
