@@ -11,8 +11,9 @@ so the audit does not trust what it audits.
 The steps are small (a few starts, short horizons) but reach every compiled path a user can
 call: IK of each model kind (planar arm, serial chain, whole robot) and method (lm, bfgs,
 sqp, ipm, analytic, auto; among obstacles too), batch, tracking, reach maps, the census,
-plan_motion (each method, among obstacles), plan_path (chain and planar), task stacks (hls,
-sqp, ipm), MPC (planar, chain, whole robot) and simulation, and the viewer's solver.
+plan_motion (each method, among obstacles), plan_path (chain and planar) and a plan's
+trajectory (TOPP-RA, swept check), task stacks (hls, sqp, ipm), MPC (planar, chain, whole
+robot) and simulation, and the viewer's solver.
 """
 
 from __future__ import annotations
@@ -142,7 +143,10 @@ def path_planning() -> None:
     solver = kinopt.IKSolver(panda, scene=scene, margin=0.01)
     a = solver.solve(kinopt.pose([0.45, -0.1, 0.35], wxyz=[0, 1, 0, 0])).q
     b = solver.solve(kinopt.pose([0.3, 0.45, 0.6], wxyz=[0, 1, 0, 0])).q
-    kinopt.plan_path(panda, a, b, scene=scene, stages=8, starts=2)
+    plan = kinopt.plan_path(panda, a, b, scene=scene, stages=8, starts=2)
+    from kinopt.planning import plan_trajectory
+
+    plan_trajectory(panda, plan.path, 1.0, 4.0, scene=scene, margin=0.01)
     arm = kinopt.PlanarArm([1.0] * 5)
     goal = np.array([1.2, 0.0, 0.0, 0.0, 0.0])  # (the straight line sweeps through the disc)
     kinopt.plan_path(arm, np.zeros(5), goal, scene=kinopt.Scene(PLANAR_SCENE), stages=4,

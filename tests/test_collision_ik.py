@@ -79,7 +79,7 @@ def test_chain_bodies_follow_the_robot(panda, bodies, panda_robot, rng) -> None:
 
 
 def test_chain_rows_match_numpy_and_finite_differences(panda, solver, rng) -> None:
-    checked = sum(_check_rows(solver, panda.random_configuration(rng)) for _ in range(20))
+    checked = sum(_check_rows(solver, panda.random_configuration(rng)) for _ in range(40))
     assert checked > 20
 
 

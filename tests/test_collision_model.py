@@ -150,6 +150,51 @@ def test_fitted_spheres_are_kept_on_disk_and_refitted_when_unreadable(tmp_path, 
         build_collision_model(urdf, robot, protrusion=0.004)
 
 
+def test_sphere_sets_read_from_a_spherized_urdf_and_a_curobo_file(tmp_path) -> None:
+    """Both readers give the spheres as written, with pairs chosen as for a fitted model
+    (adjacent links and SRDF-disabled pairs left out); malformed files are refused by name."""
+    from kinopt.collision import curobo_sphere_model, spherized_urdf_model
+
+    robot = Robot.from_urdf(PANDA)
+    spheres = {"panda_link1": [([0.0, -0.08, 0.0], 0.06)], "panda_link3": [([0, 0, -0.06], 0.05)],
+               "panda_link7": [([0.0, 0.0, 0.07], 0.045), ([0.02, 0.04, 0.08], 0.024)]}  # fmt: skip
+    lines = ["collision_spheres:"]
+    for link, items in spheres.items():
+        lines.append(f"  {link}:")
+        lines += [f'    - "center": {list(c)}\n      "radius": {r}' for c, r in items]
+    (tmp_path / "panda_spheres.yml").write_text("\n".join(lines) + "\n")
+    model = curobo_sphere_model(tmp_path / "panda_spheres.yml", robot, srdf=SRDF)
+    assert model.links == ["panda_link1", "panda_link3", "panda_link7", "panda_link7"]
+    np.testing.assert_array_equal(model.radii, [0.06, 0.05, 0.045, 0.024])
+    assert ("panda_link1", "panda_link7") in model.pairs and model.protrusion == {}
+    assert ("panda_link1", "panda_link3") not in model.pairs  # the SRDF disables it
+    (tmp_path / "bad.yml").write_text("collision_spheres:\n  panda_link1:\n    - radius: 0.1\n")
+    with pytest.raises(KinoptError, match="sphere 0 of link 'panda_link1' needs 'center'"):
+        curobo_sphere_model(tmp_path / "bad.yml", robot)
+    (tmp_path / "neg.yml").write_text(
+        'collision_spheres:\n  panda_link1:\n    - {"center": [0, 0, 0], "radius": -1}\n'
+    )
+    with pytest.raises(KinoptError, match="radius > 0"):
+        curobo_sphere_model(tmp_path / "neg.yml", robot)
+    with pytest.raises(KinoptError, match="collision_spheres"):
+        (tmp_path / "none.yml").write_text("robot_cfg: {kinematics: {}}\n")
+        curobo_sphere_model(tmp_path / "none.yml", robot)
+
+    urdf = tmp_path / "arm.urdf"
+    text = BOX_ARM.replace('<box size="0.2 0.2 0.1"/>', '<sphere radius="0.1"/>')
+    urdf.write_text(
+        text.replace('<cylinder radius="0.04" length="0.4"/>', '<sphere radius="0.05"/>')
+    )
+    arm = spherized_urdf_model(urdf, Robot.from_urdf(urdf))
+    assert arm.links == ["base", "arm"] and arm.pairs == []  # one joint joins them
+    np.testing.assert_allclose(arm.centers, [[0, 0, 0], [0.2, 0, 0]])
+    urdf.write_text(BOX_ARM)
+    with pytest.raises(
+        KinoptError, match="link 'base' has collision geometry that is not a sphere"
+    ):
+        spherized_urdf_model(urdf, Robot.from_urdf(urdf))
+
+
 BOX_ARM = """<robot name="boxes">
   <link name="base"><collision><geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>
   <link name="arm"><collision><origin xyz="0.2 0 0"/>

@@ -6,7 +6,9 @@ Format: a NumPy ``.npz`` archive holding
 - ``q``: (T, n) float64 configurations, one per time step [rad, or m for a prismatic joint;
   a whole robot's configuration vector with its floating base first];
 - ``dt``: a scalar, the time between two configurations [s];
-- ``model``: a string saying what the run is of (for people; not checked on loading).
+- ``model``: a string saying what the run is of (for people; not checked on loading);
+- optionally ``qd`` and ``qdd``: (T, n) velocities and accelerations at the same times (a
+  time-parameterized plan's; not read back by :func:`load_run`).
 """
 
 from __future__ import annotations
@@ -22,8 +24,10 @@ from kinopt.errors import KinoptError
 __all__ = ["load_run", "save_run"]
 
 
-def save_run(path: str | Path, q: Any, dt: float, model: str = "") -> None:
-    """Write configurations ``q`` (T, n) spaced ``dt`` seconds apart to ``path`` (.npz)."""
+def save_run(path: str | Path, q: Any, dt: float, model: str = "", *,
+             velocities: Any = None, accelerations: Any = None) -> None:  # fmt: skip
+    """Write configurations ``q`` (T, n) spaced ``dt`` seconds apart to ``path`` (.npz), with
+    their velocities and accelerations (T, n) where given."""
     file = Path(path)
     if file.suffix != ".npz":
         raise KinoptError(f"a run file is a .npz archive, got {str(path)!r}")
@@ -32,7 +36,15 @@ def save_run(path: str | Path, q: Any, dt: float, model: str = "") -> None:
         raise KinoptError(f"q must hold finite (T, n) configurations, got shape {qs.shape}")
     if not (np.isfinite(dt) and dt > 0):
         raise KinoptError(f"dt must be a positive number of seconds, got {dt!r}")
-    np.savez(file, q=qs, dt=np.float64(dt), model=np.str_(model))
+    extra: dict[str, Any] = {}
+    for key, value in (("qd", velocities), ("qdd", accelerations)):
+        if value is not None:
+            arr = np.asarray(value, dtype=np.float64)
+            if arr.shape != qs.shape or not np.isfinite(arr).all():
+                raise KinoptError(f"{key} must be finite and shaped as q {qs.shape}, got "
+                                  f"{arr.shape}")  # fmt: skip
+            extra[key] = arr
+    np.savez(file, q=qs, dt=np.float64(dt), model=np.str_(model), **extra)
 
 
 def load_run(path: str | Path, n: int) -> tuple[FloatArray, float]:

@@ -70,7 +70,12 @@ def add_parser(sub: Any) -> None:
     add_scene_options(p)
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
     p.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
-    p.add_argument("--save", metavar="FILE", help="save the path (.npz) for `kinopt view --play`")
+    p.add_argument("--save", metavar="FILE", help="save the time-optimal trajectory (.npz) "
+                   "for `kinopt view --play`")  # fmt: skip
+    p.add_argument("--max-velocity", metavar="V", help="--save: joint velocity limits [rad/s], "
+                   "one or per joint (default: the URDF's; planar: 1)")  # fmt: skip
+    p.add_argument("--max-acceleration", metavar="A", help="--save: joint acceleration limits "
+                   f"[rad/s^2] (default: the velocity limits / {ACCELERATION_TIME} s)")  # fmt: skip
     p.add_argument("--animate", metavar="FILE.gif", help="save an animation of the motion")
     p.set_defaults(func=run)
 
@@ -102,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
         **(avoid := scene_options(args, arm)),
     )
     _report(args, plan)
-    _save(args, plan, f"planar arm {args.lengths}")
+    _save(args, plan, arm, f"planar arm {args.lengths}", avoid)
     if args.plot:
         from kinopt.viz.motion import plot_joint_paths
         from kinopt.viz.planar import save_figure
@@ -124,16 +129,39 @@ def _budget(args: argparse.Namespace) -> dict[str, Any]:
     return {"budget": parse_list(args.budget, "--budget", 1)[0]}
 
 
-# A plan's stages have no duration; played back at this many seconds per stage.
-PLAYBACK_DT = 0.1
+# Without --max-acceleration, each joint may reach its velocity limit in this time [s].
+ACCELERATION_TIME = 0.25
+# A planar arm's velocity limit without --max-velocity [rad/s].
+PLANAR_VELOCITY = 1.0
 
 
-def _save(args: argparse.Namespace, plan: MotionPlan, model: str) -> None:
-    """--save: the plan's path as a run file (kinopt.runfile)."""
-    if args.save:
-        from kinopt.runfile import save_run
+def _save(args: argparse.Namespace, plan: MotionPlan, model: Any, label: str,
+          avoid: dict[str, Any]) -> None:  # fmt: skip
+    """--save: the plan as a time-optimal trajectory within the velocity and acceleration
+    limits, proven collision-free (kinopt.planning.plan_trajectory), written as a run file
+    (kinopt.runfile) sampled every DT, with its velocities and accelerations."""
+    if not args.save:
+        return
+    from kinopt.planning import plan_trajectory
+    from kinopt.planning.execution import urdf_velocity_limits
+    from kinopt.planning.timing import DT
+    from kinopt.runfile import save_run
 
-        save_run(args.save, plan.path, PLAYBACK_DT, model)
+    if args.max_velocity:
+        velocity = np.array(parse_list(args.max_velocity, "--max-velocity"))
+    elif args.urdf:
+        velocity = urdf_velocity_limits(args.urdf, model.joint_names)
+    else:
+        velocity = np.full(model.n, PLANAR_VELOCITY)
+    accel = (np.array(parse_list(args.max_acceleration, "--max-acceleration"))
+             if args.max_acceleration else velocity / ACCELERATION_TIME)  # fmt: skip
+    checks = {k: avoid[k] for k in ("scene", "collision", "margin", "self_collision") if k in avoid}
+    traj = plan_trajectory(model, plan.path, velocity if velocity.size > 1 else velocity[0],
+                           accel if accel.size > 1 else accel[0], **checks)  # fmt: skip
+    save_run(args.save, traj.positions, DT, label, velocities=traj.velocities,
+             accelerations=traj.accelerations)  # fmt: skip
+    print(f"trajectory      {traj.duration:.3f} s ({traj.path} path, "
+          f"{traj.positions.shape[0]} samples every {DT} s) written to {args.save}")
 
 
 def _report(args: argparse.Namespace, plan: MotionPlan) -> None:
@@ -169,7 +197,7 @@ def _run_chain(args: argparse.Namespace) -> int:
         **avoid,
     )
     _report(args, plan)
-    _save(args, plan, f"{args.urdf} {args.base} -> {args.tip}")
+    _save(args, plan, chain, f"{args.urdf} {args.base} -> {args.tip}", avoid)
     if args.plot:
         from kinopt.viz.motion import plot_joint_paths
         from kinopt.viz.planar import save_figure

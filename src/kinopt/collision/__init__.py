@@ -1,13 +1,21 @@
 """Collision models of robots and scenes of obstacles.
 
-- :mod:`~kinopt.collision.model`: spheres enclosing each link's URDF collision geometry.
+- :mod:`~kinopt.collision.model`: spheres enclosing each link's URDF collision geometry
+  (fitted by :mod:`~kinopt.collision.spherefit`, or read from a spherized URDF or a cuRobo
+  sphere file).
 - :mod:`~kinopt.collision.scene`: obstacles and the signed distances of spheres to them.
 - :mod:`~kinopt.collision.bodies`: bodies fixed to a chain's or planar arm's frames, and the
   clearance rows of collision-free IK.
 """
 
 from kinopt.collision.bodies import ChainBodies, PlanarBodies
-from kinopt.collision.model import CollisionModel, resolve_mesh_path, robot_collision_model
+from kinopt.collision.model import (
+    CollisionModel,
+    curobo_sphere_model,
+    resolve_mesh_path,
+    robot_collision_model,
+    spherized_urdf_model,
+)
 from kinopt.collision.scene import Scene
 
 __all__ = [
@@ -15,6 +23,8 @@ __all__ = [
     "CollisionModel",
     "PlanarBodies",
     "Scene",
+    "curobo_sphere_model",
     "resolve_mesh_path",
     "robot_collision_model",
+    "spherized_urdf_model",
 ]

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import warnings
 from collections.abc import Callable, Sequence
@@ -48,7 +49,14 @@ from kinopt.collision.spherefit import Solid, box_solid, cylinder_solid, fit_sph
 from kinopt.errors import KinoptError, KinoptWarning
 from kinopt.models.robot import Robot
 
-__all__ = ["CollisionModel", "find_srdf", "resolve_mesh_path", "robot_collision_model"]
+__all__ = [
+    "CollisionModel",
+    "curobo_sphere_model",
+    "find_srdf",
+    "resolve_mesh_path",
+    "robot_collision_model",
+    "spherized_urdf_model",
+]
 
 
 @dataclass
@@ -364,9 +372,17 @@ def build_collision_model(
         protrusion_of[link.name] = float(p)
     if not names:
         raise KinoptError(f"{path.name} has no collision geometry for the links asked for")
+    return _with_pairs(names, np.vstack(centers), np.concatenate(radii), protrusion_of, model,
+                       robot, srdf)  # fmt: skip
+
+
+def _with_pairs(names: list[str], centers: FloatArray, radii: FloatArray,
+                protrusion: dict[str, float], urdf_model: Any, robot: Robot,
+                srdf: str | Path | None) -> CollisionModel:  # fmt: skip
+    """The model of these spheres with its self-collision pairs (see the module text)."""
     disabled = _srdf_disabled(srdf) if srdf is not None else set()
-    body = _rigid_bodies([(j.parent, j.child, j.type) for j in model.joints])
-    adjacent = {frozenset((body(j.parent), body(j.child))) for j in model.joints}
+    body = _rigid_bodies([(j.parent, j.child, j.type) for j in urdf_model.joints])
+    adjacent = {frozenset((body(j.parent), body(j.child))) for j in urdf_model.joints}
     present = sorted(set(names), key=names.index)
     pairs = [
         (a, b)
@@ -376,10 +392,83 @@ def build_collision_model(
         and frozenset((body(a), body(b))) not in adjacent
         and frozenset((a, b)) not in disabled
     ]
-    out = CollisionModel(names, np.vstack(centers), np.concatenate(radii), pairs, protrusion_of)
+    out = CollisionModel(names, centers, radii, pairs, protrusion)
     out.check_robot(robot)
     out.pairs = _sampled_pairs(out, robot, keep_colliding=srdf is not None)
     return out
+
+
+def spherized_urdf_model(spheres_urdf: str | Path, robot: Robot, *,
+                         srdf: str | Path | None = None) -> CollisionModel:  # fmt: skip
+    """A sphere set kept in a URDF whose collision geometry is spheres (a "spherized" URDF,
+    as VAMP ships its robots' models), for a robot with the same links. Spheres are taken as
+    they are; a link with another kind of collision geometry is refused. Protrusion is not
+    known (the file holds no meshes): the model's ``protrusion`` is empty."""
+    from kinopt.models.urdf import load_urdf
+
+    path = Path(spheres_urdf)
+    model = load_urdf(path).robot
+    names: list[str] = []
+    centers: list[FloatArray] = []
+    radii: list[float] = []
+    for link in model.links:
+        for col in link.collisions:
+            if col.geometry.sphere is None:
+                raise KinoptError(
+                    f"{path.name}: link {link.name!r} has collision geometry that is not a "
+                    "sphere (a spherized URDF holds spheres)"
+                )
+            origin = np.eye(4) if col.origin is None else np.asarray(col.origin, dtype=float)
+            names.append(link.name)
+            centers.append(origin[:3, 3])
+            radii.append(float(col.geometry.sphere.radius))
+    if not names:
+        raise KinoptError(f"{path.name} has no collision spheres")
+    return _with_pairs(names, np.array(centers), np.array(radii), {}, model, robot, srdf)
+
+
+def curobo_sphere_model(spheres_yaml: str | Path, robot: Robot, *,
+                        srdf: str | Path | None = None) -> CollisionModel:  # fmt: skip
+    """A sphere set in cuRobo's YAML (``collision_spheres: {link: [{center: [x, y, z],
+    radius: r}, ...]}``, at the top or under ``robot_cfg.kinematics``) for a robot loaded from
+    a URDF (its links and joints decide the pairs). Protrusion is not known: empty."""
+    import yaml
+
+    path = Path(spheres_yaml)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise KinoptError(f"sphere file {str(path)!r} cannot be read: {exc}") from None
+    if isinstance(data, dict) and "robot_cfg" in data:
+        data = (data.get("robot_cfg") or {}).get("kinematics") or {}
+    table = data.get("collision_spheres") if isinstance(data, dict) else None
+    if not isinstance(table, dict) or not table:
+        raise KinoptError(f"{path.name}: expected 'collision_spheres: {{link: [{{center: "
+                          "[x, y, z], radius: r}, ...]}}' (cuRobo's sphere file)")  # fmt: skip
+    names: list[str] = []
+    centers: list[FloatArray] = []
+    radii: list[float] = []
+    for link, spheres in table.items():
+        for k, sphere in enumerate(spheres or []):
+            try:
+                center = np.asarray(sphere["center"], dtype=np.float64).reshape(3)
+                radius = float(sphere["radius"])
+            except (KeyError, TypeError, ValueError):
+                raise KinoptError(f"{path.name}: sphere {k} of link {link!r} needs 'center' "
+                                  "[x, y, z] and 'radius'") from None  # fmt: skip
+            if not (np.isfinite(center).all() and math.isfinite(radius) and radius > 0.0):
+                raise KinoptError(f"{path.name}: sphere {k} of link {link!r} needs a finite "
+                                  f"center and a radius > 0; got {radius!r}")  # fmt: skip
+            names.append(str(link))
+            centers.append(center)
+            radii.append(radius)
+    if robot.urdf is None:
+        raise KinoptError("curobo_sphere_model needs a robot loaded from a URDF (Robot."
+                          "from_urdf): its joints decide the self-collision pairs")  # fmt: skip
+    from kinopt.models.urdf import load_urdf
+
+    model = load_urdf(robot.urdf).robot
+    return _with_pairs(names, np.array(centers), np.array(radii), {}, model, robot, srdf)
 
 
 def _rigid_bodies(joints: Sequence[tuple[str, str, str]]) -> Callable[[str], str]:

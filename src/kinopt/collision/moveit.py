@@ -28,7 +28,7 @@ from scipy.spatial.transform import Rotation
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 
-__all__ = ["moveit_obstacles", "read_moveit_scene"]
+__all__ = ["moveit_obstacles", "read_motion_request", "read_moveit_scene"]
 
 
 def read_moveit_scene(path: str | Path) -> list[dict[str, Any]]:
@@ -122,3 +122,35 @@ def _object_obstacles(obj: Any, where: str) -> list[dict[str, Any]]:
             ob |= {"length": float(dims[0]), "radius": float(dims[1]), "rotation": rot.tolist()}
         out.append(ob)
     return out
+
+
+def read_motion_request(path: str | Path, joint_names: Any) -> tuple[FloatArray, FloatArray]:
+    """(start, goal) joint positions [rad or m], ordered as ``joint_names``, of a MoveIt motion
+    request YAML (``moveit_msgs/MotionPlanRequest``, MBM's ``requestNNNN.yaml``): the start from
+    ``start_state.joint_state`` (name and position lists), the goal from the first goal's
+    ``joint_constraints`` (joint_name, position). Joints the request names that are not in
+    ``joint_names`` (fixed fingers) are ignored; a joint of ``joint_names`` it lacks is refused."""
+    import yaml
+
+    file = Path(path)
+    where = f"motion request {file.name!r}"
+    try:
+        data = yaml.safe_load(file.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise KinoptError(f"{where} cannot be read: {exc}") from None
+    try:
+        state = data["start_state"]["joint_state"]
+        start_of = dict(zip(state["name"], state["position"], strict=True))
+        goal_of = {c["joint_name"]: c["position"]
+                   for c in data["goal_constraints"][0]["joint_constraints"]}  # fmt: skip
+    except (KeyError, TypeError, IndexError, ValueError) as exc:
+        raise KinoptError(f"{where} needs start_state.joint_state (name, position) and "
+                          f"goal_constraints[0].joint_constraints; {exc!r}") from None  # fmt: skip
+    names = list(joint_names)
+    out = []
+    for label, table in (("start", start_of), ("goal", goal_of)):
+        missing = [n for n in names if n not in table]
+        if missing:
+            raise KinoptError(f"{where}: its {label} gives no position for {missing}")
+        out.append(as_vector([table[n] for n in names], f"{label} of {where}", len(names)))
+    return out[0], out[1]

@@ -1,0 +1,59 @@
+"""A plan as a trajectory a robot can execute: time-optimal under its limits, and proven free.
+
+:func:`plan_trajectory` time-parameterizes a plan's waypoints (:mod:`kinopt.planning.timing`)
+along the cubic spline through them, then proves the executed motion free with the swept
+check the planner uses (:class:`~kinopt.collision.swept.SweptCheck`) between consecutive
+samples (every ``dt``), at the planner's margin. Where the spline is not proven free, the
+trajectory follows the straight stages themselves, at rest at each waypoint: exactly the
+path the planner proved, slower.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from kinopt.collision.bodies import as_bodies
+from kinopt.collision.scene import Scene
+from kinopt.collision.swept import SweptCheck
+from kinopt.errors import KinoptError
+from kinopt.planning.timing import DT, Trajectory, time_parameterize
+
+__all__ = ["plan_trajectory", "urdf_velocity_limits"]
+
+
+def plan_trajectory(model: Any, waypoints: Any, max_velocity: Any, max_acceleration: Any, *,
+                    scene: Scene | None = None, collision: Any = None, margin: float = 0.0,
+                    self_collision: bool = True, dt: float = DT) -> Trajectory:  # fmt: skip
+    """The trajectory along a plan's waypoints (m + 1, n) of ``model`` (a SerialChain or
+    PlanarArm), within the limits, proven collision-free among ``scene`` (the bodies and
+    margin as for :func:`kinopt.plan_path`; module text)."""
+    spline = time_parameterize(waypoints, max_velocity, max_acceleration, dt=dt)
+    scene = Scene() if scene is None else scene
+    if not isinstance(scene, Scene):
+        raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
+    if len(scene) == 0 and not self_collision:
+        return spline
+    check = SweptCheck(as_bodies(model, collision), scene, float(margin), self_collision)
+    q = spline.positions
+    if all(check.clear(q[k], q[k + 1]) for k in range(q.shape[0] - 1)):
+        return spline
+    return time_parameterize(waypoints, max_velocity, max_acceleration, path="linear", dt=dt)
+
+
+def urdf_velocity_limits(urdf: Any, joint_names: Any) -> np.ndarray:
+    """The URDF's ``<limit velocity>`` of each named joint [rad/s or m/s]; KinoptError where a
+    joint states none (a zero or missing limit)."""
+    from kinopt.models.urdf import load_urdf
+
+    joints = {j.name: j for j in load_urdf(urdf).robot.joints}
+    out = []
+    for name in joint_names:
+        limit = getattr(joints.get(name), "limit", None)
+        v = getattr(limit, "velocity", None)
+        if v is None or not v > 0:
+            raise KinoptError(f"joint {name!r} states no velocity limit in {urdf}; give "
+                              "--max-velocity")  # fmt: skip
+        out.append(float(v))
+    return np.array(out)
