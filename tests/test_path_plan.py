@@ -48,7 +48,8 @@ def _problem_args(panda, bodies, scene, qa, qb, s, mu, samples):
     coll = bodies.kernel_data(scene, MARGIN, True)
     sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
     st = np.ascontiguousarray(samples[:, 1])
-    return qa, qb, s, chain_penalty, (*panda.fk_data, coll, MARGIN + 0.003), mu, sk, st
+    need = np.full(sk.shape[0], MARGIN)  # (each sample's clearance; the hinge adds 3 mm)
+    return qa, qb, s, chain_penalty, (*panda.fk_data, coll, 0.003), mu, sk, st, need
 
 
 def _merit(x, args, n, s):
@@ -83,15 +84,15 @@ def test_path_merit_gradient_and_energy_hessian(panda, bodies, blocked) -> None:
     np.testing.assert_allclose(dense, hess, atol=1e-6)
 
 
-def _check_penalty(penalty, pargs, q: np.ndarray) -> tuple[float, float]:
+def _check_penalty(penalty, pargs, clearance, q: np.ndarray) -> tuple[float, float]:
     """The penalty's gradient against central differences; its GN matrix symmetric PSD."""
     n = q.shape[0]
 
     def value(v: np.ndarray) -> np.ndarray:
-        return np.array([penalty(v, pargs, np.zeros(n), np.zeros((n, n)))[0]])
+        return np.array([penalty(v, pargs, clearance, np.zeros(n), np.zeros((n, n)))[0]])
 
     grad, hess = np.zeros(n), np.zeros((n, n))
-    v, nearest = penalty(q, pargs, grad, hess)
+    v, nearest = penalty(q, pargs, clearance, grad, hess)
     np.testing.assert_allclose(grad, central_difference(value, q, h=1e-7)[0], rtol=1e-5,
                                atol=1e-7)  # fmt: skip
     np.testing.assert_allclose(hess, hess.T, atol=1e-12)
@@ -105,7 +106,7 @@ def test_chain_penalty_gradient_and_gauss_newton(panda, bodies, blocked) -> None
     scene, qa, qb = blocked
     coll = bodies.kernel_data(scene, MARGIN, True)
     q = 0.5 * (qa + qb)
-    v, nearest = _check_penalty(chain_penalty, (*panda.fk_data, coll, 0.05), q)
+    v, nearest = _check_penalty(chain_penalty, (*panda.fk_data, coll, 0.0), 0.05, q)
     assert v > 0.0 and nearest < 0.0
     assert nearest == pytest.approx(min(bodies.clearances(q, scene).values()), abs=1e-12)
 
@@ -116,7 +117,7 @@ def test_planar_penalty_gradient() -> None:
     links = kinopt.PlanarBodies(arm, 0.05)
     scene = Scene([{"type": "sphere", "center": [1.2, 0.9, 0.0], "radius": 0.3}])
     coll = links.kernel_data(scene, 0.05, True)
-    v, _ = _check_penalty(planar_penalty, (arm.lengths, coll, links.rows(scene, True)),
+    v, _ = _check_penalty(planar_penalty, (arm.lengths, coll, links.rows(scene, True)), 0.05,
                           np.array([0.4, 0.5, 0.3]))  # fmt: skip
     assert v > 0.0
 
@@ -201,6 +202,49 @@ def test_plan_around_a_sphere_is_collision_free_for_coal(panda, bodies, blocked)
     assert plan.limit_margin >= 0.0
     name, dist = plan.closest
     assert dist >= MARGIN and name in plan.message
+
+
+def _grasp_scene(bodies: ChainBodies, q: np.ndarray, gap: float) -> Scene:
+    """A 5 cm ball beyond the hand at q (outward from the base), ``gap`` [m] from the
+    nearest collision sphere."""
+    spheres = bodies.world_spheres(q)[bodies.group == bodies.links.index("panda_hand")]
+    hand = spheres[np.argmax(np.linalg.norm(spheres[:, :2], axis=1))]  # (farthest out)
+    out = np.array([hand[0], hand[1], 0.0]) / np.linalg.norm(hand[:2])
+    lo, hi = 0.0, 0.5
+    for _ in range(60):  # bisection on the ball's offset for the exact gap
+        mid = 0.5 * (lo + hi)
+        scene = Scene([{"type": "sphere", "center": (hand[:3] + mid * out).tolist(),
+                        "radius": 0.05}])  # fmt: skip
+        lo, hi = (mid, hi) if min(bodies.clearances(q, scene).values()) < gap else (lo, mid)
+    return scene
+
+
+def test_a_goal_closer_than_the_margin_is_a_grasp_the_plan_reaches(panda, bodies, blocked
+                                                                    ) -> None:  # fmt: skip
+    """Issue 33: the margin is a preference. A goal 3 mm from a ball (margin 1 cm) is
+    accepted; the stages next to it ask for half its clearance, climbing back to the margin,
+    which every other stage keeps; the clearance of every stage is reported and met; coal
+    finds the meshes clear along the way; the message says where the margin was eased."""
+    _, _, qb = blocked
+    scene = _grasp_scene(bodies, qb, 0.003)
+    rng = np.random.default_rng(2)
+    qa = panda.random_configuration(rng)
+    while not _clear(bodies, scene, qa, 0.05):
+        qa = panda.random_configuration(rng)
+    assert min(bodies.clearances(qb, scene).values()) == pytest.approx(0.003, abs=1e-6)
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, budget=None)
+    assert plan.success, plan.message
+    assert "eased to 0.0015 m next to the goal" in plan.message
+    m = plan.stage_margin
+    assert m.shape == (32,) and m[-1] == pytest.approx(0.0015) and np.all(m[:-3] == MARGIN)
+    assert np.all(np.diff(m[-4:]) < 0)  # climbing back to the margin away from the goal
+    assert np.all(plan.stage_clearance >= m - 1e-9)
+    assert plan.stage_clearance[-1] <= 0.003 + 1e-9  # (the goal itself is 3 mm clear)
+    for a, b in itertools.pairwise(plan.path):
+        for t in (0.0, 0.5):
+            assert panda_clearance(a + t * (b - a), scene.obstacles) >= 0.0
+    data = plan.to_dict()
+    assert len(data["stage_clearance"]) == 32 and data["stage_margin"][-1] == m[-1]
 
 
 def test_a_free_straight_line_is_the_global_minimum(panda, bodies, blocked) -> None:

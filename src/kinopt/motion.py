@@ -529,6 +529,10 @@ class MotionPlan:
         method: "auglag", "penalty", "sqp" or "ipm".
         closest: with a scene, the closest link (or pair "a|b") over the configurations
             and its distance [m]; None otherwise.
+        stage_clearance: (stages,) for :func:`kinopt.plan_path`, the smallest collision
+            distance [m] at each stage's ends and middle (sphere model); None otherwise.
+        stage_margin: (stages,) the clearance each stage was asked to keep [m] (the margin,
+            eased next to an endpoint closer than it); None where not used.
     """
 
     velocities: FloatArray
@@ -549,6 +553,8 @@ class MotionPlan:
     start_labels: tuple[str, ...]
     method: str
     closest: tuple[str, float] | None = None
+    stage_clearance: FloatArray | None = None
+    stage_margin: FloatArray | None = None
 
     @property
     def starts_run(self) -> int:
@@ -580,6 +586,9 @@ class MotionPlan:
             "closest": None
             if self.closest is None
             else dict(zip(("name", "distance"), self.closest, strict=True)),
+            "stage_clearance": None if self.stage_clearance is None
+            else self.stage_clearance.tolist(),
+            "stage_margin": None if self.stage_margin is None else self.stage_margin.tolist(),
             "starts_run": self.starts_run,
             "start_energies": [e if np.isfinite(e) else None for e in self.start_energies],
             "energy_range": [lo, hi] if np.isfinite(lo) else None,

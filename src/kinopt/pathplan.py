@@ -17,6 +17,12 @@ waypoint and every stage's middle, more where the swept check asks), and m' = ma
 0.1 mm. Without obstacles the straight line is the global minimum; it is tried first and
 returned when it is proven free.
 
+**The margin is a preference** (:func:`stage_margins`): a start or goal closer to an
+obstacle (or to the robot itself) than the margin but not in collision — a grasp — is
+accepted; the stage next to it asks for half its clearance and the next two climb back to
+the margin, which every other stage keeps. The plan reports the clearance each stage asked
+for (``stage_margin``) and reached (``stage_clearance``); its message says where it eased.
+
 **Solver** (compiled): a quadratic penalty on the hinges, with the clearance asked for
 inflated by ``INFLATE`` so that the penalty's compromise still lands at least m' clear,
 
@@ -98,6 +104,10 @@ FIRST_SHARE = 0.3
 # How far [rad or m] a start or goal may lie beyond a limit and be clamped into it (URDFs
 # round pi to 3.14159 while requests hold roll joints at +-pi: 2.7e-6 rad beyond).
 ENDPOINT_TOLERANCE = 1e-3
+# Next to an endpoint closer than the margin: its stage asks for EASE x the endpoint's
+# clearance, and the EASE_STAGES after it climb back to the margin.
+EASE = 0.5
+EASE_STAGES = 2
 # Random change [rad] of the waypoints when a penalty weight leaves the path stuck.
 SHAKE = 0.02
 # Restart k puts its via configuration min(1, k / VIA_SPREAD) of the way to a random one.
@@ -106,13 +116,15 @@ VIA_SPREAD = 6
 
 @kernel
 def chain_penalty(
-    q: FloatArray, pargs: Any, grad: FloatArray, hess: FloatArray
+    q: FloatArray, pargs: Any, clearance: float, grad: FloatArray, hess: FloatArray
 ) -> tuple[float, float]:
     """v = sum_e max(0, need - d_e)^2 over a chain's sphere-obstacle and sphere-pair
-    elements at q, pargs = (fk_frames, types, coll, need); adds dv/dq into grad (n,) and the
-    Gauss-Newton 2 sum a_e a_e^T (a_e = J_e^T grad d_e) into hess (n, n). Returns (v, the
-    smallest distance met [m]; >= need where every element was skipped)."""
-    fk_frames, types, coll, need = pargs
+    elements at q, need = clearance + inflate, pargs = (fk_frames, types, coll, inflate);
+    adds dv/dq into grad (n,) and the Gauss-Newton 2 sum a_e a_e^T (a_e = J_e^T grad d_e)
+    into hess (n, n). Returns (v, the smallest distance met [m]; >= need where every
+    element was skipped)."""
+    fk_frames, types, coll, inflate = pargs
+    need = clearance + inflate
     _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl, obounds = coll
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -170,11 +182,12 @@ def chain_penalty(
 
 @kernel
 def planar_penalty(
-    q: FloatArray, pargs: Any, grad: FloatArray, hess: FloatArray
+    q: FloatArray, pargs: Any, clearance: float, grad: FloatArray, hess: FloatArray
 ) -> tuple[float, float]:
     """The same for a planar arm from its clearance rows rho (one per link and pair,
     :func:`~kinopt.collision.bodies.planar_clearance_rows`, their coll built for the
-    penalty's clearance): v = sum rho^2 = sum of the squared hinges, grad += 2 J' rho,
+    penalty's clearance, the margin's: a planar arm's samples all ask for the margin, so
+    ``clearance`` is not read): v = sum rho^2 = sum of the squared hinges, grad += 2 J' rho,
     hess += 2 J' J; pargs = (lengths, coll, rows)."""
     lengths, coll, rows = pargs
     n = q.shape[0]
@@ -206,13 +219,14 @@ def _add_hinge(h: float, a: FloatArray, grad: FloatArray, hess: FloatArray) -> N
 @kernel(inline="always")
 def path_merit(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, penalty: Any, pargs: Any,
-    mu: float, sample_k: np.ndarray, sample_t: FloatArray, diag: FloatArray, off: FloatArray,
-    g: FloatArray,
+    mu: float, sample_k: np.ndarray, sample_t: FloatArray, sample_need: FloatArray,
+    diag: FloatArray, off: FloatArray, g: FloatArray,
 ) -> tuple[float, float]:  # fmt: skip
     """M(x) (module text) with its gradient into g ((s-1) n,) and the blocks of its GN
-    Hessian: diag (s-1, n, n), off (s-2, n, n) (block i, i+1); ``penalty(q, pargs, grad,
-    hess)`` is :func:`chain_penalty` or :func:`planar_penalty`. Returns (M, the smallest
-    distance met at the samples [m])."""
+    Hessian: diag (s-1, n, n), off (s-2, n, n) (block i, i+1); ``penalty(q, pargs,
+    clearance, grad, hess)`` is :func:`chain_penalty` or :func:`planar_penalty`, each sample
+    asking for its own clearance ``sample_need``. Returns (M, the smallest slack at the
+    samples: distance met less the clearance asked [m])."""
     n = qa.shape[0]
     free = s - 1
     diag[:] = 0.0
@@ -251,8 +265,8 @@ def path_merit(
             c[j] = prev[j] + t * (cur[j] - prev[j])
         gc[:] = 0.0
         hc[:] = 0.0
-        v, near = penalty(c, pargs, gc, hc)
-        nearest = min(nearest, near)
+        v, near = penalty(c, pargs, sample_need[i], gc, hc)
+        nearest = min(nearest, near - sample_need[i])
         if v == 0.0:
             continue
         pen += v
@@ -368,11 +382,12 @@ def _fix_bound_variables(
 @kernel(inline="always")
 def gauss_newton_path(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, penalty: Any, pargs: Any,
-    mu: float, sample_k: np.ndarray, sample_t: FloatArray, lower: FloatArray,
-    upper: FloatArray, max_iter: int, rtol: float,
+    mu: float, sample_k: np.ndarray, sample_t: FloatArray, sample_need: FloatArray,
+    lower: FloatArray, upper: FloatArray, max_iter: int, rtol: float,
 ) -> tuple[int, int, float, float]:  # fmt: skip
     """Minimize M(x) for one mu in place (module text), until a step lowers M by at most
-    rtol (1 + M). Returns (iterations, merit evaluations, M, smallest sample distance [m])."""
+    rtol (1 + M). Returns (iterations, merit evaluations, M, smallest sample slack [m]:
+    >= 0 where every sample is as clear as it asks)."""
     n = qa.shape[0]
     free = s - 1
     size = free * n
@@ -385,7 +400,8 @@ def gauss_newton_path(
     step = np.empty(size)
     trial = np.empty(size)
     rhs = np.empty(size)
-    f, near = path_merit(x, qa, qb, s, penalty, pargs, mu, sample_k, sample_t, diag, off, g)
+    f, near = path_merit(x, qa, qb, s, penalty, pargs, mu, sample_k, sample_t, sample_need,
+                         diag, off, g)  # fmt: skip
     evals = 1
     ft, nt = f, near
     it = 0
@@ -413,7 +429,7 @@ def gauss_newton_path(
                 alpha *= 0.5
                 continue
             ft, nt = path_merit(trial, qa, qb, s, penalty, pargs, mu, sample_k, sample_t,
-                                td, to, tg)  # fmt: skip
+                                sample_need, td, to, tg)  # fmt: skip
             evals += 1
             if ft <= f + 1e-4 * slope:
                 accepted = True
@@ -435,24 +451,24 @@ def gauss_newton_path(
 @kernel
 def chain_path_solve(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, pargs: Any, mu: float,
-    sample_k: np.ndarray, sample_t: FloatArray, lower: FloatArray, upper: FloatArray,
-    max_iter: int, rtol: float,
+    sample_k: np.ndarray, sample_t: FloatArray, sample_need: FloatArray, lower: FloatArray,
+    upper: FloatArray, max_iter: int, rtol: float,
 ) -> tuple[int, int, float, float]:  # fmt: skip
     """:func:`gauss_newton_path` with :func:`chain_penalty` (a cached entry: no function
     reaches it as an argument, see :mod:`kinopt._jit`)."""
     return gauss_newton_path(x, qa, qb, s, chain_penalty, pargs, mu, sample_k, sample_t,
-                             lower, upper, max_iter, rtol)  # fmt: skip
+                             sample_need, lower, upper, max_iter, rtol)  # fmt: skip
 
 
 @kernel
 def planar_path_solve(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, pargs: Any, mu: float,
-    sample_k: np.ndarray, sample_t: FloatArray, lower: FloatArray, upper: FloatArray,
-    max_iter: int, rtol: float,
+    sample_k: np.ndarray, sample_t: FloatArray, sample_need: FloatArray, lower: FloatArray,
+    upper: FloatArray, max_iter: int, rtol: float,
 ) -> tuple[int, int, float, float]:  # fmt: skip
     """:func:`gauss_newton_path` with :func:`planar_penalty` (the same for a planar arm)."""
     return gauss_newton_path(x, qa, qb, s, planar_penalty, pargs, mu, sample_k, sample_t,
-                             lower, upper, max_iter, rtol)  # fmt: skip
+                             sample_need, lower, upper, max_iter, rtol)  # fmt: skip
 
 
 def plan_path(
@@ -484,7 +500,9 @@ def plan_path(
             2 pi nearest the start (the message names the joints it moved).
         stages: s >= 1 stages of constant velocity (s + 1 waypoints).
         scene, collision, margin, self_collision: as for :class:`kinopt.IKSolver` (the
-            bodies default to the chain's URDF collision spheres, a planar arm's segments).
+            bodies default to the chain's URDF collision spheres, a planar arm's segments);
+            for a chain the margin is eased next to an endpoint closer than it (module
+            text); a planar arm keeps it on every stage.
         limits: (lower, upper) on every waypoint, scalars or (n,); None: the model's.
         starts: the most starts the search solves: the straight line first, then paths
             from RRT-Connect (:mod:`kinopt.rrt`, seeded by ``seed``), or where it finds none
@@ -601,17 +619,42 @@ class _PathSearch:
         self.qa, self.qb, self.s, self.lo, self.hi = qa, qb, s, lo, hi
         self.n = qa.shape[0]
         self.rows = bodies.rows(scene, self_collision)
-        self.coll = bodies.kernel_data(scene, margin, self_collision)
-        self.swept = SweptCheck(bodies, scene, margin, self_collision)
-        self.need = margin + BUFFER
+        self._coll: dict[float, tuple[Any, ...]] = {}
+        self._swept: dict[float, SweptCheck] = {}
+        self.coll = self.coll_at(margin)
+        self.stage_margin = np.full(s, margin)
         self.path_solve: Any  # one penalty weight's Gauss-Newton solve
         if isinstance(bodies, ChainBodies):
+            ends = [min(bodies.clearances(q, scene, self_collision).values(), default=np.inf)
+                    for q in (qa, qb)]  # fmt: skip
+            self.stage_margin = stage_margins(margin, s, ends[0], ends[1])
             self.path_solve = chain_path_solve
-            self.pargs: tuple[Any, ...] = (*bodies.chain.fk_data, self.coll, self.need + INFLATE)
+            self.pargs: tuple[Any, ...] = (*bodies.chain.fk_data, self.coll, INFLATE)
         else:  # rows asking for the penalty's clearance
             inflated = bodies.kernel_data(scene, margin + INFLATE, self_collision)
             self.path_solve = planar_path_solve
             self.pargs = (bodies.arm.lengths, inflated, max(self.rows, 1))
+
+    def coll_at(self, margin: float) -> tuple[Any, ...]:
+        """The bodies' kernel data for one margin (kept: a few margins per search)."""
+        if margin not in self._coll:
+            self._coll[margin] = self.bodies.kernel_data(self.scene, margin, self.self_collision)
+        return self._coll[margin]
+
+    def swept_at(self, margin: float) -> SweptCheck:
+        if margin not in self._swept:
+            self._swept[margin] = SweptCheck(self.bodies, self.scene, margin,
+                                             self.self_collision)  # fmt: skip
+        return self._swept[margin]
+
+    def sample_margins(self, samples: FloatArray) -> FloatArray:
+        """The clearance each sample (k, t) asks for: its stage's margin (a waypoint ending
+        stage k: the smaller of stages k and k + 1)."""
+        k = samples[:, 0].astype(np.int64)
+        out = self.stage_margin[k - 1].copy()
+        inner = (samples[:, 1] == 1.0) & (k < self.s)
+        out[inner] = np.minimum(out[inner], self.stage_margin[k[inner]])
+        return out
 
     def line(self) -> FloatArray:
         t = np.arange(1, self.s)[:, None] / self.s
@@ -646,8 +689,10 @@ class _PathSearch:
         lo = np.where(np.isfinite(self.lo), self.lo, self.qa - np.pi)
         hi = np.where(np.isfinite(self.hi), self.hi, self.qa + np.pi)
 
+        free = self.coll_at(0.0)  # (contact-free: the optimization then asks for the margin)
+
         def valid(configs: FloatArray) -> np.ndarray:
-            return self.bodies.clear_mask(configs, self.coll, self.rows)
+            return self.bodies.clear_mask(configs, free, self.rows)
 
         found = rrt_connect(valid, self.qa, self.qb, lo, hi, rng, deadline=deadline)
         if found is None:
@@ -663,13 +708,20 @@ class _PathSearch:
         if self.rows == 0:
             return []
         path = self.path(x)
-        return [k + 1 for k in range(self.s) if not self.swept.clear(path[k], path[k + 1])]
+        checks = [self.swept_at(float(m)) for m in self.stage_margin]
+        return [k + 1 for k in range(self.s) if not checks[k].clear(path[k], path[k + 1])]
 
     def clear_at_samples(self, x: FloatArray, samples: FloatArray) -> bool:
+        """Every sample at least as clear as it asks (:meth:`sample_margins`)."""
         if self.rows == 0:
             return True
         configs = _sample_configs(self.path(x), samples)
-        return bool(self.bodies.clear_mask(configs, self.coll, self.rows).all())
+        margins = self.sample_margins(samples)
+        return all(
+            bool(self.bodies.clear_mask(configs[margins == m], self.coll_at(float(m)),
+                                        self.rows).all())
+            for m in np.unique(margins)
+        )  # fmt: skip
 
     def solve(self, x0: FloatArray, *, straight: bool, rng: np.random.Generator,
               deadline: float | None) -> _Attempt:  # fmt: skip
@@ -692,18 +744,19 @@ class _PathSearch:
         for _ in range(DENSIFY_ROUNDS + 1):
             sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
             st = np.ascontiguousarray(samples[:, 1])
+            sn = np.ascontiguousarray(self.sample_margins(samples) + BUFFER)
             before = -np.inf
             while True:
                 if deadline is not None and solve_clock() > deadline:
                     return _Attempt(x, False, rounds, nit, nfev, timed_out=True)
                 it, ev, f, near = self.path_solve(
-                    x, self.qa, self.qb, self.s, self.pargs, mu, sk, st,
+                    x, self.qa, self.qb, self.s, self.pargs, mu, sk, st, sn,
                     self.lo, self.hi, GN_ITER, GN_RTOL,
                 )  # fmt: skip
                 nit += it
                 nfev += ev
                 rounds.append((mu, f, it, near))
-                if near >= self.need or mu >= MU_LAST:
+                if near >= 0.0 or mu >= MU_LAST:  # (near: the smallest slack)
                     break
                 if near <= before + 1e-6:
                     x += rng.normal(scale=SHAKE, size=x.shape)
@@ -737,12 +790,13 @@ class _PathSearch:
         velocities = s * np.diff(path, axis=0)
         gaps = np.concatenate([(path - self.lo).ravel(), (self.hi - path).ravel()])
         limit_margin = float(gaps.min())
+        eased = self.eased()
         if att.ok:
             status = Status.CONVERGED
             message = (
                 f"collision-free: every waypoint and stage middle at least {self.margin:g} m "
-                f"clear (closest: {closest[0]} at {closest[1]:.4g} m), every stage proven by "
-                f"the swept check; energy {energies[best]:.6g}"
+                f"clear{eased} (closest: {closest[0]} at {closest[1]:.4g} m), every stage "
+                f"proven by the swept check; energy {energies[best]:.6g}"
                 + (f", from start {best} ({labels[best]})" if best else ", the straight line")
                 + (" (the global minimum)" if not att.rounds else "")
             )
@@ -762,10 +816,10 @@ class _PathSearch:
                 f"{closest[1]:.4g} m close ({closest[0]}; margin {self.margin:g} m) or has a "
                 "stage the swept check cannot prove; more stages or starts may find a way"
             )
-        rounds = att.rounds or [(0.0, self.energy(att.x), 0, closest[1])]
+        rounds = att.rounds or [(0.0, self.energy(att.x), 0, closest[1] - self.margin - BUFFER)]
         history = OuterHistory(
             np.array([r[0] for r in rounds]), np.zeros(len(rounds)),
-            np.array([max(0.0, self.need - r[3]) for r in rounds]),
+            np.array([max(0.0, -r[3]) for r in rounds]),
             np.array([r[1] for r in rounds]), np.array([r[2] for r in rounds], dtype=np.int64),
             tuple(Status.CONVERGED for _ in rounds), np.tile(att.x, (len(rounds), 1)),
         )  # fmt: skip
@@ -773,7 +827,31 @@ class _PathSearch:
             velocities, path, self.energy(att.x), float(np.linalg.norm(path[-1] - self.qb)),
             limit_margin, att.ok, status, message, len(rounds), att.nit, att.nfev, history,
             np.zeros(0), energies, best, tuple(labels), "penalty-gauss-newton", closest,
+            self.stage_clearances(path), self.stage_margin.copy(),
         )  # fmt: skip
+
+    def eased(self) -> str:
+        """Where the margin was eased next to an endpoint closer than it, say so."""
+        parts = []
+        half = self.s // 2
+        for name, k, side in (("start", 0, self.stage_margin[:half]),
+                              ("goal", self.s - 1, self.stage_margin[half:])):  # fmt: skip
+            m = float(self.stage_margin[k])
+            if m < self.margin:
+                eased = int(np.sum(side < self.margin))
+                parts.append(f"{m:.3g} m next to the {name}, which lies closer than the "
+                             f"margin, over {eased} stage{'s' if eased > 1 else ''}")  # fmt: skip
+        return f" (eased to {' and '.join(parts)})" if parts else ""
+
+    def stage_clearances(self, path: FloatArray) -> FloatArray:
+        """The smallest collision distance at each stage's ends and middle [m]."""
+        out = np.full(self.s, np.inf)
+        if self.rows == 0:
+            return out
+        for k in range(self.s):
+            ends = np.array([path[k], 0.5 * (path[k] + path[k + 1]), path[k + 1]])
+            out[k] = self.closest(ends)[1]
+        return out
 
     def energy(self, x: FloatArray) -> float:
         """E = (s/2) sum ||psi_k - psi_{k-1}||^2 [rad^2]."""
@@ -803,6 +881,23 @@ class _PathSearch:
                 ga, gb = self.coll[4][int(dp.argmin())]
                 best = (f"{b.links[ga]}|{b.links[gb]}", float(dp.min()))
         return best
+
+
+def stage_margins(margin: float, s: int, start: float, goal: float) -> FloatArray:
+    """The clearance each of s stages asks for [m]: the margin, eased next to an endpoint
+    that lies closer than it (a grasp): such an endpoint's first stage asks for
+    EASE x its clearance, and the next EASE_STAGES stages climb back to the margin in equal
+    steps. A start or goal closer than the margin is accepted (if not in collision); the
+    path keeps the margin everywhere else."""
+    out = np.full(s, margin)
+    for clearance, order in ((start, np.arange(s)), (goal, np.arange(s)[::-1])):
+        if not clearance < margin + BUFFER:
+            continue
+        low = EASE * max(clearance, 0.0)
+        for j in range(min(EASE_STAGES + 1, s)):
+            k = order[j]
+            out[k] = min(out[k], low + (margin - low) * j / (EASE_STAGES + 1))
+    return out
 
 
 def _sample_configs(path: FloatArray, samples: FloatArray) -> FloatArray:
