@@ -19,17 +19,14 @@ from __future__ import annotations
 
 import argparse
 import platform
-import tarfile
-import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
-import coal
 import numpy as np
-import pinocchio as pin
 import trimesh
 import yourdfpy
+from mbm import MeshOracle, problems
 
 import kinopt
 from kinopt.collision import (
@@ -40,7 +37,6 @@ from kinopt.collision import (
     robot_collision_model,
     spherized_urdf_model,
 )
-from kinopt.collision.moveit import read_motion_request, read_moveit_scene
 
 
 def link_meshes(urdf: Path) -> dict[str, Any]:
@@ -91,45 +87,6 @@ def fit_report(model: CollisionModel, meshes: dict[str, Any], rng: np.random.Gen
     return out
 
 
-class MeshOracle:
-    """Exact distances from the Panda's collision meshes to primitive obstacles (coal)."""
-
-    def __init__(self, urdf: Path) -> None:
-        self.model = pin.buildModelFromUrdf(str(urdf))
-        self.geom = pin.buildGeomFromUrdf(self.model, str(urdf), pin.GeometryType.COLLISION,
-                                          package_dirs=[str(urdf.parent)])  # fmt: skip
-
-    def clearance(self, q: np.ndarray, obstacles: list[dict[str, Any]]) -> float:
-        data, gdata = self.model.createData(), pin.GeometryData(self.geom)
-        qp = pin.neutral(self.model)
-        qp[: len(q)] = q
-        pin.updateGeometryPlacements(self.model, data, self.geom, gdata, qp)
-        shapes = [self.shape(ob) for ob in obstacles]
-        best = np.inf
-        for i, g in enumerate(self.geom.geometryObjects):
-            place = gdata.oMg[i]
-            tf = coal.Transform3s(place.rotation, place.translation)
-            for shape, at in shapes:
-                res = coal.DistanceResult()
-                d = coal.distance(g.geometry, tf, shape, at, coal.DistanceRequest(), res)
-                best = min(best, d)
-        return float(best)
-
-    @staticmethod
-    def shape(ob: dict[str, Any]) -> tuple[Any, Any]:
-        tf = coal.Transform3s()
-        tf.setTranslation(np.asarray(ob["center"], dtype=float))
-        if "rotation" in ob:
-            tf.setRotation(np.asarray(ob["rotation"], dtype=float))
-        if ob["type"] == "sphere":
-            return coal.Sphere(float(ob["radius"])), tf
-        if ob["type"] == "box":
-            return coal.Box(*np.asarray(ob["size"], dtype=float)), tf
-        if ob["type"] == "cylinder":
-            return coal.Cylinder(float(ob["radius"]), float(ob["length"])), tf
-        raise ValueError(ob["type"])
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("folder", type=Path)
@@ -161,23 +118,17 @@ def main() -> None:
               for m, r in zip(sets.values(), reports.values(), strict=True)]  # fmt: skip
     print("| **all** (worst link) | " + " | ".join(totals) + " |")
 
-    with tempfile.TemporaryDirectory() as tmp:
-        with tarfile.open(args.folder / "problems.tar.bz2") as tar:
-            tar.extractall(tmp, filter="data")
-        oracle = MeshOracle(urdf)
-        rows = []
-        for family in sorted(Path(tmp, "problems").iterdir()):
-            for scene_file in sorted(family.glob("scene*.yaml")):
-                obstacles = read_moveit_scene(scene_file)
-                scene = Scene(obstacles)
-                request = family / scene_file.name.replace("scene", "request")
-                for q in read_motion_request(request, robot.joint_names):
-                    exact = oracle.clearance(q, obstacles)
-                    free = {}
-                    for name, m in sets.items():
-                        s = m.world_spheres(robot, q)
-                        free[name] = bool(scene.distances(s[:, :3], s[:, 3])[0].min() > 0.0)
-                    rows.append((family.name, exact, free))
+    oracle = MeshOracle(urdf)
+    rows = []
+    for family, _, obstacles, start, goal in problems(args.folder, robot.joint_names):
+        scene = Scene(obstacles)
+        for q in (start, goal):
+            exact = oracle.clearance(q, obstacles)
+            free = {}
+            for name, m in sets.items():
+                s = m.world_spheres(robot, q)
+                free[name] = bool(scene.distances(s[:, :3], s[:, 3])[0].min() > 0.0)
+            rows.append((family, exact, free))
     print(f"\n## MotionBenchMaker starts and goals ({len(rows)}): called free by each set\n")
     print("| family | meshes free (coal) | " + " | ".join(f"{n}: free of those" for n in sets)
           + " | " + " | ".join(f"{n}: free of colliding" for n in sets) + " |")  # fmt: skip

@@ -148,8 +148,13 @@ def test_tracker_keeps_clear(panda, bodies) -> None:
     spheres = bodies.world_spheres(steps[20])[elbow]
     c = spheres[np.argmax(np.linalg.norm(spheres[:, :2], axis=1))]  # the outermost one
     out = np.append(c[:2] / np.linalg.norm(c[:2]), 0.0)
-    scene = Scene([{"type": "sphere", "center": (c[:3] + (c[3] + 0.055) * out).tolist(),
-                    "radius": 0.05}])  # fmt: skip
+    lo, hi = 0.0, 0.3
+    for _ in range(50):  # the ball's offset that leaves the plain tracker 5 mm clear at step 20
+        mid = 0.5 * (lo + hi)
+        scene = Scene([{"type": "sphere", "center": (c[:3] + mid * out).tolist(),
+                        "radius": 0.05}])  # fmt: skip
+        near = min(bodies.clearances(steps[20], scene, False).values())
+        lo, hi = (mid, hi) if near < 0.005 else (lo, mid)
     assert min(bodies.clearances(steps[20], scene, False).values()) < 0.01
     tracker = kinopt.Tracker(panda, start, scene=scene, self_collision=False, max_step=0.3)
     for target in targets:

@@ -47,8 +47,9 @@ def test_plan_and_track_save_their_configurations(tmp_path, capsys) -> None:
     assert main(["plan", "--lengths", "3,2,1,1", "--start", "0.3,0.3,0.3,0.3", "--target", "2,3",
                  "--stages", "5",
                  "--save", str(plan)]) == 0  # fmt: skip
-    q, dt = load_run(plan, 4)
-    assert q.shape == (6, 4) and dt == 0.1
+    q, dt = load_run(plan, 4)  # the plan's time-optimal trajectory, every 10 ms
+    assert q.shape[1] == 4 and q.shape[0] > 6 and dt == 0.01
+    np.testing.assert_allclose(q[0], [0.3] * 4, atol=1e-12)
     track = tmp_path / "track.npz"
     assert main(["track", "--lengths", "3,2,1,1", "--steps", "20", "--save", str(track)]) == 0
     q, dt = load_run(track, 4)

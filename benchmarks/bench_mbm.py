@@ -1,0 +1,131 @@
+"""MotionBenchMaker's Panda problems with kinopt's defaults, beside OMPL's RRT-Connect.
+
+For every problem (MoveIt scene and request, as VAMP ships them): kinopt.plan_path with its
+defaults (the Panda's fitted spheres, margin 1 cm as a preference, budget 1 s), then the
+plan's time-optimal trajectory (kinopt.planning.plan_trajectory: the URDF's velocity limits,
+each joint at full speed in 0.25 s). Every success is judged by coal on the URDF's collision
+meshes at 50 points per stage (and on the trajectory's samples). Where the ``ompl`` wheel is
+installed, OMPL's RRT-Connect with its simplifier runs on the same problems with the same
+collision checker (the sphere model, contact-free). Per scene family: success, median and
+95th-percentile times.
+
+    python benchmarks/bench_mbm.py /work/shared/mbm/panda [--per-family 10]
+
+Times are kinopt's solve clock (perf_counter less compilation), one process, one core.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+from mbm import MeshOracle, problems
+
+import kinopt
+from kinopt._jit import solve_clock
+from kinopt.collision import ChainBodies, Scene
+from kinopt.planning import plan_trajectory
+from kinopt.planning.execution import urdf_velocity_limits
+
+
+def pct(values: list[float], q: float) -> float:
+    return float(np.percentile(values, q)) if values else float("nan")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("folder", type=Path)
+    ap.add_argument("--per-family", type=int, default=None, help="problems per family")
+    ap.add_argument("--no-ompl", action="store_true")
+    args = ap.parse_args()
+    urdf, srdf = args.folder / "panda.urdf", args.folder / "panda.srdf"
+    chain = kinopt.SerialChain.from_urdf(urdf, base_link="panda_link0", tip_link="panda_hand")
+    bodies = ChainBodies.for_chain(chain, srdf=srdf)
+    velocity = urdf_velocity_limits(urdf, chain.joint_names)
+    oracle = MeshOracle(urdf)
+    try:
+        if args.no_ompl:
+            raise ImportError
+        from ompl_peer import rrtconnect
+    except ImportError:
+        rrtconnect = None
+    rows: dict[str, list[dict[str, float]]] = defaultdict(list)
+    warm = False
+    for family, name, obstacles, start, goal in problems(args.folder, chain.joint_names,
+                                                         args.per_family):  # fmt: skip
+        scene = Scene(obstacles)
+        row: dict[str, float] = {}
+        if not warm:  # a first solve loads the kernels (not timed)
+            kinopt.plan_path(chain, start, goal, scene=scene, collision=bodies)
+            warm = True
+        t0 = solve_clock()
+        plan = kinopt.plan_path(chain, start, goal, scene=scene, collision=bodies)
+        t1 = solve_clock()
+        row["ok"] = float(plan.success)
+        row["plan_s"] = t1 - t0
+        if plan.success:
+            traj = plan_trajectory(chain, plan.path, velocity, velocity / 0.25, scene=scene,
+                                   collision=bodies, margin=0.0)  # fmt: skip
+            row["traj_s"] = solve_clock() - t0
+            row["duration"] = traj.duration
+            row["energy"] = plan.energy
+            worst = np.inf
+            for a, b in zip(plan.path[:-1], plan.path[1:], strict=True):
+                for t in np.linspace(0.0, 1.0, 50, endpoint=False)[1:]:
+                    worst = min(worst, oracle.clearance(a + t * (b - a), obstacles))
+            for q in traj.positions[:: max(1, len(traj.positions) // 100)]:
+                worst = min(worst, oracle.clearance(q, obstacles))
+            row["coal"] = worst
+        if rrtconnect is not None:
+            free = bodies.kernel_data(scene, 0.0, True)
+            count = bodies.rows(scene, True)
+
+            def valid(q: np.ndarray, free=free, count=count) -> bool:
+                return bool(bodies.clear_mask(q[None], free, count)[0])
+
+            t = time.perf_counter()
+            found = rrtconnect(valid, chain.lower, chain.upper, start, goal, 10.0)
+            row["ompl_ok"] = float(found is not None)
+            if found is not None:
+                row["ompl_s"], row["ompl_simplified_s"] = found[0], found[1]
+            row["ompl_wall"] = time.perf_counter() - t
+        rows[family].append(row)
+        judged = f", coal {1000 * row['coal']:.2f} mm" if "coal" in row else ""
+        print(f"{family} {name}: kinopt {'ok' if plan.success else plan.status} "
+              f"{1000 * row['plan_s']:.1f} ms{judged}", flush=True)  # fmt: skip
+    print(f"\n# kinopt {kinopt.__version__}, Python {platform.python_version()}, "
+          f"{platform.machine()}, one process\n")  # fmt: skip
+    head = ("| family | kinopt solved | plan median / p95 ms | + trajectory median / p95 ms "
+            "| coal-colliding plans | duration median s |")  # fmt: skip
+    if rrtconnect is not None:
+        head += " OMPL solved | OMPL median / p95 ms | OMPL simplified median ms |"
+    print(head)
+    print("|" + "---|" * (head.count("|") - 1))
+    everything: list[dict[str, float]] = []
+    for family in [*sorted(rows), "all"]:
+        mine = everything if family == "all" else rows[family]
+        if family != "all":
+            everything += mine
+        ok = [r for r in mine if r["ok"]]
+        plan_ms = [1000 * r["plan_s"] for r in ok]
+        traj_ms = [1000 * r["traj_s"] for r in ok]
+        bad = sum(r["coal"] < 0.0 for r in ok)
+        durations = [r["duration"] for r in ok]
+        line = (f"| {family} | {len(ok)} / {len(mine)} | {pct(plan_ms, 50):.1f} / "
+                f"{pct(plan_ms, 95):.1f} | {pct(traj_ms, 50):.1f} / {pct(traj_ms, 95):.1f} | "
+                f"{bad} | {pct(durations, 50):.2f} |")  # fmt: skip
+        if rrtconnect is not None:
+            found = [r for r in mine if r.get("ompl_ok")]
+            o_ms = [1000 * r["ompl_s"] for r in found]
+            s_ms = [1000 * r["ompl_simplified_s"] for r in found]
+            line += (f" {len(found)} / {len(mine)} | {pct(o_ms, 50):.1f} / {pct(o_ms, 95):.1f} |"
+                     f" {pct(s_ms, 50):.1f} |")  # fmt: skip
+        print(line)
+
+
+if __name__ == "__main__":
+    main()
