@@ -35,11 +35,16 @@ two waypoints of its stage), solved by block :math:`L D L^T` in :math:`O(s n^3)`
 backtracking Armijo line search on M, each trial projected onto the limits. :math:`\mu`
 grows tenfold (from ``MU_START``) until every sample is m' clear. Every stage is then put
 through the swept check (:func:`kinopt.collision.swept.chain_segment_clear`); a stage not
-proven free gets twice the samples and is solved again. A start that still fails is
-followed by others: collision-free paths found by RRT-Connect (:mod:`kinopt.rrt`),
-shortened and resampled to s equal stages, optimized the same way (with the stiff weight
-``MU_CLEAR_START`` from the first step, since they start clear), as Tesseract seeds TrajOpt
-with OMPL; the lowest energy of the successes is returned.
+proven free gets twice the samples and is solved again.
+
+**Starts, feasibility first.** A straight line that already clears its samples is solved
+first (without obstacles in the way it is the global minimum). Otherwise the first start is
+a collision-free path from the compiled RRT-Connect (:mod:`kinopt.planning.sampling`,
+milliseconds), shortened and resampled to s equal stages, optimized the same way (with the
+stiff weight ``MU_CLEAR_START`` from the first step, since it starts clear), as Tesseract
+seeds TrajOpt with OMPL; the straight line comes next, then more RRT-Connect paths (or
+lines through a random clear configuration where none is found). The search stops at the
+first ``best_of`` successes and returns the lowest energy.
 """
 
 from __future__ import annotations
@@ -79,7 +84,15 @@ from kinopt.models.serial import SerialChain, serial_frames
 from kinopt.motion import MotionPlan
 from kinopt.optimize._dense import cholesky_apply, cholesky_factor
 from kinopt.optimize.outer import OuterHistory
-from kinopt.rrt import resample, rrt_connect, shortcut
+from kinopt.planning.sampling import (
+    MAX_NODES,
+    RESOLUTION,
+    SHORTCUTS,
+    STEP,
+    chain_rrt_connect,
+    planar_rrt_connect,
+    resample,
+)
 from kinopt.status import Status
 
 __all__ = ["plan_path"]
@@ -504,10 +517,10 @@ def plan_path(
             for a chain the margin is eased next to an endpoint closer than it (module
             text); a planar arm keeps it on every stage.
         limits: (lower, upper) on every waypoint, scalars or (n,); None: the model's.
-        starts: the most starts the search solves: the straight line first, then paths
-            from RRT-Connect (:mod:`kinopt.rrt`, seeded by ``seed``), or where it finds none
-            in time lines through a random collision-free configuration; it stops at the
-            first ``best_of`` successes and returns the lowest-energy one.
+        starts: the most starts the search solves (module text: the straight line where it
+            clears its samples, RRT-Connect paths seeded by ``seed``, lines through a random
+            clear configuration); it stops at the first ``best_of`` successes and returns
+            the lowest-energy one.
         budget: wall-clock budget [s] of the search (the straight line's solve may use
             FIRST_SHARE of it, the seeded starts the rest; read between penalty weights;
             time spent loading or compiling kernels is not counted); None: no limit.
@@ -553,21 +566,26 @@ def plan_path(
     rng = np.random.default_rng(seed)
     tried: list[_Attempt] = []
     labels: list[str] = []
+    # feasibility first: a straight line that already clears its samples is solved first;
+    # one that does not comes after the first RRT-Connect path (found in milliseconds)
+    line_first = search.clear_at_samples(search.line(), search.base_samples())
+    line_at = 0 if line_first else 1
     for index in range(count):
         if index and deadline is not None and solve_clock() > deadline:
             break  # (the plan says the budget was spent after `index` starts)
-        seeded = None if index == 0 else search.sampled(rng, deadline)
-        if index == 0:
+        seeded = None if index == line_at else search.sampled(rng)
+        if index == line_at or (index == 0 and seeded is None):
             label, x0 = "straight line", search.line()
+            line_at = index
         elif seeded is not None:
             label, x0 = "RRT-Connect path", seeded
         else:
             label, x0 = "lines through a random clear configuration", search.via(rng, index)
         # the straight line may use FIRST_SHARE of the budget, the rest is the seeds'
         stop = deadline
-        if index == 0 and budget is not None:
+        if index == line_at and budget is not None:
             stop = solve_clock() + FIRST_SHARE * budget
-        tried.append(search.solve(x0, straight=index == 0, rng=rng, deadline=stop))
+        tried.append(search.solve(x0, straight=index == line_at, rng=rng, deadline=stop))
         labels.append(label)
         if sum(a.ok for a in tried) >= best_of:
             break
@@ -681,24 +699,35 @@ class _PathSearch:
                 out[k] = v + ((k - half) / (self.s - half)) * (self.qb - v)
         return np.ascontiguousarray(out[1:-1].ravel())
 
-    def sampled(self, rng: np.random.Generator, deadline: float | None) -> FloatArray | None:
-        """The free waypoints of an RRT-Connect path (shortcut, resampled to s stages of
-        equal length), or None if it finds none in time (:mod:`kinopt.rrt`)."""
+    def sampled(self, rng: np.random.Generator) -> FloatArray | None:
+        """The free waypoints of a compiled RRT-Connect path (shortcut, resampled to s
+        stages of equal length; contact-free, the optimization then asks for the margin),
+        or None if it finds none within MAX_NODES (:mod:`kinopt.planning.sampling`)."""
         if self.rows == 0:
             return None
         lo = np.where(np.isfinite(self.lo), self.lo, self.qa - np.pi)
         hi = np.where(np.isfinite(self.hi), self.hi, self.qa + np.pi)
-
-        free = self.coll_at(0.0)  # (contact-free: the optimization then asks for the margin)
-
-        def valid(configs: FloatArray) -> np.ndarray:
-            return self.bodies.clear_mask(configs, free, self.rows)
-
-        found = rrt_connect(valid, self.qa, self.qb, lo, hi, rng, deadline=deadline)
-        if found is None:
+        free = self.coll_at(0.0)
+        seed = int(rng.integers(0, 2**63))
+        b = self.bodies
+        if isinstance(b, ChainBodies):
+            vargs: tuple[Any, ...] = (*b.chain.fk_data, free, np.empty(b.radii.shape[0]),
+                                      np.empty(free[4].shape[0]))  # fmt: skip
+            connect = chain_rrt_connect
+        else:
+            vargs = (b.arm.lengths, free, np.empty(self.rows), np.empty((self.rows, self.n)))
+            connect = planar_rrt_connect
+        found, ok = connect(vargs, self.qa, self.qb, lo, hi, STEP, RESOLUTION, MAX_NODES, seed,
+                            SHORTCUTS)  # fmt: skip
+        if not ok:
             return None
-        path = resample(shortcut(valid, found, rng), self.s)
+        path = resample(found, self.s)
         return np.ascontiguousarray(path[1:-1].ravel())
+
+    def base_samples(self) -> FloatArray:
+        """Every waypoint and stage middle (the goal excluded): the samples a solve starts with."""
+        return np.array([(k, t) for k in range(1, self.s + 1) for t in (0.5, 1.0)
+                         if not (k == self.s and t == 1.0)])  # fmt: skip
 
     def path(self, x: FloatArray) -> FloatArray:
         return np.vstack([self.qa, x.reshape(-1, self.n), self.qb])
@@ -730,8 +759,7 @@ class _PathSearch:
         the penalty, e.g. an obstacle straight out along a link's only axis) shakes the
         waypoints by ``SHAKE`` [rad] before the next."""
         x = x0.copy()
-        samples = np.array([(k, t) for k in range(1, self.s + 1) for t in (0.5, 1.0)
-                            if not (k == self.s and t == 1.0)])  # fmt: skip
+        samples = self.base_samples()
         rounds: list[tuple[float, float, int, float]] = []
         nit = nfev = 0
         clear = self.clear_at_samples(x, samples)
@@ -797,7 +825,8 @@ class _PathSearch:
                 f"collision-free: every waypoint and stage middle at least {self.margin:g} m "
                 f"clear{eased} (closest: {closest[0]} at {closest[1]:.4g} m), every stage "
                 f"proven by the swept check; energy {energies[best]:.6g}"
-                + (f", from start {best} ({labels[best]})" if best else ", the straight line")
+                + (f", from start {best} ({labels[best]})" if labels[best] != "straight line"
+                   else ", the straight line")
                 + (" (the global minimum)" if not att.rounds else "")
             )
         elif len(tried) < count or any(a.timed_out for a in tried):

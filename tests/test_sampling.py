@@ -1,0 +1,103 @@
+"""The compiled RRT-Connect with shortcuts (kinopt.planning.sampling) in a planar arm's
+two-joint space (a wall with a gap, drawn in configuration space by the arm's obstacles)
+and for the Panda among obstacles; arc-length resampling."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+import kinopt
+from kinopt.collision import ChainBodies, PlanarBodies, Scene
+from kinopt.planning.sampling import (
+    RESOLUTION,
+    chain_rrt_connect,
+    planar_rrt_connect,
+    resample,
+)
+
+ARM = kinopt.PlanarArm([1.0, 1.0])
+# circles that block the straight joint motion from A to B (the arm sweeps through them)
+BLOCK = Scene([{"type": "sphere", "center": [0.0, 1.6, 0.0], "radius": 0.3}])
+A, B = np.array([0.3, 0.2]), np.array([2.8, -0.2])
+LO, HI = np.array([-np.pi, -np.pi]), np.array([np.pi, np.pi])
+
+
+def _planar(scene: Scene, seed: int, shortcuts: int = 60, max_nodes: int = 4000):
+    bodies = PlanarBodies(ARM, 0.05)
+    free = bodies.kernel_data(scene, 0.0, False)
+    rows = bodies.rows(scene, False)
+    vargs = (ARM.lengths, free, np.empty(rows), np.empty((rows, 2)))
+    path, ok = planar_rrt_connect(vargs, A, B, LO, HI, 1.5, RESOLUTION, max_nodes, seed,
+                                  shortcuts)  # fmt: skip
+    return bodies, free, rows, path, ok
+
+
+def _dense(path: np.ndarray, count: int = 200) -> np.ndarray:
+    return np.vstack([a + np.linspace(0, 1, count)[:, None] * (b - a)
+                      for a, b in itertools.pairwise(path)])  # fmt: skip
+
+
+def test_a_path_around_the_obstacle_clear_at_dense_samples() -> None:
+    bodies, free, rows, path, ok = _planar(BLOCK, seed=0)
+    assert ok
+    np.testing.assert_array_equal(path[0], A)
+    np.testing.assert_array_equal(path[-1], B)
+    line = _dense(np.array([A, B]))
+    assert not bodies.clear_mask(line, free, rows).all()  # the straight line is blocked
+    # the discrete check spaces its tests at most RESOLUTION apart: between two of them an
+    # edge may graze a corner; 20x denser it must still be clear but for such grazes
+    dense = bodies.clear_mask(_dense(path, 2000), free, rows)
+    assert dense.mean() > 0.999
+
+
+def test_shortcuts_only_shorten_and_the_stream_is_the_seed() -> None:
+    *_, long, ok1 = _planar(BLOCK, seed=3, shortcuts=0)
+    *_, short, ok2 = _planar(BLOCK, seed=3)
+    *_, again, _ = _planar(BLOCK, seed=3)
+    assert ok1 and ok2
+    length = [float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) for p in (long, short)]
+    assert length[1] <= length[0] + 1e-12
+    np.testing.assert_array_equal(short, again)  # reproducible
+
+
+def test_a_free_line_is_returned_as_is_and_a_closed_goal_is_not_found() -> None:
+    *_, path, ok = _planar(Scene(), seed=0)
+    assert ok and path.shape == (2, 2)
+    # a ring of obstacles around the tip's goal position: no configuration near B is clear
+    tip = ARM.fk(B)
+    ring = Scene([{"type": "sphere", "center": [*tip, 0.0], "radius": 0.2}])
+    *_, path, ok = _planar(ring, seed=0, max_nodes=300)
+    assert not ok and path.shape == (0, 2)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_panda_paths_among_obstacles_are_clear(panda, seed) -> None:
+    """A sphere on the straight line of two configurations: the path goes round it."""
+    bodies = ChainBodies.for_chain(panda)
+    rng = np.random.default_rng(seed)
+    while True:
+        qa, qb = panda.random_configuration(rng), panda.random_configuration(rng)
+        mid = panda.fk(0.5 * (qa + qb))[:3, 3]
+        scene = Scene([{"type": "sphere", "center": mid.tolist(), "radius": 0.08}])
+        free = bodies.kernel_data(scene, 0.0, True)
+        rows = bodies.rows(scene, True)
+        if bodies.clear_mask(np.array([qa, qb]), free, rows).all():
+            break
+    vargs = (*panda.fk_data, free, np.empty(bodies.radii.shape[0]), np.empty(free[4].shape[0]))
+    path, ok = chain_rrt_connect(vargs, qa, qb, panda.lower, panda.upper, 1.5, RESOLUTION,
+                                 4000, seed, 60)  # fmt: skip
+    assert ok and path.shape[0] >= 3
+    assert bodies.clear_mask(path, free, rows).all()
+    assert np.all(path >= panda.lower - 1e-12) and np.all(path <= panda.upper + 1e-12)
+
+
+def test_resample_is_equal_in_arc_length() -> None:
+    path = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
+    out = resample(path, 6)
+    assert out.shape == (7, 2)
+    np.testing.assert_array_equal(out[0], path[0])
+    np.testing.assert_array_equal(out[-1], path[-1])
+    np.testing.assert_allclose(np.linalg.norm(np.diff(out, axis=0), axis=1), 0.5, atol=1e-12)
