@@ -1,6 +1,8 @@
 """MotionBenchMaker's Panda problems with kinopt's defaults, beside OMPL's RRT-Connect.
 
-For every problem (MoveIt scene and request, as VAMP ships them): kinopt.plan_path with its
+For every problem (MoveIt scene and request, as VAMP ships them): kinopt's compiled
+RRT-Connect alone (the time to a collision-free path, contact-free on the sphere model with
+a discrete check, as OMPL's), then kinopt.plan_path with its
 defaults (the Panda's fitted spheres, margin 1 cm as a preference, budget 1 s), then the
 plan's time-optimal trajectory (kinopt.planning.plan_trajectory: the URDF's velocity limits,
 each joint at full speed in 0.25 s). Every success is judged by coal on the URDF's collision
@@ -17,6 +19,7 @@ Times are kinopt's solve clock (perf_counter less compilation), one process, one
 from __future__ import annotations
 
 import argparse
+import itertools
 import platform
 import time
 from collections import defaultdict
@@ -30,6 +33,7 @@ from kinopt._jit import solve_clock
 from kinopt.collision import ChainBodies, Scene
 from kinopt.planning import plan_trajectory
 from kinopt.planning.execution import urdf_velocity_limits
+from kinopt.planning.sampling import MAX_NODES, RESOLUTION, SHORTCUTS, STEP, chain_rrt_connect
 
 
 def pct(values: list[float], q: float) -> float:
@@ -59,6 +63,20 @@ def main() -> None:
                                                          args.per_family):  # fmt: skip
         scene = Scene(obstacles)
         row: dict[str, float] = {}
+        # the compiled RRT-Connect alone (contact-free on the sphere model, a discrete check
+        # every 0.05 rad as OMPL's): the time to a collision-free path, beside OMPL's
+        free = bodies.kernel_data(scene, 0.0, True)
+        vargs = (*chain.fk_data, free, np.empty(bodies.radii.shape[0]),
+                 np.empty(free[4].shape[0]))  # fmt: skip
+        t0 = solve_clock()
+        found, ok = chain_rrt_connect(vargs, start, goal, chain.lower, chain.upper, STEP,
+                                      RESOLUTION, MAX_NODES, 0, SHORTCUTS)  # fmt: skip
+        row["rrt_s"] = solve_clock() - t0
+        row["rrt_ok"] = float(ok)
+        if ok:
+            row["rrt_coal"] = min(oracle.clearance(a + t * (b - a), obstacles)
+                                  for a, b in itertools.pairwise(found)
+                                  for t in np.linspace(0.0, 1.0, 50, endpoint=False))  # fmt: skip
         if not warm:  # a first solve loads the kernels (not timed)
             kinopt.plan_path(chain, start, goal, scene=scene, collision=bodies)
             warm = True
@@ -74,14 +92,13 @@ def main() -> None:
             row["duration"] = traj.duration
             row["energy"] = plan.energy
             worst = np.inf
-            for a, b in zip(plan.path[:-1], plan.path[1:], strict=True):
+            for a, b in itertools.pairwise(plan.path):
                 for t in np.linspace(0.0, 1.0, 50, endpoint=False)[1:]:
                     worst = min(worst, oracle.clearance(a + t * (b - a), obstacles))
             for q in traj.positions[:: max(1, len(traj.positions) // 100)]:
                 worst = min(worst, oracle.clearance(q, obstacles))
             row["coal"] = worst
         if rrtconnect is not None:
-            free = bodies.kernel_data(scene, 0.0, True)
             count = bodies.rows(scene, True)
 
             def valid(q: np.ndarray, free=free, count=count) -> bool:
@@ -99,7 +116,8 @@ def main() -> None:
               f"{1000 * row['plan_s']:.1f} ms{judged}", flush=True)  # fmt: skip
     print(f"\n# kinopt {kinopt.__version__}, Python {platform.python_version()}, "
           f"{platform.machine()}, one process\n")  # fmt: skip
-    head = ("| family | kinopt solved | plan median / p95 ms | + trajectory median / p95 ms "
+    head = ("| family | RRT-Connect solved | RRT median / p95 ms | RRT paths coal finds "
+            "colliding | plan_path solved | plan median / p95 ms | + trajectory median / p95 ms "
             "| coal-colliding plans | duration median s |")  # fmt: skip
     if rrtconnect is not None:
         head += " OMPL solved | OMPL median / p95 ms | OMPL simplified median ms |"
@@ -115,7 +133,11 @@ def main() -> None:
         traj_ms = [1000 * r["traj_s"] for r in ok]
         bad = sum(r["coal"] < 0.0 for r in ok)
         durations = [r["duration"] for r in ok]
-        line = (f"| {family} | {len(ok)} / {len(mine)} | {pct(plan_ms, 50):.1f} / "
+        rrt = [r for r in mine if r["rrt_ok"]]
+        rrt_ms = [1000 * r["rrt_s"] for r in rrt]
+        line = (f"| {family} | {len(rrt)} / {len(mine)} | {pct(rrt_ms, 50):.2f} / "
+                f"{pct(rrt_ms, 95):.2f} | {sum(r['rrt_coal'] < 0 for r in rrt)} ")
+        line += (f"| {len(ok)} / {len(mine)} | {pct(plan_ms, 50):.1f} / "
                 f"{pct(plan_ms, 95):.1f} | {pct(traj_ms, 50):.1f} / {pct(traj_ms, 95):.1f} | "
                 f"{bad} | {pct(durations, 50):.2f} |")  # fmt: skip
         if rrtconnect is not None:
