@@ -154,6 +154,8 @@ def chain_penalty(
                 continue
             for s in range(gspan[grp, 0], gspan[grp, 1]):
                 c0, c1, c2 = _to_world(frames, k, centers[s])
+                if _far(obounds, o, c0, c1, c2, radii[s] + need):
+                    continue  # (this sphere misses the obstacle's bounding sphere)
                 d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
                 d -= radii[s]
                 nearest = min(nearest, d)
@@ -173,6 +175,9 @@ def chain_penalty(
             continue
         for s in range(gspan[ga, 0], gspan[ga, 1]):
             c0, c1, c2 = _to_world(frames, ka, centers[s])
+            lim = radii[s] + bounds[gb, 3] + need
+            if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
+                continue  # farther than need from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
                 e0, e1, e2 = _to_world(frames, kb, centers[u])
                 w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
