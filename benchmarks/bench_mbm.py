@@ -31,8 +31,8 @@ from mbm import MeshOracle, problems
 import kinopt
 from kinopt._jit import solve_clock
 from kinopt.collision import ChainBodies, Scene
+from kinopt.models.urdf import urdf_velocity_limits
 from kinopt.planning import plan_trajectory
-from kinopt.planning.execution import urdf_velocity_limits
 from kinopt.planning.sampling import MAX_NODES, RESOLUTION, SHORTCUTS, STEP, chain_rrt_connect
 
 

@@ -170,3 +170,15 @@ def read_json(path: str | Path, what: str) -> Any:
         raise KinoptError(f"{what} {str(path)!r} cannot be read: {exc}") from None
     except json.JSONDecodeError as exc:
         raise KinoptError(f"{what} {str(path)!r} is not JSON: {exc}") from None
+
+
+def read_yaml(path: str | Path, what: str) -> Any:
+    """The YAML content of a file, or a KinoptError naming ``what`` and the file."""
+    import yaml
+
+    try:
+        return yaml.safe_load(Path(path).read_text())
+    except OSError as exc:
+        raise KinoptError(f"{what} {str(path)!r} cannot be read: {exc}") from None
+    except yaml.YAMLError as exc:
+        raise KinoptError(f"{what} {str(path)!r} is not valid YAML: {exc}") from None

@@ -879,13 +879,12 @@ class _PathSearch:
 
     def stage_clearances(self, path: FloatArray) -> FloatArray:
         """The smallest collision distance at each stage's ends and middle [m]."""
-        out = np.full(self.s, np.inf)
         if self.rows == 0:
-            return out
-        for k in range(self.s):
-            ends = np.array([path[k], 0.5 * (path[k] + path[k + 1]), path[k + 1]])
-            out[k] = self.closest(ends)[1]
-        return out
+            return np.full(self.s, np.inf)
+        ends = np.array([self.closest(q[None])[1] for q in path])
+        mids = np.array([self.closest(0.5 * (a + b)[None])[1]
+                         for a, b in itertools.pairwise(path)])  # fmt: skip
+        return np.minimum(np.minimum(ends[:-1], ends[1:]), mids)
 
     def energy(self, x: FloatArray) -> float:
         """E = (s/2) sum ||psi_k - psi_{k-1}||^2 [rad^2]."""

@@ -142,8 +142,8 @@ def _save(args: argparse.Namespace, plan: MotionPlan, model: Any, label: str,
     (kinopt.runfile) sampled every DT, with its velocities and accelerations."""
     if not args.save:
         return
+    from kinopt.models.urdf import urdf_velocity_limits
     from kinopt.planning import plan_trajectory
-    from kinopt.planning.execution import urdf_velocity_limits
     from kinopt.planning.timing import DT
     from kinopt.runfile import save_run
 
@@ -156,8 +156,7 @@ def _save(args: argparse.Namespace, plan: MotionPlan, model: Any, label: str,
     accel = (np.array(parse_list(args.max_acceleration, "--max-acceleration"))
              if args.max_acceleration else velocity / ACCELERATION_TIME)  # fmt: skip
     checks = {k: avoid[k] for k in ("scene", "collision", "margin", "self_collision") if k in avoid}
-    traj = plan_trajectory(model, plan.path, velocity if velocity.size > 1 else velocity[0],
-                           accel if accel.size > 1 else accel[0], **checks)  # fmt: skip
+    traj = plan_trajectory(model, plan.path, velocity, accel, **checks)
     save_run(args.save, traj.positions, DT, label, velocities=traj.velocities,
              accelerations=traj.accelerations)  # fmt: skip
     print(f"trajectory      {traj.duration:.3f} s ({traj.path} path, "

@@ -43,7 +43,7 @@ from typing import Any
 import numpy as np
 
 from kinopt._jit import say
-from kinopt._validate import FloatArray, as_positive_float, read_json
+from kinopt._validate import FloatArray, as_positive_float, read_json, read_yaml
 from kinopt.collision import spherefit
 from kinopt.collision.spherefit import Solid, box_solid, cylinder_solid, fit_spheres, mesh_solids
 from kinopt.errors import KinoptError, KinoptWarning
@@ -310,10 +310,6 @@ def _fitted(shapes: list[Shape], protrusion: float, pad: float, cache: _SphereCa
     return fit
 
 
-def _transform(t: FloatArray, centers: FloatArray) -> FloatArray:
-    return np.asarray(centers @ t[:3, :3].T + t[:3, 3])
-
-
 def _srdf_disabled(srdf: str | Path) -> set[frozenset[str]]:
     import xml.etree.ElementTree as ET
 
@@ -432,13 +428,11 @@ def curobo_sphere_model(spheres_yaml: str | Path, robot: Robot, *,
     """A sphere set in cuRobo's YAML (``collision_spheres: {link: [{center: [x, y, z],
     radius: r}, ...]}``, at the top or under ``robot_cfg.kinematics``) for a robot loaded from
     a URDF (its links and joints decide the pairs). Protrusion is not known: empty."""
-    import yaml
-
+    if robot.urdf is None:
+        raise KinoptError("curobo_sphere_model needs a robot loaded from a URDF (Robot."
+                          "from_urdf): its joints decide the self-collision pairs")  # fmt: skip
     path = Path(spheres_yaml)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise KinoptError(f"sphere file {str(path)!r} cannot be read: {exc}") from None
+    data = read_yaml(path, "sphere file")
     if isinstance(data, dict) and "robot_cfg" in data:
         data = (data.get("robot_cfg") or {}).get("kinematics") or {}
     table = data.get("collision_spheres") if isinstance(data, dict) else None
@@ -462,9 +456,6 @@ def curobo_sphere_model(spheres_yaml: str | Path, robot: Robot, *,
             names.append(str(link))
             centers.append(center)
             radii.append(radius)
-    if robot.urdf is None:
-        raise KinoptError("curobo_sphere_model needs a robot loaded from a URDF (Robot."
-                          "from_urdf): its joints decide the self-collision pairs")  # fmt: skip
     from kinopt.models.urdf import load_urdf
 
     model = load_urdf(robot.urdf).robot

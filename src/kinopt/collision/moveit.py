@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from kinopt._validate import FloatArray, as_vector
+from kinopt._validate import FloatArray, as_vector, read_yaml
 from kinopt.errors import KinoptError
 
 __all__ = ["moveit_obstacles", "read_motion_request", "read_moveit_scene"]
@@ -33,16 +33,8 @@ __all__ = ["moveit_obstacles", "read_motion_request", "read_moveit_scene"]
 
 def read_moveit_scene(path: str | Path) -> list[dict[str, Any]]:
     """The obstacles of the MoveIt planning-scene YAML file ``path`` (module text)."""
-    import yaml
-
-    file = Path(path)
-    try:
-        data = yaml.safe_load(file.read_text())
-    except OSError as exc:
-        raise KinoptError(f"MoveIt scene {str(path)!r} cannot be read: {exc}") from None
-    except yaml.YAMLError as exc:
-        raise KinoptError(f"MoveIt scene {str(path)!r} is not valid YAML: {exc}") from None
-    return moveit_obstacles(data, where=f"MoveIt scene {file.name!r}")
+    data = read_yaml(path, "MoveIt scene")
+    return moveit_obstacles(data, where=f"MoveIt scene {Path(path).name!r}")
 
 
 def moveit_obstacles(data: Any, *, where: str = "MoveIt scene") -> list[dict[str, Any]]:
@@ -130,14 +122,8 @@ def read_motion_request(path: str | Path, joint_names: Any) -> tuple[FloatArray,
     ``start_state.joint_state`` (name and position lists), the goal from the first goal's
     ``joint_constraints`` (joint_name, position). Joints the request names that are not in
     ``joint_names`` (fixed fingers) are ignored; a joint of ``joint_names`` it lacks is refused."""
-    import yaml
-
-    file = Path(path)
-    where = f"motion request {file.name!r}"
-    try:
-        data = yaml.safe_load(file.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise KinoptError(f"{where} cannot be read: {exc}") from None
+    where = f"motion request {Path(path).name!r}"
+    data = read_yaml(path, "motion request")
     try:
         state = data["start_state"]["joint_state"]
         start_of = dict(zip(state["name"], state["position"], strict=True))

@@ -13,7 +13,7 @@ from kinopt.errors import KinoptError
 if TYPE_CHECKING:
     from kinopt.models.serial import SerialChain
 
-__all__ = ["chain_from_urdf", "load_urdf"]
+__all__ = ["chain_from_urdf", "load_urdf", "urdf_velocity_limits"]
 
 
 def load_urdf(source: str | Path) -> Any:
@@ -111,3 +111,18 @@ def chain_from_urdf(
     if not (isinstance(source, str) and source.lstrip().startswith("<")):
         chain.urdf = Path(source)
     return chain
+
+
+def urdf_velocity_limits(urdf: Any, joint_names: Any) -> np.ndarray:
+    """The URDF's ``<limit velocity>`` of each named joint [rad/s or m/s]; KinoptError where a
+    joint states none (a zero or missing limit)."""
+    joints = {j.name: j for j in load_urdf(urdf).robot.joints}
+    out = []
+    for name in joint_names:
+        limit = getattr(joints.get(name), "limit", None)
+        v = getattr(limit, "velocity", None)
+        if v is None or not v > 0:
+            raise KinoptError(f"joint {name!r} states no velocity limit in {urdf}; give "
+                              "--max-velocity")  # fmt: skip
+        out.append(float(v))
+    return np.array(out)

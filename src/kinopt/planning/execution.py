@@ -12,15 +12,13 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
-
 from kinopt.collision.bodies import as_bodies
 from kinopt.collision.scene import Scene
 from kinopt.collision.swept import SweptCheck
 from kinopt.errors import KinoptError
 from kinopt.planning.timing import DT, Trajectory, time_parameterize
 
-__all__ = ["plan_trajectory", "urdf_velocity_limits"]
+__all__ = ["plan_trajectory"]
 
 
 def plan_trajectory(model: Any, waypoints: Any, max_velocity: Any, max_acceleration: Any, *,
@@ -40,20 +38,3 @@ def plan_trajectory(model: Any, waypoints: Any, max_velocity: Any, max_accelerat
     if all(check.clear(q[k], q[k + 1]) for k in range(q.shape[0] - 1)):
         return spline
     return time_parameterize(waypoints, max_velocity, max_acceleration, path="linear", dt=dt)
-
-
-def urdf_velocity_limits(urdf: Any, joint_names: Any) -> np.ndarray:
-    """The URDF's ``<limit velocity>`` of each named joint [rad/s or m/s]; KinoptError where a
-    joint states none (a zero or missing limit)."""
-    from kinopt.models.urdf import load_urdf
-
-    joints = {j.name: j for j in load_urdf(urdf).robot.joints}
-    out = []
-    for name in joint_names:
-        limit = getattr(joints.get(name), "limit", None)
-        v = getattr(limit, "velocity", None)
-        if v is None or not v > 0:
-            raise KinoptError(f"joint {name!r} states no velocity limit in {urdf}; give "
-                              "--max-velocity")  # fmt: skip
-        out.append(float(v))
-    return np.array(out)

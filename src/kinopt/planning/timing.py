@@ -78,9 +78,9 @@ class Trajectory:
     def limit_ratios(self, max_velocity: Any, max_acceleration: Any) -> tuple[float, float]:
         """The largest |velocity| / limit and |acceleration| / limit over samples and joints
         (1 is at the limit)."""
-        v = np.broadcast_to(np.asarray(max_velocity, dtype=np.float64), self.positions.shape[1:])
-        a = np.broadcast_to(np.asarray(max_acceleration, dtype=np.float64),
-                            self.positions.shape[1:])  # fmt: skip
+        n = self.positions.shape[1]
+        v, a = _limit(max_velocity, n, "max_velocity"), _limit(max_acceleration, n,
+                                                               "max_acceleration")  # fmt: skip
         return (float(np.max(np.abs(self.velocities) / v)),
                 float(np.max(np.abs(self.accelerations) / a)))  # fmt: skip
 
@@ -122,7 +122,7 @@ def time_parameterize(waypoints: Any, max_velocity: Any, max_acceleration: Any, 
 
     Args:
         waypoints: (m + 1, n) configurations [rad or m], m >= 1 (a plan's ``waypoints``).
-        max_velocity, max_acceleration: per joint (n,) or one for all, > 0 [per s, per s²].
+        max_velocity, max_acceleration: per joint (n,), or one for all, > 0 [per s, per s²].
         path: "spline" or "linear" (module text).
         grid: gridpoints of the parameterization; None: 20 per segment, at least 100.
         dt: the sampling step of the result [s].
@@ -196,9 +196,14 @@ def time_parameterize(waypoints: Any, max_velocity: Any, max_acceleration: Any, 
 
 
 def _limit(value: Any, n: int, name: str) -> FloatArray:
-    arr = np.broadcast_to(np.asarray(value, dtype=np.float64), (n,)).copy() if np.ndim(
-        value) == 0 or np.shape(value) == (n,) else None  # fmt: skip
-    if arr is None or not (np.isfinite(arr).all() and (arr > 0).all()):
+    """A limit per joint (n,) from one number (or a one-element list) or n of them."""
+    try:
+        arr = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        arr = np.full(1, np.nan)
+    if arr.shape == (1,):
+        arr = np.full(n, arr[0])
+    if arr.shape != (n,) or not (np.isfinite(arr).all() and (arr > 0).all()):
         raise KinoptError(f"{name} must be one positive number or {n} of them (one per "
                           f"joint); got {value!r}")  # fmt: skip
     return arr
