@@ -33,7 +33,14 @@ from kinopt._jit import solve_clock
 from kinopt.collision import ChainBodies, Scene
 from kinopt.models.urdf import urdf_velocity_limits
 from kinopt.planning import plan_trajectory
-from kinopt.planning.sampling import MAX_NODES, RESOLUTION, SHORTCUTS, STEP, chain_rrt_connect
+from kinopt.planning.sampling import (
+    MAX_NODES,
+    RESOLUTION,
+    SHORTCUTS,
+    STEP,
+    chain_rrt_connect,
+    validity_args,
+)
 
 
 def pct(values: list[float], q: float) -> float:
@@ -66,8 +73,7 @@ def main() -> None:
         # the compiled RRT-Connect alone (contact-free on the sphere model, a discrete check
         # every 0.05 rad as OMPL's): the time to a collision-free path, beside OMPL's
         free = bodies.kernel_data(scene, 0.0, True)
-        vargs = (*chain.fk_data, free, np.empty(bodies.radii.shape[0]),
-                 np.empty(free[4].shape[0]))  # fmt: skip
+        vargs = validity_args(bodies, free)
         t0 = solve_clock()
         found, ok = chain_rrt_connect(vargs, start, goal, chain.lower, chain.upper, STEP,
                                       RESOLUTION, MAX_NODES, 0, SHORTCUTS)  # fmt: skip

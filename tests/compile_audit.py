@@ -147,11 +147,11 @@ def path_planning() -> None:
     from kinopt.planning import plan_trajectory
 
     plan_trajectory(panda, plan.path, 1.0, 4.0, scene=scene, margin=0.01)
-    from kinopt.planning.sampling import RESOLUTION, chain_rrt_connect
+    from kinopt.planning.sampling import RESOLUTION, chain_rrt_connect, validity_args
 
     bodies = kinopt.ChainBodies.for_chain(panda)  # (the RRT itself, whether or not it was needed)
     free = bodies.kernel_data(scene, 0.0, True)
-    vargs = (*panda.fk_data, free, np.empty(bodies.radii.shape[0]), np.empty(free[4].shape[0]))
+    vargs = validity_args(bodies, free)
     chain_rrt_connect(vargs, a, b, panda.lower, panda.upper, 1.5, RESOLUTION, 500, 0, 5)
     arm = kinopt.PlanarArm([1.0] * 5)
     goal = np.array([1.2, 0.0, 0.0, 0.0, 0.0])  # (the straight line sweeps through the disc)

@@ -11,11 +11,16 @@ import pytest
 
 import kinopt
 from kinopt.collision import ChainBodies, PlanarBodies, Scene
+from kinopt.collision.bodies import CLUSTER
+from kinopt.collision.swept import chain_sphere_distances
 from kinopt.planning.sampling import (
+    CONTACT,
     RESOLUTION,
     chain_rrt_connect,
+    chain_valid,
     planar_rrt_connect,
     resample,
+    validity_args,
 )
 
 ARM = kinopt.PlanarArm([1.0, 1.0])
@@ -86,12 +91,54 @@ def test_panda_paths_among_obstacles_are_clear(panda, seed) -> None:
         rows = bodies.rows(scene, True)
         if bodies.clear_mask(np.array([qa, qb]), free, rows).all():
             break
-    vargs = (*panda.fk_data, free, np.empty(bodies.radii.shape[0]), np.empty(free[4].shape[0]))
+    vargs = validity_args(bodies, free)
     path, ok = chain_rrt_connect(vargs, qa, qb, panda.lower, panda.upper, 1.5, RESOLUTION,
                                  4000, seed, 60)  # fmt: skip
     assert ok and path.shape[0] >= 3
     assert bodies.clear_mask(path, free, rows).all()
     assert np.all(path >= panda.lower - 1e-12) and np.all(path <= panda.upper + 1e-12)
+
+
+def test_the_validity_check_agrees_with_the_sphere_distances(panda) -> None:
+    """chain_valid (clusters, first-contact exit, squared pair distances) says valid exactly
+    where every capped sphere distance of chain_sphere_distances is positive, on random
+    Panda configurations among a box, a cylinder and spheres (half of them in contact)."""
+    bodies = ChainBodies.for_chain(panda)
+    scene = Scene([
+        {"type": "box", "center": [0.45, 0.0, 0.3], "size": [0.2, 0.6, 0.04]},
+        {"type": "cylinder", "center": [0.0, 0.5, 0.4], "radius": 0.06, "length": 0.5},
+        {"type": "sphere", "center": [0.3, -0.3, 0.6], "radius": 0.1},
+    ])  # fmt: skip
+    rng = np.random.default_rng(4)
+    seen = set()
+    for self_collision in (True, False):
+        free = bodies.kernel_data(scene, 0.0, self_collision)
+        vargs = validity_args(bodies, free)
+        ds, dp = np.empty(bodies.radii.shape[0]), np.empty(free[4].shape[0])
+        gcap, pcap = np.ones(len(bodies.links)), np.ones(free[4].shape[0])
+        for _ in range(400):
+            q = panda.random_configuration(rng)
+            exact = chain_sphere_distances(*panda.fk_data, q, free, gcap, pcap, ds, dp) > CONTACT
+            assert chain_valid(q, vargs) == exact
+            seen.add(exact)
+    assert seen == {True, False}
+
+
+def test_the_clusters_partition_each_link_and_hold_their_spheres(panda) -> None:
+    bodies = ChainBodies.for_chain(panda)
+    coll = bodies.kernel_data(Scene(), 0.0, True)
+    spans, centers, radii = coll[2], coll[5], coll[6]
+    order, cspan, cbound, gclus = coll[11:]
+    assert sorted(order.tolist()) == list(range(radii.shape[0]))
+    for g, (a, b) in enumerate(spans):
+        members = np.concatenate([order[cspan[c, 0] : cspan[c, 1]]
+                                  for c in range(gclus[g, 0], gclus[g, 1])])  # fmt: skip
+        assert sorted(members.tolist()) == list(range(a, b))
+    for c, (a, b) in enumerate(cspan):
+        idx = order[a:b]
+        assert 1 <= len(idx) <= CLUSTER
+        reach = np.linalg.norm(centers[idx] - cbound[c, :3], axis=1) + radii[idx]
+        assert reach.max() <= cbound[c, 3] + 1e-12
 
 
 def test_resample_is_equal_in_arc_length() -> None:

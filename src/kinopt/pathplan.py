@@ -20,8 +20,12 @@ returned when it is proven free.
 **The margin is a preference** (:func:`stage_margins`): a start or goal closer to an
 obstacle (or to the robot itself) than the margin but not in collision — a grasp — is
 accepted; the stage next to it asks for half its clearance and the next two climb back to
-the margin, which every other stage keeps. The plan reports the clearance each stage asked
-for (``stage_margin``) and reached (``stage_clearance``); its message says where it eased.
+the margin. Where the way itself is narrower than the margin (a chain's stage whose samples
+the stiff penalty, from ``MU_EASE`` on, leaves short of it), that stage's margin is eased
+to what its samples reach, less the penalty's inflation (at most to half of it), and the
+solve goes on; every other stage keeps the margin. The plan reports the clearance each
+stage asked for (``stage_margin``) and reached (``stage_clearance``); its message says
+where and why it eased.
 
 **Solver** (compiled): a quadratic penalty on the hinges, with the clearance asked for
 inflated by ``INFLATE`` so that the penalty's compromise still lands at least m' clear,
@@ -41,7 +45,7 @@ proven free gets twice the samples and is solved again.
 first (without obstacles in the way it is the global minimum). Otherwise the first start is
 a collision-free path from the compiled RRT-Connect (:mod:`kinopt.planning.sampling`,
 milliseconds), shortened and resampled to s equal stages, optimized the same way (with the
-stiff weight ``MU_CLEAR_START`` from the first step, since it starts clear), as Tesseract
+stiff weight ``MU_CLEAR_START`` from the first step where it clears its samples), as Tesseract
 seeds TrajOpt with OMPL; the straight line comes next, then more RRT-Connect paths (or
 lines through a random clear configuration where none is found). The search stops at the
 first ``best_of`` successes and returns the lowest energy.
@@ -70,14 +74,17 @@ from kinopt.collision.bodies import (
     ChainBodies,
     PlanarBodies,
     _chain_point_row,
+    _cluster_far,
     _far,
+    _group_far,
     _to_world,
     as_bodies,
     check_q_clear,
+    place_group,
     planar_clearance_rows,
 )
 from kinopt.collision.scene import Scene, obstacle_distance
-from kinopt.collision.swept import SweptCheck, chain_sphere_distances
+from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain, serial_frames
@@ -92,6 +99,7 @@ from kinopt.planning.sampling import (
     chain_rrt_connect,
     planar_rrt_connect,
     resample,
+    validity_args,
 )
 from kinopt.status import Status
 
@@ -102,6 +110,9 @@ INFLATE = 2e-3
 # First penalty weight [rad^2 / m^2], and the last one tried.
 MU_START = 1e3
 MU_LAST = 1e6
+# From this penalty weight on, a chain's stage whose samples stay short of its margin has
+# the margin eased to what they reach (_PathSearch.ease_narrow).
+MU_EASE = 1e5
 # First penalty weight from a start that is already clear at every sample.
 MU_CLEAR_START = 1e5
 # Gauss-Newton iterations per penalty weight, and the relative decrease that ends them.
@@ -138,7 +149,9 @@ def chain_penalty(
     element was skipped)."""
     fk_frames, types, coll, inflate = pargs
     need = clearance + inflate
-    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl, obounds = coll
+    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
+     obounds) = coll[:11]  # fmt: skip
+    order, cspan, cbound, gclus = coll[11:]
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -150,21 +163,27 @@ def chain_penalty(
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
-            if _far(obounds, o, b0, b1, b2, bounds[grp, 3] + need):
+            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
                 continue
-            for s in range(gspan[grp, 0], gspan[grp, 1]):
-                c0, c1, c2 = _to_world(frames, k, centers[s])
-                if _far(obounds, o, c0, c1, c2, radii[s] + need):
-                    continue  # (this sphere misses the obstacle's bounding sphere)
-                d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
-                d -= radii[s]
-                nearest = min(nearest, d)
-                h = need - d
-                if h > 0.0:
-                    row[:] = 0.0
-                    _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, 1.0, row)
-                    _add_hinge(h, row, grad, hess)
-                    v += h * h
+            for c in range(gclus[grp, 0], gclus[grp, 1]):
+                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, need):
+                    continue
+                for at in range(cspan[c, 0], cspan[c, 1]):
+                    s = order[at]
+                    c0, c1, c2 = _to_world(frames, k, centers[s])
+                    if _far(obounds, o, c0, c1, c2, radii[s] + need):
+                        continue  # (this sphere misses the obstacle's bounding sphere)
+                    d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
+                    d -= radii[s]
+                    nearest = min(nearest, d)
+                    h = need - d
+                    if h > 0.0:
+                        row[:] = 0.0
+                        _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, 1.0, row)
+                        _add_hinge(h, row, grad, hess)
+                        v += h * h
+    world = np.empty((centers.shape[0], 3))
+    placed = np.zeros(gspan.shape[0], dtype=np.bool_)
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
         ka, kb = gframe[ga], gframe[gb]
@@ -173,15 +192,21 @@ def chain_penalty(
         lim = bounds[ga, 3] + bounds[gb, 3] + need
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
+        place_group(frames, gframe, gspan, centers, ga, world, placed)
+        place_group(frames, gframe, gspan, centers, gb, world, placed)
         for s in range(gspan[ga, 0], gspan[ga, 1]):
-            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + need
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue  # farther than need from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
-                e0, e1, e2 = _to_world(frames, kb, centers[u])
+                e0, e1, e2 = world[u, 0], world[u, 1], world[u, 2]
                 w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
-                norm = np.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
+                sq = w0 * w0 + w1 * w1 + w2 * w2
+                lim = radii[s] + radii[u] + need
+                if sq >= lim * lim:
+                    continue  # (at least need apart)
+                norm = np.sqrt(sq)
                 d = norm - radii[s] - radii[u]
                 nearest = min(nearest, d)
                 h = need - d
@@ -519,8 +544,8 @@ def plan_path(
         stages: s >= 1 stages of constant velocity (s + 1 waypoints).
         scene, collision, margin, self_collision: as for :class:`kinopt.IKSolver` (the
             bodies default to the chain's URDF collision spheres, a planar arm's segments);
-            for a chain the margin is eased next to an endpoint closer than it (module
-            text); a planar arm keeps it on every stage.
+            for a chain the margin is eased next to an endpoint closer than it and where
+            the way is narrower than it (module text); a planar arm keeps it on every stage.
         limits: (lower, upper) on every waypoint, scalars or (n,); None: the model's.
         starts: the most starts the search solves (module text: the straight line where it
             clears its samples, RRT-Connect paths seeded by ``seed``, lines through a random
@@ -535,8 +560,9 @@ def plan_path(
 
     Returns:
         A :class:`~kinopt.MotionPlan` (``velocities`` phi_k = s (psi_k - psi_{k-1})), a
-        success only if every waypoint and stage middle is ``margin`` clear and every stage
-        is proven collision-free by the swept check; otherwise TIME_BUDGET where the budget
+        success only if every waypoint and stage middle is as clear as its stage asks
+        (``stage_margin``: the margin, or eased as above) and every stage is proven
+        collision-free by the swept check; otherwise TIME_BUDGET where the budget
         cut the search short, else IN_COLLISION, with the closest link or pair.
     """
     if not isinstance(model, SerialChain | PlanarArm):
@@ -573,7 +599,8 @@ def plan_path(
     labels: list[str] = []
     # feasibility first: a straight line that already clears its samples is solved first;
     # one that does not comes after the first RRT-Connect path (found in milliseconds)
-    line_first = search.clear_at_samples(search.line(), search.base_samples())
+    line_first = search.clear_at_samples(search.line(), search.base_samples(),
+                                         search.stage_margin)  # fmt: skip
     line_at = 0 if line_first else 1
     for index in range(count):
         if index and deadline is not None and solve_clock() > deadline:
@@ -623,12 +650,13 @@ def _short_way(model: SerialChain | PlanarArm, qa: FloatArray, qb: FloatArray,
 
 class _Attempt:
     """One start's outcome: free waypoints x, whether it is a proven success, the rounds,
-    and whether the budget stopped it."""
+    whether the budget stopped it, and the clearance each stage asked for."""
 
     def __init__(self, x: FloatArray, ok: bool, rounds: list[tuple[float, float, int, float]],
-                 nit: int, nfev: int, timed_out: bool = False) -> None:  # fmt: skip
+                 nit: int, nfev: int, margins: FloatArray,
+                 timed_out: bool = False) -> None:  # fmt: skip
         self.x, self.ok, self.rounds, self.nit, self.nfev = x, ok, rounds, nit, nfev
-        self.timed_out = timed_out
+        self.margins, self.timed_out = margins, timed_out
 
 
 class _PathSearch:
@@ -643,13 +671,13 @@ class _PathSearch:
         self.n = qa.shape[0]
         self.rows = bodies.rows(scene, self_collision)
         self._coll: dict[float, tuple[Any, ...]] = {}
-        self._swept: dict[float, SweptCheck] = {}
         self.coll = self.coll_at(margin)
+        # (the swept check proves contact-freeness; the samples hold the margins)
+        self.swept = SweptCheck(bodies, scene, 0.0, self_collision)
         self.stage_margin = np.full(s, margin)
         self.path_solve: Any  # one penalty weight's Gauss-Newton solve
         if isinstance(bodies, ChainBodies):
-            ends = [min(bodies.clearances(q, scene, self_collision).values(), default=np.inf)
-                    for q in (qa, qb)]  # fmt: skip
+            ends, _ = self.nearest(np.array([qa, qb])) if self.rows else (np.full(2, np.inf), 0)
             self.stage_margin = stage_margins(margin, s, ends[0], ends[1])
             self.path_solve = chain_path_solve
             self.pargs: tuple[Any, ...] = (*bodies.chain.fk_data, self.coll, INFLATE)
@@ -664,20 +692,37 @@ class _PathSearch:
             self._coll[margin] = self.bodies.kernel_data(self.scene, margin, self.self_collision)
         return self._coll[margin]
 
-    def swept_at(self, margin: float) -> SweptCheck:
-        if margin not in self._swept:
-            self._swept[margin] = SweptCheck(self.bodies, self.scene, margin,
-                                             self.self_collision)  # fmt: skip
-        return self._swept[margin]
-
-    def sample_margins(self, samples: FloatArray) -> FloatArray:
+    def sample_margins(self, samples: FloatArray, margins: FloatArray) -> FloatArray:
         """The clearance each sample (k, t) asks for: its stage's margin (a waypoint ending
         stage k: the smaller of stages k and k + 1)."""
         k = samples[:, 0].astype(np.int64)
-        out = self.stage_margin[k - 1].copy()
+        out = margins[k - 1].copy()
         inner = (samples[:, 1] == 1.0) & (k < self.s)
-        out[inner] = np.minimum(out[inner], self.stage_margin[k[inner]])
+        out[inner] = np.minimum(out[inner], margins[k[inner]])
         return out
+
+    def ease_narrow(self, x: FloatArray, samples: FloatArray, margins: FloatArray) -> bool:
+        """Where the stiff penalty leaves a stage's samples short of its margin (the way is
+        narrower there), ease that stage's margin to what its samples reach, c (a waypoint
+        counts for both its stages), less the penalty's inflation, and at most to EASE c,
+        in place; False (nothing eased) if a short stage reaches no clearance or the model
+        is a planar arm (its margin holds)."""
+        if not isinstance(self.bodies, ChainBodies) or self.rows == 0:
+            return False
+        reached, _ = self.nearest(_sample_configs(self.path(x), samples),
+                                  self.margin + 2.0 * BUFFER)  # fmt: skip
+        k = samples[:, 0].astype(np.int64) - 1
+        per_stage = np.full(self.s, np.inf)
+        np.minimum.at(per_stage, k, reached)
+        ends = (samples[:, 1] == 1.0) & (k + 1 < self.s)
+        np.minimum.at(per_stage, k[ends] + 1, reached[ends])
+        short = per_stage < margins + BUFFER
+        if not short.any() or (per_stage[short] <= 2.0 * BUFFER).any():
+            return False
+        reach = per_stage[short] - BUFFER
+        margins[short] = np.minimum(margins[short],
+                                    np.maximum(EASE * reach, reach - INFLATE - BUFFER))  # fmt: skip
+        return True
 
     def line(self) -> FloatArray:
         t = np.arange(1, self.s)[:, None] / self.s
@@ -716,8 +761,7 @@ class _PathSearch:
         seed = int(rng.integers(0, 2**63))
         b = self.bodies
         if isinstance(b, ChainBodies):
-            vargs: tuple[Any, ...] = (*b.chain.fk_data, free, np.empty(b.radii.shape[0]),
-                                      np.empty(free[4].shape[0]))  # fmt: skip
+            vargs = validity_args(b, free)
             connect = chain_rrt_connect
         else:
             vargs = (b.arm.lengths, free, np.empty(self.rows), np.empty((self.rows, self.n)))
@@ -742,15 +786,16 @@ class _PathSearch:
         if self.rows == 0:
             return []
         path = self.path(x)
-        checks = [self.swept_at(float(m)) for m in self.stage_margin]
-        return [k + 1 for k in range(self.s) if not checks[k].clear(path[k], path[k + 1])]
+        return [k + 1 for k in range(self.s) if not self.swept.clear(path[k], path[k + 1])]
 
-    def clear_at_samples(self, x: FloatArray, samples: FloatArray) -> bool:
-        """Every sample at least as clear as it asks (:meth:`sample_margins`)."""
+    def clear_at_samples(self, x: FloatArray, samples: FloatArray, stage: FloatArray) -> bool:
+        """Every sample at least as clear as its stage asks (:meth:`sample_margins`)."""
         if self.rows == 0:
             return True
         configs = _sample_configs(self.path(x), samples)
-        margins = self.sample_margins(samples)
+        margins = self.sample_margins(samples, stage)
+        if isinstance(self.bodies, ChainBodies):
+            return bool((self.nearest(configs, self.margin + BUFFER)[0] >= margins).all())
         return all(
             bool(self.bodies.clear_mask(configs[margins == m], self.coll_at(float(m)),
                                         self.rows).all())
@@ -765,23 +810,25 @@ class _PathSearch:
         waypoints by ``SHAKE`` [rad] before the next."""
         x = x0.copy()
         samples = self.base_samples()
+        margins = self.stage_margin.copy()
         rounds: list[tuple[float, float, int, float]] = []
         nit = nfev = 0
-        clear = self.clear_at_samples(x, samples)
+        clear = self.clear_at_samples(x, samples, margins)
         if straight and clear and not self.unproven(x):
-            return _Attempt(x, True, rounds, 0, 0)
+            return _Attempt(x, True, rounds, 0, 0, margins)
         if self.s == 1:
-            return _Attempt(x, False, rounds, 0, 0)
+            return _Attempt(x, False, rounds, 0, 0, margins)
         # a start already clear at the samples keeps a stiff penalty from the first step
         mu = MU_CLEAR_START if clear else MU_START
+        eased_at = 0.0
         for _ in range(DENSIFY_ROUNDS + 1):
             sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
             st = np.ascontiguousarray(samples[:, 1])
-            sn = np.ascontiguousarray(self.sample_margins(samples) + BUFFER)
+            sn = np.ascontiguousarray(self.sample_margins(samples, margins) + BUFFER)
             before = -np.inf
             while True:
                 if deadline is not None and solve_clock() > deadline:
-                    return _Attempt(x, False, rounds, nit, nfev, timed_out=True)
+                    return _Attempt(x, False, rounds, nit, nfev, margins, timed_out=True)
                 it, ev, f, near = self.path_solve(
                     x, self.qa, self.qb, self.s, self.pargs, mu, sk, st, sn,
                     self.lo, self.hi, GN_ITER, GN_RTOL,
@@ -789,21 +836,27 @@ class _PathSearch:
                 nit += it
                 nfev += ev
                 rounds.append((mu, f, it, near))
-                if near >= 0.0 or mu >= MU_LAST:  # (near: the smallest slack)
+                if near >= 0.0:  # (near: the smallest slack)
+                    break
+                if mu >= MU_EASE and mu != eased_at and self.ease_narrow(x, samples, margins):
+                    eased_at = mu  # (once per weight)
+                    sn = np.ascontiguousarray(self.sample_margins(samples, margins) + BUFFER)
+                    continue  # (the same weight, the eased margins)
+                if mu >= MU_LAST:
                     break
                 if near <= before + 1e-6:
                     x += rng.normal(scale=SHAKE, size=x.shape)
                     np.clip(x.reshape(-1, self.n), self.lo, self.hi, out=x.reshape(-1, self.n))
                 before = near
                 mu *= 10.0
-            if not self.clear_at_samples(x, samples):
-                return _Attempt(x, False, rounds, nit, nfev)
+            if not self.clear_at_samples(x, samples, margins):
+                return _Attempt(x, False, rounds, nit, nfev, margins)
             bad = self.unproven(x)
             if not bad:
-                return _Attempt(x, True, rounds, nit, nfev)
+                return _Attempt(x, True, rounds, nit, nfev, margins)
             samples = _densify(samples, bad)
             mu = max(MU_START, mu / 100.0)  # room to move for the new samples
-        return _Attempt(x, False, rounds, nit, nfev)
+        return _Attempt(x, False, rounds, nit, nfev, margins)
 
     def plan(self, tried: list[_Attempt], labels: list[str], count: int) -> MotionPlan:
         """The lowest-energy success of ``tried`` (of the ``count`` starts the search may
@@ -823,7 +876,7 @@ class _PathSearch:
         velocities = s * np.diff(path, axis=0)
         gaps = np.concatenate([(path - self.lo).ravel(), (self.hi - path).ravel()])
         limit_margin = float(gaps.min())
-        eased = self.eased()
+        eased = self.eased(att.margins)
         if att.ok:
             status = Status.CONVERGED
             message = (
@@ -861,11 +914,12 @@ class _PathSearch:
             velocities, path, self.energy(att.x), float(np.linalg.norm(path[-1] - self.qb)),
             limit_margin, att.ok, status, message, len(rounds), att.nit, att.nfev, history,
             np.zeros(0), energies, best, tuple(labels), "penalty-gauss-newton", closest,
-            self.stage_clearances(path), self.stage_margin.copy(),
+            self.stage_clearances(path), att.margins.copy(),
         )  # fmt: skip
 
-    def eased(self) -> str:
-        """Where the margin was eased next to an endpoint closer than it, say so."""
+    def eased(self, margins: FloatArray) -> str:
+        """Where the margin was eased (next to an endpoint closer than it; where the way is
+        narrower than it), say so."""
         parts = []
         half = self.s // 2
         for name, k, side in (("start", 0, self.stage_margin[:half]),
@@ -875,20 +929,40 @@ class _PathSearch:
                 eased = int(np.sum(side < self.margin))
                 parts.append(f"{m:.3g} m next to the {name}, which lies closer than the "
                              f"margin, over {eased} stage{'s' if eased > 1 else ''}")  # fmt: skip
+        narrow = margins < self.stage_margin
+        if narrow.any():
+            stages = ", ".join(str(int(k) + 1) for k in np.flatnonzero(narrow))
+            parts.append(f"as little as {margins[narrow].min():.3g} m on stage"
+                         f"{'s' if narrow.sum() > 1 else ''} {stages}, where the way is "
+                         "narrower than the margin")  # fmt: skip
         return f" (eased to {' and '.join(parts)})" if parts else ""
 
     def stage_clearances(self, path: FloatArray) -> FloatArray:
         """The smallest collision distance at each stage's ends and middle [m]."""
         if self.rows == 0:
             return np.full(self.s, np.inf)
-        ends = np.array([self.closest(q[None])[1] for q in path])
-        mids = np.array([self.closest(0.5 * (a + b)[None])[1]
-                         for a, b in itertools.pairwise(path)])  # fmt: skip
-        return np.minimum(np.minimum(ends[:-1], ends[1:]), mids)
+        mids = 0.5 * (path[:-1] + path[1:])
+        if isinstance(self.bodies, ChainBodies):
+            ends, _ = self.nearest(path)
+            middles, _ = self.nearest(mids)
+        else:
+            ends = np.array([self.closest(q[None])[1] for q in path])
+            middles = np.array([self.closest(q[None])[1] for q in mids])
+        return np.minimum(np.minimum(ends[:-1], ends[1:]), middles)
 
     def energy(self, x: FloatArray) -> float:
         """E = (s/2) sum ||psi_k - psi_{k-1}||^2 [rad^2]."""
         return float(0.5 * self.s * (np.diff(self.path(x), axis=0) ** 2).sum())
+
+    def nearest(self, configs: FloatArray, cap: float = np.inf) -> tuple[FloatArray, np.ndarray]:
+        """A chain's smallest distance [m] at each configuration (up to ``cap``), and its
+        element (:func:`~kinopt.collision.swept.chain_nearest`)."""
+        assert isinstance(self.bodies, ChainBodies)
+        distance = np.empty(configs.shape[0])
+        element = np.empty(configs.shape[0], dtype=np.int64)
+        chain_nearest(*self.bodies.chain.fk_data, np.ascontiguousarray(configs), self.coll,
+                      cap, distance, element)  # fmt: skip
+        return distance, element
 
     def closest(self, path: FloatArray) -> tuple[str, float]:
         """The closest link (or pair "a|b") over the waypoints and its distance [m]."""
@@ -900,20 +974,15 @@ class _PathSearch:
                 if d and min(d.values()) < best[1]:
                     best = min(d.items(), key=lambda item: item[1])
             return best
-        fk = b.chain.fk_data
-        ds = np.empty(b.radii.shape[0])
-        dp = np.empty(self.coll[4].shape[0])
-        for q in path:  # exact within 0.2 m (a lower bound beyond), exact everywhere if needed
-            for cap in (0.2, np.inf):
-                chain_sphere_distances(*fk, q, self.coll, cap, ds, dp)
-                if min(ds.min(initial=np.inf), dp.min(initial=np.inf)) < min(cap, best[1]):
-                    break
-            if self.coll[3].size and ds.min() < best[1]:
-                best = (b.links[b.group[int(ds.argmin())]], float(ds.min()))
-            if dp.size and dp.min() < best[1]:
-                ga, gb = self.coll[4][int(dp.argmin())]
-                best = (f"{b.links[ga]}|{b.links[gb]}", float(dp.min()))
-        return best
+        distance, element = self.nearest(path)
+        i = int(np.argmin(distance))
+        if not np.isfinite(distance[i]):
+            return best
+        e = int(element[i])
+        if e >= 0:
+            return b.links[b.group[e]], float(distance[i])
+        ga, gb = self.coll[4][-1 - e]
+        return f"{b.links[ga]}|{b.links[gb]}", float(distance[i])
 
 
 def stage_margins(margin: float, s: int, start: float, goal: float) -> FloatArray:

@@ -28,9 +28,12 @@ restarts try other starts when they cannot both be. J_e is the Jacobian of the e
 point (a sphere center; for a planar capsule its point closest to the obstacle, whose motion
 along the link does not change d to first order).
 
-**Broad phase**: each link's spheres lie in one bounding sphere; an obstacle farther than m'
-from it is skipped without visiting the link's spheres, so the cost grows with the number
-of obstacles near the arm, not with the scene.
+**Broad phase**, in three levels: each link's spheres lie in one bounding sphere, and in
+clusters of at most ``CLUSTER`` neighbouring spheres with their own bounding spheres
+(:func:`sphere_clusters`); an obstacle farther than m' from a link's bound is skipped
+without visiting its clusters, one farther from a cluster's bound without visiting its
+spheres (each test the obstacle's exact distance to the bound's center), so the cost grows
+with the number of spheres near an obstacle, not with the scene or the model.
 
 Chain scenes are in the chain's base frame; planar scenes use x, y (obstacles in z = 0:
 spheres are circles, capsules are planar segments, half-spaces have n_z = 0; boxes are
@@ -40,6 +43,7 @@ refused for planar arms).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -83,6 +87,8 @@ AIM = 1e-6
 # 2e-16) are skipped (chain_clearance_constraints).
 SOFT_CUT = 36.0
 _EMPTY_ROWS = np.zeros((0, ROW))
+# Spheres per cluster, the broad phase's middle level (module text).
+CLUSTER = 8
 
 
 # --- chains: spheres on joint frames -------------------------------------------------------
@@ -120,6 +126,29 @@ def _group_far(
     if _far(obounds, o, b0, b1, b2, radius + reach):
         return True
     return obstacle_distance(obstacles, o, b0, b1, b2)[0] - radius > reach
+
+
+@kernel(inline="always")
+def _cluster_far(
+    obstacles: FloatArray, obounds: FloatArray, o: int, frames: FloatArray, k: int,
+    cbound: FloatArray, c: int, reach: float,
+) -> bool:  # fmt: skip
+    """:func:`_group_far` for cluster c (its bound cbound[c] local to joint frame k)."""
+    x0, x1, x2 = _to_world(frames, k, cbound[c])
+    return _group_far(obstacles, obounds, o, x0, x1, x2, cbound[c, 3], reach)
+
+
+@kernel(inline="always")
+def place_group(frames: FloatArray, gframe: np.ndarray, gspan: np.ndarray, centers: FloatArray,
+                grp: int, world: FloatArray, placed: np.ndarray) -> None:  # fmt: skip
+    """The world centers of group grp's spheres into world (S, 3), unless placed[grp]
+    says they are there already (then it is set): each group placed at most once."""
+    if placed[grp]:
+        return
+    placed[grp] = True
+    k = gframe[grp]
+    for s in range(gspan[grp, 0], gspan[grp, 1]):
+        world[s, 0], world[s, 1], world[s, 2] = _to_world(frames, k, centers[s])
 
 
 @kernel(inline="always")
@@ -186,9 +215,13 @@ def chain_clearance_rows(
     coll = (row_of (G,) each group's row (-1: static), group_frame (G,), group_span (G, 2),
     moving (M,) groups checked against the scene, pairs (P, 2), centers (S, 3) local,
     radii (S,), bounds (G, 4) local center and radius, obstacles (K, 16), floats (margin,
-    m')).
+    m'), obstacle bounds (K, 4), then the clusters (:func:`sphere_clusters`): order (S,)
+    sphere indices cluster by cluster, cluster_span (C, 2) into order, cluster_bounds
+    (C, 4) local, group_clusters (G, 2)).
     """
-    row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats, obounds = coll
+    (row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats,
+     obounds) = coll[:11]  # fmt: skip
+    order, cspan, cbound, gclus = coll[11:]
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -204,15 +237,22 @@ def chain_clearance_rows(
         for o in range(obstacles.shape[0]):
             if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
                 continue
-            for s in range(gspan[grp, 0], gspan[grp, 1]):
-                c0, c1, c2 = _to_world(frames, k, centers[s])
-                d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
-                d -= radii[s]
-                nearest = min(nearest, d)
-                h = need - d
-                if h > 0.0:
-                    acc[row_i] += h * h
-                    _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, -h, jac[row_i])
+            for c in range(gclus[grp, 0], gclus[grp, 1]):
+                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, need):
+                    continue
+                for at in range(cspan[c, 0], cspan[c, 1]):
+                    s = order[at]
+                    c0, c1, c2 = _to_world(frames, k, centers[s])
+                    d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
+                    d -= radii[s]
+                    nearest = min(nearest, d)
+                    h = need - d
+                    if h > 0.0:
+                        acc[row_i] += h * h
+                        _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, -h,
+                                         jac[row_i])  # fmt: skip
+    world = np.empty((centers.shape[0], 3))
+    placed = np.zeros(gspan.shape[0], dtype=np.bool_)
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
         row_i = row_of[gb] if row_of[gb] >= 0 else row_of[ga]
@@ -222,13 +262,15 @@ def chain_clearance_rows(
         lim = bounds[ga, 3] + bounds[gb, 3] + need
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
+        place_group(frames, gframe, gspan, centers, ga, world, placed)
+        place_group(frames, gframe, gspan, centers, gb, world, placed)
         for s in range(gspan[ga, 0], gspan[ga, 1]):
-            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + need
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue  # far from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
-                e0, e1, e2 = _to_world(frames, kb, centers[u])
+                e0, e1, e2 = world[u, 0], world[u, 1], world[u, 2]
                 w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
                 sq = w0 * w0 + w1 * w1 + w2 * w2
                 lim = radii[s] + radii[u] + need
@@ -304,7 +346,8 @@ def chain_clearance_constraints(
     nearest; terms beyond ``SOFT_CUT`` k are below rounding and skipped). A row is then
     computed wherever :math:`d_{\min} - k \log N` can reach m' + band, so the capped
     value stays continuous."""
-    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats, obounds = coll
+    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats,
+     obounds) = coll[:11]  # fmt: skip
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -477,6 +520,44 @@ def chain_clear_mask(
     return out
 
 
+def bounding_sphere(centers: FloatArray, radii: FloatArray) -> FloatArray:
+    """(4,) a sphere holding every sphere (centers (k, 3), radii (k,)): its center the middle
+    of the centers' bounding box, its radius the farthest reach from there [m]."""
+    mid = 0.5 * (centers.min(axis=0) + centers.max(axis=0))
+    return np.array([*mid, float((np.linalg.norm(centers - mid, axis=1) + radii).max())])
+
+
+def sphere_clusters(centers: FloatArray, radii: FloatArray, spans: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray, FloatArray, np.ndarray]:  # fmt: skip
+    """The broad phase's middle level (module text): each group's spheres (its span of
+    ``centers`` (S, 3), ``radii`` (S,)) split at the median of their longest extent, again
+    and again, until each part holds at most ``CLUSTER``. Returns (order (S,) the sphere
+    indices cluster by cluster, cluster spans (C, 2) into order, cluster bounding spheres
+    (C, 4), each group's span of clusters (G, 2))."""
+    order: list[int] = []
+    cspan: list[tuple[int, int]] = []
+    cbound: list[FloatArray] = []
+    gclus = np.zeros((spans.shape[0], 2), dtype=np.int64)
+
+    def split(idx: np.ndarray) -> None:
+        if len(idx) <= CLUSTER:
+            cspan.append((len(order), len(order) + len(idx)))
+            order.extend(int(i) for i in idx)
+            cbound.append(bounding_sphere(centers[idx], radii[idx]))
+            return
+        axis = int(np.argmax(np.ptp(centers[idx], axis=0)))
+        ranked = idx[np.argsort(centers[idx, axis], kind="stable")]
+        split(ranked[: len(idx) // 2])
+        split(ranked[len(idx) // 2 :])
+
+    for g, (a, b) in enumerate(spans):
+        gclus[g, 0] = len(cspan)
+        split(np.arange(a, b))
+        gclus[g, 1] = len(cspan)
+    return (np.array(order, dtype=np.int64), np.array(cspan, dtype=np.int64).reshape(-1, 2),
+            np.array(cbound).reshape(-1, 4), gclus)  # fmt: skip
+
+
 @dataclass(frozen=True, eq=False)
 class ChainBodies:
     """Spheres fixed to a chain's joint frames, grouped by link (see the module text).
@@ -578,19 +659,7 @@ class ChainBodies:
     def kernel_data(self, scene: Scene, margin: float, self_collision: bool) -> tuple[Any, ...]:
         """The ``coll`` tuple of :func:`chain_clearance_rows`: centers re-expressed in the
         chain's z-aligned joint frames, bounding spheres per group."""
-        z_to = [_z_to(a) for a in self.chain.kernel_data[1]]
-        local = np.array([
-            c if self.frame[g] < 0 else z_to[self.frame[g]].T @ c
-            for c, g in zip(self.centers, self.group, strict=True)
-        ])  # fmt: skip
-        spans = np.zeros((len(self.links), 2), dtype=np.int64)
-        bounds = np.zeros((len(self.links), 4))
-        for g in range(len(self.links)):
-            idx = np.flatnonzero(self.group == g)
-            spans[g] = idx[0], idx[-1] + 1
-            mid = 0.5 * (local[idx].min(axis=0) + local[idx].max(axis=0))
-            bounds[g, :3] = mid
-            bounds[g, 3] = float((np.linalg.norm(local[idx] - mid, axis=1) + self.radii[idx]).max())
+        local, spans, bounds = self._local
         row_of = np.full(len(self.links), -1, dtype=np.int64)
         row_of[self.moving] = np.arange(len(self.moving))
         moving = self.moving if len(scene) else np.zeros(0, dtype=np.int64)
@@ -601,7 +670,30 @@ class ChainBodies:
             np.ascontiguousarray(scene.rows) if len(scene) else _EMPTY_ROWS,
             np.array([margin, margin + BUFFER]),
             obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
+            *self._clusters,
         )  # fmt: skip
+
+    @cached_property
+    def _local(self) -> tuple[FloatArray, np.ndarray, FloatArray]:
+        """The centers in the chain's z-aligned joint frames (S, 3), each group's span of
+        them (G, 2) and its bounding sphere (G, 4) there."""
+        z_to = [_z_to(a) for a in self.chain.kernel_data[1]]
+        local = np.array([
+            c if self.frame[g] < 0 else z_to[self.frame[g]].T @ c
+            for c, g in zip(self.centers, self.group, strict=True)
+        ])  # fmt: skip
+        spans = np.zeros((len(self.links), 2), dtype=np.int64)
+        bounds = np.zeros((len(self.links), 4))
+        for g in range(len(self.links)):
+            idx = np.flatnonzero(self.group == g)
+            spans[g] = idx[0], idx[-1] + 1
+            bounds[g] = bounding_sphere(local[idx], self.radii[idx])
+        return np.ascontiguousarray(local), spans, bounds
+
+    @cached_property
+    def _clusters(self) -> tuple[np.ndarray, np.ndarray, FloatArray, np.ndarray]:
+        local, spans, _ = self._local
+        return sphere_clusters(local, self.radii, spans)
 
     def clear_mask(self, configs: FloatArray, coll: tuple[Any, ...], rows: int) -> np.ndarray:
         """(M,) True where a configuration (M, n) is at least the margin clear."""
@@ -1104,8 +1196,14 @@ def as_bodies(model: Any, collision: Any) -> ChainBodies | PlanarBodies:
 
 def check_q_clear(bodies: ChainBodies | PlanarBodies, q: Any, scene: Scene, name: str,
                   self_collision: bool) -> None:  # fmt: skip
-    """KinoptError if the configuration q is in collision (a distance < 0)."""
-    d = bodies.clearances(as_vector(q, name), scene, self_collision)
+    """KinoptError if the configuration q is in collision (a distance < 0), found by the
+    compiled rows (the per-link distances, for the message, only where it is)."""
+    q = as_vector(q, name)
+    rows = bodies.rows(scene, self_collision)
+    if not rows or bodies.clear_mask(q[None], bodies.kernel_data(scene, 0.0, self_collision),
+                                     rows)[0]:  # fmt: skip
+        return
+    d = bodies.clearances(q, scene, self_collision)
     if d:
         worst = min(d, key=d.__getitem__)
         if d[worst] < 0.0:

@@ -25,18 +25,27 @@ a piece is proven or halved, and a proven piece doubles the next one.
 
 from __future__ import annotations
 
+import weakref
 from typing import Any
 
 import numpy as np
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import ChainBodies, PlanarBodies, _group_far, _to_world
+from kinopt.collision.bodies import (
+    ChainBodies,
+    PlanarBodies,
+    _cluster_far,
+    _group_far,
+    _to_world,
+    place_group,
+)
 from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.models.serial import serial_frames
 
 __all__ = [
     "SweptCheck",
+    "chain_nearest",
     "chain_reach",
     "chain_segment_clear",
     "chain_sphere_distances",
@@ -106,6 +115,9 @@ def _prove(
 # --- chains: spheres on joint frames, compiled ---------------------------------------------
 
 
+_REACH: weakref.WeakKeyDictionary[ChainBodies, FloatArray] = weakref.WeakKeyDictionary()
+
+
 def chain_reach(bodies: ChainBodies) -> FloatArray:
     r"""(S, n) R: sphere s's center moves at most :math:`\sum_j |\dot q_j| R_{sj}` [m/s].
 
@@ -114,7 +126,10 @@ def chain_reach(bodies: ChainBodies) -> FloatArray:
     joint frames j .. k (k the sphere's frame; a prismatic joint between adds its largest
     extension) and the center's offset in frame k, whatever q is. A prismatic joint moves
     it at speed :math:`|\dot q_j|` (R = 1); joints past k and static spheres: R = 0.
+    Computed once per body set (kept while it lives; read-only).
     """
+    if bodies in _REACH:
+        return _REACH[bodies]
     frames, types = bodies.chain.fk_data
     n = bodies.chain.n
     ext = np.maximum(np.abs(bodies.chain.lower), np.abs(bodies.chain.upper))
@@ -128,58 +143,109 @@ def chain_reach(bodies: ChainBodies) -> FloatArray:
         for j in range(k, -1, -1):
             out[s, j] = 1.0 if types[j] == 1 else lever
             lever += hop[j]
+    out.flags.writeable = False
+    _REACH[bodies] = out
     return out
 
 
 @kernel
 def chain_sphere_distances(
-    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, cap: float,
-    ds: FloatArray, dp: FloatArray,
+    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, gcap: FloatArray,
+    pcap: FloatArray, ds: FloatArray, dp: FloatArray,
 ) -> float:  # fmt: skip
-    """min(cap, distance) of each sphere to the scene into ds (S,) (cap for static ones)
-    and of each checked pair of groups (its closest spheres) into dp (P,); returns the
-    smallest [m] (negative: in collision). coll as :func:`chain_clearance_rows`."""
-    _row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl, obounds = coll
+    """min(cap, distance) of each sphere to the scene into ds (S,), the cap its group's
+    gcap (G,) (the cap for static groups), and of each checked pair of groups (its
+    closest spheres) into dp (P,), the cap pcap (P,); returns the smallest [m] (negative:
+    in collision). The broad phase skips what lies beyond the cap. coll as
+    :func:`chain_clearance_rows`."""
+    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
+     obounds) = coll[:11]  # fmt: skip
+    order, cspan, cbound, gclus = coll[11:]
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
-    ds[:] = cap
-    nearest = cap
+    nearest = np.inf
+    for g in range(gspan.shape[0]):
+        ds[gspan[g, 0] : gspan[g, 1]] = gcap[g]
+        nearest = min(nearest, gcap[g])
     for i in range(moving.shape[0]):
         grp = moving[i]
         k = gframe[grp]
+        cap = gcap[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
             if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], cap):
                 continue
-            for s in range(gspan[grp, 0], gspan[grp, 1]):
-                c0, c1, c2 = _to_world(frames, k, centers[s])
-                d = obstacle_distance(obstacles, o, c0, c1, c2)[0] - radii[s]
-                if d < ds[s]:
-                    ds[s] = d
-                    nearest = min(nearest, d)
+            for c in range(gclus[grp, 0], gclus[grp, 1]):
+                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, cap):
+                    continue
+                for at in range(cspan[c, 0], cspan[c, 1]):
+                    s = order[at]
+                    c0, c1, c2 = _to_world(frames, k, centers[s])
+                    d = obstacle_distance(obstacles, o, c0, c1, c2)[0] - radii[s]
+                    if d < ds[s]:
+                        ds[s] = d
+                        nearest = min(nearest, d)
+    world = np.empty((centers.shape[0], 3))
+    placed = np.zeros(gspan.shape[0], dtype=np.bool_)
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
-        ka, kb = gframe[ga], gframe[gb]
+        cap = pcap[t]
         dp[t] = cap
-        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
-        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        nearest = min(nearest, cap)
+        a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
+        b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + cap
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
+        place_group(frames, gframe, gspan, centers, ga, world, placed)
+        place_group(frames, gframe, gspan, centers, gb, world, placed)
         for s in range(gspan[ga, 0], gspan[ga, 1]):
-            c0, c1, c2 = _to_world(frames, ka, centers[s])
+            c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + cap
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue  # farther than cap from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
-                e0, e1, e2 = _to_world(frames, kb, centers[u])
-                d = np.sqrt((c0 - e0) ** 2 + (c1 - e1) ** 2 + (c2 - e2) ** 2)
-                dp[t] = min(dp[t], d - radii[s] - radii[u])
+                lim = radii[s] + radii[u] + cap
+                sq = (c0 - world[u, 0]) ** 2 + (c1 - world[u, 1]) ** 2 + (c2 - world[u, 2]) ** 2
+                if sq < lim * lim:
+                    dp[t] = min(dp[t], np.sqrt(sq) - radii[s] - radii[u])
         nearest = min(nearest, dp[t])
     return nearest
 
 
+@kernel
+def chain_nearest(
+    fk_frames: FloatArray, types: np.ndarray, configs: FloatArray, coll: Any, cap: float,
+    distance: FloatArray, element: np.ndarray,
+) -> None:  # fmt: skip
+    """For each configuration (M, n): min(cap, its smallest sphere-obstacle or sphere-pair
+    distance [m]) into distance (M,) and what it is into element (M,): the sphere s >= 0,
+    or -1 - t for pair t (cap and 0 where nothing is nearer). With cap = inf, exact:
+    computed within NEAREST_CAP first (the broad phase skips what lies farther), then
+    without a cap where nothing is that near."""
+    sph, npair, groups = coll[6].shape[0], coll[4].shape[0], coll[2].shape[0]
+    ds, dp = np.empty(sph), np.empty(npair)
+    first = min(cap, NEAREST_CAP)
+    gnear, pnear = np.full(groups, first), np.full(npair, first)
+    gall, pall = np.full(groups, cap), np.full(npair, cap)
+    for i in range(configs.shape[0]):
+        q = configs[i]
+        near = chain_sphere_distances(fk_frames, types, q, coll, gnear, pnear, ds, dp)
+        if near >= first and cap > first:
+            chain_sphere_distances(fk_frames, types, q, coll, gall, pall, ds, dp)
+        distance[i], element[i] = cap, 0
+        if coll[3].shape[0]:
+            for s in range(sph):
+                if ds[s] < distance[i]:
+                    distance[i], element[i] = ds[s], s
+        for t in range(npair):
+            if dp[t] < distance[i]:
+                distance[i], element[i] = dp[t], -1 - t
+
+
+# chain_nearest computes distances within this [m] first.
+NEAREST_CAP = 0.05
 # Distances above this [m] are not computed exactly by the compiled swept check.
 SWEPT_CAP = 1.0
 # Halvings of a segment the swept checks may make.
@@ -187,10 +253,16 @@ SWEPT_DEPTH = 12
 
 
 @kernel(inline="always")
-def _cap(h: float, largest: float) -> float:
-    """Distances to compute exactly for a piece of length h: beyond four times its largest
-    delta they cannot decide its proof, nor the next (twice as long) one's."""
-    return min(4.0 * h * largest + 1e-9, SWEPT_CAP)
+def _caps(h: float, gunit: FloatArray, punit: FloatArray, gcap: FloatArray,
+          pcap: FloatArray) -> None:  # fmt: skip
+    """The distances to compute exactly for a piece of length h, per group (gunit: its
+    spheres' largest delta over the segment) and per pair (punit: its delta): beyond four
+    times its delta a distance cannot decide the piece's proof, nor the next (twice as
+    long) one's."""
+    for g in range(gunit.shape[0]):
+        gcap[g] = min(4.0 * h * gunit[g] + 1e-9, SWEPT_CAP)
+    for t in range(punit.shape[0]):
+        pcap[t] = min(4.0 * h * punit[t] + 1e-9, SWEPT_CAP)
 
 
 @kernel
@@ -201,7 +273,8 @@ def chain_segment_clear(
     """True if the segment qa -> qb is proven collision-free (the module's bound with each
     sphere's delta_s = sum_j |dq_j| R_sj of :func:`chain_reach`; a pair of groups closes in
     at most the deeper group's largest delta from the joints below the other's frame).
-    Distances are lower bounds min(cap, d), cap shrinking with the piece (:func:`_cap`).
+    Distances are lower bounds min(cap, d), each sphere's and pair's cap its own delta's
+    and shrinking with the piece (:func:`_caps`).
     It advances along t from 0: a piece [t_a, t_b] is
     proven when every sphere and pair has d(t_a) + d(t_b) >= delta (two-sided), or when
     t_b - t_a <= d(t_a) / delta for all of them (conservative advancement: nothing can
@@ -218,13 +291,17 @@ def chain_segment_clear(
     for j in range(n):
         dq[j] = qb[j] - qa[j]
     unit = np.empty(sph)  # delta_s of the whole segment
-    cap = 0.0
     for s in range(sph):
         acc = 0.0
         for j in range(n):
             acc += abs(dq[j]) * reach[s, j]
         unit[s] = acc
-        cap = max(cap, acc)
+    groups = gspan.shape[0]
+    gunit = np.zeros(groups)  # each group's largest
+    for g in range(groups):
+        for s in range(gspan[g, 0], gspan[g, 1]):
+            gunit[g] = max(gunit[g], unit[s])
+    gcap, pcap = np.empty(groups), np.empty(npair)
     gframe = coll[1]
     punit = np.empty(npair)  # joints above both groups move them together: only those
     for t in range(npair):  # between the two frames close a pair in
@@ -238,7 +315,8 @@ def chain_segment_clear(
                 acc += abs(dq[j]) * reach[s, j]
             most = max(most, acc)
         punit[t] = most
-    if chain_sphere_distances(fk_frames, types, qa, coll, _cap(1.0, cap), da, pa) < 0.0:
+    _caps(1.0, gunit, punit, gcap, pcap)
+    if chain_sphere_distances(fk_frames, types, qa, coll, gcap, pcap, da, pa) < 0.0:
         return False
     q = np.empty(n)
     ta, h, hmin = 0.0, 1.0, 0.5**depth
@@ -256,7 +334,8 @@ def chain_segment_clear(
         tb = ta + h
         for j in range(n):
             q[j] = qa[j] + tb * dq[j]
-        hit = chain_sphere_distances(fk_frames, types, q, coll, _cap(h, cap), db, pb) < 0.0
+        _caps(h, gunit, punit, gcap, pcap)
+        hit = chain_sphere_distances(fk_frames, types, q, coll, gcap, pcap, db, pb) < 0.0
         proven = not hit
         if proven and h > hca:
             for s in range(sph):

@@ -13,7 +13,8 @@ refuted by its first few checks. The path found is then shortened by random shor
 points of it joined by a free straight edge).
 
 The validity check is the sphere model's (every sphere clear of every obstacle and of every
-checked pair; each link's bounding sphere first, so far links cost one test). It is a
+checked pair; each link's bounding sphere first, then its clusters', so far links cost
+one test; it stops at the first contact). It is a
 discrete check, as in OMPL and VAMP: what :func:`kinopt.plan_path` returns is proven by its
 swept check, not by this one. The defaults (step 1.5 rad, resolution 0.05 rad) suit a
 7-joint arm's limits (about 20 % and 0.7 % of their extent).
@@ -33,10 +34,18 @@ from numba import uint64
 from kinopt._jit import kernel
 from kinopt._random import splitmix64, uniform_fill
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import planar_clearance_rows
-from kinopt.collision.swept import chain_sphere_distances
+from kinopt.collision.bodies import (
+    ChainBodies,
+    _cluster_far,
+    _group_far,
+    _to_world,
+    place_group,
+    planar_clearance_rows,
+)
+from kinopt.collision.scene import obstacle_distance
+from kinopt.models.serial import serial_frames
 
-__all__ = ["chain_rrt_connect", "planar_rrt_connect", "resample"]
+__all__ = ["chain_rrt_connect", "planar_rrt_connect", "resample", "validity_args"]
 
 STEP = 1.5
 RESOLUTION = 0.05
@@ -48,10 +57,65 @@ CONTACT = 1e-9
 
 @kernel
 def chain_valid(q: FloatArray, vargs: Any) -> bool:
-    """True where no sphere of the chain touches an obstacle or its pair's spheres
-    (vargs = (fk_frames, types, coll built with margin 0, distance buffers))."""
-    fk_frames, types, coll, ds, dp = vargs
-    return chain_sphere_distances(fk_frames, types, q, coll, CONTACT, ds, dp) > 0.0
+    """True where no sphere of the chain touches an obstacle or its pair's spheres, with
+    an exit at the first contact (vargs = :func:`validity_args`: fk_frames, types, coll
+    built with margin 0, a (S, 3) buffer of world centers, a (G,) buffer of flags). The
+    broad phase is the clearance rows' (link bounds, cluster bounds, then spheres); a
+    link's world centers are computed once, when a test first needs them; pairs compare
+    squared distances."""
+    fk_frames, types, coll, world, placed = vargs
+    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
+     obounds) = coll[:11]  # fmt: skip
+    order, cspan, cbound, gclus = coll[11:]
+    n = q.shape[0]
+    frames = np.empty((n, 12))
+    serial_frames(fk_frames, types, q, frames)
+    placed[:] = False
+    for i in range(moving.shape[0]):
+        grp = moving[i]
+        k = gframe[grp]
+        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        for o in range(obstacles.shape[0]):
+            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], CONTACT):
+                continue
+            for c in range(gclus[grp, 0], gclus[grp, 1]):
+                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, CONTACT):
+                    continue
+                place_group(frames, gframe, gspan, centers, grp, world, placed)
+                for at in range(cspan[c, 0], cspan[c, 1]):
+                    s = order[at]
+                    x0, x1, x2 = world[s, 0], world[s, 1], world[s, 2]
+                    if obstacle_distance(obstacles, o, x0, x1, x2)[0] - radii[s] <= CONTACT:
+                        return False
+    for t in range(pairs.shape[0]):
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
+        b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])
+        lim = bounds[ga, 3] + bounds[gb, 3] + CONTACT
+        if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
+            continue
+        place_group(frames, gframe, gspan, centers, ga, world, placed)
+        place_group(frames, gframe, gspan, centers, gb, world, placed)
+        for s in range(gspan[ga, 0], gspan[ga, 1]):
+            c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
+            lim = radii[s] + bounds[gb, 3] + CONTACT
+            if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
+                continue  # farther than contact from all of group b
+            hit = False
+            for u in range(gspan[gb, 0], gspan[gb, 1]):  # (no exit inside: it vectorizes)
+                lim = radii[s] + radii[u] + CONTACT
+                sq = (c0 - world[u, 0]) ** 2 + (c1 - world[u, 1]) ** 2 + (c2 - world[u, 2]) ** 2
+                hit |= sq <= lim * lim
+            if hit:
+                return False
+    return True
+
+
+def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]:
+    """The vargs of :func:`chain_valid` (and :func:`chain_rrt_connect`) for the bodies'
+    kernel data ``free`` (built with margin 0)."""
+    return (*bodies.chain.fk_data, free, np.empty((bodies.radii.shape[0], 3)),
+            np.zeros(len(bodies.links), dtype=np.bool_))  # fmt: skip
 
 
 @kernel
@@ -240,7 +304,7 @@ def chain_rrt_connect(
     vargs: Any, start: FloatArray, goal: FloatArray, lo: FloatArray, hi: FloatArray,
     step: float, resolution: float, max_nodes: int, seed: int, shortcuts: int,
 ) -> tuple[FloatArray, bool]:  # fmt: skip
-    """RRT-Connect and shortcuts for a chain (vargs as :func:`chain_valid`)."""
+    """RRT-Connect and shortcuts for a chain (vargs: :func:`validity_args`)."""
     return _connect(chain_valid, vargs, start, goal, lo, hi, step, resolution, max_nodes,
                     seed, shortcuts)  # fmt: skip
 
