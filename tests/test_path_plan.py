@@ -247,6 +247,26 @@ def test_a_goal_closer_than_the_margin_is_a_grasp_the_plan_reaches(panda, bodies
     assert len(data["stage_clearance"]) == 32 and data["stage_margin"][-1] == m[-1]
 
 
+def test_a_way_narrower_than_the_margin_is_taken_with_the_margin_eased(panda, bodies) -> None:
+    """Issue 33: the margin is a preference along the way too. A floor 30 cm below the
+    shoulder and a margin of 0.5 m: no stage can keep it (link 1 turns about the vertical at
+    a fixed height), so every stage's margin is eased to what its samples reach, the plan
+    succeeds, says so, and meets each stage's eased clearance (NumPy's distances)."""
+    scene = Scene([{"type": "box", "center": [0.0, 0.0, -0.1], "size": [3.0, 3.0, 0.2]}])
+    qa = np.array([-0.6, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8])
+    qb = np.array([0.6, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8])
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, margin=0.5,
+                            self_collision=False, stages=8, budget=None)  # fmt: skip
+    assert plan.success, plan.message
+    assert "where the way is narrower than the margin" in plan.message
+    m = plan.stage_margin
+    assert np.all(m < 0.5) and np.all(m > 0.0)
+    assert np.all(plan.stage_clearance >= m - 1e-9)
+    for k, (a, b) in enumerate(itertools.pairwise(plan.path)):
+        for t in (0.0, 0.5, 1.0):
+            assert min(bodies.clearances(a + t * (b - a), scene, False).values()) >= m[k]
+
+
 def test_a_free_straight_line_is_the_global_minimum(panda, bodies, blocked) -> None:
     scene, qa, _ = blocked
     qb = qa + 0.05

@@ -12,7 +12,7 @@ import pytest
 import kinopt
 from kinopt.collision import ChainBodies, PlanarBodies, Scene
 from kinopt.collision.bodies import CLUSTER
-from kinopt.collision.swept import chain_sphere_distances
+from kinopt.collision.swept import chain_nearest, chain_sphere_distances
 from kinopt.planning.sampling import (
     CONTACT,
     RESOLUTION,
@@ -122,6 +122,22 @@ def test_the_validity_check_agrees_with_the_sphere_distances(panda) -> None:
             assert chain_valid(q, vargs) == exact
             seen.add(exact)
     assert seen == {True, False}
+
+
+def test_the_nearest_distances_are_numpys(panda) -> None:
+    """chain_nearest (the broad phase, a first pass within 5 cm) gives NumPy's smallest
+    sphere distance of each configuration, exactly, and min(cap, it) with a cap."""
+    bodies = ChainBodies.for_chain(panda)
+    scene = Scene([{"type": "box", "center": [0.45, 0.0, 0.3], "size": [0.2, 0.6, 0.04]},
+                   {"type": "sphere", "center": [0.3, -0.3, 0.6], "radius": 0.1}])  # fmt: skip
+    coll = bodies.kernel_data(scene, 0.0, True)
+    configs = np.array([panda.random_configuration(np.random.default_rng(i)) for i in range(60)])
+    expect = np.array([min(bodies.clearances(q, scene).values()) for q in configs])
+    for cap in (np.inf, 0.03):
+        distance, element = np.empty(60), np.empty(60, dtype=np.int64)
+        chain_nearest(*panda.fk_data, configs, coll, cap, distance, element)
+        np.testing.assert_allclose(distance, np.minimum(expect, cap), rtol=0, atol=1e-12)
+    assert (expect < 0.03).any() and (expect > 0.03).any()
 
 
 def test_the_clusters_partition_each_link_and_hold_their_spheres(panda) -> None:
