@@ -141,3 +141,34 @@ def test_cli_plan_saves_a_timed_trajectory(tmp_path, capsys) -> None:
     assert np.abs(qd).max() <= 0.5 * (1 + 1e-3)
     assert main(["plan", "--lengths", "3,2,1,1", "--start", "0.3,0.3,0.3,0.3", "--target", "2,3",
                  "--save", str(run), "--max-velocity", "0.5,1"]) == 2  # fmt: skip
+
+
+def test_x_range_is_the_polygons_extent_in_x() -> None:
+    """x_range (Fourier-Motzkin) against the polygon's vertices (every two rows' crossing
+    that meets all rows), on random bounded polygons, empty ones among them."""
+    from kinopt.planning.timing import x_range
+
+    rng = np.random.default_rng(3)
+    empty = 0
+    for _ in range(300):
+        m = int(rng.integers(3, 12))
+        rows = rng.normal(size=(m, 2))
+        rhs = rng.normal(size=m) + 0.3
+        box = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])  # |x|, |u| <= 5
+        rows, rhs = np.vstack([rows, box]), np.concatenate([rhs, np.full(4, 5.0)])
+        vertices = []
+        for p, r in itertools.combinations(range(rows.shape[0]), 2):
+            a = rows[[p, r]]
+            if abs(np.linalg.det(a)) < 1e-12:
+                continue
+            point = np.linalg.solve(a, rhs[[p, r]])
+            if np.all(rows @ point <= rhs + 1e-9):
+                vertices.append(point[0])
+        lo, hi, ok = x_range(rows, rhs)
+        assert ok == bool(vertices)
+        if vertices:
+            assert lo == pytest.approx(min(vertices), abs=1e-9)
+            assert hi == pytest.approx(max(vertices), abs=1e-9)
+        else:
+            empty += 1
+    assert 0 < empty < 300

@@ -253,16 +253,16 @@ SWEPT_DEPTH = 12
 
 
 @kernel(inline="always")
-def _caps(h: float, gunit: FloatArray, punit: FloatArray, gcap: FloatArray,
+def _caps(span: float, gunit: FloatArray, punit: FloatArray, gcap: FloatArray,
           pcap: FloatArray) -> None:  # fmt: skip
-    """The distances to compute exactly for a piece of length h, per group (gunit: its
-    spheres' largest delta over the segment) and per pair (punit: its delta): beyond four
-    times its delta a distance cannot decide the piece's proof, nor the next (twice as
-    long) one's."""
+    """The distances to compute exactly, per group (gunit: its spheres' largest delta over
+    the segment) and per pair (punit: its delta), for the proofs that read them over at
+    most ``span`` of the segment: a distance beyond span x its delta decides none of them
+    (a capped one still proves its sphere cannot reach an obstacle within span)."""
     for g in range(gunit.shape[0]):
-        gcap[g] = min(4.0 * h * gunit[g] + 1e-9, SWEPT_CAP)
+        gcap[g] = min(span * gunit[g] + 1e-9, SWEPT_CAP)
     for t in range(punit.shape[0]):
-        pcap[t] = min(4.0 * h * punit[t] + 1e-9, SWEPT_CAP)
+        pcap[t] = min(span * punit[t] + 1e-9, SWEPT_CAP)
 
 
 @kernel
@@ -315,7 +315,7 @@ def chain_segment_clear(
                 acc += abs(dq[j]) * reach[s, j]
             most = max(most, acc)
         punit[t] = most
-    _caps(1.0, gunit, punit, gcap, pcap)
+    _caps(1.0, gunit, punit, gcap, pcap)  # (the start's distances serve pieces of <= 1)
     if chain_sphere_distances(fk_frames, types, qa, coll, gcap, pcap, da, pa) < 0.0:
         return False
     q = np.empty(n)
@@ -334,7 +334,7 @@ def chain_segment_clear(
         tb = ta + h
         for j in range(n):
             q[j] = qa[j] + tb * dq[j]
-        _caps(h, gunit, punit, gcap, pcap)
+        _caps(2.0 * h, gunit, punit, gcap, pcap)  # (this piece's and the next, twice as long)
         hit = chain_sphere_distances(fk_frames, types, q, coll, gcap, pcap, db, pb) < 0.0
         proven = not hit
         if proven and h > hca:

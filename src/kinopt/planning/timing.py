@@ -27,8 +27,8 @@ interpolation, much closer to the continuous limits than collocation at one end)
 **The algorithm.** A backward pass computes each gridpoint's controllable set
 :math:`K_i = [\underline x_i, \overline x_i]` (the x from which some admissible u reaches
 :math:`K_{i+1}`; :math:`K_N = \{0\}`, rest at the end), each bound a two-variable linear
-program in (x, u) solved exactly by its vertices; a forward pass from :math:`x_0 = 0` takes
-the largest admissible u that stays controllable. The time of an interval is
+program in (x, u) solved exactly by eliminating u (:func:`x_range`); a forward pass from
+:math:`x_0 = 0` takes the largest admissible u that stays controllable. The time of an interval is
 :math:`2 \Delta_i / (\sqrt{x_i} + \sqrt{x_{i+1}})`. The parameterization is time-optimal for
 the gridded problem; between gridpoints the limits hold to the grid's accuracy, and
 :meth:`Trajectory.limit_ratios` measures them on the samples. No jerk limit is imposed.
@@ -209,39 +209,71 @@ def _limit(value: Any, n: int, name: str) -> FloatArray:
     return arr
 
 
+@kernel
 def _deviation(points: FloatArray, w: FloatArray) -> float:
     """The largest distance of the points from the polyline through w [rad or m]."""
-    a, b = w[:-1], w[1:]
-    ab = b - a
-    t = np.einsum("psj,sj->ps", points[:, None] - a[None], ab) / np.einsum("sj,sj->s", ab, ab)
-    near = a[None] + np.clip(t, 0.0, 1.0)[..., None] * ab[None]
-    return float(np.linalg.norm(points[:, None] - near, axis=2).min(axis=1).max())
+    n = w.shape[1]
+    worst = 0.0
+    for p in range(points.shape[0]):
+        best = np.inf
+        for k in range(w.shape[0] - 1):
+            num, den = 0.0, 0.0
+            for j in range(n):
+                e = w[k + 1, j] - w[k, j]
+                num += (points[p, j] - w[k, j]) * e
+                den += e * e
+            t = min(1.0, max(0.0, num / den)) if den > 0.0 else 0.0
+            d = 0.0
+            for j in range(n):
+                d += (points[p, j] - w[k, j] - t * (w[k + 1, j] - w[k, j])) ** 2
+            best = min(best, d)
+        worst = max(worst, best)
+    return float(np.sqrt(worst))
 
 
 @kernel
-def _lp_extreme(rows: FloatArray, rhs: FloatArray, sign: float) -> tuple[float, bool]:
-    """The extreme (sign = 1: max, -1: min) of x over {(x, u): rows · (x, u) <= rhs}, by
-    the polygon's vertices (a bounded two-variable LP); (nan, False) if it is empty."""
+def x_range(rows: FloatArray, rhs: FloatArray) -> tuple[float, float, bool]:
+    r"""The range [lo, hi] of x over the polygon {(x, u): rows · (x, u) <= rhs}, exactly,
+    by Fourier-Motzkin elimination of u: a row with no u bounds x alone; each row bounding
+    u from above (b_p > 0) with each bounding it from below (b_r < 0) gives
+    :math:`(a_p / b_p - a_r / b_r)\, x \le c_p / b_p - c_r / b_r` (the two bounds on u
+    meet), O(m^2) in all; (nan, nan, False) if it is empty (beyond a 1e-9 relative
+    tolerance, within which the two ends are taken equal)."""
+    lo, hi = -np.inf, np.inf
     m = rows.shape[0]
-    best = -np.inf
-    found = False
     for p in range(m):
-        for r in range(p + 1, m):
-            det = rows[p, 0] * rows[r, 1] - rows[p, 1] * rows[r, 0]
-            if abs(det) < 1e-14:
+        ap, bp, cp = rows[p, 0], rows[p, 1], rhs[p]
+        if abs(bp) <= 1e-14:
+            lo, hi = _bound(ap, cp, lo, hi)
+            if lo != lo:
+                return np.nan, np.nan, False
+            continue
+        if bp < 0.0:
+            continue
+        for r in range(m):
+            br = rows[r, 1]
+            if br >= -1e-14:
                 continue
-            x = (rhs[p] * rows[r, 1] - rows[p, 1] * rhs[r]) / det
-            u = (rows[p, 0] * rhs[r] - rhs[p] * rows[r, 0]) / det
-            feasible = True
-            for k in range(m):
-                slack = rhs[k] - rows[k, 0] * x - rows[k, 1] * u
-                if slack < -1e-9 * (1.0 + abs(rhs[k])):
-                    feasible = False
-                    break
-            if feasible and sign * x > best:
-                best = sign * x
-                found = True
-    return (sign * best if found else np.nan), found
+            lo, hi = _bound(ap / bp - rows[r, 0] / br, cp / bp - rhs[r] / br, lo, hi)
+            if lo != lo:
+                return np.nan, np.nan, False
+    if lo > hi:
+        if lo - hi > 1e-9 * (1.0 + abs(hi)):
+            return np.nan, np.nan, False
+        lo = hi
+    return lo, hi, True
+
+
+@kernel(inline="always")
+def _bound(alpha: float, beta: float, lo: float, hi: float) -> tuple[float, float]:
+    """[lo, hi] cut by alpha x <= beta (nan, nan where alpha = 0 and beta < 0: empty)."""
+    if alpha > 1e-14:
+        return lo, min(hi, beta / alpha)
+    if alpha < -1e-14:
+        return max(lo, beta / alpha), hi
+    if beta < -1e-9 * (1.0 + abs(beta)):
+        return np.nan, np.nan
+    return lo, hi
 
 
 @kernel
@@ -275,9 +307,8 @@ def _topp(delta: FloatArray, d1: FloatArray, d2: FloatArray, vmax: FloatArray,
         rows[k + 1, 0], rows[k + 1, 1], rhs[k + 1] = 1.0, 0.0, xcap[i]
         rows[k + 2, 0], rows[k + 2, 1], rhs[k + 2] = 1.0, 2.0 * delta[i], hi[i + 1]
         rows[k + 3, 0], rows[k + 3, 1], rhs[k + 3] = -1.0, -2.0 * delta[i], -lo[i + 1]
-        top, ok_top = _lp_extreme(rows, rhs, 1.0)
-        bottom, ok_bottom = _lp_extreme(rows, rhs, -1.0)
-        if not (ok_top and ok_bottom):
+        bottom, top, ok = x_range(rows, rhs)
+        if not ok:
             return np.zeros(steps + 1), np.zeros(steps), False
         lo[i], hi[i] = max(bottom, 0.0), max(top, 0.0)
     x = np.zeros(steps + 1)
