@@ -31,9 +31,9 @@ import numpy as np
 
 import kinopt
 from kinopt.collision import PlanarBodies, Scene
-from kinopt.motion import build_motion
 from kinopt.optimize.hock_schittkowski import HS_PROBLEMS
 from kinopt.optimize.nlp import ConstrainedProblem
+from kinopt.planning.motion import build_motion
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
 from robots import CHAINS, urdf_path

@@ -3,7 +3,7 @@
 Seeded random instances: n = 2..10 links, limits +-3 pi/4, a start strictly inside them and a
 target that is the FK of a random configuration inside them (so reachable within the
 limits). Reports the success rate, checks that no outer iterate's path leaves the limits,
-and writes every failure to a JSON file that ``tests/test_motion_robustness.py`` replays.
+and writes every failure to a JSON file that ``tests/planning/test_motion_robustness.py`` replays.
 
     python benchmarks/robustness_motion.py [--instances 500] [--out FILE.json]
 """
@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 import kinopt
-from kinopt.motion import build_motion
+from kinopt.planning.motion import build_motion
 
 LIM = 3 * np.pi / 4
 

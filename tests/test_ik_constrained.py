@@ -15,10 +15,10 @@ from kinopt.collision import PlanarBodies, Scene
 from kinopt.collision.bodies import chain_clearance_constraints
 from kinopt.errors import KinoptError
 from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
-from kinopt.motion import build_motion
 from kinopt.optimize.ipm import ipm
 from kinopt.optimize.nlp import HISTORY_COLUMNS, kkt_residuals
 from kinopt.optimize.sqp import sqp
+from kinopt.planning.motion import build_motion
 
 METHODS = ("sqp", "ipm")
 

@@ -8,10 +8,10 @@ from kinopt.errors import KinoptError, KinoptWarning
 from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solve_ik, solve_ik_batch
 from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
-from kinopt.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.mpc import MPC, MPCCommand
 from kinopt.mpc_stack import StackMPC
-from kinopt.pathplan import plan_path
+from kinopt.planning.motion import MotionPlan, MotionProblem, build_motion, plan_motion
+from kinopt.planning.path import plan_path
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
 from kinopt.reach import ReachMap, reachability_map
 from kinopt.simulation import SimulationRecord, scripted_target, simulate

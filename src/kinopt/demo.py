@@ -20,7 +20,7 @@ from kinopt.convexity import (
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain
-from kinopt.motion import MotionPlan, build_motion, plan_motion, solve_plan_from
+from kinopt.planning.motion import MotionPlan, build_motion, plan_motion, solve_plan_from
 
 #: The seed's 4-link arm and target, and the start the demo documents.
 SEED_LENGTHS = (3.0, 2.0, 1.0, 1.0)

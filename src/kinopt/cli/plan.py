@@ -13,8 +13,8 @@ from kinopt.cli._args import add_scene_options, parse_list, scene_options
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain
-from kinopt.motion import MotionPlan, plan_motion
-from kinopt.pathplan import plan_path
+from kinopt.planning.motion import MotionPlan, plan_motion
+from kinopt.planning.path import plan_path
 
 HELP = "plan a minimum-energy motion (planar arm to a target, URDF chain to a goal)"
 DESCRIPTION = """\

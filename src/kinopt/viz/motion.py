@@ -9,7 +9,7 @@ import numpy as np
 
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
-from kinopt.motion import MotionPlan
+from kinopt.planning.motion import MotionPlan
 from kinopt.viz.planar import _figure, draw_arm, draw_scene_2d
 
 if TYPE_CHECKING:

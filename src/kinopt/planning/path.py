@@ -88,9 +88,9 @@ from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain, serial_frames
-from kinopt.motion import MotionPlan
 from kinopt.optimize._dense import cholesky_apply, cholesky_factor
 from kinopt.optimize.outer import OuterHistory
+from kinopt.planning.motion import MotionPlan
 from kinopt.planning.sampling import (
     MAX_NODES,
     RESOLUTION,

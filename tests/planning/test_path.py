@@ -16,7 +16,7 @@ import kinopt
 from kinopt import KinoptError, Status
 from kinopt.collision import ChainBodies, Scene
 from kinopt.collision.swept import chain_reach, chain_segment_clear
-from kinopt.pathplan import block_tridiagonal_solve, chain_penalty, path_merit, planar_penalty
+from kinopt.planning.path import block_tridiagonal_solve, chain_penalty, path_merit, planar_penalty
 
 MARGIN = 0.01
 

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 import kinopt
-from kinopt.motion import build_motion
+from kinopt.planning.motion import build_motion
 
 LIM = 3 * np.pi / 4
-DATA = Path(__file__).parent / "data"
+DATA = Path(__file__).parents[1] / "data"
 
 
 def _instance(rng: np.random.Generator) -> dict:
