@@ -207,7 +207,10 @@ def test_a_moveit_planning_scene_is_read_with_its_poses(tmp_path) -> None:
          " primitive_poses: [{position: [0, 0, 0]}]}]}", r"\('c'\).primitives\[0\].type must be"),
         ("world: {collision_objects: [{id: b, primitives: [{type: box, dimensions: [1, 1]}],"
          " primitive_poses: [{position: [0, 0, 0]}]}]}", "needs 3 positive dimensions"),
-        ("world: {collision_objects: [{id: m, meshes: [{}], mesh_poses: [{}]}]}", "has meshes"),
+        ("world: {collision_objects: [{id: m, meshes: [{}], mesh_poses: [{}]}]}",
+         r"\('m'\).meshes\[0\] must be a shape_msgs/Mesh"),
+        ("world: {collision_objects: [{id: n, meshes: [{}], mesh_poses: []}]}",
+         "one mesh_poses entry per mesh"),
         ("world: {collision_objects: [{id: p, primitives: [{type: sphere, dimensions: [1]}],"
          " primitive_poses: []}]}", "one primitive_poses entry per primitive"),
         ("world: {collision_objects: [{id: q, primitives: [{type: sphere, dimensions: [1]}],"
@@ -223,3 +226,79 @@ def test_bad_moveit_scenes_name_the_object(tmp_path, text, match) -> None:
         Scene.from_moveit(path)
     with pytest.raises(KinoptError, match="cannot be read"):
         Scene.from_moveit(tmp_path / "missing.yaml")
+
+
+def _box_mesh(size):
+    import trimesh
+
+    return trimesh.creation.box(extents=size)
+
+
+def _inside_box(points, center, rot, size):
+    local = (np.asarray(points) - center) @ rot
+    return np.all(np.abs(local) <= 0.5 * np.asarray(size) + 1e-9, axis=-1)
+
+
+def _check_enclosure(scene, mesh, center, rot, size) -> None:
+    """Every sphere centred in the box, none reaching more than 5 mm beyond it (radius less
+    its centre's depth), every vertex of the mesh inside some sphere."""
+    c, r = scene.rows[:, 1:4], scene.rows[:, 4]
+    assert len(scene) > 1 and np.all(scene.rows[:, 0] == scene.rows[0, 0])
+    assert np.all(_inside_box(c, center, rot, size))
+    depth = np.min(0.5 * np.asarray(size) - np.abs((c - center) @ rot), axis=1)
+    assert np.all(r - depth <= 0.005 + 1e-9)
+    d, _ = scene.distances(mesh.vertices @ rot.T + center)
+    assert np.all(d.min(axis=1) <= 1e-9)
+
+
+def test_a_mesh_obstacle_is_enclosed_by_spheres_within_its_protrusion(tmp_path) -> None:
+    """Issue 33: a mesh obstacle (an STL file, placed by center and rotation; or given inline
+    by vertices and faces) becomes spheres that hold every vertex, none reaching more than
+    5 mm beyond the mesh; a scene file's relative path is its folder's."""
+    size = np.array([0.3, 0.2, 0.1])
+    mesh = _box_mesh(size)
+    mesh.export(tmp_path / "part.stl")
+    rot = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    center = np.array([0.5, 0.1, 0.3])
+    pose = {"center": center.tolist(), "rotation": rot.tolist()}
+    scene = Scene([{"type": "mesh", "path": str(tmp_path / "part.stl"), **pose}])
+    _check_enclosure(scene, mesh, center, rot, size)
+    inline = Scene([{"type": "mesh", "vertices": mesh.vertices.tolist(),
+                     "faces": mesh.faces.tolist(), **pose}])  # fmt: skip
+    _check_enclosure(inline, mesh, center, rot, size)
+    (tmp_path / "scene.json").write_text(json.dumps({"obstacles": [
+        {"type": "mesh", "path": "part.stl", **pose}]}))  # fmt: skip
+    np.testing.assert_array_equal(Scene.load(tmp_path / "scene.json").rows, scene.rows)
+
+
+def test_a_moveit_mesh_becomes_a_mesh_obstacle(tmp_path) -> None:
+    mesh = _box_mesh([0.2, 0.2, 0.2])
+    verts = ", ".join(f"{{x: {x}, y: {y}, z: {z}}}" for x, y, z in mesh.vertices)
+    tris = ", ".join(f"{{vertex_indices: [{a}, {b}, {c}]}}" for a, b, c in mesh.faces)
+    (tmp_path / "scene.yaml").write_text(
+        "world: {collision_objects: [{id: crate, pose: {position: [1, 0, 0]}, meshes: "
+        f"[{{vertices: [{verts}], triangles: [{tris}]}}], mesh_poses: "
+        "[{position: [0, 0, 0.5]}]}]}"
+    )
+    scene = Scene.from_moveit(tmp_path / "scene.yaml")
+    assert scene.obstacles[0]["type"] == "mesh" and scene.obstacles[0]["name"] == "crate"
+    assert np.all(_inside_box(scene.rows[:, 1:4], [1.0, 0.0, 0.5], np.eye(3), [0.2] * 3))
+    d, _ = scene.distances([[1.0, 0.0, 0.6]])  # the top face's centre
+    assert d.min() <= 0.0
+
+
+@pytest.mark.parametrize(
+    ("obstacle", "match"),
+    [
+        ({"type": "mesh"}, r"obstacles\[0\] \(mesh\) needs a 'path'"),
+        ({"type": "mesh", "path": "/no/such/part.stl"}, "is not a file"),
+        ({"type": "mesh", "vertices": [[0, 0, 0]], "faces": [[0, 1, 2]]}, "in range"),
+        ({"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "faces": [[0, 1, 2]],
+          "scale": -1}, r"scale must be one positive number"),
+        ({"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "faces": [[0, 1, 2]],
+          "rotation": [[1, 0], [0, 1]]}, "rotation must be a 3x3"),
+    ],
+)
+def test_bad_mesh_obstacles_are_named(obstacle, match) -> None:
+    with pytest.raises(KinoptError, match=match):
+        Scene([obstacle])

@@ -204,6 +204,26 @@ def test_plan_around_a_sphere_is_collision_free_for_coal(panda, bodies, blocked)
     assert dist >= MARGIN and name in plan.message
 
 
+def test_plan_around_a_mesh_obstacle_is_collision_free_for_coal(panda, bodies, blocked,
+                                                                tmp_path) -> None:  # fmt: skip
+    """Issue 33: a mesh obstacle (a 16 cm cube as an STL file, where the blocking ball was)
+    is planned around; coal, given the same cube as a box, finds every stage clear."""
+    import trimesh
+
+    _, qa, qb = blocked
+    centre = panda.fk(0.5 * (qa + qb))[:3, 3]
+    trimesh.creation.box(extents=[0.16, 0.16, 0.16]).export(tmp_path / "cube.stl")
+    scene = Scene([{"type": "mesh", "path": str(tmp_path / "cube.stl"),
+                    "center": centre.tolist()}])  # fmt: skip
+    cube = [{"type": "box", "center": centre.tolist(), "size": [0.16, 0.16, 0.16]}]
+    assert _clear(bodies, scene, qa) and _clear(bodies, scene, qb)
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, budget=None)
+    assert plan.success, plan.message
+    for a, b in itertools.pairwise(plan.path):
+        for t in (0.0, 0.25, 0.5, 0.75):
+            assert panda_clearance(a + t * (b - a), cube) >= 0.0
+
+
 def _grasp_scene(bodies: ChainBodies, q: np.ndarray, gap: float) -> Scene:
     """A 5 cm ball beyond the hand at q (outward from the base), ``gap`` [m] from the
     nearest collision sphere."""

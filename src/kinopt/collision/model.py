@@ -265,8 +265,8 @@ class _SphereCache:
     Panda link takes seconds: once per machine). Unreadable entries are fitted again; an
     unwritable folder is said once on stderr and the fits stay in memory."""
 
-    def __init__(self, robot_name: str) -> None:
-        self.robot_name = robot_name
+    def __init__(self, what: str) -> None:
+        self.what = what  # (what is fitted, for the message: "panda.urdf's links")
         self.folder = sphere_cache_dir()
 
     @staticmethod
@@ -303,11 +303,73 @@ def _fitted(shapes: list[Shape], protrusion: float, pad: float, cache: _SphereCa
     hit = cache.get(key)
     if hit is not None:
         return hit
-    say(f"fitting collision spheres to {cache.robot_name}'s links (once per machine: kept in "
-        f"{cache.folder})", once=f"fit {cache.robot_name}")  # fmt: skip
+    say(f"fitting collision spheres to {cache.what} (once per machine: kept in "
+        f"{cache.folder})", once=f"fit {cache.what}")  # fmt: skip
     fit = fit_spheres([s for _, make in shapes for s in make()], protrusion)
     cache.put(key, fit)
     return fit
+
+
+# A scene's mesh obstacle is enclosed by spheres reaching at most this far beyond it [m],
+# fitted with this pad (every surface point within it of a sample) [m].
+MESH_PROTRUSION = 0.005
+MESH_PAD = 0.002
+# The most spheres a mesh obstacle may become.
+MESH_SPHERES = 5000
+
+
+def mesh_obstacle_spheres(ob: dict[str, Any], where: str) -> tuple[FloatArray, FloatArray]:
+    """The spheres (centres (k, 3) in the mesh's own frame, radii (k,)) [m] that enclose a
+    scene's mesh obstacle (:class:`~kinopt.Scene`, ``{"type": "mesh", "path": FILE}`` or
+    ``"vertices"`` and ``"faces"``, optional ``"scale"`` and ``"protrusion"``): every point
+    of its surface inside them, none reaching more than the protrusion (MESH_PROTRUSION)
+    beyond it (the robot's fitter, :mod:`~kinopt.collision.spherefit`; kept on disk once
+    per machine). KinoptError naming ``where`` for a missing or unreadable mesh."""
+    import trimesh
+
+    protrusion = as_positive_float(ob.get("protrusion", MESH_PROTRUSION), f"{where}.protrusion")
+    scale = None
+    if ob.get("scale") is not None:
+        try:
+            scale = np.broadcast_to(np.asarray(ob["scale"], dtype=np.float64), (3,)).copy()
+        except (TypeError, ValueError):
+            scale = np.full(3, np.nan)
+        if not (np.isfinite(scale).all() and (scale > 0).all()):
+            raise KinoptError(f"{where}.scale must be one positive number or three, got "
+                              f"{ob['scale']!r}")  # fmt: skip
+    shown = None if scale is None else scale.tolist()
+    if "path" in ob:
+        file = Path(str(ob["path"]))
+        if not file.is_file():
+            raise KinoptError(f"{where}.path {str(file)!r} is not a file")
+        digest = hashlib.sha256(file.read_bytes()).hexdigest()
+        mesh = _read_mesh(file, scale)
+    elif "vertices" in ob and "faces" in ob:
+        try:
+            v = np.asarray(ob["vertices"], dtype=np.float64)
+            f = np.asarray(ob["faces"], dtype=np.int64)
+        except (TypeError, ValueError):
+            v, f = np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
+        if (v.ndim != 2 or v.shape[1] != 3 or not np.isfinite(v).all() or f.ndim != 2
+                or f.shape[1] != 3 or f.shape[0] == 0 or f.min() < 0
+                or f.max() >= v.shape[0]):  # fmt: skip
+            raise KinoptError(f"{where} needs finite vertices (k, 3) and faces (m, 3) of "
+                              "vertex indices in range")  # fmt: skip
+        digest = hashlib.sha256(v.tobytes() + f.tobytes()).hexdigest()
+        mesh = trimesh.Trimesh(v, f, process=False)
+        if scale is not None:
+            mesh.apply_scale(scale)
+    else:
+        raise KinoptError(f"{where} (mesh) needs a 'path', or 'vertices' and 'faces'")
+    shape: Shape = (f"obstacle mesh {digest} {shown}",
+                    partial(mesh_solids, mesh, MESH_PAD))  # fmt: skip
+    centers, radii, _ = _fitted([shape], protrusion, MESH_PAD,
+                                _SphereCache("the scene's mesh obstacles"))  # fmt: skip
+    if radii.shape[0] > MESH_SPHERES:
+        raise KinoptError(f"{where} needs {radii.shape[0]} spheres (more than {MESH_SPHERES}: "
+                          "it is large, or flat or thin, for the 2 mm sampling); give it as "
+                          "boxes, or a point cloud")  # fmt: skip
+    return centers, radii
 
 
 def _srdf_disabled(srdf: str | Path) -> set[frozenset[str]]:
@@ -346,7 +408,7 @@ def build_collision_model(
 
     path = Path(urdf)
     model = load_urdf(path).robot
-    cache = _SphereCache(path.name)
+    cache = _SphereCache(f"{path.name}'s links")
     wanted = None if links is None else set(links)
     names: list[str] = []
     centers: list[FloatArray] = []

@@ -12,9 +12,12 @@ become obstacles:
 - ``sphere``: (radius,);
 - ``cylinder``: (height, radius), its axis the pose's z.
 
+Meshes (``shape_msgs/Mesh``: ``vertices`` as x, y, z and ``triangles`` as
+``vertex_indices``, one ``mesh_poses`` entry each) become mesh obstacles.
+
 Each obstacle keeps its object's ``id`` as ``name``. Objects are assumed to be given in the
 robot's base frame (MBM's ``world`` frame is the Panda's ``panda_link0``). A file may also be a
-bare list of collision objects, or one object. Cones and meshes are refused by name.
+bare list of collision objects, or one object. Cones are refused by name.
 """
 
 from __future__ import annotations
@@ -42,7 +45,7 @@ def moveit_obstacles(data: Any, *, where: str = "MoveIt scene") -> list[dict[str
     if isinstance(data, dict) and "world" in data:
         world = data["world"] or {}
         objects = world.get("collision_objects", []) if isinstance(world, dict) else None
-    elif isinstance(data, dict) and "primitives" in data:
+    elif isinstance(data, dict) and ("primitives" in data or "meshes" in data):
         objects = [data]
     else:
         objects = data
@@ -77,9 +80,6 @@ def _object_obstacles(obj: Any, where: str) -> list[dict[str, Any]]:
     name = str(obj.get("id", ""))
     if name:
         where = f"{where} ({name!r})"
-    if obj.get("meshes"):
-        raise KinoptError(f"{where} has meshes; kinopt reads only primitive shapes (box, "
-                          "sphere, cylinder) from MoveIt scenes")  # fmt: skip
     prims, poses = obj.get("primitives") or [], obj.get("primitive_poses") or []
     if not isinstance(prims, list) or not isinstance(poses, list) or len(prims) != len(poses):
         raise KinoptError(f"{where} needs one primitive_poses entry per primitive, got "
@@ -113,6 +113,24 @@ def _object_obstacles(obj: Any, where: str) -> list[dict[str, Any]]:
         else:  # (height, radius), as shape_msgs/SolidPrimitive orders them
             ob |= {"length": float(dims[0]), "radius": float(dims[1]), "rotation": rot.tolist()}
         out.append(ob)
+    meshes, mesh_poses = obj.get("meshes") or [], obj.get("mesh_poses") or []
+    if not isinstance(meshes, list) or not isinstance(mesh_poses, list) or (
+            len(meshes) != len(mesh_poses)):  # fmt: skip
+        raise KinoptError(f"{where} needs one mesh_poses entry per mesh")
+    for k, (mesh, pose) in enumerate(zip(meshes, mesh_poses, strict=True)):
+        at = f"{where}.meshes[{k}]"
+        rot, pos = _pose(pose, f"{where}.mesh_poses[{k}]")
+        rot, pos = base_rot @ rot, base_rot @ pos + base_pos
+        try:
+            vertices = [[float(v["x"]), float(v["y"]), float(v["z"])] if isinstance(v, dict)
+                        else [float(c) for c in v] for v in mesh["vertices"]]  # fmt: skip
+            faces = [list(t["vertex_indices"]) if isinstance(t, dict) else list(t)
+                     for t in mesh["triangles"]]  # fmt: skip
+        except (KeyError, TypeError, ValueError):
+            raise KinoptError(f"{at} must be a shape_msgs/Mesh: vertices (x, y, z) and "
+                              "triangles (vertex_indices)") from None  # fmt: skip
+        out.append({"type": "mesh", "vertices": vertices, "faces": faces,
+                    "center": pos.tolist(), "rotation": rot.tolist(), "name": name})  # fmt: skip
     return out
 
 

@@ -205,6 +205,14 @@ class Scene:
     - ``{"type": "halfspace", "normal": [nx, ny, nz], "offset": d}``: the obstacle is
       n.x <= d (n points into free space)
     - ``{"type": "points", "points": [[x, y, z], ...], "radius": r}`` (becomes spheres)
+    - ``{"type": "mesh", "path": "part.stl"}`` (STL, OBJ, DAE, PLY, ... as trimesh reads
+      them; a relative path is the scene file's folder's when read by :meth:`load`), or
+      ``"vertices": [[x, y, z], ...], "faces": [[i, j, k], ...]``; optional ``"scale"``
+      (one factor or three), ``"center"`` and ``"rotation"`` (its pose), ``"protrusion"``:
+      it becomes the spheres that enclose its surface, none reaching more than the
+      protrusion (5 mm) beyond it (fitted once per machine,
+      :func:`~kinopt.collision.model.mesh_obstacle_spheres`). Like a point cloud, it is a
+      surface: a body wholly inside a closed mesh is not seen.
 
     All lengths in metres. ``rows`` is the compiled form (one row of 16 numbers each).
     """
@@ -254,7 +262,27 @@ class Scene:
         data = read_json(path, "scene")
         if not isinstance(data, dict) or not isinstance(data.get("obstacles"), list):
             raise KinoptError(f"scene {str(path)!r} must be {{'obstacles': [...]}}")
-        return cls(list(data["obstacles"]))
+        folder = Path(path).parent
+        obstacles = [
+            {**ob, "path": str(folder / ob["path"])}
+            if isinstance(ob, dict) and ob.get("type") == "mesh" and "path" in ob
+            and not Path(str(ob["path"])).is_absolute() else ob
+            for ob in data["obstacles"]
+        ]  # fmt: skip
+        return cls(obstacles)
+
+
+def _rotation(ob: dict[str, Any], where: str) -> FloatArray:
+    """An obstacle's ``rotation`` (3, 3) (the identity where it has none), checked."""
+    try:
+        rot = np.asarray(ob.get("rotation", np.eye(3)), dtype=np.float64)
+    except (TypeError, ValueError):
+        rot = np.full((3, 3), np.nan)
+    if (rot.shape != (3, 3) or not np.isfinite(rot).all()
+            or not np.allclose(rot @ rot.T, np.eye(3), atol=1e-9)
+            or not np.linalg.det(rot) > 0.0):  # fmt: skip
+        raise KinoptError(f"{where}.rotation must be a 3x3 rotation matrix")
+    return rot
 
 
 def _rows(ob: Any, where: str) -> list[FloatArray]:
@@ -268,6 +296,15 @@ def _rows(ob: Any, where: str) -> list[FloatArray]:
             row[1:4] = as_vector(ob["center"], f"{where}.center", 3)
             row[4] = as_positive_float(ob["radius"], f"{where}.radius")
             return [row]
+        if kind == "mesh":
+            from kinopt.collision.model import mesh_obstacle_spheres
+
+            rot = _rotation(ob, where)
+            at = as_vector(ob.get("center", [0.0, 0.0, 0.0]), f"{where}.center", 3)
+            centers, radii = mesh_obstacle_spheres(ob, where)
+            world = centers @ rot.T + at
+            return [np.r_[SPHERE, c, r, np.zeros(ROW - 5)] for c, r in zip(world, radii,
+                                                                           strict=True)]
         if kind == "points":
             pts = np.asarray(ob["points"], dtype=np.float64)
             if pts.ndim != 2 or pts.shape[1] != 3 or not np.isfinite(pts).all():
@@ -277,12 +314,7 @@ def _rows(ob: Any, where: str) -> list[FloatArray]:
         if kind in ("box", "cylinder"):
             row[0] = BOX if kind == "box" else CYLINDER
             row[1:4] = as_vector(ob["center"], f"{where}.center", 3)
-            rot = np.asarray(ob.get("rotation", np.eye(3)), dtype=np.float64)
-            if (rot.shape != (3, 3) or not np.isfinite(rot).all()
-                    or not np.allclose(rot @ rot.T, np.eye(3), atol=1e-9)
-                    or not np.linalg.det(rot) > 0.0):  # fmt: skip
-                raise KinoptError(f"{where}.rotation must be a 3x3 rotation matrix")
-            row[4:13] = rot.ravel()
+            row[4:13] = _rotation(ob, where).ravel()
         if kind == "cylinder":
             row[13] = as_positive_float(ob["radius"], f"{where}.radius")
             row[14] = 0.5 * as_positive_float(ob["length"], f"{where}.length")
@@ -313,6 +345,6 @@ def _rows(ob: Any, where: str) -> list[FloatArray]:
     except KeyError as exc:
         raise KinoptError(f"{where} ({kind}) is missing {exc.args[0]!r}") from None
     raise KinoptError(
-        f"{where}.type must be one of sphere, box, cylinder, capsule, halfspace, points; "
+        f"{where}.type must be one of sphere, box, cylinder, capsule, halfspace, points, mesh; "
         f"got {kind!r}"
     )

@@ -305,21 +305,27 @@ def _tighten(points: FloatArray, pad: float, centers: FloatArray, radii: FloatAr
              bounds: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:  # fmt: skip
     """Shrink each sphere (last first) to the farthest sample only it covers (+ pad); drop
     those that cover none. A smaller radius lowers its protrusion bound by as much."""
-    dist = np.linalg.norm(points[None, :, :] - centers[:, None, :], axis=2)  # (k, P)
-    covers = dist <= (radii - pad)[:, None] + 1e-12
-    count = covers.sum(axis=0)
+    tree = _tree(points)
+    members, dists = [], []  # each sphere's covered samples and their distances
+    for c, r in zip(centers, radii, strict=True):
+        near = np.asarray(tree.query_ball_point(c, r - pad + 1e-9), dtype=np.intp)
+        d = np.linalg.norm(points[near] - c, axis=1)
+        keep = d <= r - pad + 1e-12
+        members.append(near[keep])
+        dists.append(d[keep])
+    count = np.zeros(points.shape[0], dtype=np.int64)
+    for m in members:
+        count[m] += 1
     alive = np.ones(len(radii), dtype=bool)
     for i in reversed(range(len(radii))):
-        only = covers[i] & (count == 1)
+        m, d = members[i], dists[i]
+        only = count[m] == 1
         if not only.any():
             alive[i] = False
-            count -= covers[i]
-            covers[i] = False
+            count[m] -= 1
             continue
-        new = float(dist[i, only].max()) + pad
+        new = float(d[only].max()) + pad
         bounds[i] -= radii[i] - new
         radii[i] = new
-        still = dist[i] <= new - pad + 1e-12
-        count -= covers[i] & ~still
-        covers[i] &= still
+        count[m[d > new - pad + 1e-12]] -= 1
     return centers[alive], radii[alive], bounds[alive]
