@@ -60,6 +60,7 @@ from typing import Any
 
 import numpy as np
 
+from kinopt._intrinsics import monotonic_ns
 from kinopt._jit import kernel, solve_clock
 from kinopt._validate import (
     FloatArray,
@@ -426,11 +427,13 @@ def _fix_bound_variables(
 def gauss_newton_path(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, penalty: Any, pargs: Any,
     mu: float, sample_k: np.ndarray, sample_t: FloatArray, sample_need: FloatArray,
-    lower: FloatArray, upper: FloatArray, max_iter: int, rtol: float,
+    lower: FloatArray, upper: FloatArray, max_iter: int, rtol: float, budget_ns: int,
 ) -> tuple[int, int, float, float]:  # fmt: skip
     """Minimize M(x) for one mu in place (module text), until a step lowers M by at most
-    rtol (1 + M). Returns (iterations, merit evaluations, M, smallest sample slack [m]:
-    >= 0 where every sample is as clear as it asks)."""
+    rtol (1 + M), or ``budget_ns`` [ns] of the monotonic clock have passed (0: no limit).
+    Returns (iterations, merit evaluations, M, smallest sample slack [m]: >= 0 where every
+    sample is as clear as it asks)."""
+    began = monotonic_ns()
     n = qa.shape[0]
     free = s - 1
     size = free * n
@@ -449,6 +452,8 @@ def gauss_newton_path(
     ft, nt = f, near
     it = 0
     while it < max_iter:
+        if budget_ns > 0 and monotonic_ns() - began > budget_ns:
+            break
         it += 1
         for i in range(size):
             rhs[i] = -g[i]
@@ -495,23 +500,23 @@ def gauss_newton_path(
 def chain_path_solve(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, pargs: Any, mu: float,
     sample_k: np.ndarray, sample_t: FloatArray, sample_need: FloatArray, lower: FloatArray,
-    upper: FloatArray, max_iter: int, rtol: float,
+    upper: FloatArray, max_iter: int, rtol: float, budget_ns: int,
 ) -> tuple[int, int, float, float]:  # fmt: skip
     """:func:`gauss_newton_path` with :func:`chain_penalty` (a cached entry: no function
     reaches it as an argument, see :mod:`kinopt._jit`)."""
     return gauss_newton_path(x, qa, qb, s, chain_penalty, pargs, mu, sample_k, sample_t,
-                             sample_need, lower, upper, max_iter, rtol)  # fmt: skip
+                             sample_need, lower, upper, max_iter, rtol, budget_ns)  # fmt: skip
 
 
 @kernel
 def planar_path_solve(
     x: FloatArray, qa: FloatArray, qb: FloatArray, s: int, pargs: Any, mu: float,
     sample_k: np.ndarray, sample_t: FloatArray, sample_need: FloatArray, lower: FloatArray,
-    upper: FloatArray, max_iter: int, rtol: float,
+    upper: FloatArray, max_iter: int, rtol: float, budget_ns: int,
 ) -> tuple[int, int, float, float]:  # fmt: skip
     """:func:`gauss_newton_path` with :func:`planar_penalty` (the same for a planar arm)."""
     return gauss_newton_path(x, qa, qb, s, planar_penalty, pargs, mu, sample_k, sample_t,
-                             sample_need, lower, upper, max_iter, rtol)  # fmt: skip
+                             sample_need, lower, upper, max_iter, rtol, budget_ns)  # fmt: skip
 
 
 def plan_path(
@@ -552,7 +557,7 @@ def plan_path(
             clear configuration); it stops at the first ``best_of`` successes and returns
             the lowest-energy one.
         budget: wall-clock budget [s] of the search (the straight line's solve may use
-            FIRST_SHARE of it, the seeded starts the rest; read between penalty weights;
+            FIRST_SHARE of it, the seeded starts the rest; read between Gauss-Newton steps;
             time spent loading or compiling kernels is not counted); None: no limit.
         seed: seed of the random starts.
         endpoint_tolerance: how far [rad or m] q_start and q_goal may lie beyond a limit
@@ -829,9 +834,10 @@ class _PathSearch:
             while True:
                 if deadline is not None and solve_clock() > deadline:
                     return _Attempt(x, False, rounds, nit, nfev, margins, timed_out=True)
+                left = 0 if deadline is None else max(1, int(1e9 * (deadline - solve_clock())))
                 it, ev, f, near = self.path_solve(
                     x, self.qa, self.qb, self.s, self.pargs, mu, sk, st, sn,
-                    self.lo, self.hi, GN_ITER, GN_RTOL,
+                    self.lo, self.hi, GN_ITER, GN_RTOL, left,
                 )  # fmt: skip
                 nit += it
                 nfev += ev
