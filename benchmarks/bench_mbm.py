@@ -2,10 +2,11 @@
 
 For every problem (MoveIt scene and request, as VAMP ships them): kinopt's compiled
 RRT-Connect alone (the time to a collision-free path, contact-free on the sphere model with
-a discrete check, as OMPL's), then kinopt.plan_path with its
-defaults (the Panda's fitted spheres, margin 1 cm as a preference, budget 1 s), then the
-plan's time-optimal trajectory (kinopt.planning.plan_trajectory: the URDF's velocity limits,
-each joint at full speed in 0.25 s). Every success is judged by coal on the URDF's collision
+a discrete check, as OMPL's; then with its shortcuts, as OMPL's simplifier), then
+kinopt.plan_path with its defaults (the Panda's fitted spheres, margin 1 cm as a
+preference, budget 1 s), then the plan's time-optimal trajectory
+(kinopt.planning.plan_trajectory: the URDF's velocity limits, each joint at full speed in
+0.25 s). Every success is judged by coal on the URDF's collision
 meshes at 50 points per stage (and on the trajectory's samples). Where the ``ompl`` wheel is
 installed, OMPL's RRT-Connect with its simplifier runs on the same problems with the same
 collision checker (the sphere model, contact-free). Per scene family: success, median and
@@ -74,6 +75,10 @@ def main() -> None:
         # every 0.05 rad as OMPL's): the time to a collision-free path, beside OMPL's
         free = bodies.kernel_data(scene, 0.0, True)
         vargs = validity_args(bodies, free)
+        t0 = solve_clock()  # (the same seed: the same path found, then shortened)
+        chain_rrt_connect(vargs, start, goal, chain.lower, chain.upper, STEP, RESOLUTION,
+                          MAX_NODES, 0, 0)  # fmt: skip
+        row["found_s"] = solve_clock() - t0
         t0 = solve_clock()
         found, ok = chain_rrt_connect(vargs, start, goal, chain.lower, chain.upper, STEP,
                                       RESOLUTION, MAX_NODES, 0, SHORTCUTS)  # fmt: skip
@@ -122,7 +127,8 @@ def main() -> None:
               f"{1000 * row['plan_s']:.1f} ms{judged}", flush=True)  # fmt: skip
     print(f"\n# kinopt {kinopt.__version__}, Python {platform.python_version()}, "
           f"{platform.machine()}, one process\n")  # fmt: skip
-    head = ("| family | RRT-Connect solved | RRT median / p95 ms | RRT paths coal finds "
+    head = ("| family | RRT-Connect solved | path found median / p95 ms | + shortcuts median / "
+            "p95 ms | RRT paths coal finds "
             "colliding | plan_path solved | plan median / p95 ms | + trajectory median / p95 ms "
             "| coal-colliding plans | duration median s |")  # fmt: skip
     if rrtconnect is not None:
@@ -141,8 +147,10 @@ def main() -> None:
         durations = [r["duration"] for r in ok]
         rrt = [r for r in mine if r["rrt_ok"]]
         rrt_ms = [1000 * r["rrt_s"] for r in rrt]
-        line = (f"| {family} | {len(rrt)} / {len(mine)} | {pct(rrt_ms, 50):.2f} / "
-                f"{pct(rrt_ms, 95):.2f} | {sum(r['rrt_coal'] < 0 for r in rrt)} ")
+        found_ms = [1000 * r["found_s"] for r in rrt]
+        line = (f"| {family} | {len(rrt)} / {len(mine)} | {pct(found_ms, 50):.2f} / "
+                f"{pct(found_ms, 95):.2f} | {pct(rrt_ms, 50):.2f} / {pct(rrt_ms, 95):.2f} | "
+                f"{sum(r['rrt_coal'] < 0 for r in rrt)} ")
         line += (f"| {len(ok)} / {len(mine)} | {pct(plan_ms, 50):.1f} / "
                 f"{pct(plan_ms, 95):.1f} | {pct(traj_ms, 50):.1f} / {pct(traj_ms, 95):.1f} | "
                 f"{bad} | {pct(durations, 50):.2f} |")  # fmt: skip

@@ -47,21 +47,39 @@ class MeshOracle:
         self.geom = pin.buildGeomFromUrdf(self.model, str(urdf), pin.GeometryType.COLLISION,
                                           package_dirs=[str(urdf.parent)])  # fmt: skip
         self.data, self.gdata = self.model.createData(), pin.GeometryData(self.geom)
+        self._shapes: tuple[Any, list[tuple[Any, Any]]] = (None, [])
+        for g in self.geom.geometryObjects:
+            g.geometry.computeLocalAABB()
+        self._bound = [coal.Sphere(g.geometry.aabb_radius) for g in self.geom.geometryObjects]
 
     def clearance(self, q: np.ndarray, obstacles: list[dict[str, Any]]) -> float:
         """The smallest distance [m] of the meshes at q to the obstacles (< 0: contact)."""
         qp = pin.neutral(self.model)
         qp[: len(q)] = q
         pin.updateGeometryPlacements(self.model, self.data, self.geom, self.gdata, qp)
-        shapes = [self.shape(ob) for ob in obstacles]
-        best = np.inf
+        if self._shapes[0] is not obstacles:  # (one scene's shapes, built once)
+            self._shapes = (obstacles, [self.shape(ob) for ob in obstacles])
+        request = coal.DistanceRequest()
+        # each mesh's bounding sphere first (a lower bound on its distance); the meshes in
+        # the order of their bounds, until a bound reaches the smallest distance found: the
+        # exact minimum, without the far pairs' mesh distances
+        bounds = []
         for i, g in enumerate(self.geom.geometryObjects):
             place = self.gdata.oMg[i]
+            center = coal.Transform3s(np.eye(3), place.act(g.geometry.aabb_center))
+            for shape, at in self._shapes[1]:
+                low = coal.distance(self._bound[i], center, shape, at, request,
+                                    coal.DistanceResult())  # fmt: skip
+                bounds.append((low, i, shape, at))
+        best = np.inf
+        for low, i, shape, at in sorted(bounds, key=lambda b: b[0]):
+            if low >= best:
+                break
+            place = self.gdata.oMg[i]
             tf = coal.Transform3s(place.rotation, place.translation)
-            for shape, at in shapes:
-                res = coal.DistanceResult()
-                d = coal.distance(g.geometry, tf, shape, at, coal.DistanceRequest(), res)
-                best = min(best, d)
+            d = coal.distance(self.geom.geometryObjects[i].geometry, tf, shape, at, request,
+                              coal.DistanceResult())  # fmt: skip
+            best = min(best, d)
         return float(best)
 
     @staticmethod

@@ -116,9 +116,11 @@ MU_LAST = 1e6
 MU_EASE = 1e5
 # First penalty weight from a start that is already clear at every sample.
 MU_CLEAR_START = 1e5
-# Gauss-Newton iterations per penalty weight, and the relative decrease that ends them.
+# Gauss-Newton iterations per penalty weight, and the relative decrease that ends them
+# (1e-5: on MotionBenchMaker's problems the same energies to 0.5 % as 1e-8, in 0.7x the time;
+# a weight's solve is a step of the continuation, not the answer).
 GN_ITER = 60
-GN_RTOL = 1e-8
+GN_RTOL = 1e-5
 # Rounds of extra samples for stages the swept check cannot prove.
 DENSIFY_ROUNDS = 3
 # The default search: at most this many starts within this budget [s].
