@@ -32,6 +32,7 @@ from mbm import MeshOracle, problems
 import kinopt
 from kinopt._jit import solve_clock
 from kinopt.collision import ChainBodies, Scene
+from kinopt.errors import KinoptError
 from kinopt.models.urdf import urdf_velocity_limits
 from kinopt.planning import plan_trajectory
 from kinopt.planning.sampling import (
@@ -88,15 +89,24 @@ def main() -> None:
             row["rrt_coal"] = min(oracle.clearance(a + t * (b - a), obstacles)
                                   for a, b in itertools.pairwise(found)
                                   for t in np.linspace(0.0, 1.0, 50, endpoint=False))  # fmt: skip
-        if not warm:  # a first solve loads the kernels (not timed)
-            kinopt.plan_path(chain, start, goal, scene=scene, collision=bodies)
-            warm = True
-        t0 = solve_clock()
-        plan = kinopt.plan_path(chain, start, goal, scene=scene, collision=bodies)
-        t1 = solve_clock()
-        row["ok"] = float(plan.success)
+        # the meshes' verdict on the endpoints (every MBM problem's are collision-free)
+        row["ends_coal"] = min(oracle.clearance(start, obstacles),
+                               oracle.clearance(goal, obstacles))  # fmt: skip
+        try:
+            if not warm:  # a first solve loads the kernels (not timed)
+                kinopt.plan_path(chain, start, goal, scene=scene, collision=bodies)
+                warm = True
+            t0 = solve_clock()
+            plan: kinopt.MotionPlan | None = kinopt.plan_path(chain, start, goal, scene=scene,
+                                                              collision=bodies)  # fmt: skip
+            t1 = solve_clock()
+            outcome = "ok" if plan.success else str(plan.status)
+        except KinoptError as refused:  # (an endpoint refused as in collision)
+            plan, t1, outcome = None, solve_clock(), f"refused: {refused}"
+        row["refused"] = float(plan is None)
+        row["ok"] = float(plan is not None and plan.success)
         row["plan_s"] = t1 - t0
-        if plan.success:
+        if plan is not None and plan.success:
             traj = plan_trajectory(chain, plan.path, velocity, velocity / 0.25, scene=scene,
                                    collision=bodies, margin=0.0)  # fmt: skip
             row["traj_s"] = solve_clock() - t0
@@ -123,14 +133,15 @@ def main() -> None:
             row["ompl_wall"] = time.perf_counter() - t
         rows[family].append(row)
         judged = f", coal {1000 * row['coal']:.2f} mm" if "coal" in row else ""
-        print(f"{family} {name}: kinopt {'ok' if plan.success else plan.status} "
-              f"{1000 * row['plan_s']:.1f} ms{judged}", flush=True)  # fmt: skip
+        print(f"{family} {name}: kinopt {outcome} {1000 * row['plan_s']:.1f} ms{judged}",
+              flush=True)  # fmt: skip
     print(f"\n# kinopt {kinopt.__version__}, Python {platform.python_version()}, "
           f"{platform.machine()}, one process\n")  # fmt: skip
     head = ("| family | RRT-Connect solved | path found median / p95 ms | + shortcuts median / "
             "p95 ms | RRT paths coal finds "
             "colliding | plan_path solved | plan median / p95 ms | + trajectory median / p95 ms "
-            "| coal-colliding plans | duration median s |")  # fmt: skip
+            "| coal-colliding plans | refused endpoints (mesh-free) | duration median s |"
+            )  # fmt: skip
     if rrtconnect is not None:
         head += " OMPL solved | OMPL median / p95 ms | OMPL simplified median ms |"
     print(head)
@@ -145,6 +156,8 @@ def main() -> None:
         traj_ms = [1000 * r["traj_s"] for r in ok]
         bad = sum(r["coal"] < 0.0 for r in ok)
         durations = [r["duration"] for r in ok]
+        refused = sum(r["refused"] > 0 for r in mine)
+        free_ends = sum(r["refused"] > 0 and r["ends_coal"] >= 0.0 for r in mine)
         rrt = [r for r in mine if r["rrt_ok"]]
         rrt_ms = [1000 * r["rrt_s"] for r in rrt]
         found_ms = [1000 * r["found_s"] for r in rrt]
@@ -153,7 +166,7 @@ def main() -> None:
                 f"{sum(r['rrt_coal'] < 0 for r in rrt)} ")
         line += (f"| {len(ok)} / {len(mine)} | {pct(plan_ms, 50):.1f} / "
                 f"{pct(plan_ms, 95):.1f} | {pct(traj_ms, 50):.1f} / {pct(traj_ms, 95):.1f} | "
-                f"{bad} | {pct(durations, 50):.2f} |")  # fmt: skip
+                f"{bad} | {refused} ({free_ends}) | {pct(durations, 50):.2f} |")  # fmt: skip
         if rrtconnect is not None:
             found = [r for r in mine if r.get("ompl_ok")]
             o_ms = [1000 * r["ompl_s"] for r in found]

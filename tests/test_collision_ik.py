@@ -97,7 +97,7 @@ def test_collision_free_ik_is_collision_free_for_coal(panda, solver, bodies, rng
             # the spheres enclose the meshes: the real geometry is at least as clear
             assert panda_clearance(res.q, OBSTACLES) >= 0.01 - 1e-9
         else:
-            assert res.status in (Status.IN_COLLISION, Status.LOCAL_MINIMUM)
+            assert res.status in (Status.IN_COLLISION, Status.LOCAL_MINIMUM, Status.TIME_BUDGET)
     assert successes >= 23
 
 
@@ -116,10 +116,11 @@ def test_a_plain_solve_would_collide(panda, solver, bodies, rng) -> None:
 
 def test_target_inside_an_obstacle_is_in_collision(panda, solver) -> None:
     target = kinopt.pose([0.5, 0.25, 0.5])  # the first sphere's center
-    res = kinopt.IKSolver(panda, scene=solver.scene, margin=0.01, timeout=0.02).solve(
-        target, q0=solver.solve(kinopt.pose([0.3, 0.0, 0.6])).q
-    )
-    assert res.status is Status.IN_COLLISION and not res.success
+    q0 = solver.solve(kinopt.pose([0.3, 0.0, 0.6])).q
+    # every restart spent (a count, not a clock): IN_COLLISION is what they found
+    res = kinopt.IKSolver(panda, scene=solver.scene, margin=0.01, timeout=None,
+                          restarts=8).solve(target, q0=q0)  # fmt: skip
+    assert res.status is Status.IN_COLLISION and not res.success and res.attempts == 9
     name, dist = res.closest
     assert dist < 0.01 and name.startswith("panda_")
     assert name in res.message and "collision" in res.message
@@ -198,7 +199,8 @@ def test_planar_ik_among_circles(rng) -> None:
             ok += 1
             assert min(bodies.clearances(res.q, scene).values()) >= 0.05
     assert ok >= 39
-    inside = kinopt.solve_ik(arm, [2.0, 1.5], scene=scene, collision=bodies, margin=0.05)
+    inside = kinopt.solve_ik(arm, [2.0, 1.5], scene=scene, collision=bodies, margin=0.05,
+                             timeout=None, restarts=20)  # fmt: skip
     assert inside.status is Status.IN_COLLISION
 
 
@@ -253,3 +255,48 @@ def test_tracker_refuses_a_step_whose_motion_collides() -> None:
     np.testing.assert_array_equal(tracker.q, [0.2, 0.4])
     assert tracker.lost == 1
     assert tracker.step(arm.fk([0.25, 0.45])).success  # a small clear move is taken
+
+
+def test_a_solution_between_the_margin_and_its_buffer_is_a_success_at_once() -> None:
+    """The hinges aim at margin + 0.1 mm; a 6-joint arm's pose has isolated solutions, so an
+    IK started at one 10.05 mm clear (margin 1 cm) used to move off it to a compromise and
+    report LOCAL_MINIMUM (or search on for another branch). The repair's projection onto
+    the target keeps it: CONVERGED at q0, in the first attempt, with the default budget."""
+    from robots import CHAINS, urdf_path
+
+    _, base, tip = CHAINS["ur5"]
+    ur5 = kinopt.SerialChain.from_urdf(urdf_path("ur5"), base_link=base, tip_link=tip)
+    bodies = ChainBodies.for_chain(ur5)
+    rng = np.random.default_rng(0)
+    checked = 0
+    while checked < 4:
+        q = np.array([0.0, -1.57, 1.57, -1.57, -1.57, 0.0]) + rng.uniform(-0.8, 0.8, 6)
+        center = rng.uniform([-0.6, -0.6, 0.0], [0.6, 0.6, 0.8])
+        for _ in range(3):  # move a sphere until the arm is 10.05 mm from it
+            scene = Scene([{"type": "sphere", "center": center.tolist(), "radius": 0.05}])
+            _, dist, on_robot, on_obstacle = bodies.closest_points(q, scene, False)
+            center -= (on_obstacle - on_robot) / np.linalg.norm(on_obstacle - on_robot) * (
+                dist - 0.01005
+            )
+        scene = Scene([{"type": "sphere", "center": center.tolist(), "radius": 0.05}])
+        clear = min(bodies.clearances(q, scene, False).values())
+        if not 0.01 + 1e-6 <= clear <= 0.01 + BUFFER - 1e-6:
+            continue
+        checked += 1
+        solver = kinopt.IKSolver(ur5, scene=scene, collision=bodies, margin=0.01,
+                                 self_collision=False)  # fmt: skip
+        res = solver.solve(ur5.fk(q), q0=q)
+        assert res.success and res.attempts == 1, res.message
+        assert np.abs(res.q - q).max() < 1e-8
+        assert res.closest is not None and res.closest[1] >= 0.01
+
+
+def test_a_search_the_clock_ended_says_time_budget_with_what_it_lacked(panda, solver) -> None:
+    """The same blocked target as above, with restarts left when 20 ms are spent: the
+    status describes the budget, not the problem."""
+    target = kinopt.pose([0.5, 0.25, 0.5])
+    q0 = solver.solve(kinopt.pose([0.3, 0.0, 0.6])).q
+    timed = kinopt.IKSolver(panda, scene=solver.scene, margin=0.01, timeout=0.02)
+    res = timed.solve(target, q0=q0)
+    assert res.status is Status.TIME_BUDGET and not res.success
+    assert "time budget ran out" in res.message and "clearance" in res.message

@@ -51,7 +51,7 @@ def test_default_budget_is_a_time_budget(panda: SerialChain) -> None:
     targets[0, :3, 3] = [3.0, 0.0, 0.0]
     out = solve_ik_batch(panda, targets)
     assert out.success.tolist() == [False, True]
-    assert out.statuses[0] is Status.LOCAL_MINIMUM
+    assert out.statuses[0] is Status.TIME_BUDGET  # (the clock ended it, not the restarts)
 
 
 def test_planar_batch_and_position_only(panda: SerialChain) -> None:

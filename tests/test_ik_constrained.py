@@ -327,3 +327,14 @@ def test_panda_pose_among_spheres(method: str, panda) -> None:
     free = kinopt.IKSolver(panda, method=method, timeout=None, restarts=10)
     assert free.constrained_problem(panda.fk(q)).m == 0
     assert free.solve(panda.fk(q)).success
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_the_restart_loop_tells_the_clock_from_the_count(method: str) -> None:
+    """A target in reach but not within the limits: with restarts left when the time is
+    spent, TIME_BUDGET; with every restart spent (a count), what they found."""
+    arm = kinopt.PlanarArm([1.0, 1.0, 1.0], lower=-0.5, upper=0.5)
+    timed = kinopt.IKSolver(arm, method=method, timeout=0.02).solve([0.0, 2.5])
+    assert timed.status is kinopt.Status.TIME_BUDGET and "time budget" in timed.message
+    counted = kinopt.IKSolver(arm, method=method, timeout=None, restarts=3).solve([0.0, 2.5])
+    assert counted.status is kinopt.Status.LOCAL_MINIMUM and counted.attempts == 4

@@ -95,8 +95,11 @@ def test_time_budget_ends_the_search_and_the_message_says_so(panda) -> None:
     solver = IKSolver(panda, timeout=0.02)
     assert solver._params.restart.timeout_ns == 20_000_000
     res = solver.solve(far)
-    assert not res.success and res.status is Status.LOCAL_MINIMUM
-    assert res.attempts >= 1 and "budget" in res.message
+    assert not res.success and res.status is Status.TIME_BUDGET
+    assert res.attempts >= 1 and "time budget ran out" in res.message
+    assert "position error" in res.message  # what the best attempt lacks
+    counted = IKSolver(panda, timeout=None, restarts=5).solve(far)  # every restart spent
+    assert counted.status is Status.LOCAL_MINIMUM and counted.attempts == 6
 
 
 def test_the_result_is_lazy_but_complete(panda) -> None:

@@ -75,7 +75,7 @@ def test_all_solutions_are_distinct_and_sorted_by_distance(panda: SerialChain, r
 def test_timeout_bounds_the_restarts(panda: SerialChain) -> None:
     far = pose([5.0, 0.0, 0.0])  # outside the reach: never solved
     res = kinopt.solve_ik(panda, far, restarts=10_000, timeout=0.05, method="lm")
-    assert not res.success and res.status is Status.LOCAL_MINIMUM
+    assert not res.success and res.status is Status.TIME_BUDGET
     assert res.attempts < 10_000
 
 

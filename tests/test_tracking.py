@@ -38,7 +38,7 @@ def test_tracker_reports_a_lost_target(panda: SerialChain) -> None:
     far = panda.fk(np.array([1.5, 0.5, -1.0, -1.0, 1.0, 2.5, -1.0]))
     res = tracker.step(far)
     assert not res.success and tracker.lost == 1
-    assert res.status in (Status.TARGET_LOST, Status.LOCAL_MINIMUM)
+    assert res.status in (Status.TARGET_LOST, Status.LOCAL_MINIMUM, Status.TIME_BUDGET)
     np.testing.assert_array_equal(tracker.q, q0)  # stayed put
 
 

@@ -77,6 +77,7 @@ _DESCRIPTIONS = {
     Status.IN_COLLISION: "no collision-free solution found at the requested margin",
     Status.MOTION_IN_COLLISION: "the solution is collision-free, but the straight joint "
     "motion to it is not proven collision-free (the swept check)",
-    Status.TIME_BUDGET: "the time budget ran out; returned the best feasible command found",
+    Status.TIME_BUDGET: "the time budget ran out before the search was done; returned the "
+    "best found",
     Status.SAFE_STOP: "no feasible plan found: decelerating within the limits",
 }

@@ -54,7 +54,14 @@ from kinopt.collision.bodies import (
     planar_clearance_constraints,
 )
 from kinopt.collision.scene import ROW
-from kinopt.ik.driver import BAD_START, BAD_TARGET, Outcome, classify, settle_angles
+from kinopt.ik.driver import (
+    BAD_START,
+    BAD_TARGET,
+    Outcome,
+    budget_spent,
+    classify,
+    settle_angles,
+)
 from kinopt.ik.kernels import FAMILIES
 from kinopt.ik.result import IKResult
 from kinopt.ik.seeds import nearest_seeds
@@ -293,7 +300,8 @@ class ConstrainedIK:
         n_near = -1
         best: tuple[float, NLPResult, FloatArray] | None = None
         attempts = 0
-        while attempts < (1 if single else restarts.max_attempts):
+        most = 1 if single else restarts.max_attempts
+        while attempts < most:
             if attempts == 0:
                 x0 = q0
             else:
@@ -320,7 +328,7 @@ class ConstrainedIK:
                 break
         assert best is not None
         _, res, q = best
-        outcome = self._outcome(data, q, res, attempts, th, min_error)
+        outcome = self._outcome(data, q, res, attempts, most, th, min_error)
         history = np.zeros((res.nit + 1, 5 + model.n))
         history[:, 0] = res.history[:, 0]
         history[:, 1] = res.history[:, 1]
@@ -357,9 +365,11 @@ class ConstrainedIK:
                 return float(np.inf)
         return float(np.linalg.norm(r))
 
-    def _outcome(self, data: Any, q: FloatArray, res: NLPResult, attempts: int, th: Any,
-                 min_error: float) -> Outcome:  # fmt: skip
-        """The driver's Outcome for q, re-checked (errors, limits, clearance)."""
+    def _outcome(self, data: Any, q: FloatArray, res: NLPResult, attempts: int, most: int,
+                 th: Any, min_error: float) -> Outcome:  # fmt: skip
+        """The driver's Outcome for q, re-checked (errors, limits, clearance), classified as
+        the driver's (TIME_BUDGET where the clock ended the search before ``most``
+        attempts)."""
         s = self.solver
         r, jr = self._target_residual(data, q)
         f = 0.5 * float(r @ r)
@@ -371,6 +381,8 @@ class ConstrainedIK:
             d = s._clearance(q)
             if d and min(d.values()) < s.margin:
                 code = CODE_IN_COLLISION
+        if code != CODE_CONVERGED:
+            code = int(budget_spent(code, attempts, most))
         return Outcome(
             q, f, float(np.linalg.norm(jr.T @ r)), float(pos), float(rot), res.nit, res.nfev,
             attempts, int(res.status), code, min_error,

@@ -33,9 +33,12 @@ from kinopt.optimize.bfgs import BFGSParams, bfgs_kernel, unbounded_step
 from kinopt.optimize.lm import LMParams, LMWork, lm_kernel, lm_workspace
 from kinopt.status import (
     CODE_CONVERGED,
+    CODE_IN_COLLISION,
+    CODE_INFEASIBLE,
     CODE_LIMITS_VIOLATED,
     CODE_LOCAL_MINIMUM,
     CODE_NON_FINITE,
+    CODE_TIME_BUDGET,
     CODE_UNREACHABLE,
 )
 
@@ -49,6 +52,7 @@ __all__ = [
     "RestartParams",
     "SolveParams",
     "Thresholds",
+    "budget_spent",
     "classify",
     "drive",
     "wrap_into_limits",
@@ -179,6 +183,21 @@ def classify(
     return CODE_LOCAL_MINIMUM
 
 
+@kernel
+def budget_spent(code: int, attempts: int, max_attempts: int) -> int:
+    """The Status code of a search that did not succeed, told by how it ended: one that
+    the clock stopped before its attempts were spent (attempts < max_attempts) found no
+    stationary point, infeasibility or collision that it can stand by, so LOCAL_MINIMUM,
+    LIMITS_VIOLATED, INFEASIBLE and IN_COLLISION become TIME_BUDGET; UNREACHABLE (a bound on
+    the workspace) and NON_FINITE stay. Every IK restart loop classifies its end by this."""
+    if attempts >= max_attempts:
+        return code
+    if (code == CODE_LOCAL_MINIMUM or code == CODE_LIMITS_VIOLATED or code == CODE_INFEASIBLE
+            or code == CODE_IN_COLLISION):  # fmt: skip
+        return CODE_TIME_BUDGET
+    return code
+
+
 @kernel(inline="always")
 def _attempt(
     residual: Any,
@@ -270,6 +289,7 @@ def drive(
     x0 = q0.copy()
     best_q = q0.copy()
     best_inside = False
+    best_accepted = False
     best_error = np.inf
     best_nit = 0
     best_nfev = 0
@@ -294,8 +314,12 @@ def drive(
         )
         attempts += 1
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
+        accepted = inside and error <= thresholds.accept
         if inside and thresholds.accept < error <= REPAIR_BELOW:
             if repair(q, args, bounds.lower, bounds.upper, thresholds.accept):
+                # a success: the target met, every clearance at least the margin (the
+                # residual's hinges aim at the margin + 0.1 mm and may still be nonzero)
+                accepted = True
                 settle_angles(q, bounds)
                 r = np.empty(m)
                 jac = np.empty((m, n))
@@ -305,9 +329,11 @@ def drive(
         if (
             attempts == 1
             or (inside and not best_inside)
-            or (inside == best_inside and error < best_error)
+            or (accepted and not best_accepted)
+            or (inside == best_inside and accepted == best_accepted and error < best_error)
         ):
             best_q[:] = q
+            best_accepted = accepted
             best_inside = inside
             best_error = error
             best_nit = nit
@@ -315,7 +341,7 @@ def drive(
             best_code = code
             if attempts > 1:
                 history[: nit + 1] = spare[: nit + 1]
-        if best_inside and best_error <= thresholds.accept:
+        if best_accepted:
             break
     if best_inside and best_error <= thresholds.accept and best_error > thresholds.polish:
         # Polish a success towards machine precision (the attempt may have stopped early on
@@ -344,6 +370,8 @@ def drive(
         gnorm += g[k] * g[k]
     pos, rot = errors(r, args)
     status = classify(best_inside, pos, rot, f, best_code, thresholds)
+    if status != CODE_CONVERGED and not best_accepted:
+        status = budget_spent(status, attempts, restart.max_attempts)
     return Outcome(
         best_q,
         f,

@@ -31,6 +31,7 @@ from kinopt.ik.driver import (
     Outcome,
     SolveParams,
     Thresholds,
+    budget_spent,
     drive,
 )
 from kinopt.ik.repair import clearance_repair, no_repair
@@ -281,10 +282,13 @@ def _start_in_collision(q0: FloatArray) -> Outcome:
 
 
 @kernel
-def _collision_status(o: Outcome, nearest: float, margin: float) -> Outcome:
+def _collision_status(o: Outcome, nearest: float, margin: float, max_attempts: int) -> Outcome:
+    """IN_COLLISION for an outcome that meets the target (or stopped) closer than the margin
+    after every attempt; TIME_BUDGET where the clock ended the search first
+    (:func:`~kinopt.ik.driver.budget_spent`)."""
     code = o.status_code
     if (code == CODE_CONVERGED or code == CODE_LOCAL_MINIMUM) and nearest < margin:
-        code = CODE_IN_COLLISION
+        code = budget_spent(CODE_IN_COLLISION, o.attempts, max_attempts)
     return Outcome(
         o.q, o.f, o.grad_norm, o.position_error, o.rotation_error, o.nit, o.nfev, o.attempts,
         o.optimizer_code, code, o.min_error,
@@ -331,7 +335,7 @@ def planar_repair(
     cap = q.shape[0] * coll[1].shape[0] + coll[0].shape[0]
     return clearance_repair(
         planar_residual, _planar_constraints, base, (base[0], coll), 2, cap, q, lower, upper,
-        accept, coll[2][1],
+        accept, coll[2][0],
     )  # fmt: skip
 
 
@@ -357,7 +361,8 @@ def _planar_collision(
         planar_collision_residual, planar_collision_objective, planar_collision_errors,
         planar_repair, args, 2 + rows, q0, target, bounds, th, params, table, history,
     )  # fmt: skip
-    return _collision_status(o, planar_clearance_rows(lengths, o.q, coll, r, jac), coll[2][0])
+    nearest = planar_clearance_rows(lengths, o.q, coll, r, jac)
+    return _collision_status(o, nearest, coll[2][0], params.restart.max_attempts)
 
 
 @kernel
@@ -435,7 +440,7 @@ def chain_repair(
     cap = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
     return clearance_repair(
         chain_residual, _chain_constraints, base, (base[0], base[1], coll), base[4], cap, q,
-        lower, upper, accept, coll[9][1],
+        lower, upper, accept, coll[9][0],
     )  # fmt: skip
 
 
@@ -461,7 +466,7 @@ def _chain_collision(
         chain_repair, args, m + rows, q0, features, bounds, thresholds, params, table, history,
     )  # fmt: skip
     nearest = chain_clearance_rows(frames, types, o.q, coll, r, jac)
-    return _collision_status(o, nearest, coll[9][0])
+    return _collision_status(o, nearest, coll[9][0], params.restart.max_attempts)
 
 
 @kernel

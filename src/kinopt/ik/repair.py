@@ -13,6 +13,12 @@ an active set of the violated linearized constraints, the target solved in what 
 free), q <- q + delta, until the target is met and every distance is at least m' (an
 exact, collision-free solution) or the iteration budget ends. It only ever replaces an
 attempt with a success.
+
+Before it, the attempt is projected onto the target alone (the same steps without the
+clearances): the hinges aim at m' = margin + 0.1 mm, so a solution between the margin and
+m' (an IK started at a solution 10.05 mm clear, with a 6-joint arm's isolated solutions)
+is a compromise for the penalty but a success for the caller, who asked for the margin;
+the projection keeps it where every distance is at least the margin.
 """
 
 from __future__ import annotations
@@ -47,14 +53,13 @@ def no_repair(
 @kernel(inline="always")
 def clearance_repair(
     target_rows: Any, constraints: Any, targs: Any, cargs: Any, m: int, cap: int,
-    q: FloatArray, lower: FloatArray, upper: FloatArray, accept: float, need: float,
+    q: FloatArray, lower: FloatArray, upper: FloatArray, accept: float, margin: float,
 ) -> bool:  # fmt: skip
     """Repair q in place (see the module text); True if it now meets the target (residual
-    norm <= accept) with every distance >= need. ``target_rows(q, targs, r, jac)`` writes
-    the m target rows; ``constraints(q, cargs, band, a, b) -> (count, nearest)`` at most cap
-    linearized constraints a dq <= b."""
+    norm <= accept) with every distance >= margin (the constraints ask for m').
+    ``target_rows(q, targs, r, jac)`` writes the m target rows; ``constraints(q, cargs,
+    band, a, b) -> (count, nearest)`` at most cap linearized constraints a dq <= b."""
     n = q.shape[0]
-    x = q.copy()
     rt = np.empty(m)
     jt = np.empty((m, n))
     ac = np.empty((cap, n))
@@ -62,37 +67,57 @@ def clearance_repair(
     dq = np.empty(n)
     lo = np.empty(n)
     hi = np.empty(n)
+    # the projection onto the target: Gauss-Newton on the target rows alone, to rounding
+    x = q.copy()
+    for _ in range(REPAIR_ITER):
+        target_rows(x, targs, rt, jt)
+        if not _step(x, rt, jt, ac, bc, 0, m, lower, upper, lo, hi, dq):
+            break
+    target_rows(x, targs, rt, jt)
+    if np.sqrt(np.sum(rt * rt)) <= accept:
+        if constraints(x, cargs, REPAIR_BAND, ac, bc)[1] >= margin:
+            q[:] = x
+            return True
+    # the repair: the clearances first, the target in what they leave free
+    x = q.copy()
     for _ in range(REPAIR_ITER + 1):
         target_rows(x, targs, rt, jt)
         count, nearest = constraints(x, cargs, REPAIR_BAND, ac, bc)
-        err = 0.0
-        for i in range(m):
-            err += rt[i] * rt[i]
-        if np.sqrt(err) <= accept and nearest >= need:
+        if np.sqrt(np.sum(rt * rt)) <= accept and nearest >= margin:
             q[:] = x
             return True
-        rows = count + m
-        a = np.empty((rows, n))
-        b = np.empty(rows)
-        a[:count] = ac[:count]
-        b[:count] = bc[:count]
-        a[count:] = jt
-        for i in range(m):
-            b[count + i] = -rt[i]
-        level_start = np.array([0, count, rows], dtype=np.int64)
-        inequality = np.zeros(rows, dtype=np.bool_)
-        inequality[:count] = True
-        for j in range(n):
-            lo[j] = lower[j] - x[j]
-            hi[j] = upper[j] - x[j]
-        # (both levels, counted at run time: a literal 2 would compile hls_solve again)
-        levels = level_start.shape[0] - 1
-        hls_solve(a, b, level_start, inequality, lo, hi, _DAMPING, _RANK_TOL, _MAX_STEP, levels,
-                  dq)  # fmt: skip
-        big = 0.0
-        for j in range(n):
-            x[j] = min(max(x[j] + dq[j], lower[j]), upper[j])
-            big = max(big, abs(dq[j]))
-        if not np.isfinite(big) or big < 1e-14:
+        if not _step(x, rt, jt, ac, bc, count, m, lower, upper, lo, hi, dq):
             break
     return False
+
+
+@kernel(inline="always")
+def _step(x: FloatArray, rt: FloatArray, jt: FloatArray, ac: FloatArray, bc: FloatArray,
+          count: int, m: int, lower: FloatArray, upper: FloatArray, lo: FloatArray,
+          hi: FloatArray, dq: FloatArray) -> bool:  # fmt: skip
+    """One step of the hierarchy (count linearized clearances above the m target rows) in
+    place on x, inside the limits; False where it is too small to go on."""
+    n = x.shape[0]
+    rows = count + m
+    a = np.empty((rows, n))
+    b = np.empty(rows)
+    a[:count] = ac[:count]
+    b[:count] = bc[:count]
+    a[count:] = jt
+    for i in range(m):
+        b[count + i] = -rt[i]
+    level_start = np.array([0, count, rows], dtype=np.int64)
+    inequality = np.zeros(rows, dtype=np.bool_)
+    inequality[:count] = True
+    for j in range(n):
+        lo[j] = lower[j] - x[j]
+        hi[j] = upper[j] - x[j]
+    # (both levels, counted at run time: a literal 2 would compile hls_solve again)
+    levels = level_start.shape[0] - 1
+    hls_solve(a, b, level_start, inequality, lo, hi, _DAMPING, _RANK_TOL, _MAX_STEP, levels,
+              dq)  # fmt: skip
+    big = 0.0
+    for j in range(n):
+        x[j] = min(max(x[j] + dq[j], lower[j]), upper[j])
+        big = max(big, abs(dq[j]))
+    return bool(np.isfinite(big) and big >= 1e-14)

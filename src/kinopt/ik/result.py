@@ -192,6 +192,20 @@ class IKResult:
                 f"(position error {err:.3g} m) has {name} at {dist:.4g} m, closer than the "
                 "margin; move the target or the obstacles, or allow more restarts"
             )
+        if status is Status.TIME_BUDGET:
+            met = err <= self.tol and self.rotation_error <= self.rotation_tol
+            lacks = [] if met else [f"position error {err:.3g} m, rotation error "
+                                    f"{self.rotation_error:.3g} rad (tol {self.tol:g} m, "
+                                    f"{self.rotation_tol:g} rad)"]  # fmt: skip
+            if self.closest is not None:
+                name, dist = self.closest
+                lacks.append(f"clearance: {name} at {dist:.4g} m")
+            return (
+                f"the time budget ran out after {self.attempts} attempt(s), before the "
+                "restarts were spent, with no success yet: the best has "
+                + ("; ".join(lacks) if lacks else "no fault found on re-check")
+                + "; a larger timeout (or restarts with timeout=None) may find one"
+            )
         if status is Status.MOTION_IN_COLLISION:
             return (
                 f"solved (error {err:.3g} m, collision-free), but the straight joint motion "

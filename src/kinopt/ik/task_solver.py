@@ -20,6 +20,7 @@ import numpy as np
 from kinopt._jit import solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
+from kinopt.ik.driver import budget_spent
 from kinopt.ik.solver import entry_point
 from kinopt.ik.stack import (
     STEP_HLS,
@@ -306,6 +307,8 @@ def run_stack(
             closest = task.closest(robot, qb)
             if not success and level in unmet:
                 status = Status.IN_COLLISION
+    if not success:  # (the clock may have ended the search before its restarts)
+        status = Status(budget_spent(int(status), attempts, options.restarts + 1))
     return TaskResult(
         q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
         iterations=nit, attempts=attempts, time=solve_clock() - start, tol=options.tol,
