@@ -1207,7 +1207,10 @@ def check_q_clear(bodies: ChainBodies | PlanarBodies, q: Any, scene: Scene, name
     if d:
         worst = min(d, key=d.__getitem__)
         if d[worst] < 0.0:
+            reach = (f", which reach up to {bodies.protrusion:.3g} m beyond the geometry they "
+                     "enclose" if isinstance(bodies, ChainBodies) and bodies.protrusion > 0
+                     else "")  # fmt: skip
             raise KinoptError(
-                f"{name} is in collision: {worst} overlap by {-d[worst]:.4g} m (collision "
-                "bodies); start from a collision-free configuration"
+                f"{name} is in collision: {worst} overlap by {-d[worst]:.4g} m (on the "
+                f"collision bodies{reach}); start from a collision-free configuration"
             )

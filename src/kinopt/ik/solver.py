@@ -177,8 +177,10 @@ class IKSolver:
             accurate to near machine precision, not just below tol.
         timeout: wall-clock budget of one solve [s] (default 0.005, TRAC-IK's), read between
             attempts inside the compiled solve; None: no time limit. At least one attempt
-            always runs. (On a platform without clock_gettime, Linux and macOS have it, the
-            budget is 200 restarts instead.)
+            always runs. A search it ends with restarts left and no success is TIME_BUDGET
+            (LOCAL_MINIMUM, IN_COLLISION, LIMITS_VIOLATED: only once every restart ran).
+            (On a platform without clock_gettime, Linux and macOS have it, the budget is 200
+            restarts instead.)
         restarts: most attempts after the first; None (default): as many as the timeout
             allows. With timeout=None it must be given.
         seed: seed (>= 0) of the random starts; mixed with the exact target and q0 of each
@@ -199,7 +201,8 @@ class IKSolver:
         margin: the clearance asked for [m] (>= 0, default 0.01); a success is at least this
             far from every obstacle (and, with ``self_collision``, between checked links) on
             the collision bodies, re-checked on the returned q; a target met only closer
-            gives IN_COLLISION. A q0 in collision (distance < 0) raises KinoptError.
+            gives IN_COLLISION (after every restart; TIME_BUDGET where the clock ended the
+            search). A q0 in collision (distance < 0) raises KinoptError.
         self_collision: with collision avoidance, also keep the bodies' link pairs apart.
         held_search: the order a 7-joint chain's analytic search tries its held joint after
             q0's value: "spread" (coarse to fine across the range: finds a branch in the
