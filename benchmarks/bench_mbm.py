@@ -54,6 +54,8 @@ def main() -> None:
     ap.add_argument("folder", type=Path)
     ap.add_argument("--per-family", type=int, default=None, help="problems per family")
     ap.add_argument("--no-ompl", action="store_true")
+    ap.add_argument("--only", default="", help="comma-separated family/scene names, e.g. "
+                    "cage/scene0018 (default: every problem)")  # fmt: skip
     args = ap.parse_args()
     urdf, srdf = args.folder / "panda.urdf", args.folder / "panda.srdf"
     chain = kinopt.SerialChain.from_urdf(urdf, base_link="panda_link0", tip_link="panda_hand")
@@ -70,6 +72,8 @@ def main() -> None:
     warm = False
     for family, name, obstacles, start, goal in problems(args.folder, chain.joint_names,
                                                          args.per_family):  # fmt: skip
+        if args.only and f"{family}/{name}" not in args.only.split(","):
+            continue
         scene = Scene(obstacles)
         row: dict[str, float] = {}
         # the compiled RRT-Connect alone (contact-free on the sphere model, a discrete check
@@ -78,11 +82,11 @@ def main() -> None:
         vargs = validity_args(bodies, free)
         t0 = solve_clock()  # (the same seed: the same path found, then shortened)
         chain_rrt_connect(vargs, start, goal, chain.lower, chain.upper, STEP, RESOLUTION,
-                          MAX_NODES, 0, 0)  # fmt: skip
+                          MAX_NODES, 0, 0, 0)  # fmt: skip
         row["found_s"] = solve_clock() - t0
         t0 = solve_clock()
         found, ok = chain_rrt_connect(vargs, start, goal, chain.lower, chain.upper, STEP,
-                                      RESOLUTION, MAX_NODES, 0, SHORTCUTS)  # fmt: skip
+                                      RESOLUTION, MAX_NODES, 0, SHORTCUTS, 0)  # fmt: skip
         row["rrt_s"] = solve_clock() - t0
         row["rrt_ok"] = float(ok)
         if ok:

@@ -152,7 +152,7 @@ def path_planning() -> None:
     bodies = kinopt.ChainBodies.for_chain(panda)  # (the RRT itself, whether or not it was needed)
     free = bodies.kernel_data(scene, 0.0, True)
     vargs = validity_args(bodies, free)
-    chain_rrt_connect(vargs, a, b, panda.lower, panda.upper, 1.5, RESOLUTION, 500, 0, 5)
+    chain_rrt_connect(vargs, a, b, panda.lower, panda.upper, 1.5, RESOLUTION, 500, 0, 5, 0)
     arm = kinopt.PlanarArm([1.0] * 5)
     goal = np.array([1.2, 0.0, 0.0, 0.0, 0.0])  # (the straight line sweeps through the disc)
     kinopt.plan_path(arm, np.zeros(5), goal, scene=kinopt.Scene(PLANAR_SCENE), stages=4,

@@ -442,3 +442,34 @@ def test_planar_arm_goes_around_a_circle() -> None:
         for t in np.linspace(0.0, 1.0, 100):
             assert min(links.clearances(a + t * (b - a), scene).values()) >= 0.0
     np.testing.assert_array_equal(plan.path[-1], qb)
+
+
+def _table(top: float) -> list[dict]:
+    return [{"type": "box", "center": [0.6, 0.0, top - 0.5], "size": [0.5, 0.8, 1.0]}]
+
+
+def test_a_grasp_the_spheres_overlap_but_the_meshes_clear_is_planned_on_refitted_spheres(
+    panda, bodies
+) -> None:
+    """Exact geometry where it decides: the fingers 4 mm above a table on their meshes
+    (coal), which the default spheres (up to 1 cm beyond the meshes) overlap. plan_path
+    fits the fingers' spheres again to within 3 mm, plans on those, says so, and coal
+    finds the whole plan clear; a goal the meshes themselves enter is still refused."""
+    goal = np.array([0.0, 0.7, 0.0, -1.9, 0.0, 2.6, 0.785])
+    bottom = panda_clearance(goal, _table(-1.0)) - 1.0  # the meshes' lowest point over it
+    scene = Scene(_table(bottom - 0.004))
+    assert panda_clearance(goal, _table(bottom - 0.004)) == pytest.approx(0.004, abs=2e-4)
+    assert min(bodies.clearances(goal, scene).values()) < 0.0  # the default fit overlaps
+    start = np.array([0.0, 0.0, 0.0, -2.0, 0.0, 2.0, 0.785])
+    plan = kinopt.plan_path(panda, start, goal, scene=scene, collision=bodies, budget=None)
+    assert plan.success, plan.message
+    assert "fitted again to within 3 mm" in plan.message and "q_goal" in plan.message
+    for a, b in itertools.pairwise(plan.path):
+        for t in np.linspace(0.0, 1.0, 20):
+            assert panda_clearance(a + t * (b - a), scene.obstacles) >= 0.0
+    fine = bodies.refined(["panda_leftfinger", "panda_rightfinger"])
+    assert fine is bodies.refined(["panda_rightfinger", "panda_leftfinger"])  # kept
+    assert len(fine.radii) > len(bodies.radii) and fine.fitted == bodies.fitted
+    inside = Scene(_table(bottom + 0.002))  # the fingers' meshes 2 mm into the table
+    with pytest.raises(KinoptError, match="q_goal is in collision"):
+        kinopt.plan_path(panda, start, goal, scene=inside, collision=bodies)

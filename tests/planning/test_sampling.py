@@ -36,7 +36,7 @@ def _planar(scene: Scene, seed: int, shortcuts: int = 60, max_nodes: int = 4000)
     rows = bodies.rows(scene, False)
     vargs = (ARM.lengths, free, np.empty(rows), np.empty((rows, 2)))
     path, ok = planar_rrt_connect(vargs, A, B, LO, HI, 1.5, RESOLUTION, max_nodes, seed,
-                                  shortcuts)  # fmt: skip
+                                  shortcuts, 0)  # fmt: skip
     return bodies, free, rows, path, ok
 
 
@@ -93,7 +93,7 @@ def test_panda_paths_among_obstacles_are_clear(panda, seed) -> None:
             break
     vargs = validity_args(bodies, free)
     path, ok = chain_rrt_connect(vargs, qa, qb, panda.lower, panda.upper, 1.5, RESOLUTION,
-                                 4000, seed, 60)  # fmt: skip
+                                 4000, seed, 60, 0)  # fmt: skip
     assert ok and path.shape[0] >= 3
     assert bodies.clear_mask(path, free, rows).all()
     assert np.all(path >= panda.lower - 1e-12) and np.all(path <= panda.upper + 1e-12)

@@ -42,15 +42,24 @@ refused for planar arms).
 
 from __future__ import annotations
 
+import dataclasses
+import weakref
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
-from kinopt.collision.model import CollisionModel, find_srdf, robot_collision_model
+from kinopt.collision.model import (
+    CollisionModel,
+    build_collision_model,
+    find_srdf,
+    robot_collision_model,
+)
 from kinopt.collision.scene import (
     BOX,
     CAPSULE,
@@ -89,6 +98,10 @@ SOFT_CUT = 36.0
 _EMPTY_ROWS = np.zeros((0, ROW))
 # Spheres per cluster, the broad phase's middle level (module text).
 CLUSTER = 8
+# ChainBodies.refined: the finer fit of a link whose default spheres overlap an obstacle
+# that its meshes clear [m] (protrusion, surface sampling).
+REFINE_PROTRUSION = 0.003
+REFINE_PAD = 0.001
 
 
 # --- chains: spheres on joint frames -------------------------------------------------------
@@ -568,7 +581,9 @@ class ChainBodies:
         of its group (the frame after the joint's motion; the base frame for static groups)
         [m]; radii: (S,); group: (S,) group index of each sphere, in group order. pairs: (P, 2)
         group indices checked for self-collision (pairs of two static groups left out).
-        protrusion: worst-case reach of the spheres beyond the geometry [m].
+        protrusion: worst-case reach of the spheres beyond the geometry [m]. fitted: (URDF,
+        SRDF) whose meshes the spheres were fitted to (:meth:`for_chain`; None otherwise):
+        what :meth:`refined` fits again.
     """
 
     chain: SerialChain
@@ -579,6 +594,7 @@ class ChainBodies:
     group: np.ndarray
     pairs: np.ndarray
     protrusion: float
+    fitted: tuple[Path, Path | None] | None = None
 
     @classmethod
     def from_model(
@@ -642,7 +658,47 @@ class ChainBodies:
             )
         robot = Robot.from_urdf(chain.urdf)
         srdf = find_srdf(chain.urdf) if srdf is None else srdf
-        return cls.from_model(robot_collision_model(chain.urdf, robot, srdf=srdf), robot, chain)
+        bodies = cls.from_model(robot_collision_model(chain.urdf, robot, srdf=srdf), robot, chain)
+        fitted = (Path(chain.urdf), None if srdf is None else Path(srdf))
+        return dataclasses.replace(bodies, fitted=fitted)
+
+    def refined(self, links: Sequence[str], protrusion: float = REFINE_PROTRUSION,
+                pad: float = REFINE_PAD) -> ChainBodies:
+        """The same bodies with these links' spheres fitted again to their meshes, reaching
+        at most ``protrusion`` [m] beyond them (default 3 mm, against the 1 cm of the
+        default fit; more spheres, fitted once per machine and kept on disk): where the
+        default spheres overlap an obstacle that the meshes clear, e.g. a grasp a few
+        millimetres from an object. KinoptError for bodies not fitted to a URDF's meshes
+        (``fitted`` None)."""
+        if self.fitted is None:
+            raise KinoptError(
+                "these collision bodies were not fitted to a URDF's meshes "
+                "(ChainBodies.for_chain), so they cannot be refitted"
+            )
+        from kinopt.models.robot import Robot
+
+        urdf, srdf = self.fitted
+        key = (tuple(sorted(links)), protrusion, pad)
+        done = _REFINED.setdefault(self, {})
+        if key in done:
+            return done[key]
+        robot = Robot.from_urdf(urdf)
+        base = robot_collision_model(urdf, robot, srdf=srdf)
+        fine = build_collision_model(urdf, robot, protrusion=protrusion, pad=pad,
+                                     links=list(key[0]))  # fmt: skip
+        names: list[str] = []
+        centers, radii = [], []
+        for link in dict.fromkeys(base.links):  # (the groups in the same order)
+            c, r = (fine if link in key[0] else base).spheres_of(link)
+            names += [link] * len(r)
+            centers.append(c)
+            radii.append(r)
+        model = CollisionModel(names, np.vstack(centers), np.concatenate(radii), base.pairs,
+                               {**base.protrusion, **fine.protrusion})  # fmt: skip
+        out = dataclasses.replace(ChainBodies.from_model(model, robot, self.chain),
+                                  fitted=self.fitted)  # fmt: skip
+        done[key] = out
+        return out
 
     @property
     def moving(self) -> np.ndarray:
@@ -763,6 +819,12 @@ class ChainBodies:
 
 
 # --- planar arms: capsules on the links ----------------------------------------------------
+
+
+# Each ChainBodies' refitted versions (ChainBodies.refined), kept while it lives.
+_REFINED: weakref.WeakKeyDictionary[ChainBodies, dict[Any, ChainBodies]] = (
+    weakref.WeakKeyDictionary()
+)
 
 
 @kernel(inline="always")
@@ -1192,6 +1254,37 @@ def as_bodies(model: Any, collision: Any) -> ChainBodies | PlanarBodies:
     if isinstance(model, SerialChain):
         return ChainBodies.for_chain(model)
     raise KinoptError(f"collision avoidance is for PlanarArm and SerialChain, got {model!r}")
+
+
+def clear_endpoints(bodies: ChainBodies | PlanarBodies, scene: Scene,
+                    configs: Sequence[tuple[str, FloatArray]], self_collision: bool
+                    ) -> tuple[ChainBodies | PlanarBodies, str]:  # fmt: skip
+    """Exact geometry where it decides: each named configuration must be collision-free;
+    where a chain's spheres fitted to its URDF's meshes overlap (an obstacle, or a pair) at
+    one, the links involved are fitted again, tighter (:meth:`ChainBodies.refined`), and
+    checked on those: (the bodies to plan with, a note saying what was refitted, or "").
+    KinoptError (:func:`check_q_clear`) for a configuration that the refined spheres (or
+    bodies that cannot be refitted) still find in collision."""
+    involved: dict[str, list[str]] = {}
+    for name, q in configs:
+        rows = bodies.rows(scene, self_collision)
+        coll = bodies.kernel_data(scene, 0.0, self_collision)
+        if not rows or bodies.clear_mask(q[None], coll, rows)[0]:
+            continue
+        for element, d in bodies.clearances(q, scene, self_collision).items():
+            if d < 0.0:
+                for link in element.split("|"):
+                    involved.setdefault(link, []).append(name)
+    if involved and isinstance(bodies, ChainBodies) and bodies.fitted is not None:
+        bodies = bodies.refined(sorted(involved))
+    for name, q in configs:
+        check_q_clear(bodies, q, scene, name, self_collision)
+    if not involved:
+        return bodies, ""
+    where = ", ".join(f"{link} (at {' and '.join(dict.fromkeys(names))})"
+                      for link, names in involved.items())  # fmt: skip
+    return bodies, (f"the spheres of {where} fitted again to within {1000 * REFINE_PROTRUSION:g} "
+                    "mm of their meshes, which the default fit overlaps there")  # fmt: skip
 
 
 def check_q_clear(bodies: ChainBodies | PlanarBodies, q: Any, scene: Scene, name: str,

@@ -80,7 +80,7 @@ from kinopt.collision.bodies import (
     _group_far,
     _to_world,
     as_bodies,
-    check_q_clear,
+    clear_endpoints,
     place_group,
     planar_clearance_rows,
 )
@@ -545,7 +545,9 @@ def plan_path(
     Args:
         model: a serial chain, or a planar arm; q_start, q_goal: (n,) configurations [rad
             or m], inside the limits (or at most ``endpoint_tolerance`` beyond, clamped into
-            them: the message says so) and not in collision. A continuous joint's goal is
+            them: the message says so) and not in collision (where a chain's spheres fitted
+            to its meshes overlap at one, the links involved are fitted again to within 3 mm
+            and the plan uses those: :func:`~kinopt.collision.bodies.clear_endpoints`). A continuous joint's goal is
             reached the short way: the path ends at the goal's angle plus the multiple of
             2 pi nearest the start (the message names the joints it moved).
         stages: s >= 1 stages of constant velocity (s + 1 waypoints).
@@ -559,7 +561,8 @@ def plan_path(
             clear configuration); it stops at the first ``best_of`` successes and returns
             the lowest-energy one.
         budget: wall-clock budget [s] of the search (the straight line's solve may use
-            FIRST_SHARE of it, the seeded starts the rest; read between Gauss-Newton steps;
+            FIRST_SHARE of it, the seeded starts the rest; read between Gauss-Newton steps
+            and between RRT-Connect's extensions;
             time spent loading or compiling kernels is not counted); None: no limit.
         seed: seed of the random starts.
         endpoint_tolerance: how far [rad or m] q_start and q_goal may lie beyond a limit
@@ -597,8 +600,10 @@ def plan_path(
     bodies = as_bodies(model, collision)
     if isinstance(bodies, PlanarBodies):
         bodies.check_scene(scene)
-    check_q_clear(bodies, qa, scene, "q_start", self_collision)
-    check_q_clear(bodies, qb, scene, "q_goal", self_collision)
+    bodies, refit = clear_endpoints(bodies, scene, [("q_start", qa), ("q_goal", qb)],
+                                    self_collision)  # fmt: skip
+    if refit:
+        notes.append(refit)
     search = _PathSearch(bodies, scene, m, self_collision, qa, qb, s, lo, hi)
     deadline = None if budget is None else solve_clock() + budget
     rng = np.random.default_rng(seed)
@@ -612,7 +617,7 @@ def plan_path(
     for index in range(count):
         if index and deadline is not None and solve_clock() > deadline:
             break  # (the plan says the budget was spent after `index` starts)
-        seeded = None if index == line_at else search.sampled(rng)
+        seeded = None if index == line_at else search.sampled(rng, deadline)
         if index == line_at or (index == 0 and seeded is None):
             label, x0 = "straight line", search.line()
             line_at = index
@@ -756,10 +761,11 @@ class _PathSearch:
                 out[k] = v + ((k - half) / (self.s - half)) * (self.qb - v)
         return np.ascontiguousarray(out[1:-1].ravel())
 
-    def sampled(self, rng: np.random.Generator) -> FloatArray | None:
+    def sampled(self, rng: np.random.Generator, deadline: float | None) -> FloatArray | None:
         """The free waypoints of a compiled RRT-Connect path (shortcut, resampled to s
         stages of equal length; contact-free, the optimization then asks for the margin),
-        or None if it finds none within MAX_NODES (:mod:`kinopt.planning.sampling`)."""
+        or None if it finds none within MAX_NODES or before the ``deadline`` (solve clock)
+        (:mod:`kinopt.planning.sampling`)."""
         if self.rows == 0:
             return None
         lo = np.where(np.isfinite(self.lo), self.lo, self.qa - np.pi)
@@ -773,8 +779,9 @@ class _PathSearch:
         else:
             vargs = (b.arm.lengths, free, np.empty(self.rows), np.empty((self.rows, self.n)))
             connect = planar_rrt_connect
+        left = 0 if deadline is None else max(1, int(1e9 * (deadline - solve_clock())))
         found, ok = connect(vargs, self.qa, self.qb, lo, hi, STEP, RESOLUTION, MAX_NODES, seed,
-                            SHORTCUTS)  # fmt: skip
+                            SHORTCUTS, left)  # fmt: skip
         if not ok:
             return None
         path = resample(found, self.s)

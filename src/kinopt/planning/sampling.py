@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 from numba import uint64
 
+from kinopt._intrinsics import monotonic_ns
 from kinopt._jit import kernel
 from kinopt._random import splitmix64, uniform_fill
 from kinopt._validate import FloatArray
@@ -198,9 +199,11 @@ def _branch_length(parent: np.ndarray, i: int) -> int:
 @kernel(inline="always")
 def _connect(valid: Any, vargs: Any, start: FloatArray, goal: FloatArray, lo: FloatArray,
              hi: FloatArray, step: float, resolution: float, max_nodes: int, seed: int,
-             shortcuts: int) -> tuple[FloatArray, bool]:  # fmt: skip
+             shortcuts: int, budget_ns: int) -> tuple[FloatArray, bool]:  # fmt: skip
     """RRT-Connect then shortcuts (module text): ((k, n) path start .. goal, True), or
-    (empty, False) when the trees hold ``max_nodes`` between them."""
+    (empty, False) when the trees hold ``max_nodes`` between them or ``budget_ns`` [ns] of
+    the monotonic clock have passed (0: no limit)."""
+    began = monotonic_ns()
     state = uint64(seed)  # (SplitMix64: the stream is a function of the seed alone)
     n = start.shape[0]
     buf = np.empty(n)
@@ -218,6 +221,8 @@ def _connect(valid: Any, vargs: Any, start: FloatArray, goal: FloatArray, lo: Fl
     found = False
     ends = (0, 0)
     while size[0] + size[1] < max_nodes and not found:
+        if budget_ns > 0 and monotonic_ns() - began > budget_ns:
+            break
         state = uniform_fill(state, lo, hi, q)
         other = 1 - grow
         before = size[grow]
@@ -303,20 +308,23 @@ def _shortcut(valid: Any, vargs: Any, path: FloatArray, resolution: float, tries
 def chain_rrt_connect(
     vargs: Any, start: FloatArray, goal: FloatArray, lo: FloatArray, hi: FloatArray,
     step: float, resolution: float, max_nodes: int, seed: int, shortcuts: int,
+    budget_ns: int,
 ) -> tuple[FloatArray, bool]:  # fmt: skip
-    """RRT-Connect and shortcuts for a chain (vargs: :func:`validity_args`)."""
+    """RRT-Connect and shortcuts for a chain (vargs: :func:`validity_args`; ``budget_ns``:
+    the search's time limit [ns], 0 for none)."""
     return _connect(chain_valid, vargs, start, goal, lo, hi, step, resolution, max_nodes,
-                    seed, shortcuts)  # fmt: skip
+                    seed, shortcuts, budget_ns)  # fmt: skip
 
 
 @kernel
 def planar_rrt_connect(
     vargs: Any, start: FloatArray, goal: FloatArray, lo: FloatArray, hi: FloatArray,
     step: float, resolution: float, max_nodes: int, seed: int, shortcuts: int,
+    budget_ns: int,
 ) -> tuple[FloatArray, bool]:  # fmt: skip
     """The same for a planar arm (vargs as :func:`planar_valid`)."""
     return _connect(planar_valid, vargs, start, goal, lo, hi, step, resolution, max_nodes,
-                    seed, shortcuts)  # fmt: skip
+                    seed, shortcuts, budget_ns)  # fmt: skip
 
 
 def resample(path: FloatArray, stages: int) -> FloatArray:
