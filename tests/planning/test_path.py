@@ -16,7 +16,9 @@ import kinopt
 from kinopt import KinoptError, Status
 from kinopt.collision import ChainBodies, Scene
 from kinopt.collision.swept import chain_reach, chain_segment_clear
+from kinopt.planning import plan_trajectory
 from kinopt.planning.path import block_tridiagonal_solve, chain_penalty, path_merit, planar_penalty
+from kinopt.planning.timing import time_parameterize
 
 MARGIN = 0.01
 
@@ -467,6 +469,10 @@ def test_a_grasp_the_spheres_overlap_but_the_meshes_clear_is_planned_on_refitted
     for a, b in itertools.pairwise(plan.path):
         for t in np.linspace(0.0, 1.0, 20):
             assert panda_clearance(a + t * (b - a), scene.obstacles) >= 0.0
+    limits = np.full(7, 2.0)
+    traj = plan_trajectory(panda, plan.path, limits, 4.0 * limits, scene=scene, collision=bodies)
+    spline = time_parameterize(plan.path, limits, 4.0 * limits)
+    assert traj.duration == pytest.approx(spline.duration)  # the spline proven, on the refit
     fine = bodies.refined(["panda_leftfinger", "panda_rightfinger"])
     assert fine is bodies.refined(["panda_rightfinger", "panda_leftfinger"])  # kept
     assert len(fine.radii) > len(bodies.radii) and fine.fitted == bodies.fitted

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from kinopt.collision.bodies import as_bodies
+from kinopt.collision.bodies import as_bodies, clear_endpoints
 from kinopt.collision.scene import Scene
 from kinopt.collision.swept import SweptCheck
 from kinopt.errors import KinoptError
@@ -33,8 +33,12 @@ def plan_trajectory(model: Any, waypoints: Any, max_velocity: Any, max_accelerat
         raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
     if len(scene) == 0 and not self_collision:
         return spline
-    check = SweptCheck(as_bodies(model, collision), scene, float(margin), self_collision)
     q = spline.positions
+    ends = [("the first waypoint", q[0]), ("the last waypoint", q[-1])]
+    # (the endpoints decided as plan_path decides them: refitted spheres where the default
+    # fit overlaps a grasp the meshes clear)
+    bodies, _ = clear_endpoints(as_bodies(model, collision), scene, ends, self_collision)
+    check = SweptCheck(bodies, scene, float(margin), self_collision)
     if all(check.clear(q[k], q[k + 1]) for k in range(q.shape[0] - 1)):
         return spline
     return time_parameterize(waypoints, max_velocity, max_acceleration, path="linear", dt=dt)

@@ -547,9 +547,10 @@ def plan_path(
             or m], inside the limits (or at most ``endpoint_tolerance`` beyond, clamped into
             them: the message says so) and not in collision (where a chain's spheres fitted
             to its meshes overlap at one, the links involved are fitted again to within 3 mm
-            and the plan uses those: :func:`~kinopt.collision.bodies.clear_endpoints`). A continuous joint's goal is
-            reached the short way: the path ends at the goal's angle plus the multiple of
-            2 pi nearest the start (the message names the joints it moved).
+            and the plan uses those: :func:`~kinopt.collision.bodies.clear_endpoints`). A
+            continuous joint's goal is reached the short way: the path ends at the goal's
+            angle plus the multiple of 2 pi nearest the start (the message names the joints
+            it moved).
         stages: s >= 1 stages of constant velocity (s + 1 waypoints).
         scene, collision, margin, self_collision: as for :class:`kinopt.IKSolver` (the
             bodies default to the chain's URDF collision spheres, a planar arm's segments);
