@@ -102,6 +102,10 @@ CLUSTER = 8
 # that its meshes clear [m] (protrusion, surface sampling).
 REFINE_PROTRUSION = 0.003
 REFINE_PAD = 0.001
+# Each ChainBodies' refitted versions (ChainBodies.refined), kept while it lives.
+_REFINED: weakref.WeakKeyDictionary[ChainBodies, dict[Any, ChainBodies]] = (
+    weakref.WeakKeyDictionary()
+)
 
 
 # --- chains: spheres on joint frames -------------------------------------------------------
@@ -678,18 +682,19 @@ class ChainBodies:
         from kinopt.models.robot import Robot
 
         urdf, srdf = self.fitted
-        key = (tuple(sorted(links)), protrusion, pad)
+        chosen = tuple(sorted(links))
+        key = (chosen, protrusion, pad)
         done = _REFINED.setdefault(self, {})
         if key in done:
             return done[key]
         robot = Robot.from_urdf(urdf)
         base = robot_collision_model(urdf, robot, srdf=srdf)
         fine = build_collision_model(urdf, robot, protrusion=protrusion, pad=pad,
-                                     links=list(key[0]))  # fmt: skip
+                                     links=list(chosen))  # fmt: skip
         names: list[str] = []
         centers, radii = [], []
         for link in dict.fromkeys(base.links):  # (the groups in the same order)
-            c, r = (fine if link in key[0] else base).spheres_of(link)
+            c, r = (fine if link in chosen else base).spheres_of(link)
             names += [link] * len(r)
             centers.append(c)
             radii.append(r)
@@ -819,12 +824,6 @@ class ChainBodies:
 
 
 # --- planar arms: capsules on the links ----------------------------------------------------
-
-
-# Each ChainBodies' refitted versions (ChainBodies.refined), kept while it lives.
-_REFINED: weakref.WeakKeyDictionary[ChainBodies, dict[Any, ChainBodies]] = (
-    weakref.WeakKeyDictionary()
-)
 
 
 @kernel(inline="always")
@@ -1266,21 +1265,22 @@ def clear_endpoints(bodies: ChainBodies | PlanarBodies, scene: Scene,
     KinoptError (:func:`check_q_clear`) for a configuration that the refined spheres (or
     bodies that cannot be refitted) still find in collision."""
     involved: dict[str, list[str]] = {}
-    for name, q in configs:
-        rows = bodies.rows(scene, self_collision)
+    rows = bodies.rows(scene, self_collision)
+    if rows:
         coll = bodies.kernel_data(scene, 0.0, self_collision)
-        if not rows or bodies.clear_mask(q[None], coll, rows)[0]:
-            continue
-        for element, d in bodies.clearances(q, scene, self_collision).items():
-            if d < 0.0:
-                for link in element.split("|"):
-                    involved.setdefault(link, []).append(name)
-    if involved and isinstance(bodies, ChainBodies) and bodies.fitted is not None:
+        for name, q in configs:
+            if bodies.clear_mask(q[None], coll, rows)[0]:
+                continue
+            for element, d in bodies.clearances(q, scene, self_collision).items():
+                if d < 0.0:
+                    for link in element.split("|"):
+                        involved.setdefault(link, []).append(name)
+    if not involved:
+        return bodies, ""
+    if isinstance(bodies, ChainBodies) and bodies.fitted is not None:
         bodies = bodies.refined(sorted(involved))
     for name, q in configs:
         check_q_clear(bodies, q, scene, name, self_collision)
-    if not involved:
-        return bodies, ""
     where = ", ".join(f"{link} (at {' and '.join(dict.fromkeys(names))})"
                       for link, names in involved.items())  # fmt: skip
     return bodies, (f"the spheres of {where} fitted again to within {1000 * REFINE_PROTRUSION:g} "

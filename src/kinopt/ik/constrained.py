@@ -381,8 +381,7 @@ class ConstrainedIK:
             d = s._clearance(q)
             if d and min(d.values()) < s.margin:
                 code = CODE_IN_COLLISION
-        if code != CODE_CONVERGED:
-            code = int(budget_spent(code, attempts, most))
+        code = int(budget_spent(code, attempts, most))
         return Outcome(
             q, f, float(np.linalg.norm(jr.T @ r)), float(pos), float(rot), res.nit, res.nfev,
             attempts, int(res.status), code, min_error,

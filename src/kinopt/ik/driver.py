@@ -369,9 +369,8 @@ def drive(
     for k in range(n):
         gnorm += g[k] * g[k]
     pos, rot = errors(r, args)
-    status = classify(best_inside, pos, rot, f, best_code, thresholds)
-    if status != CODE_CONVERGED and not best_accepted:
-        status = budget_spent(status, attempts, restart.max_attempts)
+    status = budget_spent(classify(best_inside, pos, rot, f, best_code, thresholds), attempts,
+                          restart.max_attempts)  # fmt: skip
     return Outcome(
         best_q,
         f,
