@@ -60,6 +60,7 @@ from kinopt.collision.model import (
     find_srdf,
     robot_collision_model,
 )
+from kinopt.collision.pairtable import WIDTH, pair_bound, pair_tables
 from kinopt.collision.scene import (
     BOX,
     CAPSULE,
@@ -74,6 +75,7 @@ from kinopt.collision.scene import (
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain, _z_to, serial_frames
+from kinopt.models.serial import frame_point as _to_world
 
 if TYPE_CHECKING:
     from kinopt.models.robot import Robot
@@ -109,18 +111,6 @@ _REFINED: weakref.WeakKeyDictionary[ChainBodies, dict[Any, ChainBodies]] = (
 
 
 # --- chains: spheres on joint frames -------------------------------------------------------
-
-
-@kernel(inline="always")
-def _to_world(frames: FloatArray, k: int, local: FloatArray) -> tuple[float, float, float]:
-    if k < 0:
-        return local[0], local[1], local[2]
-    f = frames[k]
-    return (
-        f[9] + f[0] * local[0] + f[1] * local[1] + f[2] * local[2],
-        f[10] + f[3] * local[0] + f[4] * local[1] + f[5] * local[2],
-        f[11] + f[6] * local[0] + f[7] * local[1] + f[8] * local[2],
-    )
 
 
 @kernel(inline="always")
@@ -234,11 +224,12 @@ def chain_clearance_rows(
     radii (S,), bounds (G, 4) local center and radius, obstacles (K, 16), floats (margin,
     m'), obstacle bounds (K, 4), then the clusters (:func:`sphere_clusters`): order (S,)
     sphere indices cluster by cluster, cluster_span (C, 2) into order, cluster_bounds
-    (C, 4) local, group_clusters (G, 2)).
+    (C, 4) local, group_clusters (G, 2), then the pairs' lookup tables
+    (:mod:`~kinopt.collision.pairtable`): rows (P, WIDTH), values).
     """
     (row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats,
      obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus = coll[11:]
+    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -271,6 +262,8 @@ def chain_clearance_rows(
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
     for t in range(pairs.shape[0]):
+        if pair_bound(q, ptab, pvals, t) > need:
+            continue  # (the pair's table: farther than need)
         ga, gb = pairs[t, 0], pairs[t, 1]
         row_i = row_of[gb] if row_of[gb] >= 0 else row_of[ga]
         ka, kb = gframe[ga], gframe[gb]
@@ -732,6 +725,7 @@ class ChainBodies:
             np.array([margin, margin + BUFFER]),
             obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
             *self._clusters,
+            *(self._pair_tables if self_collision else (np.zeros((0, WIDTH)), np.zeros(1))),
         )  # fmt: skip
 
     @cached_property
@@ -750,6 +744,16 @@ class ChainBodies:
             spans[g] = idx[0], idx[-1] + 1
             bounds[g] = bounding_sphere(local[idx], self.radii[idx])
         return np.ascontiguousarray(local), spans, bounds
+
+    @cached_property
+    def _pair_tables(self) -> tuple[FloatArray, FloatArray]:
+        """The lookup tables of :attr:`pairs` (:mod:`~kinopt.collision.pairtable`)."""
+        from kinopt.collision.swept import chain_reach  # (swept imports this module)
+
+        local, spans, bounds = self._local
+        return pair_tables(self.chain.fk_data, self.chain.lower, self.chain.upper, local,
+                           self.radii, self.frame, spans, bounds, self.pairs,
+                           chain_reach(self))  # fmt: skip
 
     @cached_property
     def _clusters(self) -> tuple[np.ndarray, np.ndarray, FloatArray, np.ndarray]:

@@ -40,6 +40,7 @@ from kinopt.collision.bodies import (
     _to_world,
     place_group,
 )
+from kinopt.collision.pairtable import pair_bound
 from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.models.serial import serial_frames
 
@@ -160,7 +161,7 @@ def chain_sphere_distances(
     :func:`chain_clearance_rows`."""
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus = coll[11:]
+    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -193,6 +194,8 @@ def chain_sphere_distances(
         cap = pcap[t]
         dp[t] = cap
         nearest = min(nearest, cap)
+        if pair_bound(q, ptab, pvals, t) >= cap:
+            continue  # (the pair's table: at least cap apart)
         a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
         b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + cap

@@ -36,6 +36,7 @@ __all__ = [
     "chain_errors",
     "chain_objective",
     "chain_residual",
+    "frame_point",
     "serial_fk",
     "serial_fk_jacobian",
     "serial_frames",
@@ -215,6 +216,20 @@ def serial_frames(frames: FloatArray, types: np.ndarray, q: FloatArray, out: Flo
             r22,
         )
         o[9], o[10], o[11] = px, py, pz
+
+
+@kernel(inline="always")
+def frame_point(frames: FloatArray, k: int, local: FloatArray) -> tuple[float, float, float]:
+    """The world coordinates of a point ``local`` (3,) fixed to joint frame k of
+    :func:`serial_frames`' ``frames`` (k = -1: the base frame, the point as it is)."""
+    if k < 0:
+        return local[0], local[1], local[2]
+    f = frames[k]
+    return (
+        f[9] + f[0] * local[0] + f[1] * local[1] + f[2] * local[2],
+        f[10] + f[3] * local[0] + f[4] * local[1] + f[5] * local[2],
+        f[11] + f[6] * local[0] + f[7] * local[1] + f[8] * local[2],
+    )
 
 
 @kernel

@@ -84,6 +84,7 @@ from kinopt.collision.bodies import (
     place_group,
     planar_clearance_rows,
 )
+from kinopt.collision.pairtable import pair_bound
 from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
@@ -117,10 +118,11 @@ MU_EASE = 1e5
 # First penalty weight from a start that is already clear at every sample.
 MU_CLEAR_START = 1e5
 # Gauss-Newton iterations per penalty weight, and the relative decrease that ends them
-# (1e-5: on MotionBenchMaker's problems the same energies to 0.5 % as 1e-8, in 0.7x the time;
-# a weight's solve is a step of the continuation, not the answer).
+# (3e-4: on 42 MotionBenchMaker problems 0.6 % less energy in all than 1e-5, with 0.6x the
+# merit evaluations; 1e-8 had needed 1.4x those of 1e-5 for the same energies to 0.5 %; a
+# weight's solve is a step of the continuation, not the answer).
 GN_ITER = 60
-GN_RTOL = 1e-5
+GN_RTOL = 3e-4
 # Rounds of extra samples for stages the swept check cannot prove.
 DENSIFY_ROUNDS = 3
 # The default search: at most this many starts within this budget [s].
@@ -154,7 +156,7 @@ def chain_penalty(
     need = clearance + inflate
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus = coll[11:]
+    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -188,6 +190,8 @@ def chain_penalty(
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
     for t in range(pairs.shape[0]):
+        if pair_bound(q, ptab, pvals, t) >= need:
+            continue  # (the pair's table: at least need apart)
         ga, gb = pairs[t, 0], pairs[t, 1]
         ka, kb = gframe[ga], gframe[gb]
         a0, a1, a2 = _to_world(frames, ka, bounds[ga])

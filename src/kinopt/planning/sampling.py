@@ -43,6 +43,7 @@ from kinopt.collision.bodies import (
     place_group,
     planar_clearance_rows,
 )
+from kinopt.collision.pairtable import pair_bound
 from kinopt.collision.scene import obstacle_distance
 from kinopt.models.serial import serial_frames
 
@@ -67,7 +68,7 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
     fk_frames, types, coll, world, placed = vargs
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus = coll[11:]
+    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -89,6 +90,8 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
                     if obstacle_distance(obstacles, o, x0, x1, x2)[0] - radii[s] <= CONTACT:
                         return False
     for t in range(pairs.shape[0]):
+        if pair_bound(q, ptab, pvals, t) > CONTACT:
+            continue  # (the pair's table: apart)
         ga, gb = pairs[t, 0], pairs[t, 1]
         a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
         b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])

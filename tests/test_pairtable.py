@@ -1,0 +1,126 @@
+"""Self-collision lookup tables (kinopt.collision.pairtable): the bound never exceeds a
+pair's distance and lies within twice its slack of it; every check that reads the tables
+gives what it gives without them; off the grid there is no bound; tables are kept on disk."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from kinopt.collision import ChainBodies, Scene
+from kinopt.collision import pairtable
+from kinopt.collision.bodies import chain_clearance_rows
+from kinopt.collision.pairtable import CAP, pair_bound, pair_tables
+from kinopt.collision.swept import chain_nearest, chain_reach
+from kinopt.planning.path import chain_penalty
+from kinopt.planning.sampling import chain_valid, validity_args
+
+
+@pytest.fixture(scope="module")
+def bodies(panda) -> ChainBodies:
+    return ChainBodies.for_chain(panda)
+
+
+def _exact(bodies: ChainBodies, q: np.ndarray, a: int, b: int) -> float:
+    w = bodies.world_spheres(q)
+    sa, sb = w[bodies.group == a], w[bodies.group == b]
+    d = np.linalg.norm(sa[:, None, :3] - sb[None, :, :3], axis=2) - sa[:, None, 3] - sb[None, :, 3]
+    return float(d.min())
+
+
+def test_the_wrist_pairs_get_tables_whose_bounds_hold(panda, bodies, rng) -> None:
+    """On the Panda the pairs with one or two joints between their frames (link5 against
+    the fingers: q6 and q7) get tables, the others none; at random configurations each
+    bound is at most the pair's exact sphere distance, and within twice the table's slack
+    of it (below CAP)."""
+    ptab, pvals = bodies.kernel_data(Scene(), 0.0, True)[15:17]
+    tabled = np.flatnonzero(ptab[:, 0] > 0)
+    between = np.abs(np.diff(bodies.frame[bodies.pairs], axis=1)).ravel()
+    np.testing.assert_array_equal(tabled, np.flatnonzero((between >= 1) & (between <= 2)))
+    names = {(bodies.links[a], bodies.links[b]) for a, b in bodies.pairs[tabled]}
+    assert ("panda_link5", "panda_leftfinger") in names
+    assert (ptab[tabled, 10] <= pairtable.MOST_SLACK).all()
+    pairs = []
+    for q in (panda.random_configuration(rng) for _ in range(300)):
+        for t in tabled:
+            a, b = bodies.pairs[t]
+            d, bound = _exact(bodies, q, a, b), pair_bound(q, ptab, pvals, t)
+            assert bound <= d + 1e-12
+            if d < CAP - 0.02:
+                assert d - bound <= 2.0 * ptab[t, 10] + 1e-12
+                pairs.append((d, bound))
+    d, bound = np.array(pairs).T
+    assert len(d) > 100 and np.ptp(d) > 0.05  # (the bound follows the distance)
+
+
+def test_no_bound_off_the_grid_or_without_a_table(panda, bodies) -> None:
+    ptab, pvals = bodies.kernel_data(Scene(), 0.0, True)[15:17]
+    t = int(np.flatnonzero(ptab[:, 0] > 0)[0])
+    q = 0.5 * (panda.lower + panda.upper)
+    assert np.isfinite(pair_bound(q, ptab, pvals, t))
+    j = int(ptab[t, 1])
+    for value in (panda.upper[j] + 0.1, np.nan):
+        beyond = q.copy()
+        beyond[j] = value
+        assert pair_bound(beyond, ptab, pvals, t) == -np.inf
+    none = int(np.flatnonzero(ptab[:, 0] == 0)[0])
+    assert pair_bound(q, ptab, pvals, none) == -np.inf
+
+
+def _without_tables(coll: tuple) -> tuple:
+    out = list(coll)
+    out[15] = np.zeros_like(coll[15])
+    return tuple(out)
+
+
+def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng) -> None:
+    """The RRT's validity check, the IK's clearance rows, the planner's penalty and the
+    nearest distances give identical answers with the tables and without them (the tables
+    only skip pairs that cannot matter)."""
+    scene = Scene([{"type": "box", "center": [0.45, 0.0, 0.35], "size": [0.1, 0.6, 0.02]}])
+    configs = np.array([panda.random_configuration(rng) for _ in range(400)])
+    free = bodies.kernel_data(scene, 0.0, True)
+    apart = 0
+    for q in configs:
+        ok = chain_valid(q, validity_args(bodies, free))
+        assert ok == chain_valid(q, validity_args(bodies, _without_tables(free)))
+        apart += ok
+    assert 0 < apart < len(configs)
+    coll = bodies.kernel_data(scene, 0.01, True)
+    rows = bodies.rows(scene, True)
+    for q in configs[:100]:
+        out = []
+        for data in (coll, _without_tables(coll)):
+            r, jac = np.empty(rows), np.empty((rows, panda.n))
+            near = chain_clearance_rows(*panda.fk_data, q, data, r, jac)
+            grad, hess = np.zeros(panda.n), np.zeros((panda.n, panda.n))
+            v, pnear = chain_penalty(q, (*panda.fk_data, data, 0.002), 0.01, grad, hess)
+            out.append((min(near, data[9][1]), r, jac, v, grad, hess, min(pnear, 0.012)))
+        for x, y in zip(*out, strict=True):
+            np.testing.assert_array_equal(x, y)
+    for cap in (np.inf, 0.05):
+        got = []
+        for data in (coll, _without_tables(coll)):
+            distance, element = np.empty(len(configs)), np.empty(len(configs), dtype=np.int64)
+            chain_nearest(*panda.fk_data, configs, data, cap, distance, element)
+            got.append(distance)
+        np.testing.assert_array_equal(*got)
+
+
+def test_tables_are_kept_on_disk(panda, bodies, tmp_path, monkeypatch) -> None:
+    """A second build reads the first one's tables from the cache folder (tabulating is
+    then never called)."""
+    monkeypatch.setenv("KINOPT_CACHE_DIR", str(tmp_path))
+    local, spans, bounds = bodies._local
+    args = (panda.fk_data, panda.lower, panda.upper, local, bodies.radii, bodies.frame, spans,
+            bounds, bodies.pairs, chain_reach(bodies))  # fmt: skip
+    rows, values = pair_tables(*args)
+    assert list((tmp_path / "pairs").glob("*.npy"))
+
+    def refuse(*_: object) -> None:
+        raise AssertionError("tabulated again")
+
+    monkeypatch.setattr(pairtable, "_tabulate", refuse)
+    again_rows, again_values = pair_tables(*args)
+    np.testing.assert_array_equal(rows, again_rows)
+    np.testing.assert_array_equal(values, again_values)
