@@ -7,8 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from kinopt.collision import ChainBodies, Scene
-from kinopt.collision import pairtable
+from kinopt.collision import ChainBodies, Scene, pairtable
 from kinopt.collision.bodies import chain_clearance_rows
 from kinopt.collision.pairtable import CAP, pair_bound, pair_tables
 from kinopt.collision.swept import chain_nearest, chain_reach
