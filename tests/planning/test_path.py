@@ -15,7 +15,13 @@ from conftest import central_difference
 import kinopt
 from kinopt import KinoptError, Status
 from kinopt.collision import ChainBodies, Scene
-from kinopt.collision.swept import chain_reach, chain_segment_clear
+from kinopt.collision.swept import (
+    _axis_rates,
+    _piece_delta,
+    _piece_reach,
+    chain_reach,
+    chain_segment_clear,
+)
 from kinopt.planning import plan_trajectory
 from kinopt.planning.path import block_tridiagonal_solve, chain_penalty, path_merit, planar_penalty
 from kinopt.planning.timing import time_parameterize
@@ -160,6 +166,37 @@ def test_reach_bounds_every_sphere_motion(panda, bodies, rng) -> None:
         for t in np.linspace(0.1, 1.0, 10):  # the chord is at most the path travelled
             moved = np.linalg.norm(bodies.world_spheres(qa + t * dq)[:, :3] - start, axis=1)
             assert (moved <= t * bound + 1e-12).all()
+
+
+def test_piece_bounds_hold_and_are_tighter_than_the_lever_sums(panda, bodies, rng) -> None:
+    """The swept check's per-piece bound (each sphere's distance from the joint axes where
+    the piece starts): no centre moves farther over a piece of length t than delta_s(t),
+    which for a stage-sized segment lies well below the lever sums' t u_s for most spheres;
+    the longest piece a clearance allows is where delta_s reaches it."""
+    reach = chain_reach(bodies)
+    coll = bodies.kernel_data(Scene(), 0.0, True)
+    ratios = []
+    for _ in range(20):
+        qa = panda.random_configuration(rng)
+        dq = rng.normal(scale=0.03, size=7)
+        unit, l1 = reach @ np.abs(dq), float(np.abs(dq).sum())
+        axis, groups = np.empty(unit.shape[0]), np.empty(len(bodies.links))
+        _axis_rates(*panda.fk_data, qa, coll, dq, unit, l1, axis, groups)
+        start = bodies.world_spheres(qa)[:, :3]
+        for t in np.linspace(0.1, 1.0, 10):
+            delta = np.array([_piece_delta(t, a, u, l1) for a, u in zip(axis, unit, strict=True)])
+            assert (delta <= t * unit + 1e-15).all()
+            moved = np.linalg.norm(bodies.world_spheres(qa + t * dq)[:, :3] - start, axis=1)
+            assert (moved <= delta + 1e-12).all()
+        moving = unit > 0
+        ratios.append(np.median(delta[moving] / unit[moving]))
+        for d in (0.0, 0.01, 0.05):
+            for a, u in zip(axis[moving][:20], unit[moving][:20], strict=True):
+                h = _piece_reach(d, a, u, l1)
+                assert _piece_delta(min(h, 1.0), a, u, l1) <= d + 1e-12
+                if 0.0 < h < 1.0:
+                    assert _piece_delta(h * (1 + 1e-6), a, u, l1) > d
+    assert np.median(ratios) < 0.8
 
 
 def test_swept_check_is_sound_and_refutes_a_crossing(panda, bodies, blocked, rng) -> None:

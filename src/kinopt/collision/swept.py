@@ -47,6 +47,7 @@ from kinopt.models.serial import serial_frames
 __all__ = [
     "SweptCheck",
     "chain_nearest",
+    "chain_path_unproven",
     "chain_reach",
     "chain_segment_clear",
     "chain_sphere_distances",
@@ -250,7 +251,7 @@ def chain_nearest(
 # chain_nearest computes distances within this [m] first.
 NEAREST_CAP = 0.05
 # Distances above this [m] are not computed exactly by the compiled swept check.
-SWEPT_CAP = 1.0
+SWEPT_CAP = 0.1
 # Halvings of a segment the swept checks may make.
 SWEPT_DEPTH = 12
 
@@ -268,6 +269,67 @@ def _caps(span: float, gunit: FloatArray, punit: FloatArray, gcap: FloatArray,
         pcap[t] = min(span * punit[t] + 1e-9, SWEPT_CAP)
 
 
+@kernel(inline="always")
+def _axis_rates(
+    fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, dq: FloatArray,
+    unit: FloatArray, l1: float, out: FloatArray, gout: FloatArray,
+) -> None:  # fmt: skip
+    r"""Each sphere's A_s at q into out (S,) (:func:`_piece_delta`), and each group's largest
+    rate over a piece of length 1, max_s min(u_s, A_s + l1 u_s / 2), into gout (G,)."""
+    gframe, gspan, centers = coll[1], coll[2], coll[5]
+    n = q.shape[0]
+    frames = np.empty((n, 12))
+    serial_frames(fk_frames, types, q, frames)
+    for g in range(gspan.shape[0]):
+        k = gframe[g]
+        gout[g] = 0.0
+        for s in range(gspan[g, 0], gspan[g, 1]):
+            if k < 0:
+                out[s] = 0.0
+                continue
+            c0, c1, c2 = _to_world(frames, k, centers[s])
+            acc = 0.0
+            for j in range(k + 1):
+                if types[j] == 1:
+                    acc += abs(dq[j])
+                    continue
+                f = frames[j]
+                d0, d1, d2 = c0 - f[9], c1 - f[10], c2 - f[11]
+                along = d0 * f[2] + d1 * f[5] + d2 * f[8]
+                acc += abs(dq[j]) * np.sqrt(max(d0 * d0 + d1 * d1 + d2 * d2 - along * along,
+                                                0.0))  # fmt: skip
+            out[s] = acc
+            gout[g] = max(gout[g], _piece_delta(1.0, acc, unit[s], l1))
+
+
+@kernel(inline="always")
+def _piece_delta(h: float, a: float, u: float, l1: float) -> float:
+    r"""How far [m] a sphere's center can move over a piece of length h <= 1 of the segment:
+
+    .. math:: \delta_s(h) = h \min\big(u_s,\; A_s + \tfrac12 h \|\Delta q\|_1 u_s\big),
+        \quad A_s = \sum_{j \le k} |\Delta q_j|\, \rho_{sj}
+
+    with u_s the lever sums' rate (:func:`chain_reach`) and :math:`\rho_{sj}` the center's
+    distance from joint j's axis where the piece starts (1 for a prismatic joint): joint j
+    moves the center at |dq_j| times that distance, which only the joints after j change,
+    by at most the center's own motion (at most t u_s after t)."""
+    return h * min(u, a + 0.5 * h * l1 * u)
+
+
+@kernel(inline="always")
+def _piece_reach(d: float, a: float, u: float, l1: float) -> float:
+    """The longest piece over which a sphere d [m] clear cannot reach contact: the largest
+    h with :func:`_piece_delta` <= d (inf where it does not move)."""
+    if u <= 0.0:
+        return np.inf
+    h = d / u
+    if l1 * u > 0.0:  # (the root of h (a + h l1 u / 2) = d)
+        h = max(h, 2.0 * d / (a + np.sqrt(a * a + 2.0 * l1 * u * max(d, 0.0))))
+    elif a > 0.0:
+        h = max(h, d / a)
+    return h
+
+
 @kernel
 def chain_segment_clear(
     fk_frames: FloatArray, types: np.ndarray, qa: FloatArray, qb: FloatArray, coll: Any,
@@ -276,8 +338,10 @@ def chain_segment_clear(
     """True if the segment qa -> qb is proven collision-free (the module's bound with each
     sphere's delta_s = sum_j |dq_j| R_sj of :func:`chain_reach`; a pair of groups closes in
     at most the deeper group's largest delta from the joints below the other's frame).
-    Distances are lower bounds min(cap, d), each sphere's and pair's cap its own delta's
-    and shrinking with the piece (:func:`_caps`).
+    Each piece reads its spheres' deltas from where it starts (:func:`_piece_delta`: their
+    distances from the joint axes there, tighter than the lever sums). Distances are lower
+    bounds min(cap, d), each sphere's and pair's cap its own delta's and shrinking with the
+    piece (:func:`_caps`).
     It advances along t from 0: a piece [t_a, t_b] is
     proven when every sphere and pair has d(t_a) + d(t_b) >= delta (two-sided), or when
     t_b - t_a <= d(t_a) / delta for all of them (conservative advancement: nothing can
@@ -318,6 +382,11 @@ def chain_segment_clear(
                 acc += abs(dq[j]) * reach[s, j]
             most = max(most, acc)
         punit[t] = most
+    l1 = 0.0
+    for j in range(n):
+        l1 += abs(dq[j])
+    axis = np.empty(sph)  # A_s where the piece starts (_piece_delta)
+    _axis_rates(fk_frames, types, qa, coll, dq, unit, l1, axis, gunit)
     _caps(1.0, gunit, punit, gcap, pcap)  # (the start's distances serve pieces of <= 1)
     if chain_sphere_distances(fk_frames, types, qa, coll, gcap, pcap, da, pa) < 0.0:
         return False
@@ -326,8 +395,7 @@ def chain_segment_clear(
     while ta < 1.0:
         hca = np.inf  # conservative advancement from t_a
         for s in range(sph):
-            if unit[s] > 0.0:
-                hca = min(hca, da[s] / unit[s])
+            hca = min(hca, _piece_reach(da[s], axis[s], unit[s], l1))
         for t in range(npair):
             if punit[t] > 0.0:
                 hca = min(hca, pa[t] / punit[t])
@@ -342,7 +410,7 @@ def chain_segment_clear(
         proven = not hit
         if proven and h > hca:
             for s in range(sph):
-                if da[s] + db[s] < h * unit[s]:
+                if da[s] + db[s] < _piece_delta(h, axis[s], unit[s], l1):
                     proven = False
                     break
             for t in range(npair):
@@ -354,6 +422,8 @@ def chain_segment_clear(
             da[:] = db
             pa[:] = pb
             h = 2.0 * h
+            if ta < 1.0:
+                _axis_rates(fk_frames, types, q, coll, dq, unit, l1, axis, gunit)
         elif h <= hca:
             return False  # a colliding point the bound did not exclude: rounding
         else:
@@ -363,10 +433,30 @@ def chain_segment_clear(
     return True
 
 
+@kernel
+def chain_path_unproven(
+    fk_frames: FloatArray, types: np.ndarray, path: FloatArray, coll: Any, reach: FloatArray,
+    depth: int, first_only: bool, out: np.ndarray,
+) -> int:  # fmt: skip
+    """:func:`chain_segment_clear` for each segment path[k] -> path[k + 1] of a path
+    (m + 1, n): out[k] (m,) True where it is not proven; returns how many are not (with
+    ``first_only``, it stops at the first: the rest stay False)."""
+    out[:] = False
+    count = 0
+    for k in range(path.shape[0] - 1):
+        if not chain_segment_clear(fk_frames, types, path[k], path[k + 1], coll, reach, depth):
+            out[k] = True
+            count += 1
+            if first_only:
+                break
+    return count
+
+
 class SweptCheck:
     """The swept check of one body set among one scene: ``clear(qa, qb)`` proves the
-    straight joint motion qa -> qb collision-free (chains: :func:`chain_segment_clear`,
-    compiled; planar arms: :func:`segment_clear`)."""
+    straight joint motion qa -> qb collision-free, ``unproven(path)`` each segment of a
+    path (chains: :func:`chain_segment_clear`, compiled; planar arms:
+    :func:`segment_clear`)."""
 
     def __init__(self, bodies: ChainBodies | PlanarBodies, scene: Scene, margin: float,
                  self_collision: bool) -> None:  # fmt: skip
@@ -383,3 +473,20 @@ class SweptCheck:
             return bool(chain_segment_clear(*self.fk, a, b, self.coll, self.reach, SWEPT_DEPTH))
         return segment_clear(self.bodies, self.scene, a, b, self_collision=self.self_collision,
                              depth=SWEPT_DEPTH)  # fmt: skip
+
+    def unproven(self, path: FloatArray, first_only: bool = False) -> list[int]:
+        """The segments k (path[k] -> path[k + 1] of a path (m + 1, n)) not proven
+        collision-free (with ``first_only``, at most the first of them)."""
+        p = np.ascontiguousarray(path, dtype=np.float64)
+        if isinstance(self.bodies, ChainBodies):
+            out = np.zeros(max(p.shape[0] - 1, 0), dtype=np.bool_)
+            chain_path_unproven(*self.fk, p, self.coll, self.reach, SWEPT_DEPTH, first_only,
+                                out)  # fmt: skip
+            return [int(k) for k in np.flatnonzero(out)]
+        bad = []
+        for k in range(p.shape[0] - 1):
+            if not self.clear(p[k], p[k + 1]):
+                bad.append(k)
+                if first_only:
+                    break
+        return bad

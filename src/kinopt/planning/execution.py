@@ -39,6 +39,6 @@ def plan_trajectory(model: Any, waypoints: Any, max_velocity: Any, max_accelerat
     # fit overlaps a grasp the meshes clear)
     bodies, _ = clear_endpoints(as_bodies(model, collision), scene, ends, self_collision)
     check = SweptCheck(bodies, scene, float(margin), self_collision)
-    if all(check.clear(q[k], q[k + 1]) for k in range(q.shape[0] - 1)):
+    if not check.unproven(q, first_only=True):
         return spline
     return time_parameterize(waypoints, max_velocity, max_acceleration, path="linear", dt=dt)

@@ -804,8 +804,7 @@ class _PathSearch:
         """Stages (1-based) the swept check cannot prove free."""
         if self.rows == 0:
             return []
-        path = self.path(x)
-        return [k + 1 for k in range(self.s) if not self.swept.clear(path[k], path[k + 1])]
+        return [k + 1 for k in self.swept.unproven(self.path(x))]
 
     def clear_at_samples(self, x: FloatArray, samples: FloatArray, stage: FloatArray) -> bool:
         """Every sample at least as clear as its stage asks (:meth:`sample_margins`)."""
