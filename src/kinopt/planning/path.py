@@ -36,7 +36,8 @@ inflated by ``INFLATE`` so that the penalty's compromise still lands at least m'
 minimized by Gauss-Newton: the energy's Hessian and the hinges' :math:`2 a_e a_e^T`
 (:math:`a_e = J_e^T \nabla d_e`) make a block-tridiagonal system (a sample couples only the
 two waypoints of its stage), solved by block :math:`L D L^T` in :math:`O(s n^3)`; a
-backtracking Armijo line search on M, each trial projected onto the limits. :math:`\mu`
+backtracking Armijo line search on M from twice the step length accepted last (at most
+1), each trial projected onto the limits. :math:`\mu`
 grows tenfold (from ``MU_START``) until every sample is m' clear. Every stage is then put
 through the swept check (:func:`kinopt.collision.swept.chain_segment_clear`); a stage not
 proven free gets twice the samples and is solved again.
@@ -457,6 +458,7 @@ def gauss_newton_path(
     evals = 1
     ft, nt = f, near
     it = 0
+    last = 1.0  # the step length accepted last
     while it < max_iter:
         if budget_ns > 0 and monotonic_ns() - began > budget_ns:
             break
@@ -467,7 +469,7 @@ def gauss_newton_path(
         damping = 1e-9 * s
         while not block_tridiagonal_solve(diag, off, damping, rhs, step):
             damping *= 100.0
-        alpha = 1.0
+        alpha = min(1.0, 2.0 * last)  # (twice the last: a stiff penalty's steps stay short)
         accepted = False
         for _ in range(30):
             slope = 0.0
@@ -491,6 +493,7 @@ def gauss_newton_path(
             alpha *= 0.5
         if not accepted:
             break
+        last = alpha
         decrease = f - ft
         x[:] = trial
         diag[:] = td
