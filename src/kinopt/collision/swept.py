@@ -18,9 +18,12 @@ proven then is reported unproven (treated as colliding), never guessed free. Thi
 bound behind conservative advancement (Mirtich 1996; Schwarzer, Saha and Latombe 2005).
 
 For a chain's spheres (:class:`~kinopt.collision.ChainBodies`), the same bound holds per
-sphere with :math:`\delta_s = \sum_j |\Delta q_j| R_{sj}` (:func:`chain_reach`), and
-:func:`chain_segment_clear` (compiled) advances along the segment instead of recursing:
-a piece is proven or halved, and a proven piece doubles the next one.
+sphere with :math:`\delta_s = \sum_j |\Delta q_j| R_{sj}` (:func:`chain_reach`), tightened
+for each piece by the sphere's distances from the joint axes where the piece starts
+(:func:`_piece_delta`), and :func:`chain_segment_clear` (compiled) advances along the
+segment instead of recursing: a piece is proven or halved, and a proven piece doubles the
+next one. A pair with a self-collision table (:mod:`~kinopt.collision.pairtable`) is
+bounded by it before its spheres are placed.
 """
 
 from __future__ import annotations

@@ -14,10 +14,11 @@ points of it joined by a free straight edge).
 
 The validity check is the sphere model's (every sphere clear of every obstacle and of every
 checked pair; each link's bounding sphere first, then its clusters', so far links cost
-one test; it stops at the first contact). It is a
-discrete check, as in OMPL and VAMP: what :func:`kinopt.plan_path` returns is proven by its
-swept check, not by this one. The defaults (step 1.5 rad, resolution 0.05 rad) suit a
-7-joint arm's limits (about 20 % and 0.7 % of their extent).
+one test; a pair with a self-collision table, :mod:`~kinopt.collision.pairtable`, is read
+from it first; it stops at the first contact). It is a discrete check, as in OMPL and
+VAMP: what :func:`kinopt.plan_path` returns is proven by its swept check, not by this one.
+The defaults (step 1.5 rad, resolution 0.05 rad) suit a 7-joint arm's limits (about 20 % and
+0.7 % of their extent).
 
 Each model kind has its compiled entry (:func:`chain_rrt_connect`, :func:`planar_rrt_connect`)
 naming its validity check as a global, so that it is cached (:mod:`kinopt._jit`); both run
