@@ -11,9 +11,10 @@ goal drawn uniformly inside the limits and kept when
 every collision sphere is at least 1 cm clear. kinopt: ``kinopt.plan_path(chain, start,
 goal, scene=scene)`` with its defaults (32 stages, margin 1 cm, the URDF's collision spheres
 with the SRDF's pairs, up to 12 starts within 1 s), timed on one core. A success has every
-waypoint and stage middle 1 cm clear and every stage proven collision-free by the swept
-check; the benchmark re-checks the waypoints with NumPy, and every configuration at t = 0,
-1/4, 1/2, 3/4 of every stage with coal's exact distance between the real collision meshes
+waypoint and stage middle as clear as its stage asks (1 cm, or eased where the way is
+narrower than that: counted) and every stage proven collision-free by the swept check;
+the benchmark re-checks the waypoints with NumPy, and every configuration at t = 0, 1/4,
+1/2, 3/4 of every stage with coal's exact distance between the real collision meshes
 and the spheres (counted: any below 0 is a false claim; the smallest is reported beside the
 margin less the spheres' protrusion). OMPL 2.0: RRTConnect, then its path simplifier (1 s),
 from the same start to the same goal within the joint limits, validity = the same compiled
@@ -107,7 +108,7 @@ def main() -> None:
     warm_scene = panda_scene(np.random.default_rng(99))  # compile outside the timing
     kinopt.plan_path(chain, *clear_pair(chain, bodies, warm_scene, rng), scene=warm_scene)
     rows, statuses = [], {}
-    false_claims = 0
+    false_claims = eased = 0
     worst_coal = np.inf
     for _ in range(args.problems):
         scene = path_scene(bodies, rng)
@@ -118,7 +119,13 @@ def main() -> None:
         statuses[str(plan.status)] = statuses.get(str(plan.status), 0) + 1
         ok = plan.success
         if ok:  # independent re-checks: NumPy at the waypoints, coal along the stages
-            ok = all(min(bodies.clearances(q, scene).values()) >= MARGIN for q in plan.path)
+            # (each waypoint as clear as the stages beside it ask: the margin, or eased
+            # where the way is narrower than it, as the plan reports and its message says)
+            inf = np.array([np.inf])
+            need = np.minimum(np.r_[inf, plan.stage_margin], np.r_[plan.stage_margin, inf])
+            eased += int((plan.stage_margin < MARGIN).any())
+            ok = all(min(bodies.clearances(q, scene).values()) >= m - 1e-12
+                     for q, m in zip(plan.path, need, strict=True))  # fmt: skip
             d = coal_check(plan.path, scene.obstacles)
             worst_coal = min(worst_coal, d)
             false_claims += int(d < 0.0)
@@ -160,7 +167,8 @@ def main() -> None:
                 f" median {np.median(ratio):.2f}, range {ratio.min():.2f} - {ratio.max():.2f}"
             )
     print(f"kinopt statuses: {statuses}; starts used: median {np.median(a[:, 4]):.0f}, "
-          f"max {int(a[:, 4].max())}")  # fmt: skip
+          f"max {int(a[:, 4].max())}; margin eased where the way is narrower: {eased} "
+          "plans")  # fmt: skip
     print(f"coal on the real meshes: {false_claims} claimed successes colliding; smallest "
           f"distance {worst_coal * 1e3:.1f} mm (margin {MARGIN * 1e3:.0f} mm, sphere protrusion "
           f"{bodies.protrusion * 1e3:.1f} mm)")  # fmt: skip
