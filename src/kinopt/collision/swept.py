@@ -358,8 +358,10 @@ def chain_segment_clear(
     da, db = np.empty(sph), np.empty(sph)
     pa, pb = np.empty(npair), np.empty(npair)
     dq = np.empty(n)
+    l1 = 0.0
     for j in range(n):
         dq[j] = qb[j] - qa[j]
+        l1 += abs(dq[j])
     unit = np.empty(sph)  # delta_s of the whole segment
     for s in range(sph):
         acc = 0.0
@@ -367,10 +369,7 @@ def chain_segment_clear(
             acc += abs(dq[j]) * reach[s, j]
         unit[s] = acc
     groups = gspan.shape[0]
-    gunit = np.zeros(groups)  # each group's largest
-    for g in range(groups):
-        for s in range(gspan[g, 0], gspan[g, 1]):
-            gunit[g] = max(gunit[g], unit[s])
+    gunit = np.empty(groups)  # each group's largest rate from where a piece starts
     gcap, pcap = np.empty(groups), np.empty(npair)
     gframe = coll[1]
     punit = np.empty(npair)  # joints above both groups move them together: only those
@@ -385,9 +384,6 @@ def chain_segment_clear(
                 acc += abs(dq[j]) * reach[s, j]
             most = max(most, acc)
         punit[t] = most
-    l1 = 0.0
-    for j in range(n):
-        l1 += abs(dq[j])
     axis = np.empty(sph)  # A_s where the piece starts (_piece_delta)
     _axis_rates(fk_frames, types, qa, coll, dq, unit, l1, axis, gunit)
     _caps(1.0, gunit, punit, gcap, pcap)  # (the start's distances serve pieces of <= 1)
