@@ -39,7 +39,7 @@ import numpy as np
 
 import kinopt
 from kinopt.collision import Scene
-from kinopt.collision.swept import chain_reach, chain_segment_clear
+from kinopt.collision.swept import chain_segment_clear, cluster_reach
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
 from bench_collision import MARGIN, panda_scene
@@ -103,7 +103,7 @@ def main() -> None:
     _, base, tip = CHAINS["panda"]
     chain = kinopt.SerialChain.from_urdf(urdf_path("panda"), base_link=base, tip_link=tip)
     bodies = kinopt.ChainBodies.for_chain(chain)
-    reach = chain_reach(bodies)
+    reach = cluster_reach(bodies)
     rng = np.random.default_rng(7)
     warm_scene = panda_scene(np.random.default_rng(99))  # compile outside the timing
     kinopt.plan_path(chain, *clear_pair(chain, bodies, warm_scene, rng), scene=warm_scene)

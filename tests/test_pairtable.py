@@ -9,7 +9,7 @@ import pytest
 
 from kinopt.collision import ChainBodies, Scene, pairtable
 from kinopt.collision.bodies import chain_clearance_rows
-from kinopt.collision.pairtable import CAP, pair_bound, pair_tables
+from kinopt.collision.pairtable import CAP, pair_bound, pair_segment_bound, pair_tables
 from kinopt.collision.swept import chain_nearest, chain_reach
 from kinopt.planning.path import chain_penalty
 from kinopt.planning.sampling import chain_valid, validity_args
@@ -64,6 +64,38 @@ def test_no_bound_off_the_grid_or_without_a_table(panda, bodies) -> None:
         assert pair_bound(beyond, ptab, pvals, t) == -np.inf
     none = int(np.flatnonzero(ptab[:, 0] == 0)[0])
     assert pair_bound(q, ptab, pvals, none) == -np.inf
+
+
+def test_a_segments_bound_holds_all_along_it(panda, bodies, rng) -> None:
+    """Along random straight segments (short, long, along one table joint only), the
+    segment's bound is at most the pair's exact distance at 200 points of it and at most
+    each point's own bound; a segment leaving the grid has none, one of no length the
+    point's."""
+    ptab, pvals = bodies.kernel_data(Scene(), 0.0, True)[15:17]
+    tabled = np.flatnonzero(ptab[:, 0] > 0)
+    finite = 0
+    for scale in (0.02, 0.3, 1.0):
+        for _ in range(15):
+            qa = panda.random_configuration(rng)
+            qb = np.clip(qa + rng.normal(scale=scale, size=panda.n), panda.lower, panda.upper)
+            if scale == 1.0:
+                qb[int(ptab[tabled[0], 1])] = qa[int(ptab[tabled[0], 1])]  # (one joint moves)
+            for t in tabled:
+                a, b = bodies.pairs[t]
+                bound = pair_segment_bound(qa, qb, ptab, pvals, t)
+                finite += np.isfinite(bound)
+                for u in np.linspace(0.0, 1.0, 200):
+                    q = qa + u * (qb - qa)
+                    assert bound <= _exact(bodies, q, a, b) + 1e-12
+                    assert bound <= pair_bound(q, ptab, pvals, t)
+    assert finite > 60
+    t = int(tabled[0])
+    j = int(ptab[t, 1])
+    q = 0.5 * (panda.lower + panda.upper)
+    beyond = q.copy()
+    beyond[j] = panda.upper[j] + 0.1
+    assert pair_segment_bound(q, beyond, ptab, pvals, t) == -np.inf
+    assert pair_segment_bound(q, q, ptab, pvals, t) == pair_bound(q, ptab, pvals, t)
 
 
 def _without_tables(coll: tuple) -> tuple:

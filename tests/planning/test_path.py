@@ -19,8 +19,10 @@ from kinopt.collision.swept import (
     _axis_rates,
     _piece_delta,
     _piece_reach,
+    chain_path_unproven,
     chain_reach,
     chain_segment_clear,
+    cluster_reach,
 )
 from kinopt.planning import plan_trajectory
 from kinopt.planning.path import block_tridiagonal_solve, chain_penalty, path_merit, planar_penalty
@@ -169,12 +171,17 @@ def test_reach_bounds_every_sphere_motion(panda, bodies, rng) -> None:
 
 
 def test_piece_bounds_hold_and_are_tighter_than_the_lever_sums(panda, bodies, rng) -> None:
-    """The swept check's per-piece bound (each sphere's distance from the joint axes where
-    the piece starts): no centre moves farther over a piece of length t than delta_s(t),
-    which for a stage-sized segment lies well below the lever sums' t u_s for most spheres;
-    the longest piece a clearance allows is where delta_s reaches it."""
-    reach = chain_reach(bodies)
+    """The swept check's per-piece bound of each sphere cluster (its distance from the
+    joint axes where the piece starts): no centre of the cluster's spheres moves farther
+    over a piece of length t than delta_c(t), which for a stage-sized segment lies well
+    below the lever sums' t u_c for most clusters; the longest piece a clearance allows is
+    where delta_c reaches it."""
+    reach = cluster_reach(bodies)
     coll = bodies.kernel_data(Scene(), 0.0, True)
+    order, cspan = coll[11], coll[12]
+    member = np.empty(order.shape[0], dtype=np.int64)  # each sphere's cluster
+    for c, (a, b) in enumerate(cspan):
+        member[order[a:b]] = c
     ratios = []
     for _ in range(20):
         qa = panda.random_configuration(rng)
@@ -187,7 +194,7 @@ def test_piece_bounds_hold_and_are_tighter_than_the_lever_sums(panda, bodies, rn
             delta = np.array([_piece_delta(t, a, u, l1) for a, u in zip(axis, unit, strict=True)])
             assert (delta <= t * unit + 1e-15).all()
             moved = np.linalg.norm(bodies.world_spheres(qa + t * dq)[:, :3] - start, axis=1)
-            assert (moved <= delta + 1e-12).all()
+            assert (moved <= delta[member] + 1e-12).all()
         moving = unit > 0
         ratios.append(np.median(delta[moving] / unit[moving]))
         for d in (0.0, 0.01, 0.05):
@@ -204,7 +211,7 @@ def test_swept_check_is_sound_and_refutes_a_crossing(panda, bodies, blocked, rng
     proven; a stationary clear segment is."""
     scene, qa, qb = blocked
     coll = bodies.kernel_data(scene, MARGIN, True)
-    reach = chain_reach(bodies)
+    reach = cluster_reach(bodies)
     fk = panda.fk_data
     assert not chain_segment_clear(*fk, qa, qb, coll, reach, 12)
     assert chain_segment_clear(*fk, qa, qa, coll, reach, 12)
@@ -217,6 +224,39 @@ def test_swept_check_is_sound_and_refutes_a_crossing(panda, bodies, blocked, rng
             for t in np.linspace(0.0, 1.0, 60):
                 assert min(bodies.clearances(a + t * (b - a), scene).values()) >= 0.0
     assert proven >= 10
+
+
+def test_a_paths_check_carries_each_segments_end_and_stays_sound(panda, bodies, blocked,
+                                                                 rng) -> None:  # fmt: skip
+    """chain_path_unproven starts each segment from what the last proved at its end: every
+    segment it proves is clear at 40 points (NumPy), it flags the blocked line's segments
+    that cross the sphere (and those only where a segment alone is not proven either), and
+    a path with one crossing segment in its middle is flagged there, not before."""
+    scene, qa, qb = blocked
+    coll = bodies.kernel_data(scene, 0.0, True)
+    reach = cluster_reach(bodies)
+    fk = panda.fk_data
+    for _ in range(6):
+        path = np.cumsum(np.vstack([qa + rng.normal(scale=0.05, size=7),
+                                    rng.normal(scale=0.03, size=(24, 7))]), axis=0)  # fmt: skip
+        out = np.zeros(24, dtype=np.bool_)
+        chain_path_unproven(*fk, path, coll, reach, 12, False, out)
+        for k in np.flatnonzero(~out):
+            a, b = path[k], path[k + 1]
+            for t in np.linspace(0.0, 1.0, 40):
+                assert min(bodies.clearances(a + t * (b - a), scene).values()) >= 0.0
+    line = np.array([qa + t * (qb - qa) for t in np.linspace(0.0, 1.0, 17)])
+    out = np.zeros(16, dtype=np.bool_)
+    assert chain_path_unproven(*fk, line, coll, reach, 12, False, out) >= 1
+    alone = [not chain_segment_clear(*fk, a, b, coll, reach, 12)
+             for a, b in itertools.pairwise(line)]  # fmt: skip
+    assert list(out) == alone
+    free = [k for k in range(16) if not alone[k]]
+    first_bad = alone.index(True)
+    assert free and first_bad > 0
+    out[:] = True
+    assert chain_path_unproven(*fk, line, coll, reach, 12, True, out) == 1
+    assert list(np.flatnonzero(out)) == [first_bad]
 
 
 def test_plan_around_a_sphere_is_collision_free_for_coal(panda, bodies, blocked) -> None:

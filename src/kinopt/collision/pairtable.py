@@ -15,7 +15,9 @@ relative to the earlier one at most :math:`R_j = \max_{u \in b} R_{uj}` per radi
 h_j are chosen so that the slack :math:`\sum_j R_j h_j / 2` is SLACK (coarser, with a larger
 slack, where that would pass MAX_POINTS grid points). The checks read the bound first
 (:func:`pair_bound`): a pair whose bound exceeds the clearance asked for is skipped without
-placing a sphere; the others are checked sphere by sphere as before. On the Panda such
+placing a sphere; the others are checked sphere by sphere as before. Along a straight
+segment, the smallest value over the cells it crosses bounds the pair all along it
+(:func:`pair_segment_bound`: the swept check's pairs). On the Panda such
 pairs are most of a configuration's self-collision work (link5 lies within a few
 centimetres of the hand at every configuration).
 
@@ -36,7 +38,7 @@ from kinopt._validate import FloatArray
 from kinopt.collision.model import sphere_cache_dir
 from kinopt.models.serial import frame_point, serial_frames
 
-__all__ = ["CAP", "SLACK", "WIDTH", "pair_bound", "pair_tables"]
+__all__ = ["CAP", "SLACK", "WIDTH", "pair_bound", "pair_segment_bound", "pair_tables"]
 
 # A bound lies at most this far [m] below the pair's distance (the grid's share) ...
 SLACK = 0.002
@@ -69,6 +71,47 @@ def pair_bound(q: FloatArray, ptab: FloatArray, pvals: FloatArray, t: int) -> fl
             return -np.inf
         at = at * points + int(x)
     return pvals[int(ptab[t, 9]) + at]
+
+
+@kernel
+def pair_segment_bound(qa: FloatArray, qb: FloatArray, ptab: FloatArray, pvals: FloatArray,
+                       t: int) -> float:  # fmt: skip
+    """A lower bound [m] of pair t's sphere distance all along the straight segment
+    qa -> qb: the smallest of its table's values over every cell the segment crosses
+    (its projection on the table's joints; each cell's value bounds the distance wherever
+    that grid point is the nearest), or -inf where the pair has no table or the segment
+    leaves the grid. It reads about as many cells as the segment crosses (at most the
+    grid's columns and rows together)."""
+    m = int(ptab[t, 0])
+    if m == 0:
+        return -np.inf
+    xa, xb, points = np.empty(2), np.empty(2), np.empty(2, dtype=np.int64)
+    for d in range(m):
+        j, first, step = int(ptab[t, 1 + 4 * d]), ptab[t, 2 + 4 * d], ptab[t, 3 + 4 * d]
+        points[d] = int(ptab[t, 4 + 4 * d])
+        xa[d] = (qa[j] - first) / step + 0.5
+        xb[d] = (qb[j] - first) / step + 0.5
+        if not (0.0 <= xa[d] < points[d] and 0.0 <= xb[d] < points[d]):
+            return -np.inf
+    base = int(ptab[t, 9])
+    c0 = max(int(np.floor(min(xa[0], xb[0]) - 1e-9)), 0)
+    c1 = min(int(np.floor(max(xa[0], xb[0]) + 1e-9)), points[0] - 1)
+    if m == 1:
+        return pvals[base + c0 : base + c1 + 1].min()
+    dx, dy = xb[0] - xa[0], xb[1] - xa[1]
+    best = np.inf
+    for c in range(c0, c1 + 1):  # each column: the rows the segment crosses in it
+        t0, t1 = 0.0, 1.0
+        if abs(dx) > 1e-12:
+            t0, t1 = (c - 1e-9 - xa[0]) / dx, (c + 1.0 + 1e-9 - xa[0]) / dx
+            t0, t1 = max(min(t0, t1), 0.0), min(max(t0, t1), 1.0)
+        ya, yb = xa[1] + t0 * dy, xa[1] + t1 * dy
+        r0 = max(int(np.floor(min(ya, yb) - 1e-9)), 0)
+        r1 = min(int(np.floor(max(ya, yb) + 1e-9)), points[1] - 1)
+        at = base + c * points[1]
+        for r in range(r0, r1 + 1):
+            best = min(best, pvals[at + r])
+    return best
 
 
 @kernel

@@ -18,12 +18,17 @@ proven then is reported unproven (treated as colliding), never guessed free. Thi
 bound behind conservative advancement (Mirtich 1996; Schwarzer, Saha and Latombe 2005).
 
 For a chain's spheres (:class:`~kinopt.collision.ChainBodies`), the same bound holds per
-sphere with :math:`\delta_s = \sum_j |\Delta q_j| R_{sj}` (:func:`chain_reach`), tightened
-for each piece by the sphere's distances from the joint axes where the piece starts
+sphere with :math:`\delta_s = \sum_j |\Delta q_j| R_{sj}` (:func:`chain_reach`); the check
+applies it to the broad phase's clusters of at most eight spheres (each cluster's nearest
+sphere, moving at most its fastest sphere's :func:`cluster_reach`), tightened for each piece
+by the cluster's distances from the joint axes where the piece starts
 (:func:`_piece_delta`), and :func:`chain_segment_clear` (compiled) advances along the
 segment instead of recursing: a piece is proven or halved, and a proven piece doubles the
-next one. A pair with a self-collision table (:mod:`~kinopt.collision.pairtable`) is
-bounded by it before its spheres are placed.
+next one. Along a path, each segment starts from the distances the last one computed at
+its end, or from what is left of them (:func:`chain_path_unproven`). A pair with a
+self-collision table (:mod:`~kinopt.collision.pairtable`) whose cells along the segment
+all lie clear is proven by the table alone; the others are bounded by it before their
+spheres are placed.
 """
 
 from __future__ import annotations
@@ -43,7 +48,7 @@ from kinopt.collision.bodies import (
     _to_world,
     place_group,
 )
-from kinopt.collision.pairtable import pair_bound
+from kinopt.collision.pairtable import pair_bound, pair_segment_bound
 from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.models.serial import serial_frames
 
@@ -54,6 +59,7 @@ __all__ = [
     "chain_reach",
     "chain_segment_clear",
     "chain_sphere_distances",
+    "cluster_reach",
     "planar_displacement",
     "segment_clear",
 ]
@@ -121,6 +127,7 @@ def _prove(
 
 
 _REACH: weakref.WeakKeyDictionary[ChainBodies, FloatArray] = weakref.WeakKeyDictionary()
+_CLUSTER_REACH: weakref.WeakKeyDictionary[ChainBodies, FloatArray] = weakref.WeakKeyDictionary()
 
 
 def chain_reach(bodies: ChainBodies) -> FloatArray:
@@ -150,6 +157,20 @@ def chain_reach(bodies: ChainBodies) -> FloatArray:
             lever += hop[j]
     out.flags.writeable = False
     _REACH[bodies] = out
+    return out
+
+
+def cluster_reach(bodies: ChainBodies) -> FloatArray:
+    """(C, n) each sphere cluster's rates: the largest of its spheres' :func:`chain_reach`
+    rows (the clusters of the broad phase, in the kernel data's order; kept while the body
+    set lives; read-only)."""
+    if bodies in _CLUSTER_REACH:
+        return _CLUSTER_REACH[bodies]
+    reach = chain_reach(bodies)
+    order, cspan = bodies.kernel_data(Scene(), 0.0, False)[11:13]
+    out = np.array([reach[order[a:b]].max(axis=0) for a, b in cspan])
+    out.flags.writeable = False
+    _CLUSTER_REACH[bodies] = out
     return out
 
 
@@ -257,6 +278,9 @@ NEAREST_CAP = 0.05
 SWEPT_CAP = 0.1
 # Halvings of a segment the swept checks may make.
 SWEPT_DEPTH = 12
+# At a segment's ends the swept check computes the distances this many segments' motion
+# could close (at most SWEPT_CAP), for the next segments to carry.
+CARRY = 1.0
 
 
 @kernel(inline="always")
@@ -277,20 +301,27 @@ def _axis_rates(
     fk_frames: FloatArray, types: np.ndarray, q: FloatArray, coll: Any, dq: FloatArray,
     unit: FloatArray, l1: float, out: FloatArray, gout: FloatArray,
 ) -> None:  # fmt: skip
-    r"""Each sphere's A_s at q into out (S,) (:func:`_piece_delta`), and each group's largest
-    rate over a piece of length 1, max_s min(u_s, A_s + l1 u_s / 2), into gout (G,)."""
-    gframe, gspan, centers = coll[1], coll[2], coll[5]
+    r"""Each sphere cluster's A_c at q into out (C,) (:func:`_piece_delta`: the distances
+    of its bounding sphere's centre from the joint axes plus how far its spheres' centres
+    lie from that centre, at most the bound's radius less their smallest radius), and each
+    group's largest rate over a piece of length 1, max_c min(u_c, A_c + l1 u_c / 2), into
+    gout (G,)."""
+    gframe, gspan, radii, order, cspan = coll[1], coll[2], coll[6], coll[11], coll[12]
+    cbound, gclus = coll[13], coll[14]
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
     for g in range(gspan.shape[0]):
         k = gframe[g]
         gout[g] = 0.0
-        for s in range(gspan[g, 0], gspan[g, 1]):
+        for c in range(gclus[g, 0], gclus[g, 1]):
             if k < 0:
-                out[s] = 0.0
+                out[c] = 0.0
                 continue
-            c0, c1, c2 = _to_world(frames, k, centers[s])
+            c0, c1, c2 = _to_world(frames, k, cbound[c])
+            r = 0.0
+            for at in range(cspan[c, 0], cspan[c, 1]):
+                r = max(r, cbound[c, 3] - radii[order[at]])
             acc = 0.0
             for j in range(k + 1):
                 if types[j] == 1:
@@ -299,10 +330,10 @@ def _axis_rates(
                 f = frames[j]
                 d0, d1, d2 = c0 - f[9], c1 - f[10], c2 - f[11]
                 along = d0 * f[2] + d1 * f[5] + d2 * f[8]
-                acc += abs(dq[j]) * np.sqrt(max(d0 * d0 + d1 * d1 + d2 * d2 - along * along,
-                                                0.0))  # fmt: skip
-            out[s] = acc
-            gout[g] = max(gout[g], _piece_delta(1.0, acc, unit[s], l1))
+                acc += abs(dq[j]) * (np.sqrt(max(d0 * d0 + d1 * d1 + d2 * d2 - along * along,
+                                                 0.0)) + r)  # fmt: skip
+            out[c] = acc
+            gout[g] = max(gout[g], _piece_delta(1.0, acc, unit[c], l1))
 
 
 @kernel(inline="always")
@@ -338,36 +369,61 @@ def chain_segment_clear(
     fk_frames: FloatArray, types: np.ndarray, qa: FloatArray, qb: FloatArray, coll: Any,
     reach: FloatArray, depth: int,
 ) -> bool:  # fmt: skip
-    """True if the segment qa -> qb is proven collision-free (the module's bound with each
-    sphere's delta_s = sum_j |dq_j| R_sj of :func:`chain_reach`; a pair of groups closes in
-    at most the deeper group's largest delta from the joints below the other's frame).
-    Each piece reads its spheres' deltas from where it starts (:func:`_piece_delta`: their
-    distances from the joint axes there, tighter than the lever sums). Distances are lower
-    bounds min(cap, d), each sphere's and pair's cap its own delta's and shrinking with the
-    piece (:func:`_caps`).
-    It advances along t from 0: a piece [t_a, t_b] is
-    proven when every sphere and pair has d(t_a) + d(t_b) >= delta (two-sided), or when
-    t_b - t_a <= d(t_a) / delta for all of them (conservative advancement: nothing can
-    reach an obstacle so soon); a piece that is neither is halved, down to 2^-depth of the
-    segment (then unproven: False); a proven one doubles the next. A colliding point is
-    False."""
-    gspan, pairs = coll[2], coll[4]
+    """True if the segment qa -> qb is proven collision-free (:func:`_advance` from no
+    distances known at qa; reach: :func:`cluster_reach`)."""
+    da, pa = np.empty(reach.shape[0]), np.empty(coll[4].shape[0])
+    return _advance(fk_frames, types, qa, qb, coll, reach, depth, da, pa, 0) > 0
+
+
+# What _advance knows at the start of a segment: nothing, lower bounds carried from the
+# last segment's start, or distances computed there.
+UNKNOWN, CARRIED, COMPUTED = 0, 1, 2
+
+
+@kernel
+def _advance(
+    fk_frames: FloatArray, types: np.ndarray, qa: FloatArray, qb: FloatArray, coll: Any,
+    reach: FloatArray, depth: int, da: FloatArray, pa: FloatArray, known: int,
+) -> int:  # fmt: skip
+    """Prove the segment qa -> qb collision-free (the module's bound with each cluster's
+    delta_c = sum_j |dq_j| R_cj, ``reach`` (C, n) of :func:`cluster_reach`; a pair of
+    groups closes in at most the deeper group's largest delta from the joints below the
+    other's frame, and not at all where its table proves it clear along the segment:
+    :func:`~kinopt.collision.pairtable.pair_segment_bound`). Each piece reads its clusters'
+    deltas from where it starts (:func:`_piece_delta`: their distances from the joint axes
+    there, tighter than the lever sums). Distances are lower bounds min(cap, d), each
+    group's and pair's cap its own delta's and shrinking with the piece (:func:`_caps`); at
+    the segment's ends, CARRY segments' worth.
+
+    da (C,) (each cluster's nearest sphere), pa (P,) hold lower bounds of the distances at qa where ``known`` is CARRIED
+    (used where they prove the whole segment, else computed again) or COMPUTED (used as
+    they are); on success they hold lower bounds at qb: the distances there less nothing
+    (returns COMPUTED) or those at the last computed point less what the rest of the
+    segment can move them (CARRIED). Returns UNKNOWN (0) if the segment is not proven.
+
+    It advances along t from 0: a piece [t_a, t_b] is proven when every sphere and pair
+    has d(t_a) + d(t_b) >= delta (two-sided), or when t_b - t_a <= d(t_a) / delta for all
+    of them (conservative advancement: nothing can reach an obstacle so soon); a piece
+    that is neither is halved, down to 2^-depth of the segment (then unproven); a proven
+    one doubles the next. A colliding point is unproven."""
+    gspan, pairs, order, cspan, gclus = coll[2], coll[4], coll[11], coll[12], coll[14]
+    ptab, pvals = coll[15], coll[16]
     n = qa.shape[0]
-    sph = reach.shape[0]
+    clusters = reach.shape[0]
     npair = pairs.shape[0]
-    da, db = np.empty(sph), np.empty(sph)
-    pa, pb = np.empty(npair), np.empty(npair)
+    db, pb = np.empty(clusters), np.empty(npair)
+    ds = np.empty(coll[6].shape[0])  # (each sphere's distance, then its cluster's least)
     dq = np.empty(n)
     l1 = 0.0
     for j in range(n):
         dq[j] = qb[j] - qa[j]
         l1 += abs(dq[j])
-    unit = np.empty(sph)  # delta_s of the whole segment
-    for s in range(sph):
+    unit = np.empty(clusters)  # delta_c of the whole segment
+    for c in range(clusters):
         acc = 0.0
         for j in range(n):
-            acc += abs(dq[j]) * reach[s, j]
-        unit[s] = acc
+            acc += abs(dq[j]) * reach[c, j]
+        unit[c] = acc
     groups = gspan.shape[0]
     gunit = np.empty(groups)  # each group's largest rate from where a piece starts
     gcap, pcap = np.empty(groups), np.empty(npair)
@@ -378,38 +434,45 @@ def chain_segment_clear(
         if gframe[ga] > gframe[gb]:
             ga, gb = gb, ga
         most = 0.0
-        for s in range(gspan[gb, 0], gspan[gb, 1]):
+        for c in range(gclus[gb, 0], gclus[gb, 1]):
             acc = 0.0
             for j in range(gframe[ga] + 1, n):
-                acc += abs(dq[j]) * reach[s, j]
+                acc += abs(dq[j]) * reach[c, j]
             most = max(most, acc)
         punit[t] = most
-    axis = np.empty(sph)  # A_s where the piece starts (_piece_delta)
+        if most > 0.0 and pair_segment_bound(qa, qb, ptab, pvals, t) > 1e-9:
+            punit[t] = 0.0  # (its table proves it clear all along: it asks nothing more)
+    axis = np.empty(clusters)  # A_c where the piece starts (_piece_delta)
     _axis_rates(fk_frames, types, qa, coll, dq, unit, l1, axis, gunit)
-    _caps(1.0, gunit, punit, gcap, pcap)  # (the start's distances serve pieces of <= 1)
-    if chain_sphere_distances(fk_frames, types, qa, coll, gcap, pcap, da, pa) < 0.0:
-        return False
+    if known == CARRIED and _reach(da, pa, axis, unit, punit, l1) < 1.0:
+        known = UNKNOWN  # (too little carried to prove it all: computed again)
+    if known == UNKNOWN:
+        _caps(CARRY, gunit, punit, gcap, pcap)
+        if chain_sphere_distances(fk_frames, types, qa, coll, gcap, pcap, ds, pa) < 0.0:
+            return UNKNOWN
+        _cluster_least(ds, order, cspan, da)
     q = np.empty(n)
     ta, h, hmin = 0.0, 1.0, 0.5**depth
     while ta < 1.0:
-        hca = np.inf  # conservative advancement from t_a
-        for s in range(sph):
-            hca = min(hca, _piece_reach(da[s], axis[s], unit[s], l1))
-        for t in range(npair):
-            if punit[t] > 0.0:
-                hca = min(hca, pa[t] / punit[t])
+        hca = _reach(da, pa, axis, unit, punit, l1)  # conservative advancement from t_a
         if hca >= 1.0 - ta:
-            return True
+            for c in range(clusters):  # (the bounds at qb: what is left of them)
+                da[c] -= _piece_delta(1.0 - ta, axis[c], unit[c], l1)
+            for t in range(npair):
+                pa[t] -= (1.0 - ta) * punit[t]
+            return CARRIED
         h = min(max(h, hca), 1.0 - ta)
         tb = ta + h
         for j in range(n):
             q[j] = qa[j] + tb * dq[j]
-        _caps(2.0 * h, gunit, punit, gcap, pcap)  # (this piece's and the next, twice as long)
-        hit = chain_sphere_distances(fk_frames, types, q, coll, gcap, pcap, db, pb) < 0.0
+        # (this piece's and the next, twice as long; at qb, the next segments')
+        _caps(CARRY if tb >= 1.0 else 2.0 * h, gunit, punit, gcap, pcap)
+        hit = chain_sphere_distances(fk_frames, types, q, coll, gcap, pcap, ds, pb) < 0.0
+        _cluster_least(ds, order, cspan, db)
         proven = not hit
         if proven and h > hca:
-            for s in range(sph):
-                if da[s] + db[s] < _piece_delta(h, axis[s], unit[s], l1):
+            for c in range(clusters):
+                if da[c] + db[c] < _piece_delta(h, axis[c], unit[c], l1):
                     proven = False
                     break
             for t in range(npair):
@@ -424,12 +487,37 @@ def chain_segment_clear(
             if ta < 1.0:
                 _axis_rates(fk_frames, types, q, coll, dq, unit, l1, axis, gunit)
         elif h <= hca:
-            return False  # a colliding point the bound did not exclude: rounding
+            return UNKNOWN  # a colliding point the bound did not exclude: rounding
         else:
             h = max(0.5 * h, hca)
             if h < hmin:
-                return False
-    return True
+                return UNKNOWN
+    return COMPUTED
+
+
+@kernel(inline="always")
+def _cluster_least(ds: FloatArray, order: np.ndarray, cspan: np.ndarray,
+                   out: FloatArray) -> None:  # fmt: skip
+    """Each cluster's smallest sphere distance (ds (S,) per sphere) into out (C,)."""
+    for c in range(cspan.shape[0]):
+        least = np.inf
+        for at in range(cspan[c, 0], cspan[c, 1]):
+            least = min(least, ds[order[at]])
+        out[c] = least
+
+
+@kernel(inline="always")
+def _reach(da: FloatArray, pa: FloatArray, axis: FloatArray, unit: FloatArray,
+           punit: FloatArray, l1: float) -> float:  # fmt: skip
+    """The longest piece from a point whose distances are at least da, pa over which no
+    sphere or pair can reach contact (:func:`_piece_reach`)."""
+    hca = np.inf
+    for c in range(da.shape[0]):
+        hca = min(hca, _piece_reach(da[c], axis[c], unit[c], l1))
+    for t in range(pa.shape[0]):
+        if punit[t] > 0.0:
+            hca = min(hca, pa[t] / punit[t])
+    return hca
 
 
 @kernel
@@ -437,13 +525,19 @@ def chain_path_unproven(
     fk_frames: FloatArray, types: np.ndarray, path: FloatArray, coll: Any, reach: FloatArray,
     depth: int, first_only: bool, out: np.ndarray,
 ) -> int:  # fmt: skip
-    """:func:`chain_segment_clear` for each segment path[k] -> path[k + 1] of a path
-    (m + 1, n): out[k] (m,) True where it is not proven; returns how many are not (with
+    """:func:`_advance` along each segment path[k] -> path[k + 1] of a path (m + 1, n),
+    each starting from what the last one proved at its end (conservative advancement
+    across waypoints: a segment the carried distances prove costs no distance at all):
+    out[k] (m,) True where it is not proven; returns how many are not (with
     ``first_only``, it stops at the first: the rest stay False)."""
     out[:] = False
+    da, pa = np.empty(reach.shape[0]), np.empty(coll[4].shape[0])
+    known = UNKNOWN
     count = 0
     for k in range(path.shape[0] - 1):
-        if not chain_segment_clear(fk_frames, types, path[k], path[k + 1], coll, reach, depth):
+        known = _advance(fk_frames, types, path[k], path[k + 1], coll, reach, depth, da, pa,
+                         known)  # fmt: skip
+        if known == UNKNOWN:
             out[k] = True
             count += 1
             if first_only:
@@ -463,7 +557,7 @@ class SweptCheck:
         if isinstance(bodies, ChainBodies):
             self.fk = bodies.chain.fk_data
             self.coll = bodies.kernel_data(scene, margin, self_collision)
-            self.reach = chain_reach(bodies)
+            self.reach = cluster_reach(bodies)
 
     def clear(self, qa: FloatArray, qb: FloatArray) -> bool:
         """True if qa -> qb is proven collision-free."""
