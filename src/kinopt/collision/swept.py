@@ -395,11 +395,12 @@ def _advance(
     group's and pair's cap its own delta's and shrinking with the piece (:func:`_caps`); at
     the segment's ends, CARRY segments' worth.
 
-    da (C,) (each cluster's nearest sphere), pa (P,) hold lower bounds of the distances at qa where ``known`` is CARRIED
-    (used where they prove the whole segment, else computed again) or COMPUTED (used as
-    they are); on success they hold lower bounds at qb: the distances there less nothing
-    (returns COMPUTED) or those at the last computed point less what the rest of the
-    segment can move them (CARRIED). Returns UNKNOWN (0) if the segment is not proven.
+    da (C,) (each cluster's nearest sphere), pa (P,) hold lower bounds of the distances
+    at qa where ``known`` is CARRIED (used where they prove the whole segment, else
+    computed again) or COMPUTED (used as they are); on success they hold lower bounds at
+    qb: the distances there (returns COMPUTED) or those at the last computed point less
+    what the rest of the segment can move them (CARRIED). Returns UNKNOWN (0) if the
+    segment is not proven.
 
     It advances along t from 0: a piece [t_a, t_b] is proven when every sphere and pair
     has d(t_a) + d(t_b) >= delta (two-sided), or when t_b - t_a <= d(t_a) / delta for all

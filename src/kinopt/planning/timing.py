@@ -63,7 +63,8 @@ class Trajectory:
     Attributes:
         times: (K,) [s], from 0 to ``duration``; positions, velocities, accelerations:
         (K, n) [rad or m, per s, per s²]; duration [s]; deviation: the farthest the path
-        leaves the straight segments between the waypoints [rad or m] (0 for "linear");
+        between two waypoints leaves the straight segment between them [rad or m] (0 for
+        "linear");
         path: "spline" or "linear".
     """
 
@@ -189,8 +190,7 @@ def time_parameterize(waypoints: Any, max_velocity: Any, max_acceleration: Any, 
     positions = np.vstack(pos_l)
     deviation = 0.0
     if path == "spline":
-        dense = pieces[0][0](np.linspace(0.0, knots[-1], 50 * segments + 1))
-        deviation = _deviation(dense, w)
+        deviation = _deviation(pieces[0][0], knots, w)
     return Trajectory(times, positions, np.vstack(vel_l), np.vstack(acc_l), float(offset),
                       deviation, path)  # fmt: skip
 
@@ -209,26 +209,18 @@ def _limit(value: Any, n: int, name: str) -> FloatArray:
     return arr
 
 
-@kernel
-def _deviation(points: FloatArray, w: FloatArray) -> float:
-    """The largest distance of the points from the polyline through w [rad or m]."""
-    n = w.shape[1]
-    worst = 0.0
-    for p in range(points.shape[0]):
-        best = np.inf
-        for k in range(w.shape[0] - 1):
-            num, den = 0.0, 0.0
-            for j in range(n):
-                e = w[k + 1, j] - w[k, j]
-                num += (points[p, j] - w[k, j]) * e
-                den += e * e
-            t = min(1.0, max(0.0, num / den)) if den > 0.0 else 0.0
-            d = 0.0
-            for j in range(n):
-                d += (points[p, j] - w[k, j] - t * (w[k + 1, j] - w[k, j])) ** 2
-            best = min(best, d)
-        worst = max(worst, best)
-    return float(np.sqrt(worst))
+def _deviation(curve: Any, knots: FloatArray, w: FloatArray, per: int = 50) -> float:
+    """The farthest [rad or m] the curve's piece between waypoints k and k + 1 leaves the
+    segment w_k -> w_{k+1}, over ``per`` points of each piece (at least the distance from
+    the polyline through w)."""
+    u = np.linspace(0.0, 1.0, per + 1)[1:-1]
+    step = np.diff(knots)
+    points = curve(knots[:-1, None] + u[None, :] * step[:, None])  # (m, per - 1, n)
+    edge = np.diff(w, axis=0)[:, None, :]
+    rel = points - w[:-1, None, :]
+    t = np.clip((rel * edge).sum(axis=2) / np.maximum((edge * edge).sum(axis=2), 1e-300),
+                0.0, 1.0)  # fmt: skip
+    return float(np.sqrt(((rel - t[..., None] * edge) ** 2).sum(axis=2).max(initial=0.0)))
 
 
 @kernel
