@@ -37,7 +37,8 @@ minimized by Gauss-Newton: the energy's Hessian and the hinges' :math:`2 a_e a_e
 (:math:`a_e = J_e^T \nabla d_e`) make a block-tridiagonal system (a sample couples only the
 two waypoints of its stage), solved by block :math:`L D L^T` in :math:`O(s n^3)`; a
 backtracking Armijo line search on M from twice the step length accepted last (at most
-1), each trial projected onto the limits. :math:`\mu`
+1), each trial projected onto the limits, a rejected step shortened to the minimum of the
+quadratic through M, its slope and the trial's M (by a factor in [0.1, 0.5]). :math:`\mu`
 grows tenfold (from ``MU_START``) until every sample is m' clear. Every stage is then put
 through the swept check (:func:`kinopt.collision.swept.chain_segment_clear`); a stage not
 proven free gets twice the samples and is solved again.
@@ -490,7 +491,8 @@ def gauss_newton_path(
             if ft <= f + 1e-4 * slope:
                 accepted = True
                 break
-            alpha *= 0.5
+            # (the minimum of the quadratic through M, its slope and the trial's M)
+            alpha *= min(max(-slope / (2.0 * (ft - f - slope)), 0.1), 0.5)
         if not accepted:
             break
         last = alpha
