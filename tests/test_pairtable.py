@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from kinopt.collision import ChainBodies, Scene, pairtable
-from kinopt.collision.bodies import chain_clearance_rows
+from kinopt.collision.bodies import chain_clearance_constraints, chain_clearance_rows
 from kinopt.collision.pairtable import CAP, pair_bound, pair_segment_bound, pair_tables
 from kinopt.collision.swept import chain_nearest, chain_reach
 from kinopt.planning.path import chain_penalty
@@ -105,9 +105,10 @@ def _without_tables(coll: tuple) -> tuple:
 
 
 def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng) -> None:
-    """The RRT's validity check, the IK's clearance rows, the planner's penalty and the
-    nearest distances give identical answers with the tables and without them (the tables
-    only skip pairs that cannot matter)."""
+    """The RRT's validity check, the IK's clearance rows and linearized constraints (fixed
+    and not, hard and smooth), the planner's penalty and the nearest distances give
+    identical answers with the tables and without them (the tables only skip pairs that
+    cannot matter)."""
     scene = Scene([{"type": "box", "center": [0.45, 0.0, 0.35], "size": [0.1, 0.6, 0.02]}])
     configs = np.array([panda.random_configuration(rng) for _ in range(400)])
     free = bodies.kernel_data(scene, 0.0, True)
@@ -126,7 +127,14 @@ def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng) 
             near = chain_clearance_rows(*panda.fk_data, q, data, r, jac)
             grad, hess = np.zeros(panda.n), np.zeros((panda.n, panda.n))
             v, pnear = chain_penalty(q, (*panda.fk_data, data, 0.002), 0.01, grad, hess)
-            out.append((min(near, data[9][1]), r, jac, v, grad, hess, min(pnear, 0.012)))
+            got = [min(near, data[9][1]), r, jac, v, grad, hess, min(pnear, 0.012)]
+            cap = data[3].shape[0] * data[8].shape[0] + data[4].shape[0]
+            for fixed, soft in ((True, 0.0), (True, 0.002), (False, 0.0)):
+                a, b = np.zeros((cap, panda.n)), np.zeros(cap)
+                count, cnear = chain_clearance_constraints(*panda.fk_data, q, data, 0.02,
+                                                           fixed, a, b, soft)  # fmt: skip
+                got += [count, a[:count], b[:count], min(cnear, data[9][1])]
+            out.append(got)
         for x, y in zip(*out, strict=True):
             np.testing.assert_array_equal(x, y)
     for cap in (np.inf, 0.05):

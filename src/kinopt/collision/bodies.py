@@ -355,9 +355,11 @@ def chain_clearance_constraints(
     the true clearance) and at most k log N below it (N spheres within a few k of the
     nearest; terms beyond ``SOFT_CUT`` k are below rounding and skipped). A row is then
     computed wherever :math:`d_{\min} - k \log N` can reach m' + band, so the capped
-    value stays continuous."""
+    value stays continuous. A pair whose self-collision table bounds it beyond that is
+    skipped (:func:`~kinopt.collision.pairtable.pair_bound`: its row reads the cap)."""
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats,
      obounds) = coll[:11]  # fmt: skip
+    ptab, pvals = coll[15], coll[16]
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -422,10 +424,12 @@ def chain_clearance_constraints(
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
         ka, kb = gframe[ga], gframe[gb]
-        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
-        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
         spheres = (gspan[ga, 1] - gspan[ga, 0]) * (gspan[gb, 1] - gspan[gb, 0])
         reach = need + band + soft * np.log(max(1, spheres))
+        if pair_bound(q, ptab, pvals, t) >= reach:
+            continue  # (the pair's table: its row reads the cap)
+        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
+        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + reach
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
