@@ -208,13 +208,16 @@ def test_piece_bounds_hold_and_are_tighter_than_the_lever_sums(panda, bodies, rn
 
 def test_swept_check_is_sound_and_refutes_a_crossing(panda, bodies, blocked, rng) -> None:
     """A proven segment is clear at 60 points (NumPy); the blocked straight line is not
-    proven; a stationary clear segment is."""
+    proven; a stationary clear segment is; per-sphere rates in place of the clusters' are
+    refused."""
     scene, qa, qb = blocked
     coll = bodies.kernel_data(scene, MARGIN, True)
     reach = cluster_reach(bodies)
     fk = panda.fk_data
     assert not chain_segment_clear(*fk, qa, qb, coll, reach, 12)
     assert chain_segment_clear(*fk, qa, qa, coll, reach, 12)
+    with pytest.raises(ValueError, match="one row per sphere cluster"):
+        chain_segment_clear(*fk, qa, qb, coll, chain_reach(bodies), 12)  # (per sphere)
     proven = 0
     for _ in range(30):
         a = qa + rng.normal(scale=0.05, size=7)

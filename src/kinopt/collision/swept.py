@@ -371,8 +371,16 @@ def chain_segment_clear(
 ) -> bool:  # fmt: skip
     """True if the segment qa -> qb is proven collision-free (:func:`_advance` from no
     distances known at qa; reach: :func:`cluster_reach`)."""
+    _check_reach(reach, coll)
     da, pa = np.empty(reach.shape[0]), np.empty(coll[4].shape[0])
     return _advance(fk_frames, types, qa, qb, coll, reach, depth, da, pa, 0) > 0
+
+
+@kernel(inline="always")
+def _check_reach(reach: FloatArray, coll: Any) -> None:
+    """A clear error where ``reach`` is not one row per sphere cluster of ``coll``."""
+    if reach.shape[0] != coll[12].shape[0]:
+        raise ValueError("reach must hold one row per sphere cluster: cluster_reach(bodies)")
 
 
 # What _advance knows at the start of a segment: nothing, lower bounds carried from the
@@ -531,6 +539,7 @@ def chain_path_unproven(
     across waypoints: a segment the carried distances prove costs no distance at all):
     out[k] (m,) True where it is not proven; returns how many are not (with
     ``first_only``, it stops at the first: the rest stay False)."""
+    _check_reach(reach, coll)
     out[:] = False
     da, pa = np.empty(reach.shape[0]), np.empty(coll[4].shape[0])
     known = UNKNOWN
