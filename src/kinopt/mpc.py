@@ -244,9 +244,7 @@ def _chain_stage(
     base, targets, coll, all_obstacles, all_bounds, band = stage_data
     target, obstacles, bounds = targets[k], all_obstacles[k], all_bounds[k]
     chain_residual(q, (base[0], base[1], target, base[3], base[4], base[5], base[6]), r, jr)
-    stage_coll = (coll[0], coll[1], coll[2], coll[3], coll[4], coll[5], coll[6], coll[7],
-                  obstacles, coll[9], bounds, coll[11], coll[12], coll[13], coll[14],
-                  coll[15], coll[16])  # fmt: skip
+    stage_coll = (*coll[:8], obstacles, coll[9], bounds, *coll[11:])  # (this stage's scene)
     count, _ = chain_clearance_constraints(base[0], base[1], q, stage_coll, band, True, cj, cc,
                                            SMOOTH_MIN)  # fmt: skip
     clearance_inequalities(count, cc, cj, band)
