@@ -12,6 +12,7 @@ from conftest import central_difference
 
 from kinopt import KinoptError
 from kinopt.collision import Scene
+from kinopt.collision.scene import obstacle_clear
 
 ROT = np.array([[0.0, -1.0, 0.0], [0.6, 0.0, -0.8], [0.8, 0.0, 0.6]])
 OBSTACLES = [
@@ -92,6 +93,19 @@ def test_gradients_match_finite_differences(rng) -> None:
         _, g = scene.distances(p)
         fd = central_difference(lambda x: scene.distances(x)[0][0], p, h=1e-7)
         np.testing.assert_allclose(g[0], fd, atol=1e-5)
+
+
+def test_the_exact_broad_phase_test_agrees_with_the_distance(rng) -> None:
+    # obstacle_clear(x, gap) is the distance's own verdict d(x) > gap, for every kind,
+    # inside and out, with gaps of either sign, and a nanometre either side of d = gap
+    # (on it, rounding may go either way)
+    scene = Scene(OBSTACLES)
+    points = rng.uniform(-0.6, 0.8, size=(400, 3))
+    d, _ = scene.distances(points)
+    for k in range(len(scene)):
+        for p, dk in zip(points, d[:, k], strict=True):
+            for gap in (0.0, 0.02, 0.1, 0.5, -0.01, dk - 1e-9, dk + 1e-9, abs(dk) + 1e-9):
+                assert obstacle_clear(scene.rows, k, *p, gap) == (dk > gap), (k, p, gap, dk)
 
 
 def test_point_clouds_become_spheres_and_scenes_round_trip(tmp_path) -> None:

@@ -70,6 +70,7 @@ from kinopt.collision.scene import (
     SPHERE,
     Scene,
     obstacle_bounds,
+    obstacle_clear,
     obstacle_distance,
 )
 from kinopt.errors import KinoptError
@@ -128,11 +129,11 @@ def _group_far(
     radius: float, reach: float,
 ) -> bool:  # fmt: skip
     """True if every point of a group's bounding sphere (center b, ``radius``) is farther
-    than ``reach`` from obstacle o: the bounding spheres first (no square root), then the
-    obstacle's own distance to the center."""
+    than ``reach`` from obstacle o: the bounding spheres first, then the obstacle's own
+    exact test (:func:`~kinopt.collision.scene.obstacle_clear`)."""
     if _far(obounds, o, b0, b1, b2, radius + reach):
         return True
-    return obstacle_distance(obstacles, o, b0, b1, b2)[0] - radius > reach
+    return obstacle_clear(obstacles, o, b0, b1, b2, radius + reach)
 
 
 @kernel(inline="always")
@@ -251,6 +252,8 @@ def chain_clearance_rows(
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
                     c0, c1, c2 = _to_world(frames, k, centers[s])
+                    if obstacle_clear(obstacles, o, c0, c1, c2, radii[s] + need):
+                        continue  # (farther than m': no hinge)
                     d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
                     d -= radii[s]
                     nearest = min(nearest, d)

@@ -34,7 +34,13 @@ from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_positive_float, as_vector, read_json
 from kinopt.errors import KinoptError
 
-__all__ = ["Scene", "obstacle_bounds", "obstacle_distance", "sphere_obstacle_distance"]
+__all__ = [
+    "Scene",
+    "obstacle_bounds",
+    "obstacle_clear",
+    "obstacle_distance",
+    "sphere_obstacle_distance",
+]
 
 SPHERE = 0
 BOX = 1
@@ -74,6 +80,52 @@ def obstacle_distance(
     if kind == CYLINDER:
         return _cylinder_distance(rows, o, x0, x1, x2)
     return _box_distance(rows, o, x0, x1, x2)
+
+
+@kernel(inline="always")
+def obstacle_clear(rows: FloatArray, o: int, x0: float, x1: float, x2: float,
+                   gap: float) -> bool:  # fmt: skip
+    """True where the point x is farther than ``gap`` [m] from obstacle ``rows[o]`` (its
+    signed distance of :func:`obstacle_distance` > gap): the broad phase's exact test. For
+    gap >= 0 it compares squares and per-axis excesses (no gradient, no square root but
+    a cylinder's radial one, and only where it decides); a negative gap reads the
+    distance."""
+    if gap < 0.0:
+        return obstacle_distance(rows, o, x0, x1, x2)[0] > gap
+    kind = int(rows[o, 0])
+    if kind == HALFSPACE:
+        return rows[o, 1] * x0 + rows[o, 2] * x1 + rows[o, 3] * x2 - rows[o, 4] > gap
+    if kind == SPHERE or kind == CAPSULE:
+        c0, c1, c2 = rows[o, 1], rows[o, 2], rows[o, 3]
+        radius = rows[o, 4]
+        if kind == CAPSULE:
+            b0, b1, b2 = rows[o, 4] - c0, rows[o, 5] - c1, rows[o, 6] - c2
+            bb = b0 * b0 + b1 * b1 + b2 * b2
+            t = (x0 - c0) * b0 + (x1 - c1) * b1 + (x2 - c2) * b2
+            t = min(1.0, max(0.0, t / bb)) if bb > 0.0 else 0.0
+            c0, c1, c2 = c0 + t * b0, c1 + t * b1, c2 + t * b2
+            radius = rows[o, 7]
+        d0, d1, d2 = x0 - c0, x1 - c1, x2 - c2
+        lim = radius + gap  # (||x - c|| - R > gap)
+        return d0 * d0 + d1 * d1 + d2 * d2 > lim * lim
+    row = rows[o]
+    d0, d1, d2 = x0 - row[1], x1 - row[2], x2 - row[3]
+    p0 = row[4] * d0 + row[7] * d1 + row[10] * d2  # p = R^T (x - o)
+    p1 = row[5] * d0 + row[8] * d1 + row[11] * d2
+    p2 = row[6] * d0 + row[9] * d1 + row[12] * d2
+    if kind == CYLINDER:
+        uz = abs(p2) - row[14]
+        rho2 = p0 * p0 + p1 * p1
+        if uz > gap or rho2 > (row[13] + gap) ** 2:
+            return True  # (beyond gap along the axis, or radially)
+        vr = max(np.sqrt(rho2) - row[13], 0.0)
+        vz = max(uz, 0.0)
+        return vr * vr + vz * vz > gap * gap
+    u0, u1, u2 = abs(p0) - row[13], abs(p1) - row[14], abs(p2) - row[15]
+    if u0 > gap or u1 > gap or u2 > gap:
+        return True  # (beyond gap along one of the box's axes)
+    v0, v1, v2 = max(u0, 0.0), max(u1, 0.0), max(u2, 0.0)
+    return v0 * v0 + v1 * v1 + v2 * v2 > gap * gap
 
 
 def obstacle_bounds(rows: FloatArray) -> FloatArray:

@@ -49,7 +49,7 @@ from kinopt.collision.bodies import (
     place_group,
 )
 from kinopt.collision.pairtable import pair_bound, pair_segment_bound
-from kinopt.collision.scene import Scene, obstacle_distance
+from kinopt.collision.scene import Scene, obstacle_clear, obstacle_distance
 from kinopt.models.serial import serial_frames
 
 __all__ = [
@@ -208,6 +208,8 @@ def chain_sphere_distances(
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
                     c0, c1, c2 = _to_world(frames, k, centers[s])
+                    if obstacle_clear(obstacles, o, c0, c1, c2, radii[s] + ds[s]):
+                        continue  # (no nearer than what it holds)
                     d = obstacle_distance(obstacles, o, c0, c1, c2)[0] - radii[s]
                     if d < ds[s]:
                         ds[s] = d

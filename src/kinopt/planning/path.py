@@ -87,7 +87,7 @@ from kinopt.collision.bodies import (
     planar_clearance_rows,
 )
 from kinopt.collision.pairtable import pair_bound
-from kinopt.collision.scene import Scene, obstacle_distance
+from kinopt.collision.scene import Scene, obstacle_clear, obstacle_distance
 from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
@@ -178,8 +178,9 @@ def chain_penalty(
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
                     c0, c1, c2 = _to_world(frames, k, centers[s])
-                    if _far(obounds, o, c0, c1, c2, radii[s] + need):
-                        continue  # (this sphere misses the obstacle's bounding sphere)
+                    if _far(obounds, o, c0, c1, c2, radii[s] + need) or obstacle_clear(
+                            obstacles, o, c0, c1, c2, radii[s] + need):  # fmt: skip
+                        continue  # (farther than need: no hinge)
                     d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
                     d -= radii[s]
                     nearest = min(nearest, d)

@@ -45,7 +45,7 @@ from kinopt.collision.bodies import (
     planar_clearance_rows,
 )
 from kinopt.collision.pairtable import pair_bound
-from kinopt.collision.scene import obstacle_distance
+from kinopt.collision.scene import obstacle_clear
 from kinopt.models.serial import serial_frames
 
 __all__ = ["chain_rrt_connect", "planar_rrt_connect", "resample", "validity_args"]
@@ -87,8 +87,8 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
                 place_group(frames, gframe, gspan, centers, grp, world, placed)
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
-                    x0, x1, x2 = world[s, 0], world[s, 1], world[s, 2]
-                    if obstacle_distance(obstacles, o, x0, x1, x2)[0] - radii[s] <= CONTACT:
+                    if not obstacle_clear(obstacles, o, world[s, 0], world[s, 1], world[s, 2],
+                                          radii[s] + CONTACT):  # fmt: skip
                         return False
     for t in range(pairs.shape[0]):
         if pair_bound(q, ptab, pvals, t) > CONTACT:
