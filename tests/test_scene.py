@@ -12,7 +12,7 @@ from conftest import central_difference
 
 from kinopt import KinoptError
 from kinopt.collision import Scene
-from kinopt.collision.scene import obstacle_clear
+from kinopt.collision.scene import obstacle_clear, obstacle_near_count
 
 ROT = np.array([[0.0, -1.0, 0.0], [0.6, 0.0, -0.8], [0.8, 0.0, 0.6]])
 OBSTACLES = [
@@ -106,6 +106,19 @@ def test_the_exact_broad_phase_test_agrees_with_the_distance(rng) -> None:
         for p, dk in zip(points, d[:, k], strict=True):
             for gap in (0.0, 0.02, 0.1, 0.5, -0.01, dk - 1e-9, dk + 1e-9, abs(dk) + 1e-9):
                 assert obstacle_clear(scene.rows, k, *p, gap) == (dk > gap), (k, p, gap, dk)
+
+
+def test_the_batched_test_counts_the_points_within_the_gap(rng) -> None:
+    # obstacle_near_count is the number of lanes whose distance is <= gap (gap >= 0)
+    scene = Scene(OBSTACLES)
+    points = rng.uniform(-0.6, 0.8, size=(16, 3))
+    x, y, z = (np.ascontiguousarray(points[:, i]) for i in range(3))
+    d, _ = scene.distances(points)
+    for k in range(len(scene)):
+        for gap in (0.0, 0.02, 0.1, 0.3):
+            for lanes in (1, 7, 16):
+                want = int((d[:lanes, k] <= gap).sum())
+                assert obstacle_near_count(scene.rows, k, x, y, z, gap, lanes) == want
 
 
 def test_point_clouds_become_spheres_and_scenes_round_trip(tmp_path) -> None:

@@ -15,7 +15,10 @@ from kinopt.collision.bodies import CLUSTER
 from kinopt.collision.swept import chain_nearest, chain_sphere_distances
 from kinopt.planning.sampling import (
     CONTACT,
+    LANES,
     RESOLUTION,
+    chain_edge_free,
+    chain_lanes_valid,
     chain_rrt_connect,
     chain_valid,
     planar_rrt_connect,
@@ -122,6 +125,43 @@ def test_the_validity_check_agrees_with_the_sphere_distances(panda) -> None:
             assert chain_valid(q, vargs) == exact
             seen.add(exact)
     assert seen == {True, False}
+
+
+def test_the_batched_check_and_the_edge_check_agree_with_one_configuration_at_a_time(
+    panda,
+) -> None:
+    """chain_lanes_valid says a batch is valid exactly where chain_valid says so of each of
+    its configurations (batches of 1, 5 and LANES, among every obstacle kind, a third of
+    the batches holding a contact); chain_edge_free exactly where each configuration of the
+    edge's steps is valid (b itself, a + (i / m)(b - a) for the others)."""
+    bodies = ChainBodies.for_chain(panda)
+    scene = Scene([
+        {"type": "box", "center": [0.45, 0.0, 0.3], "size": [0.2, 0.6, 0.04]},
+        {"type": "cylinder", "center": [0.0, 0.5, 0.4], "radius": 0.06, "length": 0.5},
+        {"type": "sphere", "center": [0.3, -0.3, 0.6], "radius": 0.1},
+        {"type": "capsule", "a": [-0.4, -0.2, 0.5], "b": [-0.4, 0.2, 0.7], "radius": 0.05},
+        {"type": "halfspace", "normal": [0.0, 0.0, 1.0], "offset": -0.3},
+    ])  # fmt: skip
+    rng = np.random.default_rng(5)
+    seen = set()
+    for self_collision in (True, False):
+        free = bodies.kernel_data(scene, 0.0, self_collision)
+        vargs = validity_args(bodies, free)
+        for size in (1, 5, LANES):
+            for _ in range(60):
+                qs = np.array([panda.random_configuration(rng) for _ in range(size)])
+                each = all(chain_valid(q, vargs) for q in qs)
+                assert chain_lanes_valid(qs, vargs) == each
+                seen.add(each)
+        for _ in range(40):
+            a = panda.random_configuration(rng)
+            b = a + rng.uniform(-0.6, 0.6, 7)
+            m = int(np.ceil(np.linalg.norm(b - a) / RESOLUTION))
+            steps = [b] + [a + (i / m) * (b - a) for i in range(1, m)]
+            each = all(chain_valid(q, vargs) for q in steps)
+            assert chain_edge_free(vargs, a, b, RESOLUTION, np.empty(7)) == each
+            seen.add(-1 if each else -2)
+    assert seen == {True, False, -1, -2}
 
 
 def test_the_nearest_distances_are_numpys(panda) -> None:

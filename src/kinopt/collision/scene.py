@@ -39,6 +39,7 @@ __all__ = [
     "obstacle_bounds",
     "obstacle_clear",
     "obstacle_distance",
+    "obstacle_near_count",
     "sphere_obstacle_distance",
 ]
 
@@ -126,6 +127,57 @@ def obstacle_clear(rows: FloatArray, o: int, x0: float, x1: float, x2: float,
         return True  # (beyond gap along one of the box's axes)
     v0, v1, v2 = max(u0, 0.0), max(u1, 0.0), max(u2, 0.0)
     return v0 * v0 + v1 * v1 + v2 * v2 > gap * gap
+
+
+@kernel(inline="always")
+def obstacle_near_count(rows: FloatArray, o: int, x: FloatArray, y: FloatArray, z: FloatArray,
+                        gap: float, lanes: int) -> int:  # fmt: skip
+    """How many of the points (x[j], y[j], z[j]), j < lanes, lie within ``gap`` >= 0 [m] of
+    obstacle ``rows[o]`` (signed distance <= gap): :func:`obstacle_clear`'s test over a
+    batch, its kind chosen once and each lane's test free of branches (squares only; a
+    cylinder's radial square root), so that the loop runs in SIMD lanes."""
+    kind = int(rows[o, 0])
+    count = 0
+    g2 = gap * gap
+    if kind == HALFSPACE:
+        n0, n1, n2, off = rows[o, 1], rows[o, 2], rows[o, 3], rows[o, 4] + gap
+        for j in range(lanes):
+            count += n0 * x[j] + n1 * y[j] + n2 * z[j] <= off
+        return count
+    c0, c1, c2 = rows[o, 1], rows[o, 2], rows[o, 3]
+    if kind == SPHERE:
+        lim = (rows[o, 4] + gap) ** 2
+        for j in range(lanes):
+            count += (x[j] - c0) ** 2 + (y[j] - c1) ** 2 + (z[j] - c2) ** 2 <= lim
+        return count
+    if kind == CAPSULE:
+        b0, b1, b2 = rows[o, 4] - c0, rows[o, 5] - c1, rows[o, 6] - c2
+        bb = b0 * b0 + b1 * b1 + b2 * b2
+        inv = 1.0 / bb if bb > 0.0 else 0.0
+        lim = (rows[o, 7] + gap) ** 2
+        for j in range(lanes):
+            d0, d1, d2 = x[j] - c0, y[j] - c1, z[j] - c2
+            t = min(1.0, max(0.0, (d0 * b0 + d1 * b1 + d2 * b2) * inv))
+            count += (d0 - t * b0) ** 2 + (d1 - t * b1) ** 2 + (d2 - t * b2) ** 2 <= lim
+        return count
+    r = rows[o]
+    if kind == CYLINDER:
+        for j in range(lanes):
+            d0, d1, d2 = x[j] - c0, y[j] - c1, z[j] - c2
+            p0 = r[4] * d0 + r[7] * d1 + r[10] * d2  # p = R^T (x - o)
+            p1 = r[5] * d0 + r[8] * d1 + r[11] * d2
+            p2 = r[6] * d0 + r[9] * d1 + r[12] * d2
+            vr = max(np.sqrt(p0 * p0 + p1 * p1) - r[13], 0.0)
+            vz = max(abs(p2) - r[14], 0.0)
+            count += vr * vr + vz * vz <= g2
+        return count
+    for j in range(lanes):  # a box: ||max(|R^T (x - o)| - h, 0)|| <= gap
+        d0, d1, d2 = x[j] - c0, y[j] - c1, z[j] - c2
+        v0 = max(abs(r[4] * d0 + r[7] * d1 + r[10] * d2) - r[13], 0.0)
+        v1 = max(abs(r[5] * d0 + r[8] * d1 + r[11] * d2) - r[14], 0.0)
+        v2 = max(abs(r[6] * d0 + r[9] * d1 + r[12] * d2) - r[15], 0.0)
+        count += v0 * v0 + v1 * v1 + v2 * v2 <= g2
+    return count
 
 
 def obstacle_bounds(rows: FloatArray) -> FloatArray:

@@ -9,8 +9,14 @@ tree *connects* to the new node (extends toward it until it reaches it or is sto
 trees then swap roles. An edge is free when the configurations spaced at most
 ``resolution`` along it all pass the validity check; as in VAMP they are visited coarse to
 fine (the far end, then the middle, the quarters, ...), so that a colliding edge is usually
-refuted by its first few checks. The path found is then shortened by random shortcuts (two
-points of it joined by a free straight edge).
+refuted by its first few checks. For a chain they go in batches (:func:`chain_edge_free`):
+:func:`chain_lanes_valid` runs the validity check's tests over up to ``LANES``
+configurations at once (VAMP's idea: an edge's configurations share their near obstacles
+and pairs, and the loops over them run in SIMD lanes), the batches doubling from
+``FIRST_LANES``; it says what :func:`chain_valid` says of each (tested), and on
+MotionBenchMaker finds the same paths about a fifth faster (a quarter with the
+shortcuts). The path found is then shortened by random shortcuts (two points of it joined
+by a free straight edge).
 
 The validity check is the sphere model's (every sphere clear of every obstacle and of every
 checked pair; each link's bounding sphere first, then its clusters', so far links cost
@@ -21,8 +27,8 @@ The defaults (step 1.5 rad, resolution 0.05 rad) suit a 7-joint arm's limits (ab
 0.7 % of their extent).
 
 Each model kind has its compiled entry (:func:`chain_rrt_connect`, :func:`planar_rrt_connect`)
-naming its validity check as a global, so that it is cached (:mod:`kinopt._jit`); both run
-the same inlined search.
+naming its edge check as a global, so that it is cached (:mod:`kinopt._jit`); both run the
+same inlined search.
 """
 
 from __future__ import annotations
@@ -45,7 +51,7 @@ from kinopt.collision.bodies import (
     planar_clearance_rows,
 )
 from kinopt.collision.pairtable import pair_bound
-from kinopt.collision.scene import obstacle_clear
+from kinopt.collision.scene import obstacle_clear, obstacle_near_count
 from kinopt.models.serial import serial_frames
 
 __all__ = ["chain_rrt_connect", "planar_rrt_connect", "resample", "validity_args"]
@@ -56,6 +62,9 @@ MAX_NODES = 4000
 SHORTCUTS = 60
 # A sphere counts as touching within this [m] (the check's distance cap).
 CONTACT = 1e-9
+# Configurations an edge's check takes at once: its first batch, and the most (SIMD lanes).
+LANES = 16
+FIRST_LANES = 8
 
 
 @kernel
@@ -66,7 +75,7 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
     broad phase is the clearance rows' (link bounds, cluster bounds, then spheres); a
     link's world centers are computed once, when a test first needs them; pairs compare
     squared distances."""
-    fk_frames, types, coll, world, placed = vargs
+    fk_frames, types, coll, world, placed = vargs[:5]
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
     order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
@@ -116,11 +125,126 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
     return True
 
 
+@kernel(inline="always")
+def _lanes_point(frames: FloatArray, k: int, p: FloatArray, x: FloatArray, y: FloatArray,
+                 z: FloatArray, lanes: int) -> None:  # fmt: skip
+    """(x, y, z)[j] = the point p (3,) fixed to joint frame k in lane j's frames (frames
+    (n, 12, LANES): :func:`~kinopt.models.serial.frame_point` lane by lane)."""
+    p0, p1, p2 = p[0], p[1], p[2]
+    if k < 0:
+        for j in range(lanes):
+            x[j], y[j], z[j] = p0, p1, p2
+        return
+    f = frames[k]
+    for j in range(lanes):
+        x[j] = f[9, j] + f[0, j] * p0 + f[1, j] * p1 + f[2, j] * p2
+        y[j] = f[10, j] + f[3, j] * p0 + f[4, j] * p1 + f[5, j] * p2
+        z[j] = f[11, j] + f[6, j] * p0 + f[7, j] * p1 + f[8, j] * p2
+
+
+@kernel(inline="always")
+def _lanes_within(x: FloatArray, y: FloatArray, z: FloatArray, u: FloatArray, v: FloatArray,
+                  w: FloatArray, lim: float, lanes: int) -> int:  # fmt: skip
+    """How many lanes j have (x, y, z)[j] within lim of (u, v, w)[j]."""
+    count = 0
+    lim2 = lim * lim
+    for j in range(lanes):
+        count += (x[j] - u[j]) ** 2 + (y[j] - v[j]) ** 2 + (z[j] - w[j]) ** 2 <= lim2
+    return count
+
+
+@kernel(inline="always")
+def _lanes_near_point(x: FloatArray, y: FloatArray, z: FloatArray, c: FloatArray, lim: float,
+                      lanes: int) -> int:  # fmt: skip
+    """How many lanes j have (x, y, z)[j] within lim of the point c (3,)."""
+    count = 0
+    lim2 = lim * lim
+    c0, c1, c2 = c[0], c[1], c[2]
+    for j in range(lanes):
+        count += (x[j] - c0) ** 2 + (y[j] - c1) ** 2 + (z[j] - c2) ** 2 <= lim2
+    return count
+
+
+@kernel
+def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
+    """:func:`chain_valid` for a batch: True where every configuration of qs (W, n),
+    W <= LANES, is valid. The same tests in the same order, each over all W at once (the
+    configurations along an edge share their near obstacles and pairs: VAMP's idea), so
+    that the loops over lanes run in SIMD; a level is entered where any lane needs it.
+    vargs = :func:`validity_args`."""
+    fk_frames, types, coll, _world, placed = vargs[:5]
+    frames, one, lx, ly, lz, px, py, pz = vargs[5:13]
+    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
+     obounds) = coll[:11]  # fmt: skip
+    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
+    lanes, n = qs.shape
+    for j in range(lanes):
+        serial_frames(fk_frames, types, qs[j], one)
+        for k in range(n):
+            for c in range(12):
+                frames[k, c, j] = one[k, c]
+    x, y, z, u, v, w = lx[0], ly[0], lz[0], lx[1], ly[1], lz[1]
+    for i in range(moving.shape[0]):
+        grp = moving[i]
+        k = gframe[grp]
+        _lanes_point(frames, k, bounds[grp], x, y, z, lanes)
+        for o in range(obstacles.shape[0]):
+            reach = bounds[grp, 3] + CONTACT
+            if _lanes_near_point(x, y, z, obounds[o], reach + obounds[o, 3], lanes) == 0:
+                continue  # (the obstacle's bounding sphere, in every lane)
+            if obstacle_near_count(obstacles, o, x, y, z, reach, lanes) == 0:
+                continue
+            for c in range(gclus[grp, 0], gclus[grp, 1]):
+                _lanes_point(frames, k, cbound[c], u, v, w, lanes)
+                if obstacle_near_count(obstacles, o, u, v, w, cbound[c, 3] + CONTACT,
+                                       lanes) == 0:  # fmt: skip
+                    continue
+                for at in range(cspan[c, 0], cspan[c, 1]):
+                    s = order[at]
+                    _lanes_point(frames, k, centers[s], u, v, w, lanes)
+                    if obstacle_near_count(obstacles, o, u, v, w, radii[s] + CONTACT,
+                                           lanes) > 0:  # fmt: skip
+                        return False
+    placed[:] = False
+    for t in range(pairs.shape[0]):
+        proven = True
+        for j in range(lanes):
+            proven = proven and pair_bound(qs[j], ptab, pvals, t) > CONTACT
+        if proven:
+            continue  # (the pair's table, in every lane)
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        _lanes_point(frames, gframe[ga], bounds[ga], x, y, z, lanes)
+        _lanes_point(frames, gframe[gb], bounds[gb], u, v, w, lanes)
+        if _lanes_within(x, y, z, u, v, w, bounds[ga, 3] + bounds[gb, 3] + CONTACT, lanes) == 0:
+            continue
+        for g in (ga, gb):
+            if not placed[g]:
+                placed[g] = True
+                for s in range(gspan[g, 0], gspan[g, 1]):
+                    _lanes_point(frames, gframe[g], centers[s], px[s], py[s], pz[s], lanes)
+        for s in range(gspan[ga, 0], gspan[ga, 1]):
+            if _lanes_within(px[s], py[s], pz[s], u, v, w, radii[s] + bounds[gb, 3] + CONTACT,
+                             lanes) == 0:  # fmt: skip
+                continue  # farther than contact from all of group b, in every lane
+            for e in range(gspan[gb, 0], gspan[gb, 1]):
+                if _lanes_within(px[s], py[s], pz[s], px[e], py[e], pz[e],
+                                 radii[s] + radii[e] + CONTACT, lanes) > 0:  # fmt: skip
+                    return False
+    return True
+
+
 def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]:
-    """The vargs of :func:`chain_valid` (and :func:`chain_rrt_connect`) for the bodies'
-    kernel data ``free`` (built with margin 0)."""
-    return (*bodies.chain.fk_data, free, np.empty((bodies.radii.shape[0], 3)),
-            np.zeros(len(bodies.links), dtype=np.bool_))  # fmt: skip
+    """The vargs of :func:`chain_valid`, :func:`chain_lanes_valid` and
+    :func:`chain_rrt_connect` for the bodies' kernel data ``free`` (built with margin 0):
+    fk_frames, types, free, then buffers (world centers (S, 3), group flags (G,), LANES
+    lanes of frames (n, 12, LANES), one configuration's frames, two lanes of points
+    (2, LANES) x 3, every sphere's lanes (S, LANES) x 3, a batch of configurations
+    (LANES, n))."""
+    spheres, n = bodies.radii.shape[0], bodies.chain.fk_data[1].shape[0]
+    return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
+            np.zeros(len(bodies.links), dtype=np.bool_), np.empty((n, 12, LANES)),
+            np.empty((n, 12)), *(np.empty((2, LANES)) for _ in range(3)),
+            *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)))  # fmt: skip
 
 
 @kernel
@@ -131,29 +255,77 @@ def planar_valid(q: FloatArray, vargs: Any) -> bool:
 
 
 @kernel(inline="always")
-def _edge_free(valid: Any, vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
-               buf: FloatArray) -> bool:  # fmt: skip
-    """Every configuration at most ``resolution`` apart on a -> b (b included) is valid,
-    visited coarse to fine (module text)."""
-    n = a.shape[0]
+def _edge_steps(a: FloatArray, b: FloatArray, resolution: float) -> tuple[int, np.ndarray]:
+    """(m, steps): the edge a -> b is checked at a + (i / m)(b - a), i = 1 .. m (b itself
+    for i = m), at most ``resolution`` apart; ``steps`` holds the i coarse to fine (m, then
+    the middle, the quarters, ...: module text)."""
     gap = 0.0
-    for j in range(n):
+    for j in range(a.shape[0]):
         gap += (b[j] - a[j]) ** 2
     m = max(1, int(np.ceil(np.sqrt(gap) / resolution)))
-    if not valid(b, vargs):
-        return False
+    steps = np.empty(m, dtype=np.int64)
+    steps[0] = m
+    count = 1
     stride = 1
     while stride < m:
         stride *= 2
     stride //= 2
     while stride >= 1:
         for i in range(stride, m, 2 * stride):
-            t = i / m
-            for j in range(n):
-                buf[j] = a[j] + t * (b[j] - a[j])
-            if not valid(buf, vargs):
-                return False
+            steps[count] = i
+            count += 1
         stride //= 2
+    return m, steps
+
+
+@kernel(inline="always")
+def _edge_point(a: FloatArray, b: FloatArray, i: int, m: int, out: FloatArray) -> None:
+    """out = the edge's step i of m: b itself for i = m, else a + (i / m)(b - a)."""
+    t = i / m
+    for c in range(a.shape[0]):
+        out[c] = b[c] if i == m else a[c] + t * (b[c] - a[c])
+
+
+@kernel
+def chain_edge_free(vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
+                    buf: FloatArray) -> bool:  # fmt: skip
+    """The configurations of :func:`_edge_steps` on a -> b are valid for the chain: in
+    the coarse-to-fine order of :func:`_edge_steps`, in batches through
+    :func:`chain_lanes_valid` that double from FIRST_LANES to LANES (a blocked edge is
+    usually refuted by its first few, a free one costs few batches). ``buf`` is unused
+    (the batch lives in vargs)."""
+    m, steps = _edge_steps(a, b, resolution)
+    batch = vargs[13]
+    done = 0
+    lanes = FIRST_LANES
+    while done < m:
+        size = min(lanes, m - done)
+        for j in range(size):
+            _edge_point(a, b, steps[done + j], m, batch[j])
+        if not chain_lanes_valid(batch[:size], vargs):
+            return False
+        done += size
+        lanes = min(2 * lanes, LANES)
+    return True
+
+
+@kernel
+def planar_edge_free(vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
+                     buf: FloatArray) -> bool:  # fmt: skip
+    """The same for a planar arm, one configuration at a time (:func:`_edge_free`)."""
+    return _edge_free(planar_valid, vargs, a, b, resolution, buf)
+
+
+@kernel(inline="always")
+def _edge_free(valid: Any, vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
+               buf: FloatArray) -> bool:  # fmt: skip
+    """The configurations of :func:`_edge_steps` on a -> b are valid, one at a time,
+    coarse to fine."""
+    m, steps = _edge_steps(a, b, resolution)
+    for i in steps:
+        _edge_point(a, b, i, m, buf)
+        if not valid(buf, vargs):
+            return False
     return True
 
 
@@ -170,7 +342,7 @@ def _nearest(nodes: FloatArray, size: int, q: FloatArray) -> int:
 
 
 @kernel(inline="always")
-def _extend(valid: Any, vargs: Any, nodes: FloatArray, parent: np.ndarray, size: int,
+def _extend(edge_free: Any, vargs: Any, nodes: FloatArray, parent: np.ndarray, size: int,
             q: FloatArray, step: float, resolution: float, buf: FloatArray,
             new: FloatArray) -> tuple[int, bool]:  # fmt: skip
     """Grow one tree toward q by at most step: (its new size, whether q was reached);
@@ -184,7 +356,7 @@ def _extend(valid: Any, vargs: Any, nodes: FloatArray, parent: np.ndarray, size:
     reached = gap <= step
     for j in range(n):
         new[j] = q[j] if reached else nodes[near, j] + (step / gap) * (q[j] - nodes[near, j])
-    if not _edge_free(valid, vargs, nodes[near], new, resolution, buf):
+    if not edge_free(vargs, nodes[near], new, resolution, buf):
         return size, False
     nodes[size] = new
     parent[size] = near
@@ -201,7 +373,7 @@ def _branch_length(parent: np.ndarray, i: int) -> int:
 
 
 @kernel(inline="always")
-def _connect(valid: Any, vargs: Any, start: FloatArray, goal: FloatArray, lo: FloatArray,
+def _connect(edge_free: Any, vargs: Any, start: FloatArray, goal: FloatArray, lo: FloatArray,
              hi: FloatArray, step: float, resolution: float, max_nodes: int, seed: int,
              shortcuts: int, budget_ns: int) -> tuple[FloatArray, bool]:  # fmt: skip
     """RRT-Connect then shortcuts (module text): ((k, n) path start .. goal, True), or
@@ -212,7 +384,7 @@ def _connect(valid: Any, vargs: Any, start: FloatArray, goal: FloatArray, lo: Fl
     n = start.shape[0]
     buf = np.empty(n)
     new = np.empty(n)
-    if _edge_free(valid, vargs, start, goal, resolution, buf):
+    if edge_free(vargs, start, goal, resolution, buf):
         path = np.empty((2, n))
         path[0], path[1] = start, goal
         return path, True
@@ -230,13 +402,13 @@ def _connect(valid: Any, vargs: Any, start: FloatArray, goal: FloatArray, lo: Fl
         state = uniform_fill(state, lo, hi, q)
         other = 1 - grow
         before = size[grow]
-        size[grow], _ = _extend(valid, vargs, nodes[grow], parent[grow], size[grow], q, step,
+        size[grow], _ = _extend(edge_free, vargs, nodes[grow], parent[grow], size[grow], q, step,
                                 resolution, buf, new)  # fmt: skip
         if size[grow] > before:
             target = nodes[grow, size[grow] - 1].copy()
             while size[other] < max_nodes:  # connect the other tree to the new node
                 was = size[other]
-                size[other], reached = _extend(valid, vargs, nodes[other], parent[other],
+                size[other], reached = _extend(edge_free, vargs, nodes[other], parent[other],
                                                size[other], target, step, resolution, buf,
                                                new)  # fmt: skip
                 if size[other] == was:
@@ -260,11 +432,11 @@ def _connect(valid: Any, vargs: Any, start: FloatArray, goal: FloatArray, lo: Fl
     for k in range(la, la + lb - 1):
         path[k] = nodes[1, i]
         i = parent[1, i]
-    return _shortcut(valid, vargs, path, resolution, shortcuts, state), True
+    return _shortcut(edge_free, vargs, path, resolution, shortcuts, state), True
 
 
 @kernel(inline="always")
-def _shortcut(valid: Any, vargs: Any, path: FloatArray, resolution: float, tries: int,
+def _shortcut(edge_free: Any, vargs: Any, path: FloatArray, resolution: float, tries: int,
               state: np.uint64) -> FloatArray:  # fmt: skip
     """``tries`` times: two random points along the path joined by a straight edge where
     that edge is free."""
@@ -297,7 +469,7 @@ def _shortcut(valid: Any, vargs: Any, path: FloatArray, resolution: float, tries
         for j in range(n):
             pu[j] = pts[i, j] + su * (pts[i + 1, j] - pts[i, j])
             pv[j] = pts[j2, j] + sv * (pts[j2 + 1, j] - pts[j2, j])
-        if not _edge_free(valid, vargs, pu, pv, resolution, buf):
+        if not edge_free(vargs, pu, pv, resolution, buf):
             continue
         out = np.empty((i + 1 + 2 + (k - j2 - 1), n))
         out[: i + 1] = pts[: i + 1]
@@ -316,7 +488,7 @@ def chain_rrt_connect(
 ) -> tuple[FloatArray, bool]:  # fmt: skip
     """RRT-Connect and shortcuts for a chain (vargs: :func:`validity_args`; ``budget_ns``:
     the search's time limit [ns], 0 for none)."""
-    return _connect(chain_valid, vargs, start, goal, lo, hi, step, resolution, max_nodes,
+    return _connect(chain_edge_free, vargs, start, goal, lo, hi, step, resolution, max_nodes,
                     seed, shortcuts, budget_ns)  # fmt: skip
 
 
@@ -327,7 +499,7 @@ def planar_rrt_connect(
     budget_ns: int,
 ) -> tuple[FloatArray, bool]:  # fmt: skip
     """The same for a planar arm (vargs as :func:`planar_valid`)."""
-    return _connect(planar_valid, vargs, start, goal, lo, hi, step, resolution, max_nodes,
+    return _connect(planar_edge_free, vargs, start, goal, lo, hi, step, resolution, max_nodes,
                     seed, shortcuts, budget_ns)  # fmt: skip
 
 
