@@ -52,6 +52,30 @@ CYLINDER = 4
 ROW = 16
 
 
+@kernel(inline="always")
+def _round_center(rows: FloatArray, o: int, kind: int, x0: float, x1: float,
+                  x2: float) -> tuple[float, float, float, float]:  # fmt: skip
+    """(c, R): a sphere's center, or the point of a capsule's segment nearest x, and the
+    radius: the obstacle is the ball of radius R about c (x's distance ||x - c|| - R)."""
+    c0, c1, c2 = rows[o, 1], rows[o, 2], rows[o, 3]
+    if kind != CAPSULE:
+        return c0, c1, c2, rows[o, 4]
+    b0, b1, b2 = rows[o, 4] - c0, rows[o, 5] - c1, rows[o, 6] - c2
+    bb = b0 * b0 + b1 * b1 + b2 * b2
+    t = (x0 - c0) * b0 + (x1 - c1) * b1 + (x2 - c2) * b2
+    t = min(1.0, max(0.0, t / bb)) if bb > 0.0 else 0.0
+    return c0 + t * b0, c1 + t * b1, c2 + t * b2, rows[o, 7]
+
+
+@kernel(inline="always")
+def _local(row: FloatArray, x0: float, x1: float, x2: float) -> tuple[float, float, float]:
+    """p = R^T (x - o): the point x in a box's or cylinder's frame (row: center o (1:4),
+    rotation R row-major (4:13))."""
+    d0, d1, d2 = x0 - row[1], x1 - row[2], x2 - row[3]
+    return (row[4] * d0 + row[7] * d1 + row[10] * d2, row[5] * d0 + row[8] * d1 + row[11] * d2,
+            row[6] * d0 + row[9] * d1 + row[12] * d2)  # fmt: skip
+
+
 @kernel
 def obstacle_distance(
     rows: FloatArray, o: int, x0: float, x1: float, x2: float
@@ -61,15 +85,7 @@ def obstacle_distance(
     an array costs the loops ten times more)."""
     kind = int(rows[o, 0])
     if kind == SPHERE or kind == CAPSULE:
-        c0, c1, c2 = rows[o, 1], rows[o, 2], rows[o, 3]
-        radius = rows[o, 4]
-        if kind == CAPSULE:
-            b0, b1, b2 = rows[o, 4] - c0, rows[o, 5] - c1, rows[o, 6] - c2
-            bb = b0 * b0 + b1 * b1 + b2 * b2
-            t = (x0 - c0) * b0 + (x1 - c1) * b1 + (x2 - c2) * b2
-            t = min(1.0, max(0.0, t / bb)) if bb > 0.0 else 0.0
-            c0, c1, c2 = c0 + t * b0, c1 + t * b1, c2 + t * b2
-            radius = rows[o, 7]
+        c0, c1, c2, radius = _round_center(rows, o, kind, x0, x1, x2)
         d0, d1, d2 = x0 - c0, x1 - c1, x2 - c2
         n = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
         if n > 0.0:
@@ -97,23 +113,12 @@ def obstacle_clear(rows: FloatArray, o: int, x0: float, x1: float, x2: float,
     if kind == HALFSPACE:
         return rows[o, 1] * x0 + rows[o, 2] * x1 + rows[o, 3] * x2 - rows[o, 4] > gap
     if kind == SPHERE or kind == CAPSULE:
-        c0, c1, c2 = rows[o, 1], rows[o, 2], rows[o, 3]
-        radius = rows[o, 4]
-        if kind == CAPSULE:
-            b0, b1, b2 = rows[o, 4] - c0, rows[o, 5] - c1, rows[o, 6] - c2
-            bb = b0 * b0 + b1 * b1 + b2 * b2
-            t = (x0 - c0) * b0 + (x1 - c1) * b1 + (x2 - c2) * b2
-            t = min(1.0, max(0.0, t / bb)) if bb > 0.0 else 0.0
-            c0, c1, c2 = c0 + t * b0, c1 + t * b1, c2 + t * b2
-            radius = rows[o, 7]
+        c0, c1, c2, radius = _round_center(rows, o, kind, x0, x1, x2)
         d0, d1, d2 = x0 - c0, x1 - c1, x2 - c2
         lim = radius + gap  # (||x - c|| - R > gap)
         return d0 * d0 + d1 * d1 + d2 * d2 > lim * lim
     row = rows[o]
-    d0, d1, d2 = x0 - row[1], x1 - row[2], x2 - row[3]
-    p0 = row[4] * d0 + row[7] * d1 + row[10] * d2  # p = R^T (x - o)
-    p1 = row[5] * d0 + row[8] * d1 + row[11] * d2
-    p2 = row[6] * d0 + row[9] * d1 + row[12] * d2
+    p0, p1, p2 = _local(row, x0, x1, x2)
     if kind == CYLINDER:
         uz = abs(p2) - row[14]
         rho2 = p0 * p0 + p1 * p1
@@ -163,19 +168,16 @@ def obstacle_near_count(rows: FloatArray, o: int, x: FloatArray, y: FloatArray, 
     r = rows[o]
     if kind == CYLINDER:
         for j in range(lanes):
-            d0, d1, d2 = x[j] - c0, y[j] - c1, z[j] - c2
-            p0 = r[4] * d0 + r[7] * d1 + r[10] * d2  # p = R^T (x - o)
-            p1 = r[5] * d0 + r[8] * d1 + r[11] * d2
-            p2 = r[6] * d0 + r[9] * d1 + r[12] * d2
+            p0, p1, p2 = _local(r, x[j], y[j], z[j])
             vr = max(np.sqrt(p0 * p0 + p1 * p1) - r[13], 0.0)
             vz = max(abs(p2) - r[14], 0.0)
             count += vr * vr + vz * vz <= g2
         return count
     for j in range(lanes):  # a box: ||max(|R^T (x - o)| - h, 0)|| <= gap
-        d0, d1, d2 = x[j] - c0, y[j] - c1, z[j] - c2
-        v0 = max(abs(r[4] * d0 + r[7] * d1 + r[10] * d2) - r[13], 0.0)
-        v1 = max(abs(r[5] * d0 + r[8] * d1 + r[11] * d2) - r[14], 0.0)
-        v2 = max(abs(r[6] * d0 + r[9] * d1 + r[12] * d2) - r[15], 0.0)
+        p0, p1, p2 = _local(r, x[j], y[j], z[j])
+        v0 = max(abs(p0) - r[13], 0.0)
+        v1 = max(abs(p1) - r[14], 0.0)
+        v2 = max(abs(p2) - r[15], 0.0)
         count += v0 * v0 + v1 * v1 + v2 * v2 <= g2
     return count
 
@@ -238,11 +240,7 @@ def _box_distance(
     """The box case of :func:`obstacle_distance`: a row (kind, center (3), rotation
     row-major (9), half-sides (3))."""
     row = rows[o]
-    d0, d1, d2 = x0 - row[1], x1 - row[2], x2 - row[3]
-    # p = R^T (x - o), u = |p| - h
-    p0 = row[4] * d0 + row[7] * d1 + row[10] * d2
-    p1 = row[5] * d0 + row[8] * d1 + row[11] * d2
-    p2 = row[6] * d0 + row[9] * d1 + row[12] * d2
+    p0, p1, p2 = _local(row, x0, x1, x2)  # u = |p| - h
     u0, u1, u2 = abs(p0) - row[13], abs(p1) - row[14], abs(p2) - row[15]
     s0 = 1.0 if p0 >= 0.0 else -1.0
     s1 = 1.0 if p1 >= 0.0 else -1.0
@@ -274,10 +272,7 @@ def _cylinder_distance(
     """The cylinder case of :func:`obstacle_distance`: a row (kind, center (3), rotation
     row-major (9, its third column the axis), radius, half-length)."""
     row = rows[o]
-    d0, d1, d2 = x0 - row[1], x1 - row[2], x2 - row[3]
-    p0 = row[4] * d0 + row[7] * d1 + row[10] * d2  # p = R^T (x - o)
-    p1 = row[5] * d0 + row[8] * d1 + row[11] * d2
-    p2 = row[6] * d0 + row[9] * d1 + row[12] * d2
+    p0, p1, p2 = _local(row, x0, x1, x2)
     rho = np.sqrt(p0 * p0 + p1 * p1)
     e0, e1 = (p0 / rho, p1 / rho) if rho > 0.0 else (1.0, 0.0)  # the radial unit
     sz = 1.0 if p2 >= 0.0 else -1.0

@@ -78,7 +78,6 @@ from kinopt.collision.bodies import (
     PlanarBodies,
     _chain_point_row,
     _cluster_far,
-    _far,
     _group_far,
     _to_world,
     as_bodies,
@@ -87,7 +86,7 @@ from kinopt.collision.bodies import (
     planar_clearance_rows,
 )
 from kinopt.collision.pairtable import pair_bound
-from kinopt.collision.scene import Scene, obstacle_clear, obstacle_distance
+from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
@@ -178,8 +177,7 @@ def chain_penalty(
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
                     c0, c1, c2 = _to_world(frames, k, centers[s])
-                    if _far(obounds, o, c0, c1, c2, radii[s] + need) or obstacle_clear(
-                            obstacles, o, c0, c1, c2, radii[s] + need):  # fmt: skip
+                    if _group_far(obstacles, obounds, o, c0, c1, c2, radii[s], need):
                         continue  # (farther than need: no hinge)
                     d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
                     d -= radii[s]
