@@ -172,3 +172,25 @@ def test_x_range_is_the_polygons_extent_in_x() -> None:
         else:
             empty += 1
     assert 0 < empty < 300
+
+
+def test_the_compiled_spline_is_scipys_natural_cubic() -> None:
+    """spline_moments and the piece evaluation against scipy's CubicSpline with natural
+    ends: second derivatives at the knots, then positions, first and second derivatives at
+    random points (and at the knots themselves), to 1e-10."""
+    from scipy.interpolate import CubicSpline
+
+    from kinopt.planning.timing import _spline_at, spline_moments
+
+    rng = np.random.default_rng(4)
+    w = np.cumsum(rng.normal(scale=0.5, size=(9, 3)), axis=0)
+    knots = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(w, axis=0), axis=1))])
+    peer = CubicSpline(knots, w, bc_type="natural")
+    moments = spline_moments(knots, w)
+    assert np.allclose(moments, peer(knots, 2), atol=1e-10)
+    q, d1, d2 = np.empty(3), np.empty(3), np.empty(3)
+    for s in np.concatenate([rng.uniform(0.0, knots[-1], 50), knots]):
+        _spline_at(knots, w, moments, 0, 7, s, q, d1, d2)
+        assert np.allclose(q, peer(s), atol=1e-10)
+        assert np.allclose(d1, peer(s, 1), atol=1e-10)
+        assert np.allclose(d2, peer(s, 2), atol=1e-10)

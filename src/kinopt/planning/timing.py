@@ -42,7 +42,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_int, as_positive_float, read_json
@@ -152,47 +151,153 @@ def time_parameterize(waypoints: Any, max_velocity: Any, max_acceleration: Any, 
     count = (max(GRID_MIN, GRID_PER_SEGMENT * segments) if grid is None
              else as_int(grid, "grid", minimum=2))  # fmt: skip
     if path == "spline":
-        spline = CubicSpline(knots, w, bc_type="natural")
-        pieces = [(spline, knots[0], knots[-1], count)]
-    else:  # each segment on its own, rest to rest
-        pieces = []
-        for k in range(segments):
-            line = CubicSpline(knots[k : k + 2], w[k : k + 2], bc_type="not-a-knot")
-            pieces.append((line, knots[k], knots[k + 1], max(2, count // segments)))
-    times_l: list[FloatArray] = []
-    pos_l: list[FloatArray] = []
-    vel_l: list[FloatArray] = []
-    acc_l: list[FloatArray] = []
+        moments = spline_moments(knots, w)
+        pieces = [(0, segments - 1, count)]
+    else:  # each segment on its own, straight (no curvature), rest to rest
+        moments = np.zeros_like(w)
+        pieces = [(k, k, max(2, count // segments)) for k in range(segments)]
+    parts: list[tuple[FloatArray, ...]] = []
     offset = 0.0
-    for curve, s0, s1, m in pieces:
-        s = np.linspace(s0, s1, m + 1)
-        d1, d2 = curve(s, 1), curve(s, 2)
-        x, u, ok = _topp(np.diff(s), d1, d2, v, a)
+    for first, last, m in pieces:
+        t, q, qd, qdd, ok = _timed_piece(knots, w, moments, first, last, m, v, a, dt)
         if not ok:
             raise KinoptError("no parameterization meets the limits along this path (the "
                               "controllable set is empty at its start)")  # fmt: skip
-        t = np.concatenate([[0.0], np.cumsum(2.0 * np.diff(s) / np.maximum(
-            np.sqrt(x[:-1]) + np.sqrt(x[1:]), 1e-300))])  # fmt: skip
-        ts = np.append(np.arange(0.0, t[-1], dt), t[-1])
-        i = np.clip(np.searchsorted(t, ts, side="right") - 1, 0, m - 1)
-        tau = ts - t[i]
-        sd0 = np.sqrt(x[i])
-        sq = np.minimum(s[i] + sd0 * tau + 0.5 * u[i] * tau**2, s1)
-        sdot = np.sqrt(np.maximum(x[i] + 2.0 * u[i] * (sq - s[i]), 0.0))
-        q1, q2 = curve(sq, 1), curve(sq, 2)
-        first = 1 if times_l else 0  # (a piece starts where the last one ended)
-        times_l.append(ts[first:] + offset)
-        pos_l.append(curve(sq)[first:])
-        vel_l.append((q1 * sdot[:, None])[first:])
-        acc_l.append((q1 * u[i][:, None] + q2 * (sdot**2)[:, None])[first:])
+        skip = 1 if parts else 0  # (a piece starts where the last one ended)
+        parts.append((t[skip:] + offset, q[skip:], qd[skip:], qdd[skip:]))
         offset += t[-1]
-    times = np.concatenate(times_l)
-    positions = np.vstack(pos_l)
-    deviation = 0.0
-    if path == "spline":
-        deviation = _deviation(pieces[0][0], knots, w)
-    return Trajectory(times, positions, np.vstack(vel_l), np.vstack(acc_l), float(offset),
-                      deviation, path)  # fmt: skip
+    deviation = spline_deviation(knots, w, moments) if path == "spline" else 0.0
+    times, pos, vel, acc = (np.concatenate([part[i] for part in parts]) for i in range(4))
+    return Trajectory(times, pos, vel, acc, float(offset), deviation, path)
+
+
+@kernel
+def spline_moments(knots: FloatArray, w: FloatArray) -> FloatArray:
+    r"""The natural cubic spline through the waypoints w (m + 1, n) at the knots (m + 1,):
+    its second derivatives M (m + 1, n) at the knots, M_0 = M_m = 0 and
+
+    .. math:: h_{k-1} M_{k-1} + 2 (h_{k-1} + h_k) M_k + h_k M_{k+1}
+        = 6 \Big(\frac{w_{k+1} - w_k}{h_k} - \frac{w_k - w_{k-1}}{h_{k-1}}\Big)
+
+    (h_k the knot steps), solved by the Thomas algorithm (the system is diagonally
+    dominant)."""
+    m, n = w.shape[0] - 1, w.shape[1]
+    out = np.zeros((m + 1, n))
+    if m < 2:
+        return out
+    sup = np.empty(m)  # the eliminated super-diagonal, then the right-hand sides
+    rhs = np.empty((m, n))
+    for k in range(1, m):
+        h0, h1 = knots[k] - knots[k - 1], knots[k + 1] - knots[k]
+        pivot = 2.0 * (h0 + h1) - (h0 * sup[k - 1] if k > 1 else 0.0)
+        sup[k] = h1 / pivot
+        for j in range(n):
+            b = 6.0 * ((w[k + 1, j] - w[k, j]) / h1 - (w[k, j] - w[k - 1, j]) / h0)
+            rhs[k, j] = (b - (h0 * rhs[k - 1, j] if k > 1 else 0.0)) / pivot
+    for k in range(m - 1, 0, -1):
+        for j in range(n):
+            out[k, j] = rhs[k, j] - (sup[k] * out[k + 1, j] if k < m - 1 else 0.0)
+    return out
+
+
+@kernel(inline="always")
+def _spline_at(knots: FloatArray, w: FloatArray, moments: FloatArray, first: int, last: int,
+               s: float, q: FloatArray, d1: FloatArray, d2: FloatArray) -> None:  # fmt: skip
+    """The cubic with second derivatives ``moments`` at the knots (0: the straight segments)
+    at path length s, on the piece of pieces first..last that holds s: q(s), q'(s), q''(s)
+    into q, d1, d2 (n,)."""
+    k = first
+    while k < last and s > knots[k + 1]:
+        k += 1
+    h = knots[k + 1] - knots[k]
+    b = (s - knots[k]) / h
+    a = 1.0 - b
+    for j in range(w.shape[1]):
+        m0, m1 = moments[k, j], moments[k + 1, j]
+        q[j] = a * w[k, j] + b * w[k + 1, j] + ((a**3 - a) * m0 + (b**3 - b) * m1) * h * h / 6.0
+        d1[j] = (w[k + 1, j] - w[k, j]) / h + ((1.0 - 3.0 * a * a) * m0
+                                               + (3.0 * b * b - 1.0) * m1) * h / 6.0  # fmt: skip
+        d2[j] = a * m0 + b * m1
+
+
+@kernel
+def _timed_piece(
+    knots: FloatArray, w: FloatArray, moments: FloatArray, first: int, last: int, count: int,
+    vmax: FloatArray, amax: FloatArray, dt: float,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, bool]:  # fmt: skip
+    """The time-optimal motion at rest at both ends along pieces first..last of the curve
+    (:func:`_spline_at`), on ``count`` grid intervals of equal length: times (K,) every dt
+    and at the end, positions, velocities, accelerations (K, n); False if no start at rest
+    is controllable."""
+    n = w.shape[1]
+    s0, s1 = knots[first], knots[last + 1]
+    grid = np.empty(count + 1)
+    d1 = np.empty((count + 1, n))
+    d2 = np.empty((count + 1, n))
+    q = np.empty(n)
+    for i in range(count + 1):
+        grid[i] = s0 + (s1 - s0) * i / count
+        _spline_at(knots, w, moments, first, last, grid[i], q, d1[i], d2[i])
+    grid[count] = s1
+    delta = grid[1:] - grid[:-1]
+    x, u, ok = _topp(delta, d1, d2, vmax, amax)
+    if not ok:
+        z = np.zeros((1, n))
+        return np.zeros(1), z, z, z, False
+    t = np.empty(count + 1)
+    t[0] = 0.0
+    for i in range(count):
+        t[i + 1] = t[i] + 2.0 * delta[i] / max(np.sqrt(x[i]) + np.sqrt(x[i + 1]), 1e-300)
+    samples = int(np.ceil(t[count] / dt)) if t[count] > 0.0 else 0
+    if samples > 0 and (samples - 1) * dt >= t[count]:
+        samples -= 1  # (the samples k dt < t_end, then t_end itself)
+    times = np.empty(samples + 1)
+    pos = np.empty((samples + 1, n))
+    vel = np.empty((samples + 1, n))
+    acc = np.empty((samples + 1, n))
+    c1 = np.empty(n)
+    c2 = np.empty(n)
+    i = 0
+    for r in range(samples + 1):
+        tr = r * dt if r < samples else t[count]
+        while i < count - 1 and t[i + 1] <= tr:
+            i += 1
+        tau = tr - t[i]
+        sq = min(grid[i] + np.sqrt(x[i]) * tau + 0.5 * u[i] * tau * tau, s1)
+        sdot = np.sqrt(max(x[i] + 2.0 * u[i] * (sq - grid[i]), 0.0))
+        _spline_at(knots, w, moments, first, last, sq, pos[r], c1, c2)
+        times[r] = tr
+        for j in range(n):
+            vel[r, j] = c1[j] * sdot
+            acc[r, j] = c1[j] * u[i] + c2[j] * sdot * sdot
+    return times, pos, vel, acc, True
+
+
+@kernel
+def spline_deviation(knots: FloatArray, w: FloatArray, moments: FloatArray,
+                     per: int = 50) -> float:  # fmt: skip
+    """The farthest [rad or m] the curve's piece between waypoints k and k + 1 leaves the
+    segment w_k -> w_{k+1}, over ``per`` points of each piece (at least the distance from
+    the polyline through w)."""
+    m, n = w.shape[0] - 1, w.shape[1]
+    q, d1, d2 = np.empty(n), np.empty(n), np.empty(n)
+    worst = 0.0
+    for k in range(m):
+        ee = 0.0
+        for j in range(n):
+            ee += (w[k + 1, j] - w[k, j]) ** 2
+        for p in range(1, per):
+            _spline_at(knots, w, moments, k, k, knots[k] + (knots[k + 1] - knots[k]) * p / per,
+                       q, d1, d2)  # fmt: skip
+            dot = 0.0
+            for j in range(n):
+                dot += (q[j] - w[k, j]) * (w[k + 1, j] - w[k, j])
+            t = min(max(dot / max(ee, 1e-300), 0.0), 1.0)
+            sq = 0.0
+            for j in range(n):
+                sq += (q[j] - w[k, j] - t * (w[k + 1, j] - w[k, j])) ** 2
+            worst = max(worst, sq)
+    return float(np.sqrt(worst))
 
 
 def _limit(value: Any, n: int, name: str) -> FloatArray:
@@ -209,20 +314,6 @@ def _limit(value: Any, n: int, name: str) -> FloatArray:
     return arr
 
 
-def _deviation(curve: Any, knots: FloatArray, w: FloatArray, per: int = 50) -> float:
-    """The farthest [rad or m] the curve's piece between waypoints k and k + 1 leaves the
-    segment w_k -> w_{k+1}, over ``per`` points of each piece (at least the distance from
-    the polyline through w)."""
-    u = np.linspace(0.0, 1.0, per + 1)[1:-1]
-    step = np.diff(knots)
-    points = curve(knots[:-1, None] + u[None, :] * step[:, None])  # (m, per - 1, n)
-    edge = np.diff(w, axis=0)[:, None, :]
-    rel = points - w[:-1, None, :]
-    t = np.clip((rel * edge).sum(axis=2) / np.maximum((edge * edge).sum(axis=2), 1e-300),
-                0.0, 1.0)  # fmt: skip
-    return float(np.sqrt(((rel - t[..., None] * edge) ** 2).sum(axis=2).max(initial=0.0)))
-
-
 @kernel
 def x_range(rows: FloatArray, rhs: FloatArray) -> tuple[float, float, bool]:
     r"""The range [lo, hi] of x over the polygon {(x, u): rows · (x, u) <= rhs}, exactly,
@@ -231,22 +322,30 @@ def x_range(rows: FloatArray, rhs: FloatArray) -> tuple[float, float, bool]:
     :math:`(a_p / b_p - a_r / b_r)\, x \le c_p / b_p - c_r / b_r` (the two bounds on u
     meet), O(m^2) in all; (nan, nan, False) if it is empty (beyond a 1e-9 relative
     tolerance, within which the two ends are taken equal)."""
+    return _x_range(rows, rhs, np.empty((rows.shape[0], 4)))
+
+
+@kernel(inline="always")
+def _x_range(rows: FloatArray, rhs: FloatArray, work: FloatArray) -> tuple[float, float, bool]:
+    """:func:`x_range` with a workspace (m, 4): the rows bounding u from above as
+    (a_p / b_p, c_p / b_p) in its first two columns, those from below in the last two."""
     lo, hi = -np.inf, np.inf
-    m = rows.shape[0]
-    for p in range(m):
-        ap, bp, cp = rows[p, 0], rows[p, 1], rhs[p]
-        if abs(bp) <= 1e-14:
-            lo, hi = _bound(ap, cp, lo, hi)
+    up = down = 0
+    for p in range(rows.shape[0]):
+        a, b, c = rows[p, 0], rows[p, 1], rhs[p]
+        if abs(b) <= 1e-14:
+            lo, hi = _bound(a, c, lo, hi)
             if lo != lo:
                 return np.nan, np.nan, False
-            continue
-        if bp < 0.0:
-            continue
-        for r in range(m):
-            br = rows[r, 1]
-            if br >= -1e-14:
-                continue
-            lo, hi = _bound(ap / bp - rows[r, 0] / br, cp / bp - rhs[r] / br, lo, hi)
+        elif b > 0.0:
+            work[up, 0], work[up, 1] = a / b, c / b
+            up += 1
+        else:
+            work[down, 2], work[down, 3] = a / b, c / b
+            down += 1
+    for p in range(up):
+        for r in range(down):
+            lo, hi = _bound(work[p, 0] - work[r, 2], work[p, 1] - work[r, 3], lo, hi)
             if lo != lo:
                 return np.nan, np.nan, False
     if lo > hi:
@@ -287,6 +386,7 @@ def _topp(delta: FloatArray, d1: FloatArray, d2: FloatArray, vmax: FloatArray,
     hi = np.zeros(steps + 1)  # K_N = {0}: at rest at the end
     rows = np.empty((4 * n + 4, 2))
     rhs = np.empty(4 * n + 4)
+    work = np.empty((4 * n + 4, 4))
     for i in range(steps - 1, -1, -1):
         for j in range(n):  # -a <= q' u + q'' x <= a at s_i, and at s_{i+1} with the same u
             c1, c2 = d1[i + 1, j] + 2.0 * delta[i] * d2[i + 1, j], d2[i + 1, j]
@@ -299,7 +399,7 @@ def _topp(delta: FloatArray, d1: FloatArray, d2: FloatArray, vmax: FloatArray,
         rows[k + 1, 0], rows[k + 1, 1], rhs[k + 1] = 1.0, 0.0, xcap[i]
         rows[k + 2, 0], rows[k + 2, 1], rhs[k + 2] = 1.0, 2.0 * delta[i], hi[i + 1]
         rows[k + 3, 0], rows[k + 3, 1], rhs[k + 3] = -1.0, -2.0 * delta[i], -lo[i + 1]
-        bottom, top, ok = x_range(rows, rhs)
+        bottom, top, ok = _x_range(rows, rhs, work)
         if not ok:
             return np.zeros(steps + 1), np.zeros(steps), False
         lo[i], hi[i] = max(bottom, 0.0), max(top, 0.0)
