@@ -238,11 +238,18 @@ def chain_clearance_rows(
     acc = np.zeros(r.shape[0])
     jac[:, :] = 0.0
     nearest = np.inf
+    # (each row's hinge gradients summed as wrenches, one per joint frame, then mapped
+    # to joint space once: O(1) per element instead of O(n))
+    force, moment = np.empty(3), np.empty(3)
+    force_b, moment_b = np.empty(3), np.empty(3)
     for i in range(moving.shape[0]):
         grp = moving[i]
         row_i = row_of[grp]
         k = gframe[grp]
         b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        force[:] = 0.0
+        moment[:] = 0.0
+        hit = False
         for o in range(obstacles.shape[0]):
             if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
                 continue
@@ -260,8 +267,10 @@ def chain_clearance_rows(
                     h = need - d
                     if h > 0.0:
                         acc[row_i] += h * h
-                        _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, -h,
-                                         jac[row_i])  # fmt: skip
+                        _add_point(force, moment, c0, c1, c2, -h * g0, -h * g1, -h * g2)
+                        hit = True
+        if hit:
+            _chain_wrench_row(frames, types, k, force, moment, jac[row_i])
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
     for t in range(pairs.shape[0]):
@@ -277,6 +286,11 @@ def chain_clearance_rows(
             continue
         place_group(frames, gframe, gspan, centers, ga, world, placed)
         place_group(frames, gframe, gspan, centers, gb, world, placed)
+        force[:] = 0.0
+        moment[:] = 0.0
+        force_b[:] = 0.0
+        moment_b[:] = 0.0
+        hit = False
         for s in range(gspan[ga, 0], gspan[ga, 1]):
             c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + need
@@ -299,8 +313,12 @@ def chain_clearance_rows(
                         w0, w1, w2 = w0 / norm, w1 / norm, w2 / norm
                     else:
                         w0, w1, w2 = 0.0, 0.0, 1.0
-                    _chain_point_row(frames, types, ka, c0, c1, c2, w0, w1, w2, -h, jac[row_i])
-                    _chain_point_row(frames, types, kb, e0, e1, e2, w0, w1, w2, h, jac[row_i])
+                    _add_point(force, moment, c0, c1, c2, -h * w0, -h * w1, -h * w2)
+                    _add_point(force_b, moment_b, e0, e1, e2, h * w0, h * w1, h * w2)
+                    hit = True
+        if hit:
+            _chain_wrench_row(frames, types, ka, force, moment, jac[row_i])
+            _chain_wrench_row(frames, types, kb, force_b, moment_b, jac[row_i])
     for row_i in range(r.shape[0]):
         _finish_row(acc[row_i], r, jac, row_i)
     return nearest
