@@ -185,8 +185,8 @@ def spline_moments(knots: FloatArray, w: FloatArray) -> FloatArray:
     out = np.zeros((m + 1, n))
     if m < 2:
         return out
-    sup = np.empty(m)  # the eliminated super-diagonal, then the right-hand sides
-    rhs = np.empty((m, n))
+    sup = np.empty(m)  # the super-diagonal after elimination
+    rhs = np.empty((m, n))  # the right-hand sides after elimination
     for k in range(1, m):
         h0, h1 = knots[k] - knots[k - 1], knots[k + 1] - knots[k]
         pivot = 2.0 * (h0 + h1) - (h0 * sup[k - 1] if k > 1 else 0.0)
@@ -194,9 +194,9 @@ def spline_moments(knots: FloatArray, w: FloatArray) -> FloatArray:
         for j in range(n):
             b = 6.0 * ((w[k + 1, j] - w[k, j]) / h1 - (w[k, j] - w[k - 1, j]) / h0)
             rhs[k, j] = (b - (h0 * rhs[k - 1, j] if k > 1 else 0.0)) / pivot
-    for k in range(m - 1, 0, -1):
+    for k in range(m - 1, 0, -1):  # (out[m] = 0)
         for j in range(n):
-            out[k, j] = rhs[k, j] - (sup[k] * out[k + 1, j] if k < m - 1 else 0.0)
+            out[k, j] = rhs[k, j] - sup[k] * out[k + 1, j]
     return out
 
 
@@ -236,9 +236,8 @@ def _timed_piece(
     d2 = np.empty((count + 1, n))
     q = np.empty(n)
     for i in range(count + 1):
-        grid[i] = s0 + (s1 - s0) * i / count
+        grid[i] = s1 if i == count else s0 + (s1 - s0) * i / count
         _spline_at(knots, w, moments, first, last, grid[i], q, d1[i], d2[i])
-    grid[count] = s1
     delta = grid[1:] - grid[:-1]
     x, u, ok = _topp(delta, d1, d2, vmax, amax)
     if not ok:
