@@ -508,10 +508,9 @@ def resample(path: FloatArray, stages: int) -> FloatArray:
     least-energy timing of it)."""
     seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
     cum = np.concatenate([[0.0], np.cumsum(seg)])
-    out = np.empty((stages + 1, path.shape[1]))
-    for k, s in enumerate(np.linspace(0.0, cum[-1], stages + 1)):
-        i = min(int(np.searchsorted(cum, s, side="right")) - 1, len(seg) - 1)
-        t = 0.0 if seg[i] == 0.0 else (s - cum[i]) / seg[i]
-        out[k] = path[i] + t * (path[i + 1] - path[i])
+    s = np.linspace(0.0, cum[-1], stages + 1)
+    i = np.minimum(np.searchsorted(cum, s, side="right") - 1, len(seg) - 1)
+    t = np.divide(s - cum[i], seg[i], out=np.zeros_like(s), where=seg[i] != 0.0)
+    out = path[i] + t[:, None] * (path[i + 1] - path[i])
     out[0], out[-1] = path[0], path[-1]
     return out
