@@ -680,6 +680,10 @@ class _Attempt:
         self.margins, self.timed_out = margins, timed_out
 
 
+# A chain's smallest distance at each configuration and its element (_PathSearch.nearest).
+_Nearest = tuple[FloatArray, np.ndarray]
+
+
 class _PathSearch:
     """The problem's compiled data, and the solve of one start (module text)."""
 
@@ -889,13 +893,14 @@ class _PathSearch:
         ok_idx = [i for i, a in enumerate(tried) if a.ok]
         if ok_idx:
             best = min(ok_idx, key=lambda i: energies[i])
-            closest = self.closest(self.path(tried[best].x))
         else:  # the failure that came closest to clearing
             near = [self.closest(self.path(a.x)) for a in tried]
             best = max(range(len(tried)), key=lambda i: near[i][1])
-            closest = near[best]
         att = tried[best]
         path = self.path(att.x)
+        # (a chain's distances at the waypoints, once: the closest element and the stages')
+        found = self.nearest(path) if isinstance(self.bodies, ChainBodies) and self.rows else None
+        closest = self.closest(path, found) if ok_idx else near[best]
         velocities = s * np.diff(path, axis=0)
         gaps = np.concatenate([(path - self.lo).ravel(), (self.hi - path).ravel()])
         limit_margin = float(gaps.min())
@@ -937,7 +942,7 @@ class _PathSearch:
             velocities, path, self.energy(att.x), float(np.linalg.norm(path[-1] - self.qb)),
             limit_margin, att.ok, status, message, len(rounds), att.nit, att.nfev, history,
             np.zeros(0), energies, best, tuple(labels), "penalty-gauss-newton", closest,
-            self.stage_clearances(path), att.margins.copy(),
+            self.stage_clearances(path, found), att.margins.copy(),
         )  # fmt: skip
 
     def eased(self, margins: FloatArray) -> str:
@@ -960,13 +965,14 @@ class _PathSearch:
                          "narrower than the margin")  # fmt: skip
         return f" (eased to {' and '.join(parts)})" if parts else ""
 
-    def stage_clearances(self, path: FloatArray) -> FloatArray:
-        """The smallest collision distance at each stage's ends and middle [m]."""
+    def stage_clearances(self, path: FloatArray, found: _Nearest | None = None) -> FloatArray:
+        """The smallest collision distance at each stage's ends and middle [m] (``found``:
+        a chain's :meth:`nearest` at the waypoints, where known)."""
         if self.rows == 0:
             return np.full(self.s, np.inf)
         mids = 0.5 * (path[:-1] + path[1:])
         if isinstance(self.bodies, ChainBodies):
-            ends, _ = self.nearest(path)
+            ends, _ = self.nearest(path) if found is None else found
             middles, _ = self.nearest(mids)
         else:
             ends = np.array([self.closest(q[None])[1] for q in path])
@@ -977,7 +983,7 @@ class _PathSearch:
         """E = (s/2) sum ||psi_k - psi_{k-1}||^2 [rad^2]."""
         return float(0.5 * self.s * (np.diff(self.path(x), axis=0) ** 2).sum())
 
-    def nearest(self, configs: FloatArray, cap: float = np.inf) -> tuple[FloatArray, np.ndarray]:
+    def nearest(self, configs: FloatArray, cap: float = np.inf) -> _Nearest:
         """A chain's smallest distance [m] at each configuration (up to ``cap``), and its
         element (:func:`~kinopt.collision.swept.chain_nearest`)."""
         assert isinstance(self.bodies, ChainBodies)
@@ -987,8 +993,9 @@ class _PathSearch:
                       cap, distance, element)  # fmt: skip
         return distance, element
 
-    def closest(self, path: FloatArray) -> tuple[str, float]:
-        """The closest link (or pair "a|b") over the waypoints and its distance [m]."""
+    def closest(self, path: FloatArray, found: _Nearest | None = None) -> tuple[str, float]:
+        """The closest link (or pair "a|b") over the waypoints and its distance [m]
+        (``found``: a chain's :meth:`nearest` at them, where known)."""
         b = self.bodies
         best = ("", math.inf)
         if isinstance(b, PlanarBodies):
@@ -997,7 +1004,7 @@ class _PathSearch:
                 if d and min(d.values()) < best[1]:
                     best = min(d.items(), key=lambda item: item[1])
             return best
-        distance, element = self.nearest(path)
+        distance, element = self.nearest(path) if found is None else found
         i = int(np.argmin(distance))
         if not np.isfinite(distance[i]):
             return best
