@@ -12,7 +12,10 @@ installed, OMPL's RRT-Connect with its simplifier runs on the same problems with
 collision checker (the sphere model, contact-free). Per scene family: success, median and
 95th-percentile times.
 
-    python benchmarks/bench_mbm.py /work/shared/mbm/panda [--per-family 10]
+    python benchmarks/bench_mbm.py /work/shared/mbm/panda [--per-family 10] [--ompl-matched]
+
+OMPL checks a motion at its default resolution (1 % of the joint space's extent: 0.13 rad
+on the Panda, kinopt 0.05 rad); ``--ompl-matched`` runs it a second time at kinopt's.
 
 Times are kinopt's solve clock (perf_counter less compilation), one process, one core.
 """
@@ -54,6 +57,9 @@ def main() -> None:
     ap.add_argument("folder", type=Path)
     ap.add_argument("--per-family", type=int, default=None, help="problems per family")
     ap.add_argument("--no-ompl", action="store_true")
+    ap.add_argument("--ompl-matched", action="store_true",
+                    help="also run OMPL with its motion check every RESOLUTION rad, as "
+                    "kinopt's (its default checks every 1 %% of the space's extent)")  # fmt: skip
     ap.add_argument("--only", default="", help="comma-separated family/scene names, e.g. "
                     "cage/scene0018 (default: every problem)")  # fmt: skip
     args = ap.parse_args()
@@ -135,6 +141,13 @@ def main() -> None:
             if found is not None:
                 row["ompl_s"], row["ompl_simplified_s"] = found[0], found[1]
             row["ompl_wall"] = time.perf_counter() - t
+            if args.ompl_matched:  # (OMPL's resolution is a fraction of the extent)
+                extent = float(np.linalg.norm(chain.upper - chain.lower))
+                found = rrtconnect(valid, chain.lower, chain.upper, start, goal, 10.0,
+                                   resolution=RESOLUTION / extent)  # fmt: skip
+                row["matched_ok"] = float(found is not None)
+                if found is not None:
+                    row["matched_s"], row["matched_simplified_s"] = found[0], found[1]
         rows[family].append(row)
         judged = f", coal {1000 * row['coal']:.2f} mm" if "coal" in row else ""
         print(f"{family} {name}: kinopt {outcome} {1000 * row['plan_s']:.1f} ms{judged}",
@@ -148,6 +161,9 @@ def main() -> None:
             )  # fmt: skip
     if rrtconnect is not None:
         head += " OMPL solved | OMPL median / p95 ms | OMPL simplified median ms |"
+        if args.ompl_matched:
+            head += (f" OMPL at {RESOLUTION:g} rad solved | median / p95 ms | simplified "
+                     "median ms |")  # fmt: skip
     print(head)
     print("|" + "---|" * (head.count("|") - 1))
     everything: list[dict[str, float]] = []
@@ -177,6 +193,12 @@ def main() -> None:
             s_ms = [1000 * r["ompl_simplified_s"] for r in found]
             line += (f" {len(found)} / {len(mine)} | {pct(o_ms, 50):.1f} / {pct(o_ms, 95):.1f} |"
                      f" {pct(s_ms, 50):.1f} |")  # fmt: skip
+            if args.ompl_matched:
+                found = [r for r in mine if r.get("matched_ok")]
+                o_ms = [1000 * r["matched_s"] for r in found]
+                s_ms = [1000 * r["matched_simplified_s"] for r in found]
+                line += (f" {len(found)} / {len(mine)} | {pct(o_ms, 50):.1f} / "
+                         f"{pct(o_ms, 95):.1f} | {pct(s_ms, 50):.1f} |")  # fmt: skip
         print(line)
 
 
