@@ -25,7 +25,6 @@ from __future__ import annotations
 import argparse
 import itertools
 import platform
-import time
 from collections import defaultdict
 from pathlib import Path
 
@@ -74,6 +73,12 @@ def main() -> None:
         from ompl_peer import rrtconnect
     except ImportError:
         rrtconnect = None
+    # OMPL's runs: its default motion-check resolution, and (--ompl-matched) kinopt's
+    # RESOLUTION as the fraction of the joint space's extent OMPL takes
+    extent = float(np.linalg.norm(chain.upper - chain.lower))
+    ompl_runs: list[tuple[str, float | None]] = [("ompl", None)]
+    if args.ompl_matched:
+        ompl_runs.append(("matched", RESOLUTION / extent))
     rows: dict[str, list[dict[str, float]]] = defaultdict(list)
     warm = False
     for family, name, obstacles, start, goal in problems(args.folder, chain.joint_names,
@@ -135,19 +140,12 @@ def main() -> None:
             def valid(q: np.ndarray, free=free, count=count) -> bool:
                 return bool(bodies.clear_mask(q[None], free, count)[0])
 
-            t = time.perf_counter()
-            found = rrtconnect(valid, chain.lower, chain.upper, start, goal, 10.0)
-            row["ompl_ok"] = float(found is not None)
-            if found is not None:
-                row["ompl_s"], row["ompl_simplified_s"] = found[0], found[1]
-            row["ompl_wall"] = time.perf_counter() - t
-            if args.ompl_matched:  # (OMPL's resolution is a fraction of the extent)
-                extent = float(np.linalg.norm(chain.upper - chain.lower))
+            for key, resolution in ompl_runs:
                 found = rrtconnect(valid, chain.lower, chain.upper, start, goal, 10.0,
-                                   resolution=RESOLUTION / extent)  # fmt: skip
-                row["matched_ok"] = float(found is not None)
+                                   resolution=resolution)  # fmt: skip
+                row[f"{key}_ok"] = float(found is not None)
                 if found is not None:
-                    row["matched_s"], row["matched_simplified_s"] = found[0], found[1]
+                    row[f"{key}_s"], row[f"{key}_simplified_s"] = found[0], found[1]
         rows[family].append(row)
         judged = f", coal {1000 * row['coal']:.2f} mm" if "coal" in row else ""
         print(f"{family} {name}: kinopt {outcome} {1000 * row['plan_s']:.1f} ms{judged}",
@@ -188,15 +186,10 @@ def main() -> None:
                 f"{pct(plan_ms, 95):.1f} | {pct(traj_ms, 50):.1f} / {pct(traj_ms, 95):.1f} | "
                 f"{bad} | {refused} ({free_ends}) | {pct(durations, 50):.2f} |")  # fmt: skip
         if rrtconnect is not None:
-            found = [r for r in mine if r.get("ompl_ok")]
-            o_ms = [1000 * r["ompl_s"] for r in found]
-            s_ms = [1000 * r["ompl_simplified_s"] for r in found]
-            line += (f" {len(found)} / {len(mine)} | {pct(o_ms, 50):.1f} / {pct(o_ms, 95):.1f} |"
-                     f" {pct(s_ms, 50):.1f} |")  # fmt: skip
-            if args.ompl_matched:
-                found = [r for r in mine if r.get("matched_ok")]
-                o_ms = [1000 * r["matched_s"] for r in found]
-                s_ms = [1000 * r["matched_simplified_s"] for r in found]
+            for key, _ in ompl_runs:
+                found = [r for r in mine if r.get(f"{key}_ok")]
+                o_ms = [1000 * r[f"{key}_s"] for r in found]
+                s_ms = [1000 * r[f"{key}_simplified_s"] for r in found]
                 line += (f" {len(found)} / {len(mine)} | {pct(o_ms, 50):.1f} / "
                          f"{pct(o_ms, 95):.1f} | {pct(s_ms, 50):.1f} |")  # fmt: skip
         print(line)

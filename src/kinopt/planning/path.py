@@ -900,7 +900,7 @@ class _PathSearch:
         path = self.path(att.x)
         # (a chain's distances at the waypoints, once: the closest element and the stages')
         found = self.nearest(path) if isinstance(self.bodies, ChainBodies) and self.rows else None
-        closest = self.closest(path, found) if ok_idx else near[best]
+        closest = self.closest(path, found)
         velocities = s * np.diff(path, axis=0)
         gaps = np.concatenate([(path - self.lo).ravel(), (self.hi - path).ravel()])
         limit_margin = float(gaps.min())
