@@ -1,6 +1,7 @@
 """Self-collision lookup tables (kinopt.collision.pairtable): the bound never exceeds a
-pair's distance and lies within twice its slack of it; every check that reads the tables
-gives what it gives without them; off the grid there is no bound; tables are kept on disk."""
+pair's distance and lies within twice its slack of it; the masks hold every sphere within
+their reach of the other group; every check that reads the tables gives what it gives
+without them; off the grid there is no bound; tables are kept on disk."""
 
 from __future__ import annotations
 
@@ -9,7 +10,17 @@ import pytest
 
 from kinopt.collision import ChainBodies, Scene, pairtable
 from kinopt.collision.bodies import chain_clearance_constraints, chain_clearance_rows
-from kinopt.collision.pairtable import CAP, pair_bound, pair_segment_bound, pair_tables
+from kinopt.collision.pairtable import (
+    ALL,
+    CAP,
+    MASK_REACH,
+    in_mask,
+    pair_bound,
+    pair_cell,
+    pair_masks,
+    pair_segment_bound,
+    pair_tables,
+)
 from kinopt.collision.swept import chain_nearest, chain_reach
 from kinopt.planning.path import chain_penalty
 from kinopt.planning.sampling import chain_valid, validity_args
@@ -50,6 +61,35 @@ def test_the_wrist_pairs_get_tables_whose_bounds_hold(panda, bodies, rng) -> Non
                 pairs.append((d, bound))
     d, bound = np.array(pairs).T
     assert len(d) > 100 and np.ptp(d) > 0.05  # (the bound follows the distance)
+
+
+def test_the_masks_hold_every_sphere_within_their_reach(panda, bodies, rng) -> None:
+    """At random configurations, every sphere of a tabled pair that lies within MASK_REACH
+    of a sphere of the other group is in its group's mask, and the masks leave most of
+    link5's spheres out (what they are for); a reach at or beyond MASK_REACH, or no cell,
+    gets no mask."""
+    ptab, pvals, pmask = bodies.kernel_data(Scene(), 0.0, True)[15:18]
+    tabled = np.flatnonzero(ptab[:, 0] > 0)
+    kept, total = 0, 0
+    for q in (panda.random_configuration(rng) for _ in range(200)):
+        w = bodies.world_spheres(q)
+        for t in tabled:
+            a, b = bodies.pairs[t]
+            sa, sb = w[bodies.group == a], w[bodies.group == b]
+            d = (np.linalg.norm(sa[:, None, :3] - sb[None, :, :3], axis=2)
+                 - sa[:, None, 3] - sb[None, :, 3])  # fmt: skip
+            cell = pair_cell(q, ptab, t)
+            assert cell >= 0 and pvals[cell] == pair_bound(q, ptab, pvals, t)
+            ma, mb = pair_masks(pmask, cell, 0.5 * MASK_REACH)
+            for i in np.flatnonzero(d.min(axis=1) < MASK_REACH):
+                assert in_mask(ma, int(i))
+            for u in np.flatnonzero(d.min(axis=0) < MASK_REACH):
+                assert in_mask(mb, int(u))
+            kept += sum(in_mask(ma, i) for i in range(len(sa)))
+            total += len(sa)
+            assert pair_masks(pmask, cell, MASK_REACH) == (ALL, ALL)
+            assert pair_masks(pmask, -1, 0.0) == (ALL, ALL)
+    assert kept < 0.25 * total
 
 
 def test_no_bound_off_the_grid_or_without_a_table(panda, bodies) -> None:
@@ -137,7 +177,7 @@ def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng) 
             out.append(got)
         for x, y in zip(*out, strict=True):
             np.testing.assert_array_equal(x, y)
-    for cap in (np.inf, 0.05):
+    for cap in (np.inf, 0.05, 0.01):  # (0.01: within the masks' reach)
         got = []
         for data in (coll, _without_tables(coll)):
             distance, element = np.empty(len(configs)), np.empty(len(configs), dtype=np.int64)
@@ -153,13 +193,14 @@ def test_tables_are_kept_on_disk(panda, bodies, tmp_path, monkeypatch) -> None:
     local, spans, bounds = bodies._local
     args = (panda.fk_data, panda.lower, panda.upper, local, bodies.radii, bodies.frame, spans,
             bounds, bodies.pairs, chain_reach(bodies))  # fmt: skip
-    rows, values = pair_tables(*args)
-    assert list((tmp_path / "pairs").glob("*.npy"))
+    rows, values, masks = pair_tables(*args)
+    assert list((tmp_path / "pairs").glob("*.npz"))
 
     def refuse(*_: object) -> None:
         raise AssertionError("tabulated again")
 
     monkeypatch.setattr(pairtable, "_tabulate", refuse)
-    again_rows, again_values = pair_tables(*args)
+    again_rows, again_values, again_masks = pair_tables(*args)
     np.testing.assert_array_equal(rows, again_rows)
     np.testing.assert_array_equal(values, again_values)
+    np.testing.assert_array_equal(masks, again_masks)

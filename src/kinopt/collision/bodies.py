@@ -60,7 +60,15 @@ from kinopt.collision.model import (
     find_srdf,
     robot_collision_model,
 )
-from kinopt.collision.pairtable import WIDTH, pair_bound, pair_tables
+from kinopt.collision.pairtable import (
+    ALL,
+    in_mask,
+    no_tables,
+    pair_bound,
+    pair_cell,
+    pair_masks,
+    pair_tables,
+)
 from kinopt.collision.scene import (
     BOX,
     CAPSULE,
@@ -160,6 +168,25 @@ def place_group(frames: FloatArray, gframe: np.ndarray, gspan: np.ndarray, cente
 
 
 @kernel(inline="always")
+def place_masked(frames: FloatArray, gframe: np.ndarray, gspan: np.ndarray,
+                 centers: FloatArray, grp: int, mask: np.uint64, world: FloatArray,
+                 placed: np.ndarray) -> None:  # fmt: skip
+    """:func:`place_group` for a test that visits only the spheres of ``mask``
+    (:func:`~kinopt.collision.pairtable.pair_masks`): all of them for ALL (flagged), else
+    only the mask's (not flagged: another pair may need others)."""
+    if placed[grp]:
+        return
+    if mask == ALL:
+        place_group(frames, gframe, gspan, centers, grp, world, placed)
+        return
+    k = gframe[grp]
+    s0 = gspan[grp, 0]
+    for s in range(s0, gspan[grp, 1]):
+        if in_mask(mask, s - s0):
+            world[s, 0], world[s, 1], world[s, 2] = _to_world(frames, k, centers[s])
+
+
+@kernel(inline="always")
 def _chain_point_row(
     frames: FloatArray, types: np.ndarray, k: int, c0: float, c1: float, c2: float,
     w0: float, w1: float, w2: float, scale: float, row: FloatArray,
@@ -226,7 +253,7 @@ def chain_clearance_rows(
     m'), obstacle bounds (K, 4), then the clusters (:func:`sphere_clusters`): order (S,)
     sphere indices cluster by cluster, cluster_span (C, 2) into order, cluster_bounds
     (C, 4) local, group_clusters (G, 2), then the pairs' lookup tables
-    (:mod:`~kinopt.collision.pairtable`): rows (P, WIDTH), values).
+    (:mod:`~kinopt.collision.pairtable`): rows (P, WIDTH), values, masks).
     """
     (row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats,
      obounds) = coll[:11]  # fmt: skip
@@ -273,9 +300,12 @@ def chain_clearance_rows(
             _chain_wrench_row(frames, types, k, force, moment, jac[row_i])
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
+    pmask = coll[17]
     for t in range(pairs.shape[0]):
-        if pair_bound(q, ptab, pvals, t) > need:
+        cell = pair_cell(q, ptab, t)
+        if cell >= 0 and pvals[cell] > need:
             continue  # (the pair's table: farther than need)
+        ma, mb = pair_masks(pmask, cell, need)
         ga, gb = pairs[t, 0], pairs[t, 1]
         row_i = row_of[gb] if row_of[gb] >= 0 else row_of[ga]
         ka, kb = gframe[ga], gframe[gb]
@@ -284,19 +314,23 @@ def chain_clearance_rows(
         lim = bounds[ga, 3] + bounds[gb, 3] + need
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
-        place_group(frames, gframe, gspan, centers, ga, world, placed)
-        place_group(frames, gframe, gspan, centers, gb, world, placed)
+        place_masked(frames, gframe, gspan, centers, ga, ma, world, placed)
+        place_masked(frames, gframe, gspan, centers, gb, mb, world, placed)
         force[:] = 0.0
         moment[:] = 0.0
         force_b[:] = 0.0
         moment_b[:] = 0.0
         hit = False
         for s in range(gspan[ga, 0], gspan[ga, 1]):
+            if not in_mask(ma, s - gspan[ga, 0]):
+                continue  # (the pair's table: farther than the masks' reach from group b)
             c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + need
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue  # far from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
+                if not in_mask(mb, u - gspan[gb, 0]):
+                    continue
                 e0, e1, e2 = world[u, 0], world[u, 1], world[u, 2]
                 w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
                 sq = w0 * w0 + w1 * w1 + w2 * w2
@@ -750,7 +784,7 @@ class ChainBodies:
             np.array([margin, margin + BUFFER]),
             obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
             *self._clusters,
-            *(self._pair_tables if self_collision else (np.zeros((0, WIDTH)), np.zeros(1))),
+            *(self._pair_tables if self_collision else no_tables()),
         )  # fmt: skip
 
     @cached_property
@@ -771,7 +805,7 @@ class ChainBodies:
         return np.ascontiguousarray(local), spans, bounds
 
     @cached_property
-    def _pair_tables(self) -> tuple[FloatArray, FloatArray]:
+    def _pair_tables(self) -> tuple[FloatArray, FloatArray, np.ndarray]:
         """The lookup tables of :attr:`pairs` (:mod:`~kinopt.collision.pairtable`)."""
         from kinopt.collision.swept import chain_reach  # (swept imports this module)
 

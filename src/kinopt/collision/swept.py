@@ -46,9 +46,9 @@ from kinopt.collision.bodies import (
     _cluster_far,
     _group_far,
     _to_world,
-    place_group,
+    place_masked,
 )
-from kinopt.collision.pairtable import pair_bound, pair_segment_bound
+from kinopt.collision.pairtable import in_mask, pair_cell, pair_masks, pair_segment_bound
 from kinopt.collision.scene import Scene, obstacle_clear, obstacle_distance
 from kinopt.models.serial import serial_frames
 
@@ -216,26 +216,33 @@ def chain_sphere_distances(
                         nearest = min(nearest, d)
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
+    pmask = coll[17]
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
         cap = pcap[t]
         dp[t] = cap
         nearest = min(nearest, cap)
-        if pair_bound(q, ptab, pvals, t) >= cap:
+        cell = pair_cell(q, ptab, t)
+        if cell >= 0 and pvals[cell] >= cap:
             continue  # (the pair's table: at least cap apart)
+        ma, mb = pair_masks(pmask, cell, cap)
         a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
         b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + cap
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
-        place_group(frames, gframe, gspan, centers, ga, world, placed)
-        place_group(frames, gframe, gspan, centers, gb, world, placed)
+        place_masked(frames, gframe, gspan, centers, ga, ma, world, placed)
+        place_masked(frames, gframe, gspan, centers, gb, mb, world, placed)
         for s in range(gspan[ga, 0], gspan[ga, 1]):
+            if not in_mask(ma, s - gspan[ga, 0]):
+                continue  # (the pair's table: farther than the masks' reach from group b)
             c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + cap
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue  # farther than cap from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
+                if not in_mask(mb, u - gspan[gb, 0]):
+                    continue
                 lim = radii[s] + radii[u] + cap
                 sq = (c0 - world[u, 0]) ** 2 + (c1 - world[u, 1]) ** 2 + (c2 - world[u, 2]) ** 2
                 if sq < lim * lim:

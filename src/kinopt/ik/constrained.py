@@ -53,7 +53,7 @@ from kinopt.collision.bodies import (
     clearance_inequalities,
     planar_clearance_constraints,
 )
-from kinopt.collision.pairtable import WIDTH
+from kinopt.collision.pairtable import no_tables
 from kinopt.collision.scene import ROW
 from kinopt.ik.driver import (
     BAD_START,
@@ -212,7 +212,7 @@ def _no_bodies(kind: str) -> tuple[Any, ...]:
     pairs = np.zeros((0, 2), dtype=np.int64)
     return (i0, i0, pairs, i0, pairs, np.zeros((0, 3)), np.zeros(0), np.zeros((0, 4)),
             np.zeros((0, ROW)), floats, np.zeros((0, 4)), i0, pairs, np.zeros((0, 4)), pairs,
-            np.zeros((0, WIDTH)), np.zeros(1))  # fmt: skip
+            *no_tables())  # fmt: skip
 
 
 class ConstrainedIK:

@@ -82,10 +82,10 @@ from kinopt.collision.bodies import (
     _to_world,
     as_bodies,
     clear_endpoints,
-    place_group,
+    place_masked,
     planar_clearance_rows,
 )
-from kinopt.collision.pairtable import pair_bound
+from kinopt.collision.pairtable import in_mask, pair_cell, pair_masks
 from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
@@ -190,9 +190,12 @@ def chain_penalty(
                         v += h * h
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
+    pmask = coll[17]
     for t in range(pairs.shape[0]):
-        if pair_bound(q, ptab, pvals, t) >= need:
+        cell = pair_cell(q, ptab, t)
+        if cell >= 0 and pvals[cell] >= need:
             continue  # (the pair's table: at least need apart)
+        ma, mb = pair_masks(pmask, cell, need)
         ga, gb = pairs[t, 0], pairs[t, 1]
         ka, kb = gframe[ga], gframe[gb]
         a0, a1, a2 = _to_world(frames, ka, bounds[ga])
@@ -200,14 +203,18 @@ def chain_penalty(
         lim = bounds[ga, 3] + bounds[gb, 3] + need
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
-        place_group(frames, gframe, gspan, centers, ga, world, placed)
-        place_group(frames, gframe, gspan, centers, gb, world, placed)
+        place_masked(frames, gframe, gspan, centers, ga, ma, world, placed)
+        place_masked(frames, gframe, gspan, centers, gb, mb, world, placed)
         for s in range(gspan[ga, 0], gspan[ga, 1]):
+            if not in_mask(ma, s - gspan[ga, 0]):
+                continue  # (the pair's table: farther than the masks' reach from group b)
             c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + need
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue  # farther than need from all of group b
             for u in range(gspan[gb, 0], gspan[gb, 1]):
+                if not in_mask(mb, u - gspan[gb, 0]):
+                    continue
                 e0, e1, e2 = world[u, 0], world[u, 1], world[u, 2]
                 w0, w1, w2 = c0 - e0, c1 - e1, c2 - e2
                 sq = w0 * w0 + w1 * w1 + w2 * w2
@@ -876,7 +883,8 @@ class _PathSearch:
                     np.clip(x.reshape(-1, self.n), self.lo, self.hi, out=x.reshape(-1, self.n))
                 before = near
                 mu *= 10.0
-            if not self.clear_at_samples(x, samples, margins):
+            # (a last slack >= 0 says every sample is as clear as it asks: no second look)
+            if rounds[-1][3] < 0.0 and not self.clear_at_samples(x, samples, margins):
                 return _Attempt(x, False, rounds, nit, nfev, margins)
             bad = self.unproven(x)
             if not bad:

@@ -48,9 +48,10 @@ from kinopt.collision.bodies import (
     _group_far,
     _to_world,
     place_group,
+    place_masked,
     planar_clearance_rows,
 )
-from kinopt.collision.pairtable import pair_bound
+from kinopt.collision.pairtable import ALL, in_mask, pair_cell, pair_masks
 from kinopt.collision.scene import obstacle_clear, obstacle_near_count
 from kinopt.models.serial import serial_frames
 
@@ -99,27 +100,33 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
                     if not obstacle_clear(obstacles, o, world[s, 0], world[s, 1], world[s, 2],
                                           radii[s] + CONTACT):  # fmt: skip
                         return False
+    pmask = coll[17]
     for t in range(pairs.shape[0]):
-        if pair_bound(q, ptab, pvals, t) > CONTACT:
+        cell = pair_cell(q, ptab, t)
+        if cell >= 0 and pvals[cell] > CONTACT:
             continue  # (the pair's table: apart)
+        ma, mb = pair_masks(pmask, cell, CONTACT)
         ga, gb = pairs[t, 0], pairs[t, 1]
         a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
         b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + CONTACT
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
-        place_group(frames, gframe, gspan, centers, ga, world, placed)
-        place_group(frames, gframe, gspan, centers, gb, world, placed)
+        place_masked(frames, gframe, gspan, centers, ga, ma, world, placed)
+        place_masked(frames, gframe, gspan, centers, gb, mb, world, placed)
+        u0 = gspan[gb, 0]
         for s in range(gspan[ga, 0], gspan[ga, 1]):
+            if not in_mask(ma, s - gspan[ga, 0]):
+                continue  # (the pair's table: farther than the masks' reach from group b)
             c0, c1, c2 = world[s, 0], world[s, 1], world[s, 2]
             lim = radii[s] + bounds[gb, 3] + CONTACT
             if (c0 - b0) ** 2 + (c1 - b1) ** 2 + (c2 - b2) ** 2 > lim * lim:
                 continue  # farther than contact from all of group b
             hit = False
-            for u in range(gspan[gb, 0], gspan[gb, 1]):  # (no exit inside: it vectorizes)
+            for u in range(u0, gspan[gb, 1]):  # (no exit inside: it vectorizes)
                 lim = radii[s] + radii[u] + CONTACT
                 sq = (c0 - world[u, 0]) ** 2 + (c1 - world[u, 1]) ** 2 + (c2 - world[u, 2]) ** 2
-                hit |= sq <= lim * lim
+                hit |= sq <= lim * lim and in_mask(mb, u - u0)
             if hit:
                 return False
     return True
@@ -206,10 +213,17 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
                                            lanes) > 0:  # fmt: skip
                         return False
     placed[:] = False
+    pmask = coll[17]
     for t in range(pairs.shape[0]):
         proven = True
+        ma, mb = uint64(0), uint64(0)  # (the lanes' masks together)
         for j in range(lanes):
-            proven = proven and pair_bound(qs[j], ptab, pvals, t) > CONTACT
+            cell = pair_cell(qs[j], ptab, t)
+            if cell >= 0 and pvals[cell] > CONTACT:
+                continue
+            proven = False
+            la, lb = pair_masks(pmask, cell, CONTACT)
+            ma, mb = ma | la, mb | lb
         if proven:
             continue  # (the pair's table, in every lane)
         ga, gb = pairs[t, 0], pairs[t, 1]
@@ -217,16 +231,22 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
         _lanes_point(frames, gframe[gb], bounds[gb], u, v, w, lanes)
         if _lanes_within(x, y, z, u, v, w, bounds[ga, 3] + bounds[gb, 3] + CONTACT, lanes) == 0:
             continue
-        for g in (ga, gb):
-            if not placed[g]:
-                placed[g] = True
-                for s in range(gspan[g, 0], gspan[g, 1]):
+        for g, mask in ((ga, ma), (gb, mb)):
+            if placed[g]:
+                continue
+            placed[g] = mask == ALL  # (a mask's spheres only: not flagged, as place_masked)
+            for s in range(gspan[g, 0], gspan[g, 1]):
+                if in_mask(mask, s - gspan[g, 0]):
                     _lanes_point(frames, gframe[g], centers[s], px[s], py[s], pz[s], lanes)
         for s in range(gspan[ga, 0], gspan[ga, 1]):
+            if not in_mask(ma, s - gspan[ga, 0]):
+                continue  # (the pair's table: farther than the masks' reach, in every lane)
             if _lanes_within(px[s], py[s], pz[s], u, v, w, radii[s] + bounds[gb, 3] + CONTACT,
                              lanes) == 0:  # fmt: skip
                 continue  # farther than contact from all of group b, in every lane
             for e in range(gspan[gb, 0], gspan[gb, 1]):
+                if not in_mask(mb, e - gspan[gb, 0]):
+                    continue
                 if _lanes_within(px[s], py[s], pz[s], px[e], py[e], pz[e],
                                  radii[s] + radii[e] + CONTACT, lanes) > 0:  # fmt: skip
                     return False
