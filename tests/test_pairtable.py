@@ -5,6 +5,8 @@ without them; off the grid there is no bound; tables are kept on disk."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -63,11 +65,15 @@ def test_the_wrist_pairs_get_tables_whose_bounds_hold(panda, bodies, rng) -> Non
     assert len(d) > 100 and np.ptp(d) > 0.05  # (the bound follows the distance)
 
 
-def test_the_masks_hold_every_sphere_within_their_reach(panda, bodies, rng) -> None:
+@pytest.mark.parametrize("swapped", [False, True])
+def test_the_masks_hold_every_sphere_within_their_reach(panda, bodies, rng, swapped) -> None:
     """At random configurations, every sphere of a tabled pair that lies within MASK_REACH
-    of a sphere of the other group is in its group's mask, and the masks leave most of
+    of a sphere of the other group is in its group's mask (also with each pair written
+    the other way round: the masks follow the pair's order), and the masks leave most of
     link5's spheres out (what they are for); a reach at or beyond MASK_REACH, or no cell,
     gets no mask."""
+    if swapped:
+        bodies = dataclasses.replace(bodies, pairs=np.ascontiguousarray(bodies.pairs[:, ::-1]))
     ptab, pvals, pmask = bodies.kernel_data(Scene(), 0.0, True)[15:18]
     tabled = np.flatnonzero(ptab[:, 0] > 0)
     kept, total = 0, 0
@@ -85,8 +91,9 @@ def test_the_masks_hold_every_sphere_within_their_reach(panda, bodies, rng) -> N
                 assert in_mask(ma, int(i))
             for u in np.flatnonzero(d.min(axis=0) < MASK_REACH):
                 assert in_mask(mb, int(u))
-            kept += sum(in_mask(ma, i) for i in range(len(sa)))
-            total += len(sa)
+            link5 = sa if bodies.links[a] == "panda_link5" else sb
+            kept += sum(in_mask(ma if link5 is sa else mb, i) for i in range(len(link5)))
+            total += len(link5)
             assert pair_masks(pmask, cell, MASK_REACH) == (ALL, ALL)
             assert pair_masks(pmask, -1, 0.0) == (ALL, ALL)
     assert kept < 0.25 * total
@@ -144,11 +151,16 @@ def _without_tables(coll: tuple) -> tuple:
     return tuple(out)
 
 
-def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng) -> None:
+@pytest.mark.parametrize("swapped", [False, True])
+def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng,
+                                                            swapped) -> None:  # fmt: skip
     """The RRT's validity check, the IK's clearance rows and linearized constraints (fixed
     and not, hard and smooth), the planner's penalty and the nearest distances give
-    identical answers with the tables and without them (the tables only skip pairs that
-    cannot matter)."""
+    identical answers with the tables and their masks and without them (they only skip
+    pairs and spheres that cannot matter), also with each pair written the other way
+    round."""
+    if swapped:
+        bodies = dataclasses.replace(bodies, pairs=np.ascontiguousarray(bodies.pairs[:, ::-1]))
     scene = Scene([{"type": "box", "center": [0.45, 0.0, 0.35], "size": [0.1, 0.6, 0.02]}])
     configs = np.array([panda.random_configuration(rng) for _ in range(400)])
     free = bodies.kernel_data(scene, 0.0, True)

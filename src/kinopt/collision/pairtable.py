@@ -215,7 +215,8 @@ def pair_tables(
     bounds: FloatArray, pairs: np.ndarray, reach: FloatArray,
 ) -> tuple[FloatArray, FloatArray, np.ndarray]:  # fmt: skip
     """The tables of a chain's checked pairs (P, 2) (module text): (P, WIDTH) rows, the
-    values they index and the masks beside them ((values, 2) uint64). ``local`` (S, 3)
+    values they index and the masks beside them ((values, 2) uint64: the pair's first group's
+    spheres, then its second's, as ``pairs`` orders them). ``local`` (S, 3)
     holds the sphere centers in their groups' joint frames (``frame`` (G,), -1: the
     base), ``spans`` (G, 2) each group's spheres,
     ``bounds`` (G, 4) their bounding spheres there, ``reach`` (S, n) R of
@@ -246,6 +247,8 @@ def pair_tables(
         first = lower[joints].astype(np.float64)
         table, mask = _cached_table(fk_frames, types, n, local, radii, spans, bounds, ka, kb,
                                     ga, gb, joints, first, step, points, slack)  # fmt: skip
+        if ga != int(g0):  # (the masks in the pair's own order: its first group's first)
+            mask = np.ascontiguousarray(mask[:, ::-1])
         rows[t, 0] = joints.size
         for d in range(joints.size):
             rows[t, 1 + 4 * d : 5 + 4 * d] = joints[d], first[d], step[d], points[d]
