@@ -16,6 +16,10 @@ the compiled solve is single-threaded):
   distance at the returned q is counted (a success coal finds closer than 0 would be a
   false claim). The plain solver (no scene) from the same starts is the reference: how
   many of its successes collide.
+- Times: a scene's solves back to back (as IK benchmarks time them; the median and p99),
+  and each solve once more right after the re-check of its answer (coal's mesh query and
+  NumPy's clearances evict the caches, which costs a solve about as much as it takes warm:
+  the time of a solve called amid other work).
 - Planar 10-link arm (links 1 m, capsules of radius 0.05 m): scenes of 10 circles, radius
   0.3-0.8 m, centres uniform in the disc of radius 9 m outside 1.5 m of the base; targets and
   starts as above.
@@ -77,6 +81,10 @@ def clear_samples(model, bodies, scene, rng, count: int, margin: float) -> np.nd
 
 
 def run(model, make_scene, bodies_of, targets: int, scenes: int, seed: int, coal_check: bool):
+    """Per scene: the solves timed back to back (as IK benchmarks time them), the plain
+    solver's from the same starts, then every answer re-checked, and each solve timed once
+    more right after its re-check (coal's mesh query and NumPy's clearances evict the
+    caches: the time of a solve called amid other work)."""
     rng = np.random.default_rng(seed)
     per = targets // scenes
     rows = []
@@ -90,20 +98,28 @@ def run(model, make_scene, bodies_of, targets: int, scenes: int, seed: int, coal
         poses = [model.fk(q) for q in goals]
         solver.solve(poses[0], q0=starts[0])  # compiled and warm
         plain.solve(poses[0], q0=starts[0])
+        found, spent = [], []
         for pose, start in zip(poses, starts, strict=True):
             t0 = time.perf_counter()
-            res = solver.solve(pose, q0=start)
-            t1 = time.perf_counter()
-            ref = plain.solve(pose, q0=start)
-            t2 = time.perf_counter()
+            found.append(solver.solve(pose, q0=start))
+            spent.append(time.perf_counter() - t0)
+        refs, ref_spent = [], []
+        for pose, start in zip(poses, starts, strict=True):
+            t0 = time.perf_counter()
+            refs.append(plain.solve(pose, q0=start))
+            ref_spent.append(time.perf_counter() - t0)
+        for i, (pose, start, res, ref) in enumerate(zip(poses, starts, found, refs, strict=True)):
             clear = min(bodies.clearances(res.q, scene).values())
             ok = res.success and clear >= MARGIN
             mesh = panda_clearance(res.q, scene.obstacles) if (coal_check and ok) else np.nan
             ref_clear = min(bodies.clearances(ref.q, scene).values())
             ref_hit = ref.success and ref_clear < MARGIN
+            t0 = time.perf_counter()
+            solver.solve(pose, q0=start)  # (the same answer, after the re-check)
+            cold = time.perf_counter() - t0
             rows.append(
-                (ok, (t1 - t0) * 1e6, res.attempts, mesh, ref.success, ref_hit,
-                 (t2 - t1) * 1e6, res.status.value)
+                (ok, spent[i] * 1e6, res.attempts, mesh, ref.success, ref_hit,
+                 ref_spent[i] * 1e6, res.status.value, cold * 1e6)
             )  # fmt: skip
     return np.array(rows, dtype=float)
 
@@ -116,6 +132,7 @@ def summary(name: str, a: np.ndarray, coal_check: bool) -> dict:
         "success": float(ok.mean()),
         "median_us": float(np.median(a[:, 1])),
         "p99_us": float(np.percentile(a[:, 1], 99)),
+        "after_check_median_us": float(np.median(a[:, 8])),
         "attempts_median": float(np.median(a[:, 2])),
         "plain_success": float(a[:, 4].mean()),
         "plain_colliding": float(a[:, 5].mean()),
@@ -135,9 +152,10 @@ def summary(name: str, a: np.ndarray, coal_check: bool) -> dict:
 
 def table(results: list[dict]) -> str:
     lines = [
-        "| case | targets | collision-free success | median | p99 | attempts (median) | "
+        "| case | targets | collision-free success | median | p99 | median after a re-check | "
+        "attempts (median) | "
         "claimed successes coal finds colliding | plain IK: success / of them colliding / median |",
-        "|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
         coal = (
@@ -147,7 +165,8 @@ def table(results: list[dict]) -> str:
         )
         lines.append(
             f"| {r['case']} | {r['targets']} | {100 * r['success']:.2f} % | "
-            f"{r['median_us']:.0f} us | {r['p99_us']:.0f} us | {r['attempts_median']:.0f} | "
+            f"{r['median_us']:.0f} us | {r['p99_us']:.0f} us | "
+            f"{r['after_check_median_us']:.0f} us | {r['attempts_median']:.0f} | "
             f"{coal} | "
             f"{100 * r['plain_success']:.1f} % / {100 * r['plain_colliding']:.1f} % / "
             f"{r['plain_median_us']:.0f} us |"

@@ -300,3 +300,27 @@ def test_a_search_the_clock_ended_says_time_budget_with_what_it_lacked(panda, so
     res = timed.solve(target, q0=q0)
     assert res.status is Status.TIME_BUDGET and not res.success
     assert "time budget ran out" in res.message and "clearance" in res.message
+
+
+def test_the_target_rows_alone_answer_first_where_their_solution_is_clear(
+    panda, solver, bodies, rng
+) -> None:
+    """A solve with restarts first makes its attempts on the target rows alone
+    (kinopt.ik.kernels): from a start near a configuration 3 cm clear, the plain solver's
+    first attempt lands m' clear, and the collision solve returns that very q, after that
+    one attempt."""
+    plain = kinopt.IKSolver(panda)
+    checked = 0
+    while checked < 5:
+        q = _free(panda, bodies, solver.scene, rng, 0.03)
+        q0 = np.clip(q + rng.uniform(-0.05, 0.05, q.shape), panda.lower, panda.upper)
+        if min(bodies.clearances(q0, solver.scene).values()) < 0.0:
+            continue
+        ref = plain.solve(panda.fk(q), q0=q0)
+        if not (ref.attempts == 1 and
+                min(bodies.clearances(ref.q, solver.scene).values()) >= 0.01 + BUFFER):
+            continue
+        checked += 1
+        res = solver.solve(panda.fk(q), q0=q0)
+        assert res.success and res.attempts == 1
+        np.testing.assert_array_equal(res.q, ref.q)

@@ -99,12 +99,15 @@ class Thresholds(NamedTuple):
 
 class RestartParams(NamedTuple):
     """The restart budget: most attempts, a wall-clock limit [ns] (0: none), the stream seed,
-    and how many table seeds come before the random starts."""
+    how many table seeds come before the random starts, and how many attempts a
+    collision-aware solve first makes on the target rows alone (``pose_first``:
+    :mod:`kinopt.ik.kernels`; 0: none)."""
 
     max_attempts: int
     timeout_ns: int
     seed: int
     table_seeds: int
+    pose_first: int
 
 
 class SolveParams(NamedTuple):

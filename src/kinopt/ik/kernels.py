@@ -17,6 +17,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from kinopt._intrinsics import monotonic_ns
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
@@ -29,6 +30,7 @@ from kinopt.ik.driver import (
     BAD_TARGET,
     Bounds,
     Outcome,
+    RestartParams,
     SolveParams,
     Thresholds,
     budget_spent,
@@ -270,6 +272,17 @@ def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
 # --- with collision avoidance: the target rows, then the clearance rows ---------------------
 # (kinopt.collision.bodies). data = (the model's data..., coll, rows); a solve whose target
 # is met but whose returned q is closer than the margin is IN_COLLISION.
+#
+# Target rows first: a solve with restarts first makes up to ``restart.pose_first`` attempts
+# on the target rows alone (the plain solve, several times cheaper an iteration: no
+# clearance rows, whose iterates pass through obstacles and the robot itself). Where that
+# converges to a q at least the margin clear of everything, q is the collision solve's
+# answer too (its clearance rows are zero where q is m' = margin + buffer clear, and only
+# f is scored again where it is nearer); otherwise the collision solve starts from that q
+# (on the target, only the clearance left to gain), or from q0 where the target rows did
+# not converge. The target rows' attempts count among the solve's. Among 20
+# random spheres this answers about 85 % of Panda targets from random starts
+# (benchmarks/RESULTS.md).
 
 
 # Returned instead of a Status when q0 itself is in collision (a distance < 0).
@@ -279,6 +292,56 @@ BAD_START_COLLISION = -3
 @kernel
 def _start_in_collision(q0: FloatArray) -> Outcome:
     return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_START_COLLISION, 0.0)
+
+
+@kernel(inline="always")
+def _pose_first_params(params: SolveParams) -> SolveParams:
+    """The records of the target rows' attempts: at most ``pose_first`` of them, and one
+    fewer than the solve's (max_attempts > 1), so that the collision solve has one."""
+    r = params.restart
+    restart = RestartParams(min(r.pose_first, r.max_attempts - 1), r.timeout_ns, r.seed,
+                            r.table_seeds, 0)  # fmt: skip
+    return SolveParams(params.method, params.first, params.lm, params.polish, params.bfgs,
+                       restart)  # fmt: skip
+
+
+@kernel(inline="always")
+def _after_pose_first(params: SolveParams, first: Outcome, began_ns: int) -> SolveParams:
+    """The collision solve's records after the target rows' attempts: their count comes
+    off the solve's attempts and the time they took off its budget (at least 1 ns is
+    left, so that one attempt still runs)."""
+    r = params.restart
+    timeout = r.timeout_ns
+    if timeout > 0:
+        timeout = max(1, timeout - (monotonic_ns() - began_ns))
+    restart = RestartParams(r.max_attempts - first.attempts, timeout, r.seed, r.table_seeds, 0)
+    return SolveParams(params.method, params.first, params.lm, params.polish, params.bfgs,
+                       restart)  # fmt: skip
+
+
+@kernel(inline="always")
+def _rescored(residual: Any, args: Any, rows: int, o: Outcome) -> Outcome:
+    """o with f and the gradient's norm of the collision residual at o.q (a target-rows
+    solution closer than m' but at least the margin clear: its hinges are nonzero)."""
+    n = o.q.shape[0]
+    r = np.empty(rows)
+    jac = np.empty((rows, n))
+    residual(o.q, args, r, jac)
+    g = np.empty(n)
+    f = half_sq_norm_and_gradient(r, jac, g)
+    return Outcome(
+        o.q, f, np.sqrt(np.sum(g * g)), o.position_error, o.rotation_error, o.nit, o.nfev,
+        o.attempts, o.optimizer_code, o.status_code, o.min_error,
+    )  # fmt: skip
+
+
+@kernel(inline="always")
+def _with_pose_first(o: Outcome, first: Outcome) -> Outcome:
+    """o, counting the target rows' attempts and evaluations before it."""
+    return Outcome(
+        o.q, o.f, o.grad_norm, o.position_error, o.rotation_error, o.nit, o.nfev + first.nfev,
+        o.attempts + first.attempts, o.optimizer_code, o.status_code, o.min_error,
+    )  # fmt: skip
 
 
 @kernel
@@ -357,12 +420,29 @@ def _planar_collision(
     jac = np.empty((rows, q0.shape[0]))
     if planar_clearance_rows(lengths, q0, coll, r, jac) < 0.0:
         return _start_in_collision(q0)
+    began = monotonic_ns()
+    start = q0.copy()
+    first = Outcome(q0.copy(), 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0.0)
+    if params.restart.pose_first > 0 and params.restart.max_attempts > 1:
+        first = drive(
+            planar_residual, planar_objective, planar_errors, no_repair, args[0], 2, q0, target,
+            bounds, th, _pose_first_params(params), table, history,
+        )  # fmt: skip
+        if first.status_code == CODE_CONVERGED:
+            nearest = planar_clearance_rows(lengths, first.q, coll, r, jac)
+            if nearest >= coll[2][1]:
+                return first  # (every clearance row zero: the collision solve's answer)
+            if nearest >= coll[2][0]:
+                return _rescored(planar_collision_residual, args, 2 + rows, first)
+            start = first.q
+        params = _after_pose_first(params, first, began)
     o = drive(
         planar_collision_residual, planar_collision_objective, planar_collision_errors,
-        planar_repair, args, 2 + rows, q0, target, bounds, th, params, table, history,
+        planar_repair, args, 2 + rows, start, target, bounds, th, params, table, history,
     )  # fmt: skip
     nearest = planar_clearance_rows(lengths, o.q, coll, r, jac)
-    return _collision_status(o, nearest, coll[2][0], params.restart.max_attempts)
+    o = _collision_status(o, nearest, coll[2][0], params.restart.max_attempts)
+    return _with_pose_first(o, first)
 
 
 @kernel
@@ -461,12 +541,30 @@ def _chain_collision(
         return _start_in_collision(q0)
     features = np.empty(12 if m == 6 else 3)
     pose_features(target, weight, m, features)
+    began = monotonic_ns()
+    start = q0.copy()
+    first = Outcome(q0.copy(), 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0.0)
+    if params.restart.pose_first > 0 and params.restart.max_attempts > 1:
+        first = drive(
+            chain_residual, chain_objective, chain_errors, no_repair, base, m, q0, features,
+            bounds, thresholds, _pose_first_params(params), table, history,
+        )  # fmt: skip
+        if first.status_code == CODE_CONVERGED:
+            nearest = chain_clearance_rows(frames, types, first.q, coll, r, jac)
+            if nearest >= coll[9][1]:
+                return first  # (every clearance row zero: the collision solve's answer)
+            if nearest >= coll[9][0]:
+                return _rescored(chain_collision_residual, args, m + rows, first)
+            start = first.q
+        params = _after_pose_first(params, first, began)
     o = drive(
         chain_collision_residual, chain_collision_objective, chain_collision_errors,
-        chain_repair, args, m + rows, q0, features, bounds, thresholds, params, table, history,
+        chain_repair, args, m + rows, start, features, bounds, thresholds, params, table,
+        history,
     )  # fmt: skip
     nearest = chain_clearance_rows(frames, types, o.q, coll, r, jac)
-    return _collision_status(o, nearest, coll[9][0], params.restart.max_attempts)
+    o = _collision_status(o, nearest, coll[9][0], params.restart.max_attempts)
+    return _with_pose_first(o, first)
 
 
 @kernel

@@ -78,6 +78,9 @@ _POLISH_ITER = 10
 TABLE_SIZE = 1024
 TABLE_SEEDS = 4
 _NO_LIMIT = 2**62
+# A collision-aware solve first makes up to this many attempts on the target rows alone (a
+# solution clear of everything is the answer: kinopt.ik.kernels).
+POSE_FIRST = 4
 # The LM stall window of a solve with collision rows (see IKSolver.__init__).
 COLLISION_STALL_WINDOW = 8
 # Where the compiled code has no monotonic clock (see kinopt._intrinsics), a time budget
@@ -559,6 +562,7 @@ class IKSolver:
             0 if timeout is None else max(1, round(timeout * 1e9)),
             seed,
             table_seeds,
+            POSE_FIRST,
         )
         return SolveParams(code, first, lm, polish_lm, bfgs, restart)
 
