@@ -123,7 +123,7 @@ def main() -> None:
         row["plan_s"] = t1 - t0
         if plan is not None and plan.success:
             traj = plan_trajectory(chain, plan.path, velocity, velocity / 0.25, scene=scene,
-                                   collision=bodies, margin=0.0)  # fmt: skip
+                                   collision=bodies)  # fmt: skip
             row["traj_s"] = solve_clock() - t0
             row["duration"] = traj.duration
             row["energy"] = plan.energy

@@ -146,7 +146,7 @@ def path_planning() -> None:
     plan = kinopt.plan_path(panda, a, b, scene=scene, stages=8, starts=2)
     from kinopt.planning import plan_trajectory
 
-    plan_trajectory(panda, plan.path, 1.0, 4.0, scene=scene, margin=0.01)
+    plan_trajectory(panda, plan.path, 1.0, 4.0, scene=scene)
     from kinopt.planning.sampling import RESOLUTION, chain_rrt_connect, validity_args
 
     bodies = kinopt.ChainBodies.for_chain(panda)  # (the RRT itself, whether or not it was needed)

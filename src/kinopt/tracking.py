@@ -69,7 +69,9 @@ class Tracker:
             that one is more than max_step away (or there is none), LM's step from q.
         max_step: largest allowed change of any joint per step [rad or m]; None: no bound.
         scene, collision, margin, self_collision: collision avoidance on every step, as
-            :class:`kinopt.IKSolver` (models; a Robot takes a CollisionTask in its stack).
+            :class:`kinopt.IKSolver` (models; a Robot takes a CollisionTask in its stack),
+            each step's end the margin clear and the motion to it proven contact-free
+            (:class:`~kinopt.collision.swept.SweptCheck`; else MOTION_IN_COLLISION).
             q0 in collision raises KinoptError.
 
     Attributes:
@@ -147,7 +149,7 @@ class Tracker:
             check_q_clear(self.solver.bodies, q, self.solver.scene, "q0", self_collision)
             from kinopt.collision.swept import SweptCheck
 
-            self.swept = SweptCheck(self.solver.bodies, self.solver.scene, margin, self_collision)
+            self.swept = SweptCheck(self.solver.bodies, self.solver.scene, self_collision)
         self.q = q.copy()
         self._multipliers: FloatArray | None = None  # sqp / ipm: the last success's
         # analytic / auto: where the nearest exact solution is more than max_step away (a

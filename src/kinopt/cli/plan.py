@@ -155,7 +155,7 @@ def _save(args: argparse.Namespace, plan: MotionPlan, model: Any, label: str,
         velocity = np.full(model.n, PLANAR_VELOCITY)
     accel = (np.array(parse_list(args.max_acceleration, "--max-acceleration"))
              if args.max_acceleration else velocity / ACCELERATION_TIME)  # fmt: skip
-    checks = {k: avoid[k] for k in ("scene", "collision", "margin", "self_collision") if k in avoid}
+    checks = {k: avoid[k] for k in ("scene", "collision", "self_collision") if k in avoid}
     traj = plan_trajectory(model, plan.path, velocity, accel, **checks)
     save_run(args.save, traj.positions, DT, label, velocities=traj.velocities,
              accelerations=traj.accelerations)  # fmt: skip

@@ -566,16 +566,16 @@ def chain_path_unproven(
 
 class SweptCheck:
     """The swept check of one body set among one scene: ``clear(qa, qb)`` proves the
-    straight joint motion qa -> qb collision-free, ``unproven(path)`` each segment of a
-    path (chains: :func:`chain_segment_clear`, compiled; planar arms:
-    :func:`segment_clear`)."""
+    straight joint motion qa -> qb collision-free (every distance >= 0 along it: contact,
+    not a margin), ``unproven(path)`` each segment of a path (chains:
+    :func:`chain_segment_clear`, compiled; planar arms: :func:`segment_clear`)."""
 
-    def __init__(self, bodies: ChainBodies | PlanarBodies, scene: Scene, margin: float,
-                 self_collision: bool) -> None:  # fmt: skip
+    def __init__(self, bodies: ChainBodies | PlanarBodies, scene: Scene,
+                 self_collision: bool = True) -> None:  # fmt: skip
         self.bodies, self.scene, self.self_collision = bodies, scene, self_collision
         if isinstance(bodies, ChainBodies):
             self.fk = bodies.chain.fk_data
-            self.coll = bodies.kernel_data(scene, margin, self_collision)
+            self.coll = bodies.kernel_data(scene, 0.0, self_collision)
             self.reach = cluster_reach(bodies)
 
     def clear(self, qa: FloatArray, qb: FloatArray) -> bool:

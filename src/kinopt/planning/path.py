@@ -705,7 +705,7 @@ class _PathSearch:
         self._coll: dict[float, tuple[Any, ...]] = {}
         self.coll = self.coll_at(margin)
         # (the swept check proves contact-freeness; the samples hold the margins)
-        self.swept = SweptCheck(bodies, scene, 0.0, self_collision)
+        self.swept = SweptCheck(bodies, scene, self_collision)
         self.stage_margin = np.full(s, margin)
         self.path_solve: Any  # one penalty weight's Gauss-Newton solve
         if isinstance(bodies, ChainBodies):
