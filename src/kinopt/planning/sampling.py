@@ -64,8 +64,10 @@ SHORTCUTS = 60
 # A sphere counts as touching within this [m] (the check's distance cap).
 CONTACT = 1e-9
 # Configurations an edge's check takes at once: its first batch, and the most (SIMD lanes).
+# (A first batch of 4 rather than 8: the same paths, the time to one about 14 % less on 70
+# MBM problems, four runs each; a blocked edge is mostly refuted by its first few checks.)
 LANES = 16
-FIRST_LANES = 8
+FIRST_LANES = 4
 
 
 @kernel
