@@ -281,7 +281,7 @@ def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
 # f is scored again where it is nearer); otherwise the collision solve starts from that q
 # (on the target, only the clearance left to gain), or from q0 where the target rows did
 # not converge. The target rows' attempts count among the solve's. Among 20
-# random spheres this answers about 85 % of Panda targets from random starts
+# random spheres this answers about 82 % of Panda targets from random starts
 # (benchmarks/RESULTS.md).
 
 

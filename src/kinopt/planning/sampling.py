@@ -64,10 +64,10 @@ SHORTCUTS = 60
 # A sphere counts as touching within this [m] (the check's distance cap).
 CONTACT = 1e-9
 # Configurations an edge's check takes at once: its first batch, and the most (SIMD lanes).
-# (A first batch of 4 rather than 8: the same paths, the time to one about 14 % less on 70
-# MBM problems, four runs each; a blocked edge is mostly refuted by its first few checks.)
+# (A first batch of 4: the same paths, but 8-16 % slower to one on 140 MBM problems timed
+# three times each, two runs of each setting; benchmarks/RESULTS.md.)
 LANES = 16
-FIRST_LANES = 4
+FIRST_LANES = 8
 
 
 @kernel
