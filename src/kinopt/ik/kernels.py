@@ -344,6 +344,46 @@ def _with_pose_first(o: Outcome, first: Outcome) -> Outcome:
     )  # fmt: skip
 
 
+@kernel(inline="always")
+def _clear_solve(
+    plain_residual: Any, plain_objective: Any, plain_errors: Any, nearest: Any,
+    residual: Any, objective: Any, errors: Any, repair: Any, args: Any, m: int,
+    floats: FloatArray, q0: FloatArray, features: FloatArray, bounds: Bounds,
+    thresholds: Thresholds, params: SolveParams, table: SeedTable, history: FloatArray,
+) -> Outcome:  # fmt: skip
+    """A collision solve (the comment above): args = (the target rows' args, coll, rows),
+    m target rows, floats = (margin, m') of coll; ``nearest(q, args, r, jac)`` fills the
+    clearance rows and returns the smallest distance [m]."""
+    rows = args[2]
+    r = np.empty(rows)
+    jac = np.empty((rows, q0.shape[0]))
+    if nearest(q0, args, r, jac) < 0.0:
+        return _start_in_collision(q0)
+    began = monotonic_ns()
+    start = q0.copy()
+    first = Outcome(q0.copy(), 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0.0)
+    if params.restart.pose_first > 0 and params.restart.max_attempts > 1:
+        first = drive(
+            plain_residual, plain_objective, plain_errors, no_repair, args[0], m, q0, features,
+            bounds, thresholds, _pose_first_params(params), table, history,
+        )  # fmt: skip
+        if first.status_code == CODE_CONVERGED:
+            d = nearest(first.q, args, r, jac)
+            if d >= floats[1]:
+                return first  # (every clearance row zero: the collision solve's answer)
+            if d >= floats[0]:
+                return _rescored(residual, args, m + rows, first)
+            start = first.q
+        params = _after_pose_first(params, first, began)
+    o = drive(
+        residual, objective, errors, repair, args, m + rows, start, features, bounds,
+        thresholds, params, table, history,
+    )  # fmt: skip
+    o = _collision_status(o, nearest(o.q, args, r, jac), floats[0],
+                          params.restart.max_attempts)  # fmt: skip
+    return _with_pose_first(o, first)
+
+
 @kernel
 def _collision_status(o: Outcome, nearest: float, margin: float, max_attempts: int) -> Outcome:
     """IN_COLLISION for an outcome that meets the target (or stopped) closer than the margin
@@ -364,6 +404,12 @@ def planar_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: Floa
     base, coll = args[0], args[1]
     planar_residual(q, base, r[:2], jac[:2])
     planar_clearance_rows(base[0], q, coll, r[2:], jac[2:])
+
+
+@kernel
+def _planar_nearest(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> float:
+    """The clearance rows at q into r, jac; the smallest distance [m]."""
+    return planar_clearance_rows(args[0][0], q, args[1], r, jac)
 
 
 @kernel
@@ -416,33 +462,11 @@ def _planar_collision(
         thresholds.polish, gap,
     )  # fmt: skip
     args = ((lengths, target), coll, rows)
-    r = np.empty(rows)
-    jac = np.empty((rows, q0.shape[0]))
-    if planar_clearance_rows(lengths, q0, coll, r, jac) < 0.0:
-        return _start_in_collision(q0)
-    began = monotonic_ns()
-    start = q0.copy()
-    first = Outcome(q0.copy(), 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0.0)
-    if params.restart.pose_first > 0 and params.restart.max_attempts > 1:
-        first = drive(
-            planar_residual, planar_objective, planar_errors, no_repair, args[0], 2, q0, target,
-            bounds, th, _pose_first_params(params), table, history,
-        )  # fmt: skip
-        if first.status_code == CODE_CONVERGED:
-            nearest = planar_clearance_rows(lengths, first.q, coll, r, jac)
-            if nearest >= coll[2][1]:
-                return first  # (every clearance row zero: the collision solve's answer)
-            if nearest >= coll[2][0]:
-                return _rescored(planar_collision_residual, args, 2 + rows, first)
-            start = first.q
-        params = _after_pose_first(params, first, began)
-    o = drive(
+    return _clear_solve(
+        planar_residual, planar_objective, planar_errors, _planar_nearest,
         planar_collision_residual, planar_collision_objective, planar_collision_errors,
-        planar_repair, args, 2 + rows, start, target, bounds, th, params, table, history,
+        planar_repair, args, 2, coll[2], q0, target, bounds, th, params, table, history,
     )  # fmt: skip
-    nearest = planar_clearance_rows(lengths, o.q, coll, r, jac)
-    o = _collision_status(o, nearest, coll[2][0], params.restart.max_attempts)
-    return _with_pose_first(o, first)
 
 
 @kernel
@@ -486,6 +510,12 @@ def chain_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: Float
     m = base[4]
     chain_residual(q, base, r[:m], jac[:m])
     chain_clearance_rows(base[0], base[1], q, coll, r[m:], jac[m:])
+
+
+@kernel
+def _chain_nearest(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> float:
+    """The clearance rows at q into r, jac; the smallest distance [m]."""
+    return chain_clearance_rows(args[0][0], args[0][1], q, args[1], r, jac)
 
 
 @kernel
@@ -535,36 +565,14 @@ def _chain_collision(
     n = q0.shape[0]
     base = (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
     args = (base, coll, rows)
-    r = np.empty(rows)
-    jac = np.empty((rows, n))
-    if chain_clearance_rows(frames, types, q0, coll, r, jac) < 0.0:
-        return _start_in_collision(q0)
     features = np.empty(12 if m == 6 else 3)
     pose_features(target, weight, m, features)
-    began = monotonic_ns()
-    start = q0.copy()
-    first = Outcome(q0.copy(), 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0.0)
-    if params.restart.pose_first > 0 and params.restart.max_attempts > 1:
-        first = drive(
-            chain_residual, chain_objective, chain_errors, no_repair, base, m, q0, features,
-            bounds, thresholds, _pose_first_params(params), table, history,
-        )  # fmt: skip
-        if first.status_code == CODE_CONVERGED:
-            nearest = chain_clearance_rows(frames, types, first.q, coll, r, jac)
-            if nearest >= coll[9][1]:
-                return first  # (every clearance row zero: the collision solve's answer)
-            if nearest >= coll[9][0]:
-                return _rescored(chain_collision_residual, args, m + rows, first)
-            start = first.q
-        params = _after_pose_first(params, first, began)
-    o = drive(
+    return _clear_solve(
+        chain_residual, chain_objective, chain_errors, _chain_nearest,
         chain_collision_residual, chain_collision_objective, chain_collision_errors,
-        chain_repair, args, m + rows, start, features, bounds, thresholds, params, table,
+        chain_repair, args, m, coll[9], q0, features, bounds, thresholds, params, table,
         history,
     )  # fmt: skip
-    nearest = chain_clearance_rows(frames, types, o.q, coll, r, jac)
-    o = _collision_status(o, nearest, coll[9][0], params.restart.max_attempts)
-    return _with_pose_first(o, first)
 
 
 @kernel
