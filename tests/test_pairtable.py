@@ -178,7 +178,7 @@ def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng,
             r, jac = np.empty(rows), np.empty((rows, panda.n))
             near = chain_clearance_rows(*panda.fk_data, q, data, r, jac)
             grad, hess = np.zeros(panda.n), np.zeros((panda.n, panda.n))
-            v, pnear = chain_penalty(q, (*panda.fk_data, data, 0.002), 0.01, grad, hess)
+            v, pnear = chain_penalty(q, (*panda.fk_data, data, 0.002, 0.0), 0.01, grad, hess)
             got = [min(near, data[9][1]), r, jac, v, grad, hess, min(pnear, 0.012)]
             cap = data[3].shape[0] * data[8].shape[0] + data[4].shape[0]
             for fixed, soft in ((True, 0.0), (True, 0.002), (False, 0.0)):
@@ -193,7 +193,7 @@ def test_every_check_reads_the_same_with_and_without_tables(panda, bodies, rng,
         got = []
         for data in (coll, _without_tables(coll)):
             distance, element = np.empty(len(configs)), np.empty(len(configs), dtype=np.int64)
-            chain_nearest(*panda.fk_data, configs, data, cap, distance, element)
+            chain_nearest(*panda.fk_data, configs, data, cap, 0.0, distance, element)
             got.append(distance)
         np.testing.assert_array_equal(*got)
 

@@ -59,7 +59,7 @@ def _problem_args(panda, bodies, scene, qa, qb, s, mu, samples):
     sk = np.ascontiguousarray(samples[:, 0].astype(np.int64))
     st = np.ascontiguousarray(samples[:, 1])
     need = np.full(sk.shape[0], MARGIN)  # (each sample's clearance; the hinge adds 3 mm)
-    return qa, qb, s, chain_penalty, (*panda.fk_data, coll, 0.003), mu, sk, st, need
+    return qa, qb, s, chain_penalty, (*panda.fk_data, coll, 0.003, 0.0), mu, sk, st, need
 
 
 def _merit(x, args, n, s):
@@ -116,7 +116,7 @@ def test_chain_penalty_gradient_and_gauss_newton(panda, bodies, blocked) -> None
     scene, qa, qb = blocked
     coll = bodies.kernel_data(scene, MARGIN, True)
     q = 0.5 * (qa + qb)
-    v, nearest = _check_penalty(chain_penalty, (*panda.fk_data, coll, 0.0), 0.05, q)
+    v, nearest = _check_penalty(chain_penalty, (*panda.fk_data, coll, 0.0, 0.0), 0.05, q)
     assert v > 0.0 and nearest < 0.0
     assert nearest == pytest.approx(min(bodies.clearances(q, scene).values()), abs=1e-12)
 
@@ -369,6 +369,42 @@ def test_a_way_narrower_than_the_margin_is_taken_with_the_margin_eased(panda, bo
             assert min(bodies.clearances(a + t * (b - a), scene, False).values()) >= m[k]
 
 
+def _pair_distance(bodies: ChainBodies, q: np.ndarray) -> float:
+    """The smallest sphere distance [m] between the robot's own links at q."""
+    return min(bodies.clearances(q, Scene(), True).values())
+
+
+def test_the_robots_own_links_keep_the_self_margin(panda, bodies) -> None:
+    """Issue 33: the links keep ``self_margin`` from each other (default 0: not touching),
+    the obstacles the margin. A goal whose hand folds to 3 mm of link 5: with the default
+    nothing is eased and every stage keeps the margin as the margins measure it (the pair's
+    distance plus margin - self_margin); the pair stays apart at every sample; with
+    self_margin = margin the goal's stages are eased, as for a grasp, and the pair keeps
+    each stage's margin (NumPy's distances)."""
+    qb = np.array([-0.559, -1.033, -1.201, -1.989, 0.589, 0.015, -1.335])
+    lo, hi = 0.015, 0.6
+    for _ in range(60):  # bisection on joint 6 for a pair 3 mm apart
+        qb[5] = 0.5 * (lo + hi)
+        lo, hi = (qb[5], hi) if _pair_distance(bodies, qb) < 0.003 else (lo, qb[5])
+    assert _pair_distance(bodies, qb) == pytest.approx(0.003, abs=1e-6)
+    qa = np.array([0.3, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8])
+    plan = kinopt.plan_path(panda, qa, qb, collision=bodies, budget=None)
+    assert plan.success, plan.message
+    assert "eased" not in plan.message and np.all(plan.stage_margin == MARGIN)
+    assert np.all(plan.stage_clearance >= MARGIN)
+    assert "0 m between the robot's links" in plan.message
+    samples = [a + t * (b - a) for a, b in itertools.pairwise(plan.path) for t in (0, 0.5, 1)]
+    assert min(_pair_distance(bodies, q) for q in samples) >= 0.0
+    kept = kinopt.plan_path(panda, qa, qb, collision=bodies, self_margin=MARGIN, budget=None)
+    assert kept.success, kept.message
+    assert "eased to 0.0015 m next to the goal" in kept.message
+    m = kept.stage_margin
+    assert m[-1] == pytest.approx(0.0015) and np.all(m[:-3] == MARGIN)
+    for k, (a, b) in enumerate(itertools.pairwise(kept.path)):
+        for t in (0.0, 0.5, 1.0):
+            assert _pair_distance(bodies, a + t * (b - a)) >= m[k] - 1e-9
+
+
 def test_a_free_straight_line_is_the_global_minimum(panda, bodies, blocked) -> None:
     scene, qa, _ = blocked
     qb = qa + 0.05
@@ -461,6 +497,10 @@ def test_bad_path_input(panda, bodies, blocked) -> None:
         kinopt.plan_path(panda, qa, qb, stages=0, scene=scene, collision=bodies)
     with pytest.raises(KinoptError, match="margin"):
         kinopt.plan_path(panda, qa, qb, margin=-1.0, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match="self_margin"):
+        kinopt.plan_path(panda, qa, qb, self_margin=-1e-3, scene=scene, collision=bodies)
+    with pytest.raises(KinoptError, match=r"self_margin must be at most margin \(0.01 m\)"):
+        kinopt.plan_path(panda, qa, qb, self_margin=0.02, scene=scene, collision=bodies)
     with pytest.raises(KinoptError, match=r"scene must be a kinopt\.Scene"):
         kinopt.plan_path(panda, qa, qb, scene=[{"type": "sphere"}], collision=bodies)
     with pytest.raises(KinoptError, match=r"model must be a kinopt\.SerialChain or PlanarArm"):

@@ -175,9 +175,18 @@ def test_the_nearest_distances_are_numpys(panda) -> None:
     expect = np.array([min(bodies.clearances(q, scene).values()) for q in configs])
     for cap in (np.inf, 0.03):
         distance, element = np.empty(60), np.empty(60, dtype=np.int64)
-        chain_nearest(*panda.fk_data, configs, coll, cap, distance, element)
+        chain_nearest(*panda.fk_data, configs, coll, cap, 0.0, distance, element)
         np.testing.assert_allclose(distance, np.minimum(expect, cap), rtol=0, atol=1e-12)
     assert (expect < 0.03).any() and (expect > 0.03).any()
+    # a credit raises the pairs that do not touch, and an inf one leaves them out
+    for credit in (0.01, np.inf):
+        lifted = []
+        for q in configs:
+            d = bodies.clearances(q, scene)
+            lifted.append(min(v + credit if "|" in k and v >= 0.0 else v for k, v in d.items()))
+        distance, element = np.empty(60), np.empty(60, dtype=np.int64)
+        chain_nearest(*panda.fk_data, configs, coll, np.inf, credit, distance, element)
+        np.testing.assert_allclose(distance, lifted, rtol=0, atol=1e-12)
 
 
 def test_the_clusters_partition_each_link_and_hold_their_spheres(panda) -> None:

@@ -68,6 +68,9 @@ def add_parser(sub: Any) -> None:
         help="wall-clock budget of the search [s], or 'none' (default: 1 s)",
     )
     add_scene_options(p)
+    p.add_argument("--self-margin", type=float, default=0.0,
+                   help="URDF chain: clearance between the robot's own links [m], at most "
+                   "--margin (default 0: not touching)")  # fmt: skip
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
     p.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
     p.add_argument("--save", metavar="FILE", help="save the time-optimal trajectory (.npz) "
@@ -193,6 +196,7 @@ def _run_chain(args: argparse.Namespace) -> int:
         seed=args.seed,
         **_budget(args),
         **({"starts": args.starts} if args.starts else {}),
+        self_margin=args.self_margin,
         **avoid,
     )
     _report(args, plan)

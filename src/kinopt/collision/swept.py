@@ -254,13 +254,15 @@ def chain_sphere_distances(
 @kernel
 def chain_nearest(
     fk_frames: FloatArray, types: np.ndarray, configs: FloatArray, coll: Any, cap: float,
-    distance: FloatArray, element: np.ndarray,
+    credit: float, distance: FloatArray, element: np.ndarray,
 ) -> None:  # fmt: skip
     """For each configuration (M, n): min(cap, its smallest sphere-obstacle or sphere-pair
     distance [m]) into distance (M,) and what it is into element (M,): the sphere s >= 0,
-    or -1 - t for pair t (cap and 0 where nothing is nearer). With cap = inf, exact:
-    computed within NEAREST_CAP first (the broad phase skips what lies farther), then
-    without a cap where nothing is that near."""
+    or -1 - t for pair t (cap and 0 where nothing is nearer). A pair's distance d >= 0
+    counts as d + ``credit`` (>= 0; inf: pairs count only where they overlap): a planner
+    that asks its own links for ``credit`` less clearance than the obstacles compares one
+    number with one margin. With cap = inf, exact: computed within NEAREST_CAP first (the
+    broad phase skips what lies farther), then without a cap where nothing is that near."""
     sph, npair, groups = coll[6].shape[0], coll[4].shape[0], coll[2].shape[0]
     ds, dp = np.empty(sph), np.empty(npair)
     first = min(cap, NEAREST_CAP)
@@ -268,17 +270,26 @@ def chain_nearest(
     gall, pall = np.full(groups, cap), np.full(npair, cap)
     for i in range(configs.shape[0]):
         q = configs[i]
-        near = chain_sphere_distances(fk_frames, types, q, coll, gnear, pnear, ds, dp)
-        if near >= first and cap > first:
+        chain_sphere_distances(fk_frames, types, q, coll, gnear, pnear, ds, dp)
+        _nearest_element(coll, cap, credit, ds, dp, distance, element, i)
+        if distance[i] >= first and cap > first:
             chain_sphere_distances(fk_frames, types, q, coll, gall, pall, ds, dp)
-        distance[i], element[i] = cap, 0
-        if coll[3].shape[0]:
-            for s in range(sph):
-                if ds[s] < distance[i]:
-                    distance[i], element[i] = ds[s], s
-        for t in range(npair):
-            if dp[t] < distance[i]:
-                distance[i], element[i] = dp[t], -1 - t
+            _nearest_element(coll, cap, credit, ds, dp, distance, element, i)
+
+
+@kernel(inline="always")
+def _nearest_element(coll: Any, cap: float, credit: float, ds: FloatArray, dp: FloatArray,
+                     distance: FloatArray, element: np.ndarray, i: int) -> None:  # fmt: skip
+    """Configuration i's entry of :func:`chain_nearest` from its distances ds, dp."""
+    distance[i], element[i] = cap, 0
+    if coll[3].shape[0]:
+        for s in range(ds.shape[0]):
+            if ds[s] < distance[i]:
+                distance[i], element[i] = ds[s], s
+    for t in range(dp.shape[0]):
+        d = dp[t] + credit if dp[t] >= 0.0 else dp[t]
+        if d < distance[i]:
+            distance[i], element[i] = d, -1 - t
 
 
 # chain_nearest computes distances within this [m] first.

@@ -528,9 +528,12 @@ class MotionPlan:
             index. start_labels: what each start was.
         method: "auglag", "penalty", "sqp" or "ipm".
         closest: with a scene, the closest link (or pair "a|b") over the configurations
-            and its distance [m]; None otherwise.
-        stage_clearance: (stages,) for :func:`kinopt.plan_path`, the smallest collision
-            distance [m] at each stage's ends and middle (sphere model); None otherwise.
+            and its distance [m] (for :func:`kinopt.plan_path`, the one nearest its
+            margin); None otherwise.
+        stage_clearance: (stages,) for :func:`kinopt.plan_path`, the smallest clearance
+            [m] at each stage's ends and middle (sphere model), as the margins measure it:
+            the distance to an obstacle, or between the robot's own links plus margin -
+            self_margin where they do not touch; None otherwise.
         stage_margin: (stages,) the clearance each stage was asked to keep [m] (the margin,
             eased next to an endpoint closer than it); None where not used.
     """

@@ -14,8 +14,11 @@ the seed's energy :math:`\frac{1}{2s}\sum \|\varphi_k\|^2` with :math:`\varphi_k
 self-collision sphere pair; for a planar arm, of each link capsule), at the samples
 :math:`\psi(k, t) = \psi_{k-1} + t(\psi_k - \psi_{k-1})` of :math:`\mathcal S` (every
 waypoint and every stage's middle, more where the swept check asks), and m' = margin +
-0.1 mm. Without obstacles the straight line is the global minimum; it is tried first and
-returned when it is proven free.
+0.1 mm for an obstacle; for a pair of the chain's own links m' less (margin -
+self_margin), at least 0.1 mm (self_margin defaults to 0: links that do not touch, on
+spheres that enclose their meshes; MoveIt pads links by 0 by default). Without obstacles
+the straight line is the global minimum; it is tried first and returned when it is proven
+free.
 
 **The margin is a preference** (:func:`stage_margins`): a start or goal closer to an
 obstacle (or to the robot itself) than the margin but not in collision — a grasp — is
@@ -148,12 +151,14 @@ VIA_SPREAD = 6
 def chain_penalty(
     q: FloatArray, pargs: Any, clearance: float, grad: FloatArray, hess: FloatArray
 ) -> tuple[float, float]:
-    """v = sum_e max(0, need - d_e)^2 over a chain's sphere-obstacle and sphere-pair
-    elements at q, need = clearance + inflate, pargs = (fk_frames, types, coll, inflate);
-    adds dv/dq into grad (n,) and the Gauss-Newton 2 sum a_e a_e^T (a_e = J_e^T grad d_e)
-    into hess (n, n). Returns (v, the smallest distance met [m]; >= need where every
-    element was skipped)."""
-    fk_frames, types, coll, inflate = pargs
+    """v = sum_e max(0, need_e - d_e)^2 over a chain's sphere-obstacle and sphere-pair
+    elements at q, pargs = (fk_frames, types, coll, inflate, credit): an obstacle's need is
+    clearance + inflate, a pair's max(clearance - credit, BUFFER) + inflate (its links ask
+    ``credit`` less, and at least not to touch); adds dv/dq into grad (n,) and the
+    Gauss-Newton 2 sum a_e a_e^T (a_e = J_e^T grad d_e) into hess (n, n). Returns (v, the
+    smallest distance met [m], a pair's raised by what it asks less: >= clearance + inflate
+    where every element was skipped)."""
+    fk_frames, types, coll, inflate, credit = pargs
     need = clearance + inflate
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
@@ -191,6 +196,8 @@ def chain_penalty(
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
     pmask = coll[17]
+    lift = clearance - max(clearance - credit, BUFFER)  # (what a pair asks less)
+    need -= lift
     for t in range(pairs.shape[0]):
         cell = pair_cell(q, ptab, t)
         if cell >= 0 and pvals[cell] >= need:
@@ -223,7 +230,7 @@ def chain_penalty(
                     continue  # (at least need apart)
                 norm = np.sqrt(sq)
                 d = norm - radii[s] - radii[u]
-                nearest = min(nearest, d)
+                nearest = min(nearest, d + lift)
                 h = need - d
                 if h > 0.0:
                     if norm > 0.0:
@@ -546,6 +553,7 @@ def plan_path(
     collision: ChainBodies | PlanarBodies | None = None,
     margin: float = 0.01,
     self_collision: bool = True,
+    self_margin: float = 0.0,
     limits: Any = None,
     starts: int = PATH_STARTS,
     best_of: int = 1,
@@ -554,8 +562,8 @@ def plan_path(
     endpoint_tolerance: float = ENDPOINT_TOLERANCE,
 ) -> MotionPlan:
     """Plan the minimum-energy motion of a chain (or a planar arm) from ``q_start`` to
-    ``q_goal`` that keeps ``margin`` [m] from the scene's obstacles (and, with
-    ``self_collision``, between the model's own links), see the module text.
+    ``q_goal`` that keeps ``margin`` [m] from the scene's obstacles and, with
+    ``self_collision``, ``self_margin`` between the model's own links, see the module text.
 
     Args:
         model: a serial chain, or a planar arm; q_start, q_goal: (n,) configurations [rad
@@ -571,6 +579,10 @@ def plan_path(
             bodies default to the chain's URDF collision spheres, a planar arm's segments);
             for a chain the margin is eased next to an endpoint closer than it and where
             the way is narrower than it (module text); a planar arm keeps it on every stage.
+        self_margin: the clearance [m] a chain's own links keep from each other, 0 <=
+            self_margin <= margin (0: not touching, on spheres that enclose the link meshes,
+            as MoveIt pads links by 0 by default; a pair closer at an endpoint eases its
+            stages as the margin does); a planar arm's links keep the margin.
         limits: (lower, upper) on every waypoint, scalars or (n,); None: the model's.
         starts: the most starts the search solves (module text: the straight line where it
             clears its samples, RRT-Connect paths seeded by ``seed``, lines through a random
@@ -608,6 +620,9 @@ def plan_path(
         raise KinoptError(f"scene must be a kinopt.Scene, got {type(scene).__name__}")
     scene = Scene() if scene is None else scene
     m = as_nonnegative_float(margin, "margin", "m")
+    m_self = as_nonnegative_float(self_margin, "self_margin", "m")
+    if m_self > m:
+        raise KinoptError(f"self_margin must be at most margin ({m:g} m), got {m_self:g}")
     count = as_int(starts, "starts", minimum=1)
     best_of = as_int(best_of, "best_of", minimum=1)
     if budget is not None:
@@ -620,7 +635,7 @@ def plan_path(
                                     self_collision)  # fmt: skip
     if refit:
         notes.append(refit)
-    search = _PathSearch(bodies, scene, m, self_collision, qa, qb, s, lo, hi)
+    search = _PathSearch(bodies, scene, m, self_collision, m_self, qa, qb, s, lo, hi)
     deadline = None if budget is None else solve_clock() + budget
     rng = np.random.default_rng(seed)
     tried: list[_Attempt] = []
@@ -695,10 +710,12 @@ class _PathSearch:
     """The problem's compiled data, and the solve of one start (module text)."""
 
     def __init__(self, bodies: ChainBodies | PlanarBodies, scene: Scene, margin: float,
-                 self_collision: bool, qa: FloatArray, qb: FloatArray, s: int,
-                 lo: FloatArray, hi: FloatArray) -> None:  # fmt: skip
+                 self_collision: bool, self_margin: float, qa: FloatArray, qb: FloatArray,
+                 s: int, lo: FloatArray, hi: FloatArray) -> None:  # fmt: skip
         self.bodies, self.scene, self.margin = bodies, scene, margin
-        self.self_collision = self_collision
+        self.self_collision, self.self_margin = self_collision, self_margin
+        # (a chain's pairs ask `credit` less than the obstacles: chain_nearest, chain_penalty)
+        self.credit = margin - self_margin if isinstance(bodies, ChainBodies) else 0.0
         self.qa, self.qb, self.s, self.lo, self.hi = qa, qb, s, lo, hi
         self.n = qa.shape[0]
         self.rows = bodies.rows(scene, self_collision)
@@ -712,7 +729,8 @@ class _PathSearch:
             ends, _ = self.nearest(np.array([qa, qb])) if self.rows else (np.full(2, np.inf), 0)
             self.stage_margin = stage_margins(margin, s, ends[0], ends[1])
             self.path_solve = chain_path_solve
-            self.pargs: tuple[Any, ...] = (*bodies.chain.fk_data, self.coll, INFLATE)
+            self.pargs: tuple[Any, ...] = (*bodies.chain.fk_data, self.coll, INFLATE,
+                                           self.credit)
         else:  # rows asking for the penalty's clearance
             inflated = bodies.kernel_data(scene, margin + INFLATE, self_collision)
             self.path_solve = planar_path_solve
@@ -903,21 +921,26 @@ class _PathSearch:
             best = min(ok_idx, key=lambda i: energies[i])
         else:  # the failure that came closest to clearing
             near = [self.closest(self.path(a.x)) for a in tried]
-            best = max(range(len(tried)), key=lambda i: near[i][1])
+            best = max(range(len(tried)), key=lambda i: near[i][2])
         att = tried[best]
         path = self.path(att.x)
         # (a chain's distances at the waypoints, once: the closest element and the stages')
         found = self.nearest(path) if isinstance(self.bodies, ChainBodies) and self.rows else None
-        closest = self.closest(path, found)
+        name, distance, credited = self.closest(path, found)
+        closest = (name, distance)
         velocities = s * np.diff(path, axis=0)
         gaps = np.concatenate([(path - self.lo).ravel(), (self.hi - path).ravel()])
         limit_margin = float(gaps.min())
         eased = self.eased(att.margins)
+        margins = f"margin {self.margin:g} m" + (
+            f", {self.self_margin:g} m between its links" if self.credit else "")
         if att.ok:
             status = Status.CONVERGED
             message = (
                 f"collision-free: every waypoint and stage middle at least {self.margin:g} m "
-                f"clear{eased} (closest: {closest[0]} at {closest[1]:.4g} m), every stage "
+                f"clear{eased}" + (f" ({self.self_margin:g} m between the robot's links)"
+                                   if self.credit else "")
+                + f" (closest: {closest[0]} at {closest[1]:.4g} m), every stage "
                 f"proven by the swept check; energy {energies[best]:.6g}"
                 + (f", from start {best} ({labels[best]})" if labels[best] != "straight line"
                    else ", the straight line")
@@ -930,16 +953,16 @@ class _PathSearch:
                 f"budget spent after {len(tried)} of {count} starts"
                 + (f" ({cut} stopped by it)" if cut else "")
                 + f", no collision-free plan found yet: the best comes {closest[1]:.4g} m "
-                f"close ({closest[0]}; margin {self.margin:g} m); a larger budget may find one"
+                f"close ({closest[0]}; {margins}); a larger budget may find one"
             )
         else:
             status = Status.IN_COLLISION
             message = (
                 f"no collision-free plan found in {len(tried)} starts: the best comes "
-                f"{closest[1]:.4g} m close ({closest[0]}; margin {self.margin:g} m) or has a "
+                f"{closest[1]:.4g} m close ({closest[0]}; {margins}) or has a "
                 "stage the swept check cannot prove; more stages or starts may find a way"
             )
-        rounds = att.rounds or [(0.0, self.energy(att.x), 0, closest[1] - self.margin - BUFFER)]
+        rounds = att.rounds or [(0.0, self.energy(att.x), 0, credited - self.margin - BUFFER)]
         history = OuterHistory(
             np.array([r[0] for r in rounds]), np.zeros(len(rounds)),
             np.array([max(0.0, -r[3]) for r in rounds]),
@@ -974,8 +997,8 @@ class _PathSearch:
         return f" (eased to {' and '.join(parts)})" if parts else ""
 
     def stage_clearances(self, path: FloatArray, found: _Nearest | None = None) -> FloatArray:
-        """The smallest collision distance at each stage's ends and middle [m] (``found``:
-        a chain's :meth:`nearest` at the waypoints, where known)."""
+        """The smallest clearance at each stage's ends and middle [m], as the margins
+        measure it (:meth:`nearest`; ``found``: a chain's at the waypoints, where known)."""
         if self.rows == 0:
             return np.full(self.s, np.inf)
         mids = 0.5 * (path[:-1] + path[1:])
@@ -992,18 +1015,22 @@ class _PathSearch:
         return float(0.5 * self.s * (np.diff(self.path(x), axis=0) ** 2).sum())
 
     def nearest(self, configs: FloatArray, cap: float = np.inf) -> _Nearest:
-        """A chain's smallest distance [m] at each configuration (up to ``cap``), and its
-        element (:func:`~kinopt.collision.swept.chain_nearest`)."""
+        """A chain's smallest clearance [m] at each configuration (up to ``cap``), and its
+        element (:func:`~kinopt.collision.swept.chain_nearest`), as the margins measure
+        it: a distance to an obstacle, or between its own links plus margin - self_margin
+        (where they do not touch)."""
         assert isinstance(self.bodies, ChainBodies)
         distance = np.empty(configs.shape[0])
         element = np.empty(configs.shape[0], dtype=np.int64)
         chain_nearest(*self.bodies.chain.fk_data, np.ascontiguousarray(configs), self.coll,
-                      cap, distance, element)  # fmt: skip
+                      cap, self.credit, distance, element)  # fmt: skip
         return distance, element
 
-    def closest(self, path: FloatArray, found: _Nearest | None = None) -> tuple[str, float]:
-        """The closest link (or pair "a|b") over the waypoints and its distance [m]
-        (``found``: a chain's :meth:`nearest` at them, where known)."""
+    def closest(self, path: FloatArray,
+                found: _Nearest | None = None) -> tuple[str, float, float]:  # fmt: skip
+        """The link (or pair "a|b") nearest its margin over the waypoints, its distance [m]
+        and its clearance as the margins measure it (:meth:`nearest`; ``found``: a chain's
+        at the waypoints, where known)."""
         b = self.bodies
         best = ("", math.inf)
         if isinstance(b, PlanarBodies):
@@ -1011,16 +1038,17 @@ class _PathSearch:
                 d = b.clearances(q, self.scene, self.self_collision)
                 if d and min(d.values()) < best[1]:
                     best = min(d.items(), key=lambda item: item[1])
-            return best
+            return (*best, best[1])
         distance, element = self.nearest(path) if found is None else found
         i = int(np.argmin(distance))
         if not np.isfinite(distance[i]):
-            return best
-        e = int(element[i])
+            return (*best, math.inf)
+        e, credited = int(element[i]), float(distance[i])
         if e >= 0:
-            return b.links[b.group[e]], float(distance[i])
+            return b.links[b.group[e]], credited, credited
         ga, gb = self.coll[4][-1 - e]
-        return f"{b.links[ga]}|{b.links[gb]}", float(distance[i])
+        raw = credited - self.credit if credited >= self.credit else credited
+        return f"{b.links[ga]}|{b.links[gb]}", raw, credited
 
 
 def stage_margins(margin: float, s: int, start: float, goal: float) -> FloatArray:
