@@ -11,9 +11,10 @@ goal drawn uniformly inside the limits and kept when
 every collision sphere is at least 1 cm clear. kinopt: ``kinopt.plan_path(chain, start,
 goal, scene=scene)`` with its defaults (32 stages, margin 1 cm, the URDF's collision spheres
 with the SRDF's pairs, up to 12 starts within 1 s), timed on one core. A success has every
-waypoint and stage middle as clear as its stage asks (1 cm, or eased where the way is
-narrower than that: counted) and every stage proven collision-free by the swept check;
-the benchmark re-checks the waypoints with NumPy, and every configuration at t = 0, 1/4,
+waypoint and stage middle as clear of the obstacles as its stage asks (1 cm, or eased
+where the way is narrower than that: counted; the links' pairs apart, the default
+self_margin 0) and every stage proven collision-free by the swept check; the benchmark
+re-checks the waypoints with NumPy, and every configuration at t = 0, 1/4,
 1/2, 3/4 of every stage with coal's exact distance between the real collision meshes
 and the spheres (counted: any below 0 is a false claim; the smallest is reported beside the
 margin less the spheres' protrusion). OMPL 2.0: RRTConnect, then its path simplifier (1 s),
@@ -93,6 +94,11 @@ def coal_check(path: np.ndarray, obstacles: list[dict]) -> float:
     return min(best, panda_clearance(path[-1], obstacles))
 
 
+def _clear_as_asked(clearances: dict[str, float], margin: float) -> bool:
+    """Every link at least ``margin`` from the obstacles, every pair ("a|b") apart."""
+    return all(d >= (0.0 if "|" in name else margin - 1e-12) for name, d in clearances.items())
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--problems", type=int, default=300)
@@ -119,12 +125,13 @@ def main() -> None:
         statuses[str(plan.status)] = statuses.get(str(plan.status), 0) + 1
         ok = plan.success
         if ok:  # independent re-checks: NumPy at the waypoints, coal along the stages
-            # (each waypoint as clear as the stages beside it ask: the margin, or eased
-            # where the way is narrower than it, as the plan reports and its message says)
+            # (each waypoint as clear of the obstacles as the stages beside it ask: the
+            # margin, or eased where the way is narrower than it, as the plan reports and
+            # its message says; the links' pairs apart: the default self_margin, 0)
             inf = np.array([np.inf])
             need = np.minimum(np.r_[inf, plan.stage_margin], np.r_[plan.stage_margin, inf])
             eased += int((plan.stage_margin < MARGIN).any())
-            ok = all(min(bodies.clearances(q, scene).values()) >= m - 1e-12
+            ok = all(_clear_as_asked(bodies.clearances(q, scene), m)
                      for q, m in zip(plan.path, need, strict=True))  # fmt: skip
             d = coal_check(plan.path, scene.obstacles)
             worst_coal = min(worst_coal, d)

@@ -174,15 +174,39 @@ def _lanes_near_point(x: FloatArray, y: FloatArray, z: FloatArray, c: FloatArray
     return count
 
 
+@kernel(inline="always")
+def _batch_bounds(frames: FloatArray, gframe: np.ndarray, bounds: FloatArray, gx: FloatArray,
+                  gy: FloatArray, gz: FloatArray, gbound: FloatArray,
+                  lanes: int) -> None:  # fmt: skip
+    """Each group's bounding-sphere centre in every lane into gx, gy, gz (G, LANES), and one
+    sphere holding the group's bounding spheres of all lanes into gbound (G, 4): the centre
+    of their box, its half diagonal plus the group's radius."""
+    for g in range(bounds.shape[0]):
+        _lanes_point(frames, gframe[g], bounds[g], gx[g], gy[g], gz[g], lanes)
+        lo0, lo1, lo2 = gx[g, 0], gy[g, 0], gz[g, 0]
+        hi0, hi1, hi2 = lo0, lo1, lo2
+        for j in range(1, lanes):
+            lo0, hi0 = min(lo0, gx[g, j]), max(hi0, gx[g, j])
+            lo1, hi1 = min(lo1, gy[g, j]), max(hi1, gy[g, j])
+            lo2, hi2 = min(lo2, gz[g, j]), max(hi2, gz[g, j])
+        gbound[g, 0] = 0.5 * (lo0 + hi0)
+        gbound[g, 1] = 0.5 * (lo1 + hi1)
+        gbound[g, 2] = 0.5 * (lo2 + hi2)
+        half = 0.5 * np.sqrt((hi0 - lo0) ** 2 + (hi1 - lo1) ** 2 + (hi2 - lo2) ** 2)
+        gbound[g, 3] = half + bounds[g, 3]
+
+
 @kernel
 def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     """:func:`chain_valid` for a batch: True where every configuration of qs (W, n),
     W <= LANES, is valid. The same tests in the same order, each over all W at once (the
     configurations along an edge share their near obstacles and pairs: VAMP's idea), so
-    that the loops over lanes run in SIMD; a level is entered where any lane needs it.
-    vargs = :func:`validity_args`."""
+    that the loops over lanes run in SIMD; a level is entered where any lane needs it, and
+    a group (or pair) is first tested once for the whole batch, by a sphere holding its
+    bounding spheres in every lane (:func:`_batch_bounds`). vargs = :func:`validity_args`."""
     fk_frames, types, coll, _world, placed = vargs[:5]
     frames, one, lx, ly, lz, px, py, pz = vargs[5:13]
+    gx, gy, gz, gbound = vargs[14:18]
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
     order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
@@ -192,12 +216,16 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
         for k in range(n):
             for c in range(12):
                 frames[k, c, j] = one[k, c]
-    x, y, z, u, v, w = lx[0], ly[0], lz[0], lx[1], ly[1], lz[1]
+    _batch_bounds(frames, gframe, bounds, gx, gy, gz, gbound, lanes)
+    u, v, w = lx[1], ly[1], lz[1]
     for i in range(moving.shape[0]):
         grp = moving[i]
         k = gframe[grp]
-        _lanes_point(frames, k, bounds[grp], x, y, z, lanes)
+        x, y, z = gx[grp], gy[grp], gz[grp]
         for o in range(obstacles.shape[0]):
+            if _group_far(obstacles, obounds, o, gbound[grp, 0], gbound[grp, 1],
+                          gbound[grp, 2], gbound[grp, 3], CONTACT):  # fmt: skip
+                continue  # (every lane's bounding sphere)
             reach = bounds[grp, 3] + CONTACT
             if _lanes_near_point(x, y, z, obounds[o], reach + obounds[o, 3], lanes) == 0:
                 continue  # (the obstacle's bounding sphere, in every lane)
@@ -217,6 +245,11 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     placed[:] = False
     pmask = coll[17]
     for t in range(pairs.shape[0]):
+        ga, gb = pairs[t, 0], pairs[t, 1]
+        lim = gbound[ga, 3] + gbound[gb, 3] + CONTACT
+        if ((gbound[ga, 0] - gbound[gb, 0]) ** 2 + (gbound[ga, 1] - gbound[gb, 1]) ** 2
+                + (gbound[ga, 2] - gbound[gb, 2]) ** 2 > lim * lim):  # fmt: skip
+            continue  # (every lane's bounding spheres)
         proven = True
         ma, mb = uint64(0), uint64(0)  # (the lanes' masks together)
         for j in range(lanes):
@@ -228,10 +261,8 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
             ma, mb = ma | la, mb | lb
         if proven:
             continue  # (the pair's table, in every lane)
-        ga, gb = pairs[t, 0], pairs[t, 1]
-        _lanes_point(frames, gframe[ga], bounds[ga], x, y, z, lanes)
-        _lanes_point(frames, gframe[gb], bounds[gb], u, v, w, lanes)
-        if _lanes_within(x, y, z, u, v, w, bounds[ga, 3] + bounds[gb, 3] + CONTACT, lanes) == 0:
+        if _lanes_within(gx[ga], gy[ga], gz[ga], gx[gb], gy[gb], gz[gb],
+                         bounds[ga, 3] + bounds[gb, 3] + CONTACT, lanes) == 0:  # fmt: skip
             continue
         for g, mask in ((ga, ma), (gb, mb)):
             if placed[g]:
@@ -243,8 +274,8 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
         for s in range(gspan[ga, 0], gspan[ga, 1]):
             if not in_mask(ma, s - gspan[ga, 0]):
                 continue  # (the pair's table: farther than the masks' reach, in every lane)
-            if _lanes_within(px[s], py[s], pz[s], u, v, w, radii[s] + bounds[gb, 3] + CONTACT,
-                             lanes) == 0:  # fmt: skip
+            if _lanes_within(px[s], py[s], pz[s], gx[gb], gy[gb], gz[gb],
+                             radii[s] + bounds[gb, 3] + CONTACT, lanes) == 0:  # fmt: skip
                 continue  # farther than contact from all of group b, in every lane
             for e in range(gspan[gb, 0], gspan[gb, 1]):
                 if not in_mask(mb, e - gspan[gb, 0]):
@@ -261,12 +292,15 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     fk_frames, types, free, then buffers (world centers (S, 3), group flags (G,), LANES
     lanes of frames (n, 12, LANES), one configuration's frames, two lanes of points
     (2, LANES) x 3, every sphere's lanes (S, LANES) x 3, a batch of configurations
-    (LANES, n))."""
+    (LANES, n), every group's bounding-sphere centre in each lane (G, LANES) x 3, and
+    over the lanes (G, 4))."""
     spheres, n = bodies.radii.shape[0], bodies.chain.fk_data[1].shape[0]
+    groups = len(bodies.links)
     return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
-            np.zeros(len(bodies.links), dtype=np.bool_), np.empty((n, 12, LANES)),
+            np.zeros(groups, dtype=np.bool_), np.empty((n, 12, LANES)),
             np.empty((n, 12)), *(np.empty((2, LANES)) for _ in range(3)),
-            *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)))  # fmt: skip
+            *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)),
+            *(np.empty((groups, LANES)) for _ in range(3)), np.empty((groups, 4)))  # fmt: skip
 
 
 @kernel
