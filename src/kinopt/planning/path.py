@@ -21,9 +21,9 @@ the straight line is the global minimum; it is tried first and returned when it 
 free.
 
 **The margin is a preference** (:func:`stage_margins`): a start or goal closer to an
-obstacle (or to the robot itself) than the margin but not in collision — a grasp — is
-accepted; the stage next to it asks for half its clearance and the next two climb back to
-the margin. Where the way itself is narrower than the margin (a chain's stage whose samples
+obstacle than the margin (or with links closer than self_margin) but not in collision — a
+grasp — is accepted; the stage next to it asks for half its clearance and the next two
+climb back to the margin. Where the way itself is narrower than the margin (a chain's stage whose samples
 the stiff penalty, from ``MU_EASE`` on, leaves short of it), that stage's margin is eased
 to what its samples reach, less the penalty's inflation (at most to half of it), and the
 solve goes on; every other stage keeps the margin. The plan reports the clearance each
