@@ -537,6 +537,9 @@ def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> 
     assert "--goal" in capsys.readouterr().err
     assert main(["plan", *chain, *goal, "--target", "1,1"]) == 2
     assert main(["plan", *chain, "--goal", "0,0,0"]) == 2
+    capsys.readouterr()
+    assert main(["plan", *chain, *goal, "--self-margin", "0.02"]) == 2
+    assert "self_margin must be at most margin (0.01 m)" in capsys.readouterr().err
     ball = scene.obstacles[0]  # the same scene as MoveIt YAML: the same plan
     moveit = tmp_path / "scene.yaml"
     moveit.write_text(
