@@ -361,6 +361,7 @@ def test_a_way_narrower_than_the_margin_is_taken_with_the_margin_eased(panda, bo
                             self_collision=False, stages=8, budget=None)  # fmt: skip
     assert plan.success, plan.message
     assert "where the way is narrower than the margin" in plan.message
+    assert "between the robot's links" not in plan.message  # (no pairs checked)
     m = plan.stage_margin
     assert np.all(m < 0.5) and np.all(m > 0.0)
     assert np.all(plan.stage_clearance >= m - 1e-9)

@@ -23,12 +23,12 @@ free.
 **The margin is a preference** (:func:`stage_margins`): a start or goal closer to an
 obstacle than the margin (or with links closer than self_margin) but not in collision — a
 grasp — is accepted; the stage next to it asks for half its clearance and the next two
-climb back to the margin. Where the way itself is narrower than the margin (a chain's stage whose samples
-the stiff penalty, from ``MU_EASE`` on, leaves short of it), that stage's margin is eased
-to what its samples reach, less the penalty's inflation (at most to half of it), and the
-solve goes on; every other stage keeps the margin. The plan reports the clearance each
-stage asked for (``stage_margin``) and reached (``stage_clearance``); its message says
-where and why it eased.
+climb back to the margin. Where the way itself is narrower than the margin (a chain's
+stage whose samples the stiff penalty, from ``MU_EASE`` on, leaves short of it), that
+stage's margin is eased to what its samples reach, less the penalty's inflation (at most
+to half of it), and the solve goes on; every other stage keeps the margin. The plan
+reports the clearance each stage asked for (``stage_margin``) and reached
+(``stage_clearance``); its message says where and why it eased.
 
 **Solver** (compiled): a quadratic penalty on the hinges, with the clearance asked for
 inflated by ``INFLATE`` so that the penalty's compromise still lands at least m' clear,
@@ -715,7 +715,8 @@ class _PathSearch:
         self.bodies, self.scene, self.margin = bodies, scene, margin
         self.self_collision, self.self_margin = self_collision, self_margin
         # (a chain's pairs ask `credit` less than the obstacles: chain_nearest, chain_penalty)
-        self.credit = margin - self_margin if isinstance(bodies, ChainBodies) else 0.0
+        pairs = isinstance(bodies, ChainBodies) and self_collision and len(bodies.pairs) > 0
+        self.credit = margin - self_margin if pairs else 0.0
         self.qa, self.qb, self.s, self.lo, self.hi = qa, qb, s, lo, hi
         self.n = qa.shape[0]
         self.rows = bodies.rows(scene, self_collision)
