@@ -131,9 +131,10 @@ def test_the_batched_check_and_the_edge_check_agree_with_one_configuration_at_a_
     panda,
 ) -> None:
     """chain_lanes_valid says a batch is valid exactly where chain_valid says so of each of
-    its configurations (batches of 1, 5 and LANES, among every obstacle kind, a third of
-    the batches holding a contact); chain_edge_free exactly where each configuration of the
-    edge's steps is valid (b itself, a + (i / m)(b - a) for the others)."""
+    its configurations (batches of 1, 5 and LANES, among every obstacle kind and with the
+    robot alone, a third of the batches holding a contact); chain_edge_free exactly where
+    each configuration of the edge's steps is valid (b itself, a + (i / m)(b - a) for the
+    others)."""
     bodies = ChainBodies.for_chain(panda)
     scene = Scene([
         {"type": "box", "center": [0.45, 0.0, 0.3], "size": [0.2, 0.6, 0.04]},
@@ -144,8 +145,8 @@ def test_the_batched_check_and_the_edge_check_agree_with_one_configuration_at_a_
     ])  # fmt: skip
     rng = np.random.default_rng(5)
     seen = set()
-    for self_collision in (True, False):
-        free = bodies.kernel_data(scene, 0.0, self_collision)
+    for where, self_collision in ((scene, True), (scene, False), (Scene(), True)):
+        free = bodies.kernel_data(where, 0.0, self_collision)
         vargs = validity_args(bodies, free)
         for size in (1, 5, LANES):
             for _ in range(60):
