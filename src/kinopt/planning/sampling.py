@@ -205,7 +205,7 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     a group (or pair) is first tested once for the whole batch, by a sphere holding its
     bounding spheres in every lane (:func:`_batch_bounds`). vargs = :func:`validity_args`."""
     fk_frames, types, coll, _world, placed = vargs[:5]
-    frames, one, lx, ly, lz, px, py, pz = vargs[5:13]
+    frames, one, u, v, w, px, py, pz = vargs[5:13]
     gx, gy, gz, gbound = vargs[14:18]
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
@@ -217,7 +217,6 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
             for c in range(12):
                 frames[k, c, j] = one[k, c]
     _batch_bounds(frames, gframe, bounds, gx, gy, gz, gbound, lanes)
-    u, v, w = lx[1], ly[1], lz[1]
     for i in range(moving.shape[0]):
         grp = moving[i]
         k = gframe[grp]
@@ -290,15 +289,15 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     """The vargs of :func:`chain_valid`, :func:`chain_lanes_valid` and
     :func:`chain_rrt_connect` for the bodies' kernel data ``free`` (built with margin 0):
     fk_frames, types, free, then buffers (world centers (S, 3), group flags (G,), LANES
-    lanes of frames (n, 12, LANES), one configuration's frames, two lanes of points
-    (2, LANES) x 3, every sphere's lanes (S, LANES) x 3, a batch of configurations
+    lanes of frames (n, 12, LANES), one configuration's frames, a point in every lane
+    (LANES,) x 3, every sphere's lanes (S, LANES) x 3, a batch of configurations
     (LANES, n), every group's bounding-sphere centre in each lane (G, LANES) x 3, and
     over the lanes (G, 4))."""
     spheres, n = bodies.radii.shape[0], bodies.chain.fk_data[1].shape[0]
     groups = len(bodies.links)
     return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
             np.zeros(groups, dtype=np.bool_), np.empty((n, 12, LANES)),
-            np.empty((n, 12)), *(np.empty((2, LANES)) for _ in range(3)),
+            np.empty((n, 12)), *(np.empty(LANES) for _ in range(3)),
             *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)),
             *(np.empty((groups, LANES)) for _ in range(3)), np.empty((groups, 4)))  # fmt: skip
 
