@@ -115,3 +115,39 @@ def test_bad_chain_input() -> None:
     chain = SerialChain.from_dh([[1.0, 0.0, 0.0, 0.0]])
     with pytest.raises(KinoptError, match="q must be finite"):
         chain.fk([np.nan])
+
+
+def test_sincos_is_numpys(rng) -> None:
+    """The call-free sine and cosine of the planner's batched FK agree with NumPy's to
+    about one ulp, at quarter turns, across the reduced range and beyond it."""
+    from kinopt.models.serial import sincos
+
+    quarter = np.pi / 2 * np.arange(-8, 9)
+    xs = np.concatenate([quarter, np.nextafter(quarter, np.inf), np.nextafter(quarter, -np.inf),
+                         quarter + np.pi / 4, rng.uniform(-7.0, 7.0, 2000),
+                         rng.uniform(-1e5, 1e5, 2000)])  # fmt: skip
+    far = rng.uniform(-6e6, 6e6, 2000)  # (whole turns taken off first)
+    for x, tol in ((xs, 2.3e-16), (far, 1e-14)):
+        got = np.array([sincos(v) for v in x])
+        np.testing.assert_allclose(got[:, 0], np.sin(x), rtol=0, atol=tol)
+        np.testing.assert_allclose(got[:, 1], np.cos(x), rtol=0, atol=tol)
+
+
+@pytest.mark.parametrize("name", ["panda", "tiago_torso_arm"])
+def test_lane_frames_are_serial_frames(name: str, rng) -> None:
+    """The planner's batched FK (every configuration of a batch in one lane) gives each
+    lane the frames of the one-configuration FK: revolute and prismatic joints."""
+    from kinopt.models.serial import serial_frames, serial_frames_lanes
+
+    chain = _chain(name)
+    fk, types = chain.fk_data
+    n = chain.n
+    qs = np.array([chain.random_configuration(rng) for _ in range(11)])
+    qs[-1] += 2e5  # (beyond the reduced range of sincos)
+    lanes = np.full((n, 12, 16), np.nan)
+    serial_frames_lanes(fk, types, qs, lanes)
+    one = np.empty((n, 12))
+    for j, q in enumerate(qs):
+        serial_frames(fk, types, q, one)
+        np.testing.assert_allclose(lanes[:, :, j], one, rtol=0, atol=1e-14)
+    assert np.isnan(lanes[:, :, len(qs):]).all()  # (the lanes beyond the batch untouched)

@@ -40,6 +40,8 @@ __all__ = [
     "serial_fk",
     "serial_fk_jacobian",
     "serial_frames",
+    "serial_frames_lanes",
+    "sincos",
 ]
 
 POSE = TargetKind("pose", "chain", 6, (4, 4), (4, 4), max_iter=30, stall_window=6, probe_iter=3)
@@ -216,6 +218,95 @@ def serial_frames(frames: FloatArray, types: np.ndarray, q: FloatArray, out: Flo
             r22,
         )
         o[9], o[10], o[11] = px, py, pz
+
+
+# Cody-Waite's pi/2 in three parts (the first two with trailing zero bits, so that q times
+# them is exact for |q| < 2^20), 2/pi, and 1.5 * 2^52 (adding and subtracting it rounds a
+# float below 2^51 to the nearest integer).
+_PIO2_1 = 1.57079632673412561417e00
+_PIO2_2 = 6.07710050650619224932e-11
+_PIO2_3 = 2.02226624879595063154e-21
+_TWO_OVER_PI = 0.63661977236758134308
+_ROUND = 6755399441055744.0
+_SINCOS_REDUCED = 1.0e5  # [rad] up to which one reduction keeps q far below 2^20
+
+
+@kernel(inline="always")
+def sincos(x: float) -> tuple[float, float]:
+    """(sin x, cos x) without a call (so that a loop over it keeps its values in
+    registers): x = q pi/2 + r with q = round(2x / pi) and |r| <= pi/4 (Cody-Waite
+    reduction), sin r and cos r by their Taylor polynomials to r^15 and r^16 (the next
+    terms below 1.3e-17 there), the pair turned by q quarter turns. Within 2.3e-16 of
+    NumPy's for |x| <= 1e5 [rad]; beyond, whole turns are taken off first by the same
+    constants (within 1e-14 to |x| = 6e6, where x itself is resolved to 1e-9 rad; tested)."""
+    if abs(x) > _SINCOS_REDUCED:
+        turns = (x * (0.25 * _TWO_OVER_PI) + _ROUND) - _ROUND
+        x = ((x - turns * (4.0 * _PIO2_1)) - turns * (4.0 * _PIO2_2)) - turns * (4.0 * _PIO2_3)
+    q = (x * _TWO_OVER_PI + _ROUND) - _ROUND
+    r = ((x - q * _PIO2_1) - q * _PIO2_2) - q * _PIO2_3
+    r2 = r * r
+    s = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (
+        1.0 / 362880 + r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (
+            -1.0 / 1307674368000))))))))  # fmt: skip
+    c = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 + r2 * (
+        -1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 + r2 * (
+            1.0 / 20922789888000))))))))  # fmt: skip
+    quarter = q - 4.0 * ((q * 0.25 + _ROUND) - _ROUND)  # q mod 4, in -2 .. 2
+    if quarter == 1.0:
+        return c, -s
+    if quarter == -1.0:
+        return -c, s
+    if quarter == 0.0:
+        return s, c
+    return -s, -c
+
+
+@kernel
+def serial_frames_lanes(frames: FloatArray, types: np.ndarray, qs: FloatArray,
+                        out: FloatArray) -> None:  # fmt: skip
+    """:func:`serial_frames` of every row of qs (L, n) into ``out`` (n, 12, >= L), lane j
+    in out[:, :, j]: joint by joint, each step a loop over the lanes (the frame composed,
+    then the joint's motion applied in place) with :func:`sincos`."""
+    lanes, n = qs.shape
+    for k in range(n):
+        t = frames[k]
+        t0, t1, t2, t3, t4, t5 = t[0], t[1], t[2], t[3], t[4], t[5]
+        t6, t7, t8, t9, t10, t11 = t[6], t[7], t[8], t[9], t[10], t[11]
+        o = out[k]
+        if k == 0:
+            for j in range(lanes):
+                for e in range(12):
+                    o[e, j] = t[e]
+        else:
+            p = out[k - 1]
+            for j in range(lanes):
+                r00, r01, r02 = p[0, j], p[1, j], p[2, j]
+                r10, r11, r12 = p[3, j], p[4, j], p[5, j]
+                r20, r21, r22 = p[6, j], p[7, j], p[8, j]
+                o[0, j] = r00 * t0 + r01 * t3 + r02 * t6
+                o[1, j] = r00 * t1 + r01 * t4 + r02 * t7
+                o[2, j] = r00 * t2 + r01 * t5 + r02 * t8
+                o[3, j] = r10 * t0 + r11 * t3 + r12 * t6
+                o[4, j] = r10 * t1 + r11 * t4 + r12 * t7
+                o[5, j] = r10 * t2 + r11 * t5 + r12 * t8
+                o[6, j] = r20 * t0 + r21 * t3 + r22 * t6
+                o[7, j] = r20 * t1 + r21 * t4 + r22 * t7
+                o[8, j] = r20 * t2 + r21 * t5 + r22 * t8
+                o[9, j] = p[9, j] + r00 * t9 + r01 * t10 + r02 * t11
+                o[10, j] = p[10, j] + r10 * t9 + r11 * t10 + r12 * t11
+                o[11, j] = p[11, j] + r20 * t9 + r21 * t10 + r22 * t11
+        if types[k] == JOINT_PRISMATIC:  # (moved along the frame's z axis)
+            for j in range(lanes):
+                o[9, j] += o[2, j] * qs[j, k]
+                o[10, j] += o[5, j] * qs[j, k]
+                o[11, j] += o[8, j] * qs[j, k]
+            continue
+        for j in range(lanes):  # (turned about it: R <- R Rz(q), columns 0 and 1)
+            s, c = sincos(qs[j, k])
+            for r in range(0, 9, 3):
+                a0, a1 = o[r, j], o[r + 1, j]
+                o[r, j] = c * a0 + s * a1
+                o[r + 1, j] = c * a1 - s * a0
 
 
 @kernel(inline="always")

@@ -53,7 +53,7 @@ from kinopt.collision.bodies import (
 )
 from kinopt.collision.pairtable import ALL, in_mask, pair_cell, pair_masks
 from kinopt.collision.scene import obstacle_clear, obstacle_near_count
-from kinopt.models.serial import serial_frames
+from kinopt.models.serial import serial_frames, serial_frames_lanes
 
 __all__ = ["chain_rrt_connect", "planar_rrt_connect", "resample", "validity_args"]
 
@@ -201,21 +201,19 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     """:func:`chain_valid` for a batch: True where every configuration of qs (W, n),
     W <= LANES, is valid. The same tests in the same order, each over all W at once (the
     configurations along an edge share their near obstacles and pairs: VAMP's idea), so
-    that the loops over lanes run in SIMD; a level is entered where any lane needs it, and
+    that the loops over lanes run in SIMD (the frames too:
+    :func:`~kinopt.models.serial.serial_frames_lanes`, joint by joint over the lanes, with
+    a sine and cosine that make no call); a level is entered where any lane needs it, and
     a group (or pair) is first tested once for the whole batch, by a sphere holding its
     bounding spheres in every lane (:func:`_batch_bounds`). vargs = :func:`validity_args`."""
     fk_frames, types, coll, _world, placed = vargs[:5]
-    frames, one, u, v, w, px, py, pz = vargs[5:13]
-    gx, gy, gz, gbound = vargs[14:18]
+    frames, u, v, w, px, py, pz = vargs[5:12]
+    gx, gy, gz, gbound = vargs[13:17]
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
     order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
-    lanes, n = qs.shape
-    for j in range(lanes):
-        serial_frames(fk_frames, types, qs[j], one)
-        for k in range(n):
-            for c in range(12):
-                frames[k, c, j] = one[k, c]
+    lanes = qs.shape[0]
+    serial_frames_lanes(fk_frames, types, qs, frames)
     _batch_bounds(frames, gframe, bounds, gx, gy, gz, gbound, lanes)
     for i in range(moving.shape[0]):
         grp = moving[i]
@@ -289,7 +287,7 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     """The vargs of :func:`chain_valid`, :func:`chain_lanes_valid` and
     :func:`chain_rrt_connect` for the bodies' kernel data ``free`` (built with margin 0):
     fk_frames, types, free, then buffers (world centers (S, 3), group flags (G,), LANES
-    lanes of frames (n, 12, LANES), one configuration's frames, a point in every lane
+    lanes of frames (n, 12, LANES), a point in every lane
     (LANES,) x 3, every sphere's lanes (S, LANES) x 3, a batch of configurations
     (LANES, n), every group's bounding-sphere centre in each lane (G, LANES) x 3, and
     over the lanes (G, 4))."""
@@ -297,7 +295,7 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     groups = len(bodies.links)
     return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
             np.zeros(groups, dtype=np.bool_), np.empty((n, 12, LANES)),
-            np.empty((n, 12)), *(np.empty(LANES) for _ in range(3)),
+            *(np.empty(LANES) for _ in range(3)),
             *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)),
             *(np.empty((groups, LANES)) for _ in range(3)), np.empty((groups, 4)))  # fmt: skip
 
@@ -350,7 +348,7 @@ def chain_edge_free(vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
     usually refuted by its first few, a free one costs few batches). ``buf`` is unused
     (the batch lives in vargs)."""
     m, steps = _edge_steps(a, b, resolution)
-    batch = vargs[13]
+    batch = vargs[12]
     done = 0
     lanes = FIRST_LANES
     while done < m:
