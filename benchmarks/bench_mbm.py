@@ -9,8 +9,8 @@ preference, budget 1 s), then the plan's time-optimal trajectory
 0.25 s). Every success is judged by coal on the URDF's collision
 meshes at 50 points per stage (and on the trajectory's samples). Where the ``ompl`` wheel is
 installed, OMPL's RRT-Connect with its simplifier runs on the same problems with the same
-collision checker (the sphere model, contact-free). Per scene family: success, median and
-95th-percentile times.
+collision checker (the sphere model, contact-free), and the simplified path it returns is
+judged by coal the same way. Per scene family: success, median and 95th-percentile times.
 
     python benchmarks/bench_mbm.py /work/shared/mbm/panda [--per-family 10] [--ompl-matched]
 
@@ -45,6 +45,12 @@ from kinopt.planning.sampling import (
     chain_rrt_connect,
     validity_args,
 )
+
+
+def path_clearance(oracle: MeshOracle, path: np.ndarray, obstacles: list) -> float:
+    """The least clearance [m] coal finds along a path, at 50 points per segment."""
+    return min(oracle.clearance(a + t * (b - a), obstacles) for a, b in itertools.pairwise(path)
+               for t in np.linspace(0.0, 1.0, 50, endpoint=False))  # fmt: skip
 
 
 def pct(values: list[float], q: float) -> float:
@@ -101,9 +107,7 @@ def main() -> None:
         row["rrt_s"] = solve_clock() - t0
         row["rrt_ok"] = float(ok)
         if ok:
-            row["rrt_coal"] = min(oracle.clearance(a + t * (b - a), obstacles)
-                                  for a, b in itertools.pairwise(found)
-                                  for t in np.linspace(0.0, 1.0, 50, endpoint=False))  # fmt: skip
+            row["rrt_coal"] = path_clearance(oracle, found, obstacles)
         # the meshes' verdict on the endpoints (every MBM problem's are collision-free)
         row["ends_coal"] = min(oracle.clearance(start, obstacles),
                                oracle.clearance(goal, obstacles))  # fmt: skip
@@ -127,10 +131,7 @@ def main() -> None:
             row["traj_s"] = solve_clock() - t0
             row["duration"] = traj.duration
             row["energy"] = plan.energy
-            worst = np.inf
-            for a, b in itertools.pairwise(plan.path):
-                for t in np.linspace(0.0, 1.0, 50, endpoint=False)[1:]:
-                    worst = min(worst, oracle.clearance(a + t * (b - a), obstacles))
+            worst = path_clearance(oracle, plan.path, obstacles)
             for q in traj.positions[:: max(1, len(traj.positions) // 100)]:
                 worst = min(worst, oracle.clearance(q, obstacles))
             row["coal"] = worst
@@ -146,6 +147,7 @@ def main() -> None:
                 row[f"{key}_ok"] = float(found is not None)
                 if found is not None:
                     row[f"{key}_s"], row[f"{key}_simplified_s"] = found[0], found[1]
+                    row[f"{key}_coal"] = path_clearance(oracle, found[2], obstacles)
         rows[family].append(row)
         judged = f", coal {1000 * row['coal']:.2f} mm" if "coal" in row else ""
         print(f"{family} {name}: kinopt {outcome} {1000 * row['plan_s']:.1f} ms{judged}",
@@ -158,10 +160,11 @@ def main() -> None:
             "| coal-colliding plans | refused endpoints (mesh-free) | duration median s |"
             )  # fmt: skip
     if rrtconnect is not None:
-        head += " OMPL solved | OMPL median / p95 ms | OMPL simplified median ms |"
+        head += (" OMPL solved | OMPL paths coal finds colliding | OMPL median / p95 ms | "
+                 "OMPL simplified median ms |")  # fmt: skip
         if args.ompl_matched:
-            head += (f" OMPL at {RESOLUTION:g} rad solved | median / p95 ms | simplified "
-                     "median ms |")  # fmt: skip
+            head += (f" OMPL at {RESOLUTION:g} rad solved | coal-colliding | median / p95 "
+                     "ms | simplified median ms |")  # fmt: skip
     print(head)
     print("|" + "---|" * (head.count("|") - 1))
     everything: list[dict[str, float]] = []
@@ -190,7 +193,8 @@ def main() -> None:
                 found = [r for r in mine if r.get(f"{key}_ok")]
                 o_ms = [1000 * r[f"{key}_s"] for r in found]
                 s_ms = [1000 * r[f"{key}_simplified_s"] for r in found]
-                line += (f" {len(found)} / {len(mine)} | {pct(o_ms, 50):.1f} / "
+                hits = sum(r[f"{key}_coal"] < 0.0 for r in found)
+                line += (f" {len(found)} / {len(mine)} | {hits} | {pct(o_ms, 50):.1f} / "
                          f"{pct(o_ms, 95):.1f} | {pct(s_ms, 50):.1f} |")  # fmt: skip
         print(line)
 
