@@ -12,8 +12,8 @@ fine (the far end, then the middle, the quarters, ...), so that a colliding edge
 refuted by its first few checks. For a chain they go in batches (:func:`chain_edge_free`):
 :func:`chain_lanes_valid` runs the validity check's tests over up to ``LANES``
 configurations at once (VAMP's idea: an edge's configurations share their near obstacles
-and pairs, and the loops over them run in SIMD lanes), the batches doubling from
-``FIRST_LANES``; it says what :func:`chain_valid` says of each (tested), and on
+and pairs, and the loops over them run in SIMD lanes); it says what :func:`chain_valid`
+says of each (tested), and on
 MotionBenchMaker finds the same paths about a fifth faster (a quarter with the
 shortcuts). The path found is then shortened by random shortcuts (two points of it joined
 by a free straight edge).
@@ -65,11 +65,10 @@ MAX_NODES = 4000
 SHORTCUTS = 60
 # A sphere counts as touching within this [m] (the check's distance cap).
 CONTACT = 1e-9
-# Configurations an edge's check takes at once: its first batch, and the most (SIMD lanes).
-# (A first batch of 4: the same paths, but 8-16 % slower to one on 140 MBM problems timed
-# three times each, two runs of each setting; benchmarks/RESULTS.md.)
+# Configurations an edge's check takes at once (SIMD lanes). (First batches of 4 or 8,
+# doubling to 16, find the same paths 8-16 % and 8 % later on 140 MBM problems, batches of
+# 32 no sooner; benchmarks/RESULTS.md.)
 LANES = 16
-FIRST_LANES = 8
 
 
 @kernel
@@ -345,22 +344,17 @@ def _edge_point(a: FloatArray, b: FloatArray, i: int, m: int, out: FloatArray) -
 def chain_edge_free(vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
                     buf: FloatArray) -> bool:  # fmt: skip
     """The configurations of :func:`_edge_steps` on a -> b are valid for the chain: in
-    the coarse-to-fine order of :func:`_edge_steps`, in batches through
-    :func:`chain_lanes_valid` that double from FIRST_LANES to LANES (a blocked edge is
-    usually refuted by its first few, a free one costs few batches). ``buf`` is unused
-    (the batch lives in vargs)."""
+    the coarse-to-fine order of :func:`_edge_steps`, in batches of LANES through
+    :func:`chain_lanes_valid` (a 1.5 rad edge at 0.05 rad is two). ``buf`` is unused (the
+    batch lives in vargs)."""
     m, steps = _edge_steps(a, b, resolution)
     batch = vargs[12]
-    done = 0
-    lanes = FIRST_LANES
-    while done < m:
-        size = min(lanes, m - done)
+    for done in range(0, m, LANES):
+        size = min(LANES, m - done)
         for j in range(size):
             _edge_point(a, b, steps[done + j], m, batch[j])
         if not chain_lanes_valid(batch[:size], vargs):
             return False
-        done += size
-        lanes = min(2 * lanes, LANES)
     return True
 
 
