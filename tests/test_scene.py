@@ -109,16 +109,22 @@ def test_the_exact_broad_phase_test_agrees_with_the_distance(rng) -> None:
 
 
 def test_the_batched_test_counts_the_points_within_the_gap(rng) -> None:
-    # obstacle_near_count is the number of lanes whose distance is <= gap (gap >= 0)
+    # obstacle_near_count is the number of lanes whose point (p fixed to a joint frame of
+    # each lane's frames) has distance <= gap (gap >= 0)
     scene = Scene(OBSTACLES)
-    points = rng.uniform(-0.6, 0.8, size=(16, 3))
-    x, y, z = (np.ascontiguousarray(points[:, i]) for i in range(3))
-    d, _ = scene.distances(points)
+    local = np.array([0.05, -0.02, 0.1])
+    rotations = np.array([np.linalg.qr(rng.normal(size=(3, 3)))[0] for _ in range(16)])
+    origins = rng.uniform(-0.6, 0.8, size=(16, 3))
+    frames = np.full((2, 12, 16), np.nan)  # (frame 1 of two; lane j: rotations[j], origins[j])
+    frames[1, :9] = rotations.reshape(16, 9).T
+    frames[1, 9:] = origins.T
+    d, _ = scene.distances(origins + rotations @ local)
     for k in range(len(scene)):
         for gap in (0.0, 0.02, 0.1, 0.3):
             for lanes in (1, 7, 16):
                 want = int((d[:lanes, k] <= gap).sum())
-                assert obstacle_near_count(scene.rows, k, x, y, z, gap, lanes) == want
+                got = obstacle_near_count(scene.rows, k, frames, 1, *local, gap, lanes)
+                assert got == want
 
 
 def test_point_clouds_become_spheres_and_scenes_round_trip(tmp_path) -> None:

@@ -208,8 +208,8 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     a group (or pair) is first tested once for the whole batch, by a sphere holding its
     bounding spheres in every lane (:func:`_batch_bounds`). vargs = :func:`validity_args`."""
     fk_frames, types, coll, _world, placed = vargs[:5]
-    frames, u, v, w, px, py, pz = vargs[5:12]
-    gx, gy, gz, gbound = vargs[13:17]
+    frames, px, py, pz = vargs[5:9]
+    gx, gy, gz, gbound = vargs[10:14]
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
     order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
@@ -227,17 +227,18 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
             reach = bounds[grp, 3] + CONTACT
             if _lanes_near_point(x, y, z, obounds[o], reach + obounds[o, 3], lanes) == 0:
                 continue  # (the obstacle's bounding sphere, in every lane)
-            if obstacle_near_count(obstacles, o, x, y, z, reach, lanes) == 0:
+            if obstacle_near_count(obstacles, o, frames, k, bounds[grp, 0], bounds[grp, 1],
+                                   bounds[grp, 2], reach, lanes) == 0:  # fmt: skip
                 continue
             for c in range(gclus[grp, 0], gclus[grp, 1]):
-                _lanes_point(frames, k, cbound[c], u, v, w, lanes)
-                if obstacle_near_count(obstacles, o, u, v, w, cbound[c, 3] + CONTACT,
+                if obstacle_near_count(obstacles, o, frames, k, cbound[c, 0], cbound[c, 1],
+                                       cbound[c, 2], cbound[c, 3] + CONTACT,
                                        lanes) == 0:  # fmt: skip
                     continue
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
-                    _lanes_point(frames, k, centers[s], u, v, w, lanes)
-                    if obstacle_near_count(obstacles, o, u, v, w, radii[s] + CONTACT,
+                    if obstacle_near_count(obstacles, o, frames, k, centers[s, 0],
+                                           centers[s, 1], centers[s, 2], radii[s] + CONTACT,
                                            lanes) > 0:  # fmt: skip
                         return False
     placed[:] = False
@@ -288,15 +289,13 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     """The vargs of :func:`chain_valid`, :func:`chain_lanes_valid` and
     :func:`chain_rrt_connect` for the bodies' kernel data ``free`` (built with margin 0):
     fk_frames, types, free, then buffers (world centers (S, 3), group flags (G,), LANES
-    lanes of frames (n, 12, LANES), a point in every lane
-    (LANES,) x 3, every sphere's lanes (S, LANES) x 3, a batch of configurations
-    (LANES, n), every group's bounding-sphere centre in each lane (G, LANES) x 3, and
-    over the lanes (G, 4))."""
+    lanes of frames (n, 12, LANES), every sphere's lanes (S, LANES) x 3, a batch of
+    configurations (LANES, n), every group's bounding-sphere centre in each lane
+    (G, LANES) x 3, and over the lanes (G, 4))."""
     spheres, n = bodies.radii.shape[0], bodies.chain.fk_data[1].shape[0]
     groups = len(bodies.links)
     return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
             np.zeros(groups, dtype=np.bool_), np.empty((n, 12, LANES)),
-            *(np.empty(LANES) for _ in range(3)),
             *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)),
             *(np.empty((groups, LANES)) for _ in range(3)), np.empty((groups, 4)))  # fmt: skip
 
@@ -348,7 +347,7 @@ def chain_edge_free(vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
     :func:`chain_lanes_valid` (a 1.5 rad edge at 0.05 rad is two). ``buf`` is unused (the
     batch lives in vargs)."""
     m, steps = _edge_steps(a, b, resolution)
-    batch = vargs[12]
+    batch = vargs[9]
     for done in range(0, m, LANES):
         size = min(LANES, m - done)
         for j in range(size):
