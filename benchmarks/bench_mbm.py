@@ -76,7 +76,7 @@ def main() -> None:
     try:
         if args.no_ompl:
             raise ImportError
-        from ompl_peer import rrtconnect
+        from ompl_peer import rrtconnect, sphere_checker
     except ImportError:
         rrtconnect = None
     # OMPL's runs: its default motion-check resolution, and (--ompl-matched) kinopt's
@@ -136,11 +136,7 @@ def main() -> None:
                 worst = min(worst, oracle.clearance(q, obstacles))
             row["coal"] = worst
         if rrtconnect is not None:
-            count = bodies.rows(scene, True)
-
-            def valid(q: np.ndarray, free=free, count=count) -> bool:
-                return bool(bodies.clear_mask(q[None], free, count)[0])
-
+            valid = sphere_checker(bodies, free)
             for key, resolution in ompl_runs:
                 found = rrtconnect(valid, chain.lower, chain.upper, start, goal, 10.0,
                                    resolution=resolution)  # fmt: skip

@@ -5,8 +5,27 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
+
+from kinopt.collision import ChainBodies
+from kinopt.planning.sampling import chain_valid, validity_args
+
+
+def sphere_checker(bodies: ChainBodies, coll: tuple[Any, ...]) -> Callable[[np.ndarray], bool]:
+    """OMPL's state-validity callback on kinopt's sphere model: the compiled single-
+    configuration check kinopt's own RRT-Connect is built on (``chain_valid``: the links
+    from the tip, exiting at the first contact), called straight from Python. (The
+    benchmarks' earlier callback, ``ChainBodies.clear_mask``, decides the same at margin 0
+    but computes every row's clearance: 10.8 against 6.8 µs a call, 2,800 random MBM
+    configurations.)"""
+    vargs = validity_args(bodies, coll)
+
+    def valid(q: np.ndarray) -> bool:
+        return bool(chain_valid(q, vargs))
+
+    return valid
 
 
 def rrtconnect(valid: Callable[[np.ndarray], bool], lower, upper, start, goal, budget: float,
