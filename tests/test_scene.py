@@ -115,7 +115,9 @@ def test_the_batched_test_counts_the_points_within_the_gap(rng) -> None:
     local = np.array([0.05, -0.02, 0.1])
     rotations = np.array([np.linalg.qr(rng.normal(size=(3, 3)))[0] for _ in range(16)])
     origins = rng.uniform(-0.6, 0.8, size=(16, 3))
-    frames = np.full((2, 12, 16), np.nan)  # (frame 1 of two; lane j: rotations[j], origins[j])
+    # (serial_frames_lanes' layout, (12 k + e) 16 + j: frame 1 of two, lane j rotations[j]
+    # and origins[j])
+    frames = np.full((2, 12, 16), np.nan)
     frames[1, :9] = rotations.reshape(16, 9).T
     frames[1, 9:] = origins.T
     d, _ = scene.distances(origins + rotations @ local)
@@ -123,7 +125,7 @@ def test_the_batched_test_counts_the_points_within_the_gap(rng) -> None:
         for gap in (0.0, 0.02, 0.1, 0.3):
             for lanes in (1, 7, 16):
                 want = int((d[:lanes, k] <= gap).sum())
-                got = obstacle_near_count(scene.rows, k, frames, 1, *local, gap, lanes)
+                got = obstacle_near_count(scene.rows, k, frames.ravel(), 1, *local, gap, lanes)
                 assert got == want
 
 

@@ -137,17 +137,22 @@ def test_sincos_is_numpys(rng) -> None:
 def test_lane_frames_are_serial_frames(name: str, rng) -> None:
     """The planner's batched FK (every configuration of a batch in one lane) gives each
     lane the frames of the one-configuration FK: revolute and prismatic joints."""
-    from kinopt.models.serial import serial_frames, serial_frames_lanes
+    from kinopt.models.serial import LANES, lane_point, serial_frames, serial_frames_lanes
 
     chain = _chain(name)
     fk, types = chain.fk_data
     n = chain.n
     qs = np.array([chain.random_configuration(rng) for _ in range(11)])
     qs[-1] += 2e5  # (beyond the reduced range of sincos)
-    lanes = np.full((n, 12, 16), np.nan)
-    serial_frames_lanes(fk, types, qs, lanes)
+    flat = np.full(n * 12 * LANES, np.nan)
+    serial_frames_lanes(fk, types, qs, flat)
+    lanes = flat.reshape(n, 12, LANES)  # (the layout: (12 k + e) LANES + j)
     one = np.empty((n, 12))
+    point = np.array([0.03, -0.2, 0.1])
     for j, q in enumerate(qs):
         serial_frames(fk, types, q, one)
         np.testing.assert_allclose(lanes[:, :, j], one, rtol=0, atol=1e-14)
+        for k in (-1, 0, n - 1):  # (a point fixed to the base, to joint 0, to the last)
+            want = point if k < 0 else one[k, 9:] + one[k, :9].reshape(3, 3) @ point
+            np.testing.assert_allclose(lane_point(flat, k, j, *point), want, rtol=0, atol=1e-14)
     assert np.isnan(lanes[:, :, len(qs):]).all()  # (the lanes beyond the batch untouched)

@@ -33,6 +33,7 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_positive_float, as_vector, read_json
 from kinopt.errors import KinoptError
+from kinopt.models.serial import lane_point
 
 __all__ = [
     "Scene",
@@ -135,21 +136,10 @@ def obstacle_clear(rows: FloatArray, o: int, x0: float, x1: float, x2: float,
 
 
 @kernel(inline="always")
-def _lane_point(frames: FloatArray, k: int, j: int, p0: float, p1: float,
-                p2: float) -> tuple[float, float, float]:  # fmt: skip
-    """The point p fixed to joint frame k, in lane j's frames (frames (n, 12, lanes))."""
-    return (frames[k, 9, j] + frames[k, 0, j] * p0 + frames[k, 1, j] * p1 + frames[k, 2, j] * p2,
-            frames[k, 10, j] + frames[k, 3, j] * p0 + frames[k, 4, j] * p1
-            + frames[k, 5, j] * p2,
-            frames[k, 11, j] + frames[k, 6, j] * p0 + frames[k, 7, j] * p1
-            + frames[k, 8, j] * p2)  # fmt: skip
-
-
-@kernel(inline="always")
 def obstacle_near_count(rows: FloatArray, o: int, frames: FloatArray, k: int, p0: float,
                         p1: float, p2: float, gap: float, lanes: int) -> int:  # fmt: skip
     """How many lanes j < lanes put the point p, fixed to joint frame k of lane j's frames
-    (frames (n, 12, lanes), :func:`~kinopt.models.serial.serial_frames_lanes`), within
+    (:func:`~kinopt.models.serial.serial_frames_lanes`' flat layout, k >= 0), within
     ``gap`` >= 0 [m] of obstacle ``rows[o]`` (signed distance <= gap):
     :func:`obstacle_clear`'s test over a batch, its kind chosen once and each lane's point
     and test free of branches and stores (squares only; a cylinder's radial square root),
@@ -160,14 +150,14 @@ def obstacle_near_count(rows: FloatArray, o: int, frames: FloatArray, k: int, p0
     if kind == HALFSPACE:
         n0, n1, n2, off = rows[o, 1], rows[o, 2], rows[o, 3], rows[o, 4] + gap
         for j in range(lanes):
-            x, y, z = _lane_point(frames, k, j, p0, p1, p2)
+            x, y, z = lane_point(frames, k, j, p0, p1, p2)
             count += n0 * x + n1 * y + n2 * z <= off
         return count
     c0, c1, c2 = rows[o, 1], rows[o, 2], rows[o, 3]
     if kind == SPHERE:
         lim = (rows[o, 4] + gap) ** 2
         for j in range(lanes):
-            x, y, z = _lane_point(frames, k, j, p0, p1, p2)
+            x, y, z = lane_point(frames, k, j, p0, p1, p2)
             count += (x - c0) ** 2 + (y - c1) ** 2 + (z - c2) ** 2 <= lim
         return count
     if kind == CAPSULE:
@@ -176,7 +166,7 @@ def obstacle_near_count(rows: FloatArray, o: int, frames: FloatArray, k: int, p0
         inv = 1.0 / bb if bb > 0.0 else 0.0
         lim = (rows[o, 7] + gap) ** 2
         for j in range(lanes):
-            x, y, z = _lane_point(frames, k, j, p0, p1, p2)
+            x, y, z = lane_point(frames, k, j, p0, p1, p2)
             d0, d1, d2 = x - c0, y - c1, z - c2
             t = min(1.0, max(0.0, (d0 * b0 + d1 * b1 + d2 * b2) * inv))
             count += (d0 - t * b0) ** 2 + (d1 - t * b1) ** 2 + (d2 - t * b2) ** 2 <= lim
@@ -184,14 +174,14 @@ def obstacle_near_count(rows: FloatArray, o: int, frames: FloatArray, k: int, p0
     r = rows[o]
     if kind == CYLINDER:
         for j in range(lanes):
-            x, y, z = _lane_point(frames, k, j, p0, p1, p2)
+            x, y, z = lane_point(frames, k, j, p0, p1, p2)
             q0, q1, q2 = _local(r, x, y, z)
             vr = max(np.sqrt(q0 * q0 + q1 * q1) - r[13], 0.0)
             vz = max(abs(q2) - r[14], 0.0)
             count += vr * vr + vz * vz <= g2
         return count
     for j in range(lanes):  # a box: ||max(|R^T (x - o)| - h, 0)|| <= gap
-        x, y, z = _lane_point(frames, k, j, p0, p1, p2)
+        x, y, z = lane_point(frames, k, j, p0, p1, p2)
         q0, q1, q2 = _local(r, x, y, z)
         v0 = max(abs(q0) - r[13], 0.0)
         v1 = max(abs(q1) - r[14], 0.0)

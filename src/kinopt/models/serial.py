@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
+from numba import uint64
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_target_array, as_vector
@@ -32,11 +33,14 @@ from kinopt.pose import pose_error_rows
 __all__ = [
     "JOINT_PRISMATIC",
     "JOINT_REVOLUTE",
+    "LANES",
     "SerialChain",
     "chain_errors",
     "chain_objective",
     "chain_residual",
     "frame_point",
+    "lane_at",
+    "lane_point",
     "serial_fk",
     "serial_fk_jacobian",
     "serial_frames",
@@ -51,6 +55,8 @@ POSITION = TargetKind(
 
 JOINT_REVOLUTE = 0
 JOINT_PRISMATIC = 1
+#: Configurations whose frames :func:`serial_frames_lanes` computes together (one a SIMD lane).
+LANES = 16
 
 
 @kernel
@@ -261,52 +267,83 @@ def sincos(x: float) -> tuple[float, float]:
     return -s, -c
 
 
+@kernel(inline="always")
+def lane_at(k: int, e: int, j: int) -> Any:
+    """The index (12 k + e) LANES + j of element e (row-major 3x3 rotation, then origin) of
+    joint k's frame in lane j, in :func:`serial_frames_lanes`' flat layout. Unsigned: Numba
+    then adds no wrap for a negative index, so that LLVM sees an address affine in j, one
+    base pointer and constant distances, and runs the loops over the lanes in SIMD (with the
+    signed index's wrap, or a (n, 12, lanes) array's runtime strides, they stayed scalar)."""
+    return uint64((k * 12 + e) * LANES + j)
+
+
 @kernel
 def serial_frames_lanes(frames: FloatArray, types: np.ndarray, qs: FloatArray,
                         out: FloatArray) -> None:  # fmt: skip
-    """:func:`serial_frames` of every row of qs (L, n) into ``out`` (n, 12, >= L), lane j
-    in out[:, :, j]: joint by joint, each step a loop over the lanes (the frame composed,
-    then the joint's motion applied in place) with :func:`sincos`."""
+    """:func:`serial_frames` of every row of qs (L, n), L <= LANES, into the flat ``out``
+    (n * 12 * LANES,) at :func:`lane_at` (lane j: row j of qs; lanes from L on untouched):
+    joint by joint, each step a loop over the lanes (the frame composed, then the joint's
+    motion applied in place) with :func:`sincos`."""
     lanes, n = qs.shape
     for k in range(n):
         t = frames[k]
         t0, t1, t2, t3, t4, t5 = t[0], t[1], t[2], t[3], t[4], t[5]
         t6, t7, t8, t9, t10, t11 = t[6], t[7], t[8], t[9], t[10], t[11]
-        o = out[k]
         if k == 0:
-            for j in range(lanes):
-                for e in range(12):
-                    o[e, j] = t[e]
+            for e in range(12):
+                v = t[e]
+                for j in range(lanes):
+                    out[lane_at(0, e, j)] = v
         else:
-            p = out[k - 1]
             for j in range(lanes):
-                r00, r01, r02 = p[0, j], p[1, j], p[2, j]
-                r10, r11, r12 = p[3, j], p[4, j], p[5, j]
-                r20, r21, r22 = p[6, j], p[7, j], p[8, j]
-                o[0, j] = r00 * t0 + r01 * t3 + r02 * t6
-                o[1, j] = r00 * t1 + r01 * t4 + r02 * t7
-                o[2, j] = r00 * t2 + r01 * t5 + r02 * t8
-                o[3, j] = r10 * t0 + r11 * t3 + r12 * t6
-                o[4, j] = r10 * t1 + r11 * t4 + r12 * t7
-                o[5, j] = r10 * t2 + r11 * t5 + r12 * t8
-                o[6, j] = r20 * t0 + r21 * t3 + r22 * t6
-                o[7, j] = r20 * t1 + r21 * t4 + r22 * t7
-                o[8, j] = r20 * t2 + r21 * t5 + r22 * t8
-                o[9, j] = p[9, j] + r00 * t9 + r01 * t10 + r02 * t11
-                o[10, j] = p[10, j] + r10 * t9 + r11 * t10 + r12 * t11
-                o[11, j] = p[11, j] + r20 * t9 + r21 * t10 + r22 * t11
+                r00, r01, r02 = (out[lane_at(k - 1, 0, j)], out[lane_at(k - 1, 1, j)],
+                                 out[lane_at(k - 1, 2, j)])
+                r10, r11, r12 = (out[lane_at(k - 1, 3, j)], out[lane_at(k - 1, 4, j)],
+                                 out[lane_at(k - 1, 5, j)])
+                r20, r21, r22 = (out[lane_at(k - 1, 6, j)], out[lane_at(k - 1, 7, j)],
+                                 out[lane_at(k - 1, 8, j)])
+                out[lane_at(k, 0, j)] = r00 * t0 + r01 * t3 + r02 * t6
+                out[lane_at(k, 1, j)] = r00 * t1 + r01 * t4 + r02 * t7
+                out[lane_at(k, 2, j)] = r00 * t2 + r01 * t5 + r02 * t8
+                out[lane_at(k, 3, j)] = r10 * t0 + r11 * t3 + r12 * t6
+                out[lane_at(k, 4, j)] = r10 * t1 + r11 * t4 + r12 * t7
+                out[lane_at(k, 5, j)] = r10 * t2 + r11 * t5 + r12 * t8
+                out[lane_at(k, 6, j)] = r20 * t0 + r21 * t3 + r22 * t6
+                out[lane_at(k, 7, j)] = r20 * t1 + r21 * t4 + r22 * t7
+                out[lane_at(k, 8, j)] = r20 * t2 + r21 * t5 + r22 * t8
+                out[lane_at(k, 9, j)] = (out[lane_at(k - 1, 9, j)] + r00 * t9 + r01 * t10
+                                          + r02 * t11)
+                out[lane_at(k, 10, j)] = (out[lane_at(k - 1, 10, j)] + r10 * t9 + r11 * t10
+                                          + r12 * t11)
+                out[lane_at(k, 11, j)] = (out[lane_at(k - 1, 11, j)] + r20 * t9 + r21 * t10
+                                          + r22 * t11)
         if types[k] == JOINT_PRISMATIC:  # (moved along the frame's z axis)
             for j in range(lanes):
-                o[9, j] += o[2, j] * qs[j, k]
-                o[10, j] += o[5, j] * qs[j, k]
-                o[11, j] += o[8, j] * qs[j, k]
+                q = qs[uint64(j), uint64(k)]
+                for r in range(3):
+                    out[lane_at(k, 9 + r, j)] += out[lane_at(k, 3 * r + 2, j)] * q
             continue
         for j in range(lanes):  # (turned about it: R <- R Rz(q), columns 0 and 1)
-            s, c = sincos(qs[j, k])
+            s, c = sincos(qs[uint64(j), uint64(k)])
             for r in range(0, 9, 3):
-                a0, a1 = o[r, j], o[r + 1, j]
-                o[r, j] = c * a0 + s * a1
-                o[r + 1, j] = c * a1 - s * a0
+                a0, a1 = out[lane_at(k, r, j)], out[lane_at(k, r + 1, j)]
+                out[lane_at(k, r, j)] = c * a0 + s * a1
+                out[lane_at(k, r + 1, j)] = c * a1 - s * a0
+
+
+@kernel(inline="always")
+def lane_point(frames: FloatArray, k: int, j: int, p0: float, p1: float,
+               p2: float) -> tuple[float, float, float]:  # fmt: skip
+    """The world coordinates of the point p fixed to joint frame k in lane j of
+    :func:`serial_frames_lanes`' frames (k = -1: the base frame, the point as it is)."""
+    if k < 0:
+        return p0, p1, p2
+    return (frames[lane_at(k, 9, j)] + frames[lane_at(k, 0, j)] * p0
+            + frames[lane_at(k, 1, j)] * p1 + frames[lane_at(k, 2, j)] * p2,
+            frames[lane_at(k, 10, j)] + frames[lane_at(k, 3, j)] * p0
+            + frames[lane_at(k, 4, j)] * p1 + frames[lane_at(k, 5, j)] * p2,
+            frames[lane_at(k, 11, j)] + frames[lane_at(k, 6, j)] * p0
+            + frames[lane_at(k, 7, j)] * p1 + frames[lane_at(k, 8, j)] * p2)  # fmt: skip
 
 
 @kernel(inline="always")

@@ -55,7 +55,7 @@ from kinopt.collision.bodies import (
 )
 from kinopt.collision.pairtable import ALL, in_mask, pair_cell, pair_masks
 from kinopt.collision.scene import obstacle_clear, obstacle_near_count
-from kinopt.models.serial import serial_frames, serial_frames_lanes
+from kinopt.models.serial import LANES, lane_point, serial_frames, serial_frames_lanes
 
 __all__ = ["chain_rrt_connect", "planar_rrt_connect", "resample", "validity_args"]
 
@@ -65,10 +65,9 @@ MAX_NODES = 4000
 SHORTCUTS = 60
 # A sphere counts as touching within this [m] (the check's distance cap).
 CONTACT = 1e-9
-# Configurations an edge's check takes at once (SIMD lanes). (First batches of 4 or 8,
-# doubling to 16, find the same paths 8-16 % and 8 % later on 140 MBM problems, batches of
-# 32 no sooner; benchmarks/RESULTS.md.)
-LANES = 16
+# An edge's check takes LANES (models.serial) configurations at once, one a SIMD lane (first
+# batches of 4 or 8, doubling to 16, found the same paths 8-16 % and 8 % later on 140 MBM
+# problems, batches of 32 no sooner: benchmarks/RESULTS.md).
 
 
 @kernel
@@ -138,18 +137,11 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
 @kernel(inline="always")
 def _lanes_point(frames: FloatArray, k: int, p: FloatArray, x: FloatArray, y: FloatArray,
                  z: FloatArray, lanes: int) -> None:  # fmt: skip
-    """(x, y, z)[j] = the point p (3,) fixed to joint frame k in lane j's frames (frames
-    (n, 12, LANES): :func:`~kinopt.models.serial.frame_point` lane by lane)."""
+    """(x, y, z)[j] = the point p (3,) fixed to joint frame k in lane j's frames
+    (:func:`~kinopt.models.serial.lane_point`, lane by lane)."""
     p0, p1, p2 = p[0], p[1], p[2]
-    if k < 0:
-        for j in range(lanes):
-            x[j], y[j], z[j] = p0, p1, p2
-        return
-    f = frames[k]
     for j in range(lanes):
-        x[j] = f[9, j] + f[0, j] * p0 + f[1, j] * p1 + f[2, j] * p2
-        y[j] = f[10, j] + f[3, j] * p0 + f[4, j] * p1 + f[5, j] * p2
-        z[j] = f[11, j] + f[6, j] * p0 + f[7, j] * p1 + f[8, j] * p2
+        x[j], y[j], z[j] = lane_point(frames, k, j, p0, p1, p2)
 
 
 @kernel(inline="always")
@@ -289,13 +281,13 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     """The vargs of :func:`chain_valid`, :func:`chain_lanes_valid` and
     :func:`chain_rrt_connect` for the bodies' kernel data ``free`` (built with margin 0):
     fk_frames, types, free, then buffers (world centers (S, 3), group flags (G,), LANES
-    lanes of frames (n, 12, LANES), every sphere's lanes (S, LANES) x 3, a batch of
+    lanes of frames (n * 12 * LANES,), every sphere's lanes (S, LANES) x 3, a batch of
     configurations (LANES, n), every group's bounding-sphere centre in each lane
     (G, LANES) x 3, and over the lanes (G, 4))."""
     spheres, n = bodies.radii.shape[0], bodies.chain.fk_data[1].shape[0]
     groups = len(bodies.links)
     return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
-            np.zeros(groups, dtype=np.bool_), np.empty((n, 12, LANES)),
+            np.zeros(groups, dtype=np.bool_), np.empty(n * 12 * LANES),
             *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)),
             *(np.empty((groups, LANES)) for _ in range(3)), np.empty((groups, 4)))  # fmt: skip
 
