@@ -135,53 +135,64 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
 
 
 @kernel(inline="always")
-def _lanes_point(frames: FloatArray, k: int, p: FloatArray, x: FloatArray, y: FloatArray,
-                 z: FloatArray, lanes: int) -> None:  # fmt: skip
-    """(x, y, z)[j] = the point p (3,) fixed to joint frame k in lane j's frames
-    (:func:`~kinopt.models.serial.lane_point`, lane by lane)."""
-    p0, p1, p2 = p[0], p[1], p[2]
-    for j in range(lanes):
-        x[j], y[j], z[j] = lane_point(frames, k, j, p0, p1, p2)
+def _at(row: int, j: int) -> Any:
+    """The index row LANES + j of lane j in a flat array of LANES-long rows, unsigned (as
+    :func:`~kinopt.models.serial.lane_at`: so that the loops over the lanes run in SIMD).
+    Point i of such an array has its x, y, z in rows 3i, 3i + 1, 3i + 2."""
+    return uint64(row * LANES + j)
 
 
 @kernel(inline="always")
-def _lanes_within(x: FloatArray, y: FloatArray, z: FloatArray, u: FloatArray, v: FloatArray,
-                  w: FloatArray, lim: float, lanes: int) -> int:  # fmt: skip
-    """How many lanes j have (x, y, z)[j] within lim of (u, v, w)[j]."""
+def _lanes_point(frames: FloatArray, k: int, p: FloatArray, out: FloatArray, i: int,
+                 lanes: int) -> None:  # fmt: skip
+    """Point i of ``out`` (:func:`_at`) = the point p (3,) fixed to joint frame k, in every
+    lane's frames (:func:`~kinopt.models.serial.lane_point`)."""
+    p0, p1, p2 = p[0], p[1], p[2]
+    for j in range(lanes):
+        out[_at(3 * i, j)], out[_at(3 * i + 1, j)], out[_at(3 * i + 2, j)] = lane_point(
+            frames, k, j, p0, p1, p2)  # fmt: skip
+
+
+@kernel(inline="always")
+def _lanes_within(a: FloatArray, i: int, b: FloatArray, e: int, lim: float,
+                  lanes: int) -> int:  # fmt: skip
+    """How many lanes j have point i of ``a`` within lim of point e of ``b`` (:func:`_at`)."""
     count = 0
     lim2 = lim * lim
     for j in range(lanes):
-        count += (x[j] - u[j]) ** 2 + (y[j] - v[j]) ** 2 + (z[j] - w[j]) ** 2 <= lim2
+        count += ((a[_at(3 * i, j)] - b[_at(3 * e, j)]) ** 2
+                  + (a[_at(3 * i + 1, j)] - b[_at(3 * e + 1, j)]) ** 2
+                  + (a[_at(3 * i + 2, j)] - b[_at(3 * e + 2, j)]) ** 2 <= lim2)  # fmt: skip
     return count
 
 
 @kernel(inline="always")
-def _lanes_near_point(x: FloatArray, y: FloatArray, z: FloatArray, c: FloatArray, lim: float,
-                      lanes: int) -> int:  # fmt: skip
-    """How many lanes j have (x, y, z)[j] within lim of the point c (3,)."""
+def _lanes_near_point(a: FloatArray, i: int, c: FloatArray, lim: float, lanes: int) -> int:
+    """How many lanes j have point i of ``a`` (:func:`_at`) within lim of the point c (3,)."""
     count = 0
     lim2 = lim * lim
     c0, c1, c2 = c[0], c[1], c[2]
     for j in range(lanes):
-        count += (x[j] - c0) ** 2 + (y[j] - c1) ** 2 + (z[j] - c2) ** 2 <= lim2
+        count += ((a[_at(3 * i, j)] - c0) ** 2 + (a[_at(3 * i + 1, j)] - c1) ** 2
+                  + (a[_at(3 * i + 2, j)] - c2) ** 2 <= lim2)  # fmt: skip
     return count
 
 
 @kernel(inline="always")
-def _batch_bounds(frames: FloatArray, gframe: np.ndarray, bounds: FloatArray, gx: FloatArray,
-                  gy: FloatArray, gz: FloatArray, gbound: FloatArray,
-                  lanes: int) -> None:  # fmt: skip
-    """Each group's bounding-sphere centre in every lane into gx, gy, gz (G, LANES), and one
-    sphere holding the group's bounding spheres of all lanes into gbound (G, 4): the centre
-    of their box, its half diagonal plus the group's radius."""
+def _batch_bounds(frames: FloatArray, gframe: np.ndarray, bounds: FloatArray,
+                  glanes: FloatArray, gbound: FloatArray, lanes: int) -> None:  # fmt: skip
+    """Each group's bounding-sphere centre in every lane into point g of ``glanes``
+    (:func:`_at`), and one sphere holding the group's bounding spheres of all lanes into
+    gbound (G, 4): the centre of their box, its half diagonal plus the group's radius."""
     for g in range(bounds.shape[0]):
-        _lanes_point(frames, gframe[g], bounds[g], gx[g], gy[g], gz[g], lanes)
-        lo0, lo1, lo2 = gx[g, 0], gy[g, 0], gz[g, 0]
+        _lanes_point(frames, gframe[g], bounds[g], glanes, g, lanes)
+        lo0, lo1, lo2 = glanes[_at(3 * g, 0)], glanes[_at(3 * g + 1, 0)], glanes[_at(3 * g + 2, 0)]
         hi0, hi1, hi2 = lo0, lo1, lo2
         for j in range(1, lanes):
-            lo0, hi0 = min(lo0, gx[g, j]), max(hi0, gx[g, j])
-            lo1, hi1 = min(lo1, gy[g, j]), max(hi1, gy[g, j])
-            lo2, hi2 = min(lo2, gz[g, j]), max(hi2, gz[g, j])
+            x, y, z = glanes[_at(3 * g, j)], glanes[_at(3 * g + 1, j)], glanes[_at(3 * g + 2, j)]
+            lo0, hi0 = min(lo0, x), max(hi0, x)
+            lo1, hi1 = min(lo1, y), max(hi1, y)
+            lo2, hi2 = min(lo2, z), max(hi2, z)
         gbound[g, 0] = 0.5 * (lo0 + hi0)
         gbound[g, 1] = 0.5 * (lo1 + hi1)
         gbound[g, 2] = 0.5 * (lo2 + hi2)
@@ -200,24 +211,22 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     a group (or pair) is first tested once for the whole batch, by a sphere holding its
     bounding spheres in every lane (:func:`_batch_bounds`). vargs = :func:`validity_args`."""
     fk_frames, types, coll, _world, placed = vargs[:5]
-    frames, px, py, pz = vargs[5:9]
-    gx, gy, gz, gbound = vargs[10:14]
+    frames, slanes, glanes, gbound = vargs[5], vargs[6], vargs[8], vargs[9]
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
     order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
     lanes = qs.shape[0]
     serial_frames_lanes(fk_frames, types, qs, frames)
-    _batch_bounds(frames, gframe, bounds, gx, gy, gz, gbound, lanes)
+    _batch_bounds(frames, gframe, bounds, glanes, gbound, lanes)
     for i in range(moving.shape[0] - 1, -1, -1):  # (tip first: where contacts come first)
         grp = moving[i]
         k = gframe[grp]
-        x, y, z = gx[grp], gy[grp], gz[grp]
         for o in range(obstacles.shape[0]):
             if _group_far(obstacles, obounds, o, gbound[grp, 0], gbound[grp, 1],
                           gbound[grp, 2], gbound[grp, 3], CONTACT):  # fmt: skip
                 continue  # (every lane's bounding sphere)
             reach = bounds[grp, 3] + CONTACT
-            if _lanes_near_point(x, y, z, obounds[o], reach + obounds[o, 3], lanes) == 0:
+            if _lanes_near_point(glanes, grp, obounds[o], reach + obounds[o, 3], lanes) == 0:
                 continue  # (the obstacle's bounding sphere, in every lane)
             if obstacle_near_count(obstacles, o, frames, k, bounds[grp, 0], bounds[grp, 1],
                                    bounds[grp, 2], reach, lanes) == 0:  # fmt: skip
@@ -252,8 +261,8 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
             ma, mb = ma | la, mb | lb
         if proven:
             continue  # (the pair's table, in every lane)
-        if _lanes_within(gx[ga], gy[ga], gz[ga], gx[gb], gy[gb], gz[gb],
-                         bounds[ga, 3] + bounds[gb, 3] + CONTACT, lanes) == 0:  # fmt: skip
+        if _lanes_within(glanes, ga, glanes, gb, bounds[ga, 3] + bounds[gb, 3] + CONTACT,
+                         lanes) == 0:  # fmt: skip
             continue
         for g, mask in ((ga, ma), (gb, mb)):
             if placed[g]:
@@ -261,18 +270,18 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
             placed[g] = mask == ALL  # (a mask's spheres only: not flagged, as place_masked)
             for s in range(gspan[g, 0], gspan[g, 1]):
                 if in_mask(mask, s - gspan[g, 0]):
-                    _lanes_point(frames, gframe[g], centers[s], px[s], py[s], pz[s], lanes)
+                    _lanes_point(frames, gframe[g], centers[s], slanes, s, lanes)
         for s in range(gspan[ga, 0], gspan[ga, 1]):
             if not in_mask(ma, s - gspan[ga, 0]):
                 continue  # (the pair's table: farther than the masks' reach, in every lane)
-            if _lanes_within(px[s], py[s], pz[s], gx[gb], gy[gb], gz[gb],
-                             radii[s] + bounds[gb, 3] + CONTACT, lanes) == 0:  # fmt: skip
+            if _lanes_within(slanes, s, glanes, gb, radii[s] + bounds[gb, 3] + CONTACT,
+                             lanes) == 0:  # fmt: skip
                 continue  # farther than contact from all of group b, in every lane
             for e in range(gspan[gb, 0], gspan[gb, 1]):
                 if not in_mask(mb, e - gspan[gb, 0]):
                     continue
-                if _lanes_within(px[s], py[s], pz[s], px[e], py[e], pz[e],
-                                 radii[s] + radii[e] + CONTACT, lanes) > 0:  # fmt: skip
+                if _lanes_within(slanes, s, slanes, e, radii[s] + radii[e] + CONTACT,
+                                 lanes) > 0:  # fmt: skip
                     return False
     return True
 
@@ -280,16 +289,17 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
 def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]:
     """The vargs of :func:`chain_valid`, :func:`chain_lanes_valid` and
     :func:`chain_rrt_connect` for the bodies' kernel data ``free`` (built with margin 0):
-    fk_frames, types, free, then buffers (world centers (S, 3), group flags (G,), LANES
-    lanes of frames (n * 12 * LANES,), every sphere's lanes (S, LANES) x 3, a batch of
-    configurations (LANES, n), every group's bounding-sphere centre in each lane
-    (G, LANES) x 3, and over the lanes (G, 4))."""
+    fk_frames, types, free, then buffers: world centers (S, 3), group flags (G,), LANES
+    lanes of frames (n * 12 * LANES,: :func:`~kinopt.models.serial.serial_frames_lanes`),
+    every sphere's centre in each lane (S points of :func:`_at`), a batch of configurations
+    (LANES, n), every group's bounding-sphere centre in each lane (G points of :func:`_at`),
+    and over the lanes (G, 4)."""
     spheres, n = bodies.radii.shape[0], bodies.chain.fk_data[1].shape[0]
     groups = len(bodies.links)
     return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
             np.zeros(groups, dtype=np.bool_), np.empty(n * 12 * LANES),
-            *(np.empty((spheres, LANES)) for _ in range(3)), np.empty((LANES, n)),
-            *(np.empty((groups, LANES)) for _ in range(3)), np.empty((groups, 4)))  # fmt: skip
+            np.empty(3 * spheres * LANES), np.empty((LANES, n)), np.empty(3 * groups * LANES),
+            np.empty((groups, 4)))  # fmt: skip
 
 
 @kernel
@@ -339,7 +349,7 @@ def chain_edge_free(vargs: Any, a: FloatArray, b: FloatArray, resolution: float,
     :func:`chain_lanes_valid` (a 1.5 rad edge at 0.05 rad is two). ``buf`` is unused (the
     batch lives in vargs)."""
     m, steps = _edge_steps(a, b, resolution)
-    batch = vargs[9]
+    batch = vargs[7]
     for done in range(0, m, LANES):
         size = min(LANES, m - done)
         for j in range(size):
