@@ -200,6 +200,22 @@ def _batch_bounds(frames: FloatArray, gframe: np.ndarray, bounds: FloatArray,
         gbound[g, 3] = half + bounds[g, 3]
 
 
+@kernel(inline="always")
+def _groups_near(gbound: FloatArray, obounds: FloatArray, reach: float,
+                 near: np.ndarray) -> None:  # fmt: skip
+    """near[g O + o] = whether group g's sphere over the batch (gbound) comes within
+    ``reach`` of obstacle o's bounding sphere (O obstacles): every pair's first test of
+    :func:`~kinopt.collision.bodies._group_far` at once, a loop of loads, squares and one
+    store that runs in SIMD."""
+    count = obounds.shape[0]
+    for g in range(gbound.shape[0]):
+        b0, b1, b2, radius = gbound[g, 0], gbound[g, 1], gbound[g, 2], gbound[g, 3]
+        for o in range(count):
+            d0, d1, d2 = b0 - obounds[o, 0], b1 - obounds[o, 1], b2 - obounds[o, 2]
+            lim = (radius + reach) + obounds[o, 3]
+            near[uint64(g * count + o)] = d0 * d0 + d1 * d1 + d2 * d2 <= lim * lim
+
+
 @kernel
 def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     """:func:`chain_valid` for a batch: True where every configuration of qs (W, n),
@@ -211,19 +227,22 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     a group (or pair) is first tested once for the whole batch, by a sphere holding its
     bounding spheres in every lane (:func:`_batch_bounds`). vargs = :func:`validity_args`."""
     fk_frames, types, coll, _world, placed = vargs[:5]
-    frames, slanes, glanes, gbound = vargs[5], vargs[6], vargs[8], vargs[9]
+    frames, slanes, glanes, gbound, near = vargs[5], vargs[6], vargs[8], vargs[9], vargs[10]
     (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
      obounds) = coll[:11]  # fmt: skip
     order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
     lanes = qs.shape[0]
     serial_frames_lanes(fk_frames, types, qs, frames)
     _batch_bounds(frames, gframe, bounds, glanes, gbound, lanes)
+    count = obstacles.shape[0]
+    _groups_near(gbound, obounds, CONTACT, near)
     for i in range(moving.shape[0] - 1, -1, -1):  # (tip first: where contacts come first)
         grp = moving[i]
         k = gframe[grp]
-        for o in range(obstacles.shape[0]):
-            if _group_far(obstacles, obounds, o, gbound[grp, 0], gbound[grp, 1],
-                          gbound[grp, 2], gbound[grp, 3], CONTACT):  # fmt: skip
+        for o in range(count):
+            if not near[uint64(grp * count + o)] or obstacle_clear(
+                    obstacles, o, gbound[grp, 0], gbound[grp, 1], gbound[grp, 2],
+                    gbound[grp, 3] + CONTACT):  # fmt: skip
                 continue  # (every lane's bounding sphere)
             reach = bounds[grp, 3] + CONTACT
             if _lanes_near_point(glanes, grp, obounds[o], reach + obounds[o, 3], lanes) == 0:
@@ -293,13 +312,13 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     lanes of frames (n * 12 * LANES,: :func:`~kinopt.models.serial.serial_frames_lanes`),
     every sphere's centre in each lane (S points of :func:`_at`), a batch of configurations
     (LANES, n), every group's bounding-sphere centre in each lane (G points of :func:`_at`),
-    and over the lanes (G, 4)."""
+    and over the lanes (G, 4), and whether each group is near each obstacle (G O,))."""
     spheres, n = bodies.radii.shape[0], bodies.chain.fk_data[1].shape[0]
     groups = len(bodies.links)
     return (*bodies.chain.fk_data, free, np.empty((spheres, 3)),
             np.zeros(groups, dtype=np.bool_), np.empty(n * 12 * LANES),
             np.empty(3 * spheres * LANES), np.empty((LANES, n)), np.empty(3 * groups * LANES),
-            np.empty((groups, 4)))  # fmt: skip
+            np.empty((groups, 4)), np.empty(groups * free[8].shape[0], dtype=np.bool_))  # fmt: skip
 
 
 @kernel
