@@ -269,9 +269,12 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
         if ((gbound[ga, 0] - gbound[gb, 0]) ** 2 + (gbound[ga, 1] - gbound[gb, 1]) ** 2
                 + (gbound[ga, 2] - gbound[gb, 2]) ** 2 > lim * lim):  # fmt: skip
             continue  # (every lane's bounding spheres)
-        proven = True
-        ma, mb = uint64(0), uint64(0)  # (the lanes' masks together)
-        for j in range(lanes):
+        if _lanes_within(glanes, ga, glanes, gb, bounds[ga, 3] + bounds[gb, 3] + CONTACT,
+                         lanes) == 0:  # fmt: skip
+            continue  # (the groups' bounding spheres, in every lane)
+        proven = ptab[t, 0] != 0  # (a pair without a table: every sphere, in every lane)
+        ma, mb = (uint64(0), uint64(0)) if proven else (ALL, ALL)  # (the lanes' masks together)
+        for j in range(lanes if proven else 0):
             cell = pair_cell(qs[j], ptab, t)
             if cell >= 0 and pvals[cell] > CONTACT:
                 continue
@@ -280,9 +283,6 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
             ma, mb = ma | la, mb | lb
         if proven:
             continue  # (the pair's table, in every lane)
-        if _lanes_within(glanes, ga, glanes, gb, bounds[ga, 3] + bounds[gb, 3] + CONTACT,
-                         lanes) == 0:  # fmt: skip
-            continue
         for g, mask in ((ga, ma), (gb, mb)):
             if placed[g]:
                 continue
