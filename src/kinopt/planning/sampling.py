@@ -13,9 +13,8 @@ refuted by its first few checks. For a chain they go in batches (:func:`chain_ed
 :func:`chain_lanes_valid` runs the validity check's tests over up to ``LANES``
 configurations at once (VAMP's idea: an edge's configurations share their near obstacles
 and pairs, and the loops over them run in SIMD lanes); it says what :func:`chain_valid`
-says of each (tested), and on
-MotionBenchMaker finds the same paths about a fifth faster (a quarter with the
-shortcuts). The path found is then shortened by random shortcuts (two points of it joined
+says of each (tested). Its loops over the lanes index flat arrays with unsigned indices
+(:func:`~kinopt.models.serial.lane_at`), so that LLVM vectorizes them. The path found is then shortened by random shortcuts (two points of it joined
 by a free straight edge).
 
 The validity check is the sphere model's (every sphere clear of every obstacle and of every
@@ -206,7 +205,7 @@ def _groups_near(gbound: FloatArray, obounds: FloatArray, reach: float,
     """near[g O + o] = whether group g's sphere over the batch (gbound) comes within
     ``reach`` of obstacle o's bounding sphere (O obstacles): every pair's first test of
     :func:`~kinopt.collision.bodies._group_far` at once, a loop of loads, squares and one
-    store that runs in SIMD."""
+    store, with no branch (before: a test and a branch for each pair in turn)."""
     count = obounds.shape[0]
     for g in range(gbound.shape[0]):
         b0, b1, b2, radius = gbound[g, 0], gbound[g, 1], gbound[g, 2], gbound[g, 3]
