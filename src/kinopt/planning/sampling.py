@@ -14,8 +14,8 @@ refuted by its first few checks. For a chain they go in batches (:func:`chain_ed
 configurations at once (VAMP's idea: an edge's configurations share their near obstacles
 and pairs, and the loops over them run in SIMD lanes); it says what :func:`chain_valid`
 says of each (tested). Its loops over the lanes index flat arrays with unsigned indices
-(:func:`~kinopt.models.serial.lane_at`), so that LLVM vectorizes them. The path found is then shortened by random shortcuts (two points of it joined
-by a free straight edge).
+(:func:`~kinopt.models.serial.lane_at`), so that LLVM vectorizes them. The path found is
+then shortened by random shortcuts (two points of it joined by a free straight edge).
 
 The validity check is the sphere model's (every sphere clear of every obstacle and of every
 checked pair; each link's bounding sphere first, then its clusters', so far links cost
