@@ -205,7 +205,7 @@ def _groups_near(gbound: FloatArray, obounds: FloatArray, reach: float,
     """near[g O + o] = whether group g's sphere over the batch (gbound) comes within
     ``reach`` of obstacle o's bounding sphere (O obstacles): every pair's first test of
     :func:`~kinopt.collision.bodies._group_far` at once, a loop of loads, squares and one
-    store, with no branch (before: a test and a branch for each pair in turn)."""
+    store, with no branch."""
     count = obounds.shape[0]
     for g in range(gbound.shape[0]):
         b0, b1, b2, radius = gbound[g, 0], gbound[g, 1], gbound[g, 2], gbound[g, 3]
@@ -308,7 +308,7 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
     """The vargs of :func:`chain_valid`, :func:`chain_lanes_valid` and
     :func:`chain_rrt_connect` for the bodies' kernel data ``free`` (built with margin 0):
     fk_frames, types, free, then buffers: world centers (S, 3), group flags (G,), LANES
-    lanes of frames (n * 12 * LANES,: :func:`~kinopt.models.serial.serial_frames_lanes`),
+    lanes of frames (n * 12 * LANES,) as :func:`~kinopt.models.serial.serial_frames_lanes`,
     every sphere's centre in each lane (S points of :func:`_at`), a batch of configurations
     (LANES, n), every group's bounding-sphere centre in each lane (G points of :func:`_at`),
     and over the lanes (G, 4), and whether each group is near each obstacle (G O,))."""
