@@ -15,6 +15,9 @@ optimizers called with a caller's function (:func:`kinopt.optimize.bfgs.bfgs`,
 :func:`kinopt.optimize.entries.entry_points`) are therefore compiled once per process and
 function; kinopt's own callbacks reach their optimizers through cached module-level
 entries that name them as globals (``motion_bfgs``, ``chain_path_solve``, ``motion_sqp``).
+An entry that hands such a global on to a kernel that is not inlined wraps it in
+:func:`kinopt._intrinsics.static` (else Numba passes the function's Python object by its
+address, and the entry's machine code cannot be cached).
 
 Budgets measure solving, not compiling: :func:`solve_clock` is ``time.perf_counter`` less
 the seconds this process spent loading or compiling kernels (the time Numba's compiler

@@ -23,12 +23,12 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from kinopt._intrinsics import monotonic_ns
+from kinopt._intrinsics import monotonic_ns, static
 from kinopt._jit import kernel
 from kinopt._random import mix_values, uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.ik.seeds import SeedTable, nearest_seeds
-from kinopt.optimize._dense import half_sq_norm_and_gradient
+from kinopt.optimize._dense import copy_into, copy_rows, half_sq_norm_and_gradient
 from kinopt.optimize.bfgs import BFGSParams, bfgs_kernel, unbounded_step
 from kinopt.optimize.lm import LMParams, LMWork, lm_kernel, lm_workspace
 from kinopt.status import (
@@ -45,8 +45,6 @@ from kinopt.status import (
 __all__ = [
     "BAD_START",
     "BAD_TARGET",
-    "METHOD_BFGS",
-    "METHOD_LM",
     "Bounds",
     "Outcome",
     "RestartParams",
@@ -58,8 +56,6 @@ __all__ = [
     "wrap_into_limits",
 ]
 
-METHOD_BFGS = 0
-METHOD_LM = 1
 # Codes the driver returns instead of a Status when the input itself is bad (the Python
 # layer then raises a KinoptError naming it).
 BAD_TARGET = -1
@@ -111,18 +107,19 @@ class RestartParams(NamedTuple):
 
 
 class SolveParams(NamedTuple):
-    """Everything the driver is told besides the problem: method and the optimizers' records.
+    """Everything the driver is told besides the problem: the optimizers' records.
 
     first: the LM record of the first attempt (from q0; it may carry an early probe);
     lm: that of every other attempt; polish: that of the polishing continuation (no stall
-    test, r_target = polish).
+    test, r_target = polish); bfgs: the BFGS record where the attempts run BFGS, None where
+    they run LM. The two are different Numba types, so an LM solve compiles without BFGS
+    (the ``is None`` tests are decided when the driver is compiled).
     """
 
-    method: int
     first: LMParams
     lm: LMParams
     polish: LMParams
-    bfgs: BFGSParams
+    bfgs: BFGSParams | None
     restart: RestartParams
 
 
@@ -201,7 +198,7 @@ def budget_spent(code: int, attempts: int, max_attempts: int) -> int:
     return code
 
 
-@kernel(inline="always")
+@kernel
 def _attempt(
     residual: Any,
     objective: Any,
@@ -210,6 +207,7 @@ def _attempt(
     x0: FloatArray,
     bounds: Bounds,
     params: SolveParams,
+    bfgs: BFGSParams | None,
     lm: LMParams,
     history: FloatArray,
     work: LMWork,
@@ -225,9 +223,9 @@ def _attempt(
     """
     n = x0.shape[0]
     lower, upper = bounds.lower, bounds.upper
-    if params.method == METHOD_BFGS:
+    if bfgs is not None:
         q, f, _g, nit, nfev, code = bfgs_kernel(
-            objective, unbounded_step, args, x0, params.bfgs, history
+            objective, static(unbounded_step), args, x0, bfgs, history
         )
     else:
         q, f, _g, nit, nfev, code = lm_kernel(
@@ -238,7 +236,7 @@ def _attempt(
     for i in range(n):
         if not (lower[i] <= q[i] <= upper[i]):
             inside = False
-    if not inside and params.method == METHOD_BFGS:
+    if not inside and bfgs is not None:
         clipped = np.empty(n)
         for i in range(n):
             clipped[i] = min(max(q[i], lower[i]), upper[i])
@@ -251,7 +249,7 @@ def _attempt(
     return q, f, nit, nfev, code, inside
 
 
-@kernel(inline="always")
+@kernel
 def drive(
     residual: Any,
     objective: Any,
@@ -307,13 +305,13 @@ def drive(
                 nearest = np.empty(restart.table_seeds, dtype=np.int64)
                 n_nearest = nearest_seeds(table, features, restart.table_seeds, nearest)
             if attempts <= n_nearest:
-                x0[:] = table.configs[nearest[attempts - 1]]
+                copy_into(x0, table.configs[nearest[attempts - 1]])
             else:
                 state = uniform_fill(state, bounds.sample_lo, bounds.sample_hi, x0)
         rows = history if attempts == 0 else spare
         lm = params.first if attempts == 0 else params.lm
         q, f, nit, nfev, code, inside = _attempt(
-            residual, objective, args, m, x0, bounds, params, lm, rows, work
+            residual, objective, args, m, x0, bounds, params, params.bfgs, lm, rows, work
         )
         attempts += 1
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
@@ -335,7 +333,7 @@ def drive(
             or (accepted and not best_accepted)
             or (inside == best_inside and accepted == best_accepted and error < best_error)
         ):
-            best_q[:] = q
+            copy_into(best_q, q)
             best_accepted = accepted
             best_inside = inside
             best_error = error
@@ -343,7 +341,7 @@ def drive(
             best_nfev = nfev
             best_code = code
             if attempts > 1:
-                history[: nit + 1] = spare[: nit + 1]
+                copy_rows(history, 0, spare, 0, nit + 1)
         if best_accepted:
             break
     if best_inside and best_error <= thresholds.accept and best_error > thresholds.polish:
@@ -357,9 +355,9 @@ def drive(
         error = np.sqrt(2.0 * f) if np.isfinite(f) else np.inf
         best_nfev += nfev
         if error < best_error and best_nit + nit + 1 <= history.shape[0]:
-            history[best_nit + 1 : best_nit + nit + 1] = spare[1 : nit + 1]
+            copy_rows(history, best_nit + 1, spare, 1, nit)
             best_nit += nit
-            best_q[:] = q
+            copy_into(best_q, q)
             best_error = error
             settle_angles(best_q, bounds)
     # Re-evaluate at the returned q, independently of the optimizer's bookkeeping.

@@ -17,7 +17,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from kinopt._intrinsics import monotonic_ns
+from kinopt._intrinsics import monotonic_ns, static
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
@@ -129,7 +129,8 @@ def _planar(
     )
     args = (lengths, target)
     return drive(
-        planar_residual, planar_objective, planar_errors, no_repair, args, 2, q0, target,
+        static(planar_residual), static(planar_objective), static(planar_errors), static(no_repair),
+        args, 2, q0, target,
         bounds, th, params, table, history,
     )  # fmt: skip
 
@@ -209,7 +210,8 @@ def _chain(
     features = np.empty(12 if m == 6 else 3)
     pose_features(target, weight, m, features)
     return drive(
-        chain_residual, chain_objective, chain_errors, no_repair, args, m, q0, features,
+        static(chain_residual), static(chain_objective), static(chain_errors), static(no_repair),
+        args, m, q0, features,
         bounds, thresholds, params, table, history,
     )  # fmt: skip
 
@@ -301,7 +303,7 @@ def _pose_first_params(params: SolveParams) -> SolveParams:
     r = params.restart
     restart = RestartParams(min(r.pose_first, r.max_attempts - 1), r.timeout_ns, r.seed,
                             r.table_seeds, 0)  # fmt: skip
-    return SolveParams(params.method, params.first, params.lm, params.polish, params.bfgs,
+    return SolveParams(params.first, params.lm, params.polish, params.bfgs,
                        restart)  # fmt: skip
 
 
@@ -315,7 +317,7 @@ def _after_pose_first(params: SolveParams, first: Outcome, began_ns: int) -> Sol
     if timeout > 0:
         timeout = max(1, timeout - (monotonic_ns() - began_ns))
     restart = RestartParams(r.max_attempts - first.attempts, timeout, r.seed, r.table_seeds, 0)
-    return SolveParams(params.method, params.first, params.lm, params.polish, params.bfgs,
+    return SolveParams(params.first, params.lm, params.polish, params.bfgs,
                        restart)  # fmt: skip
 
 
@@ -364,7 +366,8 @@ def _clear_solve(
     first = Outcome(q0.copy(), 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0.0)
     if params.restart.pose_first > 0 and params.restart.max_attempts > 1:
         first = drive(
-            plain_residual, plain_objective, plain_errors, no_repair, args[0], m, q0, features,
+            static(plain_residual), static(plain_objective), static(plain_errors),
+            static(no_repair), args[0], m, q0, features,
             bounds, thresholds, _pose_first_params(params), table, history,
         )  # fmt: skip
         if first.status_code == CODE_CONVERGED:
@@ -376,7 +379,8 @@ def _clear_solve(
             start = first.q
         params = _after_pose_first(params, first, began)
     o = drive(
-        residual, objective, errors, repair, args, m + rows, start, features, bounds,
+        static(residual), static(objective), static(errors), static(repair), args, m + rows,
+        start, features, bounds,
         thresholds, params, table, history,
     )  # fmt: skip
     o = _collision_status(o, nearest(o.q, args, r, jac), floats[0],

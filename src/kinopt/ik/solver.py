@@ -34,8 +34,6 @@ from kinopt.errors import KinoptError
 from kinopt.ik.driver import (
     BAD_START,
     BAD_TARGET,
-    METHOD_BFGS,
-    METHOD_LM,
     Bounds,
     Outcome,
     RestartParams,
@@ -59,10 +57,9 @@ from kinopt.optimize.lm import LMOptions, LMParams
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
 Method = Literal["lm", "bfgs", "sqp", "ipm", "analytic", "auto"]
-# sqp / ipm run kinopt.ik.constrained, analytic / auto kinopt.analytic first (the driver's
-# records are built with LM's code).
-_METHODS = {"lm": METHOD_LM, "bfgs": METHOD_BFGS, "sqp": METHOD_LM, "ipm": METHOD_LM,
-            "analytic": METHOD_LM, "auto": METHOD_LM}  # fmt: skip
+# sqp / ipm run kinopt.ik.constrained, analytic / auto kinopt.analytic first (their
+# driver records are LM's); only "bfgs" runs BFGS attempts.
+_METHODS = ("lm", "bfgs", "sqp", "ipm", "analytic", "auto")
 
 # Stationarity test of the IK solves: tiny, so that a degenerate minimum (a target on the
 # workspace boundary, where the gradient vanishes like error^(3/2)) is iterated down to the
@@ -260,8 +257,7 @@ class IKSolver:
             raise KinoptError(
                 f"model must be a kinopt model (PlanarArm, SerialChain), got {type(model).__name__}"
             )
-        code = _METHODS.get(method, -1)
-        if code < 0:
+        if method not in _METHODS:
             raise KinoptError(f"method must be one of {tuple(_METHODS)}, got {method!r}")
         kind = model.target_kind(orientation)
         weight = as_positive_float(orientation_weight, "orientation_weight")
@@ -311,8 +307,8 @@ class IKSolver:
             else kind._replace(stall_window=max(kind.stall_window, COLLISION_STALL_WINDOW))
         )
         self._params = self._solve_params(
-            code, stall_kind, polish, max_iter, lm_options, bfgs_options, restarts, timeout, seed,
-            table_seeds,
+            method == "bfgs", stall_kind, polish, max_iter, lm_options, bfgs_options, restarts,
+            timeout, seed, table_seeds,
         )  # fmt: skip
         lo, hi = model.sample_box()
         self._bounds = Bounds(model.lower, model.upper, model.wrap, lo, hi)
@@ -323,7 +319,8 @@ class IKSolver:
         else:
             self._table = self._clear_table(table_size)
         p = self._params
-        self._rows = max(p.lm.max_iter, p.bfgs.max_iter) + p.polish.max_iter + 1
+        local_iter = p.lm.max_iter if p.bfgs is None else max(p.lm.max_iter, p.bfgs.max_iter)
+        self._rows = local_iter + p.polish.max_iter + 1
         self._spec = (method, tol, rotation_tol)
         self._start = model.default_start() if self.bodies is None else self._clear_start()
         self._start.setflags(write=False)
@@ -527,7 +524,7 @@ class IKSolver:
 
     @staticmethod
     def _solve_params(
-        code: int,
+        bfgs_attempts: bool,
         kind: TargetKind,
         polish: float,
         max_iter: int | None,
@@ -564,7 +561,7 @@ class IKSolver:
             table_seeds,
             POSE_FIRST,
         )
-        return SolveParams(code, first, lm, polish_lm, bfgs, restart)
+        return SolveParams(first, lm, polish_lm, bfgs if bfgs_attempts else None, restart)
 
     # --- one target ------------------------------------------------------------------------
     def _target(self, target: Any) -> FloatArray:

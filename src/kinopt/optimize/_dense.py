@@ -115,3 +115,23 @@ def half_sq_norm_and_gradient(r: FloatArray, jac: FloatArray, g: FloatArray) -> 
             t += jac[i, k] * r[i]
         g[k] = t
     return 0.5 * f
+
+
+@kernel
+def copy_into(dst: FloatArray, src: FloatArray) -> None:
+    """dst[i] = src[i] for every i of the (k,) vector src (dst at least as long).
+
+    The slice assignment ``dst[:] = src`` compiles NumPy's broadcasting checks and the
+    formatting of their error message, about 0.7 s of a first run's compiling per use.
+    """
+    for i in range(src.shape[0]):
+        dst[i] = src[i]
+
+
+@kernel
+def copy_rows(dst: FloatArray, at: int, src: FloatArray, start: int, count: int) -> None:
+    """dst[at + k, :] = src[start + k, :] for k < count (2-D arrays of equal width), as
+    plain loops (see :func:`copy_into`)."""
+    for k in range(count):
+        for j in range(src.shape[1]):
+            dst[at + k, j] = src[start + k, j]

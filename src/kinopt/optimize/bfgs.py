@@ -29,7 +29,7 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
-from kinopt.optimize._dense import dot
+from kinopt.optimize._dense import copy_into, dot
 from kinopt.optimize.linesearch import (
     LS_NON_FINITE,
     LS_OK,
@@ -116,7 +116,7 @@ class BFGSOptions:
         )
 
 
-@kernel(inline="always")
+@kernel
 def bfgs_kernel(
     fun: Any,
     step_limit: Any,
@@ -212,8 +212,8 @@ def bfgs_kernel(
             for i in range(n):
                 for j in range(n):
                     h[i, j] += coef * p[i] * p[j] - rho * (hy[i] * p[j] + p[i] * hy[j])
-        x[:] = x_new
-        g[:] = g_new
+        copy_into(x, x_new)
+        copy_into(g, g_new)
         f = f_new
         gnorm = np.sqrt(dot(g, g))
         nit += 1
@@ -285,9 +285,10 @@ def run_bfgs(
 
         @kernel
         def my_bfgs(args, x0, params, history):
-            return bfgs_kernel(my_fun, unbounded_step, args, x0, params, history)
+            return bfgs_kernel(static(my_fun), static(unbounded_step), args, x0, params, history)
 
-    (cached, since no function reaches it as an argument: :mod:`kinopt._jit`).
+    (cached, since no function reaches it as an argument, and the functions it hands on go
+    through :func:`kinopt._intrinsics.static`: :mod:`kinopt._jit`).
     """
     opts = options or BFGSOptions()
     x = as_vector(x0, "x0")

@@ -106,7 +106,7 @@ class WolfeOptions:
         return WolfeParams(float(self.c1), float(self.c2), int(self.max_eval))
 
 
-@kernel(inline="always")
+@kernel
 def _phi(
     fun: Any,
     args: Any,
@@ -142,7 +142,7 @@ def _cubic_min(a: float, fa: float, da: float, b: float, fb: float, db: float) -
     return b - (b - a) * (db + d2 - d1) / denom
 
 
-@kernel(inline="always")
+@kernel
 def wolfe_search(
     fun: Any,
     args: Any,

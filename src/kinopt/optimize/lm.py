@@ -38,7 +38,7 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_bounds, as_int, as_vector
 from kinopt.errors import KinoptError
-from kinopt.optimize._dense import cholesky_solve, dot
+from kinopt.optimize._dense import cholesky_solve, copy_into, dot
 from kinopt.optimize.result import History, OptimizeResult, history_buffer, record
 from kinopt.status import (
     CODE_CONVERGED,
@@ -214,7 +214,7 @@ def _gradient_and_free_set(
     return np.sqrt(total)
 
 
-@kernel(inline="always")
+@kernel
 def lm_kernel(
     res: Any,
     args: Any,
@@ -240,7 +240,7 @@ def lm_kernel(
     n = x0.shape[0]
     x, x_t, r, r_t, jac, jac_t = work.x, work.x_t, work.r, work.r_t, work.jac, work.jac_t
     g, delta, a, rhs, w, free = work.g, work.delta, work.a, work.rhs, work.w, work.free
-    x[:] = x0
+    copy_into(x, x0)
     res(x, args, r, jac)
     nfev = 1
     f = 0.5 * dot(r, r)

@@ -42,6 +42,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from kinopt._intrinsics import static
 from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float, as_vector
 from kinopt.collision.bodies import (
@@ -189,7 +190,7 @@ def motion_step_limit(phi: FloatArray, p: FloatArray, args: Any) -> float:
 def motion_bfgs(args: Any, x0: FloatArray, params: BFGSParams, history: FloatArray) -> Any:
     """BFGS on :func:`motion_merit`, each line search capped by :func:`motion_step_limit`
     (the cached entry of :func:`~kinopt.optimize.bfgs.run_bfgs`)."""
-    return bfgs_kernel(motion_merit, motion_step_limit, args, x0, params, history)
+    return bfgs_kernel(static(motion_merit), static(motion_step_limit), args, x0, params, history)
 
 
 @kernel
