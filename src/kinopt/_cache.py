@@ -39,6 +39,36 @@ def _cache_folders() -> list[Path]:
     return [d / "__pycache__" for d in folders]
 
 
+def warm_marker(group: str) -> Path | None:
+    """The file that says a :mod:`kinopt.warmup` group was compiled from today's sources
+    (it holds their stamp), in the package's cache folder; None where there is none."""
+    folders = _cache_folders()
+    return folders[0] / f"kinopt-warm-{group}.stamp" if folders else None
+
+
+def is_warm(group: str) -> bool:
+    """True if ``group``'s marker holds the stamp of today's sources."""
+    try:
+        marker = warm_marker(group)
+        return marker is not None and marker.is_file() and marker.read_text() == _stamp()
+    except OSError:
+        return False
+
+
+def mark_warm(group: str) -> None:
+    """Write ``group``'s marker (never raises: a read-only cache just stays unmarked)."""
+    try:
+        marker = warm_marker(group)
+        if marker is None:
+            return
+        marker.parent.mkdir(parents=True, exist_ok=True)
+        tmp = marker.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(_stamp())
+        tmp.replace(marker)
+    except OSError:
+        pass
+
+
 def refresh_numba_cache() -> bool:
     """Remove kinopt's Numba cache files if any source changed since they were written.
 

@@ -40,7 +40,15 @@ from numba import njit, types
 from numba.core import event
 from numba.core.caching import FunctionCache
 
-__all__ = ["KernelCache", "compile_seconds", "holds_function", "kernel", "say", "solve_clock"]
+__all__ = [
+    "KernelCache",
+    "compile_seconds",
+    "holds_function",
+    "kernel",
+    "quiet_compiling",
+    "say",
+    "solve_clock",
+]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -172,8 +180,15 @@ class _FirstCompile(event.Listener):
 
 
 _compiler_time = _CompilerTime()
+_first_compile = _FirstCompile()
 event.register("numba:compiler_lock", _compiler_time)
-event.register("numba:compile", _FirstCompile())
+event.register("numba:compile", _first_compile)
+
+
+def quiet_compiling() -> None:
+    """This process no longer says that it compiles (a :mod:`kinopt.warmup` worker, whose
+    caller reports for it)."""
+    _first_compile.said = True
 
 
 def _compile_seconds(now: float) -> float:

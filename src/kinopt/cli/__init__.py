@@ -10,7 +10,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from kinopt.cli import batch, demo, ik, mpc, plan, reach, solve, track, view
+from kinopt.cli import batch, demo, ik, mpc, plan, reach, solve, track, view, warmup
 from kinopt.cli._args import join_negative_values, parse_list, parse_number
 from kinopt.errors import KinoptError
 
@@ -22,8 +22,9 @@ kinopt: robot-arm inverse kinematics and motion planning as non-convex optimizat
 Solve IK for planar arms and URDF chains (ik, batch, track, reach), task stacks with strict
 priorities on whole robots (solve), plan minimum-energy motions (plan) and run a receding-
 horizon controller against a moving target (mpc), pose robots in a live browser viewer
-(view); `kinopt demo` replays the seed write-up and writes its figures. Each command has
---help; --json prints machine-readable results."""
+(view); `kinopt demo` replays the seed write-up and writes its figures; `kinopt warmup`
+compiles the kernels ahead, on every core. Each command has --help; --json prints
+machine-readable results."""
 
 EPILOG = """\
 examples:
@@ -51,7 +52,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"kinopt {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (ik, plan, batch, track, reach, solve, mpc, view, demo):
+    for module in (ik, plan, batch, track, reach, solve, mpc, view, demo, warmup):
         module.add_parser(sub)
     return parser
 

@@ -4,4 +4,5 @@ import sys
 
 from kinopt.cli import main
 
-sys.exit(main())
+if __name__ == "__main__":  # (not when kinopt.warmup's spawned workers import it)
+    sys.exit(main())

@@ -42,8 +42,10 @@ def run(args: argparse.Namespace) -> int:
         save_figure,
     )
     from kinopt.viz.spatial import plot_solution_basins
+    from kinopt.warmup import warmup
 
     out = Path(args.out)
+    warmup(["analytic-ik", "planar-ik", "motion"])  # (on every core, first run only)
     arm = demo.seed_arm()
     print("kinopt demo: the seed's story, recomputed\n")
     print(
