@@ -1,6 +1,11 @@
 """First run and later runs: does a new process load every kernel from the cache?
 
     python benchmarks/bench_first_run.py            # --runs 20 (about 10 minutes on 2 cores)
+    python benchmarks/bench_first_run.py --cold     # each first command from an empty cache
+
+``--cold`` runs a new user's first commands each on an empty cache of its own: ``kinopt ik``
+on the Panda URDF (example-robot-data), the headline plan, ``kinopt demo`` and ``kinopt
+warmup`` (every group), and reports their wall times.
 
 On an empty Numba cache of its own (a fresh ``NUMBA_CACHE_DIR``, so the package's cache is
 left alone), it runs the README's headline plan with its defaults as a new user's first
@@ -26,6 +31,7 @@ from pathlib import Path
 PLAN = ["plan", "--lengths", "3,2,2", "--start", "pi/2,pi/2,pi/2", "--target", "2,1",
         "--stages", "20", "--limits", "-3pi/4,3pi/4", "--json"]  # fmt: skip
 DEMO = ["demo"]
+WARMUP = ["warmup"]
 KINOPT = str(Path(sys.executable).parent / "kinopt")  # the console script a user runs
 
 
@@ -50,10 +56,38 @@ def run(command: list[str], env: dict[str, str], cwd: Path) -> dict[str, object]
     return row
 
 
+def _panda_ik() -> list[str]:
+    sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
+    from robots import CHAINS, urdf_path
+
+    _, base, tip = CHAINS["panda"]
+    return ["ik", "--urdf", str(urdf_path("panda")), "--base", base, "--tip", tip,
+            "--position", "0.4,0.1,0.5", "--wxyz", "0,1,0,0"]  # fmt: skip
+
+
+def cold() -> None:
+    """Each first command on an empty cache of its own."""
+    print("| first command, empty cache | wall [s] | exit | said it compiles |")
+    print("|---|---|---|---|")
+    for name, command in (("kinopt ik --urdf panda.urdf ...", _panda_ik()),
+                          ("kinopt plan (headline)", PLAN), ("kinopt demo", DEMO),
+                          ("kinopt warmup (all groups)", WARMUP)):  # fmt: skip
+        with tempfile.TemporaryDirectory() as tmp:
+            cwd = Path(tmp)
+            env = dict(os.environ, NUMBA_CACHE_DIR=str(cwd / "numba-cache"))
+            r = run(command, env, cwd)
+        print(f"| {name} | {r['seconds']} | {r['rc']} | {'yes' if r['compiled'] else 'no'} |",
+              flush=True)  # fmt: skip
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=20, help="processes after the two cold ones")
+    parser.add_argument("--cold", action="store_true", help="only the first commands, each cold")
     args = parser.parse_args()
+    if args.cold:
+        cold()
+        return
     with tempfile.TemporaryDirectory() as tmp:
         cwd = Path(tmp)
         env = dict(os.environ, NUMBA_CACHE_DIR=str(cwd / "numba-cache"))

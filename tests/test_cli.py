@@ -65,10 +65,8 @@ def test_ik_unreachable_exits_1(capsys) -> None:
             ["ik", "--lengths", "1,1", "--target", "1,0", "--lower", "1", "--upper", "0"],
             "lower must be <= upper",
         ),
-        (
-            ["ik", "--lengths", "1,1", "--target", "1,0", "--plot", "out.gif"],
-            "plot file must end in",
-        ),
+        (["demo", "--out", "/proc/kinopt-nope"],
+         "--out '/proc/kinopt-nope' cannot be made a folder"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(argv, match, capsys, tmp_path, monkeypatch) -> None:
@@ -86,10 +84,35 @@ def test_argparse_errors_exit_2(capsys) -> None:
     assert "needs --lengths and --target" in capsys.readouterr().err
 
 
-def test_ik_plot_writes_a_png(tmp_path: Path) -> None:
+def test_ik_plot_writes_a_png_and_says_where(tmp_path: Path, capsys) -> None:
     out = tmp_path / "arm.png"
     assert main(["ik", "--lengths", "2,1", "--target", "1,1", "--plot", str(out)]) == 0
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert f"kinopt: wrote {out}" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("argv", "match"),
+    [
+        (["ik", "--lengths", "1,1", "--target", "9,9", "--plot", "out.xyz"],
+         "--plot: must end in .png"),
+        (["ik", "--lengths", "1,1", "--target", "1,0", "--plot", "out.gif"],
+         "--plot: must end in .png"),
+        (["plan", "--lengths", "1,1", "--start", "0,0", "--target", "1,0", "--animate", "a.mp4"],
+         "--animate: must end in .gif"),
+        (["mpc", "--lengths", "1,1", "--gif", "run.png"], "--gif: must end in .gif"),
+        (["reach", "--lengths", "1,1", "--plot", "map"], "--plot: must end in .png"),
+        (["solve", "stack.toml", "--plot", "robot.jpg"], "--plot: must end in .png"),
+        (["track", "--lengths", "1,1", "--plot", "t.txt"], "--plot: must end in .png"),
+    ],
+)  # fmt: skip
+def test_a_picture_name_is_refused_before_any_solve(argv, match, capsys) -> None:
+    """The file name's suffix is checked as the arguments are read (exit 2), not after a
+    solve that may take seconds (the targets here are never even read)."""
+    with pytest.raises(SystemExit) as info:
+        main(argv)
+    assert info.value.code == 2
+    assert match in capsys.readouterr().err
 
 
 def test_demo_writes_its_figures(tmp_path: Path, capsys) -> None:

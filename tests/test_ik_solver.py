@@ -51,9 +51,11 @@ def test_solve_ik_and_solve_ik_batch_are_the_solver_with_the_same_defaults(panda
 
 
 def test_a_success_is_polished_beyond_a_loose_tolerance(panda) -> None:
-    """tol is the acceptance threshold; after success the solve goes on to near 1e-12."""
+    """tol is the acceptance threshold; after success the solve goes on to near 1e-12.
+    (A count of restarts, not the default 5 ms, so that a loaded machine cannot end a
+    search early.)"""
     targets, starts = tracik_problem(panda, 60, seed=13)
-    loose = IKSolver(panda, tol=1e-5, rotation_tol=1e-4)
+    loose = IKSolver(panda, tol=1e-5, rotation_tol=1e-4, timeout=None, restarts=200)
     errors = [loose.solve(t, s) for t, s in zip(targets, starts, strict=True)]
     assert all(r.success for r in errors)
     assert max(r.position_error for r in errors) < 1e-11
@@ -91,15 +93,18 @@ def test_a_retry_from_another_start_explores_other_restarts(panda) -> None:
 
 
 def test_time_budget_ends_the_search_and_the_message_says_so(panda) -> None:
+    """A target out of reach with restarts unlimited: only the clock can end the search
+    (the test waits for it), and the status and message say it was the clock; with a count
+    of restarts, every one spent, the message does not."""
     far = pose([5.0, 0.0, 0.0])
-    solver = IKSolver(panda, timeout=0.02)
-    assert solver._params.restart.timeout_ns == 20_000_000
+    solver = IKSolver(panda, timeout=0.02)  # (restarts None: as many as the clock allows)
     res = solver.solve(far)
     assert not res.success and res.status is Status.TIME_BUDGET
     assert res.attempts >= 1 and "time budget ran out" in res.message
     assert "position error" in res.message  # what the best attempt lacks
     counted = IKSolver(panda, timeout=None, restarts=5).solve(far)  # every restart spent
     assert counted.status is Status.LOCAL_MINIMUM and counted.attempts == 6
+    assert "time budget" not in counted.message and "ran out" not in counted.message
 
 
 def test_the_result_is_lazy_but_complete(panda) -> None:

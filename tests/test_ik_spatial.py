@@ -73,10 +73,12 @@ def test_all_solutions_are_distinct_and_sorted_by_distance(panda: SerialChain, r
 
 
 def test_timeout_bounds_the_restarts(panda: SerialChain) -> None:
+    """Restarts unlimited and a target out of reach: the clock alone ends the search (the
+    test waits for it), and the status says so."""
     far = pose([5.0, 0.0, 0.0])  # outside the reach: never solved
-    res = kinopt.solve_ik(panda, far, restarts=10_000, timeout=0.05, method="lm")
+    res = kinopt.solve_ik(panda, far, restarts=None, timeout=0.05, method="lm")
     assert not res.success and res.status is Status.TIME_BUDGET
-    assert res.attempts < 10_000
+    assert res.attempts >= 2 and "time budget ran out" in res.message
 
 
 @pytest.mark.parametrize(

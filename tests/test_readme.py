@@ -1,4 +1,5 @@
-"""The README's self-contained Python examples run as written."""
+"""The README's Python examples run as written, every one; so do the documentation pages'
+self-contained ones."""
 
 from __future__ import annotations
 
@@ -7,17 +8,35 @@ from pathlib import Path
 
 import pytest
 
-README = Path(__file__).parents[1] / "README.md"
-BLOCKS = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
-# Blocks that need files or data the reader supplies (a URDF, target arrays, a cluster).
-SELF_CONTAINED = [b for b in BLOCKS if not re.search(r"\.urdf|targets|path:|panda|distributed", b)]
+ROOT = Path(__file__).parents[1]
+README = ROOT / "README.md"
+PAGES = sorted((ROOT / "docs").glob("*.md"))
 
 
-def test_the_readme_has_runnable_examples() -> None:
-    assert len(SELF_CONTAINED) >= 2
+def _blocks(path: Path) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", path.read_text(), flags=re.S)
 
 
-@pytest.mark.parametrize("block", SELF_CONTAINED, ids=lambda b: b.splitlines()[0][:40])
+README_BLOCKS = _blocks(README)
+# A page block that needs a file the reader supplies (a task file, a cluster) is left out.
+NEEDS_FILES = re.compile(r"[\"'][\w/.-]+\.(?:urdf|toml|npy|npz|yaml|json)[\"']|scheduler=")
+PAGE_BLOCKS = {p: [b for b in _blocks(p) if not NEEDS_FILES.search(b)] for p in PAGES}
+
+
+def test_the_readme_and_the_pages_have_runnable_examples() -> None:
+    assert len(README_BLOCKS) >= 3 and sum(map(len, PAGE_BLOCKS.values())) >= 8
+    assert len(README.read_text().splitlines()) <= 250
+
+
+@pytest.mark.parametrize("block", README_BLOCKS, ids=lambda b: b.splitlines()[3][:40])
 def test_readme_example_runs(block: str) -> None:
-    # Later blocks continue the first one's session, which imports numpy and kinopt.
-    exec(compile("import numpy as np\nimport kinopt\n" + block, str(README), "exec"), {})
+    exec(compile(block, str(README), "exec"), {})
+
+
+@pytest.mark.parametrize("page", [p for p in PAGES if PAGE_BLOCKS[p]], ids=lambda p: p.name)
+def test_a_pages_examples_run_in_order(page: Path) -> None:
+    """A page's blocks are one session: later blocks continue the earlier ones'."""
+    session: dict[str, object] = {}
+    exec("import numpy as np\nimport kinopt", session)
+    for block in PAGE_BLOCKS[page]:
+        exec(compile(block, str(page), "exec"), session)

@@ -185,5 +185,5 @@ def test_robot_bad_input() -> None:
         robot.com(bad)
     with pytest.raises(KinoptError, match=r"q must have shape \(36,\)"):
         robot.com(np.zeros(3))
-    with pytest.raises(KinoptError, match="could not parse the URDF"):
+    with pytest.raises(KinoptError, match="could not parse the URDF text as URDF"):
         Robot.from_urdf("<robot><link name='a'></robot>")

@@ -337,3 +337,17 @@ def test_a_moveit_mesh_becomes_a_mesh_obstacle(tmp_path) -> None:
 def test_bad_mesh_obstacles_are_named(obstacle, match) -> None:
     with pytest.raises(KinoptError, match=match):
         Scene([obstacle])
+
+
+@pytest.mark.parametrize("name", ["scene.json", "scene.yaml"])
+def test_a_binary_scene_file_is_refused_by_name(tmp_path, name: str) -> None:
+    path = tmp_path / name
+    path.write_bytes(bytes([0x7B, 0xCA, 0xFE, 0x00, 0xFF]))
+    with pytest.raises(KinoptError, match=rf"scene '.*{name}' is not a text file \(UTF-8\)"):
+        Scene.load(path)
+
+
+def test_a_box_turned_inside_out_is_refused() -> None:
+    mirror = [[1, 0, 0], [0, 1, 0], [0, 0, -1]]  # orthogonal, determinant -1
+    with pytest.raises(KinoptError, match=r"obstacles\[0\].rotation must be a 3x3 rotation"):
+        Scene([{"type": "box", "center": [0, 0, 0], "size": [1, 1, 1], "rotation": mirror}])

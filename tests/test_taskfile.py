@@ -173,3 +173,10 @@ def test_mpc_of_a_task_file_bad_input_exits_2(tmp_path, capsys, flags, match) ->
 def test_mpc_follow_needs_a_task_file(capsys) -> None:
     assert main(["mpc", "--lengths", "1,1", "--follow", "hand"]) == 2
     assert "--follow needs --tasks" in capsys.readouterr().err
+
+
+def test_a_binary_task_file_is_refused_by_name(tmp_path: Path) -> None:
+    path = tmp_path / "stack.toml"
+    path.write_bytes(b"\xff\xfe\x00urdf")
+    with pytest.raises(KinoptError, match=r"task file '.*stack.toml' is not a text file"):
+        load_task_file(path)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from robots import CHAINS, urdf_path
 
-from kinopt import KinoptError, SerialChain
+from kinopt import KinoptError, KinoptWarning, Robot, SerialChain
 
 
 def _chain(name: str) -> SerialChain:
@@ -43,7 +43,7 @@ def test_urdf_errors_are_clear() -> None:
     with pytest.raises(KinoptError, match="mimic joints are not supported"):
         SerialChain.from_urdf(MIMIC_URDF, base_link="a", tip_link="c")
     assert SerialChain.from_urdf(MIMIC_URDF, base_link="a", tip_link="b").n == 1
-    with pytest.raises(KinoptError, match="could not parse the URDF"):
+    with pytest.raises(KinoptError, match="could not parse the URDF text as URDF"):
         SerialChain.from_urdf("<robot><link name='a'></robot>", base_link="a", tip_link="a")
     with pytest.raises(KinoptError, match="existing file or URDF XML"):
         SerialChain.from_urdf("/no/such/file.urdf", base_link="a", tip_link="b")
@@ -61,3 +61,34 @@ def test_urdf_text_is_accepted_as_well_as_a_path() -> None:
     b = _chain("panda")
     q = np.linspace(-0.5, 0.5, 7)
     np.testing.assert_array_equal(a.fk(q), b.fk(q))
+
+
+def test_a_file_that_is_not_urdf_is_one_clear_error_and_nothing_else(tmp_path, capfd) -> None:
+    """yourdfpy logs the parse error and a retry before it fails: the error names the file
+    and the real fault, and nothing else reaches stderr."""
+    path = tmp_path / "notes.urdf"
+    path.write_text("hello world\n")
+    with pytest.raises(KinoptError, match=r"could not parse '.*notes.urdf' as URDF: Start tag"):
+        SerialChain.from_urdf(path, base_link="a", tip_link="b")
+    assert capfd.readouterr().err == ""
+
+
+LIMITLESS = """<robot name="r"><link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+<joint name="free" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+<joint name="half" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 1 0"/>
+  <limit upper="1.5" effort="1" velocity="1"/></joint>
+<joint name="spin" type="continuous"><parent link="c"/><child link="d"/><axis xyz="0 0 1"/></joint>
+</robot>"""
+
+
+def test_a_revolute_joint_without_limits_cannot_move_as_the_specification_says() -> None:
+    """The URDF specification (and Pinocchio) read a revolute joint's missing limit as 0:
+    such a joint has no range, and a warning names it; a continuous joint is unbounded."""
+    with pytest.warns(KinoptWarning, match=r"joint 'free' is revolute with no <limit>"):
+        chain = SerialChain.from_urdf(LIMITLESS, base_link="a", tip_link="d")
+    np.testing.assert_array_equal(chain.lower, [0.0, 0.0, -np.inf])
+    np.testing.assert_array_equal(chain.upper, [0.0, 1.5, np.inf])
+    with pytest.warns(KinoptWarning, match="a <limit> without lower"):
+        robot = Robot.from_urdf(LIMITLESS)
+    np.testing.assert_array_equal(robot.lower, chain.lower)
+    np.testing.assert_array_equal(robot.upper, chain.upper)

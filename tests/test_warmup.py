@@ -11,12 +11,12 @@ from pathlib import Path
 
 import pytest
 from numba.core import config
+from test_compile_cache import _private_cache
 
 import kinopt._cache as package_cache
 from kinopt.cli import main
 from kinopt.errors import KinoptError
 from kinopt.warmup import GROUPS, warmup
-from test_compile_cache import _private_cache
 
 COMPILES_OF_A_GROUP = textwrap.dedent(
     """

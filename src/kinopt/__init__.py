@@ -1,7 +1,7 @@
 """kinopt: robot-arm inverse kinematics and motion planning as non-convex optimization."""
 
 import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kernels load)
-from kinopt import tasks, viewer
+from kinopt import robots, tasks, viewer
 from kinopt.collision import ChainBodies, CollisionModel, PlanarBodies, Scene
 from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.errors import KinoptError, KinoptWarning
@@ -55,6 +55,7 @@ __all__ = [
     "pose",
     "quaternion_wxyz",
     "reachability_map",
+    "robots",
     "rotation_angle",
     "scripted_target",
     "simulate",

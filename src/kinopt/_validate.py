@@ -162,12 +162,23 @@ def as_target_array(targets: Any, shape: tuple[int, ...], want: str) -> FloatArr
     return arr
 
 
-def read_json(path: str | Path, what: str) -> Any:
-    """The JSON content of a file, or a KinoptError naming ``what`` and the file."""
+def read_text(path: str | Path, what: str) -> str:
+    """The text of a UTF-8 file, or a KinoptError naming ``what`` and the file (one that
+    cannot be read, or is not text)."""
     try:
-        return json.loads(Path(path).read_text())
+        return Path(path).read_text(encoding="utf-8")
     except OSError as exc:
         raise KinoptError(f"{what} {str(path)!r} cannot be read: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise KinoptError(f"{what} {str(path)!r} is not a text file (UTF-8): byte "
+                          f"{exc.start} is {exc.object[exc.start]:#04x}") from None  # fmt: skip
+
+
+def read_json(path: str | Path, what: str) -> Any:
+    """The JSON content of a file, or a KinoptError naming ``what`` and the file."""
+    text = read_text(path, what)
+    try:
+        return json.loads(text)
     except json.JSONDecodeError as exc:
         raise KinoptError(f"{what} {str(path)!r} is not JSON: {exc}") from None
 
@@ -176,9 +187,8 @@ def read_yaml(path: str | Path, what: str) -> Any:
     """The YAML content of a file, or a KinoptError naming ``what`` and the file."""
     import yaml
 
+    text = read_text(path, what)
     try:
-        return yaml.safe_load(Path(path).read_text())
-    except OSError as exc:
-        raise KinoptError(f"{what} {str(path)!r} cannot be read: {exc}") from None
+        return yaml.safe_load(text)
     except yaml.YAMLError as exc:
         raise KinoptError(f"{what} {str(path)!r} is not valid YAML: {exc}") from None

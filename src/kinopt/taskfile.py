@@ -40,7 +40,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt._validate import FloatArray, as_vector
+from kinopt._validate import FloatArray, as_vector, read_text
 from kinopt.errors import KinoptError
 from kinopt.models.robot import Robot
 from kinopt.pose import pose
@@ -137,10 +137,9 @@ def _task(robot: Robot, q0: FloatArray, table: Any, where: str) -> Task:
 def load_task_file(path: str | Path) -> TaskFile:
     """Read a task file (see the module text); errors are KinoptError naming the key."""
     path = Path(path)
+    text = read_text(path, "task file")
     try:
-        data = tomllib.loads(path.read_text())
-    except OSError as exc:
-        raise KinoptError(f"task file {str(path)!r} cannot be read: {exc.strerror}") from None
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise KinoptError(f"task file {str(path)!r} is not valid TOML: {exc}") from None
     unknown = sorted(set(data) - _TOP_KEYS)

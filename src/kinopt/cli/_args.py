@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import re
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -39,6 +40,27 @@ def parse_number(text: str) -> float:
             raise KinoptError(f"division by zero in {text!r}")
         value /= den
     return -value if m["sign"] == "-" else value
+
+
+def wrote(path: Any) -> None:
+    """Say on stderr where a file was written (stdout may be --json)."""
+    print(f"kinopt: wrote {path}", file=sys.stderr)
+
+
+def figure_file(text: str) -> str:
+    """An argparse type: a picture's file name, refused before any solve unless it ends in
+    .png, .svg or .pdf."""
+    if Path(text).suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise argparse.ArgumentTypeError(f"must end in .png, .svg or .pdf, got {text!r}")
+    return text
+
+
+def gif_file(text: str) -> str:
+    """An argparse type: an animation's file name, refused before any solve unless it ends
+    in .gif."""
+    if Path(text).suffix.lower() != ".gif":
+        raise argparse.ArgumentTypeError(f"must end in .gif, got {text!r}")
+    return text
 
 
 def parse_list(text: str, name: str, size: int | None = None) -> list[float]:

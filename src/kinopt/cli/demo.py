@@ -8,6 +8,8 @@ from typing import Any
 
 import numpy as np
 
+from kinopt.errors import KinoptError
+
 HELP = "replay the seed's story and write its figures"
 DESCRIPTION = """\
 Recompute every figure of the seed write-up (IK of the 4-link arm, the convexity
@@ -45,6 +47,10 @@ def run(args: argparse.Namespace) -> int:
     from kinopt.warmup import warmup
 
     out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise KinoptError(f"--out {args.out!r} cannot be made a folder: {exc.strerror}") from None
     warmup(["analytic-ik", "planar-ik", "motion"])  # (on every core, first run only)
     arm = demo.seed_arm()
     print("kinopt demo: the seed's story, recomputed\n")

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt.cli._args import add_scene_options, parse_list, scene_options
+from kinopt.cli._args import add_scene_options, figure_file, parse_list, scene_options, wrote
 from kinopt.errors import KinoptError
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
@@ -70,7 +70,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the random restarts")
     add_scene_options(p)
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.add_argument("--plot", metavar="FILE", help="save a drawing (.png/.svg/.pdf)")
+    p.add_argument(
+        "--plot", metavar="FILE", type=figure_file, help="save a drawing (.png/.svg/.pdf)"
+    )
     p.set_defaults(func=run)
 
 
@@ -108,6 +110,7 @@ def run(args: argparse.Namespace) -> int:
 
         fig = plot_arm(arm, res.q, target=target, q0=q0, scene=avoid.get("scene"))
         save_figure(fig, args.plot)
+        wrote(args.plot)
     return 0 if res.success else 1
 
 
@@ -139,6 +142,7 @@ def _urdf(args: argparse.Namespace, options: dict[str, Any]) -> int:
         else:
             fig = plot_chain(chain, res.q, target=target)
         save_figure(fig, args.plot)
+        wrote(args.plot)
     return 0 if res.success else 1
 
 

@@ -8,7 +8,15 @@ from typing import Any
 
 import numpy as np
 
-from kinopt.cli._args import add_model_options, is_planar, model_from_args, parse_list
+from kinopt.cli._args import (
+    add_model_options,
+    figure_file,
+    gif_file,
+    is_planar,
+    model_from_args,
+    parse_list,
+    wrote,
+)
 from kinopt.errors import KinoptError
 
 HELP = "model predictive control: follow a scripted target among a moving obstacle"
@@ -58,8 +66,12 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--margin", type=float, default=0.01, help="clearance kept [m]")
     p.add_argument("--time-budget", help="seconds per tick, or 'none' (default: the MPC's, "
                    "1.5 ms)")  # fmt: skip
-    p.add_argument("--plot", metavar="FILE", help="save the per-tick figures (PNG)")
-    p.add_argument("--gif", metavar="FILE", help="save an animation (GIF, every 5th tick)")
+    p.add_argument(
+        "--plot", metavar="FILE", type=figure_file, help="save the per-tick figures (PNG)"
+    )
+    p.add_argument(
+        "--gif", metavar="FILE", type=gif_file, help="save an animation (GIF, every 5th tick)"
+    )
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--save", metavar="FILE", help="save the run's configurations (.npz) for "
                    "`kinopt view --play`")  # fmt: skip
@@ -103,6 +115,7 @@ def run(args: argparse.Namespace) -> int:
         from kinopt.viz.mpc import animate_simulation
 
         animate_simulation(model, rec, args.gif, scene=scene_at, bodies=mpc._ik.bodies)
+        wrote(args.gif)
     bad = summary["limit_violations"] + summary["collisions"] + summary["safe_stops"]
     return 0 if bad == 0 else 1
 
@@ -139,11 +152,13 @@ def _report(args: argparse.Namespace, rec: Any, horizon: int) -> dict[str, float
         from kinopt.runfile import save_run
 
         save_run(args.save, rec.q, args.dt, f"MPC, {args.script}")
+        wrote(args.save)
     if args.plot:
         from kinopt.viz.mpc import plot_simulation
         from kinopt.viz.planar import save_figure
 
         save_figure(plot_simulation(rec, title=f"MPC, {args.script}"), args.plot)
+        wrote(args.plot)
     return summary
 
 

@@ -9,7 +9,14 @@ from typing import Any
 
 import numpy as np
 
-from kinopt.cli._args import add_scene_options, parse_list, scene_options
+from kinopt.cli._args import (
+    add_scene_options,
+    figure_file,
+    gif_file,
+    parse_list,
+    scene_options,
+    wrote,
+)
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain
@@ -72,14 +79,18 @@ def add_parser(sub: Any) -> None:
                    help="URDF chain: clearance between the robot's own links [m], at most "
                    "--margin (default 0: not touching)")  # fmt: skip
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
-    p.add_argument("--plot", metavar="FILE", help="save the joint paths (.png/.svg/.pdf)")
+    p.add_argument(
+        "--plot", metavar="FILE", type=figure_file, help="save the joint paths (.png/.svg/.pdf)"
+    )
     p.add_argument("--save", metavar="FILE", help="save the time-optimal trajectory (.npz) "
                    "for `kinopt view --play`")  # fmt: skip
     p.add_argument("--max-velocity", metavar="V", help="--save: joint velocity limits [rad/s], "
                    "one or per joint (default: the URDF's; planar: 1)")  # fmt: skip
     p.add_argument("--max-acceleration", metavar="A", help="--save: joint acceleration limits "
                    f"[rad/s^2] (default: the velocity limits / {ACCELERATION_TIME} s)")  # fmt: skip
-    p.add_argument("--animate", metavar="FILE.gif", help="save an animation of the motion")
+    p.add_argument(
+        "--animate", metavar="FILE.gif", type=gif_file, help="save an animation of the motion"
+    )
     p.set_defaults(func=run)
 
 
@@ -116,10 +127,12 @@ def run(args: argparse.Namespace) -> int:
         from kinopt.viz.planar import save_figure
 
         save_figure(plot_joint_paths(plan, limits), args.plot)
+        wrote(args.plot)
     if args.animate:
         from kinopt.viz.motion import animate_motion
 
         animate_motion(arm, plan, target, args.animate, scene=avoid.get("scene"))
+        wrote(args.animate)
     return 0 if plan.success else 1
 
 
@@ -206,10 +219,12 @@ def _run_chain(args: argparse.Namespace) -> int:
         from kinopt.viz.planar import save_figure
 
         save_figure(plot_joint_paths(plan, (chain.lower, chain.upper)), args.plot)
+        wrote(args.plot)
     if args.animate:
         from kinopt.collision import ChainBodies, Scene
         from kinopt.viz.collision import animate_path
 
         animate_path(ChainBodies.for_chain(chain), plan.path, avoid.get("scene", Scene()),
                      args.animate)  # fmt: skip
+        wrote(args.animate)
     return 0 if plan.success else 1

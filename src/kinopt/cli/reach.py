@@ -7,7 +7,15 @@ from typing import Any
 
 import numpy as np
 
-from kinopt.cli._args import add_model_options, is_planar, model_from_args, parse_list, parse_number
+from kinopt.cli._args import (
+    add_model_options,
+    figure_file,
+    is_planar,
+    model_from_args,
+    parse_list,
+    parse_number,
+    wrote,
+)
 from kinopt.errors import KinoptError
 
 HELP = "reachability map on a grid of targets"
@@ -33,7 +41,9 @@ def add_parser(sub: Any) -> None:
         "--quantity", choices=("success", "iterations", "manipulability"), default="success"
     )
     p.add_argument("--out", help="write the map arrays (.npz)")
-    p.add_argument("--plot", metavar="FILE", help="save the heatmap (.png/.svg/.pdf)")
+    p.add_argument(
+        "--plot", metavar="FILE", type=figure_file, help="save the heatmap (.png/.svg/.pdf)"
+    )
     p.set_defaults(func=run)
 
 
@@ -66,4 +76,5 @@ def run(args: argparse.Namespace) -> int:
         from kinopt.viz.planar import save_figure
 
         save_figure(plot_reach_map(m, args.quantity), args.plot)
+        wrote(args.plot)
     return 0

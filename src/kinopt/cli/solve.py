@@ -6,6 +6,8 @@ import argparse
 import json
 from typing import Any
 
+from kinopt.cli._args import figure_file, wrote
+
 HELP = "solve a stack of tasks with strict priorities (a TOML task file)"
 DESCRIPTION = """\
 Solve the task stack of a task file (robot, start, levels of tasks; see kinopt.taskfile)
@@ -21,7 +23,10 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("task_file", metavar="TASKS_FILE", help="TOML task file")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.add_argument("--plot", metavar="FILE", help="save the robot at its solution with targets")
+    p.add_argument(
+        "--plot", metavar="FILE", type=figure_file,
+        help="save the robot at its solution with targets (.png/.svg/.pdf)",
+    )
     p.add_argument(
         "--scene", metavar="FILE",
         help="scene of obstacles (JSON, or MoveIt YAML): a collision task (the robot's URDF "
@@ -63,4 +68,5 @@ def run(args: argparse.Namespace) -> int:
         tasks = [t for level in spec.levels for t in level]
         fig = plot_robot(spec.robot, res.q, tasks=tasks, errors=res.errors, title=res.message)
         fig.savefig(args.plot, dpi=110)
+        wrote(args.plot)
     return 0 if res.success else 1

@@ -7,7 +7,14 @@ from typing import Any
 
 import numpy as np
 
-from kinopt.cli._args import add_model_options, is_planar, model_from_args, parse_list
+from kinopt.cli._args import (
+    add_model_options,
+    figure_file,
+    is_planar,
+    model_from_args,
+    parse_list,
+    wrote,
+)
 
 HELP = "follow a Cartesian circle or figure eight, warm-started"
 DESCRIPTION = """\
@@ -28,7 +35,9 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--steps", type=int, default=500)
     p.add_argument("--q0", help="start configuration (default 0.6 rad each / the chain's middle)")
     p.add_argument("--max-step", type=float, default=None, help="bound on a joint's change [rad]")
-    p.add_argument("--plot", metavar="FILE", help="save the error and joint paths")
+    p.add_argument(
+        "--plot", metavar="FILE", type=figure_file, help="save the error and joint paths"
+    )
     p.add_argument("--save", metavar="FILE", help="save the configurations (.npz) for "
                    "`kinopt view --play` (0.01 s a step)")  # fmt: skip
     p.set_defaults(func=run)
@@ -74,6 +83,7 @@ def run(args: argparse.Namespace) -> int:
         from kinopt.runfile import save_run
 
         save_run(args.save, qs, 0.01, f"tracking a {args.path}")
+        wrote(args.save)
     if args.plot:
         from kinopt.viz.maps import plot_tracking
         from kinopt.viz.planar import save_figure
@@ -87,4 +97,5 @@ def run(args: argparse.Namespace) -> int:
             ),
             args.plot,
         )
+        wrote(args.plot)
     return 0 if tracker.lost == 0 else 1

@@ -14,8 +14,9 @@ HELP = "a live 3-D viewer in the browser: drag the target, the robot follows"
 DESCRIPTION = """\
 Serve a local page (http://127.0.0.1:PORT/ by default; nothing is fetched from the internet)
 that draws the robot with its visual meshes and a red target: drag the target's gizmo and
-every move is solved by IK, the robot following. Runs until Ctrl-C. Needs the `viewer` extra
-(pip install 'kinopt[viewer]').
+every move is solved by IK, the robot following. Runs until Ctrl-C. Needs tornado and
+pycollada (pip install tornado pycollada; the `viewer` extra: pip install 'kinopt[viewer]',
+or pip install -e '.[viewer]' in a clone).
 
   kinopt view --lengths 3,2,1,1
   kinopt view --lengths 3,2,1,1 --scene scene.json --margin 0.05

@@ -395,7 +395,7 @@ class Robot:
         (following their joint with its multiplier and offset). Planar and floating URDF
         joints are refused (use ``floating_base=True`` for a free root).
         """
-        from kinopt.models.urdf import load_urdf
+        from kinopt.models.urdf import joint_limits, load_urdf
 
         robot = load_urdf(source).robot
         children: dict[str, list[Any]] = {}
@@ -486,13 +486,9 @@ class Robot:
                 stack.append((child.child, child, k))
         lower, upper = [], []
         for j in actuated:
-            lim = j.limit
-            if j.type == "continuous" or lim is None:
-                lower.append(-np.inf)
-                upper.append(np.inf)
-            else:
-                lower.append(-np.inf if lim.lower is None else float(lim.lower))
-                upper.append(np.inf if lim.upper is None else float(lim.upper))
+            lo, hi = joint_limits(j)
+            lower.append(lo)
+            upper.append(hi)
         out = cls(
             frame_names=names,
             parents=parents,

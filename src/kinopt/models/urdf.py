@@ -3,17 +3,19 @@
 from __future__ import annotations
 
 import io
+import logging
+import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from kinopt.errors import KinoptError
+from kinopt.errors import KinoptError, KinoptWarning
 
 if TYPE_CHECKING:
     from kinopt.models.serial import SerialChain
 
-__all__ = ["chain_from_urdf", "load_urdf", "urdf_velocity_limits"]
+__all__ = ["chain_from_urdf", "joint_limits", "load_urdf", "urdf_velocity_limits"]
 
 
 def load_urdf(source: str | Path) -> Any:
@@ -27,6 +29,12 @@ def load_urdf(source: str | Path) -> Any:
             f"URDF source must be an existing file or URDF XML text, got {text[:80]!r}"
         )
     handle: Any = io.BytesIO(text.encode()) if is_xml else text
+    # yourdfpy logs a parse error and retries another way before it fails; its first log
+    # line names the real fault, so it goes into the error instead of onto stderr.
+    logger = logging.getLogger("yourdfpy")
+    said = _Said()
+    logger.addHandler(said)
+    propagate, logger.propagate = logger.propagate, False
     try:
         return yourdfpy.URDF.load(
             handle,
@@ -36,7 +44,23 @@ def load_urdf(source: str | Path) -> Any:
             load_collision_meshes=False,
         )
     except Exception as exc:  # yourdfpy/lxml raise many types for malformed input
-        raise KinoptError(f"could not parse the URDF: {type(exc).__name__}: {exc}") from exc
+        why = said.lines[0] if said.lines else f"{type(exc).__name__}: {exc}"
+        name = "the URDF text" if is_xml else repr(text)
+        raise KinoptError(f"could not parse {name} as URDF: {why}") from exc
+    finally:
+        logger.removeHandler(said)
+        logger.propagate = propagate
+
+
+class _Said(logging.Handler):
+    """Keeps the messages logged to it (yourdfpy's, while a URDF loads)."""
+
+    def __init__(self) -> None:
+        super().__init__(logging.WARNING)
+        self.lines: list[str] = []
+
+    def emit(self, record: logging.LogRecord) -> None:
+        self.lines.append(record.getMessage())
 
 
 def chain_from_urdf(
@@ -86,13 +110,7 @@ def chain_from_urdf(
         axes.append(axis)
         kinds.append(joint.type)
         names.append(joint.name)
-        limit = joint.limit
-        if joint.type == "continuous" or limit is None or limit.lower is None:
-            lo, hi = -np.inf, np.inf
-            if joint.type != "continuous" and limit is not None and limit.upper is not None:
-                hi = float(limit.upper)
-        else:
-            lo, hi = float(limit.lower), float(limit.upper if limit.upper is not None else np.inf)
+        lo, hi = joint_limits(joint)
         lower.append(lo)
         upper.append(hi)
     if not kinds:
@@ -111,6 +129,26 @@ def chain_from_urdf(
     if not (isinstance(source, str) and source.lstrip().startswith("<")):
         chain.urdf = Path(source)
     return chain
+
+
+def joint_limits(joint: Any) -> tuple[float, float]:
+    """The (lower, upper) position limits of a yourdfpy joint, as the URDF specification
+    reads them: +-inf for a continuous joint; for a revolute or prismatic joint, its
+    ``<limit>``'s lower and upper, each 0 where it is missing (the specification's default,
+    and Pinocchio's), so that such a joint cannot move; a KinoptWarning names it."""
+    if joint.type == "continuous":
+        return -np.inf, np.inf
+    limit = joint.limit
+    lo = None if limit is None else limit.lower
+    hi = None if limit is None else limit.upper
+    if lo is None or hi is None:
+        missing = "no <limit>" if limit is None else "a <limit> without " + " and ".join(
+            name for name, v in (("lower", lo), ("upper", hi)) if v is None)
+        message = (f"joint {joint.name!r} is {joint.type} with {missing}: the URDF "
+                   "specification makes a missing limit 0, so it cannot move there (declare "
+                   "the joint continuous if it turns freely)")  # fmt: skip
+        warnings.warn(message, KinoptWarning, stacklevel=3)
+    return float(lo or 0.0), float(hi or 0.0)
 
 
 def urdf_velocity_limits(urdf: Any, joint_names: Any) -> np.ndarray:

@@ -37,7 +37,13 @@ from kinopt.tasks.collision import CollisionTask
 from kinopt.tasks.frame import FrameTask
 from kinopt.viewer.geometry import Drawing, LinkMesh, drawing_of, obstacle_meshes
 
-__all__ = ["Viewer"]
+__all__ = ["VIEWER_NEEDS", "Viewer"]
+
+#: What the viewer needs and how to get it, from an install or from a clone.
+VIEWER_NEEDS = (
+    "the viewer needs tornado and pycollada: pip install tornado pycollada (the 'viewer' "
+    "extra: pip install 'kinopt[viewer]', or pip install -e '.[viewer]' in a clone)"
+)
 
 PAGE = """<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>kinopt viewer</title>
@@ -124,7 +130,7 @@ class Viewer:
         try:
             import tornado  # noqa: F401
         except ImportError:
-            raise KinoptError("the viewer needs tornado: pip install 'kinopt[viewer]'") from None
+            raise KinoptError(VIEWER_NEEDS) from None
         self.model = model
         self.drawing: Drawing = drawing_of(model)
         self.planar = isinstance(model, PlanarArm)

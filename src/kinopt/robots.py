@@ -1,0 +1,86 @@
+"""Robot files to start from: the URDFs of example-robot-data, by name.
+
+``pip install example-robot-data`` installs the URDFs and meshes of some forty robots, but no
+Python module to find them by (they sit under ``site-packages/cmeel.prefix/share/``). This
+module finds them::
+
+    kinopt.robots.path("panda")      # Path of panda.urdf
+    kinopt.robots.chain("ur5")       # the SerialChain from base_link to tool0
+    kinopt.robots.names()            # the names known here
+
+Each name gives a URDF file and, where it is an arm, the base and tip links of its chain.
+"""
+
+from __future__ import annotations
+
+from importlib import metadata
+from pathlib import Path
+from typing import NamedTuple
+
+from kinopt.errors import KinoptError
+from kinopt.models.serial import SerialChain
+
+__all__ = ["ROBOTS", "RobotFile", "chain", "directory", "names", "path"]
+
+
+class RobotFile(NamedTuple):
+    """A URDF of example-robot-data (relative to its ``robots/`` folder) and, for an arm,
+    the links its chain runs between (empty for a whole robot)."""
+
+    urdf: str
+    base_link: str = ""
+    tip_link: str = ""
+
+
+ROBOTS: dict[str, RobotFile] = {
+    "panda": RobotFile("panda_description/urdf/panda.urdf", "panda_link0", "panda_hand_tcp"),
+    "ur3": RobotFile("ur_description/urdf/ur3_robot.urdf", "base_link", "tool0"),
+    "ur5": RobotFile("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0"),
+    "ur10": RobotFile("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0"),
+    "kinova": RobotFile(
+        "kinova_description/robots/kinova.urdf", "j2s6s200_link_base", "j2s6s200_end_effector"
+    ),
+    "xarm7": RobotFile("xarm_description/urdf/xarm7.urdf", "link_base", "link_eef"),
+    "z1": RobotFile("z1_description/urdf/z1.urdf", "link00", "link06"),
+    "talos": RobotFile("talos_data/robots/talos_reduced.urdf"),
+    "g1": RobotFile("g1_description/urdf/g1_29dof_rev_1_0.urdf"),
+}
+
+_INSTALL = "pip install example-robot-data"
+
+
+def directory() -> Path:
+    """The ``robots/`` folder of the installed example-robot-data."""
+    try:
+        files = metadata.files("example-robot-data") or []
+    except metadata.PackageNotFoundError:
+        raise KinoptError(f"example-robot-data is not installed ({_INSTALL})") from None
+    for f in files:
+        if str(f).endswith("panda_description/urdf/panda.urdf"):
+            return Path(str(f.locate())).parents[2]
+    raise KinoptError(f"example-robot-data is installed without its URDF files ({_INSTALL})")
+
+
+def names() -> list[str]:
+    """The robot names :func:`path` knows."""
+    return list(ROBOTS)
+
+
+def _entry(name: str) -> RobotFile:
+    if name not in ROBOTS:
+        raise KinoptError(f"name must be one of {names()}, got {name!r}")
+    return ROBOTS[name]
+
+
+def path(name: str) -> Path:
+    """The URDF file of robot ``name`` (one of :func:`names`)."""
+    return directory() / _entry(name).urdf
+
+
+def chain(name: str) -> SerialChain:
+    """The arm ``name``'s :class:`~kinopt.SerialChain`, from its base link to its tip."""
+    entry = _entry(name)
+    if not entry.base_link:
+        raise KinoptError(f"{name!r} is a whole robot, not an arm: load it with "
+                          f"kinopt.Robot.from_urdf(kinopt.robots.path({name!r}))")  # fmt: skip
+    return SerialChain.from_urdf(path(name), base_link=entry.base_link, tip_link=entry.tip_link)
