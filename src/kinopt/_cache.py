@@ -2,10 +2,11 @@
 
 Numba keys a cached kernel on its own source file only, but a cached kernel holds the
 machine code of every kernel it calls (the optimizers inside the IK drivers' entries), so
-editing or upgrading one module can leave another module's cached machine code stale. At import we compare a stamp of every source
-file (name, size, mtime) with the one saved beside the cache; when it differs, kinopt's
-cache files are removed and Numba recompiles. Costs well under a millisecond. The cache
-is beside the sources (``__pycache__``), or under ``NUMBA_CACHE_DIR`` where that is set.
+editing or upgrading one module can leave another module's cached machine code stale. At
+import we compare a stamp of every source file (name, size, mtime) with the one saved beside
+the cache; when it differs, kinopt's cache files are removed and Numba recompiles. Costs
+well under a millisecond. The cache is beside the sources (``__pycache__``), or under
+``NUMBA_CACHE_DIR`` where that is set.
 """
 
 from __future__ import annotations

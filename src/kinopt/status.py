@@ -30,6 +30,14 @@ CODE_TIME_BUDGET = 12
 CODE_SAFE_STOP = 13
 
 
+# Codes a kernel returns instead of a Status when its input itself is bad. They are never a
+# result's status: the Python layer raises a KinoptError that names the argument.
+BAD_TARGET = -1  # the target is not finite, or not a rigid transform
+BAD_START = -2  # q0 is not finite, or outside the limits
+BAD_START_COLLISION = -3  # q0 is in collision (a distance < 0)
+BAD_SHAPE = -4  # the target is not (4, 4), or q0 not (n,) (the closed-form kernel)
+
+
 class Status(IntEnum):
     """Outcome of a solve; ``description`` reads as a message."""
 

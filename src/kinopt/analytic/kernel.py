@@ -85,14 +85,19 @@ from kinopt.analytic.vec3 import (
     sub,
     transpose,
 )  # fmt: skip
-from kinopt.ik.driver import BAD_START, BAD_TARGET
 from kinopt.models.serial import _rigid_defect
 from kinopt.optimize._dense import cholesky_solve
-from kinopt.status import CODE_CONVERGED, CODE_LIMITS_VIOLATED, CODE_UNREACHABLE
+from kinopt.status import (
+    BAD_SHAPE,
+    BAD_START,
+    BAD_TARGET,
+    CODE_CONVERGED,
+    CODE_LIMITS_VIOLATED,
+    CODE_UNREACHABLE,
+)
 
 __all__ = [
     "ACCURACY",
-    "BAD_SHAPE",
     "FAMILY_THREE_PARALLEL",
     "FAMILY_WRIST",
     "MAX_SOLUTIONS",
@@ -142,7 +147,6 @@ STEPS, WEIGHT, HELD_AT = 184, 185, 186  # a solver's settings (:func:`settings`)
 SIZE = 187
 # out's last row (RAW): count, cost, position error, rotation error, status (solve_kernel)
 RAW = MAX_SOLUTIONS
-BAD_SHAPE = -3  # a status beside BAD_TARGET and BAD_START: target not (4, 4), q0 not (n,)
 
 
 def pack(

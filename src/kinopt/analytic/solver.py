@@ -38,7 +38,7 @@ from kinopt.analytic.structure import (
 )
 from kinopt.analytic.three_parallel import POSITION_GENERAL, POSITION_MEETING
 from kinopt.errors import KinoptError
-from kinopt.ik.driver import BAD_START, BAD_TARGET
+from kinopt.status import BAD_START, BAD_TARGET
 
 __all__ = ["AnalyticIK"]
 

@@ -56,8 +56,6 @@ from kinopt.collision.bodies import (
 from kinopt.collision.pairtable import no_tables
 from kinopt.collision.scene import ROW
 from kinopt.ik.driver import (
-    BAD_START,
-    BAD_TARGET,
     Outcome,
     budget_spent,
     classify,
@@ -79,7 +77,13 @@ from kinopt.optimize.nlp import (
 )
 from kinopt.optimize.sqp import sqp_kernel
 from kinopt.pose import pose_features
-from kinopt.status import CODE_CONVERGED, CODE_IN_COLLISION, CODE_LOCAL_MINIMUM
+from kinopt.status import (
+    BAD_START,
+    BAD_TARGET,
+    CODE_CONVERGED,
+    CODE_IN_COLLISION,
+    CODE_LOCAL_MINIMUM,
+)
 
 if TYPE_CHECKING:
     from kinopt.ik.solver import IKSolver

@@ -32,6 +32,7 @@ from kinopt.optimize._dense import copy_into, copy_rows, half_sq_norm_and_gradie
 from kinopt.optimize.bfgs import BFGSParams, bfgs_kernel, unbounded_step
 from kinopt.optimize.lm import LMParams, LMWork, lm_kernel, lm_workspace
 from kinopt.status import (
+    BAD_START,
     CODE_CONVERGED,
     CODE_IN_COLLISION,
     CODE_INFEASIBLE,
@@ -43,8 +44,6 @@ from kinopt.status import (
 )
 
 __all__ = [
-    "BAD_START",
-    "BAD_TARGET",
     "Bounds",
     "Outcome",
     "RestartParams",
@@ -56,10 +55,6 @@ __all__ = [
     "wrap_into_limits",
 ]
 
-# Codes the driver returns instead of a Status when the input itself is bad (the Python
-# layer then raises a KinoptError naming it).
-BAD_TARGET = -1
-BAD_START = -2
 TWO_PI = 2.0 * np.pi
 # An attempt whose residual norm ends at most this far above success is handed to the
 # family's repair (see drive).

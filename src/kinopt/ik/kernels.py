@@ -27,7 +27,6 @@ from kinopt.collision.bodies import (
     planar_clearance_rows,
 )
 from kinopt.ik.driver import (
-    BAD_TARGET,
     Bounds,
     Outcome,
     RestartParams,
@@ -54,9 +53,15 @@ from kinopt.models.serial import (
 )
 from kinopt.optimize._dense import half_sq_norm_and_gradient
 from kinopt.pose import pose_features
-from kinopt.status import CODE_CONVERGED, CODE_IN_COLLISION, CODE_LOCAL_MINIMUM
+from kinopt.status import (
+    BAD_START_COLLISION,
+    BAD_TARGET,
+    CODE_CONVERGED,
+    CODE_IN_COLLISION,
+    CODE_LOCAL_MINIMUM,
+)
 
-__all__ = ["BAD_START_COLLISION", "FAMILIES", "BatchOut", "KernelFamily"]
+__all__ = ["FAMILIES", "BatchOut", "KernelFamily"]
 
 
 class BatchOut(NamedTuple):
@@ -285,10 +290,6 @@ def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
 # not converge. The target rows' attempts count among the solve's. Among 20
 # random spheres this answers about 82 % of Panda targets from random starts
 # (benchmarks/RESULTS.md).
-
-
-# Returned instead of a Status when q0 itself is in collision (a distance < 0).
-BAD_START_COLLISION = -3
 
 
 @kernel

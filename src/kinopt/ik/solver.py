@@ -27,20 +27,19 @@ import numpy as np
 
 from kinopt._intrinsics import HAS_CLOCK
 from kinopt._validate import FloatArray, as_int, as_positive_float
-from kinopt.analytic.kernel import BAD_SHAPE, MAX_SOLUTIONS, RAW, batch_kernel, settings
+from kinopt.analytic.kernel import MAX_SOLUTIONS, RAW, batch_kernel, settings
 from kinopt.analytic.kernel import solve_kernel as analytic_kernel
 from kinopt.analytic.solver import SEARCH_STEPS
 from kinopt.errors import KinoptError
 from kinopt.ik.driver import (
-    BAD_START,
-    BAD_TARGET,
     Bounds,
     Outcome,
     RestartParams,
     SolveParams,
     Thresholds,
 )
-from kinopt.ik.kernels import BAD_START_COLLISION, FAMILIES, BatchOut, KernelFamily
+from kinopt.ik.kernels import FAMILIES, BatchOut, KernelFamily
+from kinopt.status import BAD_SHAPE, BAD_START, BAD_START_COLLISION, BAD_TARGET
 
 if TYPE_CHECKING:
     from kinopt.collision import Scene
