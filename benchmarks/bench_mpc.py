@@ -132,9 +132,9 @@ def main() -> None:
         for j in range(k - 3, k):
             free.step((rec.q[j], rec.v[j]), [target((j + i + 1) * DT) for i in range(HORIZON)],
                       [crossing_sphere((j + i + 1) * DT) for i in range(HORIZON)])  # fmt: skip
-        warm.append(free.step((rec.q[k], rec.v[k]), preds, world).iterations)
+        warm.append(free.step((rec.q[k], rec.v[k]), preds, world).nit)
         free.reset()
-        cold.append(free.step((rec.q[k], rec.v[k]), preds, world).iterations)
+        cold.append(free.step((rec.q[k], rec.v[k]), preds, world).nit)
     print(f"Warm against cold (circle, {len(warm)} states, no time budget): mean iterations "
           f"{np.mean(warm):.2f} against {np.mean(cold):.2f} "
           f"({np.mean(cold) / np.mean(warm):.2f}x).")  # fmt: skip

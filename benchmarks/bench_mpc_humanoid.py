@@ -104,11 +104,11 @@ def main() -> None:
                 for j in range(k - 3, k):
                     free.step((rec.q[j], rec.v[j]), predicted(target, j, mpc))
                 a = time.perf_counter()
-                warm_it.append(free.step((rec.q[k], rec.v[k]), preds).iterations)
+                warm_it.append(free.step((rec.q[k], rec.v[k]), preds).nit)
                 warm_t.append(time.perf_counter() - a)
                 free.reset()
                 a = time.perf_counter()
-                cold_it.append(free.step((rec.q[k], rec.v[k]), preds).iterations)
+                cold_it.append(free.step((rec.q[k], rec.v[k]), preds).nit)
                 cold_t.append(time.perf_counter() - a)
             warm_lines.append(
                 f"- {name}: {len(warm_it)} states, mean iterations {np.mean(warm_it):.2f} warm "

@@ -25,7 +25,7 @@ import scipy
 from scipy.optimize import minimize
 
 import kinopt
-from kinopt.demo import DEMO_Q0, SEED_LENGTHS, SEED_TARGET
+from kinopt.seed.demo import DEMO_Q0, SEED_LENGTHS, SEED_TARGET
 
 TOL = 1e-9
 

@@ -137,7 +137,7 @@ def _rotvec(r: np.ndarray) -> np.ndarray:
 
 def dask_scaling(chain: kinopt.SerialChain, count: int) -> None:
     try:
-        from kinopt.distributed import local_client, solve_ik_distributed
+        from kinopt.ik.distributed import local_client, solve_ik_distributed
     except ImportError:
         print("dask not installed")
         return

@@ -449,7 +449,7 @@ def step_methods(count: int, sets: int) -> None:
         for target, q0 in cases:
             res = solver.solve({"hand": target}, q0)
             times.append(res.time)
-            its.append(res.iterations)
+            its.append(res.nit)
             ok += hand_ok(panda, res.q, target)
         print(f"| Panda, hand + level 2 | {method} | {count} | {100 * ok / count:.1f}% | "
               f"{stats(times)} | {np.median(its):.0f} |")  # fmt: skip
@@ -466,7 +466,7 @@ def step_methods(count: int, sets: int) -> None:
                     solver.solve(q0=start)  # load kernels
                 res = solver.solve(q0=start)
                 times.append(res.time)
-                its.append(res.iterations)
+                its.append(res.nit)
                 ok += all_met(res)
             print(f"| {name}, near (30 %) | {method} | {sets} | {100 * ok / sets:.1f}% | "
                   f"{stats(times)} | {np.median(its):.0f} |")  # fmt: skip

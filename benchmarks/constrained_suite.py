@@ -17,7 +17,7 @@ Families (100 problems):
   a reachable tip target, minimum energy over s = 5, 10 (5 each, among 2 circles, margin
   2 cm, clearances at every waypoint and stage middle), 20 and 50 stages (5 each, limits
   only; 50 stages = 500 variables); start: the arm at rest (phi = 0).
-- ``hs`` (10): the Hock-Schittkowski subset of kinopt.optimize.hock_schittkowski.
+- ``hs`` (10): the Hock-Schittkowski subset of hock_schittkowski.
 """
 
 from __future__ import annotations
@@ -31,11 +31,11 @@ import numpy as np
 
 import kinopt
 from kinopt.collision import PlanarBodies, Scene
-from kinopt.optimize.hock_schittkowski import HS_PROBLEMS
 from kinopt.optimize.nlp import ConstrainedProblem
 from kinopt.planning.motion import build_motion
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
+from hock_schittkowski import HS_PROBLEMS
 from robots import CHAINS, urdf_path
 
 DATA = Path(__file__).parent / "data" / "constrained_suite.json"

@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from numba import njit
+from testfunctions import booth, quadratic, rosenbrock
 
 from kinopt import KinoptError, Status
 from kinopt._jit import kernel
 from kinopt.optimize import BFGSOptions, WolfeOptions, bfgs, run_bfgs
 from kinopt.optimize.bfgs import bfgs_kernel, unbounded_step
-from kinopt.optimize.testfunctions import booth, quadratic, rosenbrock
 
 
 def _spd(rng: np.random.Generator, n: int, cond: float) -> np.ndarray:

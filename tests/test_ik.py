@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 
 import kinopt
 from kinopt import KinoptError, PlanarArm, Status, build_ik, solve_ik
-from kinopt.demo import DEMO_Q0, SEED_LENGTHS, SEED_TARGET, check_seed_theta, seed_ik
 from kinopt.optimize import BFGSOptions, WolfeOptions
+from kinopt.seed.demo import DEMO_Q0, SEED_LENGTHS, SEED_TARGET, check_seed_theta, seed_ik
 
 METHODS = ["bfgs", "lm"]
 

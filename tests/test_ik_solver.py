@@ -18,7 +18,7 @@ from kinopt import (
     solve_ik_batch,
 )
 from kinopt._random import mix_values
-from kinopt.optimize import LMOptions
+from kinopt.optimize import BFGSOptions, LMOptions
 
 
 @pytest.mark.parametrize("name", ["panda", "ur5"])
@@ -155,3 +155,15 @@ def test_without_a_compiled_clock_the_time_budget_becomes_a_count(monkeypatch) -
     solver = IKSolver(PlanarArm([1.0, 1.0]))
     assert solver._params.restart.max_attempts == solver_module.NO_CLOCK_RESTARTS + 1
     assert IKSolver(PlanarArm([1.0]), restarts=3)._params.restart.max_attempts == 4
+
+
+def test_an_optimizer_option_the_ik_would_override_is_refused(panda) -> None:
+    """gtol / r_target / f_target are the IK's to set (from tol): passing them, or max_iter
+    beside options that carry their own, is an error, never silently replaced."""
+    with pytest.raises(KinoptError, match=r"lm_options sets gtol=1e-06.*give tol"):
+        IKSolver(panda, lm_options=LMOptions(gtol=1e-6))
+    with pytest.raises(KinoptError, match=r"bfgs_options sets f_target=0.0"):
+        IKSolver(panda, method="bfgs", bfgs_options=BFGSOptions(f_target=0.0))
+    with pytest.raises(KinoptError, match="give max_iter, or the max_iter of lm_options"):
+        IKSolver(panda, max_iter=5, lm_options=LMOptions(max_iter=3))
+    assert IKSolver(panda, lm_options=LMOptions(max_iter=3))._params.lm.max_iter == 3

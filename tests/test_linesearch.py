@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from numba import njit
+from testfunctions import booth, quadratic, rosenbrock
 
-from kinopt import KinoptError
+from kinopt import KinoptError, Status
 from kinopt.optimize import WolfeOptions, line_search
-from kinopt.optimize.testfunctions import booth, quadratic, rosenbrock
 
 
 def assert_wolfe(fun, args, x, p, res, c1: float, c2: float) -> None:
@@ -60,7 +60,7 @@ def test_wolfe_conditions_hold_on_random_descent_directions(c1, c2, rng) -> None
 
 def test_not_a_descent_direction_is_reported() -> None:
     res = line_search(booth, [0.0, 0.0], [-1.0, -1.0])  # grad at 0 is (-34, -38): this ascends
-    assert not res.success
+    assert not res.success and res.status is Status.LINE_SEARCH_FAILED
     assert "not a descent direction" in res.message
     assert res.alpha == 0.0
 
@@ -83,6 +83,7 @@ def test_evaluation_limit_is_respected_and_reported() -> None:
     res = line_search(wavy, [0.0], [-1e6], options=WolfeOptions(max_eval=2))
     assert res.nfev <= 3  # the limit plus the evaluation at alpha = 0
     assert not res.success and "limit" in res.message
+    assert res.status is Status.MAX_ITER and res.to_dict()["status"] == "max_iter"
 
 
 @pytest.mark.parametrize(

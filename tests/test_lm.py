@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from testfunctions import rosenbrock_residual
 
 from kinopt import KinoptError, Status
 from kinopt.optimize import LMOptions, levenberg_marquardt
-from kinopt.optimize.testfunctions import rosenbrock_residual
 
 
 def test_lm_solves_rosenbrock_residual() -> None:

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from kinopt.collision import ChainBodies, Scene, pairtable
-from kinopt.collision.bodies import chain_clearance_constraints, chain_clearance_rows
+from kinopt.collision.bodies import chain_clearance_constraints, chain_clearance_rows, chain_reach
 from kinopt.collision.pairtable import (
     ALL,
     CAP,
@@ -23,7 +23,7 @@ from kinopt.collision.pairtable import (
     pair_segment_bound,
     pair_tables,
 )
-from kinopt.collision.swept import chain_nearest, chain_reach
+from kinopt.collision.swept import chain_nearest
 from kinopt.planning.path import chain_penalty
 from kinopt.planning.sampling import chain_valid, validity_args
 

@@ -8,12 +8,8 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from kinopt.optimize.qp import (
-    QP_INFEASIBLE,
-    QP_NOT_CONVEX,
-    QP_OPTIMAL,
-    quadratic_program,
-)
+from kinopt import KinoptError, Status
+from kinopt.optimize.qp import quadratic_program
 
 
 def _random_qp(rng: np.random.Generator, n: int, m: int, meq: int):
@@ -33,7 +29,7 @@ def test_kkt_conditions_hold_on_random_problems(rng, n: int, m: int, meq: int) -
     for _ in range(20):
         g, a, c, b = _random_qp(rng, n, m, meq)
         res = quadratic_program(g, a, c, b, meq)
-        assert res.status == QP_OPTIMAL
+        assert res.status is Status.CONVERGED and res.success
         x, u = res.x, res.multipliers
         slack = c @ x - b
         scale = 1.0 + np.abs(a).max() + np.abs(g).max()
@@ -55,16 +51,16 @@ def test_warm_starts_reach_the_cold_optimum(rng, n: int, m: int, meq: int) -> No
         c = np.vstack([c, c[-1]])  # a duplicated inequality: dependent when both guessed
         b = np.append(b, b[-1])
         cold = quadratic_program(g, a, c, b, meq)
-        assert cold.status == QP_OPTIMAL
+        assert cold.success
         guesses = [cold.active, rng.random(m + 1) < 0.5, np.ones(m + 1, dtype=bool)]
         for guess in guesses:
             warm = quadratic_program(g, a, c, b, meq, guess=guess)
-            assert warm.status == QP_OPTIMAL
+            assert warm.success
             np.testing.assert_allclose(warm.x, cold.x, atol=1e-8 * (1.0 + np.abs(cold.x).max()))
             np.testing.assert_allclose(c.T @ warm.multipliers, c.T @ cold.multipliers,
                                        atol=1e-7 * (1.0 + np.abs(a).max()))  # fmt: skip
         exact = quadratic_program(g, a, c, b, meq, guess=cold.active)
-        assert exact.iterations <= cold.active[meq:].sum() + meq
+        assert exact.nit <= cold.active[meq:].sum() + meq
 
 
 def test_matches_slsqp(rng) -> None:
@@ -93,7 +89,7 @@ def test_nocedal_wright_example_16_4() -> None:
     c = np.array([[1.0, -2.0], [-1.0, -2.0], [-1.0, 2.0], [1.0, 0.0], [0.0, 1.0]])
     b = np.array([-2.0, -6.0, -2.0, 0.0, 0.0])
     res = quadratic_program(2.0 * np.eye(2), np.array([-2.0, -5.0]), c, b)
-    assert res.status == QP_OPTIMAL
+    assert res.status is Status.CONVERGED and res.success
     np.testing.assert_allclose(res.x, [1.4, 1.7], atol=1e-12)
     np.testing.assert_array_equal(res.active, [True, False, False, False, False])
     assert res.multipliers[0] == pytest.approx(0.8)
@@ -103,9 +99,22 @@ def test_unconstrained_infeasible_and_nonconvex() -> None:
     g, a = np.diag([2.0, 4.0]), np.array([1.0, -2.0])
     free = quadratic_program(g, a)
     np.testing.assert_allclose(free.x, [-0.5, 0.5])
-    assert free.iterations == 0
+    assert free.nit == 0
     both = quadratic_program(g, a, np.array([[1.0, 0.0], [-1.0, 0.0]]), np.array([1.0, 0.0]))
-    assert both.status == QP_INFEASIBLE  # x1 >= 1 and x1 <= 0
+    assert both.status is Status.INFEASIBLE and not both.success  # x1 >= 1 and x1 <= 0
+    assert "could not be met" in both.message
     eq = quadratic_program(g, a, np.array([[1.0, 1.0], [1.0, 1.0]]), np.array([0.0, 1.0]), 2)
-    assert eq.status == QP_INFEASIBLE  # x1 + x2 = 0 and = 1
-    assert quadratic_program(-g, a).status == QP_NOT_CONVEX
+    assert eq.status is Status.INFEASIBLE  # x1 + x2 = 0 and = 1
+    with pytest.raises(KinoptError, match="g must be symmetric positive definite"):
+        quadratic_program(-g, a)
+
+
+def test_the_result_is_of_the_family() -> None:
+    """status, success, message, nit and to_dict, as every kinopt result."""
+    res = quadratic_program(np.eye(2), np.array([-1.0, 0.0]), np.array([[-1.0, 0.0]]),
+                            np.array([-0.5]))  # min 1/2|x|^2 - x1 with x1 <= 0.5
+    assert res.success and res.status is Status.CONVERGED and res.nit == 1
+    assert res.message == "converged after 1 active-set changes"
+    d = res.to_dict()
+    assert d["status"] == "converged" and d["x"] == pytest.approx([0.5, 0.0])
+    assert d["active"] == [True] and d["multipliers"] == pytest.approx([0.5])

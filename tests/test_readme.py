@@ -18,13 +18,22 @@ def _blocks(path: Path) -> list[str]:
 
 
 README_BLOCKS = _blocks(README)
-# A page block that needs a file the reader supplies (a task file, a cluster) is left out.
+# A page's blocks run up to the first that needs a file the reader supplies (a URDF of
+# their own, a task file, a cluster): the later ones continue its session.
 NEEDS_FILES = re.compile(r"[\"'][\w/.-]+\.(?:urdf|toml|npy|npz|yaml|json)[\"']|scheduler=")
-PAGE_BLOCKS = {p: [b for b in _blocks(p) if not NEEDS_FILES.search(b)] for p in PAGES}
+
+
+def _runnable(path: Path) -> list[str]:
+    blocks = _blocks(path)
+    first = next((i for i, b in enumerate(blocks) if NEEDS_FILES.search(b)), len(blocks))
+    return blocks[:first]
+
+
+PAGE_BLOCKS = {p: _runnable(p) for p in PAGES}
 
 
 def test_the_readme_and_the_pages_have_runnable_examples() -> None:
-    assert len(README_BLOCKS) >= 3 and sum(map(len, PAGE_BLOCKS.values())) >= 8
+    assert len(README_BLOCKS) >= 3 and sum(map(len, PAGE_BLOCKS.values())) >= 6
     assert len(README.read_text().splitlines()) <= 250
 
 

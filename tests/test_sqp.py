@@ -10,10 +10,10 @@ from typing import Any
 
 import numpy as np
 import pytest
+from hock_schittkowski import HS_PROBLEMS, hs_evaluate, numbered_problem
 from scipy.optimize import minimize
 
 from kinopt.errors import KinoptError
-from kinopt.optimize.hock_schittkowski import HS_PROBLEMS, hs_evaluate, numbered_problem
 from kinopt.optimize.ipm import fraction_to_boundary, ipm
 from kinopt.optimize.nlp import ConstrainedProblem, NLPOptions, NLPResult, kkt_residuals
 from kinopt.optimize.sqp import qp_step, sqp

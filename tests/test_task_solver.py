@@ -169,7 +169,7 @@ def test_one_frame_solves_through_solve_ik_and_ik_solver(panda_robot, arm_start)
     solver = kinopt.IKSolver(panda_robot, frame=TCP, orientation=None)
     assert isinstance(solver, kinopt.TaskSolver)
     res = solver.solve(target[:3, 3], q0=arm_start)
-    assert res.success and res.iterations == 0  # already there
+    assert res.success and res.nit == 0  # already there
     stack_solver = kinopt.IKSolver(panda_robot, [[FrameTask(TCP, target, name="t")]])
     assert stack_solver.solve({"t": target}).success
 

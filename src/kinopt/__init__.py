@@ -3,20 +3,20 @@
 import kinopt._cache  # noqa: F401  (first: drops stale Numba caches before kernels load)
 from kinopt import robots, tasks, viewer
 from kinopt.collision import ChainBodies, CollisionModel, PlanarBodies, Scene
-from kinopt.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
+from kinopt.control.mpc import MPC, MPCCommand
+from kinopt.control.mpc_stack import StackMPC
+from kinopt.control.simulation import SimulationRecord, scripted_target, simulate
 from kinopt.errors import KinoptError, KinoptWarning
 from kinopt.ik import BatchResult, IKProblem, IKResult, IKSolver, build_ik, solve_ik, solve_ik_batch
+from kinopt.ik.reach import ReachMap, reachability_map
 from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
+from kinopt.ik.tracking import Tracker, cartesian_path
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
-from kinopt.mpc import MPC, MPCCommand
-from kinopt.mpc_stack import StackMPC
 from kinopt.planning.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.planning.path import plan_path
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
-from kinopt.reach import ReachMap, reachability_map
-from kinopt.simulation import SimulationRecord, scripted_target, simulate
+from kinopt.seed.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.status import Status
-from kinopt.tracking import Tracker, cartesian_path
 
 __all__ = [
     "MPC",

@@ -12,9 +12,10 @@ Numba type carries its memory address: such a key never matches in a new process
 process would append another entry to the index until Numba fails to write it. Generic
 optimizers called with a caller's function (:func:`kinopt.optimize.bfgs.bfgs`,
 :func:`~kinopt.optimize.lm.levenberg_marquardt`, the entries of
-:func:`kinopt.optimize.entries.entry_points`) are therefore compiled once per process and
-function; kinopt's own callbacks reach their optimizers through cached module-level
-entries that name them as globals (``motion_bfgs``, ``chain_path_solve``, ``motion_sqp``).
+:func:`kinopt.optimize.sqp.sqp_entry` and :func:`kinopt.optimize.ipm.ipm_entry`) are
+therefore compiled once per process and function; kinopt's own callbacks reach their
+optimizers through cached module-level entries that name them as globals (``motion_bfgs``,
+``chain_path_solve``, ``motion_sqp``).
 An entry that hands such a global on to a kernel that is not inlined wraps it in
 :func:`kinopt._intrinsics.static` (else Numba passes the function's Python object by its
 address, and the entry's machine code cannot be cached).

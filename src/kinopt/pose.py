@@ -22,7 +22,35 @@ from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 
-__all__ = ["pose", "quaternion_wxyz", "rotation_angle", "so3_log"]
+__all__ = ["pose", "quaternion_wxyz", "rodrigues", "rodrigues_cs", "rotation_angle", "so3_log"]
+
+
+@kernel
+def rodrigues_cs(
+    x: float, y: float, z: float, c: float, s: float
+) -> tuple[float, float, float, float, float, float, float, float, float]:
+    """Entries (row-major) of the rotation about the unit axis (x, y, z) by the angle whose
+    cosine and sine are c and s: :math:`c I + s [k]_\\times + (1 - c) k k^T`."""
+    v = 1.0 - c
+    return (
+        c + x * x * v,
+        x * y * v - z * s,
+        x * z * v + y * s,
+        y * x * v + z * s,
+        c + y * y * v,
+        y * z * v - x * s,
+        z * x * v - y * s,
+        z * y * v + x * s,
+        c + z * z * v,
+    )
+
+
+@kernel
+def rodrigues(
+    x: float, y: float, z: float, angle: float
+) -> tuple[float, float, float, float, float, float, float, float, float]:
+    """Entries (row-major) of the rotation by ``angle`` about the unit axis (x, y, z)."""
+    return rodrigues_cs(x, y, z, np.cos(angle), np.sin(angle))
 
 
 @kernel

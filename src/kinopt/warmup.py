@@ -31,7 +31,8 @@ __all__ = ["GROUPS", "warmup"]
 
 
 def _planar_ik() -> None:
-    from kinopt import IKSolver, PlanarArm, demo, solve_ik
+    from kinopt import IKSolver, PlanarArm, solve_ik
+    from kinopt.seed import demo
 
     arm = PlanarArm([3.0, 2.0, 1.0, 1.0], lower=-3.0, upper=3.0)
     for method in ("lm", "bfgs"):
@@ -43,7 +44,8 @@ def _planar_ik() -> None:
 
 
 def _chain_ik() -> None:
-    from kinopt import IKSolver, demo, pose
+    from kinopt import IKSolver, pose
+    from kinopt.seed import demo
 
     chain = demo.ur5_chain()
     target = pose([0.3, 0.2, 0.4], wxyz=[0.0, 1.0, 0.0, 0.0])
@@ -54,7 +56,8 @@ def _chain_ik() -> None:
 
 
 def _analytic_ik() -> None:
-    from kinopt import IKSolver, demo
+    from kinopt import IKSolver
+    from kinopt.seed import demo
 
     chain = demo.ur5_chain()
     target = chain.fk(np.array(demo.UR5_Q))
@@ -64,7 +67,7 @@ def _analytic_ik() -> None:
 
 
 def _motion() -> None:
-    from kinopt import demo
+    from kinopt.seed import demo
 
     for method in ("auglag", "penalty"):
         demo.seed_plan(method)

@@ -15,12 +15,12 @@ from conftest import central_difference
 import kinopt
 from kinopt import KinoptError, Status
 from kinopt.collision import ChainBodies, Scene
+from kinopt.collision.bodies import chain_reach
 from kinopt.collision.swept import (
     _axis_rates,
     _piece_delta,
     _piece_reach,
     chain_path_unproven,
-    chain_reach,
     chain_segment_clear,
     cluster_reach,
 )

@@ -128,7 +128,7 @@ def test_a_spline_that_cuts_into_an_obstacle_is_replaced_by_the_proven_segments(
 
 def test_cli_plan_saves_a_timed_trajectory(tmp_path, capsys) -> None:
     from kinopt.cli import main
-    from kinopt.runfile import load_run
+    from kinopt.formats.runfile import load_run
 
     run = tmp_path / "plan.npz"
     assert main(["plan", "--lengths", "3,2,1,1", "--start", "0.3,0.3,0.3,0.3", "--target", "2,3",

@@ -40,7 +40,7 @@ import numpy as np
 
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
-from kinopt.models.serial import rodrigues
+from kinopt.pose import rodrigues
 
 __all__ = ["IKStructure", "PoeChain", "classify", "ik_structure", "meeting_point", "poe_chain"]
 

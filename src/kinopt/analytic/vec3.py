@@ -18,7 +18,7 @@ import numpy as np
 
 from kinopt._validate import FloatArray
 from kinopt.analytic._jit import compiled
-from kinopt.models.serial import rodrigues_cs
+from kinopt.pose import rodrigues_cs
 
 __all__ = [
     "Angle", "add", "angle_cs", "angle_of", "angle_sum", "atan2_unit", "axpy", "cross", "dot",
@@ -199,7 +199,7 @@ def angle_sum(a: Angle, b: Angle, sign: float) -> Angle:
 
 @compiled
 def rotation(k: Vec, a: Angle) -> Mat:
-    """:math:`R(k, \\theta)` (k a unit vector; serial.rodrigues_cs) for the angle a."""
+    """:math:`R(k, \\theta)` (k a unit vector; kinopt.pose.rodrigues_cs) for the angle a."""
     return rodrigues_cs(k[0], k[1], k[2], a[1], a[2])
 
 

@@ -57,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
             targets = targets.reshape(-1, 4, 4)  # CSV rows of row-major 4x4 poses
         options["orientation"] = "full" if targets.ndim == 3 else None
     if args.scheduler:
-        from kinopt.distributed import solve_ik_distributed
+        from kinopt.ik.distributed import solve_ik_distributed
 
         sched = None if args.scheduler == "local" else args.scheduler
         out = solve_ik_distributed(model, targets, scheduler=sched, **options)

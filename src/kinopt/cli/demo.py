@@ -34,7 +34,7 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``kinopt demo``; returns the exit code."""
-    from kinopt import demo
+    from kinopt.seed import demo
     from kinopt.viz.motion import animate_motion, plot_joint_paths, plot_outer_history
     from kinopt.viz.planar import (
         plot_arm,

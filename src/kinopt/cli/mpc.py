@@ -149,7 +149,7 @@ def _report(args: argparse.Namespace, rec: Any, horizon: int) -> dict[str, float
             f"; hard rows within {summary['hard_error']:.1e}"
         )
     if args.save:
-        from kinopt.runfile import save_run
+        from kinopt.formats.runfile import save_run
 
         save_run(args.save, rec.q, args.dt, f"MPC, {args.script}")
         wrote(args.save)
@@ -165,7 +165,7 @@ def _report(args: argparse.Namespace, rec: Any, horizon: int) -> dict[str, float
 def _run_stack(args: argparse.Namespace) -> int:
     """``kinopt mpc --tasks FILE --follow TASK``: a whole robot's stack (module text)."""
     from kinopt import StackMPC, scripted_target, simulate
-    from kinopt.taskfile import load_task_file
+    from kinopt.formats.taskfile import load_task_file
     from kinopt.tasks import FrameTask
 
     for flag, given in (("--lengths", args.lengths), ("--urdf", args.urdf),

@@ -155,13 +155,13 @@ def _save(args: argparse.Namespace, plan: MotionPlan, model: Any, label: str,
           avoid: dict[str, Any]) -> None:  # fmt: skip
     """--save: the plan as a time-optimal trajectory within the velocity and acceleration
     limits, proven collision-free (kinopt.planning.plan_trajectory), written as a run file
-    (kinopt.runfile) sampled every DT, with its velocities and accelerations."""
+    (kinopt.formats.runfile) sampled every DT, with its velocities and accelerations."""
     if not args.save:
         return
+    from kinopt.formats.runfile import save_run
     from kinopt.models.urdf import urdf_velocity_limits
     from kinopt.planning import plan_trajectory
     from kinopt.planning.timing import DT
-    from kinopt.runfile import save_run
 
     if args.max_velocity:
         velocity = np.array(parse_list(args.max_velocity, "--max-velocity"))

@@ -56,7 +56,7 @@ def _axis_arg(text: str, name: str) -> tuple[float, float, int]:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``kinopt reach``; returns the exit code."""
-    from kinopt.reach import reachability_map
+    from kinopt.ik.reach import reachability_map
 
     model = model_from_args(args)
     planar = is_planar(model)

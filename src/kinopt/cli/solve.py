@@ -10,7 +10,7 @@ from kinopt.cli._args import figure_file, wrote
 
 HELP = "solve a stack of tasks with strict priorities (a TOML task file)"
 DESCRIPTION = """\
-Solve the task stack of a task file (robot, start, levels of tasks; see kinopt.taskfile)
+Solve the task stack of a task file (robot, start, levels of tasks; see kinopt.formats.taskfile)
 and print each task's achieved error and the levels that could not be met.
 
   kinopt solve humanoid.toml --plot humanoid.png"""
@@ -39,8 +39,8 @@ def add_parser(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run ``kinopt solve``; returns the exit code."""
+    from kinopt.formats.taskfile import load_task_file
     from kinopt.ik.task_solver import solve_tasks
-    from kinopt.taskfile import load_task_file
 
     spec = load_task_file(args.task_file)
     if args.scene:

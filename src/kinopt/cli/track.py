@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
     """Run ``kinopt track``; returns the exit code."""
     import time
 
-    from kinopt.tracking import Tracker, cartesian_path
+    from kinopt.ik.tracking import Tracker, cartesian_path
 
     model = model_from_args(args)
     if is_planar(model):
@@ -80,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
         f"{max(errors):.2e} m"
     )
     if args.save:
-        from kinopt.runfile import save_run
+        from kinopt.formats.runfile import save_run
 
         save_run(args.save, qs, 0.01, f"tracking a {args.path}")
         wrote(args.save)

@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
 
     options: dict[str, Any] = {} if args.restarts is None else {"restarts": args.restarts}
     if args.tasks:
-        from kinopt.taskfile import load_task_file
+        from kinopt.formats.taskfile import load_task_file
 
         for flag, given in (("--lengths", args.lengths), ("--urdf", args.urdf),
                             ("--scene", args.scene), ("--q0", args.q0)):  # fmt: skip
@@ -70,7 +70,7 @@ def run(args: argparse.Namespace) -> int:
             options.update(scene=Scene.load(args.scene), margin=args.margin)
         viewer = Viewer(model, q0=q0, host=args.host, port=args.port, **options)
     if args.play:
-        from kinopt.runfile import load_run
+        from kinopt.formats.runfile import load_run
 
         qs, dt = load_run(args.play, viewer.q.shape[0])
         viewer.play(qs, dt=dt)

@@ -95,6 +95,7 @@ __all__ = [
     "PlanarBodies",
     "chain_clearance_constraints",
     "chain_clearance_rows",
+    "chain_reach",
     "planar_clearance_constraints",
     "planar_clearance_rows",
 ]
@@ -807,8 +808,6 @@ class ChainBodies:
     @cached_property
     def _pair_tables(self) -> tuple[FloatArray, FloatArray, np.ndarray]:
         """The lookup tables of :attr:`pairs` (:mod:`~kinopt.collision.pairtable`)."""
-        from kinopt.collision.swept import chain_reach  # (swept imports this module)
-
         local, spans, bounds = self._local
         return pair_tables(self.chain.fk_data, self.chain.lower, self.chain.upper, local,
                            self.radii, self.frame, spans, bounds, self.pairs,
@@ -1370,3 +1369,36 @@ def check_q_clear(bodies: ChainBodies | PlanarBodies, q: Any, scene: Scene, name
                 f"{name} is in collision: {worst} overlap by {-d[worst]:.4g} m (on the "
                 f"collision bodies{reach}); start from a collision-free configuration"
             )
+
+
+_REACH: weakref.WeakKeyDictionary[ChainBodies, FloatArray] = weakref.WeakKeyDictionary()
+
+
+def chain_reach(bodies: ChainBodies) -> FloatArray:
+    r"""(S, n) R: sphere s's center moves at most :math:`\sum_j |\dot q_j| R_{sj}` [m/s].
+
+    For a revolute joint j, the speed it gives the center c is at most the distance from c
+    to j's axis, at most :math:`\|c - o_j\|`, at most the sum of the fixed offsets between
+    joint frames j .. k (k the sphere's frame; a prismatic joint between adds its largest
+    extension) and the center's offset in frame k, whatever q is. A prismatic joint moves
+    it at speed :math:`|\dot q_j|` (R = 1); joints past k and static spheres: R = 0.
+    Computed once per body set (kept while it lives; read-only).
+    """
+    if bodies in _REACH:
+        return _REACH[bodies]
+    frames, types = bodies.chain.fk_data
+    n = bodies.chain.n
+    ext = np.maximum(np.abs(bodies.chain.lower), np.abs(bodies.chain.upper))
+    hop = np.linalg.norm(frames[:n, 9:12], axis=1) + np.where(types == 1, ext, 0.0)
+    out = np.zeros((bodies.radii.shape[0], n))
+    for s, g in enumerate(bodies.group):
+        k = int(bodies.frame[g])
+        if k < 0:
+            continue
+        lever = float(np.linalg.norm(bodies.centers[s]))
+        for j in range(k, -1, -1):
+            out[s, j] = 1.0 if types[j] == 1 else lever
+            lever += hop[j]
+    out.flags.writeable = False
+    _REACH[bodies] = out
+    return out

@@ -11,7 +11,7 @@ it can change within half a cell:
 
 for every q whose nearest grid point is g: turning joint j moves the later link's spheres
 relative to the earlier one at most :math:`R_j = \max_{u \in b} R_{uj}` per radian
-(:func:`~kinopt.collision.swept.chain_reach`), and :math:`|q_j - g_j| \le h_j / 2`. The steps
+(:func:`~kinopt.collision.bodies.chain_reach`), and :math:`|q_j - g_j| \le h_j / 2`. The steps
 h_j are chosen so that the slack :math:`\sum_j R_j h_j / 2` is SLACK (coarser, with a larger
 slack, where that would pass MAX_POINTS grid points). The checks read the bound first
 (:func:`pair_bound`): a pair whose bound exceeds the clearance asked for is skipped without
@@ -220,7 +220,7 @@ def pair_tables(
     holds the sphere centers in their groups' joint frames (``frame`` (G,), -1: the
     base), ``spans`` (G, 2) each group's spheres,
     ``bounds`` (G, 4) their bounding spheres there, ``reach`` (S, n) R of
-    :func:`~kinopt.collision.swept.chain_reach`, lower / upper the joint limits. A pair
+    :func:`~kinopt.collision.bodies.chain_reach`, lower / upper the joint limits. A pair
     gets a table where at most two joints lie between its frames, all with finite limits."""
     fk_frames, types = fk_data
     n = lower.shape[0]

@@ -46,6 +46,7 @@ from kinopt.collision.bodies import (
     _cluster_far,
     _group_far,
     _to_world,
+    chain_reach,
     place_masked,
 )
 from kinopt.collision.pairtable import in_mask, pair_cell, pair_masks, pair_segment_bound
@@ -56,7 +57,6 @@ __all__ = [
     "SweptCheck",
     "chain_nearest",
     "chain_path_unproven",
-    "chain_reach",
     "chain_segment_clear",
     "chain_sphere_distances",
     "cluster_reach",
@@ -126,38 +126,7 @@ def _prove(
 # --- chains: spheres on joint frames, compiled ---------------------------------------------
 
 
-_REACH: weakref.WeakKeyDictionary[ChainBodies, FloatArray] = weakref.WeakKeyDictionary()
 _CLUSTER_REACH: weakref.WeakKeyDictionary[ChainBodies, FloatArray] = weakref.WeakKeyDictionary()
-
-
-def chain_reach(bodies: ChainBodies) -> FloatArray:
-    r"""(S, n) R: sphere s's center moves at most :math:`\sum_j |\dot q_j| R_{sj}` [m/s].
-
-    For a revolute joint j, the speed it gives the center c is at most the distance from c
-    to j's axis, at most :math:`\|c - o_j\|`, at most the sum of the fixed offsets between
-    joint frames j .. k (k the sphere's frame; a prismatic joint between adds its largest
-    extension) and the center's offset in frame k, whatever q is. A prismatic joint moves
-    it at speed :math:`|\dot q_j|` (R = 1); joints past k and static spheres: R = 0.
-    Computed once per body set (kept while it lives; read-only).
-    """
-    if bodies in _REACH:
-        return _REACH[bodies]
-    frames, types = bodies.chain.fk_data
-    n = bodies.chain.n
-    ext = np.maximum(np.abs(bodies.chain.lower), np.abs(bodies.chain.upper))
-    hop = np.linalg.norm(frames[:n, 9:12], axis=1) + np.where(types == 1, ext, 0.0)
-    out = np.zeros((bodies.radii.shape[0], n))
-    for s, g in enumerate(bodies.group):
-        k = int(bodies.frame[g])
-        if k < 0:
-            continue
-        lever = float(np.linalg.norm(bodies.centers[s]))
-        for j in range(k, -1, -1):
-            out[s, j] = 1.0 if types[j] == 1 else lever
-            lever += hop[j]
-    out.flags.writeable = False
-    _REACH[bodies] = out
-    return out
 
 
 def cluster_reach(bodies: ChainBodies) -> FloatArray:

@@ -40,12 +40,12 @@ solution's multipliers (:meth:`ConstrainedIK.solve` ``lam0``).
 
 from __future__ import annotations
 
-import zlib
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from kinopt._jit import kernel, solve_clock
+from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
     BUFFER,
@@ -59,6 +59,7 @@ from kinopt.ik.driver import (
     Outcome,
     budget_spent,
     classify,
+    restart_stream,
     settle_angles,
 )
 from kinopt.ik.kernels import FAMILIES
@@ -171,7 +172,8 @@ def chain_ik_evaluate(
     return _least_squares(r, jr, order, g, h, floor)
 
 
-# Cached entry points (kinopt.optimize.entries): (data, x0, lam0, lower, upper, meq, params).
+# Cached entry points (as kinopt.optimize.sqp.sqp_entry makes them):
+# (data, x0, lam0, lower, upper, meq, params).
 
 
 @kernel
@@ -301,7 +303,7 @@ class ConstrainedIK:
             th = th._replace(accept=max(th.accept, min_error + th.tol), min_error=min_error)
         restarts = s._params.restart
         start = solve_clock()
-        rng: np.random.Generator | None = None
+        stream: np.uint64 | None = None
         nearest = np.empty(restarts.table_seeds, dtype=np.int64)
         n_near = -1
         best: tuple[float, NLPResult, FloatArray] | None = None
@@ -318,11 +320,10 @@ class ConstrainedIK:
                 if attempts <= n_near:
                     x0 = s._table.configs[nearest[attempts - 1]]
                 else:
-                    if rng is None:  # seeded by the call, as the driver's stream
-                        rng = np.random.default_rng(
-                            [s.seed, zlib.crc32(t.tobytes()), zlib.crc32(q0.tobytes())]
-                        )
-                    x0 = rng.uniform(s._bounds.sample_lo, s._bounds.sample_hi)
+                    if stream is None:  # the driver's stream: the same random starts
+                        stream = restart_stream(s.seed, self._features(t), q0)
+                    x0 = np.empty(model.n)
+                    stream = uniform_fill(stream, s._bounds.sample_lo, s._bounds.sample_hi, x0)
             res = self.attempt(data, x0, lam0 if attempts == 0 else None)
             attempts += 1
             q = res.x.copy()

@@ -52,6 +52,7 @@ __all__ = [
     "budget_spent",
     "classify",
     "drive",
+    "restart_stream",
     "wrap_into_limits",
 ]
 
@@ -194,6 +195,15 @@ def budget_spent(code: int, attempts: int, max_attempts: int) -> int:
 
 
 @kernel
+def restart_stream(seed: int, features: FloatArray, q0: FloatArray) -> np.uint64:
+    """The state of a solve's stream of random starts: ``seed`` mixed with the exact bits
+    of the target's pose features and of q0 (SplitMix64, :mod:`kinopt._random`). Every IK
+    restart loop draws its random starts from it with :func:`~kinopt._random.uniform_fill`,
+    so a method, a batch and a single solve start from the same configurations."""
+    return mix_values(mix_values(np.uint64(seed), features), q0)
+
+
+@kernel
 def _attempt(
     residual: Any,
     objective: Any,
@@ -277,7 +287,7 @@ def drive(
             return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_START, 0.0)
     restart = params.restart
     start_ns: int = monotonic_ns()
-    state = mix_values(mix_values(np.uint64(restart.seed), features), q0)
+    state = restart_stream(restart.seed, features, q0)
     nearest = np.empty(0, dtype=np.int64)
     n_nearest = -1  # searched lazily, on the first restart
     spare = np.empty((0, history.shape[1]))  # a second history buffer, made on first need

@@ -143,6 +143,22 @@ def entry_point(kernel: Any, args: tuple[Any, ...]) -> Any:
         return kernel
 
 
+def _refuse_stopping_options(
+    given: Any, defaults: Any, names: tuple[str, ...], what: str
+) -> None:
+    """KinoptError if ``given`` (an optimizer's options, or None) sets one of ``names``."""
+    if given is None:
+        return
+    changed = [
+        f"{n}={getattr(given, n)!r}" for n in names if getattr(given, n) != getattr(defaults, n)
+    ]
+    if changed:
+        raise KinoptError(
+            f"{what} sets {', '.join(changed)}, but an IK attempt stops by the IK's own "
+            "thresholds: give tol / rotation_tol instead (and leave these at their defaults)"
+        )
+
+
 class IKSolver:
     """Inverse kinematics for one model and one set of options, built once, solved many times.
 
@@ -185,12 +201,13 @@ class IKSolver:
         seed: seed (>= 0) of the random starts; mixed with the exact target and q0 of each
             call, so a call is reproducible and a retry from another q0 explores other starts.
         max_iter: most iterations per attempt (default: 30 for chains, 200 for planar arms,
-            measured in benchmarks/RESULTS.md); ignored when lm_options/bfgs_options is given.
+            measured in benchmarks/RESULTS.md); with lm_options / bfgs_options, theirs.
         table_seeds: restarts drawn from the nearest stored samples before random ones (0:
             random restarts only).
         table_size: configurations in the seed table (sampled once per model and kept).
         bfgs_options, lm_options: the optimizers' own options (line search constants,
-            damping, stall test); their stopping thresholds are replaced by the IK ones.
+            damping, stall test, max_iter); their stopping thresholds (gtol, r_target,
+            f_target) belong to the IK (tol, rotation_tol) and must stay at their defaults.
         scene: a :class:`~kinopt.Scene` of obstacles to stay ``margin`` away from (chains:
             in the base frame; planar arms: in the plane z = 0).
         collision: the model's collision bodies (:class:`~kinopt.collision.ChainBodies`,
@@ -534,7 +551,16 @@ class IKSolver:
         seed: int,
         table_seeds: int,
     ) -> SolveParams:
-        """The records the driver takes (IK thresholds replace the optimizers' own)."""
+        """The records the driver takes. The IK's own thresholds (``tol``, ``rotation_tol``
+        and the polish after success) decide when an attempt stops, so an optimizer option
+        that would set them (gtol, r_target, f_target) or a ``max_iter`` beside the options'
+        own is refused rather than silently replaced."""
+        _refuse_stopping_options(lm_options, LMOptions(), ("gtol", "r_target"), "lm_options")
+        _refuse_stopping_options(bfgs_options, BFGSOptions(), ("gtol", "f_target"),
+                                 "bfgs_options")  # fmt: skip
+        if max_iter is not None and (lm_options is not None or bfgs_options is not None):
+            raise KinoptError("give max_iter, or the max_iter of lm_options / bfgs_options, "
+                              "not both")  # fmt: skip
         probe = 0
         if lm_options is None:
             lm_options = LMOptions(

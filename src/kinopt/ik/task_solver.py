@@ -54,7 +54,7 @@ class TaskResult:
         errors: task name -> its achieved errors (:meth:`Task.errors`: position [m],
             rotation [rad], violation [m], min_margin, manipulability, norm).
         infeasible_levels: 0-based indices of the levels with an unmet target task.
-        iterations: Gauss-Newton iterations of the returned attempt; attempts: starts run.
+        nit: Gauss-Newton iterations of the returned attempt; attempts: starts run.
         time: wall-clock seconds of the whole call.
     """
 
@@ -63,7 +63,7 @@ class TaskResult:
     status: Status
     errors: dict[str, dict[str, float]]
     infeasible_levels: list[int]
-    iterations: int
+    nit: int
     attempts: int
     time: float
     tol: float
@@ -84,7 +84,7 @@ class TaskResult:
     @property
     def message(self) -> str:
         if self.success:
-            return f"all targets met in {self.iterations} iterations"
+            return f"all targets met in {self.nit} iterations"
         if self.status == Status.IN_COLLISION and self.closest is not None:
             name, d = self.closest
             return f"{self.status.description}: closest {name} at {d:.4g} m"
@@ -103,7 +103,7 @@ class TaskResult:
             "errors": self.errors,
             "levels": self.levels,
             "infeasible_levels": self.infeasible_levels,
-            "iterations": self.iterations,
+            "nit": self.nit,
             "attempts": self.attempts,
             "time": self.time,
             "tol": self.tol,
@@ -311,7 +311,7 @@ def run_stack(
         status = Status(budget_spent(int(status), attempts, options.restarts + 1))
     return TaskResult(
         q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
-        iterations=nit, attempts=attempts, time=solve_clock() - start, tol=options.tol,
+        nit=nit, attempts=attempts, time=solve_clock() - start, tol=options.tol,
         rotation_tol=options.rotation_tol,
         levels=[list(names) for names in stack.level_names], closest=closest,
     )  # fmt: skip

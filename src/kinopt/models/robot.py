@@ -34,7 +34,8 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
-from kinopt.models.serial import SerialChain, rodrigues
+from kinopt.models.serial import SerialChain
+from kinopt.pose import rodrigues
 
 __all__ = [
     "Robot",

@@ -28,7 +28,7 @@ from kinopt._validate import FloatArray, as_target_array, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.protocol import TargetKind, start_box
 from kinopt.optimize._dense import half_sq_norm_and_gradient
-from kinopt.pose import pose_error_rows
+from kinopt.pose import pose_error_rows, rodrigues
 
 __all__ = [
     "JOINT_PRISMATIC",
@@ -57,34 +57,6 @@ JOINT_REVOLUTE = 0
 JOINT_PRISMATIC = 1
 #: Configurations whose frames :func:`serial_frames_lanes` computes together (one a SIMD lane).
 LANES = 16
-
-
-@kernel
-def rodrigues_cs(
-    x: float, y: float, z: float, c: float, s: float
-) -> tuple[float, float, float, float, float, float, float, float, float]:
-    """Entries (row-major) of the rotation about the unit axis (x, y, z) by the angle whose
-    cosine and sine are c and s: :math:`c I + s [k]_\\times + (1 - c) k k^T`."""
-    v = 1.0 - c
-    return (
-        c + x * x * v,
-        x * y * v - z * s,
-        x * z * v + y * s,
-        y * x * v + z * s,
-        c + y * y * v,
-        y * z * v - x * s,
-        z * x * v - y * s,
-        z * y * v + x * s,
-        c + z * z * v,
-    )
-
-
-@kernel
-def rodrigues(
-    x: float, y: float, z: float, angle: float
-) -> tuple[float, float, float, float, float, float, float, float, float]:
-    """Entries (row-major) of the rotation by ``angle`` about the unit axis (x, y, z)."""
-    return rodrigues_cs(x, y, z, np.cos(angle), np.sin(angle))
 
 
 @kernel(inline="always")

@@ -259,9 +259,14 @@ def bfgs(
     its own cached entry instead.
 
     Example:
-        >>> from kinopt.optimize.testfunctions import rosenbrock
-        >>> res = bfgs(rosenbrock, [-1.2, 1.0])
-        >>> res.success, bool(abs(res.x - 1.0).max() < 1e-8)
+        >>> from numba import njit
+        >>> @njit
+        ... def bowl(x, args, g):  # (x0 - 1)^2 + 10 (x1 + 2)^2 and its gradient into g
+        ...     g[0] = 2.0 * (x[0] - 1.0)
+        ...     g[1] = 20.0 * (x[1] + 2.0)
+        ...     return (x[0] - 1.0) ** 2 + 10.0 * (x[1] + 2.0) ** 2
+        >>> res = bfgs(bowl, [0.0, 0.0])
+        >>> res.success, bool(abs(res.x - [1.0, -2.0]).max() < 1e-8)
         (True, True)
     """
     opts = options or BFGSOptions()

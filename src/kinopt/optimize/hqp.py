@@ -93,8 +93,8 @@ def qp_evaluate(
 def qp_ipm(data: tuple[FloatArray, FloatArray, FloatArray, FloatArray], x0: FloatArray,
            lam0: FloatArray, lower: FloatArray, upper: FloatArray, meq: int,
            params: NLPParams) -> Any:  # fmt: skip
-    """The interior point on :func:`qp_evaluate` (its cached entry point,
-    :mod:`kinopt.optimize.entries`)."""
+    """The interior point on :func:`qp_evaluate` (its cached entry point, as
+    :func:`kinopt.optimize.ipm.ipm_entry` makes one)."""
     return ipm_kernel(qp_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 

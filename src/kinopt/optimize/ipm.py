@@ -69,6 +69,7 @@ from kinopt.optimize.nlp import (
     NLPParams,
     NLPResult,
     damped_bfgs,
+    entry_of,
     lagrangian_gradient,
     merit_accepts,
     record_iterate,
@@ -82,7 +83,7 @@ from kinopt.status import (
     CODE_NON_FINITE,
 )
 
-__all__ = ["PUSH", "fraction_to_boundary", "ipm", "ipm_kernel"]
+__all__ = ["PUSH", "fraction_to_boundary", "ipm", "ipm_entry", "ipm_kernel"]
 
 # Relative distance of the start from a bound: x moved to at least PUSH max(1, |x|) inside
 # (at most a quarter of the bound interval), with cold multipliers mu0 / gap.
@@ -460,6 +461,13 @@ def ipm_kernel(
     return x, f, lam, zl, zu, code, nit, nfev, kkt, history
 
 
+def ipm_entry(evaluate: Any) -> Any:
+    """The compiled entry ``(data, x0, lam0, lower, upper, meq, params) -> tuple`` of
+    :func:`ipm_kernel` for a compiled callback ``evaluate``
+    (:func:`~kinopt.optimize.nlp.entry_of`)."""
+    return entry_of(ipm_kernel, evaluate)
+
+
 def ipm(
     problem: ConstrainedProblem, x0: Any, options: NLPOptions | None = None, lam0: Any = None
 ) -> NLPResult:
@@ -468,7 +476,8 @@ def ipm(
     start."""
     opts = options or NLPOptions()
     x, lam = problem.start(x0, lam0)
-    raw = problem.entries[1](
+    run = problem.solvers[1] if problem.solvers is not None else ipm_entry(problem.evaluate)
+    raw = run(
         problem.data, x, lam, problem.lower, problem.upper, problem.meq,
         opts.params(problem.hessian == "exact"),
     )  # fmt: skip

@@ -33,6 +33,7 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
+from kinopt.status import Status
 
 __all__ = [
     "LS_MAX_EVAL",
@@ -53,6 +54,13 @@ LS_NOT_DESCENT = 2
 LS_NON_FINITE = 3
 LS_ROUNDING = 4
 
+_LS_STATUS = {
+    LS_OK: Status.CONVERGED,
+    LS_MAX_EVAL: Status.MAX_ITER,
+    LS_NOT_DESCENT: Status.LINE_SEARCH_FAILED,
+    LS_NON_FINITE: Status.NON_FINITE,
+    LS_ROUNDING: Status.STALLED,
+}
 _LS_MESSAGES = {
     LS_OK: "strong Wolfe conditions satisfied",
     LS_MAX_EVAL: "evaluation limit reached before the Wolfe conditions held",
@@ -248,7 +256,10 @@ class LineSearchResult:
 
     Attributes:
         alpha: accepted step (0 on failure); x: (n,) x + alpha p; f, grad: f and grad f at x.
-        nfev: evaluations used; success: Wolfe conditions hold; message: why it stopped.
+        nfev: evaluations used. status: CONVERGED where the strong Wolfe conditions hold,
+            else MAX_ITER (the evaluation limit), LINE_SEARCH_FAILED (p not a descent
+            direction), NON_FINITE or STALLED (the bracket at rounding level); ``success``
+            and ``message`` say it.
     """
 
     alpha: float
@@ -256,8 +267,19 @@ class LineSearchResult:
     f: float
     grad: FloatArray
     nfev: int
-    success: bool
+    status: Status
     message: str
+
+    @property
+    def success(self) -> bool:
+        """True where the strong Wolfe conditions hold."""
+        return self.status is Status.CONVERGED
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready fields."""
+        return {"status": str(self.status), "success": self.success, "message": self.message,
+                "alpha": self.alpha, "f": self.f, "nfev": self.nfev,
+                "x": self.x.tolist()}  # fmt: skip
 
 
 def line_search(
@@ -318,5 +340,5 @@ def line_search(
     if code != LS_OK:
         x_new, g_new, f = xv.copy(), g0, f0
     return LineSearchResult(
-        alpha, x_new, float(f), g_new, nfev + 1, code == LS_OK, _LS_MESSAGES[code]
+        alpha, x_new, float(f), g_new, nfev + 1, _LS_STATUS[code], _LS_MESSAGES[code]
     )

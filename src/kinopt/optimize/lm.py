@@ -398,7 +398,12 @@ def levenberg_marquardt(
     is never cached (:mod:`kinopt._jit`).
 
     Example:
-        >>> from kinopt.optimize.testfunctions import rosenbrock_residual
+        >>> from numba import njit
+        >>> @njit
+        ... def rosenbrock_residual(x, args, r, jac):  # r = (10 (x1 - x0^2), 1 - x0), its J
+        ...     r[0] = 10.0 * (x[1] - x[0] * x[0])
+        ...     r[1] = 1.0 - x[0]
+        ...     jac[0, 0], jac[0, 1], jac[1, 0], jac[1, 1] = -20.0 * x[0], 10.0, -1.0, 0.0
         >>> out = levenberg_marquardt(rosenbrock_residual, [-1.2, 1.0], 2)
         >>> out.success, bool(abs(out.x - 1.0).max() < 1e-10)
         (True, True)

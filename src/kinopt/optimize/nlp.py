@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal, NamedTuple
 
 import numpy as np
+from numba import njit
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_int, as_positive_float
@@ -44,6 +45,7 @@ __all__ = [
     "NLPParams",
     "NLPResult",
     "damped_bfgs",
+    "entry_of",
     "kkt_residuals",
     "merit_accepts",
     "record_iterate",
@@ -123,7 +125,8 @@ class ConstrainedProblem:
         hessian: "exact" (the callback's h at order 2) or "bfgs" (a damped BFGS
             approximation; the callback is never asked for h).
         solvers: the compiled (SQP, IPM) entry points of ``evaluate``
-            (:func:`~kinopt.optimize.entries.entry_points`); None: made on first use
+            (:func:`~kinopt.optimize.sqp.sqp_entry`, :func:`~kinopt.optimize.ipm.ipm_entry`);
+            None: made on first use
             (compiled once per process; a library callback passes its cached ones).
     """
 
@@ -135,15 +138,6 @@ class ConstrainedProblem:
     m: int = 0
     hessian: Literal["exact", "bfgs"] = "bfgs"
     solvers: tuple[Any, Any] | None = field(default=None, repr=False)
-
-    @property
-    def entries(self) -> tuple[Any, Any]:
-        """(SQP, IPM) entry points ``(data, x0, lam0, lower, upper, meq, params)``."""
-        if self.solvers is not None:
-            return self.solvers
-        from kinopt.optimize.entries import entry_points
-
-        return entry_points(self.evaluate)
 
     def __post_init__(self) -> None:
         lo = np.ascontiguousarray(self.lower, dtype=np.float64)
@@ -371,3 +365,25 @@ def merit_accepts(phi_t: float, phi: float, predicted: float, alpha: float, armi
         return True
     rounding = TINY * max(1.0, abs(phi))
     return full and predicted <= rounding and phi_t <= phi + rounding
+
+
+_entries: dict[tuple[Any, Any], Any] = {}
+
+
+def entry_of(solver: Any, evaluate: Any) -> Any:
+    """The compiled entry ``(data, x0, lam0, lower, upper, meq, params) -> tuple`` of a
+    solver kernel (:func:`~kinopt.optimize.sqp.sqp_kernel`,
+    :func:`~kinopt.optimize.ipm.ipm_kernel`) for a compiled callback ``evaluate``, made
+    once per pair and compiled once per process: it names the callback, which no cache may
+    keep. A library callback defines a cached entry of its own at module level instead,
+    naming its callback as a global (as :mod:`kinopt.ik.constrained` does)."""
+    run = _entries.get((solver, evaluate))
+    if run is None:
+
+        @njit
+        def run(data: Any, x0: Any, lam0: Any, lower: Any, upper: Any, meq: int,
+                params: Any) -> Any:  # fmt: skip
+            return solver(evaluate, data, x0, lam0, lower, upper, meq, params)
+
+        _entries[(solver, evaluate)] = run
+    return run

@@ -48,13 +48,16 @@ one costs its entries and drops but never the optimum (tested).
 
 from __future__ import annotations
 
-from typing import Any, NamedTuple
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
+from kinopt.errors import KinoptError
 from kinopt.optimize._dense import bandwidth, cholesky_factor
+from kinopt.status import Status
 
 __all__ = [
     "QP_INFEASIBLE",
@@ -67,10 +70,14 @@ __all__ = [
     "solve_qp",
 ]
 
+# The compiled solve's own outcome codes, for the compiled callers (SQP, the task cascade,
+# the MPC); :func:`quadratic_program` turns them into a :class:`~kinopt.Status`.
 QP_OPTIMAL = 0
 QP_INFEASIBLE = 1
 QP_NOT_CONVEX = 2
 QP_MAX_ITER = 3
+_STATUS = {QP_OPTIMAL: Status.CONVERGED, QP_INFEASIBLE: Status.INFEASIBLE,
+           QP_MAX_ITER: Status.MAX_ITER}  # fmt: skip
 
 
 @kernel
@@ -80,15 +87,40 @@ def no_guess() -> np.ndarray:
     return np.zeros(0, dtype=np.bool_)
 
 
-class QPResult(NamedTuple):
-    """x (n,); multipliers (m,) (0 for inactive constraints; >= 0 for inequalities);
-    status (QP_*); iterations (constraints added or dropped); active (m,) bool."""
+@dataclass(frozen=True)
+class QPResult:
+    """Outcome of :func:`quadratic_program`.
+
+    Attributes:
+        x: (n,) the minimizer (the last iterate where the solve did not converge).
+        multipliers: (m,) one per constraint row (0 where inactive; >= 0 for inequalities).
+        status: CONVERGED (the optimum), INFEASIBLE (the constraints contradict each other)
+            or MAX_ITER; ``success`` and ``message`` say it.
+        nit: active-set changes (constraints added or dropped).
+        active: (m,) bool, the rows active at x (a warm start's ``guess`` for a similar QP).
+    """
 
     x: FloatArray
     multipliers: FloatArray
-    status: int
-    iterations: int
+    status: Status
+    nit: int
     active: np.ndarray
+
+    @property
+    def success(self) -> bool:
+        """True at the optimum."""
+        return self.status is Status.CONVERGED
+
+    @property
+    def message(self) -> str:
+        """How the solve ended, in words."""
+        return f"{self.status.description} after {self.nit} active-set changes"
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready fields."""
+        return {"status": str(self.status), "success": self.success, "message": self.message,
+                "nit": self.nit, "x": self.x.tolist(), "multipliers": self.multipliers.tolist(),
+                "active": self.active.tolist()}  # fmt: skip
 
 
 @kernel
@@ -416,20 +448,22 @@ def quadratic_program(
     meq: int = 0, *, tol: float = 1e-12, max_iter: int | None = None, guess: Any = None,
 ) -> QPResult:  # fmt: skip
     """:func:`solve_qp` from Python (C and b default to no constraints; guess: the
-    inequalities thought active, (m,) bool, or None)."""
+    inequalities thought active, (m,) bool, or None). A G that is not positive definite is
+    a KinoptError (the method needs a strictly convex QP)."""
     n = g.shape[0]
     cc = np.zeros((0, n)) if c is None else np.ascontiguousarray(c, dtype=np.float64)
     bb = np.zeros(0) if b is None else np.ascontiguousarray(b, dtype=np.float64)
     limit = 10 * (n + cc.shape[0]) + 10 if max_iter is None else max_iter
-    return QPResult(
-        *solve_qp(
-            np.ascontiguousarray(g, dtype=np.float64),
-            np.ascontiguousarray(a, dtype=np.float64),
-            cc,
-            bb,
-            meq,
-            tol,
-            limit,
-            no_guess() if guess is None else np.asarray(guess, dtype=np.bool_),
-        )
+    x, u, code, nit, active = solve_qp(
+        np.ascontiguousarray(g, dtype=np.float64),
+        np.ascontiguousarray(a, dtype=np.float64),
+        cc,
+        bb,
+        meq,
+        tol,
+        limit,
+        no_guess() if guess is None else np.asarray(guess, dtype=np.bool_),
     )
+    if code == QP_NOT_CONVEX:
+        raise KinoptError("g must be symmetric positive definite (a strictly convex QP)")
+    return QPResult(x, u, _STATUS[int(code)], int(nit), active)

@@ -62,6 +62,7 @@ from kinopt.optimize.nlp import (
     NLPParams,
     NLPResult,
     damped_bfgs,
+    entry_of,
     lagrangian_gradient,
     merit_accepts,
     record_iterate,
@@ -76,7 +77,7 @@ from kinopt.status import (
     CODE_NON_FINITE,
 )
 
-__all__ = ["qp_step", "sqp", "sqp_kernel"]
+__all__ = ["qp_step", "sqp", "sqp_entry", "sqp_kernel"]
 
 # Most halvings of the merit line search.
 _BACKTRACKS = 40
@@ -344,9 +345,11 @@ def sqp_kernel(
     """The method of the module text; returns (x, f, lam, z_l, z_u, status code, nit, nfev,
     kkt (3,), history (max_iter + 1, 5 + n)).
 
-    ``inline="always"``: each callback gets its own entry point that names it as a global
-    (Numba caches a kernel that receives a function as an argument only if it is inlined
-    into one that does not; :func:`~kinopt.optimize.nlp.entry_points`)."""
+    ``inline="always"``: each callback gets its own cached entry point that names it as a
+    global (:func:`sqp_entry` makes one for any callback, compiled once per process).
+    Inlined, not called: called with the callback as an argument, the first compile of an
+    IK entry took 56 s against 46 s inlined (the IK driver is the other way round: its
+    inlining copied a far larger IR, :mod:`kinopt._jit`)."""
     n = x0.shape[0]
     m = lam0.shape[0]
     order = 2 if params.exact_hessian else 1
@@ -471,6 +474,13 @@ def sqp_kernel(
     return x, f, lam, zl, zu, code, nit, nfev, kkt, history
 
 
+def sqp_entry(evaluate: Any) -> Any:
+    """The compiled entry ``(data, x0, lam0, lower, upper, meq, params) -> tuple`` of
+    :func:`sqp_kernel` for a compiled callback ``evaluate``
+    (:func:`~kinopt.optimize.nlp.entry_of`)."""
+    return entry_of(sqp_kernel, evaluate)
+
+
 def sqp(
     problem: ConstrainedProblem, x0: Any, options: NLPOptions | None = None, lam0: Any = None
 ) -> NLPResult:
@@ -478,7 +488,8 @@ def sqp(
     (m,) warm-starts the multipliers (default 0)."""
     opts = options or NLPOptions()
     x, lam = problem.start(x0, lam0)
-    raw = problem.entries[0](
+    run = problem.solvers[0] if problem.solvers is not None else sqp_entry(problem.evaluate)
+    raw = run(
         problem.data, x, lam, problem.lower, problem.upper, problem.meq,
         opts.params(problem.hessian == "exact"),
     )  # fmt: skip

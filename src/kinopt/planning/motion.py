@@ -269,7 +269,8 @@ def motion_evaluate(
 @kernel
 def motion_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray,
                upper: FloatArray, meq: int, params: NLPParams) -> Any:  # fmt: skip
-    """SQP on :func:`motion_evaluate` (cached entry point, :mod:`kinopt.optimize.entries`)."""
+    """SQP on :func:`motion_evaluate` (its cached entry point, as
+    :func:`kinopt.optimize.sqp.sqp_entry` makes one)."""
     return sqp_kernel(motion_evaluate, data, x0, lam0, lower, upper, meq, params)
 
 

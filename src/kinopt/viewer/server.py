@@ -28,11 +28,11 @@ import numpy as np
 
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
+from kinopt.ik.reach import ReachMap
 from kinopt.ik.solver import IKSolver
 from kinopt.ik.task_solver import TaskSolver
 from kinopt.models.planar import PlanarArm
 from kinopt.models.robot import Robot
-from kinopt.reach import ReachMap
 from kinopt.tasks.collision import CollisionTask
 from kinopt.tasks.frame import FrameTask
 from kinopt.viewer.geometry import Drawing, LinkMesh, drawing_of, obstacle_meshes

@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from kinopt.reach import ReachMap
+from kinopt.ik.reach import ReachMap
 from kinopt.viz.planar import _figure
 
 if TYPE_CHECKING:

@@ -11,9 +11,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from kinopt.collision.scene import Scene
+from kinopt.control.simulation import SimulationRecord
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
-from kinopt.simulation import SimulationRecord
 from kinopt.status import Status
 from kinopt.viz.planar import _figure, draw_arm, draw_scene_2d
 

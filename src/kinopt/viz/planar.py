@@ -11,10 +11,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from kinopt.convexity import MinimaCensus, convexity_gap
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.optimize.result import History
+from kinopt.seed.convexity import MinimaCensus, convexity_gap
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes

@@ -12,7 +12,7 @@ from kinopt.models.serial import SerialChain
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-    from kinopt.convexity import SolutionBasins
+    from kinopt.seed.convexity import SolutionBasins
 
 __all__ = ["draw_frame", "plot_chain", "plot_solution_basins"]
 
@@ -58,7 +58,7 @@ def plot_chain(
 def plot_solution_basins(chain: SerialChain, basins: SolutionBasins) -> Figure:
     """Every solution of one pose (3-D, one colour each), how many random LM starts reached
     each (and how many ended at no solution), and the slice map of which solution LM
-    reaches from each start of a 2-D slice (:func:`kinopt.convexity.solution_basins`)."""
+    reaches from each start of a 2-D slice (:func:`kinopt.seed.convexity.solution_basins`)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)

@@ -1,4 +1,4 @@
-"""Task files (kinopt.taskfile) and ``kinopt solve``: output, exit codes, errors."""
+"""Task files (kinopt.formats.taskfile) and ``kinopt solve``: output, exit codes, errors."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from robots import ROBOTS_DIR
 
 from kinopt import KinoptError
 from kinopt.cli import main
-from kinopt.taskfile import load_task_file
+from kinopt.formats.taskfile import load_task_file
 
 SOLE = "[[0.1, 0.05, 0], [0.1, -0.05, 0], [-0.1, 0.05, 0], [-0.1, -0.05, 0]]"
 

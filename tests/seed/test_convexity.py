@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from kinopt import KinoptError, PlanarArm, convexity_gap, local_minima, wrap_angles
-from kinopt.convexity import solution_basins
-from kinopt.demo import UR5_Q, census, seed_convexity_gaps, ur5_chain
+from kinopt.seed.convexity import solution_basins
+from kinopt.seed.demo import UR5_Q, census, seed_convexity_gaps, ur5_chain
 
 
 @pytest.mark.parametrize("length", [0.5, 1.0, 3.0])

@@ -2,7 +2,7 @@ r"""Model predictive control of a whole robot through its task stack: a humanoid
 following targets while its feet stay put, re-planned every tick.
 
 The plan, the limits, the real-time iterations, the fallback and the safe stop are
-:mod:`kinopt.mpc`'s; what changes is the model of a stage.
+:mod:`kinopt.control.mpc`'s; what changes is the model of a stage.
 
 **Plan coordinates.** Each stage is a point x of the tangent space (nv entries): with a
 floating base, x = (p, w, joints) with p the base position in the world [m], w the rotation
@@ -13,7 +13,7 @@ vector of the base orientation relative to the current state's, :math:`R = R_0
 (in the body twist) times :math:`\partial v / \partial x`: :math:`J_{lin} R^T` for p (the
 body columns turned to the world), :math:`J_{ang} J_r(w)` for w (:math:`J_r` the right
 Jacobian of SO(3)), the identity for the joints. Velocities and accelerations are the
-differences of x (:mod:`kinopt.mpc`), so the velocity and acceleration limits bound the
+differences of x (:mod:`kinopt.control.mpc`), so the velocity and acceleration limits bound the
 base's world velocity and its rate of turn as well as the joints'. Each tick re-anchors
 the plan at the new state (its rotation vectors re-expressed relative to the new
 :math:`R_0`), so w stays small.
@@ -40,12 +40,12 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.collision.scene import Scene
+from kinopt.control.mpc import FEASIBLE_TOL, MPC, _mpc_terms
 from kinopt.errors import KinoptError
 from kinopt.ik.stack import TaskStack, evaluate_stack
 from kinopt.models.robot import Robot, robot_integrate
-from kinopt.mpc import FEASIBLE_TOL, MPC, _mpc_terms
 from kinopt.optimize.nlp import NLPParams
-from kinopt.optimize.qp import QP_OPTIMAL, quadratic_program
+from kinopt.optimize.qp import quadratic_program
 from kinopt.optimize.sqp import sqp_kernel
 from kinopt.pose import _quat_to_matrix, so3_exp, so3_log, so3_right_jacobian
 from kinopt.tasks.base import UNBOUNDED
@@ -384,7 +384,7 @@ class StackMPC(MPC):
         rows = np.vstack([je, eye[box], -eye[box]])
         rhs = np.concatenate([np.zeros(self._me), lo[box], -hi[box]])
         res = quadratic_program(eye, -v, rows, rhs, self._me, tol=1e-12)
-        return res.x if res.status == QP_OPTIMAL else v
+        return res.x if res.success else v
 
     # --- the simulated robot (kinopt.simulate) ---------------------------------------------
     @property

@@ -1,5 +1,5 @@
-"""Run files (kinopt.runfile): what `kinopt plan / track / mpc --save` write and `kinopt view
---play` reads back, and clear errors for files that are not run files."""
+"""Run files (kinopt.formats.runfile): what `kinopt plan / track / mpc --save` write and
+`kinopt view --play` reads back, and clear errors for files that are not run files."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 
 from kinopt import KinoptError
 from kinopt.cli import main
-from kinopt.runfile import load_run, save_run
+from kinopt.formats.runfile import load_run, save_run
 
 
 def test_a_run_round_trips(tmp_path, rng) -> None:

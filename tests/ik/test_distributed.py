@@ -1,4 +1,4 @@
-"""Batched IK on a Dask cluster (kinopt.distributed) and the CLI's --scheduler."""
+"""Batched IK on a Dask cluster (kinopt.ik.distributed) and the CLI's --scheduler."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ COUNT = {"restarts": 20, "timeout": None}
 
 
 def test_dask_cluster_equals_local_and_survives_a_killed_worker(panda: SerialChain) -> None:
-    from kinopt.distributed import local_client, solve_ik_distributed
+    from kinopt.ik.distributed import local_client, solve_ik_distributed
 
     targets, starts = tracik_problem(panda, 600, seed=4)
     local = solve_ik_batch(panda, targets, q0=starts, **COUNT)

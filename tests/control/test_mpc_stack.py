@@ -1,4 +1,4 @@
-"""The whole-robot MPC (kinopt.mpc_stack): a G1 humanoid's hands following targets with its
+"""The whole-robot MPC (kinopt.control.mpc_stack): a G1 humanoid's hands following targets with its
 feet held, on a floating base."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import pytest
 from robots import ROBOTS_DIR
 
 import kinopt
-from kinopt.mpc_stack import StackMPC
+from kinopt.control.mpc_stack import StackMPC
 from kinopt.pose import so3_exp, so3_right_jacobian
 from kinopt.tasks import ComPolygonTask, FrameTask, PostureTask, support_polygon
 

@@ -323,22 +323,25 @@ class MPCCommand:
             (the budget ran out; the best feasible command found), or SAFE_STOP (no feasible
             command: decelerating within the limits).
         plan: (N + 1, n) the predicted positions q_0..q_N (q_0 the state).
-        iterations: solver iterations this tick; time: wall-clock seconds of the tick.
+        nit: solver iterations this tick; time: wall-clock seconds of the tick.
         tracking_error: the residual norm of the plan's first stage [m, or m and w rad].
-        feasible: whether the command passed its re-check (False only with SAFE_STOP).
+        feasible: whether the command passed its re-check, safe to apply (False only with
+            SAFE_STOP; True also where the iterations or the budget ran out first).
     """
 
     velocity: FloatArray
     status: Status
     plan: FloatArray
-    iterations: int
+    nit: int
     time: float
     tracking_error: float
     feasible: bool
 
     @property
     def success(self) -> bool:
-        return self.feasible
+        """True where the tick's plan converged (``feasible`` says whether the command may
+        be applied)."""
+        return self.status is Status.CONVERGED
 
 
 class MPC:
@@ -364,9 +367,9 @@ class MPC:
 
     def __new__(cls, model: Any = None, *args: Any, **kwargs: Any) -> MPC:
         """``MPC(robot, tasks=...)`` (a :class:`~kinopt.Robot`) builds a
-        :class:`~kinopt.mpc_stack.StackMPC`."""
+        :class:`~kinopt.control.mpc_stack.StackMPC`."""
         if cls is MPC and isinstance(model, Robot):
-            from kinopt.mpc_stack import StackMPC
+            from kinopt.control.mpc_stack import StackMPC
 
             return super().__new__(StackMPC)
         return super().__new__(cls)

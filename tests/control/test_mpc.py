@@ -1,6 +1,6 @@
-"""The receding-horizon controller (kinopt.mpc) and its simulation loop (kinopt.simulation):
-constraints never violated over seeded runs, tracking, warm starts, the time budget, the
-safe stop, bad input."""
+"""The receding-horizon controller (kinopt.control.mpc) and its simulation loop
+(kinopt.control.simulation): constraints never violated over seeded runs, tracking, warm
+starts, the time budget, the safe stop, bad input."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import pytest
 
 import kinopt
 from kinopt import KinoptError, Status
-from kinopt.mpc import MPC, difference_offsets, difference_operators
+from kinopt.control.mpc import MPC, difference_offsets, difference_operators
 
 DT = 0.02
 Q0 = np.array([0.3, 0.6, 0.6, 0.4])  # tip 1.65 m out: every script stays within reach
@@ -146,9 +146,9 @@ def test_warm_starts_take_fewer_iterations_than_cold_ones(arm) -> None:
         mpc.reset()
         for j in range(k - 3, k):
             mpc.step((rec.q[j], rec.v[j]), [target((j + i + 1) * DT) for i in range(10)])
-        warm.append(mpc.step((rec.q[k], rec.v[k]), preds).iterations)
+        warm.append(mpc.step((rec.q[k], rec.v[k]), preds).nit)
         mpc.reset()
-        cold.append(mpc.step((rec.q[k], rec.v[k]), preds).iterations)
+        cold.append(mpc.step((rec.q[k], rec.v[k]), preds).nit)
     assert np.mean(warm) < np.mean(cold)
 
 

@@ -1,4 +1,4 @@
-"""Warm-started tracking (kinopt.tracking)."""
+"""Warm-started tracking (kinopt.ik.tracking)."""
 
 from __future__ import annotations
 

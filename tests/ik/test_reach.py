@@ -1,4 +1,4 @@
-"""Reachability maps (kinopt.reach)."""
+"""Reachability maps (kinopt.ik.reach)."""
 
 from __future__ import annotations
 

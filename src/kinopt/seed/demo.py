@@ -10,17 +10,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from kinopt._validate import FloatArray
-from kinopt.convexity import (
+from kinopt.ik import IKResult, solve_ik
+from kinopt.models.planar import PlanarArm
+from kinopt.models.serial import SerialChain
+from kinopt.planning.motion import MotionPlan, build_motion, plan_motion, solve_plan_from
+from kinopt.seed.convexity import (
     MinimaCensus,
     SolutionBasins,
     convexity_gap,
     local_minima,
     solution_basins,
 )
-from kinopt.ik import IKResult, solve_ik
-from kinopt.models.planar import PlanarArm
-from kinopt.models.serial import SerialChain
-from kinopt.planning.motion import MotionPlan, build_motion, plan_motion, solve_plan_from
 
 #: The seed's 4-link arm and target, and the start the demo documents.
 SEED_LENGTHS = (3.0, 2.0, 1.0, 1.0)

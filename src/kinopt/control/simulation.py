@@ -32,8 +32,8 @@ import numpy as np
 
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector
 from kinopt.collision.scene import Scene
+from kinopt.control.mpc import MPC
 from kinopt.errors import KinoptError
-from kinopt.mpc import MPC
 from kinopt.status import Status
 
 __all__ = ["SCRIPTS", "SimulationRecord", "scripted_target", "simulate"]
@@ -237,7 +237,7 @@ def simulate(
         rec["t"].append(t)
         rec["targets"].append(goal)
         rec["time"].append(elapsed)
-        rec["it"].append(cmd.iterations)
+        rec["it"].append(cmd.nit)
         rec["status"].append(int(cmd.status))
         rec["pos"].append(pos)
         rec["rot"].append(rot)
