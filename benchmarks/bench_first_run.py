@@ -57,12 +57,11 @@ def run(command: list[str], env: dict[str, str], cwd: Path) -> dict[str, object]
 
 
 def _panda_ik() -> list[str]:
-    sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
-    from robots import CHAINS, urdf_path
+    from kinopt import robots
 
-    _, base, tip = CHAINS["panda"]
-    return ["ik", "--urdf", str(urdf_path("panda")), "--base", base, "--tip", tip,
-            "--position", "0.4,0.1,0.5", "--wxyz", "0,1,0,0"]  # fmt: skip
+    panda = robots.ROBOTS["panda"]
+    return ["ik", "--urdf", str(robots.path("panda")), "--base", panda.base_link, "--tip",
+            panda.tip_link, "--position", "0.4,0.1,0.5", "--wxyz", "0,1,0,0"]  # fmt: skip
 
 
 def cold() -> None:

@@ -2,33 +2,15 @@
 
 from __future__ import annotations
 
-from importlib import metadata
 from pathlib import Path
 
+from kinopt import robots
 
-def _robots_dir() -> Path:
-    """The robots/ folder of the installed example-robot-data distribution (no Python module)."""
-    for f in metadata.files("example-robot-data") or []:
-        if str(f).endswith("panda_description/urdf/panda.urdf"):
-            return Path(str(f.locate())).parents[2]
-    raise RuntimeError("example-robot-data is installed without its URDF files")
+ROBOTS_DIR = robots.directory()
 
-
-ROBOTS_DIR = _robots_dir()
-
-# name: (urdf relative path, base link, tip link)
+# name: (urdf relative path, base link, tip link): kinopt.robots' arms, and more test chains
 CHAINS = {
-    "panda": ("panda_description/urdf/panda.urdf", "panda_link0", "panda_hand_tcp"),
-    "ur5": ("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0"),
-    "ur3": ("ur_description/urdf/ur3_robot.urdf", "base_link", "tool0"),
-    "ur10": ("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0"),
-    "kinova": (
-        "kinova_description/robots/kinova.urdf",
-        "j2s6s200_link_base",
-        "j2s6s200_end_effector",
-    ),
-    "xarm7": ("xarm_description/urdf/xarm7.urdf", "link_base", "link_eef"),
-    "z1": ("z1_description/urdf/z1.urdf", "link00", "link06"),
+    **{name: tuple(entry) for name, entry in robots.ROBOTS.items() if entry.base_link},
     "talos_left_arm": ("talos_data/robots/talos_reduced.urdf", "torso_2_link", "arm_left_7_link"),
     "baxter_left_arm": ("baxter_description/urdf/baxter.urdf", "torso", "left_hand_link"),
     "tiago_torso_arm": ("tiago_description/robots/tiago.urdf", "base_link", "arm_tool_link"),

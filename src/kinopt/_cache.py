@@ -40,6 +40,19 @@ def _cache_folders() -> list[Path]:
     return [d / "__pycache__" for d in folders]
 
 
+def _holds(path: Path, stamp: str) -> bool:
+    """True if the file ``path`` holds ``stamp``."""
+    return path.is_file() and path.read_text() == stamp
+
+
+def _write(path: Path, stamp: str) -> None:
+    """Write ``stamp`` to ``path`` whole (a temporary file renamed onto it)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{os.getpid()}.tmp")
+    tmp.write_text(stamp)
+    tmp.replace(path)
+
+
 def warm_marker(group: str) -> Path | None:
     """The file that says a :mod:`kinopt.warmup` group was compiled from today's sources
     (it holds their stamp), in the package's cache folder; None where there is none."""
@@ -51,7 +64,7 @@ def is_warm(group: str) -> bool:
     """True if ``group``'s marker holds the stamp of today's sources."""
     try:
         marker = warm_marker(group)
-        return marker is not None and marker.is_file() and marker.read_text() == _stamp()
+        return marker is not None and _holds(marker, _stamp())
     except OSError:
         return False
 
@@ -60,12 +73,8 @@ def mark_warm(group: str) -> None:
     """Write ``group``'s marker (never raises: a read-only cache just stays unmarked)."""
     try:
         marker = warm_marker(group)
-        if marker is None:
-            return
-        marker.parent.mkdir(parents=True, exist_ok=True)
-        tmp = marker.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(_stamp())
-        tmp.replace(marker)
+        if marker is not None:
+            _write(marker, _stamp())
     except OSError:
         pass
 
@@ -81,7 +90,7 @@ def refresh_numba_cache() -> bool:
         if not folders:
             return False
         saved = folders[0] / "kinopt-sources.stamp"  # (the package folder's cache)
-        if saved.is_file() and saved.read_text() == stamp:
+        if _holds(saved, stamp):
             return False
         removed = False
         for cache in folders:
@@ -91,10 +100,7 @@ def refresh_numba_cache() -> bool:
                 if f.suffix in (".nbi", ".nbc"):
                     f.unlink(missing_ok=True)
                     removed = True
-        saved.parent.mkdir(parents=True, exist_ok=True)
-        tmp = saved.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(stamp)
-        tmp.replace(saved)
+        _write(saved, stamp)
         return removed
     except OSError:
         return False

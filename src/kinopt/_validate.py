@@ -14,6 +14,8 @@ from kinopt._jit import kernel
 from kinopt.errors import KinoptError
 
 FloatArray = NDArray[np.float64]
+#: The picture formats kinopt writes (matplotlib's, by the file name's suffix).
+FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
 
 
 @kernel

@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from kinopt._validate import FIGURE_SUFFIXES
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.protocol import KinematicModel
@@ -50,7 +51,7 @@ def wrote(path: Any) -> None:
 def figure_file(text: str) -> str:
     """An argparse type: a picture's file name, refused before any solve unless it ends in
     .png, .svg or .pdf."""
-    if Path(text).suffix.lower() not in (".png", ".svg", ".pdf"):
+    if Path(text).suffix.lower() not in FIGURE_SUFFIXES:
         raise argparse.ArgumentTypeError(f"must end in .png, .svg or .pdf, got {text!r}")
     return text
 

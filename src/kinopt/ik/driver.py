@@ -219,8 +219,10 @@ def _attempt(
 ) -> tuple[FloatArray, float, int, int, int, bool]:
     """One local solve from x0; returns (q, f, nit, nfev, optimizer code, q inside limits).
 
-    ``lm`` is the LM record of this attempt; ``history`` receives the iterations; ``work``
-    is the LM workspace (q may be one of its arrays).
+    ``lm`` is the LM record of this attempt; ``bfgs`` is ``params.bfgs``, an argument of its
+    own because Numba decides ``bfgs is None`` when it compiles only for an argument (an LM
+    solve then compiles no BFGS); ``history`` receives the iterations; ``work`` is the LM
+    workspace (q may be one of its arrays).
 
     BFGS is unconstrained: an attempt that ends outside the limits is continued from its
     clipped end by the bound-respecting LM (same history buffer). The result is shifted by

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from kinopt._validate import FIGURE_SUFFIXES
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.optimize.result import History
@@ -37,7 +38,7 @@ def _figure(ncols: int = 1, size: tuple[float, float] = (5.5, 5.0)) -> tuple[Fig
 def save_figure(fig: Figure, path: str | Path) -> Path:
     """Write ``fig`` to ``path`` (format from the suffix: .png, .svg, .pdf); returns the path."""
     out = Path(path)
-    if out.suffix.lower() not in {".png", ".svg", ".pdf"}:
+    if out.suffix.lower() not in FIGURE_SUFFIXES:
         raise KinoptError(f"plot file must end in .png, .svg or .pdf, got {str(path)!r}")
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=120)
