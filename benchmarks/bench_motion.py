@@ -89,7 +89,8 @@ def scipy_plan(problem, method: str) -> np.ndarray:
 def inner_condition(problem, plan) -> float:
     """Largest cond(Hessian of the merit) over the outer iterations (finite differences)."""
     worst = 0.0
-    for x, mu, beta in zip(plan.history.x, plan.history.mu, plan.history.beta, strict=True):
+    h = plan.history  # (the penalty weight mu as parameter, the barrier's beta as complementarity)
+    for x, mu, beta in zip(h.x, h.parameter, h.complementarity, strict=True):
         lam = np.zeros(2) if plan.method == "penalty" else plan.multipliers
         h = 1e-6
         cols = [

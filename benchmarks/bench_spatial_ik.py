@@ -102,7 +102,7 @@ def overhead(chain: kinopt.SerialChain, count: int = 2000) -> None:
         "q0 check and conversion": lambda i: s._q0(qs[i]),
         "history buffer": lambda i: np.empty((s._rows, 5 + chain.n)),
         "result wrapping (Outcome + IKResult)": lambda i: IKResult(
-            tuple.__new__(Outcome, raw), hist, s._spec
+            tuple.__new__(Outcome, raw), hist, s._spec, 0.0
         ),
     }
     print("| step | median µs |")

@@ -374,14 +374,15 @@ def test_the_lean_analytic_result_is_a_whole_ikresult(rng) -> None:
     assert res.f == pytest.approx(0.5 * (res.position_error**2 + res.rotation_error**2), rel=1e-9)
     outcome = Outcome(res.q, res.f, 0.0, res.position_error, res.rotation_error, 0, 1, 1, 0,
                       0, 0.0)  # fmt: skip
-    whole = kinopt.IKResult(outcome, res.history_rows, (res.method, res.tol, res.rotation_tol),
-                            res.solutions)  # fmt: skip
+    whole = kinopt.IKResult(outcome, res.history, (res.method, res.tol, res.rotation_tol),
+                            res.time, res.solutions)  # fmt: skip
     for field in ("q", "solutions", "position_error", "rotation_error", "f", "grad_norm", "nit",
                   "nfev", "attempts", "method", "tol", "rotation_tol", "min_error",
-                  "optimizer_status", "status", "success", "closest", "message"):  # fmt: skip
+                  "optimizer_status", "status", "success", "closest", "message",
+                  "time"):  # fmt: skip
         np.testing.assert_equal(getattr(res, field), getattr(whole, field), err_msg=field)
     assert res.to_dict() == whole.to_dict() and repr(res) == repr(whole)
-    assert res.history.f.shape == (0,) and res.history_rows.shape == (0, 11)
+    assert len(res.history) == 0 and res.history.x.shape == (0, 6) and res.time > 0.0
     lost = res.with_status(kinopt.Status.TARGET_LOST)
     assert not lost.success and np.array_equal(lost.q, res.q)
     back = pickle.loads(pickle.dumps(res))

@@ -16,7 +16,7 @@ from kinopt.collision.bodies import chain_clearance_constraints
 from kinopt.errors import KinoptError
 from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
 from kinopt.optimize.ipm import ipm
-from kinopt.optimize.nlp import HISTORY_COLUMNS, kkt_residuals
+from kinopt.optimize.nlp import kkt_residuals
 from kinopt.optimize.sqp import sqp
 from kinopt.planning.motion import build_motion
 
@@ -85,8 +85,8 @@ def test_planar_ik_among_circles_is_clear(method: str) -> None:
     out = (sqp if method == "sqp" else ipm)(problem, solver.solve(target).q)
     _, g, c, jac = problem.derivatives(out.x)
     assert c.min() >= -1e-9 and c.max() <= CAP_BAND / 2 + 1e-9
-    kkt = kkt_residuals(out.x, g, c, jac, 0, out.lam, out.lam_lower, out.lam_upper,
-                        problem.lower, problem.upper)  # fmt: skip
+    kkt = kkt_residuals(out.x, g, c, jac, 0, out.multipliers, out.lower_multipliers,
+                        out.upper_multipliers, problem.lower, problem.upper)  # fmt: skip
     assert max(kkt) <= 1e-9
 
 
@@ -165,7 +165,7 @@ def test_interior_point_keeps_met_inequalities_met_at_every_iterate() -> None:
     the start): with slacks alone, an iterate of this run is inside a circle (c = -0.55)."""
     problem, x0 = _suite_problem(0, "ipm")
     res = ipm(problem, x0)
-    for x in res.history[:, HISTORY_COLUMNS:]:
+    for x in res.history.x:
         assert problem.values(x)[1].min() > 0.0
     assert res.success and res.f < 1e-18
 

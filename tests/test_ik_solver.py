@@ -112,7 +112,7 @@ def test_the_result_is_lazy_but_complete(panda) -> None:
     d = res.to_dict()
     assert d["status"] == "converged" and d["method"] == "lm"
     assert len(d["history"]["f"]) == res.nit + 1 == len(res.history)
-    assert res.history_rows.shape == (res.nit + 1, 7)
+    assert res.history.x.shape == (res.nit + 1, 2) and d["time"] == res.time > 0.0
     assert "IKResult(status=CONVERGED" in repr(res)
     lost = res.with_status(Status.TARGET_LOST)
     assert not lost.success and lost.q is res.q

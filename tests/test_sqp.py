@@ -26,8 +26,8 @@ SOLVERS = {"sqp": sqp, "ipm": ipm}
 def _kkt_at(problem: ConstrainedProblem, res: NLPResult) -> tuple[float, float, float]:
     """The KKT residuals recomputed from the callback at the returned point."""
     _, g, c, jac = problem.derivatives(res.x)
-    return kkt_residuals(res.x, g, c, jac, problem.meq, res.lam, res.lam_lower,
-                         res.lam_upper, problem.lower, problem.upper)  # fmt: skip
+    return kkt_residuals(res.x, g, c, jac, problem.meq, res.multipliers, res.lower_multipliers,
+                         res.upper_multipliers, problem.lower, problem.upper)  # fmt: skip
 
 
 @pytest.mark.parametrize("hessian", ["exact", "bfgs"])
@@ -49,10 +49,11 @@ def test_hock_schittkowski(method: str, hessian: str) -> None:
         assert (res.x >= problem.lower).all() and (res.x <= problem.upper).all()
         if method == "ipm":
             assert ((res.x > problem.lower) & (res.x < problem.upper)).all(), name
-        assert res.lam_ineq.min(initial=0.0) >= 0.0 and res.lam_lower.min() >= 0.0
-        assert res.lam_upper.min() >= 0.0
-        assert res.history.shape == (res.nit + 1, 5 + problem.n)
-        np.testing.assert_array_equal(res.history[-1, 5:], res.x)
+        assert res.inequality_multipliers.min(initial=0.0) >= 0.0
+        assert res.lower_multipliers.min() >= 0.0 and res.upper_multipliers.min() >= 0.0
+        assert len(res.history) == res.nit + 1 and res.history.x.shape == (res.nit + 1, problem.n)
+        np.testing.assert_array_equal(res.history.x[-1], res.x)
+        assert res.history.violation[-1] == pytest.approx(res.kkt[1])
 
 
 def _disk(lo: Any, hi: Any, hessian: str = "exact") -> tuple[ConstrainedProblem, Any]:
@@ -80,7 +81,7 @@ def test_matches_slsqp_on_a_constrained_rosenbrock(method: str) -> None:
     assert res.f == pytest.approx(ref.fun, rel=1e-7)
     # the disk is active: exactly for SQP, to the complementarity |lam c| <= 1e-9 for IPM
     assert res.x @ res.x == pytest.approx(1.5, abs=1e-9 if method == "sqp" else 1e-7)
-    assert res.lam_ineq[0] > 0.0
+    assert res.inequality_multipliers[0] > 0.0
 
 
 def test_interior_point_never_evaluates_outside_the_strict_bounds() -> None:
@@ -91,7 +92,7 @@ def test_interior_point_never_evaluates_outside_the_strict_bounds() -> None:
         res = ipm(problem, np.array(x0))
         assert res.success, (x0, res.status)
         assert res.x[0] == pytest.approx(0.9, abs=1e-8)
-        assert res.lam_upper[0] > 0.0
+        assert res.upper_multipliers[0] > 0.0
         assert outside[0] == 0.0, x0
         assert problem.lower[0] < res.x[0] < problem.upper[0]
     problem, outside = _disk([-0.5, -2.0], [0.9, 0.9])
@@ -140,7 +141,7 @@ def test_warm_start_needs_fewer_iterations(method: str) -> None:
     cold = SOLVERS[method](problem, np.array([-1.0, 1.0]))
     moved, _ = _disk([-0.5, -2.0], [0.901, 0.9])
     opts = NLPOptions(mu0=1e-6) if method == "ipm" else None
-    warm = SOLVERS[method](moved, cold.x, opts, lam0=cold.lam)
+    warm = SOLVERS[method](moved, cold.x, options=opts, multipliers0=cold.multipliers)
     again = SOLVERS[method](moved, np.array([-1.0, 1.0]))
     assert warm.success and again.success
     np.testing.assert_allclose(warm.x, again.x, atol=1e-7)
@@ -151,8 +152,8 @@ def test_bad_input_is_refused() -> None:
     problem, _ = _disk([-2.0, -2.0], [2.0, 2.0])
     with pytest.raises(KinoptError, match="x0"):
         sqp(problem, np.array([np.nan, 0.0]))
-    with pytest.raises(KinoptError, match="lam0"):
-        ipm(problem, np.zeros(2), lam0=np.zeros(3))
+    with pytest.raises(KinoptError, match="multipliers0"):
+        ipm(problem, np.zeros(2), multipliers0=np.zeros(3))
     with pytest.raises(KinoptError, match="lower <= upper"):
         _disk([1.0, -2.0], [0.0, 2.0])
     with pytest.raises(KinoptError, match="meq"):

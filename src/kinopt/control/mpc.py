@@ -100,6 +100,7 @@ from kinopt.models.serial import chain_residual
 from kinopt.optimize.nlp import NLPParams, result_of
 from kinopt.optimize.sqp import sqp_kernel
 from kinopt.pose import rotation_angle
+from kinopt.result import Result
 from kinopt.status import Status
 
 __all__ = ["MPC", "MPCCommand"]
@@ -314,7 +315,7 @@ def difference_offsets(q0: FloatArray, v0: FloatArray, stages: int, dt: float
 
 
 @dataclass(frozen=True)
-class MPCCommand:
+class MPCCommand(Result):
     """One tick of :meth:`MPC.step`.
 
     Attributes:
@@ -323,7 +324,8 @@ class MPCCommand:
             (the budget ran out; the best feasible command found), or SAFE_STOP (no feasible
             command: decelerating within the limits).
         plan: (N + 1, n) the predicted positions q_0..q_N (q_0 the state).
-        nit: solver iterations this tick; time: wall-clock seconds of the tick.
+        nit: solver iterations this tick; time: seconds the tick spent solving [s]
+            (loading or compiling kernels not counted).
         tracking_error: the residual norm of the plan's first stage [m, or m and w rad].
         feasible: whether the command passed its re-check, safe to apply (False only with
             SAFE_STOP; True also where the iterations or the budget ran out first).
@@ -338,10 +340,12 @@ class MPCCommand:
     feasible: bool
 
     @property
-    def success(self) -> bool:
-        """True where the tick's plan converged (``feasible`` says whether the command may
-        be applied)."""
-        return self.status is Status.CONVERGED
+    def message(self) -> str:
+        """How the tick ended: converged or not, and whether the command may be applied."""
+        applied = ("the command is feasible" if self.feasible
+                   else "no feasible command: decelerating within the limits")  # fmt: skip
+        return (f"{self.status.description} after {self.nit} iterations in "
+                f"{1e3 * self.time:.3g} ms; {applied}")  # fmt: skip
 
 
 class MPC:
@@ -634,11 +638,11 @@ class MPC:
             began = solve_clock()
             meq = stages * self._me
             raw = self._entry(data, x, lam, self._lower, self._upper, meq, self._params)
-            res = result_of(raw, meq)
+            res = result_of(raw, meq, began)
             iterations += res.nit
             if res.status not in (Status.CONVERGED, Status.MAX_ITER):
                 break  # (x, lam) stay the last good iterate
-            x, lam = res.x, res.lam
+            x, lam = res.x, res.multipliers
             v = self._feasible(q0, v0, x, data, res.kkt[1] <= MPC_TOL)
             # the chunks' duration expected: the latest at once if longer, else decaying to it
             spent = solve_clock() - began
@@ -663,9 +667,11 @@ class MPC:
             self._fallback = best_x
         self._v = best.copy()
         plan = np.vstack([q0, best_x.reshape(stages, n)])
-        return MPCCommand(self._command(best), status, self._configurations(plan), iterations,
-                          solve_clock() - start, self._tracking_error(targets, plan),
-                          feasible)  # fmt: skip
+        return MPCCommand(
+            velocity=self._command(best), status=status, plan=self._configurations(plan),
+            nit=iterations, time=solve_clock() - start,
+            tracking_error=self._tracking_error(targets, plan), feasible=feasible,
+        )
 
     def _command(self, v: FloatArray) -> FloatArray:
         """The command of a plan's first velocity (in the plan's coordinates)."""

@@ -69,7 +69,6 @@ from kinopt.models.planar import planar_min_error, planar_residual
 from kinopt.models.serial import _rigid_defect, chain_residual
 from kinopt.optimize.ipm import ipm_kernel
 from kinopt.optimize.nlp import (
-    HISTORY_COLUMNS,
     ConstrainedProblem,
     NLPOptions,
     NLPParams,
@@ -266,24 +265,26 @@ class ConstrainedIK:
     def attempt(self, data: Any, x0: FloatArray, lam0: FloatArray | None = None) -> NLPResult:
         """One local solve from x0 (lam0: a warm start's multipliers)."""
         s = self.solver
+        start = solve_clock()
         warm = lam0 is not None
         lam = np.zeros(self.m) if lam0 is None else np.array(lam0, dtype=np.float64)
         raw = self.kernel(
             data, np.array(x0, dtype=np.float64), lam, s.model.lower,
             s.model.upper, 0, self.warm_params if warm else self.params,
         )  # fmt: skip
-        return result_of(raw, 0)
+        return result_of(raw, 0, start)
 
     def _bad_target(self, t: FloatArray) -> bool:
         if not np.isfinite(t).all():
             return True
         return self.solver.kind.kernel == "chain" and _rigid_defect(t) > 1e-9
 
-    def solve(self, t: FloatArray, q0: FloatArray, lam0: Any = None, single: bool = False
-              ) -> tuple[IKResult, FloatArray]:  # fmt: skip
+    def solve(self, t: FloatArray, q0: FloatArray, lam0: Any = None, single: bool = False,
+              began: float | None = None) -> tuple[IKResult, FloatArray]:  # fmt: skip
         """Solve kernel-form target t from q0 (checked by the caller; ``single``: that start
-        only); returns the result and the multipliers of the returned attempt (for a warm
-        start)."""
+        only; ``began``: when the caller's call began, solve_clock); returns the result and
+        the multipliers of the returned attempt (for a warm start)."""
+        start = solve_clock() if began is None else began
         s = self.solver
         model = s.model
         if self._bad_target(t):
@@ -302,7 +303,6 @@ class ConstrainedIK:
             min_error = float(planar_min_error(self.base_data[0], t))
             th = th._replace(accept=max(th.accept, min_error + th.tol), min_error=min_error)
         restarts = s._params.restart
-        start = solve_clock()
         stream: np.uint64 | None = None
         nearest = np.empty(restarts.table_seeds, dtype=np.int64)
         n_near = -1
@@ -336,14 +336,9 @@ class ConstrainedIK:
         assert best is not None
         _, res, q = best
         outcome = self._outcome(data, q, res, attempts, most, th, min_error)
-        history = np.zeros((res.nit + 1, 5 + model.n))
-        history[:, 0] = res.history[:, 0]
-        history[:, 1] = res.history[:, 1]
-        xs = res.history[:, HISTORY_COLUMNS:]
-        history[1:, 2] = np.linalg.norm(np.diff(xs, axis=0), axis=1)
-        history[:, 3] = res.history[:, 4]
-        history[:, 5:] = xs
-        return IKResult(outcome, history, s._spec, clearance=s._clearance), res.lam
+        result = IKResult(outcome, res.history, s._spec, solve_clock() - start,
+                          clearance=s._clearance)  # fmt: skip
+        return result, res.multipliers
 
     def _features(self, t: FloatArray) -> FloatArray:
         s = self.solver

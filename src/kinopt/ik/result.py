@@ -16,7 +16,7 @@ import numpy as np
 
 from kinopt._validate import FloatArray
 from kinopt.ik.driver import Outcome
-from kinopt.optimize.result import History
+from kinopt.result import History, Result, closest_dict, json_ready
 from kinopt.status import CODE_CONVERGED, Status
 
 __all__ = ["AnalyticResult", "BatchResult", "IKResult"]
@@ -25,7 +25,7 @@ __all__ = ["AnalyticResult", "BatchResult", "IKResult"]
 _STATUS = tuple(sorted(Status, key=int))
 
 
-class IKResult:
+class IKResult(Result):
     """Outcome of one IK solve; ``success`` is re-checked on the returned ``q``.
 
     Attributes:
@@ -46,24 +46,28 @@ class IKResult:
             ``all_solutions=True``; otherwise empty).
         closest: with collision avoidance, the closest link (to the scene) or link pair
             ``a|b`` and its distance [m] at q, re-checked with NumPy; None otherwise.
-        history_rows: (nit+1, 5 + n) raw history rows; ``history`` is its typed view.
+        time: seconds the solve took [s] (loading or compiling kernels not counted).
+        history: per iteration of the returned attempt (:class:`~kinopt.result.History`).
     """
 
-    __slots__ = ("_clearance", "_history", "_outcome", "_solutions", "_spec", "_status")
+    __slots__ = ("_clearance", "_history", "_outcome", "_solutions", "_spec", "_status",
+                 "_time")  # fmt: skip
 
     def __init__(
         self,
         outcome: Outcome,
-        history: FloatArray,
+        history: FloatArray | History,
         spec: tuple[str, float, float],
+        time: float,
         solutions: FloatArray | None = None,
         status: Status | None = None,
         clearance: Callable[[FloatArray], dict[str, float]] | None = None,
     ) -> None:
         self._clearance = clearance  # q -> {link or "a|b": distance}, with a scene
         self._outcome = outcome
-        self._history = history
+        self._history = history  # a kernel's raw buffer (read as History when asked), or one
         self._spec = spec  # (method, tol, rotation_tol)
+        self._time = time
         self._solutions = solutions
         self._status = _STATUS[outcome.status_code] if status is None else status
 
@@ -151,14 +155,15 @@ class IKResult:
         return self._solutions
 
     @property
-    def history_rows(self) -> FloatArray:
-        """(nit+1, 5 + n) raw history rows of the returned attempt."""
-        return self._history[: self.nit + 1]
+    def time(self) -> float:
+        """Seconds the solve took [s] (loading or compiling kernels not counted)."""
+        return self._time
 
     @property
     def history(self) -> History:
-        """Per-iteration record of the returned attempt (see :class:`~kinopt.optimize.History`)."""
-        return History.from_buffer(self._history, self.nit)
+        """Per-iteration record of the returned attempt (:class:`~kinopt.result.History`)."""
+        h = self._history
+        return h if isinstance(h, History) else History.from_buffer(h, self.nit)
 
     @property
     def closest(self) -> tuple[str, float] | None:
@@ -171,9 +176,8 @@ class IKResult:
 
     def with_status(self, status: Status) -> IKResult:
         """The same result with another status (e.g. TARGET_LOST from a tracker)."""
-        return IKResult(
-            self._outcome, self._history, self._spec, self._solutions, status, self._clearance
-        )
+        return IKResult(self._outcome, self._history, self._spec, self._time, self._solutions,
+                        status, self._clearance)  # fmt: skip
 
     # --- how it shows itself ---------------------------------------------------------------
     @property
@@ -250,18 +254,13 @@ class IKResult:
             "f": self.f,
             "grad_norm": self.grad_norm,
             "nit": self.nit,
+            "time": self.time,
             "nfev": self.nfev,
             "attempts": self.attempts,
             "method": self.method,
-            **(
-                {} if (c := self.closest) is None else {"closest": {"name": c[0], "distance": c[1]}}
-            ),
+            **({} if (c := self.closest) is None else {"closest": closest_dict(c)}),
             **({"solutions": sols.tolist()} if (sols := self.solutions).size else {}),
-            "history": {
-                "f": h.f.tolist(),
-                "grad_norm": h.grad_norm.tolist(),
-                "step": h.step.tolist(),
-            },
+            "history": json_ready(h),
         }
 
     def __repr__(self) -> str:
@@ -346,6 +345,8 @@ class BatchResult:
             ``statuses`` gives the members).
         position_error: (N,) [m]; rotation_error: (N,) [rad] (0 for position-only/planar).
         nit: (N,) iterations of the returned attempt; attempts: (N,) solves run per target.
+        time: seconds the batch spent solving [s] (loading or compiling kernels not
+            counted; for joined parts, the sum of theirs).
     """
 
     q: FloatArray
@@ -355,6 +356,10 @@ class BatchResult:
     rotation_error: FloatArray
     nit: np.ndarray
     attempts: np.ndarray
+    time: float
+
+    #: The per-target arrays (every field but ``time``).
+    ARRAYS = ("q", "success", "status", "position_error", "rotation_error", "nit", "attempts")
 
     def __len__(self) -> int:
         return int(self.success.shape[0])
@@ -369,9 +374,17 @@ class BatchResult:
         """The status of each row as a :class:`~kinopt.Status` member."""
         return [Status(int(c)) for c in self.status]
 
+    @property
+    def message(self) -> str:
+        """How the batch ended: the share solved and the statuses of the rest."""
+        counts = {str(Status(int(c))): int(k)
+                  for c, k in zip(*np.unique(self.status, return_counts=True), strict=True)}
+        return (f"{int(self.success.sum())} of {len(self)} targets solved in {self.time:.3g} s ("
+                + ", ".join(f"{k} {v}" for k, v in counts.items()) + ")")  # fmt: skip
+
     def as_dict(self) -> dict[str, np.ndarray]:
         """The arrays by name (for ``np.savez`` or a table)."""
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return {k: getattr(self, k) for k in self.ARRAYS}
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready view: a summary and the arrays as lists (statuses by name)."""
@@ -382,8 +395,10 @@ class BatchResult:
                 str(Status(int(c))): int(k)
                 for c, k in zip(*np.unique(self.status, return_counts=True), strict=True)
             },
+            "message": self.message,
+            "time": self.time,
         }
-        for k in self.__dataclass_fields__:
+        for k in self.ARRAYS:
             out[k] = getattr(self, k).tolist()
         out["status"] = [str(s) for s in self.statuses]
         return out
@@ -391,6 +406,5 @@ class BatchResult:
     @classmethod
     def concatenate(cls, parts: list[BatchResult]) -> BatchResult:
         """Join results of consecutive chunks, in order."""
-        return cls(
-            *(np.concatenate([getattr(p, k) for p in parts]) for k in cls.__dataclass_fields__)
-        )
+        arrays = {k: np.concatenate([getattr(p, k) for p in parts]) for k in cls.ARRAYS}
+        return cls(**arrays, time=sum(p.time for p in parts))

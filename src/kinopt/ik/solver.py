@@ -20,12 +20,14 @@ from __future__ import annotations
 import sys
 import weakref
 from concurrent.futures import ThreadPoolExecutor
+from time import perf_counter
 from typing import TYPE_CHECKING, Any, Literal
 
 import numba
 import numpy as np
 
 from kinopt._intrinsics import HAS_CLOCK
+from kinopt._jit import solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.analytic.kernel import MAX_SOLUTIONS, RAW, batch_kernel, settings
 from kinopt.analytic.kernel import solve_kernel as analytic_kernel
@@ -52,6 +54,7 @@ from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
+from kinopt.result import History
 
 __all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
 
@@ -434,9 +437,11 @@ class IKSolver:
         entry = entry_point(kernel, args)
         target_of, q0_of, fallback = self._target, self._q0_array, self._analytic_fallback
         last, before = _empty(out_shape), _empty(out_shape)  # (the last two solves' outputs)
+        clock = perf_counter  # (compiled already: nothing for solve_clock to leave out)
 
         def solve(target: Any, q0: Any = None) -> IKResult:
             nonlocal last, before
+            began = clock()
             if not (type(target) is _ndarray and target.dtype is _F64
                     and target.strides == _POSE_STRIDES):  # fmt: skip
                 target = target_of(target)
@@ -453,16 +458,19 @@ class IKSolver:
             if count:  # (solutions: the lean result, the kernel's parts)
                 res = _new(AnalyticResult)
                 res._out, res._count, res._spec, res._history = out, count, spec, history
+                res._time = clock() - began
                 return res
-            return fallback(target, q, q0, out)
+            return fallback(target, q, q0, out, began)
 
         solve.__doc__ = IKSolver.solve.__doc__
         return solve
 
-    def _analytic_fallback(self, t: Any, q: Any, q0: Any, out: FloatArray) -> IKResult:
+    def _analytic_fallback(self, t: Any, q: Any, q0: Any, out: FloatArray, began: float
+                           ) -> IKResult:  # fmt: skip
         """The analytic hot path's answer where the kernel kept no solution for target t
-        from q (its RAW row in out): a shape the kernel does not take goes through the
-        general conversion (KinoptError where it is wrong); KinoptError for bad values;
+        from q (its RAW row in out; the call began at ``began``, perf_counter): a shape the
+        kernel does not take goes through the general conversion (KinoptError where it is
+        wrong); KinoptError for bad values;
         "auto" and a 7-joint search that found none go on with LM from q0 (a search can
         miss a narrow branch); else q0 with its errors and the status that says why."""
         _, f, ep, er, status = out[RAW, :5]
@@ -475,7 +483,7 @@ class IKSolver:
         if self.method == "auto" or self._analytic_steps:
             return self._solve_numeric(t, q0)
         outcome = Outcome(q.copy(), float(f), 0.0, float(ep), float(er), 0, 1, 1, 0, code, 0.0)
-        return IKResult(outcome, self._no_history, self._spec, out[:0])
+        return IKResult(outcome, self._no_history, self._spec, perf_counter() - began, out[:0])
 
     def _with_collision(
         self, scene: Any, collision: Any, margin: Any, self_collision: bool
@@ -626,10 +634,11 @@ class IKSolver:
 
     def _solve_numeric(self, target: Any, q0: Any) -> IKResult:
         """:meth:`solve` by the numeric method (LM, BFGS, SQP, IPM)."""
+        began = solve_clock()
         t = self._target(target)
         q = self._q0(q0)
         if self._constrained is not None:
-            return self.solve_warm(target, q)[0]
+            return self._constrained.solve(t, q, None, began=began)[0]
         history = np.empty((self._rows, 5 + q.shape[0]))
         args = (
             self._data,
@@ -649,7 +658,8 @@ class IKSolver:
         outcome = tuple.__new__(Outcome, raw)
         if outcome.status_code < 0:
             self._raise_bad_input(outcome.status_code, t, q, "target", "q0")
-        return IKResult(outcome, history, self._spec, clearance=self._clearance)
+        return IKResult(outcome, history, self._spec, solve_clock() - began,
+                        clearance=self._clearance)  # fmt: skip
 
     def solve_warm(
         self, target: Any, q0: Any = None, multipliers: Any = None
@@ -662,6 +672,7 @@ class IKSolver:
                 f"solve_warm needs method 'sqp' or 'ipm' (multipliers), this solver uses "
                 f"{self.method!r}"
             )
+        began = solve_clock()
         t = self._target(target)
         q = self._q0(q0)
         lam = None
@@ -672,7 +683,7 @@ class IKSolver:
                     f"multipliers must be a finite ({self._constrained.m},) array (from a "
                     f"previous solve_warm), got shape {lam.shape}"
                 )
-        return self._constrained.solve(t, q, lam)
+        return self._constrained.solve(t, q, lam, began=began)
 
     def constrained_problem(self, target: Any) -> ConstrainedProblem:
         """With method "sqp" or "ipm": the :class:`~kinopt.optimize.nlp.ConstrainedProblem`
@@ -728,6 +739,7 @@ class IKSolver:
         distinct solutions (joint values equal to 1e-6, modulo 2 pi for wrapping joints),
         sorted by distance to q0, in ``result.solutions``; ``result.q`` is the nearest one.
         """
+        began = solve_clock()
         attempts = as_int(attempts, "attempts", minimum=1)
         if self._analytic is not None:  # (every solution already, exactly)
             return self.solve(target, q0)
@@ -736,16 +748,17 @@ class IKSolver:
         t = self._target(target)
         start = self._q0(q0)
         rng = np.random.default_rng(self.seed)
-        found: list[tuple[Outcome, FloatArray]] = []
-        best: tuple[Outcome, FloatArray] | None = None
+        found: list[tuple[Outcome, FloatArray | History]] = []
+        best: tuple[Outcome, FloatArray | History] | None = None
         wrap = self.model.wrap
         for k in range(attempts):
             x0 = start if k == 0 else self._q0(self.model.random_configuration(rng))
+            history: FloatArray | History
             if self._constrained is not None:
                 if k > 0 and self.bodies is not None and not self._clear(x0):
                     continue  # a random start in collision: not a start
                 one = self._constrained.solve(t, x0, single=True)[0]
-                out, history = one._outcome, one.history_rows
+                out, history = one._outcome, one.history
             else:
                 history = np.empty((self._rows, 5 + self.model.n))
                 raw = self._family.solve(
@@ -769,7 +782,7 @@ class IKSolver:
         outcome, history = best
         outcome = outcome._replace(attempts=attempts)
         sols = np.array([o.q for o, _ in found]).reshape(-1, self.model.n)
-        return IKResult(outcome, history, self._spec, sols)
+        return IKResult(outcome, history, self._spec, solve_clock() - began, sols)
 
     def _clear(self, q: FloatArray) -> bool:
         """q at least the margin clear (with collision bodies)."""
@@ -801,13 +814,14 @@ class IKSolver:
         batch gives the same answers as a loop of :meth:`solve` (with a restart budget rather
         than a time budget), whatever the chunking, the threads or the Dask workers.
         """
+        began = solve_clock()
         chunk_size = as_int(chunk_size, "chunk_size", minimum=1)
         arr = self.model.as_kernel_targets(targets, self.kind)
         count = arr.shape[0]
         starts = batch_starts(self.model, q0, count)
         n = self.model.n
         if self._constrained is not None:  # sqp / ipm: one solve after another, this thread
-            return _batch_of([self.solve(arr[i], starts[i]) for i in range(count)], n)
+            return _batch_of([self.solve(arr[i], starts[i]) for i in range(count)], n, began)
         out = BatchOut(
             np.empty((count, n)),
             np.empty(count),
@@ -881,13 +895,9 @@ class IKSolver:
                 int(out.status[i]), arr[i], starts[i], f"targets[{i}]", f"q0[{i}]"
             )
         return BatchResult(
-            out.q,
-            out.status == 0,
-            out.status.astype(np.int8),
-            out.position_error,
-            out.rotation_error,
-            out.nit,
-            out.attempts,
+            q=out.q, success=out.status == 0, status=out.status.astype(np.int8),
+            position_error=out.position_error, rotation_error=out.rotation_error, nit=out.nit,
+            attempts=out.attempts, time=solve_clock() - began,
         )
 
     def __repr__(self) -> str:
@@ -911,17 +921,16 @@ def _thread_pool() -> ThreadPoolExecutor:
     return _pool
 
 
-def _batch_of(results: list[IKResult], n: int) -> BatchResult:
-    """A BatchResult of single results."""
+def _batch_of(results: list[IKResult], n: int, began: float) -> BatchResult:
+    """A BatchResult of single results, for a call that began at ``began`` (solve_clock)."""
     status = np.array([int(r.status) for r in results], dtype=np.int8)
     return BatchResult(
-        np.array([r.q for r in results]).reshape(-1, n),
-        status == 0,
-        status,
-        np.array([r.position_error for r in results]),
-        np.array([r.rotation_error for r in results]),
-        np.array([r.nit for r in results], dtype=np.int64),
-        np.array([r.attempts for r in results], dtype=np.int64),
+        q=np.array([r.q for r in results]).reshape(-1, n), success=status == 0, status=status,
+        position_error=np.array([r.position_error for r in results]),
+        rotation_error=np.array([r.rotation_error for r in results]),
+        nit=np.array([r.nit for r in results], dtype=np.int64),
+        attempts=np.array([r.attempts for r in results], dtype=np.int64),
+        time=solve_clock() - began,
     )
 
 

@@ -31,6 +31,7 @@ from kinopt.ik.stack import (
     solve_stack,
 )
 from kinopt.models.robot import Robot
+from kinopt.result import Result, closest_dict
 from kinopt.status import CODE_CONVERGED, Status
 from kinopt.tasks.base import Task
 from kinopt.tasks.collision import CollisionTask
@@ -39,27 +40,29 @@ from kinopt.tasks.frame import FrameTask
 __all__ = ["StackOptions", "TaskResult", "TaskSolver", "solve_tasks"]
 
 
-@dataclass
-class TaskResult:
+@dataclass(frozen=True)
+class TaskResult(Result):
     """Outcome of a stack solve; every figure is re-checked on the returned q.
 
     Attributes:
-        q: (nq,) the configuration; success: every target task met (errors within tol /
+        q: (nq,) the configuration; ``success``: every target task met (errors within tol /
             rotation_tol) and q inside the limits.
         status: CONVERGED, INFEASIBLE (a stationary point where some level's targets are
             unmet: ``infeasible_levels`` says which), IN_COLLISION (a collision task's level
-            is unmet), MAX_ITER or NON_FINITE.
+            is unmet), LIMITS_VIOLATED, MAX_ITER, NON_FINITE, TIME_BUDGET (the clock ended
+            the restarts first), or TARGET_LOST (a tracker's step longer than its
+            max_step).
         closest: with a collision task, the closest link (or pair "a|b") and its sphere
             distance [m] at q.
         errors: task name -> its achieved errors (:meth:`Task.errors`: position [m],
             rotation [rad], violation [m], min_margin, manipulability, norm).
         infeasible_levels: 0-based indices of the levels with an unmet target task.
         nit: Gauss-Newton iterations of the returned attempt; attempts: starts run.
-        time: wall-clock seconds of the whole call.
+        time: seconds the whole call spent solving [s] (loading or compiling kernels not
+            counted).
     """
 
     q: FloatArray
-    success: bool
     status: Status
     errors: dict[str, dict[str, float]]
     infeasible_levels: list[int]
@@ -83,6 +86,7 @@ class TaskResult:
 
     @property
     def message(self) -> str:
+        """How the solve ended: the unmet levels, or the closest pair in collision."""
         if self.success:
             return f"all targets met in {self.nit} iterations"
         if self.status == Status.IN_COLLISION and self.closest is not None:
@@ -95,21 +99,10 @@ class TaskResult:
         return self.status.description
 
     def to_dict(self) -> dict[str, Any]:
-        return {
-            "success": self.success,
-            "status": str(self.status),
-            "message": self.message,
-            "q": self.q.tolist(),
-            "errors": self.errors,
-            "levels": self.levels,
-            "infeasible_levels": self.infeasible_levels,
-            "nit": self.nit,
-            "attempts": self.attempts,
-            "time": self.time,
-            "tol": self.tol,
-            "rotation_tol": self.rotation_tol,
-            "closest": None if self.closest is None else list(self.closest),
-        }
+        """JSON-ready view: the outcome, every field, the largest errors."""
+        return {**super().to_dict(), "closest": closest_dict(self.closest),
+                "position_error": self.position_error,
+                "rotation_error": self.rotation_error}  # fmt: skip
 
 
 def recheck(
@@ -310,7 +303,7 @@ def run_stack(
     if not success:  # (the clock may have ended the search before its restarts)
         status = Status(budget_spent(int(status), attempts, options.restarts + 1))
     return TaskResult(
-        q=qb, success=success, status=status, errors=errors, infeasible_levels=unmet,
+        q=qb, status=status, errors=errors, infeasible_levels=unmet,
         nit=nit, attempts=attempts, time=solve_clock() - start, tol=options.tol,
         rotation_tol=options.rotation_tol,
         levels=[list(names) for names in stack.level_names], closest=closest,

@@ -11,6 +11,7 @@ tracker stays).
 
 from __future__ import annotations
 
+import dataclasses
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
@@ -180,7 +181,7 @@ class Tracker:
             out = self.task_solver.solve(target, self.q)
             if out.success and self.max_step is not None:
                 if np.abs(robot.difference(self.q, out.q)).max() > self.max_step:
-                    out.success, out.status = False, Status.TARGET_LOST
+                    out = dataclasses.replace(out, status=Status.TARGET_LOST)
             if out.success:
                 self.q = out.q
             else:

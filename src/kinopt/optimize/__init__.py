@@ -11,7 +11,8 @@ Objectives are Numba-compiled functions ``fun(x, args, g_out) -> f``; residuals
 from kinopt.optimize.bfgs import BFGSOptions, bfgs, run_bfgs
 from kinopt.optimize.linesearch import LineSearchResult, WolfeOptions, line_search
 from kinopt.optimize.lm import LMOptions, levenberg_marquardt
-from kinopt.optimize.result import History, OptimizeResult
+from kinopt.optimize.result import OptimizeResult
+from kinopt.result import History
 
 __all__ = [
     "BFGSOptions",

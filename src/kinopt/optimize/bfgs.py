@@ -26,7 +26,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
 from kinopt.optimize._dense import copy_into, dot
@@ -37,7 +37,8 @@ from kinopt.optimize.linesearch import (
     WolfeParams,
     wolfe_search,
 )
-from kinopt.optimize.result import History, OptimizeResult, history_buffer, record
+from kinopt.optimize.result import OptimizeResult, history_buffer, record
+from kinopt.result import History
 from kinopt.status import (
     CODE_CONVERGED,
     CODE_LINE_SEARCH_FAILED,
@@ -269,11 +270,12 @@ def bfgs(
         >>> res.success, bool(abs(res.x - [1.0, -2.0]).max() < 1e-8)
         (True, True)
     """
+    start = solve_clock()
     opts = options or BFGSOptions()
     x = as_vector(x0, "x0")
     history = history_buffer(opts.max_iter, x.shape[0])
     out = bfgs_kernel(fun, step_limit or unbounded_step, args, x, opts.params, history)
-    return _result(out, history)
+    return _result(out, history, start)
 
 
 def run_bfgs(
@@ -295,15 +297,17 @@ def run_bfgs(
     (cached, since no function reaches it as an argument, and the functions it hands on go
     through :func:`kinopt._intrinsics.static`: :mod:`kinopt._jit`).
     """
+    start = solve_clock()
     opts = options or BFGSOptions()
     x = as_vector(x0, "x0")
     history = history_buffer(opts.max_iter, x.shape[0])
-    return _result(entry(args, x, opts.params, history), history)
+    return _result(entry(args, x, opts.params, history), history, start)
 
 
-def _result(out: tuple[FloatArray, float, float, int, int, int], history: FloatArray
-            ) -> OptimizeResult:  # fmt: skip
-    """The :class:`OptimizeResult` of :func:`bfgs_kernel`'s tuple and history buffer."""
+def _result(out: tuple[FloatArray, float, float, int, int, int], history: FloatArray,
+            start: float) -> OptimizeResult:  # fmt: skip
+    """The :class:`OptimizeResult` of :func:`bfgs_kernel`'s tuple and history buffer, for a
+    call that began at ``start`` (:func:`~kinopt._jit.solve_clock`)."""
     xk, f, gnorm, nit, nfev, code = out
     status = Status.from_code(code)
     return OptimizeResult(
@@ -314,5 +318,6 @@ def _result(out: tuple[FloatArray, float, float, int, int, int], history: FloatA
         _MESSAGES[status],
         int(nit),
         int(nfev),
+        solve_clock() - start,
         History.from_buffer(history, int(nit)),
     )

@@ -59,7 +59,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_apply, cholesky_factor
 from kinopt.optimize.nlp import (
@@ -469,16 +469,18 @@ def ipm_entry(evaluate: Any) -> Any:
 
 
 def ipm(
-    problem: ConstrainedProblem, x0: Any, options: NLPOptions | None = None, lam0: Any = None
+    problem: ConstrainedProblem, x0: Any, *, options: NLPOptions | None = None,
+    multipliers0: Any = None,
 ) -> NLPResult:
     """Solve ``problem`` from x0 (moved strictly inside the bounds) by the module's method;
-    ``lam0`` (m,) warm-starts the multipliers; pass ``NLPOptions(mu0=1e-6)`` with a warm
+    ``multipliers0`` (m,) warm-starts the multipliers; pass ``NLPOptions(mu0=1e-6)`` with a warm
     start."""
+    start = solve_clock()
     opts = options or NLPOptions()
-    x, lam = problem.start(x0, lam0)
+    x, lam = problem.start(x0, multipliers0)
     run = problem.solvers[1] if problem.solvers is not None else ipm_entry(problem.evaluate)
     raw = run(
         problem.data, x, lam, problem.lower, problem.upper, problem.meq,
         opts.params(problem.hessian == "exact"),
     )  # fmt: skip
-    return result_of(raw, problem.meq)
+    return result_of(raw, problem.meq, start)

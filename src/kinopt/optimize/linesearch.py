@@ -30,9 +30,10 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_vector
 from kinopt.errors import KinoptError
+from kinopt.result import Result
 from kinopt.status import Status
 
 __all__ = [
@@ -251,7 +252,7 @@ def wolfe_search(
 
 
 @dataclass(frozen=True)
-class LineSearchResult:
+class LineSearchResult(Result):
     """Outcome of :func:`line_search`.
 
     Attributes:
@@ -259,7 +260,8 @@ class LineSearchResult:
         nfev: evaluations used. status: CONVERGED where the strong Wolfe conditions hold,
             else MAX_ITER (the evaluation limit), LINE_SEARCH_FAILED (p not a descent
             direction), NON_FINITE or STALLED (the bracket at rounding level); ``success``
-            and ``message`` say it.
+            and ``message`` say it. nit: trial steps (the evaluations after the one at x).
+        time: seconds the call spent solving [s] (loading or compiling kernels not counted).
     """
 
     alpha: float
@@ -269,17 +271,12 @@ class LineSearchResult:
     nfev: int
     status: Status
     message: str
+    time: float
 
     @property
-    def success(self) -> bool:
-        """True where the strong Wolfe conditions hold."""
-        return self.status is Status.CONVERGED
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready fields."""
-        return {"status": str(self.status), "success": self.success, "message": self.message,
-                "alpha": self.alpha, "f": self.f, "nfev": self.nfev,
-                "x": self.x.tolist()}  # fmt: skip
+    def nit(self) -> int:
+        """Trial steps evaluated."""
+        return self.nfev - 1
 
 
 def line_search(
@@ -313,6 +310,7 @@ def line_search(
         >>> res.success, 0.0 < res.alpha
         (True, True)
     """
+    start = solve_clock()
     opts = options or WolfeOptions()
     xv = as_vector(x, "x")
     pv = as_vector(p, "p", xv.shape[0])
@@ -339,6 +337,5 @@ def line_search(
     )
     if code != LS_OK:
         x_new, g_new, f = xv.copy(), g0, f0
-    return LineSearchResult(
-        alpha, x_new, float(f), g_new, nfev + 1, _LS_STATUS[code], _LS_MESSAGES[code]
-    )
+    return LineSearchResult(alpha, x_new, float(f), g_new, nfev + 1, _LS_STATUS[code],
+                            _LS_MESSAGES[code], solve_clock() - start)  # fmt: skip

@@ -35,11 +35,12 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_bounds, as_int, as_vector
 from kinopt.errors import KinoptError
 from kinopt.optimize._dense import cholesky_solve, copy_into, dot
-from kinopt.optimize.result import History, OptimizeResult, history_buffer, record
+from kinopt.optimize.result import OptimizeResult, history_buffer, record
+from kinopt.result import History
 from kinopt.status import (
     CODE_CONVERGED,
     CODE_MAX_ITER,
@@ -408,6 +409,7 @@ def levenberg_marquardt(
         >>> out.success, bool(abs(out.x - 1.0).max() < 1e-10)
         (True, True)
     """
+    start = solve_clock()
     opts = options or LMOptions()
     x = as_vector(x0, "x0")
     n = x.shape[0]
@@ -428,5 +430,6 @@ def levenberg_marquardt(
         _MESSAGES[status],
         int(nit),
         int(nfev),
+        solve_clock() - start,
         History.from_buffer(history, int(nit)),
     )

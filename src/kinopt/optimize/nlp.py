@@ -34,9 +34,10 @@ from typing import Any, Literal, NamedTuple
 import numpy as np
 from numba import njit
 
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
+from kinopt.result import History, Result
 from kinopt.status import Status
 
 __all__ = [
@@ -52,7 +53,8 @@ __all__ = [
 ]
 
 # history columns before the iterate: f, stationarity, feasibility, complementarity, step
-HISTORY_COLUMNS = 5
+# length (read by History.from_kkt_buffer)
+HISTORY_COLUMNS = History.SCALARS
 # A predicted merit decrease below TINY max(1, |phi|) is rounding: the full step is taken
 # where the merit does not rise beyond that level (both methods; IPOPT's tiny-step rule).
 TINY = 1e-14
@@ -165,16 +167,18 @@ class ConstrainedProblem:
         """Number of variables."""
         return int(self.lower.shape[0])
 
-    def start(self, x0: Any, lam0: Any = None) -> tuple[FloatArray, FloatArray]:
-        """x0 (n,) and lam0 (m,) checked (finite, the right shapes; lam0 default 0)."""
+    def start(self, x0: Any, multipliers0: Any = None) -> tuple[FloatArray, FloatArray]:
+        """x0 (n,) and multipliers0 (m,) checked (finite, the right shapes; default 0)."""
         x = np.ascontiguousarray(x0, dtype=np.float64)
         if x.shape != (self.n,) or not np.isfinite(x).all():
             raise KinoptError(f"x0 must be a finite ({self.n},) array, got shape {x.shape}")
-        if lam0 is None:
+        if multipliers0 is None:
             return x, np.zeros(self.m)
-        lam = np.ascontiguousarray(lam0, dtype=np.float64)
+        lam = np.ascontiguousarray(multipliers0, dtype=np.float64)
         if lam.shape != (self.m,) or not np.isfinite(lam).all():
-            raise KinoptError(f"lam0 must be a finite ({self.m},) array, got shape {lam.shape}")
+            raise KinoptError(
+                f"multipliers0 must be a finite ({self.m},) array, got shape {lam.shape}"
+            )
         return x, lam
 
     def values(self, x: Any) -> tuple[float, FloatArray]:
@@ -209,56 +213,63 @@ class ConstrainedProblem:
 
 
 @dataclass(frozen=True)
-class NLPResult:
+class NLPResult(Result):
     """Outcome of :func:`~kinopt.optimize.sqp.sqp` or :func:`~kinopt.optimize.ipm.ipm`.
 
     Attributes:
         x: (n,) the returned point; f: f(x).
-        lam: (m,) multipliers of c (lam_I >= 0); lam_lower, lam_upper: (n,) of the bounds.
+        multipliers: (m,) of c (>= 0 for the inequalities); lower_multipliers,
+            upper_multipliers: (n,) of the bounds (>= 0).
         status: CONVERGED (KKT residuals <= tol at x), MAX_ITER, INFEASIBLE (the
             linearized constraints and their elastic relaxation had no step, or the
             iterates settled on a point of least violation), LINE_SEARCH_FAILED, NON_FINITE.
         nit: iterations; nfev: callback evaluations.
+        time: seconds the call spent solving [s] (loading or compiling kernels not counted).
         kkt: (stationarity, feasibility, complementarity) at x.
-        history: (nit + 1, 5 + n): f, stationarity, feasibility, complementarity per
-            iterate, the step length that led to it (0 in the first row), then the iterate.
-        meq: the number of equality rows of lam.
+        history: per iterate (:class:`~kinopt.result.History`: f, stationarity as
+            grad_norm, violation, complementarity, the step length as parameter, x).
+        meq: the number of equality rows of ``multipliers``.
     """
 
     x: FloatArray
     f: float
-    lam: FloatArray
-    lam_lower: FloatArray
-    lam_upper: FloatArray
+    multipliers: FloatArray
+    lower_multipliers: FloatArray
+    upper_multipliers: FloatArray
     status: Status
     nit: int
     nfev: int
+    time: float
     kkt: tuple[float, float, float]
-    history: FloatArray
+    history: History
     meq: int
 
     @property
-    def success(self) -> bool:
-        """True when the KKT residuals at x are all below the tolerance."""
-        return self.status is Status.CONVERGED
+    def message(self) -> str:
+        """How the solve ended, with the KKT residuals at x."""
+        st, fe, co = self.kkt
+        return (f"{self.status.description} after {self.nit} iterations (stationarity "
+                f"{st:.3g}, feasibility {fe:.3g}, complementarity {co:.3g})")  # fmt: skip
 
     @property
-    def lam_eq(self) -> FloatArray:
+    def equality_multipliers(self) -> FloatArray:
         """Multipliers of the equalities."""
-        return self.lam[: self.meq]
+        return self.multipliers[: self.meq]
 
     @property
-    def lam_ineq(self) -> FloatArray:
+    def inequality_multipliers(self) -> FloatArray:
         """Multipliers of the inequalities (>= 0)."""
-        return self.lam[self.meq :]
+        return self.multipliers[self.meq :]
 
 
-def result_of(raw: Any, meq: int) -> NLPResult:
-    """An :class:`NLPResult` from a compiled solver's tuple."""
+def result_of(raw: Any, meq: int, start: float) -> NLPResult:
+    """An :class:`NLPResult` from a compiled solver's tuple, for a call that began at
+    ``start`` (:func:`~kinopt._jit.solve_clock`)."""
     x, f, lam, zl, zu, code, nit, nfev, kkt, history = raw
     return NLPResult(
-        x, float(f), lam, zl, zu, Status(int(code)), int(nit), int(nfev),
-        (float(kkt[0]), float(kkt[1]), float(kkt[2])), history[: nit + 1].copy(), meq,
+        x, float(f), lam, zl, zu, Status(int(code)), int(nit), int(nfev), solve_clock() - start,
+        (float(kkt[0]), float(kkt[1]), float(kkt[2])),
+        History.from_kkt_buffer(history[: nit + 1].copy(), int(nit)), meq,
     )  # fmt: skip
 
 

@@ -10,18 +10,21 @@ violation is <= tol and the barrier (if any) is done.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
+from kinopt._jit import solve_clock
 from kinopt._validate import FloatArray
 from kinopt.optimize.barrier import BarrierRule
 from kinopt.optimize.result import OptimizeResult
+from kinopt.result import History, Result, steps
 from kinopt.status import Status
 
-__all__ = ["ConstrainedResult", "EqualityRule", "OuterHistory", "outer_loop"]
+__all__ = ["ConstrainedResult", "EqualityRule", "outer_loop"]
 
 
 class EqualityRule(Protocol):
@@ -40,37 +43,18 @@ class EqualityRule(Protocol):
 
 
 @dataclass(frozen=True)
-class OuterHistory:
-    """One row per outer iteration: the weights used and what the inner solve reached.
-
-    Attributes:
-        mu, beta: (k,) penalty and barrier weights (beta 0 without a barrier).
-        violation: (k,) ||c(x)|| after the inner solve; objective: (k,) f(x) there.
-        inner_nit: (k,) inner iterations; inner_status: the inner solver's statuses.
-        x: (k, n) the inner solutions.
-    """
-
-    mu: FloatArray
-    beta: FloatArray
-    violation: FloatArray
-    objective: FloatArray
-    inner_nit: np.ndarray
-    inner_status: tuple[Status, ...]
-    x: FloatArray
-
-    def __len__(self) -> int:
-        return int(self.mu.shape[0])
-
-
-@dataclass(frozen=True)
-class ConstrainedResult:
+class ConstrainedResult(Result):
     """Outcome of :func:`outer_loop`.
 
     Attributes:
         x: (n,) final point; violation: ||c(x)||; multipliers: (m,) estimate of lambda*.
         status: CONVERGED, INFEASIBLE (the rule ran out of mu) or MAX_ITER.
         nit: outer iterations; inner_nit, nfev: totals over the inner solves.
-        history: per outer iteration.
+        time: seconds the loop spent solving [s] (loading or compiling kernels not counted).
+        history: per outer iteration (:class:`~kinopt.result.History`: the objective as f,
+            the inner solve's final gradient norm, the violation, the barrier weight beta as
+            complementarity, the penalty weight mu as parameter, flag where the inner solve
+            did not converge).
     """
 
     x: FloatArray
@@ -80,7 +64,14 @@ class ConstrainedResult:
     nit: int
     inner_nit: int
     nfev: int
-    history: OuterHistory
+    time: float
+    history: History
+
+    @property
+    def message(self) -> str:
+        """How the loop ended, with the violation reached."""
+        return (f"{self.status.description} after {self.nit} outer iterations (violation "
+                f"{self.violation:.3g})")  # fmt: skip
 
 
 InnerSolve = Callable[[FloatArray, float, FloatArray, float], OptimizeResult]
@@ -98,13 +89,17 @@ def outer_loop(
     max_outer: int,
 ) -> ConstrainedResult:
     """Run the outer iterations; ``inner(x0, mu, lam, beta)`` minimizes the merit function."""
+    start = solve_clock()
     x = x0
-    rows: list[tuple[float, float, float, float, int]] = []
-    statuses: list[Status] = []
+    rows: list[tuple[float, float, float, float, float, bool]] = []
     xs: list[FloatArray] = []
     inner_nit = nfev = 0
     status = Status.MAX_ITER
     c = constraint(x)
+    # row 0: the start, with the weights the first inner solve uses (no inner solve yet)
+    rows.append((objective(x), math.nan, float(np.linalg.norm(c)),
+                 barrier.beta if barrier is not None else 0.0, rule.mu, False))  # fmt: skip
+    xs.append(np.array(x, dtype=float))
     for _ in range(max_outer):
         beta = barrier.beta if barrier is not None else 0.0
         res = inner(x, rule.mu, rule.lam, beta)
@@ -113,8 +108,7 @@ def outer_loop(
         nfev += res.nfev
         c = constraint(x)
         violation = float(np.linalg.norm(c))
-        rows.append((rule.mu, beta, violation, objective(x), res.nit))
-        statuses.append(res.status)
+        rows.append((objective(x), res.grad_norm, violation, beta, rule.mu, not res.success))
         xs.append(x.copy())
         if violation <= tol and (barrier is None or barrier.done):
             status = Status.CONVERGED
@@ -127,23 +121,18 @@ def outer_loop(
         # leaving the barrier subproblem unsolved pins iterates to the limits.
         if barrier is not None and violation <= max(tol, barrier.beta):
             barrier.update()
-    table = np.array(rows, dtype=float).reshape(-1, 5)
-    history = OuterHistory(
-        table[:, 0],
-        table[:, 1],
-        table[:, 2],
-        table[:, 3],
-        table[:, 4].astype(np.int64),
-        tuple(statuses),
-        np.array(xs).reshape(len(xs), -1),
-    )
+    table = np.array(rows, dtype=float).reshape(-1, 6)
+    xs_all = np.array(xs).reshape(len(xs), -1)
+    f, grad_norm, violations, betas, mus, flags = table.T
+    history = History(f, grad_norm, violations, betas, steps(xs_all), mus, flags != 0.0, xs_all)
     return ConstrainedResult(
         x,
         float(np.linalg.norm(c)),
         rule.multipliers(c),
         status,
-        len(rows),
+        len(rows) - 1,
         inner_nit,
         nfev,
+        solve_clock() - start,
         history,
     )

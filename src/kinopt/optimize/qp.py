@@ -53,10 +53,11 @@ from typing import Any
 
 import numpy as np
 
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray
 from kinopt.errors import KinoptError
 from kinopt.optimize._dense import bandwidth, cholesky_factor
+from kinopt.result import Result
 from kinopt.status import Status
 
 __all__ = [
@@ -88,7 +89,7 @@ def no_guess() -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class QPResult:
+class QPResult(Result):
     """Outcome of :func:`quadratic_program`.
 
     Attributes:
@@ -98,6 +99,7 @@ class QPResult:
             or MAX_ITER; ``success`` and ``message`` say it.
         nit: active-set changes (constraints added or dropped).
         active: (m,) bool, the rows active at x (a warm start's ``guess`` for a similar QP).
+        time: seconds the call spent solving [s] (loading or compiling kernels not counted).
     """
 
     x: FloatArray
@@ -105,22 +107,12 @@ class QPResult:
     status: Status
     nit: int
     active: np.ndarray
-
-    @property
-    def success(self) -> bool:
-        """True at the optimum."""
-        return self.status is Status.CONVERGED
+    time: float
 
     @property
     def message(self) -> str:
         """How the solve ended, in words."""
         return f"{self.status.description} after {self.nit} active-set changes"
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready fields."""
-        return {"status": str(self.status), "success": self.success, "message": self.message,
-                "nit": self.nit, "x": self.x.tolist(), "multipliers": self.multipliers.tolist(),
-                "active": self.active.tolist()}  # fmt: skip
 
 
 @kernel
@@ -450,6 +442,7 @@ def quadratic_program(
     """:func:`solve_qp` from Python (C and b default to no constraints; guess: the
     inequalities thought active, (m,) bool, or None). A G that is not positive definite is
     a KinoptError (the method needs a strictly convex QP)."""
+    start = solve_clock()
     n = g.shape[0]
     cc = np.zeros((0, n)) if c is None else np.ascontiguousarray(c, dtype=np.float64)
     bb = np.zeros(0) if b is None else np.ascontiguousarray(b, dtype=np.float64)
@@ -466,4 +459,4 @@ def quadratic_program(
     )
     if code == QP_NOT_CONVEX:
         raise KinoptError("g must be symmetric positive definite (a strictly convex QP)")
-    return QPResult(x, u, _STATUS[int(code)], int(nit), active)
+    return QPResult(x, u, _STATUS[int(code)], int(nit), active, solve_clock() - start)

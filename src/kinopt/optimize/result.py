@@ -1,4 +1,5 @@
-"""The result type every optimizer in :mod:`kinopt.optimize` returns."""
+"""The result every unconstrained optimizer in :mod:`kinopt.optimize` returns, and the
+history buffer its kernels write."""
 
 from __future__ import annotations
 
@@ -8,12 +9,13 @@ import numpy as np
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
+from kinopt.result import History, Result
 from kinopt.status import Status
 
-__all__ = ["History", "OptimizeResult", "history_buffer", "record"]
+__all__ = ["OptimizeResult", "history_buffer", "record"]
 
 #: Leading scalar columns of a history row: f, grad_norm, step, parameter, flag; x follows.
-_SCALARS = 5
+_SCALARS = History.SCALARS
 
 
 def history_buffer(max_iter: int, n: int) -> FloatArray:
@@ -43,41 +45,7 @@ def record(
 
 
 @dataclass(frozen=True)
-class History:
-    """Per-iteration record; row 0 is the start, row k the state after iteration k.
-
-    Attributes:
-        f: (nit+1,) objective value.
-        grad_norm: (nit+1,) Euclidean norm of the gradient.
-        step: (nit+1,) norm of the step s_k = x_{k+1} - x_k taken in iteration k (0 in row 0).
-        parameter: (nit+1,) the method's step control: the accepted step length alpha_k for
-            BFGS, the damping lambda_k used for the trial step for Levenberg-Marquardt.
-        flag: (nit+1,) bool: BFGS skipped its update (s'y not sufficiently positive);
-            LM rejected the trial step (no decrease).
-        x: (nit+1, n) the iterates x_k.
-    """
-
-    f: FloatArray
-    grad_norm: FloatArray
-    step: FloatArray
-    parameter: FloatArray
-    flag: np.ndarray
-    x: FloatArray
-
-    @classmethod
-    def from_buffer(cls, buffer: FloatArray, nit: int) -> History:
-        """Wrap the first nit+1 rows of a kernel's history buffer (no copy of the data)."""
-        rows = buffer[: nit + 1]
-        return cls(
-            rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3], rows[:, 4] != 0.0, rows[:, _SCALARS:]
-        )
-
-    def __len__(self) -> int:
-        return int(self.f.shape[0])
-
-
-@dataclass(frozen=True)
-class OptimizeResult:
+class OptimizeResult(Result):
     """Outcome of one unconstrained minimization.
 
     Attributes:
@@ -86,6 +54,7 @@ class OptimizeResult:
         grad_norm: norm of the gradient at ``x``.
         status: why it stopped; ``message`` says it in words.
         nit: iterations performed; nfev: objective(+gradient) evaluations.
+        time: seconds the call spent solving [s] (loading or compiling kernels not counted).
         history: per-iteration record, ``len(history) == nit + 1``.
     """
 
@@ -96,9 +65,5 @@ class OptimizeResult:
     message: str
     nit: int
     nfev: int
+    time: float
     history: History
-
-    @property
-    def success(self) -> bool:
-        """True if the method's own convergence test passed."""
-        return self.status is Status.CONVERGED

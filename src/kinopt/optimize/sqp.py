@@ -52,7 +52,7 @@ from typing import Any
 
 import numpy as np
 
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray
 from kinopt.optimize._dense import bandwidth, cholesky_factor, cholesky_solve
 from kinopt.optimize.nlp import (
@@ -482,15 +482,17 @@ def sqp_entry(evaluate: Any) -> Any:
 
 
 def sqp(
-    problem: ConstrainedProblem, x0: Any, options: NLPOptions | None = None, lam0: Any = None
+    problem: ConstrainedProblem, x0: Any, *, options: NLPOptions | None = None,
+    multipliers0: Any = None,
 ) -> NLPResult:
-    """Solve ``problem`` from x0 (clipped into the bounds) by the module's method; ``lam0``
+    """Solve ``problem`` from x0 (clipped into the bounds) by the module's method; ``multipliers0``
     (m,) warm-starts the multipliers (default 0)."""
+    start = solve_clock()
     opts = options or NLPOptions()
-    x, lam = problem.start(x0, lam0)
+    x, lam = problem.start(x0, multipliers0)
     run = problem.solvers[0] if problem.solvers is not None else sqp_entry(problem.evaluate)
     raw = run(
         problem.data, x, lam, problem.lower, problem.upper, problem.meq,
         opts.params(problem.hessian == "exact"),
     )  # fmt: skip
-    return result_of(raw, problem.meq)
+    return result_of(raw, problem.meq, start)

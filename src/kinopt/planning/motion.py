@@ -61,10 +61,11 @@ from kinopt.optimize.barrier import BarrierOptions, BarrierRule, box_barrier, bo
 from kinopt.optimize.bfgs import BFGSOptions, BFGSParams, bfgs_kernel, run_bfgs
 from kinopt.optimize.ipm import ipm, ipm_kernel
 from kinopt.optimize.nlp import ConstrainedProblem, NLPOptions, NLPParams
-from kinopt.optimize.outer import ConstrainedResult, OuterHistory, outer_loop
+from kinopt.optimize.outer import ConstrainedResult, outer_loop
 from kinopt.optimize.penalty import PenaltyOptions, PenaltyRule
 from kinopt.optimize.result import OptimizeResult
 from kinopt.optimize.sqp import sqp, sqp_kernel
+from kinopt.result import History, Result, closest_dict, steps
 from kinopt.status import Status
 
 __all__ = ["MotionPlan", "MotionProblem", "build_motion", "plan_motion", "solve_plan_from"]
@@ -511,7 +512,7 @@ def build_motion(
 
 
 @dataclass(frozen=True)
-class MotionPlan:
+class MotionPlan(Result):
     """A planned motion and the evidence.
 
     Attributes:
@@ -521,9 +522,14 @@ class MotionPlan:
         constraint_violation: ||F(psi_s) - target|| [m], recomputed on the returned plan.
         limit_margin: smallest distance of any psi_k to a limit [rad] (inf without limits;
             >= 0 means inside).
-        success, status, message: the outcome (violation <= tol and inside the limits).
-        nit, inner_nit, nfev: outer iterations, inner BFGS iterations and evaluations.
-        history: outer iterations of the returned start (mu, beta, violation, ...).
+        status, message: the outcome (``success``: violation <= tol, inside the limits and,
+            with a scene, every stage proven collision-free).
+        nit, inner_nit, nfev: outer iterations, inner iterations and evaluations of the
+            returned start. time: seconds the call spent solving [s] (loading or compiling
+            kernels not counted).
+        history: outer iterations of the returned start (:class:`~kinopt.result.History`:
+            the energy, violation, the penalty weight mu as parameter, the barrier weight
+            beta as complementarity).
         multipliers: (2,) estimate of the constraint's Lagrange multipliers.
         start_energies: energy reached from each start tried (nan where it failed), in the
             order of the search (see :func:`plan_motion`); chosen_start: the returned one's
@@ -545,13 +551,13 @@ class MotionPlan:
     energy: float
     constraint_violation: float
     limit_margin: float
-    success: bool
     status: Status
     message: str
     nit: int
     inner_nit: int
     nfev: int
-    history: OuterHistory
+    time: float
+    history: History
     multipliers: FloatArray
     start_energies: FloatArray
     chosen_start: int
@@ -573,39 +579,12 @@ class MotionPlan:
         return (float(ok.min()), float(ok.max())) if ok.size else (math.nan, math.nan)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready view (outer history included)."""
-        h = self.history
+        """JSON-ready view: the outcome, every field (the outer history included), the
+        starts solved and the range of their energies."""
         lo, hi = self.energy_range
-        return {
-            "success": self.success,
-            "status": str(self.status),
-            "message": self.message,
-            "velocities": self.velocities.tolist(),
-            "path": self.path.tolist(),
-            "energy": self.energy,
-            "constraint_violation": self.constraint_violation,
-            "limit_margin": self.limit_margin if np.isfinite(self.limit_margin) else None,
-            "outer_iterations": self.nit,
-            "inner_iterations": self.inner_nit,
-            "method": self.method,
-            "closest": None
-            if self.closest is None
-            else dict(zip(("name", "distance"), self.closest, strict=True)),
-            "stage_clearance": None if self.stage_clearance is None
-            else self.stage_clearance.tolist(),
-            "stage_margin": None if self.stage_margin is None else self.stage_margin.tolist(),
-            "starts_run": self.starts_run,
-            "start_energies": [e if np.isfinite(e) else None for e in self.start_energies],
-            "energy_range": [lo, hi] if np.isfinite(lo) else None,
-            "chosen_start": self.chosen_start,
-            "start_labels": list(self.start_labels),
-            "history": {
-                "mu": h.mu.tolist(),
-                "beta": h.beta.tolist(),
-                "violation": h.violation.tolist(),
-                "inner_nit": h.inner_nit.tolist(),
-            },
-        }
+        return {**super().to_dict(), "closest": closest_dict(self.closest),
+                "starts_run": self.starts_run,
+                "energy_range": [lo, hi] if np.isfinite(lo) else None}  # fmt: skip
 
 
 def _inner_solver(problem: MotionProblem, opts: BFGSOptions) -> Any:
@@ -654,19 +633,26 @@ def _solve_constrained(
     problem: MotionProblem, x0: FloatArray, method: str, tol: float, max_outer: int
 ) -> ConstrainedResult:
     """One SQP or interior-point solve of :meth:`MotionProblem.constrained` from phi = x0,
-    as the outer loop's result (one row of history)."""
+    as the outer loop's result (its history: the start, the solution)."""
     cp = problem.constrained()
     start = problem.waypoints(x0)
     opts = NLPOptions(tol=tol, max_iter=CONSTRAINED_MAX_ITER)
-    res = sqp(cp, start, opts) if method == "sqp" else ipm(cp, start, opts)
+    solve = sqp if method == "sqp" else ipm
+    res = solve(cp, start, options=opts)
     phi = problem.velocities(res.x)
     violation = float(np.linalg.norm(problem.met_constraint(phi)))
-    history = OuterHistory(
-        np.zeros(1), np.zeros(1), np.array([violation]), np.array([problem.energy(phi)]),
-        np.array([res.nit]), (res.status,), phi[None].copy(),
-    )  # fmt: skip
+    x0_phi = np.asarray(x0, dtype=float)
+    xs = np.stack([x0_phi, phi.ravel()])
+    two = np.zeros(2)
+    history = History(
+        np.array([problem.energy(x0_phi), problem.energy(phi)]),
+        np.array([math.nan, res.kkt[0]]),
+        np.array([float(np.linalg.norm(problem.met_constraint(x0_phi))), violation]),
+        np.array([0.0, res.kkt[2]]), steps(xs), two, np.array([False, not res.success]), xs,
+    )
     status = Status.CONVERGED if res.success and violation <= tol else res.status
-    return ConstrainedResult(phi, violation, res.lam, status, 1, res.nit, res.nfev, history)
+    return ConstrainedResult(phi, violation, res.multipliers, status, 1, res.nit, res.nfev,
+                             res.time, history)  # fmt: skip
 
 
 # Rounds of adding samples where a plan's stage is not proven collision-free.
@@ -779,6 +765,7 @@ def plan_motion(
         >>> plan.success, plan.velocities.shape, bool(plan.constraint_violation <= 1e-10)
         (True, (20, 3), True)
     """
+    began = solve_clock()
     problem = build_motion(
         arm, q_start, target, stages=stages, limits=limits, scene=scene, collision=collision,
         margin=margin, self_collision=self_collision,
@@ -820,7 +807,7 @@ def plan_motion(
             )
         )
         labels.append(label)
-    return _best_plan(problem, outcomes, labels, method, tol, count=count)
+    return _best_plan(problem, outcomes, labels, method, tol, count=count, began=began)
 
 
 def _search_starts(
@@ -963,10 +950,11 @@ def _best_plan(
     tol: float,
     *,
     count: int,
+    began: float,
 ) -> MotionPlan:
     """Re-check each start's plan; return the lowest-energy success (else the least
     violation). ``count``: the starts the search was to solve (fewer ran if the budget
-    was spent)."""
+    was spent); ``began``: when the call began (solve_clock)."""
     searched = count > 1
     checked = []
     for out in outcomes:
@@ -1052,22 +1040,10 @@ def _best_plan(
             + "; the returned plan is the best feasible one found"
         )
     return MotionPlan(
-        out.x.reshape(problem.stages, problem.arm.n).copy(),
-        path,
-        energy,
-        violation,
-        margin,
-        ok,
-        status,
-        message,
-        out.nit,
-        out.inner_nit,
-        out.nfev,
-        out.history,
-        out.multipliers,
-        energies,
-        best,
-        tuple(labels),
-        method,
-        None if problem.bodies is None else _clearance(problem, path),
+        velocities=out.x.reshape(problem.stages, problem.arm.n).copy(), path=path,
+        energy=energy, constraint_violation=violation, limit_margin=margin, status=status,
+        message=message, nit=out.nit, inner_nit=out.inner_nit, nfev=out.nfev,
+        time=solve_clock() - began, history=out.history, multipliers=out.multipliers,
+        start_energies=energies, chosen_start=best, start_labels=tuple(labels), method=method,
+        closest=None if problem.bodies is None else _clearance(problem, path),
     )

@@ -95,7 +95,6 @@ from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain, serial_frames
 from kinopt.optimize._dense import cholesky_apply, cholesky_factor
-from kinopt.optimize.outer import OuterHistory
 from kinopt.planning.motion import MotionPlan
 from kinopt.planning.sampling import (
     MAX_NODES,
@@ -107,6 +106,7 @@ from kinopt.planning.sampling import (
     resample,
     validity_args,
 )
+from kinopt.result import History
 from kinopt.status import Status
 
 __all__ = ["plan_path"]
@@ -603,6 +603,7 @@ def plan_path(
         collision-free by the swept check; otherwise TIME_BUDGET where the budget
         cut the search short, else IN_COLLISION, with the closest link or pair.
     """
+    began = solve_clock()
     if not isinstance(model, SerialChain | PlanarArm):
         raise KinoptError(
             f"model must be a kinopt.SerialChain or PlanarArm, got {type(model).__name__}"
@@ -664,7 +665,7 @@ def plan_path(
         labels.append(label)
         if sum(a.ok for a in tried) >= best_of:
             break
-    plan = search.plan(tried, labels, count)
+    plan = search.plan(tried, labels, count, began)
     if notes:
         plan = dataclasses.replace(plan, message=f"{plan.message}; {'; '.join(notes)}")
     return plan
@@ -912,7 +913,8 @@ class _PathSearch:
             mu = max(MU_START, mu / 100.0)  # room to move for the new samples
         return _Attempt(x, False, rounds, nit, nfev, margins)
 
-    def plan(self, tried: list[_Attempt], labels: list[str], count: int) -> MotionPlan:
+    def plan(self, tried: list[_Attempt], labels: list[str], count: int, began: float
+             ) -> MotionPlan:  # fmt: skip
         """The lowest-energy success of ``tried`` (of the ``count`` starts the search may
         solve), else the failure that came closest to clearing."""
         s = self.s
@@ -964,18 +966,22 @@ class _PathSearch:
                 "stage the swept check cannot prove; more stages or starts may find a way"
             )
         rounds = att.rounds or [(0.0, self.energy(att.x), 0, credited - self.margin - BUFFER)]
-        history = OuterHistory(
-            np.array([r[0] for r in rounds]), np.zeros(len(rounds)),
-            np.array([max(0.0, -r[3]) for r in rounds]),
-            np.array([r[1] for r in rounds]), np.array([r[2] for r in rounds], dtype=np.int64),
-            tuple(Status.CONVERGED for _ in rounds), np.tile(att.x, (len(rounds), 1)),
-        )  # fmt: skip
+        k = len(rounds)  # (one row a penalty round; the rounds' iterates are not kept)
+        history = History(
+            f=np.array([r[1] for r in rounds]), grad_norm=np.full(k, np.nan),
+            violation=np.array([max(0.0, -r[3]) for r in rounds]), complementarity=np.zeros(k),
+            step=np.zeros(k), parameter=np.array([r[0] for r in rounds]),
+            flag=np.zeros(k, dtype=bool), x=np.tile(att.x, (k, 1)),
+        )
         return MotionPlan(
-            velocities, path, self.energy(att.x), float(np.linalg.norm(path[-1] - self.qb)),
-            limit_margin, att.ok, status, message, len(rounds), att.nit, att.nfev, history,
-            np.zeros(0), energies, best, tuple(labels), "penalty-gauss-newton", closest,
-            self.stage_clearances(path, found), att.margins.copy(),
-        )  # fmt: skip
+            velocities=velocities, path=path, energy=self.energy(att.x),
+            constraint_violation=float(np.linalg.norm(path[-1] - self.qb)),
+            limit_margin=limit_margin, status=status, message=message, nit=k, inner_nit=att.nit,
+            nfev=att.nfev, time=solve_clock() - began, history=history,
+            multipliers=np.zeros(0), start_energies=energies, chosen_start=best,
+            start_labels=tuple(labels), method="penalty-gauss-newton", closest=closest,
+            stage_clearance=self.stage_clearances(path, found), stage_margin=att.margins.copy(),
+        )
 
     def eased(self, margins: FloatArray) -> str:
         """Where the margin was eased (next to an endpoint closer than it; where the way is

@@ -42,16 +42,16 @@ def plot_outer_history(plans: dict[str, MotionPlan]) -> Figure:
     """Constraint violation and the weights mu, beta per outer iteration, one line per plan."""
     fig, (ax_v, ax_w) = _figure(2, (5.0, 4.2))
     for k, (label, plan) in enumerate(plans.items()):
-        h = plan.history
-        it = np.arange(1, len(h) + 1)
+        h = plan.history  # (mu: the parameter column; beta: the complementarity column)
+        it = np.arange(len(h))
         ax_v.semilogy(it, np.maximum(h.violation, 1e-300), "o-", ms=3, color=f"C{k}", label=label)
-        ax_w.semilogy(it, h.mu, "-", color=f"C{k}", label=f"mu, {label}")
-        if (h.beta > 0).any():
-            ax_w.semilogy(it, h.beta, ":", color=f"C{k}", label=f"beta, {label}")
+        ax_w.semilogy(it, h.parameter, "-", color=f"C{k}", label=f"mu, {label}")
+        if (h.complementarity > 0).any():
+            ax_w.semilogy(it, h.complementarity, ":", color=f"C{k}", label=f"beta, {label}")
     ax_v.set_ylabel("constraint violation ||F(psi_s) - q|| [m]")
     ax_w.set_ylabel("weights")
     for ax in (ax_v, ax_w):
-        ax.set_xlabel("outer iteration")
+        ax.set_xlabel("outer iteration (0: the start)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle("Outer loop: penalty vs augmented Lagrangian")

@@ -14,7 +14,7 @@ import numpy as np
 from kinopt._validate import FIGURE_SUFFIXES
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
-from kinopt.optimize.result import History
+from kinopt.result import History
 from kinopt.seed.convexity import MinimaCensus, convexity_gap
 
 if TYPE_CHECKING:
