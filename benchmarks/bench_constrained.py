@@ -214,7 +214,7 @@ def motion_methods(entries: list[dict[str, Any]]) -> list[str]:
                 kw["collision"] = PlanarBodies(arm, 0.05)
             t0 = time.perf_counter()
             plan = kinopt.plan_motion(arm, e["q_start"], e["target"], stages=e["stages"],
-                                      method=method, starts=1, **kw)  # fmt: skip
+                                      method=method, restarts=0, **kw)  # fmt: skip
             times.append(time.perf_counter() - t0)
             ok += plan.success
             energy.append(plan.energy if plan.success else np.nan)

@@ -49,7 +49,7 @@ def run(command: list[str], env: dict[str, str], cwd: Path) -> dict[str, object]
     }  # fmt: skip
     if command[0] == "plan" and out.returncode in (0, 1):
         plan = json.loads(out.stdout)
-        row |= {"status": plan["status"], "starts_run": plan["starts_run"],
+        row |= {"status": plan["status"], "attempts": plan["attempts"],
                 "energy": round(plan["energy"], 6)}  # fmt: skip
     if out.returncode not in (0,):
         row["stderr"] = out.stderr.strip().splitlines()[-1:] if out.stderr else []
@@ -96,7 +96,7 @@ def main() -> None:
     print("| # | command | wall [s] | exit | compiled | cache files | cache [MB] | plan |")
     print("|---|---|---|---|---|---|---|---|")
     for i, r in enumerate(rows, 1):
-        plan = (f"{r['status']}, {r['starts_run']} starts, energy {r['energy']}"
+        plan = (f"{r['status']}, {r['attempts']} starts, energy {r['energy']}"
                 if "status" in r else "")  # fmt: skip
         print(f"| {i} | {r['command']} | {r['seconds']} | {r['rc']} | "
               f"{'yes' if r['compiled'] else 'no'} | {r['cache_files']} | "

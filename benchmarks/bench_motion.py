@@ -164,7 +164,7 @@ def main() -> None:
                 problem = build_motion(arm, start, target, stages=s, limits=limits)
                 t0 = time.perf_counter()
                 if solver.startswith("kinopt"):
-                    # From phi = 0 like the peers (starts=1), and with the default search.
+                    # From phi = 0 like the peers (restarts=0), and with the default search.
                     plan = kinopt.plan_motion(
                         arm,
                         start,
@@ -172,7 +172,7 @@ def main() -> None:
                         stages=s,
                         limits=limits,
                         method=solver.split()[1].rstrip(","),  # type: ignore[arg-type]
-                        starts=None if "search" in solver else 1,
+                        restarts=None if "search" in solver else 0,
                     )
                     x = plan.velocities.reshape(-1)
                     its.append(f"{plan.nit} / {plan.inner_nit}")

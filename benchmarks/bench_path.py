@@ -136,7 +136,7 @@ def main() -> None:
             d = coal_check(plan.path, scene.obstacles)
             worst_coal = min(worst_coal, d)
             false_claims += int(d < 0.0)
-        row = [ok, t_kin, length(plan.path), plan.energy, plan.starts_run,
+        row = [ok, t_kin, length(plan.path), plan.energy, plan.attempts,
                np.nan, np.nan, np.nan, np.nan, False]  # fmt: skip
         if not args.no_ompl:
             out = ompl_plan(chain, bodies, scene, start, goal, 5.0)

@@ -77,8 +77,8 @@ def timed(fn: Callable[[], Any]) -> tuple[float, Any]:
 def run_case(lengths: np.ndarray, targets: np.ndarray, starts: np.ndarray) -> dict[str, dict]:
     arm = kinopt.PlanarArm(lengths)
     # One attempt each (no restarts, no time budget), through the reusable solver.
-    bfgs = kinopt.IKSolver(arm, method="bfgs", restarts=0, timeout=None)
-    lm = kinopt.IKSolver(arm, method="lm", restarts=0, timeout=None)
+    bfgs = kinopt.IKSolver(arm, method="bfgs", restarts=0, time_budget=None)
+    lm = kinopt.IKSolver(arm, method="lm", restarts=0, time_budget=None)
     n = lengths.shape[0]
     rtb = rtb_solver(lengths)
     solvers: dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {

@@ -145,7 +145,7 @@ def dask_scaling(chain: kinopt.SerialChain, count: int) -> None:
     targets = np.array([chain.fk(chain.random_configuration(rng)) for _ in range(count)])
     seeds = np.array([chain.random_configuration(rng) for _ in range(count)])
     # A count budget, not a time budget: the answers then cannot depend on the machine.
-    opts = {"restarts": 100, "timeout": None}
+    opts = {"restarts": 100, "time_budget": None}
     t0 = time.perf_counter()
     local = kinopt.solve_ik_batch(chain, targets, q0=seeds, **opts)
     t_local = time.perf_counter() - t0

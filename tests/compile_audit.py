@@ -87,7 +87,7 @@ def planar_ik() -> None:
     kinopt.IKSolver(arm).solve_batch(np.array([[2.0, 1.0], [1.0, 2.0]]))
     kinopt.Tracker(arm, q0=[0.3] * 4).step([2.0, 1.0])
     kinopt.reachability_map(arm, x=(-3, 3, 3), y=(-3, 3, 3), restarts=1)
-    kinopt.local_minima(kinopt.PlanarArm([3, 2, 1, 1]), [0, 0], starts=4)
+    kinopt.local_minima(kinopt.PlanarArm([3, 2, 1, 1]), [0, 0], restarts=3)
     kinopt.convexity_gap(kinopt.PlanarArm([1.0]), [0, 1], [2 * np.pi], [0.0])
 
 
@@ -129,10 +129,10 @@ def chain_ik_among_obstacles() -> None:
 def motion() -> None:
     arm = kinopt.PlanarArm([3, 2, 2])
     for method in ("auglag", "penalty", "sqp", "ipm"):
-        kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=4, starts=2, method=method,
+        kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=4, restarts=1, method=method,
                            limits=(-3 * np.pi / 4, 3 * np.pi / 4))  # fmt: skip
     five = kinopt.PlanarArm([1.0] * 5)
-    kinopt.plan_motion(five, np.zeros(5), [1.0, 3.0], stages=4, starts=1,
+    kinopt.plan_motion(five, np.zeros(5), [1.0, 3.0], stages=4, restarts=0,
                        scene=kinopt.Scene(PLANAR_SCENE), collision=kinopt.PlanarBodies(five, 0.05),
                        margin=0.05)  # fmt: skip
 
@@ -143,7 +143,7 @@ def path_planning() -> None:
     solver = kinopt.IKSolver(panda, scene=scene, margin=0.01)
     a = solver.solve(kinopt.pose([0.45, -0.1, 0.35], wxyz=[0, 1, 0, 0])).q
     b = solver.solve(kinopt.pose([0.3, 0.45, 0.6], wxyz=[0, 1, 0, 0])).q
-    plan = kinopt.plan_path(panda, a, b, scene=scene, stages=8, starts=2)
+    plan = kinopt.plan_path(panda, a, b, scene=scene, stages=8, restarts=1)
     from kinopt.planning import plan_trajectory
 
     plan_trajectory(panda, plan.path, 1.0, 4.0, scene=scene)
@@ -156,7 +156,7 @@ def path_planning() -> None:
     arm = kinopt.PlanarArm([1.0] * 5)
     goal = np.array([1.2, 0.0, 0.0, 0.0, 0.0])  # (the straight line sweeps through the disc)
     kinopt.plan_path(arm, np.zeros(5), goal, scene=kinopt.Scene(PLANAR_SCENE), stages=4,
-                     starts=1)  # fmt: skip
+                     restarts=0)  # fmt: skip
 
 
 def task_stacks() -> None:

@@ -116,8 +116,8 @@ def test_a_picture_name_is_refused_before_any_solve(argv, match, capsys) -> None
 
 
 def test_demo_writes_its_figures(tmp_path: Path, capsys) -> None:
-    argv = ["demo", "--out", str(tmp_path), "--starts", "60", "--plan-starts", "10"]
-    assert main([*argv, "--basin-starts", "30"]) == 0
+    argv = ["demo", "--out", str(tmp_path), "--samples", "60", "--plan-restarts", "9"]
+    assert main([*argv, "--basin-samples", "30"]) == 0
     text = capsys.readouterr().out
     for name in (
         "ik_solution.png",
@@ -149,8 +149,8 @@ def test_plan_json_plot_and_animation(tmp_path: Path, capsys) -> None:
         "5",
         "--limits",
         "-3pi/4,3pi/4",
-        "--starts",
-        "4",
+        "--restarts",
+        "3",
         "--json",
         "--plot",
         str(png),
@@ -332,10 +332,10 @@ def test_plan_json_reports_the_search(capsys) -> None:
     argv = ["plan", "--lengths", "3,2,2", "--start", "pi/2,pi/2,pi/2", "--target", "2,1"]
     assert main([*argv, "--stages", "4", "--limits", "-3pi/4,3pi/4", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["starts_run"] >= 2 and out["energy_range"][0] == pytest.approx(out["energy"])
-    assert main([*argv, "--starts", "1", "--json"]) == 0
+    assert out["attempts"] >= 2 and out["energy_range"][0] == pytest.approx(out["energy"])
+    assert main([*argv, "--restarts", "0", "--json"]) == 0
     single = json.loads(capsys.readouterr().out)
-    assert single["starts_run"] == 1 and "other starts may find" in single["message"]
+    assert single["attempts"] == 1 and "other starts may find" in single["message"]
 
 
 SCENE = {"obstacles": [{"type": "sphere", "center": [2.5, 1.5, 0.0], "radius": 0.6}]}
@@ -351,7 +351,7 @@ def test_ik_and_plan_with_a_scene(tmp_path: Path, capsys) -> None:
     assert out["success"] and out["closest"]["distance"] >= 0.05
     assert (tmp_path / "ik.png").stat().st_size > 0
     gif = tmp_path / "plan.gif"
-    code = main(["plan", "--start", "0,0,0,0,0", "--stages", "16", "--starts", "1", *common[2:],
+    code = main(["plan", "--start", "0,0,0,0,0", "--stages", "16", "--restarts", "0", *common[2:],
                  "--lengths", "1,1,1,1,1", "--animate", str(gif)])  # fmt: skip
     assert code == 0
     assert "closest" in capsys.readouterr().out and gif.stat().st_size > 0

@@ -118,7 +118,7 @@ def test_target_inside_an_obstacle_is_in_collision(panda, solver) -> None:
     target = kinopt.pose([0.5, 0.25, 0.5])  # the first sphere's center
     q0 = solver.solve(kinopt.pose([0.3, 0.0, 0.6])).q
     # every restart spent (a count, not a clock): IN_COLLISION is what they found
-    res = kinopt.IKSolver(panda, scene=solver.scene, margin=0.01, timeout=None,
+    res = kinopt.IKSolver(panda, scene=solver.scene, margin=0.01, time_budget=None,
                           restarts=8).solve(target, q0=q0)  # fmt: skip
     assert res.status is Status.IN_COLLISION and not res.success and res.attempts == 9
     name, dist = res.closest
@@ -200,7 +200,7 @@ def test_planar_ik_among_circles(rng) -> None:
             assert min(bodies.clearances(res.q, scene).values()) >= 0.05
     assert ok >= 39
     inside = kinopt.solve_ik(arm, [2.0, 1.5], scene=scene, collision=bodies, margin=0.05,
-                             timeout=None, restarts=20)  # fmt: skip
+                             time_budget=None, restarts=20)  # fmt: skip
     assert inside.status is Status.IN_COLLISION
 
 
@@ -296,7 +296,7 @@ def test_a_search_the_clock_ended_says_time_budget_with_what_it_lacked(panda, so
     status describes the budget, not the problem."""
     target = kinopt.pose([0.5, 0.25, 0.5])
     q0 = solver.solve(kinopt.pose([0.3, 0.0, 0.6])).q
-    timed = kinopt.IKSolver(panda, scene=solver.scene, margin=0.01, timeout=0.02)
+    timed = kinopt.IKSolver(panda, scene=solver.scene, margin=0.01, time_budget=0.02)
     res = timed.solve(target, q0=q0)
     assert res.status is Status.TIME_BUDGET and not res.success
     assert "time budget ran out" in res.message and "clearance" in res.message

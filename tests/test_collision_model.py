@@ -256,7 +256,7 @@ def test_kinova_solves_among_obstacles_with_self_collision() -> None:
     _, base, tip = CHAINS["kinova"]
     kinova = kinopt.SerialChain.from_urdf(KINOVA, base_link=base, tip_link=tip)
     scene = kinopt.Scene([{"type": "sphere", "center": [0.6, -0.5, 0.2], "radius": 0.1}])
-    solver = kinopt.IKSolver(kinova, scene=scene, margin=0.01, timeout=None, restarts=60)
+    solver = kinopt.IKSolver(kinova, scene=scene, margin=0.01, time_budget=None, restarts=60)
     q0 = np.array([0.0, 2.9, 1.3, -2.07, 1.4, 0.0])  # Kinova's home posture
     assert min(solver.bodies.clearances(q0, scene).values()) > 0.01
     rng = np.random.default_rng(3)

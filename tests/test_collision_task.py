@@ -98,7 +98,7 @@ def test_a_start_in_collision_is_refused_and_a_blocked_target_says_in_collision(
     with pytest.raises(KinoptError, match=rf"q0 is in collision: {name} overlap by"):
         solver.solve(q0=q_in)
     blocked = kinopt.TaskSolver(robot, [[FrameTask("panda_hand_tcp", target)], [task]],
-                                timeout=None, restarts=4)  # (a count: IN_COLLISION is found)
+                                time_budget=None, restarts=4)  # (a count: IN_COLLISION is found)
     res = blocked.solve(
         q0=_free_start(robot, task, np.random.default_rng(3))
     )  # the hand first: it must enter the obstacle
@@ -106,6 +106,6 @@ def test_a_start_in_collision_is_refused_and_a_blocked_target_says_in_collision(
     assert res.closest is not None and res.closest[1] < 0.01
     assert "closest" in res.message
     timed = kinopt.TaskSolver(robot, [[FrameTask("panda_hand_tcp", target)], [task]],
-                              timeout=0.02, restarts=10**6)  # (the clock ends it)
+                              time_budget=0.02, restarts=10**6)  # (the clock ends it)
     assert timed.solve(q0=_free_start(robot, task, np.random.default_rng(3))).status == (
         Status.TIME_BUDGET)  # fmt: skip

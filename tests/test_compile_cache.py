@@ -94,13 +94,13 @@ PLANNERS = textwrap.dedent(
     import kinopt
 
     arm = kinopt.PlanarArm([3, 2, 2])
-    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=4, starts=2, budget=None,
+    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=4, restarts=1, time_budget=None,
                               limits=(-3 * np.pi / 4, 3 * np.pi / 4))
     assert plan.success, plan.message
     five = kinopt.PlanarArm([1.0] * 5)
     scene = kinopt.Scene([{"type": "sphere", "center": [2.5, 1.5, 0.0], "radius": 0.6}])
     kinopt.plan_path(five, np.zeros(5), np.array([1.2, 0, 0, 0, 0]), scene=scene, stages=4,
-                     starts=1)
+                     restarts=0)
     """
 )
 
@@ -280,12 +280,12 @@ def test_a_search_stopped_by_its_budget_says_so() -> None:
     start, phi = 0, does not meet the constraint within the limits), and the status is
     TIME_BUDGET ("budget spent after 1 of 8 starts"), not "the target may be unreachable"."""
     arm = kinopt.PlanarArm([3, 2, 2])
-    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, budget=1e-12,
+    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, time_budget=1e-12,
                               limits=(-3 * np.pi / 4, 3 * np.pi / 4))  # fmt: skip
-    assert plan.starts_run == 1 and not plan.success
+    assert plan.attempts == 1 and not plan.success
     assert plan.status is kinopt.Status.TIME_BUDGET
     assert plan.message.startswith("budget spent after 1 of 8 starts")
     assert "unreachable" not in plan.message
-    full = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, budget=None,
+    full = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, time_budget=None,
                               limits=(-3 * np.pi / 4, 3 * np.pi / 4))  # fmt: skip
-    assert full.success and full.starts_run == 8
+    assert full.success and full.attempts == 8

@@ -185,8 +185,8 @@ def test_random_reachable_targets_are_reached(n: int, seed: int, method: str) ->
         ({"max_iter": -1}, "max_iter must be an integer >= 0"),
         ({"restarts": 1.5}, "restarts must be an integer >= 0"),
         ({"seed": -3}, "seed must be an integer >= 0"),
-        ({"timeout": None}, "give a budget"),
-        ({"timeout": 0.0}, "timeout must be a finite number > 0"),
+        ({"time_budget": None}, "give a budget"),
+        ({"time_budget": 0.0}, "time_budget must be a finite number > 0"),
     ],
 )
 def test_bad_input_raises_a_clear_error(kwargs: dict, match: str) -> None:

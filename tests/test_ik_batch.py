@@ -9,7 +9,7 @@ from conftest import tracik_problem
 from kinopt import IKSolver, KinoptError, PlanarArm, SerialChain, Status, solve_ik_batch
 
 # A count budget instead of a time budget: the answers then cannot depend on the machine.
-COUNT = {"restarts": 20, "timeout": None}
+COUNT = {"restarts": 20, "time_budget": None}
 
 
 def test_batch_equals_a_loop_of_solves_bit_for_bit(panda: SerialChain) -> None:
@@ -46,7 +46,7 @@ def test_failures_do_not_spoil_the_batch(panda: SerialChain) -> None:
 def test_default_budget_is_a_time_budget(panda: SerialChain) -> None:
     """With the defaults an unreachable target ends when its 5 ms are spent, not by count."""
     restart = IKSolver(panda)._params.restart
-    assert restart.timeout_ns == 5_000_000 and restart.max_attempts > 10**15
+    assert restart.time_budget_ns == 5_000_000 and restart.max_attempts > 10**15
     targets, _ = tracik_problem(panda, 2, seed=3)
     targets[0, :3, 3] = [3.0, 0.0, 0.0]
     out = solve_ik_batch(panda, targets)

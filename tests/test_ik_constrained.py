@@ -26,7 +26,7 @@ METHODS = ("sqp", "ipm")
 @pytest.mark.parametrize("method", METHODS)
 def test_planar_ik_reaches_the_target_to_machine_precision(method: str) -> None:
     arm = kinopt.PlanarArm([3, 2, 1, 1])
-    solver = kinopt.IKSolver(arm, method=method, timeout=None, restarts=5)
+    solver = kinopt.IKSolver(arm, method=method, time_budget=None, restarts=5)
     res = solver.solve([1.0, 2.0], q0=[0.3] * 4)
     assert res.success and res.position_error < 1e-12
     assert res.method == method
@@ -42,7 +42,7 @@ def test_limits_are_bounds(method: str) -> None:
     solve still succeeds, the joint stays within it (on it, for SQP)."""
     arm = kinopt.PlanarArm([1.0, 1.0, 1.0], lower=-1.0, upper=1.0)
     target = arm.fk([0.2, 1.0, 0.9])
-    res = kinopt.IKSolver(arm, method=method, timeout=None, restarts=20).solve(target)
+    res = kinopt.IKSolver(arm, method=method, time_budget=None, restarts=20).solve(target)
     assert res.success
     assert ((res.q >= -1.0) & (res.q <= 1.0)).all()
 
@@ -63,8 +63,8 @@ def test_planar_ik_among_circles_is_clear(method: str) -> None:
     arm, scene, bodies = _planar_scene()
     rng = np.random.default_rng(5)
     solver = kinopt.IKSolver(arm, method=method, scene=scene, collision=bodies, margin=0.05,
-                             timeout=None, restarts=10)  # fmt: skip
-    lm = kinopt.IKSolver(arm, scene=scene, collision=bodies, margin=0.05, timeout=None,
+                             time_budget=None, restarts=10)  # fmt: skip
+    lm = kinopt.IKSolver(arm, scene=scene, collision=bodies, margin=0.05, time_budget=None,
                          restarts=10)  # fmt: skip
     ok = ok_lm = 0
     for _ in range(12):
@@ -186,12 +186,12 @@ def test_an_obstacle_between_start_and_target_constrains_the_sqp_path() -> None:
     arm = kinopt.PlanarArm([1.0, 1.0])
     scene = Scene([{"type": "sphere", "center": [0.6, 0.8, 0.0], "radius": 0.15}])
     target = [0.0, 1.6]
-    plain = kinopt.IKSolver(arm, method="sqp", timeout=None, restarts=0).solve(
+    plain = kinopt.IKSolver(arm, method="sqp", time_budget=None, restarts=0).solve(
         target, q0=[0.3, 0.2]
     )
     bodies = PlanarBodies(arm, 0.02)
     assert min(bodies.clearances(plain.q, scene).values()) < 0.0
-    res = kinopt.IKSolver(arm, method="sqp", scene=scene, collision=bodies, timeout=None,
+    res = kinopt.IKSolver(arm, method="sqp", scene=scene, collision=bodies, time_budget=None,
                           restarts=20).solve(target, q0=[0.3, 0.2])  # fmt: skip
     assert res.success
     assert min(bodies.clearances(res.q, scene).values()) >= 0.01
@@ -213,7 +213,7 @@ def test_warm_start_tracking_takes_a_third_of_the_cold_iterations(method: str) -
     tracker = kinopt.Tracker(arm, q0, method=method, scene=scene, collision=bodies,
                              margin=0.05)  # fmt: skip
     cold = kinopt.IKSolver(arm, method=method, scene=scene, collision=bodies, margin=0.05,
-                           timeout=None, restarts=0, table_seeds=0)  # fmt: skip
+                           time_budget=None, restarts=0, table_seeds=0)  # fmt: skip
     assert tracker.step(targets[0]).success  # the first solve: q0's own target, multipliers
     warm_it = cold_it = 0
     for t in targets[1:]:
@@ -226,7 +226,7 @@ def test_warm_start_tracking_takes_a_third_of_the_cold_iterations(method: str) -
 
 def test_solve_warm_and_bad_input() -> None:
     arm = kinopt.PlanarArm([1.0, 1.0, 1.0], lower=-2.0, upper=2.0)
-    solver = kinopt.IKSolver(arm, method="ipm", timeout=None, restarts=3)
+    solver = kinopt.IKSolver(arm, method="ipm", time_budget=None, restarts=3)
     res, lam = solver.solve_warm([1.0, 1.0])
     assert res.success and lam.shape == (0,)
     again, _ = solver.solve_warm([1.0, 1.001], res.q, lam)
@@ -242,7 +242,7 @@ def test_solve_warm_and_bad_input() -> None:
     with pytest.raises(KinoptError, match="method must be one of"):
         kinopt.IKSolver(arm, method="newton")  # type: ignore[arg-type]
     arm2, scene, bodies = _planar_scene()
-    coll = kinopt.IKSolver(arm2, method="sqp", scene=scene, collision=bodies, timeout=None,
+    coll = kinopt.IKSolver(arm2, method="sqp", scene=scene, collision=bodies, time_budget=None,
                            restarts=0)  # fmt: skip
     inside = np.zeros(8)
     inside[0] = np.arctan2(0.4, 1.6)  # the arm straight through the first circle
@@ -258,14 +258,14 @@ def test_plan_motion_matches_the_augmented_lagrangian(method: str) -> None:
     """The seed's example: the same minimum energy as the augmented Lagrangian, the
     constraint met to 1e-10; with limits, inside them."""
     arm = kinopt.PlanarArm([3, 2, 2])
-    ref = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, starts=1)
-    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, starts=1, method=method)
+    ref = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, restarts=0)
+    plan = kinopt.plan_motion(arm, [np.pi / 2] * 3, [2, 1], stages=20, restarts=0, method=method)
     assert plan.success and plan.method == method
     assert plan.energy == pytest.approx(ref.energy, rel=1e-8)
     assert plan.constraint_violation <= 1e-10
     limited = kinopt.PlanarArm([1.0] * 6, lower=-1.2, upper=1.2)
-    plan = kinopt.plan_motion(limited, [0.3] * 6, [2.0, 3.0], stages=10, starts=1, method=method)
-    ref = kinopt.plan_motion(limited, [0.3] * 6, [2.0, 3.0], stages=10, starts=1)
+    plan = kinopt.plan_motion(limited, [0.3] * 6, [2.0, 3.0], stages=10, restarts=0, method=method)
+    ref = kinopt.plan_motion(limited, [0.3] * 6, [2.0, 3.0], stages=10, restarts=0)
     assert plan.success and plan.limit_margin >= 0.0
     assert plan.energy == pytest.approx(ref.energy, rel=1e-6)
 
@@ -293,7 +293,7 @@ def test_plan_motion_among_circles_with_sqp() -> None:
     arm = kinopt.PlanarArm([1.0] * 4)
     scene = Scene([{"type": "sphere", "center": [2.0, 1.2, 0.0], "radius": 0.4}])
     plan = kinopt.plan_motion(arm, [0.0] * 4, [0.5, 3.0], stages=8, scene=scene, method="sqp",
-                              starts=8, budget=None)  # fmt: skip
+                              restarts=7, time_budget=None)  # fmt: skip
     assert plan.success, plan.message
     assert plan.closest is not None and plan.closest[1] >= 0.01
 
@@ -307,7 +307,7 @@ def test_panda_pose_among_spheres(method: str, panda) -> None:
         {"type": "sphere", "center": [0.45, 0.25, 0.45], "radius": 0.08},
         {"type": "sphere", "center": [0.2, -0.45, 0.6], "radius": 0.1},
     ])  # fmt: skip
-    solver = kinopt.IKSolver(panda, method=method, scene=scene, timeout=None, restarts=10)
+    solver = kinopt.IKSolver(panda, method=method, scene=scene, time_budget=None, restarts=10)
     bodies = solver.bodies
     assert bodies is not None
     rng = np.random.default_rng(2)
@@ -324,7 +324,7 @@ def test_panda_pose_among_spheres(method: str, panda) -> None:
             assert ((res.q >= panda.lower) & (res.q <= panda.upper)).all()
             assert min(bodies.clearances(res.q, scene).values()) >= 0.01
     assert ok >= 4
-    free = kinopt.IKSolver(panda, method=method, timeout=None, restarts=10)
+    free = kinopt.IKSolver(panda, method=method, time_budget=None, restarts=10)
     assert free.constrained_problem(panda.fk(q)).m == 0
     assert free.solve(panda.fk(q)).success
 
@@ -334,7 +334,7 @@ def test_the_restart_loop_tells_the_clock_from_the_count(method: str) -> None:
     """A target in reach but not within the limits: with restarts left when the time is
     spent, TIME_BUDGET; with every restart spent (a count), what they found."""
     arm = kinopt.PlanarArm([1.0, 1.0, 1.0], lower=-0.5, upper=0.5)
-    timed = kinopt.IKSolver(arm, method=method, timeout=0.02).solve([0.0, 2.5])
+    timed = kinopt.IKSolver(arm, method=method, time_budget=0.02).solve([0.0, 2.5])
     assert timed.status is kinopt.Status.TIME_BUDGET and "time budget" in timed.message
-    counted = kinopt.IKSolver(arm, method=method, timeout=None, restarts=3).solve([0.0, 2.5])
+    counted = kinopt.IKSolver(arm, method=method, time_budget=None, restarts=3).solve([0.0, 2.5])
     assert counted.status is kinopt.Status.LOCAL_MINIMUM and counted.attempts == 4

@@ -11,8 +11,8 @@ def test_table_keeps_every_row_grouped_by_cluster(rng) -> None:
     features = rng.normal(size=(400, 5))
     configs = rng.normal(size=(400, 3))
     table = build_seed_table(features, configs)
-    assert table.centers.shape == (20, 5) and table.starts[-1] == 400
-    assert (np.diff(table.starts) >= 0).all()
+    assert table.centers.shape == (20, 5) and table.offsets[-1] == 400
+    assert (np.diff(table.offsets) >= 0).all()
     # The same rows, each feature still paired with its configuration.
     order = np.lexsort(table.features.T)
     np.testing.assert_array_equal(table.features[order], features[np.lexsort(features.T)])

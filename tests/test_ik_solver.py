@@ -27,10 +27,10 @@ def test_defaults_reach_tracik_protocol_targets_to_machine_precision(name: str) 
     chain = SerialChain.from_urdf(urdf_path(name), base_link=base, tip_link=tip)
     targets, starts = tracik_problem(chain, 150, seed=11)
     default = IKSolver(chain)
-    assert default.method == "lm" and default.timeout == 0.005 and default.restarts is None
+    assert default.method == "lm" and default.time_budget == 0.005 and default.restarts is None
     # the defaults but a restart count in place of the clock (a test must not depend on the
-    # machine's speed): 20 restarts take well under the 5 ms timeout here (~40 us each)
-    solver = IKSolver(chain, timeout=None, restarts=20)
+    # machine's speed): 20 restarts take well under the 5 ms time_budget here (~40 us each)
+    solver = IKSolver(chain, time_budget=None, restarts=20)
     for target, start in zip(targets, starts, strict=True):
         res = solver.solve(target, start)
         assert res.success, res.message
@@ -40,11 +40,11 @@ def test_defaults_reach_tracik_protocol_targets_to_machine_precision(name: str) 
 
 def test_solve_ik_and_solve_ik_batch_are_the_solver_with_the_same_defaults(panda) -> None:
     targets, starts = tracik_problem(panda, 12, seed=12)
-    solver = IKSolver(panda, restarts=10, timeout=None)
-    batch = solve_ik_batch(panda, targets, q0=starts, restarts=10, timeout=None)
+    solver = IKSolver(panda, restarts=10, time_budget=None)
+    batch = solve_ik_batch(panda, targets, q0=starts, restarts=10, time_budget=None)
     for i in range(len(targets)):
         one = solver.solve(targets[i], starts[i])
-        conv = solve_ik(panda, targets[i], q0=starts[i], restarts=10, timeout=None)
+        conv = solve_ik(panda, targets[i], q0=starts[i], restarts=10, time_budget=None)
         np.testing.assert_array_equal(one.q, conv.q)
         np.testing.assert_array_equal(one.q, batch.q[i])
         assert one.status == conv.status == batch.status[i]
@@ -55,7 +55,7 @@ def test_a_success_is_polished_beyond_a_loose_tolerance(panda) -> None:
     (A count of restarts, not the default 5 ms, so that a loaded machine cannot end a
     search early.)"""
     targets, starts = tracik_problem(panda, 60, seed=13)
-    loose = IKSolver(panda, tol=1e-5, rotation_tol=1e-4, timeout=None, restarts=200)
+    loose = IKSolver(panda, tol=1e-5, rotation_tol=1e-4, time_budget=None, restarts=200)
     errors = [loose.solve(t, s) for t, s in zip(targets, starts, strict=True)]
     assert all(r.success for r in errors)
     assert max(r.position_error for r in errors) < 1e-11
@@ -83,7 +83,7 @@ def test_restart_streams_mix_the_seed_with_the_calls_own_data() -> None:
 def test_a_retry_from_another_start_explores_other_restarts(panda) -> None:
     """Two calls that differ only in q0 run different random restarts (table seeds off)."""
     far = pose([5.0, 0.0, 0.0])  # never reached: every attempt runs and the best is kept
-    options = {"restarts": 3, "timeout": None, "table_seeds": 0}
+    options = {"restarts": 3, "time_budget": None, "table_seeds": 0}
     a = IKSolver(panda, **options).solve(far, panda.default_start())
     b = IKSolver(panda, **options).solve(far, panda.default_start() + 1e-3)
     again = IKSolver(panda, **options).solve(far, panda.default_start())
@@ -97,12 +97,12 @@ def test_time_budget_ends_the_search_and_the_message_says_so(panda) -> None:
     (the test waits for it), and the status and message say it was the clock; with a count
     of restarts, every one spent, the message does not."""
     far = pose([5.0, 0.0, 0.0])
-    solver = IKSolver(panda, timeout=0.02)  # (restarts None: as many as the clock allows)
+    solver = IKSolver(panda, time_budget=0.02)  # (restarts None: as many as the clock allows)
     res = solver.solve(far)
     assert not res.success and res.status is Status.TIME_BUDGET
     assert res.attempts >= 1 and "time budget ran out" in res.message
     assert "position error" in res.message  # what the best attempt lacks
-    counted = IKSolver(panda, timeout=None, restarts=5).solve(far)  # every restart spent
+    counted = IKSolver(panda, time_budget=None, restarts=5).solve(far)  # every restart spent
     assert counted.status is Status.LOCAL_MINIMUM and counted.attempts == 6
     assert "time budget" not in counted.message and "ran out" not in counted.message
 
@@ -122,7 +122,7 @@ def test_bfgs_and_caller_options_are_one_keyword_away(panda) -> None:
     arm = PlanarArm([3, 2, 1, 1])
     res = IKSolver(arm, method="bfgs").solve([0.0, 0.0], [0.3] * 4)
     assert res.method == "bfgs" and res.nit == 9  # the seed's count
-    stiff = IKSolver(panda, lm_options=LMOptions(max_iter=3), restarts=0, timeout=None)
+    stiff = IKSolver(panda, lm_options=LMOptions(max_iter=3), restarts=0, time_budget=None)
     out = stiff.solve(panda.fk(panda.default_start() + 0.5))
     assert out.nit <= 3 + 10  # the attempt, and at most the polish
 
@@ -130,7 +130,7 @@ def test_bfgs_and_caller_options_are_one_keyword_away(panda) -> None:
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"timeout": None, "restarts": None}, "give a budget"),
+        ({"time_budget": None, "restarts": None}, "give a budget"),
         ({"table_seeds": -1}, "table_seeds must be an integer >= 0"),
         ({"table_size": 0}, "table_size must be an integer >= 1"),
         ({"orientation": "yaw"}, "orientation must be 'full' or None"),

@@ -76,7 +76,7 @@ def test_timeout_bounds_the_restarts(panda: SerialChain) -> None:
     """Restarts unlimited and a target out of reach: the clock alone ends the search (the
     test waits for it), and the status says so."""
     far = pose([5.0, 0.0, 0.0])  # outside the reach: never solved
-    res = kinopt.solve_ik(panda, far, restarts=None, timeout=0.05, method="lm")
+    res = kinopt.solve_ik(panda, far, restarts=None, time_budget=0.05, method="lm")
     assert not res.success and res.status is Status.TIME_BUDGET
     assert res.attempts >= 2 and "time budget ran out" in res.message
 
@@ -91,7 +91,7 @@ def test_timeout_bounds_the_restarts(panda: SerialChain) -> None:
         ([0.1, 0.2], {"orientation": None}, r"target must be a \(3,\) position"),
         (np.eye(4), {"orientation": "yaw"}, "orientation must be"),
         (np.eye(4), {"orientation_weight": 0.0}, "orientation_weight"),
-        (np.eye(4), {"timeout": -1.0}, "timeout"),
+        (np.eye(4), {"time_budget": -1.0}, "time_budget"),
         (np.eye(4), {"q0": np.full(7, 5.0)}, "q0 must lie within the joint limits"),
     ],
 )

@@ -28,7 +28,7 @@ def _random_qp(rng: np.random.Generator, n: int, m: int, meq: int):
 def test_kkt_conditions_hold_on_random_problems(rng, n: int, m: int, meq: int) -> None:
     for _ in range(20):
         g, a, c, b = _random_qp(rng, n, m, meq)
-        res = quadratic_program(g, a, c, b, meq)
+        res = quadratic_program(g, a, c, b, meq=meq)
         assert res.status is Status.CONVERGED and res.success
         x, u = res.x, res.multipliers
         slack = c @ x - b
@@ -50,22 +50,22 @@ def test_warm_starts_reach_the_cold_optimum(rng, n: int, m: int, meq: int) -> No
         g, a, c, b = _random_qp(rng, n, m, meq)
         c = np.vstack([c, c[-1]])  # a duplicated inequality: dependent when both guessed
         b = np.append(b, b[-1])
-        cold = quadratic_program(g, a, c, b, meq)
+        cold = quadratic_program(g, a, c, b, meq=meq)
         assert cold.success
         guesses = [cold.active, rng.random(m + 1) < 0.5, np.ones(m + 1, dtype=bool)]
         for guess in guesses:
-            warm = quadratic_program(g, a, c, b, meq, guess=guess)
+            warm = quadratic_program(g, a, c, b, meq=meq, guess=guess)
             assert warm.success
             np.testing.assert_allclose(warm.x, cold.x, atol=1e-8 * (1.0 + np.abs(cold.x).max()))
             np.testing.assert_allclose(c.T @ warm.multipliers, c.T @ cold.multipliers,
                                        atol=1e-7 * (1.0 + np.abs(a).max()))  # fmt: skip
-        exact = quadratic_program(g, a, c, b, meq, guess=cold.active)
+        exact = quadratic_program(g, a, c, b, meq=meq, guess=cold.active)
         assert exact.nit <= cold.active[meq:].sum() + meq
 
 
 def test_matches_slsqp(rng) -> None:
     g, a, c, b = _random_qp(rng, 6, 9, 1)
-    res = quadratic_program(g, a, c, b, 1)
+    res = quadratic_program(g, a, c, b, meq=1)
     cons = [
         {"type": "eq", "fun": lambda x: c[:1] @ x - b[:1], "jac": lambda x: c[:1]},
         {"type": "ineq", "fun": lambda x: c[1:] @ x - b[1:], "jac": lambda x: c[1:]},
@@ -103,7 +103,7 @@ def test_unconstrained_infeasible_and_nonconvex() -> None:
     both = quadratic_program(g, a, np.array([[1.0, 0.0], [-1.0, 0.0]]), np.array([1.0, 0.0]))
     assert both.status is Status.INFEASIBLE and not both.success  # x1 >= 1 and x1 <= 0
     assert "could not be met" in both.message
-    eq = quadratic_program(g, a, np.array([[1.0, 1.0], [1.0, 1.0]]), np.array([0.0, 1.0]), 2)
+    eq = quadratic_program(g, a, np.array([[1.0, 1.0], [1.0, 1.0]]), np.array([0.0, 1.0]), meq=2)
     assert eq.status is Status.INFEASIBLE  # x1 + x2 = 0 and = 1
     with pytest.raises(KinoptError, match="g must be symmetric positive definite"):
         quadratic_program(-g, a)

@@ -40,7 +40,7 @@ SOLVES: dict[str, Callable[[], Any]] = {
     "ik unreachable": lambda: kinopt.IKSolver(ARM).solve([4.0, 0.0]),
     "ik batch": lambda: kinopt.IKSolver(ARM).solve_batch([[1.5, 1.0], [4.0, 0.0]]),
     "plan_motion": lambda: kinopt.plan_motion(ARM, [0.3, 0.3, 0.3], [1.5, 1.0], stages=5,
-                                              starts=1),
+                                              restarts=0),
     "mpc": lambda: kinopt.MPC(ARM, horizon=3, time_budget=None).step([0.3, 0.3, 0.3],
                                                                      [1.5, 1.0]),
 }  # fmt: skip
@@ -89,7 +89,7 @@ def test_histories_mean_the_same_columns() -> None:
 def test_an_outer_loop_history_starts_at_the_start() -> None:
     """Row 0 of a motion plan's outer history is the start phi = 0 (no inner solve yet:
     nan stationarity), the last row the returned plan; mu is the parameter column."""
-    plan = kinopt.plan_motion(ARM, [0.3, 0.3, 0.3], [1.5, 1.0], stages=5, starts=1,
+    plan = kinopt.plan_motion(ARM, [0.3, 0.3, 0.3], [1.5, 1.0], stages=5, restarts=0,
                               method="penalty")  # fmt: skip
     h = plan.history
     assert np.isnan(h.grad_norm[0]) and not np.isnan(h.grad_norm[1:]).any()

@@ -102,7 +102,7 @@ def test_humanoid_meets_feet_com_and_hands_and_keeps_the_feet_when_hands_are_out
     far = [h.copy() for h in hands]
     far[0][:3, 3] += [1.5, 0.0, 0.0]  # 1.5 m in front: out of reach with the feet fixed
     res = kinopt.solve_tasks(robot, _humanoid_stack(robot, q_hs, far, q_hs), q0=q_hs, tol=1e-6,
-                             timeout=None, restarts=3)  # (a count: INFEASIBLE is found)
+                             time_budget=None, restarts=3)  # (a count: INFEASIBLE is found)
     assert not res.success and res.status in (Status.INFEASIBLE, Status.MAX_ITER)
     assert res.infeasible_levels == [1]
     for f in FEET:

@@ -38,9 +38,9 @@ def _planar_ik() -> None:
     for method in ("lm", "bfgs"):
         IKSolver(arm, method=method).solve([2.0, 1.0], q0=[0.3] * 4)
         solve_ik(demo.seed_arm(), demo.SEED_TARGET, q0=demo.DEMO_Q0, method=method,
-                 restarts=0, timeout=None)  # fmt: skip
+                 restarts=0, time_budget=None)  # fmt: skip
     IKSolver(arm).solve_batch(np.array([[2.0, 1.0], [1.0, 2.0]]))
-    demo.census(starts=4)
+    demo.census(samples=4)
 
 
 def _chain_ik() -> None:
@@ -63,7 +63,7 @@ def _analytic_ik() -> None:
     target = chain.fk(np.array(demo.UR5_Q))
     for method in ("analytic", "auto"):
         IKSolver(chain, method=method).solve(target)
-    demo.exact_census(starts=2, grid=3)
+    demo.exact_census(samples=2, grid=3)
 
 
 def _motion() -> None:

@@ -16,7 +16,7 @@ from kinopt import SerialChain, solve_ik_batch
 
 distributed = pytest.importorskip("distributed")
 
-COUNT = {"restarts": 20, "timeout": None}
+COUNT = {"restarts": 20, "time_budget": None}
 
 
 def test_dask_cluster_equals_local_and_survives_a_killed_worker(panda: SerialChain) -> None:

@@ -81,7 +81,7 @@ def test_equivalence_from_an_asymmetric_start(rng) -> None:
 
 
 def test_seed_phi_is_neither_feasible_nor_the_lowest_energy() -> None:
-    chk = check_seed_phi(starts=20)
+    chk = check_seed_phi(restarts=19)
     assert chk.violation > 0.02  # F(theta + phi_seed) misses q = (2, 1) by 0.0226 m
     # A genuine strict local minimum lies 0.01 away (4.0450 where the seed prints 4.0550) ...
     assert chk.nearest_distance < 0.02 and chk.reduced_curvature > 0
@@ -93,7 +93,7 @@ def test_seed_phi_is_neither_feasible_nor_the_lowest_energy() -> None:
 
 
 def test_limits_keep_every_configuration_inside() -> None:
-    plan = seed_plan("auglag", limits=True, starts=10)
+    plan = seed_plan("auglag", limits=True, restarts=9)
     assert plan.success
     assert plan.limit_margin >= 0.0 and (np.abs(plan.path) <= LIM).all()
     for xs in plan.history.x:  # every outer iterate, not only the last
@@ -102,7 +102,7 @@ def test_limits_keep_every_configuration_inside() -> None:
 
 
 def test_lower_energy_start_is_reported() -> None:
-    plan = seed_plan("auglag", limits=True, starts=10)
+    plan = seed_plan("auglag", limits=True, restarts=9)
     assert plan.chosen_start != 0 and "start" in plan.message
     finite = plan.start_energies[np.isfinite(plan.start_energies)]
     assert plan.energy == pytest.approx(finite.min())
@@ -133,8 +133,8 @@ def test_target_outside_the_workspace_is_unreachable() -> None:
         ({"q_start": [0.0, 0.0]}, r"q_start must have shape \(3,\)"),
         ({"method": "newton"}, "method must be one of"),
         ({"tol": -1.0}, "tol must be a finite number > 0"),
-        ({"budget": 0.0}, "budget must be a finite number > 0"),
-        ({"starts": 0}, "starts must be an integer >= 1"),
+        ({"time_budget": 0.0}, "time_budget must be a finite number > 0"),
+        ({"restarts": -1}, "restarts must be an integer >= 0"),
         ({"phi0": np.full((2, 3), 9.0), "stages": 2, "limits": (-LIM, LIM)}, "phi0 must give"),
     ],
 )
@@ -165,20 +165,20 @@ def test_default_search_finds_the_low_energy_plan_a_local_solve_misses() -> None
     plan of energy 1.715 through a straight line to an IK solution, and reports the search."""
     arm = plan_arm()
     lim = (-LIM, LIM)
-    local = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim, starts=1)
-    assert not local.success and local.starts_run == 1
+    local = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim, restarts=0)
+    assert not local.success and local.attempts == 1
     plan = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim)
-    assert plan.success and plan.starts_run >= 4
+    assert plan.success and plan.attempts >= 4
     assert plan.energy == pytest.approx(1.7153, abs=1e-3)
     lo, hi = plan.energy_range
     assert lo == pytest.approx(plan.energy) and hi >= lo
     assert "lowest energy of" in plan.message and plan.chosen_start > 0
     assert plan.start_labels[1] == "straight line to an IK solution"
-    assert plan.to_dict()["starts_run"] == plan.starts_run
+    assert plan.to_dict()["attempts"] == plan.attempts
 
 
 def test_a_single_local_solve_warns_that_a_better_plan_may_exist() -> None:
-    plan = plan_motion(plan_arm(), PLAN_START, PLAN_TARGET, stages=20, starts=1)
+    plan = plan_motion(plan_arm(), PLAN_START, PLAN_TARGET, stages=20, restarts=0)
     assert plan.success and "other starts may find a lower energy" in plan.message
     searched = plan_motion(plan_arm(), PLAN_START, PLAN_TARGET, stages=20)
     assert searched.energy <= plan.energy + 1e-9  # the search keeps the best it saw

@@ -68,10 +68,10 @@ def test_merit_gradient_with_clearance_terms(rng) -> None:
 
 
 def test_plan_among_obstacles_is_clear_between_configurations() -> None:
-    free = kinopt.plan_motion(ARM, np.zeros(5), TARGET, stages=16, starts=1)
+    free = kinopt.plan_motion(ARM, np.zeros(5), TARGET, stages=16, restarts=0)
     assert free.success and _dense_clearance(free.path) < 0.0  # the plain plan collides
     plan = kinopt.plan_motion(
-        ARM, np.zeros(5), TARGET, stages=16, starts=1, scene=SCENE, collision=BODIES,
+        ARM, np.zeros(5), TARGET, stages=16, restarts=0, scene=SCENE, collision=BODIES,
         margin=0.05,
     )  # fmt: skip
     assert plan.success, plan.message
@@ -93,7 +93,7 @@ def test_plan_input_errors() -> None:
 
 def test_target_inside_an_obstacle_is_in_collision() -> None:
     plan = kinopt.plan_motion(
-        ARM, np.zeros(5), [2.5, 1.5], stages=4, starts=1, scene=SCENE, margin=0.05,
+        ARM, np.zeros(5), [2.5, 1.5], stages=4, restarts=0, scene=SCENE, margin=0.05,
         max_outer=30,
     )  # fmt: skip
     assert not plan.success

@@ -269,7 +269,7 @@ def test_plan_around_a_sphere_is_collision_free_for_coal(panda, bodies, blocked)
     scene, qa, qb = blocked
     line = [qa + t * (qb - qa) for t in np.linspace(0, 1, 9)]
     assert min(panda_clearance(q, scene.obstacles) for q in line) < 0.0  # would catch it
-    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, budget=None)
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, time_budget=None)
     assert plan.success and plan.status is Status.CONVERGED, plan.message
     assert plan.path.shape == (33, 7) and plan.velocities.shape == (32, 7)
     np.testing.assert_array_equal(plan.path[0], qa)
@@ -299,7 +299,7 @@ def test_plan_around_a_mesh_obstacle_is_collision_free_for_coal(panda, bodies, b
                     "center": centre.tolist()}])  # fmt: skip
     cube = [{"type": "box", "center": centre.tolist(), "size": [0.16, 0.16, 0.16]}]
     assert _clear(bodies, scene, qa) and _clear(bodies, scene, qb)
-    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, budget=None)
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, time_budget=None)
     assert plan.success, plan.message
     for a, b in itertools.pairwise(plan.path):
         for t in (0.0, 0.25, 0.5, 0.75):
@@ -334,7 +334,7 @@ def test_a_goal_closer_than_the_margin_is_a_grasp_the_plan_reaches(panda, bodies
     while not _clear(bodies, scene, qa, 0.05):
         qa = panda.random_configuration(rng)
     assert min(bodies.clearances(qb, scene).values()) == pytest.approx(0.003, abs=1e-6)
-    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, budget=None)
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, time_budget=None)
     assert plan.success, plan.message
     assert "eased to 0.0015 m next to the goal" in plan.message
     m = plan.stage_margin
@@ -358,7 +358,7 @@ def test_a_way_narrower_than_the_margin_is_taken_with_the_margin_eased(panda, bo
     qa = np.array([-0.6, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8])
     qb = np.array([0.6, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8])
     plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, margin=0.5,
-                            self_collision=False, stages=8, budget=None)  # fmt: skip
+                            self_collision=False, stages=8, time_budget=None)  # fmt: skip
     assert plan.success, plan.message
     assert "where the way is narrower than the margin" in plan.message
     assert "between the robot's links" not in plan.message  # (no pairs checked)
@@ -389,14 +389,14 @@ def test_the_robots_own_links_keep_the_self_margin(panda, bodies) -> None:
         lo, hi = (qb[5], hi) if _pair_distance(bodies, qb) < 0.003 else (lo, qb[5])
     assert _pair_distance(bodies, qb) == pytest.approx(0.003, abs=1e-6)
     qa = np.array([0.3, -0.3, 0.0, -2.0, 0.0, 1.8, 0.8])
-    plan = kinopt.plan_path(panda, qa, qb, collision=bodies, budget=None)
+    plan = kinopt.plan_path(panda, qa, qb, collision=bodies, time_budget=None)
     assert plan.success, plan.message
     assert "eased" not in plan.message and np.all(plan.stage_margin == MARGIN)
     assert np.all(plan.stage_clearance >= MARGIN)
     assert "0 m between the robot's links" in plan.message
     samples = [a + t * (b - a) for a, b in itertools.pairwise(plan.path) for t in (0, 0.5, 1)]
     assert min(_pair_distance(bodies, q) for q in samples) >= 0.0
-    kept = kinopt.plan_path(panda, qa, qb, collision=bodies, self_margin=MARGIN, budget=None)
+    kept = kinopt.plan_path(panda, qa, qb, collision=bodies, self_margin=MARGIN, time_budget=None)
     assert kept.success, kept.message
     assert "eased to 0.0015 m next to the goal" in kept.message
     m = kept.stage_margin
@@ -465,7 +465,7 @@ def test_no_way_round_is_in_collision(panda, bodies, blocked) -> None:
     """One stage has no waypoint to move: the blocked line is reported, with its closest
     link, not claimed."""
     scene, qa, qb = blocked
-    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, stages=1, starts=1)
+    plan = kinopt.plan_path(panda, qa, qb, scene=scene, collision=bodies, stages=1, restarts=0)
     assert not plan.success and plan.status is Status.IN_COLLISION
     assert plan.closest is not None and plan.closest[0] in plan.message
     assert plan.to_dict()["status"] == "in_collision"
@@ -509,7 +509,7 @@ def test_bad_path_input(panda, bodies, blocked) -> None:
     with pytest.raises(KinoptError, match="limits need lower <= upper"):
         kinopt.plan_path(panda, qa, qb, limits=(1.0, -1.0), scene=scene, collision=bodies)
     with pytest.raises(KinoptError, match="budget"):
-        kinopt.plan_path(panda, qa, qb, budget=0.0, scene=scene, collision=bodies)
+        kinopt.plan_path(panda, qa, qb, time_budget=0.0, scene=scene, collision=bodies)
 
 
 def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> None:
@@ -527,12 +527,12 @@ def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> 
              "--start", ",".join(map(repr, qa.tolist())), "--scene", str(scene_file)]  # fmt: skip
     goal = ["--goal", ",".join(map(repr, qb.tolist()))]
     gif = tmp_path / "panda.gif"
-    plan = [*chain, *goal, "--stages", "8", "--budget", "none"]
+    plan = [*chain, *goal, "--stages", "8", "--time-budget", "none"]
     assert main(["plan", *plan, "--json", "--animate", str(gif)]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["success"] and out["closest"]["distance"] >= MARGIN
     assert len(out["path"]) == 9 and gif.stat().st_size > 0
-    assert main(["plan", *chain, *goal, "--stages", "1", "--starts", "1"]) == 1
+    assert main(["plan", *chain, *goal, "--stages", "1", "--restarts", "0"]) == 1
     assert "in_collision" in capsys.readouterr().out
     assert main(["plan", *chain]) == 2
     assert "--goal" in capsys.readouterr().err
@@ -549,7 +549,8 @@ def test_cli_plans_a_chain_among_obstacles(panda, blocked, tmp_path, capsys) -> 
         f"{ball['center']!r}, orientation: [0, 0, 0, 1]}}]\n"
     )
     yaml_chain = [*chain[:-1], str(moveit)]
-    assert main(["plan", *yaml_chain, *goal, "--stages", "8", "--budget", "none", "--json"]) == 0
+    argv = ["plan", *yaml_chain, *goal, "--stages", "8", "--time-budget", "none", "--json"]
+    assert main(argv) == 0
     again = json.loads(capsys.readouterr().out)
     assert again["path"] == out["path"]
 
@@ -562,7 +563,7 @@ def test_planar_arm_goes_around_a_circle() -> None:
     qa, qb = np.array([0.2, 0.4]), np.array([2.5, 0.6])
     links = kinopt.PlanarBodies(arm)
     assert min(links.clearances(0.5 * (qa + qb), scene).values()) < 0.0
-    plan = kinopt.plan_path(arm, qa, qb, stages=16, scene=scene, budget=None)
+    plan = kinopt.plan_path(arm, qa, qb, stages=16, scene=scene, time_budget=None)
     assert plan.success, plan.message
     for a, b in itertools.pairwise(plan.path):
         for t in np.linspace(0.0, 1.0, 100):
@@ -587,7 +588,7 @@ def test_a_grasp_the_spheres_overlap_but_the_meshes_clear_is_planned_on_refitted
     assert panda_clearance(goal, _table(bottom - 0.004)) == pytest.approx(0.004, abs=2e-4)
     assert min(bodies.clearances(goal, scene).values()) < 0.0  # the default fit overlaps
     start = np.array([0.0, 0.0, 0.0, -2.0, 0.0, 2.0, 0.785])
-    plan = kinopt.plan_path(panda, start, goal, scene=scene, collision=bodies, budget=None)
+    plan = kinopt.plan_path(panda, start, goal, scene=scene, collision=bodies, time_budget=None)
     assert plan.success, plan.message
     assert "fitted again to within 3 mm" in plan.message and "q_goal" in plan.message
     for a, b in itertools.pairwise(plan.path):

@@ -46,7 +46,7 @@ def test_gap_rejects_bad_alpha() -> None:
 
 
 def test_two_link_census_finds_elbow_up_and_down() -> None:
-    c = local_minima(PlanarArm([2, 1]), [1.5, 1.0], starts=60)
+    c = local_minima(PlanarArm([2, 1]), [1.5, 1.0], samples=60)
     assert len(c) == 2 and c.is_global.all() and c.count.sum() + c.discarded == 60
     assert np.allclose(np.abs(c.q[:, 1]), np.abs(c.q[0, 1]))  # mirror elbows
 
@@ -68,7 +68,7 @@ def test_wrap_angles() -> None:
 def test_exact_census_every_lm_end_is_one_of_the_analytic_solutions() -> None:
     chain = ur5_chain()
     target = chain.fk(UR5_Q)
-    b = solution_basins(chain, target, starts=40, grid=7)
+    b = solution_basins(chain, target, samples=40, grid=7)
     assert len(b.solutions) == 8  # (a generic UR5 pose: 2 x 2 x 2)
     for q in b.solutions:
         pose = chain.fk(q)
@@ -78,9 +78,9 @@ def test_exact_census_every_lm_end_is_one_of_the_analytic_solutions() -> None:
     assert (b.counts > 0).sum() >= 3  # (the random starts reach several solutions)
     assert b.grid.shape == (7, 7) and (b.grid >= -1).all() and (b.grid < 8).all()
     with pytest.raises(KinoptError, match="joints"):
-        solution_basins(chain, target, starts=2, grid=2, joints=(1, 1))
+        solution_basins(chain, target, samples=2, grid=2, joints=(1, 1))
     with pytest.raises(KinoptError, match="no exact solution"):
-        solution_basins(chain, kinopt_pose_far(), starts=2, grid=2)
+        solution_basins(chain, kinopt_pose_far(), samples=2, grid=2)
 
 
 def kinopt_pose_far() -> np.ndarray:

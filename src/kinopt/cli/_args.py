@@ -88,7 +88,7 @@ def add_model_options(p: argparse.ArgumentParser, *, restarts: int | None = 8) -
         type=int,
         default=restarts,
         help="most random restarts per target"
-        + (" (default: as many as --timeout allows)" if restarts is None else ""),
+        + (" (default: as many as --time-budget allows)" if restarts is None else ""),
     )
 
 

@@ -33,7 +33,7 @@ def add_parser(sub: Any) -> None:
         default="lm",
         help="as kinopt ik's (analytic: the nearest exact solution per target)",
     )
-    p.add_argument("--timeout", type=float, default=0.005, help="time budget per target [s]")
+    p.add_argument("--time-budget", type=float, default=0.005, help="time budget per target [s]")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--scheduler", help="Dask scheduler address, or 'local' for a local cluster")
     p.add_argument("--out", help="results (.npz or .csv)")
@@ -49,7 +49,7 @@ def run(args: argparse.Namespace) -> int:
     options: dict[str, Any] = {
         "method": args.method,
         "restarts": args.restarts,
-        "timeout": args.timeout,
+        "time_budget": args.time_budget,
         "seed": args.seed,
     }
     if not is_planar(model):

@@ -24,10 +24,11 @@ def add_parser(sub: Any) -> None:
     p.add_argument(
         "--out", default="kinopt-demo", help="folder for the figures (default kinopt-demo)"
     )
-    p.add_argument("--starts", type=int, default=200, help="starts of the minima census")
-    p.add_argument("--plan-starts", type=int, default=20, help="starts of the planning search")
+    p.add_argument("--samples", type=int, default=200, help="random starts of the minima census")
+    p.add_argument("--plan-restarts", type=int, default=19,
+                   help="restarts of the planning search")  # fmt: skip
     p.add_argument(
-        "--basin-starts", type=int, default=200, help="random LM starts of the exact census"
+        "--basin-samples", type=int, default=200, help="random LM starts of the exact census"
     )
     p.set_defaults(func=run)
 
@@ -86,10 +87,10 @@ def run(args: argparse.Namespace) -> int:
         "and cos)"
     )
     print(f"   p = (1, 0):            gap {fixed_gap:+.3g} > 0 (the violation the seed meant)")
-    cen = demo.census(args.starts)
+    cen = demo.census(args.samples)
     print(
         f"\n4. Local-minima census: lengths {list(demo.CENSUS_LENGTHS)}, limits +-3pi/4, "
-        f"target {list(demo.CENSUS_TARGET)}, {cen.starts} starts"
+        f"target {list(demo.CENSUS_TARGET)}, {cen.samples} starts"
     )
     for i in range(len(cen)):
         kind = "global" if cen.is_global[i] else "local"
@@ -116,7 +117,7 @@ def run(args: argparse.Namespace) -> int:
         f"   all {demo.PLAN_STAGES} stage velocities equal the single-stage solution to "
         f"{diff:.1e} (the seed's equivalence theorem)"
     )
-    phi = demo.check_seed_phi(args.plan_starts)
+    phi = demo.check_seed_phi(args.plan_restarts)
     near = np.array2string(phi.nearest, precision=4, separator=", ")
     print(f"   the seed's phi = {list(demo.SEED_PHI)} misses the target by {phi.violation:.4f} m;")
     print(
@@ -127,15 +128,15 @@ def run(args: argparse.Namespace) -> int:
         f"   but the lowest energy found is {phi.best_energy:.4f}, at "
         f"{np.array2string(phi.best, precision=4, separator=', ')}: "
         f"{phi.nearest_energy / phi.best_energy:.1f}x lower "
-        f"({len(phi.distinct_energies)} distinct local minima from {args.plan_starts} starts)"
+        f"({len(phi.distinct_energies)} distinct local minima from {args.plan_restarts + 1} starts)"
     )
-    limited = demo.seed_plan("auglag", limits=True, starts=args.plan_starts)
+    limited = demo.seed_plan("auglag", limits=True, restarts=args.plan_restarts)
     print(
         f"   with limits +-3pi/4: {limited.status}, energy {limited.energy:.4f}, "
         f"closest approach to a limit {limited.limit_margin:.1e} rad;\n   {limited.message}"
     )
     ur5 = demo.ur5_chain()
-    basins = demo.exact_census(args.basin_starts)
+    basins = demo.exact_census(args.basin_samples)
     print(
         f"\n6. Every solution at once: a UR5 ({ur5.ik_structure.family}), the pose of "
         f"q = {list(demo.UR5_Q)}"

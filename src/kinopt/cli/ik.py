@@ -60,12 +60,13 @@ def add_parser(sub: Any) -> None:
         "where it applies, else lm)",
     )
     p.add_argument("--tol", type=float, default=1e-9, help="position tolerance [m] (default 1e-9)")
-    p.add_argument("--timeout", type=float, default=0.005, help="time budget [s] (default 0.005)")
+    p.add_argument("--time-budget", type=float, default=0.005,
+                   help="wall-clock budget of the solve [s] (default 0.005)")  # fmt: skip
     p.add_argument(
         "--restarts",
         type=int,
         default=None,
-        help="most random restarts (default: as many as --timeout allows)",
+        help="most random restarts (default: as many as --time-budget allows)",
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random restarts")
     add_scene_options(p)
@@ -81,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
     options = {
         "method": args.method,
         "tol": args.tol,
-        "timeout": args.timeout,
+        "time_budget": args.time_budget,
         "restarts": args.restarts,
         "seed": args.seed,
     }

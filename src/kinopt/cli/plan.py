@@ -28,7 +28,7 @@ DESCRIPTION = """\
 Plan the joint motion of least energy 1/(2s) sum |phi_i|^2 from --start that puts the tip
 at --target, in --stages piecewise-constant velocity stages, keeping every intermediate
 configuration inside --limits. By default several starts are searched and the lowest-energy
-plan is returned; --starts 1 is the pure local solve from phi = 0.
+plan is returned; --restarts 0 is the pure local solve from phi = 0.
 
   kinopt plan --lengths 3,2,2 --start pi/2,pi/2,pi/2 --target 2,1 --stages 20 \\
       --limits -3pi/4,3pi/4 --json --plot joints.png --animate motion.gif
@@ -63,14 +63,15 @@ def add_parser(sub: Any) -> None:
     p.add_argument("--limits", help="joint limits lower,upper [rad], e.g. -3pi/4,3pi/4")
     p.add_argument("--method", choices=("auglag", "penalty"), default="auglag")
     p.add_argument(
-        "--starts",
+        "--restarts",
         type=int,
         default=None,
-        help="starts to search (default: the planner's search; 1: local solve only)",
+        help="starts to search after the first (default: the planner's search; 0: the local "
+        "solve only)",
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random starts")
     p.add_argument(
-        "--budget",
+        "--time-budget",
         default=None,
         help="wall-clock budget of the search [s], or 'none' (default: 1 s)",
     )
@@ -115,7 +116,7 @@ def run(args: argparse.Namespace) -> int:
         stages=args.stages or 1,
         limits=limits,
         method=args.method,
-        starts=args.starts,
+        restarts=args.restarts,
         seed=args.seed,
         **_budget(args),
         **(avoid := scene_options(args, arm)),
@@ -137,12 +138,12 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _budget(args: argparse.Namespace) -> dict[str, Any]:
-    """{"budget": ...} of --budget (empty without it)."""
-    if args.budget is None:
+    """{"time_budget": ...} of --time-budget (empty without it)."""
+    if args.time_budget is None:
         return {}
-    if args.budget.strip().lower() == "none":
-        return {"budget": None}
-    return {"budget": parse_list(args.budget, "--budget", 1)[0]}
+    if args.time_budget.strip().lower() == "none":
+        return {"time_budget": None}
+    return {"time_budget": parse_list(args.time_budget, "--time-budget", 1)[0]}
 
 
 # Without --max-acceleration, each joint may reach its velocity limit in this time [s].
@@ -208,7 +209,7 @@ def _run_chain(args: argparse.Namespace) -> int:
         stages=args.stages or 32,
         seed=args.seed,
         **_budget(args),
-        **({"starts": args.starts} if args.starts else {}),
+        **({} if args.restarts is None else {"restarts": args.restarts}),
         self_margin=args.self_margin,
         **avoid,
     )

@@ -409,7 +409,7 @@ class MPC:
         self._ik = IKSolver(
             model, method="sqp", orientation=orientation, orientation_weight=orientation_weight,
             scene=scene, collision=collision, margin=margin, self_collision=self_collision,
-            restarts=0, timeout=None, table_seeds=0,
+            restarts=0, time_budget=None, table_seeds=0,
         )  # fmt: skip
         constrained = self._ik._constrained
         assert constrained is not None

@@ -383,7 +383,7 @@ class StackMPC(MPC):
         eye = np.eye(self._n)
         rows = np.vstack([je, eye[box], -eye[box]])
         rhs = np.concatenate([np.zeros(self._me), lo[box], -hi[box]])
-        res = quadratic_program(eye, -v, rows, rhs, self._me, tol=1e-12)
+        res = quadratic_program(eye, -v, rows, rhs, meq=self._me, tol=1e-12)
         return res.x if res.success else v
 
     # --- the simulated robot (kinopt.simulate) ---------------------------------------------

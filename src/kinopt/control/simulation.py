@@ -189,7 +189,7 @@ class SimulationRecord:
 
 
 def simulate(
-    mpc: MPC, q0: Any, target: Callable[[float], Any], ticks: int,
+    mpc: MPC, q0: Any, target: Callable[[float], Any], ticks: int, *,
     scene: Callable[[float], Scene] | Scene | None = None, v0: Any = None,
     predict: bool = True,
 ) -> SimulationRecord:  # fmt: skip

@@ -31,11 +31,11 @@ of :math:`J_r` only by :math:`\epsilon / (\sigma^2 + \epsilon)` per step, near 1
 
 A solve runs the caller's start, then the seed table's nearest stored configurations, then
 seeded random starts (:mod:`kinopt.ik.driver`'s order), until one succeeds or the budget
-(restarts, timeout, checked between attempts) is spent; the best is re-checked on its q
+(restarts, time_budget, checked between attempts) is spent; the best is re-checked on its q
 and classified with the driver's :func:`~kinopt.ik.driver.classify`. Each attempt is one
 compiled :func:`~kinopt.optimize.sqp.sqp_kernel` or :func:`~kinopt.optimize.ipm.ipm_kernel`
 call (through this module's cached entry points); a warm start passes the previous
-solution's multipliers (:meth:`ConstrainedIK.solve` ``lam0``).
+solution's multipliers (:meth:`ConstrainedIK.solve` ``multipliers0``).
 """
 
 from __future__ import annotations
@@ -262,12 +262,14 @@ class ConstrainedIK:
             self.entries,
         )  # fmt: skip
 
-    def attempt(self, data: Any, x0: FloatArray, lam0: FloatArray | None = None) -> NLPResult:
-        """One local solve from x0 (lam0: a warm start's multipliers)."""
+    def attempt(self, data: Any, x0: FloatArray, multipliers0: FloatArray | None = None
+                ) -> NLPResult:  # fmt: skip
+        """One local solve from x0 (multipliers0: a warm start's multipliers)."""
         s = self.solver
         start = solve_clock()
-        warm = lam0 is not None
-        lam = np.zeros(self.m) if lam0 is None else np.array(lam0, dtype=np.float64)
+        warm = multipliers0 is not None
+        lam = np.zeros(self.m) if multipliers0 is None else np.array(multipliers0,
+                                                                     dtype=np.float64)  # fmt: skip
         raw = self.kernel(
             data, np.array(x0, dtype=np.float64), lam, s.model.lower,
             s.model.upper, 0, self.warm_params if warm else self.params,
@@ -279,7 +281,7 @@ class ConstrainedIK:
             return True
         return self.solver.kind.kernel == "chain" and _rigid_defect(t) > 1e-9
 
-    def solve(self, t: FloatArray, q0: FloatArray, lam0: Any = None, single: bool = False,
+    def solve(self, t: FloatArray, q0: FloatArray, multipliers0: Any = None, single: bool = False,
               began: float | None = None) -> tuple[IKResult, FloatArray]:  # fmt: skip
         """Solve kernel-form target t from q0 (checked by the caller; ``single``: that start
         only; ``began``: when the caller's call began, solve_clock); returns the result and
@@ -313,7 +315,7 @@ class ConstrainedIK:
             if attempts == 0:
                 x0 = q0
             else:
-                if s.timeout is not None and solve_clock() - start > s.timeout:
+                if s.time_budget is not None and solve_clock() - start > s.time_budget:
                     break
                 if n_near < 0:
                     n_near = nearest_seeds(s._table, self._features(t), len(nearest), nearest)
@@ -324,7 +326,7 @@ class ConstrainedIK:
                         stream = restart_stream(s.seed, self._features(t), q0)
                     x0 = np.empty(model.n)
                     stream = uniform_fill(stream, s._bounds.sample_lo, s._bounds.sample_hi, x0)
-            res = self.attempt(data, x0, lam0 if attempts == 0 else None)
+            res = self.attempt(data, x0, multipliers0 if attempts == 0 else None)
             attempts += 1
             q = res.x.copy()
             settle_angles(q, s._bounds)

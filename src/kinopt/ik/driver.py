@@ -96,7 +96,7 @@ class RestartParams(NamedTuple):
     :mod:`kinopt.ik.kernels`; 0: none)."""
 
     max_attempts: int
-    timeout_ns: int
+    time_budget_ns: int
     seed: int
     table_seeds: int
     pose_first: int
@@ -305,7 +305,7 @@ def drive(
     attempts = 0
     while attempts < restart.max_attempts:
         if attempts > 0:
-            if restart.timeout_ns > 0 and monotonic_ns() - start_ns > restart.timeout_ns:
+            if restart.time_budget_ns > 0 and monotonic_ns() - start_ns > restart.time_budget_ns:
                 break
             if n_nearest < 0:
                 spare = np.empty_like(history)

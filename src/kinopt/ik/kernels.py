@@ -302,7 +302,7 @@ def _pose_first_params(params: SolveParams) -> SolveParams:
     """The records of the target rows' attempts: at most ``pose_first`` of them, and one
     fewer than the solve's (max_attempts > 1), so that the collision solve has one."""
     r = params.restart
-    restart = RestartParams(min(r.pose_first, r.max_attempts - 1), r.timeout_ns, r.seed,
+    restart = RestartParams(min(r.pose_first, r.max_attempts - 1), r.time_budget_ns, r.seed,
                             r.table_seeds, 0)  # fmt: skip
     return SolveParams(params.first, params.lm, params.polish, params.bfgs,
                        restart)  # fmt: skip
@@ -314,10 +314,10 @@ def _after_pose_first(params: SolveParams, first: Outcome, began_ns: int) -> Sol
     off the solve's attempts and the time they took off its budget (at least 1 ns is
     left, so that one attempt still runs)."""
     r = params.restart
-    timeout = r.timeout_ns
-    if timeout > 0:
-        timeout = max(1, timeout - (monotonic_ns() - began_ns))
-    restart = RestartParams(r.max_attempts - first.attempts, timeout, r.seed, r.table_seeds, 0)
+    time_budget = r.time_budget_ns
+    if time_budget > 0:
+        time_budget = max(1, time_budget - (monotonic_ns() - began_ns))
+    restart = RestartParams(r.max_attempts - first.attempts, time_budget, r.seed, r.table_seeds, 0)
     return SolveParams(params.first, params.lm, params.polish, params.bfgs,
                        restart)  # fmt: skip
 

@@ -108,7 +108,7 @@ def reachability_map(
             targets[:, :3, :3] = rot
             targets[:, :3, 3] = points
             orientation = "full"
-    kw: dict[str, Any] = {"timeout": None, **options}
+    kw: dict[str, Any] = {"time_budget": None, **options}
     if dims == 3:
         kw["orientation"] = orientation
     out = solve_ik_batch(model, targets, restarts=restarts, seed=seed, **kw)

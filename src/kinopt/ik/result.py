@@ -208,7 +208,7 @@ class IKResult(Result):
                 f"the time budget ran out after {self.attempts} attempt(s), before the "
                 "restarts were spent, with no success yet: the best has "
                 + ("; ".join(lacks) if lacks else "no fault found on re-check")
-                + "; a larger timeout (or restarts with timeout=None) may find one"
+                + "; a larger time_budget (or restarts with time_budget=None) may find one"
             )
         if status is Status.MOTION_IN_COLLISION:
             return (
@@ -237,7 +237,7 @@ class IKResult(Result):
             f"no attempt of {self.attempts} reached the target: best position error {err:.3g} m, "
             f"rotation error {self.rotation_error:.3g} rad (tol {self.tol:g} m, "
             f"{self.rotation_tol:g} rad; optimizer: {self.optimizer_status.description}); the "
-            "target may be unreachable within the joint limits, or a larger budget (timeout, "
+            "target may be unreachable within the joint limits, or a larger budget (time_budget, "
             "restarts) may find it"
         )
 

@@ -31,12 +31,12 @@ _LLOYD_ITERATIONS = 8
 
 class SeedTable(NamedTuple):
     """Configurations and their pose features, grouped by cluster (rows of a cluster are
-    contiguous: cluster c owns rows starts[c] to starts[c + 1])."""
+    contiguous: cluster c owns rows offsets[c] to offsets[c + 1])."""
 
     features: FloatArray  # (M, d)
     configs: FloatArray  # (M, n)
     centers: FloatArray  # (C, d)
-    starts: np.ndarray  # (C + 1,) int64
+    offsets: np.ndarray  # (C + 1,) int64
 
 
 def empty_seed_table(d: int, n: int) -> SeedTable:
@@ -62,12 +62,12 @@ def build_seed_table(features: FloatArray, configs: FloatArray) -> SeedTable:
                 centers[j] = members.mean(axis=0)
     label = _labels(features, centers)
     order = np.argsort(label, kind="stable")
-    starts = np.searchsorted(label[order], np.arange(c + 1)).astype(np.int64)
+    offsets = np.searchsorted(label[order], np.arange(c + 1)).astype(np.int64)
     table = SeedTable(
         np.ascontiguousarray(features[order]),
         np.ascontiguousarray(configs[order]),
         np.ascontiguousarray(centers),
-        starts,
+        offsets,
     )
     for arr in table:
         arr.setflags(write=False)
@@ -119,7 +119,7 @@ def nearest_seeds(table: SeedTable, point: FloatArray, k: int, out: np.ndarray) 
     found = 0
     for p in range(probes):
         c = near[p]
-        for row in range(table.starts[c], table.starts[c + 1]):
+        for row in range(table.offsets[c], table.offsets[c + 1]):
             _insert(best, out, count, _distance(table.features[row], point), row)
             found += 1
     return min(found, count)

@@ -6,7 +6,7 @@ Every solve minimizes :math:`\tfrac12\|r(q)\|^2` of the model's target residual 
 (default) or BFGS with the seed's strong-Wolfe line search, in the compiled driver of
 :mod:`kinopt.ik.driver`: the caller's start first, then configurations of a stored table of
 forward-kinematics samples whose pose lies nearest the target, then random starts, until an
-attempt succeeds or the budget (``timeout``, ``restarts``) is spent.
+attempt succeeds or the budget (``time_budget``, ``restarts``) is spent.
 
 Why LM by default: on the TRAC-IK protocol (benchmarks/RESULTS.md) it succeeds more often and
 about twice as fast as BFGS on the same residual (it uses the residual's Jacobian, BFGS only
@@ -193,14 +193,14 @@ class IKSolver:
             re-checked on the returned q. After success the solve goes on until the residual
             is below min(1e-3 tol, 1e-12) or no further progress is possible, so a success is
             accurate to near machine precision, not just below tol.
-        timeout: wall-clock budget of one solve [s] (default 0.005, TRAC-IK's), read between
+        time_budget: wall-clock budget of one solve [s] (default 0.005, TRAC-IK's), read between
             attempts inside the compiled solve; None: no time limit. At least one attempt
             always runs. A search it ends with restarts left and no success is TIME_BUDGET
             (LOCAL_MINIMUM, IN_COLLISION, LIMITS_VIOLATED: only once every restart ran).
             (On a platform without clock_gettime, Linux and macOS have it, the budget is 200
             restarts instead.)
-        restarts: most attempts after the first; None (default): as many as the timeout
-            allows. With timeout=None it must be given.
+        restarts: most attempts after the first; None (default): as many as the time_budget
+            allows. With time_budget=None it must be given.
         seed: seed (>= 0) of the random starts; mixed with the exact target and q0 of each
             call, so a call is reproducible and a retry from another q0 explores other starts.
         max_iter: most iterations per attempt (default: 30 for chains, 200 for planar arms,
@@ -258,7 +258,7 @@ class IKSolver:
         orientation_weight: float = 0.5,
         tol: float = 1e-9,
         rotation_tol: float = 1e-9,
-        timeout: float | None = 0.005,
+        time_budget: float | None = 0.005,
         restarts: int | None = None,
         seed: int = 0,
         max_iter: int | None = None,
@@ -282,12 +282,12 @@ class IKSolver:
         weight = as_positive_float(orientation_weight, "orientation_weight")
         tol = as_positive_float(tol, "tol")
         rotation_tol = as_positive_float(rotation_tol, "rotation_tol")
-        if timeout is not None:
-            timeout = as_positive_float(timeout, "timeout")
+        if time_budget is not None:
+            time_budget = as_positive_float(time_budget, "time_budget")
         if restarts is not None:
             restarts = as_int(restarts, "restarts", minimum=0)
-        if timeout is None and restarts is None:
-            raise KinoptError("give a budget: timeout (seconds) or restarts (a count), or both")
+        if time_budget is None and restarts is None:
+            raise KinoptError("give a budget: time_budget (seconds) or restarts (a count), or both")
         seed = as_int(seed, "seed", minimum=0)
         table_seeds = as_int(table_seeds, "table_seeds", minimum=0)
         table_size = as_int(table_size, "table_size", minimum=1)
@@ -299,7 +299,7 @@ class IKSolver:
         self.orientation_weight = weight
         self.tol = tol
         self.rotation_tol = rotation_tol
-        self.timeout = timeout
+        self.time_budget = time_budget
         self.restarts = restarts
         self.seed = seed
         family = FAMILIES[kind.kernel]
@@ -327,7 +327,7 @@ class IKSolver:
         )
         self._params = self._solve_params(
             method == "bfgs", stall_kind, polish, max_iter, lm_options, bfgs_options, restarts,
-            timeout, seed, table_seeds,
+            time_budget, seed, table_seeds,
         )  # fmt: skip
         lo, hi = model.sample_box()
         self._bounds = Bounds(model.lower, model.upper, model.wrap, lo, hi)
@@ -555,7 +555,7 @@ class IKSolver:
         lm_options: LMOptions | None,
         bfgs_options: BFGSOptions | None,
         restarts: int | None,
-        timeout: float | None,
+        time_budget: float | None,
         seed: int,
         table_seeds: int,
     ) -> SolveParams:
@@ -589,7 +589,7 @@ class IKSolver:
             restarts = NO_CLOCK_RESTARTS  # no clock in compiled code here: a count instead
         restart = RestartParams(
             _NO_LIMIT if restarts is None else restarts + 1,
-            0 if timeout is None else max(1, round(timeout * 1e9)),
+            0 if time_budget is None else max(1, round(time_budget * 1e9)),
             seed,
             table_seeds,
             POSE_FIRST,
@@ -734,13 +734,13 @@ class IKSolver:
                 f"outside [{lower[i]}, {upper[i]}]"
             )
 
-    def all_solutions(self, target: Any, q0: Any = None, *, attempts: int = 30) -> IKResult:
-        """Run ``attempts`` single local solves (q0, then seeded random starts) and collect the
-        distinct solutions (joint values equal to 1e-6, modulo 2 pi for wrapping joints),
+    def all_solutions(self, target: Any, q0: Any = None, *, restarts: int = 29) -> IKResult:
+        """Run 1 + ``restarts`` single local solves (q0, then seeded random starts) and collect
+        the distinct solutions (joint values equal to 1e-6, modulo 2 pi for wrapping joints),
         sorted by distance to q0, in ``result.solutions``; ``result.q`` is the nearest one.
         """
         began = solve_clock()
-        attempts = as_int(attempts, "attempts", minimum=1)
+        attempts = 1 + as_int(restarts, "restarts", minimum=0)
         if self._analytic is not None:  # (every solution already, exactly)
             return self.solve(target, q0)
         p = self._params  # single full attempts: no restarts, no early probe
@@ -901,14 +901,14 @@ class IKSolver:
         )
 
     def __repr__(self) -> str:
-        budget = f"timeout={self.timeout}" if self.timeout is not None else ""
+        budget = f"time_budget={self.time_budget}" if self.time_budget is not None else ""
         if self.restarts is not None:
             budget += ("," if budget else "") + f" restarts={self.restarts}"
         return f"IKSolver({self.model!r}, {self.kind.name}, method={self.method!r}, {budget})"
 
 
 # Targets per task of a batch: small enough to balance the threads' load (a target may take
-# up to its timeout), large enough that a task's Python cost (~20 us) is amortized.
+# up to its time_budget), large enough that a task's Python cost (~20 us) is amortized.
 _TASK = 32
 _pool: ThreadPoolExecutor | None = None
 
@@ -1002,7 +1002,7 @@ def solve_ik(
         all_solutions: run ``restarts + 1`` (default 30) single attempts and return the
             distinct solutions found in ``solutions``, nearest to q0 first.
         options: those of :class:`IKSolver` (method, orientation, orientation_weight, tol,
-            rotation_tol, timeout, restarts, seed, max_iter, ...).
+            rotation_tol, time_budget, restarts, seed, max_iter, ...).
 
     The solver of (model, options) is built on the first call and reused (see
     :func:`cached_solver`); holding an :class:`IKSolver` yourself skips that lookup.
@@ -1033,7 +1033,8 @@ def solve_ik(
     solver = cached_solver(model, options)
     if all_solutions:
         restarts = options.get("restarts")
-        return solver.all_solutions(target, q0, attempts=30 if restarts is None else restarts + 1)
+        return solver.all_solutions(target, q0, **({} if restarts is None
+                                                    else {"restarts": restarts}))  # fmt: skip
     return solver.solve(target, q0)
 
 

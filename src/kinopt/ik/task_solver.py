@@ -4,7 +4,7 @@ and :class:`TaskResult`, on the compiled solve of :mod:`kinopt.ik.stack`.
 A solve starts at q0 (default ``robot.neutral()``) and at a start that meets its frame tasks
 limb by limb with the single-chain IK (:func:`limb_seeder`), the seed first on a fixed base and
 second on a floating one; while a target is unmet it starts again from random joints
-(``restarts``, ``timeout``). The returned attempt is
+(``restarts``, ``time_budget``). The returned attempt is
 re-checked with NumPy on its q (each task's :meth:`~kinopt.tasks.base.Task.errors`),
 independently of the compiled rows.
 """
@@ -126,7 +126,7 @@ def recheck(
 _STEP_METHODS = {"hls": STEP_HLS, "sqp": STEP_HQP, "ipm": STEP_HQP_IPM}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class StackOptions:
     """Validated options of :func:`solve_tasks` (see there)."""
 
@@ -139,7 +139,7 @@ class StackOptions:
     rank_tol: float = 1e-8
     objective_rtol: float = 1e-3
     restarts: int = 50
-    timeout: float | None = 0.01
+    time_budget: float | None = 0.01
     seed: int = 0
     method: str = "hls"
 
@@ -155,8 +155,8 @@ class StackOptions:
         as_int(self.max_iter, "max_iter", minimum=1)
         as_int(self.restarts, "restarts", minimum=0)
         as_int(self.seed, "seed", minimum=0)
-        if self.timeout is not None:
-            as_positive_float(self.timeout, "timeout")
+        if self.time_budget is not None:
+            as_positive_float(self.time_budget, "time_budget")
 
     @property
     def params(self) -> StackParams:
@@ -213,7 +213,7 @@ def limb_seeder(
         cols = offset + np.array([robot.joint_names.index(n) for n in chain.joint_names])
         ik = IKSolver(
             chain, orientation="full" if task.mode == "pose" else None, tol=options.tol,
-            rotation_tol=options.rotation_tol, timeout=min(options.timeout or 0.005, 0.005),
+            rotation_tol=options.rotation_tol, time_budget=min(options.time_budget or 0.005, 0.005),
             seed=options.seed,
         )  # fmt: skip
         limbs.append((task, base, cols, ik))
@@ -267,7 +267,7 @@ def run_stack(
 ) -> TaskResult:
     """Solve from q0 and from ``seed(q0)`` where a seeder is given (the seed first on a
     fixed base), then, while a target is unmet, from random joints (``restarts`` times at
-    most, within ``timeout``). The first converged attempt, else the first, is re-checked
+    most, within ``time_budget``). The first converged attempt, else the first, is re-checked
     and returned."""
     start = solve_clock()
     robot = stack.robot
@@ -280,8 +280,8 @@ def run_stack(
         attempts += 1
         if best is None or code == CODE_CONVERGED:
             best = (q.copy(), code, nit)
-        out_of_time = options.timeout is not None and (
-            solve_clock() - start >= options.timeout
+        out_of_time = options.time_budget is not None and (
+            solve_clock() - start >= options.time_budget
         )
         if code == CODE_CONVERGED or attempts > options.restarts or out_of_time:
             break
@@ -339,7 +339,7 @@ class TaskSolver:
             ``frame``: the one-frame case, a pose task on that link (``orientation=None``
             for its position only) whose target each :meth:`solve` call gives.
         options: those of :func:`solve_tasks` (tol, rotation_tol, max_iter, max_step,
-            step_tol, damping, rank_tol, objective_rtol, restarts, timeout, seed, method).
+            step_tol, damping, rank_tol, objective_rtol, restarts, time_budget, seed, method).
     """
 
     def __init__(
@@ -438,7 +438,7 @@ def solve_tasks(robot: Robot, tasks: Any, q0: Any = None, **options: Any) -> Tas
             improves by less than this, relative (1e-3); a converged solve then polishes its
             targets to 1e-3 of tol and rotation_tol.
         restarts: most attempts from random joints after the first while a target is unmet
-            (default 50); timeout: wall-clock budget of the attempts [s] (default 0.01; None:
+            (default 50); time_budget: wall-clock budget of the attempts [s] (default 0.01; None:
             no limit; the first attempt always runs to its end); seed: of the random starts.
         method: how each iteration's linearized hierarchy is solved: "hls" (default, the
             null-space hierarchical least squares of :mod:`kinopt.optimize.hls`) or "sqp"

@@ -116,7 +116,7 @@ class Tracker:
         if isinstance(model, Robot):
             self.task_solver = TaskSolver(
                 model, tasks, frame=frame, orientation=orientation, tol=tol,
-                rotation_tol=rotation_tol, restarts=0, timeout=None,
+                rotation_tol=rotation_tol, restarts=0, time_budget=None,
                 **({} if max_iter is None else {"max_iter": max_iter}),
             )  # fmt: skip
             self.q: FloatArray = start_q(model, q0)
@@ -132,7 +132,7 @@ class Tracker:
             rotation_tol=rotation_tol,
             max_iter=max_iter,
             restarts=0,
-            timeout=None,
+            time_budget=None,
             table_seeds=0,
             scene=scene,
             collision=collision,
@@ -160,7 +160,7 @@ class Tracker:
             self._local = IKSolver(
                 model, orientation=orientation, orientation_weight=orientation_weight,
                 tol=tol, rotation_tol=rotation_tol, max_iter=max_iter, restarts=0,
-                timeout=None, table_seeds=0,
+                time_budget=None, table_seeds=0,
             )  # fmt: skip
 
     def _within_step(self, res: IKResult) -> bool:

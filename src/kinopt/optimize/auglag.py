@@ -23,7 +23,7 @@ from kinopt.errors import KinoptError
 __all__ = ["AugLagOptions", "AugLagRule"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class AugLagOptions:
     """Options of the augmented Lagrangian.
 

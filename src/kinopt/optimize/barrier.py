@@ -57,7 +57,7 @@ def box_step_limit(v: FloatArray, dv: FloatArray, lower: FloatArray, upper: Floa
     return max(alpha, 0.0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class BarrierOptions:
     """Schedule of the barrier weight beta.
 

@@ -62,7 +62,7 @@ class BFGSParams(NamedTuple):
     wolfe: WolfeParams
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class BFGSOptions:
     """Options of :func:`bfgs`.
 

@@ -82,7 +82,7 @@ class WolfeParams(NamedTuple):
     max_eval: int
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class WolfeOptions:
     """Options of the strong-Wolfe line search.
 

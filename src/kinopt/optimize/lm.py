@@ -66,7 +66,7 @@ class LMParams(NamedTuple):
     probe_ratio: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class LMOptions:
     """Options of :func:`levenberg_marquardt`.
 

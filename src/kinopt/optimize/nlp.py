@@ -72,7 +72,7 @@ class NLPParams(NamedTuple):
     f_target: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class NLPOptions:
     """Options of :func:`~kinopt.optimize.sqp.sqp` and :func:`~kinopt.optimize.ipm.ipm`.
 

@@ -24,7 +24,7 @@ from kinopt.errors import KinoptError
 __all__ = ["PenaltyOptions", "PenaltyRule"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class PenaltyOptions:
     """Options of the quadratic penalty.
 

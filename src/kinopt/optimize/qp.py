@@ -437,7 +437,7 @@ def _drop(rr: FloatArray, jt: FloatArray, act: np.ndarray, sign: FloatArray, u: 
 
 def quadratic_program(
     g: FloatArray, a: FloatArray, c: FloatArray | None = None, b: FloatArray | None = None,
-    meq: int = 0, *, tol: float = 1e-12, max_iter: int | None = None, guess: Any = None,
+    *, meq: int = 0, tol: float = 1e-12, max_iter: int | None = None, guess: Any = None,
 ) -> QPResult:  # fmt: skip
     """:func:`solve_qp` from Python (C and b default to no constraints; guess: the
     inequalities thought active, (m,) bool, or None). A G that is not positive definite is

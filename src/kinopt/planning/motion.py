@@ -568,7 +568,7 @@ class MotionPlan(Result):
     stage_margin: FloatArray | None = None
 
     @property
-    def starts_run(self) -> int:
+    def attempts(self) -> int:
         """How many starts were solved."""
         return int(self.start_energies.shape[0])
 
@@ -583,7 +583,7 @@ class MotionPlan(Result):
         starts solved and the range of their energies."""
         lo, hi = self.energy_range
         return {**super().to_dict(), "closest": closest_dict(self.closest),
-                "starts_run": self.starts_run,
+                "attempts": self.attempts,
                 "energy_range": [lo, hi] if np.isfinite(lo) else None}  # fmt: skip
 
 
@@ -689,8 +689,9 @@ def _solve_clear(problem: MotionProblem, x0: FloatArray, *args: Any) -> Constrai
     return out
 
 
-# The default search: at most this many starts, within this wall-clock budget [s].
-SEARCH_STARTS = 8
+# The default search: at most this many restarts after the first start, within this
+# wall-clock budget [s].
+SEARCH_RESTARTS = 7
 SEARCH_BUDGET = 1.0
 
 
@@ -703,8 +704,8 @@ def plan_motion(
     limits: Any = None,
     method: PlanMethod = "auglag",
     tol: float = 1e-10,
-    starts: int | None = None,
-    budget: float | None = SEARCH_BUDGET,
+    restarts: int | None = None,
+    time_budget: float | None = SEARCH_BUDGET,
     seed: int = 0,
     phi0: Any = None,
     max_outer: int = 100,
@@ -723,8 +724,8 @@ def plan_motion(
     constraint. By default the planner searches: it solves from the standard start phi = 0
     (or ``phi0``), then from straight-line motions to each distinct IK solution inside the
     limits (nearest first), then from straight lines to seeded random configurations, and
-    returns the lowest-energy plan that meets the constraint. ``starts=1`` is the pure local
-    solve from the first start.
+    returns the lowest-energy plan that meets the constraint. ``restarts=0`` is the pure
+    local solve from the first start.
 
     Args:
         arm: the planar arm; q_start: (n,) start [rad]; target: (2,) tip target [m].
@@ -736,10 +737,11 @@ def plan_motion(
             :meth:`MotionProblem.constrained` (:mod:`kinopt.optimize.sqp`,
             :mod:`~kinopt.optimize.ipm`; ``max_outer`` and the penalty options unused).
         tol: success threshold on the constraint violation ||F(psi_s) - target|| [m].
-        starts: how many starts to solve from, in the order above; None (default): up to
-            SEARCH_STARTS (8) within ``budget``.
-        budget: wall-clock budget of the search [s] (read between starts; the first always
-            runs; time spent loading or compiling kernels is not counted); None: no limit.
+        restarts: most starts after the first, in the order above; None (default):
+            SEARCH_RESTARTS (7) at most, within ``time_budget``.
+        time_budget: wall-clock budget of the search [s] (read between starts; the first
+            always runs; time spent loading or compiling kernels is not counted); None: no
+            limit.
             A search it stops before any start met the constraint is TIME_BUDGET.
         seed: seed of the IK and random starts (>= 0).
         phi0: (stages, n) first start instead of phi = 0 (a warm start); its path must lie
@@ -754,7 +756,7 @@ def plan_motion(
             is IN_COLLISION. The IK goals of the search are collision-free ones.
 
     Returns:
-        MotionPlan; ``starts_run``, ``start_energies`` and ``energy_range`` report the search,
+        MotionPlan; ``attempts``, ``start_energies`` and ``energy_range`` report the search,
         and ``message`` says when a start other than the first won, or, after a single
         start, that another start may find a lower energy.
 
@@ -773,9 +775,10 @@ def plan_motion(
     if method not in _METHODS:
         raise KinoptError(f"method must be one of {_METHODS}, got {method!r}")
     tol = as_positive_float(tol, "tol")
-    count = SEARCH_STARTS if starts is None else as_int(starts, "starts", minimum=1)
-    if budget is not None:
-        budget = as_positive_float(budget, "budget")
+    count = 1 + (SEARCH_RESTARTS if restarts is None
+                 else as_int(restarts, "restarts", minimum=0))  # fmt: skip
+    if time_budget is not None:
+        time_budget = as_positive_float(time_budget, "time_budget")
     seed = as_int(seed, "seed", minimum=0)
     max_outer = as_int(max_outer, "max_outer", minimum=1)
     inner_opts = inner_options or BFGSOptions(gtol=1e-12, max_iter=2000)
@@ -787,7 +790,7 @@ def plan_motion(
         if problem.has_limits and _margin(problem, problem.path(first)) <= 0.0:
             raise KinoptError("phi0 must give a path strictly inside the limits")
         first, first_label = first.copy(), "given phi0"
-    deadline = None if budget is None else solve_clock() + budget
+    deadline = None if time_budget is None else solve_clock() + time_budget
     outcomes: list[ConstrainedResult] = []
     labels: list[str] = []
     for x0, label in _search_starts(problem, first, first_label, count, seed):
@@ -870,14 +873,14 @@ def _ik_goals(problem: MotionProblem, seed: int) -> list[FloatArray]:
             "scene": problem.scene, "collision": PlanarBodies(inner, problem.bodies.radius),
             "margin": problem.margin, "self_collision": problem.self_collision,
         }  # fmt: skip
-    found = IKSolver(inner, seed=seed, restarts=0, timeout=None, **avoid).all_solutions(
-        problem.target, start, attempts=_IK_GOAL_ATTEMPTS
+    found = IKSolver(inner, seed=seed, restarts=0, time_budget=None, **avoid).all_solutions(
+        problem.target, start, restarts=_IK_GOAL_RESTARTS
     )
     return list(found.solutions)
 
 
-# IK attempts made to find the distinct IK solutions of the planner's search.
-_IK_GOAL_ATTEMPTS = 24
+# IK restarts made to find the distinct IK solutions of the planner's search.
+_IK_GOAL_RESTARTS = 23
 
 
 # A plan whose tip misses by at most this [m] is polished (see _polish_tip).
@@ -990,7 +993,7 @@ def _best_plan(
         else:
             message += (
                 "; a single local solve: the problem is non-convex and other starts may find "
-                "a lower energy (the default search tries several)"
+                "a lower energy (restarts: the default search tries several)"
             )
         if best != 0:
             message += (
@@ -1019,8 +1022,9 @@ def _best_plan(
             else f"none met the constraint yet (best violation {violation:.3g} m > tol {tol:g} m)"
         )
         message = (
-            f"budget spent after {len(outcomes)} of {count} starts: {found}; a larger budget "
-            "tries the other starts; the returned plan is the best feasible one found"
+            f"budget spent after {len(outcomes)} of {count} starts: {found}; a larger "
+            "time_budget tries the other starts; the returned plan is the best feasible one "
+            "found"
         )
     elif problem.bodies is not None and violation <= tol:
         status = Status.IN_COLLISION

@@ -129,8 +129,9 @@ GN_ITER = 60
 GN_RTOL = 3e-4
 # Rounds of extra samples for stages the swept check cannot prove.
 DENSIFY_ROUNDS = 3
-# The default search: at most this many starts within this budget [s].
-PATH_STARTS = 12
+# The default search: at most this many restarts after the first start, within this
+# wall-clock budget [s].
+PATH_RESTARTS = 11
 PATH_BUDGET = 1.0
 # The share of the budget the first start (the straight line) may use.
 FIRST_SHARE = 0.3
@@ -555,9 +556,9 @@ def plan_path(
     self_collision: bool = True,
     self_margin: float = 0.0,
     limits: Any = None,
-    starts: int = PATH_STARTS,
+    restarts: int = PATH_RESTARTS,
     best_of: int = 1,
-    budget: float | None = PATH_BUDGET,
+    time_budget: float | None = PATH_BUDGET,
     seed: int = 0,
     endpoint_tolerance: float = ENDPOINT_TOLERANCE,
 ) -> MotionPlan:
@@ -584,14 +585,14 @@ def plan_path(
             as MoveIt pads links by 0 by default; a pair closer at an endpoint eases its
             stages as the margin does); a planar arm's links keep the margin.
         limits: (lower, upper) on every waypoint, scalars or (n,); None: the model's.
-        starts: the most starts the search solves (module text: the straight line where it
-            clears its samples, RRT-Connect paths seeded by ``seed``, lines through a random
-            clear configuration); it stops at the first ``best_of`` successes and returns
-            the lowest-energy one.
-        budget: wall-clock budget [s] of the search (the straight line's solve may use
-            FIRST_SHARE of it, the seeded starts the rest; read between Gauss-Newton steps
-            and between RRT-Connect's extensions;
-            time spent loading or compiling kernels is not counted); None: no limit.
+        restarts: the most starts the search solves after the first (module text: the
+            straight line where it clears its samples, RRT-Connect paths seeded by
+            ``seed``, lines through a random clear configuration); it stops at the first
+            ``best_of`` successes and returns the lowest-energy one.
+        time_budget: wall-clock budget [s] of the search (the straight line's solve may
+            use FIRST_SHARE of it, the seeded starts the rest; read between Gauss-Newton
+            steps and between RRT-Connect's extensions; time spent loading or compiling
+            kernels is not counted); None: no limit.
         seed: seed of the random starts.
         endpoint_tolerance: how far [rad or m] q_start and q_goal may lie beyond a limit
             (ENDPOINT_TOLERANCE, 1e-3; 0 refuses any).
@@ -624,10 +625,10 @@ def plan_path(
     m_self = as_nonnegative_float(self_margin, "self_margin", "m")
     if m_self > m:
         raise KinoptError(f"self_margin must be at most margin ({m:g} m), got {m_self:g}")
-    count = as_int(starts, "starts", minimum=1)
+    count = 1 + as_int(restarts, "restarts", minimum=0)
     best_of = as_int(best_of, "best_of", minimum=1)
-    if budget is not None:
-        budget = as_positive_float(budget, "budget")
+    if time_budget is not None:
+        time_budget = as_positive_float(time_budget, "time_budget")
     seed = as_int(seed, "seed", minimum=0)
     bodies = as_bodies(model, collision)
     if isinstance(bodies, PlanarBodies):
@@ -637,7 +638,7 @@ def plan_path(
     if refit:
         notes.append(refit)
     search = _PathSearch(bodies, scene, m, self_collision, m_self, qa, qb, s, lo, hi)
-    deadline = None if budget is None else solve_clock() + budget
+    deadline = None if time_budget is None else solve_clock() + time_budget
     rng = np.random.default_rng(seed)
     tried: list[_Attempt] = []
     labels: list[str] = []
@@ -659,8 +660,8 @@ def plan_path(
             label, x0 = "lines through a random clear configuration", search.via(rng, index)
         # the straight line may use FIRST_SHARE of the budget, the rest is the seeds'
         stop = deadline
-        if index == line_at and budget is not None:
-            stop = solve_clock() + FIRST_SHARE * budget
+        if index == line_at and time_budget is not None:
+            stop = solve_clock() + FIRST_SHARE * time_budget
         tried.append(search.solve(x0, straight=index == line_at, rng=rng, deadline=stop))
         labels.append(label)
         if sum(a.ok for a in tried) >= best_of:
@@ -956,14 +957,14 @@ class _PathSearch:
                 f"budget spent after {len(tried)} of {count} starts"
                 + (f" ({cut} stopped by it)" if cut else "")
                 + f", no collision-free plan found yet: the best comes {closest[1]:.4g} m "
-                f"close ({closest[0]}; {margins}); a larger budget may find one"
+                f"close ({closest[0]}; {margins}); a larger time_budget may find one"
             )
         else:
             status = Status.IN_COLLISION
             message = (
                 f"no collision-free plan found in {len(tried)} starts: the best comes "
                 f"{closest[1]:.4g} m close ({closest[0]}; {margins}) or has a "
-                "stage the swept check cannot prove; more stages or starts may find a way"
+                "stage the swept check cannot prove; more stages or restarts may find a way"
             )
         rounds = att.rounds or [(0.0, self.energy(att.x), 0, credited - self.margin - BUFFER)]
         k = len(rounds)  # (one row a penalty round; the rounds' iterates are not kept)

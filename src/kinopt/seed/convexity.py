@@ -91,7 +91,8 @@ class MinimaCensus:
         value: (k,) d at each [m^2]; position_error: (k,) the matching ||F - p|| [m].
         count: (k,) how many starts ended at each.
         is_global: (k,) value within ``tol`` of the lowest value found.
-        starts: starts run; discarded: starts that ended elsewhere than at a stationary point.
+        samples: starts run; discarded: starts that ended elsewhere than at a stationary
+            point.
     """
 
     q: FloatArray
@@ -99,7 +100,7 @@ class MinimaCensus:
     position_error: FloatArray
     count: np.ndarray
     is_global: np.ndarray
-    starts: int
+    samples: int
     discarded: int
 
     def __len__(self) -> int:
@@ -110,13 +111,13 @@ def local_minima(
     arm: PlanarArm,
     target: Any,
     *,
-    starts: int = 200,
+    samples: int = 200,
     seed: int = 0,
     method: Method = "bfgs",
     distinct_tol: float = 1e-4,
     grad_tol: float = 1e-8,
 ) -> MinimaCensus:
-    """Census of the local minima of d reached from ``starts`` seeded uniform random starts.
+    """Census of the local minima of d reached from ``samples`` seeded uniform random starts.
 
     Each start is solved once (no restarts). Ends whose projected gradient (components that
     push against an active joint limit dropped) has norm <= grad_tol are grouped:
@@ -126,11 +127,11 @@ def local_minima(
 
     Example:
         >>> import kinopt
-        >>> census = local_minima(kinopt.PlanarArm([2, 1]), [1.5, 1.0], starts=40)
+        >>> census = local_minima(kinopt.PlanarArm([2, 1]), [1.5, 1.0], samples=40)
         >>> len(census), bool(census.is_global.all())  # elbow up and elbow down
         (2, True)
     """
-    starts = as_int(starts, "starts", minimum=1)
+    samples = as_int(samples, "samples", minimum=1)
     seed = as_int(seed, "seed", minimum=0)
     as_vector(target, "target", 2)
     rng = np.random.default_rng(seed)
@@ -141,8 +142,8 @@ def local_minima(
     errors: list[float] = []
     counts: list[int] = []
     discarded = 0
-    problem = build_ik(arm, target, method=method, restarts=0, timeout=None)
-    for _ in range(starts):
+    problem = build_ik(arm, target, method=method, restarts=0, time_budget=None)
+    for _ in range(samples):
         res = problem.solve(rng.uniform(lo, hi))
         if _projected_grad_norm(problem.gradient(res.q), res.q, arm) > grad_tol or not np.isfinite(
             res.f
@@ -169,7 +170,7 @@ def local_minima(
         np.asarray(errors)[order],
         np.asarray(counts, dtype=np.int64)[order],
         value <= best + max(1e-12, 1e-9 * abs(best)),
-        starts,
+        samples,
         discarded,
     )
 
@@ -189,7 +190,7 @@ class SolutionBasins:
     Attributes:
         solutions: (k, n) every exact solution (the analytic method), nearest the
             reference configuration first.
-        starts: (m, n) the random starts; reached: (m,) the solution each start's local
+        start_points: (m, n) the random starts; reached: (m,) the solution each start's local
             solve ended at (an index into ``solutions``), -1 where it ended without success.
         joints: the two joints (0-based) of the slice map; values: (g,) their angles [rad].
         grid: (g, g) the solution reached from each point of the slice (joint
@@ -198,7 +199,7 @@ class SolutionBasins:
     """
 
     solutions: FloatArray
-    starts: FloatArray
+    start_points: FloatArray
     reached: np.ndarray
     joints: tuple[int, int]
     values: FloatArray
@@ -214,7 +215,7 @@ def solution_basins(
     chain: Any,
     target: Any,
     *,
-    starts: int = 200,
+    samples: int = 200,
     seed: int = 0,
     grid: int = 41,
     joints: tuple[int, int] = (1, 2),
@@ -223,14 +224,14 @@ def solution_basins(
     """The seed's census of local minima made exact: every solution of ``target`` (a 4x4
     pose) by subproblem decomposition (``IKSolver(chain, method="analytic")``), then
     single LM solves (no restarts, at most ``max_iter`` iterations: the basins, not the
-    iteration budget) from ``starts`` seeded random configurations and from
+    iteration budget) from ``samples`` seeded random configurations and from
     each point of a ``grid`` x ``grid`` slice over two joints, each end matched to the
     solution it equals (every joint within 1e-6 rad, modulo 2 pi). A successful end that
     matches none would be a solution the decomposition missed: KinoptError.
     """
     from kinopt.ik import IKSolver
 
-    starts = as_int(starts, "starts", minimum=1)
+    samples = as_int(samples, "samples", minimum=1)
     seed = as_int(seed, "seed", minimum=0)
     grid = as_int(grid, "grid", minimum=2)
     exact = IKSolver(chain, method="analytic").solve(target)
@@ -239,7 +240,7 @@ def solution_basins(
     sols = exact.solutions
     if len(set(joints)) != 2 or not all(0 <= j < chain.n for j in joints):
         raise KinoptError(f"joints must be two distinct joints in [0, {chain.n}), got {joints}")
-    local = IKSolver(chain, restarts=0, timeout=None, table_seeds=0, max_iter=max_iter)
+    local = IKSolver(chain, restarts=0, time_budget=None, table_seeds=0, max_iter=max_iter)
 
     def reach(q0: FloatArray) -> int:
         res = local.solve(target, q0)
@@ -253,7 +254,7 @@ def solution_basins(
     rng = np.random.default_rng(seed)
     lo = np.maximum(chain.lower, -np.pi)
     hi = np.minimum(chain.upper, np.pi)
-    qs = rng.uniform(lo, hi, size=(starts, chain.n))
+    qs = rng.uniform(lo, hi, size=(samples, chain.n))
     reached = np.array([reach(q) for q in qs], dtype=np.int64)
     values = np.linspace(-np.pi, np.pi, grid)
     cells = np.empty((grid, grid), dtype=np.int64)

@@ -72,7 +72,8 @@ def seed_arm() -> PlanarArm:
 
 def seed_ik(method: str = "bfgs") -> IKResult:
     """The seed's IK case from the documented start, restarts off."""
-    return solve_ik(seed_arm(), SEED_TARGET, q0=DEMO_Q0, method=method, restarts=0, timeout=None)
+    return solve_ik(seed_arm(), SEED_TARGET, q0=DEMO_Q0, method=method, restarts=0,
+                    time_budget=None)  # fmt: skip
 
 
 def check_seed_theta() -> SeedThetaCheck:
@@ -82,7 +83,7 @@ def check_seed_theta() -> SeedThetaCheck:
     tip = arm.fk(theta)
     jac = arm.jacobian(theta)
     grad = jac.T @ (tip - np.asarray(SEED_TARGET))
-    near = solve_ik(arm, SEED_TARGET, q0=theta, method="lm", restarts=0, timeout=None)
+    near = solve_ik(arm, SEED_TARGET, q0=theta, method="lm", restarts=0, time_budget=None)
     return SeedThetaCheck(
         theta,
         tip,
@@ -109,9 +110,9 @@ def census_arm() -> PlanarArm:
     return PlanarArm(CENSUS_LENGTHS, lower=-CENSUS_LIMIT, upper=CENSUS_LIMIT)
 
 
-def census(starts: int = 200) -> MinimaCensus:
+def census(samples: int = 200) -> MinimaCensus:
     """Distinct minima of d for the census example (LM keeps the starts inside the limits)."""
-    return local_minima(census_arm(), CENSUS_TARGET, starts=starts, method="lm")
+    return local_minima(census_arm(), CENSUS_TARGET, samples=samples, method="lm")
 
 
 def ur5_chain() -> SerialChain:
@@ -119,10 +120,10 @@ def ur5_chain() -> SerialChain:
     return SerialChain.from_dh(UR5_DH, lower=[-2 * np.pi] * 6, upper=[2 * np.pi] * 6)
 
 
-def exact_census(starts: int = 200, grid: int = 41) -> SolutionBasins:
+def exact_census(samples: int = 200, grid: int = 41) -> SolutionBasins:
     """Every solution of the UR5 pose and which one LM reaches from where."""
     chain = ur5_chain()
-    return solution_basins(chain, chain.fk(UR5_Q), starts=starts, grid=grid)
+    return solution_basins(chain, chain.fk(UR5_Q), samples=samples, grid=grid)
 
 
 #: The seed's motion-planning case and its reported stage velocity.
@@ -165,7 +166,7 @@ def plan_arm() -> PlanarArm:
     return PlanarArm(PLAN_LENGTHS)
 
 
-def seed_plan(method: str = "auglag", limits: bool = False, starts: int = 1) -> MotionPlan:
+def seed_plan(method: str = "auglag", limits: bool = False, restarts: int = 0) -> MotionPlan:
     """The seed's planning case: s = 20 stages, optionally with the +-3 pi/4 limits."""
     return plan_motion(
         plan_arm(),
@@ -174,8 +175,8 @@ def seed_plan(method: str = "auglag", limits: bool = False, starts: int = 1) -> 
         stages=PLAN_STAGES,
         method=method,  # type: ignore[arg-type]
         limits=(-PLAN_LIMIT, PLAN_LIMIT) if limits else None,
-        starts=starts,
-        budget=None,  # the demo's story must not depend on the machine's speed
+        restarts=restarts,
+        time_budget=None,  # the demo's story must not depend on the machine's speed
     )
 
 
@@ -195,7 +196,7 @@ def _reduced_curvature(arm: PlanarArm, theta: FloatArray, phi: FloatArray) -> fl
     return float(np.linalg.eigvalsh(null.T @ (0.5 * (hess + hess.T)) @ null).min())
 
 
-def check_seed_phi(starts: int = 50) -> SeedPhiCheck:
+def check_seed_phi(restarts: int = 49) -> SeedPhiCheck:
     """Check the seed's phi: constraint, stationarity, local minimality, global optimality."""
     arm = plan_arm()
     theta = np.array(PLAN_START)
@@ -204,7 +205,7 @@ def check_seed_phi(starts: int = 50) -> SeedPhiCheck:
     # Polish from the seed's phi: a single-stage plan started there.
     problem = build_motion(arm, theta, PLAN_TARGET)
     near = solve_plan_from(problem, phi)
-    best = plan_motion(arm, theta, PLAN_TARGET, starts=starts, budget=None)
+    best = plan_motion(arm, theta, PLAN_TARGET, restarts=restarts, time_budget=None)
     found = best.start_energies[np.isfinite(best.start_energies)]
     distinct = np.unique(np.round(found, 6))
     return SeedPhiCheck(

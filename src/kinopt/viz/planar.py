@@ -192,7 +192,7 @@ def plot_census(arm: PlanarArm, target: Any, census: MinimaCensus) -> Figure:
     ax_arm.set_aspect("equal")
     ax_arm.grid(True, alpha=0.3)
     ax_arm.legend(fontsize=8, loc="best")
-    ax_arm.set_title(f"{k} distinct minima (mod 2 pi) from {census.starts} starts")
+    ax_arm.set_title(f"{k} distinct minima (mod 2 pi) from {census.samples} starts")
     shown = min(k, 20)
     colors = ["C2" if g else "C3" for g in census.is_global[:shown]]
     ax_bar.bar(np.arange(shown), census.count[:shown], color=colors)
