@@ -114,7 +114,7 @@ def chain_ik() -> None:
         solver.solve(ur5.fk(q), q0=q)
         solver.solve_batch(np.array([ur5.fk(q)] * 2))
     kinopt.Tracker(ur5, q0=q, method="analytic").step(ur5.fk(q))
-    kinopt.IKSolver(ur5).all_solutions(ur5.fk(q), attempts=2)
+    kinopt.IKSolver(ur5).all_solutions(ur5.fk(q), restarts=1)
 
 
 def chain_ik_among_obstacles() -> None:

@@ -13,6 +13,16 @@ from kinopt.errors import KinoptError
 def test_every_name_is_an_installed_urdf() -> None:
     for name in kinopt.robots.names():
         assert kinopt.robots.path(name).is_file(), name
+        if kinopt.robots.ROBOTS[name].srdf:
+            assert kinopt.robots.srdf(name).is_file(), name
+
+
+def test_an_srdf_is_found_by_name_and_its_states_load() -> None:
+    talos = kinopt.Robot.from_urdf(kinopt.robots.path("talos"), floating_base=True)
+    q = talos.srdf_configuration(kinopt.robots.srdf("talos"), "half_sitting")
+    assert q.shape == (talos.nq,) and q[2] > 1.0  # (the base standing, a metre up)
+    with pytest.raises(KinoptError, match=r"no SRDF for 'g1'; robots with one: \['panda'"):
+        kinopt.robots.srdf("g1")
 
 
 def test_an_arm_is_a_chain_and_a_whole_robot_is_refused_as_one() -> None:

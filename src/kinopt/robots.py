@@ -20,31 +20,36 @@ from typing import NamedTuple
 from kinopt.errors import KinoptError
 from kinopt.models.serial import SerialChain
 
-__all__ = ["ROBOTS", "RobotFile", "chain", "directory", "names", "path"]
+__all__ = ["ROBOTS", "RobotFile", "chain", "directory", "names", "path", "srdf"]
 
 
 class RobotFile(NamedTuple):
-    """A URDF of example-robot-data (relative to its ``robots/`` folder) and, for an arm,
-    the links its chain runs between (empty for a whole robot)."""
+    """A URDF of example-robot-data (relative to its ``robots/`` folder), for an arm the
+    links its chain runs between (empty for a whole robot), and its SRDF (empty where the
+    data has none)."""
 
     urdf: str
     base_link: str = ""
     tip_link: str = ""
+    srdf: str = ""
 
 
 ROBOTS: dict[str, RobotFile] = {
-    "panda": RobotFile("panda_description/urdf/panda.urdf", "panda_link0", "panda_hand_tcp"),
+    "panda": RobotFile("panda_description/urdf/panda.urdf", "panda_link0", "panda_hand_tcp",
+                       "panda_description/srdf/panda.srdf"),
     "ur3": RobotFile("ur_description/urdf/ur3_robot.urdf", "base_link", "tool0"),
-    "ur5": RobotFile("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0"),
+    "ur5": RobotFile("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0",
+                     "ur_description/srdf/ur5.srdf"),
     "ur10": RobotFile("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0"),
-    "kinova": RobotFile(
-        "kinova_description/robots/kinova.urdf", "j2s6s200_link_base", "j2s6s200_end_effector"
-    ),
-    "xarm7": RobotFile("xarm_description/urdf/xarm7.urdf", "link_base", "link_eef"),
-    "z1": RobotFile("z1_description/urdf/z1.urdf", "link00", "link06"),
-    "talos": RobotFile("talos_data/robots/talos_reduced.urdf"),
+    "kinova": RobotFile("kinova_description/robots/kinova.urdf", "j2s6s200_link_base",
+                        "j2s6s200_end_effector", "kinova_description/srdf/kinova.srdf"),
+    "xarm7": RobotFile("xarm_description/urdf/xarm7.urdf", "link_base", "link_eef",
+                       "xarm_description/srdf/xarm7.srdf"),
+    "z1": RobotFile("z1_description/urdf/z1.urdf", "link00", "link06",
+                    "z1_description/srdf/z1.srdf"),
+    "talos": RobotFile("talos_data/robots/talos_reduced.urdf", srdf="talos_data/srdf/talos.srdf"),
     "g1": RobotFile("g1_description/urdf/g1_29dof_rev_1_0.urdf"),
-}
+}  # fmt: skip
 
 _INSTALL = "pip install example-robot-data"
 
@@ -75,6 +80,16 @@ def _entry(name: str) -> RobotFile:
 def path(name: str) -> Path:
     """The URDF file of robot ``name`` (one of :func:`names`)."""
     return directory() / _entry(name).urdf
+
+
+def srdf(name: str) -> Path:
+    """The SRDF file of robot ``name`` (its named states, its disabled collision pairs)."""
+    entry = _entry(name)
+    if not entry.srdf:
+        with_srdf = [k for k, v in ROBOTS.items() if v.srdf]
+        raise KinoptError(f"example-robot-data has no SRDF for {name!r}; robots with one: "
+                          f"{with_srdf}")  # fmt: skip
+    return directory() / entry.srdf
 
 
 def chain(name: str) -> SerialChain:

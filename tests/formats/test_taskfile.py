@@ -95,7 +95,7 @@ def test_solve_json_and_an_unreachable_hand_exits_1(tmp_path, capsys) -> None:
         ("", ('q0 = "half_sitting"', 'q0 = "dancing"'), "states: "),
         ("", ("margin = 0.02", "margin = -1"), "margin must be"),
         ("", ("tol = 1e-6", "tol = 0"), "tol must be a finite number > 0"),
-        ("", ("urdf = ", "# urdf = "), "missing key 'urdf'"),
+        ("", ("urdf = ", "# urdf = "), "give robot = <name> \\(kinopt.robots\\) or urdf = <file>"),
     ],
 )
 def test_bad_task_files_exit_2_naming_the_key(tmp_path, capsys, extra, replace, match) -> None:

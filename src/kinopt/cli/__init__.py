@@ -10,7 +10,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from kinopt.cli import batch, demo, ik, mpc, plan, reach, solve, track, view, warmup
+from kinopt.cli import batch, demo, examples, ik, mpc, plan, reach, solve, track, view, warmup
 from kinopt.cli._args import join_negative_values, parse_list, parse_number
 from kinopt.errors import KinoptError
 
@@ -23,7 +23,8 @@ Solve IK for planar arms and URDF chains (ik, batch, track, reach), task stacks 
 priorities on whole robots (solve), plan minimum-energy motions (plan) and run a receding-
 horizon controller against a moving target (mpc), pose robots in a live browser viewer
 (view); `kinopt demo` replays the seed write-up and writes its figures; `kinopt warmup`
-compiles the kernels ahead, on every core. Each command has --help; --json prints
+compiles the kernels ahead, on every core; `kinopt examples` copies example scene, task and
+target files into a folder. Each command has --help; --json prints
 machine-readable results."""
 
 EPILOG = """\
@@ -32,7 +33,7 @@ examples:
   kinopt ik --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp \
       --position 0.4,0.1,0.5 --wxyz 0,1,0,0
   kinopt plan --lengths 3,2,2 --start pi/2,pi/2,pi/2 --target 2,1 --stages 20 --limits -3pi/4,3pi/4
-  kinopt solve humanoid.toml --plot humanoid.png
+  kinopt examples --out ex && kinopt solve ex/talos_hands.toml --plot talos.png
   kinopt mpc --lengths 0.5,0.5,0.5,0.5 --script figure8 --speed 0.3 --gif mpc.gif
   kinopt view --urdf panda.urdf --base panda_link0 --tip panda_hand_tcp
   kinopt demo --out kinopt-demo
@@ -52,7 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"kinopt {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (ik, plan, batch, track, reach, solve, mpc, view, demo, warmup):
+    for module in (ik, plan, batch, track, reach, solve, mpc, view, demo, warmup, examples):
         module.add_parser(sub)
     return parser
 

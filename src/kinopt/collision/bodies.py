@@ -633,14 +633,18 @@ class ChainBodies:
     """Spheres fixed to a chain's joint frames, grouped by link (see the module text).
 
     Attributes:
-        chain: the chain. links: group names (robot link names). frame: (G,) the joint frame
-        each group is fixed to (-1: the base, static). centers: (S, 3) in the URDF joint frame
-        of its group (the frame after the joint's motion; the base frame for static groups)
-        [m]; radii: (S,); group: (S,) group index of each sphere, in group order. pairs: (P, 2)
-        group indices checked for self-collision (pairs of two static groups left out).
-        protrusion: worst-case reach of the spheres beyond the geometry [m]. fitted: (URDF,
-        SRDF) whose meshes the spheres were fitted to (:meth:`for_chain`; None otherwise):
-        what :meth:`refined` fits again.
+        chain: the chain.
+        links: group names (robot link names).
+        frame: (G,) the joint frame each group is fixed to (-1: the base, static).
+        centers: (S, 3) in the URDF joint frame of its group (the frame after the joint's
+            motion; the base frame for static groups) [m].
+        radii: (S,) [m].
+        group: (S,) group index of each sphere, in group order.
+        pairs: (P, 2) group indices checked for self-collision (pairs of two static groups
+            left out).
+        protrusion: worst-case reach of the spheres beyond the geometry [m].
+        fitted: (URDF, SRDF) whose meshes the spheres were fitted to (:meth:`for_chain`;
+            None otherwise): what :meth:`refined` fits again.
     """
 
     chain: SerialChain

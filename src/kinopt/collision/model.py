@@ -64,9 +64,12 @@ class CollisionModel:
     """Spheres on a robot's links, and the link pairs checked for self-collision.
 
     Attributes:
-        links: (S,) link name of each sphere; centers: (S, 3) in the link frame [m];
-        radii: (S,) [m]; pairs: link-name pairs checked against each other; protrusion: link
-        name -> worst-case distance the link's spheres reach beyond its geometry [m].
+        links: (S,) link name of each sphere.
+        centers: (S, 3) in the link frame [m].
+        radii: (S,) [m].
+        pairs: link-name pairs checked against each other.
+        protrusion: link name -> worst-case distance the link's spheres reach beyond its
+            geometry [m].
     """
 
     links: list[str]

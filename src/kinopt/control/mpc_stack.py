@@ -156,10 +156,12 @@ class StackMPC(MPC):
         horizon: stages (default 3: the plan's QP is dense, its cost grows with (N nv)^2 to
             (N nv)^3; on a G1, nv = 35, one iteration took 2 ms at N = 3, 10 ms at N = 5);
         time_budget: seconds per tick (default 8 ms, a 100 Hz loop's).
-        dt, velocity_limit, acceleration_limit (per tangent coordinate, (nv,) or a
-        scalar: the base's in m/s and rad/s as well), tracking_weight, terminal_weight,
-        effort_weight, smoothness_weight, posture_weight, posture ((nv,) plan coordinates,
-        None: the first state): as :class:`~kinopt.MPC`'s.
+        dt, velocity_limit, acceleration_limit: as :class:`~kinopt.MPC`'s, per tangent
+            coordinate ((nv,) or a scalar: the base's in m/s and rad/s as well).
+        tracking_weight, terminal_weight, effort_weight, smoothness_weight, posture_weight:
+            as :class:`~kinopt.MPC`'s.
+        posture: (nv,) in plan coordinates, as :class:`~kinopt.MPC`'s (None: the first
+            state).
     """
 
     def __init__(

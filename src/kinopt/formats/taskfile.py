@@ -2,8 +2,8 @@
 
 ::
 
-    urdf = "talos_reduced.urdf"          # relative to this file
-    floating_base = true
+    urdf = "talos_reduced.urdf"          # relative to this file; or robot = "talos" (a name
+    floating_base = true                 #   of kinopt.robots: its URDF and SRDF)
     srdf = "talos.srdf"                  # optional: q0 = an SRDF group_state by name
     q0 = "half_sitting"                  # or a list of nq numbers; default: neutral
 
@@ -58,7 +58,7 @@ from kinopt.tasks import (
 
 __all__ = ["TaskFile", "load_task_file"]
 
-_TOP_KEYS = {"urdf", "floating_base", "srdf", "q0", "options", "levels"}
+_TOP_KEYS = {"robot", "urdf", "floating_base", "srdf", "q0", "options", "levels"}
 
 
 @dataclass
@@ -145,13 +145,13 @@ def load_task_file(path: str | Path) -> TaskFile:
     unknown = sorted(set(data) - _TOP_KEYS)
     if unknown:
         raise KinoptError(f"task file: unknown keys {unknown}; allowed: {sorted(_TOP_KEYS)}")
-    urdf = path.parent / str(_take(data, "urdf", "task file"))
+    urdf, srdf = _robot_files(data, path)
     robot = Robot.from_urdf(urdf, floating_base=bool(data.get("floating_base", False)))
     q0_spec = data.get("q0")
     if isinstance(q0_spec, str):
-        if "srdf" not in data:
+        if srdf is None:
             raise KinoptError(f"q0 = {q0_spec!r} names an SRDF state: give srdf = <file>")
-        q0 = robot.srdf_configuration(path.parent / str(data["srdf"]), q0_spec)
+        q0 = robot.srdf_configuration(srdf, q0_spec)
     elif q0_spec is None:
         q0 = robot.neutral()
     else:
@@ -168,5 +168,22 @@ def load_task_file(path: str | Path) -> TaskFile:
     options = data.get("options", {})
     if not isinstance(options, dict):
         raise KinoptError("task file: [options] must be a table")
-    srdf = path.parent / str(data["srdf"]) if "srdf" in data else None
     return TaskFile(robot, q0, levels, dict(options), urdf, srdf)
+
+
+def _robot_files(data: dict[str, Any], path: Path) -> tuple[Path, Path | None]:
+    """(URDF, SRDF or None) of a task file: ``urdf`` / ``srdf`` relative to the file, or
+    ``robot``, a name of :mod:`kinopt.robots` (its SRDF where it has one, unless ``srdf``
+    names another)."""
+    from kinopt import robots
+
+    if ("robot" in data) == ("urdf" in data):
+        raise KinoptError("task file: give robot = <name> (kinopt.robots) or urdf = <file>, "
+                          "one of the two")  # fmt: skip
+    srdf = path.parent / str(data["srdf"]) if "srdf" in data else None
+    if "urdf" in data:
+        return path.parent / str(data["urdf"]), srdf
+    name = str(data["robot"])
+    if srdf is None and robots.ROBOTS.get(name, robots.RobotFile("")).srdf:
+        srdf = robots.srdf(name)
+    return robots.path(name), srdf

@@ -60,10 +60,11 @@ class Trajectory:
     """Positions, velocities and accelerations of the joints at sample times.
 
     Attributes:
-        times: (K,) [s], from 0 to ``duration``; positions, velocities, accelerations:
-        (K, n) [rad or m, per s, per s²]; duration [s]; deviation: the farthest the path
-        between two waypoints leaves the straight segment between them [rad or m] (0 for
-        "linear");
+        times: (K,) [s], from 0 to ``duration``.
+        positions, velocities, accelerations: (K, n) [rad or m, per s, per s²].
+        duration: [s].
+        deviation: the farthest the path between two waypoints leaves the straight segment
+            between them [rad or m] (0 for "linear").
         path: "spline" or "linear".
     """
 
