@@ -98,7 +98,7 @@ def overhead(chain: kinopt.SerialChain, count: int = 2000) -> None:
         "compiled kernel alone (entry point)": lambda i: s._entry(
             s._data, targets[i], qs[i], s._bounds, s._thresholds, s._params, s._table, hist
         ),
-        "target check and conversion": lambda i: s._target(targets[i]),
+        "target check and conversion": lambda i: s.kernel_target(targets[i]),
         "q0 check and conversion": lambda i: s._q0(qs[i]),
         "history buffer": lambda i: np.empty((s._rows, 5 + chain.n)),
         "result wrapping (Outcome + IKResult)": lambda i: IKResult(

@@ -87,7 +87,7 @@ def planar_ik() -> None:
     kinopt.IKSolver(arm).solve_batch(np.array([[2.0, 1.0], [1.0, 2.0]]))
     kinopt.Tracker(arm, q0=[0.3] * 4).step([2.0, 1.0])
     kinopt.reachability_map(arm, x=(-3, 3, 3), y=(-3, 3, 3), restarts=1)
-    kinopt.local_minima(kinopt.PlanarArm([3, 2, 1, 1]), [0, 0], restarts=3)
+    kinopt.local_minima(kinopt.PlanarArm([3, 2, 1, 1]), [0, 0], samples=4)
     kinopt.convexity_gap(kinopt.PlanarArm([1.0]), [0, 1], [2 * np.pi], [0.0])
 
 

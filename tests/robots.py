@@ -10,7 +10,8 @@ ROBOTS_DIR = robots.directory()
 
 # name: (urdf relative path, base link, tip link): kinopt.robots' arms, and more test chains
 CHAINS = {
-    **{name: tuple(entry) for name, entry in robots.ROBOTS.items() if entry.base_link},
+    **{name: (entry.urdf, entry.base_link, entry.tip_link)
+       for name, entry in robots.ROBOTS.items() if entry.base_link},
     "talos_left_arm": ("talos_data/robots/talos_reduced.urdf", "torso_2_link", "arm_left_7_link"),
     "baxter_left_arm": ("baxter_description/urdf/baxter.urdf", "torso", "left_hand_link"),
     "tiago_torso_arm": ("tiago_description/robots/tiago.urdf", "base_link", "arm_tool_link"),

@@ -43,7 +43,7 @@ def test_bfgs_reaches_known_minima(name: str, scaling: bool, rng) -> None:
 
 def test_every_bfgs_step_satisfies_both_wolfe_conditions() -> None:
     c1, c2 = 0.1, 0.4
-    res = bfgs(rosenbrock, np.zeros(6), options=BFGSOptions(line_search=WolfeOptions(c1, c2)))
+    res = bfgs(rosenbrock, np.zeros(6), options=BFGSOptions(line_search=WolfeOptions(c1=c1, c2=c2)))
     h = res.history
     assert res.success
     for k in range(res.nit):

@@ -163,7 +163,7 @@ def rotation_angle(r_a: Any, r_b: Any) -> float:
     return float(so3_log(np.ascontiguousarray(a @ b.T), out))
 
 
-def _quat_to_matrix(wxyz: FloatArray) -> FloatArray:
+def quat_to_matrix(wxyz: FloatArray) -> FloatArray:
     w, x, y, z = wxyz / np.linalg.norm(wxyz)
     return np.array(
         [
@@ -193,7 +193,7 @@ def pose(position: Any, *, wxyz: Any = None, rotation: Any = None) -> FloatArray
         qv = as_vector(wxyz, "wxyz", 4)
         if not 1e-6 < np.linalg.norm(qv):
             raise KinoptError(f"wxyz must be a non-zero quaternion (w, x, y, z), got {qv.tolist()}")
-        t[:3, :3] = _quat_to_matrix(qv)
+        t[:3, :3] = quat_to_matrix(qv)
     elif rotation is not None:
         r = np.asarray(rotation, dtype=np.float64)
         if (

@@ -85,7 +85,7 @@ from kinopt.analytic.vec3 import (
     sub,
     transpose,
 )  # fmt: skip
-from kinopt.models.serial import _rigid_defect
+from kinopt.models.serial import rigid_defect
 from kinopt.optimize._dense import cholesky_solve
 from kinopt.status import (
     BAD_SHAPE,
@@ -502,7 +502,7 @@ def _polish(
 def _valid(g: FloatArray, target: FloatArray, q0: FloatArray) -> int:
     """0, or the status of bad input (a target not a finite rigid transform; q0 not finite
     or outside the limits)."""
-    if _rigid_defect(target) > 1e-9:
+    if rigid_defect(target) > 1e-9:
         return BAD_TARGET
     for j in range(q0.shape[0]):
         if not (g[LOWER + j] <= q0[j] <= g[UPPER + j]) or not np.isfinite(q0[j]):

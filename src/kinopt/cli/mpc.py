@@ -114,7 +114,7 @@ def run(args: argparse.Namespace) -> int:
     if args.gif:
         from kinopt.viz.mpc import animate_simulation
 
-        animate_simulation(model, rec, args.gif, scene=scene_at, bodies=mpc._ik.bodies)
+        animate_simulation(model, rec, args.gif, scene=scene_at, bodies=mpc.bodies)
         wrote(args.gif)
     bad = summary["limit_violations"] + summary["collisions"] + summary["safe_stops"]
     return 0 if bad == 0 else 1
@@ -196,7 +196,7 @@ def _run_stack(args: argparse.Namespace) -> int:
     rec = simulate(mpc, spec.q0, target, args.ticks)
     summary = _report(args, rec, mpc.horizon)
     bad = summary["limit_violations"] + summary["safe_stops"]
-    return 0 if bad == 0 and summary["hard_error"] <= mpc._hard_tol else 1
+    return 0 if bad == 0 and summary["hard_error"] <= mpc.hard_tol else 1
 
 
 def _per_joint(text: str, name: str, n: int) -> Any:

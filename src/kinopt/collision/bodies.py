@@ -83,8 +83,7 @@ from kinopt.collision.scene import (
 )
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
-from kinopt.models.serial import SerialChain, _z_to, serial_frames
-from kinopt.models.serial import frame_point as _to_world
+from kinopt.models.serial import SerialChain, frame_point, serial_frames, z_to
 
 if TYPE_CHECKING:
     from kinopt.models.robot import Robot
@@ -133,7 +132,7 @@ def _far(obounds: FloatArray, o: int, x0: float, x1: float, x2: float, reach: fl
 
 
 @kernel(inline="always")
-def _group_far(
+def group_far(
     obstacles: FloatArray, obounds: FloatArray, o: int, b0: float, b1: float, b2: float,
     radius: float, reach: float,
 ) -> bool:  # fmt: skip
@@ -146,13 +145,13 @@ def _group_far(
 
 
 @kernel(inline="always")
-def _cluster_far(
+def cluster_far(
     obstacles: FloatArray, obounds: FloatArray, o: int, frames: FloatArray, k: int,
     cbound: FloatArray, c: int, reach: float,
 ) -> bool:  # fmt: skip
-    """:func:`_group_far` for cluster c (its bound cbound[c] local to joint frame k)."""
-    x0, x1, x2 = _to_world(frames, k, cbound[c])
-    return _group_far(obstacles, obounds, o, x0, x1, x2, cbound[c, 3], reach)
+    """:func:`group_far` for cluster c (its bound cbound[c] local to joint frame k)."""
+    x0, x1, x2 = frame_point(frames, k, cbound[c])
+    return group_far(obstacles, obounds, o, x0, x1, x2, cbound[c, 3], reach)
 
 
 @kernel(inline="always")
@@ -165,7 +164,7 @@ def place_group(frames: FloatArray, gframe: np.ndarray, gspan: np.ndarray, cente
     placed[grp] = True
     k = gframe[grp]
     for s in range(gspan[grp, 0], gspan[grp, 1]):
-        world[s, 0], world[s, 1], world[s, 2] = _to_world(frames, k, centers[s])
+        world[s, 0], world[s, 1], world[s, 2] = frame_point(frames, k, centers[s])
 
 
 @kernel(inline="always")
@@ -184,11 +183,11 @@ def place_masked(frames: FloatArray, gframe: np.ndarray, gspan: np.ndarray,
     s0 = gspan[grp, 0]
     for s in range(s0, gspan[grp, 1]):
         if in_mask(mask, s - s0):
-            world[s, 0], world[s, 1], world[s, 2] = _to_world(frames, k, centers[s])
+            world[s, 0], world[s, 1], world[s, 2] = frame_point(frames, k, centers[s])
 
 
 @kernel(inline="always")
-def _chain_point_row(
+def chain_point_row(
     frames: FloatArray, types: np.ndarray, k: int, c0: float, c1: float, c2: float,
     w0: float, w1: float, w2: float, scale: float, row: FloatArray,
 ) -> None:  # fmt: skip
@@ -274,19 +273,19 @@ def chain_clearance_rows(
         grp = moving[i]
         row_i = row_of[grp]
         k = gframe[grp]
-        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        b0, b1, b2 = frame_point(frames, k, bounds[grp])
         force[:] = 0.0
         moment[:] = 0.0
         hit = False
         for o in range(obstacles.shape[0]):
-            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
+            if group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
                 continue
             for c in range(gclus[grp, 0], gclus[grp, 1]):
-                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, need):
+                if cluster_far(obstacles, obounds, o, frames, k, cbound, c, need):
                     continue
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
-                    c0, c1, c2 = _to_world(frames, k, centers[s])
+                    c0, c1, c2 = frame_point(frames, k, centers[s])
                     if obstacle_clear(obstacles, o, c0, c1, c2, radii[s] + need):
                         continue  # (farther than m': no hinge)
                     d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
@@ -310,8 +309,8 @@ def chain_clearance_rows(
         ga, gb = pairs[t, 0], pairs[t, 1]
         row_i = row_of[gb] if row_of[gb] >= 0 else row_of[ga]
         ka, kb = gframe[ga], gframe[gb]
-        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
-        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        a0, a1, a2 = frame_point(frames, ka, bounds[ga])
+        b0, b1, b2 = frame_point(frames, kb, bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + need
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
@@ -423,7 +422,7 @@ def chain_clearance_constraints(
     world = np.empty((centers.shape[0], 3))  # every sphere's centre, once
     for grp in range(gframe.shape[0]):
         for s in range(gspan[grp, 0], gspan[grp, 1]):
-            world[s, 0], world[s, 1], world[s, 2] = _to_world(frames, gframe[grp], centers[s])
+            world[s, 0], world[s, 1], world[s, 2] = frame_point(frames, gframe[grp], centers[s])
     dist = np.empty(centers.shape[0])  # a group's sphere distances to one obstacle
     grad = np.empty((centers.shape[0], 3))
     force = np.empty(3)
@@ -440,11 +439,11 @@ def chain_clearance_constraints(
     for i in range(moving.shape[0]):
         grp = moving[i]
         k = gframe[grp]
-        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        b0, b1, b2 = frame_point(frames, k, bounds[grp])
         s0, s1 = gspan[grp, 0], gspan[grp, 1]
         reach = need + band + soft * np.log(max(1, s1 - s0))
         for o in range(obstacles.shape[0]):
-            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], reach):
+            if group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], reach):
                 continue
             best = np.inf
             for s in range(s0, s1):
@@ -484,8 +483,8 @@ def chain_clearance_constraints(
         reach = need + band + soft * np.log(max(1, spheres))
         if pair_bound(q, ptab, pvals, t) >= reach:
             continue  # (the pair's table: its row reads the cap)
-        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
-        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        a0, a1, a2 = frame_point(frames, ka, bounds[ga])
+        b0, b1, b2 = frame_point(frames, kb, bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + reach
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
@@ -796,9 +795,9 @@ class ChainBodies:
     def _local(self) -> tuple[FloatArray, np.ndarray, FloatArray]:
         """The centers in the chain's z-aligned joint frames (S, 3), each group's span of
         them (G, 2) and its bounding sphere (G, 4) there."""
-        z_to = [_z_to(a) for a in self.chain.kernel_data[1]]
+        aligned = [z_to(a) for a in self.chain.kernel_data[1]]
         local = np.array([
-            c if self.frame[g] < 0 else z_to[self.frame[g]].T @ c
+            c if self.frame[g] < 0 else aligned[self.frame[g]].T @ c
             for c, g in zip(self.centers, self.group, strict=True)
         ])  # fmt: skip
         spans = np.zeros((len(self.links), 2), dtype=np.int64)

@@ -43,15 +43,14 @@ from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
     ChainBodies,
     PlanarBodies,
-    _cluster_far,
-    _group_far,
-    _to_world,
     chain_reach,
+    cluster_far,
+    group_far,
     place_masked,
 )
 from kinopt.collision.pairtable import in_mask, pair_cell, pair_masks, pair_segment_bound
 from kinopt.collision.scene import Scene, obstacle_clear, obstacle_distance
-from kinopt.models.serial import serial_frames
+from kinopt.models.serial import frame_point, serial_frames
 
 __all__ = [
     "SweptCheck",
@@ -167,16 +166,16 @@ def chain_sphere_distances(
         grp = moving[i]
         k = gframe[grp]
         cap = gcap[grp]
-        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        b0, b1, b2 = frame_point(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
-            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], cap):
+            if group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], cap):
                 continue
             for c in range(gclus[grp, 0], gclus[grp, 1]):
-                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, cap):
+                if cluster_far(obstacles, obounds, o, frames, k, cbound, c, cap):
                     continue
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
-                    c0, c1, c2 = _to_world(frames, k, centers[s])
+                    c0, c1, c2 = frame_point(frames, k, centers[s])
                     if obstacle_clear(obstacles, o, c0, c1, c2, radii[s] + ds[s]):
                         continue  # (no nearer than what it holds)
                     d = obstacle_distance(obstacles, o, c0, c1, c2)[0] - radii[s]
@@ -195,8 +194,8 @@ def chain_sphere_distances(
         if cell >= 0 and pvals[cell] >= cap:
             continue  # (the pair's table: at least cap apart)
         ma, mb = pair_masks(pmask, cell, cap)
-        a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
-        b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])
+        a0, a1, a2 = frame_point(frames, gframe[ga], bounds[ga])
+        b0, b1, b2 = frame_point(frames, gframe[gb], bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + cap
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
@@ -307,7 +306,7 @@ def _axis_rates(
             if k < 0:
                 out[c] = 0.0
                 continue
-            c0, c1, c2 = _to_world(frames, k, cbound[c])
+            c0, c1, c2 = frame_point(frames, k, cbound[c])
             r = 0.0
             for at in range(cspan[c, 0], cspan[c, 1]):
                 r = max(r, cbound[c, 3] - radii[order[at]])

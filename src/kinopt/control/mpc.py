@@ -124,7 +124,7 @@ LATER_STAGE_SLACK = 0.5
 
 
 @kernel(inline="always")
-def _mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
+def mpc_terms(stage: Any, x: FloatArray, data: Any, order: int, g: FloatArray, h: FloatArray,
                c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """f, g, h, c, jac of the plan (module text), ``stage(q, k, stage_data, r, jr, ce, cje,
     cc, cj)`` evaluating stage k's configuration: its m_res cost residuals r (weighted by the
@@ -255,14 +255,14 @@ def _chain_stage(
 def planar_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
                         h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """The :mod:`kinopt.optimize.nlp` callback of a planar arm's plan (module text)."""
-    return _mpc_terms(_planar_stage, x, data, order, g, h, c, jac)
+    return mpc_terms(_planar_stage, x, data, order, g, h, c, jac)
 
 
 @kernel
 def chain_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
                        h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """The :mod:`kinopt.optimize.nlp` callback of a serial chain's plan (module text)."""
-    return _mpc_terms(_chain_stage, x, data, order, g, h, c, jac)
+    return mpc_terms(_chain_stage, x, data, order, g, h, c, jac)
 
 
 @kernel
@@ -411,7 +411,7 @@ class MPC:
             scene=scene, collision=collision, margin=margin, self_collision=self_collision,
             restarts=0, time_budget=None, table_seeds=0,
         )  # fmt: skip
-        constrained = self._ik._constrained
+        constrained = self._ik.constrained
         assert constrained is not None
         self._constrained = constrained
         kernel = self._ik.kind.kernel
@@ -561,7 +561,7 @@ class MPC:
                 f"(one per stage), got shape {a.shape}"
             )
         kind = self._ik.kind
-        first = self._ik._target(a if one else a[0])  # (checks the shape, naming what is valid)
+        first = self._ik.kernel_target(a if one else a[0])  # (checks it, naming what is valid)
         if one:
             out = first[None]
         else:  # all N at once, in the first one's form
@@ -684,11 +684,34 @@ class MPC:
     def _tracking_error(self, targets: Any, plan: FloatArray) -> float:
         """The residual norm of the plan's first stage toward its target."""
         data = self._constrained.data(targets[0])
-        r, _ = self._constrained._target_residual(data, plan[1])
+        r, _ = self._constrained.target_residual(data, plan[1])
         return float(np.linalg.norm(r))
 
     # --- the simulated robot (kinopt.simulate) ---------------------------------------------
-    _joint_columns = slice(None)  # the velocity entries that are joints' (all)
+    @property
+    def n(self) -> int:
+        """Entries of a command's velocity (a model's joints; a robot's tangent space)."""
+        return self._n
+
+    @property
+    def joint_columns(self) -> slice:
+        """The velocity entries that are joints' (all of a model's)."""
+        return slice(None)
+
+    @property
+    def bodies(self) -> Any:
+        """The collision bodies the plans keep ``margin`` clear (None without)."""
+        return self._ik.bodies
+
+    @property
+    def margin(self) -> float:
+        """The clearance [m] the plans keep from the obstacles."""
+        return float(self._ik.margin)
+
+    @property
+    def hard_tol(self) -> float:
+        """How far the applied stage may miss the hard equality rows [m or rad]."""
+        return self._hard_tol
 
     def integrate(self, q: Any, velocity: Any) -> FloatArray:
         """The configuration after one tick at ``velocity``: q + v dt (the kinematic model)."""

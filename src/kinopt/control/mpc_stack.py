@@ -40,14 +40,14 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.collision.scene import Scene
-from kinopt.control.mpc import FEASIBLE_TOL, MPC, _mpc_terms
+from kinopt.control.mpc import FEASIBLE_TOL, MPC, mpc_terms
 from kinopt.errors import KinoptError
 from kinopt.ik.stack import TaskStack, evaluate_stack
 from kinopt.models.robot import Robot, robot_integrate
 from kinopt.optimize.nlp import NLPParams
 from kinopt.optimize.qp import quadratic_program
 from kinopt.optimize.sqp import sqp_kernel
-from kinopt.pose import _quat_to_matrix, so3_exp, so3_log, so3_right_jacobian
+from kinopt.pose import quat_to_matrix, so3_exp, so3_log, so3_right_jacobian
 from kinopt.tasks.base import UNBOUNDED
 from kinopt.tasks.frame import FrameTask
 
@@ -129,7 +129,7 @@ def _stack_stage(
 def stack_mpc_evaluate(x: FloatArray, lam: FloatArray, data: Any, order: int, g: FloatArray,
                        h: FloatArray, c: FloatArray, jac: FloatArray) -> float:  # fmt: skip
     """The :mod:`kinopt.optimize.nlp` callback of a task stack's plan (module text)."""
-    return _mpc_terms(_stack_stage, x, data, order, g, h, c, jac)
+    return mpc_terms(_stack_stage, x, data, order, g, h, c, jac)
 
 
 @kernel
@@ -326,11 +326,9 @@ class StackMPC(MPC):
             )
         for name, value in target.items():
             task = stack.task(name)
-            i = stack._index[name]
-            lo, hi = stack._packed[i].target
-            at = int(stack.data.float_start[i])
+            at = stack.target_slice(name)
             try:  # one target held over the horizon
-                floats[:, at + lo : at + hi] = task.retarget(self.robot, value)
+                floats[:, at] = task.retarget(self.robot, value)
                 stack.set_target(name, value)
                 continue
             except KinoptError:
@@ -338,7 +336,7 @@ class StackMPC(MPC):
                 if a.ndim == 0 or a.shape[0] != self.horizon:
                     raise
             for k in range(self.horizon):
-                floats[k, at + lo : at + hi] = task.retarget(self.robot, a[k])
+                floats[k, at] = task.retarget(self.robot, a[k])
             stack.set_target(name, a[0])
         return floats
 
@@ -390,8 +388,19 @@ class StackMPC(MPC):
 
     # --- the simulated robot (kinopt.simulate) ---------------------------------------------
     @property
-    def _joint_columns(self) -> slice:  # type: ignore[override]
+    def joint_columns(self) -> slice:
+        """The velocity entries that are joints' (after a floating base's six)."""
         return slice(6 if self._floating else 0, None)
+
+    @property
+    def bodies(self) -> Any:
+        """None: a stack keeps its clearance through its CollisionTask's rows."""
+        return None
+
+    @property
+    def margin(self) -> float:
+        """0: a stack's CollisionTask holds its own margin."""
+        return 0.0
 
     def integrate(self, q: Any, velocity: Any) -> FloatArray:
         """The configuration after one tick at ``velocity`` (body twist and joint
@@ -409,7 +418,7 @@ class StackMPC(MPC):
             task = self.stack.task(name)
             if not isinstance(task, FrameTask):
                 continue
-            aim = task._as_target(goal)
+            aim = task.as_target(goal)
             err = FrameTask(task.frame, aim, mode=task.mode, relative_to=task.relative_to)
             found = err.errors(self.robot, qv)
             pos = max(pos, found.get("position", 0.0))
@@ -426,4 +435,4 @@ class StackMPC(MPC):
 
 def _quat_rotation(xyzw: FloatArray) -> FloatArray:
     """The rotation matrix of a quaternion (x, y, z, w)."""
-    return _quat_to_matrix(np.array([xyzw[3], xyzw[0], xyzw[1], xyzw[2]]))
+    return quat_to_matrix(np.array([xyzw[3], xyzw[0], xyzw[1], xyzw[2]]))

@@ -200,7 +200,7 @@ def simulate(
     if not callable(target):
         raise KinoptError("target must be a function of time t [s] -> target")
     q = np.array(q0, dtype=np.float64)
-    v = np.zeros(mpc._n) if v0 is None else np.array(v0, dtype=np.float64)
+    v = np.zeros(mpc.n) if v0 is None else np.array(v0, dtype=np.float64)
     dt, horizon = mpc.dt, mpc.horizon
     scene_at: Callable[[float], Scene | None]
     if scene is None or isinstance(scene, Scene):
@@ -215,8 +215,7 @@ def simulate(
         "t", "targets", "time", "it", "status", "pos", "rot", "lim", "vel", "acc", "clear",
         "hard",
     )}  # fmt: skip
-    bodies = mpc._ik.bodies if hasattr(mpc, "_ik") else None
-    joints = mpc._joint_columns
+    bodies, joints = mpc.bodies, mpc.joint_columns
     for k in range(ticks):
         t = k * dt
         moved = scene_at(t + dt)  # where the obstacles are when the command has run
@@ -248,7 +247,7 @@ def simulate(
         rec["acc"].append(float((mpc.acceleration_limit[joints] - acc).min()))
         rec["hard"].append(mpc.hard_error(q_new))
         after: Scene = mpc.scene if moved is None else moved
-        if bodies is not None and mpc._mc:
+        if bodies is not None:
             d = bodies.clearances(q_new, after)
             rec["clear"].append(float(min(d.values())) if d else np.inf)
         else:
@@ -261,7 +260,7 @@ def simulate(
         np.array(rec["time"]), np.array(rec["it"]), np.array(rec["status"]),
         np.array(rec["pos"]), np.array(rec["rot"]), np.array(rec["lim"]), np.array(rec["vel"]),
         np.array(rec["acc"]), np.array(rec["clear"]), np.array(rec["hard"]),
-        float(mpc._ik.margin) if hasattr(mpc, "_ik") else 0.0,
+        mpc.margin,
     )  # fmt: skip
 
 

@@ -40,7 +40,8 @@ solution's multipliers (:meth:`ConstrainedIK.solve` ``multipliers0``).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from collections.abc import Callable
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -56,7 +57,10 @@ from kinopt.collision.bodies import (
 from kinopt.collision.pairtable import no_tables
 from kinopt.collision.scene import ROW
 from kinopt.ik.driver import (
+    Bounds,
     Outcome,
+    SolveParams,
+    Thresholds,
     budget_spent,
     classify,
     restart_stream,
@@ -64,9 +68,10 @@ from kinopt.ik.driver import (
 )
 from kinopt.ik.kernels import FAMILIES
 from kinopt.ik.result import IKResult
-from kinopt.ik.seeds import nearest_seeds
+from kinopt.ik.seeds import SeedTable, nearest_seeds
 from kinopt.models.planar import planar_min_error, planar_residual
-from kinopt.models.serial import _rigid_defect, chain_residual
+from kinopt.models.protocol import KinematicModel, TargetKind
+from kinopt.models.serial import chain_residual, rigid_defect
 from kinopt.optimize.ipm import ipm_kernel
 from kinopt.optimize.nlp import (
     ConstrainedProblem,
@@ -85,10 +90,7 @@ from kinopt.status import (
     CODE_LOCAL_MINIMUM,
 )
 
-if TYPE_CHECKING:
-    from kinopt.ik.solver import IKSolver
-
-__all__ = ["CAP_BAND", "ConstrainedIK"]
+__all__ = ["CAP_BAND", "ConstrainedIK", "SolverSetup"]
 
 # How far beyond m' [m] a pair's distance is computed; farther pairs read the cap.
 CAP_BAND = 0.05
@@ -220,43 +222,71 @@ def _no_bodies(kind: str) -> tuple[Any, ...]:
             *no_tables())  # fmt: skip
 
 
+class SolverSetup(NamedTuple):
+    """What the constrained form needs of its :class:`~kinopt.IKSolver`, handed over by
+    keyword when the solver is built: the model and its target kind, the options, the
+    compiled data (the kernel family's, with the collision data last where there are
+    bodies), the driver's records (bounds, thresholds, parameters, seed table), the
+    result's spec (method, tol, rotation_tol), the clearance function (None without bodies)
+    and the solver's bad-input error (code, target, q0, target's name, q0's name)."""
+
+    model: KinematicModel
+    kind: TargetKind
+    method: str
+    seed: int
+    time_budget: float | None
+    orientation_weight: float
+    margin: float
+    bodies: Any
+    scene: Any
+    self_collision: bool
+    data: Any
+    bounds: Bounds
+    thresholds: Thresholds
+    params: SolveParams
+    table: SeedTable
+    spec: tuple[str, float, float]
+    clearance: Callable[[FloatArray], dict[str, float]] | None
+    raise_bad_input: Callable[[int, FloatArray, FloatArray, str, str], None]
+
+
 class ConstrainedIK:
     """The constrained form of one :class:`~kinopt.IKSolver`'s problems (module text)."""
 
-    def __init__(self, solver: IKSolver, max_iter: int | None) -> None:
-        self.solver = solver
-        kind = solver.kind
-        self.collision = solver.bodies is not None
+    def __init__(self, setup: SolverSetup, max_iter: int | None) -> None:
+        self.setup = setup
+        kind = setup.kind
+        self.collision = setup.bodies is not None
         self.evaluate, sqp_entry, ipm_entry = _KERNELS[kind.kernel]
         self.entries = (sqp_entry, ipm_entry)
-        self.kernel = sqp_entry if solver.method == "sqp" else ipm_entry
+        self.kernel = sqp_entry if setup.method == "sqp" else ipm_entry
         self.base_family = FAMILIES[kind.kernel]
-        base_data = solver._data[:-2] if self.collision else solver._data
+        base_data = setup.data[:-2] if self.collision else setup.data
         self.base_data = base_data
-        model = solver.model
-        coll = solver._data[-2] if self.collision else _no_bodies(kind.kernel)
+        model = setup.model
+        coll = setup.data[-2] if self.collision else _no_bodies(kind.kernel)
         self.coll_args: Any = coll
         if kind.kernel == "planar":
             self.m = model.n * coll[1].shape[0] + coll[0].shape[0]
         else:
             self.m = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
-        iters = kind.max_iter * (IPM_ITER_FACTOR if solver.method == "ipm" else 1)
+        iters = kind.max_iter * (IPM_ITER_FACTOR if setup.method == "ipm" else 1)
         iters = iters if max_iter is None else max_iter
-        polish = solver._thresholds.polish  # the residual norm LM polishes a success to
+        polish = setup.thresholds.polish  # the residual norm LM polishes a success to
         self.options = NLPOptions(tol=IK_TOL, max_iter=iters, f_target=0.5 * polish * polish)
         self.params = self.options.params(True)
         self.warm_params = self.params._replace(mu0=1e-9)
 
     def data(self, target: FloatArray) -> Any:
         """The callback's data for one kernel-form target."""
-        base = self.base_family.args(self.base_data, target, self.solver.model.n)
-        return (base, self.coll_args, CAP_BAND, DAMPING_FLOOR[self.solver.method])
+        base = self.base_family.args(self.base_data, target, self.setup.model.n)
+        return (base, self.coll_args, CAP_BAND, DAMPING_FLOOR[self.setup.method])
 
     def problem(self, target: FloatArray) -> ConstrainedProblem:
         """The :class:`~kinopt.optimize.nlp.ConstrainedProblem` of one kernel-form target
         (for :func:`~kinopt.optimize.sqp.sqp`, :func:`~kinopt.optimize.ipm.ipm`, or a peer
         solver through its callbacks)."""
-        model = self.solver.model
+        model = self.setup.model
         return ConstrainedProblem(
             self.evaluate, self.data(target), model.lower, model.upper, 0, self.m, "exact",
             self.entries,
@@ -265,7 +295,7 @@ class ConstrainedIK:
     def attempt(self, data: Any, x0: FloatArray, multipliers0: FloatArray | None = None
                 ) -> NLPResult:  # fmt: skip
         """One local solve from x0 (multipliers0: a warm start's multipliers)."""
-        s = self.solver
+        s = self.setup
         start = solve_clock()
         warm = multipliers0 is not None
         lam = np.zeros(self.m) if multipliers0 is None else np.array(multipliers0,
@@ -279,7 +309,7 @@ class ConstrainedIK:
     def _bad_target(self, t: FloatArray) -> bool:
         if not np.isfinite(t).all():
             return True
-        return self.solver.kind.kernel == "chain" and _rigid_defect(t) > 1e-9
+        return self.setup.kind.kernel == "chain" and rigid_defect(t) > 1e-9
 
     def solve(self, t: FloatArray, q0: FloatArray, multipliers0: Any = None, single: bool = False,
               began: float | None = None) -> tuple[IKResult, FloatArray]:  # fmt: skip
@@ -287,24 +317,24 @@ class ConstrainedIK:
         only; ``began``: when the caller's call began, solve_clock); returns the result and
         the multipliers of the returned attempt (for a warm start)."""
         start = solve_clock() if began is None else began
-        s = self.solver
+        s = self.setup
         model = s.model
         if self._bad_target(t):
-            s._raise_bad_input(BAD_TARGET, t, q0, "target", "q0")
+            s.raise_bad_input(BAD_TARGET, t, q0, "target", "q0")
         if not (np.isfinite(q0).all() and (q0 >= model.lower).all() and (q0 <= model.upper).all()):
-            s._raise_bad_input(BAD_START, t, q0, "target", "q0")
+            s.raise_bad_input(BAD_START, t, q0, "target", "q0")
         if self.collision:
             from kinopt.collision.bodies import check_q_clear
 
             assert s.bodies is not None and s.scene is not None
-            check_q_clear(s.bodies, q0, s.scene, "q0", s._self_collision)
+            check_q_clear(s.bodies, q0, s.scene, "q0", s.self_collision)
         data = self.data(t)
-        th = s._thresholds
+        th = s.thresholds
         min_error = 0.0
         if s.kind.kernel == "planar":
             min_error = float(planar_min_error(self.base_data[0], t))
             th = th._replace(accept=max(th.accept, min_error + th.tol), min_error=min_error)
-        restarts = s._params.restart
+        restarts = s.params.restart
         stream: np.uint64 | None = None
         nearest = np.empty(restarts.table_seeds, dtype=np.int64)
         n_near = -1
@@ -318,18 +348,18 @@ class ConstrainedIK:
                 if s.time_budget is not None and solve_clock() - start > s.time_budget:
                     break
                 if n_near < 0:
-                    n_near = nearest_seeds(s._table, self._features(t), len(nearest), nearest)
+                    n_near = nearest_seeds(s.table, self._features(t), len(nearest), nearest)
                 if attempts <= n_near:
-                    x0 = s._table.configs[nearest[attempts - 1]]
+                    x0 = s.table.configs[nearest[attempts - 1]]
                 else:
                     if stream is None:  # the driver's stream: the same random starts
                         stream = restart_stream(s.seed, self._features(t), q0)
                     x0 = np.empty(model.n)
-                    stream = uniform_fill(stream, s._bounds.sample_lo, s._bounds.sample_hi, x0)
+                    stream = uniform_fill(stream, s.bounds.sample_lo, s.bounds.sample_hi, x0)
             res = self.attempt(data, x0, multipliers0 if attempts == 0 else None)
             attempts += 1
             q = res.x.copy()
-            settle_angles(q, s._bounds)
+            settle_angles(q, s.bounds)
             error = self._error(data, q, res)
             if best is None or error < best[0]:
                 best = (error, res, q)
@@ -338,20 +368,20 @@ class ConstrainedIK:
         assert best is not None
         _, res, q = best
         outcome = self._outcome(data, q, res, attempts, most, th, min_error)
-        result = IKResult(outcome, res.history, s._spec, solve_clock() - start,
-                          clearance=s._clearance)  # fmt: skip
+        result = IKResult(outcome, res.history, s.spec, solve_clock() - start,
+                          clearance=s.clearance)  # fmt: skip
         return result, res.multipliers
 
     def _features(self, t: FloatArray) -> FloatArray:
-        s = self.solver
+        s = self.setup
         if s.kind.kernel == "planar":
             return t
         out = np.empty(12 if s.kind.m == 6 else 3)
         pose_features(t, s.orientation_weight, s.kind.m, out)
         return out
 
-    def _target_residual(self, data: Any, q: FloatArray) -> tuple[FloatArray, FloatArray]:
-        m = self.solver.kind.m
+    def target_residual(self, data: Any, q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        m = self.setup.kind.m
         r = np.empty(m)
         jr = np.empty((m, q.shape[0]))
         self.base_family.residual(q, data[0], r, jr)
@@ -359,7 +389,7 @@ class ConstrainedIK:
 
     def _error(self, data: Any, q: FloatArray, res: NLPResult) -> float:
         """The attempt's residual norm, inf where a collision constraint is violated."""
-        r, _ = self._target_residual(data, q)
+        r, _ = self.target_residual(data, q)
         if self.collision and self.m:
             c = np.empty(self.m)
             n = q.shape[0]
@@ -374,15 +404,15 @@ class ConstrainedIK:
         """The driver's Outcome for q, re-checked (errors, limits, clearance), classified as
         the driver's (TIME_BUDGET where the clock ended the search before ``most``
         attempts)."""
-        s = self.solver
-        r, jr = self._target_residual(data, q)
+        s = self.setup
+        r, jr = self.target_residual(data, q)
         f = 0.5 * float(r @ r)
         pos, rot = self.base_family.errors(r, data[0])
         inside = bool(np.all((q >= s.model.lower) & (q <= s.model.upper)))
         code = int(classify(inside, pos, rot, f, int(res.status), th))
         if self.collision and code in (CODE_CONVERGED, CODE_LOCAL_MINIMUM):
-            assert s._clearance is not None
-            d = s._clearance(q)
+            assert s.clearance is not None
+            d = s.clearance(q)
             if d and min(d.values()) < s.margin:
                 code = CODE_IN_COLLISION
         code = int(budget_spent(code, attempts, most))

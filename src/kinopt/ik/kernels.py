@@ -45,10 +45,10 @@ from kinopt.models.planar import (
     planar_residual,
 )
 from kinopt.models.serial import (
-    _rigid_defect,
     chain_errors,
     chain_objective,
     chain_residual,
+    rigid_defect,
     serial_fk,
 )
 from kinopt.optimize._dense import half_sq_norm_and_gradient
@@ -208,7 +208,7 @@ def _chain(
     history: FloatArray,
 ) -> Outcome:
     frames, types, weight, m = data
-    if _rigid_defect(target) > 1e-9:
+    if rigid_defect(target) > 1e-9:
         return _bad_target(q0)
     n = q0.shape[0]
     args = (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
@@ -565,7 +565,7 @@ def _chain_collision(
     params: SolveParams, table: SeedTable, history: FloatArray,
 ) -> Outcome:  # fmt: skip
     frames, types, weight, m, coll, rows = data
-    if _rigid_defect(target) > 1e-9:
+    if rigid_defect(target) > 1e-9:
         return _bad_target(q0)
     n = q0.shape[0]
     base = (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))

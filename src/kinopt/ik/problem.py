@@ -72,25 +72,25 @@ class IKProblem:
     def value(self, q: Any) -> float:
         """f(q) = 1/2 ||r(q)||^2 [m^2]."""
         g = np.empty(self.model.n)
-        return float(self.solver._family.objective(self.model.check_q(q), self.args, g))
+        return float(self.solver.family.objective(self.model.check_q(q), self.args, g))
 
     def gradient(self, q: Any) -> FloatArray:
         """(n,) grad f(q) = J(q)' r(q) [m^2/rad]."""
         g = np.empty(self.model.n)
-        self.solver._family.objective(self.model.check_q(q), self.args, g)
+        self.solver.family.objective(self.model.check_q(q), self.args, g)
         return g
 
     def residual(self, q: Any) -> tuple[FloatArray, FloatArray]:
         """(r (m,), J (m, n)): the residual [m] and its Jacobian [m/rad]."""
         r = np.empty(self.m)
         jac = np.empty((self.m, self.model.n))
-        self.solver._family.residual(self.model.check_q(q), self.args, r, jac)
+        self.solver.family.residual(self.model.check_q(q), self.args, r, jac)
         return r, jac
 
     def errors(self, q: Any) -> tuple[float, float]:
         """(position error [m], rotation error [rad]) at q, as success is judged."""
         r, _jac = self.residual(q)
-        pos, rot = self.solver._family.errors(r, self.args)
+        pos, rot = self.solver.family.errors(r, self.args)
         return float(pos), float(rot)
 
     def solve(self, q0: Any = None) -> IKResult:

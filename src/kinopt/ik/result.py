@@ -73,6 +73,11 @@ class IKResult(Result):
 
     # --- the fields ------------------------------------------------------------------------
     @property
+    def outcome(self) -> Outcome:
+        """The driver's record of the returned attempt, as the kernel gave it."""
+        return self._outcome
+
+    @property
     def q(self) -> FloatArray:
         """(n,) joint values of the best attempt."""
         return self._outcome.q

@@ -369,9 +369,17 @@ class IKSolver:
         self._hot: Any = None  # (the analytic solve, made on the first: _analytic_hot_path)
         self._constrained: ConstrainedIK | None = None
         if method in ("sqp", "ipm"):
-            from kinopt.ik.constrained import ConstrainedIK
+            from kinopt.ik.constrained import ConstrainedIK, SolverSetup
 
-            self._constrained = ConstrainedIK(self, max_iter)
+            setup = SolverSetup(
+                model=model, kind=self.kind, method=method, seed=self.seed,
+                time_budget=self.time_budget, orientation_weight=self.orientation_weight,
+                margin=self.margin, bodies=self.bodies, scene=self.scene,
+                self_collision=self._self_collision, data=self._data, bounds=self._bounds,
+                thresholds=self._thresholds, params=self._params, table=self._table,
+                spec=self._spec, clearance=self._clearance, raise_bad_input=self.raise_bad_input,
+            )
+            self._constrained = ConstrainedIK(setup, max_iter)
 
     def _analytic_solver(self, method: str) -> Any:
         """The :class:`~kinopt.analytic.solver.AnalyticIK` of the chain (None for "auto"
@@ -435,7 +443,7 @@ class IKSolver:
         args = (data, np.array(self.model.fk(start)), np.array(start), _empty(out_shape))
         kernel(*args)  # (compiles, or loads from the cache)
         entry = entry_point(kernel, args)
-        target_of, q0_of, fallback = self._target, self._q0_array, self._analytic_fallback
+        target_of, q0_of, fallback = self.kernel_target, self._q0_array, self._analytic_fallback
         last, before = _empty(out_shape), _empty(out_shape)  # (the last two solves' outputs)
         clock = perf_counter  # (compiled already: nothing for solve_clock to leave out)
 
@@ -477,9 +485,9 @@ class IKSolver:
         code = int(status)
         if code == BAD_SHAPE:
             assert self._hot is not None
-            return self._hot(self._target(t), self._q0_array(q0))
+            return self._hot(self.kernel_target(t), self._q0_array(q0))
         if code < 0:
-            self._raise_bad_input(code, t, q, "target", "q0")
+            self.raise_bad_input(code, t, q, "target", "q0")
         if self.method == "auto" or self._analytic_steps:
             return self._solve_numeric(t, q0)
         outcome = Outcome(q.copy(), float(f), 0.0, float(ep), float(er), 0, 1, 1, 0, code, 0.0)
@@ -597,7 +605,20 @@ class IKSolver:
         return SolveParams(first, lm, polish_lm, bfgs if bfgs_attempts else None, restart)
 
     # --- one target ------------------------------------------------------------------------
-    def _target(self, target: Any) -> FloatArray:
+    @property
+    def family(self) -> KernelFamily:
+        """The compiled kernels of the model's target kind (:mod:`kinopt.ik.kernels`)."""
+        return self._family
+
+    @property
+    def constrained(self) -> ConstrainedIK | None:
+        """With method "sqp" or "ipm": the constrained form of the problems
+        (:class:`~kinopt.ik.constrained.ConstrainedIK`); None otherwise."""
+        return self._constrained
+
+    def kernel_target(self, target: Any) -> FloatArray:
+        """``target`` checked and in the kernels' form (a chain's pose as its row-major
+        (12,) or (3,) position; a planar arm's (2,)); KinoptError naming what is valid."""
         kind = self.kind
         try:
             arr = np.asarray(target, dtype=np.float64)
@@ -635,7 +656,7 @@ class IKSolver:
     def _solve_numeric(self, target: Any, q0: Any) -> IKResult:
         """:meth:`solve` by the numeric method (LM, BFGS, SQP, IPM)."""
         began = solve_clock()
-        t = self._target(target)
+        t = self.kernel_target(target)
         q = self._q0(q0)
         if self._constrained is not None:
             return self._constrained.solve(t, q, None, began=began)[0]
@@ -657,7 +678,7 @@ class IKSolver:
             raw = self._entry(*args)
         outcome = tuple.__new__(Outcome, raw)
         if outcome.status_code < 0:
-            self._raise_bad_input(outcome.status_code, t, q, "target", "q0")
+            self.raise_bad_input(outcome.status_code, t, q, "target", "q0")
         return IKResult(outcome, history, self._spec, solve_clock() - began,
                         clearance=self._clearance)  # fmt: skip
 
@@ -673,7 +694,7 @@ class IKSolver:
                 f"{self.method!r}"
             )
         began = solve_clock()
-        t = self._target(target)
+        t = self.kernel_target(target)
         q = self._q0(q0)
         lam = None
         if multipliers is not None:
@@ -692,7 +713,7 @@ class IKSolver:
             raise KinoptError(
                 f"constrained_problem needs method 'sqp' or 'ipm', this solver uses {self.method!r}"
             )
-        t = self._target(target)
+        t = self.kernel_target(target)
         if not np.isfinite(t).all():
             raise KinoptError("target must be finite (no NaN or inf)")
         return self._constrained.problem(t)
@@ -701,16 +722,18 @@ class IKSolver:
         """The inspectable :class:`~kinopt.IKProblem` of one target (value, gradient, ...)."""
         from kinopt.ik.problem import IKProblem
 
-        t = self._target(target)
+        t = self.kernel_target(target)
         if not np.isfinite(t).all():
             raise KinoptError("target must be finite (no NaN or inf)")
         args = self._family.args(self._data, t, self.model.n)
         min_error = self._family.min_error(self._data, t)
         return IKProblem(self, t, args, float(min_error))
 
-    def _raise_bad_input(
+    def raise_bad_input(
         self, code: int, target: FloatArray, q: FloatArray, tname: str, qname: str
     ) -> None:
+        """Raise the KinoptError of a kernel's bad-input ``code`` (:mod:`kinopt.status`)
+        for ``target`` and ``q`` (named ``tname``, ``qname`` in the message)."""
         if code == BAD_TARGET:
             if not np.isfinite(target).all():
                 raise KinoptError(f"{tname} must be finite (no NaN or inf)")
@@ -745,7 +768,7 @@ class IKSolver:
             return self.solve(target, q0)
         p = self._params  # single full attempts: no restarts, no early probe
         single = p._replace(first=p.lm, restart=p.restart._replace(max_attempts=1))
-        t = self._target(target)
+        t = self.kernel_target(target)
         start = self._q0(q0)
         rng = np.random.default_rng(self.seed)
         found: list[tuple[Outcome, FloatArray | History]] = []
@@ -758,7 +781,7 @@ class IKSolver:
                 if k > 0 and self.bodies is not None and not self._clear(x0):
                     continue  # a random start in collision: not a start
                 one = self._constrained.solve(t, x0, single=True)[0]
-                out, history = one._outcome, one.history
+                out, history = one.outcome, one.history
             else:
                 history = np.empty((self._rows, 5 + self.model.n))
                 raw = self._family.solve(
@@ -769,7 +792,7 @@ class IKSolver:
             if out.status_code == BAD_START_COLLISION and k > 0:
                 continue  # a random start in collision: not a start
             if out.status_code < 0:
-                self._raise_bad_input(out.status_code, t, x0, "target", "q0")
+                self.raise_bad_input(out.status_code, t, x0, "target", "q0")
             if out.status_code == 0:
                 if not any(np.abs(_angle_diff(out.q, o.q, wrap)).max() < 1e-6 for o, _ in found):
                     found.append((out, history))
@@ -891,7 +914,7 @@ class IKSolver:
         bad = np.flatnonzero(out.status < 0)
         if bad.size:
             i = int(bad[0])
-            self._raise_bad_input(
+            self.raise_bad_input(
                 int(out.status[i]), arr[i], starts[i], f"targets[{i}]", f"q0[{i}]"
             )
         return BatchResult(

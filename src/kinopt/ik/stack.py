@@ -480,13 +480,20 @@ class TaskStack:
         except KeyError:
             raise KinoptError(f"no task named {name!r}; tasks: {', '.join(self._index)}") from None
 
-    def set_target(self, name: str, target: Any) -> None:
-        """Move the target of task ``name`` (a frame pose, a CoM point, a posture reference)."""
-        task = self.task(name)
-        i = self._index[name]
+    def index(self, name: str) -> int:
+        """The position of task ``name`` in :attr:`tasks` (a wrong name lists the names)."""
+        return self._index[self.task(name).name]
+
+    def target_slice(self, name: str) -> slice:
+        """Where task ``name``'s target lies in ``data.floats``."""
+        i = self.index(name)
         lo, hi = self._packed[i].target
         start = int(self.data.float_start[i])
-        self.data.floats[start + lo : start + hi] = task.retarget(self.robot, target)
+        return slice(start + lo, start + hi)
+
+    def set_target(self, name: str, target: Any) -> None:
+        """Move the target of task ``name`` (a frame pose, a CoM point, a posture reference)."""
+        self.data.floats[self.target_slice(name)] = self.task(name).retarget(self.robot, target)
 
     def evaluate(self, q: Any) -> tuple[FloatArray, FloatArray]:
         """(raw rows e (m,), Jacobian (m, nv)) at q (unweighted)."""
@@ -501,5 +508,5 @@ class TaskStack:
 
     def rows_of(self, name: str) -> slice:
         """The rows of task ``name`` in :meth:`evaluate`'s output."""
-        i = self._index[self.task(name).name]
+        i = self.index(name)
         return slice(int(self.data.row_start[i]), int(self.data.row_start[i + 1]))

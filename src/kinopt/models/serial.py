@@ -352,14 +352,14 @@ def z_aligned_frames(origins: FloatArray, axes: FloatArray, tip: FloatArray) -> 
     prev = np.eye(4)
     for k in range(n):
         a = np.eye(4)
-        a[:3, :3] = _z_to(axes[k])
+        a[:3, :3] = z_to(axes[k])
         frames.append(prev.T @ origins[k] @ a)
         prev = a
     frames.append(prev.T @ tip)
     return np.ascontiguousarray([np.concatenate([f[:3, :3].ravel(), f[:3, 3]]) for f in frames])
 
 
-def _z_to(axis: FloatArray) -> FloatArray:
+def z_to(axis: FloatArray) -> FloatArray:
     """A rotation matrix whose third column is the unit ``axis`` (exact for +-e_i)."""
     exact = {
         (0, 0, 1): ((1, 0, 0), (0, 1, 0)),
@@ -419,7 +419,7 @@ def chain_errors(r: FloatArray, args: Any) -> tuple[float, float]:
 
 
 @kernel
-def _rigid_defect(t: FloatArray) -> float:
+def rigid_defect(t: FloatArray) -> float:
     """max |R R' - I|, |last row - (0 0 0 1)| of a 4x4 matrix; inf if non-finite or det <= 0."""
     for i in range(4):
         for j in range(4):
@@ -443,7 +443,7 @@ def checked_transform(t: Any, name: str) -> FloatArray:
     arr = np.ascontiguousarray(t, dtype=np.float64)
     if arr.shape != (4, 4):
         raise KinoptError(f"{name} must be a finite 4x4 homogeneous transform, got {arr.shape}")
-    if _rigid_defect(arr) > 1e-9:
+    if rigid_defect(arr) > 1e-9:
         what = "rigid transform" if np.isfinite(arr).all() else "finite 4x4 homogeneous transform"
         raise KinoptError(
             f"{name} must be a {what}: orthonormal rotation (det +1), last row 0 0 0 1"

@@ -79,12 +79,11 @@ from kinopt.collision.bodies import (
     BUFFER,
     ChainBodies,
     PlanarBodies,
-    _chain_point_row,
-    _cluster_far,
-    _group_far,
-    _to_world,
     as_bodies,
+    chain_point_row,
     clear_endpoints,
+    cluster_far,
+    group_far,
     place_masked,
     planar_clearance_rows,
 )
@@ -93,7 +92,7 @@ from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
-from kinopt.models.serial import SerialChain, serial_frames
+from kinopt.models.serial import SerialChain, frame_point, serial_frames
 from kinopt.optimize._dense import cholesky_apply, cholesky_factor
 from kinopt.planning.motion import MotionPlan
 from kinopt.planning.sampling import (
@@ -173,17 +172,17 @@ def chain_penalty(
     for i in range(moving.shape[0]):
         grp = moving[i]
         k = gframe[grp]
-        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        b0, b1, b2 = frame_point(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
-            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
+            if group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], need):
                 continue
             for c in range(gclus[grp, 0], gclus[grp, 1]):
-                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, need):
+                if cluster_far(obstacles, obounds, o, frames, k, cbound, c, need):
                     continue
                 for at in range(cspan[c, 0], cspan[c, 1]):
                     s = order[at]
-                    c0, c1, c2 = _to_world(frames, k, centers[s])
-                    if _group_far(obstacles, obounds, o, c0, c1, c2, radii[s], need):
+                    c0, c1, c2 = frame_point(frames, k, centers[s])
+                    if group_far(obstacles, obounds, o, c0, c1, c2, radii[s], need):
                         continue  # (farther than need: no hinge)
                     d, g0, g1, g2 = obstacle_distance(obstacles, o, c0, c1, c2)
                     d -= radii[s]
@@ -191,7 +190,7 @@ def chain_penalty(
                     h = need - d
                     if h > 0.0:
                         row[:] = 0.0
-                        _chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, 1.0, row)
+                        chain_point_row(frames, types, k, c0, c1, c2, g0, g1, g2, 1.0, row)
                         _add_hinge(h, row, grad, hess)
                         v += h * h
     world = np.empty((centers.shape[0], 3))
@@ -206,8 +205,8 @@ def chain_penalty(
         ma, mb = pair_masks(pmask, cell, need)
         ga, gb = pairs[t, 0], pairs[t, 1]
         ka, kb = gframe[ga], gframe[gb]
-        a0, a1, a2 = _to_world(frames, ka, bounds[ga])
-        b0, b1, b2 = _to_world(frames, kb, bounds[gb])
+        a0, a1, a2 = frame_point(frames, ka, bounds[ga])
+        b0, b1, b2 = frame_point(frames, kb, bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + need
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
@@ -239,8 +238,8 @@ def chain_penalty(
                     else:
                         w0, w1, w2 = 0.0, 0.0, 1.0
                     row[:] = 0.0
-                    _chain_point_row(frames, types, ka, c0, c1, c2, w0, w1, w2, 1.0, row)
-                    _chain_point_row(frames, types, kb, e0, e1, e2, w0, w1, w2, -1.0, row)
+                    chain_point_row(frames, types, ka, c0, c1, c2, w0, w1, w2, 1.0, row)
+                    chain_point_row(frames, types, kb, e0, e1, e2, w0, w1, w2, -1.0, row)
                     _add_hinge(h, row, grad, hess)
                     v += h * h
     return v, nearest

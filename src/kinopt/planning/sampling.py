@@ -45,16 +45,15 @@ from kinopt._random import splitmix64, uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.collision.bodies import (
     ChainBodies,
-    _cluster_far,
-    _group_far,
-    _to_world,
+    cluster_far,
+    group_far,
     place_group,
     place_masked,
     planar_clearance_rows,
 )
 from kinopt.collision.pairtable import ALL, in_mask, pair_cell, pair_masks
 from kinopt.collision.scene import obstacle_clear, obstacle_near_count
-from kinopt.models.serial import LANES, lane_point, serial_frames, serial_frames_lanes
+from kinopt.models.serial import LANES, frame_point, lane_point, serial_frames, serial_frames_lanes
 
 __all__ = ["chain_rrt_connect", "planar_rrt_connect", "resample", "validity_args"]
 
@@ -88,12 +87,12 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
     for i in range(moving.shape[0] - 1, -1, -1):  # (tip first: where contacts come first)
         grp = moving[i]
         k = gframe[grp]
-        b0, b1, b2 = _to_world(frames, k, bounds[grp])
+        b0, b1, b2 = frame_point(frames, k, bounds[grp])
         for o in range(obstacles.shape[0]):
-            if _group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], CONTACT):
+            if group_far(obstacles, obounds, o, b0, b1, b2, bounds[grp, 3], CONTACT):
                 continue
             for c in range(gclus[grp, 0], gclus[grp, 1]):
-                if _cluster_far(obstacles, obounds, o, frames, k, cbound, c, CONTACT):
+                if cluster_far(obstacles, obounds, o, frames, k, cbound, c, CONTACT):
                     continue
                 place_group(frames, gframe, gspan, centers, grp, world, placed)
                 for at in range(cspan[c, 0], cspan[c, 1]):
@@ -108,8 +107,8 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
             continue  # (the pair's table: apart)
         ma, mb = pair_masks(pmask, cell, CONTACT)
         ga, gb = pairs[t, 0], pairs[t, 1]
-        a0, a1, a2 = _to_world(frames, gframe[ga], bounds[ga])
-        b0, b1, b2 = _to_world(frames, gframe[gb], bounds[gb])
+        a0, a1, a2 = frame_point(frames, gframe[ga], bounds[ga])
+        b0, b1, b2 = frame_point(frames, gframe[gb], bounds[gb])
         lim = bounds[ga, 3] + bounds[gb, 3] + CONTACT
         if (a0 - b0) ** 2 + (a1 - b1) ** 2 + (a2 - b2) ** 2 > lim * lim:
             continue
@@ -204,7 +203,7 @@ def _groups_near(gbound: FloatArray, obounds: FloatArray, reach: float,
                  near: np.ndarray) -> None:  # fmt: skip
     """near[g O + o] = whether group g's sphere over the batch (gbound) comes within
     ``reach`` of obstacle o's bounding sphere (O obstacles): every pair's first test of
-    :func:`~kinopt.collision.bodies._group_far` at once, a loop of loads, squares and one
+    :func:`~kinopt.collision.bodies.group_far` at once, a loop of loads, squares and one
     store, with no branch."""
     count = obounds.shape[0]
     for g in range(gbound.shape[0]):

@@ -134,9 +134,12 @@ class FrameTask(Task):
         self.relative_to = relative_to
         self.weight = as_weights(weight, 6 if mode == "pose" else 3)
         self.name = name or f"{mode}:{frame}"
-        self.target = self._as_target(target)
+        self.target = self.as_target(target)
 
-    def _as_target(self, target: Any) -> FloatArray:
+    def as_target(self, target: Any) -> FloatArray:
+        """``target`` as this task's (4, 4) world pose: a pose, or a (3,) position
+        ("position" mode), or a (3, 3) rotation ("orientation" mode); KinoptError naming what
+        is valid."""
         arr = np.asarray(target, dtype=np.float64) if not isinstance(target, str) else None
         if self.mode == "position" and arr is not None and arr.shape == (3,):
             t = np.eye(4)
@@ -182,7 +185,7 @@ class FrameTask(Task):
         )
 
     def retarget(self, robot: Robot, target: Any) -> FloatArray:
-        self.target = self._as_target(target)
+        self.target = self.as_target(target)
         return self.target.ravel()
 
     def pose_at(self, robot: Robot, q: FloatArray) -> FloatArray:

@@ -151,7 +151,7 @@ class Viewer:
             if not self.frames:
                 raise KinoptError("tasks: the stack has no frame task (in the world) to drag")
             stack = self.tasks.stack
-            below = [n for n in self.frames if stack.level_of[stack._index[n]] > 0]
+            below = [n for n in self.frames if stack.level_of[stack.index(n)] > 0]
             self.active = (below or list(self.frames))[0]  # (the first under the top level)
             # a stack's collision tasks: their obstacles drawn, their spheres drawn per solve
             self._collision = [t for t in stack.tasks if isinstance(t, CollisionTask)]

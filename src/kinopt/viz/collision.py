@@ -35,7 +35,7 @@ def _box(ax: Any, ob: dict[str, Any]) -> None:
                 ax.plot(*pts[[i, j]].T, color="0.35", lw=1.5)
 
 
-def _draw(ax: Any, bodies: ChainBodies, q: Any, scene: Scene, lo: np.ndarray,
+def draw_bodies(ax: Any, bodies: ChainBodies, q: Any, scene: Scene, lo: np.ndarray,
           hi: np.ndarray, self_collision: bool) -> tuple[str, float]:  # fmt: skip
     """The spheres at q, the obstacles and the closest pair into ax; returns the pair."""
     for c in bodies.world_spheres(q):
@@ -89,7 +89,7 @@ def plot_collision(
     ax = fig.add_subplot(projection="3d")
     spheres = bodies.world_spheres(q)
     lo, hi = spheres[:, :3].min(axis=0) - 0.3, spheres[:, :3].max(axis=0) + 0.3
-    name, dist = _draw(ax, bodies, q, scene, lo, hi, self_collision)
+    name, dist = draw_bodies(ax, bodies, q, scene, lo, hi, self_collision)
     if target is not None and np.shape(target) == (4, 4):
         draw_frame(ax, np.asarray(target, float), 0.1, alpha=0.6)
     ax.set_title(title or f"closest: {name} at {1000 * dist:.1f} mm")
@@ -122,7 +122,7 @@ def animate_path(
 
     def frame(k: int) -> list[Any]:
         ax.cla()
-        name, dist = _draw(ax, bodies, configs[k], scene, lo, hi, self_collision)
+        name, dist = draw_bodies(ax, bodies, configs[k], scene, lo, hi, self_collision)
         ax.set_title(f"waypoint {k}/{len(configs) - 1}: closest {name} at {1000 * dist:.1f} mm")
         return []
 

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from kinopt.ik.reach import ReachMap
-from kinopt.viz.planar import _figure
+from kinopt.viz.planar import new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -17,7 +17,7 @@ __all__ = ["plot_reach_map", "plot_tracking"]
 
 def plot_reach_map(m: ReachMap, quantity: str = "success", *, slice_index: int = 0) -> Figure:
     """Heatmap of one z-slice: success (0/1), iterations, or manipulability."""
-    fig, ax = _figure(1, (6.0, 5.0))
+    fig, ax = new_figure(1, (6.0, 5.0))
     grid = {
         "success": m.success.astype(float),
         "iterations": m.iterations.astype(float),
@@ -44,7 +44,7 @@ def plot_reach_map(m: ReachMap, quantity: str = "success", *, slice_index: int =
 
 def plot_tracking(times: Any, errors: Any, qs: Any, *, title: str = "Tracking") -> Figure:
     """Tracking error (semilog) and joint paths against the step index."""
-    fig, (ax_e, ax_q) = _figure(2, (5.5, 4.2))
+    fig, (ax_e, ax_q) = new_figure(2, (5.5, 4.2))
     t = np.asarray(times)
     ax_e.semilogy(t, np.maximum(np.asarray(errors), 1e-17), color="C3")
     ax_e.set_xlabel("step")

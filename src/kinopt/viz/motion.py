@@ -10,7 +10,7 @@ import numpy as np
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.planning.motion import MotionPlan
-from kinopt.viz.planar import _figure, draw_arm, draw_scene_2d
+from kinopt.viz.planar import draw_arm, draw_scene_2d, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -20,7 +20,7 @@ __all__ = ["animate_motion", "plot_joint_paths", "plot_outer_history"]
 
 def plot_joint_paths(plan: MotionPlan, limits: Any = None, *, title: str | None = None) -> Figure:
     """Joint angles psi_k against time t = k / s, with the limit band shaded."""
-    fig, ax = _figure(1, (7.0, 4.2))
+    fig, ax = new_figure(1, (7.0, 4.2))
     s = plan.velocities.shape[0]
     t = np.arange(s + 1) / s
     for j in range(plan.path.shape[1]):
@@ -40,7 +40,7 @@ def plot_joint_paths(plan: MotionPlan, limits: Any = None, *, title: str | None 
 
 def plot_outer_history(plans: dict[str, MotionPlan]) -> Figure:
     """Constraint violation and the weights mu, beta per outer iteration, one line per plan."""
-    fig, (ax_v, ax_w) = _figure(2, (5.0, 4.2))
+    fig, (ax_v, ax_w) = new_figure(2, (5.0, 4.2))
     for k, (label, plan) in enumerate(plans.items()):
         h = plan.history  # (mu: the parameter column; beta: the complementarity column)
         it = np.arange(len(h))
@@ -74,7 +74,7 @@ def animate_motion(
         raise KinoptError(f"animation file must end in .gif, got {str(path)!r}")
     from matplotlib.animation import FuncAnimation, PillowWriter
 
-    fig, ax = _figure(1, (5.0, 5.0))
+    fig, ax = new_figure(1, (5.0, 5.0))
     reach = arm.reach * 1.1
     p = np.asarray(target, dtype=float)
 

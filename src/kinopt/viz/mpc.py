@@ -15,7 +15,7 @@ from kinopt.control.simulation import SimulationRecord
 from kinopt.errors import KinoptError
 from kinopt.models.planar import PlanarArm
 from kinopt.status import Status
-from kinopt.viz.planar import _figure, draw_arm, draw_scene_2d
+from kinopt.viz.planar import draw_arm, draw_scene_2d, new_figure
 
 __all__ = ["animate_simulation", "plot_simulation"]
 
@@ -82,7 +82,7 @@ def animate_simulation(
 
     ticks = list(range(0, rec.t.shape[0], max(1, int(every))))
     if isinstance(model, PlanarArm):
-        fig, ax = _figure(1, (5.0, 5.0))
+        fig, ax = new_figure(1, (5.0, 5.0))
         reach = model.reach * 1.1
         tips = np.array([model.fk(q) for q in rec.q[1:]])
 
@@ -104,7 +104,7 @@ def animate_simulation(
             return []
 
     else:
-        from kinopt.viz.collision import _draw
+        from kinopt.viz.collision import draw_bodies
 
         if bodies is None:
             from kinopt.collision.bodies import as_bodies
@@ -119,7 +119,8 @@ def animate_simulation(
             k = ticks[i]
             ax.cla()
             world = scene_at(rec.t[k])
-            _draw(ax, bodies, rec.q[k + 1], Scene() if world is None else world, lo, hi, False)
+            world = Scene() if world is None else world
+            draw_bodies(ax, bodies, rec.q[k + 1], world, lo, hi, False)
             goal = rec.targets[k]
             p = goal[:3, 3] if goal.shape == (4, 4) else goal
             ax.scatter([p[0]], [p[1]], [p[2]], marker="x", color="C3", s=60)

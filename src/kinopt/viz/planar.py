@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 __all__ = ["plot_arm", "plot_census", "plot_convergence", "plot_convexity", "save_figure"]
 
 
-def _figure(ncols: int = 1, size: tuple[float, float] = (5.5, 5.0)) -> tuple[Figure, Any]:
+def new_figure(ncols: int = 1, size: tuple[float, float] = (5.5, 5.0)) -> tuple[Figure, Any]:
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -100,7 +100,7 @@ def plot_arm(
 ) -> Figure:
     """The arm at ``q`` (and, faded, at the start ``q0``), the target and the reach circles;
     with a ``scene``, its obstacles too."""
-    fig, ax = _figure()
+    fig, ax = new_figure()
     if scene is not None:
         draw_scene_2d(ax, scene)
     theta = np.linspace(0.0, 2.0 * np.pi, 241)
@@ -128,7 +128,7 @@ def plot_arm(
 
 def plot_convergence(histories: dict[str, History], *, title: str = "Convergence") -> Figure:
     """Semilog gradient norm and objective against iteration, one line per labelled history."""
-    fig, (ax_g, ax_f) = _figure(2, (5.0, 4.2))
+    fig, (ax_g, ax_f) = new_figure(2, (5.0, 4.2))
     for k, (label, hist) in enumerate(histories.items()):
         it = np.arange(len(hist))
         ax_g.semilogy(it, np.maximum(hist.grad_norm, 1e-300), "o-", color=f"C{k}", label=label)
@@ -150,7 +150,7 @@ def plot_convexity(length: float = 1.0) -> Figure:
     chord from t = 0 to t = 2 pi. Right: the gap d(mid) - mean along the segment for both.
     """
     arm = PlanarArm([length])
-    fig, (ax_d, ax_gap) = _figure(2, (5.0, 4.2))
+    fig, (ax_d, ax_gap) = new_figure(2, (5.0, 4.2))
     t = np.linspace(0.0, 2.0 * np.pi, 361)
     for k, (p, name) in enumerate((((0.0, 1.0), "p = (0, 1) (seed)"), ((1.0, 0.0), "p = (1, 0)"))):
         d = 0.5 * ((length * np.cos(t) - p[0]) ** 2 + (length * np.sin(t) - p[1]) ** 2)
@@ -176,7 +176,7 @@ def plot_convexity(length: float = 1.0) -> Figure:
 
 def plot_census(arm: PlanarArm, target: Any, census: MinimaCensus) -> Figure:
     """The distinct minima found: each configuration drawn, with its error and basin size."""
-    fig, (ax_arm, ax_bar) = _figure(2, (5.0, 4.6))
+    fig, (ax_arm, ax_bar) = new_figure(2, (5.0, 4.6))
     k = len(census)
     for i in range(min(k, 8)):
         draw_arm(
