@@ -219,3 +219,48 @@ def test_pictures_of_a_solve_and_of_a_tracking_run(talos, tmp_path) -> None:
     fig = plot_task_errors(runs, dt=0.002)
     assert len(fig.axes[0].get_lines()) == 9  # position and rotation of 4 frames + polygon
     fig.savefig(tmp_path / "errors.png")
+
+
+def test_restarts_draw_the_drivers_stream_and_keep_the_least_shortfall(panda_robot,
+                                                                       arm_start) -> None:
+    """A stack's random starts are the IK driver's: restart_stream(seed, the stack's
+    targets, q0) drawn by uniform_fill over the joints with finite limits (so a solve is
+    reproducible, and another target or start explores other starts). Where no attempt
+    converges, the attempt of least shortfall is returned, not the first."""
+    from kinopt._random import uniform_fill
+    from kinopt.ik.driver import restart_stream
+    from kinopt.ik.task_solver import StackOptions, random_starts, run_stack, shortfall
+
+    robot = panda_robot
+    stack = TaskStack(robot, [[FrameTask(TCP, robot.frame_pose(arm_start, TCP), name="hand")]])
+    drawn = random_starts(robot, arm_start, stack.data.floats, 7)
+    finite = np.flatnonzero(np.isfinite(robot.lower) & np.isfinite(robot.upper))
+    state = np.uint64(restart_stream(7, stack.data.floats, arm_start))
+    lo, hi = robot.lower[finite].copy(), robot.upper[finite].copy()
+    for _ in range(3):
+        expected = np.empty(finite.size)
+        state = np.uint64(uniform_fill(state, lo, hi, expected))
+        np.testing.assert_array_equal(next(drawn)[finite], expected)
+    other = random_starts(robot, arm_start + 0.01, stack.data.floats, 7)
+    assert not np.array_equal(next(other), next(random_starts(robot, arm_start,
+                                                              stack.data.floats, 7)))
+
+    # a kernel that never converges and ends each attempt at a scripted configuration:
+    # the third lies nearest the target, so it is the one returned
+    near = arm_start.copy()
+    near[0] += 1e-3
+    ends = [arm_start + 0.5, arm_start - 0.4, near, arm_start + 0.3]
+    ends = [np.clip(e, robot.lower, robot.upper) for e in ends]
+    ends[2] = near
+    calls = iter(ends)
+
+    def scripted(robot_data, stack_data, params, q_start, q_out):
+        q_out[:] = next(calls)
+        return int(Status.MAX_ITER), 5
+
+    options = StackOptions(restarts=3, time_budget=None, seed=7)
+    res = run_stack(stack, options, arm_start, kernel=scripted)
+    np.testing.assert_array_equal(res.q, near)
+    assert res.attempts == 4 and res.status is Status.MAX_ITER
+    shorts = [shortfall(stack, e, 1e-9, 1e-9) for e in ends]
+    assert min(shorts) == shorts[2] and shorts[0] > shorts[2]

@@ -353,9 +353,10 @@ class ConstrainedIK:
                     x0 = s.table.configs[nearest[attempts - 1]]
                 else:
                     if stream is None:  # the driver's stream: the same random starts
-                        stream = restart_stream(s.seed, self._features(t), q0)
+                        stream = np.uint64(restart_stream(s.seed, self._features(t), q0))
                     x0 = np.empty(model.n)
-                    stream = uniform_fill(stream, s.bounds.sample_lo, s.bounds.sample_hi, x0)
+                    stream = np.uint64(uniform_fill(stream, s.bounds.sample_lo,
+                                                    s.bounds.sample_hi, x0))  # fmt: skip
             res = self.attempt(data, x0, multipliers0 if attempts == 0 else None)
             attempts += 1
             q = res.x.copy()

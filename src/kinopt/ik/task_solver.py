@@ -18,9 +18,10 @@ from typing import Any
 import numpy as np
 
 from kinopt._jit import solve_clock
+from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
-from kinopt.ik.driver import budget_spent
+from kinopt.ik.driver import budget_spent, restart_stream
 from kinopt.ik.solver import entry_point
 from kinopt.ik.stack import (
     STEP_HLS,
@@ -166,13 +167,42 @@ class StackOptions:
         )  # fmt: skip
 
 
-def random_start(robot: Robot, q0: FloatArray, rng: np.random.Generator) -> FloatArray:
+def random_starts(robot: Robot, q0: FloatArray, features: FloatArray, seed: int
+                  ) -> Iterator[FloatArray]:  # fmt: skip
     """q0 with every joint of finite limits drawn uniformly inside them (the base and
-    unlimited joints kept)."""
-    q = q0.copy()
-    finite = np.isfinite(robot.lower) & np.isfinite(robot.upper)
-    q[finite] = rng.uniform(robot.lower[finite], robot.upper[finite])
-    return q
+    unlimited joints kept), without end, from the IK driver's stream of random starts:
+    :func:`~kinopt.ik.driver.restart_stream` of ``seed``, the stack's targets
+    (``features``) and q0, drawn by :func:`~kinopt._random.uniform_fill`. A solve is
+    reproducible; another target or start explores other starts."""
+    finite = np.flatnonzero(np.isfinite(robot.lower) & np.isfinite(robot.upper))
+    lo = np.ascontiguousarray(robot.lower[finite])
+    hi = np.ascontiguousarray(robot.upper[finite])
+    # (a state comes back as a Python int: pinned to uint64, one compiled signature)
+    stream = np.uint64(restart_stream(seed, np.ascontiguousarray(features, dtype=np.float64),
+                                      np.ascontiguousarray(q0, dtype=np.float64)))  # fmt: skip
+    draw = np.empty(finite.size)
+    while True:
+        stream = np.uint64(uniform_fill(stream, lo, hi, draw))
+        q = q0.copy()
+        q[finite] = draw
+        yield q
+
+
+def shortfall(stack: TaskStack, q: FloatArray, tol: float, rotation_tol: float
+              ) -> tuple[int, float]:  # fmt: skip
+    """How far q is from meeting the stack, lower is better: (minus the number of levels met
+    before the first unmet one, the summed position and rotation errors of that level's
+    target tasks); q outside the limits ranks after every q inside. The restart loop keeps
+    the attempt of least shortfall, as the IK driver keeps the least residual."""
+    errors, unmet, inside = recheck(stack, q, tol, rotation_tol)
+    levels = len(stack.levels)
+    rank = -unmet[0] if unmet else -(levels + 1)
+    if not inside:
+        rank += levels + 2
+    total = sum(errors[t.name].get("position", 0.0) + errors[t.name].get("rotation", 0.0)
+                for t, lv in zip(stack.tasks, stack.level_of, strict=True)
+                if unmet and lv == unmet[0])  # fmt: skip
+    return rank, float(total)
 
 
 def limb_seeder(
@@ -238,11 +268,11 @@ def _starts(
     robot: Robot,
     q0: FloatArray,
     seed: Callable[[FloatArray], FloatArray | None] | None,
-    random_seed: int,
+    random: Iterator[FloatArray],
 ) -> Iterator[FloatArray]:
     """The starts in order: a fixed-base arm's limb seed (its q0 is often any
     configuration), q0, a floating-base robot's limb seed (its q0 a posture it stands in),
-    then random joints without end (seeds that find nothing are skipped)."""
+    then the ``random`` starts (seeds that find nothing are skipped)."""
     if seed is not None and not robot.floating_base:
         seeded = seed(q0)
         if seeded is not None:
@@ -252,9 +282,7 @@ def _starts(
         seeded = seed(q0)
         if seeded is not None:
             yield seeded
-    rng = np.random.default_rng(random_seed)
-    while True:
-        yield random_start(robot, q0, rng)
+    yield from random
 
 
 def run_stack(
@@ -267,26 +295,35 @@ def run_stack(
 ) -> TaskResult:
     """Solve from q0 and from ``seed(q0)`` where a seeder is given (the seed first on a
     fixed base), then, while a target is unmet, from random joints (``restarts`` times at
-    most, within ``time_budget``). The first converged attempt, else the first, is re-checked
-    and returned."""
+    most, within ``time_budget``; the IK driver's stream of random starts,
+    :func:`random_starts`). A converged attempt ends the search; else the attempt of least
+    :func:`shortfall` is kept, as the driver keeps the least residual. The returned one is
+    re-checked and classified."""
     start = solve_clock()
     robot = stack.robot
     p = options.params if params is None else params
     q = np.empty(robot.nq)
     attempts = 0
-    best: tuple[FloatArray, int, int] | None = None
-    for q_start in _starts(robot, q0, seed, options.seed):
+    best: tuple[tuple[int, float], FloatArray, int, int] | None = None
+    random = random_starts(robot, q0, stack.data.floats, options.seed)
+    for q_start in _starts(robot, q0, seed, random):
         code, nit = kernel(robot.data, stack.data, p, q_start, q)
         attempts += 1
-        if best is None or code == CODE_CONVERGED:
-            best = (q.copy(), code, nit)
+        if code == CODE_CONVERGED:
+            best = ((-1, 0.0), q.copy(), code, nit)
+            break
+        # (without restarts there is one attempt: nothing to compare it with)
+        short = (shortfall(stack, q, options.tol, options.rotation_tol) if options.restarts
+                 else (0, 0.0))
+        if best is None or short < best[0]:
+            best = (short, q.copy(), code, nit)
         out_of_time = options.time_budget is not None and (
             solve_clock() - start >= options.time_budget
         )
-        if code == CODE_CONVERGED or attempts > options.restarts or out_of_time:
+        if attempts > options.restarts or out_of_time:
             break
     assert best is not None
-    qb, code, nit = best
+    _, qb, code, nit = best
     errors, unmet, inside = recheck(stack, qb, options.tol, options.rotation_tol)
     success = not unmet and inside
     status = Status(code)
