@@ -12,7 +12,7 @@ from conftest import central_difference
 import kinopt
 from kinopt import KinoptError, Status
 from kinopt.collision import ChainBodies, PlanarBodies, Scene, robot_collision_model
-from kinopt.collision.bodies import BUFFER
+from kinopt.collision.rows import BUFFER
 
 OBSTACLES = [
     {"type": "sphere", "center": [0.5, 0.25, 0.5], "radius": 0.1},

@@ -12,7 +12,7 @@ import pytest
 
 import kinopt
 from kinopt.collision import PlanarBodies, Scene
-from kinopt.collision.bodies import chain_clearance_constraints
+from kinopt.collision.chain_rows import chain_clearance_constraints
 from kinopt.errors import KinoptError
 from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
 from kinopt.optimize.ipm import ipm
@@ -103,7 +103,7 @@ def _suite_problem(index: int, method: str) -> tuple[object, np.ndarray]:
 
 
 def test_saturated_clearances_are_continuously_differentiable() -> None:
-    """c = sat(d - m') (kinopt.collision.bodies.clearance_inequalities): the Jacobian matches
+    """c = sat(d - m') (kinopt.collision.chain_rows.clearance_inequalities): the Jacobian matches
     central differences at random configurations, many of them inside the saturation band
     where the old cap min(d - m', band) had its kink, and c never exceeds band / 2."""
     problem, _ = _suite_problem(0, "sqp")

@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from kinopt.collision import ChainBodies, Scene, pairtable
-from kinopt.collision.bodies import chain_clearance_constraints, chain_clearance_rows, chain_reach
+from kinopt.collision.bodies import chain_reach
+from kinopt.collision.chain_rows import chain_clearance_constraints, chain_clearance_rows
 from kinopt.collision.pairtable import (
     ALL,
     CAP,

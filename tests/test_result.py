@@ -104,3 +104,19 @@ def test_json_ready_turns_what_json_cannot_hold() -> None:
     out = json_ready({"a": np.array([1.0, np.inf]), "s": Status.MAX_ITER, "t": (1, np.int64(2)),
                       "n": math.nan})  # fmt: skip
     assert out == {"a": [1.0, None], "s": "max_iter", "t": [1, 2], "n": None}
+
+
+def test_a_tracker_returns_one_type_for_a_model_and_for_a_robot(panda_robot) -> None:
+    """Tracker.step gives a PoseResult: an IKResult for a model, a TaskResult for a robot's
+    stack, with the same fields."""
+    from kinopt.tasks import FrameTask
+
+    arm = kinopt.Tracker(ARM, [0.3, 0.3, 0.3]).step([1.5, 1.0])
+    q = panda_robot.neutral()
+    tcp = panda_robot.frame_pose(q, "panda_hand_tcp")
+    robot = kinopt.Tracker(panda_robot, q, tasks=[[FrameTask("panda_hand_tcp", tcp, name="hand")]]
+                           ).step({"hand": tcp})  # fmt: skip
+    for res in (arm, robot):
+        assert isinstance(res, kinopt.PoseResult) and res.success
+        assert res.position_error <= 1e-9 and res.attempts >= 1 and res.closest is None
+    assert type(arm) is kinopt.IKResult and type(robot) is kinopt.TaskResult

@@ -15,7 +15,7 @@ from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
 from kinopt.planning.motion import MotionPlan, MotionProblem, build_motion, plan_motion
 from kinopt.planning.path import plan_path
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
-from kinopt.result import History, Result
+from kinopt.result import History, PoseResult, Result
 from kinopt.seed.convexity import MinimaCensus, convexity_gap, local_minima, wrap_angles
 from kinopt.status import Status
 
@@ -37,6 +37,7 @@ __all__ = [
     "MotionProblem",
     "PlanarArm",
     "PlanarBodies",
+    "PoseResult",
     "ReachMap",
     "Result",
     "Robot",

@@ -157,9 +157,9 @@ class _CompilerTime(event.Listener):
 
     def on_end(self, ev: event.Event) -> None:
         with self._lock:
-            self._depth -= 1
-            if self._depth == 0:
+            if self._depth == 1:  # (seconds first: a reader that sees depth 0 sees them)
                 self.seconds += time.perf_counter() - self._since
+            self._depth -= 1
 
 
 class _FirstCompile(event.Listener):
@@ -208,6 +208,10 @@ def compile_seconds() -> float:
 
 def solve_clock() -> float:
     """A clock [s] that stands still while kernels load or compile: ``time.perf_counter()``
-    less :func:`compile_seconds`. Budgets of Python-level searches are read with it."""
+    less :func:`compile_seconds`. Budgets of Python-level searches and every result's
+    ``time`` are read with it. Outside a compile it takes no lock (~0.1 us: it is read twice
+    a solve): the compiler's seconds are settled before its depth returns to 0."""
     now = time.perf_counter()
+    if _compiler_time._depth == 0:
+        return now - _compiler_time.seconds
     return now - _compile_seconds(now)

@@ -14,14 +14,14 @@ import dataclasses
 import math
 from dataclasses import dataclass
 from enum import Enum
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
 from kinopt._validate import FloatArray
 from kinopt.status import Status
 
-__all__ = ["History", "Result", "closest_dict", "json_ready"]
+__all__ = ["History", "PoseResult", "Result", "closest_dict", "json_ready"]
 
 
 def json_ready(value: Any) -> Any:
@@ -94,6 +94,46 @@ class Result:
                 if f.name not in out:
                     out[f.name] = json_ready(getattr(self, f.name))
         return out
+
+
+@runtime_checkable
+class PoseResult(Protocol):
+    """What a solve for poses returns, for one model or a whole robot's task stack alike
+    (:class:`~kinopt.IKResult`, :class:`~kinopt.TaskResult`; what
+    :meth:`kinopt.Tracker.step` returns): the :class:`Result` fields, the configuration and
+    its errors, the starts run and, with collision avoidance, the closest pair."""
+
+    @property
+    def status(self) -> Status: ...
+
+    @property
+    def success(self) -> bool: ...
+
+    @property
+    def message(self) -> str: ...
+
+    @property
+    def nit(self) -> int: ...
+
+    @property
+    def time(self) -> float: ...
+
+    @property
+    def q(self) -> FloatArray: ...
+
+    @property
+    def position_error(self) -> float: ...
+
+    @property
+    def rotation_error(self) -> float: ...
+
+    @property
+    def attempts(self) -> int: ...
+
+    @property
+    def closest(self) -> tuple[str, float] | None: ...
+
+    def to_dict(self) -> dict[str, Any]: ...
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,7 @@ module finds them::
     kinopt.robots.path("panda")      # Path of panda.urdf
     kinopt.robots.chain("ur5")       # the SerialChain from base_link to tool0
     kinopt.robots.names()            # the names known here
+    kinopt.robots.serial_chains()    # every 6- and 7-joint chain in the whole collection
 
 Each name gives a URDF file and, where it is an arm, the base and tip links of its chain.
 """
@@ -20,7 +21,7 @@ from typing import NamedTuple
 from kinopt.errors import KinoptError
 from kinopt.models.serial import SerialChain
 
-__all__ = ["ROBOTS", "RobotFile", "chain", "directory", "names", "path", "srdf"]
+__all__ = ["ROBOTS", "RobotFile", "chain", "directory", "names", "path", "serial_chains", "srdf"]
 
 
 class RobotFile(NamedTuple):
@@ -99,3 +100,42 @@ def chain(name: str) -> SerialChain:
         raise KinoptError(f"{name!r} is a whole robot, not an arm: load it with "
                           f"kinopt.Robot.from_urdf(kinopt.robots.path({name!r}))")  # fmt: skip
     return SerialChain.from_urdf(path(name), base_link=entry.base_link, tip_link=entry.tip_link)
+
+
+def serial_chains(joints: tuple[int, ...] = (6, 7)) -> list[RobotFile]:
+    """Every serial chain of example-robot-data with a number of movable joints in
+    ``joints``: root link to a leaf link of each URDF (chains with mimic joints left out),
+    one per distinct sequence of joints (leaves hanging off the same last joint give one),
+    as RobotFiles (the URDF relative to :func:`directory`, the base and tip links)."""
+    import xml.etree.ElementTree as ET
+
+    root_dir = directory()
+    found: dict[tuple[str, ...], RobotFile] = {}
+    for file in sorted(root_dir.glob("**/*.urdf")):
+        try:
+            root = ET.parse(file).getroot()
+        except ET.ParseError:
+            continue
+        parent: dict[str, tuple[str, str, str, bool]] = {}
+        for j in root.findall("joint"):
+            child, above = j.find("child"), j.find("parent")
+            if child is None or above is None:
+                continue
+            mimic = j.find("mimic") is not None
+            parent[str(child.get("link"))] = (str(above.get("link")), str(j.get("type")),
+                                              str(j.get("name")), mimic)  # fmt: skip
+        inner = {up for up, _, _, _ in parent.values()}
+        for leaf in (str(link.get("name")) for link in root.findall("link")):
+            if leaf in inner:
+                continue
+            moving: list[str] = []
+            mimic, link = False, leaf
+            while link in parent:
+                up, kind, name, is_mimic = parent[link]
+                if kind in ("revolute", "continuous", "prismatic"):
+                    moving.append(name)
+                mimic, link = mimic or is_mimic, up
+            key = (file.stem, *moving)
+            if len(moving) in joints and not mimic and key not in found:
+                found[key] = RobotFile(str(file.relative_to(root_dir)), link, leaf)
+    return list(found.values())

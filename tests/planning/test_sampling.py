@@ -11,7 +11,7 @@ import pytest
 
 import kinopt
 from kinopt.collision import ChainBodies, PlanarBodies, Scene
-from kinopt.collision.bodies import CLUSTER
+from kinopt.collision.chain_rows import CLUSTER
 from kinopt.collision.swept import chain_nearest, chain_sphere_distances
 from kinopt.planning.sampling import (
     CONTACT,

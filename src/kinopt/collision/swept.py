@@ -40,15 +40,10 @@ import numpy as np
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import (
-    ChainBodies,
-    PlanarBodies,
-    chain_reach,
-    cluster_far,
-    group_far,
-    place_masked,
-)
+from kinopt.collision.bodies import ChainBodies, chain_reach
+from kinopt.collision.chain_rows import cluster_far, group_far, place_masked
 from kinopt.collision.pairtable import in_mask, pair_cell, pair_masks, pair_segment_bound
+from kinopt.collision.planar_bodies import PlanarBodies
 from kinopt.collision.scene import Scene, obstacle_clear, obstacle_distance
 from kinopt.models.serial import frame_point, serial_frames
 

@@ -84,11 +84,8 @@ import numpy as np
 
 from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float, as_vector
-from kinopt.collision.bodies import (
-    chain_clearance_constraints,
-    clearance_inequalities,
-    planar_clearance_constraints,
-)
+from kinopt.collision.chain_rows import chain_clearance_constraints, clearance_inequalities
+from kinopt.collision.planar_bodies import planar_clearance_constraints
 from kinopt.collision.scene import Scene, obstacle_bounds
 from kinopt.errors import KinoptError
 from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN

@@ -6,14 +6,14 @@ r"""IK as a constrained program, for ``IKSolver(method="sqp")`` and ``method="ip
 r the model's target residual (as the LM and BFGS solves), the joint limits as bounds, and,
 with a scene, one inequality per (moving link, obstacle) and per checked link pair: its
 smallest capsule distance (planar) or the smooth minimum of its sphere distances (chains,
-length ``SMOOTH_MIN`` = 2 mm: :func:`~kinopt.collision.bodies.chain_clearance_constraints`;
+length ``SMOOTH_MIN`` = 2 mm: :func:`~kinopt.collision.chain_rows.chain_clearance_constraints`;
 never above the true minimum, so the clearance holds; the hard minimum has a kink where two
 spheres are equally near, and on two Panda problems of the benchmark suite the interior
 point's line search stalled on it for 500 iterations) :math:`d_k` minus :math:`m'` (the margin plus
-:data:`~kinopt.collision.bodies.BUFFER`), saturated smoothly at ``CAP_BAND`` / 2 beyond
-it (:func:`~kinopt.collision.bodies.clearance_inequalities`: C^1, equal to the excess where
+:data:`~kinopt.collision.rows.BUFFER`), saturated smoothly at ``CAP_BAND`` / 2 beyond
+it (:func:`~kinopt.collision.chain_rows.clearance_inequalities`: C^1, equal to the excess where
 violated) so that far pairs cost nothing and the row count is fixed
-(:func:`~kinopt.collision.bodies.chain_clearance_constraints` with ``fixed=True``). The
+(:func:`~kinopt.collision.chain_rows.chain_clearance_constraints` with ``fixed=True``). The
 Hessian given to the solvers is Gauss-Newton with a Levenberg-Marquardt term, :math:`J_r^T
 J_r + (c\|J_r^T r\| + \epsilon) I` (the constraints' curvature left out): at a singular or
 redundant configuration :math:`J_r^T J_r` alone has no bounded inverse, and the damping
@@ -48,13 +48,10 @@ import numpy as np
 from kinopt._jit import kernel, solve_clock
 from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import (
-    BUFFER,
-    chain_clearance_constraints,
-    clearance_inequalities,
-    planar_clearance_constraints,
-)
+from kinopt.collision.chain_rows import chain_clearance_constraints, clearance_inequalities
 from kinopt.collision.pairtable import no_tables
+from kinopt.collision.planar_bodies import planar_clearance_constraints
+from kinopt.collision.rows import BUFFER
 from kinopt.collision.scene import ROW
 from kinopt.ik.driver import (
     Bounds,
@@ -418,6 +415,7 @@ class ConstrainedIK:
                 code = CODE_IN_COLLISION
         code = int(budget_spent(code, attempts, most))
         return Outcome(
-            q, f, float(np.linalg.norm(jr.T @ r)), float(pos), float(rot), res.nit, res.nfev,
-            attempts, int(res.status), code, min_error,
-        )  # fmt: skip
+            q=q, f=f, grad_norm=float(np.linalg.norm(jr.T @ r)), position_error=float(pos),
+            rotation_error=float(rot), nit=res.nit, nfev=res.nfev, attempts=attempts,
+            optimizer_code=int(res.status), status_code=code, min_error=min_error,
+        )

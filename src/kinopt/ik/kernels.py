@@ -20,12 +20,8 @@ import numpy as np
 from kinopt._intrinsics import monotonic_ns, static
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import (
-    chain_clearance_constraints,
-    chain_clearance_rows,
-    planar_clearance_constraints,
-    planar_clearance_rows,
-)
+from kinopt.collision.chain_rows import chain_clearance_constraints, chain_clearance_rows
+from kinopt.collision.planar_bodies import planar_clearance_constraints, planar_clearance_rows
 from kinopt.ik.driver import (
     Bounds,
     Outcome,

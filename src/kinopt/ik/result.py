@@ -333,9 +333,10 @@ class AnalyticResult(IKResult):
             raise AttributeError(name)
         sols = self._out[: self._count]
         self._outcome = Outcome(
-            sols[0], self.f, 0.0, self.position_error, self.rotation_error, 0, 1, 1, 0,
-            CODE_CONVERGED, 0.0,
-        )  # fmt: skip
+            q=sols[0], f=self.f, grad_norm=0.0, position_error=self.position_error,
+            rotation_error=self.rotation_error, nit=0, nfev=1, attempts=1, optimizer_code=0,
+            status_code=CODE_CONVERGED, min_error=0.0,
+        )
         self._solutions, self._status, self._clearance = sols, Status.CONVERGED, None
         return getattr(self, name)
 

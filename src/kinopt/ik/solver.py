@@ -45,7 +45,8 @@ from kinopt.status import BAD_SHAPE, BAD_START, BAD_START_COLLISION, BAD_TARGET
 
 if TYPE_CHECKING:
     from kinopt.collision import Scene
-    from kinopt.collision.bodies import ChainBodies, PlanarBodies
+    from kinopt.collision.bodies import ChainBodies
+    from kinopt.collision.planar_bodies import PlanarBodies
     from kinopt.ik.constrained import ConstrainedIK
     from kinopt.ik.problem import IKProblem
     from kinopt.optimize.nlp import ConstrainedProblem
@@ -490,7 +491,9 @@ class IKSolver:
             self.raise_bad_input(code, t, q, "target", "q0")
         if self.method == "auto" or self._analytic_steps:
             return self._solve_numeric(t, q0)
-        outcome = Outcome(q.copy(), float(f), 0.0, float(ep), float(er), 0, 1, 1, 0, code, 0.0)
+        outcome = Outcome(q=q.copy(), f=float(f), grad_norm=0.0, position_error=float(ep),
+                          rotation_error=float(er), nit=0, nfev=1, attempts=1, optimizer_code=0,
+                          status_code=code, min_error=0.0)  # fmt: skip
         return IKResult(outcome, self._no_history, self._spec, perf_counter() - began, out[:0])
 
     def _with_collision(
@@ -606,6 +609,12 @@ class IKSolver:
 
     # --- one target ------------------------------------------------------------------------
     @property
+    def closed_form(self) -> bool:
+        """True where solves take the closed form: method "analytic", or "auto" on a chain
+        whose axes allow it (False: "auto" solves by LM)."""
+        return self._analytic is not None
+
+    @property
     def family(self) -> KernelFamily:
         """The compiled kernels of the model's target kind (:mod:`kinopt.ik.kernels`)."""
         return self._family
@@ -655,7 +664,9 @@ class IKSolver:
 
     def _solve_numeric(self, target: Any, q0: Any) -> IKResult:
         """:meth:`solve` by the numeric method (LM, BFGS, SQP, IPM)."""
-        began = solve_clock()
+        # (once the entry point is taken nothing compiles: the plain clock, ~0.1 us less)
+        clock = solve_clock if self._entry is None else perf_counter
+        began = clock()
         t = self.kernel_target(target)
         q = self._q0(q0)
         if self._constrained is not None:
@@ -679,7 +690,7 @@ class IKSolver:
         outcome = tuple.__new__(Outcome, raw)
         if outcome.status_code < 0:
             self.raise_bad_input(outcome.status_code, t, q, "target", "q0")
-        return IKResult(outcome, history, self._spec, solve_clock() - began,
+        return IKResult(outcome, history, self._spec, clock() - began,
                         clearance=self._clearance)  # fmt: skip
 
     def solve_warm(

@@ -20,9 +20,10 @@ from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik import IKResult, IKSolver
-from kinopt.ik.task_solver import TaskResult, TaskSolver, start_q
+from kinopt.ik.task_solver import TaskSolver, start_q
 from kinopt.models.protocol import KinematicModel
 from kinopt.models.robot import Robot
+from kinopt.result import PoseResult
 from kinopt.status import Status
 
 if TYPE_CHECKING:
@@ -170,8 +171,12 @@ class Tracker:
         assert not isinstance(self.model, Robot)
         return max_joint_change(res.q, self.q, self.model.wrap) <= self.max_step
 
-    def step(self, target: Any) -> IKResult | TaskResult:
+    def step(self, target: Any) -> PoseResult:
         """Solve for ``target`` from the current q; on success move there, else stay.
+
+        Returns a :class:`~kinopt.result.PoseResult`: the :class:`~kinopt.IKResult` of a
+        model's solve, the :class:`~kinopt.TaskResult` of a robot's stack, with the same
+        fields (status, success, message, q, errors, nit, time, attempts, closest).
 
         A success that would move a joint by more than max_step is returned with status
         TARGET_LOST (and success False); q is then left unchanged.

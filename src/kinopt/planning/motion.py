@@ -45,13 +45,13 @@ import numpy as np
 from kinopt._intrinsics import static
 from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray, as_int, as_limit_pair, as_positive_float, as_vector
-from kinopt.collision.bodies import (
-    BUFFER,
+from kinopt.collision.chain_rows import clearance_inequalities
+from kinopt.collision.planar_bodies import (
     PlanarBodies,
-    clearance_inequalities,
     planar_clearance_constraints,
     planar_clearance_rows,
 )
+from kinopt.collision.rows import BUFFER
 from kinopt.collision.scene import Scene
 from kinopt.errors import KinoptError
 from kinopt.ik import IKSolver
@@ -428,7 +428,7 @@ class MotionProblem:
         with, among obstacles, one inequality per (link, obstacle) and checked pair at
         each sample :math:`y_i` of the path (as the penalty's clearance rows, saturated
         smoothly at ``CAP_BAND`` / 2 beyond m':
-        :func:`~kinopt.collision.bodies.clearance_inequalities`). Convert with
+        :func:`~kinopt.collision.chain_rows.clearance_inequalities`). Convert with
         :meth:`waypoints` and :meth:`velocities`."""
         coll = self.coll or PlanarBodies(self.arm).kernel_data(Scene(), 0.0, False)
         n, s = self.arm.n, self.stages

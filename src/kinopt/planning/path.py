@@ -75,19 +75,11 @@ from kinopt._validate import (
     as_positive_float,
     into_limits,
 )
-from kinopt.collision.bodies import (
-    BUFFER,
-    ChainBodies,
-    PlanarBodies,
-    as_bodies,
-    chain_point_row,
-    clear_endpoints,
-    cluster_far,
-    group_far,
-    place_masked,
-    planar_clearance_rows,
-)
+from kinopt.collision.bodies import ChainBodies, as_bodies, clear_endpoints
+from kinopt.collision.chain_rows import chain_point_row, cluster_far, group_far, place_masked
 from kinopt.collision.pairtable import in_mask, pair_cell, pair_masks
+from kinopt.collision.planar_bodies import PlanarBodies, planar_clearance_rows
+from kinopt.collision.rows import BUFFER
 from kinopt.collision.scene import Scene, obstacle_distance
 from kinopt.collision.swept import SweptCheck, chain_nearest
 from kinopt.errors import KinoptError
@@ -250,7 +242,7 @@ def planar_penalty(
     q: FloatArray, pargs: Any, clearance: float, grad: FloatArray, hess: FloatArray
 ) -> tuple[float, float]:
     """The same for a planar arm from its clearance rows rho (one per link and pair,
-    :func:`~kinopt.collision.bodies.planar_clearance_rows`, their coll built for the
+    :func:`~kinopt.collision.planar_bodies.planar_clearance_rows`, their coll built for the
     penalty's clearance, the margin's: a planar arm's samples all ask for the margin, so
     ``clearance`` is not read): v = sum rho^2 = sum of the squared hinges, grad += 2 J' rho,
     hess += 2 J' J; pargs = (lengths, coll, rows)."""

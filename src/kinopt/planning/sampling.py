@@ -43,15 +43,10 @@ from kinopt._intrinsics import monotonic_ns
 from kinopt._jit import kernel
 from kinopt._random import splitmix64, uniform_fill
 from kinopt._validate import FloatArray
-from kinopt.collision.bodies import (
-    ChainBodies,
-    cluster_far,
-    group_far,
-    place_group,
-    place_masked,
-    planar_clearance_rows,
-)
+from kinopt.collision.bodies import ChainBodies
+from kinopt.collision.chain_rows import cluster_far, group_far, place_group, place_masked
 from kinopt.collision.pairtable import ALL, in_mask, pair_cell, pair_masks
+from kinopt.collision.planar_bodies import planar_clearance_rows
 from kinopt.collision.scene import obstacle_clear, obstacle_near_count
 from kinopt.models.serial import LANES, frame_point, lane_point, serial_frames, serial_frames_lanes
 
@@ -203,7 +198,7 @@ def _groups_near(gbound: FloatArray, obounds: FloatArray, reach: float,
                  near: np.ndarray) -> None:  # fmt: skip
     """near[g O + o] = whether group g's sphere over the batch (gbound) comes within
     ``reach`` of obstacle o's bounding sphere (O obstacles): every pair's first test of
-    :func:`~kinopt.collision.bodies.group_far` at once, a loop of loads, squares and one
+    :func:`~kinopt.collision.chain_rows.group_far` at once, a loop of loads, squares and one
     store, with no branch."""
     count = obounds.shape[0]
     for g in range(gbound.shape[0]):
