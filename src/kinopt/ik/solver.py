@@ -626,8 +626,9 @@ class IKSolver:
         return self._constrained
 
     def kernel_target(self, target: Any) -> FloatArray:
-        """``target`` checked and in the kernels' form (a chain's pose as its row-major
-        (12,) or (3,) position; a planar arm's (2,)); KinoptError naming what is valid."""
+        """``target`` checked and in the kernels' form (a chain's (4, 4) pose, a position
+        target as the pose of identity rotation; a planar arm's (2,) position); KinoptError
+        naming what is valid."""
         kind = self.kind
         try:
             arr = np.asarray(target, dtype=np.float64)
