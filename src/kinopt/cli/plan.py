@@ -118,7 +118,7 @@ def run(args: argparse.Namespace) -> int:
         method=args.method,
         restarts=args.restarts,
         seed=args.seed,
-        **_budget(args),
+        **_time_budget(args),
         **(avoid := scene_options(args, arm)),
     )
     _report(args, plan)
@@ -137,7 +137,7 @@ def run(args: argparse.Namespace) -> int:
     return 0 if plan.success else 1
 
 
-def _budget(args: argparse.Namespace) -> dict[str, Any]:
+def _time_budget(args: argparse.Namespace) -> dict[str, Any]:
     """{"time_budget": ...} of --time-budget (empty without it)."""
     if args.time_budget is None:
         return {}
@@ -208,7 +208,7 @@ def _run_chain(args: argparse.Namespace) -> int:
         parse_list(args.goal, "--goal", chain.n),
         stages=args.stages or 32,
         seed=args.seed,
-        **_budget(args),
+        **_time_budget(args),
         **({} if args.restarts is None else {"restarts": args.restarts}),
         self_margin=args.self_margin,
         **avoid,

@@ -184,6 +184,7 @@ def _robot_files(data: dict[str, Any], path: Path) -> tuple[Path, Path | None]:
     if "urdf" in data:
         return path.parent / str(data["urdf"]), srdf
     name = str(data["robot"])
-    if srdf is None and robots.ROBOTS.get(name, robots.RobotFile("")).srdf:
+    urdf = robots.path(name)  # (an unknown name: KinoptError listing the known ones)
+    if srdf is None and robots.ROBOTS[name].srdf:
         srdf = robots.srdf(name)
-    return robots.path(name), srdf
+    return urdf, srdf

@@ -40,13 +40,12 @@ solution's multipliers (:meth:`ConstrainedIK.solve` ``multipliers0``).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from kinopt._jit import kernel, solve_clock
-from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.collision.chain_rows import chain_clearance_constraints, clearance_inequalities
 from kinopt.collision.pairtable import no_tables
@@ -60,7 +59,7 @@ from kinopt.ik.driver import (
     Thresholds,
     budget_spent,
     classify,
-    restart_stream,
+    restart_draws,
     settle_angles,
 )
 from kinopt.ik.kernels import FAMILIES
@@ -332,7 +331,7 @@ class ConstrainedIK:
             min_error = float(planar_min_error(self.base_data[0], t))
             th = th._replace(accept=max(th.accept, min_error + th.tol), min_error=min_error)
         restarts = s.params.restart
-        stream: np.uint64 | None = None
+        draws: Iterator[FloatArray] | None = None
         nearest = np.empty(restarts.table_seeds, dtype=np.int64)
         n_near = -1
         best: tuple[float, NLPResult, FloatArray] | None = None
@@ -349,11 +348,10 @@ class ConstrainedIK:
                 if attempts <= n_near:
                     x0 = s.table.configs[nearest[attempts - 1]]
                 else:
-                    if stream is None:  # the driver's stream: the same random starts
-                        stream = np.uint64(restart_stream(s.seed, self._features(t), q0))
-                    x0 = np.empty(model.n)
-                    stream = np.uint64(uniform_fill(stream, s.bounds.sample_lo,
-                                                    s.bounds.sample_hi, x0))  # fmt: skip
+                    if draws is None:  # the driver's stream: the same random starts
+                        draws = restart_draws(s.seed, self._features(t), q0,
+                                              s.bounds.sample_lo, s.bounds.sample_hi)  # fmt: skip
+                    x0 = next(draws)
             res = self.attempt(data, x0, multipliers0 if attempts == 0 else None)
             attempts += 1
             q = res.x.copy()

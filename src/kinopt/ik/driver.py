@@ -19,6 +19,7 @@ The starts of a solve, in order:
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -201,6 +202,20 @@ def restart_stream(seed: int, features: FloatArray, q0: FloatArray) -> np.uint64
     restart loop draws its random starts from it with :func:`~kinopt._random.uniform_fill`,
     so a method, a batch and a single solve start from the same configurations."""
     return mix_values(mix_values(np.uint64(seed), features), q0)
+
+
+def restart_draws(seed: int, features: FloatArray, q0: FloatArray, lo: FloatArray,
+                  hi: FloatArray) -> Iterator[FloatArray]:  # fmt: skip
+    """A Python restart loop's random starts: uniform draws in [lo, hi), without end, from
+    :func:`restart_stream` (seed, the target's features, q0), as the compiled driver draws
+    them. The state is kept as uint64: Numba hands it back as a Python int, which above
+    2^63 would not convert back."""
+    stream = np.uint64(restart_stream(seed, np.ascontiguousarray(features, dtype=np.float64),
+                                      np.ascontiguousarray(q0, dtype=np.float64)))  # fmt: skip
+    while True:
+        draw = np.empty(lo.shape[0])
+        stream = np.uint64(uniform_fill(stream, lo, hi, draw))
+        yield draw
 
 
 @kernel

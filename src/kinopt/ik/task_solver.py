@@ -18,10 +18,9 @@ from typing import Any
 import numpy as np
 
 from kinopt._jit import solve_clock
-from kinopt._random import uniform_fill
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
-from kinopt.ik.driver import budget_spent, restart_stream
+from kinopt.ik.driver import budget_spent, restart_draws
 from kinopt.ik.solver import entry_point
 from kinopt.ik.stack import (
     STEP_HLS,
@@ -171,18 +170,13 @@ def random_starts(robot: Robot, q0: FloatArray, features: FloatArray, seed: int
                   ) -> Iterator[FloatArray]:  # fmt: skip
     """q0 with every joint of finite limits drawn uniformly inside them (the base and
     unlimited joints kept), without end, from the IK driver's stream of random starts:
-    :func:`~kinopt.ik.driver.restart_stream` of ``seed``, the stack's targets
-    (``features``) and q0, drawn by :func:`~kinopt._random.uniform_fill`. A solve is
-    reproducible; another target or start explores other starts."""
+    :func:`~kinopt.ik.driver.restart_draws` of ``seed``, the stack's targets
+    (``features``) and q0. A solve is reproducible; another target or start explores other
+    starts."""
     finite = np.flatnonzero(np.isfinite(robot.lower) & np.isfinite(robot.upper))
     lo = np.ascontiguousarray(robot.lower[finite])
     hi = np.ascontiguousarray(robot.upper[finite])
-    # (a state comes back as a Python int: pinned to uint64, one compiled signature)
-    stream = np.uint64(restart_stream(seed, np.ascontiguousarray(features, dtype=np.float64),
-                                      np.ascontiguousarray(q0, dtype=np.float64)))  # fmt: skip
-    draw = np.empty(finite.size)
-    while True:
-        stream = np.uint64(uniform_fill(stream, lo, hi, draw))
+    for draw in restart_draws(seed, features, q0, lo, hi):
         q = q0.copy()
         q[finite] = draw
         yield q
