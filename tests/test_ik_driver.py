@@ -2,9 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 
-from kinopt.ik.driver import Thresholds, budget_spent, classify, wrap_into_limits
+from kinopt._jit import solve_clock
+from kinopt.ik.driver import (
+    Thresholds,
+    budget_spent,
+    classify,
+    restart_search,
+    wrap_into_limits,
+)
 from kinopt.status import Status
 
 
@@ -37,3 +46,39 @@ def test_angles_are_shifted_into_their_limits_where_a_copy_fits() -> None:
     np.testing.assert_allclose(q[:2], [4.0 - 2 * np.pi, -4.0 + 2 * np.pi])
     assert q[2] == 10.0  # no copy of 10 rad fits in [0, 1]
     assert q[3] == 0.5
+
+
+Found = tuple[tuple[int, float], int, list[int]]
+
+
+def _search(ranks: list[float], accept: float, max_attempts: int,
+            time_budget: float | None = None) -> Found:  # fmt: skip
+    """restart_search over starts 0, 1, 2, ... whose attempt ranks ranks[start]."""
+    drawn: list[int] = []
+
+    def starts() -> Iterator[np.ndarray]:
+        for k in range(len(ranks)):
+            drawn.append(k)
+            yield np.array([float(k)])
+
+    def attempt(x0: np.ndarray, index: int) -> tuple[float, bool, tuple[int, float]]:
+        assert index == int(x0[0])
+        rank = ranks[index]
+        return rank, rank <= accept, (index, rank)
+
+    found, attempts = restart_search(starts(), attempt, max_attempts, time_budget, solve_clock())
+    return found, attempts, drawn
+
+
+def test_the_python_restart_policy_is_the_drivers() -> None:
+    """One restart policy (kinopt.ik.driver.restart_search): the first accepted attempt ends
+    the search; else the least rank is kept (the first of equal ones); max_attempts counts
+    every attempt; a spent budget ends the search before a restart, never before the first;
+    a start is drawn only when it runs."""
+    assert _search([5.0, 3.0, 0.5, 0.1], accept=1.0, max_attempts=10)[:2] == ((2, 0.5), 3)
+    assert _search([5.0, 3.0, 3.0, 4.0], accept=1.0, max_attempts=10)[:2] == ((1, 3.0), 4)
+    found, attempts, drawn = _search([5.0, 4.0, 3.0, 0.0], accept=1.0, max_attempts=2)
+    assert (found, attempts, drawn) == ((1, 4.0), 2, [0, 1])
+    found, attempts, drawn = _search([5.0, 0.0], accept=1.0, max_attempts=10, time_budget=-1.0)
+    assert (found, attempts, drawn) == ((0, 5.0), 1, [0])
+    assert _search([5.0, 0.0], accept=1.0, max_attempts=10, time_budget=None)[:2] == ((1, 0.0), 2)

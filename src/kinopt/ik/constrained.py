@@ -60,6 +60,7 @@ from kinopt.ik.driver import (
     budget_spent,
     classify,
     restart_draws,
+    restart_search,
     settle_angles,
 )
 from kinopt.ik.kernels import FAMILIES
@@ -330,43 +331,33 @@ class ConstrainedIK:
         if s.kind.kernel == "planar":
             min_error = float(planar_min_error(self.base_data[0], t))
             th = th._replace(accept=max(th.accept, min_error + th.tol), min_error=min_error)
-        restarts = s.params.restart
-        draws: Iterator[FloatArray] | None = None
-        nearest = np.empty(restarts.table_seeds, dtype=np.int64)
-        n_near = -1
-        best: tuple[float, NLPResult, FloatArray] | None = None
-        attempts = 0
-        most = 1 if single else restarts.max_attempts
-        while attempts < most:
-            if attempts == 0:
-                x0 = q0
-            else:
-                if s.time_budget is not None and solve_clock() - start > s.time_budget:
-                    break
-                if n_near < 0:
-                    n_near = nearest_seeds(s.table, self._features(t), len(nearest), nearest)
-                if attempts <= n_near:
-                    x0 = s.table.configs[nearest[attempts - 1]]
-                else:
-                    if draws is None:  # the driver's stream: the same random starts
-                        draws = restart_draws(s.seed, self._features(t), q0,
-                                              s.bounds.sample_lo, s.bounds.sample_hi)  # fmt: skip
-                    x0 = next(draws)
-            res = self.attempt(data, x0, multipliers0 if attempts == 0 else None)
-            attempts += 1
+        most = 1 if single else s.params.restart.max_attempts
+
+        def attempt(x0: FloatArray, index: int) -> tuple[float, bool, tuple[NLPResult, FloatArray]]:
+            res = self.attempt(data, x0, multipliers0 if index == 0 else None)
             q = res.x.copy()
             settle_angles(q, s.bounds)
             error = self._error(data, q, res)
-            if best is None or error < best[0]:
-                best = (error, res, q)
-            if error <= th.accept:
-                break
-        assert best is not None
-        _, res, q = best
+            return error, error <= th.accept, (res, q)
+
+        (res, q), attempts = restart_search(self._starts(t, q0), attempt, most, s.time_budget,
+                                            start)  # fmt: skip
         outcome = self._outcome(data, q, res, attempts, most, th, min_error)
         result = IKResult(outcome, res.history, s.spec, solve_clock() - start,
                           clearance=s.clearance)  # fmt: skip
         return result, res.multipliers
+
+    def _starts(self, t: FloatArray, q0: FloatArray) -> Iterator[FloatArray]:
+        """The driver's starts, in its order: q0, the seed table's nearest configurations,
+        then the driver's stream of random starts (:func:`~kinopt.ik.driver.restart_draws`)."""
+        s = self.setup
+        yield q0
+        features = self._features(t)
+        nearest = np.empty(s.params.restart.table_seeds, dtype=np.int64)
+        n_near = nearest_seeds(s.table, features, len(nearest), nearest)
+        for k in range(n_near):
+            yield s.table.configs[nearest[k]]
+        yield from restart_draws(s.seed, features, q0, s.bounds.sample_lo, s.bounds.sample_hi)
 
     def _features(self, t: FloatArray) -> FloatArray:
         s = self.setup

@@ -19,13 +19,13 @@ The starts of a solve, in order:
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from typing import Any, NamedTuple
+from collections.abc import Callable, Iterator
+from typing import Any, NamedTuple, TypeVar
 
 import numpy as np
 
 from kinopt._intrinsics import monotonic_ns, static
-from kinopt._jit import kernel
+from kinopt._jit import kernel, solve_clock
 from kinopt._random import mix_values, uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.ik.seeds import SeedTable, nearest_seeds
@@ -53,6 +53,8 @@ __all__ = [
     "budget_spent",
     "classify",
     "drive",
+    "restart_draws",
+    "restart_search",
     "restart_stream",
     "wrap_into_limits",
 ]
@@ -216,6 +218,42 @@ def restart_draws(seed: int, features: FloatArray, q0: FloatArray, lo: FloatArra
         draw = np.empty(lo.shape[0])
         stream = np.uint64(uniform_fill(stream, lo, hi, draw))
         yield draw
+
+
+Found = TypeVar("Found")
+
+
+def restart_search(
+    starts: Iterator[FloatArray],
+    attempt: Callable[[FloatArray, int], tuple[Any, bool, Found]],
+    max_attempts: int,
+    time_budget: float | None,
+    began: float,
+) -> tuple[Found, int]:
+    """The restart policy of the Python restart loops (constrained IK by SQP / IPM, task
+    stacks), the compiled :func:`drive`'s in Python: ``attempt(x0, index)`` from each start
+    in order returns (rank, accepted, what it found); the search ends at the first accepted
+    attempt, after ``max_attempts``, or where ``time_budget`` [s] since ``began``
+    (:func:`~kinopt._jit.solve_clock`) is spent before a restart (the first attempt always
+    runs). Returns what the attempt of least rank found (the first of equal ranks; an
+    accepted one is the last run) and the number of attempts run, to classify by
+    :func:`classify` and :func:`budget_spent`."""
+    best: tuple[Any, Found] | None = None
+    attempts = 0
+    while attempts < max_attempts:
+        if attempts and time_budget is not None and solve_clock() - began > time_budget:
+            break
+        x0 = next(starts, None)  # drawn only when it will run
+        if x0 is None:
+            break
+        rank, accepted, found = attempt(x0, attempts)
+        attempts += 1
+        if accepted:
+            return found, attempts
+        if best is None or rank < best[0]:
+            best = (rank, found)
+    assert best is not None, "restart_search needs at least one start"
+    return best[1], attempts
 
 
 @kernel

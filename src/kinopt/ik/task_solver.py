@@ -20,7 +20,7 @@ import numpy as np
 from kinopt._jit import solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
-from kinopt.ik.driver import budget_spent, restart_draws
+from kinopt.ik.driver import budget_spent, restart_draws, restart_search
 from kinopt.ik.solver import entry_point
 from kinopt.ik.stack import (
     STEP_HLS,
@@ -297,27 +297,23 @@ def run_stack(
     robot = stack.robot
     p = options.params if params is None else params
     q = np.empty(robot.nq)
-    attempts = 0
-    best: tuple[tuple[int, float], FloatArray, int, int] | None = None
-    random = random_starts(robot, q0, stack.data.floats, options.seed)
-    for q_start in _starts(robot, q0, seed, random):
+
+    def attempt(q_start: FloatArray, index: int
+                ) -> tuple[tuple[int, float], bool, tuple[FloatArray, int, int]]:  # fmt: skip
         code, nit = kernel(robot.data, stack.data, p, q_start, q)
-        attempts += 1
+        found = (q.copy(), code, nit)
         if code == CODE_CONVERGED:
-            best = ((-1, 0.0), q.copy(), code, nit)
-            break
+            return (-1, 0.0), True, found
         # (without restarts there is one attempt: nothing to compare it with)
         short = (shortfall(stack, q, options.tol, options.rotation_tol) if options.restarts
-                 else (0, 0.0))
-        if best is None or short < best[0]:
-            best = (short, q.copy(), code, nit)
-        out_of_time = options.time_budget is not None and (
-            solve_clock() - start >= options.time_budget
-        )
-        if attempts > options.restarts or out_of_time:
-            break
-    assert best is not None
-    _, qb, code, nit = best
+                 else (0, 0.0))  # fmt: skip
+        return short, False, found
+
+    random = random_starts(robot, q0, stack.data.floats, options.seed)
+    (qb, code, nit), attempts = restart_search(
+        _starts(robot, q0, seed, random), attempt, options.restarts + 1, options.time_budget,
+        start,
+    )
     errors, unmet, inside = recheck(stack, qb, options.tol, options.rotation_tol)
     success = not unmet and inside
     status = Status(code)
