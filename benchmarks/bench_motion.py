@@ -25,7 +25,7 @@ import scipy
 from scipy.optimize import LinearConstraint, NonlinearConstraint, minimize
 
 import kinopt
-from kinopt.planning.motion import build_motion
+from kinopt.planning.motion_problem import build_motion
 
 LIM = 3 * np.pi / 4
 TOL = 1e-10

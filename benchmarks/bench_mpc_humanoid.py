@@ -1,4 +1,4 @@
-"""The whole-robot MPC (kinopt.MPC(robot, tasks=...)) on Talos and G1: both hands following
+"""The whole-robot MPC (kinopt.StackMPC(robot, tasks=...)) on Talos and G1: both hands following
 moving targets with the feet held and the centre of mass over the support polygon.
 
     python benchmarks/bench_mpc_humanoid.py                 # the table of RESULTS.md
@@ -82,7 +82,7 @@ def main() -> None:
         target = both_hands(left, right)
         for horizon in (None, 5):
             options = {} if horizon is None else {"horizon": horizon}
-            mpc = kinopt.MPC(robot, tasks=stack, **options)
+            mpc = kinopt.StackMPC(robot, tasks=stack, **options)
             kinopt.simulate(mpc, q0, target, 20)  # load the compiled kernels
             rec = kinopt.simulate(mpc, q0, target, args.ticks)
             s = rec.summary(settle=0.5)
@@ -96,7 +96,7 @@ def main() -> None:
                   f"{moved * 1e3:.1f} |")  # fmt: skip
             if horizon is not None:
                 continue
-            free = kinopt.MPC(robot, tasks=stack, time_budget=None)
+            free = kinopt.StackMPC(robot, tasks=stack, time_budget=None)
             warm_it, cold_it, warm_t, cold_t = [], [], [], []
             for k in range(100, min(args.ticks, 1100), 10):
                 preds = predicted(target, k, mpc)

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 import kinopt
-from kinopt.planning.motion import build_motion
+from kinopt.planning.motion_problem import build_motion
 
 LIM = 3 * np.pi / 4
 

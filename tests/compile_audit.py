@@ -166,10 +166,10 @@ def task_stacks() -> None:
              [JointLimitTask(joints=robot.joint_names[:7])]]  # fmt: skip
     for method in ("hls", "sqp", "ipm"):
         res = kinopt.solve_tasks(robot, stack, method=method)
-    kinopt.IKSolver(robot, stack).solve({"hand": target}, q0=res.q)
+    kinopt.TaskSolver(robot, stack).solve({"hand": target}, q0=res.q)
     kinopt.Tracker(robot, res.q, tasks=[[FrameTask("panda_hand_tcp", target, name="hand")],
                                         [PostureTask(res.q)]]).step({"hand": target})  # fmt: skip
-    kinopt.solve_ik(robot, target, frame="panda_hand_tcp")
+    kinopt.TaskSolver(robot, frame="panda_hand_tcp").solve(target)
 
 
 def mpc() -> None:
@@ -186,7 +186,7 @@ def mpc() -> None:
     q = robot.neutral()
     tasks = [[FrameTask("panda_hand_tcp", robot.frame_pose(q, "panda_hand_tcp"), name="hand")],
              [PostureTask(q)]]  # fmt: skip
-    whole = kinopt.MPC(robot, tasks=tasks, horizon=2, time_budget=None)
+    whole = kinopt.StackMPC(robot, tasks=tasks, horizon=2, time_budget=None)
     whole.step((q, np.zeros(robot.nv)), {"hand": robot.frame_pose(q, "panda_hand_tcp")})
 
 

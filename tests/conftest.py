@@ -1,11 +1,48 @@
-"""Shared test helpers: seeded randomness and finite differences."""
+"""Shared test helpers: seeded randomness and finite differences; the budget audit.
+
+``python -m pytest --budget-audit`` runs the suite with every default wall-clock budget of
+the library (IK, task stacks, path and motion plans, MPC ticks) set to 1 ns, so that a
+search ends after its first attempt and a tick after its first chunk: a test that passes
+normally but fails so depends on how fast the machine is (its claim needs restarts or
+iterations the default budget only happens to leave it), and must ask for a count instead
+(``restarts=..., time_budget=None``).
+"""
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
+
+# (module, callable) of every default wall-clock budget, for --budget-audit.
+BUDGETED = (
+    ("kinopt.ik.solver", "IKSolver.__init__"),
+    ("kinopt.ik.task_solver", "StackOptions.__init__"),
+    ("kinopt.planning.path", "plan_path"),
+    ("kinopt.planning.motion", "plan_motion"),
+    ("kinopt.control.mpc", "MPC.__init__"),
+    ("kinopt.control.mpc_stack", "StackMPC.__init__"),
+)
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--budget-audit", action="store_true",
+                     help="every default wall-clock budget 1 ns (tests/conftest.py)")  # fmt: skip
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    if not config.getoption("--budget-audit"):
+        return
+    for module, name in BUDGETED:
+        target: Any = importlib.import_module(module)
+        for part in name.split("."):
+            target = getattr(target, part)
+        defaults = target.__kwdefaults__
+        assert defaults is not None and defaults.get("time_budget") is not None, name
+        defaults["time_budget"] = 1e-9
 
 
 @pytest.fixture

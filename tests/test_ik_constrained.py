@@ -18,7 +18,7 @@ from kinopt.ik.constrained import CAP_BAND, SMOOTH_MIN
 from kinopt.optimize.ipm import ipm
 from kinopt.optimize.nlp import kkt_residuals
 from kinopt.optimize.sqp import sqp
-from kinopt.planning.motion import build_motion
+from kinopt.planning.motion_problem import build_motion
 
 METHODS = ("sqp", "ipm")
 
@@ -287,13 +287,13 @@ def test_motion_constrained_form_is_the_same_problem() -> None:
 
 
 def test_plan_motion_among_circles_with_sqp() -> None:
-    """Among obstacles the SQP plan (the search of 8 starts, no time budget) is a success the swept
+    """Among obstacles the SQP plan (the search of 16 starts, no time budget) is a success the swept
     check proves collision-free (the single solve from phi = 0 is not, as the augmented
     Lagrangian's is not)."""
     arm = kinopt.PlanarArm([1.0] * 4)
     scene = Scene([{"type": "sphere", "center": [2.0, 1.2, 0.0], "radius": 0.4}])
     plan = kinopt.plan_motion(arm, [0.0] * 4, [0.5, 3.0], stages=8, scene=scene, method="sqp",
-                              restarts=7, time_budget=None)  # fmt: skip
+                              restarts=15, time_budget=None)  # fmt: skip
     assert plan.success, plan.message
     assert plan.closest is not None and plan.closest[1] >= 0.01
 

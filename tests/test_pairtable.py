@@ -25,7 +25,7 @@ from kinopt.collision.pairtable import (
     pair_tables,
 )
 from kinopt.collision.swept import chain_nearest
-from kinopt.planning.path import chain_penalty
+from kinopt.planning.path_solver import chain_penalty
 from kinopt.planning.sampling import chain_valid, validity_args
 
 

@@ -161,17 +161,23 @@ def test_tracking_a_circle_with_a_posture_task_returns_to_the_same_configuration
     assert np.abs(ends[1] - ends[0]).max() > 1e-3
 
 
-def test_one_frame_solves_through_solve_ik_and_ik_solver(panda_robot, arm_start) -> None:
+def test_one_frame_is_a_task_solver_and_the_chain_ik_names_it(panda_robot, arm_start) -> None:
+    """A whole Robot's IK is TaskSolver's (one frame or a stack); IKSolver and solve_ik, the
+    IK of one model, refuse a Robot with an error that names it (no class switched behind
+    the caller's back)."""
     target = panda_robot.frame_pose(arm_start, TCP)
-    res = kinopt.solve_ik(panda_robot, target, frame=TCP)
-    assert isinstance(res, kinopt.TaskResult) and res.success
-    assert res.position_error <= 1e-9 and res.rotation_error <= 1e-9
-    solver = kinopt.IKSolver(panda_robot, frame=TCP, orientation=None)
-    assert isinstance(solver, kinopt.TaskSolver)
+    solver = kinopt.TaskSolver(panda_robot, frame=TCP, orientation=None)
     res = solver.solve(target[:3, 3], q0=arm_start)
+    assert isinstance(res, kinopt.TaskResult)
     assert res.success and res.nit == 0  # already there
-    stack_solver = kinopt.IKSolver(panda_robot, [[FrameTask(TCP, target, name="t")]])
+    res = kinopt.TaskSolver(panda_robot, frame=TCP).solve(target)
+    assert res.success and res.position_error <= 1e-9 and res.rotation_error <= 1e-9
+    stack_solver = kinopt.TaskSolver(panda_robot, [[FrameTask(TCP, target, name="t")]])
     assert stack_solver.solve({"t": target}).success
+    with pytest.raises(KinoptError, match=r"got Robot; a whole Robot is solved by kinopt.TaskS"):
+        kinopt.IKSolver(panda_robot)  # type: ignore[arg-type]
+    with pytest.raises(KinoptError, match=r"model: a whole Robot is solved by kinopt.TaskSolver"):
+        kinopt.solve_ik(panda_robot, target, frame=TCP)  # type: ignore[arg-type]
 
 
 def test_bad_input_gets_clear_errors(panda_robot, arm_start) -> None:
@@ -189,8 +195,8 @@ def test_bad_input_gets_clear_errors(panda_robot, arm_start) -> None:
         kinopt.solve_tasks(panda_robot, stack, max_step=0.0)
     with pytest.raises(KinoptError, match=r"robot must be a kinopt\.Robot"):
         kinopt.solve_tasks("panda", stack)
-    with pytest.raises(KinoptError, match="needs frame=<link name>; its frames: panda_link0"):
-        kinopt.solve_ik(panda_robot, target)
+    with pytest.raises(KinoptError, match=r"give tasks \(a stack\) or frame"):
+        kinopt.TaskSolver(panda_robot)
     with pytest.raises(KinoptError, match="finite"):
         kinopt.TaskSolver(panda_robot, frame=TCP).solve(np.full((4, 4), np.nan))
     with pytest.raises(KinoptError, match="dict task name"):

@@ -12,7 +12,8 @@ from kinopt.ik.reach import ReachMap, reachability_map
 from kinopt.ik.task_solver import TaskResult, TaskSolver, solve_tasks
 from kinopt.ik.tracking import Tracker, cartesian_path
 from kinopt.models import KinematicModel, PlanarArm, Robot, SerialChain
-from kinopt.planning.motion import MotionPlan, MotionProblem, build_motion, plan_motion
+from kinopt.planning.motion import MotionPlan, plan_motion
+from kinopt.planning.motion_problem import MotionProblem, build_motion
 from kinopt.planning.path import plan_path
 from kinopt.pose import pose, quaternion_wxyz, rotation_angle
 from kinopt.result import History, PoseResult, Result

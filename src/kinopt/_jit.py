@@ -44,6 +44,7 @@ from numba.core.caching import FunctionCache
 __all__ = [
     "KernelCache",
     "compile_seconds",
+    "entry_point",
     "holds_function",
     "kernel",
     "quiet_compiling",
@@ -215,3 +216,18 @@ def solve_clock() -> float:
     if _compiler_time._depth == 0:
         return now - _compiler_time.seconds
     return now - _compile_seconds(now)
+
+
+def entry_point(kernel: Any, args: tuple[Any, ...]) -> Any:
+    """The compiled entry point of ``kernel`` for these (already compiled) argument types.
+
+    Numba's dispatcher computes the type of every argument on every call (about 3 us for
+    records); the overload's entry point takes the same arguments without that. The caller
+    must keep passing arguments of the same types (IKSolver does: it converts them itself).
+    Falls back to the dispatcher if this Numba does not expose the entry point.
+    """
+    try:
+        sig = tuple(kernel.typeof_pyval(a) for a in args)
+        return kernel.overloads[sig].entry_point
+    except (AttributeError, KeyError):  # pragma: no cover - other Numba versions
+        return kernel

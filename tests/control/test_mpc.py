@@ -9,7 +9,8 @@ import pytest
 
 import kinopt
 from kinopt import KinoptError, Status
-from kinopt.control.mpc import MPC, difference_offsets, difference_operators
+from kinopt.control.mpc import MPC
+from kinopt.control.mpc_program import difference_offsets, difference_operators
 
 DT = 0.02
 Q0 = np.array([0.3, 0.6, 0.6, 0.4])  # tip 1.65 m out: every script stays within reach

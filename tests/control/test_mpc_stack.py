@@ -59,7 +59,7 @@ def test_so3_exp_and_right_jacobian_match_their_definitions() -> None:
 
 def test_mpc_of_a_robot_is_a_stack_mpc_and_its_callback_matches_finite_differences(g1) -> None:
     robot, q = g1
-    mpc = kinopt.MPC(robot, tasks=stack(robot, q), horizon=2, time_budget=None)
+    mpc = kinopt.StackMPC(robot, tasks=stack(robot, q), horizon=2, time_budget=None)
     assert isinstance(mpc, StackMPC)
     assert mpc._me == 12 and mpc._mc == 4  # two soles' 6-D poses; the polygon's 4 edges
     rng = np.random.default_rng(1)
@@ -86,7 +86,7 @@ def test_mpc_of_a_robot_is_a_stack_mpc_and_its_callback_matches_finite_differenc
 
 def test_reanchoring_keeps_the_planned_configurations(g1) -> None:
     robot, q = g1
-    mpc = kinopt.MPC(robot, tasks=stack(robot, q), horizon=3, time_budget=None)
+    mpc = kinopt.StackMPC(robot, tasks=stack(robot, q), horizon=3, time_budget=None)
     rng = np.random.default_rng(2)
     x0, _ = mpc._state(q)
     plan = np.tile(x0, 3) + 0.1 * rng.normal(size=3 * robot.nv)
@@ -103,7 +103,7 @@ def test_reanchoring_keeps_the_planned_configurations(g1) -> None:
 
 def test_hands_follow_their_targets_with_the_feet_held(g1) -> None:
     robot, q = g1
-    mpc = kinopt.MPC(robot, tasks=stack(robot, q), time_budget=None)
+    mpc = kinopt.StackMPC(robot, tasks=stack(robot, q), time_budget=None)
     left = kinopt.scripted_target("circle", robot.frame_pose(q, HANDS[0]), radius=0.1, speed=0.2)
     right = kinopt.scripted_target("figure8", robot.frame_pose(q, HANDS[1]), radius=0.1,
                                    speed=0.2)  # fmt: skip
@@ -124,7 +124,7 @@ def test_hands_follow_their_targets_with_the_feet_held(g1) -> None:
 
 def test_the_safe_stop_keeps_the_soles_where_they_are(g1) -> None:
     robot, q = g1
-    mpc = kinopt.MPC(robot, tasks=stack(robot, q))
+    mpc = kinopt.StackMPC(robot, tasks=stack(robot, q))
     x0, _ = mpc._state(q)
     _, jac = mpc.stack.evaluate(q)
     je = jac[mpc._eq_rows]  # (the base's columns: body = world at the identity orientation)
@@ -145,12 +145,12 @@ def test_bad_input_gets_clear_errors(g1) -> None:
     robot, q = g1
     tasks = stack(robot, q)
     with pytest.raises(kinopt.KinoptError, match="hard_levels"):
-        kinopt.MPC(robot, tasks=tasks, hard_levels=3)
+        kinopt.StackMPC(robot, tasks=tasks, hard_levels=3)
     with pytest.raises(kinopt.KinoptError, match="priority_ratio"):
-        kinopt.MPC(robot, tasks=tasks, priority_ratio=2.0)
+        kinopt.StackMPC(robot, tasks=tasks, priority_ratio=2.0)
     with pytest.raises(kinopt.KinoptError, match="tasks"):
-        kinopt.MPC(robot, tasks=[])
-    mpc = kinopt.MPC(robot, tasks=tasks)
+        kinopt.StackMPC(robot, tasks=[])
+    mpc = kinopt.StackMPC(robot, tasks=tasks)
     with pytest.raises(kinopt.KinoptError, match="no task named"):
         mpc.step(q, {"elbow": np.eye(4)})
     with pytest.raises(kinopt.KinoptError, match="dict"):

@@ -11,7 +11,8 @@ from kinopt.optimize import BFGSOptions
 from kinopt.optimize.auglag import AugLagOptions
 from kinopt.optimize.barrier import BarrierOptions, box_barrier, box_step_limit
 from kinopt.optimize.penalty import PenaltyOptions
-from kinopt.planning.motion import build_motion, motion_step_limit, plan_motion
+from kinopt.planning.motion import plan_motion
+from kinopt.planning.motion_problem import build_motion, motion_step_limit
 from kinopt.seed.demo import PLAN_START, PLAN_TARGET, check_seed_phi, plan_arm, seed_plan
 
 LIM = 3 * np.pi / 4

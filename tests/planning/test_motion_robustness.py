@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import kinopt
-from kinopt.planning.motion import build_motion
+from kinopt.planning.motion_problem import build_motion
 
 LIM = 3 * np.pi / 4
 DATA = Path(__file__).parents[1] / "data"

@@ -25,7 +25,12 @@ from kinopt.collision.swept import (
     cluster_reach,
 )
 from kinopt.planning import plan_trajectory
-from kinopt.planning.path import block_tridiagonal_solve, chain_penalty, path_merit, planar_penalty
+from kinopt.planning.path_solver import (
+    block_tridiagonal_solve,
+    chain_penalty,
+    path_merit,
+    planar_penalty,
+)
 from kinopt.planning.timing import time_parameterize
 
 MARGIN = 0.01

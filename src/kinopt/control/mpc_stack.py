@@ -40,7 +40,8 @@ import numpy as np
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.collision.scene import Scene
-from kinopt.control.mpc import FEASIBLE_TOL, MPC, mpc_terms
+from kinopt.control.mpc import FEASIBLE_TOL, MPC
+from kinopt.control.mpc_program import mpc_terms
 from kinopt.errors import KinoptError
 from kinopt.ik.stack import TaskStack, evaluate_stack
 from kinopt.models.robot import Robot, robot_integrate
@@ -139,8 +140,7 @@ def stack_mpc_sqp(data: Any, x0: FloatArray, lam0: FloatArray, lower: FloatArray
 
 
 class StackMPC(MPC):
-    """A receding-horizon controller of a whole robot's task stack (module text);
-    ``kinopt.MPC(robot, tasks=...)`` builds one.
+    """A receding-horizon controller of a whole robot's task stack (module text).
 
     Args:
         robot: a :class:`~kinopt.Robot` (a floating base or not).

@@ -62,6 +62,7 @@ from kinopt.ik.driver import (
     restart_draws,
     restart_search,
     settle_angles,
+    target_features,
 )
 from kinopt.ik.kernels import FAMILIES
 from kinopt.ik.result import IKResult
@@ -78,7 +79,6 @@ from kinopt.optimize.nlp import (
     result_of,
 )
 from kinopt.optimize.sqp import sqp_kernel
-from kinopt.pose import pose_features
 from kinopt.status import (
     BAD_START,
     BAD_TARGET,
@@ -360,12 +360,7 @@ class ConstrainedIK:
         yield from restart_draws(s.seed, features, q0, s.bounds.sample_lo, s.bounds.sample_hi)
 
     def _features(self, t: FloatArray) -> FloatArray:
-        s = self.setup
-        if s.kind.kernel == "planar":
-            return t
-        out = np.empty(12 if s.kind.m == 6 else 3)
-        pose_features(t, s.orientation_weight, s.kind.m, out)
-        return out
+        return target_features(t, self.setup.kind, self.setup.orientation_weight)
 
     def target_residual(self, data: Any, q: FloatArray) -> tuple[FloatArray, FloatArray]:
         m = self.setup.kind.m

@@ -15,7 +15,7 @@ import numpy as np
 from kinopt._validate import as_int
 from kinopt.errors import KinoptError
 from kinopt.ik import BatchResult, IKSolver
-from kinopt.ik.solver import batch_starts
+from kinopt.ik.batch import batch_starts
 from kinopt.models.protocol import KinematicModel
 
 __all__ = ["local_client", "solve_ik_distributed"]

@@ -29,9 +29,11 @@ from kinopt._jit import kernel, solve_clock
 from kinopt._random import mix_values, uniform_fill
 from kinopt._validate import FloatArray
 from kinopt.ik.seeds import SeedTable, nearest_seeds
+from kinopt.models.protocol import TargetKind
 from kinopt.optimize._dense import copy_into, copy_rows, half_sq_norm_and_gradient
 from kinopt.optimize.bfgs import BFGSParams, bfgs_kernel, unbounded_step
 from kinopt.optimize.lm import LMParams, LMWork, lm_kernel, lm_workspace
+from kinopt.pose import pose_features
 from kinopt.status import (
     BAD_START,
     CODE_CONVERGED,
@@ -56,6 +58,7 @@ __all__ = [
     "restart_draws",
     "restart_search",
     "restart_stream",
+    "target_features",
     "wrap_into_limits",
 ]
 
@@ -220,30 +223,41 @@ def restart_draws(seed: int, features: FloatArray, q0: FloatArray, lo: FloatArra
         yield draw
 
 
+def target_features(target: FloatArray, kind: TargetKind, orientation_weight: float) -> FloatArray:
+    """What a solve's random stream and seed search read of its kernel target: a planar
+    target itself; a chain's pose features (:func:`kinopt.pose.pose_features`), as the
+    compiled driver computes them."""
+    if kind.kernel == "planar":
+        return target
+    out = np.empty(12 if kind.m == 6 else 3)
+    pose_features(target, orientation_weight, kind.m, out)
+    return out
+
+
 Found = TypeVar("Found")
 
 
 def restart_search(
-    starts: Iterator[FloatArray],
+    configurations: Iterator[FloatArray],
     attempt: Callable[[FloatArray, int], tuple[Any, bool, Found]],
     max_attempts: int,
     time_budget: float | None,
     began: float,
 ) -> tuple[Found, int]:
     """The restart policy of the Python restart loops (constrained IK by SQP / IPM, task
-    stacks), the compiled :func:`drive`'s in Python: ``attempt(x0, index)`` from each start
-    in order returns (rank, accepted, what it found); the search ends at the first accepted
-    attempt, after ``max_attempts``, or where ``time_budget`` [s] since ``began``
-    (:func:`~kinopt._jit.solve_clock`) is spent before a restart (the first attempt always
-    runs). Returns what the attempt of least rank found (the first of equal ranks; an
-    accepted one is the last run) and the number of attempts run, to classify by
-    :func:`classify` and :func:`budget_spent`."""
+    stacks), the compiled :func:`drive`'s in Python: ``attempt(x0, index)`` from each of the
+    start ``configurations`` in order returns (rank, accepted, what it found); the search
+    ends at the first accepted attempt, after ``max_attempts``, or where ``time_budget``
+    [s] since ``began`` (:func:`~kinopt._jit.solve_clock`) is spent before a restart (the
+    first attempt always runs). Returns what the attempt of least rank found (the first of
+    equal ranks; an accepted one is the last run) and the number of attempts run, to
+    classify by :func:`classify` and :func:`budget_spent`."""
     best: tuple[Any, Found] | None = None
     attempts = 0
     while attempts < max_attempts:
         if attempts and time_budget is not None and solve_clock() - began > time_budget:
             break
-        x0 = next(starts, None)  # drawn only when it will run
+        x0 = next(configurations, None)  # drawn only when it will run
         if x0 is None:
             break
         rank, accepted, found = attempt(x0, attempts)

@@ -1,5 +1,5 @@
-r"""An inspectable IK problem: :func:`build_ik` turns (model, target, options) into the exact
-residual the solvers minimize, so it can be evaluated and tested on its own.
+r"""An inspectable IK problem: :func:`~kinopt.build_ik` turns (model, target, options) into the
+exact residual the solvers minimize, so it can be evaluated and tested on its own.
 
 .. math:: \min_q \tfrac12 \|r(q)\|^2, \qquad \nabla = J_r(q)^T r(q),
 
@@ -10,16 +10,18 @@ with r the model's residual for the target kind (planar: F(q) - p [m]; pose:
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from kinopt._validate import FloatArray
 from kinopt.ik.result import IKResult
-from kinopt.ik.solver import IKSolver
 from kinopt.models.protocol import KinematicModel, TargetKind
 
-__all__ = ["IKProblem", "build_ik"]
+if TYPE_CHECKING:
+    from kinopt.ik.solver import IKSolver
+
+__all__ = ["IKProblem"]
 
 
 @dataclass(frozen=True)
@@ -96,17 +98,3 @@ class IKProblem:
     def solve(self, q0: Any = None) -> IKResult:
         """Solve it (the solver's options) from q0."""
         return self.solver.solve(self.target, q0)
-
-
-def build_ik(model: KinematicModel, target: Any, **options: Any) -> IKProblem:
-    """Build the IK problem for ``model`` and ``target`` (options: as :class:`~kinopt.IKSolver`).
-
-    Example:
-        >>> import kinopt
-        >>> problem = kinopt.build_ik(kinopt.PlanarArm([1.0, 1.0]), [1.0, 1.0])
-        >>> r, jac = problem.residual([0.0, 0.0])
-        >>> r.tolist(), jac.shape
-        ([1.0, -1.0], (2, 2))
-    """
-    solver = IKSolver(model, **options)
-    return solver.build(target)

@@ -16,14 +16,24 @@ approximate (a nearer row in another cluster may be missed), which a seed can af
 
 from __future__ import annotations
 
-from typing import NamedTuple
+import weakref
+from collections.abc import Callable
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
+from kinopt.models.protocol import KinematicModel, TargetKind
 
-__all__ = ["PROBES", "SeedTable", "build_seed_table", "empty_seed_table", "nearest_seeds"]
+__all__ = [
+    "PROBES",
+    "SeedTable",
+    "build_seed_table",
+    "cached_seed_table",
+    "empty_seed_table",
+    "nearest_seeds",
+]
 
 PROBES = 3
 _LLOYD_ITERATIONS = 8
@@ -123,3 +133,29 @@ def nearest_seeds(table: SeedTable, point: FloatArray, k: int, out: np.ndarray) 
             _insert(best, out, count, _distance(table.features[row], point), row)
             found += 1
     return min(found, count)
+
+
+_tables: weakref.WeakKeyDictionary[Any, dict[Any, SeedTable]]
+_tables = weakref.WeakKeyDictionary()
+
+
+def cached_seed_table(
+    model: KinematicModel,
+    table_features: Callable[..., FloatArray],
+    data: tuple[Any, ...],
+    kind: TargetKind,
+    weight: float,
+    size: int,
+) -> SeedTable:
+    """The seed table of (model, kind, weight, size), made once and kept while the model lives:
+    ``size`` configurations drawn uniformly (seed 0) in the model's start box and their pose
+    features (``table_features(data, configs, m)``, the model's compiled feature kernel)."""
+    per_model = _tables.setdefault(model, {})
+    key = (kind, weight, size)
+    table = per_model.get(key)
+    if table is None:
+        rng = np.random.default_rng(0)
+        lo, hi = model.sample_box()
+        configs = np.ascontiguousarray(rng.uniform(lo, hi, size=(size, model.n)))
+        table = per_model[key] = build_seed_table(table_features(data, configs, kind.m), configs)
+    return table

@@ -17,28 +17,27 @@ must be repaired afterwards. ``method="bfgs"`` (the seed's method, Wolfe constan
 
 from __future__ import annotations
 
-import sys
-import weakref
-from concurrent.futures import ThreadPoolExecutor
 from time import perf_counter
 from typing import TYPE_CHECKING, Any, Literal
 
-import numba
 import numpy as np
 
 from kinopt._intrinsics import HAS_CLOCK
-from kinopt._jit import solve_clock
+from kinopt._jit import entry_point, solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
-from kinopt.analytic.kernel import MAX_SOLUTIONS, RAW, batch_kernel, settings
-from kinopt.analytic.kernel import solve_kernel as analytic_kernel
+from kinopt.analytic.kernel import RAW, batch_kernel, settings
 from kinopt.analytic.solver import SEARCH_STEPS
 from kinopt.errors import KinoptError
+from kinopt.ik.batch import batch_of, batch_starts, progress_bar, run_chunks
+from kinopt.ik.closed_form import closed_form_solver, hot_path
 from kinopt.ik.driver import (
     Bounds,
     Outcome,
     RestartParams,
     SolveParams,
     Thresholds,
+    restart_draws,
+    target_features,
 )
 from kinopt.ik.kernels import FAMILIES, BatchOut, KernelFamily
 from kinopt.status import BAD_SHAPE, BAD_START, BAD_START_COLLISION, BAD_TARGET
@@ -50,19 +49,23 @@ if TYPE_CHECKING:
     from kinopt.ik.constrained import ConstrainedIK
     from kinopt.ik.problem import IKProblem
     from kinopt.optimize.nlp import ConstrainedProblem
-from kinopt.ik.result import AnalyticResult, BatchResult, IKResult
-from kinopt.ik.seeds import SeedTable, build_seed_table, empty_seed_table
+from kinopt.ik.result import BatchResult, IKResult
+from kinopt.ik.seeds import SeedTable, build_seed_table, cached_seed_table, empty_seed_table
 from kinopt.models.protocol import KinematicModel, TargetKind
+from kinopt.models.robot import Robot
 from kinopt.optimize.bfgs import BFGSOptions
 from kinopt.optimize.lm import LMOptions, LMParams
 from kinopt.result import History
 
-__all__ = ["IKSolver", "Method", "solve_ik", "solve_ik_batch"]
+__all__ = ["IKSolver", "Method"]
 
 Method = Literal["lm", "bfgs", "sqp", "ipm", "analytic", "auto"]
 # sqp / ipm run kinopt.ik.constrained, analytic / auto kinopt.analytic first (their
 # driver records are LM's); only "bfgs" runs BFGS attempts.
 _METHODS = ("lm", "bfgs", "sqp", "ipm", "analytic", "auto")
+# A whole Robot's IK is a task stack, solved by its own class (named where a Robot is refused).
+ROBOT_HINT = ("a whole Robot is solved by kinopt.TaskSolver(robot, frame=<link>) or "
+              "kinopt.TaskSolver(robot, tasks), once by kinopt.solve_tasks")  # fmt: skip
 
 # Stationarity test of the IK solves: tiny, so that a degenerate minimum (a target on the
 # workspace boundary, where the gradient vanishes like error^(3/2)) is iterated down to the
@@ -86,42 +89,6 @@ COLLISION_STALL_WINDOW = 8
 # Where the compiled code has no monotonic clock (see kinopt._intrinsics), a time budget
 # without a restart count becomes this many restarts.
 NO_CLOCK_RESTARTS = 200
-# (what the analytic hot path reads, bound once: a global name costs less than an attribute)
-_F64 = np.dtype(np.float64)
-_POSE_STRIDES = (32, 8)  # (a C-contiguous float64 (4, 4) has them: the kernel checks the shape)
-_VECTOR_STRIDES = (8,)
-_empty = np.empty
-_ndarray = np.ndarray
-_new = object.__new__
-_refcount = sys.getrefcount
-# sys.getrefcount of an output array that nothing outside the hot path holds: its closure
-# cell, the local name and the call's own argument (a result or a view adds one: a view
-# holds its base)
-_FREE = 3
-
-_tables: weakref.WeakKeyDictionary[Any, dict[Any, SeedTable]]
-_tables = weakref.WeakKeyDictionary()
-
-
-def _seed_table(
-    model: KinematicModel,
-    family: KernelFamily,
-    data: tuple[Any, ...],
-    kind: TargetKind,
-    weight: float,
-    size: int,
-) -> SeedTable:
-    """The seed table of (model, kind, weight, size), made once and kept while the model lives."""
-    per_model = _tables.setdefault(model, {})
-    key = (kind, weight, size)
-    table = per_model.get(key)
-    if table is None:
-        rng = np.random.default_rng(0)
-        lo, hi = model.sample_box()
-        configs = np.ascontiguousarray(rng.uniform(lo, hi, size=(size, model.n)))
-        table = per_model[key] = build_seed_table(family.table(data, configs, kind.m), configs)
-    return table
-
 
 def _read_only(a: FloatArray) -> FloatArray:
     """A read-only view of a (itself where it is one): the LM drivers take read-only starts,
@@ -130,21 +97,6 @@ def _read_only(a: FloatArray) -> FloatArray:
         a = a.view()
         a.setflags(write=False)
     return a
-
-
-def entry_point(kernel: Any, args: tuple[Any, ...]) -> Any:
-    """The compiled entry point of ``kernel`` for these (already compiled) argument types.
-
-    Numba's dispatcher computes the type of every argument on every call (about 3 us for
-    records); the overload's entry point takes the same arguments without that. The caller
-    must keep passing arguments of the same types (IKSolver does: it converts them itself).
-    Falls back to the dispatcher if this Numba does not expose the entry point.
-    """
-    try:
-        sig = tuple(kernel.typeof_pyval(a) for a in args)
-        return kernel.overloads[sig].entry_point
-    except (AttributeError, KeyError):  # pragma: no cover - other Numba versions
-        return kernel
 
 
 def _refuse_stopping_options(
@@ -170,10 +122,9 @@ class IKSolver:
         model: any model of :class:`~kinopt.models.protocol.KinematicModel`: a
             :class:`~kinopt.PlanarArm` (targets: (2,) positions) or a
             :class:`~kinopt.SerialChain` (4x4 poses, or (3,) positions with
-            ``orientation=None``). A :class:`~kinopt.Robot` gives a
-            :class:`~kinopt.TaskSolver` instead: ``IKSolver(robot, tasks)`` for a task stack,
-            ``IKSolver(robot, frame=link)`` for one frame (its options: those of
-            :func:`kinopt.solve_tasks`).
+            ``orientation=None``). A whole :class:`~kinopt.Robot` is solved by
+            :class:`~kinopt.TaskSolver` (``TaskSolver(robot, frame=link)`` for one frame,
+            ``TaskSolver(robot, tasks)`` for a stack).
         method: "lm" (Levenberg-Marquardt, keeps every iterate inside the limits; default),
             "bfgs" (BFGS with a strong-Wolfe line search; an end outside the limits is
             continued by LM), or the constrained programs of :mod:`kinopt.ik.constrained`:
@@ -239,17 +190,6 @@ class IKSolver:
         'UNREACHABLE'
     """
 
-    def __new__(cls, model: Any = None, *args: Any, **options: Any) -> Any:
-        """A :class:`~kinopt.Robot` gets a :class:`~kinopt.ik.task_solver.TaskSolver`
-        (``IKSolver(robot, tasks=...)`` or ``IKSolver(robot, frame=...)``)."""
-        from kinopt.models.robot import Robot
-
-        if cls is IKSolver and isinstance(model, Robot):
-            from kinopt.ik.task_solver import TaskSolver
-
-            return TaskSolver(model, *args, **options)
-        return super().__new__(cls)
-
     def __init__(
         self,
         model: KinematicModel,
@@ -276,6 +216,7 @@ class IKSolver:
         if not isinstance(model, KinematicModel):
             raise KinoptError(
                 f"model must be a kinopt model (PlanarArm, SerialChain), got {type(model).__name__}"
+                + (f"; {ROBOT_HINT}" if isinstance(model, Robot) else "")
             )
         if method not in _METHODS:
             raise KinoptError(f"method must be one of {tuple(_METHODS)}, got {method!r}")
@@ -335,7 +276,8 @@ class IKSolver:
         if table_seeds == 0:
             self._table = empty_seed_table(12 if kind.m == 6 else kind.m, model.n)
         elif self.bodies is None:
-            self._table = _seed_table(model, family, self._data, kind, weight, table_size)
+            self._table = cached_seed_table(model, family.table, self._data, kind, weight,
+                                            table_size)  # fmt: skip
         else:
             self._table = self._clear_table(table_size)
         p = self._params
@@ -349,62 +291,48 @@ class IKSolver:
         if self.bodies is not None:
             bodies, sc, own = self.bodies, self.scene, self_collision
             self._clearance = lambda q: bodies.clearances(q, sc, own)
-        self._analytic: Any = None
         if held_search not in ("spread", "nearest"):
             raise KinoptError(f"held_search must be 'spread' or 'nearest', got {held_search!r}")
         self.held_search = held_search
         self._no_history = np.empty((0, 5 + model.n))
         self._no_history.setflags(write=False)
-        if method in ("analytic", "auto"):
-            self._analytic = self._analytic_solver(method)
+        self._setup_closed_form()
+        self._constrained: ConstrainedIK | None = None
+        if method in ("sqp", "ipm"):
+            self._constrained = self._constrained_solver(max_iter)
+
+    def _setup_closed_form(self) -> None:
+        """The analytic route's state (method "analytic" / "auto"; none otherwise)."""
+        self._analytic: Any = None
+        if self.method in ("analytic", "auto"):
+            self._analytic = closed_form_solver(self.model, self.kind, self.bodies, self.method)
         # a 7-joint chain's search over its held joint (> 0 spread, < 0 nearest; 0 for 6),
         # in the analytic kernel's data with the orientation weight
         self._analytic_steps = 0
         self._analytic_data: Any = None
         if self._analytic is not None:
             if self._analytic.fixed_joint is not None:
-                self._analytic_steps = SEARCH_STEPS if held_search == "spread" else -SEARCH_STEPS
+                spread = self.held_search == "spread"
+                self._analytic_steps = SEARCH_STEPS if spread else -SEARCH_STEPS
             self._analytic_data = settings(
                 self._analytic.data, self._analytic_steps, self.orientation_weight
             )
         self._hot: Any = None  # (the analytic solve, made on the first: _analytic_hot_path)
-        self._constrained: ConstrainedIK | None = None
-        if method in ("sqp", "ipm"):
-            from kinopt.ik.constrained import ConstrainedIK, SolverSetup
 
-            setup = SolverSetup(
-                model=model, kind=self.kind, method=method, seed=self.seed,
-                time_budget=self.time_budget, orientation_weight=self.orientation_weight,
-                margin=self.margin, bodies=self.bodies, scene=self.scene,
-                self_collision=self._self_collision, data=self._data, bounds=self._bounds,
-                thresholds=self._thresholds, params=self._params, table=self._table,
-                spec=self._spec, clearance=self._clearance, raise_bad_input=self.raise_bad_input,
-            )
-            self._constrained = ConstrainedIK(setup, max_iter)
+    def _constrained_solver(self, max_iter: int | None) -> ConstrainedIK:
+        """The SQP / interior-point IK of :mod:`kinopt.ik.constrained` on this solver's
+        set-up."""
+        from kinopt.ik.constrained import ConstrainedIK, SolverSetup
 
-    def _analytic_solver(self, method: str) -> Any:
-        """The :class:`~kinopt.analytic.solver.AnalyticIK` of the chain (None for "auto"
-        where the structure does not allow one); KinoptError for "analytic" there."""
-        from kinopt.analytic.solver import AnalyticIK
-        from kinopt.models.serial import SerialChain
-
-        why = ""
-        if not isinstance(self.model, SerialChain):
-            why = f"a SerialChain, not a {type(self.model).__name__}"
-        elif self.kind.m != 6:
-            why = "pose targets (orientation='full')"
-        elif self.bodies is not None:
-            why = "no scene or collision bodies (it does not avoid obstacles)"
-        if not why:
-            try:
-                return AnalyticIK(self.model)
-            except KinoptError:
-                if method == "analytic":
-                    raise
-                return None
-        if method == "analytic":
-            raise KinoptError(f"method='analytic' needs {why}")
-        return None
+        setup = SolverSetup(
+            model=self.model, kind=self.kind, method=self.method, seed=self.seed,
+            time_budget=self.time_budget, orientation_weight=self.orientation_weight,
+            margin=self.margin, bodies=self.bodies, scene=self.scene,
+            self_collision=self._self_collision, data=self._data, bounds=self._bounds,
+            thresholds=self._thresholds, params=self._params, table=self._table,
+            spec=self._spec, clearance=self._clearance, raise_bad_input=self.raise_bad_input,
+        )  # fmt: skip
+        return ConstrainedIK(setup, max_iter)
 
     def _q0_array(self, q0: Any) -> FloatArray:
         """q0 as an (n,) C-contiguous float64 array, as given where it already is one (the
@@ -417,60 +345,11 @@ class IKSolver:
         return q
 
     def _analytic_hot_path(self) -> Any:
-        """``solve`` for the analytic method, made on the first solve and set on the
-        instance (it shadows the method from then on): a closure whose names sit in its
-        cells, one Python frame a call (a few microseconds in all). A float64 target and q0
-        with C-contiguous strides go to the compiled entry point as they are (it checks
-        their shapes and values, not their types: the type and stride checks here are what
-        make that safe), anything else through the general conversion; a solution set
-        comes back as the lean :class:`~kinopt.ik.result.AnalyticResult`.
-
-        The entry point is taken for writable arrays (the default start and its pose): a
-        read-only array is another Numba type than a writable one but the same memory, and
-        the kernel only reads the target and q0, so every solver and every caller of the
-        kernel shares one compiled signature (of ~40 s).
-
-        The output array of the solve before the last is used again where nothing holds it
-        any more (its result and every view of it gone: each holds a reference to it), else
-        a new one is made: a loop that keeps each result only until the next (``res =
-        solver.solve(t)``) or reads and drops it makes no array a solve (an allocation and
-        a free, with their cold memory, ~0.2 us of a UR5 call); a caller that keeps its
-        results gets a new array for each, as always.
-        """
-        kernel: Any = analytic_kernel
-        data, start, n = self._analytic_data, self._start, self.model.n
-        out_shape = (MAX_SOLUTIONS + 1, n)
-        spec, history = self._spec, self._no_history
-        args = (data, np.array(self.model.fk(start)), np.array(start), _empty(out_shape))
-        kernel(*args)  # (compiles, or loads from the cache)
-        entry = entry_point(kernel, args)
-        target_of, q0_of, fallback = self.kernel_target, self._q0_array, self._analytic_fallback
-        last, before = _empty(out_shape), _empty(out_shape)  # (the last two solves' outputs)
-        clock = perf_counter  # (compiled already: nothing for solve_clock to leave out)
-
-        def solve(target: Any, q0: Any = None) -> IKResult:
-            nonlocal last, before
-            began = clock()
-            if not (type(target) is _ndarray and target.dtype is _F64
-                    and target.strides == _POSE_STRIDES):  # fmt: skip
-                target = target_of(target)
-            q = q0
-            if q is None:
-                q = start
-            elif not (type(q) is _ndarray and q.dtype is _F64 and q.strides == _VECTOR_STRIDES):
-                q = q0_of(q0)
-            out = before
-            if _refcount(out) != _FREE:  # (held: a result, a view of it)
-                out = _empty(out_shape)
-            before, last = last, out
-            count = entry(data, target, q, out)
-            if count:  # (solutions: the lean result, the kernel's parts)
-                res = _new(AnalyticResult)
-                res._out, res._count, res._spec, res._history = out, count, spec, history
-                res._time = clock() - began
-                return res
-            return fallback(target, q, q0, out, began)
-
+        """``solve`` for the analytic method (:func:`~kinopt.ik.closed_form.hot_path`), made
+        on the first solve and set on the instance: it shadows the method from then on."""
+        solve = hot_path(self._analytic_data, self.model, self._start, self._spec,
+                         self._no_history, self.kernel_target, self._q0_array,
+                         self._analytic_fallback)  # fmt: skip
         solve.__doc__ = IKSolver.solve.__doc__
         return solve
 
@@ -770,10 +649,10 @@ class IKSolver:
             )
 
     def all_solutions(self, target: Any, q0: Any = None, *, restarts: int = 29) -> IKResult:
-        """Run 1 + ``restarts`` single local solves (q0, then seeded random starts) and collect
-        the distinct solutions (joint values equal to 1e-6, modulo 2 pi for wrapping joints),
-        sorted by distance to q0, in ``result.solutions``; ``result.q`` is the nearest one.
-        """
+        """Run 1 + ``restarts`` single local solves (q0, then the random starts of
+        :meth:`solve`: :func:`~kinopt.ik.driver.restart_draws`) and collect the distinct
+        solutions (joint values equal to 1e-6, modulo 2 pi for wrapping joints), sorted by
+        distance to q0, in ``result.solutions``; ``result.q`` is the nearest one."""
         began = solve_clock()
         attempts = 1 + as_int(restarts, "restarts", minimum=0)
         if self._analytic is not None:  # (every solution already, exactly)
@@ -782,12 +661,13 @@ class IKSolver:
         single = p._replace(first=p.lm, restart=p.restart._replace(max_attempts=1))
         t = self.kernel_target(target)
         start = self._q0(q0)
-        rng = np.random.default_rng(self.seed)
+        draws = restart_draws(self.seed, target_features(t, self.kind, self.orientation_weight),
+                              start, self._bounds.sample_lo, self._bounds.sample_hi)  # fmt: skip
         found: list[tuple[Outcome, FloatArray | History]] = []
         best: tuple[Outcome, FloatArray | History] | None = None
         wrap = self.model.wrap
         for k in range(attempts):
-            x0 = start if k == 0 else self._q0(self.model.random_configuration(rng))
+            x0 = start if k == 0 else next(draws)
             history: FloatArray | History
             if self._constrained is not None:
                 if k > 0 and self.bodies is not None and not self._clear(x0):
@@ -856,7 +736,7 @@ class IKSolver:
         starts = batch_starts(self.model, q0, count)
         n = self.model.n
         if self._constrained is not None:  # sqp / ipm: one solve after another, this thread
-            return _batch_of([self.solve(arr[i], starts[i]) for i in range(count)], n, began)
+            return batch_of([self.solve(arr[i], starts[i]) for i in range(count)], n, began)
         out = BatchOut(
             np.empty((count, n)),
             np.empty(count),
@@ -865,27 +745,18 @@ class IKSolver:
             np.empty(count, dtype=np.int64),
             np.empty(count, dtype=np.int64),
         )
-        chunks = range(0, count, chunk_size)
-        show = progress if progress is not None else (sys.stderr.isatty() and len(chunks) > 1)
-        bar = None
-        if show:
-            from tqdm import tqdm
-
-            bar = tqdm(total=count, unit="IK", desc="solve_batch")
+        bar = progress_bar(progress, count, chunk_size, "solve_batch")
         rest = None  # (analytic: the targets LM still solves)
         if self._analytic is not None:
             out.nit[:], out.attempts[:] = 0, 1
             data = self._analytic_data
-            pool = _thread_pool()
-            for lo in chunks:
-                hi = min(lo + chunk_size, count)
-                tasks = [(a, min(a + _TASK, hi)) for a in range(lo, hi, _TASK)]
-                jobs = [pool.submit(batch_kernel, data, arr[a:b], starts[a:b], out.q[a:b],
-                                    out.position_error[a:b], out.rotation_error[a:b],
-                                    out.status[a:b])
-                        for a, b in tasks]  # fmt: skip
-                for future in jobs:
-                    future.result()
+
+            def closed_form_slice(lo: int, hi: int) -> None:
+                batch_kernel(data, arr[lo:hi], starts[lo:hi], out.q[lo:hi],
+                             out.position_error[lo:hi], out.rotation_error[lo:hi],
+                             out.status[lo:hi])  # fmt: skip
+
+            run_chunks(count, chunk_size, closed_form_slice)
             fallback = self.method == "auto" or self._analytic_steps != 0
             rest = np.flatnonzero(out.status > 0) if fallback else np.empty(0, dtype=np.int64)
             if bar is not None:
@@ -909,18 +780,7 @@ class IKSolver:
             for full, got in zip(out, part, strict=True):
                 full[pick] = got
 
-        if rest is not None:
-            count = rest.size
-            chunks = range(0, count, chunk_size)
-
-        pool = _thread_pool()
-        for lo in chunks:
-            hi = min(lo + chunk_size, count)
-            tasks = [(a, min(a + _TASK, hi)) for a in range(lo, hi, _TASK)]
-            for future in [pool.submit(solve_slice, a, b) for a, b in tasks]:
-                future.result()
-            if bar is not None:
-                bar.update(hi - lo)
+        run_chunks(count if rest is None else rest.size, chunk_size, solve_slice, bar)
         if bar is not None:
             bar.close()
         bad = np.flatnonzero(out.status < 0)
@@ -942,155 +802,6 @@ class IKSolver:
         return f"IKSolver({self.model!r}, {self.kind.name}, method={self.method!r}, {budget})"
 
 
-# Targets per task of a batch: small enough to balance the threads' load (a target may take
-# up to its time_budget), large enough that a task's Python cost (~20 us) is amortized.
-_TASK = 32
-_pool: ThreadPoolExecutor | None = None
-
-
-def _thread_pool() -> ThreadPoolExecutor:
-    """One pool of numba.get_num_threads() threads (NUMBA_NUM_THREADS), made on first use."""
-    global _pool
-    if _pool is None:
-        _pool = ThreadPoolExecutor(max_workers=numba.get_num_threads(), thread_name_prefix="kinopt")
-    return _pool
-
-
-def _batch_of(results: list[IKResult], n: int, began: float) -> BatchResult:
-    """A BatchResult of single results, for a call that began at ``began`` (solve_clock)."""
-    status = np.array([int(r.status) for r in results], dtype=np.int8)
-    return BatchResult(
-        q=np.array([r.q for r in results]).reshape(-1, n), success=status == 0, status=status,
-        position_error=np.array([r.position_error for r in results]),
-        rotation_error=np.array([r.rotation_error for r in results]),
-        nit=np.array([r.nit for r in results], dtype=np.int64),
-        attempts=np.array([r.attempts for r in results], dtype=np.int64),
-        time=solve_clock() - began,
-    )
-
-
-def batch_starts(model: KinematicModel, q0: Any, count: int) -> FloatArray:
-    """(count, n) starts: the default start, one (n,) start for all, or (count, n) given."""
-    n = model.n
-    if q0 is None:
-        return np.ascontiguousarray(np.tile(model.default_start(), (count, 1)))
-    arr = np.asarray(q0, dtype=np.float64)
-    if arr.shape == (n,):
-        arr = np.tile(arr, (count, 1))
-    if arr.shape != (count, n):
-        raise KinoptError(f"q0 must have shape ({n},) or ({count}, {n}), got {arr.shape}")
-    if not np.isfinite(arr).all():
-        raise KinoptError("q0 must be finite (no NaN or inf)")
-    return np.ascontiguousarray(arr)
-
-
 def _angle_diff(a: FloatArray, b: FloatArray, wrap: np.ndarray) -> FloatArray:
     d = a - b
     return np.where(wrap, np.mod(d + np.pi, 2.0 * np.pi) - np.pi, d)
-
-
-_solvers: weakref.WeakKeyDictionary[Any, dict[Any, IKSolver]]
-_solvers = weakref.WeakKeyDictionary()
-_SOLVERS_PER_MODEL = 16
-
-
-def cached_solver(model: KinematicModel, options: dict[str, Any]) -> IKSolver:
-    """The IKSolver of (model, options), built on first use and kept while the model lives
-    (the last 16 option sets per model), so the one-call conveniences cost one solve."""
-    try:
-        key = tuple(sorted(options.items()))
-        hash(key)
-    except TypeError:  # an unhashable option value: build afresh
-        return IKSolver(model, **options)
-    try:
-        per_model = _solvers.setdefault(model, {})
-    except TypeError:  # a model that cannot be weakly referenced
-        return IKSolver(model, **options)
-    solver = per_model.get(key)
-    if solver is None:
-        solver = IKSolver(model, **options)
-        if len(per_model) >= _SOLVERS_PER_MODEL:
-            per_model.pop(next(iter(per_model)))
-        per_model[key] = solver
-    return solver
-
-
-def solve_ik(
-    model: KinematicModel,
-    target: Any,
-    *,
-    q0: Any = None,
-    all_solutions: bool = False,
-    **options: Any,
-) -> IKResult:
-    """Solve inverse kinematics once: ``IKSolver(model, **options).solve(target, q0)``.
-
-    Args:
-        model: a :class:`~kinopt.PlanarArm` or a :class:`~kinopt.SerialChain`; or a
-            :class:`~kinopt.Robot` with ``frame=<link>`` (a one-frame task stack: returns a
-            :class:`~kinopt.ik.task_solver.TaskResult`, options as :func:`kinopt.solve_tasks`).
-        target: planar arm: (2,) position [m]. Serial chain: a 4x4 homogeneous pose in the
-            base frame (build one with :func:`kinopt.pose`), or a (3,) position with
-            ``orientation=None``.
-        q0: (n,) start inside the joint limits; default: zeros for a planar arm, the middle
-            of the limits for a chain.
-        all_solutions: run ``restarts + 1`` (default 30) single attempts and return the
-            distinct solutions found in ``solutions``, nearest to q0 first.
-        options: those of :class:`IKSolver` (method, orientation, orientation_weight, tol,
-            rotation_tol, time_budget, restarts, seed, max_iter, ...).
-
-    The solver of (model, options) is built on the first call and reused (see
-    :func:`cached_solver`); holding an :class:`IKSolver` yourself skips that lookup.
-
-    Example:
-        >>> import kinopt
-        >>> arm = kinopt.PlanarArm([3, 2, 1, 1])
-        >>> res = kinopt.solve_ik(arm, target=[0, 0], q0=[0.3, 0.3, 0.3, 0.3], method="bfgs")
-        >>> res.success, res.nit, bool(res.position_error < 1e-9)
-        (True, 9, True)
-        >>> kinopt.solve_ik(arm, target=[8, 0]).status.name
-        'UNREACHABLE'
-    """
-    from kinopt.models.robot import Robot
-
-    if isinstance(model, Robot):
-        if all_solutions:
-            raise KinoptError("all_solutions is for chains; use robot.chain(base, tip)")
-        from kinopt.ik.task_solver import TaskSolver
-
-        frame = options.pop("frame", None)
-        if frame is None:
-            raise KinoptError(
-                "solve_ik on a Robot needs frame=<link name>; its frames: "
-                + ", ".join(model.frame_names)
-            )
-        return TaskSolver(model, frame=frame, **options).solve(target, q0)  # type: ignore[return-value]
-    solver = cached_solver(model, options)
-    if all_solutions:
-        restarts = options.get("restarts")
-        return solver.all_solutions(target, q0, **({} if restarts is None
-                                                    else {"restarts": restarts}))  # fmt: skip
-    return solver.solve(target, q0)
-
-
-def solve_ik_batch(
-    model: KinematicModel,
-    targets: Any,
-    *,
-    q0: Any = None,
-    chunk_size: int = 8192,
-    progress: bool | None = None,
-    **options: Any,
-) -> BatchResult:
-    """Solve IK for N targets at once, in parallel over all cores:
-    ``IKSolver(model, **options).solve_batch(targets, q0)`` (same defaults as solve_ik).
-
-    Example:
-        >>> import numpy as np, kinopt
-        >>> arm = kinopt.PlanarArm([1.0, 1.0])
-        >>> out = kinopt.solve_ik_batch(arm, [[1.0, 1.0], [0.5, -0.5], [3.0, 0.0]])
-        >>> out.success.tolist(), out.statuses[2].name
-        ([True, True, False], 'UNREACHABLE')
-    """
-    solver = cached_solver(model, options)
-    return solver.solve_batch(targets, q0, chunk_size=chunk_size, progress=progress)

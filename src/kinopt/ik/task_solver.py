@@ -17,11 +17,10 @@ from typing import Any
 
 import numpy as np
 
-from kinopt._jit import solve_clock
+from kinopt._jit import entry_point, solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
 from kinopt.errors import KinoptError
 from kinopt.ik.driver import budget_spent, restart_draws, restart_search
-from kinopt.ik.solver import entry_point
 from kinopt.ik.stack import (
     STEP_HLS,
     STEP_HQP,
@@ -358,7 +357,7 @@ def start_q(robot: Robot, q0: Any) -> FloatArray:
 
 class TaskSolver:
     """A task stack on a robot, built once and solved many times (warm starts, moving
-    targets). ``kinopt.IKSolver(robot, ...)`` builds one too.
+    targets).
 
     Args:
         robot: a :class:`~kinopt.Robot`.

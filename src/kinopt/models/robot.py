@@ -328,6 +328,34 @@ def _flat(t: FloatArray) -> FloatArray:
     return np.concatenate([t[:3, :3].ravel(), t[:3, 3]])
 
 
+
+def _joint_row(joint: Any, index: dict[str, int]) -> tuple[FloatArray, FloatArray, int, int,
+                                                           tuple[float, float]]:  # fmt: skip
+    """A frame's row of the tree from the URDF joint that makes it (None for the root):
+    (flattened origin, unit axis, kind, index of the actuated joint it follows or -1,
+    (multiplier, offset) of a mimic, (1, 0) otherwise); ``index`` maps an actuated joint's
+    name to its q index."""
+    if joint is None:
+        return _flat(np.eye(4)), np.zeros(3), FIXED, -1, (1.0, 0.0)
+    origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, float)
+    if joint.type == "fixed":
+        return _flat(origin), np.zeros(3), FIXED, -1, (1.0, 0.0)
+    axis = np.array([1.0, 0.0, 0.0]) if joint.axis is None else np.asarray(joint.axis)
+    norm = float(np.linalg.norm(axis))
+    if not norm > 1e-12:
+        raise KinoptError(f"joint {joint.name!r} has a zero axis")
+    kind = PRISMATIC if joint.type == "prismatic" else REVOLUTE
+    if joint.mimic is None:
+        return _flat(origin), axis / norm, kind, index[joint.name], (1.0, 0.0)
+    if joint.mimic.joint not in index:
+        raise KinoptError(
+            f"joint {joint.name!r} mimics {joint.mimic.joint!r}, which is not an "
+            "actuated joint of this URDF"
+        )
+    factor = (1.0 if joint.mimic.multiplier is None else float(joint.mimic.multiplier),
+              0.0 if joint.mimic.offset is None else float(joint.mimic.offset))  # fmt: skip
+    return _flat(origin), axis / norm, kind, index[joint.mimic.joint], factor
+
 class Robot:
     """A whole kinematic tree from a URDF: all link frames, an optional floating base, masses.
 
@@ -440,49 +468,14 @@ class Robot:
             centers.append(
                 np.zeros(3) if ine is None or ine.origin is None else np.asarray(ine.origin)[:3, 3]
             )
-            if joint is None:
-                origins.append(_flat(np.eye(4)))
-                axes.append(np.zeros(3))
-                kinds.append(FIXED)
-                q_index.append(-1)
-                mimic.append((1.0, 0.0))
-            else:
-                origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, float)
-                origins.append(_flat(origin))
-                axis = np.array([1.0, 0.0, 0.0]) if joint.axis is None else np.asarray(joint.axis)
-                norm = float(np.linalg.norm(axis))
-                if joint.type != "fixed" and not norm > 1e-12:
-                    raise KinoptError(f"joint {joint.name!r} has a zero axis")
-                axes.append(axis / norm if joint.type != "fixed" else np.zeros(3))
-                kinds.append(
-                    FIXED
-                    if joint.type == "fixed"
-                    else PRISMATIC
-                    if joint.type == "prismatic"
-                    else REVOLUTE
-                )
-                if joint.type == "fixed":
-                    q_index.append(-1)
-                    mimic.append((1.0, 0.0))
-                elif joint.mimic is not None:
-                    mimic_links.append(k)
-                    if joint.mimic.joint not in index:
-                        raise KinoptError(
-                            f"joint {joint.name!r} mimics {joint.mimic.joint!r}, which is not an "
-                            "actuated joint of this URDF"
-                        )
-                    q_index.append(index[joint.mimic.joint])
-                    mimic.append(
-                        (
-                            1.0
-                            if joint.mimic.multiplier is None
-                            else float(joint.mimic.multiplier),
-                            0.0 if joint.mimic.offset is None else float(joint.mimic.offset),
-                        )
-                    )
-                else:
-                    q_index.append(index[joint.name])
-                    mimic.append((1.0, 0.0))
+            origin, axis, kind, qi, factor = _joint_row(joint, index)
+            origins.append(origin)
+            axes.append(axis)
+            kinds.append(kind)
+            q_index.append(qi)
+            mimic.append(factor)
+            if joint is not None and joint.mimic is not None:
+                mimic_links.append(k)
             for child in children.get(link, []):
                 stack.append((child.child, child, k))
         lower, upper = [], []

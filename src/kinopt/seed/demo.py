@@ -13,7 +13,8 @@ from kinopt._validate import FloatArray
 from kinopt.ik import IKResult, solve_ik
 from kinopt.models.planar import PlanarArm
 from kinopt.models.serial import SerialChain
-from kinopt.planning.motion import MotionPlan, build_motion, plan_motion, solve_plan_from
+from kinopt.planning.motion import MotionPlan, plan_motion, solve_plan_from
+from kinopt.planning.motion_problem import build_motion
 from kinopt.seed.convexity import (
     MinimaCensus,
     SolutionBasins,
