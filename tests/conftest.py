@@ -5,7 +5,9 @@ the library (IK, task stacks, path and motion plans, MPC ticks) set to 1 ns, so 
 search ends after its first attempt and a tick after its first chunk: a test that passes
 normally but fails so depends on how fast the machine is (its claim needs restarts or
 iterations the default budget only happens to leave it), and must ask for a count instead
-(``restarts=..., time_budget=None``).
+(``restarts=..., time_budget=None``). The tests of the default values themselves
+(``test_defaults_reach_tracik_protocol_targets_to_machine_precision``,
+``test_default_budget_is_a_time_budget``: "the default is 5 ms") fail there by design.
 """
 
 from __future__ import annotations

@@ -330,7 +330,8 @@ def test_version_and_help_speak_to_users(capsys) -> None:
 
 def test_plan_json_reports_the_search(capsys) -> None:
     argv = ["plan", "--lengths", "3,2,2", "--start", "pi/2,pi/2,pi/2", "--target", "2,1"]
-    assert main([*argv, "--stages", "4", "--limits", "-3pi/4,3pi/4", "--json"]) == 0
+    assert main([*argv, "--stages", "4", "--limits", "-3pi/4,3pi/4", "--time-budget", "none",
+                 "--json"]) == 0  # fmt: skip
     out = json.loads(capsys.readouterr().out)
     assert out["attempts"] >= 2 and out["energy_range"][0] == pytest.approx(out["energy"])
     assert main([*argv, "--restarts", "0", "--json"]) == 0

@@ -35,7 +35,8 @@ def bodies(panda) -> ChainBodies:
 
 @pytest.fixture(scope="module")
 def solver(panda, bodies) -> kinopt.IKSolver:
-    return kinopt.IKSolver(panda, scene=Scene(OBSTACLES), collision=bodies, margin=0.01)
+    return kinopt.IKSolver(panda, scene=Scene(OBSTACLES), collision=bodies, margin=0.01,
+                           restarts=50, time_budget=None)  # fmt: skip
 
 
 def _rows(solver: kinopt.IKSolver, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -190,7 +191,8 @@ def test_planar_ik_among_circles(rng) -> None:
     arm = kinopt.PlanarArm([1.0] * 6)
     scene = Scene(CIRCLES)
     bodies = PlanarBodies(arm, 0.1)
-    solver = kinopt.IKSolver(arm, scene=scene, collision=bodies, margin=0.05)
+    solver = kinopt.IKSolver(arm, scene=scene, collision=bodies, margin=0.05, restarts=50,
+                             time_budget=None)  # fmt: skip
     ok = 0
     for _ in range(40):
         target = arm.fk(_free(arm, bodies, scene, rng, 0.06))

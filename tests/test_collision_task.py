@@ -64,7 +64,8 @@ def test_collision_free_ik_is_collision_free_for_coal_too(setup) -> None:
         if task.errors(robot, q_t)["violation"] > 0.0:
             continue  # only targets some collision-free configuration reaches
         target = robot.frame_pose(q_t, "panda_hand_tcp")
-        res = kinopt.solve_tasks(robot, [[task], [FrameTask("panda_hand_tcp", target)]], q0=q0)
+        res = kinopt.solve_tasks(robot, [[task], [FrameTask("panda_hand_tcp", target)]], q0=q0,
+                                 time_budget=None)  # fmt: skip
         assert res.success, res.message
         assert res.errors["collision"]["distance"] >= 0.01 - 1e-9
         assert panda_clearance(res.q, [OBSTACLE]) >= 0.01 - 1e-9  # spheres enclose the meshes

@@ -70,7 +70,7 @@ def test_start_at_a_stationary_point_is_escaped(method: str) -> None:
     arm = PlanarArm([3, 2, 1, 1])
     problem = build_ik(arm, [2.0, 0.0])
     assert np.linalg.norm(problem.gradient(np.zeros(4))) == 0.0
-    res = solve_ik(arm, [2.0, 0.0], q0=np.zeros(4), method=method)
+    res = solve_ik(arm, [2.0, 0.0], q0=np.zeros(4), method=method, restarts=20, time_budget=None)
     assert res.success and res.attempts > 1
     stuck = solve_ik(arm, [2.0, 0.0], q0=np.zeros(4), method=method, restarts=0)
     assert not stuck.success and stuck.status is Status.LOCAL_MINIMUM
@@ -120,7 +120,7 @@ def test_lm_respects_joint_limits_at_every_iterate() -> None:
     lim = 3 * np.pi / 4
     arm = PlanarArm([1, 1, 1], lower=-lim, upper=lim)
     for target in ([1.5, 1.2], [-2.0, 0.3], [0.5, -2.2]):
-        res = solve_ik(arm, target, q0=[0, 0.1, 0.1], method="lm")
+        res = solve_ik(arm, target, q0=[0, 0.1, 0.1], method="lm", restarts=20, time_budget=None)
         assert arm.within_limits(res.q)
         assert ((res.history.x >= -lim) & (res.history.x <= lim)).all()
         assert res.success, res.message
@@ -128,7 +128,7 @@ def test_lm_respects_joint_limits_at_every_iterate() -> None:
 
 def test_bfgs_result_outside_the_limits_is_never_a_success() -> None:
     arm = PlanarArm([1, 1], lower=-0.1, upper=0.1)  # a nearly rigid arm
-    res = solve_ik(arm, [0.0, 1.5], q0=[0.0, 0.0], method="bfgs", restarts=3)
+    res = solve_ik(arm, [0.0, 1.5], q0=[0.0, 0.0], method="bfgs", restarts=3, time_budget=None)
     assert not res.success
     assert res.status in (Status.LIMITS_VIOLATED, Status.LOCAL_MINIMUM)
     if res.status is Status.LIMITS_VIOLATED:

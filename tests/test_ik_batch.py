@@ -47,10 +47,10 @@ def test_default_budget_is_a_time_budget(panda: SerialChain) -> None:
     """With the defaults an unreachable target ends when its 5 ms are spent, not by count."""
     restart = IKSolver(panda)._params.restart
     assert restart.time_budget_ns == 5_000_000 and restart.max_attempts > 10**15
-    targets, _ = tracik_problem(panda, 2, seed=3)
-    targets[0, :3, 3] = [3.0, 0.0, 0.0]
+    targets, _ = tracik_problem(panda, 1, seed=3)
+    targets[0, :3, 3] = [3.0, 0.0, 0.0]  # (3 m out: no attempt succeeds, however many run)
     out = solve_ik_batch(panda, targets)
-    assert out.success.tolist() == [False, True]
+    assert not out.success[0]
     assert out.statuses[0] is Status.TIME_BUDGET  # (the clock ended it, not the restarts)
 
 

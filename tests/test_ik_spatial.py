@@ -22,7 +22,8 @@ def test_random_reachable_poses_are_reached(name: str, method: str, rng) -> None
     for _ in range(15):
         target = chain.fk(chain.random_configuration(rng))
         res = kinopt.solve_ik(
-            chain, target, q0=chain.random_configuration(rng), method=method, restarts=30
+            chain, target, q0=chain.random_configuration(rng), method=method, restarts=30,
+            time_budget=None,
         )
         assert res.success, res.message
         # Re-check independently of the result's own numbers.
@@ -42,7 +43,7 @@ def test_lm_iterates_respect_the_limits(panda: SerialChain, rng) -> None:
 
 def test_position_only(panda: SerialChain, rng) -> None:
     p = panda.fk(panda.random_configuration(rng))[:3, 3]
-    res = kinopt.solve_ik(panda, p, orientation=None, method="lm")
+    res = kinopt.solve_ik(panda, p, orientation=None, method="lm", restarts=20, time_budget=None)
     assert res.success and res.rotation_error == 0.0
     assert np.linalg.norm(panda.fk(res.q)[:3, 3] - p) <= 1e-9
 
@@ -53,7 +54,7 @@ def test_continuous_joints_wrap(rng) -> None:
     for _ in range(5):
         target = kinova.fk(kinova.random_configuration(rng))
         q0 = kinova.random_configuration(rng)
-        res = kinopt.solve_ik(kinova, target, q0=q0, method="lm", restarts=30)
+        res = kinopt.solve_ik(kinova, target, q0=q0, method="lm", restarts=30, time_budget=None)
         assert res.success
         assert (np.abs(res.q[wrap]) <= np.pi).all()
 

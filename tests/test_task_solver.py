@@ -75,9 +75,11 @@ def test_redundancy_objectives_improve_on_the_primary_only_solution(
         q_t = arm_start.copy()
         q_t[:7] = rng.uniform(robot.lower[:7], robot.upper[:7])
         target = robot.frame_pose(q_t, TCP)
-        primary = kinopt.solve_tasks(robot, [[FrameTask(TCP, target)]], q0=arm_start)
+        primary = kinopt.solve_tasks(robot, [[FrameTask(TCP, target)]], q0=arm_start,
+                                     time_budget=None)  # fmt: skip
         assert primary.success
-        full = kinopt.solve_tasks(robot, [[FrameTask(TCP, target)], [measure]], q0=primary.q)
+        full = kinopt.solve_tasks(robot, [[FrameTask(TCP, target)], [measure]], q0=primary.q,
+                                  time_budget=None)  # fmt: skip
         assert full.success
         assert full.errors[f"pose:{TCP}"]["position"] <= 1e-9
         before = np.sum(rows.evaluate(primary.q)[0] ** 2)
@@ -170,7 +172,7 @@ def test_one_frame_is_a_task_solver_and_the_chain_ik_names_it(panda_robot, arm_s
     res = solver.solve(target[:3, 3], q0=arm_start)
     assert isinstance(res, kinopt.TaskResult)
     assert res.success and res.nit == 0  # already there
-    res = kinopt.TaskSolver(panda_robot, frame=TCP).solve(target)
+    res = kinopt.TaskSolver(panda_robot, frame=TCP, time_budget=None).solve(target)
     assert res.success and res.position_error <= 1e-9 and res.rotation_error <= 1e-9
     stack_solver = kinopt.TaskSolver(panda_robot, [[FrameTask(TCP, target, name="t")]])
     assert stack_solver.solve({"t": target}).success

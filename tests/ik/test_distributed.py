@@ -87,8 +87,10 @@ def test_cli_batch_on_a_local_dask_cluster(panda: SerialChain, tmp_path) -> None
         str(out),
         "--restarts",
         "30",
+        "--time-budget",
+        "1000",  # (the restarts end every search: a count, not the clock)
     ]
     assert main(argv) == 0
     data = np.load(out)
-    local = solve_ik_batch(panda, targets, restarts=30)
+    local = solve_ik_batch(panda, targets, restarts=30, time_budget=1000.0)
     np.testing.assert_array_equal(data["q"], local.q)

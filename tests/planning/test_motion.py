@@ -111,7 +111,8 @@ def test_lower_energy_start_is_reported() -> None:
 
 def test_target_unreachable_within_the_limits_is_infeasible() -> None:
     arm = PlanarArm([1, 1])
-    plan = plan_motion(arm, [0.0, 0.0], [-1.9, 0.0], limits=(-0.5, 0.5), max_outer=40)
+    plan = plan_motion(arm, [0.0, 0.0], [-1.9, 0.0], limits=(-0.5, 0.5), max_outer=40,
+                       time_budget=None)  # fmt: skip
     assert not plan.success and plan.status in (Status.INFEASIBLE, Status.MAX_ITER)
     assert plan.limit_margin >= 0.0
     assert "best feasible" in plan.message
@@ -162,13 +163,14 @@ def test_bad_outer_options_raise(cls, kwargs) -> None:
 
 
 def test_default_search_finds_the_low_energy_plan_a_local_solve_misses() -> None:
-    """Seed arm, +-3pi/4 limits, 20 stages: phi = 0 alone fails; the default search finds the
-    plan of energy 1.715 through a straight line to an IK solution, and reports the search."""
+    """Seed arm, +-3pi/4 limits, 20 stages: phi = 0 alone fails; the default search (its
+    restarts, without the clock) finds the plan of energy 1.715 through a straight line to an
+    IK solution, and reports the search."""
     arm = plan_arm()
     lim = (-LIM, LIM)
     local = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim, restarts=0)
     assert not local.success and local.attempts == 1
-    plan = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim)
+    plan = plan_motion(arm, PLAN_START, PLAN_TARGET, stages=20, limits=lim, time_budget=None)
     assert plan.success and plan.attempts >= 4
     assert plan.energy == pytest.approx(1.7153, abs=1e-3)
     lo, hi = plan.energy_range

@@ -30,7 +30,8 @@ def _instance(rng: np.random.Generator) -> dict:
 def _plan(case: dict, method: str = "auglag") -> tuple[kinopt.MotionPlan, bool]:
     arm = kinopt.PlanarArm(case["lengths"])
     plan = kinopt.plan_motion(
-        arm, case["start"], case["target"], stages=case["stages"], limits=(-LIM, LIM), method=method
+        arm, case["start"], case["target"], stages=case["stages"], limits=(-LIM, LIM),
+        method=method, time_budget=None,
     )  # type: ignore[arg-type]
     problem = build_motion(
         arm, case["start"], case["target"], stages=case["stages"], limits=(-LIM, LIM)

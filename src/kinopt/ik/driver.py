@@ -55,6 +55,7 @@ __all__ = [
     "budget_spent",
     "classify",
     "drive",
+    "refused",
     "restart_draws",
     "restart_search",
     "restart_stream",
@@ -270,6 +271,16 @@ def restart_search(
     return best[1], attempts
 
 
+@kernel(inline="always")
+def refused(q0: FloatArray, code: int) -> Outcome:
+    """The outcome of a solve refused before any attempt (a bad target, a start outside the
+    limits or in collision): q0, infinite errors, no work done, the bad-input ``code``."""
+    return Outcome(
+        q=q0.copy(), f=np.inf, grad_norm=np.inf, position_error=np.inf, rotation_error=np.inf,
+        nit=0, nfev=0, attempts=0, optimizer_code=0, status_code=code, min_error=0.0,
+    )  # fmt: skip
+
+
 @kernel
 def _attempt(
     residual: Any,
@@ -353,7 +364,7 @@ def drive(
     n = q0.shape[0]
     for i in range(n):
         if not (np.isfinite(q0[i]) and bounds.lower[i] <= q0[i] <= bounds.upper[i]):
-            return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_START, 0.0)
+            return refused(q0, BAD_START)
     restart = params.restart
     start_ns: int = monotonic_ns()
     state = restart_stream(restart.seed, features, q0)
@@ -447,15 +458,7 @@ def drive(
     status = budget_spent(classify(best_inside, pos, rot, f, best_code, thresholds), attempts,
                           restart.max_attempts)  # fmt: skip
     return Outcome(
-        best_q,
-        f,
-        np.sqrt(gnorm),
-        pos,
-        rot,
-        best_nit,
-        best_nfev,
-        attempts,
-        best_code,
-        status,
-        thresholds.min_error,
-    )
+        q=best_q, f=f, grad_norm=np.sqrt(gnorm), position_error=pos, rotation_error=rot,
+        nit=best_nit, nfev=best_nfev, attempts=attempts, optimizer_code=best_code,
+        status_code=status, min_error=thresholds.min_error,
+    )  # fmt: skip

@@ -30,6 +30,7 @@ from kinopt.ik.driver import (
     Thresholds,
     budget_spent,
     drive,
+    refused,
 )
 from kinopt.ik.repair import clearance_repair, no_repair
 from kinopt.ik.seeds import SeedTable
@@ -90,7 +91,7 @@ def _flat(o: Outcome) -> Any:
 
 @kernel
 def _bad_target(q0: FloatArray) -> Outcome:
-    return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_TARGET, 0.0)
+    return refused(q0, BAD_TARGET)
 
 
 @kernel
@@ -290,7 +291,7 @@ def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
 
 @kernel
 def _start_in_collision(q0: FloatArray) -> Outcome:
-    return Outcome(q0.copy(), np.inf, np.inf, np.inf, np.inf, 0, 0, 0, 0, BAD_START_COLLISION, 0.0)
+    return refused(q0, BAD_START_COLLISION)
 
 
 @kernel(inline="always")
@@ -329,8 +330,9 @@ def _rescored(residual: Any, args: Any, rows: int, o: Outcome) -> Outcome:
     g = np.empty(n)
     f = half_sq_norm_and_gradient(r, jac, g)
     return Outcome(
-        o.q, f, np.sqrt(np.sum(g * g)), o.position_error, o.rotation_error, o.nit, o.nfev,
-        o.attempts, o.optimizer_code, o.status_code, o.min_error,
+        q=o.q, f=f, grad_norm=np.sqrt(np.sum(g * g)), position_error=o.position_error,
+        rotation_error=o.rotation_error, nit=o.nit, nfev=o.nfev, attempts=o.attempts,
+        optimizer_code=o.optimizer_code, status_code=o.status_code, min_error=o.min_error,
     )  # fmt: skip
 
 
@@ -338,8 +340,10 @@ def _rescored(residual: Any, args: Any, rows: int, o: Outcome) -> Outcome:
 def _with_pose_first(o: Outcome, first: Outcome) -> Outcome:
     """o, counting the target rows' attempts and evaluations before it."""
     return Outcome(
-        o.q, o.f, o.grad_norm, o.position_error, o.rotation_error, o.nit, o.nfev + first.nfev,
-        o.attempts + first.attempts, o.optimizer_code, o.status_code, o.min_error,
+        q=o.q, f=o.f, grad_norm=o.grad_norm, position_error=o.position_error,
+        rotation_error=o.rotation_error, nit=o.nit, nfev=o.nfev + first.nfev,
+        attempts=o.attempts + first.attempts, optimizer_code=o.optimizer_code,
+        status_code=o.status_code, min_error=o.min_error,
     )  # fmt: skip
 
 
@@ -360,7 +364,9 @@ def _clear_solve(
         return _start_in_collision(q0)
     began = monotonic_ns()
     start = q0.copy()
-    first = Outcome(q0.copy(), 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0.0)
+    first = Outcome(q=q0.copy(), f=0.0, grad_norm=0.0, position_error=0.0, rotation_error=0.0,
+                    nit=0, nfev=0, attempts=0, optimizer_code=0, status_code=0,
+                    min_error=0.0)  # fmt: skip
     if params.restart.pose_first > 0 and params.restart.max_attempts > 1:
         first = drive(
             static(plain_residual), static(plain_objective), static(plain_errors),
@@ -394,8 +400,9 @@ def _collision_status(o: Outcome, nearest: float, margin: float, max_attempts: i
     if (code == CODE_CONVERGED or code == CODE_LOCAL_MINIMUM) and nearest < margin:
         code = budget_spent(CODE_IN_COLLISION, o.attempts, max_attempts)
     return Outcome(
-        o.q, o.f, o.grad_norm, o.position_error, o.rotation_error, o.nit, o.nfev, o.attempts,
-        o.optimizer_code, code, o.min_error,
+        q=o.q, f=o.f, grad_norm=o.grad_norm, position_error=o.position_error,
+        rotation_error=o.rotation_error, nit=o.nit, nfev=o.nfev, attempts=o.attempts,
+        optimizer_code=o.optimizer_code, status_code=code, min_error=o.min_error,
     )  # fmt: skip
 
 
