@@ -174,7 +174,8 @@ def test_one_frame_is_a_task_solver_and_the_chain_ik_names_it(panda_robot, arm_s
     assert res.success and res.nit == 0  # already there
     res = kinopt.TaskSolver(panda_robot, frame=TCP, time_budget=None).solve(target)
     assert res.success and res.position_error <= 1e-9 and res.rotation_error <= 1e-9
-    stack_solver = kinopt.TaskSolver(panda_robot, [[FrameTask(TCP, target, name="t")]])
+    stack_solver = kinopt.TaskSolver(panda_robot, [[FrameTask(TCP, target, name="t")]],
+                                     time_budget=None)  # fmt: skip
     assert stack_solver.solve({"t": target}).success
     with pytest.raises(KinoptError, match=r"got Robot; a whole Robot is solved by kinopt.TaskS"):
         kinopt.IKSolver(panda_robot)  # type: ignore[arg-type]
