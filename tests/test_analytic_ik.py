@@ -116,7 +116,7 @@ def test_ur_closed_form_gives_what_subproblem_6_gives(rng) -> None:
     the same solutions."""
     from dataclasses import replace
 
-    from kinopt.analytic.kernel import pack
+    from kinopt.analytic.data import pack
     from kinopt.analytic.solver import _decomposition
 
     chain = chain_of("ur10")

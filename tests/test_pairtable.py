@@ -12,7 +12,11 @@ import pytest
 
 from kinopt.collision import ChainBodies, Scene, pairtable
 from kinopt.collision.bodies import chain_reach
-from kinopt.collision.chain_rows import chain_clearance_constraints, chain_clearance_rows
+from kinopt.collision.chain_rows import (
+    ChainCollision,
+    chain_clearance_constraints,
+    chain_clearance_rows,
+)
 from kinopt.collision.pairtable import (
     ALL,
     CAP,
@@ -146,10 +150,8 @@ def test_a_segments_bound_holds_all_along_it(panda, bodies, rng) -> None:
     assert pair_segment_bound(q, q, ptab, pvals, t) == pair_bound(q, ptab, pvals, t)
 
 
-def _without_tables(coll: tuple) -> tuple:
-    out = list(coll)
-    out[15] = np.zeros_like(coll[15])
-    return tuple(out)
+def _without_tables(coll: ChainCollision) -> ChainCollision:
+    return coll._replace(pair_rows=np.zeros_like(coll.pair_rows))
 
 
 @pytest.mark.parametrize("swapped", [False, True])

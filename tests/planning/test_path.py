@@ -183,7 +183,7 @@ def test_piece_bounds_hold_and_are_tighter_than_the_lever_sums(panda, bodies, rn
     where delta_c reaches it."""
     reach = cluster_reach(bodies)
     coll = bodies.kernel_data(Scene(), 0.0, True)
-    order, cspan = coll[11], coll[12]
+    order, cspan = coll.order, coll.cluster_span
     member = np.empty(order.shape[0], dtype=np.int64)  # each sphere's cluster
     for c, (a, b) in enumerate(cspan):
         member[order[a:b]] = c

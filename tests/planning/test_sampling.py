@@ -193,8 +193,9 @@ def test_the_nearest_distances_are_numpys(panda) -> None:
 def test_the_clusters_partition_each_link_and_hold_their_spheres(panda) -> None:
     bodies = ChainBodies.for_chain(panda)
     coll = bodies.kernel_data(Scene(), 0.0, True)
-    spans, centers, radii = coll[2], coll[5], coll[6]
-    order, cspan, cbound, gclus = coll[11:15]
+    spans, centers, radii = coll.group_span, coll.centers, coll.radii
+    order, cspan, cbound, gclus = (coll.order, coll.cluster_span, coll.cluster_bounds,
+                                   coll.group_clusters)  # fmt: skip
     assert sorted(order.tolist()) == list(range(radii.shape[0]))
     for g, (a, b) in enumerate(spans):
         members = np.concatenate([order[cspan[c, 0] : cspan[c, 1]]

@@ -1,7 +1,8 @@
 r"""The whole analytic solve in one compiled call: candidates, check, polish, limits, order.
 
-A chain's data is one flat float64 array (:func:`pack`, layout below; a solver's
-settings in it too, :func:`settings`): one array crosses from Python at a call instead of
+A chain's data is one flat float64 array (:mod:`kinopt.analytic.data`:
+:func:`~kinopt.analytic.data.pack`; a solver's settings in it too,
+:func:`~kinopt.analytic.data.settings`): one array crosses from Python at a call instead of
 twenty. :func:`solve_kernel` checks its input (a (4, 4) finite rigid target, an (n,) q0
 finite and within the limits: a negative status otherwise, as the other IK kernels),
 turns the target into the 6R decomposition's (a 7-joint chain's held joint, module
@@ -60,7 +61,35 @@ import numpy as np
 
 from kinopt._validate import FloatArray
 from kinopt.analytic._jit import compiled
-from kinopt.analytic.limits import SLACK, limit_arcs, nearest_copy
+from kinopt.analytic.data import (
+    DARC,
+    DC0,
+    DH,
+    DO,
+    DP,
+    DPT,
+    DRT,
+    DS,
+    FAMILY,
+    HA,
+    HELD,
+    HELD_AT,
+    HO,
+    LOWER,
+    MP,
+    MR,
+    POSITION,
+    REVERSED,
+    RT,
+    STEPS,
+    UPPER,
+    WEIGHT,
+    H,
+    Layout,
+    N,
+    P,
+)
+from kinopt.analytic.limits import SLACK, nearest_copy
 from kinopt.analytic.spherical_wrist import spherical_wrist_ik
 from kinopt.analytic.three_parallel import CANDIDATE, SCRATCH, three_parallel_ik
 from kinopt.analytic.vec3 import (
@@ -103,8 +132,6 @@ __all__ = [
     "MAX_SOLUTIONS",
     "RAW",
     "batch_kernel",
-    "pack",
-    "settings",
     "solve_kernel",
 ]
 
@@ -127,61 +154,26 @@ SAME = 1e-7
 POLISH_SCRATCH = 90  # floats of _polish's scratch
 MAX_SOLUTIONS = 8
 LANES = MAX_SOLUTIONS  # candidates :func:`_check` turns together (a row of its block)
-# the rows of the lanes block before the joints' (module text): 9 of state, the cosines
-# and the sines of the joint being turned, a Jacobian column (at offsets known when compiling),
-# the check's errors, the kept lanes nearest q0 first and their squared distances, every
-# lane's squared distance
-TURN_COS, TURN_SIN, JCOL, EP, ER, PICK, ORDER, DIST, ROWS = 9, 10, 11, 17, 18, 19, 20, 21, 22
+
+
+# The rows of the lanes block before the joints' (module text).
+_rows = Layout()
+_rows.take(9)  # the inward FK pass's state: the position, two columns of the rotation
+TURN_COS = _rows.take(1)  # the cosines of the joint being turned
+TURN_SIN = _rows.take(1)  # and its sines
+JCOL = _rows.take(6)  # a Jacobian column (rows at offsets known when compiling)
+EP = _rows.take(1)  # the check's position error
+ER = _rows.take(1)  # and rotation error
+PICK = _rows.take(1)  # the kept lanes, nearest q0 first
+ORDER = _rows.take(1)  # their squared distances
+DIST = _rows.take(1)  # every lane's squared distance to q0
+ROWS = _rows.end
 # Held-joint values at which a failed search asks whether the target is reached outside
 # the limits (LIMITS_VIOLATED) or not at all (UNREACHABLE).
 CENSUS_VALUES = 4
 
-# The layout of the data array: the chain (n <= 7 joints) for FK and limits, then the 6R
-# decomposition, then the held joint's axis line and the tip at q = 0.
-N, HELD, FAMILY, POSITION, REVERSED = 0, 1, 2, 3, 4
-H, P, RT, LOWER, UPPER = 5, 26, 50, 59, 66  # h (7, 3), p (8, 3), tip rotation, limits (7)
-DH, DO, DP, DC0, DS, DPT, DRT = 73, 91, 109, 130, 133, 136, 139  # the 6R decomposition's
-HA, HO, MR, MP = 148, 151, 154, 163  # the held joint's axis and point; M's rotation, position
-DARC = 166  # the limits' arcs in the 6R decomposition's joint order (limits.limit_arcs)
-STEPS, WEIGHT, HELD_AT = 184, 185, 186  # a solver's settings (:func:`settings`)
-SIZE = 187
 # out's last row (RAW): count, cost, position error, rotation error, status (solve_kernel)
 RAW = MAX_SOLUTIONS
-
-
-def pack(
-    h: FloatArray, p: FloatArray, rt: FloatArray, lower: FloatArray, upper: FloatArray,
-    held: int, family: int, position: int, reversed_: bool, dh: FloatArray, do: FloatArray,
-    dp: FloatArray, c0: FloatArray, s: FloatArray, pt: FloatArray, drt: FloatArray,
-    axis: FloatArray, point: FloatArray, tip: FloatArray,
-) -> FloatArray:  # fmt: skip
-    """The data array of the module text (limits: +-inf where a joint has none)."""
-    n = h.shape[0]
-    g = np.zeros(SIZE)
-    g[N], g[HELD], g[FAMILY], g[POSITION], g[REVERSED] = n, held, family, position, reversed_
-    g[H : H + 3 * n] = h.ravel()
-    g[P : P + 3 * (n + 1)] = p.ravel()
-    g[RT : RT + 9] = rt.ravel()
-    g[LOWER : LOWER + n], g[UPPER : UPPER + n] = lower, upper
-    six = [j for j in range(n) if j != held]
-    order = six[::-1] if reversed_ else six
-    g[DARC : DARC + 18] = limit_arcs(lower[order], upper[order]).ravel()
-    for at, a in ((DH, dh), (DO, do), (DP, dp), (DC0, c0), (DS, s), (DPT, pt), (DRT, drt),
-                  (HA, axis), (HO, point), (MR, tip[:3, :3]), (MP, tip[:3, 3])):  # fmt: skip
-        g[at : at + a.size] = a.ravel()
-    g[WEIGHT] = 1.0
-    return g
-
-
-def settings(g: FloatArray, steps: int = 0, weight: float = 1.0, held: float = 0.0) -> FloatArray:
-    """A read-only copy of the data array g with a solver's settings: ``steps`` the held
-    joint's search (0: none, > 0 spread, < 0 nearest: :func:`solve_kernel`), ``weight``
-    the rotation error's in the cost, ``held`` the held joint's angle [rad] where there is
-    no search (a 7-joint chain)."""
-    out = g.copy()
-    out[STEPS], out[WEIGHT], out[HELD_AT] = steps, weight, held
-    out.setflags(write=False)
-    return out
 
 
 @compiled(inline="always")

@@ -17,13 +17,12 @@ from typing import Any
 import numpy as np
 
 from kinopt._validate import FloatArray
+from kinopt.analytic.data import pack, settings
 from kinopt.analytic.kernel import (
     FAMILY_THREE_PARALLEL,
     FAMILY_WRIST,
     MAX_SOLUTIONS,
     RAW,
-    pack,
-    settings,
     solve_kernel,
 )
 from kinopt.analytic.spherical_wrist import POSITION_INTERSECTING, POSITION_PARALLEL
@@ -48,7 +47,7 @@ SEARCH_STEPS = 128
 
 
 def _decomposition(poe: PoeChain, structure: IKStructure, tol: float) -> dict[str, Any]:
-    """The 6R decomposition's part of :func:`~kinopt.analytic.kernel.pack`."""
+    """The 6R decomposition's part of :func:`~kinopt.analytic.data.pack`."""
     reverse = structure.family == "spherical shoulder"
     if reverse:
         poe = poe.reversed()

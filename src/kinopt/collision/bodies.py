@@ -54,6 +54,7 @@ import numpy as np
 
 from kinopt._validate import FloatArray, as_vector
 from kinopt.collision.chain_rows import (
+    ChainCollision,
     bounding_sphere,
     chain_clear_mask,
     sphere_clusters,
@@ -233,22 +234,27 @@ class ChainBodies:
             return 0
         return len(self.moving)
 
-    def kernel_data(self, scene: Scene, margin: float, self_collision: bool) -> tuple[Any, ...]:
-        """The ``coll`` tuple of :func:`chain_clearance_rows`: centers re-expressed in the
+    def kernel_data(self, scene: Scene, margin: float, self_collision: bool) -> ChainCollision:
+        """The :class:`~kinopt.collision.chain_rows.ChainCollision` of
+        :func:`chain_clearance_rows`: centers re-expressed in the
         chain's z-aligned joint frames, bounding spheres per group."""
         local, spans, bounds = self._local
         row_of = np.full(len(self.links), -1, dtype=np.int64)
         row_of[self.moving] = np.arange(len(self.moving))
         moving = self.moving if len(scene) else np.zeros(0, dtype=np.int64)
         pairs = self.pairs if self_collision else np.zeros((0, 2), dtype=np.int64)
-        return (
-            row_of, self.frame, spans, moving.astype(np.int64), np.ascontiguousarray(pairs),
-            np.ascontiguousarray(local), self.radii, bounds,
-            np.ascontiguousarray(scene.rows) if len(scene) else EMPTY_ROWS,
-            np.array([margin, margin + BUFFER]),
-            obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
-            *self._clusters,
-            *(self._pair_tables if self_collision else no_tables()),
+        order, cluster_span, cluster_bounds, group_clusters = self._clusters
+        tables = self._pair_tables if self_collision else no_tables()
+        return ChainCollision(
+            row_of=row_of, group_frame=self.frame, group_span=spans,
+            moving=moving.astype(np.int64), pairs=np.ascontiguousarray(pairs),
+            centers=np.ascontiguousarray(local), radii=self.radii, bounds=bounds,
+            obstacles=np.ascontiguousarray(scene.rows) if len(scene) else EMPTY_ROWS,
+            floats=np.array([margin, margin + BUFFER]),
+            obstacle_bounds=obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
+            order=order, cluster_span=cluster_span, cluster_bounds=cluster_bounds,
+            group_clusters=group_clusters, pair_rows=tables[0], pair_values=tables[1],
+            pair_masks=tables[2],
         )  # fmt: skip
 
     @cached_property
@@ -281,8 +287,9 @@ class ChainBodies:
         local, spans, _ = self._local
         return sphere_clusters(local, self.radii, spans)
 
-    def clear_mask(self, configs: FloatArray, coll: tuple[Any, ...], rows: int) -> np.ndarray:
-        """(M,) True where a configuration (M, n) is at least the margin clear."""
+    def clear_mask(self, configs: FloatArray, coll: Any, rows: int) -> np.ndarray:
+        """(M,) True where a configuration (M, n) is at least the margin clear (coll: this body
+        set's kernel_data)."""
         frames, types = self.chain.fk_data
         return chain_clear_mask(frames, types, np.ascontiguousarray(configs), coll, rows)
 

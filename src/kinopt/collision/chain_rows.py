@@ -6,7 +6,7 @@ many configurations at once, and the clusters of the broad phase."""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -15,29 +15,88 @@ from kinopt._validate import FloatArray
 from kinopt.collision.pairtable import (
     ALL,
     in_mask,
+    no_tables,
     pair_bound,
     pair_cell,
     pair_masks,
 )
-from kinopt.collision.rows import AIM, bound_far, finish_row
-from kinopt.collision.scene import obstacle_clear, obstacle_distance
+from kinopt.collision.rows import AIM, BUFFER, bound_far, finish_row
+from kinopt.collision.scene import ROW, obstacle_clear, obstacle_distance
 from kinopt.models.serial import frame_point, serial_frames
 
 __all__ = [
     "CLUSTER",
     "SOFT_CUT",
+    "ChainCollision",
     "bounding_sphere",
     "chain_clear_mask",
     "chain_clearance_constraints",
     "chain_clearance_rows",
+    "chain_collision_among",
     "chain_point_row",
     "clearance_inequalities",
     "cluster_far",
     "group_far",
+    "no_chain_collision",
     "place_group",
     "place_masked",
     "sphere_clusters"
 ]
+
+class ChainCollision(NamedTuple):
+    """A chain's collision data as its compiled clearance rows take it
+    (:meth:`~kinopt.collision.bodies.ChainBodies.kernel_data`): G groups (links), S spheres,
+    P checked pairs, K obstacles, C sphere clusters."""
+
+    row_of: np.ndarray  # (G,) each group's row (-1: static)
+    group_frame: np.ndarray  # (G,) the joint frame a group rides on
+    group_span: np.ndarray  # (G, 2) its spheres
+    moving: np.ndarray  # (M,) the groups checked against the scene
+    pairs: np.ndarray  # (P, 2) the self-collision pairs of groups
+    centers: FloatArray  # (S, 3) the sphere centers, in their frames
+    radii: FloatArray  # (S,)
+    bounds: FloatArray  # (G, 4) each group's bounding sphere, in its frame
+    obstacles: FloatArray  # (K, ROW) the scene's obstacles
+    floats: FloatArray  # (margin, m')
+    obstacle_bounds: FloatArray  # (K, 4) their bounding spheres
+    order: np.ndarray  # (S,) the sphere indices cluster by cluster (sphere_clusters)
+    cluster_span: np.ndarray  # (C, 2) each cluster's span of order
+    cluster_bounds: FloatArray  # (C, 4) each cluster's bounding sphere, in its frame
+    group_clusters: np.ndarray  # (G, 2) each group's span of clusters
+    pair_rows: FloatArray  # (P, WIDTH) the pairs' lookup tables (pairtable): rows,
+    pair_values: FloatArray  # their values,
+    pair_masks: np.ndarray  # their sphere masks
+
+
+@kernel(inline="always")
+def chain_collision_among(coll: ChainCollision, obstacles: FloatArray,
+                          obstacle_bounds: FloatArray) -> ChainCollision:  # fmt: skip
+    """``coll`` among other obstacles (an MPC stage's scene): the same bodies, new rows."""
+    return ChainCollision(
+        row_of=coll.row_of, group_frame=coll.group_frame, group_span=coll.group_span,
+        moving=coll.moving, pairs=coll.pairs, centers=coll.centers, radii=coll.radii,
+        bounds=coll.bounds, obstacles=obstacles, floats=coll.floats,
+        obstacle_bounds=obstacle_bounds, order=coll.order,
+        cluster_span=coll.cluster_span, cluster_bounds=coll.cluster_bounds,
+        group_clusters=coll.group_clusters, pair_rows=coll.pair_rows,
+        pair_values=coll.pair_values, pair_masks=coll.pair_masks,
+    )
+
+
+def no_chain_collision() -> ChainCollision:
+    """The collision data of no bodies and no scene (constraints of a fixed layout, no row)."""
+    i0 = np.zeros(0, dtype=np.int64)
+    pairs = np.zeros((0, 2), dtype=np.int64)
+    rows, values, masks = no_tables()
+    return ChainCollision(
+        row_of=i0, group_frame=i0, group_span=pairs, moving=i0, pairs=pairs,
+        centers=np.zeros((0, 3)), radii=np.zeros(0), bounds=np.zeros((0, 4)),
+        obstacles=np.zeros((0, ROW)), floats=np.array([0.0, BUFFER]),
+        obstacle_bounds=np.zeros((0, 4)), order=i0, cluster_span=pairs,
+        cluster_bounds=np.zeros((0, 4)), group_clusters=pairs, pair_rows=rows,
+        pair_values=values, pair_masks=masks,
+    )  # fmt: skip
+
 
 @kernel(inline="always")
 def group_far(
@@ -155,17 +214,14 @@ def chain_clearance_rows(
     group, or its first when the second is static). Returns the smallest distance met
     (>= m' where every element was skipped or clear) [m].
 
-    coll = (row_of (G,) each group's row (-1: static), group_frame (G,), group_span (G, 2),
-    moving (M,) groups checked against the scene, pairs (P, 2), centers (S, 3) local,
-    radii (S,), bounds (G, 4) local center and radius, obstacles (K, 16), floats (margin,
-    m'), obstacle bounds (K, 4), then the clusters (:func:`sphere_clusters`): order (S,)
-    sphere indices cluster by cluster, cluster_span (C, 2) into order, cluster_bounds
-    (C, 4) local, group_clusters (G, 2), then the pairs' lookup tables
-    (:mod:`~kinopt.collision.pairtable`): rows (P, WIDTH), values, masks).
+    coll: the chain's :class:`ChainCollision`.
     """
-    (row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats,
-     obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
+    row_of, gframe, gspan, moving = coll.row_of, coll.group_frame, coll.group_span, coll.moving
+    pairs, centers, radii, bounds = coll.pairs, coll.centers, coll.radii, coll.bounds
+    obstacles, floats, obounds = coll.obstacles, coll.floats, coll.obstacle_bounds
+    order, cspan, cbound, gclus = (coll.order, coll.cluster_span, coll.cluster_bounds,
+                                   coll.group_clusters)  # fmt: skip
+    ptab, pvals = coll.pair_rows, coll.pair_values
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -208,7 +264,7 @@ def chain_clearance_rows(
             _chain_wrench_row(frames, types, k, force, moment, jac[row_i])
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
-    pmask = coll[17]
+    pmask = coll.pair_masks
     for t in range(pairs.shape[0]):
         cell = pair_cell(q, ptab, t)
         if cell >= 0 and pvals[cell] > need:
@@ -320,9 +376,10 @@ def chain_clearance_constraints(
     computed wherever :math:`d_{\min} - k \log N` can reach m' + band, so the capped
     value stays continuous. A pair whose self-collision table bounds it beyond that is
     skipped (:func:`~kinopt.collision.pairtable.pair_bound`: its row reads the cap)."""
-    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, floats,
-     obounds) = coll[:11]  # fmt: skip
-    ptab, pvals = coll[15], coll[16]
+    gframe, gspan, moving = coll.group_frame, coll.group_span, coll.moving
+    pairs, centers, radii, bounds = coll.pairs, coll.centers, coll.radii, coll.bounds
+    obstacles, floats, obounds = coll.obstacles, coll.floats, coll.obstacle_bounds
+    ptab, pvals = coll.pair_rows, coll.pair_values
     need = floats[1]
     n = q.shape[0]
     frames = np.empty((n, 12))
@@ -481,7 +538,7 @@ def chain_clear_mask(
     r = np.empty(rows)
     jac = np.empty((rows, configs.shape[1]))
     for i in range(configs.shape[0]):
-        out[i] = chain_clearance_rows(fk_frames, types, configs[i], coll, r, jac) >= coll[9][0]
+        out[i] = chain_clearance_rows(fk_frames, types, configs[i], coll, r, jac) >= coll.floats[0]
     return out
 
 

@@ -7,7 +7,7 @@ module text)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -29,10 +29,38 @@ from kinopt.models.planar import PlanarArm
 
 __all__ = [
     "PlanarBodies",
+    "PlanarCollision",
+    "no_planar_collision",
     "planar_clear_mask",
     "planar_clearance_constraints",
-    "planar_clearance_rows"
+    "planar_clearance_rows",
+    "planar_collision_among"
 ]
+
+class PlanarCollision(NamedTuple):
+    """A planar arm's collision data as its compiled clearance rows take it
+    (:meth:`PlanarBodies.kernel_data`)."""
+
+    pairs: np.ndarray  # (P, 2) the self-collision pairs of links
+    obstacles: FloatArray  # (K, ROW) the scene's obstacles
+    floats: FloatArray  # (margin, m', the capsules' radius, 1 where the scene has rows)
+    obstacle_bounds: FloatArray  # (K, 4) their bounding spheres
+
+
+@kernel(inline="always")
+def planar_collision_among(coll: PlanarCollision, obstacles: FloatArray,
+                           obstacle_bounds: FloatArray) -> PlanarCollision:  # fmt: skip
+    """``coll`` among other obstacles (an MPC stage's scene): the same links, new rows."""
+    return PlanarCollision(pairs=coll.pairs, obstacles=obstacles, floats=coll.floats,
+                           obstacle_bounds=obstacle_bounds)  # fmt: skip
+
+
+def no_planar_collision() -> PlanarCollision:
+    """The collision data of no links and no scene (constraints of a fixed layout, no row)."""
+    return PlanarCollision(pairs=np.zeros((0, 2), dtype=np.int64), obstacles=EMPTY_ROWS,
+                           floats=np.array([0.0, BUFFER, 0.0, 0.0]),
+                           obstacle_bounds=np.zeros((0, 4)))  # fmt: skip
+
 
 @kernel(inline="always")
 def _segment_params(
@@ -200,10 +228,11 @@ def planar_clearance_rows(
 ) -> float:
     """Clearance rows of the capsule links (module text) into r, jac; returns the smallest
     distance met [m]: one row per link, holding its obstacle hinges and those of its pairs
-    with the links before it. coll = (pairs (P, 2), obstacles (K, 16), floats (margin, m',
-    radius, scene rows on)). Self pairs use a signed segment distance: the segments' distance, or,
-    where they cross, minus the shortest endpoint-to-segment distance that undoes it."""
-    pairs, obstacles, floats, obounds = coll
+    with the links before it (coll: a :class:`PlanarCollision`). Self pairs use a signed
+    segment distance: the segments' distance, or, where they cross, minus the shortest
+    endpoint-to-segment distance that undoes it."""
+    pairs, obstacles, floats = coll.pairs, coll.obstacles, coll.floats
+    obounds = coll.obstacle_bounds
     need = floats[1]
     radius = floats[2]
     n = q.shape[0]
@@ -254,7 +283,8 @@ def planar_clearance_constraints(
     """As :func:`chain_clearance_constraints` for capsule links: one row per (link,
     obstacle) and per pair within m' + band; a needs (n K + P, n) rows (``fixed``: link i,
     obstacle o at row i K + o, pair t at n K + t, the capped distance elsewhere)."""
-    pairs, obstacles, floats, obounds = coll
+    pairs, obstacles, floats = coll.pairs, coll.obstacles, coll.floats
+    obounds = coll.obstacle_bounds
     need = floats[1]
     radius = floats[2]
     n = q.shape[0]
@@ -312,7 +342,7 @@ def planar_clear_mask(lengths: FloatArray, configs: FloatArray, coll: Any, rows:
     r = np.empty(rows)
     jac = np.empty((rows, configs.shape[1]))
     for i in range(configs.shape[0]):
-        out[i] = planar_clearance_rows(lengths, configs[i], coll, r, jac) >= coll[2][0]
+        out[i] = planar_clearance_rows(lengths, configs[i], coll, r, jac) >= coll.floats[0]
     return out
 
 
@@ -371,19 +401,21 @@ class PlanarBodies:
             return 0
         return self.arm.n
 
-    def kernel_data(self, scene: Scene, margin: float, self_collision: bool) -> tuple[Any, ...]:
-        """The ``coll`` tuple of :func:`planar_clearance_rows`."""
+    def kernel_data(self, scene: Scene, margin: float, self_collision: bool) -> PlanarCollision:
+        """The :class:`PlanarCollision` of :func:`planar_clearance_rows`."""
         self.check_scene(scene)
         pairs = self.pairs if self_collision else np.zeros((0, 2), dtype=np.int64)
-        return (
-            np.ascontiguousarray(pairs),
-            np.ascontiguousarray(scene.rows) if len(scene) else EMPTY_ROWS,
-            np.array([margin, margin + BUFFER, float(self.radius), 1.0 if len(scene) else 0.0]),
-            obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
+        return PlanarCollision(
+            pairs=np.ascontiguousarray(pairs),
+            obstacles=np.ascontiguousarray(scene.rows) if len(scene) else EMPTY_ROWS,
+            floats=np.array([margin, margin + BUFFER, float(self.radius),
+                             1.0 if len(scene) else 0.0]),
+            obstacle_bounds=obstacle_bounds(scene.rows) if len(scene) else np.zeros((0, 4)),
         )
 
-    def clear_mask(self, configs: FloatArray, coll: tuple[Any, ...], rows: int) -> np.ndarray:
-        """(M,) True where a configuration (M, n) is at least the margin clear."""
+    def clear_mask(self, configs: FloatArray, coll: Any, rows: int) -> np.ndarray:
+        """(M,) True where a configuration (M, n) is at least the margin clear (coll: this body
+        set's kernel_data)."""
         return planar_clear_mask(self.arm.lengths, np.ascontiguousarray(configs), coll, rows)
 
     def clearances(self, q: Any, scene: Scene, self_collision: bool = True) -> dict[str, float]:

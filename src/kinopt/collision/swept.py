@@ -147,9 +147,12 @@ def chain_sphere_distances(
     closest spheres) into dp (P,), the cap pcap (P,); returns the smallest [m] (negative:
     in collision). The broad phase skips what lies beyond the cap. coll as
     :func:`chain_clearance_rows`."""
-    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
-     obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
+    gframe, gspan, moving = coll.group_frame, coll.group_span, coll.moving
+    pairs, centers, radii, bounds = coll.pairs, coll.centers, coll.radii, coll.bounds
+    obstacles, obounds = coll.obstacles, coll.obstacle_bounds
+    order, cspan, cbound, gclus = (coll.order, coll.cluster_span, coll.cluster_bounds,
+                                   coll.group_clusters)  # fmt: skip
+    ptab, pvals = coll.pair_rows, coll.pair_values
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -179,7 +182,7 @@ def chain_sphere_distances(
                         nearest = min(nearest, d)
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
-    pmask = coll[17]
+    pmask = coll.pair_masks
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
         cap = pcap[t]
@@ -226,7 +229,7 @@ def chain_nearest(
     that asks its own links for ``credit`` less clearance than the obstacles compares one
     number with one margin. With cap = inf, exact: computed within NEAREST_CAP first (the
     broad phase skips what lies farther), then without a cap where nothing is that near."""
-    sph, npair, groups = coll[6].shape[0], coll[4].shape[0], coll[2].shape[0]
+    sph, npair, groups = coll.radii.shape[0], coll.pairs.shape[0], coll.group_span.shape[0]
     ds, dp = np.empty(sph), np.empty(npair)
     first = min(cap, NEAREST_CAP)
     gnear, pnear = np.full(groups, first), np.full(npair, first)
@@ -245,7 +248,7 @@ def _nearest_element(coll: Any, cap: float, credit: float, ds: FloatArray, dp: F
                      distance: FloatArray, element: np.ndarray, i: int) -> None:  # fmt: skip
     """Configuration i's entry of :func:`chain_nearest` from its distances ds, dp."""
     distance[i], element[i] = cap, 0
-    if coll[3].shape[0]:
+    if coll.moving.shape[0]:
         for s in range(ds.shape[0]):
             if ds[s] < distance[i]:
                 distance[i], element[i] = ds[s], s
@@ -289,8 +292,9 @@ def _axis_rates(
     lie from that centre, at most the bound's radius less their smallest radius), and each
     group's largest rate over a piece of length 1, max_c min(u_c, A_c + l1 u_c / 2), into
     gout (G,)."""
-    gframe, gspan, radii, order, cspan = coll[1], coll[2], coll[6], coll[11], coll[12]
-    cbound, gclus = coll[13], coll[14]
+    gframe, gspan, radii = coll.group_frame, coll.group_span, coll.radii
+    order, cspan, cbound, gclus = (coll.order, coll.cluster_span, coll.cluster_bounds,
+                                   coll.group_clusters)  # fmt: skip
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -355,14 +359,14 @@ def chain_segment_clear(
     """True if the segment qa -> qb is proven collision-free (:func:`_advance` from no
     distances known at qa; reach: :func:`cluster_reach`)."""
     _check_reach(reach, coll)
-    da, pa = np.empty(reach.shape[0]), np.empty(coll[4].shape[0])
+    da, pa = np.empty(reach.shape[0]), np.empty(coll.pairs.shape[0])
     return _advance(fk_frames, types, qa, qb, coll, reach, depth, da, pa, 0) > 0
 
 
 @kernel(inline="always")
 def _check_reach(reach: FloatArray, coll: Any) -> None:
     """A clear error where ``reach`` is not one row per sphere cluster of ``coll``."""
-    if reach.shape[0] != coll[12].shape[0]:
+    if reach.shape[0] != coll.cluster_span.shape[0]:
         raise ValueError("reach must hold one row per sphere cluster: cluster_reach(bodies)")
 
 
@@ -398,13 +402,14 @@ def _advance(
     of them (conservative advancement: nothing can reach an obstacle so soon); a piece
     that is neither is halved, down to 2^-depth of the segment (then unproven); a proven
     one doubles the next. A colliding point is unproven."""
-    gspan, pairs, order, cspan, gclus = coll[2], coll[4], coll[11], coll[12], coll[14]
-    ptab, pvals = coll[15], coll[16]
+    gspan, pairs, order = coll.group_span, coll.pairs, coll.order
+    cspan, gclus = coll.cluster_span, coll.group_clusters
+    ptab, pvals = coll.pair_rows, coll.pair_values
     n = qa.shape[0]
     clusters = reach.shape[0]
     npair = pairs.shape[0]
     db, pb = np.empty(clusters), np.empty(npair)
-    ds = np.empty(coll[6].shape[0])  # (each sphere's distance, then its cluster's least)
+    ds = np.empty(coll.radii.shape[0])  # (each sphere's distance, then its cluster's least)
     dq = np.empty(n)
     l1 = 0.0
     for j in range(n):
@@ -419,7 +424,7 @@ def _advance(
     groups = gspan.shape[0]
     gunit = np.empty(groups)  # each group's largest rate from where a piece starts
     gcap, pcap = np.empty(groups), np.empty(npair)
-    gframe = coll[1]
+    gframe = coll.group_frame
     punit = np.empty(npair)  # joints above both groups move them together: only those
     for t in range(npair):  # between the two frames close a pair in
         ga, gb = pairs[t, 0], pairs[t, 1]
@@ -524,7 +529,7 @@ def chain_path_unproven(
     ``first_only``, it stops at the first: the rest stay False)."""
     _check_reach(reach, coll)
     out[:] = False
-    da, pa = np.empty(reach.shape[0]), np.empty(coll[4].shape[0])
+    da, pa = np.empty(reach.shape[0]), np.empty(coll.pairs.shape[0])
     known = UNKNOWN
     count = 0
     for k in range(path.shape[0] - 1):

@@ -220,8 +220,6 @@ class MPC:
         self._mc = constrained.m
         self._m_res = self._ik.kind.m
         self._coll = constrained.coll_args
-        # the obstacle rows and their bounding spheres sit at coll[at], coll[at + 2]
-        self._obstacles_at = 1 if kernel == "planar" else 8
         self._setup(
             model.n, model.lower, model.upper, horizon, dt, velocity_limit,
             acceleration_limit, tracking_weight, terminal_weight, effort_weight,
@@ -384,7 +382,7 @@ class MPC:
         for sc in scenes:
             if not isinstance(sc, Scene):
                 raise KinoptError(f"scene must be a kinopt.Scene, got {type(sc).__name__}")
-        ref = self._coll[self._obstacles_at]
+        ref = self._coll.obstacles
         if self._ik.bodies is None and any(len(sc) for sc in scenes):
             raise KinoptError("this MPC has no collision bodies: give it a scene at construction")
         rows = np.array([sc.rows for sc in scenes]).reshape(len(scenes), -1, ref.shape[1])

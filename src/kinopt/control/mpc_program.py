@@ -13,8 +13,12 @@ import numpy as np
 
 from kinopt._jit import kernel
 from kinopt._validate import FloatArray
-from kinopt.collision.chain_rows import chain_clearance_constraints, clearance_inequalities
-from kinopt.collision.planar_bodies import planar_clearance_constraints
+from kinopt.collision.chain_rows import (
+    chain_clearance_constraints,
+    chain_collision_among,
+    clearance_inequalities,
+)
+from kinopt.collision.planar_bodies import planar_clearance_constraints, planar_collision_among
 from kinopt.ik.constrained import SMOOTH_MIN
 from kinopt.models.planar import planar_residual
 from kinopt.models.serial import chain_residual
@@ -144,7 +148,7 @@ def planar_stage(
     base, targets, coll, all_obstacles, all_bounds, band = stage_data
     target, obstacles, bounds = targets[k], all_obstacles[k], all_bounds[k]
     planar_residual(q, (base[0], target), r, jr)
-    stage_coll = (coll[0], obstacles, coll[2], bounds)
+    stage_coll = planar_collision_among(coll, obstacles, bounds)
     count, _ = planar_clearance_constraints(base[0], q, stage_coll, band, True, cj, cc)
     clearance_inequalities(count, cc, cj, band)
 
@@ -158,7 +162,7 @@ def chain_stage(
     base, targets, coll, all_obstacles, all_bounds, band = stage_data
     target, obstacles, bounds = targets[k], all_obstacles[k], all_bounds[k]
     chain_residual(q, (base[0], base[1], target, base[3], base[4], base[5], base[6]), r, jr)
-    stage_coll = (*coll[:8], obstacles, coll[9], bounds, *coll[11:])  # (this stage's scene)
+    stage_coll = chain_collision_among(coll, obstacles, bounds)  # (this stage's scene)
     count, _ = chain_clearance_constraints(base[0], base[1], q, stage_coll, band, True, cj, cc,
                                            SMOOTH_MIN)  # fmt: skip
     clearance_inequalities(count, cc, cj, band)

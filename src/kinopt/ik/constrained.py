@@ -47,11 +47,12 @@ import numpy as np
 
 from kinopt._jit import kernel, solve_clock
 from kinopt._validate import FloatArray
-from kinopt.collision.chain_rows import chain_clearance_constraints, clearance_inequalities
-from kinopt.collision.pairtable import no_tables
-from kinopt.collision.planar_bodies import planar_clearance_constraints
-from kinopt.collision.rows import BUFFER
-from kinopt.collision.scene import ROW
+from kinopt.collision.chain_rows import (
+    chain_clearance_constraints,
+    clearance_inequalities,
+    no_chain_collision,
+)
+from kinopt.collision.planar_bodies import no_planar_collision, planar_clearance_constraints
 from kinopt.ik.driver import (
     Bounds,
     Outcome,
@@ -206,19 +207,6 @@ _KERNELS = {
 }
 
 
-def _no_bodies(kind: str) -> tuple[Any, ...]:
-    """The ``coll`` data of an empty body set (the fixed-layout constraints have no rows)."""
-    i0 = np.zeros(0, dtype=np.int64)
-    floats = np.array([0.0, BUFFER])
-    if kind == "planar":
-        return (np.zeros((0, 2), dtype=np.int64), np.zeros((0, ROW)),
-                np.array([0.0, BUFFER, 0.0, 0.0]), np.zeros((0, 4)))  # fmt: skip
-    pairs = np.zeros((0, 2), dtype=np.int64)
-    return (i0, i0, pairs, i0, pairs, np.zeros((0, 3)), np.zeros(0), np.zeros((0, 4)),
-            np.zeros((0, ROW)), floats, np.zeros((0, 4)), i0, pairs, np.zeros((0, 4)), pairs,
-            *no_tables())  # fmt: skip
-
-
 class SolverSetup(NamedTuple):
     """What the constrained form needs of its :class:`~kinopt.IKSolver`, handed over by
     keyword when the solver is built: the model and its target kind, the options, the
@@ -261,12 +249,13 @@ class ConstrainedIK:
         base_data = setup.data[:-2] if self.collision else setup.data
         self.base_data = base_data
         model = setup.model
-        coll = setup.data[-2] if self.collision else _no_bodies(kind.kernel)
+        none = no_planar_collision() if kind.kernel == "planar" else no_chain_collision()
+        coll: Any = setup.data[-2] if self.collision else none
         self.coll_args: Any = coll
         if kind.kernel == "planar":
-            self.m = model.n * coll[1].shape[0] + coll[0].shape[0]
+            self.m = model.n * coll.obstacles.shape[0] + coll.pairs.shape[0]
         else:
-            self.m = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
+            self.m = coll.moving.shape[0] * coll.obstacles.shape[0] + coll.pairs.shape[0]
         iters = kind.max_iter * (IPM_ITER_FACTOR if setup.method == "ipm" else 1)
         iters = iters if max_iter is None else max_iter
         polish = setup.thresholds.polish  # the residual norm LM polishes a success to

@@ -449,10 +449,10 @@ def planar_repair(
 ) -> bool:
     """:func:`kinopt.ik.repair.clearance_repair` of a planar collision solve."""
     base, coll, _rows = args
-    cap = q.shape[0] * coll[1].shape[0] + coll[0].shape[0]
+    cap = q.shape[0] * coll.obstacles.shape[0] + coll.pairs.shape[0]
     return clearance_repair(
         planar_residual, _planar_constraints, base, (base[0], coll), 2, cap, q, lower, upper,
-        accept, coll[2][0],
+        accept, coll.floats[0],
     )  # fmt: skip
 
 
@@ -473,7 +473,7 @@ def _planar_collision(
     return _clear_solve(
         planar_residual, planar_objective, planar_errors, _planar_nearest,
         planar_collision_residual, planar_collision_objective, planar_collision_errors,
-        planar_repair, args, 2, coll[2], q0, target, bounds, th, params, table, history,
+        planar_repair, args, 2, coll.floats, q0, target, bounds, th, params, table, history,
     )  # fmt: skip
 
 
@@ -555,10 +555,10 @@ def chain_repair(
 ) -> bool:
     """:func:`kinopt.ik.repair.clearance_repair` of a chain collision solve."""
     base, coll, _rows = args
-    cap = coll[3].shape[0] * coll[8].shape[0] + coll[4].shape[0]
+    cap = coll.moving.shape[0] * coll.obstacles.shape[0] + coll.pairs.shape[0]
     return clearance_repair(
         chain_residual, _chain_constraints, base, (base[0], base[1], coll), base[4], cap, q,
-        lower, upper, accept, coll[9][0],
+        lower, upper, accept, coll.floats[0],
     )  # fmt: skip
 
 
@@ -578,7 +578,7 @@ def _chain_collision(
     return _clear_solve(
         chain_residual, chain_objective, chain_errors, _chain_nearest,
         chain_collision_residual, chain_collision_objective, chain_collision_errors,
-        chain_repair, args, m, coll[9], q0, features, bounds, thresholds, params, table,
+        chain_repair, args, m, coll.floats, q0, features, bounds, thresholds, params, table,
         history,
     )  # fmt: skip
 

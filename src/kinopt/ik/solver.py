@@ -25,7 +25,8 @@ import numpy as np
 from kinopt._intrinsics import HAS_CLOCK
 from kinopt._jit import entry_point, solve_clock
 from kinopt._validate import FloatArray, as_int, as_positive_float
-from kinopt.analytic.kernel import RAW, batch_kernel, settings
+from kinopt.analytic.data import settings
+from kinopt.analytic.kernel import RAW, batch_kernel
 from kinopt.analytic.solver import SEARCH_STEPS
 from kinopt.errors import KinoptError
 from kinopt.ik.batch import batch_of, batch_starts, progress_bar, run_chunks

@@ -19,6 +19,8 @@ from kinopt._validate import FloatArray, as_int, as_limit_pair, as_vector
 from kinopt.collision.chain_rows import clearance_inequalities
 from kinopt.collision.planar_bodies import (
     PlanarBodies,
+    PlanarCollision,
+    no_planar_collision,
     planar_clearance_constraints,
     planar_clearance_rows,
 )
@@ -268,7 +270,7 @@ class MotionProblem:
     bodies: PlanarBodies | None = None
     margin: float = 0.0
     self_collision: bool = True
-    coll: tuple[Any, ...] = ()
+    coll: PlanarCollision | None = None
     rows: int = 0
     samples: FloatArray = field(default_factory=lambda: np.zeros((0, 2)))
 
@@ -309,7 +311,7 @@ class MotionProblem:
     def args(self, mu: float, lam: FloatArray, beta: float) -> tuple[Any, ...]:
         """The tuple the compiled merit takes, for weights (mu, lambda, beta)."""
         weights = np.concatenate([[mu, beta], self._lam(lam)])
-        coll = self.coll or PlanarBodies(self.arm).kernel_data(Scene(), 0.0, False)
+        coll = self.coll or no_planar_collision()
         sample_t, stage_start = self._samples()
         return (
             self.arm.lengths,
@@ -402,9 +404,9 @@ class MotionProblem:
         smoothly at ``CAP_BAND`` / 2 beyond m':
         :func:`~kinopt.collision.chain_rows.clearance_inequalities`). Convert with
         :meth:`waypoints` and :meth:`velocities`."""
-        coll = self.coll or PlanarBodies(self.arm).kernel_data(Scene(), 0.0, False)
+        coll = self.coll or no_planar_collision()
         n, s = self.arm.n, self.stages
-        rows = n * coll[1].shape[0] + coll[0].shape[0] if self.rows else 0
+        rows = n * coll.obstacles.shape[0] + coll.pairs.shape[0] if self.rows else 0
         smp = self.samples if rows else np.zeros((0, 2))
         data = (
             self.arm.lengths, self.target, self.q_start, s, coll,

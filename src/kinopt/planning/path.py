@@ -331,7 +331,7 @@ class _PathSearch:
             self.path_solve = planar_path_solve
             self.pargs = (bodies.arm.lengths, inflated, max(self.rows, 1))
 
-    def coll_at(self, margin: float) -> tuple[Any, ...]:
+    def coll_at(self, margin: float) -> Any:
         """The bodies' kernel data for one margin (kept: a few margins per search)."""
         if margin not in self._coll:
             self._coll[margin] = self.bodies.kernel_data(self.scene, margin, self.self_collision)
@@ -646,7 +646,7 @@ class _PathSearch:
         e, credited = int(element[i]), float(distance[i])
         if e >= 0:
             return b.links[b.group[e]], credited, credited
-        ga, gb = self.coll[4][-1 - e]
+        ga, gb = self.coll.pairs[-1 - e]
         raw = credited - self.credit if credited >= self.credit else credited
         return f"{b.links[ga]}|{b.links[gb]}", raw, credited
 

@@ -48,9 +48,12 @@ def chain_penalty(
     where every element was skipped)."""
     fk_frames, types, coll, inflate, credit = pargs
     need = clearance + inflate
-    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
-     obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
+    gframe, gspan, moving = coll.group_frame, coll.group_span, coll.moving
+    pairs, centers, radii, bounds = coll.pairs, coll.centers, coll.radii, coll.bounds
+    obstacles, obounds = coll.obstacles, coll.obstacle_bounds
+    order, cspan, cbound, gclus = (coll.order, coll.cluster_span, coll.cluster_bounds,
+                                   coll.group_clusters)  # fmt: skip
+    ptab, pvals = coll.pair_rows, coll.pair_values
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -83,7 +86,7 @@ def chain_penalty(
                         v += h * h
     world = np.empty((centers.shape[0], 3))
     placed = np.zeros(gspan.shape[0], dtype=np.bool_)
-    pmask = coll[17]
+    pmask = coll.pair_masks
     lift = clearance - max(clearance - credit, BUFFER)  # (what a pair asks less)
     need -= lift
     for t in range(pairs.shape[0]):

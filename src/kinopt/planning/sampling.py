@@ -72,9 +72,12 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
     link's world centers are computed once, when a test first needs them; pairs compare
     squared distances."""
     fk_frames, types, coll, world, placed = vargs[:5]
-    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
-     obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
+    gframe, gspan, moving = coll.group_frame, coll.group_span, coll.moving
+    pairs, centers, radii, bounds = coll.pairs, coll.centers, coll.radii, coll.bounds
+    obstacles, obounds = coll.obstacles, coll.obstacle_bounds
+    order, cspan, cbound, gclus = (coll.order, coll.cluster_span, coll.cluster_bounds,
+                                   coll.group_clusters)  # fmt: skip
+    ptab, pvals = coll.pair_rows, coll.pair_values
     n = q.shape[0]
     frames = np.empty((n, 12))
     serial_frames(fk_frames, types, q, frames)
@@ -95,7 +98,7 @@ def chain_valid(q: FloatArray, vargs: Any) -> bool:
                     if not obstacle_clear(obstacles, o, world[s, 0], world[s, 1], world[s, 2],
                                           radii[s] + CONTACT):  # fmt: skip
                         return False
-    pmask = coll[17]
+    pmask = coll.pair_masks
     for t in range(pairs.shape[0]):
         cell = pair_cell(q, ptab, t)
         if cell >= 0 and pvals[cell] > CONTACT:
@@ -221,9 +224,12 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
     bounding spheres in every lane (:func:`_batch_bounds`). vargs = :func:`validity_args`."""
     fk_frames, types, coll, _world, placed = vargs[:5]
     frames, slanes, glanes, gbound, near = vargs[5], vargs[6], vargs[8], vargs[9], vargs[10]
-    (_row_of, gframe, gspan, moving, pairs, centers, radii, bounds, obstacles, _fl,
-     obounds) = coll[:11]  # fmt: skip
-    order, cspan, cbound, gclus, ptab, pvals = coll[11:17]
+    gframe, gspan, moving = coll.group_frame, coll.group_span, coll.moving
+    pairs, centers, radii, bounds = coll.pairs, coll.centers, coll.radii, coll.bounds
+    obstacles, obounds = coll.obstacles, coll.obstacle_bounds
+    order, cspan, cbound, gclus = (coll.order, coll.cluster_span, coll.cluster_bounds,
+                                   coll.group_clusters)  # fmt: skip
+    ptab, pvals = coll.pair_rows, coll.pair_values
     lanes = qs.shape[0]
     serial_frames_lanes(fk_frames, types, qs, frames)
     _batch_bounds(frames, gframe, bounds, glanes, gbound, lanes)
@@ -255,7 +261,7 @@ def chain_lanes_valid(qs: FloatArray, vargs: Any) -> bool:
                                            lanes) > 0:  # fmt: skip
                         return False
     placed[:] = False
-    pmask = coll[17]
+    pmask = coll.pair_masks
     for t in range(pairs.shape[0]):
         ga, gb = pairs[t, 0], pairs[t, 1]
         lim = gbound[ga, 3] + gbound[gb, 3] + CONTACT
@@ -318,7 +324,7 @@ def validity_args(bodies: ChainBodies, free: tuple[Any, ...]) -> tuple[Any, ...]
 def planar_valid(q: FloatArray, vargs: Any) -> bool:
     """The same for a planar arm's capsules (vargs = (lengths, coll, rows buffers))."""
     lengths, coll, r, jac = vargs
-    return planar_clearance_rows(lengths, q, coll, r, jac) >= coll[2][0]
+    return planar_clearance_rows(lengths, q, coll, r, jac) >= coll.floats[0]
 
 
 @kernel(inline="always")
