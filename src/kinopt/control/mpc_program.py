@@ -20,8 +20,8 @@ from kinopt.collision.chain_rows import (
 )
 from kinopt.collision.planar_bodies import planar_clearance_constraints, planar_collision_among
 from kinopt.ik.constrained import SMOOTH_MIN
+from kinopt.models.chain_residual import chain_residual, chain_target_at
 from kinopt.models.planar import planar_residual
-from kinopt.models.serial import chain_residual
 from kinopt.optimize.nlp import NLPParams
 from kinopt.optimize.sqp import sqp_kernel
 
@@ -161,10 +161,10 @@ def chain_stage(
     """Stage k of a serial chain (as :func:`planar_stage`)."""
     base, targets, coll, all_obstacles, all_bounds, band = stage_data
     target, obstacles, bounds = targets[k], all_obstacles[k], all_bounds[k]
-    chain_residual(q, (base[0], base[1], target, base[3], base[4], base[5], base[6]), r, jr)
+    chain_residual(q, chain_target_at(base, target), r, jr)
     stage_coll = chain_collision_among(coll, obstacles, bounds)  # (this stage's scene)
-    count, _ = chain_clearance_constraints(base[0], base[1], q, stage_coll, band, True, cj, cc,
-                                           SMOOTH_MIN)  # fmt: skip
+    count, _ = chain_clearance_constraints(base.frames, base.types, q, stage_coll, band, True,
+                                           cj, cc, SMOOTH_MIN)  # fmt: skip
     clearance_inequalities(count, cc, cj, band)
 
 

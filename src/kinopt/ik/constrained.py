@@ -68,9 +68,10 @@ from kinopt.ik.driver import (
 from kinopt.ik.kernels import FAMILIES
 from kinopt.ik.result import IKResult
 from kinopt.ik.seeds import SeedTable, nearest_seeds
+from kinopt.models.chain_residual import chain_residual
 from kinopt.models.planar import planar_min_error, planar_residual
 from kinopt.models.protocol import KinematicModel, TargetKind
-from kinopt.models.serial import chain_residual, rigid_defect
+from kinopt.models.serial import rigid_defect
 from kinopt.optimize.ipm import ipm_kernel
 from kinopt.optimize.nlp import (
     ConstrainedProblem,
@@ -161,11 +162,11 @@ def chain_ik_evaluate(
     """The callback of a chain's pose (or position) target with the saturated clearances;
     data = (chain residual args, coll, band, damping floor)."""
     base, coll, band, floor = data
-    m = base[4]
+    m = base.m
     r = np.empty(m)
     jr = np.empty((m, x.shape[0]))
     chain_residual(x, base, r, jr)
-    count, _ = chain_clearance_constraints(base[0], base[1], x, coll, band, True, jac, c,
+    count, _ = chain_clearance_constraints(base.frames, base.types, x, coll, band, True, jac, c,
                                            SMOOTH_MIN)  # fmt: skip
     clearance_inequalities(count, c, jac, band)
     return _least_squares(r, jr, order, g, h, floor)

@@ -34,6 +34,13 @@ from kinopt.ik.driver import (
 )
 from kinopt.ik.repair import clearance_repair, no_repair
 from kinopt.ik.seeds import SeedTable
+from kinopt.models.chain_residual import (
+    ChainTarget,
+    chain_errors,
+    chain_objective,
+    chain_residual,
+    chain_target,
+)
 from kinopt.models.planar import (
     planar_errors,
     planar_fk,
@@ -42,9 +49,6 @@ from kinopt.models.planar import (
     planar_residual,
 )
 from kinopt.models.serial import (
-    chain_errors,
-    chain_objective,
-    chain_residual,
     rigid_defect,
     serial_fk,
 )
@@ -207,8 +211,7 @@ def _chain(
     frames, types, weight, m = data
     if rigid_defect(target) > 1e-9:
         return _bad_target(q0)
-    n = q0.shape[0]
-    args = (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
+    args = chain_target(frames, types, target, weight, m)
     features = np.empty(12 if m == 6 else 3)
     pose_features(target, weight, m, features)
     return drive(
@@ -267,10 +270,11 @@ def chain_table(data: Any, configs: FloatArray, m: int) -> FloatArray:
     return out
 
 
-def chain_args(data: Any, target: FloatArray, n: int) -> tuple[Any, ...]:
+def chain_args(data: Any, target: FloatArray, n: int) -> ChainTarget:
     """The residual's args for one (4, 4) target (for inspection from Python)."""
     frames, types, weight, m = data
-    return (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
+    return ChainTarget(frames=frames, types=types, target=target, weight=weight, m=m,
+                       pose=np.empty((4, 4)), frame_jacobian=np.empty((6, n)))
 
 
 # --- with collision avoidance: the target rows, then the clearance rows ---------------------
@@ -515,21 +519,21 @@ def planar_collision_args(data: Any, target: FloatArray, n: int) -> tuple[Any, .
 def chain_collision_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
     """Pose rows (m) then the clearance rows; args = (chain args, coll, rows)."""
     base, coll = args[0], args[1]
-    m = base[4]
+    m = base.m
     chain_residual(q, base, r[:m], jac[:m])
-    chain_clearance_rows(base[0], base[1], q, coll, r[m:], jac[m:])
+    chain_clearance_rows(base.frames, base.types, q, coll, r[m:], jac[m:])
 
 
 @kernel
 def _chain_nearest(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> float:
     """The clearance rows at q into r, jac; the smallest distance [m]."""
-    return chain_clearance_rows(args[0][0], args[0][1], q, args[1], r, jac)
+    return chain_clearance_rows(args[0].frames, args[0].types, q, args[1], r, jac)
 
 
 @kernel
 def chain_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
     """1/2 ||r||^2 of :func:`chain_collision_residual` and its gradient into g."""
-    rows = args[0][4] + args[2]
+    rows = args[0].m + args[2]
     r = np.empty(rows)
     jac = np.empty((rows, q.shape[0]))
     chain_collision_residual(q, args, r, jac)
@@ -539,7 +543,7 @@ def chain_collision_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
 @kernel
 def chain_collision_errors(r: FloatArray, args: Any) -> tuple[float, float]:
     """The target's errors, from the first m rows."""
-    return chain_errors(r[: args[0][4]], args[0])
+    return chain_errors(r[: args[0].m], args[0])
 
 
 @kernel
@@ -557,7 +561,7 @@ def chain_repair(
     base, coll, _rows = args
     cap = coll.moving.shape[0] * coll.obstacles.shape[0] + coll.pairs.shape[0]
     return clearance_repair(
-        chain_residual, _chain_constraints, base, (base[0], base[1], coll), base[4], cap, q,
+        chain_residual, _chain_constraints, base, (base.frames, base.types, coll), base.m, cap, q,
         lower, upper, accept, coll.floats[0],
     )  # fmt: skip
 
@@ -570,8 +574,7 @@ def _chain_collision(
     frames, types, weight, m, coll, rows = data
     if rigid_defect(target) > 1e-9:
         return _bad_target(q0)
-    n = q0.shape[0]
-    base = (frames, types, target, weight, m, np.empty((4, 4)), np.empty((6, n)))
+    base = chain_target(frames, types, target, weight, m)
     args = (base, coll, rows)
     features = np.empty(12 if m == 6 else 3)
     pose_features(target, weight, m, features)

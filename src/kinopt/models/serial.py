@@ -27,17 +27,13 @@ from kinopt._jit import kernel
 from kinopt._validate import FloatArray, as_target_array, as_vector
 from kinopt.errors import KinoptError
 from kinopt.models.protocol import TargetKind, start_box
-from kinopt.optimize._dense import half_sq_norm_and_gradient
-from kinopt.pose import pose_error_rows, rodrigues
+from kinopt.pose import rodrigues
 
 __all__ = [
     "JOINT_PRISMATIC",
     "JOINT_REVOLUTE",
     "LANES",
     "SerialChain",
-    "chain_errors",
-    "chain_objective",
-    "chain_residual",
     "frame_point",
     "lane_at",
     "lane_point",
@@ -378,44 +374,6 @@ def z_to(axis: FloatArray) -> FloatArray:
         u = np.asarray(cross / np.linalg.norm(cross), dtype=np.float64)
         v = np.asarray(np.cross(axis, u), dtype=np.float64)
     return np.column_stack([u, v, axis])
-
-
-@kernel
-def chain_residual(q: FloatArray, args: Any, r: FloatArray, jac: FloatArray) -> None:
-    """Tip pose residual r (m,) and its Jacobian (m, n) (see :func:`kinopt.pose.pose_error_rows`).
-
-    args = (frames, types (the chain's fk_data), target (4, 4), weight [m/rad], m,
-    pose (4, 4) and frame Jacobian (6, n) work buffers); m = 6 for a pose target, 3 for a
-    position.
-    """
-    frames, types, target, weight, _m, pose, frame = args
-    full = jac if r.shape[0] == 6 else frame
-    serial_fk_jacobian(frames, types, q, pose, full, True)
-    pose_error_rows(pose, target, weight, full, r, jac)
-
-
-@kernel
-def chain_objective(q: FloatArray, args: Any, g: FloatArray) -> float:
-    """1/2 ||r(q)||^2 of :func:`chain_residual` (m rows from args), its gradient J' r into g."""
-    m = args[4]
-    r = np.empty(m)
-    jac = np.empty((m, q.shape[0]))
-    chain_residual(q, args, r, jac)
-    return half_sq_norm_and_gradient(r, jac, g)
-
-
-@kernel
-def chain_errors(r: FloatArray, args: Any) -> tuple[float, float]:
-    """(position error [m], rotation error [rad]) from the residual r of :func:`chain_residual`.
-
-    ||r[:3]|| is the position error; r[3:] = w rho with ||rho|| the geodesic angle (0 for a
-    position target).
-    """
-    weight = args[3]
-    pos = np.sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2])
-    if r.shape[0] == 3:
-        return pos, 0.0
-    return pos, np.sqrt(r[3] * r[3] + r[4] * r[4] + r[5] * r[5]) / weight
 
 
 @kernel
